@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(hillray VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Every dependency comes from a Debian 12 package (scripts/install-deps); nothing is downloaded.
+find_package(pegtl 3.2 REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# The source tree root is the include root: #include "render/scene.hpp".
+set(HILLRAY_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+add_compile_definitions(HILLRAY_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(grammar)
+add_subdirectory(render)
+add_subdirectory(interpreter)
+add_subdirectory(povray)
+add_subdirectory(cli)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
