@@ -1,0 +1,7 @@
+# The `hillray` command.
+add_executable(hillray
+  main.cpp
+  progress_bar.cpp
+  commands.cpp
+)
+target_link_libraries(hillray PRIVATE hillray_interpreter hillray_povray CLI11::CLI11)

@@ -1,0 +1,7 @@
+# POV-Ray 3.7 as the reference: export a scene graph as a .pov file and run povray on it.
+add_library(hillray_povray STATIC
+  pov_export.cpp
+  povray_runner.cpp
+)
+target_include_directories(hillray_povray PUBLIC ${HILLRAY_INCLUDE_ROOT})
+target_link_libraries(hillray_povray PUBLIC hillray_render)

@@ -1,0 +1,45 @@
+#pragma once
+// A linear-colour image, row 0 at the top (PNG order), and its 8-bit quantisation.
+
+#include "render/color.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace hillray {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<Color> pixels;  // row-major, width * height
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), pixels(static_cast<size_t>(w) * h, Color(0.0)) {}
+
+  Color& at(int x, int y) { return pixels[static_cast<size_t>(y) * width + x]; }
+  const Color& at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
+};
+
+// floor(255 * clamp(v, 0, 1) + 0.5) in double: POV-Ray's rounding with File_Gamma=1.0
+// (povray-reference.md section 2), round half up.
+inline std::uint8_t quantise8(double v) {
+  const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;  // NaN maps to 0
+  return static_cast<std::uint8_t>(std::floor(255.0 * clamped + 0.5));
+}
+
+// An image of 8-bit channels, as read from or written to a file.
+struct Image8 {
+  int width = 0;
+  int height = 0;
+  int channels = 3;
+  std::vector<std::uint8_t> values;  // row-major, interleaved channels
+
+  std::uint8_t value(int x, int y, int c) const {
+    return values[(static_cast<size_t>(y) * width + x) * channels + c];
+  }
+};
+
+Image8 quantise(const Image& image);
+
+}  // namespace hillray

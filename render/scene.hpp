@@ -1,0 +1,52 @@
+#pragma once
+// The scene graph the interpreter builds and the tracer renders: shapes placed in the world
+// with their materials, lights, the camera and scene-wide settings.
+
+#include "render/camera_spec.hpp"
+#include "render/color.hpp"
+#include "render/light.hpp"
+#include "render/material.hpp"
+#include "render/shapes/shape.hpp"
+#include "render/transform.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hillray {
+
+// Where an object came from in the scene script: for diagnostics, `check --json` and export
+// comments. Plain data; the tracer never reads it.
+struct Provenance {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+struct SceneObject {
+  std::shared_ptr<const Shape> shape;  // shared: one generic shape serves every instance
+  Transform worldFromObject;
+  Material material;
+  Provenance provenance;
+};
+
+// Hill's scene statements and their defaults (sdl.md part 1).
+struct SceneSettings {
+  Color background{0.0, 0.0, 0.6};
+  Color globalAmbient{0.1};
+  double minReflectivity = 0.5;
+  double minTransparency = 0.5;
+  int maxRecursionDepth = 3;
+};
+
+struct Scene {
+  std::vector<SceneObject> objects;
+  std::vector<PointLight> lights;
+  std::optional<CameraSpec> camera;  // absent: frame the scene (render/default_camera.hpp)
+  SceneSettings settings;
+
+  Bounds3 worldBounds() const;
+};
+
+}  // namespace hillray

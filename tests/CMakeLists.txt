@@ -1,0 +1,14 @@
+# One GoogleTest binary; its folders mirror the source tree.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE HILLRAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(hillray_tests ${HILLRAY_TEST_SOURCES})
+target_link_libraries(hillray_tests PRIVATE
+  hillray_interpreter hillray_povray GTest::gtest GTest::gtest_main)
+target_compile_definitions(hillray_tests PRIVATE
+  HILLRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  HILLRAY_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+  HILLRAY_BINARY="$<TARGET_FILE:hillray>")
+add_dependencies(hillray_tests hillray)
+gtest_discover_tests(hillray_tests DISCOVERY_TIMEOUT 60)
