@@ -1,0 +1,54 @@
+#include "render/transform.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace hillray {
+
+Transform Transform::translate(const Vec3& offset) {
+  return Transform(glm::translate(Mat4(1.0), offset), glm::translate(Mat4(1.0), -offset));
+}
+
+Transform Transform::scale(const Vec3& factors) {
+  return Transform(glm::scale(Mat4(1.0), factors), glm::scale(Mat4(1.0), 1.0 / factors));
+}
+
+Transform Transform::rotate(double angleDegrees, const Vec3& axis) {
+  // Rodrigues' formula on the normalised axis. The inverse of a rotation is its transpose,
+  // exactly, so no numerical inversion is needed.
+  const Vec3 u = glm::normalize(axis);
+  const double radians = angleDegrees * (M_PI / 180.0);
+  const double c = std::cos(radians);
+  const double s = std::sin(radians);
+  const double k = 1.0 - c;
+  Mat4 m(1.0);  // glm is column-major: m[column][row]
+  m[0][0] = c + u.x * u.x * k;
+  m[0][1] = u.y * u.x * k + u.z * s;
+  m[0][2] = u.z * u.x * k - u.y * s;
+  m[1][0] = u.x * u.y * k - u.z * s;
+  m[1][1] = c + u.y * u.y * k;
+  m[1][2] = u.z * u.y * k + u.x * s;
+  m[2][0] = u.x * u.z * k + u.y * s;
+  m[2][1] = u.y * u.z * k - u.x * s;
+  m[2][2] = c + u.z * u.z * k;
+  return Transform(m, glm::transpose(m));
+}
+
+Transform Transform::operator*(const Transform& other) const {
+  return Transform(matrix_ * other.matrix_, other.inverse_ * inverse_);
+}
+
+Bounds3 Transform::applyToBounds(const Bounds3& bounds) const {
+  Bounds3 result;
+  if (bounds.empty()) return result;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Point3 p((corner & 1) ? bounds.upper.x : bounds.lower.x,
+                   (corner & 2) ? bounds.upper.y : bounds.lower.y,
+                   (corner & 4) ? bounds.upper.z : bounds.lower.z);
+    result.include(applyToPoint(p));
+  }
+  return result;
+}
+
+}  // namespace hillray
