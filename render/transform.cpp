@@ -3,8 +3,24 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <utility>
 
 namespace hillray {
+namespace {
+
+// sin and cos of an angle in degrees, exact at multiples of 90 degrees (rotate 90 0 0 1 must
+// map x to y exactly, not to (6e-17, 1, 0)), otherwise from the angle reduced to [0, 360).
+std::pair<double, double> sinCosDegrees(double degrees) {
+  const double reduced = std::fmod(degrees, 360.0) + (degrees < 0.0 ? 360.0 : 0.0);
+  if (reduced == 0.0 || reduced == 360.0) return {0.0, 1.0};
+  if (reduced == 90.0) return {1.0, 0.0};
+  if (reduced == 180.0) return {0.0, -1.0};
+  if (reduced == 270.0) return {-1.0, 0.0};
+  const double radians = reduced * (M_PI / 180.0);
+  return {std::sin(radians), std::cos(radians)};
+}
+
+}  // namespace
 
 Transform Transform::translate(const Vec3& offset) {
   return Transform(glm::translate(Mat4(1.0), offset), glm::translate(Mat4(1.0), -offset));
@@ -18,9 +34,7 @@ Transform Transform::rotate(double angleDegrees, const Vec3& axis) {
   // Rodrigues' formula on the normalised axis. The inverse of a rotation is its transpose,
   // exactly, so no numerical inversion is needed.
   const Vec3 u = glm::normalize(axis);
-  const double radians = angleDegrees * (M_PI / 180.0);
-  const double c = std::cos(radians);
-  const double s = std::sin(radians);
+  const auto [s, c] = sinCosDegrees(angleDegrees);
   const double k = 1.0 - c;
   Mat4 m(1.0);  // glm is column-major: m[column][row]
   m[0][0] = c + u.x * u.x * k;
