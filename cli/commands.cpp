@@ -1,1 +1,180 @@
-// placeholder: written in this session
+#include "cli/commands.hpp"
+
+#include "cli/progress_bar.hpp"
+#include "grammar/parser.hpp"
+#include "interpreter/interpreter.hpp"
+#include "povray/pov_export.hpp"
+#include "povray/povray_runner.hpp"
+#include "render/default_camera.hpp"
+#include "render/image_compare.hpp"
+#include "render/image_io.hpp"
+#include "render/renderer.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace hillray::cli {
+namespace {
+
+// A loaded scene: the program must outlive the scene, whose provenance points into it.
+struct LoadedScene {
+  ast::Program program;
+  Evaluation evaluation;
+};
+
+LoadedScene loadScene(const std::filesystem::path& path) {
+  LoadedScene loaded;
+  loaded.program = parseFile(path);
+  loaded.evaluation = evaluate(loaded.program);
+  for (const Diagnostic& warning : loaded.evaluation.warnings) {
+    std::cerr << formatDiagnostic(warning);
+  }
+  return loaded;
+}
+
+// Runs a command body, turning the errors a user can cause into messages and exit status 1.
+template <typename Body>
+int reportingErrors(Body&& body) {
+  try {
+    return body();
+  } catch (const SourceError& error) {
+    std::cerr << formatDiagnostic(error.diagnostic());
+  } catch (const std::exception& error) {
+    std::cerr << "hillray: error: " << error.what() << "\n";
+  }
+  return 1;
+}
+
+std::string formatVector(const Vec3& v) {
+  std::ostringstream out;
+  out << v.x << " " << v.y << " " << v.z;
+  return out.str();
+}
+
+Image renderWithProgress(const Scene& scene, RenderSettings settings) {
+  ProgressBar progress("rendering");
+  settings.onProgress = [&progress](int done, int total) { progress.update(done, total); };
+  return renderScene(scene, settings);
+}
+
+void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::path temporary = path;
+  temporary += ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw std::runtime_error("cannot write '" + path.string() + "'");
+    }
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace
+
+int renderCommand(const RenderOptions& options) {
+  return reportingErrors([&] {
+    const LoadedScene loaded = loadScene(options.scene);
+    RenderSettings settings;
+    settings.width = options.size.width;
+    settings.height = options.size.height;
+    settings.threads = options.threads;
+    settings.antialiasing.method = parseAntialiasingMethod(options.antialiasing);
+    settings.antialiasing.samplesPerAxis = options.samples;
+    const auto start = std::chrono::steady_clock::now();
+    const Image image = renderWithProgress(loaded.evaluation.scene, settings);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    writeImage(options.output, image);
+    std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x"
+              << image.height << ", " << seconds << " s)\n";
+    return 0;
+  });
+}
+
+int checkCommand(const std::filesystem::path& scenePath) {
+  return reportingErrors([&] {
+    const LoadedScene loaded = loadScene(scenePath);
+    const Scene& scene = loaded.evaluation.scene;
+    std::map<std::string, int, std::less<>> byKind;
+    for (const SceneObject& object : scene.objects) ++byKind[std::string(object.shape->kind())];
+    std::cout << "scene: " << scenePath.string() << "\n";
+    std::cout << "objects: " << scene.objects.size() << "\n";
+    for (const auto& [kind, count] : byKind) std::cout << "  " << kind << ": " << count << "\n";
+    std::cout << "lights: " << scene.lights.size() << "\n";
+    const CameraSpec camera = cameraFor(scene);
+    std::cout << "camera: eye " << formatVector(camera.eye) << "  look " << formatVector(camera.look)
+              << "  up " << formatVector(camera.up) << "  viewAngle " << camera.viewAngleDegrees
+              << (scene.camera ? "" : "  (default framing)") << "\n";
+    std::cout << "background: " << formatVector(scene.settings.background) << "\n";
+    std::cout << "globalAmbient: " << formatVector(scene.settings.globalAmbient) << "\n";
+    std::cout << "warnings: " << loaded.evaluation.warnings.size() << "\n";
+    return 0;
+  });
+}
+
+int exportPovCommand(const ExportOptions& options) {
+  return reportingErrors([&] {
+    const LoadedScene loaded = loadScene(options.scene);
+    const Scene& scene = loaded.evaluation.scene;
+    writeTextFileAtomically(options.output, exportPov(scene, cameraFor(scene), options.size.width,
+                                                      options.size.height));
+    return 0;
+  });
+}
+
+int compareCommand(const CompareOptions& options) {
+  return reportingErrors([&] {
+    if (!povrayAvailable()) throw std::runtime_error("`povray` is not installed (scripts/install-deps)");
+    const LoadedScene loaded = loadScene(options.scene);
+    const Scene& scene = loaded.evaluation.scene;
+    const ImageSize& size = options.size;
+
+    RenderSettings settings;
+    settings.width = size.width;
+    settings.height = size.height;
+    settings.threads = options.threads;
+    const Image8 ours = quantise(renderWithProgress(scene, settings));
+
+    const std::filesystem::path workDirectory =
+        std::filesystem::temp_directory_path() / ("hillray-compare-" + std::to_string(getpid()));
+    std::filesystem::create_directories(workDirectory);
+    struct RemoveOnExit {
+      std::filesystem::path path;
+      ~RemoveOnExit() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+      }
+    } cleanup{workDirectory};
+    const std::filesystem::path povFile = workDirectory / "scene.pov";
+    writeTextFileAtomically(povFile, exportPov(scene, cameraFor(scene), size.width, size.height));
+    const Image8 theirs = renderWithPovray(povFile, size.width, size.height, workDirectory / "povray.png");
+
+    const ImageDifference difference = compareImages(ours, theirs);
+    std::filesystem::path differencePath = options.differenceImage;
+    if (differencePath.empty()) differencePath = options.scene.stem().string() + "-diff.png";
+    writeImage8(differencePath, difference.differenceImage);
+    if (!options.povrayImage.empty()) writeImage8(options.povrayImage, theirs);
+    if (!options.hillrayImage.empty()) writeImage8(options.hillrayImage, ours);
+
+    std::printf("size: %dx%d\n", size.width, size.height);
+    std::printf("exact match: %.4f %% (%lld of %lld channel values)\n", difference.exactMatchPercent,
+                difference.equalValues, difference.values);
+    std::printf("max difference: %d\n", difference.maxDifference);
+    std::printf("RMSE: %.6f\n", difference.rmse);
+    std::printf("PSNR: %.2f dB\n", difference.psnr);
+    std::printf("difference image: %s\n", differencePath.string().c_str());
+    return 0;
+  });
+}
+
+}  // namespace hillray::cli

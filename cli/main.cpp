@@ -1,1 +1,71 @@
-int main() { return 0; }  // placeholder
+// hillray: render F.S. Hill's SDL scene scripts, and compare them with POV-Ray.
+
+#include "cli/commands.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace {
+
+void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
+  command.add_option("--width", size.width, "image width in pixels")
+      ->check(CLI::Range(1, 65536))
+      ->capture_default_str();
+  command.add_option("--height", size.height, "image height in pixels")
+      ->check(CLI::Range(1, 65536))
+      ->capture_default_str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hillray::cli;
+  CLI::App app{"hillray: a ray tracer for F.S. Hill's SDL scene scripts"};
+  app.set_version_flag("--version", std::string("hillray ") + HILLRAY_VERSION);
+  app.require_subcommand(1);
+
+  RenderOptions render;
+  CLI::App* renderApp = app.add_subcommand("render", "render a scene to an image file");
+  renderApp->add_option("scene", render.scene, "scene script")->required()->check(CLI::ExistingFile);
+  renderApp->add_option("-o,--output", render.output, "image file (format from its name: .png, .ppm, .tif, ...)")
+      ->required();
+  addSizeOptions(*renderApp, render.size);
+  renderApp->add_option("--aa", render.antialiasing, "antialiasing method")
+      ->check(CLI::IsMember({"none", "grid"}))
+      ->capture_default_str();
+  renderApp->add_option("--samples", render.samples, "grid: samples per axis (n x n per pixel)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  renderApp->add_option("--threads", render.threads, "worker threads (0: one per core)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+
+  std::filesystem::path checkScene;
+  CLI::App* checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");
+  checkApp->add_option("scene", checkScene, "scene script")->required()->check(CLI::ExistingFile);
+
+  ExportOptions exportPov;
+  CLI::App* exportApp = app.add_subcommand("export-pov", "write the scene as POV-Ray 3.7 SDL");
+  exportApp->add_option("scene", exportPov.scene, "scene script")->required()->check(CLI::ExistingFile);
+  exportApp->add_option("-o,--output", exportPov.output, ".pov file")->required();
+  addSizeOptions(*exportApp, exportPov.size);
+
+  CompareOptions compare;
+  CLI::App* compareApp =
+      app.add_subcommand("compare", "render with hillray and POV-Ray, and measure the difference");
+  compareApp->add_option("scene", compare.scene, "scene script")->required()->check(CLI::ExistingFile);
+  addSizeOptions(*compareApp, compare.size);
+  compareApp->add_option("--threads", compare.threads, "worker threads (0: one per core)")
+      ->check(CLI::Range(0, 1024));
+  compareApp->add_option("--diff", compare.differenceImage,
+                         "difference image (default: SCENE-STEM-diff.png)");
+  compareApp->add_option("--povray-image", compare.povrayImage, "also keep POV-Ray's render here");
+  compareApp->add_option("--hillray-image", compare.hillrayImage, "also keep hillray's render here");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (renderApp->parsed()) return renderCommand(render);
+  if (checkApp->parsed()) return checkCommand(checkScene);
+  if (exportApp->parsed()) return exportPovCommand(exportPov);
+  if (compareApp->parsed()) return compareCommand(compare);
+  return 1;
+}

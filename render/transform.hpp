@@ -32,6 +32,11 @@ class Transform {
   Ray applyToRay(const Ray& ray) const {
     return Ray{applyToPoint(ray.origin), applyToVector(ray.direction)};
   }
+  // The inverse transform applied, without forming a new Transform.
+  Ray applyInverseToRay(const Ray& ray) const {
+    return Ray{Point3(inverse_ * glm::dvec4(ray.origin, 1.0)),
+               Vec3(inverse_ * glm::dvec4(ray.direction, 0.0))};
+  }
   Bounds3 applyToBounds(const Bounds3& bounds) const;
 
   bool operator==(const Transform&) const = default;

@@ -1,1 +1,90 @@
-// placeholder: written in this session
+#include "render/shapes/cube.hpp"
+
+#include "render/float_error.hpp"
+
+#include <cmath>
+
+namespace hillray {
+namespace {
+
+// Face i of the cube lies on the plane m_i . p = 1 with outward normal m_i: faces 0..5 are
+// top (+y), bottom (-y), right (+x), left (-x), front (+z), back (-z), as in the lecture.
+struct FacePlane {
+  int axis;     // 0 = x, 1 = y, 2 = z
+  double sign;  // +1 or -1: the outward normal is sign * e_axis
+};
+constexpr FacePlane facePlanes[6] = {{1, +1.0}, {1, -1.0}, {0, +1.0},
+                                     {0, -1.0}, {2, +1.0}, {2, -1.0}};
+
+}  // namespace
+
+bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  // Candidate interval (tIn, tOut) of the ray inside all six half-spaces, chopped plane by
+  // plane. For plane m.p = 1 the lecture's numer = m.(B - S) = 1 - sign*S[axis] and
+  // denom = m.c = sign*c[axis]; the ray crosses the plane at t = numer / denom.
+  double tIn = -infinity;
+  double tOut = infinity;
+  int faceIn = -1;
+  int faceOut = -1;
+  for (int face = 0; face < 6; ++face) {
+    const FacePlane& plane = facePlanes[face];
+    const double numer = 1.0 - plane.sign * ray.origin[plane.axis];
+    const double denom = plane.sign * ray.direction[plane.axis];
+    if (denom == 0.0) {
+      // Parallel to the plane: wholly outside when the origin is outside (numer < 0).
+      // An origin exactly on the plane (numer == 0) grazes the face: no entering or leaving
+      // happens through it, so the other planes decide, as for a ray inside.
+      if (numer < 0.0) return false;
+      continue;
+    }
+    const double t = numer / denom;
+    if (denom > 0.0) {  // passing into the outside half-space: leaving
+      if (t < tOut) {
+        tOut = t;
+        faceOut = face;
+      }
+    } else {  // passing into the inside half-space: entering
+      if (t > tIn) {
+        tIn = t;
+        faceIn = face;
+      }
+    }
+    if (tOut < tIn) return false;
+  }
+  // The nearest crossing inside (tMin, tMax): the entry if it is ahead, else the exit.
+  double t;
+  int face;
+  if (tIn > tMin && faceIn >= 0) {
+    t = tIn;
+    face = faceIn;
+  } else if (tOut > tMin && faceOut >= 0) {
+    t = tOut;
+    face = faceOut;
+  } else {
+    return false;
+  }
+  if (!(t < tMax)) return false;
+
+  const FacePlane& plane = facePlanes[face];
+  Point3 p = ray.at(t);
+  // The hit lies on the face plane exactly; the other coordinates may round a hair past the
+  // face's edge, and are clamped back onto the face.
+  Vec3 error(0.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (axis == plane.axis) {
+      p[axis] = plane.sign;
+    } else {
+      p[axis] = std::clamp(p[axis], -1.0, 1.0);
+      // o + t d, with t = numer / denom from two roundings: a few ulps of the coordinate.
+      error[axis] = gamma(5) * (std::abs(ray.origin[axis]) + std::abs(t * ray.direction[axis]));
+    }
+  }
+  hit.t = t;
+  hit.point = p;
+  hit.pointError = error;
+  hit.normal = Vec3(0.0);
+  hit.normal[plane.axis] = plane.sign;
+  return true;
+}
+
+}  // namespace hillray

@@ -1,1 +1,47 @@
-// placeholder: written in this session
+#include "render/shapes/sphere.hpp"
+
+#include "render/float_error.hpp"
+
+#include <cmath>
+#include <utility>
+
+namespace hillray {
+
+bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  // |o + t d|^2 = 1, i.e. a t^2 + 2 b t + c = 0 with a = d.d, b = o.d, c = o.o - 1.
+  // The discriminant b^2 - a c is formed as a (1 - |o - (b/a) d|^2), from the point of the
+  // line nearest the centre, which does not cancel catastrophically for distant origins or
+  // grazing rays (Haines et al., "Precision Improvements for Ray/Sphere Intersection",
+  // Ray Tracing Gems ch. 7). The roots come from the stable pair c/q and q/a.
+  const Vec3& o = ray.origin;
+  const Vec3& d = ray.direction;
+  const double a = glm::dot(d, d);
+  const double b = glm::dot(o, d);
+  const double c = glm::dot(o, o) - 1.0;
+  const Vec3 nearest = o - (b / a) * d;
+  const double discriminant = a * (1.0 - glm::dot(nearest, nearest));
+  if (discriminant < 0.0) return false;
+  const double root = std::sqrt(discriminant);
+  const double q = -(b + std::copysign(root, b));
+  double t0 = q == 0.0 ? 0.0 : c / q;
+  double t1 = q / a;
+  if (t0 > t1) std::swap(t0, t1);
+
+  double t;
+  if (t0 > tMin) t = t0;
+  else if (t1 > tMin) t = t1;
+  else return false;
+  if (!(t < tMax)) return false;
+
+  // Re-project onto the sphere; the error of the re-projected point is a few ulps of each
+  // coordinate (pbrt-v4's bound for the sphere).
+  Point3 p = ray.at(t);
+  p /= glm::length(p);
+  hit.t = t;
+  hit.point = p;
+  hit.pointError = gamma(5) * glm::abs(p);
+  hit.normal = p;
+  return true;
+}
+
+}  // namespace hillray

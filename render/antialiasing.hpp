@@ -1,0 +1,62 @@
+#pragma once
+// The antialiasing family: each method decides where in a tile's pixels to trace camera rays
+// and how to combine them into pixel colours. Methods work a tile at a time (not a pixel at a
+// time) because POV-Ray's adaptive methods look at neighbouring pixels within a block.
+
+#include "render/color.hpp"
+#include "render/image.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace hillray {
+
+// A rectangle of pixels [x0, x1) x [y0, y1).
+struct Tile {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// Traces the camera ray through continuous image position (x, y); pixel (i, j) covers
+// [i, i+1] x [j, j+1], so its centre is (i + 0.5, j + 0.5).
+using SampleTracer = std::function<Color(double x, double y)>;
+
+class Antialiaser {
+ public:
+  virtual ~Antialiaser() = default;
+  // Writes the colour of every pixel of `tile` into `image`. Called concurrently for
+  // different tiles: implementations keep no mutable state.
+  virtual void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const = 0;
+};
+
+enum class AntialiasingMethod { none, grid };
+
+struct AntialiasingSettings {
+  AntialiasingMethod method = AntialiasingMethod::none;
+  int samplesPerAxis = 3;  // grid: n x n samples per pixel
+};
+
+// Parses a method name as the command line writes it ("none", "grid"); throws
+// std::invalid_argument naming the known methods otherwise.
+AntialiasingMethod parseAntialiasingMethod(const std::string& name);
+
+std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& settings);
+
+// One ray through each pixel centre.
+class CentreSampling final : public Antialiaser {
+ public:
+  void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+};
+
+// n x n samples on a regular grid inside each pixel (offsets -1/2 + (k + 1/2)/n, the same
+// grid as POV-Ray's method 1 supersampling), averaged with equal weights (a box filter).
+class GridSupersampling final : public Antialiaser {
+ public:
+  explicit GridSupersampling(int samplesPerAxis);
+  void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+
+ private:
+  int samplesPerAxis_;
+};
+
+}  // namespace hillray

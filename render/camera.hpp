@@ -1,0 +1,35 @@
+#pragma once
+// The perspective camera of povray-reference.md section 1.2: gluLookAt(eye, look, up) with
+// gluPerspective(viewAngle, W/H), rays through pixel centres, row 0 at the top. Built the way
+// POV-Ray builds its camera from `look_at`, `sky`, `right -x*W/H` and `angle`, so that the
+// two tracers' primary rays agree to the last bits.
+
+#include "render/camera_spec.hpp"
+#include "render/geometry.hpp"
+
+namespace hillray {
+
+class PerspectiveCamera {
+ public:
+  // Throws std::invalid_argument for a degenerate spec (eye at look, up along the view).
+  PerspectiveCamera(const CameraSpec& spec, int width, int height);
+
+  // The primary ray through continuous image position (x, y): pixel (i, j) covers
+  // [i, i+1] x [j, j+1] with j counted from the top, so its centre is (i + 0.5, j + 0.5).
+  // The direction is unit length.
+  Ray generateRay(double x, double y) const;
+
+ private:
+  Point3 eye_;
+  Vec3 direction_;  // POV's Direction: towards look, length |right| / (2 tan(hfov/2))
+  Vec3 right_;      // POV's Right: W/H long, towards screen-right
+  Vec3 up_;         // POV's Up: unit length, towards screen-top
+  double width_;
+  double height_;
+};
+
+// The horizontal field of view, in degrees, that POV-Ray's `angle` needs to give the vertical
+// field of view `verticalDegrees` at aspect ratio width/height.
+double horizontalFieldOfView(double verticalDegrees, int width, int height);
+
+}  // namespace hillray

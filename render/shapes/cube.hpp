@@ -1,0 +1,16 @@
+#pragma once
+// Hill's generic cube, corners (+-1, +-1, +-1), hit by Cyrus-Beck clipping against its six
+// face planes (the seed lecture, and Hill's figure 14.23).
+
+#include "render/shapes/shape.hpp"
+
+namespace hillray {
+
+class Cube final : public Shape {
+ public:
+  std::string_view kind() const override { return "cube"; }
+  bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  Bounds3 objectBounds() const override { return Bounds3{Point3(-1.0), Point3(1.0)}; }
+};
+
+}  // namespace hillray

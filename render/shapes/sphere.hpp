@@ -1,0 +1,15 @@
+#pragma once
+// Hill's generic sphere: radius 1 about the origin.
+
+#include "render/shapes/shape.hpp"
+
+namespace hillray {
+
+class Sphere final : public Shape {
+ public:
+  std::string_view kind() const override { return "sphere"; }
+  bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  Bounds3 objectBounds() const override { return Bounds3{Point3(-1.0), Point3(1.0)}; }
+};
+
+}  // namespace hillray
