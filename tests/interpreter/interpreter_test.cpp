@@ -1,0 +1,186 @@
+// Hill's semantics as sdl.md states them: post-multiplied transforms, push/pop saving only the
+// matrix, lights not transformed, `use` in the caller's state, Hill's defaults.
+#include "interpreter/interpreter.hpp"
+
+#include "grammar/parser.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hillray {
+namespace {
+
+struct Evaluated {
+  ast::Program program;
+  Evaluation evaluation;
+  const Scene& scene() const { return evaluation.scene; }
+};
+
+Evaluated run(const std::string& text) {
+  Evaluated result;
+  result.program = parseText(text, "test.sdl");
+  result.evaluation = evaluate(result.program);
+  return result;
+}
+
+Diagnostic errorOf(const std::string& text) {
+  try {
+    run(text);
+  } catch (const SourceError& error) {
+    return error.diagnostic();
+  }
+  ADD_FAILURE() << "no error for: " << text;
+  return {};
+}
+
+Bounds3 worldBoundsOf(const SceneObject& object) {
+  return object.worldFromObject.applyToBounds(object.shape->objectBounds());
+}
+
+TEST(InterpreterTest, TransformWrittenLastActsFirst) {
+  // translate then scale: the cube is scaled to [-2, 2], then moved by 1: x in [-1, 3].
+  const Evaluated e = run("translate 1 0 0 scale 2 2 2 cube");
+  ASSERT_EQ(e.scene().objects.size(), 1u);
+  const Bounds3 bounds = worldBoundsOf(e.scene().objects[0]);
+  EXPECT_DOUBLE_EQ(bounds.lower.x, -1.0);
+  EXPECT_DOUBLE_EQ(bounds.upper.x, 3.0);
+  EXPECT_DOUBLE_EQ(bounds.lower.y, -2.0);
+  EXPECT_DOUBLE_EQ(bounds.upper.y, 2.0);
+}
+
+TEST(InterpreterTest, RotationIsRightHandedAndExactAtRightAngles) {
+  const Evaluated e = run("rotate 90 0 0 1 translate 2 0 0 sphere");
+  const Point3 centre = e.scene().objects[0].worldFromObject.applyToPoint(Point3(0.0));
+  EXPECT_EQ(centre, Point3(0, 2, 0));
+}
+
+TEST(InterpreterTest, PushPopRestoresTheMatrixOnly) {
+  const Evaluated e = run(
+      "push translate 5 0 0 diffuse 1 0 0 cube pop\n"
+      "sphere");
+  ASSERT_EQ(e.scene().objects.size(), 2u);
+  EXPECT_EQ(e.scene().objects[1].worldFromObject, Transform());
+  EXPECT_EQ(e.scene().objects[1].material.diffuse, Color(1, 0, 0));  // material kept
+}
+
+TEST(InterpreterTest, IdentityAffineResetsWithoutPopping) {
+  const Evaluated e = run("push translate 3 0 0 identityAffine cube pop");
+  EXPECT_EQ(e.scene().objects[0].worldFromObject, Transform());
+}
+
+TEST(InterpreterTest, LightsAreNotTransformed) {
+  const Evaluated e = run("translate 10 0 0 scale 2 2 2 light 1 2 3 .5 .6 .7");
+  ASSERT_EQ(e.scene().lights.size(), 1u);
+  EXPECT_EQ(e.scene().lights[0].position, Point3(1, 2, 3));
+  EXPECT_EQ(e.scene().lights[0].color, Color(.5, .6, .7));
+}
+
+TEST(InterpreterTest, MaterialsSetInsideADefPersistAfterUse) {
+  const Evaluated e = run("def green { diffuse 0 .8 0 } use green cube sphere");
+  ASSERT_EQ(e.scene().objects.size(), 2u);
+  EXPECT_EQ(e.scene().objects[0].material.diffuse, Color(0, .8, 0));
+  EXPECT_EQ(e.scene().objects[1].material.diffuse, Color(0, .8, 0));
+}
+
+TEST(InterpreterTest, UseRunsInTheCallersTransformAndStack) {
+  // Real files pop inside a def what the caller pushed.
+  const Evaluated e = run("def shifted { translate 0 4 0 cube pop } push use shifted sphere");
+  ASSERT_EQ(e.scene().objects.size(), 2u);
+  EXPECT_EQ(e.scene().objects[0].worldFromObject.applyToPoint(Point3(0.0)), Point3(0, 4, 0));
+  EXPECT_EQ(e.scene().objects[1].worldFromObject, Transform());
+}
+
+TEST(InterpreterTest, HillsDefaults) {
+  const Evaluated e = run("cube");
+  const Material& m = e.scene().objects[0].material;
+  EXPECT_EQ(m, Material());
+  EXPECT_EQ(m.ambient, Color(0.1));
+  EXPECT_EQ(m.diffuse, Color(0.8));
+  EXPECT_EQ(m.specular, Color(0.0));
+  EXPECT_EQ(m.specularExponent, 1.0);
+  EXPECT_EQ(e.scene().settings.background, Color(0, 0, 0.6));
+  EXPECT_EQ(e.scene().settings.globalAmbient, Color(0.1));
+  EXPECT_EQ(e.scene().settings.maxRecursionDepth, 3);
+  EXPECT_FALSE(e.scene().camera.has_value());
+}
+
+TEST(InterpreterTest, MaterialAndSceneStatements) {
+  const Evaluated e = run(
+      "background .1 .2 .3 globalAmbient .4 .4 .4 ambient .1 .2 .3 diffuse .4 .5 .6 "
+      "specular .7 .8 .9 emissive .01 .02 .03 specularExponent 33 sphere");
+  const Material& m = e.scene().objects[0].material;
+  EXPECT_EQ(m.ambient, Color(.1, .2, .3));
+  EXPECT_EQ(m.diffuse, Color(.4, .5, .6));
+  EXPECT_EQ(m.specular, Color(.7, .8, .9));
+  EXPECT_EQ(m.emissive, Color(.01, .02, .03));
+  EXPECT_EQ(m.specularExponent, 33.0);
+  EXPECT_EQ(e.scene().settings.background, Color(.1, .2, .3));
+  EXPECT_EQ(e.scene().settings.globalAmbient, Color(.4));
+}
+
+TEST(InterpreterTest, ExponentIsAcceptedWithAWarning) {
+  const Evaluated e = run("exponent 50 cube");
+  EXPECT_EQ(e.scene().objects[0].material.specularExponent, 50.0);
+  ASSERT_EQ(e.evaluation.warnings.size(), 1u);
+  EXPECT_EQ(e.evaluation.warnings[0].location.line, 1u);
+  EXPECT_EQ(e.evaluation.warnings[0].location.column, 1u);
+}
+
+TEST(InterpreterTest, UnpoppedPushWarns) {
+  const Evaluated e = run("cube\npush sphere");
+  ASSERT_EQ(e.evaluation.warnings.size(), 1u);
+  EXPECT_EQ(e.evaluation.warnings[0].severity, Severity::warning);
+  EXPECT_EQ(e.evaluation.warnings[0].location.line, 2u);
+}
+
+TEST(InterpreterTest, CameraStatement) {
+  const Evaluated e = run("camera { eye 1 2 3 look 0 1 0 up 0 0 1 viewAngle 30 }");
+  ASSERT_TRUE(e.scene().camera.has_value());
+  EXPECT_EQ(e.scene().camera->eye, Point3(1, 2, 3));
+  EXPECT_EQ(e.scene().camera->look, Point3(0, 1, 0));
+  EXPECT_EQ(e.scene().camera->up, Vec3(0, 0, 1));
+  EXPECT_EQ(e.scene().camera->viewAngleDegrees, 30.0);
+}
+
+TEST(InterpreterTest, ProvenanceRecordsTheShapeKeyword) {
+  const Evaluated e = run("\n  push sphere pop");
+  EXPECT_EQ(e.scene().objects[0].provenance.file, "test.sdl");
+  EXPECT_EQ(e.scene().objects[0].provenance.line, 2);
+  EXPECT_EQ(e.scene().objects[0].provenance.column, 8);
+}
+
+TEST(InterpreterErrorTest, PopOnAnEmptyStack) {
+  const Diagnostic d = errorOf("cube\n  pop");
+  EXPECT_EQ(d.location.line, 2u);
+  EXPECT_EQ(d.location.column, 3u);
+  EXPECT_NE(d.message.find("push"), std::string::npos);
+}
+
+TEST(InterpreterErrorTest, UndefinedUse) {
+  const Diagnostic d = errorOf("use nothing");
+  EXPECT_EQ(d.location.column, 1u);
+  EXPECT_NE(d.message.find("nothing"), std::string::npos);
+}
+
+TEST(InterpreterErrorTest, RedefinitionPointsAtBothDefinitions) {
+  const Diagnostic d = errorOf("def a { cube }\ndef a { sphere }");
+  EXPECT_EQ(d.location.line, 2u);
+  EXPECT_EQ(d.location.column, 5u);
+  ASSERT_EQ(d.notes.size(), 1u);
+  EXPECT_NE(d.notes[0].find("test.sdl:1:5"), std::string::npos);
+}
+
+TEST(InterpreterErrorTest, RecursiveUseReportsTheChain) {
+  const Diagnostic d = errorOf("def a { use b } def b { use a } use a");
+  EXPECT_NE(d.message.find("a -> b -> a"), std::string::npos) << d.message;
+}
+
+TEST(InterpreterErrorTest, SingularTransformsAndDegenerateCameras) {
+  EXPECT_EQ(errorOf("scale 1 0 1 cube").location.column, 9u);
+  EXPECT_EQ(errorOf("rotate 30 0 0 0 cube").location.column, 11u);
+  EXPECT_EQ(errorOf("camera { eye 0 0 0 look 0 0 0 }").location.column, 1u);
+  EXPECT_EQ(errorOf("camera { eye 0 0 0 look 0 5 0 up 0 1 0 }").location.column, 1u);
+  EXPECT_EQ(errorOf("camera { viewAngle 180 }").location.column, 20u);
+}
+
+}  // namespace
+}  // namespace hillray
