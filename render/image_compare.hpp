@@ -12,10 +12,15 @@ struct ImageDifference {
   int maxDifference = 0;          // largest |a - b| over all channel values, 0..255
   double rmse = 0;                // root mean square of (a - b), in 8-bit units
   double psnr = 0;                // 20 log10(255 / rmse) dB; +infinity when identical
-  Image8 differenceImage;         // |a - b| per channel, amplified so small errors show
+  // |a - b| per channel times kDifferenceAmplification, clamped to 255, so that a 1-LSB
+  // error shows as 16 and anything of 16 LSB or more as full intensity; black where equal.
+  Image8 differenceImage;
 };
 
-// Both images must have the same size; throws std::invalid_argument otherwise.
+inline constexpr int kDifferenceAmplification = 16;
+
+// Both images must have the same size and channel count; throws std::invalid_argument
+// otherwise. `values` counts width * height * channels (3 for the RGB images readImage8 gives).
 ImageDifference compareImages(const Image8& a, const Image8& b);
 
 }  // namespace hillray
