@@ -4,6 +4,8 @@ add_library(hillray_grammar STATIC
   source.cpp
   diagnostic.cpp
   ast.cpp
+  number_conversion.cpp
+  errors.cpp
   parser.cpp
 )
 target_include_directories(hillray_grammar PUBLIC ${HILLRAY_INCLUDE_ROOT})

@@ -5,6 +5,7 @@
 #include "grammar/source.hpp"
 
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -41,6 +42,9 @@ struct KeywordInfo {
 
 const KeywordInfo& keywordInfo(Keyword keyword);
 
+// Every keyword, in enum order (keywordInfo(k) == allKeywords()[int(k)]).
+std::span<const KeywordInfo> allKeywords();
+
 struct Number {
   double value = 0.0;
   SourceLocation location;
@@ -70,6 +74,14 @@ struct Use {
 
 // Inside camera { ... }: eye x y z, look x y z, up x y z, viewAngle deg.
 enum class CameraField { eye, look, up, viewAngle };
+
+struct CameraFieldInfo {
+  CameraField field;
+  std::string_view spelling;
+  int arity;  // how many numbers follow (3, or 1 for viewAngle)
+};
+
+const CameraFieldInfo& cameraFieldInfo(CameraField field);
 
 struct CameraSetting {
   CameraField field;

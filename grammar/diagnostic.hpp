@@ -7,6 +7,7 @@
 
 #include "grammar/source.hpp"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,13 +26,18 @@ struct Diagnostic {
 std::string formatDiagnostic(const Diagnostic& diagnostic);
 
 // Thrown by the parser and the interpreter for an error in the user's input.
+// what() is the whole formatDiagnostic() text.
 class SourceError : public std::runtime_error {
  public:
   explicit SourceError(Diagnostic diagnostic);
+  // Also keeps `file` alive for as long as the error: the parser uses this, because the
+  // ast::Program that owned the file is gone by the time the error is caught.
+  SourceError(Diagnostic diagnostic, std::shared_ptr<const SourceFile> file);
   const Diagnostic& diagnostic() const { return diagnostic_; }
 
  private:
   Diagnostic diagnostic_;
+  std::shared_ptr<const SourceFile> file_;
 };
 
 }  // namespace hillray

@@ -2,6 +2,7 @@
 // Parse a scene script into an ast::Program. Errors throw SourceError with the position.
 
 #include "grammar/ast.hpp"
+#include "grammar/diagnostic.hpp"  // SourceError
 
 #include <filesystem>
 #include <string>

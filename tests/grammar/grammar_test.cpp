@@ -1,0 +1,208 @@
+// The grammar as a whole: PEGTL's analysis, robustness (deep nesting, huge input) and the
+// real scene files of Hill's course.
+
+#include "grammar/parser.hpp"
+#include "grammar/rules.hpp"
+
+#include <tao/pegtl/contrib/analyze.hpp>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <variant>
+
+namespace hillray {
+namespace {
+
+Diagnostic errorOf(const std::string& text, const std::string& name = "scene.sdl") {
+  try {
+    parseText(text, name);
+  } catch (const SourceError& failure) {
+    return failure.diagnostic();
+  }
+  ADD_FAILURE() << "expected a SourceError";
+  return {};
+}
+
+TEST(GrammarAnalysis, AnalyzeFindsNoProblems) {
+  EXPECT_EQ(tao::pegtl::analyze<grammar::program>(1), 0u);
+}
+
+std::string nestedDefinitions(std::size_t depth, bool closed) {
+  std::string text;
+  for (std::size_t i = 0; i < depth; ++i) text += "def x" + std::to_string(i) + " { ";
+  text += "cube ";
+  if (closed) {
+    for (std::size_t i = 0; i < depth; ++i) text += "} ";
+  }
+  return text;
+}
+
+TEST(GrammarRobustness, NestingUpToTheLimitParses) {
+  const ast::Program program = parseText(nestedDefinitions(256, true), "deep.sdl");
+  ASSERT_EQ(program.statements.size(), 1u);
+  const ast::Statement* statement = &program.statements[0];
+  std::size_t depth = 0;
+  while (const auto* definition = std::get_if<ast::Definition>(&statement->node)) {
+    ++depth;
+    ASSERT_EQ(definition->body.size(), 1u);
+    statement = &definition->body[0];
+  }
+  EXPECT_EQ(depth, 256u);
+}
+
+TEST(GrammarRobustness, NestingBeyondTheLimitIsAnError) {
+  const Diagnostic diagnostic = errorOf(nestedDefinitions(100000, false));
+  EXPECT_EQ(diagnostic.message, "blocks are nested too deeply (more than 256 levels of `{`)");
+  EXPECT_EQ(diagnostic.location.line, 1u);
+  // The 257th `{`: each "def xN { " before it is 8 + digits(N) bytes long.
+  std::size_t column = 1;
+  for (std::size_t i = 0; i < 256; ++i) column += 8 + std::to_string(i).size();
+  column += 9;  // "def x256 " up to its `{`
+  EXPECT_EQ(diagnostic.location.column, column);
+  ASSERT_EQ(diagnostic.notes.size(), 1u);
+  EXPECT_EQ(diagnostic.notes[0], "note: the outermost open block is the `{` at line 1 (def x0)");
+}
+
+TEST(GrammarRobustness, DeepCameraInsideDefinitionsCounts) {
+  std::string text;
+  for (int i = 0; i < 256; ++i) text += "def a {\n";
+  text += "camera {";
+  const Diagnostic diagnostic = errorOf(text);
+  EXPECT_EQ(diagnostic.location.line, 257u);
+  EXPECT_EQ(diagnostic.location.column, 8u);
+}
+
+TEST(GrammarRobustness, ManyBracesOrClosersFailFast) {
+  EXPECT_EQ(errorOf(std::string(1000000, '{')).location.column, 1u);
+  EXPECT_EQ(errorOf(std::string(1000000, '}')).message, "unexpected `}` with no open `{`");
+}
+
+TEST(GrammarRobustness, HugeInputIsLinear) {
+  std::string text;
+  const std::size_t count = 200000;
+  for (std::size_t i = 0; i < count; ++i) text += "push translate 1 2 3 ! c\r\ncube pop\n";
+  const auto start = std::chrono::steady_clock::now();
+  const ast::Program program = parseText(text, "huge.sdl");
+  const auto seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(program.statements.size(), 4 * count);
+  const auto& last = std::get<ast::Command>(program.statements.back().node);
+  EXPECT_EQ(last.location.line, 2 * count);
+  EXPECT_EQ(last.location.column, 6u);
+  EXPECT_LT(seconds, 30.0);  // generous for a Debug build; quadratic would take hours
+}
+
+TEST(GrammarRobustness, HugeDefinitionBodyAndLongLines) {
+  std::string text = "def big {";
+  for (int i = 0; i < 100000; ++i) text += " sphere";
+  text += "}" + std::string(1000000, ' ') + "! " + std::string(1000000, '\xe9');
+  const ast::Program program = parseText(text, "big.sdl");
+  EXPECT_EQ(std::get<ast::Definition>(program.statements[0].node).body.size(), 100000u);
+}
+
+TEST(GrammarRobustness, ErrorAtEndOfLargeInputIsLocated) {
+  std::string text;
+  for (int i = 0; i < 100000; ++i) text += "cube\n";
+  text += "translate 1 2 x\n";
+  const Diagnostic diagnostic = errorOf(text);
+  EXPECT_EQ(diagnostic.location.line, 100001u);
+  EXPECT_EQ(diagnostic.location.column, 15u);
+}
+
+TEST(GrammarRobustness, AllSingleBytesAreHandled) {
+  for (int byte = 0; byte < 256; ++byte) {
+    const std::string text = "cube " + std::string(1, static_cast<char>(byte)) + " sphere";
+    try {
+      parseText(text, "b.sdl");
+    } catch (const SourceError& failure) {
+      EXPECT_EQ(failure.diagnostic().location.line, 1u) << byte;
+      EXPECT_EQ(failure.diagnostic().location.column, 6u) << byte;
+    }
+  }
+}
+
+// ---- Hill's real scene files ------------------------------------------------------------
+
+const std::filesystem::path sceneDirectory = HILLRAY_SHARED_DIR "/corpus/hill/scenes";
+
+struct CorpusExpectation {
+  const char* file;
+  // Empty: the file parses. Otherwise the "unknown statement" it stops at, and where.
+  const char* unknown;
+  unsigned line;
+  unsigned column;
+};
+
+class GrammarCorpus : public ::testing::TestWithParam<CorpusExpectation> {};
+
+TEST_P(GrammarCorpus, ParsesOrStopsAtAStatementThisSliceDoesNotKnow) {
+  if (!std::filesystem::is_directory(sceneDirectory)) {
+    GTEST_SKIP() << "corpus directory " << sceneDirectory << " is absent";
+  }
+  const CorpusExpectation& expected = GetParam();
+  const std::filesystem::path path = sceneDirectory / expected.file;
+  if (std::string(expected.unknown).empty()) {
+    EXPECT_NO_THROW(parseFile(path));
+    return;
+  }
+  try {
+    parseFile(path);
+    FAIL() << expected.file << " parsed, expected it to stop at `" << expected.unknown << "`";
+  } catch (const SourceError& failure) {
+    const Diagnostic& diagnostic = failure.diagnostic();
+    EXPECT_EQ(diagnostic.message, std::string("unknown statement `") + expected.unknown + "`");
+    EXPECT_EQ(diagnostic.location.line, expected.line) << formatDiagnostic(diagnostic);
+    EXPECT_EQ(diagnostic.location.column, expected.column) << formatDiagnostic(diagnostic);
+    EXPECT_EQ(diagnostic.location.file->name, path.string());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    GrammarHillScenes, GrammarCorpus,
+    ::testing::Values(CorpusExpectation{"myScene.dat", "", 0, 0},
+                      CorpusExpectation{"bookScene.dat", "teapot", 27, 60},
+                      CorpusExpectation{"room2.dat", "makePixmap", 3, 1},
+                      CorpusExpectation{"scene1.txt", "square", 7, 23},
+                      CorpusExpectation{"stacked_cubes.dat", "reflectivity", 26, 1},
+                      CorpusExpectation{"stacked_cubes2.dat", "reflectivity", 26, 1},
+                      CorpusExpectation{"testscene2.dat", "texture", 8, 1}),
+    [](const ::testing::TestParamInfo<CorpusExpectation>& info) {
+      std::string name = info.param.file;
+      for (char& c : name) {
+        if (c == '.') c = '_';
+      }
+      return name;
+    });
+
+TEST(GrammarCorpusFiles, EveryFileInTheDirectoryIsCovered) {
+  if (!std::filesystem::is_directory(sceneDirectory)) {
+    GTEST_SKIP() << "corpus directory " << sceneDirectory << " is absent";
+  }
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(sceneDirectory)) {
+    if (entry.is_regular_file()) ++files;
+  }
+  EXPECT_EQ(files, 7u) << "a scene file was added: give it a GrammarCorpus expectation";
+}
+
+TEST(GrammarCorpusFiles, MySceneAst) {
+  if (!std::filesystem::is_directory(sceneDirectory)) {
+    GTEST_SKIP() << "corpus directory " << sceneDirectory << " is absent";
+  }
+  const ast::Program program = parseFile(sceneDirectory / "myScene.dat");
+  ASSERT_EQ(program.statements.size(), 18u);
+  const auto& cube1 = std::get<ast::Definition>(program.statements[7].node);
+  EXPECT_EQ(cube1.name, "cube1");
+  EXPECT_EQ(cube1.location.line, 9u);
+  EXPECT_EQ(cube1.body.size(), 4u);
+  const auto& use = std::get<ast::Use>(program.statements[12].node);
+  EXPECT_EQ(use.name, "cube1");
+  EXPECT_EQ(use.location.line, 22u);
+  EXPECT_EQ(use.location.column, 25u);
+}
+
+}  // namespace
+}  // namespace hillray
