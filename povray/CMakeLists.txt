@@ -1,5 +1,7 @@
 # POV-Ray 3.7 as the reference: export a scene graph as a .pov file and run povray on it.
 add_library(hillray_povray STATIC
+  pov_format.cpp
+  pov_material.cpp
   pov_export.cpp
   povray_runner.cpp
 )
