@@ -12,7 +12,12 @@ namespace hillray {
 bool povrayAvailable();
 
 // Renders `povFile` at width x height into `outputPng` and returns the image read back.
-// Throws std::runtime_error with POV-Ray's own message when it fails.
+// Throws std::runtime_error with the end of POV-Ray's output when it fails; `outputPng` is
+// then not touched. POV-Ray runs in a private directory created beside `outputPng` (removed
+// afterwards) on a copy of the scene with plain relative names, so spaces in paths and
+// povray.conf's I/O restrictions (which permit the current directory) do not matter;
+// POVINI points at a generated ini so no povray.ini is read. Includes are searched beside
+// `povFile`. The child gets stdin from /dev/null; its output never reaches the terminal.
 Image8 renderWithPovray(const std::filesystem::path& povFile, int width, int height,
                         const std::filesystem::path& outputPng);
 
