@@ -175,12 +175,13 @@ Diagnostic notAStatementError(const ErrorSite& site, const ParseState& state) {
   }
   if (looksLikeNumber(token)) {
     std::vector<std::string> notes;
-    const auto& statements =
-        state.openBlocks.empty()
-            ? state.program
-            : std::get<ast::Definition>(state.openBlocks.back().node).body;
-    if (!statements.empty()) {
-      if (const auto* command = std::get_if<ast::Command>(&statements.back().node)) {
+    const std::vector<ast::Statement>* statements = &state.program;
+    if (!state.openBlocks.empty()) {
+      const auto* definition = std::get_if<ast::Definition>(&state.openBlocks.back().node);
+      statements = definition != nullptr ? &definition->body : nullptr;
+    }
+    if (statements != nullptr && !statements->empty()) {
+      if (const auto* command = std::get_if<ast::Command>(&statements->back().node)) {
         const auto& info = ast::keywordInfo(command->keyword);
         notes.push_back("note: `" + std::string(info.spelling) + "` at line " +
                         lineOf(command->location) + " takes exactly " +
@@ -240,13 +241,18 @@ Diagnostic unknownCameraSettingError(const ErrorSite& site, const ParseState& st
     if (std::string note = suggestion(word, cameraFieldWords()); !note.empty()) {
       notes.push_back(std::move(note));
     }
+    // A statement here most likely means the camera's `}` was forgotten.
+    const auto statementWords = statementKeywords();
+    const bool isStatement = std::find(statementWords.begin(), statementWords.end(), word) !=
+                             statementWords.end();
+    if (isStatement && !state.openBlocks.empty()) {
+      notes.push_back("note: `" + std::string(word) +
+                      "` is a statement: is the `}` missing for the camera's `{` at line " +
+                      lineOf(state.openBlocks.back().brace) + "?");
+    }
   } else {
     message = "expected a camera setting (eye, look, up or viewAngle), found " +
               describeFound(site.rest);
-  }
-  if (!state.openBlocks.empty()) {
-    notes.push_back("note: the camera's `{` at line " + lineOf(state.openBlocks.back().brace) +
-                    " is still open; it ends at `}`");
   }
   return error(site, std::move(message), std::move(notes));
 }

@@ -33,7 +33,8 @@ struct ParseState {
   std::string pendingName;  // of `use NAME`
   SourceLocation pendingCameraLocation;
 
-  // Where statements go now: the innermost open definition's body, or the program.
+  // Where statements go now: the innermost open definition's body, or the program. (Only
+  // definitions hold statements so far; a new kind of block that does must be added here.)
   std::vector<ast::Statement>& currentStatements() {
     if (openBlocks.empty()) return program;
     return std::get<ast::Definition>(openBlocks.back().node).body;

@@ -116,6 +116,8 @@ TEST(LexerNumbers, AllForms) {
   EXPECT_DOUBLE_EQ(onlyNumber("007"), 7.0);
   EXPECT_DOUBLE_EQ(onlyNumber("+.25"), 0.25);
   EXPECT_DOUBLE_EQ(onlyNumber("1.5e2"), 150.0);
+  EXPECT_DOUBLE_EQ(onlyNumber("1.e2"), 100.0);
+  EXPECT_DOUBLE_EQ(onlyNumber("-0"), 0.0);
 }
 
 TEST(LexerNumbers, UnderflowBecomesZero) {
@@ -158,6 +160,14 @@ TEST(LexerNumbers, NumbersMayTouchBracesAndComments) {
   const ast::Program program = parseText("def a{scale 1 2 3}", "b.sdl");
   const auto& definition = std::get<ast::Definition>(program.statements.at(0).node);
   ASSERT_EQ(definition.body.size(), 1u);
+}
+
+TEST(LexerComments, CommentsBetweenAStatementsParts) {
+  const ast::Program program =
+      parseText("def a ! the name\n! more\n{ ! open\n cube ! shape\n} use ! which\n a", "c.sdl");
+  ASSERT_EQ(program.statements.size(), 2u);
+  EXPECT_EQ(std::get<ast::Definition>(program.statements[0].node).body.size(), 1u);
+  EXPECT_EQ(std::get<ast::Use>(program.statements[1].node).name, "a");
 }
 
 TEST(LexerNumbers, ConversionIgnoresTheCLocale) {

@@ -145,7 +145,7 @@ TEST(ParserErrors, Camera) {
 
 TEST(ParserErrors, CameraSuggestsASetting) {
   const Diagnostic diagnostic = errorOf("camera { viewangle 40 }");
-  ASSERT_GE(diagnostic.notes.size(), 1u);
+  ASSERT_EQ(diagnostic.notes.size(), 1u);
   EXPECT_EQ(diagnostic.notes[0],
             "note: did you mean `viewAngle`? (keywords are case-sensitive)");
 }
@@ -156,7 +156,9 @@ TEST(ParserErrors, ForgottenCameraBraceIsExplained) {
   EXPECT_EQ(diagnostic.message,
             "unknown camera setting `cube` (expected eye, look, up or viewAngle)");
   ASSERT_EQ(diagnostic.notes.size(), 1u);
-  EXPECT_EQ(diagnostic.notes[0], "note: the camera's `{` at line 1 is still open; it ends at `}`");
+  EXPECT_EQ(diagnostic.notes[0],
+            "note: `cube` is a statement: is the `}` missing for the camera's `{` at line 1?");
+  EXPECT_TRUE(errorOf("camera { fov 40 }").notes.empty());
 }
 
 TEST(ParserErrors, UnprintableBytesAreEscaped) {
