@@ -44,7 +44,7 @@ int reportingErrors(Body&& body) {
   try {
     return body();
   } catch (const SourceError& error) {
-    std::cerr << formatDiagnostic(error.diagnostic());
+    std::cerr << error.what();  // the formatted diagnostic (its source may be gone by now)
   } catch (const std::exception& error) {
     std::cerr << "hillray: error: " << error.what() << "\n";
   }

@@ -56,9 +56,13 @@ TEST(CubeTest, RayThroughACornerHitsTheCorner) {
   EXPECT_EQ(hit.point, Point3(1.0));
 }
 
-TEST(CubeTest, RayGrazingPastAnEdgeMisses) {
+TEST(CubeTest, RayGrazingPastAnEdgeMissesAndOneThroughItHits) {
+  // Across the edge x = 1, y = 1 at right angles to the diagonal: by 1e-7 outside it misses,
+  // through the edge itself it touches it.
   ShapeHit hit;
-  EXPECT_FALSE(Cube().intersect(Ray{{3, 3.0000001, 0}, {-1, -1, 0}}, 0.0, infinity, hit));
+  EXPECT_FALSE(Cube().intersect(Ray{{4 + 1e-7, -2 + 1e-7, 0}, {-1, 1, 0}}, 0.0, infinity, hit));
+  ASSERT_TRUE(Cube().intersect(Ray{{4, -2, 0}, {-1, 1, 0}}, 0.0, infinity, hit));
+  EXPECT_EQ(hit.point, Point3(1, 1, 0));
 }
 
 TEST(CubeTest, ParallelRayOutsideAFacePlaneMisses) {
