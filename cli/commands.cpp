@@ -83,6 +83,7 @@ void writeTextFileAtomically(const std::filesystem::path& path, const std::strin
 
 int renderCommand(const RenderOptions& options) {
   return reportingErrors([&] {
+    checkImageOutputPath(options.output);
     const LoadedScene loaded = loadScene(options.scene);
     RenderSettings settings;
     settings.width = options.size.width;
@@ -135,6 +136,11 @@ int exportPovCommand(const ExportOptions& options) {
 int compareCommand(const CompareOptions& options) {
   return reportingErrors([&] {
     if (!povrayAvailable()) throw std::runtime_error("`povray` is not installed (scripts/install-deps)");
+    std::filesystem::path differencePath = options.differenceImage;
+    if (differencePath.empty()) differencePath = options.scene.stem().string() + "-diff.png";
+    for (const auto& path : {differencePath, options.povrayImage, options.hillrayImage}) {
+      if (!path.empty()) checkImageOutputPath(path);
+    }
     const LoadedScene loaded = loadScene(options.scene);
     const Scene& scene = loaded.evaluation.scene;
     const ImageSize& size = options.size;
@@ -160,8 +166,6 @@ int compareCommand(const CompareOptions& options) {
     const Image8 theirs = renderWithPovray(povFile, size.width, size.height, workDirectory / "povray.png");
 
     const ImageDifference difference = compareImages(ours, theirs);
-    std::filesystem::path differencePath = options.differenceImage;
-    if (differencePath.empty()) differencePath = options.scene.stem().string() + "-diff.png";
     writeImage8(differencePath, difference.differenceImage);
     if (!options.povrayImage.empty()) writeImage8(options.povrayImage, theirs);
     if (!options.hillrayImage.empty()) writeImage8(options.hillrayImage, ours);

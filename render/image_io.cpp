@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <atomic>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -52,7 +53,31 @@ std::runtime_error writeError(const fs::path& path, const std::string& what) {
   return std::runtime_error("cannot write image '" + path.string() + "': " + what);
 }
 
+// An OpenImageIO writer for the format `path`'s extension names; throws if there is none.
+std::unique_ptr<OIIO::ImageOutput> outputFor(const fs::path& path) {
+  const std::string extension = path.extension().string();
+  if (extension.empty()) {
+    throw writeError(path, "no file extension to choose an image format from "
+                           "(use .png, .ppm, .tif, .jpg, ...)");
+  }
+  auto output = OIIO::ImageOutput::create(path.string());
+  if (!output) {
+    OIIO::geterror();  // clear OIIO's global error so it does not leak into a later call
+    throw writeError(path, "unknown image file extension '" + extension + "'");
+  }
+  return output;
+}
+
 }  // namespace
+
+void checkImageOutputPath(const fs::path& path) {
+  outputFor(path);
+  const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code error;
+  if (!fs::is_directory(directory, error)) {
+    throw writeError(path, "directory '" + directory.string() + "' does not exist");
+  }
+}
 
 void writeImage(const fs::path& path, const Image& image) { writeImage8(path, quantise(image)); }
 
@@ -69,16 +94,7 @@ void writeImage8(const fs::path& path, const Image8& image) {
   }
 
   // The format is chosen from the target's extension before anything touches the disk.
-  const std::string extension = path.extension().string();
-  if (extension.empty()) {
-    throw writeError(path, "no file extension to choose an image format from "
-                           "(use .png, .ppm, .tif, .jpg, ...)");
-  }
-  auto output = OIIO::ImageOutput::create(path.string());
-  if (!output) {
-    OIIO::geterror();  // clear OIIO's global error so it does not leak into a later call
-    throw writeError(path, "unknown image file extension '" + extension + "'");
-  }
+  auto output = outputFor(path);
 
   const fs::path temporary = temporaryPathFor(path);
   TemporaryFileGuard guard(temporary);

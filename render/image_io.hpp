@@ -13,6 +13,10 @@ namespace hillray {
 void writeImage(const std::filesystem::path& path, const Image& image);
 void writeImage8(const std::filesystem::path& path, const Image8& image);
 
+// Throws the error writeImage would give for a format it does not know or a directory that
+// does not exist, before any time is spent making the image.
+void checkImageOutputPath(const std::filesystem::path& path);
+
 // Reads any format OpenImageIO knows as 8-bit channels (RGB; alpha dropped, grey expanded).
 Image8 readImage8(const std::filesystem::path& path);
 

@@ -1,0 +1,178 @@
+// The `hillray` command as a user runs it: exit status, messages, and files written or not.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = fs::temp_directory_path() /
+                 ("hillray-cli-test-" + std::to_string(getpid()) + "-" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(directory_);
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path path = directory_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  // Runs hillray with `arguments` (already shell-quoted where needed) in the test directory.
+  CommandResult hillray(const std::string& arguments) {
+    const fs::path out = directory_ / "stdout.txt";
+    const fs::path err = directory_ / "stderr.txt";
+    const std::string command = "cd '" + directory_.string() + "' && '" HILLRAY_BINARY "' " +
+                                arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int raw = std::system(command.c_str());
+    CommandResult run;
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.out = readFile(out);
+    run.err = readFile(err);
+    return run;
+  }
+
+  fs::path directory_;
+};
+
+const char* const tinyScene =
+    "camera { eye 0 0 6 look 0 0 0 }\n"
+    "light 4 5 6 1 1 1\n"
+    "push translate -1.5 0 0 cube pop\n"
+    "push translate 1.5 0 0 sphere pop\n";
+
+TEST_F(CliTest, SyntaxErrorIsLocatedQuotedAndFatal) {
+  write("bad.sdl", "light 1 2 3 1 1 1\n  translate 1 2\ncube\n");
+  const CommandResult run = hillray("render bad.sdl -o out.png");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("bad.sdl:3:1: error: `translate` expects 3 numbers, found `cube`\n"
+                         "cube\n^\n"),
+            std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(directory_ / "out.png"));
+}
+
+TEST_F(CliTest, UnknownStatementIsLocated) {
+  write("bad.sdl", "cube\n   teapot2\n");
+  const CommandResult run = hillray("check bad.sdl");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("bad.sdl:2:4: error: unknown statement `teapot2`\n   teapot2\n   ^\n"),
+            std::string::npos)
+      << run.err;
+}
+
+TEST_F(CliTest, BadInputNeverOverwritesAnExistingImage) {
+  write("bad.sdl", "push cube pop pop\n");
+  write("out.png", "precious");
+  const CommandResult run = hillray("render bad.sdl -o out.png");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("bad.sdl:1:15: error: `pop` without a matching `push`"), std::string::npos);
+  EXPECT_EQ(readFile(directory_ / "out.png"), "precious");
+}
+
+TEST_F(CliTest, UnknownImageFormatFailsBeforeRendering) {
+  write("scene.sdl", tinyScene);
+  const CommandResult run = hillray("render scene.sdl -o out.xyz");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("unknown image file extension '.xyz'"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(directory_ / "out.xyz"));
+}
+
+TEST_F(CliTest, RenderWritesTheImageOfTheRequestedSize) {
+  write("scene.sdl", tinyScene);
+  const CommandResult run = hillray("render scene.sdl -o out.png --width 40 --height 30 --aa grid --samples 2");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string png = readFile(directory_ / "out.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  // IHDR: width and height as big-endian 32-bit numbers at bytes 16 and 20.
+  auto be32 = [&](size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 40);
+  EXPECT_EQ(be32(20), 30);
+  for (const auto& entry : fs::directory_iterator(directory_)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
+        << "temporary left behind: " << entry.path();
+  }
+}
+
+TEST_F(CliTest, CheckPrintsObjectAndLightCounts) {
+  write("scene.sdl", tinyScene);
+  const CommandResult run = hillray("check scene.sdl");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("\nobjects: 2\n"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("  cube: 1\n"), std::string::npos);
+  EXPECT_NE(run.out.find("  sphere: 1\n"), std::string::npos);
+  EXPECT_NE(run.out.find("\nlights: 1\n"), std::string::npos);
+}
+
+TEST_F(CliTest, WarningsAreLocatedButNotFatal) {
+  write("scene.sdl", "exponent 5\nsphere\n");
+  const CommandResult run = hillray("check scene.sdl");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.err.find("scene.sdl:1:1: warning: `exponent`"), std::string::npos) << run.err;
+}
+
+TEST_F(CliTest, ExportPovWritesAPovRayScene) {
+  write("scene.sdl", tinyScene);
+  const CommandResult run = hillray("export-pov scene.sdl -o scene.pov");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string pov = readFile(directory_ / "scene.pov");
+  EXPECT_NE(pov.find("#version 3.7;"), std::string::npos);
+  EXPECT_NE(pov.find("box"), std::string::npos);
+  EXPECT_NE(pov.find("sphere"), std::string::npos);
+  EXPECT_NE(pov.find("light_source"), std::string::npos);
+}
+
+TEST_F(CliTest, CompareAgreesWithPovRay) {
+  if (std::system("command -v povray >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "povray is not installed (scripts/install-deps installs it)";
+  }
+  write("scene.sdl", tinyScene);
+  const CommandResult run = hillray("compare scene.sdl --width 80 --height 60 --diff d.png");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("exact match: "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("max difference: "), std::string::npos);
+  EXPECT_NE(run.out.find("RMSE: "), std::string::npos);
+  EXPECT_NE(run.out.find("PSNR: "), std::string::npos);
+  EXPECT_TRUE(fs::exists(directory_ / "d.png"));
+  const size_t at = run.out.find("exact match: ") + 13;
+  EXPECT_GE(std::stod(run.out.substr(at)), 99.9) << run.out;
+}
+
+TEST_F(CliTest, VersionAndHelp) {
+  EXPECT_EQ(hillray("--version").status, 0);
+  const CommandResult help = hillray("--help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* command : {"render", "check", "export-pov", "compare"}) {
+    EXPECT_NE(help.out.find(command), std::string::npos) << command;
+  }
+}
+
+}  // namespace
