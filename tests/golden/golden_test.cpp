@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,8 @@ std::vector<GoldenCase> goldenCases() {
   }
   return cases;
 }
+
+void PrintTo(const GoldenCase& golden, std::ostream* out) { *out << golden.scene; }
 
 class GoldenImageTest : public ::testing::TestWithParam<GoldenCase> {};
 

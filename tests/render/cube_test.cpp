@@ -4,14 +4,20 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+#include <string>
+
 namespace hillray {
 namespace {
 
 struct FaceCase {
+  const char* face;
   Point3 origin;
   Vec3 direction;
   Vec3 expectedNormal;
 };
+
+void PrintTo(const FaceCase& c, std::ostream* out) { *out << c.face; }
 
 class CubeFaceTest : public ::testing::TestWithParam<FaceCase> {};
 
@@ -26,12 +32,13 @@ TEST_P(CubeFaceTest, HitsEachFaceAtDistanceFourWithItsNormal) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllSixFaces, CubeFaceTest,
-    ::testing::Values(FaceCase{{0, 5, 0}, {0, -1, 0}, {0, 1, 0}},
-                      FaceCase{{0, -5, 0}, {0, 1, 0}, {0, -1, 0}},
-                      FaceCase{{5, 0, 0}, {-1, 0, 0}, {1, 0, 0}},
-                      FaceCase{{-5, 0, 0}, {1, 0, 0}, {-1, 0, 0}},
-                      FaceCase{{0, 0, 5}, {0, 0, -1}, {0, 0, 1}},
-                      FaceCase{{0, 0, -5}, {0, 0, 1}, {0, 0, -1}}));
+    ::testing::Values(FaceCase{"top", {0, 5, 0}, {0, -1, 0}, {0, 1, 0}},
+                      FaceCase{"bottom", {0, -5, 0}, {0, 1, 0}, {0, -1, 0}},
+                      FaceCase{"right", {5, 0, 0}, {-1, 0, 0}, {1, 0, 0}},
+                      FaceCase{"left", {-5, 0, 0}, {1, 0, 0}, {-1, 0, 0}},
+                      FaceCase{"front", {0, 0, 5}, {0, 0, -1}, {0, 0, 1}},
+                      FaceCase{"back", {0, 0, -5}, {0, 0, 1}, {0, 0, -1}}),
+    [](const auto& info) { return std::string(info.param.face); });
 
 TEST(CubeTest, LongerDirectionKeepsRayParameter) {
   ShapeHit hit;
