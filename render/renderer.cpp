@@ -57,8 +57,10 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
   auto work = [&] {
     for (int index = nextTile++; index < total; index = nextTile++) {
       antialiaser->renderTile(tiles[index], trace, image);
-      ++tilesDone;
-      tileFinished.notify_one();
+      if (++tilesDone == total) {
+        const std::lock_guard lock(mutex);  // so the notification cannot slip past the wait
+        tileFinished.notify_one();
+      }
     }
   };
 
@@ -71,8 +73,9 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
     using namespace std::chrono_literals;
     std::unique_lock lock(mutex);
     int reported = -1;
+    // Reports ten times a second at most, and once at the end.
     while (reported < total) {
-      tileFinished.wait_for(lock, 100ms);
+      tileFinished.wait_for(lock, 100ms, [&] { return tilesDone.load() == total; });
       const int done = tilesDone.load();
       if (done != reported) {
         reported = done;

@@ -15,7 +15,7 @@ struct RenderSettings {
   int height = 480;
   AntialiasingSettings antialiasing;
   int threads = 0;  // 0: one per hardware thread
-  // Called on the calling thread as tiles complete (tilesDone of tilesTotal), at most a few
+  // Called on the calling thread as tiles complete (tilesDone of tilesTotal), at most ten
   // times a second and once at the end.
   std::function<void(int tilesDone, int tilesTotal)> onProgress;
 };
