@@ -1,4 +1,6 @@
 #include "povray/pov_export.hpp"
+#include "render/shapes/cube.hpp"
+#include "render/shapes/sphere.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,30 +9,39 @@
 #include <regex>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace hillray {
 namespace {
 
-// A stand-in for the real shapes (render/shapes/): the exporter only asks for kind().
-class KindOnlyShape : public Shape {
+// The one kind of shape the exporter does not know, for its error; the other tests use the
+// real shapes.
+class UnsupportedShape final : public Shape {
  public:
-  explicit KindOnlyShape(std::string_view kind) : kind_(kind) {}
-  std::string_view kind() const override { return kind_; }
+  std::string_view kind() const override { return "teapot"; }
   bool intersect(const Ray&, double, double, ShapeHit&) const override { return false; }
   Bounds3 objectBounds() const override { return Bounds3{}; }
-
- private:
-  std::string_view kind_;
 };
 
-SceneObject objectOf(std::string_view kind, const Material& material = Material{},
+SceneObject objectOf(std::shared_ptr<const Shape> shape, const Material& material = Material{},
                      const Transform& transform = Transform{}) {
   SceneObject object;
-  object.shape = std::make_shared<KindOnlyShape>(kind);
+  object.shape = std::move(shape);
   object.material = material;
   object.worldFromObject = transform;
   object.provenance = Provenance{"scene.sdl", 12, 5};
   return object;
+}
+
+SceneObject sphereOf(const Material& material = Material{},
+                     const Transform& transform = Transform{}) {
+  return objectOf(std::make_shared<Sphere>(), material, transform);
+}
+
+SceneObject cubeOf(const Material& material = Material{},
+                   const Transform& transform = Transform{}) {
+  return objectOf(std::make_shared<Cube>(), material, transform);
 }
 
 // Every run of white space as one space, so that tests need not know the layout.
@@ -80,7 +91,7 @@ TEST(PovExport, HeaderAndGlobalSettings) {
 TEST(PovExport, MatrixListsColumnsThenTranslation) {
   const Transform transform =
       Transform::translate(Vec3(1.0, 2.0, 3.0)) * Transform::scale(Vec3(2.0, 3.0, 0.25));
-  const std::string pov = exportOne(objectOf("sphere", Material{}, transform));
+  const std::string pov = exportOne(sphereOf(Material{}, transform));
   EXPECT_NE(pov.find("sphere { <0, 0, 0>, 1"), std::string::npos) << pov;
   EXPECT_NE(pov.find("matrix <2, 0, 0, 0, 3, 0, 0, 0, 0.25, 1, 2, 3>"), std::string::npos) << pov;
 }
@@ -88,7 +99,7 @@ TEST(PovExport, MatrixListsColumnsThenTranslation) {
 TEST(PovExport, RotationColumnsAreTheImagesOfTheAxes) {
   // rotate 90 about z takes x to y: the first column (image of x) is <0, 1, 0>.
   const std::string pov =
-      exportOne(objectOf("cube", Material{}, Transform::rotate(90.0, Vec3(0.0, 0.0, 1.0))));
+      exportOne(cubeOf(Material{}, Transform::rotate(90.0, Vec3(0.0, 0.0, 1.0))));
   EXPECT_NE(pov.find("box { <-1, -1, -1>, <1, 1, 1>"), std::string::npos) << pov;
   EXPECT_NE(pov.find("matrix <0, 1, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0>"), std::string::npos) << pov;
 }
@@ -129,7 +140,7 @@ TEST(PovExport, SingleLayerMaterialNumbers) {
   m.specularExponent = 20.0;
   SceneSettings settings;
   settings.globalAmbient = Color(0.5);
-  const std::string pov = exportOne(objectOf("sphere", m), settings);
+  const std::string pov = exportOne(sphereOf(m), settings);
   // ambient = (Ka*Ig + Ke) / Kd = (0.2, 0.1, 0.1) / (0.5, 0.25, 0.8)
   EXPECT_NE(pov.find("pigment { rgbt <0.5, 0.25, 0.8, 0> }"), std::string::npos) << pov;
   EXPECT_NE(pov.find("ambient rgb <0.4, 0.4, 0.125>"), std::string::npos) << pov;
@@ -146,9 +157,9 @@ TEST(PovExport, SingleLayerMaterialNumbers) {
 TEST(PovExport, ReflectionOnlyAboveMinReflectivity) {
   Material m;
   m.reflectivity = 0.5;  // default minReflectivity is 0.5: not above it
-  EXPECT_EQ(exportOne(objectOf("sphere", m)).find("reflection {"), std::string::npos);
+  EXPECT_EQ(exportOne(sphereOf(m)).find("reflection {"), std::string::npos);
   m.reflectivity = 0.75;
-  EXPECT_NE(exportOne(objectOf("sphere", m)).find("reflection { 0.75 }"), std::string::npos);
+  EXPECT_NE(exportOne(sphereOf(m)).find("reflection { 0.75 }"), std::string::npos);
 }
 
 TEST(PovExport, TransparencyAboveThresholdTransmitsAndRefracts) {
@@ -156,7 +167,7 @@ TEST(PovExport, TransparencyAboveThresholdTransmitsAndRefracts) {
   m.diffuse = Color(0.4);
   m.transparency = 0.8;
   m.speedOfLight = 0.5;
-  const std::string pov = exportOne(objectOf("sphere", m));
+  const std::string pov = exportOne(sphereOf(m));
   // Kd / (1 - float(T)): POV-Ray's own opacity, so that its alpha cancels.
   const double opacity = 1.0 - double(0.8f);
   std::smatch match;
@@ -171,7 +182,7 @@ TEST(PovExport, TransparencyAboveThresholdTransmitsAndRefracts) {
 TEST(PovExport, WeakTransparencyIsOpaqueWithShadowOnlyStandIn) {
   Material m;
   m.transparency = 0.3;  // at or below minTransparency 0.5: no refracted ray
-  const std::string pov = exportOne(objectOf("sphere", m));
+  const std::string pov = exportOne(sphereOf(m));
   EXPECT_NE(pov.find("rgbt <0.8, 0.8, 0.8, 0>"), std::string::npos) << pov;
   EXPECT_EQ(pov.find("interior"), std::string::npos);
   EXPECT_EQ(occurrences(pov, "sphere {"), 2);
@@ -188,7 +199,7 @@ TEST(PovExport, ColouredSpecularUsesTheLayeredRecipe) {
   m.specularExponent = 8.0;
   SceneSettings settings;
   settings.globalAmbient = Color(0.5);
-  const std::string pov = exportOne(objectOf("cube", m), settings);
+  const std::string pov = exportOne(cubeOf(m), settings);
   EXPECT_EQ(occurrences(pov, "texture {"), 4) << pov;  // L3, L2, L1, L0; no L4 without T
   EXPECT_NE(pov.find("adc_bailout 0"), std::string::npos);
   // L3 highlight: opaque white layer, specular 1 roughness 1/8.
@@ -211,7 +222,7 @@ TEST(PovExport, LayeredWithTransparencyAddsTheTransmissionLayer) {
   Material m;
   m.specular = Color(0.5, 0.25, 0.5);
   m.transparency = 1.0;  // T = 1 can only be layered
-  const std::string pov = exportOne(objectOf("sphere", m));
+  const std::string pov = exportOne(sphereOf(m));
   EXPECT_EQ(occurrences(pov, "texture {"), 5) << pov;
   EXPECT_NE(pov.find("rgbf <2, 4, 2, 1>"), std::string::npos) << pov;  // L4: T/Ks
   EXPECT_NE(pov.find("rgbt <1, 1, 1, 1> }"), std::string::npos) << pov;  // L3 transmits
@@ -221,11 +232,11 @@ TEST(PovExport, LayeredWithTransparencyAddsTheTransmissionLayer) {
 TEST(PovExport, DiffuseZeroWhereAmbientIsNotNeedsLayers) {
   Material m;
   m.diffuse = Color(0.0, 0.5, 0.5);  // ambient 0.1 * 0.1 in red cannot be carried by Kd = 0
-  EXPECT_EQ(occurrences(exportOne(objectOf("sphere", m)), "texture {"), 3);  // L2 T, L1, L0
+  EXPECT_EQ(occurrences(exportOne(sphereOf(m)), "texture {"), 3);  // L2 T, L1, L0
 }
 
 TEST(PovExport, UnknownShapeKindIsAnError) {
-  EXPECT_THROW(exportOne(objectOf("teapot")), std::invalid_argument);
+  EXPECT_THROW(exportOne(objectOf(std::make_shared<UnsupportedShape>())), std::invalid_argument);
 }
 
 TEST(PovExport, NumbersRoundTrip) {

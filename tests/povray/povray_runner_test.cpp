@@ -3,6 +3,9 @@
 
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
+#include "render/shapes/cube.hpp"
+#include "render/shapes/sphere.hpp"
+#include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +16,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <unistd.h>
 
 namespace hillray {
@@ -28,32 +32,10 @@ constexpr int kHeight = 48;
     if (!povrayAvailable()) GTEST_SKIP() << "POV-Ray ('povray') is not on PATH"; \
   } while (false)
 
-class KindOnlyShape : public Shape {
+// Every directory the tests write to is new and is removed afterwards.
+class ScratchDirectory : public testing_support::ScratchDirectory {
  public:
-  explicit KindOnlyShape(std::string_view kind) : kind_(kind) {}
-  std::string_view kind() const override { return kind_; }
-  bool intersect(const Ray&, double, double, ShapeHit&) const override { return false; }
-  Bounds3 objectBounds() const override { return Bounds3{}; }
-
- private:
-  std::string_view kind_;
-};
-
-class ScratchDirectory {
- public:
-  explicit ScratchDirectory(const std::string& name = "hillray-povray-test") {
-    std::string pattern = (fs::temp_directory_path() / (name + "-XXXXXX")).string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+  ScratchDirectory() : testing_support::ScratchDirectory("hillray-povray-test") {}
 };
 
 void writeText(const fs::path& path, const std::string& text) {
@@ -109,10 +91,10 @@ void expectPixel(const Image8& image, int i, int j, const Color& expected) {
   }
 }
 
-SceneObject objectOf(std::string_view kind, const Material& material,
+SceneObject objectOf(std::shared_ptr<const Shape> shape, const Material& material,
                      const Transform& transform) {
   SceneObject object;
-  object.shape = std::make_shared<KindOnlyShape>(kind);
+  object.shape = std::move(shape);
   object.material = material;
   object.worldFromObject = transform;
   return object;
@@ -136,13 +118,13 @@ TEST(PovrayRunnerEndToEnd, SphereCentreMatchesHillShading) {
   sphereMaterial.diffuse = Color(0.7, 0.4, 0.2);
   sphereMaterial.specular = Color(0.3);
   sphereMaterial.specularExponent = 10.0;
-  scene.objects.push_back(objectOf("sphere", sphereMaterial,
+  scene.objects.push_back(objectOf(std::make_shared<Sphere>(), sphereMaterial,
                                    Transform::translate(sphereCentre) *
                                        Transform::scale(Vec3(sphereRadius))));
   Material cubeMaterial;
   cubeMaterial.diffuse = Color(0.2, 0.8, 0.3);
   scene.objects.push_back(objectOf(
-      "cube", cubeMaterial,
+      std::make_shared<Cube>(), cubeMaterial,
       Transform::translate(Vec3(-2.2, 1.2, -1.0)) * Transform::rotate(30.0, Vec3(1, 1, 0)) *
           Transform::scale(Vec3(0.4))));
   const PointLight light{Point3(5.0, 5.0, 8.0), Color(1.0, 0.9, 0.8)};
@@ -213,13 +195,13 @@ TEST(PovrayRunnerEndToEnd, WeakTransparencyShadowIsAttenuatedTwice) {
   Material sphereMaterial;
   sphereMaterial.diffuse = Color(0.9, 0.2, 0.2);
   sphereMaterial.transparency = 0.3;  // below minTransparency 0.5
-  scene.objects.push_back(objectOf("sphere", sphereMaterial,
+  scene.objects.push_back(objectOf(std::make_shared<Sphere>(), sphereMaterial,
                                    Transform::translate(sphereCentre) *
                                        Transform::scale(Vec3(sphereRadius))));
   Material floorMaterial;
   floorMaterial.ambient = Color(0.5);
   floorMaterial.diffuse = Color(0.6, 0.7, 0.8);
-  scene.objects.push_back(objectOf("cube", floorMaterial,
+  scene.objects.push_back(objectOf(std::make_shared<Cube>(), floorMaterial,
                                    Transform::translate(Vec3(0.0, floorTop - 0.1, 0.0)) *
                                        Transform::scale(Vec3(3.0, 0.1, 3.0))));
   const PointLight light{Point3(0.0, 10.0, 0.0), Color(1.0)};
@@ -276,9 +258,7 @@ TEST(PovrayRunner, ParseErrorIsReportedAndNothingIsLeftBehind) {
         << e.what();
   }
   EXPECT_FALSE(fs::exists(dir.path() / "out.png"));
-  int entries = 0;
-  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1) << "only the scene: the working directory is removed";
+  EXPECT_EQ(dir.entryCount(), 1) << "only the scene: the working directory is removed";
 }
 
 TEST(PovrayRunner, PathsWithSpacesOutsideTmpWork) {

@@ -1,5 +1,6 @@
 #include "render/image.hpp"
 #include "render/image_io.hpp"
+#include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,43 +9,35 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
+#include <utility>
+#include <vector>
 
 namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory under the system temporary directory, removed afterwards.
-class ScratchDirectory {
+// Every directory the tests write to is new and is removed afterwards.
+class ScratchDirectory : public testing_support::ScratchDirectory {
  public:
-  ScratchDirectory() {
-    std::string pattern = (fs::temp_directory_path() / "hillray-image-io-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-  int entryCount() const {
-    return static_cast<int>(std::distance(fs::directory_iterator(path_), fs::directory_iterator()));
-  }
-
- private:
-  fs::path path_;
+  ScratchDirectory() : testing_support::ScratchDirectory("hillray-image-io") {}
 };
 
-Image8 smallTestImage() {
+Image8 imageOf(int width, int height, int channels, std::vector<std::uint8_t> values) {
   Image8 image;
-  image.width = 3;
-  image.height = 2;
-  image.channels = 3;
-  for (int i = 0; i < image.width * image.height * image.channels; ++i) {
-    image.values.push_back(static_cast<std::uint8_t>(i * 13 + 1));
-  }
+  image.width = width;
+  image.height = height;
+  image.channels = channels;
+  image.values = std::move(values);
   return image;
+}
+
+Image8 smallTestImage() {
+  std::vector<std::uint8_t> values;
+  for (int i = 0; i < 3 * 2 * 3; ++i) {  // width * height * channels
+    values.push_back(static_cast<std::uint8_t>(i * 13 + 1));
+  }
+  return imageOf(3, 2, 3, std::move(values));
 }
 
 TEST(ImageIoQuantise, RoundsHalfStepsUpAndClamps) {
@@ -114,12 +107,7 @@ TEST(ImageIoRoundTrip, OverwritesAnExistingFile) {
 TEST(ImageIoReadImage8, ExpandsGreyToRgb) {
   ScratchDirectory dir;
   const fs::path file = dir.path() / "grey.png";
-  Image8 grey;
-  grey.width = 2;
-  grey.height = 1;
-  grey.channels = 1;
-  grey.values = {10, 200};
-  writeImage8(file, grey);
+  writeImage8(file, imageOf(2, 1, 1, {10, 200}));
   const Image8 rgb = readImage8(file);
   EXPECT_EQ(rgb.channels, 3);
   EXPECT_EQ(rgb.values, (std::vector<std::uint8_t>{10, 10, 10, 200, 200, 200}));
@@ -128,12 +116,7 @@ TEST(ImageIoReadImage8, ExpandsGreyToRgb) {
 TEST(ImageIoReadImage8, DropsAlpha) {
   ScratchDirectory dir;
   const fs::path file = dir.path() / "alpha.png";
-  Image8 rgba;
-  rgba.width = 1;
-  rgba.height = 1;
-  rgba.channels = 4;
-  rgba.values = {1, 2, 3, 255};
-  writeImage8(file, rgba);
+  writeImage8(file, imageOf(1, 1, 4, {1, 2, 3, 255}));
   EXPECT_EQ(readImage8(file).values, (std::vector<std::uint8_t>{1, 2, 3}));
 }
 
