@@ -2,6 +2,7 @@
 
 #include "povray/pov_format.hpp"
 #include "povray/pov_material.hpp"
+#include "render/camera.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,9 +18,6 @@ namespace {
 
 using pov::number;
 using pov::vector;
-
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
-constexpr double kRadiansPerDegree = M_PI / 180.0;
 
 // Hill's weight cut-off (sdl.md: no ray of weight below 1/255 is traced) is POV-Ray's
 // adc_bailout (a ray of weight < adc_bailout returns black; povray-reference.md 3.5), and for
@@ -66,10 +64,9 @@ std::string globalSettings(const SceneSettings& settings, bool anyLayered) {
 
 std::string cameraBlock(const CameraSpec& camera, int width, int height) {
   const double aspect = double(width) / double(height);
-  // POV-Ray's `angle` is the horizontal field of view (povray-reference.md 1.1).
-  const double halfVertical = 0.5 * camera.viewAngleDegrees * kRadiansPerDegree;
-  const double horizontalDegrees = 2.0 * std::atan(std::tan(halfVertical) * aspect) *
-                                   kDegreesPerRadian;
+  // POV-Ray's `angle` is the horizontal field of view (povray-reference.md 1.1): the same
+  // number hillray's own camera derives its image plane from.
+  const double horizontalDegrees = horizontalFieldOfView(camera.viewAngleDegrees, width, height);
   std::ostringstream out;
   out << "// gluLookAt(eye, look, up) + gluPerspective(" << number(camera.viewAngleDegrees)
       << ", " << width << "/" << height << "); the negative right keeps the scene\n"
