@@ -5,6 +5,7 @@
 #include "grammar/source.hpp"
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,8 +14,11 @@
 
 namespace hillray::ast {
 
-// Statements that are a keyword followed by a fixed number of numbers.
+// Statements that are a keyword followed by a fixed number of arguments (numbers, names or
+// parenthesised expressions). `parameters` is the one exception: it takes a list of any
+// length (its first number says how many follow; the interpreter checks).
 enum class Keyword {
+  // Hill's transforms and lights
   light,             // x y z r g b
   translate,         // dx dy dz
   scale,             // sx sy sz
@@ -22,22 +26,54 @@ enum class Keyword {
   push,
   pop,
   identityAffine,
-  background,        // r g b
-  globalAmbient,     // r g b
-  ambient,           // r g b
-  diffuse,           // r g b
-  specular,          // r g b
-  emissive,          // r g b
-  specularExponent,  // f
-  exponent,          // f (the book's spelling of specularExponent)
+  // scene settings
+  background,         // r g b
+  globalAmbient,      // r g b
+  minReflectivity,    // f
+  minTransparency,    // f
+  maxRecursionDepth,  // n
+  // materials
+  ambient,            // r g b
+  diffuse,            // r g b
+  specular,           // r g b
+  emissive,           // r g b
+  specularExponent,   // f
+  exponent,           // f (the book's spelling of specularExponent)
+  reflectivity,       // f
+  transparency,       // f
+  speedOfLight,       // f
+  specularFraction,   // f
+  surfaceRoughness,   // f
+  texture,            // n
+  parameters,         // n p1 .. pn (a list: see above)
+  defaultMaterials,
+  // shapes
   cube,
   sphere,
+  taperedCylinder,  // s
+  cylinder,
+  cone,
+  square,
+  plane,
+  torus,
+  teapot,
+  tetrahedron,
+  octahedron,
+  dodecahedron,
+  icosahedron,
+  buckyball,
+  diamond,
+  box,  // x0 y0 z0 x1 y1 z1 (hillray)
+  // Hill's prefix Booleans: the next two objects are the operands
+  unionOf,         // `union`
+  intersectionOf,  // `intersection`
+  differenceOf,    // `difference`
 };
 
 struct KeywordInfo {
   Keyword keyword;
   std::string_view spelling;
-  int arity;  // how many numbers follow
+  int arity;  // how many arguments follow; -1 for a list (parameters)
 };
 
 const KeywordInfo& keywordInfo(Keyword keyword);
@@ -45,31 +81,145 @@ const KeywordInfo& keywordInfo(Keyword keyword);
 // Every keyword, in enum order (keywordInfo(k) == allKeywords()[int(k)]).
 std::span<const KeywordInfo> allKeywords();
 
-struct Number {
-  double value = 0.0;
-  SourceLocation location;
+// ---- Expressions ----------------------------------------------------------------------------
+// An argument is a number (`-3`, `.7`, `1e-3`), a name (`i`, bound by let, repeat or a def
+// parameter) or a parenthesised expression `(2*i + sqrt(2))`. Inside parentheses: + - * / ^
+// (right-associative, binds tighter than unary minus on its left: -2^2 = -4), unary - and !,
+// < <= > >= == !=, && ||, function calls `name(a, b)`, names, numbers and `pi` (a name).
+
+enum class UnaryOperator { negate, logicalNot };
+enum class BinaryOperator {
+  add, subtract, multiply, divide, power,
+  less, lessEqual, greater, greaterEqual, equal, notEqual,
+  logicalAnd, logicalOr,
 };
+
+struct Expression;
+
+struct NumberLiteral {
+  double value = 0.0;
+};
+struct NameReference {
+  std::string name;
+};
+struct UnaryExpression {
+  UnaryOperator op;
+  std::unique_ptr<Expression> operand;
+};
+struct BinaryExpression {
+  BinaryOperator op;
+  std::unique_ptr<Expression> left;
+  std::unique_ptr<Expression> right;
+};
+struct CallExpression {
+  std::string function;
+  std::vector<Expression> arguments;
+};
+
+struct Expression {
+  SourceLocation location;  // of its first character (an operator: of the operator)
+  std::variant<NumberLiteral, NameReference, UnaryExpression, BinaryExpression, CallExpression>
+      node;
+};
+
+// ---- Statements -----------------------------------------------------------------------------
+
+struct Statement;
+using Block = std::vector<Statement>;
 
 struct Command {
   Keyword keyword;
   SourceLocation location;  // of the keyword
-  std::vector<Number> arguments;
+  std::vector<Expression> arguments;
 };
 
-struct Statement;
+struct Parameter {
+  std::string name;
+  SourceLocation location;
+};
 
-// def NAME { ... }
+// def NAME { ... }   or   def NAME(a, b) { ... }
 struct Definition {
   std::string name;
   SourceLocation location;  // of `def`
   SourceLocation nameLocation;
-  std::vector<Statement> body;
+  std::vector<Parameter> parameters;
+  Block body;
 };
 
-// use NAME
+// use NAME   or   use NAME(1, 2)
 struct Use {
   std::string name;
   SourceLocation location;  // of `use`
+  std::vector<Expression> arguments;
+};
+
+// let NAME = EXPR   (EXPR: an argument as above, or an unparenthesised expression)
+struct Let {
+  std::string name;
+  SourceLocation location;  // of `let`
+  SourceLocation nameLocation;
+  Expression value;
+};
+
+// repeat NAME from A to B [step S] { ... }
+struct Repeat {
+  std::string variable;
+  SourceLocation location;  // of `repeat`
+  SourceLocation variableLocation;
+  Expression from;
+  Expression to;
+  std::optional<Expression> step;
+  Block body;
+};
+
+// if (EXPR) { ... } [else { ... } | else if ...]   (an `else if` is an If alone in elseBody)
+struct If {
+  SourceLocation location;  // of `if`
+  Expression condition;
+  Block thenBody;
+  Block elseBody;
+};
+
+// include "file.sdl"
+struct Include {
+  std::string path;  // as written, without quotes
+  SourceLocation location;  // of `include`
+  SourceLocation pathLocation;
+};
+
+// mesh FILE   (FILE bare, e.g. column.3vn, or quoted "my mesh.obj")
+struct Mesh {
+  std::string path;
+  SourceLocation location;
+  SourceLocation pathLocation;
+};
+
+// makePixmap INDEX FILE
+struct MakePixmap {
+  Expression index;
+  std::string path;
+  SourceLocation location;
+  SourceLocation pathLocation;
+};
+
+// polyhedron { face nx ny nz bx by bz ... }: outward normal and a point on each face plane
+struct PolyhedronFace {
+  SourceLocation location;  // of `face`
+  std::vector<Expression> arguments;  // 6
+};
+struct Polyhedron {
+  SourceLocation location;
+  std::vector<PolyhedronFace> faces;
+};
+
+// union { ... }, intersection { ... }, difference { ... }: every object made inside is an
+// operand (difference: the first minus all the others).
+enum class BooleanOperation { unionOf, intersectionOf, differenceOf };
+struct BooleanBlock {
+  BooleanOperation operation;
+  SourceLocation location;  // of the keyword
+  Block body;
 };
 
 // Inside camera { ... }: eye x y z, look x y z, up x y z, viewAngle deg.
@@ -78,7 +228,7 @@ enum class CameraField { eye, look, up, viewAngle };
 struct CameraFieldInfo {
   CameraField field;
   std::string_view spelling;
-  int arity;  // how many numbers follow (3, or 1 for viewAngle)
+  int arity;  // how many arguments follow (3, or 1 for viewAngle)
 };
 
 const CameraFieldInfo& cameraFieldInfo(CameraField field);
@@ -86,7 +236,7 @@ const CameraFieldInfo& cameraFieldInfo(CameraField field);
 struct CameraSetting {
   CameraField field;
   SourceLocation location;
-  std::vector<Number> arguments;
+  std::vector<Expression> arguments;
 };
 
 struct Camera {
@@ -95,12 +245,16 @@ struct Camera {
 };
 
 struct Statement {
-  std::variant<Command, Definition, Use, Camera> node;
+  std::variant<Command, Definition, Use, Let, Repeat, If, Include, Mesh, MakePixmap, Polyhedron,
+               BooleanBlock, Camera>
+      node;
 };
 
 struct Program {
-  std::vector<std::unique_ptr<SourceFile>> files;  // owns the text every location points into
-  std::vector<Statement> statements;
+  // Owns the text every location points into. Shared, so that an error can keep its file
+  // alive after the program is gone.
+  std::vector<std::shared_ptr<const SourceFile>> files;
+  Block statements;
 };
 
 }  // namespace hillray::ast
