@@ -1,6 +1,10 @@
 # Evaluates an AST into the scene graph that render/ defines.
 add_library(hillray_interpreter STATIC
   interpreter.cpp
+  mesh_files/hill_mesh_reader.cpp
+  mesh_files/obj_mesh_reader.cpp
+  mesh_files/mesh_library.cpp
 )
 target_include_directories(hillray_interpreter PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_interpreter PUBLIC hillray_grammar hillray_render)
+find_package(tinyobjloader REQUIRED)
+target_link_libraries(hillray_interpreter PUBLIC hillray_grammar hillray_render PRIVATE tinyobjloader::tinyobjloader)

@@ -6,6 +6,17 @@ add_library(hillray_render STATIC
   camera.cpp
   shapes/cube.cpp
   shapes/sphere.cpp
+  shapes/convex_polyhedron.cpp
+  shapes/platonic_solids.cpp
+  shapes/tapered_cylinder.cpp
+  shapes/square.cpp
+  shapes/plane.cpp
+  shapes/quartic.cpp
+  shapes/torus.cpp
+  shapes/triangle_mesh.cpp
+  shapes/mesh_bvh.cpp
+  shapes/teapot_patches.cpp
+  shapes/teapot.cpp
   intersection.cpp
   whitted.cpp
   antialiasing.cpp
