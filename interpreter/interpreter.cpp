@@ -1,27 +1,45 @@
 #include "interpreter/interpreter.hpp"
 
+#include "grammar/parser.hpp"
+#include "interpreter/boolean_assembler.hpp"
+#include "interpreter/environment.hpp"
+#include "interpreter/evaluation_limits.hpp"
+#include "interpreter/expression_evaluator.hpp"
+#include "interpreter/file_search.hpp"
+#include "interpreter/mesh_files/mesh_library.hpp"
+#include "interpreter/suggestions.hpp"
+#include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
+#include "render/shapes/plane.hpp"
+#include "render/shapes/platonic_solids.hpp"
 #include "render/shapes/sphere.hpp"
+#include "render/shapes/square.hpp"
+#include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/teapot.hpp"
+#include "render/shapes/torus.hpp"
 
 #include <cmath>
+#include <cfloat>
 #include <map>
 #include <memory>
+#include <set>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace hillray {
 namespace {
 
-// How deeply `use` may nest before the script is taken to recurse without end. Hill's files
-// nest a handful deep; a cycle is caught at once by name, this catches runaway depth.
-constexpr int maxUseDepth = 256;
-
-Vec3 vec3(const std::vector<ast::Number>& arguments, size_t first) {
-  return Vec3(arguments[first].value, arguments[first + 1].value, arguments[first + 2].value);
-}
+namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const SourceLocation& location, std::string message,
                        std::vector<std::string> notes = {}) {
   throw SourceError(Diagnostic{Severity::error, location, std::move(message), std::move(notes)});
+}
+
+std::string describe(const SourceLocation& location) {
+  return (location.file ? location.file->name : std::string("<input>")) + ":" +
+         std::to_string(location.line) + ":" + std::to_string(location.column);
 }
 
 Provenance provenanceOf(const SourceLocation& location) {
@@ -29,36 +47,85 @@ Provenance provenanceOf(const SourceLocation& location) {
                     static_cast<int>(location.line), static_cast<int>(location.column)};
 }
 
+// The directory a file named in a statement is looked for first: that of the file holding it.
+fs::path directoryOf(const SourceLocation& location) {
+  if (location.file == nullptr) return fs::path(".");
+  const fs::path parent = fs::path(location.file->name).parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+// Decimal steps (0 to 1 step .1) must reach their end although (1 - 0) / .1 rounds to
+// 9.999999999999998: an iteration count within a few ulps of a whole number is that number.
+constexpr double loopCountRoundingUlps = 8.0;
+
+using LocationKey = std::tuple<const SourceFile*, std::uint32_t, std::uint32_t>;
+LocationKey keyOf(const SourceLocation& location) {
+  return {location.file, location.line, location.column};
+}
+
 class Interpreter {
  public:
+  explicit Interpreter(const EvaluationOptions& options)
+      : options_(options), meshes_(options.searchDirectories), booleans_(evaluation_.scene.objects) {}
+
   Evaluation run(const ast::Program& program) {
     runBlock(program.statements);
+    booleans_.finish();
     if (!stack_.empty()) {
       warn(pushLocations_.back(), "`push` is never popped (" + std::to_string(stack_.size()) +
                                       " left on the stack at the end of the scene)");
+    }
+    warnAboutThresholds();
+    for (const auto& [name, definition] : definitions_) {
+      if (!definition.used) warn(definition.node->nameLocation, "`" + name + "` is defined but never used");
     }
     return std::move(evaluation_);
   }
 
  private:
-  void runBlock(const std::vector<ast::Statement>& statements) {
+  struct DefinitionEntry {
+    const ast::Definition* node;
+    bool used = false;
+  };
+
+  // ---- statements -------------------------------------------------------------------------
+
+  void runBlock(const ast::Block& statements) {
     for (const ast::Statement& statement : statements) {
+      if (++statementsExecuted_ > limits::maxStatementsExecuted) failTooMuchWork(statement);
       std::visit([this](const auto& node) { run(node); }, statement.node);
     }
   }
 
+  void runScopedBlock(const ast::Block& statements) {
+    const Environment::ScopeGuard scope(environment_);
+    runBlock(statements);
+  }
+
+  [[noreturn]] void failTooMuchWork(const ast::Statement& statement) {
+    const SourceLocation where =
+        std::visit([](const auto& node) { return node.location; }, statement.node);
+    fail(where, "the scene executes more than " + std::to_string(limits::maxStatementsExecuted) +
+                    " statements (a loop that runs away?)");
+  }
+
   void run(const ast::Definition& definition) {
-    const auto [it, inserted] = definitions_.try_emplace(definition.name, &definition);
+    const auto [it, inserted] = definitions_.try_emplace(definition.name, DefinitionEntry{&definition});
     if (!inserted) {
-      const SourceLocation& first = it->second->nameLocation;
       fail(definition.nameLocation, "`" + definition.name + "` is already defined",
-           {"note: first defined at " + describe(first)});
+           {"note: first defined at " + describe(it->second.node->nameLocation)});
     }
   }
 
   void run(const ast::Use& use) {
     const auto it = definitions_.find(use.name);
-    if (it == definitions_.end()) fail(use.location, "`" + use.name + "` is not defined");
+    if (it == definitions_.end()) {
+      std::vector<std::string> names;
+      for (const auto& [name, entry] : definitions_) names.push_back(name);
+      fail(use.location, "`" + use.name + "` is not defined", didYouMean(use.name, names));
+    }
+    const ast::Definition& definition = *it->second.node;
+    it->second.used = true;
     for (const std::string& active : useChain_) {
       if (active == use.name) {
         std::string chain;
@@ -66,12 +133,107 @@ class Interpreter {
         fail(use.location, "`use " + use.name + "` recurses: " + chain + use.name);
       }
     }
-    if (static_cast<int>(useChain_.size()) >= maxUseDepth) {
-      fail(use.location, "`use` nested more than " + std::to_string(maxUseDepth) + " deep");
+    if (useChain_.size() >= limits::maxUseDepth) {
+      fail(use.location, "`use` nested more than " + std::to_string(limits::maxUseDepth) + " deep");
     }
+    if (use.arguments.size() != definition.parameters.size()) {
+      fail(use.location, "`" + use.name + "` takes " + std::to_string(definition.parameters.size()) +
+                             " argument" + (definition.parameters.size() == 1 ? "" : "s") +
+                             ", given " + std::to_string(use.arguments.size()),
+           {"note: `" + use.name + "` is defined at " + describe(definition.nameLocation)});
+    }
+    std::vector<double> values;
+    for (const ast::Expression& argument : use.arguments) values.push_back(number(argument));
+    const Environment::ScopeGuard scope(environment_);
+    for (size_t i = 0; i < values.size(); ++i) environment_.bind(definition.parameters[i].name, values[i]);
     useChain_.push_back(use.name);
-    runBlock(it->second->body);
+    runBlock(definition.body);
     useChain_.pop_back();
+  }
+
+  void run(const ast::Let& let) { environment_.bind(let.name, number(let.value)); }
+
+  void run(const ast::Repeat& repeat) {
+    const double from = number(repeat.from);
+    const double to = number(repeat.to);
+    const double step = repeat.step ? number(*repeat.step) : 1.0;
+    if (step == 0.0) fail(repeat.step->location, "`repeat` step must not be 0");
+    double span = (to - from) / step;
+    if (span < 0.0) return;  // runs no time, as a for loop whose end is behind it
+    const double nearest = std::round(span);
+    if (std::abs(span - nearest) <= loopCountRoundingUlps * DBL_EPSILON * std::max(1.0, span)) {
+      span = nearest;
+    }
+    const double iterations = std::floor(span) + 1.0;
+    for (double k = 0; k < iterations; ++k) {
+      if (++statementsExecuted_ > limits::maxStatementsExecuted) {
+        fail(repeat.location, "`repeat` runs more than " +
+                                  std::to_string(limits::maxStatementsExecuted) + " times");
+      }
+      const Environment::ScopeGuard scope(environment_);
+      environment_.bind(repeat.variable, from + k * step);
+      runBlock(repeat.body);
+    }
+  }
+
+  void run(const ast::If& conditional) {
+    if (number(conditional.condition) != 0.0) runScopedBlock(conditional.thenBody);
+    else runScopedBlock(conditional.elseBody);
+  }
+
+  void run(const ast::Include& include) {
+    const fs::path path = findFile(include.path, directoryOf(include.location),
+                                   options_.searchDirectories, include.pathLocation, "included file");
+    std::error_code ignored;
+    const fs::path identity = fs::weakly_canonical(path, ignored);
+    for (const fs::path& active : includeChain_) {
+      if (active == identity) {
+        fail(include.location, "`include \"" + include.path + "\"` includes itself (an include cycle)");
+      }
+    }
+    if (includeChain_.size() >= limits::maxIncludeDepth) {
+      fail(include.location, "`include` nested more than " + std::to_string(limits::maxIncludeDepth) + " deep");
+    }
+    auto program = std::make_shared<const ast::Program>(parseFile(path));
+    evaluation_.includedPrograms.push_back(program);
+    includeChain_.push_back(identity);
+    runBlock(program->statements);
+    includeChain_.pop_back();
+  }
+
+  void run(const ast::Mesh& mesh) {
+    addShape(meshes_.load(mesh.path, directoryOf(mesh.location), mesh.pathLocation), mesh.location);
+  }
+
+  void run(const ast::MakePixmap& pixmap) {
+    const double index = number(pixmap.index);
+    if (index < 1 || index != std::floor(index) || index > 1e6) {
+      fail(pixmap.index.location, "a pixmap index is a whole number from 1 (texture n uses pixmap n)");
+    }
+    const fs::path path = findFile(pixmap.path, directoryOf(pixmap.location),
+                                   options_.searchDirectories, pixmap.pathLocation, "pixmap file");
+    evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
+  }
+
+  void run(const ast::Polyhedron& polyhedron) {
+    std::vector<HalfSpace> halfSpaces;
+    for (const ast::PolyhedronFace& face : polyhedron.faces) {
+      const Vec3 normal = vec3(face.arguments, 0);
+      const Point3 point = vec3(face.arguments, 3);
+      if (glm::dot(normal, normal) == 0.0) fail(face.location, "a face's normal must not be zero");
+      halfSpaces.push_back(HalfSpace{normal, glm::dot(normal, point)});
+    }
+    try {
+      addShape(std::make_shared<ConvexPolyhedron>("polyhedron", std::move(halfSpaces)), polyhedron.location);
+    } catch (const std::invalid_argument& error) {
+      fail(polyhedron.location, std::string("this polyhedron is not a bounded convex solid: ") + error.what());
+    }
+  }
+
+  void run(const ast::BooleanBlock& block) {
+    booleans_.openBlock(booleanOf(block.operation), block.location, provenanceOf(block.location));
+    runScopedBlock(block.body);
+    booleans_.closeBlock(block.location);
   }
 
   void run(const ast::Camera& camera) {
@@ -83,7 +245,7 @@ class Interpreter {
         case ast::CameraField::look: spec.look = vec3(setting.arguments, 0); break;
         case ast::CameraField::up: spec.up = vec3(setting.arguments, 0); break;
         case ast::CameraField::viewAngle: {
-          const double angle = setting.arguments[0].value;
+          const double angle = number(setting.arguments[0]);
           if (!(angle > 0.0 && angle < 180.0)) {
             fail(setting.arguments[0].location, "viewAngle must lie strictly between 0 and 180 degrees");
           }
@@ -102,26 +264,27 @@ class Interpreter {
   }
 
   void run(const ast::Command& command) {
-    const std::vector<ast::Number>& a = command.arguments;
+    const std::vector<ast::Expression>& a = command.arguments;
     Material& material = material_;
     SceneSettings& settings = evaluation_.scene.settings;
     switch (command.keyword) {
       case ast::Keyword::light:
         evaluation_.scene.lights.push_back(PointLight{vec3(a, 0), vec3(a, 3)});
         break;
-      case ast::Keyword::translate:
-        current_ = current_ * Transform::translate(vec3(a, 0));
-        break;
-      case ast::Keyword::scale:
-        for (const ast::Number& factor : a) {
-          if (factor.value == 0.0) fail(factor.location, "scale factor 0 flattens everything after it");
+      case ast::Keyword::translate: current_ = current_ * Transform::translate(vec3(a, 0)); break;
+      case ast::Keyword::scale: {
+        const Vec3 factors = vec3(a, 0);
+        for (int axis = 0; axis < 3; ++axis) {
+          if (factors[axis] == 0.0) fail(a[axis].location, "scale factor 0 flattens everything after it");
         }
-        current_ = current_ * Transform::scale(vec3(a, 0));
+        current_ = current_ * Transform::scale(factors);
         break;
+      }
       case ast::Keyword::rotate: {
+        const double angle = number(a[0]);
         const Vec3 axis = vec3(a, 1);
         if (glm::dot(axis, axis) == 0.0) fail(a[1].location, "rotation axis is zero");
-        current_ = current_ * Transform::rotate(a[0].value, axis);
+        current_ = current_ * Transform::rotate(angle, axis);
         break;
       }
       case ast::Keyword::push:
@@ -137,6 +300,11 @@ class Interpreter {
       case ast::Keyword::identityAffine: current_ = Transform(); break;
       case ast::Keyword::background: settings.background = vec3(a, 0); break;
       case ast::Keyword::globalAmbient: settings.globalAmbient = vec3(a, 0); break;
+      case ast::Keyword::minReflectivity: settings.minReflectivity = number(a[0]); break;
+      case ast::Keyword::minTransparency: settings.minTransparency = number(a[0]); break;
+      case ast::Keyword::maxRecursionDepth:
+        settings.maxRecursionDepth = wholeNumber(a[0], 0, maxRecursionDepthLimit, "maxRecursionDepth");
+        break;
       case ast::Keyword::ambient: material.ambient = vec3(a, 0); break;
       case ast::Keyword::diffuse: material.diffuse = vec3(a, 0); break;
       case ast::Keyword::specular: material.specular = vec3(a, 0); break;
@@ -145,39 +313,231 @@ class Interpreter {
         warn(command.location, "`exponent` is not Hill's keyword (his parser rejects it); "
                                "hillray reads it as `specularExponent`");
         [[fallthrough]];
-      case ast::Keyword::specularExponent: material.specularExponent = a[0].value; break;
-      case ast::Keyword::cube: addShape(cube_, command.location); break;
-      case ast::Keyword::sphere: addShape(sphere_, command.location); break;
+      case ast::Keyword::specularExponent: material.specularExponent = number(a[0]); break;
+      case ast::Keyword::reflectivity:
+        material.reflectivity = unitFraction(a[0], "reflectivity");
+        reflectivityLocation_ = command.location;
+        break;
+      case ast::Keyword::transparency:
+        material.transparency = unitFraction(a[0], "transparency");
+        transparencyLocation_ = command.location;
+        break;
+      case ast::Keyword::speedOfLight: {
+        const double speed = number(a[0]);
+        if (!(speed > 0.0)) fail(a[0].location, "speedOfLight must be positive (index of refraction = 1/speedOfLight)");
+        material.speedOfLight = speed;
+        break;
+      }
+      case ast::Keyword::specularFraction: material.specularFraction = number(a[0]); break;
+      case ast::Keyword::surfaceRoughness: material.surfaceRoughness = number(a[0]); break;
+      case ast::Keyword::texture:
+        material.texture = wholeNumber(a[0], -1'000'000, 1'000'000, "texture");
+        break;
+      case ast::Keyword::parameters: runParameters(command); break;
+      case ast::Keyword::defaultMaterials:
+        material = Material();
+        reflectivityLocation_ = transparencyLocation_ = SourceLocation{};
+        break;
+      case ast::Keyword::cube: addShape(shared<Cube>(), command.location); break;
+      case ast::Keyword::sphere: addShape(shared<Sphere>(), command.location); break;
+      case ast::Keyword::taperedCylinder: {
+        const double s = number(a[0]);
+        if (!(s >= 0.0)) fail(a[0].location, "the small radius of a taperedCylinder must not be negative");
+        addShape(std::make_shared<TaperedCylinder>(s), command.location);
+        break;
+      }
+      case ast::Keyword::cylinder: addShape(sharedCylinder(1.0, "cylinder"), command.location); break;
+      case ast::Keyword::cone: addShape(sharedCylinder(0.0, "cone"), command.location); break;
+      case ast::Keyword::square: addShape(shared<Square>(), command.location); break;
+      case ast::Keyword::plane: addShape(shared<Plane>(), command.location); break;
+      case ast::Keyword::torus: addShape(shared<Torus>(), command.location); break;
+      case ast::Keyword::teapot:
+        if (!teapot_) teapot_ = makeTeapot(options_.teapotTessellation);
+        addShape(teapot_, command.location);
+        break;
+      case ast::Keyword::tetrahedron: addShape(builtIn(0, makeTetrahedron), command.location); break;
+      case ast::Keyword::octahedron: addShape(builtIn(1, makeOctahedron), command.location); break;
+      case ast::Keyword::dodecahedron: addShape(builtIn(2, makeDodecahedron), command.location); break;
+      case ast::Keyword::icosahedron: addShape(builtIn(3, makeIcosahedron), command.location); break;
+      case ast::Keyword::buckyball: addShape(builtIn(4, makeBuckyball), command.location); break;
+      case ast::Keyword::diamond: addShape(builtIn(5, makeDiamond), command.location); break;
+      case ast::Keyword::box: runBox(command); break;
+      case ast::Keyword::unionOf:
+        booleans_.openPrefix(BooleanOperation::unionOf, command.location, provenanceOf(command.location));
+        break;
+      case ast::Keyword::intersectionOf:
+        booleans_.openPrefix(BooleanOperation::intersectionOf, command.location, provenanceOf(command.location));
+        break;
+      case ast::Keyword::differenceOf:
+        booleans_.openPrefix(BooleanOperation::differenceOf, command.location, provenanceOf(command.location));
+        break;
     }
   }
 
-  void addShape(const std::shared_ptr<const Shape>& shape, const SourceLocation& location) {
-    evaluation_.scene.objects.push_back(
-        SceneObject{shape, current_, material_, provenanceOf(location)});
+  void runParameters(const ast::Command& command) {
+    const std::vector<ast::Expression>& a = command.arguments;
+    if (a.empty()) fail(command.location, "`parameters` expects a count and that many numbers");
+    const int count = wholeNumber(a[0], 0, static_cast<int>(a.size()), "the parameter count");
+    if (static_cast<size_t>(count) + 1 != a.size()) {
+      fail(a[0].location, "`parameters " + std::to_string(count) + "` is followed by " +
+                              std::to_string(a.size() - 1) + " numbers");
+    }
+    material_.textureParameters.clear();
+    for (size_t i = 1; i < a.size(); ++i) material_.textureParameters.push_back(number(a[i]));
   }
+
+  void runBox(const ast::Command& command) {
+    const Point3 corner0 = vec3(command.arguments, 0);
+    const Point3 corner1 = vec3(command.arguments, 3);
+    const Vec3 halfSize = 0.5 * glm::abs(corner1 - corner0);
+    for (int axis = 0; axis < 3; ++axis) {
+      if (halfSize[axis] == 0.0) fail(command.arguments[axis].location, "this box is flat: two corners share a coordinate");
+    }
+    // The generic cube spans [-1, 1]: scale it to the half size and move it to the centre.
+    const Transform placement =
+        Transform::translate(0.5 * (corner0 + corner1)) * Transform::scale(halfSize);
+    addShape(shared<Cube>(), command.location, current_ * placement);
+  }
+
+  // ---- objects ------------------------------------------------------------------------------
+
+  void addShape(std::shared_ptr<const Shape> shape, const SourceLocation& location) {
+    addShape(std::move(shape), location, current_);
+  }
+
+  void addShape(std::shared_ptr<const Shape> shape, const SourceLocation& location,
+                const Transform& worldFromObject) {
+    if (++objectCount_ > limits::maxObjects) {
+      fail(location, "the scene makes more than " + std::to_string(limits::maxObjects) + " objects");
+    }
+    noteThresholdUse();
+    booleans_.add(SceneObject{std::move(shape), worldFromObject, material_, provenanceOf(location), {}, {}});
+  }
+
+  template <typename ShapeType>
+  std::shared_ptr<const Shape> shared() {
+    static_assert(std::is_default_constructible_v<ShapeType>);
+    auto& slot = genericShapes_[typeid(ShapeType).name()];
+    if (!slot) slot = std::make_shared<ShapeType>();
+    return slot;
+  }
+
+  std::shared_ptr<const Shape> sharedCylinder(double smallRadius, const char* kind) {
+    auto& slot = genericShapes_[kind];
+    if (!slot) slot = std::make_shared<TaperedCylinder>(smallRadius, kind);
+    return slot;
+  }
+
+  template <typename Make>
+  std::shared_ptr<const Shape> builtIn(int index, Make make) {
+    if (!polyhedra_[index]) polyhedra_[index] = make();
+    return polyhedra_[index];
+  }
+
+  static BooleanOperation booleanOf(ast::BooleanOperation operation) {
+    switch (operation) {
+      case ast::BooleanOperation::unionOf: return BooleanOperation::unionOf;
+      case ast::BooleanOperation::intersectionOf: return BooleanOperation::intersectionOf;
+      case ast::BooleanOperation::differenceOf: return BooleanOperation::differenceOf;
+    }
+    return BooleanOperation::unionOf;
+  }
+
+  // ---- numbers ------------------------------------------------------------------------------
+
+  double number(const ast::Expression& expression) const {
+    return evaluateExpression(expression, environment_);
+  }
+
+  Vec3 vec3(const std::vector<ast::Expression>& arguments, size_t first) const {
+    return Vec3(number(arguments[first]), number(arguments[first + 1]), number(arguments[first + 2]));
+  }
+
+  int wholeNumber(const ast::Expression& expression, int lowest, int highest, const std::string& what) const {
+    const double value = number(expression);
+    if (value != std::floor(value) || value < lowest || value > highest) {
+      fail(expression.location, what + " must be a whole number from " + std::to_string(lowest) +
+                                    " to " + std::to_string(highest));
+    }
+    return static_cast<int>(value);
+  }
+
+  double unitFraction(const ast::Expression& expression, const std::string& what) const {
+    const double value = number(expression);
+    if (!(value >= 0.0 && value <= 1.0)) fail(expression.location, what + " must lie between 0 and 1");
+    return value;
+  }
+
+  // ---- warnings -----------------------------------------------------------------------------
 
   void warn(const SourceLocation& location, std::string message) {
     evaluation_.warnings.push_back(Diagnostic{Severity::warning, location, std::move(message), {}});
   }
 
-  static std::string describe(const SourceLocation& location) {
-    return (location.file ? location.file->name : std::string("<input>")) + ":" +
-           std::to_string(location.line) + ":" + std::to_string(location.column);
+  // Remembers which reflectivity/transparency statements objects were made under, to warn at
+  // the end (when the thresholds are final) about those no secondary ray will be traced for.
+  void noteThresholdUse() {
+    if (material_.reflectivity > 0.0 && reflectivityLocation_.file != nullptr) {
+      reflectivityUses_.emplace(keyOf(reflectivityLocation_), std::pair(reflectivityLocation_, material_.reflectivity));
+    }
+    if (material_.transparency > 0.0 && transparencyLocation_.file != nullptr) {
+      transparencyUses_.emplace(keyOf(transparencyLocation_), std::pair(transparencyLocation_, material_.transparency));
+    }
   }
 
+  void warnAboutThresholds() {
+    const SceneSettings& settings = evaluation_.scene.settings;
+    for (const auto& [key, use] : reflectivityUses_) {
+      if (use.second <= settings.minReflectivity) {
+        warn(use.first, "reflectivity " + formatNumber(use.second) + " is at or below minReflectivity " +
+                            formatNumber(settings.minReflectivity) + ": no mirror rays will be traced for it");
+      }
+    }
+    for (const auto& [key, use] : transparencyUses_) {
+      if (use.second <= settings.minTransparency) {
+        warn(use.first, "transparency " + formatNumber(use.second) + " is at or below minTransparency " +
+                            formatNumber(settings.minTransparency) +
+                            ": no refracted rays will be traced for it (its shadows are still lightened)");
+      }
+    }
+  }
+
+  static std::string formatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+  }
+
+  // Hill's recursion depth is a small number; this bound keeps a typo from meaning "forever".
+  static constexpr int maxRecursionDepthLimit = 64;
+
+  const EvaluationOptions& options_;
   Evaluation evaluation_;
+  MeshLibrary meshes_;
+  BooleanAssembler booleans_;
+  Environment environment_;
   Transform current_;
   std::vector<Transform> stack_;
   std::vector<SourceLocation> pushLocations_;
   Material material_;
-  std::map<std::string, const ast::Definition*, std::less<>> definitions_;
+  SourceLocation reflectivityLocation_;
+  SourceLocation transparencyLocation_;
+  std::map<LocationKey, std::pair<SourceLocation, double>> reflectivityUses_;
+  std::map<LocationKey, std::pair<SourceLocation, double>> transparencyUses_;
+  std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
-  const std::shared_ptr<const Shape> cube_ = std::make_shared<Cube>();
-  const std::shared_ptr<const Shape> sphere_ = std::make_shared<Sphere>();
+  std::vector<fs::path> includeChain_;
+  std::size_t statementsExecuted_ = 0;
+  std::size_t objectCount_ = 0;
+  std::map<std::string, std::shared_ptr<const Shape>> genericShapes_;
+  std::shared_ptr<const Shape> polyhedra_[6];
+  std::shared_ptr<const Shape> teapot_;
 };
 
 }  // namespace
 
-Evaluation evaluate(const ast::Program& program) { return Interpreter().run(program); }
+Evaluation evaluate(const ast::Program& program, const EvaluationOptions& options) {
+  return Interpreter(options).run(program);
+}
 
 }  // namespace hillray

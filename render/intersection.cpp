@@ -2,6 +2,8 @@
 
 #include "render/float_error.hpp"
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace hillray {
@@ -32,6 +34,12 @@ bool meetsBounds(const Bounds3& bounds, const Ray& ray, double tMax) {
 SceneIntersector::SceneIntersector(const Scene& scene) {
   entries_.reserve(scene.objects.size());
   for (const SceneObject& object : scene.objects) {
+    if (object.isBoolean()) {
+      const Provenance& where = object.provenance;
+      throw std::invalid_argument("the tracer cannot intersect Boolean objects yet (the Boolean at " +
+                                  where.file + ":" + std::to_string(where.line) + ":" +
+                                  std::to_string(where.column) + ")");
+    }
     entries_.push_back({&object, object.worldFromObject.applyToBounds(object.shape->objectBounds())});
   }
 }

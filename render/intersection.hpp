@@ -20,6 +20,7 @@ struct SurfaceInteraction {
 // linear walk when scenes grow: the interface stays.)
 class SceneIntersector {
  public:
+  // Throws std::invalid_argument for a scene holding a Boolean object (not intersected yet).
   explicit SceneIntersector(const Scene& scene);
 
   // The nearest hit with 0 < t < tMax.

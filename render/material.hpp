@@ -3,6 +3,8 @@
 
 #include "render/color.hpp"
 
+#include <vector>
+
 namespace hillray {
 
 struct Material {
@@ -14,6 +16,13 @@ struct Material {
   double reflectivity = 0.0;
   double transparency = 0.0;
   double speedOfLight = 1.0;  // inside relative to outside; index of refraction = 1/speedOfLight
+  // Cook-Torrance parameters of Hill's book: accepted and carried, not used by the shading.
+  double specularFraction = 0.0;
+  double surfaceRoughness = 0.0;
+  // Hill's texture number: 0 none, negative a solid texture (-1 checkerboard, -2 wood,
+  // -3 marble), positive a pixmap index (Scene::pixmaps); and its `parameters` list.
+  int texture = 0;
+  std::vector<double> textureParameters;
 
   bool operator==(const Material&) const = default;
 };

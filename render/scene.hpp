@@ -24,11 +24,29 @@ struct Provenance {
   int column = 0;
 };
 
+enum class BooleanOperation { unionOf, intersectionOf, differenceOf };
+
+// A shape placed in the world with its material; or a Boolean of other objects, each with
+// its own placement and material (Hill's objects take both when they are made).
 struct SceneObject {
   std::shared_ptr<const Shape> shape;  // shared: one generic shape serves every instance
   Transform worldFromObject;
   Material material;
   Provenance provenance;
+
+  // A Boolean has no shape of its own: `operation` of `operands` (difference: the first
+  // minus all the others). Operands are in world space (the Boolean's own transform stays
+  // the identity).
+  std::optional<BooleanOperation> operation;
+  std::vector<SceneObject> operands;
+
+  bool isBoolean() const { return operation.has_value(); }
+};
+
+// Hill's `makePixmap INDEX FILE`: the image a positive texture number refers to.
+struct Pixmap {
+  int index = 0;
+  std::string path;  // resolved, as found on disk
 };
 
 // Hill's scene statements and their defaults (sdl.md part 1).
@@ -40,11 +58,15 @@ struct SceneSettings {
   int maxRecursionDepth = 3;
 };
 
+// The world-space box that holds the object (a Boolean: the box of what it can keep).
+Bounds3 worldBoundsOf(const SceneObject& object);
+
 struct Scene {
   std::vector<SceneObject> objects;
   std::vector<PointLight> lights;
   std::optional<CameraSpec> camera;  // absent: frame the scene (render/default_camera.hpp)
   SceneSettings settings;
+  std::vector<Pixmap> pixmaps;
 
   Bounds3 worldBounds() const;
 };

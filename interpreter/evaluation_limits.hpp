@@ -1,0 +1,23 @@
+#pragma once
+// Bounds on what one scene may make the interpreter do, so that no input (a runaway loop, a
+// recursion, a Boolean chain a million deep) can hang it, overflow its stack or exhaust the
+// machine's memory. Each is far above what a real scene needs; exceeding one is an error at
+// the statement that crossed it.
+
+#include <cstddef>
+
+namespace hillray::limits {
+
+// Nested `use` (a cycle is caught at once by name; this stops runaway depth through
+// parameterised definitions).
+inline constexpr std::size_t maxUseDepth = 256;
+// Nested `include`.
+inline constexpr std::size_t maxIncludeDepth = 64;
+// Statements executed, loop iterations included: about a few seconds of work.
+inline constexpr std::size_t maxStatementsExecuted = 50'000'000;
+// Objects in the scene graph: each costs a few hundred bytes, so this is about 1 GB.
+inline constexpr std::size_t maxObjects = 2'000'000;
+// Booleans nested in Booleans: the scene graph is walked recursively.
+inline constexpr std::size_t maxBooleanDepth = 256;
+
+}  // namespace hillray::limits
