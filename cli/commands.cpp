@@ -1,7 +1,9 @@
 #include "cli/commands.hpp"
 
 #include "cli/progress_bar.hpp"
+#include "cli/scene_json.hpp"
 #include "grammar/parser.hpp"
+#include "interpreter/file_search.hpp"
 #include "interpreter/interpreter.hpp"
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
@@ -16,7 +18,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <sstream>
 
 namespace hillray::cli {
@@ -28,10 +29,12 @@ struct LoadedScene {
   Evaluation evaluation;
 };
 
-LoadedScene loadScene(const std::filesystem::path& path) {
+LoadedScene loadScene(const SceneInput& input) {
   LoadedScene loaded;
-  loaded.program = parseFile(path);
-  loaded.evaluation = evaluate(loaded.program);
+  loaded.program = parseFile(input.scene);
+  EvaluationOptions options;
+  options.searchDirectories = searchPath(input.includeDirectories);
+  loaded.evaluation = evaluate(loaded.program, options);
   for (const Diagnostic& warning : loaded.evaluation.warnings) {
     std::cerr << formatDiagnostic(warning);
   }
@@ -84,7 +87,7 @@ void writeTextFileAtomically(const std::filesystem::path& path, const std::strin
 int renderCommand(const RenderOptions& options) {
   return reportingErrors([&] {
     checkImageOutputPath(options.output);
-    const LoadedScene loaded = loadScene(options.scene);
+    const LoadedScene loaded = loadScene(options.input);
     RenderSettings settings;
     settings.width = options.size.width;
     settings.height = options.size.height;
@@ -102,15 +105,19 @@ int renderCommand(const RenderOptions& options) {
   });
 }
 
-int checkCommand(const std::filesystem::path& scenePath) {
+int checkCommand(const CheckOptions& options) {
   return reportingErrors([&] {
-    const LoadedScene loaded = loadScene(scenePath);
+    const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;
-    std::map<std::string, int, std::less<>> byKind;
-    for (const SceneObject& object : scene.objects) ++byKind[std::string(object.shape->kind())];
-    std::cout << "scene: " << scenePath.string() << "\n";
+    if (options.json) {
+      std::cout << sceneToJson(scene, cameraFor(scene));
+      return 0;
+    }
+    std::cout << "scene: " << options.input.scene.string() << "\n";
     std::cout << "objects: " << scene.objects.size() << "\n";
-    for (const auto& [kind, count] : byKind) std::cout << "  " << kind << ": " << count << "\n";
+    for (const auto& [kind, count] : scene.objectCountsByKind()) {
+      std::cout << "  " << kind << ": " << count << "\n";
+    }
     std::cout << "lights: " << scene.lights.size() << "\n";
     const CameraSpec camera = cameraFor(scene);
     std::cout << "camera: eye " << formatVector(camera.eye) << "  look " << formatVector(camera.look)
@@ -125,7 +132,7 @@ int checkCommand(const std::filesystem::path& scenePath) {
 
 int exportPovCommand(const ExportOptions& options) {
   return reportingErrors([&] {
-    const LoadedScene loaded = loadScene(options.scene);
+    const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;
     writeTextFileAtomically(options.output, exportPov(scene, cameraFor(scene), options.size.width,
                                                       options.size.height));
@@ -137,11 +144,11 @@ int compareCommand(const CompareOptions& options) {
   return reportingErrors([&] {
     if (!povrayAvailable()) throw std::runtime_error("`povray` is not installed (scripts/install-deps)");
     std::filesystem::path differencePath = options.differenceImage;
-    if (differencePath.empty()) differencePath = options.scene.stem().string() + "-diff.png";
+    if (differencePath.empty()) differencePath = options.input.scene.stem().string() + "-diff.png";
     for (const auto& path : {differencePath, options.povrayImage, options.hillrayImage}) {
       if (!path.empty()) checkImageOutputPath(path);
     }
-    const LoadedScene loaded = loadScene(options.scene);
+    const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;
     const ImageSize& size = options.size;
 

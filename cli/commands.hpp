@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace hillray::cli {
 
@@ -14,8 +15,14 @@ struct ImageSize {
   int height = 480;
 };
 
-struct RenderOptions {
+// What every command that reads a scene takes.
+struct SceneInput {
   std::filesystem::path scene;
+  std::vector<std::filesystem::path> includeDirectories;  // -I DIR, searched before HILLRAY_PATH
+};
+
+struct RenderOptions {
+  SceneInput input;
   std::filesystem::path output;
   ImageSize size;
   std::string antialiasing = "none";
@@ -23,14 +30,19 @@ struct RenderOptions {
   int threads = 0;
 };
 
+struct CheckOptions {
+  SceneInput input;
+  bool json = false;
+};
+
 struct ExportOptions {
-  std::filesystem::path scene;
+  SceneInput input;
   std::filesystem::path output;
   ImageSize size;
 };
 
 struct CompareOptions {
-  std::filesystem::path scene;
+  SceneInput input;
   ImageSize size;
   int threads = 0;
   std::filesystem::path differenceImage;  // empty: <scene stem>-diff.png
@@ -39,7 +51,7 @@ struct CompareOptions {
 };
 
 int renderCommand(const RenderOptions& options);
-int checkCommand(const std::filesystem::path& scene);
+int checkCommand(const CheckOptions& options);
 int exportPovCommand(const ExportOptions& options);
 int compareCommand(const CompareOptions& options);
 

@@ -6,6 +6,13 @@
 
 namespace {
 
+void addSceneInput(CLI::App& command, hillray::cli::SceneInput& input) {
+  command.add_option("scene", input.scene, "scene script")->required()->check(CLI::ExistingFile);
+  command.add_option("-I,--include-dir", input.includeDirectories,
+                     "directory to search for meshes, pixmaps and includes (after the scene's own; "
+                     "then HILLRAY_PATH)");
+}
+
 void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
   command.add_option("--width", size.width, "image width in pixels")
       ->check(CLI::Range(1, 65536))
@@ -25,7 +32,7 @@ int main(int argc, char** argv) {
 
   RenderOptions render;
   CLI::App* renderApp = app.add_subcommand("render", "render a scene to an image file");
-  renderApp->add_option("scene", render.scene, "scene script")->required()->check(CLI::ExistingFile);
+  addSceneInput(*renderApp, render.input);
   renderApp->add_option("-o,--output", render.output, "image file (format from its name: .png, .ppm, .tif, ...)")
       ->required();
   addSizeOptions(*renderApp, render.size);
@@ -39,20 +46,21 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
 
-  std::filesystem::path checkScene;
+  CheckOptions check;
   CLI::App* checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");
-  checkApp->add_option("scene", checkScene, "scene script")->required()->check(CLI::ExistingFile);
+  addSceneInput(*checkApp, check.input);
+  checkApp->add_flag("--json", check.json, "print the evaluated scene graph as JSON (docs/scene-json.md)");
 
   ExportOptions exportPov;
   CLI::App* exportApp = app.add_subcommand("export-pov", "write the scene as POV-Ray 3.7 SDL");
-  exportApp->add_option("scene", exportPov.scene, "scene script")->required()->check(CLI::ExistingFile);
+  addSceneInput(*exportApp, exportPov.input);
   exportApp->add_option("-o,--output", exportPov.output, ".pov file")->required();
   addSizeOptions(*exportApp, exportPov.size);
 
   CompareOptions compare;
   CLI::App* compareApp =
       app.add_subcommand("compare", "render with hillray and POV-Ray, and measure the difference");
-  compareApp->add_option("scene", compare.scene, "scene script")->required()->check(CLI::ExistingFile);
+  addSceneInput(*compareApp, compare.input);
   addSizeOptions(*compareApp, compare.size);
   compareApp->add_option("--threads", compare.threads, "worker threads (0: one per core)")
       ->check(CLI::Range(0, 1024));
@@ -64,7 +72,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (renderApp->parsed()) return renderCommand(render);
-  if (checkApp->parsed()) return checkCommand(checkScene);
+  if (checkApp->parsed()) return checkCommand(check);
   if (exportApp->parsed()) return exportPovCommand(exportPov);
   if (compareApp->parsed()) return compareCommand(compare);
   return 1;

@@ -19,6 +19,34 @@ Bounds3 worldBoundsOf(const SceneObject& object) {
   return bounds;
 }
 
+std::string_view booleanName(BooleanOperation operation) {
+  switch (operation) {
+    case BooleanOperation::unionOf: return "union";
+    case BooleanOperation::intersectionOf: return "intersection";
+    case BooleanOperation::differenceOf: return "difference";
+  }
+  return "boolean";
+}
+
+namespace {
+
+void countKinds(const SceneObject& object, std::map<std::string, int, std::less<>>& counts) {
+  if (object.isBoolean()) {
+    ++counts[std::string(booleanName(*object.operation))];
+    for (const SceneObject& operand : object.operands) countKinds(operand, counts);
+  } else {
+    ++counts[std::string(object.shape->kind())];
+  }
+}
+
+}  // namespace
+
+std::map<std::string, int, std::less<>> Scene::objectCountsByKind() const {
+  std::map<std::string, int, std::less<>> counts;
+  for (const SceneObject& object : objects) countKinds(object, counts);
+  return counts;
+}
+
 Bounds3 Scene::worldBounds() const {
   Bounds3 bounds;
   for (const SceneObject& object : objects) {

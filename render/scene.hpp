@@ -9,9 +9,11 @@
 #include "render/shapes/shape.hpp"
 #include "render/transform.hpp"
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hillray {
@@ -61,6 +63,8 @@ struct SceneSettings {
 // The world-space box that holds the object (a Boolean: the box of what it can keep).
 Bounds3 worldBoundsOf(const SceneObject& object);
 
+std::string_view booleanName(BooleanOperation operation);  // "union", "intersection", "difference"
+
 struct Scene {
   std::vector<SceneObject> objects;
   std::vector<PointLight> lights;
@@ -69,6 +73,8 @@ struct Scene {
   std::vector<Pixmap> pixmaps;
 
   Bounds3 worldBounds() const;
+  // How many objects of each kind (shape kinds and Boolean names), operands included.
+  std::map<std::string, int, std::less<>> objectCountsByKind() const;
 };
 
 }  // namespace hillray
