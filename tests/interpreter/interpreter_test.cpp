@@ -2,39 +2,16 @@
 // matrix, lights not transformed, `use` in the caller's state, Hill's defaults.
 #include "interpreter/interpreter.hpp"
 
-#include "grammar/parser.hpp"
+#include "tests/interpreter/interpreter_test_support.hpp"
 
 #include <gtest/gtest.h>
 
 namespace hillray {
 namespace {
 
-struct Evaluated {
-  ast::Program program;
-  Evaluation evaluation;
-  const Scene& scene() const { return evaluation.scene; }
-};
-
-Evaluated run(const std::string& text) {
-  Evaluated result;
-  result.program = parseText(text, "test.sdl");
-  result.evaluation = evaluate(result.program);
-  return result;
-}
-
-Diagnostic errorOf(const std::string& text) {
-  try {
-    run(text);
-  } catch (const SourceError& error) {
-    return error.diagnostic();
-  }
-  ADD_FAILURE() << "no error for: " << text;
-  return {};
-}
-
-Bounds3 worldBoundsOf(const SceneObject& object) {
-  return object.worldFromObject.applyToBounds(object.shape->objectBounds());
-}
+using testing_support::errorOf;
+using testing_support::Evaluated;
+using testing_support::run;
 
 TEST(InterpreterTest, TransformWrittenLastActsFirst) {
   // translate then scale: the cube is scaled to [-2, 2], then moved by 1: x in [-1, 3].
@@ -149,37 +126,37 @@ TEST(InterpreterTest, ProvenanceRecordsTheShapeKeyword) {
 }
 
 TEST(InterpreterErrorTest, PopOnAnEmptyStack) {
-  const Diagnostic d = errorOf("cube\n  pop");
-  EXPECT_EQ(d.location.line, 2u);
-  EXPECT_EQ(d.location.column, 3u);
+  const auto d = errorOf("cube\n  pop");
+  EXPECT_EQ(d.line, 2u);
+  EXPECT_EQ(d.column, 3u);
   EXPECT_NE(d.message.find("push"), std::string::npos);
 }
 
 TEST(InterpreterErrorTest, UndefinedUse) {
-  const Diagnostic d = errorOf("use nothing");
-  EXPECT_EQ(d.location.column, 1u);
+  const auto d = errorOf("use nothing");
+  EXPECT_EQ(d.column, 1u);
   EXPECT_NE(d.message.find("nothing"), std::string::npos);
 }
 
 TEST(InterpreterErrorTest, RedefinitionPointsAtBothDefinitions) {
-  const Diagnostic d = errorOf("def a { cube }\ndef a { sphere }");
-  EXPECT_EQ(d.location.line, 2u);
-  EXPECT_EQ(d.location.column, 5u);
+  const auto d = errorOf("def a { cube }\ndef a { sphere }");
+  EXPECT_EQ(d.line, 2u);
+  EXPECT_EQ(d.column, 5u);
   ASSERT_EQ(d.notes.size(), 1u);
   EXPECT_NE(d.notes[0].find("test.sdl:1:5"), std::string::npos);
 }
 
 TEST(InterpreterErrorTest, RecursiveUseReportsTheChain) {
-  const Diagnostic d = errorOf("def a { use b } def b { use a } use a");
+  const auto d = errorOf("def a { use b } def b { use a } use a");
   EXPECT_NE(d.message.find("a -> b -> a"), std::string::npos) << d.message;
 }
 
 TEST(InterpreterErrorTest, SingularTransformsAndDegenerateCameras) {
-  EXPECT_EQ(errorOf("scale 1 0 1 cube").location.column, 9u);
-  EXPECT_EQ(errorOf("rotate 30 0 0 0 cube").location.column, 11u);
-  EXPECT_EQ(errorOf("camera { eye 0 0 0 look 0 0 0 }").location.column, 1u);
-  EXPECT_EQ(errorOf("camera { eye 0 0 0 look 0 5 0 up 0 1 0 }").location.column, 1u);
-  EXPECT_EQ(errorOf("camera { viewAngle 180 }").location.column, 20u);
+  EXPECT_EQ(errorOf("scale 1 0 1 cube").column, 9u);
+  EXPECT_EQ(errorOf("rotate 30 0 0 0 cube").column, 11u);
+  EXPECT_EQ(errorOf("camera { eye 0 0 0 look 0 0 0 }").column, 1u);
+  EXPECT_EQ(errorOf("camera { eye 0 0 0 look 0 5 0 up 0 1 0 }").column, 1u);
+  EXPECT_EQ(errorOf("camera { viewAngle 180 }").column, 20u);
 }
 
 }  // namespace
