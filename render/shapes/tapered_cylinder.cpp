@@ -1,1 +1,144 @@
-// placeholder: written in this session
+#include "render/shapes/tapered_cylinder.hpp"
+
+#include "render/float_error.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace hillray {
+namespace {
+
+// The normal at the cone's apex, where the wall's gradient vanishes: the axis direction
+// (any direction is as right at a point; this one is the way the missing cap would face).
+constexpr Vec3 apexNormal{0.0, 0.0, 1.0};
+
+enum class Part { wall, base, cap };
+
+struct Candidate {
+  double t = infinity;  // parameter along the (possibly shifted) ray
+  Part part = Part::wall;
+};
+
+}  // namespace
+
+TaperedCylinder::TaperedCylinder(double smallRadius, std::string kind)
+    : smallRadius_(smallRadius), kind_(std::move(kind)) {
+  if (!(std::isfinite(smallRadius) && smallRadius >= 0.0)) {
+    throw std::invalid_argument("a tapered cylinder's small radius must be a finite number >= 0, got " +
+                                std::to_string(smallRadius));
+  }
+}
+
+Bounds3 TaperedCylinder::objectBounds() const {
+  const double r = std::max(1.0, smallRadius_);
+  return Bounds3{Point3(-r, -r, 0.0), Point3(r, r, 1.0)};
+}
+
+bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  const double s = smallRadius_;
+  const double k = s - 1.0;  // the radius is r(z) = 1 + k z
+  const Vec3& d = ray.direction;
+
+  // Precondition: an origin outside the bounding sphere (about (0, 0, 1/2), through the rims)
+  // moves along the ray to the point nearest that centre, and the shift is added back to t.
+  // Every term below is then of the size of the shape, whatever the distance of the origin,
+  // which is what the sphere's nearest-point discriminant achieves (Haines et al., Ray
+  // Tracing Gems ch. 7). Origins near the surface (spawned rays) are left where they are, so
+  // roots near t = 0 keep their full precision.
+  const Point3 centre(0.0, 0.0, 0.5);
+  const double boundingRadius2 = std::max(1.0, s * s) + 0.25;
+  const double dd = glm::dot(d, d);
+  Point3 o = ray.origin;
+  double shift = 0.0;
+  if (glm::dot(o - centre, o - centre) > boundingRadius2) {
+    shift = glm::dot(centre - o, d) / dd;
+    o += shift * d;
+  }
+
+  Candidate candidates[4];
+  int count = 0;
+  const auto consider = [&](double t, Part part) {
+    const double total = shift + t;
+    if (total > tMin && total < tMax) candidates[count++] = {t, part};
+  };
+
+  // The wall: x^2 + y^2 - (1 + k z)^2 = 0 along the ray is A t^2 + 2 B t + C = 0.
+  const double rOrigin = 1.0 + k * o.z;
+  const double a = d.x * d.x + d.y * d.y - k * k * d.z * d.z;
+  const double b = o.x * d.x + o.y * d.y - k * rOrigin * d.z;
+  const double c = o.x * o.x + o.y * o.y - rOrigin * rOrigin;
+  const auto onWall = [&](double t) {
+    const double z = o.z + t * d.z;
+    return z >= 0.0 && z <= 1.0;
+  };
+  if (a == 0.0) {
+    // Parallel to the axis (cylinder) or to one of the cone's generators: the quadratic is
+    // linear, with one crossing unless b = 0 too. Then the ray runs inside or outside the
+    // wall and never crosses it (the disks decide), or, when c = 0 as well, along it: the
+    // closed solid is met where the ray enters the slab 0 <= z <= 1 (at the rim, or at the
+    // cone's apex), as the cube is met by a ray running in a face plane.
+    if (b != 0.0) {
+      const double t = -c / (2.0 * b);
+      if (onWall(t)) consider(t, Part::wall);
+    } else if (c == 0.0 && d.z != 0.0) {
+      consider(-o.z / d.z, Part::wall);
+      consider((1.0 - o.z) / d.z, Part::wall);
+    }
+  } else {
+    const double discriminant = b * b - a * c;
+    if (discriminant >= 0.0) {
+      // The stable pair c/q and q/a (no cancellation between b and the root).
+      const double q = -(b + std::copysign(std::sqrt(discriminant), b));
+      const double t0 = q == 0.0 ? 0.0 : c / q;
+      const double t1 = q / a;
+      if (onWall(t0)) consider(t0, Part::wall);
+      if (t1 != t0 && onWall(t1)) consider(t1, Part::wall);
+    }
+  }
+
+  // The disks. A ray parallel to them does not cross them; one running in a disk's plane
+  // meets the closed solid where it meets the wall, at the rim.
+  if (d.z != 0.0) {
+    const auto disk = [&](double zPlane, double radius, Part part) {
+      const double t = (zPlane - o.z) / d.z;
+      const double x = o.x + t * d.x;
+      const double y = o.y + t * d.y;
+      if (x * x + y * y <= radius * radius) consider(t, part);
+    };
+    disk(0.0, 1.0, Part::base);
+    if (s > 0.0) disk(1.0, s, Part::cap);
+  }
+
+  if (count == 0) return false;
+  const Candidate* nearest = &candidates[0];
+  for (int i = 1; i < count; ++i) {
+    if (candidates[i].t < nearest->t) nearest = &candidates[i];
+  }
+  const double t = nearest->t;
+  Point3 p = o + t * d;
+  if (nearest->part == Part::wall) {
+    // Onto the wall: scale (x, y) radially to r(z). What remains is the rounding of
+    // x^2 + y^2 = r(z)^2 per unit gradient: a few ulps of its terms.
+    p.z = std::clamp(p.z, 0.0, 1.0);
+    const double r = 1.0 + k * p.z;
+    const double rho = std::hypot(p.x, p.y);
+    if (rho > 0.0) {
+      p.x *= r / rho;
+      p.y *= r / rho;
+    }
+    hit.pointError = Vec3(gamma(7) * (std::abs(p.x) + std::abs(p.y) + std::abs(k * p.z) + 1.0));
+    hit.normal = r > 0.0 ? Vec3(p.x, p.y, -k * r) : apexNormal;
+  } else {
+    // On the disk's plane exactly; x and y carry the rounding of o + t d.
+    p.z = nearest->part == Part::base ? 0.0 : 1.0;
+    hit.pointError = Vec3(gamma(5) * (std::abs(o.x) + std::abs(t * d.x)),
+                          gamma(5) * (std::abs(o.y) + std::abs(t * d.y)), 0.0);
+    hit.normal = Vec3(0.0, 0.0, nearest->part == Part::base ? -1.0 : 1.0);
+  }
+  hit.t = shift + t;
+  hit.point = p;
+  return true;
+}
+
+}  // namespace hillray
