@@ -1,1 +1,245 @@
-// placeholder: written in this session
+#include "render/shapes/triangle_mesh.hpp"
+
+#include "render/float_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+// The watertightness of the edge test below rests on a*b - c*d being evaluated as two rounded
+// products and one rounded difference: then e(a, b) = -e(b, a) exactly, and the computed sign
+// is the exact sign of the (already rounded) sheared coordinates or zero. A fused multiply-add
+// breaks the antisymmetry. GCC does not contract in ISO C++ mode (-std=c++20 implies
+// -ffp-contract=off), which this project uses (CMAKE_CXX_EXTENSIONS OFF).
+#if defined(__FMA__) && !defined(__STRICT_ANSI__)
+#warning "triangle_mesh.cpp: FMA in GNU mode may fuse a*b - c*d; build with -ffp-contract=off"
+#endif
+
+namespace hillray {
+
+namespace {
+
+Vec3 toDouble(const glm::vec3& v) { return Vec3(v.x, v.y, v.z); }
+
+// POV-Ray turns a smooth triangle whose three normals agree this closely into a flat one
+// (squared difference of unit normals, source/core/shape/mesh.cpp). Kept for pixel parity,
+// not for robustness.
+constexpr double povNormalsEqualTolerance = 1e-10;
+
+}  // namespace
+
+struct TriangleMesh::RayPrecomputation {
+  Point3 origin;
+  int kx, ky, kz;
+  double sx, sy, sz;
+
+  explicit RayPrecomputation(const Ray& ray) : origin(ray.origin) {
+    // z is the axis of the largest direction component; shear the ray onto +z.
+    const Vec3 a = glm::abs(ray.direction);
+    kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    kx = (kz + 1) % 3;
+    ky = (kx + 1) % 3;
+    const Vec3& d = ray.direction;
+    sz = 1.0 / d[kz];
+    sx = -d[kx] * sz;
+    sy = -d[ky] * sz;
+  }
+};
+
+TriangleMesh::TriangleMesh(MeshData data, std::string kind)
+    : kind_(std::move(kind)), positions_(std::move(data.positions)), normals_(std::move(data.normals)) {
+  const std::size_t vertexCount = positions_.size();
+  const std::size_t normalCount = normals_.size();
+
+  // Normalise the normals; remember which are unusable (zero, or not finite).
+  std::vector<bool> usable(normalCount, false);
+  for (std::size_t i = 0; i < normalCount; ++i) {
+    const Vec3 n = toDouble(normals_[i]);
+    const double length = glm::length(n);
+    if (length > 0.0 && std::isfinite(length)) {
+      normals_[i] = glm::vec3(n / length);
+      usable[i] = true;
+    }
+  }
+
+  std::vector<MeshData::Triangle> kept;
+  kept.reserve(data.triangles.size());
+  for (MeshData::Triangle tri : data.triangles) {
+    for (int c = 0; c < 3; ++c) {
+      if (tri.vertex[c] >= vertexCount)
+        throw std::invalid_argument("TriangleMesh: vertex index out of range");
+      if (tri.normal[c] < -1 || (tri.normal[c] >= 0 && std::size_t(tri.normal[c]) >= normalCount))
+        throw std::invalid_argument("TriangleMesh: normal index out of range");
+    }
+    const Vec3 p0 = toDouble(positions_[tri.vertex[0]]);
+    const Vec3 p1 = toDouble(positions_[tri.vertex[1]]);
+    const Vec3 p2 = toDouble(positions_[tri.vertex[2]]);
+    const Vec3 cross = glm::cross(p1 - p0, p2 - p0);
+    if (cross == Vec3(0.0) || !std::isfinite(cross.x + cross.y + cross.z)) {
+      ++dropped_;
+      continue;
+    }
+    bool smooth = true;
+    for (int c = 0; c < 3; ++c)
+      if (tri.normal[c] < 0 || !usable[tri.normal[c]]) smooth = false;
+    Vec3 reference(0.0);  // the direction the geometric normal should agree with
+    if (smooth) {
+      const Vec3 n0 = toDouble(normals_[tri.normal[0]]);
+      const Vec3 n1 = toDouble(normals_[tri.normal[1]]);
+      const Vec3 n2 = toDouble(normals_[tri.normal[2]]);
+      const Vec3 d01 = n0 - n1, d12 = n1 - n2;
+      reference = n0 + n1 + n2;
+      if (glm::dot(d01, d01) < povNormalsEqualTolerance && glm::dot(d12, d12) < povNormalsEqualTolerance)
+        smooth = false;
+    } else {
+      // A flat triangle orients itself by whatever normals it has (Hill's per-face normals).
+      for (int c = 0; c < 3; ++c)
+        if (tri.normal[c] >= 0 && usable[tri.normal[c]]) reference += toDouble(normals_[tri.normal[c]]);
+    }
+    if (glm::dot(cross, reference) < 0.0) {
+      std::swap(tri.vertex[1], tri.vertex[2]);
+      std::swap(tri.normal[1], tri.normal[2]);
+    }
+    if (!smooth) tri.normal[0] = tri.normal[1] = tri.normal[2] = -1;
+    kept.push_back(tri);
+  }
+
+  std::vector<MeshBvhPrimitive> boxes(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const glm::vec3& a = positions_[kept[i].vertex[0]];
+    const glm::vec3& b = positions_[kept[i].vertex[1]];
+    const glm::vec3& c = positions_[kept[i].vertex[2]];
+    for (int k = 0; k < 3; ++k) {
+      boxes[i].lower[k] = std::min({a[k], b[k], c[k]});
+      boxes[i].upper[k] = std::max({a[k], b[k], c[k]});
+    }
+  }
+  std::vector<std::uint32_t> order;
+  bvh_ = MeshBvh(boxes, order);
+  boxes = {};
+  triangles_.resize(kept.size());
+  for (std::size_t i = 0; i < order.size(); ++i) triangles_[i] = kept[order[i]];
+  bounds_ = bvh_.bounds();
+  // A mesh without smooth triangles needs no normals at all.
+  bool anySmooth = false;
+  for (const MeshData::Triangle& t : triangles_) anySmooth = anySmooth || t.normal[0] >= 0;
+  if (!anySmooth) normals_ = {};
+}
+
+std::size_t TriangleMesh::memoryBytes() const {
+  return sizeof(*this) + positions_.capacity() * sizeof(glm::vec3) +
+         normals_.capacity() * sizeof(glm::vec3) +
+         triangles_.capacity() * sizeof(MeshData::Triangle) + bvh_.memoryBytes() + kind_.capacity();
+}
+
+bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin,
+                                double tMax, double& tOut, double b[3]) const {
+  const MeshData::Triangle& tri = triangles_[triangle];
+  // Translate to the ray origin, permute so the ray runs along +z, shear it onto the z axis.
+  Vec3 p[3];
+  for (int c = 0; c < 3; ++c) {
+    const glm::vec3& v = positions_[tri.vertex[c]];
+    const Vec3 q(double(v.x) - r.origin.x, double(v.y) - r.origin.y, double(v.z) - r.origin.z);
+    p[c] = Vec3(q[r.kx] + r.sx * q[r.kz], q[r.ky] + r.sy * q[r.kz], q[r.kz]);
+  }
+  // Edge functions: is the origin of the xy plane inside the projected triangle? Zero counts
+  // as inside on both sides of a shared edge, so no ray slips between two triangles.
+  const double e0 = p[1].x * p[2].y - p[1].y * p[2].x;
+  const double e1 = p[2].x * p[0].y - p[2].y * p[0].x;
+  const double e2 = p[0].x * p[1].y - p[0].y * p[1].x;
+  if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0)) return false;
+  const double det = e0 + e1 + e2;
+  if (det == 0.0) return false;
+
+  const double z0 = r.sz * p[0].z, z1 = r.sz * p[1].z, z2 = r.sz * p[2].z;
+  const double invDet = 1.0 / det;
+  const double t = (e0 * z0 + e1 * z1 + e2 * z2) * invDet;
+  if (!(t > tMin && t < tMax)) return false;
+
+  if (tMin >= 0.0) {
+    // pbrt-v4's bound on the error of t: reject hits that are not certainly in front of the
+    // origin (a ray leaving this very triangle).
+    const double maxZt = std::max({std::abs(z0), std::abs(z1), std::abs(z2)});
+    const double maxXt = std::max({std::abs(p[0].x), std::abs(p[1].x), std::abs(p[2].x)});
+    const double maxYt = std::max({std::abs(p[0].y), std::abs(p[1].y), std::abs(p[2].y)});
+    const double deltaZ = gamma(3) * maxZt;
+    const double deltaX = gamma(5) * (maxXt + maxZt);
+    const double deltaY = gamma(5) * (maxYt + maxZt);
+    const double deltaE = 2.0 * (gamma(2) * maxXt * maxYt + deltaY * maxXt + deltaX * maxYt);
+    const double maxE = std::max({std::abs(e0), std::abs(e1), std::abs(e2)});
+    const double deltaT =
+        3.0 * (gamma(3) * maxE * maxZt + deltaE * maxZt + deltaZ * maxE) * std::abs(invDet);
+    if (t <= deltaT) return false;
+  }
+  tOut = t;
+  b[0] = e0 * invDet;
+  b[1] = e1 * invDet;
+  b[2] = e2 * invDet;
+  return true;
+}
+
+void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const double b[3],
+                           MeshHit& out) const {
+  const MeshData::Triangle& tri = triangles_[triangle];
+  const Vec3 p0 = toDouble(positions_[tri.vertex[0]]);
+  const Vec3 p1 = toDouble(positions_[tri.vertex[1]]);
+  const Vec3 p2 = toDouble(positions_[tri.vertex[2]]);
+  // The point from the barycentric coordinates, with pbrt-v4's bound (6.8.5).
+  out.hit.t = t;
+  out.hit.point = b[0] * p0 + b[1] * p1 + b[2] * p2;
+  out.hit.pointError = gamma(7) * (glm::abs(b[0] * p0) + glm::abs(b[1] * p1) + glm::abs(b[2] * p2));
+  out.geometricNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+  out.hit.normal = out.geometricNormal;
+  if (tri.normal[0] >= 0) {
+    const Vec3 n = b[0] * toDouble(normals_[tri.normal[0]]) + b[1] * toDouble(normals_[tri.normal[1]]) +
+                   b[2] * toDouble(normals_[tri.normal[2]]);
+    const double length = glm::length(n);
+    if (length > 0.0) out.hit.normal = n / length;
+  }
+  for (int c = 0; c < 3; ++c) out.barycentric[c] = b[c];
+  out.triangle = triangle;
+}
+
+bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const {
+  if (ray.direction == Vec3(0.0)) return false;
+  const RayPrecomputation pre(ray);
+  std::uint32_t best = 0;
+  double bestB[3] = {};
+  double bestT = tMax;
+  const bool found = bvh_.traverse(ray, tMin, bestT, [&](std::uint32_t first, std::uint32_t count, double& limit) {
+    bool any = false;
+    for (std::uint32_t i = first; i < first + count; ++i) {
+      double t, b[3];
+      if (testTriangle(i, pre, tMin, limit, t, b)) {
+        limit = t;
+        best = i;
+        std::copy(b, b + 3, bestB);
+        any = true;
+      }
+    }
+    return any;
+  });
+  if (!found) return false;
+  fillHit(best, ray, bestT, bestB, hit);
+  return true;
+}
+
+bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  MeshHit full;
+  if (!intersect(ray, tMin, tMax, full)) return false;
+  hit = full.hit;
+  return true;
+}
+
+bool TriangleMesh::intersectTriangle(std::uint32_t triangle, const Ray& ray, double tMin, double tMax,
+                                     MeshHit& hit) const {
+  if (ray.direction == Vec3(0.0)) return false;
+  const RayPrecomputation pre(ray);
+  double t, b[3];
+  if (!testTriangle(triangle, pre, tMin, tMax, t, b)) return false;
+  fillHit(triangle, ray, t, b, hit);
+  return true;
+}
+
+}  // namespace hillray

@@ -1,0 +1,89 @@
+#pragma once
+// A triangle mesh: float32 vertex data as POV-Ray stores it (source/core/shape/mesh.cpp), a
+// BVH over its triangles (mesh_bvh.hpp) and the watertight ray-triangle test of Woop, Benthin
+// and Wald ("Watertight Ray/Triangle Intersection", JCGT 2013), as pbrt-v4 does it.
+//
+// Build-time rules (POV-Ray's, docs/povray-reference.md 6.4):
+// - normals are normalised; a zero-length normal counts as absent;
+// - a triangle is smooth when all three corners have a normal and the three are not all
+//   equal (POV-Ray's test: squared difference < 1e-10); otherwise it is flat;
+// - degenerate triangles (zero cross product of the edges, computed in double from the
+//   float vertices: exactly collinear or coincident corners) are dropped.
+// The geometric normal is made to agree with the file's normals: where a triangle has
+// normals, its corners 1 and 2 are swapped if the winding disagrees with the sum of its
+// normals. A triangle without normals keeps its winding: normal = (p1 - p0) x (p2 - p0).
+
+#include "render/shapes/mesh_bvh.hpp"
+#include "render/shapes/shape.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hillray {
+
+struct MeshData {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  struct Triangle {
+    std::uint32_t vertex[3];
+    std::int32_t normal[3];  // -1: no normal: flat
+  };
+  std::vector<Triangle> triangles;
+};
+
+// A hit with everything the mesh knows about it.
+struct MeshHit {
+  ShapeHit hit;                 // as Shape::intersect fills it (normal = shading normal)
+  Vec3 geometricNormal{0.0};    // unit normal of the triangle's plane, oriented as above
+  double barycentric[3] = {};   // weights of the triangle's corners 0, 1, 2
+  std::uint32_t triangle = 0;   // index into triangles()
+};
+
+class TriangleMesh final : public Shape {
+ public:
+  // Throws std::invalid_argument if an index is out of range (the readers check indices
+  // with located errors first; this is the last line of defence).
+  explicit TriangleMesh(MeshData data, std::string kind = "mesh");
+
+  std::string_view kind() const override { return kind_; }
+  bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  bool intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const;
+  Bounds3 objectBounds() const override { return bounds_; }
+
+  std::size_t triangleCount() const { return triangles_.size(); }
+  std::size_t droppedTriangleCount() const { return dropped_; }
+  // Heap bytes of the vertex, normal, triangle and BVH arrays (capacity, not size).
+  std::size_t memoryBytes() const;
+
+  // The data after the build: normals normalised, degenerate triangles gone, triangles in
+  // BVH order, corners possibly swapped, flat triangles with all normal indices -1. The
+  // POV-Ray exporter can write these as they are (mesh2 with float-exact values).
+  const std::vector<glm::vec3>& positions() const { return positions_; }
+  const std::vector<glm::vec3>& normals() const { return normals_; }
+  const std::vector<MeshData::Triangle>& triangles() const { return triangles_; }
+  const MeshBvh& bvh() const { return bvh_; }
+
+  // The watertight test of one triangle, without the BVH (tests use it as brute force).
+  bool intersectTriangle(std::uint32_t triangle, const Ray& ray, double tMin, double tMax,
+                         MeshHit& hit) const;
+
+ private:
+  struct RayPrecomputation;
+  bool testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin, double tMax,
+                    double& t, double b[3]) const;
+  void fillHit(std::uint32_t triangle, const Ray& ray, double t, const double b[3],
+               MeshHit& hit) const;
+
+  std::string kind_;
+  std::vector<glm::vec3> positions_;
+  std::vector<glm::vec3> normals_;
+  std::vector<MeshData::Triangle> triangles_;
+  MeshBvh bvh_;
+  Bounds3 bounds_;
+  std::size_t dropped_ = 0;
+};
+
+}  // namespace hillray

@@ -1,0 +1,325 @@
+// TriangleMesh: the watertight ray-triangle test, the BVH, normals, memory.
+
+#include "render/shapes/triangle_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <utility>
+
+namespace hillray {
+namespace {
+
+MeshData oneTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+  MeshData m;
+  m.positions = {a, b, c};
+  m.triangles.push_back({{0, 1, 2}, {-1, -1, -1}});
+  return m;
+}
+
+Ray ray(Point3 o, Vec3 d) { return Ray{o, d}; }
+
+TEST(TriangleMesh, SingleTriangleHitsAndMisses) {
+  const TriangleMesh mesh(oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}));
+  ASSERT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_EQ(mesh.kind(), "mesh");
+
+  MeshHit hit;
+  ASSERT_TRUE(mesh.intersect(ray({0.25, 0.25, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_EQ(hit.hit.t, 1.0);
+  EXPECT_EQ(hit.hit.point, Point3(0.25, 0.25, 0.0));
+  EXPECT_EQ(hit.hit.normal, Vec3(0, 0, 1));  // (p1 - p0) x (p2 - p0): counter-clockwise
+  EXPECT_EQ(hit.geometricNormal, Vec3(0, 0, 1));
+  EXPECT_DOUBLE_EQ(hit.barycentric[0], 0.5);
+  EXPECT_DOUBLE_EQ(hit.barycentric[1], 0.25);
+  EXPECT_DOUBLE_EQ(hit.barycentric[2], 0.25);
+
+  // From below, the same hit (two-sided), the same outward normal.
+  ASSERT_TRUE(mesh.intersect(ray({0.25, 0.25, -2}, {0, 0, 2}), 0.0, infinity, hit));
+  EXPECT_EQ(hit.hit.t, 1.0);
+  EXPECT_EQ(hit.hit.normal, Vec3(0, 0, 1));
+
+  // Edges and corners belong to the triangle.
+  EXPECT_TRUE(mesh.intersect(ray({0.5, 0.0, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_TRUE(mesh.intersect(ray({0.5, 0.5, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_TRUE(mesh.intersect(ray({0.0, 0.0, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_TRUE(mesh.intersect(ray({1.0, 0.0, 1}, {0, 0, -1}), 0.0, infinity, hit));
+
+  EXPECT_FALSE(mesh.intersect(ray({0.6, 0.6, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_FALSE(mesh.intersect(ray({-0.001, 0.5, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_FALSE(mesh.intersect(ray({0.25, 0.25, 1}, {0, 0, 1}), 0.0, infinity, hit));     // away
+  EXPECT_FALSE(mesh.intersect(ray({0.25, 0.25, 1}, {0, 0, -1}), 0.0, 0.5, hit));       // beyond tMax
+  EXPECT_FALSE(mesh.intersect(ray({0.25, 0.25, 1}, {0, 0, -1}), 1.5, infinity, hit));  // before tMin
+  EXPECT_FALSE(mesh.intersect(ray({-1, 0.25, 0}, {1, 0, 0}), 0.0, infinity, hit));     // in its plane
+  EXPECT_FALSE(mesh.intersect(ray({0.25, 0.25, 1}, {0, 0, 0}), 0.0, infinity, hit));   // no direction
+  // A ray starting on the triangle does not hit it again (pbrt-v4's conservative t > 0).
+  EXPECT_FALSE(mesh.intersect(ray({0.25, 0.25, 0}, {0.3, 0.2, 1}), 0.0, infinity, hit));
+
+  const Bounds3 b = mesh.objectBounds();
+  EXPECT_EQ(b.lower, Point3(0, 0, 0));
+  EXPECT_EQ(b.upper, Point3(1, 1, 0));
+}
+
+TEST(TriangleMesh, ShapeInterfaceMatchesDetailedHit) {
+  const TriangleMesh mesh(oneTriangle({0, 0, 5}, {2, 0, 5}, {0, 2, 5}));
+  ShapeHit shapeHit;
+  MeshHit meshHit;
+  const Ray r = ray({0.5, 0.5, 0}, {0, 0, 2});
+  ASSERT_TRUE(mesh.intersect(r, 0.0, infinity, shapeHit));
+  ASSERT_TRUE(mesh.intersect(r, 0.0, infinity, meshHit));
+  EXPECT_EQ(shapeHit.t, meshHit.hit.t);
+  EXPECT_EQ(shapeHit.t, 2.5);
+  EXPECT_EQ(shapeHit.point, meshHit.hit.point);
+}
+
+TEST(TriangleMesh, DegenerateTrianglesAreDropped) {
+  MeshData m;
+  m.positions = {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {0, 1, 0}, {1, 0, 0}};
+  m.triangles.push_back({{0, 1, 2}, {-1, -1, -1}});  // collinear
+  m.triangles.push_back({{0, 0, 3}, {-1, -1, -1}});  // a repeated corner
+  m.triangles.push_back({{0, 4, 3}, {-1, -1, -1}});  // fine
+  const TriangleMesh mesh(std::move(m));
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_EQ(mesh.droppedTriangleCount(), 2u);
+
+  const TriangleMesh empty(MeshData{});
+  MeshHit hit;
+  EXPECT_EQ(empty.triangleCount(), 0u);
+  EXPECT_TRUE(empty.objectBounds().empty());
+  EXPECT_FALSE(empty.intersect(ray({0, 0, 1}, {0, 0, -1}), 0.0, infinity, hit));
+}
+
+TEST(TriangleMesh, BadIndicesAreRejected) {
+  MeshData m = oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  m.triangles[0].vertex[2] = 3;
+  EXPECT_THROW(TriangleMesh{m}, std::invalid_argument);
+  m = oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  m.triangles[0].normal[1] = 0;  // there are no normals
+  EXPECT_THROW(TriangleMesh{m}, std::invalid_argument);
+}
+
+TEST(TriangleMesh, SmoothNormalsInterpolateBarycentrically) {
+  MeshData m = oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  m.normals = {{0, 0, 2}, {1, 0, 1}, {0, 1, 1}};  // normalised at build
+  m.triangles[0].normal[0] = 0;
+  m.triangles[0].normal[1] = 1;
+  m.triangles[0].normal[2] = 2;
+  const TriangleMesh mesh(std::move(m));
+  ASSERT_EQ(mesh.triangles()[0].normal[0], 0);
+  for (const glm::vec3& n : mesh.normals()) EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+
+  const Vec3 n0(mesh.normals()[0]), n1(mesh.normals()[1]), n2(mesh.normals()[2]);
+  const double b1 = 0.2, b2 = 0.3, b0 = 0.5;
+  MeshHit hit;
+  ASSERT_TRUE(mesh.intersect(ray({b1, b2, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  const Vec3 expected = glm::normalize(b0 * n0 + b1 * n1 + b2 * n2);
+  EXPECT_NEAR(hit.hit.normal.x, expected.x, 1e-12);
+  EXPECT_NEAR(hit.hit.normal.y, expected.y, 1e-12);
+  EXPECT_NEAR(hit.hit.normal.z, expected.z, 1e-12);
+  EXPECT_EQ(hit.geometricNormal, Vec3(0, 0, 1));
+
+  // At a corner the normal is that corner's normal.
+  ASSERT_TRUE(mesh.intersect(ray({1, 0, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_NEAR(glm::distance(hit.hit.normal, glm::normalize(n1)), 0.0, 1e-12);
+}
+
+TEST(TriangleMesh, EqualNormalsMakeAFlatTriangleFacingThem) {
+  // Counter-clockwise seen from +z, but the file's normal says -z: the winding is turned.
+  MeshData m = oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  m.normals = {{0, 0, -3}};
+  m.triangles[0].normal[0] = m.triangles[0].normal[1] = m.triangles[0].normal[2] = 0;
+  const TriangleMesh mesh(std::move(m));
+  EXPECT_EQ(mesh.triangles()[0].normal[0], -1);  // flat
+  MeshHit hit;
+  ASSERT_TRUE(mesh.intersect(ray({0.25, 0.25, 1}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_EQ(hit.hit.normal, Vec3(0, 0, -1));
+  EXPECT_EQ(hit.geometricNormal, Vec3(0, 0, -1));
+}
+
+TEST(TriangleMesh, PointErrorBoundsTheDistanceToThePlane) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const glm::vec3 a(1000.1f, -3.7f, 12.3f), b(1003.9f, 0.2f, 11.1f), c(999.3f, 2.9f, 17.7f);
+  const TriangleMesh mesh(oneTriangle(a, b, c));
+  const long double ax = a.x, ay = a.y, az = a.z;
+  const long double ux = b.x - ax, uy = b.y - ay, uz = b.z - az, vx = c.x - ax, vy = c.y - ay, vz = c.z - az;
+  const long double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double s = u(rng), t = u(rng) * (1 - s);
+    const Point3 target = Vec3(a) + s * (Vec3(b) - Vec3(a)) + t * (Vec3(c) - Vec3(a));
+    const Vec3 d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+    MeshHit hit;
+    if (!mesh.intersect(ray(target - 7.0 * d, d), 0.0, infinity, hit)) continue;
+    ++hits;
+    const Point3& p = hit.hit.point;
+    const long double distance = std::abs(nx * (p.x - ax) + ny * (p.y - ay) + nz * (p.z - az));
+    const long double bound = std::abs(nx) * hit.hit.pointError.x + std::abs(ny) * hit.hit.pointError.y +
+                              std::abs(nz) * hit.hit.pointError.z;
+    EXPECT_LE(distance, bound);
+  }
+  EXPECT_GT(hits, 1900);
+}
+
+// A closed convex mesh: the octahedron, each face split `levels` times, vertices pushed onto a
+// sphere of radius r about c and rounded to float.
+MeshData sphereMesh(int levels, Vec3 centre, double radius) {
+  std::vector<Vec3> unit = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<std::array<std::uint32_t, 3>> faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                                     {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
+    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      unit.push_back(glm::normalize(unit[a] + unit[b]));
+      return mid[key] = std::uint32_t(unit.size() - 1);
+    };
+    std::vector<std::array<std::uint32_t, 3>> next;
+    for (auto [a, b, c] : faces) {
+      const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+      next.push_back({a, ab, ca});
+      next.push_back({ab, b, bc});
+      next.push_back({ca, bc, c});
+      next.push_back({ab, bc, ca});
+    }
+    faces = std::move(next);
+  }
+  MeshData m;
+  for (const Vec3& p : unit) m.positions.emplace_back(centre + radius * p);
+  for (auto [a, b, c] : faces) m.triangles.push_back({{a, b, c}, {-1, -1, -1}});
+  return m;
+}
+
+void expectNoLeaks(const MeshData& data, Vec3 centre, double radius) {
+  const TriangleMesh mesh(data);
+  ASSERT_EQ(mesh.triangleCount(), data.triangles.size());
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // Interior points: a line through one of them and a surface point crosses the surface there
+  // and nowhere else on that side, so no ray below can be a grazing miss.
+  std::vector<Point3> interior = {centre};
+  for (int i = 0; i < 12; ++i)
+    interior.push_back(centre + 0.7 * radius * std::cbrt(u(rng)) * glm::normalize(Vec3(g(rng), g(rng), g(rng))));
+
+  // Aim points exactly on the surface: every vertex, and points of every edge (p0 + k/8 (p1 - p0)
+  // is exact in double for float corners of similar magnitude).
+  std::vector<Point3> aims;
+  for (const glm::vec3& p : data.positions) aims.emplace_back(p);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, bool> edges;
+  for (const auto& t : data.triangles)
+    for (int e = 0; e < 3; ++e) edges[std::minmax(t.vertex[e], t.vertex[(e + 1) % 3])] = true;
+  for (const auto& [edge, unused] : edges) {
+    const Vec3 p0(data.positions[edge.first]), p1(data.positions[edge.second]);
+    for (int k : {1, 3, 4}) aims.push_back(p0 + (p1 - p0) * (k / 8.0));
+  }
+
+  long rays = 0, leaks = 0;
+  auto shoot = [&](const Ray& r, const Point3& aim, const char* from) {
+    MeshHit hit;
+    ++rays;
+    // The ray reaches `aim` at t = 1; the hit may differ from it by rounding only.
+    if (!mesh.intersect(r, 0.0, infinity, hit) || std::abs(hit.hit.t - 1.0) > 1e-9) {
+      if (++leaks <= 5)
+        ADD_FAILURE() << "ray from " << from << " leaked at (" << aim.x << ", " << aim.y << ", " << aim.z
+                      << ") direction (" << r.direction.x << ", " << r.direction.y << ", " << r.direction.z << ")";
+    }
+  };
+  for (const Point3& aim : aims) {
+    for (const Point3& q : interior) {
+      shoot(ray(aim - (q - aim), q - aim), aim, "outside");
+      shoot(ray(q, aim - q), aim, "inside");
+    }
+    // Parallel to an axis (the box test's 0 * inf case): along the axis of the largest offset.
+    const Vec3 offset = aim - centre;
+    int k = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::abs(offset[a]) > std::abs(offset[k])) k = a;
+    Vec3 d(0.0);
+    d[k] = offset[k] > 0 ? -radius : radius;
+    shoot(ray(aim - d, d), aim, "outside, axis-parallel");
+  }
+  EXPECT_EQ(leaks, 0) << "of " << rays << " rays";
+}
+
+TEST(TriangleMesh, ClosedMeshLeaksNoRayAtEdgesAndVertices) {
+  expectNoLeaks(sphereMesh(4, Vec3(0.0), 1.0), Vec3(0.0), 1.0);
+}
+
+TEST(TriangleMesh, ClosedMeshFarFromTheOriginLeaksNoRay) {
+  const Vec3 centre(1234.5, -678.25, 0.125);
+  expectNoLeaks(sphereMesh(3, centre, 0.01), centre, 0.01);
+  expectNoLeaks(sphereMesh(3, Vec3(0.0), 3e4), Vec3(0.0), 3e4);
+}
+
+TEST(TriangleMesh, BvhAgreesWithBruteForce) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<float> coordinate(-10.0f, 10.0f);
+  std::uniform_real_distribution<float> offset(-1.0f, 1.0f);
+  MeshData soup;
+  for (std::uint32_t i = 0; i < 3000; ++i) {
+    const glm::vec3 c(coordinate(rng), coordinate(rng), coordinate(rng));
+    for (int k = 0; k < 3; ++k) soup.positions.push_back(c + glm::vec3(offset(rng), offset(rng), offset(rng)));
+    soup.triangles.push_back({{3 * i, 3 * i + 1, 3 * i + 2}, {-1, -1, -1}});
+  }
+  for (const MeshData& data : {soup, sphereMesh(5, Vec3(0.5, -0.25, 2.0), 7.0)}) {
+    const TriangleMesh mesh(data);
+    std::uniform_real_distribution<double> origin(-15.0, 15.0), direction(-1.0, 1.0);
+    int hits = 0;
+    for (int i = 0; i < 4000; ++i) {
+      Ray r = ray({origin(rng), origin(rng), origin(rng)}, {direction(rng), direction(rng), direction(rng)});
+      if (i % 10 == 0) r.direction[i / 10 % 3] = 0.0;  // some rays parallel to the box faces
+      const double tMin = i % 7 == 0 ? 0.5 : 0.0;
+      MeshHit bvhHit;
+      const bool bvh = mesh.intersect(r, tMin, infinity, bvhHit);
+      double bestT = infinity;
+      bool brute = false;
+      for (std::uint32_t t = 0; t < mesh.triangleCount(); ++t) {
+        MeshHit h;
+        if (mesh.intersectTriangle(t, r, tMin, bestT, h)) {
+          bestT = h.hit.t;
+          brute = true;
+        }
+      }
+      ASSERT_EQ(bvh, brute) << "ray " << i;
+      if (bvh) {
+        ++hits;
+        EXPECT_EQ(bvhHit.hit.t, bestT) << "ray " << i;
+      }
+    }
+    EXPECT_GT(hits, 100);
+  }
+}
+
+TEST(TriangleMesh, MillionTriangleGridStaysUnder100BytesPerTriangle) {
+  const std::uint32_t nx = 1000, ny = 500;  // 1,000,000 triangles
+  MeshData grid;
+  grid.positions.reserve((nx + 1) * (ny + 1));
+  for (std::uint32_t j = 0; j <= ny; ++j)
+    for (std::uint32_t i = 0; i <= nx; ++i)
+      grid.positions.emplace_back(float(i) * 0.01f, float(j) * 0.01f, 0.05f * std::sin(0.1f * float(i + j)));
+  grid.triangles.reserve(2 * nx * ny);
+  for (std::uint32_t j = 0; j < ny; ++j)
+    for (std::uint32_t i = 0; i < nx; ++i) {
+      const std::uint32_t a = j * (nx + 1) + i, b = a + 1, c = a + nx + 2, d = a + nx + 1;
+      grid.triangles.push_back({{a, b, c}, {-1, -1, -1}});
+      grid.triangles.push_back({{a, c, d}, {-1, -1, -1}});
+    }
+  const TriangleMesh mesh(std::move(grid));
+  ASSERT_EQ(mesh.triangleCount(), 1000000u);
+  const double perTriangle = double(mesh.memoryBytes()) / mesh.triangleCount();
+  std::printf("[ memory   ] %zu bytes for %zu triangles: %.1f bytes per triangle (%zu BVH nodes)\n",
+              mesh.memoryBytes(), mesh.triangleCount(), perTriangle, mesh.bvh().nodes().size());
+  EXPECT_LT(perTriangle, 100.0);
+  MeshHit hit;
+  ASSERT_TRUE(mesh.intersect(ray({5.0, 2.5, 1.0}, {0, 0, -1}), 0.0, infinity, hit));
+  EXPECT_NEAR(hit.hit.point.z, 0.05 * std::sin(0.1 * 750), 1e-3);
+}
+
+}  // namespace
+}  // namespace hillray
