@@ -6,6 +6,7 @@ add_library(hillray_grammar STATIC
   ast.cpp
   number_conversion.cpp
   errors.cpp
+  errors_expression.cpp
   parser.cpp
 )
 target_include_directories(hillray_grammar PUBLIC ${HILLRAY_INCLUDE_ROOT})

@@ -122,6 +122,12 @@ struct Expression {
       node;
 };
 
+// Helpers: operators as written (`-`, `!`, `+`, `<=`, `&&`), and an expression written back
+// with every operation in parentheses (`(1 + (2 * x))`, `f(1, (-y))`), for messages and tests.
+std::string_view operatorSpelling(UnaryOperator op);
+std::string_view operatorSpelling(BinaryOperator op);
+std::string formatExpression(const Expression& expression);
+
 // ---- Statements -----------------------------------------------------------------------------
 
 struct Statement;

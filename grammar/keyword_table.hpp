@@ -1,7 +1,9 @@
 #pragma once
-// The one place that spells the fixed-arity statements and the camera settings. The grammar
-// (rules.hpp) builds its keyword rules from these tables at compile time, and keywordInfo()
-// answers from them at run time, so a spelling or arity is never written twice.
+// The one place that spells the language's words: the fixed-arity statements (keywordTable),
+// the other statement and clause words (wordTable) and the camera settings. The grammar
+// (rules*.hpp) builds its keyword rules from these tables at compile time, and keywordInfo()
+// and the error messages answer from them at run time, so a spelling or arity is never
+// written twice.
 
 #include "grammar/ast.hpp"
 
@@ -11,7 +13,7 @@
 
 namespace hillray::ast {
 
-inline constexpr std::array<KeywordInfo, 17> keywordTable{{
+inline constexpr std::array<KeywordInfo, 45> keywordTable{{
     {Keyword::light, "light", 6},
     {Keyword::translate, "translate", 3},
     {Keyword::scale, "scale", 3},
@@ -21,35 +23,97 @@ inline constexpr std::array<KeywordInfo, 17> keywordTable{{
     {Keyword::identityAffine, "identityAffine", 0},
     {Keyword::background, "background", 3},
     {Keyword::globalAmbient, "globalAmbient", 3},
+    {Keyword::minReflectivity, "minReflectivity", 1},
+    {Keyword::minTransparency, "minTransparency", 1},
+    {Keyword::maxRecursionDepth, "maxRecursionDepth", 1},
     {Keyword::ambient, "ambient", 3},
     {Keyword::diffuse, "diffuse", 3},
     {Keyword::specular, "specular", 3},
     {Keyword::emissive, "emissive", 3},
     {Keyword::specularExponent, "specularExponent", 1},
     {Keyword::exponent, "exponent", 1},
+    {Keyword::reflectivity, "reflectivity", 1},
+    {Keyword::transparency, "transparency", 1},
+    {Keyword::speedOfLight, "speedOfLight", 1},
+    {Keyword::specularFraction, "specularFraction", 1},
+    {Keyword::surfaceRoughness, "surfaceRoughness", 1},
+    {Keyword::texture, "texture", 1},
+    {Keyword::parameters, "parameters", -1},
+    {Keyword::defaultMaterials, "defaultMaterials", 0},
     {Keyword::cube, "cube", 0},
     {Keyword::sphere, "sphere", 0},
+    {Keyword::taperedCylinder, "taperedCylinder", 1},
+    {Keyword::cylinder, "cylinder", 0},
+    {Keyword::cone, "cone", 0},
+    {Keyword::square, "square", 0},
+    {Keyword::plane, "plane", 0},
+    {Keyword::torus, "torus", 0},
+    {Keyword::teapot, "teapot", 0},
+    {Keyword::tetrahedron, "tetrahedron", 0},
+    {Keyword::octahedron, "octahedron", 0},
+    {Keyword::dodecahedron, "dodecahedron", 0},
+    {Keyword::icosahedron, "icosahedron", 0},
+    {Keyword::buckyball, "buckyball", 0},
+    {Keyword::diamond, "diamond", 0},
+    {Keyword::box, "box", 6},
+    {Keyword::unionOf, "union", 0},
+    {Keyword::intersectionOf, "intersection", 0},
+    {Keyword::differenceOf, "difference", 0},
 }};
 
 // What the arguments of each keyword mean, for "usage:" notes in error messages.
 inline constexpr std::array<std::string_view, keywordTable.size()> keywordParameters{{
-    "x y z r g b",
-    "dx dy dz",
-    "sx sy sz",
-    "angle ux uy uz",
-    "",
-    "",
-    "",
-    "r g b",
-    "r g b",
-    "r g b",
-    "r g b",
-    "r g b",
-    "r g b",
-    "f",
-    "f",
-    "",
-    "",
+    "x y z r g b",     // light
+    "dx dy dz",        // translate
+    "sx sy sz",        // scale
+    "angle ux uy uz",  // rotate
+    "", "", "",        // push pop identityAffine
+    "r g b",           // background
+    "r g b",           // globalAmbient
+    "f", "f", "n",     // minReflectivity minTransparency maxRecursionDepth
+    "r g b", "r g b", "r g b", "r g b",  // ambient diffuse specular emissive
+    "f", "f", "f", "f", "f", "f", "f",   // specularExponent .. surfaceRoughness
+    "n",               // texture
+    "n p1 .. pn",      // parameters
+    "",                // defaultMaterials
+    "", "",            // cube sphere
+    "s",               // taperedCylinder
+    "", "", "", "", "", "", "", "", "", "", "", "",  // cylinder .. diamond
+    "x0 y0 z0 x1 y1 z1",  // box
+    "", "", "",        // union intersection difference (operands: the next two objects)
+}};
+
+// The words of the statements that are not a keyword and its numbers, and of their clauses.
+enum class Word {
+  def, use, camera, let, repeat, if_, else_, include, mesh, makePixmap, polyhedron,
+  from, to, step, face,
+};
+
+struct WordInfo {
+  Word word;
+  std::string_view spelling;
+  // A reserved word starts a statement (or is `else`): it is never a name, so a list of
+  // arguments (`parameters`) ends before it and `let cube = 1` is an error. Clause words
+  // (from, to, step, face) are recognised only where they belong and may be names.
+  bool reserved;
+};
+
+inline constexpr std::array<WordInfo, 15> wordTable{{
+    {Word::def, "def", true},
+    {Word::use, "use", true},
+    {Word::camera, "camera", true},
+    {Word::let, "let", true},
+    {Word::repeat, "repeat", true},
+    {Word::if_, "if", true},
+    {Word::else_, "else", true},
+    {Word::include, "include", true},
+    {Word::mesh, "mesh", true},
+    {Word::makePixmap, "makePixmap", true},
+    {Word::polyhedron, "polyhedron", true},
+    {Word::from, "from", false},
+    {Word::to, "to", false},
+    {Word::step, "step", false},
+    {Word::face, "face", false},
 }};
 
 inline constexpr std::array<CameraFieldInfo, 4> cameraFieldTable{{
@@ -70,8 +134,33 @@ constexpr const KeywordInfo& keywordTableEntry(Keyword keyword) {
   return keywordTable[static_cast<std::size_t>(keyword)];
 }
 
+constexpr const WordInfo& wordTableEntry(Word word) {
+  return wordTable[static_cast<std::size_t>(word)];
+}
+
 constexpr const CameraFieldInfo& cameraFieldTableEntry(CameraField field) {
   return cameraFieldTable[static_cast<std::size_t>(field)];
+}
+
+// The keyword of a braced Boolean's prefix form: `union` for BooleanOperation::unionOf.
+constexpr Keyword booleanKeyword(BooleanOperation operation) {
+  switch (operation) {
+    case BooleanOperation::unionOf: return Keyword::unionOf;
+    case BooleanOperation::intersectionOf: return Keyword::intersectionOf;
+    case BooleanOperation::differenceOf: break;
+  }
+  return Keyword::differenceOf;
+}
+
+// True if `text` is a keyword or a reserved word (see WordInfo::reserved).
+constexpr bool isReservedWord(std::string_view text) {
+  for (const auto& info : keywordTable) {
+    if (info.spelling == text) return true;
+  }
+  for (const auto& info : wordTable) {
+    if (info.reserved && info.spelling == text) return true;
+  }
+  return false;
 }
 
 // The tables are indexed by the enumerators' values.
@@ -79,10 +168,14 @@ constexpr bool tablesAreInEnumOrder() {
   for (std::size_t i = 0; i < keywordTable.size(); ++i) {
     if (static_cast<std::size_t>(keywordTable[i].keyword) != i) return false;
   }
+  for (std::size_t i = 0; i < wordTable.size(); ++i) {
+    if (static_cast<std::size_t>(wordTable[i].word) != i) return false;
+  }
   for (std::size_t i = 0; i < cameraFieldTable.size(); ++i) {
     if (static_cast<std::size_t>(cameraFieldTable[i].field) != i) return false;
   }
-  return static_cast<std::size_t>(Keyword::sphere) + 1 == keywordTable.size() &&
+  return static_cast<std::size_t>(Keyword::differenceOf) + 1 == keywordTable.size() &&
+         static_cast<std::size_t>(Word::face) + 1 == wordTable.size() &&
          static_cast<std::size_t>(CameraField::viewAngle) + 1 == cameraFieldTable.size();
 }
 static_assert(tablesAreInEnumOrder(), "keyword tables must list every enumerator, in order");

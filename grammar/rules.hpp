@@ -1,98 +1,41 @@
 #pragma once
 // The PEGTL grammar of the scene language. Rules are empty structs; what they build is in
-// actions.hpp and what they say when they fail is in errors.hpp (every rule that can raise has
-// a message there, or the build fails).
+// actions.hpp (and actions_expression.hpp) and what they say when they fail is in errors.hpp
+// (every rule that can raise has a message there, or the build fails). Tokens are in
+// rules_lexical.hpp, expressions and arguments in rules_expression.hpp.
 //
 // Conventions, so the grammar can grow without surprises:
 // - Every token rule is preceded by `skip` in its sequence, outside any must<>, so a must<>
 //   that fails points at the offending token, not at the white space before it.
 // - Once a statement's keyword has matched, everything after it is must<> or a loop whose
 //   only way out is success or a raise: statements never backtrack, so actions that run on a
-//   part of a statement (its numbers, its name, its `{`) are never undone.
-// - The only recursion is through braced blocks, and each `{` is counted against
-//   maxBlockNesting (actions.hpp), so no input can overflow the stack.
+//   part of a statement (its numbers, its name, its `{`) are never undone. The exceptions
+//   only look ahead or give back words that have no action: a Boolean keyword is a braced
+//   block only if `{` follows (at<>), and `else` is taken for `else if` only if `if` follows.
+//   Inside expressions, an operator (which has an action) is always followed by must<>.
+// - Recursion goes through braced blocks, each `{` counted against maxBlockNesting, and
+//   through expressions, each `(`, unary operator and `^` counted against
+//   maxExpressionNesting (parse_state.hpp), so no input can overflow the stack.
 
 #include "grammar/ast.hpp"
 #include "grammar/keyword_table.hpp"
+#include "grammar/rules_expression.hpp"
+#include "grammar/rules_lexical.hpp"
 
 #include <tao/pegtl.hpp>
 
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 
 namespace hillray::grammar {
 
-namespace pegtl = tao::pegtl;
-
-// ---- Lexical ----------------------------------------------------------------------------
-
-// `!` to the end of the line; any bytes at all may appear in it.
-struct comment : pegtl::seq<pegtl::one<'!'>, pegtl::until<pegtl::eolf>> {};
-struct white_space : pegtl::plus<pegtl::space> {};
-struct separator : pegtl::sor<white_space, comment> {};
-// Zero or more separators: what lies between tokens.
-struct skip : pegtl::star<separator> {};
-
-// What may follow a number or keyword: a token ends at white space, a brace, a comment or
-// the end of the input.
-struct token_end
-    : pegtl::at<pegtl::sor<pegtl::space, pegtl::one<'{', '}', '!'>, pegtl::eof>> {};
-
-struct identifier_first : pegtl::alpha {};
-struct identifier_rest : pegtl::sor<pegtl::alnum, pegtl::one<'.', '_'>> {};
-struct identifier : pegtl::seq<identifier_first, pegtl::star<identifier_rest>> {};
-
-// A keyword is a whole word: `cube` does not match the start of `cubes` or `cube.2`.
-template <typename Spelling>
-struct word : pegtl::seq<Spelling, pegtl::not_at<identifier_rest>> {};
-
-// Decimal floats: .7  -3  1e-3  +2  3.  -.5e+2
-struct sign : pegtl::one<'+', '-'> {};
-struct digits : pegtl::plus<pegtl::digit> {};
-struct fraction : pegtl::seq<pegtl::one<'.'>, pegtl::star<pegtl::digit>> {};
-struct mantissa
-    : pegtl::sor<pegtl::seq<digits, pegtl::opt<fraction>>, pegtl::seq<pegtl::one<'.'>, digits>> {};
-struct exponent_part : pegtl::seq<pegtl::one<'e', 'E'>, pegtl::opt<sign>, digits> {};
-struct number
-    : pegtl::seq<pegtl::opt<sign>, mantissa, pegtl::opt<exponent_part>, token_end> {};
-
-struct open_brace_char : pegtl::one<'{'> {};
-struct close_brace_char : pegtl::one<'}'> {};
-
-// ---- Spellings from keyword_table.hpp, as PEGTL strings ------------------------------------
-
-namespace detail {
-
-template <ast::Keyword K, typename Indices>
-struct keyword_string;
-template <ast::Keyword K, std::size_t... I>
-struct keyword_string<K, std::index_sequence<I...>> {
-  using type = pegtl::string<ast::keywordTableEntry(K).spelling[I]...>;
-};
-
-template <ast::CameraField F, typename Indices>
-struct camera_field_string;
-template <ast::CameraField F, std::size_t... I>
-struct camera_field_string<F, std::index_sequence<I...>> {
-  using type = pegtl::string<ast::cameraFieldTableEntry(F).spelling[I]...>;
-};
-
-}  // namespace detail
-
-template <ast::Keyword K>
-using keyword_spelling = typename detail::keyword_string<
-    K, std::make_index_sequence<ast::keywordTableEntry(K).spelling.size()>>::type;
-
-template <ast::CameraField F>
-using camera_field_spelling = typename detail::camera_field_string<
-    F, std::make_index_sequence<ast::cameraFieldTableEntry(F).spelling.size()>>::type;
-
-// ---- Statements ---------------------------------------------------------------------------
-
 struct statement;
 
-// Braced blocks: `{`, statements, `}`. Owner is the statement the block belongs to (a tag
-// type), so actions and messages can tell a def's block from a future repeat's.
+// ---- Braced blocks of statements ----------------------------------------------------------
+
+// `{`, statements, `}`. Owner is the statement the block belongs to (a tag type), so actions
+// and messages can tell a def's block from a repeat's.
 template <typename Owner>
 struct block_open : open_brace_char {};
 template <typename Owner>
@@ -101,7 +44,7 @@ struct block_close : close_brace_char {};
 // End of input inside a block: "`{` opened here is never closed".
 struct unclosed_block : pegtl::seq<pegtl::eof, pegtl::raise<unclosed_block>> {};
 // Anything at a statement position that is not a statement (an unknown word, a stray number,
-// a stray `{`, an unexpected byte).
+// a stray `{`, an `else` without `if`, an unexpected byte).
 struct not_a_statement : pegtl::raise<not_a_statement> {};
 // `}` at the top level.
 struct unmatched_close_brace
@@ -113,15 +56,25 @@ template <typename Owner>
 struct block : pegtl::seq<pegtl::must<block_open<Owner>>, skip,
                           pegtl::until<block_close<Owner>, block_item, skip>> {};
 
-// keyword n1 .. nk, with k = the keyword's arity.
+// ---- keyword n1 .. nk ---------------------------------------------------------------------
+
 // A distinct rule per keyword (so its error message can name the keyword) that contains
-// `number` as a sub-rule (so number's action runs; deriving from `number` would not do that).
+// argument_value as a sub-rule (so its actions run).
 template <ast::Keyword K>
-struct argument : pegtl::seq<number> {};
+struct argument : pegtl::seq<argument_value> {};
+
+// k = the keyword's arity; a list (arity -1, `parameters`) takes every argument that follows.
 template <ast::Keyword K>
-struct command
-    : pegtl::seq<word<keyword_spelling<K>>,
-                 pegtl::rep<ast::keywordTableEntry(K).arity, skip, pegtl::must<argument<K>>>> {};
+using command_arguments = std::conditional_t<
+    (ast::keywordTableEntry(K).arity >= 0),
+    pegtl::rep<static_cast<unsigned>(ast::keywordTableEntry(K).arity >= 0
+                                         ? ast::keywordTableEntry(K).arity
+                                         : 0),
+               skip, pegtl::must<argument<K>>>,
+    pegtl::star<skip, argument<K>>>;
+
+template <ast::Keyword K>
+struct command : pegtl::seq<keyword_word<K>, command_arguments<K>> {};
 
 namespace detail {
 template <typename Indices>
@@ -132,24 +85,130 @@ struct all_commands<std::index_sequence<I...>> {
 };
 }  // namespace detail
 
-// Any of the fixed-arity statements listed in keyword_table.hpp.
+// Any of the statements listed in keywordTable.
 struct any_command
     : detail::all_commands<std::make_index_sequence<ast::keywordTable.size()>>::type {};
 
-// def NAME { statements }
-struct def_keyword : word<TAO_PEGTL_STRING("def")> {};
+// ---- def NAME [(a, b)] { statements } -----------------------------------------------------
+
+struct def_keyword : table_word<ast::Word::def> {};
 struct definition_name : identifier {};
-struct definition_head : pegtl::seq<def_keyword, skip, pegtl::must<definition_name>> {};
+struct parameter_open : pegtl::one<'('> {};
+struct parameter_close : pegtl::one<')'> {};
+struct parameter_comma : pegtl::one<','> {};
+struct parameter_name : name {};
+struct parameter_list
+    : pegtl::seq<parameter_open, skip,
+                 pegtl::sor<parameter_close,
+                            pegtl::seq<pegtl::must<parameter_name>, skip,
+                                       pegtl::until<parameter_close, pegtl::must<parameter_comma>,
+                                                    skip, pegtl::must<parameter_name>, skip>>>> {};
+struct definition_head
+    : pegtl::seq<def_keyword, skip, pegtl::must<definition_name>,
+                 pegtl::opt<skip, parameter_list>> {};
 struct definition : pegtl::seq<definition_head, skip, block<definition>> {};
 
-// use NAME
-struct use_keyword : word<TAO_PEGTL_STRING("use")> {};
-struct use_name : identifier {};
-struct use_statement : pegtl::seq<use_keyword, skip, pegtl::must<use_name>> {};
+// ---- use NAME [(1, 2)] --------------------------------------------------------------------
 
-// camera { eye x y z  look x y z  up x y z  viewAngle deg }, settings in any order.
+struct use_tag {};
+struct use_keyword : table_word<ast::Word::use> {};
+struct use_name : identifier {};
+struct use_statement : pegtl::seq<use_keyword, skip, pegtl::must<use_name>,
+                                  pegtl::opt<skip, expression_list<use_tag>>> {};
+
+// ---- let NAME = EXPR ----------------------------------------------------------------------
+
+struct let_keyword : table_word<ast::Word::let> {};
+struct let_name : name {};
+struct let_equals : pegtl::one<'='> {};
+struct let_value : pegtl::seq<expression> {};
+struct let_statement : pegtl::seq<let_keyword, skip, pegtl::must<let_name>, skip,
+                                  pegtl::must<let_equals>, operand_skip,
+                                  pegtl::must<let_value>> {};
+
+// ---- repeat NAME from A to B [step S] { statements } --------------------------------------
+
+struct repeat_keyword : table_word<ast::Word::repeat> {};
+struct repeat_variable : name {};
+struct repeat_from : table_word<ast::Word::from> {};
+struct repeat_to : table_word<ast::Word::to> {};
+struct repeat_step : table_word<ast::Word::step> {};
+struct repeat_from_value : pegtl::seq<argument_value> {};
+struct repeat_to_value : pegtl::seq<argument_value> {};
+struct repeat_step_value : pegtl::seq<argument_value> {};
+struct repeat_statement;
+struct repeat_statement
+    : pegtl::seq<repeat_keyword, skip, pegtl::must<repeat_variable>, skip,
+                 pegtl::must<repeat_from>, skip, pegtl::must<repeat_from_value>, skip,
+                 pegtl::must<repeat_to>, skip, pegtl::must<repeat_to_value>, skip,
+                 pegtl::opt<repeat_step, skip, pegtl::must<repeat_step_value>, skip>,
+                 block<repeat_statement>> {};
+
+// ---- if (EXPR) { ... } [else if (EXPR) { ... }]* [else { ... }] ----------------------------
+
+struct if_keyword : table_word<ast::Word::if_> {};
+struct else_keyword : table_word<ast::Word::else_> {};
+struct else_if_keyword : table_word<ast::Word::if_> {};
+struct if_open : pegtl::one<'('> {};
+struct if_close : pegtl::one<')'> {};
+struct condition : pegtl::seq<expression> {};
+struct if_condition : pegtl::seq<pegtl::must<if_open>, operand_skip, pegtl::must<condition>,
+                                 operator_skip, pegtl::must<if_close>> {};
+struct if_statement;
+struct else_tag {};
+// `else` gives itself back when no `if` follows (it has no action), for else_clause.
+struct else_if_clause : pegtl::seq<skip, else_keyword, skip, else_if_keyword, skip,
+                                   if_condition, skip, block<if_statement>> {};
+struct else_clause : pegtl::seq<skip, else_keyword, skip, block<else_tag>> {};
+struct if_statement
+    : pegtl::seq<if_keyword, skip, if_condition, skip, block<if_statement>,
+                 pegtl::star<else_if_clause>, pegtl::opt<else_clause>> {};
+
+// ---- include "file", mesh FILE, makePixmap INDEX FILE -------------------------------------
+
+struct include_keyword : table_word<ast::Word::include> {};
+struct include_path : pegtl::seq<quoted_string> {};
+struct include_statement
+    : pegtl::seq<include_keyword, skip, pegtl::must<include_path>> {};
+
+struct mesh_keyword : table_word<ast::Word::mesh> {};
+struct mesh_path : pegtl::seq<file_name> {};
+struct mesh_statement : pegtl::seq<mesh_keyword, skip, pegtl::must<mesh_path>> {};
+
+struct pixmap_keyword : table_word<ast::Word::makePixmap> {};
+struct pixmap_index : pegtl::seq<argument_value> {};
+struct pixmap_path : pegtl::seq<file_name> {};
+struct pixmap_statement : pegtl::seq<pixmap_keyword, skip, pegtl::must<pixmap_index>, skip,
+                                     pegtl::must<pixmap_path>> {};
+
+// ---- polyhedron { face nx ny nz bx by bz ... } --------------------------------------------
+
+struct face_argument : pegtl::seq<argument_value> {};
+struct polyhedron_face
+    : pegtl::seq<table_word<ast::Word::face>, pegtl::rep<6, skip, pegtl::must<face_argument>>> {};
+struct unknown_polyhedron_item : pegtl::raise<unknown_polyhedron_item> {};
+struct polyhedron_item
+    : pegtl::sor<polyhedron_face, unclosed_block, unknown_polyhedron_item> {};
+struct polyhedron_keyword : table_word<ast::Word::polyhedron> {};
+struct polyhedron_statement;
+struct polyhedron_statement
+    : pegtl::seq<polyhedron_keyword, skip, pegtl::must<block_open<polyhedron_statement>>, skip,
+                 pegtl::until<block_close<polyhedron_statement>, polyhedron_item, skip>> {};
+
+// ---- union { ... }, intersection { ... }, difference { ... } ------------------------------
+
+// The keyword followed by `{` (looked ahead: without it, the keyword is Hill's prefix
+// command, in any_command).
+template <ast::BooleanOperation Op>
+struct boolean_head : pegtl::seq<keyword_word<ast::booleanKeyword(Op)>, skip,
+                                 pegtl::at<open_brace_char>> {};
+template <ast::BooleanOperation Op>
+struct boolean_block : pegtl::seq<boolean_head<Op>, block<boolean_block<Op>>> {};
+
+// ---- camera { eye x y z  look x y z  up x y z  viewAngle deg } ----------------------------
+
 template <ast::CameraField F>
-struct camera_argument : pegtl::seq<number> {};
+struct camera_argument : pegtl::seq<argument_value> {};
 template <ast::CameraField F>
 struct camera_setting
     : pegtl::seq<word<camera_field_spelling<F>>,
@@ -161,15 +220,20 @@ struct camera_item : pegtl::sor<camera_setting<ast::CameraField::eye>,
                                 camera_setting<ast::CameraField::up>,
                                 camera_setting<ast::CameraField::viewAngle>, unclosed_block,
                                 unknown_camera_setting> {};
-struct camera_keyword : word<TAO_PEGTL_STRING("camera")> {};
+struct camera_keyword : table_word<ast::Word::camera> {};
 struct camera_statement;
 struct camera_statement
     : pegtl::seq<camera_keyword, skip, pegtl::must<block_open<camera_statement>>, skip,
                  pegtl::until<block_close<camera_statement>, camera_item, skip>> {};
 
-struct statement : pegtl::sor<definition, use_statement, camera_statement, any_command> {};
+// ---- Statements and the program -----------------------------------------------------------
 
-// ---- Program ------------------------------------------------------------------------------
+struct statement
+    : pegtl::sor<definition, use_statement, camera_statement, let_statement, repeat_statement,
+                 if_statement, include_statement, mesh_statement, pixmap_statement,
+                 polyhedron_statement, boolean_block<ast::BooleanOperation::unionOf>,
+                 boolean_block<ast::BooleanOperation::intersectionOf>,
+                 boolean_block<ast::BooleanOperation::differenceOf>, any_command> {};
 
 struct top_level_item : pegtl::sor<statement, unmatched_close_brace, not_a_statement> {};
 struct program : pegtl::seq<skip, pegtl::until<pegtl::eof, top_level_item, skip>> {};
