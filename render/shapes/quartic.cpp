@@ -62,9 +62,9 @@ int rootsIn(const double* c, int degree, double lo, double hi, double* roots) {
     return 1;
   }
   // Pieces of monotonicity: split [lo, hi] at the roots of p'.
-  double derivative[4];
+  double derivative[4] = {};
   for (int i = 0; i < degree; ++i) derivative[i] = (i + 1) * c[i + 1];
-  double breaks[5];
+  double breaks[5] = {};
   breaks[0] = lo;
   const int critical = rootsIn(derivative, degree - 1, lo, hi, breaks + 1);
   breaks[critical + 1] = hi;
