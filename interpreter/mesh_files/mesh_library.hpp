@@ -1,0 +1,59 @@
+#pragma once
+// Finds, reads and caches the mesh files a scene names (`mesh FILE`).
+//
+// Search order for a relative name: the scene file's directory, then each search directory in
+// order (the CLI's -I options, then HILLRAY_PATH: see meshSearchPath). An absolute name is
+// used as it is. Not found: a SourceError at the mesh statement listing every place searched.
+//
+// Format by content: Hill's format starts with three whole numbers; OBJ with a line starting
+// with '#', v, vn, vt, f, o, g, s, l, p, mtllib or usemtl. When the content decides nothing,
+// the extension does (.obj: OBJ; anything else: Hill's format, whose reader then reports a
+// located error).
+//
+// A file is read once: meshes are cached by canonical path, so every `mesh` statement naming
+// the same file (by whatever relative path) gets the same shared TriangleMesh.
+
+#include "grammar/diagnostic.hpp"
+#include "render/shapes/triangle_mesh.hpp"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace hillray {
+
+// `includeDirectories` followed by the entries of HILLRAY_PATH (split at ':', empty entries
+// skipped).
+std::vector<std::filesystem::path> meshSearchPath(const std::vector<std::filesystem::path>& includeDirectories);
+
+class MeshLibrary {
+ public:
+  // The longest file name accepted (PATH_MAX on Linux); longer is an error at the statement.
+  static constexpr std::size_t maxNameBytes = 4096;
+
+  explicit MeshLibrary(std::vector<std::filesystem::path> searchDirectories);
+
+  std::shared_ptr<const TriangleMesh> load(const std::string& name, const std::filesystem::path& sceneDirectory,
+                                           const SourceLocation& where);
+
+  // Warnings from the files read so far (text after the last face, a mesh without triangles,
+  // dropped degenerate triangles). Mesh-file locations stay valid as long as the library.
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
+
+  const std::vector<std::filesystem::path>& searchDirectories() const { return searchDirectories_; }
+
+ private:
+  std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& path, const std::string& shownName,
+                                           const SourceLocation& where);
+
+  std::vector<std::filesystem::path> searchDirectories_;
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> cache_;  // by canonical path
+  std::vector<std::shared_ptr<const SourceFile>> warnedFiles_;         // keep warning locations valid
+  std::vector<Diagnostic> warnings_;
+  std::mutex mutex_;
+};
+
+}  // namespace hillray
