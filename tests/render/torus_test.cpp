@@ -18,11 +18,6 @@ namespace {
 constexpr double R = Torus::majorRadius;
 constexpr double r = Torus::minorRadius;
 
-double implicit(const Point3& p) {
-  const double q = glm::dot(p, p) + R * R - r * r;
-  return q * q - 4 * R * R * (p.x * p.x + p.y * p.y);
-}
-
 // Distance of p from the torus surface (signed: positive outside the tube).
 double surfaceDistance(const Point3& p) { return std::hypot(std::hypot(p.x, p.y) - R, p.z) - r; }
 
@@ -96,7 +91,7 @@ TEST(TorusTest, GrazingTheTopOfTheTube) {
   for (const double gap : {1e-4, 1e-6}) {
     ShapeHit hit;
     ASSERT_TRUE(Torus().intersect(Ray{{-3, 1, r - gap}, {1, 0, 0}}, 0.0, infinity, hit)) << gap;
-    double reference;
+    double reference = 0.0;
     ASSERT_TRUE(referenceHit(Ray{{-3, 1, r - gap}, {1, 0, 0}}, 2.0, 3.0, 200000, reference));
     // A grazing root is ill-conditioned: it moves by halfChord / (2 gap) per unit of the
     // gap, and the coefficients know the gap to a few ulps of the torus' size (8 eps here).
@@ -115,7 +110,7 @@ TEST(TorusTest, GrazingTheInnerEquatorFromInsideTheTube) {
     ShapeHit hit;
     const Ray through{{R - r - gap, -0.5, 0}, {0, 1, 0}};
     ASSERT_TRUE(Torus().intersect(through, 0.0, infinity, hit));
-    double reference;
+    double reference = 0.0;
     ASSERT_TRUE(referenceHit(through, 0.0, 2.0, 200000, reference));
     EXPECT_NEAR(hit.t, reference, 1e-12) << gap;
     EXPECT_LT(hit.t, 0.5);
@@ -138,7 +133,7 @@ TEST(TorusTest, AgreesWithTheBruteForceReferenceOnRandomRays) {
     const Ray ray{from, to - from};
     ShapeHit hit;
     const bool found = Torus().intersect(ray, 0.0, infinity, hit);
-    double reference;
+    double reference = 0.0;
     // The ray is inside the bounding sphere for t in at most [0.4, 1.6] (|to - from| >= 1.8).
     const bool expected = referenceHit(ray, 0.0, 2.0, 20000, reference);
     ASSERT_EQ(found, expected) << i;
