@@ -56,11 +56,30 @@ Transform Transform::operator*(const Transform& other) const {
 Bounds3 Transform::applyToBounds(const Bounds3& bounds) const {
   Bounds3 result;
   if (bounds.empty()) return result;
+  // Corner by corner, with 0 * infinity taken as 0: a plane's box is infinite in x and y, and
+  // a matrix entry that ignores an axis must not turn that infinity into NaN.
+  bool unbounded[3] = {false, false, false};
+  auto term = [](double matrixEntry, double coordinate) {
+    return matrixEntry == 0.0 ? 0.0 : matrixEntry * coordinate;
+  };
   for (int corner = 0; corner < 8; ++corner) {
     const Point3 p((corner & 1) ? bounds.upper.x : bounds.lower.x,
                    (corner & 2) ? bounds.upper.y : bounds.lower.y,
                    (corner & 4) ? bounds.upper.z : bounds.lower.z);
-    result.include(applyToPoint(p));
+    Point3 transformed;
+    for (int row = 0; row < 3; ++row) {
+      transformed[row] = term(matrix_[0][row], p.x) + term(matrix_[1][row], p.y) +
+                         term(matrix_[2][row], p.z) + matrix_[3][row];
+      // Infinities of opposite sign met (a rotated plane): the box spans the whole axis.
+      if (std::isnan(transformed[row])) unbounded[row] = true;
+    }
+    result.include(transformed);
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    if (unbounded[axis]) {
+      result.lower[axis] = -infinity;
+      result.upper[axis] = infinity;
+    }
   }
   return result;
 }

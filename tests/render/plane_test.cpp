@@ -112,7 +112,7 @@ TEST(PlaneTest, SceneIntersectorFindsPlanesUnderAnyPlacement) {
 // infinite. SceneIntersector's slab test happens to let every ray through such a box, but a
 // union of a plane and a sphere gets the sphere's box only and loses the plane outside it.
 // Enable when applyToBounds treats 0 * infinity as 0 (render/transform.cpp).
-TEST(PlaneTest, DISABLED_WorldBoundsOfAPlaneAndOfAUnionContainThePlane) {
+TEST(PlaneTest, WorldBoundsOfAPlaneAndOfAUnionContainThePlane) {
   SceneObject planeObject;
   planeObject.shape = std::make_shared<Plane>();
   planeObject.worldFromObject = Transform::translate({0, 0, 1});
@@ -125,6 +125,24 @@ TEST(PlaneTest, DISABLED_WorldBoundsOfAPlaneAndOfAUnionContainThePlane) {
   both.operation = BooleanOperation::unionOf;
   both.operands = {planeObject, sphereObject};
   EXPECT_EQ(worldBoundsOf(both).upper.x, infinity);
+}
+
+}  // namespace
+}  // namespace hillray
+
+namespace hillray {
+namespace {
+
+TEST(PlaneTest, RotatedPlaneBoundsCoverThePlane) {
+  // Turned 30 degrees about z, the plane z = 0 still spans all of x and y; turned about x it
+  // leans into z, so its box spans every axis. No bound may come out NaN.
+  const Bounds3 planeBox = Plane().objectBounds();
+  const Bounds3 aboutZ = Transform::rotate(30, {0, 0, 1}).applyToBounds(planeBox);
+  EXPECT_EQ(aboutZ.lower, Point3(-infinity, -infinity, 0));
+  EXPECT_EQ(aboutZ.upper, Point3(infinity, infinity, 0));
+  const Bounds3 aboutX = Transform::rotate(30, {1, 0, 0}).applyToBounds(planeBox);
+  EXPECT_EQ(aboutX.lower, Point3(-infinity));
+  EXPECT_EQ(aboutX.upper, Point3(infinity));
 }
 
 }  // namespace
