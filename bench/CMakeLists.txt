@@ -1,0 +1,5 @@
+# Benchmarks (Google Benchmark, Debian libbenchmark-dev). Not part of the test suite.
+find_package(benchmark REQUIRED)
+
+add_executable(mesh_load_bench mesh_load_bench.cpp)
+target_link_libraries(mesh_load_bench PRIVATE hillray_interpreter benchmark::benchmark)
