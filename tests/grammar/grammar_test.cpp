@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <filesystem>
 #include <string>
 #include <variant>
@@ -106,7 +108,7 @@ TEST(GrammarRobustness, HugeDefinitionBodyAndLongLines) {
 TEST(GrammarRobustness, ErrorAtEndOfLargeInputIsLocated) {
   std::string text;
   for (int i = 0; i < 100000; ++i) text += "cube\n";
-  text += "translate 1 2 x\n";
+  text += "translate 1 2 cube\n";
   const Diagnostic diagnostic = errorOf(text);
   EXPECT_EQ(diagnostic.location.line, 100001u);
   EXPECT_EQ(diagnostic.location.column, 15u);
@@ -124,51 +126,140 @@ TEST(GrammarRobustness, AllSingleBytesAreHandled) {
   }
 }
 
+// ---- Expressions: nesting limits, no stack overflow -------------------------------------
+
+TEST(GrammarRobustness, ParenthesesUpToTheLimitParse) {
+  const std::string text = "translate " + std::string(256, '(') + "1" + std::string(256, ')') + " 0 0";
+  const ast::Program program = parseText(text, "p.sdl");
+  const auto& command = std::get<ast::Command>(program.statements.at(0).node);
+  EXPECT_EQ(ast::formatExpression(command.arguments.at(0)), "1");
+  EXPECT_EQ(command.arguments[0].location.column, 267u);  // the `1`: parentheses are transparent
+}
+
+TEST(GrammarRobustness, DeepParenthesesAreAnErrorNotACrash) {
+  const std::string text = "translate " + std::string(100000, '(') + "1" + std::string(100000, ')');
+  const Diagnostic diagnostic = errorOf(text);
+  EXPECT_EQ(diagnostic.message,
+            "expression is nested too deeply (more than 256 levels of parentheses, unary "
+            "operators and `^`)");
+  EXPECT_EQ(diagnostic.location.column, 11u + 256u);  // the 257th `(`
+  ASSERT_EQ(diagnostic.notes.size(), 1u);
+  EXPECT_EQ(diagnostic.notes[0], "note: the outermost open `(` is at line 1, column 11");
+}
+
+TEST(GrammarRobustness, DeepUnaryPowerAndCallChainsAreErrors) {
+  const std::string tooDeep = "expression is nested too deeply";
+  EXPECT_EQ(errorOf("let x = " + std::string(100000, '-') + "1").message.find(tooDeep), 0u);
+  EXPECT_EQ(errorOf("let x = " + std::string(100000, '!') + "1").message.find(tooDeep), 0u);
+  std::string power = "let x = 2";
+  for (int i = 0; i < 100000; ++i) power += "^2";
+  EXPECT_EQ(errorOf(power).message.find(tooDeep), 0u);
+  std::string calls = "let x = ";
+  for (int i = 0; i < 100000; ++i) calls += "f(";
+  EXPECT_EQ(errorOf(calls).message.find(tooDeep), 0u);
+  EXPECT_EQ(errorOf("use f" + std::string(100000, '(')).message.find(tooDeep), 0u);
+}
+
+TEST(GrammarRobustness, LongOperatorChainsAreBoundedInDepth) {
+  std::string sum = "let x = 1";
+  for (int i = 0; i < 999; ++i) sum += "+1";
+  EXPECT_NO_THROW(parseText(sum, "s.sdl"));  // a tree 1000 deep
+  sum += "+1";
+  const Diagnostic diagnostic = errorOf(sum);
+  EXPECT_EQ(diagnostic.message,
+            "expression is too deep (more than 1000 levels of operators and calls)");
+  EXPECT_EQ(diagnostic.location.column, 8u + 2000u);  // the 1000th `+`: 2k + 8 for the kth
+  std::string huge = "let x = 1";
+  for (int i = 0; i < 100000; ++i) huge += " - 1";
+  EXPECT_EQ(errorOf(huge).message.find("expression is too deep"), 0u);
+}
+
+TEST(GrammarRobustness, DeepestBlocksWithDeepestExpressionsParse) {
+  // Both limits at once: the deepest stack the grammar can need.
+  std::string text;
+  for (int i = 0; i < 256; ++i) text += "repeat i from 0 to 1 {\n";
+  text += "translate " + std::string(255, '(') + "-i" + std::string(255, ')') + " 0 0\n";
+  for (int i = 0; i < 256; ++i) text += "}\n";
+  EXPECT_NO_THROW(parseText(text, "deep.sdl"));
+}
+
+TEST(GrammarRobustness, LongElseIfChainsCountAsNesting) {
+  std::string text = "if (a) {}";
+  for (int i = 0; i < 100000; ++i) text += " else if (b) {}";
+  const Diagnostic diagnostic = errorOf(text);
+  EXPECT_EQ(diagnostic.message, "blocks are nested too deeply (more than 256 levels of `{`)");
+  ASSERT_EQ(diagnostic.notes.size(), 2u);
+  EXPECT_EQ(diagnostic.notes[1], "note: each `else if` nests one level deeper");
+  std::string fine = "if (a) {}";
+  for (int i = 0; i < 255; ++i) fine += " else if (b) {}";
+  EXPECT_NO_THROW(parseText(fine + " else {}", "chain.sdl"));
+}
+
+TEST(GrammarRobustness, HugeInputWithExpressionsIsLinear) {
+  std::string text = "def leg(a, b) { sphere }\n";
+  const std::size_t count = 50000;
+  for (std::size_t i = 0; i < count; ++i) {
+    text += "let x = sqrt(i) * 2 - (3 ^ 2) / 4 ! c\nrotate (2*x + 1) 0 1 0 use leg(1, (2*x))\n";
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const ast::Program program = parseText(text, "huge.sdl");
+  const auto seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(program.statements.size(), 3 * count + 1);
+  EXPECT_LT(seconds, 30.0);  // generous for a Debug build; quadratic would take hours
+}
+
 // ---- Hill's real scene files ------------------------------------------------------------
 
 const std::filesystem::path sceneDirectory = HILLRAY_SHARED_DIR "/corpus/hill/scenes";
 
 struct CorpusExpectation {
   const char* file;
-  // Empty: the file parses. Otherwise the "unknown statement" it stops at, and where.
-  const char* unknown;
+  // Empty: the file parses. Otherwise the error it stops at, and where.
+  const char* error;
   unsigned line;
   unsigned column;
 };
 
 class GrammarCorpus : public ::testing::TestWithParam<CorpusExpectation> {};
 
-TEST_P(GrammarCorpus, ParsesOrStopsAtAStatementThisSliceDoesNotKnow) {
+TEST_P(GrammarCorpus, ParsesOrStopsAtItsKnownError) {
   if (!std::filesystem::is_directory(sceneDirectory)) {
     GTEST_SKIP() << "corpus directory " << sceneDirectory << " is absent";
   }
   const CorpusExpectation& expected = GetParam();
   const std::filesystem::path path = sceneDirectory / expected.file;
-  if (std::string(expected.unknown).empty()) {
+  if (std::string(expected.error).empty()) {
     EXPECT_NO_THROW(parseFile(path));
     return;
   }
   try {
     parseFile(path);
-    FAIL() << expected.file << " parsed, expected it to stop at `" << expected.unknown << "`";
+    FAIL() << expected.file << " parsed, expected it to stop at: " << expected.error;
   } catch (const SourceError& failure) {
     const Diagnostic& diagnostic = failure.diagnostic();
-    EXPECT_EQ(diagnostic.message, std::string("unknown statement `") + expected.unknown + "`");
+    EXPECT_EQ(diagnostic.message, expected.error);
     EXPECT_EQ(diagnostic.location.line, expected.line) << formatDiagnostic(diagnostic);
     EXPECT_EQ(diagnostic.location.column, expected.column) << formatDiagnostic(diagnostic);
     EXPECT_EQ(diagnostic.location.file->name, path.string());
   }
 }
 
+// Every file is in Hill's language except:
+// - room2.dat uses `taperedTube`, which is in neither Hill's statement list (sdl.md part 1)
+//   nor ast::Keyword;
+// - stacked_cubes*.dat use `extrude FILE`, not Hill's and not ours;
+// - testscene2.dat ends with a `texture` that has no number.
 INSTANTIATE_TEST_SUITE_P(
     GrammarHillScenes, GrammarCorpus,
-    ::testing::Values(CorpusExpectation{"myScene.dat", "", 0, 0},
-                      CorpusExpectation{"bookScene.dat", "teapot", 27, 60},
-                      CorpusExpectation{"room2.dat", "makePixmap", 3, 1},
-                      CorpusExpectation{"scene1.txt", "square", 7, 23},
-                      CorpusExpectation{"stacked_cubes.dat", "reflectivity", 26, 1},
-                      CorpusExpectation{"stacked_cubes2.dat", "reflectivity", 26, 1},
-                      CorpusExpectation{"testscene2.dat", "texture", 8, 1}),
+    ::testing::Values(
+        CorpusExpectation{"myScene.dat", "", 0, 0}, CorpusExpectation{"bookScene.dat", "", 0, 0},
+        CorpusExpectation{"room2.dat", "unknown statement `taperedTube`", 171, 3},
+        CorpusExpectation{"scene1.txt", "", 0, 0},
+        CorpusExpectation{"stacked_cubes.dat", "unknown statement `extrude`", 176, 2},
+        CorpusExpectation{"stacked_cubes2.dat", "unknown statement `extrude`", 206, 2},
+        CorpusExpectation{"testscene2.dat", "`texture` expects 1 number, found end of file", 8,
+                          8}),
     [](const ::testing::TestParamInfo<CorpusExpectation>& info) {
       std::string name = info.param.file;
       for (char& c : name) {
@@ -202,6 +293,34 @@ TEST(GrammarCorpusFiles, MySceneAst) {
   EXPECT_EQ(use.name, "cube1");
   EXPECT_EQ(use.location.line, 22u);
   EXPECT_EQ(use.location.column, 25u);
+}
+
+TEST(GrammarCorpusFiles, Room2TexturesAndPixmaps) {
+  if (!std::filesystem::is_directory(sceneDirectory)) {
+    GTEST_SKIP() << "corpus directory " << sceneDirectory << " is absent";
+  }
+  // Up to the line before its `taperedTube` (line 171).
+  std::ifstream stream(sceneDirectory / "room2.dat", std::ios::binary);
+  std::string text{std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
+  std::size_t end = 0;
+  for (int line = 0; line < 170; ++line) end = text.find('\n', end) + 1;
+  const ast::Program program = parseText(text.substr(0, end) + "pop pop\n", "room2.dat");
+  const auto& pixmap = std::get<ast::MakePixmap>(program.statements.at(2).node);
+  EXPECT_EQ(pixmap.path, "neat.bmp");
+  EXPECT_EQ(pixmap.location.line, 3u);
+  EXPECT_EQ(pixmap.pathLocation.column, 14u);
+  EXPECT_EQ(ast::formatExpression(pixmap.index), "1");
+  bool foundParameters = false;
+  for (const ast::Statement& statement : program.statements) {
+    const auto* command = std::get_if<ast::Command>(&statement.node);
+    if (command != nullptr && command->keyword == ast::Keyword::parameters) {
+      foundParameters = true;
+      EXPECT_EQ(command->location.line, 149u);
+      ASSERT_EQ(command->arguments.size(), 5u);
+      EXPECT_EQ(ast::formatExpression(command->arguments[1]), "-1");
+    }
+  }
+  EXPECT_TRUE(foundParameters);
 }
 
 }  // namespace

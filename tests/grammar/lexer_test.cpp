@@ -1,6 +1,7 @@
 // Tokens: comments, white space and line ends, numbers, identifiers and keyword boundaries.
 
 #include "grammar/parser.hpp"
+#include "tests/grammar/grammar_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +20,7 @@ double onlyNumber(const std::string& text) {
   const ast::Program program = parseText("exponent " + text, "n.sdl");
   const ast::Command& command = commandAt(program, 0);
   EXPECT_EQ(command.arguments.size(), 1u);
-  return command.arguments.at(0).value;
+  return grammar_test::numberOf(command.arguments.at(0));
 }
 
 Diagnostic errorOf(const std::string& text) {
@@ -49,7 +50,7 @@ TEST(LexerComments, CommentGluedToAWord) {
 
 TEST(LexerComments, CommentGluedToANumber) {
   const ast::Program program = parseText("translate 1 2 3!moved\n", "g.sdl");
-  EXPECT_EQ(commandAt(program, 0).arguments.at(2).value, 3.0);
+  EXPECT_EQ(grammar_test::numberOf(commandAt(program, 0).arguments.at(2)), 3.0);
 }
 
 TEST(LexerComments, Latin1AndOtherBytesInComments) {
@@ -148,12 +149,19 @@ TEST(LexerNumbers, NumberLocations) {
 }
 
 TEST(LexerNumbers, MalformedNumbersAreNotNumbers) {
-  for (const char* bad : {"1.2.3", "1e", "3x", ".", "-", "--1", "1e+", "e5", "1,5"}) {
+  for (const char* bad : {"1.2.3", "1e", "3x", ".", "-", "--1", "1e+", "1,5", "2e-x", "1-2"}) {
     const Diagnostic diagnostic = errorOf(std::string("exponent ") + bad);
     EXPECT_EQ(diagnostic.location.column, 10u) << bad;
     EXPECT_EQ(diagnostic.message, std::string("`exponent` expects 1 number, found `") + bad + "`")
         << bad;
   }
+}
+
+TEST(LexerNumbers, AWordThatIsNotANumberIsAName) {
+  // `e5` is not a number (no digit before the exponent) but a name.
+  const ast::Program program = parseText("exponent e5", "n.sdl");
+  EXPECT_EQ(ast::formatExpression(commandAt(program, 0).arguments.at(0)), "e5");
+  EXPECT_TRUE(std::holds_alternative<ast::NameReference>(commandAt(program, 0).arguments[0].node));
 }
 
 TEST(LexerNumbers, NumbersMayTouchBracesAndComments) {

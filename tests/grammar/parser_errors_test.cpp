@@ -64,7 +64,7 @@ TEST(ParserErrors, NumbersMissingAtEndOfFile) {
 
 TEST(ParserErrors, UnknownStatement) {
   expectError("push\n\n\n\n\n\ncubez", 7, 1, "unknown statement `cubez`");
-  expectError("  teapot\n", 1, 3, "unknown statement `teapot`");
+  expectError("  teapots\n", 1, 3, "unknown statement `teapots`");
   expectError("def a {\n\tfoo 1 2\n}", 2, 2, "unknown statement `foo`");
   expectError("cube@", 1, 5, "unexpected `@`, expected a statement");
 }
@@ -73,7 +73,7 @@ TEST(ParserErrors, UnknownStatementSuggestsAKeyword) {
   const Diagnostic close = errorOf("cubez");
   ASSERT_EQ(close.notes.size(), 1u);
   EXPECT_EQ(close.notes[0], "note: did you mean `cube`?");
-  const Diagnostic far = errorOf("teapot");
+  const Diagnostic far = errorOf("kettle");
   EXPECT_TRUE(far.notes.empty());
   const Diagnostic translat = errorOf("translat 1 2 3");
   ASSERT_EQ(translat.notes.size(), 1u);
@@ -140,7 +140,7 @@ TEST(ParserErrors, Camera) {
   expectError("camera { 3 }", 1, 10,
               "expected a camera setting (eye, look, up or viewAngle), found `3`");
   expectError("camera { eye 0 0 }", 1, 18, "`eye` expects 3 numbers, found `}`");
-  expectError("camera { viewAngle wide }", 1, 20, "`viewAngle` expects 1 number, found `wide`");
+  expectError("camera { viewAngle cube }", 1, 20, "`viewAngle` expects 1 number, found `cube`");
 }
 
 TEST(ParserErrors, CameraSuggestsASetting) {

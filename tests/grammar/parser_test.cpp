@@ -1,6 +1,7 @@
 // Statements and the AST they build: commands with their arities, def/use, camera, locations.
 
 #include "grammar/parser.hpp"
+#include "tests/grammar/grammar_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,22 +17,21 @@ const ast::Command& commandAt(const std::vector<ast::Statement>& statements, std
   return std::get<ast::Command>(statements.at(index).node);
 }
 
-void expectAt(const SourceLocation& location, unsigned line, unsigned column) {
-  EXPECT_EQ(location.line, line);
-  EXPECT_EQ(location.column, column);
-}
+using grammar_test::expectAt;
+using grammar_test::numberOf;
 
 TEST(ParserCommands, EveryKeywordWithItsArity) {
-  ASSERT_EQ(ast::allKeywords().size(), 17u);
+  ASSERT_EQ(ast::allKeywords().size(), 45u);
   for (const ast::KeywordInfo& info : ast::allKeywords()) {
+    const int count = info.arity >= 0 ? info.arity : 5;  // a list: any number
     std::string text = std::string(info.spelling);
-    for (int i = 0; i < info.arity; ++i) text += " " + std::to_string(i + 1);
+    for (int i = 0; i < count; ++i) text += " " + std::to_string(i + 1);
     const ast::Program program = parseText(text, "k.sdl");
     ASSERT_EQ(program.statements.size(), 1u) << text;
     const ast::Command& command = commandAt(program.statements, 0);
     EXPECT_EQ(command.keyword, info.keyword) << text;
-    ASSERT_EQ(command.arguments.size(), static_cast<std::size_t>(info.arity)) << text;
-    for (int i = 0; i < info.arity; ++i) EXPECT_EQ(command.arguments[i].value, i + 1.0);
+    ASSERT_EQ(command.arguments.size(), static_cast<std::size_t>(count)) << text;
+    for (int i = 0; i < count; ++i) EXPECT_EQ(numberOf(command.arguments[i]), i + 1.0);
     expectAt(command.location, 1, 1);
   }
 }
@@ -42,25 +42,30 @@ TEST(ParserCommands, KeywordTable) {
     const char* spelling;
     int arity;
   };
+  using K = ast::Keyword;
   const Expected expected[] = {
-      {ast::Keyword::light, "light", 6},
-      {ast::Keyword::translate, "translate", 3},
-      {ast::Keyword::scale, "scale", 3},
-      {ast::Keyword::rotate, "rotate", 4},
-      {ast::Keyword::push, "push", 0},
-      {ast::Keyword::pop, "pop", 0},
-      {ast::Keyword::identityAffine, "identityAffine", 0},
-      {ast::Keyword::background, "background", 3},
-      {ast::Keyword::globalAmbient, "globalAmbient", 3},
-      {ast::Keyword::ambient, "ambient", 3},
-      {ast::Keyword::diffuse, "diffuse", 3},
-      {ast::Keyword::specular, "specular", 3},
-      {ast::Keyword::emissive, "emissive", 3},
-      {ast::Keyword::specularExponent, "specularExponent", 1},
-      {ast::Keyword::exponent, "exponent", 1},
-      {ast::Keyword::cube, "cube", 0},
-      {ast::Keyword::sphere, "sphere", 0},
+      {K::light, "light", 6}, {K::translate, "translate", 3}, {K::scale, "scale", 3},
+      {K::rotate, "rotate", 4}, {K::push, "push", 0}, {K::pop, "pop", 0},
+      {K::identityAffine, "identityAffine", 0}, {K::background, "background", 3},
+      {K::globalAmbient, "globalAmbient", 3}, {K::minReflectivity, "minReflectivity", 1},
+      {K::minTransparency, "minTransparency", 1}, {K::maxRecursionDepth, "maxRecursionDepth", 1},
+      {K::ambient, "ambient", 3}, {K::diffuse, "diffuse", 3}, {K::specular, "specular", 3},
+      {K::emissive, "emissive", 3}, {K::specularExponent, "specularExponent", 1},
+      {K::exponent, "exponent", 1}, {K::reflectivity, "reflectivity", 1},
+      {K::transparency, "transparency", 1}, {K::speedOfLight, "speedOfLight", 1},
+      {K::specularFraction, "specularFraction", 1}, {K::surfaceRoughness, "surfaceRoughness", 1},
+      {K::texture, "texture", 1}, {K::parameters, "parameters", -1},
+      {K::defaultMaterials, "defaultMaterials", 0}, {K::cube, "cube", 0},
+      {K::sphere, "sphere", 0}, {K::taperedCylinder, "taperedCylinder", 1},
+      {K::cylinder, "cylinder", 0}, {K::cone, "cone", 0}, {K::square, "square", 0},
+      {K::plane, "plane", 0}, {K::torus, "torus", 0}, {K::teapot, "teapot", 0},
+      {K::tetrahedron, "tetrahedron", 0}, {K::octahedron, "octahedron", 0},
+      {K::dodecahedron, "dodecahedron", 0}, {K::icosahedron, "icosahedron", 0},
+      {K::buckyball, "buckyball", 0}, {K::diamond, "diamond", 0}, {K::box, "box", 6},
+      {K::unionOf, "union", 0}, {K::intersectionOf, "intersection", 0},
+      {K::differenceOf, "difference", 0},
   };
+  ASSERT_EQ(std::size(expected), ast::allKeywords().size());
   for (const Expected& entry : expected) {
     const ast::KeywordInfo& info = ast::keywordInfo(entry.keyword);
     EXPECT_EQ(info.keyword, entry.keyword);
@@ -75,7 +80,7 @@ TEST(ParserCommands, SeveralOnOneLineWithLocations) {
   expectAt(commandAt(program.statements, 0).location, 1, 1);
   expectAt(commandAt(program.statements, 1).location, 1, 6);
   expectAt(commandAt(program.statements, 1).arguments[2].location, 1, 20);
-  EXPECT_DOUBLE_EQ(commandAt(program.statements, 1).arguments[2].value, -1.2);
+  EXPECT_DOUBLE_EQ(numberOf(commandAt(program.statements, 1).arguments[2]), -1.2);
   expectAt(commandAt(program.statements, 2).location, 1, 25);
   expectAt(commandAt(program.statements, 3).location, 1, 40);
   expectAt(commandAt(program.statements, 4).location, 1, 47);
@@ -172,13 +177,13 @@ TEST(ParserCamera, AllSettings) {
   EXPECT_EQ(camera.settings[0].field, ast::CameraField::eye);
   expectAt(camera.settings[0].location, 2, 3);
   ASSERT_EQ(camera.settings[0].arguments.size(), 3u);
-  EXPECT_EQ(camera.settings[0].arguments[2].value, 3.0);
+  EXPECT_EQ(numberOf(camera.settings[0].arguments[2]), 3.0);
   expectAt(camera.settings[0].arguments[2].location, 2, 11);
   EXPECT_EQ(camera.settings[1].field, ast::CameraField::look);
   EXPECT_EQ(camera.settings[2].field, ast::CameraField::up);
   EXPECT_EQ(camera.settings[3].field, ast::CameraField::viewAngle);
   ASSERT_EQ(camera.settings[3].arguments.size(), 1u);
-  EXPECT_EQ(camera.settings[3].arguments[0].value, 45.0);
+  EXPECT_EQ(numberOf(camera.settings[3].arguments[0]), 45.0);
 }
 
 TEST(ParserCamera, AnyOrderRepeatsAndEmpty) {
@@ -188,7 +193,7 @@ TEST(ParserCamera, AnyOrderRepeatsAndEmpty) {
   const auto& first = std::get<ast::Camera>(program.statements[0].node);
   ASSERT_EQ(first.settings.size(), 3u);
   EXPECT_EQ(first.settings[0].field, ast::CameraField::viewAngle);
-  EXPECT_EQ(first.settings[2].arguments[2].value, 2.0);
+  EXPECT_EQ(numberOf(first.settings[2].arguments[2]), 2.0);
   EXPECT_TRUE(std::get<ast::Camera>(program.statements[1].node).settings.empty());
 }
 
