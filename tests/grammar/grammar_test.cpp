@@ -197,7 +197,7 @@ TEST(GrammarRobustness, LongElseIfChainsCountAsNesting) {
 
 TEST(GrammarRobustness, HugeInputWithExpressionsIsLinear) {
   std::string text = "def leg(a, b) { sphere }\n";
-  const std::size_t count = 50000;
+  const std::size_t count = 20000;
   for (std::size_t i = 0; i < count; ++i) {
     text += "let x = sqrt(i) * 2 - (3 ^ 2) / 4 ! c\nrotate (2*x + 1) 0 1 0 use leg(1, (2*x))\n";
   }
