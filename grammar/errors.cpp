@@ -309,7 +309,7 @@ Diagnostic missingDeclaredNameError(const ErrorSite& site, std::string_view keyw
   }
   return error(site,
                "`" + std::string(keyword) + "` expects a " + std::string(role) +
-                   " name, found " + describeFound(site.rest),
+                   " name, found " + describeExpressionFound(site.rest),
                {"note: usage: " + std::string(usage) +
                 " (a name is a letter, then letters, digits, `.` or `_`)"});
 }
@@ -407,6 +407,20 @@ Diagnostic missingFileNameError(const ErrorSite& site, std::string_view keyword,
   const char* expected = quotedOnly ? " expects a quoted file name, found " : " expects a file name, found ";
   return error(site, "`" + std::string(keyword) + "`" + expected + describeFound(site.rest),
                std::move(notes));
+}
+
+Diagnostic missingPixmapFileError(const ErrorSite& site, const ParseState& state) {
+  Diagnostic diagnostic =
+      missingFileNameError(site, "makePixmap", false, "makePixmap INDEX FILE");
+  if (!state.operands.empty()) {
+    const ast::Expression& index = state.operands.back().expression;
+    if (const auto* name = std::get_if<ast::NameReference>(&index.node)) {
+      diagnostic.notes.push_back("note: " + error_text::quoted(name->name) + " at " +
+                                 lineAndColumnOf(index.location) +
+                                 " was read as the pixmap index; is the index missing?");
+    }
+  }
+  return diagnostic;
 }
 
 Diagnostic unterminatedStringError(const ErrorSite& site, const ParseState& state) {

@@ -45,6 +45,8 @@ Diagnostic unknownCameraSettingError(const ErrorSite& site, const ParseState& st
 Diagnostic unknownPolyhedronItemError(const ErrorSite& site, const ParseState& state);
 Diagnostic missingFileNameError(const ErrorSite& site, std::string_view keyword,
                                 bool quotedOnly, std::string_view usage);
+// makePixmap's file; notes when the index read before looks like the file name.
+Diagnostic missingPixmapFileError(const ErrorSite& site, const ParseState& state);
 Diagnostic unterminatedStringError(const ErrorSite& site, const ParseState& state);
 
 // ---- Expressions (errors_expression.cpp) ----
@@ -56,6 +58,8 @@ Diagnostic expectedExpressionError(const ErrorSite& site, const ParseState& stat
 Diagnostic closingParenthesisError(const ErrorSite& site, const ParseState& state,
                                    std::string_view expected, std::string_view inside);
 Diagnostic keywordAsNameError(const ErrorSite& site);
+// "`(` opened here is never closed", at the innermost open `(` (there must be one).
+Diagnostic unclosedParenthesisError(const ErrorSite& site, const ParseState& state);
 
 // The primary template marks a rule without a message; error_control refuses to raise one.
 template <typename Rule>
@@ -111,8 +115,10 @@ inline constexpr std::string_view useUsage = "use NAME  or  use NAME(1, 2)";
 
 HILLRAY_ERROR_MESSAGE(definition_name, missingNameError(site, "def", defUsage));
 HILLRAY_ERROR_MESSAGE(parameter_name,
-                      missingDeclaredNameError(site, "def " + state.pendingDefinition.name,
-                                               "parameter", defUsage));
+                      site.rest.empty()
+                          ? unclosedParenthesisError(site, state)
+                          : missingDeclaredNameError(site, "def " + state.pendingDefinition.name,
+                                                     "parameter", defUsage));
 HILLRAY_ERROR_MESSAGE(parameter_comma,
                       closingParenthesisError(site, state, "`,` or `)`",
                                               "the parameters of `def " +
@@ -174,8 +180,7 @@ HILLRAY_ERROR_MESSAGE(mesh_path,
                       missingFileNameError(site, "mesh", false, "mesh FILE  or  mesh \"FILE\""));
 HILLRAY_ERROR_MESSAGE(pixmap_index, missingValueError(site, "makePixmap", "a pixmap index",
                                                       "makePixmap INDEX FILE"));
-HILLRAY_ERROR_MESSAGE(pixmap_path,
-                      missingFileNameError(site, "makePixmap", false, "makePixmap INDEX FILE"));
+HILLRAY_ERROR_MESSAGE(pixmap_path, missingPixmapFileError(site, state));
 HILLRAY_ERROR_MESSAGE(string_close, unterminatedStringError(site, state));
 
 // ---- Blocks of settings -------------------------------------------------------------------

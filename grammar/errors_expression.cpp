@@ -10,8 +10,6 @@ namespace hillray::grammar {
 
 using namespace error_text;
 
-namespace {
-
 // At the end of the input inside parentheses, what matters is the `(` never closed.
 Diagnostic unclosedParenthesisError(const ErrorSite& site, const ParseState& state) {
   const SourceLocation& open = state.openParentheses.back();
@@ -19,6 +17,8 @@ Diagnostic unclosedParenthesisError(const ErrorSite& site, const ParseState& sta
                     {"note: the file ends at line " + lineOf(site.location) +
                      "; add a `)` to close it"}};
 }
+
+namespace {
 
 // Notes for an operator-like thing that is not one: `=`, `&`, `|`, `**`.
 void addOperatorNotes(std::string_view rest, std::vector<std::string>& notes) {
