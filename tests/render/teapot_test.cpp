@@ -22,7 +22,9 @@ TEST(Teapot, DataSetIsSymmetricAsNewellsTeapotIs) {
     const auto& p = teapot_data::points[i];
     EXPECT_TRUE(all.count({p[0], -p[1] + 0.0, p[2]})) << "point " << i;
     const bool handleOrSpout = i >= 120 && i <= 202;
-    if (!handleOrSpout) EXPECT_TRUE(all.count({-p[0] + 0.0, p[1], p[2]})) << "point " << i;
+    if (!handleOrSpout) {
+      EXPECT_TRUE(all.count({-p[0] + 0.0, p[1], p[2]})) << "point " << i;
+    }
   }
   for (const auto& patch : teapot_data::patches)
     for (int index : patch) {
