@@ -80,7 +80,7 @@ class Builder {
       // Every centroid at one point: no spatial split separates them.
       if (count <= static_cast<std::size_t>(MeshBvh::maxLeafSize)) return makeLeaf();
       middle = begin + count / 2;
-    } else if (depth >= medianDepth || count <= 2) {
+    } else if (depth >= medianDepth) {
       middle = medianSplit(begin, end, axis);
     } else {
       // Binned SAH along the axis of largest centroid extent.
