@@ -32,6 +32,7 @@ add_subdirectory(render)
 add_subdirectory(interpreter)
 add_subdirectory(povray)
 add_subdirectory(cli)
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -30,6 +30,9 @@ fs::path findFile(const std::string& name, const fs::path& firstDirectory,
                                  what + " name is " + (name.empty() ? "empty" : "longer than " +
                                      std::to_string(maxFileNameBytes) + " bytes"), {}});
   }
+  if (name.find('\0') != std::string::npos) {
+    throw SourceError(Diagnostic{Severity::error, where, what + " name contains a NUL byte", {}});
+  }
   const fs::path written(name);
   std::vector<fs::path> candidates;
   if (written.is_absolute()) {

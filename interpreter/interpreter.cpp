@@ -69,6 +69,11 @@ class Interpreter {
       : options_(options), meshes_(options.searchDirectories), booleans_(evaluation_.scene.objects) {}
 
   Evaluation run(const ast::Program& program) {
+    // The main file counts as included, so that a file including it back is a cycle.
+    for (const auto& file : program.files) {
+      std::error_code error;
+      if (fs::is_regular_file(file->name, error)) includeChain_.push_back(fs::weakly_canonical(file->name, error));
+    }
     runBlock(program.statements);
     booleans_.finish();
     if (!stack_.empty()) {
@@ -76,6 +81,7 @@ class Interpreter {
                                       " left on the stack at the end of the scene)");
     }
     warnAboutThresholds();
+    for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, "`" + name + "` is defined but never used");
     }

@@ -1,5 +1,7 @@
 #include "interpreter/mesh_files/mesh_library.hpp"
 
+#include "interpreter/file_search.hpp"
+
 #include "interpreter/mesh_files/hill_mesh_reader.hpp"
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
 
@@ -66,63 +68,22 @@ std::string lowercaseExtension(const fs::path& path) {
   return e;
 }
 
-bool isFile(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec);
-}
 
 }  // namespace
-
-std::vector<fs::path> meshSearchPath(const std::vector<fs::path>& includeDirectories) {
-  std::vector<fs::path> result = includeDirectories;
-  if (const char* env = std::getenv("HILLRAY_PATH")) {
-    std::string_view rest(env);
-    while (true) {
-      const std::size_t colon = rest.find(':');
-      const std::string_view entry = rest.substr(0, colon);
-      if (!entry.empty()) result.emplace_back(std::string(entry));
-      if (colon == std::string_view::npos) break;
-      rest.remove_prefix(colon + 1);
-    }
-  }
-  return result;
-}
 
 MeshLibrary::MeshLibrary(std::vector<fs::path> searchDirectories) : searchDirectories_(std::move(searchDirectories)) {}
 
 std::shared_ptr<const TriangleMesh> MeshLibrary::load(const std::string& name, const fs::path& sceneDirectory,
                                                       const SourceLocation& where) {
-  if (name.empty()) failAt(where, "the mesh file name is empty");
-  if (name.size() > maxNameBytes)
-    failAt(where, "the mesh file name is " + std::to_string(name.size()) + " bytes long; the limit is " +
-                      std::to_string(maxNameBytes));
-  if (name.find('\0') != std::string::npos) failAt(where, "the mesh file name contains a NUL byte");
-
-  const fs::path given(name);
-  std::vector<fs::path> candidates;
-  if (given.is_absolute()) {
-    candidates.push_back(given);
-  } else {
-    candidates.push_back(sceneDirectory.empty() ? given : sceneDirectory / given);
-    for (const fs::path& dir : searchDirectories_) candidates.push_back(dir / given);
-  }
-
+  const fs::path found = findFile(name, sceneDirectory, searchDirectories_, where, "mesh file");
   std::lock_guard lock(mutex_);
-  for (const fs::path& candidate : candidates) {
-    if (!isFile(candidate)) continue;
-    std::error_code ec;
-    fs::path canonical = fs::canonical(candidate, ec);
-    const std::string key = ec ? fs::absolute(candidate, ec).lexically_normal().string() : canonical.string();
-    if (auto found = cache_.find(key); found != cache_.end()) return found->second;
-    auto mesh = read(candidate, candidate.string(), where);
-    cache_.emplace(key, mesh);
-    return mesh;
-  }
-  std::vector<std::string> notes;
-  for (const fs::path& candidate : candidates) notes.push_back("searched: " + candidate.string());
-  if (!given.is_absolute())
-    notes.push_back("the search path is the scene's directory, then -I directories, then HILLRAY_PATH");
-  failAt(where, "cannot find the mesh file '" + name + "'", std::move(notes));
+  std::error_code ec;
+  const fs::path canonical = fs::canonical(found, ec);
+  const std::string key = ec ? fs::absolute(found, ec).lexically_normal().string() : canonical.string();
+  if (auto cached = cache_.find(key); cached != cache_.end()) return cached->second;
+  auto mesh = read(found, found.string(), where);
+  cache_.emplace(key, mesh);
+  return mesh;
 }
 
 std::shared_ptr<const TriangleMesh> MeshLibrary::read(const fs::path& path, const std::string& shownName,

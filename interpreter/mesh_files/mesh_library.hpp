@@ -2,8 +2,9 @@
 // Finds, reads and caches the mesh files a scene names (`mesh FILE`).
 //
 // Search order for a relative name: the scene file's directory, then each search directory in
-// order (the CLI's -I options, then HILLRAY_PATH: see meshSearchPath). An absolute name is
-// used as it is. Not found: a SourceError at the mesh statement listing every place searched.
+// order (the CLI's -I options, then HILLRAY_PATH: interpreter/file_search.hpp). An absolute
+// name is used as it is. Not found: a SourceError at the mesh statement listing every place
+// searched.
 //
 // Format by content: Hill's format starts with three whole numbers; OBJ with a line starting
 // with '#', v, vn, vt, f, o, g, s, l, p, mtllib or usemtl. When the content decides nothing,
@@ -25,15 +26,8 @@
 
 namespace hillray {
 
-// `includeDirectories` followed by the entries of HILLRAY_PATH (split at ':', empty entries
-// skipped).
-std::vector<std::filesystem::path> meshSearchPath(const std::vector<std::filesystem::path>& includeDirectories);
-
 class MeshLibrary {
  public:
-  // The longest file name accepted (PATH_MAX on Linux); longer is an error at the statement.
-  static constexpr std::size_t maxNameBytes = 4096;
-
   explicit MeshLibrary(std::vector<std::filesystem::path> searchDirectories);
 
   std::shared_ptr<const TriangleMesh> load(const std::string& name, const std::filesystem::path& sceneDirectory,

@@ -1,6 +1,7 @@
 // Mesh files: Hill's format, OBJ, and the library that finds and caches them.
 
 #include "interpreter/mesh_files/hill_mesh_reader.hpp"
+#include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
 #include "tests/support/scratch_directory.hpp"
@@ -296,13 +297,13 @@ TEST_F(MeshLibraryTest, NotFoundNamesEveryPlaceSearched) {
     ADD_FAILURE();
   } catch (const SourceError& e) {
     const Diagnostic& d = e.diagnostic();
-    EXPECT_EQ(d.message, "cannot find the mesh file 'thing.3vn'");
+    EXPECT_EQ(d.message, "mesh file `thing.3vn` not found");
     EXPECT_EQ(d.location.file, &scene);
     EXPECT_EQ(d.location.column, 6u);
     ASSERT_GE(d.notes.size(), 3u);
-    EXPECT_EQ(d.notes[0], "searched: " + (dir.path() / "scene" / "thing.3vn").string());
-    EXPECT_EQ(d.notes[1], "searched: " + (dir.path() / "a" / "thing.3vn").string());
-    EXPECT_EQ(d.notes[2], "searched: " + (dir.path() / "b" / "thing.3vn").string());
+    EXPECT_EQ(d.notes[0], "note: looked for " + (dir.path() / "scene" / "thing.3vn").string());
+    EXPECT_EQ(d.notes[1], "note: looked for " + (dir.path() / "a" / "thing.3vn").string());
+    EXPECT_EQ(d.notes[2], "note: looked for " + (dir.path() / "b" / "thing.3vn").string());
     std::printf("[ missing  ] %s\n", e.what());
   }
 }
@@ -345,7 +346,7 @@ TEST_F(MeshLibraryTest, AbsurdNamesAreRejected) {
     library.load(huge, dir.path(), where);
     ADD_FAILURE();
   } catch (const SourceError& e) {
-    EXPECT_EQ(e.diagnostic().message, "the mesh file name is 1048576 bytes long; the limit is 4096");
+    EXPECT_EQ(e.diagnostic().message, "mesh file name is longer than 4096 bytes");
     EXPECT_EQ(e.diagnostic().location.file, &scene);
   }
   EXPECT_THROW(library.load("", dir.path(), where), SourceError);
@@ -370,13 +371,13 @@ TEST(MeshSearchPath, AppendsHillrayPath) {
   const char* saved = std::getenv("HILLRAY_PATH");
   const std::string keep = saved ? saved : "";
   ::setenv("HILLRAY_PATH", "/one::/two:", 1);
-  const auto path = meshSearchPath({"inc"});
+  const auto path = searchPath({"inc"});
   ASSERT_EQ(path.size(), 3u);
   EXPECT_EQ(path[0], fs::path("inc"));
   EXPECT_EQ(path[1], fs::path("/one"));
   EXPECT_EQ(path[2], fs::path("/two"));
   ::unsetenv("HILLRAY_PATH");
-  EXPECT_EQ(meshSearchPath({"inc"}).size(), 1u);
+  EXPECT_EQ(searchPath({"inc"}).size(), 1u);
   if (saved) ::setenv("HILLRAY_PATH", keep.c_str(), 1);
 }
 
