@@ -11,7 +11,7 @@
 
 namespace {
 
-// About 10 MB: each group below is ~2.6 kB and ~55 statements; 3600 groups.
+// About 10 MB: each group below is ~2.6 kB and ~55 statements; 6300 groups.
 std::string generatedScene(int groups) {
   std::string text;
   text.reserve(static_cast<size_t>(groups) * 2700);
@@ -42,7 +42,7 @@ std::string generatedScene(int groups) {
 }
 
 void BM_ParseAndEvaluateTenMegabyteScene(benchmark::State& state) {
-  const std::string text = generatedScene(3600);
+  const std::string text = generatedScene(6300);
   size_t objects = 0;
   for (auto _ : state) {
     const hillray::ast::Program program = hillray::parseText(text, "generated.sdl");
@@ -57,7 +57,7 @@ void BM_ParseAndEvaluateTenMegabyteScene(benchmark::State& state) {
 BENCHMARK(BM_ParseAndEvaluateTenMegabyteScene)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_ParseOnlyTenMegabyteScene(benchmark::State& state) {
-  const std::string text = generatedScene(3600);
+  const std::string text = generatedScene(6300);
   for (auto _ : state) {
     const hillray::ast::Program program = hillray::parseText(text, "generated.sdl");
     benchmark::DoNotOptimize(program.statements.data());

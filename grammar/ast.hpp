@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -250,11 +251,58 @@ struct Camera {
   std::vector<CameraSetting> settings;
 };
 
+// A statement. Commands, by far the most common, are held inline; every other kind is boxed,
+// so that a statement stays small (a 10 MB scene has hundreds of thousands of them). Read
+// them through ast::visit, ast::getIf, ast::get and ast::holds, which hide the boxes.
 struct Statement {
-  std::variant<Command, Definition, Use, Let, Repeat, If, Include, Mesh, MakePixmap, Polyhedron,
-               BooleanBlock, Camera>
-      node;
+  using Node = std::variant<Command, std::unique_ptr<Definition>, std::unique_ptr<Use>,
+                            std::unique_ptr<Let>, std::unique_ptr<Repeat>, std::unique_ptr<If>,
+                            std::unique_ptr<Include>, std::unique_ptr<Mesh>,
+                            std::unique_ptr<MakePixmap>, std::unique_ptr<Polyhedron>,
+                            std::unique_ptr<BooleanBlock>, std::unique_ptr<Camera>>;
+  Node node;
+
+  Statement() = default;
+  Statement(Command command) : node(std::move(command)) {}
+  template <typename Kind>
+    requires(!std::is_same_v<std::decay_t<Kind>, Command> &&
+             !std::is_same_v<std::decay_t<Kind>, Statement>)
+  Statement(Kind kind) : node(std::make_unique<Kind>(std::move(kind))) {}
 };
+
+namespace detail {
+template <typename Kind>
+const Kind& unboxed(const Kind& node) { return node; }
+template <typename Kind>
+const Kind& unboxed(const std::unique_ptr<Kind>& node) { return *node; }
+template <typename Kind>
+using Stored = std::conditional_t<std::is_same_v<Kind, Command>, Command, std::unique_ptr<Kind>>;
+}  // namespace detail
+
+// Calls visitor(const Kind&) with the statement's node, whichever kind it is.
+template <typename Visitor>
+decltype(auto) visit(Visitor&& visitor, const Statement& statement) {
+  return std::visit([&](const auto& node) -> decltype(auto) { return visitor(detail::unboxed(node)); },
+                    statement.node);
+}
+
+// The node if the statement is of that kind, else null.
+template <typename Kind>
+const Kind* getIf(const Statement& statement) {
+  const auto* stored = std::get_if<detail::Stored<Kind>>(&statement.node);
+  return stored ? &detail::unboxed(*stored) : nullptr;
+}
+
+template <typename Kind>
+bool holds(const Statement& statement) {
+  return std::holds_alternative<detail::Stored<Kind>>(statement.node);
+}
+
+// The node; throws std::bad_variant_access if the statement is of another kind.
+template <typename Kind>
+const Kind& get(const Statement& statement) {
+  return detail::unboxed(std::get<detail::Stored<Kind>>(statement.node));
+}
 
 struct Program {
   // Owns the text every location points into. Shared, so that an error can keep its file

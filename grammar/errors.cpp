@@ -250,7 +250,7 @@ Diagnostic notAStatementError(const ErrorSite& site, const ParseState& state) {
     std::vector<std::string> notes;
     const std::vector<ast::Statement>* statements = state.statementsOfInnermostBlock();
     if (statements != nullptr && !statements->empty()) {
-      if (const auto* command = std::get_if<ast::Command>(&statements->back().node)) {
+      if (const auto* command = ast::getIf<ast::Command>(statements->back())) {
         const auto& info = ast::keywordInfo(command->keyword);
         notes.push_back("note: `" + std::string(info.spelling) + "` at line " +
                         lineOf(command->location) + " takes exactly " +

@@ -99,7 +99,7 @@ class Interpreter {
   void runBlock(const ast::Block& statements) {
     for (const ast::Statement& statement : statements) {
       if (++statementsExecuted_ > limits::maxStatementsExecuted) failTooMuchWork(statement);
-      std::visit([this](const auto& node) { run(node); }, statement.node);
+      ast::visit([this](const auto& node) { run(node); }, statement);
     }
   }
 
@@ -110,7 +110,7 @@ class Interpreter {
 
   [[noreturn]] void failTooMuchWork(const ast::Statement& statement) {
     const SourceLocation where =
-        std::visit([](const auto& node) { return node.location; }, statement.node);
+        ast::visit([](const auto& node) { return node.location; }, statement);
     fail(where, "the scene executes more than " + std::to_string(limits::maxStatementsExecuted) +
                     " statements (a loop that runs away?)");
   }

@@ -47,7 +47,7 @@ TEST(GrammarRobustness, NestingUpToTheLimitParses) {
   ASSERT_EQ(program.statements.size(), 1u);
   const ast::Statement* statement = &program.statements[0];
   std::size_t depth = 0;
-  while (const auto* definition = std::get_if<ast::Definition>(&statement->node)) {
+  while (const auto* definition = ast::getIf<ast::Definition>(*statement)) {
     ++depth;
     ASSERT_EQ(definition->body.size(), 1u);
     statement = &definition->body[0];
@@ -91,7 +91,7 @@ TEST(GrammarRobustness, HugeInputIsLinear) {
   const auto seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(program.statements.size(), 4 * count);
-  const auto& last = std::get<ast::Command>(program.statements.back().node);
+  const auto& last = ast::get<ast::Command>(program.statements.back());
   EXPECT_EQ(last.location.line, 2 * count);
   EXPECT_EQ(last.location.column, 6u);
   EXPECT_LT(seconds, 30.0);  // generous for a Debug build; quadratic would take hours
@@ -102,7 +102,7 @@ TEST(GrammarRobustness, HugeDefinitionBodyAndLongLines) {
   for (int i = 0; i < 100000; ++i) text += " sphere";
   text += "}" + std::string(1000000, ' ') + "! " + std::string(1000000, '\xe9');
   const ast::Program program = parseText(text, "big.sdl");
-  EXPECT_EQ(std::get<ast::Definition>(program.statements[0].node).body.size(), 100000u);
+  EXPECT_EQ(ast::get<ast::Definition>(program.statements[0]).body.size(), 100000u);
 }
 
 TEST(GrammarRobustness, ErrorAtEndOfLargeInputIsLocated) {
@@ -131,7 +131,7 @@ TEST(GrammarRobustness, AllSingleBytesAreHandled) {
 TEST(GrammarRobustness, ParenthesesUpToTheLimitParse) {
   const std::string text = "translate " + std::string(256, '(') + "1" + std::string(256, ')') + " 0 0";
   const ast::Program program = parseText(text, "p.sdl");
-  const auto& command = std::get<ast::Command>(program.statements.at(0).node);
+  const auto& command = ast::get<ast::Command>(program.statements.at(0));
   EXPECT_EQ(ast::formatExpression(command.arguments.at(0)), "1");
   EXPECT_EQ(command.arguments[0].location.column, 267u);  // the `1`: parentheses are transparent
 }
@@ -285,11 +285,11 @@ TEST(GrammarCorpusFiles, MySceneAst) {
   }
   const ast::Program program = parseFile(sceneDirectory / "myScene.dat");
   ASSERT_EQ(program.statements.size(), 18u);
-  const auto& cube1 = std::get<ast::Definition>(program.statements[7].node);
+  const auto& cube1 = ast::get<ast::Definition>(program.statements[7]);
   EXPECT_EQ(cube1.name, "cube1");
   EXPECT_EQ(cube1.location.line, 9u);
   EXPECT_EQ(cube1.body.size(), 4u);
-  const auto& use = std::get<ast::Use>(program.statements[12].node);
+  const auto& use = ast::get<ast::Use>(program.statements[12]);
   EXPECT_EQ(use.name, "cube1");
   EXPECT_EQ(use.location.line, 22u);
   EXPECT_EQ(use.location.column, 25u);
@@ -305,14 +305,14 @@ TEST(GrammarCorpusFiles, Room2TexturesAndPixmaps) {
   std::size_t end = 0;
   for (int line = 0; line < 170; ++line) end = text.find('\n', end) + 1;
   const ast::Program program = parseText(text.substr(0, end) + "pop pop\n", "room2.dat");
-  const auto& pixmap = std::get<ast::MakePixmap>(program.statements.at(2).node);
+  const auto& pixmap = ast::get<ast::MakePixmap>(program.statements.at(2));
   EXPECT_EQ(pixmap.path, "neat.bmp");
   EXPECT_EQ(pixmap.location.line, 3u);
   EXPECT_EQ(pixmap.pathLocation.column, 14u);
   EXPECT_EQ(ast::formatExpression(pixmap.index), "1");
   bool foundParameters = false;
   for (const ast::Statement& statement : program.statements) {
-    const auto* command = std::get_if<ast::Command>(&statement.node);
+    const auto* command = ast::getIf<ast::Command>(statement);
     if (command != nullptr && command->keyword == ast::Keyword::parameters) {
       foundParameters = true;
       EXPECT_EQ(command->location.line, 149u);

@@ -39,7 +39,7 @@ inline void expectAt(const SourceLocation& location, unsigned line, unsigned col
 
 template <typename Node>
 const Node& nodeAt(const std::vector<ast::Statement>& statements, std::size_t index) {
-  return std::get<Node>(statements.at(index).node);
+  return ast::get<Node>(statements.at(index));
 }
 
 inline const ast::Command& commandAt(const std::vector<ast::Statement>& statements,

@@ -13,7 +13,7 @@ namespace hillray {
 namespace {
 
 const ast::Command& commandAt(const ast::Program& program, std::size_t index) {
-  return std::get<ast::Command>(program.statements.at(index).node);
+  return ast::get<ast::Command>(program.statements.at(index));
 }
 
 double onlyNumber(const std::string& text) {
@@ -44,7 +44,7 @@ TEST(LexerComments, CommentRunsToEndOfLine) {
 TEST(LexerComments, CommentGluedToAWord) {
   const ast::Program program = parseText("def cube1 { cube }\nuse cube1!The center\ncube", "g.sdl");
   ASSERT_EQ(program.statements.size(), 3u);
-  EXPECT_EQ(std::get<ast::Use>(program.statements[1].node).name, "cube1");
+  EXPECT_EQ(ast::get<ast::Use>(program.statements[1]).name, "cube1");
   EXPECT_EQ(commandAt(program, 2).location.line, 3u);
 }
 
@@ -166,7 +166,7 @@ TEST(LexerNumbers, AWordThatIsNotANumberIsAName) {
 
 TEST(LexerNumbers, NumbersMayTouchBracesAndComments) {
   const ast::Program program = parseText("def a{scale 1 2 3}", "b.sdl");
-  const auto& definition = std::get<ast::Definition>(program.statements.at(0).node);
+  const auto& definition = ast::get<ast::Definition>(program.statements.at(0));
   ASSERT_EQ(definition.body.size(), 1u);
 }
 
@@ -174,8 +174,8 @@ TEST(LexerComments, CommentsBetweenAStatementsParts) {
   const ast::Program program =
       parseText("def a ! the name\n! more\n{ ! open\n cube ! shape\n} use ! which\n a", "c.sdl");
   ASSERT_EQ(program.statements.size(), 2u);
-  EXPECT_EQ(std::get<ast::Definition>(program.statements[0].node).body.size(), 1u);
-  EXPECT_EQ(std::get<ast::Use>(program.statements[1].node).name, "a");
+  EXPECT_EQ(ast::get<ast::Definition>(program.statements[0]).body.size(), 1u);
+  EXPECT_EQ(ast::get<ast::Use>(program.statements[1]).name, "a");
 }
 
 TEST(LexerNumbers, ConversionIgnoresTheCLocale) {
@@ -189,11 +189,11 @@ TEST(LexerIdentifiers, KeywordPrefixesAreIdentifiers) {
                 "use cube1 use cubes use push.x use use_it",
                 "k.sdl");
   ASSERT_EQ(program.statements.size(), 8u);
-  EXPECT_EQ(std::get<ast::Definition>(program.statements[0].node).name, "cube1");
-  EXPECT_EQ(std::get<ast::Definition>(program.statements[1].node).name, "cubes");
-  EXPECT_EQ(std::get<ast::Definition>(program.statements[2].node).name, "push.x");
-  EXPECT_EQ(std::get<ast::Definition>(program.statements[3].node).name, "use_it");
-  EXPECT_EQ(std::get<ast::Use>(program.statements[7].node).name, "use_it");
+  EXPECT_EQ(ast::get<ast::Definition>(program.statements[0]).name, "cube1");
+  EXPECT_EQ(ast::get<ast::Definition>(program.statements[1]).name, "cubes");
+  EXPECT_EQ(ast::get<ast::Definition>(program.statements[2]).name, "push.x");
+  EXPECT_EQ(ast::get<ast::Definition>(program.statements[3]).name, "use_it");
+  EXPECT_EQ(ast::get<ast::Use>(program.statements[7]).name, "use_it");
 }
 
 TEST(LexerIdentifiers, KeywordPrefixStatementIsUnknown) {

@@ -14,7 +14,7 @@ namespace hillray {
 namespace {
 
 const ast::Command& commandAt(const std::vector<ast::Statement>& statements, std::size_t index) {
-  return std::get<ast::Command>(statements.at(index).node);
+  return ast::get<ast::Command>(statements.at(index));
 }
 
 using grammar_test::expectAt;
@@ -105,7 +105,7 @@ TEST(ParserCommands, LocationsPointIntoTheProgramsFile) {
 TEST(ParserDefinitions, DefinitionAndUse) {
   const ast::Program program = parseText("def leg {push scale .01 .15 .01 cube pop}\nuse leg", "d.sdl");
   ASSERT_EQ(program.statements.size(), 2u);
-  const auto& definition = std::get<ast::Definition>(program.statements[0].node);
+  const auto& definition = ast::get<ast::Definition>(program.statements[0]);
   EXPECT_EQ(definition.name, "leg");
   expectAt(definition.location, 1, 1);
   expectAt(definition.nameLocation, 1, 5);
@@ -113,7 +113,7 @@ TEST(ParserDefinitions, DefinitionAndUse) {
   EXPECT_EQ(commandAt(definition.body, 0).keyword, ast::Keyword::push);
   expectAt(commandAt(definition.body, 0).location, 1, 10);
   EXPECT_EQ(commandAt(definition.body, 3).keyword, ast::Keyword::pop);
-  const auto& use = std::get<ast::Use>(program.statements[1].node);
+  const auto& use = ast::get<ast::Use>(program.statements[1]);
   EXPECT_EQ(use.name, "leg");
   expectAt(use.location, 2, 1);
 }
@@ -123,55 +123,55 @@ TEST(ParserDefinitions, GluedBraces) {
   const ast::Program program =
       parseText("def jackPart{ push sphere pop\r\n}def jack{ push use jackPart\r\n}\r\n", "g.sdl");
   ASSERT_EQ(program.statements.size(), 2u);
-  const auto& first = std::get<ast::Definition>(program.statements[0].node);
-  const auto& second = std::get<ast::Definition>(program.statements[1].node);
+  const auto& first = ast::get<ast::Definition>(program.statements[0]);
+  const auto& second = ast::get<ast::Definition>(program.statements[1]);
   EXPECT_EQ(first.name, "jackPart");
   EXPECT_EQ(first.body.size(), 3u);
   EXPECT_EQ(second.name, "jack");
   expectAt(second.location, 2, 2);
   expectAt(second.nameLocation, 2, 6);
   ASSERT_EQ(second.body.size(), 2u);
-  EXPECT_EQ(std::get<ast::Use>(second.body[1].node).name, "jackPart");
+  EXPECT_EQ(ast::get<ast::Use>(second.body[1]).name, "jackPart");
 }
 
 TEST(ParserDefinitions, EmptyBodyAndTightBraces) {
   const ast::Program program = parseText("def a{}def b{cube}use a", "e.sdl");
   ASSERT_EQ(program.statements.size(), 3u);
-  EXPECT_TRUE(std::get<ast::Definition>(program.statements[0].node).body.empty());
-  EXPECT_EQ(std::get<ast::Definition>(program.statements[1].node).body.size(), 1u);
+  EXPECT_TRUE(ast::get<ast::Definition>(program.statements[0]).body.empty());
+  EXPECT_EQ(ast::get<ast::Definition>(program.statements[1]).body.size(), 1u);
 }
 
 TEST(ParserDefinitions, NestedDefinitionsUsesAndCamera) {
   const ast::Program program =
       parseText("def outer {\n  def inner { cube }\n  use inner\n  camera { eye 0 0 5 }\n}\n", "n.sdl");
   ASSERT_EQ(program.statements.size(), 1u);
-  const auto& outer = std::get<ast::Definition>(program.statements[0].node);
+  const auto& outer = ast::get<ast::Definition>(program.statements[0]);
   ASSERT_EQ(outer.body.size(), 3u);
-  const auto& inner = std::get<ast::Definition>(outer.body[0].node);
+  const auto& inner = ast::get<ast::Definition>(outer.body[0]);
   EXPECT_EQ(inner.name, "inner");
   expectAt(inner.location, 2, 3);
   ASSERT_EQ(inner.body.size(), 1u);
-  EXPECT_EQ(std::get<ast::Use>(outer.body[1].node).name, "inner");
-  EXPECT_TRUE(std::holds_alternative<ast::Camera>(outer.body[2].node));
+  EXPECT_EQ(ast::get<ast::Use>(outer.body[1]).name, "inner");
+  EXPECT_TRUE(ast::holds<ast::Camera>(outer.body[2]));
 }
 
 TEST(ParserDefinitions, NameMayLookLikeAKeyword) {
   // The grammar accepts it (`use cube` is unambiguous); the interpreter may warn.
   const ast::Program program = parseText("def cube { sphere } use cube", "k.sdl");
-  EXPECT_EQ(std::get<ast::Definition>(program.statements[0].node).name, "cube");
-  EXPECT_EQ(std::get<ast::Use>(program.statements[1].node).name, "cube");
+  EXPECT_EQ(ast::get<ast::Definition>(program.statements[0]).name, "cube");
+  EXPECT_EQ(ast::get<ast::Use>(program.statements[1]).name, "cube");
 }
 
 TEST(ParserDefinitions, NamesWithDotsAndUnderscores) {
   const ast::Program program = parseText("def my.part_2 {} use my.part_2!note", "n.sdl");
-  EXPECT_EQ(std::get<ast::Use>(program.statements[1].node).name, "my.part_2");
+  EXPECT_EQ(ast::get<ast::Use>(program.statements[1]).name, "my.part_2");
 }
 
 TEST(ParserCamera, AllSettings) {
   const ast::Program program = parseText(
       "camera {\n  eye 1 2 3\n  look 0 0 0\n  up 0 1 0\n  viewAngle 45\n}\ncube", "c.sdl");
   ASSERT_EQ(program.statements.size(), 2u);
-  const auto& camera = std::get<ast::Camera>(program.statements[0].node);
+  const auto& camera = ast::get<ast::Camera>(program.statements[0]);
   expectAt(camera.location, 1, 1);
   ASSERT_EQ(camera.settings.size(), 4u);
   EXPECT_EQ(camera.settings[0].field, ast::CameraField::eye);
@@ -190,11 +190,11 @@ TEST(ParserCamera, AnyOrderRepeatsAndEmpty) {
   const ast::Program program =
       parseText("camera{viewAngle 30 eye 0 0 1 eye 0 0 2}camera{}", "c.sdl");
   ASSERT_EQ(program.statements.size(), 2u);
-  const auto& first = std::get<ast::Camera>(program.statements[0].node);
+  const auto& first = ast::get<ast::Camera>(program.statements[0]);
   ASSERT_EQ(first.settings.size(), 3u);
   EXPECT_EQ(first.settings[0].field, ast::CameraField::viewAngle);
   EXPECT_EQ(numberOf(first.settings[2].arguments[2]), 2.0);
-  EXPECT_TRUE(std::get<ast::Camera>(program.statements[1].node).settings.empty());
+  EXPECT_TRUE(ast::get<ast::Camera>(program.statements[1]).settings.empty());
 }
 
 TEST(ParserCamera, FieldTable) {
