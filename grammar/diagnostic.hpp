@@ -34,6 +34,8 @@ class SourceError : public std::runtime_error {
   // ast::Program that owned the file is gone by the time the error is caught.
   SourceError(Diagnostic diagnostic, std::shared_ptr<const SourceFile> file);
   const Diagnostic& diagnostic() const { return diagnostic_; }
+  // The file kept alive with the error (null when the location's file outlives it anyway).
+  const std::shared_ptr<const SourceFile>& file() const { return file_; }
 
  private:
   Diagnostic diagnostic_;

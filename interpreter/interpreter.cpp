@@ -208,7 +208,17 @@ class Interpreter {
   }
 
   void run(const ast::Mesh& mesh) {
-    addShape(meshes_.load(mesh.path, directoryOf(mesh.location), mesh.pathLocation), mesh.location);
+    std::shared_ptr<const TriangleMesh> shape;
+    try {
+      shape = meshes_.load(mesh.path, directoryOf(mesh.location), mesh.pathLocation);
+    } catch (const SourceError& error) {
+      if (error.diagnostic().location.file == mesh.location.file) throw;
+      // An error inside the mesh file: say which statement read it.
+      Diagnostic located = error.diagnostic();
+      located.notes.push_back("note: the mesh was named at " + describe(mesh.pathLocation));
+      throw SourceError(std::move(located), error.file());
+    }
+    addShape(std::move(shape), mesh.location);
   }
 
   void run(const ast::MakePixmap& pixmap) {
