@@ -68,10 +68,20 @@ ast::Program parseFile(const std::filesystem::path& path) {
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) cannotRead(path, EISDIR);
   errno = 0;
-  std::ifstream stream(path, std::ios::binary);
+  std::ifstream stream(path, std::ios::binary | std::ios::ate);
   if (!stream) cannotRead(path, errno);
-  std::string text{std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
-  if (stream.bad()) cannotRead(path, errno);
+  const std::streamoff size = stream.tellg();
+  if (size > static_cast<std::streamoff>(maxSceneFileBytes)) {
+    throw SourceError(Diagnostic{Severity::error, {},
+                                 "scene file '" + path.string() + "' is " + std::to_string(size) +
+                                     " bytes; hillray reads scene files of at most " +
+                                     std::to_string(maxSceneFileBytes) + " bytes",
+                                 {}});
+  }
+  std::string text(size > 0 ? static_cast<size_t>(size) : 0, '\0');
+  stream.seekg(0);
+  stream.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (stream.bad() || stream.gcount() != static_cast<std::streamsize>(text.size())) cannotRead(path, errno);
   return parseText(std::move(text), path.string());
 }
 

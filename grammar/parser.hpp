@@ -4,6 +4,7 @@
 #include "grammar/ast.hpp"
 #include "grammar/diagnostic.hpp"  // SourceError
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -11,6 +12,9 @@ namespace hillray {
 
 // `name` is what diagnostics call the text (usually its path).
 ast::Program parseText(std::string text, std::string name);
+
+// Larger scene files are refused before they are read (a 10 MB scene is a very large one).
+inline constexpr std::size_t maxSceneFileBytes = std::size_t{256} << 20;
 
 // Reads the file (an unreadable file is a SourceError without a location) and parses it.
 ast::Program parseFile(const std::filesystem::path& path);

@@ -38,6 +38,7 @@ class CliTest : public ::testing::Test {
 
   fs::path write(const std::string& name, const std::string& text) {
     const fs::path path = directory_ / name;
+    fs::create_directories(path.parent_path());
     std::ofstream(path, std::ios::binary) << text;
     return path;
   }
@@ -164,6 +165,37 @@ TEST_F(CliTest, CompareAgreesWithPovRay) {
   EXPECT_TRUE(fs::exists(directory_ / "d.png"));
   const size_t at = run.out.find("exact match: ") + 13;
   EXPECT_GE(std::stod(run.out.substr(at)), 99.9) << run.out;
+}
+
+TEST_F(CliTest, CheckJsonPrintsTheSceneGraph) {
+  write("scene.sdl", std::string(tinyScene) + "union { cube translate 0 1 0 sphere }\n");
+  const CommandResult run = hillray("check scene.sdl --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  for (const char* piece :
+       {"\"schema\": \"hillray-scene/1\"", "\"framing\": \"scene\"", "\"kind\": \"union\"",
+        "\"operands\": [", "\"worldFromObject\": [[1, 0, 0, -1.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]",
+        "\"source\": {\"file\": \"scene.sdl\", \"line\": 3, \"column\": 25}",
+        "\"lights\": [{\"position\": [4, 5, 6], \"color\": [1, 1, 1]}]", "\"union\": 1"}) {
+    EXPECT_NE(run.out.find(piece), std::string::npos) << piece << "\n" << run.out;
+  }
+  int depth = 0;
+  for (const char c : run.out) {
+    depth += (c == '{' || c == '[') - (c == '}' || c == ']');
+    ASSERT_GE(depth, 0);
+  }
+  EXPECT_EQ(depth, 0);
+}
+
+TEST_F(CliTest, MeshesAreFoundThroughIncludeDirectories) {
+  write("meshes/tri.3vn", "3 1 1\n0 0 0  1 0 0  0 1 0\n0 0 1\n3 0 1 2 0 0 0\n");
+  write("scene.sdl", "mesh tri.3vn\n");
+  const CommandResult missing = hillray("check scene.sdl");
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.err.find("scene.sdl:1:6: error: mesh file `tri.3vn` not found"), std::string::npos)
+      << missing.err;
+  const CommandResult found = hillray("check scene.sdl -I meshes");
+  EXPECT_EQ(found.status, 0) << found.err;
+  EXPECT_NE(found.out.find("  mesh: 1\n"), std::string::npos) << found.out;
 }
 
 TEST_F(CliTest, VersionAndHelp) {
