@@ -13,6 +13,9 @@ struct Image {
   int width = 0;
   int height = 0;
   std::vector<Color> pixels;  // row-major, width * height
+  // Coverage per pixel (1: a primary ray met an object, 0: background), for `--alpha`;
+  // empty when the image is opaque.
+  std::vector<double> alpha;
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), pixels(static_cast<size_t>(w) * h, Color(0.0)) {}
