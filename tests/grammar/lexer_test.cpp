@@ -23,15 +23,7 @@ double onlyNumber(const std::string& text) {
   return grammar_test::numberOf(command.arguments.at(0));
 }
 
-Diagnostic errorOf(const std::string& text) {
-  try {
-    parseText(text, "scene.sdl");
-  } catch (const SourceError& failure) {
-    return failure.diagnostic();
-  }
-  ADD_FAILURE() << "expected a SourceError for: " << text;
-  return {};
-}
+using grammar_test::errorOf;
 
 TEST(LexerComments, CommentRunsToEndOfLine) {
   const ast::Program program = parseText("cube ! sphere here is ignored\nsphere\n", "c.sdl");

@@ -1,6 +1,7 @@
 // Syntax errors: each kind, with the exact location and message a user sees.
 
 #include "grammar/parser.hpp"
+#include "tests/grammar/grammar_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,15 +10,8 @@
 namespace hillray {
 namespace {
 
-Diagnostic errorOf(const std::string& text) {
-  try {
-    parseText(text, "scene.sdl");
-  } catch (const SourceError& failure) {
-    return failure.diagnostic();
-  }
-  ADD_FAILURE() << "expected a SourceError for: " << text;
-  return {};
-}
+using grammar_test::errorOf;
+using grammar_test::expectError;
 
 // Formatted while the error is alive: its diagnostic points into the source file, which
 // the SourceError keeps alive (the Program that owned it is gone).
@@ -29,16 +23,6 @@ std::string formattedErrorOf(const std::string& text) {
   }
   ADD_FAILURE() << "expected a SourceError for: " << text;
   return {};
-}
-
-void expectError(const std::string& text, unsigned line, unsigned column,
-                 const std::string& message) {
-  const Diagnostic diagnostic = errorOf(text);
-  EXPECT_EQ(diagnostic.severity, Severity::error);
-  EXPECT_NE(diagnostic.location.file, nullptr) << text;
-  EXPECT_EQ(diagnostic.location.line, line) << text;
-  EXPECT_EQ(diagnostic.location.column, column) << text;
-  EXPECT_EQ(diagnostic.message, message) << text;
 }
 
 TEST(ParserErrors, TooFewNumbers) {
