@@ -94,10 +94,16 @@ int renderCommand(const RenderOptions& options) {
     settings.threads = options.threads;
     settings.antialiasing.method = parseAntialiasingMethod(options.antialiasing);
     settings.antialiasing.samplesPerAxis = options.samples;
+    settings.shadows = !options.noShadows;
+    if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
+    settings.alpha = options.alpha;
+    RenderStatistics statistics;
+    if (options.statistics) settings.statistics = &statistics;
     const auto start = std::chrono::steady_clock::now();
     const Image image = renderWithProgress(loaded.evaluation.scene, settings);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options.statistics) std::cerr << formatStatistics(statistics);
     writeImage(options.output, image);
     std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x"
               << image.height << ", " << seconds << " s)\n";

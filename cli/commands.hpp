@@ -28,6 +28,10 @@ struct RenderOptions {
   std::string antialiasing = "none";
   int samples = 3;
   int threads = 0;
+  bool statistics = false;  // --stats: print POV-Ray-style render statistics to stderr
+  bool noShadows = false;   // --no-shadows: lights are never occluded (quick previews)
+  int maxDepth = -1;        // --max-depth N: overrides maxRecursionDepth (-1: the scene's)
+  bool alpha = false;       // --alpha: write coverage as the image's alpha channel
 };
 
 struct CheckOptions {

@@ -45,6 +45,15 @@ int main(int argc, char** argv) {
   renderApp->add_option("--threads", render.threads, "worker threads (0: one per core)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
+  renderApp->add_flag("--stats", render.statistics,
+                      "print render statistics (rays, intersection tests, live effects) to stderr");
+  renderApp->add_flag("--no-shadows", render.noShadows, "do not cast shadow feelers (preview)");
+  // POV-Ray's max_trace_level (maxRecursionDepth + 1) goes up to 256.
+  renderApp->add_option("--max-depth", render.maxDepth,
+                        "override the scene's maxRecursionDepth (0: no reflected or refracted rays)")
+      ->check(CLI::Range(0, 255));
+  renderApp->add_flag("--alpha", render.alpha,
+                      "alpha channel: 1 where a camera ray meets an object, 0 on the background");
 
   CheckOptions check;
   CLI::App* checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");

@@ -19,6 +19,8 @@ add_library(hillray_render STATIC
   shapes/teapot.cpp
   intersection.cpp
   whitted.cpp
+  textures.cpp
+  render_statistics.cpp
   antialiasing.cpp
   renderer.cpp
   image.cpp

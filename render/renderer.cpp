@@ -6,12 +6,14 @@
 #include "render/whitted.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace hillray {
@@ -32,6 +34,43 @@ int threadCount(int requested) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+struct TraceContext {
+  const Scene& scene;
+  const SceneIntersector& intersector;
+  const PerspectiveCamera& camera;
+  int maxRecursionDepth;
+};
+
+// The camera-ray tracer for one set of effects; the dispatch table below holds one per set,
+// so the effects are chosen once per render, never per ray.
+template <unsigned EffectBits>
+SampleTracer makeSampleTracer(const TraceContext& context) {
+  return [tracer = WhittedTracer<Effects{EffectBits}>(context.scene, context.intersector,
+                                                      context.maxRecursionDepth),
+          &camera = context.camera](double x, double y) {
+    return tracer.radiance(camera.generateRay(x, y));
+  };
+}
+
+using SampleTracerFactory = SampleTracer (*)(const TraceContext&);
+
+template <unsigned... EffectBits>
+constexpr std::array<SampleTracerFactory, sizeof...(EffectBits)> sampleTracerTable(
+    std::integer_sequence<unsigned, EffectBits...>) {
+  return {&makeSampleTracer<EffectBits>...};
+}
+
+constexpr auto sampleTracers =
+    sampleTracerTable(std::make_integer_sequence<unsigned, Effects::combinations>{});
+
+// Coverage for --alpha: 1 where the camera ray meets an object.
+SampleTracer makeCoverageTracer(const TraceContext& context) {
+  return [&intersector = context.intersector, &camera = context.camera](double x, double y) {
+    SurfaceInteraction hit;
+    return Color(intersector.intersect(camera.generateRay(x, y), infinity, hit) ? 1.0 : 0.0);
+  };
+}
+
 }  // namespace
 
 Image renderScene(const Scene& scene, const RenderSettings& settings) {
@@ -40,13 +79,21 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
   }
   const PerspectiveCamera camera(cameraFor(scene), settings.width, settings.height);
   const SceneIntersector intersector(scene);
-  const WhittedTracer tracer(scene, intersector);
+  const int maxDepth = settings.maxRecursionDepth.value_or(scene.settings.maxRecursionDepth);
+  const Effects effects =
+      settings.allEffectsPath ? allEffects : liveEffects(scene, settings.shadows, maxDepth);
+  // With shadows off, even the all-effects path must not cast feelers.
+  const Effects traced{settings.shadows ? effects.bits : effects.bits & ~unsigned(Effects::shadows)};
+  const TraceContext context{scene, intersector, camera, maxDepth};
+  const SampleTracer trace = sampleTracers[traced.bits](context);
+  const SampleTracer coverage = makeCoverageTracer(context);
   const std::unique_ptr<Antialiaser> antialiaser = makeAntialiaser(settings.antialiasing);
-  const SampleTracer trace = [&](double x, double y) {
-    return tracer.radiance(camera.generateRay(x, y));
-  };
+  const auto start = std::chrono::steady_clock::now();
 
   Image image(settings.width, settings.height);
+  Image coverageImage;
+  if (settings.alpha) coverageImage = Image(settings.width, settings.height);
+  ThreadCounters totals;
   const std::vector<Tile> tiles = tilesOf(settings.width, settings.height);
   const int total = static_cast<int>(tiles.size());
   std::atomic<int> nextTile{0};
@@ -55,13 +102,21 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
   std::condition_variable tileFinished;
 
   auto work = [&] {
+    threadCounters() = ThreadCounters{};
     for (int index = nextTile++; index < total; index = nextTile++) {
       antialiaser->renderTile(tiles[index], trace, image);
+      if (settings.alpha) {
+        const ThreadCounters counted = threadCounters();  // the coverage pass is not counted
+        antialiaser->renderTile(tiles[index], coverage, coverageImage);
+        threadCounters() = counted;
+      }
       if (++tilesDone == total) {
         const std::lock_guard lock(mutex);  // so the notification cannot slip past the wait
         tileFinished.notify_one();
       }
     }
+    const std::lock_guard lock(mutex);
+    totals.merge(threadCounters());
   };
 
   const int workers = std::min(threadCount(settings.threads), std::max(total, 1));
@@ -84,6 +139,26 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
     }
   }
   threads.clear();  // joins
+
+  if (settings.alpha) {
+    image.alpha.resize(coverageImage.pixels.size());
+    for (size_t i = 0; i < coverageImage.pixels.size(); ++i) image.alpha[i] = coverageImage.pixels[i].r;
+  }
+  if (settings.statistics != nullptr) {
+    RenderStatistics& statistics = *settings.statistics;
+    statistics = RenderStatistics{};
+    statistics.width = settings.width;
+    statistics.height = settings.height;
+    statistics.samplesPerPixel = settings.antialiasing.method == AntialiasingMethod::grid
+                                     ? settings.antialiasing.samplesPerAxis *
+                                           settings.antialiasing.samplesPerAxis
+                                     : 1;
+    statistics.effects = traced;
+    statistics.maxRecursionDepth = maxDepth;
+    statistics.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    statistics.counters = totals;
+  }
   return image;
 }
 

@@ -4,9 +4,11 @@
 
 #include "render/antialiasing.hpp"
 #include "render/image.hpp"
+#include "render/render_statistics.hpp"
 #include "render/scene.hpp"
 
 #include <functional>
+#include <optional>
 
 namespace hillray {
 
@@ -15,6 +17,17 @@ struct RenderSettings {
   int height = 480;
   AntialiasingSettings antialiasing;
   int threads = 0;  // 0: one per hardware thread
+  bool shadows = true;                   // false (--no-shadows): lights are never occluded
+  std::optional<int> maxRecursionDepth;  // --max-depth: overrides the scene's
+  // Fill Image::alpha: per pixel the fraction of primary samples that met an object (with the
+  // same antialiasing method and sample positions as the colours; a second pass that only
+  // intersects, and is not counted in the statistics).
+  bool alpha = false;
+  // Trace through the instantiation with every effect compiled in, whatever the scene calls
+  // for: for tests, which check that the choice of effects never changes the image.
+  bool allEffectsPath = false;
+  // If set, receives the render's statistics.
+  RenderStatistics* statistics = nullptr;
   // Called on the calling thread as tiles complete (tilesDone of tilesTotal), at most ten
   // times a second and once at the end.
   std::function<void(int tilesDone, int tilesTotal)> onProgress;

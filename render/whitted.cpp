@@ -1,59 +1,282 @@
 #include "render/whitted.hpp"
 
+#include "render/float_error.hpp"
+#include "render/textures.hpp"
+
+#include <algorithm>
 #include <cmath>
 
 namespace hillray {
+namespace {
 
-WhittedTracer::WhittedTracer(const Scene& scene, const SceneIntersector& intersector)
-    : scene_(scene), intersector_(intersector) {}
+// POV-Ray skips a light, diffuse and highlight alike, when N.L < EPSILON = 1e-10
+// (povray-reference.md 3.3, 6.6); reproduced for parity at grazing incidence.
+constexpr double minLightCosine = 1e-10;
+// POV-Ray continues a ray straight on, without refracting it or counting a level, when the
+// index ratio is within EPSILON = 1e-10 of 1 (ComputeRefraction; povray-reference.md 3.3).
+constexpr double sameIndexTolerance = 1e-10;
+// Hill's and POV-Ray's (adc_bailout) ray weight cut-off: a ray of weight below it is not traced.
+constexpr double weightCutoff = 1.0 / 255.0;
 
-Color WhittedTracer::radiance(const Ray& ray) const {
-  SurfaceInteraction hit;
-  if (!intersector_.intersect(ray, infinity, hit)) return scene_.settings.background;
-  return shade(ray, hit);
+Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
+  return glm::normalize(d - 2.0 * glm::dot(d, n) * n);
 }
 
-Color WhittedTracer::shade(const Ray& ray, const SurfaceInteraction& hit) const {
-  const Material& material = hit.object->material;
-  Color colour = material.emissive + material.ambient * scene_.settings.globalAmbient;
+// The object-space point at which a solid texture is evaluated: the hit point taken back into
+// the object's space, then pushed into the solid past its rounding-error bound (textures.hpp).
+Point3 solidTexturePoint(const SurfaceInteraction& hit) {
+  const Transform& worldFromObject = hit.object->worldFromObject;
+  Vec3 objectError;
+  const Point3 p =
+      transformPointWithError(worldFromObject.inverse(), hit.point, hit.pointError, objectError);
+  // The world normal is the inverse transpose of M applied to the object normal, so the object
+  // normal is M^T applied to the world normal (up to length).
+  const Vec3 outward =
+      glm::normalize(glm::transpose(glm::dmat3(worldFromObject.matrix())) * hit.normal);
+  return offsetRayOrigin(p, objectError, outward, -outward);
+}
 
+template <typename Visit>
+void forEachMaterial(const std::vector<SceneObject>& objects, Visit&& visit) {
+  for (const SceneObject& object : objects) {
+    visit(object.material);
+    if (object.isBoolean()) forEachMaterial(object.operands, visit);
+  }
+}
+
+}  // namespace
+
+Effects liveEffects(const Scene& scene, bool shadowsWanted, int maxRecursionDepth) {
+  const SceneSettings& settings = scene.settings;
+  const bool lights = !scene.lights.empty();
+  const bool secondaryRays = maxRecursionDepth > 0;
+  unsigned bits = 0;
+  if (lights && shadowsWanted) bits |= Effects::shadows;
+  forEachMaterial(scene.objects, [&](const Material& m) {
+    if (secondaryRays && m.reflectivity > settings.minReflectivity) bits |= Effects::reflection;
+    if (secondaryRays && m.transparency > settings.minTransparency) bits |= Effects::refraction;
+    if (lights && m.specular != Color(0.0)) bits |= Effects::specular;
+    if (m.texture != 0) bits |= Effects::texture;
+  });
+  return Effects{bits};
+}
+
+std::string effectNames(Effects effects) {
+  static constexpr std::pair<Effects::Bit, const char*> names[] = {
+      {Effects::shadows, "shadows"},   {Effects::reflection, "reflection"},
+      {Effects::refraction, "refraction"}, {Effects::specular, "specular"},
+      {Effects::texture, "texture"}};
+  std::string result;
+  for (const auto& [bit, name] : names) {
+    if (!effects.has(bit)) continue;
+    if (!result.empty()) result += " ";
+    result += name;
+  }
+  return result.empty() ? "none" : result;
+}
+
+bool InteriorStack::contains(const SceneObject* object) const {
+  return std::find(objects_.begin(), objects_.begin() + size_, object) != objects_.begin() + size_;
+}
+
+void InteriorStack::push(const SceneObject* object) {
+  if (size_ < capacity) objects_[size_++] = object;
+}
+
+void InteriorStack::remove(const SceneObject* object) {
+  for (int i = size_ - 1; i >= 0; --i) {
+    if (objects_[i] != object) continue;
+    std::copy(objects_.begin() + i + 1, objects_.begin() + size_, objects_.begin() + i);
+    --size_;
+    return;
+  }
+}
+
+double crossSurface(InteriorStack& interiors, const SceneObject* object) {
+  const auto indexOf = [](const SceneObject* o) { return 1.0 / o->material.speedOfLight; };
+  if (interiors.contains(object)) {  // leaving it, into the next one out or the air
+    interiors.remove(object);
+    return indexOf(object) / (interiors.empty() ? 1.0 : indexOf(interiors.innermost()));
+  }
+  const double from = interiors.empty() ? 1.0 : indexOf(interiors.innermost());
+  interiors.push(object);
+  return from / indexOf(object);
+}
+
+template <Effects E>
+WhittedTracer<E>::WhittedTracer(const Scene& scene, const SceneIntersector& intersector,
+                                int maxRecursionDepth)
+    : scene_(scene), intersector_(intersector), maxDepth_(maxRecursionDepth) {}
+
+template <Effects E>
+Color WhittedTracer<E>::radiance(const Ray& ray) const {
+  threadCounters().count(RayKind::primary);
+  return trace(ray, Path{});
+}
+
+template <Effects E>
+Color WhittedTracer<E>::trace(const Ray& ray, const Path& path) const {
+  SurfaceInteraction hit;
+  if (!intersector_.intersect(ray, infinity, hit)) return scene_.settings.background;
+  return shade(ray, hit, path);
+}
+
+template <Effects E>
+Color WhittedTracer<E>::shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path) const {
+  const int level = path.continued ? path.depth : path.depth + 1;
+  ThreadCounters& counters = threadCounters();
+  counters.maxLevel = std::max(counters.maxLevel, level);
+
+  const Vec3 direction = glm::normalize(ray.direction);
   // Surfaces are two-sided: shade with the normal turned towards the incoming ray.
-  SurfaceInteraction facing = hit;
-  if (glm::dot(facing.normal, ray.direction) > 0.0) facing.normal = -facing.normal;
-  const Vec3 toViewer = -glm::normalize(ray.direction);
+  const Vec3 n = glm::dot(hit.normal, direction) > 0.0 ? -hit.normal : hit.normal;
+  Color colour = localColour(direction, hit, n);
 
+  if constexpr (E.has(Effects::reflection) || E.has(Effects::refraction)) {
+    if (level <= maxDepth_) {
+      colour += secondary(direction, hit, n, path, level);
+    } else {
+      const Material& m = hit.object->material;
+      counters.depthCutoffs += (m.reflectivity > scene_.settings.minReflectivity) +
+                               (m.transparency > scene_.settings.minTransparency);
+    }
+  }
+  return colour;
+}
+
+template <Effects E>
+Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteraction& hit,
+                                    const Vec3& n) const {
+  const Material& material = hit.object->material;
+  Color ambient = material.ambient;
+  Color diffuse = material.diffuse;
+  if constexpr (E.has(Effects::texture)) {
+    if (material.texture != 0) {
+      const double value = solidTextureValue(material, solidTexturePoint(hit));
+      ambient *= value;
+      diffuse *= value;
+    }
+  }
+  Color colour = material.emissive + ambient * scene_.settings.globalAmbient;
+
+  const Vec3 toViewer = -direction;
   for (const PointLight& light : scene_.lights) {
-    const Vec3 toLight = glm::normalize(light.position - facing.point);
-    const double lambert = glm::dot(facing.normal, toLight);
-    if (!(lambert > 0.0)) continue;  // the light is behind the surface
-    const double shadow = shadowFactor(facing, light.position);
-    if (shadow == 0.0) continue;
-    Color reflected = material.diffuse * lambert;
-    const Vec3 halfVector = glm::normalize(toLight + toViewer);
-    const double highlight = glm::dot(facing.normal, halfVector);
-    if (highlight > 0.0) {
-      reflected += material.specular * std::pow(highlight, material.specularExponent);
+    const Vec3 toLight = glm::normalize(light.position - hit.point);
+    const double lambert = glm::dot(n, toLight);
+    if (!(lambert >= minLightCosine)) continue;  // the light is behind the surface
+    double shadow = 1.0;
+    if constexpr (E.has(Effects::shadows)) {
+      shadow = shadowFactor(hit, light.position);
+      if (shadow == 0.0) continue;
+    }
+    Color reflected = diffuse * lambert;
+    if constexpr (E.has(Effects::specular)) {
+      const Vec3 halfVector = glm::normalize(toLight + toViewer);
+      const double highlight = glm::dot(n, halfVector);
+      if (highlight > 0.0) {
+        reflected += material.specular * std::pow(highlight, material.specularExponent);
+      }
     }
     colour += shadow * light.color * reflected;
   }
   return colour;
 }
 
-double WhittedTracer::shadowFactor(const SurfaceInteraction& from,
-                                   const Point3& lightPosition) const {
+template <Effects E>
+Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, const Vec3& n,
+                                  const Path& path, int childDepth) const {
+  const Material& m = hit.object->material;
+  const SceneSettings& settings = scene_.settings;
+  Color colour(0.0);
+  bool totalInternalReflection = false;
+
+  if constexpr (E.has(Effects::refraction)) {
+    if (m.transparency > settings.minTransparency) {
+      Path child = path;
+      child.depth = childDepth;
+      child.weight = path.weight * m.transparency;
+      child.continued = false;
+      const double eta = crossSurface(child.interiors, hit.object);
+      if (std::abs(eta - 1.0) < sameIndexTolerance) {
+        child.continued = true;
+        colour += m.transparency * traceSecondary(RayKind::transmitted, hit, d, child);
+      } else {
+        const double cosine = -glm::dot(d, n);
+        const double k = 1.0 + eta * eta * (cosine * cosine - 1.0);
+        if (k < 0.0) {
+          // Total internal reflection: the mirror ray takes the transmitted ray's weight, stays
+          // inside, and is added unfiltered; the surface's own reflection is not added (POV-Ray).
+          totalInternalReflection = true;
+          child.interiors = path.interiors;
+          colour += traceSecondary(RayKind::internallyReflected, hit, mirrorDirection(d, n), child);
+        } else {
+          const Vec3 refracted = eta * d + (eta * cosine - std::sqrt(k)) * n;
+          colour += m.transparency * traceSecondary(RayKind::refracted, hit, refracted, child);
+        }
+      }
+    }
+  }
+
+  if constexpr (E.has(Effects::reflection)) {
+    if (!totalInternalReflection && m.reflectivity > settings.minReflectivity) {
+      Path child = path;
+      child.depth = childDepth;
+      child.weight = path.weight * m.reflectivity;
+      child.continued = false;
+      colour += m.reflectivity * traceSecondary(RayKind::reflected, hit, mirrorDirection(d, n), child);
+    }
+  }
+  return colour;
+}
+
+template <Effects E>
+Color WhittedTracer<E>::traceSecondary(RayKind kind, const SurfaceInteraction& from,
+                                       const Vec3& direction, const Path& child) const {
+  ThreadCounters& counters = threadCounters();
+  if (child.weight < weightCutoff) {
+    ++counters.weightCutoffs;
+    return Color(0.0);
+  }
+  counters.count(kind);
+  return trace(spawnRay(from, direction), child);
+}
+
+template <Effects E>
+double WhittedTracer<E>::shadowFactor(const SurfaceInteraction& from,
+                                      const Point3& lightPosition) const {
+  ThreadCounters& counters = threadCounters();
   double factor = 1.0;
   SurfaceInteraction current = from;
   // Each surface the feeler crosses scales the light by its material's transparency; the
   // feeler goes on from there (POV-Ray's rule; it is not refracted). An opaque blocker ends it.
   for (;;) {
     const Ray feeler = spawnRay(current, lightPosition - current.point);
+    counters.count(RayKind::shadow);
     SurfaceInteraction blocker;
     // Direction spans origin to light exactly, so the light sits at t = 1.
     if (!intersector_.intersect(feeler, 1.0, blocker)) return factor;
     factor *= blocker.object->material.transparency;
-    if (factor == 0.0) return 0.0;
+    if (factor == 0.0) {
+      ++counters.shadowRaysBlocked;
+      return 0.0;
+    }
     current = blocker;
   }
 }
+
+// Every combination of effects, for the renderer's dispatch table (render/renderer.cpp).
+static_assert(Effects::combinations == 32, "instantiate every combination below");
+#define HILLRAY_TRACER_1(bits) template class WhittedTracer<Effects{bits}>;
+#define HILLRAY_TRACER_2(bits) HILLRAY_TRACER_1(bits) HILLRAY_TRACER_1(bits + 1)
+#define HILLRAY_TRACER_4(bits) HILLRAY_TRACER_2(bits) HILLRAY_TRACER_2(bits + 2)
+#define HILLRAY_TRACER_8(bits) HILLRAY_TRACER_4(bits) HILLRAY_TRACER_4(bits + 4)
+#define HILLRAY_TRACER_16(bits) HILLRAY_TRACER_8(bits) HILLRAY_TRACER_8(bits + 8)
+HILLRAY_TRACER_16(0u)
+HILLRAY_TRACER_16(16u)
+#undef HILLRAY_TRACER_16
+#undef HILLRAY_TRACER_8
+#undef HILLRAY_TRACER_4
+#undef HILLRAY_TRACER_2
+#undef HILLRAY_TRACER_1
 
 }  // namespace hillray

@@ -1,29 +1,100 @@
 #pragma once
-// Hill's shading model (sdl.md, "Shading"): emissive, ambient, diffuse and Blinn specular
-// from each point light, with shadow feelers attenuated by the transparency of what they
-// cross. Reflection and refraction join here in the full Whitted tracer.
+// Hill's shading model (sdl.md, "Shading"), the Whitted tracer: emissive, ambient, diffuse
+// and Blinn specular from each point light; shadow feelers attenuated by the transparency of
+// what they cross; mirror reflection; refraction by Snell's law with POV-Ray's stack of the
+// interiors a ray is in; total internal reflection; the depth and weight cut-offs; Hill's
+// checkerboard solid texture.
+//
+// The tracer is a template over the set of effects it carries (render/effects.hpp): the
+// renderer picks the instantiation the scene calls for once, and the per-ray code has no
+// test of a scene-wide setting. All 32 instantiations are compiled in whitted.cpp.
+//
+// Recursion, as POV-Ray's max_trace_level = maxRecursionDepth + 1 and adc_bailout = 1/255
+// (povray-reference.md 3.3, 3.5):
+//  - a ray has a depth, the primary ray 0; the surface it meets is at level depth + 1, and the
+//    rays spawned there have depth = that level. A ray is spawned only if its depth is at most
+//    maxRecursionDepth, so a ray at depth maxRecursionDepth spawns nothing (POV-Ray traces it
+//    and returns black: the same colour).
+//  - a ray going straight on through an interface of equal indices (|eta - 1| < 1e-10) is
+//    spawned like any other, but the surface it then meets adds no level: its own children
+//    have its depth. (POV-Ray's "continued" rays.)
+//  - a ray whose weight (the product of the reflectivities and transparencies along its path)
+//    is below 1/255 is not traced and gives black.
 
+#include "render/effects.hpp"
 #include "render/intersection.hpp"
+#include "render/render_statistics.hpp"
 #include "render/scene.hpp"
+
+#include <array>
+#include <type_traits>
 
 namespace hillray {
 
+// The objects a ray is inside, innermost last, for the index ratio at the next surface it
+// crosses (POV-Ray's ray interior list). Fixed capacity, copied by value along the path: no
+// allocation per ray. Past the capacity further objects are not recorded (a ray inside more
+// than 32 nested transparent objects is refracted as if in the 32nd).
+class InteriorStack {
+ public:
+  static constexpr int capacity = 32;
+
+  bool empty() const { return size_ == 0; }
+  int size() const { return size_; }
+  const SceneObject* innermost() const { return objects_[size_ - 1]; }
+  bool contains(const SceneObject* object) const;
+  void push(const SceneObject* object);
+  void remove(const SceneObject* object);  // removes the innermost entry for the object
+
+ private:
+  std::array<const SceneObject*, capacity> objects_{};
+  int size_ = 0;
+};
+
+// A ray in `interiors` crosses the surface of `object`: returns the index ratio
+// eta = n_from / n_to and turns `interiors` into those on the far side (POV-Ray's
+// ComputeRefraction): the object is left if the ray is in it, else entered. An object's index
+// is 1 / speedOfLight; outside everything it is 1.
+double crossSurface(InteriorStack& interiors, const SceneObject* object);
+
+template <Effects E>
 class WhittedTracer {
  public:
-  // Both must outlive the tracer.
-  WhittedTracer(const Scene& scene, const SceneIntersector& intersector);
+  // Scene and intersector must outlive the tracer. maxRecursionDepth overrides the scene's.
+  WhittedTracer(const Scene& scene, const SceneIntersector& intersector, int maxRecursionDepth);
+  WhittedTracer(const Scene& scene, const SceneIntersector& intersector)
+      : WhittedTracer(scene, intersector, scene.settings.maxRecursionDepth) {}
 
-  // The colour seen along a camera ray.
+  // The colour seen along a camera ray (depth 0, weight 1, in no object).
   Color radiance(const Ray& ray) const;
 
  private:
-  Color shade(const Ray& ray, const SurfaceInteraction& hit) const;
+  struct NoInteriors {};
+  struct Path {
+    int depth = 0;
+    double weight = 1.0;
+    bool continued = false;  // a straight-on ray: the surface it meets adds no level
+    [[no_unique_address]] std::conditional_t<E.has(Effects::refraction), InteriorStack, NoInteriors>
+        interiors;
+  };
+
+  Color trace(const Ray& ray, const Path& path) const;
+  Color shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path) const;
+  // Emissive, ambient and the lights' diffuse and specular; n is the normal facing the ray.
+  Color localColour(const Vec3& direction, const SurfaceInteraction& hit, const Vec3& n) const;
+  // Reflected and refracted light at a surface whose level allows secondary rays.
+  Color secondary(const Vec3& direction, const SurfaceInteraction& hit, const Vec3& n,
+                  const Path& path, int childDepth) const;
+  // Traces a secondary ray unless its weight is below the cut-off.
+  Color traceSecondary(RayKind kind, const SurfaceInteraction& from, const Vec3& direction,
+                       const Path& child) const;
   // The fraction of the light at `lightPosition` that reaches the surface point: 1 when
   // nothing is in between, multiplied by each crossed surface's transparency.
   double shadowFactor(const SurfaceInteraction& from, const Point3& lightPosition) const;
 
   const Scene& scene_;
   const SceneIntersector& intersector_;
+  int maxDepth_;
 };
 
 }  // namespace hillray

@@ -36,7 +36,7 @@ TEST(WhittedTest, MissReturnsTheBackground) {
   Scene scene;
   scene.settings.background = Color(0.1, 0.2, 0.3);
   const SceneIntersector intersector(scene);
-  const WhittedTracer tracer(scene, intersector);
+  const WhittedTracer<allEffects> tracer(scene, intersector);
   EXPECT_EQ(tracer.radiance(Ray{{0, 0, 5}, {0, 0, -1}}), Color(0.1, 0.2, 0.3));
 }
 
@@ -49,7 +49,7 @@ TEST(WhittedTest, LocalModelAtAKnownPoint) {
   const Point3 lightPosition(3, 5, 0);
   scene.lights.push_back(PointLight{lightPosition, Color(0.9, 0.8, 0.7)});
   const SceneIntersector intersector(scene);
-  const WhittedTracer tracer(scene, intersector);
+  const WhittedTracer<allEffects> tracer(scene, intersector);
 
   const Point3 p(0, 1, 0);
   const Vec3 n(0, 1, 0);
@@ -68,7 +68,7 @@ TEST(WhittedTest, LightBehindTheSurfaceAddsNothing) {
   scene.objects.push_back(object(std::make_shared<Sphere>(), Transform(), m));
   scene.lights.push_back(PointLight{{0, -5, 0}, Color(1.0)});
   const SceneIntersector intersector(scene);
-  const WhittedTracer tracer(scene, intersector);
+  const WhittedTracer<allEffects> tracer(scene, intersector);
   expectNear(tracer.radiance(Ray{{0, 10, 0}, {0, -1, 0}}),
              m.emissive + m.ambient * scene.settings.globalAmbient);
 }
@@ -83,7 +83,7 @@ TEST(WhittedTest, OpaqueBlockerCastsAFullShadow) {
                                  Transform::translate({0, 2, 0}) * Transform::scale({0.5, 0.5, 0.5}), m));
   scene.lights.push_back(PointLight{{0, 10, 0}, Color(1.0)});
   const SceneIntersector intersector(scene);
-  const WhittedTracer tracer(scene, intersector);
+  const WhittedTracer<allEffects> tracer(scene, intersector);
   const Color unlit = m.emissive + m.ambient * scene.settings.globalAmbient;
   // Under the blocker: shadowed. Far to the side: lit.
   expectNear(tracer.radiance(Ray{{0.1, 1.0, 0.1}, {0, -1, 0}}), unlit);
@@ -101,7 +101,7 @@ TEST(WhittedTest, TransparentBlockerAttenuatesTheShadowPerSurface) {
   scene.objects.push_back(object(std::make_shared<Sphere>(), Transform::translate({0, 3, 0}), glass));
   scene.lights.push_back(PointLight{{0, 10, 0}, Color(1.0)});
   const SceneIntersector intersector(scene);
-  const WhittedTracer tracer(scene, intersector);
+  const WhittedTracer<allEffects> tracer(scene, intersector);
   const Color unlit = floor.emissive + floor.ambient * scene.settings.globalAmbient;
   // Straight up from the floor the feeler crosses the sphere twice: 0.5 * 0.5 of the light.
   expectNear(tracer.radiance(Ray{{0, 1.0, 0}, {0, -1, 0}}), unlit + 0.25 * floor.diffuse);
@@ -115,7 +115,7 @@ TEST(WhittedTest, SurfacesAreTwoSided) {
   scene.objects.push_back(object(std::make_shared<Sphere>(), Transform::scale({4, 4, 4}), m));
   scene.lights.push_back(PointLight{{0, 0, 0}, Color(1.0)});
   const SceneIntersector intersector(scene);
-  const WhittedTracer tracer(scene, intersector);
+  const WhittedTracer<allEffects> tracer(scene, intersector);
   expectNear(tracer.radiance(Ray{{0, 0, 0}, {0, 0, 1}}),
              m.emissive + m.ambient * scene.settings.globalAmbient + m.diffuse);
 }

@@ -1,0 +1,122 @@
+#include "render/render_statistics.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <mutex>
+
+namespace hillray {
+namespace {
+
+struct KindRegistry {
+  std::mutex mutex;
+  std::array<std::string, maxShapeKinds> names{"other"};
+  int size = 1;
+};
+
+KindRegistry& registry() {
+  static KindRegistry instance;
+  return instance;
+}
+
+std::string line() { return std::string(76, '-') + "\n"; }
+
+std::string capitalised(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+}  // namespace
+
+ShapeKindId shapeKindId(std::string_view kind) {
+  KindRegistry& r = registry();
+  const std::lock_guard lock(r.mutex);
+  for (int id = 1; id < r.size; ++id) {
+    if (r.names[id] == kind) return static_cast<ShapeKindId>(id);
+  }
+  if (r.size == maxShapeKinds) return 0;
+  r.names[r.size] = std::string(kind);
+  return static_cast<ShapeKindId>(r.size++);
+}
+
+std::string shapeKindName(ShapeKindId id) {
+  KindRegistry& r = registry();
+  const std::lock_guard lock(r.mutex);
+  return id < r.size ? r.names[id] : std::string("other");
+}
+
+void ThreadCounters::merge(const ThreadCounters& other) {
+  for (int i = 0; i < rayKindCount; ++i) rays[i] += other.rays[i];
+  for (int i = 0; i < maxShapeKinds; ++i) {
+    intersectionTests[i] += other.intersectionTests[i];
+    intersectionHits[i] += other.intersectionHits[i];
+  }
+  shadowRaysBlocked += other.shadowRaysBlocked;
+  weightCutoffs += other.weightCutoffs;
+  depthCutoffs += other.depthCutoffs;
+  maxLevel = std::max(maxLevel, other.maxLevel);
+}
+
+std::uint64_t RenderStatistics::totalRays() const {
+  std::uint64_t total = 0;
+  for (std::uint64_t n : counters.rays) total += n;
+  return total;
+}
+
+std::vector<ShapeIntersectionCounts> RenderStatistics::intersectionsByShape() const {
+  std::vector<ShapeIntersectionCounts> result;
+  for (int id = 0; id < maxShapeKinds; ++id) {
+    if (counters.intersectionTests[id] == 0) continue;
+    result.push_back({shapeKindName(static_cast<ShapeKindId>(id)), counters.intersectionTests[id],
+                      counters.intersectionHits[id]});
+  }
+  return result;
+}
+
+std::string formatStatistics(const RenderStatistics& s) {
+  std::string out;
+  char buffer[160];
+  auto add = [&](const char* format, auto... values) {
+    std::snprintf(buffer, sizeof buffer, format, values...);
+    out += buffer;
+  };
+  using ull = unsigned long long;
+  const ull pixels = ull(s.width) * ull(s.height);
+  const ull samples = s.rays(RayKind::primary);
+
+  out += line();
+  out += "Render Statistics\n";
+  add("Image Resolution %d x %d\n", s.width, s.height);
+  out += line();
+  add("Pixels:  %15llu   Samples: %15llu   Smpls/Pxl: %.2f\n", pixels, samples,
+      pixels > 0 ? double(samples) / double(pixels) : 0.0);
+  // Max Level as POV-Ray prints it: surfaces met on the deepest path / max_trace_level.
+  add("Rays:    %15llu   Saved:   %15llu   Max Level: %d/%d\n", ull(s.totalRays()),
+      ull(s.counters.weightCutoffs), s.counters.maxLevel, std::max(1, s.maxRecursionDepth + 1));
+  out += line();
+  out += "Ray->Shape Intersection          Tests       Succeeded  Percentage\n";
+  out += line();
+  const std::vector<ShapeIntersectionCounts> shapes = s.intersectionsByShape();
+  if (shapes.empty()) out += "(no intersection counts: the scene intersector does not report them)\n";
+  for (const ShapeIntersectionCounts& shape : shapes) {
+    add("%-22s %15llu %15llu %8.2f\n", capitalised(shape.kind).c_str(), ull(shape.tests),
+        ull(shape.hits), shape.tests > 0 ? 100.0 * double(shape.hits) / double(shape.tests) : 0.0);
+  }
+  out += line();
+  add("Shadow Ray Tests:  %15llu   Blocked:        %15llu\n", ull(s.rays(RayKind::shadow)),
+      ull(s.counters.shadowRaysBlocked));
+  add("Reflected Rays:    %15llu   Total Internal: %15llu\n", ull(s.rays(RayKind::reflected)),
+      ull(s.rays(RayKind::internallyReflected)));
+  add("Refracted Rays:    %15llu\n", ull(s.rays(RayKind::refracted)));
+  add("Transmitted Rays:  %15llu\n", ull(s.rays(RayKind::transmitted)));
+  add("Not traced: weight below 1/255 %llu, depth limit %llu\n", ull(s.counters.weightCutoffs),
+      ull(s.counters.depthCutoffs));
+  out += line();
+  out += "Effects live:      " + effectNames(s.effects) + "\n";
+  add("Render Time:       %.3f s\n", s.seconds);
+  out += line();
+  return out;
+}
+
+}  // namespace hillray
