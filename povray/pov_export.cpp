@@ -2,9 +2,12 @@
 
 #include "povray/pov_format.hpp"
 #include "povray/pov_material.hpp"
+#include "povray/pov_shapes.hpp"
 #include "render/camera.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <vector>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -101,13 +104,6 @@ std::string matrixLine(const Mat4& m, const std::string& indent) {
   return out.str();
 }
 
-std::string shapeOpening(std::string_view kind) {
-  if (kind == "cube") return "box { <-1, -1, -1>, <1, 1, 1>\n";  // Hill's generic cube
-  if (kind == "sphere") return "sphere { <0, 0, 0>, 1\n";       // Hill's generic sphere
-  throw std::invalid_argument("POV-Ray export does not support the shape '" +
-                              std::string(kind) + "' yet");
-}
-
 std::string provenanceText(const Provenance& p) {
   if (p.file.empty() && p.line == 0) return "(unknown source)";
   return (p.file.empty() ? std::string("<input>") : p.file) + ":" + std::to_string(p.line) +
@@ -116,45 +112,176 @@ std::string provenanceText(const Provenance& p) {
 
 }  // namespace
 
+
+namespace {
+
+// Every mesh the scene uses, operands included, #declared once under its own name and
+// instanced wherever it is used (povray-reference.md 6.4).
+void collectMeshes(const SceneObject& object, pov::MeshNames& names,
+                   std::vector<const TriangleMesh*>& order) {
+  if (object.isBoolean()) {
+    for (const SceneObject& operand : object.operands) collectMeshes(operand, names, order);
+    return;
+  }
+  const auto* mesh = dynamic_cast<const TriangleMesh*>(object.shape.get());
+  if (mesh == nullptr || names.count(mesh) != 0) return;
+  names.emplace(mesh, "HillrayMesh" + std::to_string(order.size() + 1));
+  order.push_back(mesh);
+}
+
+// Does the object, or an operand, need a shadow-only stand-in (a weakly transparent
+// material: drawn opaque, its shadow attenuated by T; pov_material.hpp)?
+bool needsShadowProxy(const SceneObject& object, const SceneSettings& settings) {
+  if (object.isBoolean()) {
+    for (const SceneObject& operand : object.operands) {
+      if (needsShadowProxy(operand, settings)) return true;
+    }
+    return false;
+  }
+  return object.material.transparency > 0.0 &&
+         !(object.material.transparency > settings.minTransparency);
+}
+
+// The interior every transparent leaf of a Boolean shares, if they all have the same one
+// (the texts are equal); empty when none refracts or when they differ.
+std::optional<std::string> sharedInterior(const SceneObject& object, const SceneSettings& settings,
+                                          bool& differ) {
+  if (object.isBoolean()) {
+    std::optional<std::string> shared;
+    for (const SceneObject& operand : object.operands) {
+      const std::optional<std::string> one = sharedInterior(operand, settings, differ);
+      if (!one) continue;
+      if (shared && *shared != *one) differ = true;
+      shared = one;
+    }
+    return shared;
+  }
+  const pov::PovMaterial material = pov::translateMaterial(object.material, settings, "");
+  if (material.interior.empty()) return std::nullopt;
+  return material.interior;
+}
+
+enum class Pass {
+  visible,      // the object as seen
+  shadowProxy,  // the shadow-only stand-in: only weakly transparent leaves attenuate light
+};
+
+class ObjectWriter {
+ public:
+  ObjectWriter(const SceneSettings& settings, const pov::MeshNames& meshes)
+      : settings_(settings), meshes_(meshes) {}
+
+  bool anyLayered() const { return anyLayered_; }
+
+  // `interiorDone`: an enclosing Boolean carries the interior for its leaves.
+  void write(std::ostream& out, const SceneObject& object, const std::string& indent, Pass pass,
+             bool topLevel, bool interiorDone) {
+    if (object.isBoolean()) {
+      writeBoolean(out, object, indent, pass, topLevel, interiorDone);
+    } else {
+      writeLeaf(out, object, indent, pass, topLevel, interiorDone);
+    }
+  }
+
+ private:
+  void writeLeaf(std::ostream& out, const SceneObject& object, const std::string& indent,
+                 Pass pass, bool topLevel, bool interiorDone) {
+    if (!object.shape) throw std::invalid_argument("scene object without a shape");
+    const std::string inner = indent + "  ";
+    const pov::ShapeText shape = pov::shapeText(*object.shape, meshes_, inner);
+    const pov::PovMaterial material = pov::translateMaterial(object.material, settings_, inner);
+    const std::string kind(object.shape->kind());
+    if (pass == Pass::visible) {
+      anyLayered_ = anyLayered_ || material.layered;
+      out << indent << "// " << kind << " from " << provenanceText(object.provenance) << "\n";
+      for (const std::string& note : material.notes) out << indent << "//   " << note << "\n";
+      out << indent << shape.opening << material.textures;
+      if (!interiorDone) out << material.interior;
+      if (material.noShadow) out << inner << "no_shadow\n";
+    } else {
+      // Only the weakly transparent leaves attenuate the light (by T per crossing, Hill's
+      // shadow feeler); the other leaves of a Boolean stand-in let it pass unchanged
+      // (transmit 1: a shadow ray's factor F = f P + t is 1) and only shape the solid.
+      const double transmit = material.shadowProxyTransmit.value_or(1.0);
+      out << indent << "// " << kind << " from " << provenanceText(object.provenance)
+          << ": shadow-only stand-in\n";
+      out << indent << shape.opening << pov::shadowProxyTexture(transmit, inner);
+      if (topLevel) out << inner << "no_image\n" << inner << "no_reflection\n";
+    }
+    out << matrixLine(object.worldFromObject.matrix() * shape.objectFix, inner) << indent
+        << "}\n";
+  }
+
+  void writeBoolean(std::ostream& out, const SceneObject& object, const std::string& indent,
+                    Pass pass, bool topLevel, bool interiorDone) {
+    const std::string name(booleanName(*object.operation));
+    const std::string inner = indent + "  ";
+    // POV-Ray pushes and pops the interior of the surface a refracted ray crosses, by
+    // identity. Operands with interiors of their own would each push their own; one
+    // interior on the Boolean is shared by every leaf (children inherit it), so that a ray
+    // entering through one operand's surface and leaving through another's leaves the same
+    // medium. So: one interior on the outermost Boolean when every refracting leaf has the
+    // same one; otherwise each leaf keeps its own (and POV-Ray switches media at each
+    // operand's surface).
+    std::string interior;
+    if (pass == Pass::visible && !interiorDone) {
+      bool differ = false;
+      const std::optional<std::string> shared = sharedInterior(object, settings_, differ);
+      if (shared && !differ) {
+        interior = *shared;
+        interiorDone = true;
+      }
+    }
+    out << indent << "// " << name << " from " << provenanceText(object.provenance)
+        << (pass == Pass::shadowProxy ? ": shadow-only stand-in" : "")
+        << " (operands in world space: no matrix of its own)\n";
+    out << indent << name << " {\n";
+    for (const SceneObject& operand : object.operands) {
+      write(out, operand, inner, pass, false, interiorDone);
+    }
+    if (!interior.empty()) out << inner << interior.substr(interior.find_first_not_of(' '));
+    if (pass == Pass::shadowProxy && topLevel) {
+      out << inner << "no_image\n" << inner << "no_reflection\n";
+    }
+    out << indent << "}\n";
+  }
+
+  const SceneSettings& settings_;
+  const pov::MeshNames& meshes_;
+  bool anyLayered_ = false;
+};
+
+}  // namespace
+
 std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, int height) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("POV-Ray export needs a positive image size, not " +
                                 std::to_string(width) + "x" + std::to_string(height));
   }
-  const std::string indent = "  ";
+  pov::MeshNames meshNames;
+  std::vector<const TriangleMesh*> meshOrder;
+  for (const SceneObject& object : scene.objects) collectMeshes(object, meshNames, meshOrder);
 
+  ObjectWriter writer(scene.settings, meshNames);
   std::ostringstream objects;
-  bool anyLayered = false;
   for (const SceneObject& object : scene.objects) {
-    if (!object.shape) throw std::invalid_argument("scene object without a shape");
-    const std::string kind(object.shape->kind());
-    const std::string opening = shapeOpening(kind);
-    const pov::PovMaterial material =
-        pov::translateMaterial(object.material, scene.settings, indent);
-    anyLayered = anyLayered || material.layered;
-
-    objects << "// " << kind << " from " << provenanceText(object.provenance) << "\n";
-    for (const std::string& note : material.notes) objects << "//   " << note << "\n";
-    objects << opening << material.textures << material.interior;
-    if (material.noShadow) objects << indent << "no_shadow\n";
-    objects << matrixLine(object.worldFromObject.matrix(), indent) << "}\n";
-
-    if (material.shadowProxyTransmit) {
-      objects << "// shadow-only stand-in for the " << kind << " above (Hill's shadow feeler "
-              << "is attenuated by its transparency)\n"
-              << opening << pov::shadowProxyTexture(*material.shadowProxyTransmit, indent)
-              << indent << "no_image\n"
-              << indent << "no_reflection\n"
-              << matrixLine(object.worldFromObject.matrix(), indent) << "}\n";
+    writer.write(objects, object, "", Pass::visible, true, false);
+    if (needsShadowProxy(object, scene.settings)) {
+      objects << "// shadow-only stand-in for the object above (Hill's shadow feeler is "
+                 "attenuated by its transparency)\n";
+      writer.write(objects, object, "", Pass::shadowProxy, true, false);
     }
     objects << "\n";
   }
 
   std::ostringstream out;
-  out << header(width, height) << globalSettings(scene.settings, anyLayered)
+  out << header(width, height) << globalSettings(scene.settings, writer.anyLayered())
       << cameraBlock(camera, width, height);
   for (const PointLight& light : scene.lights) out << lightBlock(light);
   if (!scene.lights.empty()) out << "\n";
+  for (const TriangleMesh* mesh : meshOrder) {
+    out << pov::meshDeclaration(*mesh, meshNames.at(mesh));
+  }
   out << objects.str();
   return out.str();
 }

@@ -1,6 +1,7 @@
-// Golden images: every example, and the held-out scene, rendered by hillray and compared with
-// POV-Ray's reference render of the same scene (scripts/make-references regenerates them).
-// At least 99.9 % of 8-bit channel values must be equal.
+// Golden images: every example, the held-out scene, and the small scenes of each shape kind
+// and each effect, rendered by hillray and compared with POV-Ray's reference render of the
+// same scene (scripts/make-references regenerates them). At least 99.9 % of 8-bit channel
+// values must be equal.
 #include "grammar/parser.hpp"
 #include "interpreter/interpreter.hpp"
 #include "render/image_compare.hpp"
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <ostream>
 #include <string>
@@ -19,14 +21,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int goldenWidth = 320;
-constexpr int goldenHeight = 240;
 constexpr double requiredMatchPercent = 99.9;
+
+// The examples and the held-out scene at 320x240; the per-shape and per-effect scenes are
+// small (160x120) so that the suite stays fast.
+constexpr int exampleWidth = 320;
+constexpr int exampleHeight = 240;
+constexpr int smallWidth = 160;
+constexpr int smallHeight = 120;
+
+// tests/golden/<dir>/NAME.sdl is compared with tests/golden/references/<dir>_NAME.png.
+// (tests/golden/booleans/ joins this list when the tracer intersects Booleans; its
+// references are already made by scripts/make-references.)
+constexpr const char* smallSceneDirectories[] = {"shapes", "effects"};
 
 struct GoldenCase {
   std::string name;
   fs::path scene;
   fs::path reference;
+  int width = exampleWidth;
+  int height = exampleHeight;
 };
 
 std::vector<GoldenCase> goldenCases() {
@@ -44,6 +58,18 @@ std::vector<GoldenCase> goldenCases() {
     reference.replace_extension(".png");
     cases.push_back({"heldout_" + entry.path().stem().string(), entry.path(), reference});
   }
+  for (const char* directory : smallSceneDirectories) {
+    const fs::path folder = root / "tests/golden" / directory;
+    if (!fs::is_directory(folder)) continue;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() != ".sdl") continue;
+      const std::string name = std::string(directory) + "_" + entry.path().stem().string();
+      cases.push_back({name, entry.path(), root / "tests/golden/references" / (name + ".png"),
+                       smallWidth, smallHeight});
+    }
+  }
+  std::sort(cases.begin(), cases.end(),
+            [](const GoldenCase& a, const GoldenCase& b) { return a.name < b.name; });
   return cases;
 }
 
@@ -58,18 +84,19 @@ TEST_P(GoldenImageTest, MatchesPovRayReference) {
   const ast::Program program = parseFile(golden.scene);
   const Evaluation evaluation = evaluate(program);
   RenderSettings settings;
-  settings.width = goldenWidth;
-  settings.height = goldenHeight;
+  settings.width = golden.width;
+  settings.height = golden.height;
   const Image8 ours = quantise(renderScene(evaluation.scene, settings));
   const Image8 reference = readImage8(golden.reference);
   const ImageDifference difference = compareImages(ours, reference);
   EXPECT_GE(difference.exactMatchPercent, requiredMatchPercent)
       << golden.scene << ": max difference " << difference.maxDifference << ", RMSE "
-      << difference.rmse << " (hillray compare " << golden.scene.filename() << " shows where)";
+      << difference.rmse << " (hillray compare " << golden.scene.filename() << " --width "
+      << golden.width << " --height " << golden.height << " shows where)";
   RecordProperty("exact_match_percent", std::to_string(difference.exactMatchPercent));
 }
 
-INSTANTIATE_TEST_SUITE_P(ExamplesAndHeldOut, GoldenImageTest, ::testing::ValuesIn(goldenCases()),
+INSTANTIATE_TEST_SUITE_P(Golden, GoldenImageTest, ::testing::ValuesIn(goldenCases()),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -1,0 +1,130 @@
+#include "povray/pov_shapes.hpp"
+
+#include "povray/pov_format.hpp"
+#include "render/shapes/convex_polyhedron.hpp"
+#include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/torus.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace hillray::pov {
+namespace {
+
+// A float32 as the double it equals: POV-Ray reads the double and stores it as the same float.
+std::string exact(float value) { return number(double(value)); }
+
+std::string floatVector(const glm::vec3& v) {
+  return "<" + exact(v.x) + ", " + exact(v.y) + ", " + exact(v.z) + ">";
+}
+
+// POV's torus lies in its xz plane around y; Hill's in z = 0 around z. The rotation about x by
+// +90 degrees takes y to z and z to -y; its columns are the images of x, y, z.
+Mat4 yAxisToZAxis() {
+  Mat4 m(1.0);
+  m[1] = glm::dvec4(0.0, 0.0, 1.0, 0.0);
+  m[2] = glm::dvec4(0.0, -1.0, 0.0, 0.0);
+  return m;
+}
+
+std::string polyhedronOpening(const ConvexPolyhedron& solid, const std::string& indent) {
+  std::ostringstream out;
+  out << "intersection {  // " << solid.kind() << ": " << solid.faces().size()
+      << " half-spaces n.p <= d\n";
+  for (const HalfSpace& face : solid.faces()) {
+    out << indent << "plane { " << vector(face.normal) << ", " << number(face.offset) << " }\n";
+  }
+  const Bounds3 box = solid.objectBounds();
+  out << indent << "bounded_by { box { " << vector(box.lower) << ", " << vector(box.upper)
+      << " } }\n";
+  return out.str();
+}
+
+}  // namespace
+
+ShapeText shapeText(const Shape& shape, const MeshNames& meshes, const std::string& indent) {
+  ShapeText text;
+  if (const auto* mesh = dynamic_cast<const TriangleMesh*>(&shape)) {
+    const auto found = meshes.find(mesh);
+    if (found == meshes.end()) {
+      throw std::invalid_argument("POV-Ray export: a " + std::string(shape.kind()) +
+                                  " mesh that was not declared");
+    }
+    text.opening = "object { " + found->second + "  // " + std::string(shape.kind()) + ", " +
+                   std::to_string(mesh->triangleCount()) + " triangles\n";
+    return text;
+  }
+  if (const auto* solid = dynamic_cast<const ConvexPolyhedron*>(&shape)) {
+    text.opening = polyhedronOpening(*solid, indent);
+    return text;
+  }
+  if (const auto* tapered = dynamic_cast<const TaperedCylinder*>(&shape)) {
+    const double s = tapered->smallRadius();
+    // Closed, as POV-Ray's cone and cylinder are without `open`: the base disk at z = 0 and
+    // (s > 0) the cap disk at z = 1.
+    text.opening = s == 1.0 ? "cylinder { <0, 0, 0>, <0, 0, 1>, 1  // " +
+                                  std::string(shape.kind()) + "\n"
+                            : "cone { <0, 0, 0>, 1, <0, 0, 1>, " + number(s) + "  // " +
+                                  std::string(shape.kind()) + "\n";
+    return text;
+  }
+  const std::string_view kind = shape.kind();
+  if (kind == "cube") {
+    text.opening = "box { <-1, -1, -1>, <1, 1, 1>\n";  // Hill's generic cube
+  } else if (kind == "sphere") {
+    text.opening = "sphere { <0, 0, 0>, 1\n";  // Hill's generic sphere
+  } else if (kind == "square") {
+    // A patch in z = 0 (no inside), closed explicitly by repeating the first corner.
+    text.opening = "polygon { 5, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0>, <-1, -1, 0>\n";
+  } else if (kind == "plane") {
+    text.opening = "plane { <0, 0, 1>, 0  // inside: z < 0\n";
+  } else if (kind == "torus") {
+    text.opening = "torus { " + number(Torus::majorRadius) + ", " + number(Torus::minorRadius) +
+                   "  // POV's axis y turned to Hill's z in the matrix\n";
+    text.objectFix = yAxisToZAxis();
+  } else {
+    throw std::invalid_argument("POV-Ray export does not support the shape '" +
+                                std::string(kind) + "'");
+  }
+  return text;
+}
+
+std::string meshDeclaration(const TriangleMesh& mesh, const std::string& name) {
+  const auto& positions = mesh.positions();
+  const auto& normals = mesh.normals();
+  const auto& triangles = mesh.triangles();
+  std::ostringstream out;
+  out << "#declare " << name << " = mesh2 {  // " << mesh.kind() << ": " << positions.size()
+      << " vertices, " << normals.size() << " normals, " << triangles.size()
+      << " triangles (float32, exact)\n";
+  out << "  vertex_vectors { " << positions.size();
+  for (const glm::vec3& p : positions) out << ",\n    " << floatVector(p);
+  out << "\n  }\n";
+  const bool withNormals = !normals.empty();
+  if (withNormals) {
+    out << "  normal_vectors { " << normals.size();
+    for (const glm::vec3& n : normals) out << ",\n    " << floatVector(n);
+    out << "\n  }\n";
+  }
+  out << "  face_indices { " << triangles.size();
+  for (const MeshData::Triangle& t : triangles) {
+    out << ",\n    <" << t.vertex[0] << ", " << t.vertex[1] << ", " << t.vertex[2] << ">";
+  }
+  out << "\n  }\n";
+  if (withNormals) {
+    out << "  normal_indices { " << triangles.size();
+    for (const MeshData::Triangle& t : triangles) {
+      const bool flat = t.normal[0] < 0 || t.normal[1] < 0 || t.normal[2] < 0;
+      if (flat) {
+        out << ",\n    <0, 0, 0>";  // three equal normals: POV-Ray shades it flat
+      } else {
+        out << ",\n    <" << t.normal[0] << ", " << t.normal[1] << ", " << t.normal[2] << ">";
+      }
+    }
+    out << "\n  }\n";
+  }
+  out << "}\n\n";
+  return out.str();
+}
+
+}  // namespace hillray::pov
