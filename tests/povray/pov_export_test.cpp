@@ -1,6 +1,14 @@
 #include "povray/pov_export.hpp"
+#include "povray/pov_format.hpp"
 #include "render/shapes/cube.hpp"
+#include "render/shapes/plane.hpp"
+#include "render/shapes/platonic_solids.hpp"
 #include "render/shapes/sphere.hpp"
+#include "render/shapes/square.hpp"
+#include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/teapot.hpp"
+#include "render/shapes/torus.hpp"
+#include "render/shapes/triangle_mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +27,7 @@ namespace {
 // real shapes.
 class UnsupportedShape final : public Shape {
  public:
-  std::string_view kind() const override { return "teapot"; }
+  std::string_view kind() const override { return "blob"; }
   bool intersect(const Ray&, double, double, ShapeHit&) const override { return false; }
   Bounds3 objectBounds() const override { return Bounds3{}; }
 };
@@ -237,6 +245,219 @@ TEST(PovExport, DiffuseZeroWhereAmbientIsNotNeedsLayers) {
 
 TEST(PovExport, UnknownShapeKindIsAnError) {
   EXPECT_THROW(exportOne(objectOf(std::make_shared<UnsupportedShape>())), std::invalid_argument);
+}
+
+TEST(PovExport, TaperedCylinderIsAClosedConeWithHillsRadii) {
+  const std::string pov = exportOne(objectOf(std::make_shared<TaperedCylinder>(0.4)));
+  EXPECT_NE(pov.find("cone { <0, 0, 0>, 1, <0, 0, 1>, 0.4"), std::string::npos) << pov;
+  EXPECT_EQ(pov.find("open"), std::string::npos) << "Hill's base and cap disks: closed";
+  EXPECT_NE(pov.find("matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0>"), std::string::npos) << pov;
+  const std::string wider = exportOne(objectOf(std::make_shared<TaperedCylinder>(1.5)));
+  EXPECT_NE(wider.find("cone { <0, 0, 0>, 1, <0, 0, 1>, 1.5"), std::string::npos) << wider;
+}
+
+TEST(PovExport, CylinderAndConeAreTheirTaperedCylinders) {
+  const std::string cylinder =
+      exportOne(objectOf(std::make_shared<TaperedCylinder>(1.0, "cylinder")));
+  EXPECT_NE(cylinder.find("cylinder { <0, 0, 0>, <0, 0, 1>, 1"), std::string::npos) << cylinder;
+  EXPECT_EQ(cylinder.find("open"), std::string::npos);
+  const std::string cone = exportOne(objectOf(std::make_shared<TaperedCylinder>(0.0, "cone")));
+  EXPECT_NE(cone.find("cone { <0, 0, 0>, 1, <0, 0, 1>, 0"), std::string::npos) << cone;
+  EXPECT_NE(cone.find("// cone from scene.sdl:12:5"), std::string::npos) << cone;
+}
+
+TEST(PovExport, TorusIsTurnedFromPovsYAxisToHillsZAxisInsideTheMatrix) {
+  const std::string pov = exportOne(objectOf(std::make_shared<Torus>()));
+  EXPECT_NE(pov.find("torus { 1, 0.2"), std::string::npos) << pov;
+  EXPECT_EQ(pov.find("rotate"), std::string::npos) << "cos(90 degrees) is not 0 in POV-Ray";
+  // The exact rotation about x by 90 degrees: x stays, y goes to z, z to -y.
+  EXPECT_NE(pov.find("matrix <1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 0, 0>"), std::string::npos) << pov;
+  // Composed with the object's own placement: M * Rx(90).
+  const Transform placed =
+      Transform::translate(Vec3(1.0, 2.0, 3.0)) * Transform::scale(Vec3(2.0, 3.0, 4.0));
+  const std::string moved = exportOne(objectOf(std::make_shared<Torus>(), Material{}, placed));
+  EXPECT_NE(moved.find("matrix <2, 0, 0, 0, 0, 4, 0, -3, 0, 1, 2, 3>"), std::string::npos)
+      << moved;
+}
+
+TEST(PovExport, PlaneIsZEqualsZeroWithItsInsideBelow) {
+  const std::string pov = exportOne(objectOf(std::make_shared<Plane>()));
+  EXPECT_NE(pov.find("plane { <0, 0, 1>, 0"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("matrix <"), std::string::npos) << pov;
+}
+
+TEST(PovExport, SquareIsAClosedPolygon) {
+  const std::string pov = exportOne(objectOf(std::make_shared<Square>()));
+  EXPECT_NE(pov.find("polygon { 5, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0>, <-1, -1, 0>"),
+            std::string::npos)
+      << pov;
+}
+
+TEST(PovExport, PolyhedronIsABoundedIntersectionOfItsFacePlanes) {
+  const auto octahedron = makeOctahedron();
+  const std::string pov = exportOne(
+      objectOf(octahedron, Material{}, Transform::translate(Vec3(0.0, 1.0, 0.0))));
+  EXPECT_NE(pov.find("intersection { // octahedron: 8 half-spaces"), std::string::npos) << pov;
+  EXPECT_EQ(occurrences(pov, "plane {"), 8) << pov;
+  // Each face as ConvexPolyhedron::faces() holds it: unit outward normal, offset 1/sqrt(3).
+  for (const HalfSpace& face : octahedron->faces()) {
+    EXPECT_NEAR(face.offset, 1.0 / std::sqrt(3.0), 1e-15);
+    EXPECT_NE(pov.find("plane { " + pov::vector(face.normal) + ", " + pov::number(face.offset) +
+                       " }"),
+              std::string::npos)
+        << pov;
+  }
+  // bounded_by in object space, before the matrix (oblique planes give an infinite box).
+  const auto bounded = pov.find("bounded_by { box {");
+  const auto matrix = pov.find("matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0>");
+  ASSERT_NE(bounded, std::string::npos) << pov;
+  ASSERT_NE(matrix, std::string::npos) << pov;
+  EXPECT_LT(bounded, matrix);
+  EXPECT_LT(pov.find("plane {"), pov.find("texture {"));
+}
+
+std::shared_ptr<const TriangleMesh> twoTriangleMesh() {
+  MeshData data;
+  data.positions = {glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(1.0f, 0.0f, 0.0f),
+                    glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.1f, 0.2f, 1.0f)};
+  data.normals = {glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.6f, 0.8f),
+                  glm::vec3(0.6f, 0.0f, 0.8f)};
+  data.triangles.push_back({{0, 1, 2}, {0, 1, 2}});     // smooth
+  data.triangles.push_back({{0, 1, 3}, {-1, -1, -1}});  // flat
+  return std::make_shared<TriangleMesh>(std::move(data));
+}
+
+TEST(PovExport, MeshIsDeclaredOnceAsMesh2AndInstancedPerUse) {
+  const auto mesh = twoTriangleMesh();
+  Scene scene;
+  scene.objects.push_back(objectOf(mesh));
+  scene.objects.push_back(objectOf(mesh, Material{}, Transform::translate(Vec3(2.0, 0.0, 0.0))));
+  const std::string pov = squeezed(exportPov(scene, CameraSpec{}, 64, 48));
+  EXPECT_EQ(occurrences(pov, "#declare HillrayMesh1 = mesh2 {"), 1) << pov;
+  EXPECT_EQ(occurrences(pov, "mesh2 {"), 1) << pov;
+  EXPECT_EQ(occurrences(pov, "object { HillrayMesh1"), 2) << pov;
+  EXPECT_LT(pov.find("#declare HillrayMesh1"), pov.find("object { HillrayMesh1"));
+  EXPECT_NE(pov.find("vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <0, 1, 0>,"), std::string::npos)
+      << pov;
+  // float32 values written as the doubles they are, so that POV-Ray stores the same floats.
+  EXPECT_NE(pov.find("<0.10000000149011612, 0.20000000298023224, 1>"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("normal_vectors { 3,"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("face_indices { 2,"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("normal_indices { 2,"), std::string::npos) << pov;
+  // The flat triangle: the same normal at its three corners, which POV-Ray shades flat.
+  EXPECT_NE(pov.find("<0, 0, 0> }"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 2, 0, 0>"), std::string::npos) << pov;
+}
+
+TEST(PovExport, MeshWithoutNormalsHasNoNormalSections) {
+  MeshData data;
+  data.positions = {glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)};
+  data.triangles.push_back({{0, 1, 2}, {-1, -1, -1}});
+  const std::string pov =
+      exportOne(objectOf(std::make_shared<TriangleMesh>(std::move(data))));
+  EXPECT_NE(pov.find("face_indices { 1, <0, 1, 2> }"), std::string::npos) << pov;
+  EXPECT_EQ(pov.find("normal_vectors"), std::string::npos) << pov;
+  EXPECT_EQ(pov.find("normal_indices"), std::string::npos) << pov;
+}
+
+TEST(PovExport, TeapotIsADeclaredMesh) {
+  const auto teapot = makeTeapot(2);
+  const std::string pov = exportOne(objectOf(teapot));
+  EXPECT_NE(pov.find("#declare HillrayMesh1 = mesh2 { // teapot: "), std::string::npos);
+  EXPECT_NE(pov.find("face_indices { " + std::to_string(teapot->triangleCount()) + ","),
+            std::string::npos);
+  EXPECT_NE(pov.find("vertex_vectors { " + std::to_string(teapot->positions().size()) + ","),
+            std::string::npos);
+  EXPECT_EQ(occurrences(pov, "object { HillrayMesh1"), 1);
+}
+
+SceneObject booleanOf(BooleanOperation operation, std::vector<SceneObject> operands) {
+  SceneObject object;
+  object.operation = operation;
+  object.operands = std::move(operands);
+  object.provenance = Provenance{"scene.sdl", 3, 1};
+  return object;
+}
+
+TEST(PovExport, BooleansNestWithOperandsCarryingTheirOwnTexturesAndMatrices) {
+  Material red;
+  red.diffuse = Color(0.8, 0.1, 0.1);
+  Material blue;
+  blue.diffuse = Color(0.1, 0.1, 0.8);
+  const SceneObject inner = booleanOf(
+      BooleanOperation::differenceOf,
+      {cubeOf(red), sphereOf(blue, Transform::translate(Vec3(0.5, 0.0, 0.0))),
+       sphereOf(blue, Transform::translate(Vec3(-0.5, 0.0, 0.0)))});
+  const SceneObject outer = booleanOf(
+      BooleanOperation::unionOf,
+      {inner, booleanOf(BooleanOperation::intersectionOf,
+                        {sphereOf(red), cubeOf(blue, Transform::scale(Vec3(0.5)))})});
+  const std::string pov = exportOne(outer);
+  const auto unionAt = pov.find("union {");
+  const auto differenceAt = pov.find("difference {");
+  const auto intersectionAt = pov.find("intersection {");
+  ASSERT_NE(unionAt, std::string::npos) << pov;
+  ASSERT_NE(differenceAt, std::string::npos) << pov;
+  ASSERT_NE(intersectionAt, std::string::npos) << pov;
+  EXPECT_LT(unionAt, differenceAt);
+  EXPECT_LT(differenceAt, intersectionAt);
+  // The difference keeps Hill's order: the first operand minus the others.
+  const auto boxAt = pov.find("box {", differenceAt);
+  EXPECT_LT(boxAt, pov.find("sphere {", differenceAt));
+  // One texture and one matrix per leaf; the Booleans have neither.
+  EXPECT_EQ(occurrences(pov, "texture {"), 5) << pov;
+  EXPECT_EQ(occurrences(pov, "matrix <"), 5) << pov;
+  EXPECT_NE(pov.find("matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0.5, 0, 0>"), std::string::npos);
+  EXPECT_NE(pov.find("matrix <0.5, 0, 0, 0, 0.5, 0, 0, 0, 0.5, 0, 0, 0>"), std::string::npos);
+  // The union closes last: after the last leaf's matrix come only closing braces.
+  const std::string tail = pov.substr(pov.rfind("matrix <"));
+  EXPECT_NE(tail.find("> } } } "), std::string::npos) << tail;
+  EXPECT_EQ(pov.find("no_image"), std::string::npos);
+}
+
+TEST(PovExport, BooleanOfOneGlassSharesOneInterior) {
+  Material glass;
+  glass.transparency = 0.8;
+  glass.speedOfLight = 1.0 / 1.5;
+  const std::string pov = exportOne(booleanOf(
+      BooleanOperation::differenceOf,
+      {cubeOf(glass), sphereOf(glass, Transform::scale(Vec3(0.5)))}));
+  EXPECT_EQ(occurrences(pov, "interior {"), 1) << pov;
+  // On the Boolean, after its operands: every leaf inherits the one interior.
+  EXPECT_GT(pov.find("interior {"), pov.rfind("matrix <")) << pov;
+  EXPECT_NE(pov.find("interior { ior 1.5 } }"), std::string::npos) << pov;
+}
+
+TEST(PovExport, BooleanOfDifferentGlassesKeepsEachInterior) {
+  Material glass;
+  glass.transparency = 0.8;
+  glass.speedOfLight = 1.0 / 1.5;
+  Material water = glass;
+  water.speedOfLight = 0.75;
+  const std::string pov = exportOne(booleanOf(
+      BooleanOperation::unionOf, {cubeOf(glass), sphereOf(water), sphereOf(Material{})}));
+  EXPECT_EQ(occurrences(pov, "interior {"), 2) << pov;
+  EXPECT_NE(pov.find("interior { ior 1.5 }"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("interior { ior 1.3333333333333333 }"), std::string::npos) << pov;
+  EXPECT_LT(pov.find("interior {"), pov.rfind("matrix <")) << "on the operands";
+}
+
+TEST(PovExport, BooleanWithWeakTransparencyGetsAShadowOnlyBoolean) {
+  Material weak;
+  weak.transparency = 0.3;  // opaque to rays, attenuating shadows by 0.3
+  const std::string pov = exportOne(
+      booleanOf(BooleanOperation::unionOf, {sphereOf(weak), cubeOf(Material{})}));
+  EXPECT_EQ(occurrences(pov, "union {"), 2) << pov;
+  const auto proxyAt = pov.find("union {", pov.find("union {") + 1);
+  const std::string visible = pov.substr(0, proxyAt);
+  const std::string proxy = pov.substr(proxyAt);
+  EXPECT_EQ(occurrences(visible, "no_shadow"), 1) << visible;  // the weak sphere only
+  EXPECT_EQ(visible.find("no_image"), std::string::npos);
+  EXPECT_NE(proxy.find("rgbt <0, 0, 0, 0.3>"), std::string::npos) << proxy;  // the sphere
+  EXPECT_NE(proxy.find("rgbt <0, 0, 0, 1>"), std::string::npos) << proxy;    // the cube
+  // no_image and no_reflection on the stand-in Boolean itself, not on its operands.
+  EXPECT_EQ(occurrences(proxy, "no_image"), 1) << proxy;
+  EXPECT_NE(proxy.find("no_image no_reflection }"), std::string::npos) << proxy;
 }
 
 TEST(PovExport, NumbersRoundTrip) {
