@@ -18,6 +18,8 @@ add_library(hillray_render STATIC
   shapes/teapot_patches.cpp
   shapes/teapot.cpp
   intersection.cpp
+  scene_bvh.cpp
+  csg.cpp
   whitted.cpp
   textures.cpp
   render_statistics.cpp

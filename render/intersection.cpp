@@ -1,77 +1,105 @@
 #include "render/intersection.hpp"
 
 #include "render/float_error.hpp"
+#include "render/render_statistics.hpp"
 
-#include <stdexcept>
-#include <string>
 #include <utility>
 
 namespace hillray {
-namespace {
 
-// Slab test: does the ray meet the box anywhere in [0, tMax)? Conservative: the box is
-// widened by the rounding of the slab distances (pbrt's 1 + 2 gamma(3) factor), so a ray that
-// meets the object is never rejected here.
-bool meetsBounds(const Bounds3& bounds, const Ray& ray, double tMax) {
-  double t0 = 0.0;
-  double t1 = tMax;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double inverse = 1.0 / ray.direction[axis];
-    double tNear = (bounds.lower[axis] - ray.origin[axis]) * inverse;
-    double tFar = (bounds.upper[axis] - ray.origin[axis]) * inverse;
-    if (tNear > tFar) std::swap(tNear, tFar);
-    tFar *= 1.0 + 2.0 * gamma(3);
-    // NaN (0 * infinity, a ray in a slab's plane) leaves the interval as it was.
-    if (tNear > t0) t0 = tNear;
-    if (tFar < t1) t1 = tFar;
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-}  // namespace
+// The nearest hit so far while the objects are tested.
+struct SceneIntersector::Nearest {
+  double t = infinity;
+  const Entry* entry = nullptr;
+  CsgHit hit;  // for a plain object: hit.object is the object, never flipped
+};
 
 SceneIntersector::SceneIntersector(const Scene& scene) {
   entries_.reserve(scene.objects.size());
   for (const SceneObject& object : scene.objects) {
+    Entry entry{&object, Bounds3{}, -1, 0};
     if (object.isBoolean()) {
-      const Provenance& where = object.provenance;
-      throw std::invalid_argument("the tracer cannot intersect Boolean objects yet (the Boolean at " +
-                                  where.file + ":" + std::to_string(where.line) + ":" +
-                                  std::to_string(where.column) + ")");
+      entry.csg = int(csg_.size());
+      csg_.emplace_back(object);
+      entry.worldBounds = csg_.back().bounds();
+      entry.statsKind = shapeKindId(booleanName(*object.operation));
+    } else {
+      entry.worldBounds = conservativeWorldBounds(object.worldFromObject, object.shape->objectBounds());
+      entry.statsKind = shapeKindId(object.shape->kind());
     }
-    entries_.push_back({&object, object.worldFromObject.applyToBounds(object.shape->objectBounds())});
+    entries_.push_back(entry);
   }
+  std::vector<Bounds3> boxes;
+  boxes.reserve(entries_.size());
+  for (const Entry& entry : entries_) boxes.push_back(entry.worldBounds);
+  bvh_ = SceneBvh(boxes);
+}
+
+bool SceneIntersector::testEntry(const Entry& entry, const Ray& ray, double tMax,
+                                 Nearest& nearest) const {
+  countIntersectionTest(entry.statsKind);
+  if (entry.csg >= 0) {
+    CsgHit hit;
+    if (!csg_[std::size_t(entry.csg)].intersect(ray, tMax, hit)) return false;
+    countIntersectionHit(entry.statsKind);
+    nearest.t = hit.hit.t;
+    nearest.entry = &entry;
+    nearest.hit = hit;
+    return true;
+  }
+  const Ray objectRay = entry.object->worldFromObject.applyInverseToRay(ray);
+  ShapeHit hit;
+  if (!entry.object->shape->intersect(objectRay, 0.0, tMax, hit)) return false;
+  countIntersectionHit(entry.statsKind);
+  nearest.t = hit.t;
+  nearest.entry = &entry;
+  nearest.hit = CsgHit{hit, entry.object, false};
+  return true;
+}
+
+bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& interaction) const {
+  if (nearest.entry == nullptr) return false;
+  const ShapeHit& hit = nearest.hit.hit;
+  const SceneObject& object = *nearest.hit.object;
+  const Transform& worldFromObject = object.worldFromObject;
+  interaction.t = hit.t;
+  interaction.point = transformPointWithError(worldFromObject.matrix(), hit.point, hit.pointError,
+                                              interaction.pointError);
+  const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
+  interaction.normal = orientation * glm::normalize(worldFromObject.applyToNormal(hit.normal));
+  interaction.geometricNormal =
+      orientation * glm::normalize(worldFromObject.applyToNormal(hit.geometricNormal));
+  interaction.object = &object;
+  return true;
 }
 
 bool SceneIntersector::intersect(const Ray& ray, double tMax,
                                  SurfaceInteraction& interaction) const {
-  const Entry* nearest = nullptr;
-  ShapeHit nearestHit;
-  double tNearest = tMax;
-  for (const Entry& entry : entries_) {
-    if (!meetsBounds(entry.worldBounds, ray, tNearest)) continue;
-    const Ray objectRay = entry.object->worldFromObject.applyInverseToRay(ray);
-    ShapeHit hit;
-    if (entry.object->shape->intersect(objectRay, 0.0, tNearest, hit)) {
-      tNearest = hit.t;
-      nearestHit = hit;
-      nearest = &entry;
-    }
-  }
-  if (nearest == nullptr) return false;
+  Nearest nearest;
+  nearest.t = tMax;
+  const SceneBvhRay bvhRay(ray);
+  bvh_.traverse(ray, nearest.t, [&](std::uint32_t index, double& limit) {
+    const Entry& entry = entries_[index];
+    // The node's box was met; the object's own box is a cheaper test than most shapes.
+    if (!rayMeetsBounds(entry.worldBounds, bvhRay, limit)) return false;
+    if (!testEntry(entry, ray, limit, nearest)) return false;
+    limit = nearest.t;
+    return true;
+  });
+  return finish(nearest, interaction);
+}
 
-  const Transform& worldFromObject = nearest->object->worldFromObject;
-  interaction.t = nearestHit.t;
-  interaction.point = transformPointWithError(worldFromObject.matrix(), nearestHit.point,
-                                              nearestHit.pointError, interaction.pointError);
-  interaction.normal = glm::normalize(worldFromObject.applyToNormal(nearestHit.normal));
-  interaction.object = nearest->object;
-  return true;
+bool SceneIntersector::intersectEveryObject(const Ray& ray, double tMax,
+                                            SurfaceInteraction& interaction) const {
+  Nearest nearest;
+  nearest.t = tMax;
+  for (const Entry& entry : entries_) testEntry(entry, ray, nearest.t, nearest);
+  return finish(nearest, interaction);
 }
 
 Ray spawnRay(const SurfaceInteraction& from, const Vec3& direction) {
-  return Ray{offsetRayOrigin(from.point, from.pointError, from.normal, direction), direction};
+  return Ray{offsetRayOrigin(from.point, from.pointError, from.geometricNormal, direction),
+             direction};
 }
 
 }  // namespace hillray

@@ -1,7 +1,10 @@
 #pragma once
 // Finding the nearest surface a world-space ray meets among the scene's objects.
 
+#include "render/csg.hpp"
+#include "render/render_statistics.hpp"
 #include "render/scene.hpp"
+#include "render/scene_bvh.hpp"
 
 #include <vector>
 
@@ -12,30 +15,51 @@ struct SurfaceInteraction {
   double t = infinity;
   Point3 point{0.0};
   Vec3 pointError{0.0};  // bound on the rounding error of each coordinate of `point`
-  Vec3 normal{0.0};      // unit, outward (not yet turned towards the ray)
+  Vec3 normal{0.0};      // unit, outward (not yet turned towards the ray): the shading normal
+  // Unit, outward: the normal of the surface actually hit (a smooth mesh's `normal` is
+  // interpolated, this one is its triangle's). Rays are spawned along it.
+  Vec3 geometricNormal{0.0};
+  // The object whose surface was hit: for a Boolean, the leaf operand (its material is the
+  // one to shade with); `normal` is then the Boolean's outward normal (a subtracted
+  // operand's surface has its own normal flipped).
   const SceneObject* object = nullptr;
 };
 
-// Tests every object whose world bounds the ray meets. (A BVH over the objects replaces the
-// linear walk when scenes grow: the interface stays.)
+// The nearest hit among the scene's objects, through a BVH over their world boxes
+// (render/scene_bvh.hpp); Booleans are intersected as solids (render/csg.hpp). Refers to the
+// scene, which must outlive it.
 class SceneIntersector {
  public:
-  // Throws std::invalid_argument for a scene holding a Boolean object (not intersected yet).
   explicit SceneIntersector(const Scene& scene);
 
   // The nearest hit with 0 < t < tMax.
   bool intersect(const Ray& ray, double tMax, SurfaceInteraction& interaction) const;
 
+  // The same by testing every object in turn, no bounds, no BVH: the reference for tests.
+  bool intersectEveryObject(const Ray& ray, double tMax, SurfaceInteraction& interaction) const;
+
+  const SceneBvh& bvh() const { return bvh_; }
+
  private:
   struct Entry {
     const SceneObject* object;
-    Bounds3 worldBounds;
+    Bounds3 worldBounds;  // conservative (csg.hpp's conservativeWorldBounds)
+    int csg = -1;         // a Boolean: its index into csg_
+    ShapeKindId statsKind = 0;  // render statistics: the shape's kind, or the Boolean's
   };
+  struct Nearest;
+  bool testEntry(const Entry& entry, const Ray& ray, double tMax, Nearest& nearest) const;
+  bool finish(const Nearest& nearest, SurfaceInteraction& interaction) const;
+
   std::vector<Entry> entries_;
+  std::vector<CsgTree> csg_;
+  SceneBvh bvh_;
 };
 
-// A ray leaving a surface point towards `direction`, its origin moved off the surface by the
-// point's own error bound (render/float_error.hpp) rather than by a fixed epsilon.
+// A ray leaving a surface point towards `direction`, its origin moved off the surface along
+// the geometric normal by the point's own error bound (render/float_error.hpp) rather than by
+// a fixed epsilon. (Not the shading normal: it is not the surface's, and may even point to the
+// other side of it.)
 Ray spawnRay(const SurfaceInteraction& from, const Vec3& direction);
 
 }  // namespace hillray

@@ -1,21 +1,41 @@
 #include "render/scene.hpp"
 
+#include "render/csg.hpp"
+
 #include <cmath>
 
 namespace hillray {
+
+namespace {
+
+// The world box of an operand as a solid (a plane's half-space, nothing for a square: see
+// render/csg.hpp).
+Bounds3 solidWorldBoundsOf(const SceneObject& object) {
+  if (object.isBoolean()) return worldBoundsOf(object);
+  return object.worldFromObject.applyToBounds(solidObjectBounds(*object.shape));
+}
+
+}  // namespace
 
 Bounds3 worldBoundsOf(const SceneObject& object) {
   if (!object.isBoolean()) {
     return object.worldFromObject.applyToBounds(object.shape->objectBounds());
   }
-  // A union spans all its operands; an intersection or difference lies within its first
-  // operand (an intersection within each: the first is a safe, simple choice).
+  // What a Boolean keeps lies within: a union, all its operands; an intersection, each of
+  // them; a difference, its first. Operands count as solids, whose boxes hold their surfaces.
   Bounds3 bounds;
-  if (object.operation == BooleanOperation::unionOf) {
-    for (const SceneObject& operand : object.operands) bounds.include(worldBoundsOf(operand));
-  } else if (!object.operands.empty()) {
-    bounds = worldBoundsOf(object.operands.front());
+  for (std::size_t i = 0; i < object.operands.size(); ++i) {
+    const Bounds3 operand = solidWorldBoundsOf(object.operands[i]);
+    if (object.operation == BooleanOperation::unionOf || i == 0) {
+      bounds.include(operand);
+    } else if (object.operation == BooleanOperation::intersectionOf) {
+      bounds.lower = glm::max(bounds.lower, operand.lower);
+      bounds.upper = glm::min(bounds.upper, operand.upper);
+    } else {
+      break;
+    }
   }
+  if (bounds.empty()) return Bounds3{};
   return bounds;
 }
 

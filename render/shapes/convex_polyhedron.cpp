@@ -205,6 +205,7 @@ bool ConvexPolyhedron::intersect(const Ray& ray, double tMin, double tMax, Shape
   hit.point = p;
   hit.pointError = Vec3(residual);
   hit.normal = plane.normal;
+  hit.geometricNormal = hit.normal;
   return true;
 }
 

@@ -84,6 +84,7 @@ bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   hit.pointError = error;
   hit.normal = Vec3(0.0);
   hit.normal[plane.axis] = plane.sign;
+  hit.geometricNormal = hit.normal;
   return true;
 }
 

@@ -18,6 +18,7 @@ bool Plane::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
   hit.pointError = Vec3(gamma(5) * (std::abs(ray.origin.x) + std::abs(t * ray.direction.x)),
                         gamma(5) * (std::abs(ray.origin.y) + std::abs(t * ray.direction.y)), 0.0);
   hit.normal = Vec3(0.0, 0.0, 1.0);
+  hit.geometricNormal = hit.normal;
   return true;
 }
 

@@ -13,7 +13,12 @@ struct ShapeHit {
   double t = infinity;  // ray parameter (shared with the world ray)
   Point3 point{0.0};    // object-space hit point, projected onto the surface where exact
   Vec3 pointError{0.0}; // absolute bound on the error of each coordinate of `point`
-  Vec3 normal{0.0};     // object-space outward normal, not necessarily unit length
+  Vec3 normal{0.0};     // object-space outward (shading) normal, not necessarily unit length
+  // The outward normal of the surface actually hit, not necessarily unit length: equal to
+  // `normal` for every shape but a smooth triangle mesh, whose `normal` is interpolated.
+  // Every shape sets it next to `normal`; rays are spawned along it (render/intersection.hpp)
+  // and Booleans tell entering from leaving by its sign against the ray (render/csg.hpp).
+  Vec3 geometricNormal{0.0};
 };
 
 class Shape {

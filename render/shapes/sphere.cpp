@@ -41,6 +41,7 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   hit.point = p;
   hit.pointError = gamma(5) * glm::abs(p);
   hit.normal = p;
+  hit.geometricNormal = hit.normal;
   return true;
 }
 

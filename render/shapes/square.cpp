@@ -21,6 +21,7 @@ bool Square::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   hit.pointError = Vec3(gamma(5) * (std::abs(ray.origin.x) + std::abs(t * ray.direction.x)),
                         gamma(5) * (std::abs(ray.origin.y) + std::abs(t * ray.direction.y)), 0.0);
   hit.normal = Vec3(0.0, 0.0, 1.0);
+  hit.geometricNormal = hit.normal;
   return true;
 }
 

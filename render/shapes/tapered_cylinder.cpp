@@ -136,6 +136,7 @@ bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeH
                           gamma(5) * (std::abs(o.y) + std::abs(t * d.y)), 0.0);
     hit.normal = Vec3(0.0, 0.0, nearest->part == Part::base ? -1.0 : 1.0);
   }
+  hit.geometricNormal = hit.normal;
   hit.t = shift + t;
   hit.point = p;
   return true;

@@ -103,6 +103,7 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
     hit.point = p;
     hit.pointError = Vec3(implicitError) + gamma(5) * glm::abs(p);
     hit.normal = p - Point3(R * p.x / rhoHit, R * p.y / rhoHit, 0.0);
+    hit.geometricNormal = hit.normal;
     return true;
   }
   return false;

@@ -190,7 +190,7 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
   out.hit.point = b[0] * p0 + b[1] * p1 + b[2] * p2;
   out.hit.pointError = gamma(7) * (glm::abs(b[0] * p0) + glm::abs(b[1] * p1) + glm::abs(b[2] * p2));
   out.geometricNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
-  out.hit.normal = out.geometricNormal;
+  out.hit.normal = out.hit.geometricNormal = out.geometricNormal;
   if (tri.normal[0] >= 0) {
     const Vec3 n = b[0] * toDouble(normals_[tri.normal[0]]) + b[1] * toDouble(normals_[tri.normal[1]]) +
                    b[2] * toDouble(normals_[tri.normal[2]]);

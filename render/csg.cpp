@@ -1,0 +1,404 @@
+#include "render/csg.hpp"
+
+#include "render/float_error.hpp"
+#include "render/shapes/plane.hpp"
+#include "render/shapes/square.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hillray {
+
+SolidKind solidKindOf(const Shape& shape) {
+  if (dynamic_cast<const Plane*>(&shape) != nullptr) return SolidKind::halfSpace;
+  if (dynamic_cast<const Square*>(&shape) != nullptr) return SolidKind::patch;
+  return SolidKind::solid;
+}
+
+Bounds3 solidObjectBounds(const Shape& shape) {
+  switch (solidKindOf(shape)) {
+    case SolidKind::halfSpace: return Bounds3{Point3(-infinity), Point3(infinity, infinity, 0.0)};
+    case SolidKind::patch: return Bounds3{};
+    case SolidKind::solid: break;
+  }
+  return shape.objectBounds();
+}
+
+Bounds3 conservativeWorldBounds(const Transform& worldFromObject, const Bounds3& objectBox) {
+  if (objectBox.empty()) return Bounds3{};
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!std::isfinite(objectBox.lower[axis]) || !std::isfinite(objectBox.upper[axis])) {
+      return worldFromObject.applyToBounds(objectBox);
+    }
+  }
+  Bounds3 result;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Point3 p((corner & 1) ? objectBox.upper.x : objectBox.lower.x,
+                   (corner & 2) ? objectBox.upper.y : objectBox.lower.y,
+                   (corner & 4) ? objectBox.upper.z : objectBox.lower.z);
+    Vec3 error;
+    const Point3 q = transformPointWithError(worldFromObject.matrix(), p, Vec3(0.0), error);
+    // q +- error, each rounded outwards, so the widening itself cannot fall short.
+    Point3 lower, upper;
+    for (int axis = 0; axis < 3; ++axis) {
+      lower[axis] = std::nextafter(q[axis] - error[axis], -infinity);
+      upper[axis] = std::nextafter(q[axis] + error[axis], infinity);
+    }
+    result.include(lower);
+    result.include(upper);
+  }
+  return result;
+}
+
+namespace {
+
+// Does the ray meet the box for some t in [0, infinity)? Conservative as the intersector's.
+bool rayMeetsBox(const Bounds3& bounds, const Ray& ray) {
+  if (bounds.empty()) return false;
+  double t0 = 0.0;
+  double t1 = infinity;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double inverse = 1.0 / ray.direction[axis];
+    double tNear = (bounds.lower[axis] - ray.origin[axis]) * inverse;
+    double tFar = (bounds.upper[axis] - ray.origin[axis]) * inverse;
+    if (tNear > tFar) std::swap(tNear, tFar);
+    tFar *= 1.0 + 2.0 * gamma(3);
+    if (tNear > t0) t0 = tNear;  // NaN (origin in a slab's plane, parallel ray): no clipping
+    if (tFar < t1) t1 = tFar;
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// A span end: t, its tolerance (below), the hit it is (index into Scratch::hits; -1 for the
+// ends at -infinity and +infinity) and whether the Boolean's outward normal there is -normal.
+struct End {
+  double t;
+  double tolerance;
+  std::int32_t hit;
+  bool flipped;
+};
+struct Span {
+  End in;
+  End out;
+};
+constexpr End startOfRay{-infinity, 0.0, -1, false};
+constexpr End endOfRay{infinity, 0.0, -1, false};
+
+// A crossing of a leaf's surface while it is gathered.
+struct Crossing {
+  double t;
+  double tolerance;
+  std::int32_t hit;
+  int winding;  // +1 entering, -1 leaving
+};
+
+// Tolerance. Two crossings, or two ends of a span, within the sum of their tolerances are
+// taken to be at the same point of the ray. A crossing's tolerance bounds how far its t may be
+// from the true one along this ray: the projection onto the ray of (a) the hit point's own
+// error bound, (b) the rounding of the object ray (the world ray taken through the inverse
+// transform: each operand sees a slightly different ray) and (c) a few ulps of the coordinates
+// t is computed from, o + t d, which the hit point's bound need not hold (a cube's hit is put
+// exactly on its face plane, so its bound across the face is zero, while its t is not exact).
+// All three are relative to the magnitudes involved: no fixed epsilon, scale-free.
+struct ObjectRayError {
+  Vec3 origin{0.0};     // bound on the error of each coordinate of the object ray's origin
+  Vec3 direction{0.0};  // and of its direction
+};
+
+ObjectRayError objectRayError(const Mat4& objectFromWorld, const Ray& worldRay) {
+  ObjectRayError error;
+  const Mat4& m = objectFromWorld;
+  for (int row = 0; row < 3; ++row) {
+    error.origin[row] = gamma(3) * (std::abs(m[0][row] * worldRay.origin.x) +
+                                    std::abs(m[1][row] * worldRay.origin.y) +
+                                    std::abs(m[2][row] * worldRay.origin.z) + std::abs(m[3][row]));
+    error.direction[row] = gamma(3) * (std::abs(m[0][row] * worldRay.direction.x) +
+                                       std::abs(m[1][row] * worldRay.direction.y) +
+                                       std::abs(m[2][row] * worldRay.direction.z));
+  }
+  return error;
+}
+
+double crossingTolerance(const ShapeHit& hit, const Ray& objectRay, const ObjectRayError& rayError) {
+  const Vec3& o = objectRay.origin;
+  const Vec3& d = objectRay.direction;
+  const double t = std::abs(hit.t);
+  double along = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double coordinateError = hit.pointError[axis] + rayError.origin[axis] +
+                                   t * rayError.direction[axis] +
+                                   gamma(5) * (std::abs(o[axis]) + t * std::abs(d[axis]));
+    along += coordinateError * std::abs(d[axis]);
+  }
+  return along / glm::dot(d, d);
+}
+
+bool sameSpot(const End& a, const End& b) { return b.t - a.t <= a.tolerance + b.tolerance; }
+
+}  // namespace
+
+// Per-thread buffers; one ray at a time per thread (the tracer never nests intersections).
+struct CsgTree::Scratch {
+  std::vector<Span> spans;  // a stack of span lists: each evaluation leaves its list on top
+  std::vector<CsgHit> hits;
+  std::vector<Crossing> crossings;
+};
+
+namespace {
+
+// Regularise the list spans[first, end): drop spans of no length, join spans with no gap.
+std::size_t regularise(std::vector<Span>& spans, std::size_t first) {
+  std::size_t kept = first;
+  for (std::size_t i = first; i < spans.size(); ++i) {
+    const Span span = spans[i];
+    if (sameSpot(span.in, span.out)) continue;
+    if (kept > first && sameSpot(spans[kept - 1].out, span.in)) {
+      spans[kept - 1].out = span.out;
+      continue;
+    }
+    spans[kept++] = span;
+  }
+  spans.resize(kept);
+  return kept;
+}
+
+bool combine(BooleanOperation operation, bool inA, bool inB) {
+  switch (operation) {
+    case BooleanOperation::unionOf: return inA || inB;
+    case BooleanOperation::intersectionOf: return inA && inB;
+    case BooleanOperation::differenceOf: return inA && !inB;
+  }
+  return false;
+}
+
+// The ends of a list in order: in0, out0, in1, out1, ...
+const End& endAt(const std::vector<Span>& spans, std::size_t first, std::size_t index) {
+  const Span& span = spans[first + index / 2];
+  return index % 2 == 0 ? span.in : span.out;
+}
+
+// Appends `operation` of the lists [aFirst, aEnd) and [bFirst, bEnd) to `spans`.
+void combineLists(BooleanOperation operation, std::vector<Span>& spans, std::size_t aFirst,
+                  std::size_t aEnd, std::size_t bFirst, std::size_t bEnd) {
+  const std::size_t aEnds = 2 * (aEnd - aFirst);
+  const std::size_t bEnds = 2 * (bEnd - bFirst);
+  // Ends at -infinity are passed before the sweep; ends at +infinity are never reached.
+  std::size_t ia = 0, ib = 0;
+  bool inA = false, inB = false;
+  if (aEnds > 0 && spans[aFirst].in.t == -infinity) { inA = true; ia = 1; }
+  if (bEnds > 0 && spans[bFirst].in.t == -infinity) { inB = true; ib = 1; }
+  bool inside = combine(operation, inA, inB);
+  End open = startOfRay;
+  const bool subtracting = operation == BooleanOperation::differenceOf;
+  for (;;) {
+    const double tA = ia < aEnds ? endAt(spans, aFirst, ia).t : infinity;
+    const double tB = ib < bEnds ? endAt(spans, bFirst, ib).t : infinity;
+    const double t = std::min(tA, tB);
+    if (t == infinity) break;
+    const bool stepA = tA == t;
+    const bool stepB = tB == t;
+    const bool nextA = stepA ? !inA : inA;
+    const bool nextB = stepB ? !inB : inB;
+    const bool nextInside = combine(operation, nextA, nextB);
+    if (nextInside != inside) {
+      // Union and intersection rise with both operands, a difference with A and against B: an
+      // operand that stepped the way the result did exists; its surface is the Boolean's.
+      End end;
+      if (stepA && nextA == nextInside) {
+        end = endAt(spans, aFirst, ia);
+      } else {
+        end = endAt(spans, bFirst, ib);
+        if (subtracting) end.flipped = !end.flipped;
+      }
+      if (nextInside) {
+        open = end;
+      } else {
+        spans.push_back(Span{open, end});
+      }
+    }
+    inside = nextInside;
+    inA = nextA;
+    inB = nextB;
+    if (stepA) ++ia;
+    if (stepB) ++ib;
+  }
+  if (inside) spans.push_back(Span{open, endOfRay});
+}
+
+}  // namespace
+
+CsgTree::CsgTree(const SceneObject& boolean) {
+  if (!boolean.isBoolean()) throw std::invalid_argument("CsgTree: not a Boolean object");
+  compile(boolean);
+}
+
+std::uint32_t CsgTree::compile(const SceneObject& object) {
+  const auto index = std::uint32_t(nodes_.size());
+  nodes_.emplace_back();
+  nodes_[index].object = &object;
+  if (!object.isBoolean()) {
+    switch (solidKindOf(*object.shape)) {
+      case SolidKind::solid: nodes_[index].kind = NodeKind::solid; break;
+      case SolidKind::halfSpace: nodes_[index].kind = NodeKind::halfSpace; break;
+      case SolidKind::patch: nodes_[index].kind = NodeKind::patch; break;
+    }
+    nodes_[index].statsKind = shapeKindId(object.shape->kind());
+    nodes_[index].bounds =
+        conservativeWorldBounds(object.worldFromObject, solidObjectBounds(*object.shape));
+    return index;
+  }
+  std::vector<std::uint32_t> children;
+  children.reserve(object.operands.size());
+  for (const SceneObject& operand : object.operands) children.push_back(compile(operand));
+  Node& node = nodes_[index];
+  node.kind = NodeKind::boolean;
+  node.operation = *object.operation;
+  node.firstChild = std::uint32_t(children_.size());
+  node.childCount = std::uint32_t(children.size());
+  children_.insert(children_.end(), children.begin(), children.end());
+  Bounds3 bounds;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const Bounds3& child = nodes_[children[i]].bounds;
+    if (node.operation == BooleanOperation::unionOf || i == 0) {
+      bounds.include(child);
+    } else if (node.operation == BooleanOperation::intersectionOf) {
+      bounds.lower = glm::max(bounds.lower, child.lower);
+      bounds.upper = glm::min(bounds.upper, child.upper);
+    }
+  }
+  if (bounds.empty()) bounds = Bounds3{};
+  node.bounds = bounds;
+  return index;
+}
+
+void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) const {
+  const SceneObject& object = *node.object;
+  const Shape& shape = *object.shape;
+  const Ray objectRay = object.worldFromObject.applyInverseToRay(ray);
+  const ObjectRayError rayError = objectRayError(object.worldFromObject.inverse(), ray);
+
+  scratch.crossings.clear();
+  double tMin = 0.0;
+  ShapeHit hit;
+  for (;;) {
+    countIntersectionTest(node.statsKind);
+    if (!shape.intersect(objectRay, tMin, infinity, hit)) break;
+    countIntersectionHit(node.statsKind);
+    tMin = hit.t;  // strictly beyond this one next time, on the same ray
+    const double facing = glm::dot(hit.geometricNormal, objectRay.direction);
+    if (!(facing != 0.0)) continue;  // running in the surface: no crossing
+    const int winding = facing < 0.0 ? +1 : -1;
+    const double tolerance = crossingTolerance(hit, objectRay, rayError);
+    if (!scratch.crossings.empty()) {
+      const Crossing& last = scratch.crossings.back();
+      if (last.winding == winding && hit.t - last.t <= last.tolerance + tolerance) continue;
+    }
+    scratch.crossings.push_back(
+        Crossing{hit.t, tolerance, std::int32_t(scratch.hits.size()), winding});
+    scratch.hits.push_back(CsgHit{hit, &object, false});
+  }
+
+  // The winding count starts where it never goes negative along the ray.
+  int depth = 0, lowest = 0;
+  for (const Crossing& crossing : scratch.crossings) {
+    depth += crossing.winding;
+    lowest = std::min(lowest, depth);
+  }
+  depth = -lowest;
+  if (scratch.crossings.empty() && node.kind == NodeKind::halfSpace) {
+    // No crossing ahead: the ray stays on one side, the origin's (or, starting exactly on the
+    // plane, the side it runs into; running in the plane: the closed half-space holds it).
+    const double z = objectRay.origin.z;
+    if (z < 0.0 || (z == 0.0 && objectRay.direction.z <= 0.0)) depth = 1;
+  }
+  End open = startOfRay;
+  for (const Crossing& crossing : scratch.crossings) {
+    const int next = depth + crossing.winding;
+    const End end{crossing.t, crossing.tolerance, crossing.hit, false};
+    if (depth <= 0 && next > 0) open = end;
+    if (depth > 0 && next <= 0) scratch.spans.push_back(Span{open, end});
+    depth = next;
+  }
+  // Still inside at the end: to infinity for the half-space; a bounded solid's unmatched
+  // entering (a tangent ray, an open mesh) opens nothing.
+  if (depth > 0 && node.kind == NodeKind::halfSpace) scratch.spans.push_back(Span{open, endOfRay});
+}
+
+void CsgTree::evaluate(std::uint32_t index, const Ray& ray, Scratch& scratch) const {
+  const Node& node = nodes_[index];
+  const std::size_t first = scratch.spans.size();
+  if (node.kind == NodeKind::patch || !rayMeetsBox(node.bounds, ray)) return;
+  if (node.kind != NodeKind::boolean) {
+    gatherLeaf(node, ray, scratch);
+    regularise(scratch.spans, first);
+    return;
+  }
+  for (std::uint32_t c = 0; c < node.childCount; ++c) {
+    const std::uint32_t child = children_[node.firstChild + c];
+    if (c == 0) {
+      evaluate(child, ray, scratch);
+      continue;
+    }
+    const std::size_t accumulated = scratch.spans.size();
+    // Nothing left to intersect or subtract from: the rest cannot change it.
+    if (accumulated == first && node.operation != BooleanOperation::unionOf) return;
+    evaluate(child, ray, scratch);
+    const std::size_t operandEnd = scratch.spans.size();
+    if (operandEnd == accumulated && node.operation != BooleanOperation::intersectionOf) {
+      continue;  // an empty operand leaves a union or a difference as it was
+    }
+    combineLists(node.operation, scratch.spans, first, accumulated, accumulated, operandEnd);
+    const std::size_t resultEnd = scratch.spans.size();
+    std::copy(scratch.spans.begin() + std::ptrdiff_t(operandEnd),
+              scratch.spans.begin() + std::ptrdiff_t(resultEnd),
+              scratch.spans.begin() + std::ptrdiff_t(first));
+    scratch.spans.resize(first + (resultEnd - operandEnd));
+    regularise(scratch.spans, first);
+  }
+}
+
+namespace {
+CsgTree::Scratch& threadScratch();
+}
+
+bool CsgTree::intersect(const Ray& worldRay, double tMax, CsgHit& hit) const {
+  Scratch& scratch = threadScratch();
+  scratch.spans.clear();
+  scratch.hits.clear();
+  evaluate(0, worldRay, scratch);
+  if (scratch.spans.empty()) return false;
+  const Span& span = scratch.spans.front();
+  const End& end = span.in.hit >= 0 ? span.in : span.out;
+  if (end.hit < 0 || !(end.t < tMax)) return false;
+  hit = scratch.hits[std::size_t(end.hit)];
+  hit.flipped = end.flipped;
+  return true;
+}
+
+std::vector<CsgSpanEnds> CsgTree::spans(const Ray& worldRay) const {
+  Scratch& scratch = threadScratch();
+  scratch.spans.clear();
+  scratch.hits.clear();
+  evaluate(0, worldRay, scratch);
+  std::vector<CsgSpanEnds> result;
+  for (const Span& span : scratch.spans) {
+    CsgSpanEnds ends;
+    ends.tIn = span.in.t;
+    ends.tOut = span.out.t;
+    if (span.in.hit >= 0) ends.objectIn = scratch.hits[std::size_t(span.in.hit)].object;
+    if (span.out.hit >= 0) ends.objectOut = scratch.hits[std::size_t(span.out.hit)].object;
+    result.push_back(ends);
+  }
+  return result;
+}
+
+namespace {
+CsgTree::Scratch& threadScratch() {
+  thread_local CsgTree::Scratch scratch;
+  return scratch;
+}
+}  // namespace
+
+}  // namespace hillray

@@ -1,0 +1,191 @@
+// The scene BVH: the nearest hit through it is the one testing every object finds, exactly.
+#include "render/intersection.hpp"
+#include "render/scene_bvh.hpp"
+#include "render/shapes/cube.hpp"
+#include "render/shapes/plane.hpp"
+#include "render/shapes/platonic_solids.hpp"
+#include "render/shapes/sphere.hpp"
+#include "render/shapes/square.hpp"
+#include "render/shapes/tapered_cylinder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+
+namespace hillray {
+namespace {
+
+SceneObject placed(std::shared_ptr<const Shape> shape, const Transform& worldFromObject) {
+  SceneObject object;
+  object.shape = std::move(shape);
+  object.worldFromObject = worldFromObject;
+  return object;
+}
+
+SceneObject boolean(BooleanOperation operation, std::vector<SceneObject> operands) {
+  SceneObject object;
+  object.operation = operation;
+  object.operands = std::move(operands);
+  return object;
+}
+
+Scene randomScene(std::mt19937_64& random, int count, bool withUnbounded) {
+  std::uniform_real_distribution<double> position(-20.0, 20.0);
+  std::uniform_real_distribution<double> size(0.05, 2.0);
+  std::uniform_real_distribution<double> angle(0.0, 360.0);
+  std::uniform_int_distribution<int> kind(0, 6);
+  const auto sphere = std::make_shared<Sphere>();
+  const auto cube = std::make_shared<Cube>();
+  const auto cone = std::make_shared<TaperedCylinder>(0.3);
+  const auto square = std::make_shared<Square>();
+  const auto octahedron = makeOctahedron();
+  Scene scene;
+  for (int i = 0; i < count; ++i) {
+    const Transform where =
+        Transform::translate(Vec3(position(random), position(random), position(random))) *
+        Transform::rotate(angle(random), Vec3(position(random), position(random), 1.0)) *
+        Transform::scale(Vec3(size(random), size(random), size(random)));
+    switch (kind(random)) {
+      case 0: scene.objects.push_back(placed(sphere, where)); break;
+      case 1: scene.objects.push_back(placed(cube, where)); break;
+      case 2: scene.objects.push_back(placed(cone, where)); break;
+      case 3: scene.objects.push_back(placed(square, where)); break;
+      case 4: scene.objects.push_back(placed(octahedron, where)); break;
+      case 5:
+        scene.objects.push_back(boolean(BooleanOperation::differenceOf,
+                                        {placed(cube, where),
+                                         placed(sphere, where * Transform::scale(Vec3(1.2)))}));
+        break;
+      default:
+        scene.objects.push_back(boolean(
+            BooleanOperation::unionOf,
+            {placed(sphere, where), placed(sphere, where * Transform::translate(Vec3(1, 0, 0)))}));
+        break;
+    }
+  }
+  if (withUnbounded) {
+    scene.objects.push_back(placed(std::make_shared<Plane>(), Transform::translate(Vec3(0, 0, -21))));
+    scene.objects.push_back(placed(std::make_shared<Plane>(),
+                                   Transform::rotate(37.0, Vec3(1, 2, 3)) *
+                                       Transform::translate(Vec3(0, 0, -25))));
+  }
+  return scene;
+}
+
+Ray randomRay(std::mt19937_64& random) {
+  std::uniform_real_distribution<double> position(-30.0, 30.0);
+  std::uniform_real_distribution<double> direction(-1.0, 1.0);
+  std::uniform_int_distribution<int> axisAligned(0, 5);
+  Ray ray{Point3(position(random), position(random), position(random)),
+          Vec3(direction(random), direction(random), direction(random))};
+  // Every sixth ray is parallel to one or two axes' slabs.
+  switch (axisAligned(random)) {
+    case 0: ray.direction.x = 0.0; break;
+    case 1: ray.direction.y = 0.0; ray.direction.z = 0.0; break;
+    default: break;
+  }
+  if (ray.direction == Vec3(0.0)) ray.direction.x = 1.0;
+  return ray;
+}
+
+int expectSameAsEveryObject(const Scene& scene, std::mt19937_64& random, int rays) {
+  const SceneIntersector intersector(scene);
+  int hits = 0;
+  for (int i = 0; i < rays; ++i) {
+    const Ray ray = randomRay(random);
+    SurfaceInteraction viaBvh, reference;
+    const bool found = intersector.intersect(ray, infinity, viaBvh);
+    EXPECT_EQ(found, intersector.intersectEveryObject(ray, infinity, reference)) << "ray " << i;
+    if (!found) continue;
+    ++hits;
+    EXPECT_EQ(viaBvh.t, reference.t) << "ray " << i;
+    EXPECT_EQ(viaBvh.object, reference.object) << "ray " << i;
+    EXPECT_EQ(viaBvh.normal, reference.normal) << "ray " << i;
+  }
+  return hits;
+}
+
+TEST(SceneBvhTest, NearestHitEqualsTestingEveryObject) {
+  std::mt19937_64 random(1);
+  for (int count : {0, 1, 2, 3, 5, 17, 100, 1000}) {
+    const Scene scene = randomScene(random, count, false);
+    const int hits = expectSameAsEveryObject(scene, random, 3000);
+    if (count >= 100) EXPECT_GT(hits, 100);  // the test tests something
+  }
+}
+
+TEST(SceneBvhTest, UnboundedObjectsAreTestedAlways) {
+  std::mt19937_64 random(2);
+  const Scene scene = randomScene(random, 300, true);
+  const SceneIntersector intersector(scene);
+  EXPECT_EQ(intersector.bvh().unbounded().size(), 2u);
+  EXPECT_GT(expectSameAsEveryObject(scene, random, 5000), 1000);
+}
+
+TEST(SceneBvhTest, ShadowLengthRaysStopAtTMax) {
+  std::mt19937_64 random(3);
+  const Scene scene = randomScene(random, 500, true);
+  const SceneIntersector intersector(scene);
+  std::uniform_real_distribution<double> limit(0.0, 40.0);
+  for (int i = 0; i < 3000; ++i) {
+    const Ray ray = randomRay(random);
+    const double tMax = limit(random);
+    SurfaceInteraction viaBvh, reference;
+    const bool found = intersector.intersect(ray, tMax, viaBvh);
+    ASSERT_EQ(found, intersector.intersectEveryObject(ray, tMax, reference));
+    if (found) {
+      ASSERT_LT(viaBvh.t, tMax);
+      ASSERT_EQ(viaBvh.t, reference.t);
+      ASSERT_EQ(viaBvh.object, reference.object);
+    }
+  }
+}
+
+TEST(SceneBvhTest, TreeIsWellFormed) {
+  std::mt19937_64 random(4);
+  const Scene scene = randomScene(random, 2000, true);
+  std::vector<Bounds3> boxes;
+  for (const SceneObject& object : scene.objects) boxes.push_back(worldBoundsOf(object));
+  const SceneBvh bvh(boxes);
+  EXPECT_LE(bvh.depth(), SceneBvh::maxDepth);
+  // Every bounded primitive is in exactly one leaf; every leaf's box holds its primitives'.
+  std::vector<int> seen(boxes.size(), 0);
+  for (const SceneBvhNode& node : bvh.nodes()) {
+    if (node.count == 0) continue;
+    EXPECT_LE(node.count, 4);
+    for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
+      const std::uint32_t p = bvh.order()[i];
+      ++seen[p];
+      for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_LE(node.bounds.lower[axis], boxes[p].lower[axis]);
+        EXPECT_GE(node.bounds.upper[axis], boxes[p].upper[axis]);
+      }
+    }
+  }
+  for (std::uint32_t p : bvh.unbounded()) ++seen[p];
+  for (std::size_t p = 0; p < boxes.size(); ++p) {
+    EXPECT_EQ(seen[p], boxes[p].empty() ? 0 : 1) << p;
+  }
+}
+
+TEST(SceneBvhTest, SlabTestIsExactForRaysParallelToASlab) {
+  const Bounds3 box{Point3(-1.0), Point3(1.0)};
+  // In the slab: not clipped by it; outside it: missed; in the slab's plane: not clipped.
+  EXPECT_TRUE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 0.5, 0), Vec3(1, 0, 0)}), infinity));
+  EXPECT_FALSE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 1.5, 0), Vec3(1, 0, 0)}), infinity));
+  EXPECT_TRUE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 1.0, 0), Vec3(1, 0, 0)}), infinity));
+  EXPECT_TRUE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 1.0, 1.0), Vec3(1, 0, 0)}), infinity));
+  // Behind the origin, or beyond tMax: missed.
+  EXPECT_FALSE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(5, 0, 0), Vec3(1, 0, 0)}), infinity));
+  EXPECT_FALSE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 0, 0), Vec3(1, 0, 0)}), 3.9));
+  EXPECT_TRUE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 0, 0), Vec3(1, 0, 0)}), 4.0));
+  // An infinite box (a plane's) is met by any ray not parallel and outside its finite slab.
+  const Bounds3 plane{Point3(-infinity, -infinity, 0.0), Point3(infinity, infinity, 0.0)};
+  EXPECT_TRUE(rayMeetsBounds(plane, SceneBvhRay(Ray{Point3(3, 4, 5), Vec3(0.1, 0.2, -1)}), infinity));
+  EXPECT_FALSE(rayMeetsBounds(plane, SceneBvhRay(Ray{Point3(3, 4, 5), Vec3(0.1, 0.2, 1)}), infinity));
+  EXPECT_FALSE(rayMeetsBounds(plane, SceneBvhRay(Ray{Point3(3, 4, 5), Vec3(1, 0, 0)}), infinity));
+}
+
+}  // namespace
+}  // namespace hillray
