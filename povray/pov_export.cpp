@@ -6,7 +6,6 @@
 #include "render/camera.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <vector>
 #include <cmath>
 #include <sstream>
@@ -142,25 +141,6 @@ bool needsShadowProxy(const SceneObject& object, const SceneSettings& settings) 
          !(object.material.transparency > settings.minTransparency);
 }
 
-// The interior every transparent leaf of a Boolean shares, if they all have the same one
-// (the texts are equal); empty when none refracts or when they differ.
-std::optional<std::string> sharedInterior(const SceneObject& object, const SceneSettings& settings,
-                                          bool& differ) {
-  if (object.isBoolean()) {
-    std::optional<std::string> shared;
-    for (const SceneObject& operand : object.operands) {
-      const std::optional<std::string> one = sharedInterior(operand, settings, differ);
-      if (!one) continue;
-      if (shared && *shared != *one) differ = true;
-      shared = one;
-    }
-    return shared;
-  }
-  const pov::PovMaterial material = pov::translateMaterial(object.material, settings, "");
-  if (material.interior.empty()) return std::nullopt;
-  return material.interior;
-}
-
 enum class Pass {
   visible,      // the object as seen
   shadowProxy,  // the shadow-only stand-in: only weakly transparent leaves attenuate light
@@ -173,19 +153,18 @@ class ObjectWriter {
 
   bool anyLayered() const { return anyLayered_; }
 
-  // `interiorDone`: an enclosing Boolean carries the interior for its leaves.
   void write(std::ostream& out, const SceneObject& object, const std::string& indent, Pass pass,
-             bool topLevel, bool interiorDone) {
+             bool topLevel) {
     if (object.isBoolean()) {
-      writeBoolean(out, object, indent, pass, topLevel, interiorDone);
+      writeBoolean(out, object, indent, pass, topLevel);
     } else {
-      writeLeaf(out, object, indent, pass, topLevel, interiorDone);
+      writeLeaf(out, object, indent, pass, topLevel);
     }
   }
 
  private:
   void writeLeaf(std::ostream& out, const SceneObject& object, const std::string& indent,
-                 Pass pass, bool topLevel, bool interiorDone) {
+                 Pass pass, bool topLevel) {
     if (!object.shape) throw std::invalid_argument("scene object without a shape");
     const std::string inner = indent + "  ";
     const pov::ShapeText shape = pov::shapeText(*object.shape, meshes_, inner);
@@ -196,7 +175,7 @@ class ObjectWriter {
       out << indent << "// " << kind << " from " << provenanceText(object.provenance) << "\n";
       for (const std::string& note : material.notes) out << indent << "//   " << note << "\n";
       out << indent << shape.opening << material.textures;
-      if (!interiorDone) out << material.interior;
+      out << material.interior;
       if (material.noShadow) out << inner << "no_shadow\n";
     } else {
       // Only the weakly transparent leaves attenuate the light (by T per crossing, Hill's
@@ -213,33 +192,27 @@ class ObjectWriter {
   }
 
   void writeBoolean(std::ostream& out, const SceneObject& object, const std::string& indent,
-                    Pass pass, bool topLevel, bool interiorDone) {
-    const std::string name(booleanName(*object.operation));
+                    Pass pass, bool topLevel) {
+    // Hill's union is the set union of solids, whose boundary is what hillray intersects:
+    // POV-Ray's `merge` (its `union` keeps the operands' surfaces inside one another, which
+    // shadow rays, transparent operands and shadow stand-ins would see).
+    const bool isUnion = *object.operation == BooleanOperation::unionOf;
+    // Except with a weakly transparent leaf: its visible object must be `no_shadow`, which
+    // POV-Ray's merge ignores in its operands (its union honours it).
+    const bool keepUnion = pass == Pass::shadowProxy || needsShadowProxy(object, settings_);
+    const std::string name =
+        isUnion && !keepUnion ? "merge" : std::string(booleanName(*object.operation));
     const std::string inner = indent + "  ";
-    // POV-Ray pushes and pops the interior of the surface a refracted ray crosses, by
-    // identity. Operands with interiors of their own would each push their own; one
-    // interior on the Boolean is shared by every leaf (children inherit it), so that a ray
-    // entering through one operand's surface and leaving through another's leaves the same
-    // medium. So: one interior on the outermost Boolean when every refracting leaf has the
-    // same one; otherwise each leaf keeps its own (and POV-Ray switches media at each
-    // operand's surface).
-    std::string interior;
-    if (pass == Pass::visible && !interiorDone) {
-      bool differ = false;
-      const std::optional<std::string> shared = sharedInterior(object, settings_, differ);
-      if (shared && !differ) {
-        interior = *shared;
-        interiorDone = true;
-      }
-    }
+    // Every operand keeps its own interior: POV-Ray pushes and pops the interior of the
+    // surface a refracted ray crosses, by identity, and so does hillray (a ray entering a
+    // difference through the subtracted operand's wall enters that operand's medium). One
+    // interior on the Boolean, shared by all leaves, would be the other model; it does not
+    // match hillray (docs/povray.md).
     out << indent << "// " << name << " from " << provenanceText(object.provenance)
         << (pass == Pass::shadowProxy ? ": shadow-only stand-in" : "")
         << " (operands in world space: no matrix of its own)\n";
     out << indent << name << " {\n";
-    for (const SceneObject& operand : object.operands) {
-      write(out, operand, inner, pass, false, interiorDone);
-    }
-    if (!interior.empty()) out << inner << interior.substr(interior.find_first_not_of(' '));
+    for (const SceneObject& operand : object.operands) write(out, operand, inner, pass, false);
     if (pass == Pass::shadowProxy && topLevel) {
       out << inner << "no_image\n" << inner << "no_reflection\n";
     }
@@ -265,11 +238,11 @@ std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, i
   ObjectWriter writer(scene.settings, meshNames);
   std::ostringstream objects;
   for (const SceneObject& object : scene.objects) {
-    writer.write(objects, object, "", Pass::visible, true, false);
+    writer.write(objects, object, "", Pass::visible, true);
     if (needsShadowProxy(object, scene.settings)) {
       objects << "// shadow-only stand-in for the object above (Hill's shadow feeler is "
                  "attenuated by its transparency)\n";
-      writer.write(objects, object, "", Pass::shadowProxy, true, false);
+      writer.write(objects, object, "", Pass::shadowProxy, true);
     }
     objects << "\n";
   }

@@ -185,6 +185,7 @@ TEST(PovExport, TransparencyAboveThresholdTransmitsAndRefracts) {
   EXPECT_NE(pov.find("interior { ior 2 }"), std::string::npos) << pov;
   EXPECT_EQ(pov.find("no_shadow"), std::string::npos);
   EXPECT_EQ(pov.find("no_image"), std::string::npos);
+  EXPECT_EQ(pov.find("union {"), std::string::npos) << pov;
 }
 
 TEST(PovExport, WeakTransparencyIsOpaqueWithShadowOnlyStandIn) {
@@ -393,7 +394,7 @@ TEST(PovExport, BooleansNestWithOperandsCarryingTheirOwnTexturesAndMatrices) {
       {inner, booleanOf(BooleanOperation::intersectionOf,
                         {sphereOf(red), cubeOf(blue, Transform::scale(Vec3(0.5)))})});
   const std::string pov = exportOne(outer);
-  const auto unionAt = pov.find("union {");
+  const auto unionAt = pov.find("merge {");  // Hill's union: the solids' union, POV's merge
   const auto differenceAt = pov.find("difference {");
   const auto intersectionAt = pov.find("intersection {");
   ASSERT_NE(unionAt, std::string::npos) << pov;
@@ -413,36 +414,27 @@ TEST(PovExport, BooleansNestWithOperandsCarryingTheirOwnTexturesAndMatrices) {
   const std::string tail = pov.substr(pov.rfind("matrix <"));
   EXPECT_NE(tail.find("> } } } "), std::string::npos) << tail;
   EXPECT_EQ(pov.find("no_image"), std::string::npos);
+  EXPECT_EQ(pov.find("union {"), std::string::npos) << pov;
 }
 
-TEST(PovExport, BooleanOfOneGlassSharesOneInterior) {
-  Material glass;
-  glass.transparency = 0.8;
-  glass.speedOfLight = 1.0 / 1.5;
-  const std::string pov = exportOne(booleanOf(
-      BooleanOperation::differenceOf,
-      {cubeOf(glass), sphereOf(glass, Transform::scale(Vec3(0.5)))}));
-  EXPECT_EQ(occurrences(pov, "interior {"), 1) << pov;
-  // On the Boolean, after its operands: every leaf inherits the one interior.
-  EXPECT_GT(pov.find("interior {"), pov.rfind("matrix <")) << pov;
-  EXPECT_NE(pov.find("interior { ior 1.5 } }"), std::string::npos) << pov;
-}
-
-TEST(PovExport, BooleanOfDifferentGlassesKeepsEachInterior) {
+TEST(PovExport, BooleanOperandsKeepTheirOwnInteriors) {
   Material glass;
   glass.transparency = 0.8;
   glass.speedOfLight = 1.0 / 1.5;
   Material water = glass;
   water.speedOfLight = 0.75;
   const std::string pov = exportOne(booleanOf(
-      BooleanOperation::unionOf, {cubeOf(glass), sphereOf(water), sphereOf(Material{})}));
-  EXPECT_EQ(occurrences(pov, "interior {"), 2) << pov;
-  EXPECT_NE(pov.find("interior { ior 1.5 }"), std::string::npos) << pov;
+      BooleanOperation::differenceOf,
+      {cubeOf(glass), sphereOf(glass), sphereOf(water), sphereOf(Material{})}));
+  // One per refracting leaf, as hillray's interior stack keeps one medium per operand.
+  EXPECT_EQ(occurrences(pov, "interior {"), 3) << pov;
+  EXPECT_EQ(occurrences(pov, "interior { ior 1.5 }"), 2) << pov;
   EXPECT_NE(pov.find("interior { ior 1.3333333333333333 }"), std::string::npos) << pov;
-  EXPECT_LT(pov.find("interior {"), pov.rfind("matrix <")) << "on the operands";
+  EXPECT_LT(pov.rfind("interior {"), pov.rfind("matrix <")) << "on the operands";
 }
 
 TEST(PovExport, BooleanWithWeakTransparencyGetsAShadowOnlyBoolean) {
+  // A union, not a merge, here: POV-Ray's merge ignores no_shadow on its operands.
   Material weak;
   weak.transparency = 0.3;  // opaque to rays, attenuating shadows by 0.3
   const std::string pov = exportOne(
