@@ -125,14 +125,20 @@ double crossingTolerance(const ShapeHit& hit, const Ray& objectRay, const Object
   const Vec3& o = objectRay.origin;
   const Vec3& d = objectRay.direction;
   const double t = std::abs(hit.t);
-  double along = 0.0;
+  Vec3 coordinateError;
   for (int axis = 0; axis < 3; ++axis) {
-    const double coordinateError = hit.pointError[axis] + rayError.origin[axis] +
-                                   t * rayError.direction[axis] +
-                                   gamma(5) * (std::abs(o[axis]) + t * std::abs(d[axis]));
-    along += coordinateError * std::abs(d[axis]);
+    coordinateError[axis] = hit.pointError[axis] + rayError.origin[axis] +
+                            t * rayError.direction[axis] +
+                            gamma(5) * (std::abs(o[axis]) + t * std::abs(d[axis]));
   }
-  return along / glm::dot(d, d);
+  // Along the ray: the error box's extent in t. Across the surface: the box's extent along
+  // the normal, which moves the crossing by that over the cosine of the incidence (a ray
+  // grazing a surface has an ill-determined crossing, and gets the tolerance it needs).
+  const double along = glm::dot(coordinateError, glm::abs(d)) / glm::dot(d, d);
+  const double normalLength = glm::length(hit.geometricNormal);
+  const double across = glm::dot(coordinateError, glm::abs(hit.geometricNormal)) /
+                        std::abs(glm::dot(hit.geometricNormal, d));
+  return std::max(along, normalLength > 0.0 ? across : 0.0);
 }
 
 bool sameSpot(const End& a, const End& b) { return b.t - a.t <= a.tolerance + b.tolerance; }
@@ -291,6 +297,10 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
     if (!(facing != 0.0)) continue;  // running in the surface: no crossing
     const int winding = facing < 0.0 ? +1 : -1;
     const double tolerance = crossingTolerance(hit, objectRay, rayError);
+    // At the origin, within rounding: a ray spawned off the Boolean's surface where two
+    // operands' surfaces meet (an edge of the Boolean) starts past both of them, not only past
+    // the one it was spawned from, so this crossing is behind it.
+    if (hit.t <= tolerance) continue;
     if (!scratch.crossings.empty()) {
       const Crossing& last = scratch.crossings.back();
       if (last.winding == winding && hit.t - last.t <= last.tolerance + tolerance) continue;
