@@ -31,9 +31,7 @@ constexpr int smallWidth = 160;
 constexpr int smallHeight = 120;
 
 // tests/golden/<dir>/NAME.sdl is compared with tests/golden/references/<dir>_NAME.png.
-// (tests/golden/booleans/ joins this list when the tracer intersects Booleans; its
-// references are already made by scripts/make-references.)
-constexpr const char* smallSceneDirectories[] = {"shapes", "effects"};
+constexpr const char* smallSceneDirectories[] = {"shapes", "effects", "booleans"};
 
 struct GoldenCase {
   std::string name;
