@@ -1,5 +1,5 @@
 #pragma once
-// A linear-colour image, row 0 at the top (PNG order), and its 8-bit quantisation.
+// A linear-colour image, row 0 at the top (PNG order), and its 8- and 16-bit quantisation.
 
 #include "render/color.hpp"
 
@@ -29,6 +29,12 @@ struct Image {
 inline std::uint8_t quantise8(double v) {
   const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;  // NaN maps to 0
   return static_cast<std::uint8_t>(std::floor(255.0 * clamped + 0.5));
+}
+
+// floor(65535 * clamp(v, 0, 1) + 0.5) in double: POV-Ray's +FN16 rounding, round half up.
+inline std::uint16_t quantise16(double v) {
+  const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;  // NaN maps to 0
+  return static_cast<std::uint16_t>(std::floor(65535.0 * clamped + 0.5));
 }
 
 // An image of 8-bit channels, as read from or written to a file.

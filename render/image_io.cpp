@@ -1,9 +1,17 @@
 #include "render/image_io.hpp"
 
-#include <OpenImageIO/imageio.h>
+#include "render/image_files.hpp"
+#include "render/image_files_oiio_loader.hpp"
+#include "render/image_files_pnm.hpp"
+#include "render/png_files.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <atomic>
-#include <memory>
+#include <cctype>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -13,6 +21,8 @@ namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
+using image_files::Raster;
+using image_files::SampleType;
 
 // Distinguishes temporary files of concurrent writes within one process; the process id
 // distinguishes processes.
@@ -53,68 +63,79 @@ std::runtime_error writeError(const fs::path& path, const std::string& what) {
   return std::runtime_error("cannot write image '" + path.string() + "': " + what);
 }
 
-// An OpenImageIO writer for the format `path`'s extension names; throws if there is none.
-std::unique_ptr<OIIO::ImageOutput> outputFor(const fs::path& path) {
-  const std::string extension = path.extension().string();
+std::runtime_error readError(const fs::path& path, const std::string& what) {
+  return std::runtime_error("cannot read image '" + path.string() + "': " + what);
+}
+
+enum class Writer { png, ppm, openImageIO };
+
+struct OutputFormat {
+  Writer writer = Writer::png;
+  bool alpha = false;          // can hold an alpha channel
+  bool floatSamples = false;   // holds floating-point samples: written unclamped
+};
+
+std::string lowercaseExtension(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+// The writer for the format `path`'s extension names; throws if there is none. Asks
+// OpenImageIO (loading it) only for extensions other than .png and .ppm.
+OutputFormat outputFormatFor(const fs::path& path) {
+  const std::string extension = lowercaseExtension(path);
   if (extension.empty()) {
     throw writeError(path, "no file extension to choose an image format from "
                            "(use .png, .ppm, .tif, .jpg, ...)");
   }
-  auto output = OIIO::ImageOutput::create(path.string());
-  if (!output) {
-    OIIO::geterror();  // clear OIIO's global error so it does not leak into a later call
-    throw writeError(path, "unknown image file extension '" + extension + "'");
+  if (extension == ".png") return {Writer::png, true, false};
+  if (extension == ".ppm") return {Writer::ppm, false, false};
+  image_files::oiio::FormatSupport support;
+  try {
+    support = image_files::oiio::formatSupport(path);
+  } catch (const std::runtime_error& e) {
+    throw writeError(path, e.what());
   }
-  return output;
+  if (!support.writable) {
+    throw writeError(path, "unknown image file extension '" + path.extension().string() + "'");
+  }
+  const bool floatSamples = extension == ".exr" || extension == ".hdr";
+  return {Writer::openImageIO, support.alpha, floatSamples};
 }
 
-}  // namespace
-
-void checkImageOutputPath(const fs::path& path) {
-  outputFor(path);
-  const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::error_code error;
-  if (!fs::is_directory(directory, error)) {
-    throw writeError(path, "directory '" + directory.string() + "' does not exist");
+void checkAlpha(const fs::path& path, const OutputFormat& format, bool alpha) {
+  if (alpha && !format.alpha) {
+    throw writeError(path, "the '" + path.extension().string() +
+                               "' format cannot hold an alpha channel (.png, .tif and .exr can)");
   }
 }
 
-void writeImage(const fs::path& path, const Image& image) { writeImage8(path, quantise(image)); }
-
-void writeImage8(const fs::path& path, const Image8& image) {
-  if (image.width <= 0 || image.height <= 0 || image.channels <= 0) {
-    throw writeError(path, "empty image (" + std::to_string(image.width) + "x" +
-                               std::to_string(image.height) + ")");
+OutputFormat checkedOutputFormat(const fs::path& path, const ImageWriteOptions& options) {
+  if (options.bitsPerChannel != 8 && options.bitsPerChannel != 16) {
+    throw writeError(path, "bits per channel must be 8 or 16, not " +
+                               std::to_string(options.bitsPerChannel));
   }
-  const size_t expectedValues =
-      static_cast<size_t>(image.width) * image.height * image.channels;
-  if (image.values.size() != expectedValues) {
-    throw writeError(path, "image holds " + std::to_string(image.values.size()) +
-                               " values, expected " + std::to_string(expectedValues));
-  }
+  const OutputFormat format = outputFormatFor(path);
+  checkAlpha(path, format, options.alpha);
+  return format;
+}
 
-  // The format is chosen from the target's extension before anything touches the disk.
-  auto output = outputFor(path);
-
+// Writes `raster` to a temporary file beside `path` and renames it onto `path`; on any
+// failure nothing is left behind and `path` is untouched.
+void writeRaster(const fs::path& path, const OutputFormat& format, const Raster& raster) {
   const fs::path temporary = temporaryPathFor(path);
   TemporaryFileGuard guard(temporary);
-
-  OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
-  // The values are linear (File_Gamma=1.0, as POV-Ray writes them): formats that record a
-  // gamma (PNG's gAMA chunk) say so, as POV-Ray's own PNGs do.
-  spec.attribute("oiio:ColorSpace", "Linear");
-  if (!output->open(temporary.string(), spec)) {
-    throw writeError(path, output->geterror());
+  try {
+    switch (format.writer) {
+      case Writer::png: image_files::png::write(temporary, raster); break;
+      case Writer::ppm: image_files::pnm::write(temporary, raster); break;
+      case Writer::openImageIO: image_files::oiio::write(temporary, raster); break;
+    }
+  } catch (const std::runtime_error& e) {
+    throw writeError(path, e.what());
   }
-  if (!output->write_image(OIIO::TypeDesc::UINT8, image.values.data())) {
-    const std::string message = output->geterror();
-    output->close();
-    throw writeError(path, message);
-  }
-  if (!output->close()) {
-    throw writeError(path, output->geterror());
-  }
-  output.reset();
 
   std::error_code renameError;
   fs::rename(temporary, path, renameError);
@@ -125,39 +146,182 @@ void writeImage8(const fs::path& path, const Image8& image) {
   guard.release();
 }
 
-Image8 readImage8(const fs::path& path) {
-  auto input = OIIO::ImageInput::open(path.string());
-  if (!input) {
-    throw std::runtime_error("cannot read image '" + path.string() + "': " + OIIO::geterror());
-  }
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-    throw std::runtime_error("cannot read image '" + path.string() + "': empty image");
-  }
-  const int fileChannels = spec.nchannels;
-  std::vector<std::uint8_t> fileValues(static_cast<size_t>(spec.width) * spec.height *
-                                       fileChannels);
-  if (!input->read_image(/*subimage=*/0, /*miplevel=*/0, /*chbegin=*/0, /*chend=*/fileChannels,
-                         OIIO::TypeDesc::UINT8, fileValues.data())) {
-    const std::string message = input->geterror();
-    throw std::runtime_error("cannot read image '" + path.string() + "': " + message);
-  }
-  input->close();
+std::string describeSize(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
 
-  // RGB from the first three channels (alpha and extra channels dropped); one or two
-  // channels are grey (+ alpha): the grey value is repeated in R, G and B.
-  constexpr int kRgbChannels = 3;
-  const bool grey = fileChannels < kRgbChannels;
-  Image8 image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.channels = kRgbChannels;
-  image.values.resize(static_cast<size_t>(image.width) * image.height * kRgbChannels);
+// RGB (+ alpha) samples of `image`, as `format` stores them.
+Raster rasterOf(const Image& image, const OutputFormat& format, const ImageWriteOptions& options) {
+  Raster raster;
+  raster.width = image.width;
+  raster.height = image.height;
+  raster.channels = options.alpha ? 4 : 3;
+  raster.type = format.floatSamples          ? SampleType::float32
+                : options.bitsPerChannel == 16 ? SampleType::uint16
+                                               : SampleType::uint8;
+  raster.allocate();
+  const int channels = raster.channels;
+  const auto alphaOf = [&](size_t p) { return image.alpha.empty() ? 1.0 : image.alpha[p]; };
+  for (size_t p = 0; p < image.pixels.size(); ++p) {
+    const Color& colour = image.pixels[p];
+    const double values[4] = {colour.r, colour.g, colour.b, options.alpha ? alphaOf(p) : 0.0};
+    for (int c = 0; c < channels; ++c) {
+      const size_t i = p * channels + c;
+      switch (raster.type) {
+        case SampleType::uint8: raster.u8[i] = quantise8(values[c]); break;
+        case SampleType::uint16: raster.u16[i] = quantise16(values[c]); break;
+        case SampleType::float32: raster.f32[i] = static_cast<float>(values[c]); break;
+      }
+    }
+  }
+  return raster;
+}
+
+// Grey (+ alpha) or RGB (+ alpha) as RGB (+ alpha): grey repeated in R, G and B.
+int sourceChannel(int channels, int c) {
+  const bool grey = channels < 3;
+  if (c < 3) return grey ? 0 : c;
+  return channels - 1;  // alpha
+}
+
+bool hasAlpha(int channels) { return channels == 2 || channels == 4; }
+
+Raster readRaster(const fs::path& path, std::optional<SampleType> type) {
+  try {
+    // PNG and binary PGM/PPM by content, whatever the name; everything else through
+    // OpenImageIO, which knows the format by name or content. A file that cannot be opened
+    // is reported without loading OpenImageIO.
+    if (image_files::png::hasPngSignature(path)) return image_files::png::read(path);
+    if (image_files::pnm::hasBinaryPnmSignature(path)) return image_files::pnm::read(path);
+    if (FILE* file = std::fopen(path.c_str(), "rb")) {
+      std::fclose(file);
+    } else {
+      throw std::runtime_error(std::strerror(errno));
+    }
+    return image_files::oiio::read(path, type);
+  } catch (const std::runtime_error& e) {
+    throw readError(path, e.what());
+  }
+}
+
+void checkRead(const fs::path& path, const Raster& raster) {
+  if (raster.width <= 0 || raster.height <= 0 || raster.channels <= 0 ||
+      raster.channels > 4) {
+    throw readError(path, "empty image");
+  }
+}
+
+}  // namespace
+
+void checkImageOutputPath(const fs::path& path, const ImageWriteOptions& options) {
+  checkedOutputFormat(path, options);
+  const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code error;
+  if (!fs::is_directory(directory, error)) {
+    throw writeError(path, "directory '" + directory.string() + "' does not exist");
+  }
+}
+
+void writeImage(const fs::path& path, const Image& image, const ImageWriteOptions& options) {
+  if (image.width <= 0 || image.height <= 0) {
+    throw writeError(path, "empty image (" + describeSize(image.width, image.height) + ")");
+  }
   const size_t pixelCount = static_cast<size_t>(image.width) * image.height;
+  if (image.pixels.size() != pixelCount) {
+    throw writeError(path, "image holds " + std::to_string(image.pixels.size()) +
+                               " pixels, expected " + std::to_string(pixelCount));
+  }
+  if (!image.alpha.empty() && image.alpha.size() != pixelCount) {
+    throw writeError(path, "image holds " + std::to_string(image.alpha.size()) +
+                               " alpha values, expected " + std::to_string(pixelCount));
+  }
+  const OutputFormat format = checkedOutputFormat(path, options);
+  writeRaster(path, format, rasterOf(image, format, options));
+}
+
+void writeImage8(const fs::path& path, const Image8& image) {
+  if (image.width <= 0 || image.height <= 0 || image.channels <= 0) {
+    throw writeError(path, "empty image (" + describeSize(image.width, image.height) + ")");
+  }
+  if (image.channels > 4) {
+    throw writeError(path, std::to_string(image.channels) + " channels: at most 4 are written");
+  }
+  const size_t expectedValues =
+      static_cast<size_t>(image.width) * image.height * image.channels;
+  if (image.values.size() != expectedValues) {
+    throw writeError(path, "image holds " + std::to_string(image.values.size()) +
+                               " values, expected " + std::to_string(expectedValues));
+  }
+
+  // The format is chosen from the target's extension before anything touches the disk.
+  const OutputFormat format = outputFormatFor(path);
+  checkAlpha(path, format, hasAlpha(image.channels));
+
+  Raster raster;
+  raster.width = image.width;
+  raster.height = image.height;
+  raster.channels = image.channels;
+  if (format.floatSamples) {
+    raster.type = SampleType::float32;
+    raster.f32.reserve(image.values.size());
+    for (std::uint8_t v : image.values) raster.f32.push_back(static_cast<float>(v / 255.0));
+  } else {
+    raster.type = SampleType::uint8;
+    raster.u8 = image.values;
+  }
+  writeRaster(path, format, raster);
+}
+
+Image8 readImage8(const fs::path& path) {
+  const Raster raster = readRaster(path, SampleType::uint8);
+  checkRead(path, raster);
+
+  constexpr int kRgbChannels = 3;
+  Image8 image;
+  image.width = raster.width;
+  image.height = raster.height;
+  image.channels = kRgbChannels;
+  const size_t pixelCount = static_cast<size_t>(image.width) * image.height;
+  image.values.resize(pixelCount * kRgbChannels);
   for (size_t p = 0; p < pixelCount; ++p) {
     for (int c = 0; c < kRgbChannels; ++c) {
-      image.values[p * kRgbChannels + c] = fileValues[p * fileChannels + (grey ? 0 : c)];
+      const size_t from = p * raster.channels + sourceChannel(raster.channels, c);
+      std::uint8_t value = 0;
+      switch (raster.type) {
+        case SampleType::uint8: value = raster.u8[from]; break;
+        // Nearest 8-bit value; 65535 is odd, so there are no ties.
+        case SampleType::uint16:
+          value = static_cast<std::uint8_t>((raster.u16[from] * 255u + 32767u) / 65535u);
+          break;
+        case SampleType::float32: value = quantise8(raster.f32[from]); break;
+      }
+      image.values[p * kRgbChannels + c] = value;
     }
+  }
+  return image;
+}
+
+Image readImage(const fs::path& path) {
+  const Raster raster = readRaster(path, std::nullopt);
+  checkRead(path, raster);
+
+  Image image(raster.width, raster.height);
+  const bool alpha = hasAlpha(raster.channels);
+  if (alpha) image.alpha.resize(image.pixels.size());
+  const auto valueAt = [&](size_t i) {
+    switch (raster.type) {
+      case SampleType::uint8: return raster.u8[i] / 255.0;
+      case SampleType::uint16: return raster.u16[i] / 65535.0;
+      case SampleType::float32: return static_cast<double>(raster.f32[i]);
+    }
+    return 0.0;
+  };
+  for (size_t p = 0; p < image.pixels.size(); ++p) {
+    const size_t base = p * raster.channels;
+    image.pixels[p] = Color(valueAt(base + sourceChannel(raster.channels, 0)),
+                            valueAt(base + sourceChannel(raster.channels, 1)),
+                            valueAt(base + sourceChannel(raster.channels, 2)));
+    if (alpha) image.alpha[p] = valueAt(base + sourceChannel(raster.channels, 3));
   }
   return image;
 }
