@@ -34,6 +34,7 @@ LoadedScene loadScene(const SceneInput& input) {
   loaded.program = parseFile(input.scene);
   EvaluationOptions options;
   options.searchDirectories = searchPath(input.includeDirectories);
+  options.teapotTessellation = input.teapotTessellation;
   loaded.evaluation = evaluate(loaded.program, options);
   for (const Diagnostic& warning : loaded.evaluation.warnings) {
     std::cerr << formatDiagnostic(warning);
@@ -86,7 +87,8 @@ void writeTextFileAtomically(const std::filesystem::path& path, const std::strin
 
 int renderCommand(const RenderOptions& options) {
   return reportingErrors([&] {
-    checkImageOutputPath(options.output);
+    const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
+    checkImageOutputPath(options.output, writeOptions);
     const LoadedScene loaded = loadScene(options.input);
     RenderSettings settings;
     settings.width = options.size.width;
@@ -104,7 +106,7 @@ int renderCommand(const RenderOptions& options) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.statistics) std::cerr << formatStatistics(statistics);
-    writeImage(options.output, image);
+    writeImage(options.output, image, writeOptions);
     std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x"
               << image.height << ", " << seconds << " s)\n";
     return 0;

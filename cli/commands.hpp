@@ -19,6 +19,7 @@ struct ImageSize {
 struct SceneInput {
   std::filesystem::path scene;
   std::vector<std::filesystem::path> includeDirectories;  // -I DIR, searched before HILLRAY_PATH
+  int teapotTessellation = 8;  // --teapot-tessellation N: quads per Bezier patch side
 };
 
 struct RenderOptions {
@@ -32,6 +33,7 @@ struct RenderOptions {
   bool noShadows = false;   // --no-shadows: lights are never occluded (quick previews)
   int maxDepth = -1;        // --max-depth N: overrides maxRecursionDepth (-1: the scene's)
   bool alpha = false;       // --alpha: write coverage as the image's alpha channel
+  int bitDepth = 8;         // --bit-depth 8|16, for formats of integer samples
 };
 
 struct CheckOptions {

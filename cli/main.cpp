@@ -11,6 +11,10 @@ void addSceneInput(CLI::App& command, hillray::cli::SceneInput& input) {
   command.add_option("-I,--include-dir", input.includeDirectories,
                      "directory to search for meshes, pixmaps and includes (after the scene's own; "
                      "then HILLRAY_PATH)");
+  command.add_option("--teapot-tessellation", input.teapotTessellation,
+                     "teapot: quads per side of each of its 32 Bezier patches")
+      ->check(CLI::Range(1, 128))
+      ->capture_default_str();
 }
 
 void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
@@ -52,6 +56,9 @@ int main(int argc, char** argv) {
   renderApp->add_option("--max-depth", render.maxDepth,
                         "override the scene's maxRecursionDepth (0: no reflected or refracted rays)")
       ->check(CLI::Range(0, 255));
+  renderApp->add_option("--bit-depth", render.bitDepth, "bits per channel of PNG, TIFF, PPM output")
+      ->check(CLI::IsMember({8, 16}))
+      ->capture_default_str();
   renderApp->add_flag("--alpha", render.alpha,
                       "alpha channel: 1 where a camera ray meets an object, 0 on the background");
 

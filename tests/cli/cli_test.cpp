@@ -123,6 +123,20 @@ TEST_F(CliTest, RenderWritesTheImageOfTheRequestedSize) {
   }
 }
 
+TEST_F(CliTest, SixteenBitPngWithAlphaAndStatistics) {
+  write("scene.sdl", tinyScene);
+  const CommandResult run =
+      hillray("render scene.sdl -o out.png --width 20 --height 10 --bit-depth 16 --alpha --stats");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string png = readFile(directory_ / "out.png");
+  ASSERT_GT(png.size(), 26u);
+  EXPECT_EQ(static_cast<int>(png[24]), 16);  // IHDR bit depth
+  EXPECT_EQ(static_cast<int>(png[25]), 6);   // IHDR colour type: RGB + alpha
+  EXPECT_NE(run.err.find("shadow"), std::string::npos) << run.err;  // the statistics block
+  const CommandResult bad = hillray("render scene.sdl -o out.ppm --alpha");
+  EXPECT_NE(bad.status, 0);
+}
+
 TEST_F(CliTest, CheckPrintsObjectAndLightCounts) {
   write("scene.sdl", tinyScene);
   const CommandResult run = hillray("check scene.sdl");

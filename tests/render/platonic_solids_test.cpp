@@ -96,19 +96,20 @@ TEST_P(SolidTest, RaysAgainstFaceNormalsHitAtTheFaceDistance) {
   }
 }
 
-TEST_P(SolidTest, InradiiOfTheRegularSolids) {
-  const std::string kind(GetParam().kind);
-  const auto solid = GetParam().make();
-  // Inradius / circumradius, from the closed forms.
+TEST(RegularSolidTest, InradiiMatchTheClosedForms) {
+  // Inradius / circumradius of the four regular solids (the buckyball and the diamond have
+  // faces at more than one distance, checked by their face and vertex tests above).
   const double phi = (1 + std::sqrt(5.0)) / 2;
-  double expected = 0.0;
-  if (kind == "tetrahedron") expected = 1.0 / 3.0;
-  if (kind == "octahedron") expected = 1.0 / std::sqrt(3.0);
-  if (kind == "dodecahedron" || kind == "icosahedron") {
-    expected = phi * phi / std::sqrt(3.0) / std::sqrt(phi * std::sqrt(5.0));
+  const double dodecahedralRatio = phi * phi / std::sqrt(3.0) / std::sqrt(phi * std::sqrt(5.0));
+  const std::pair<std::shared_ptr<const ConvexPolyhedron>, double> cases[] = {
+      {makeTetrahedron(), 1.0 / 3.0},
+      {makeOctahedron(), 1.0 / std::sqrt(3.0)},
+      {makeDodecahedron(), dodecahedralRatio},
+      {makeIcosahedron(), dodecahedralRatio},
+  };
+  for (const auto& [solid, expected] : cases) {
+    for (const HalfSpace& face : solid->faces()) EXPECT_NEAR(face.offset, expected, 1e-15) << solid->kind();
   }
-  if (expected == 0.0) GTEST_SKIP();
-  EXPECT_NEAR(solid->faces()[0].offset, expected, 1e-15);
 }
 
 TEST_P(SolidTest, RaysThroughVerticesAndEdgeMidpointsHitThem) {
