@@ -10,6 +10,8 @@
 #include "render/textures.hpp"
 #include "render/whitted.hpp"
 
+#include "tests/render/render_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,16 +21,8 @@
 namespace hillray {
 namespace {
 
-void expectNear(const Color& a, const Color& b, double tolerance = 1e-12) {
-  EXPECT_NEAR(a.r, b.r, tolerance);
-  EXPECT_NEAR(a.g, b.g, tolerance);
-  EXPECT_NEAR(a.b, b.b, tolerance);
-}
-
-SceneObject object(std::shared_ptr<const Shape> shape, const Transform& worldFromObject,
-                   const Material& material) {
-  return SceneObject{std::move(shape), worldFromObject, material, {}};
-}
+using testing_support::expectNear;
+using testing_support::object;
 
 // Emits `e` and nothing else (no ambient, no diffuse): colours become sums of known terms.
 Material glowing(const Color& e) {
