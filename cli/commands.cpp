@@ -96,6 +96,9 @@ int renderCommand(const RenderOptions& options) {
     settings.threads = options.threads;
     settings.antialiasing.method = parseAntialiasingMethod(options.antialiasing);
     settings.antialiasing.samplesPerAxis = options.samples;
+    settings.antialiasing.threshold = options.threshold;
+    settings.antialiasing.depth = options.depth;
+    settings.antialiasing.seed = options.seed;
     settings.shadows = !options.noShadows;
     if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
     settings.alpha = options.alpha;

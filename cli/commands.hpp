@@ -4,6 +4,7 @@
 
 #include "render/antialiasing.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,8 +27,11 @@ struct RenderOptions {
   SceneInput input;
   std::filesystem::path output;
   ImageSize size;
-  std::string antialiasing = "none";
-  int samples = 3;
+  std::string antialiasing = "none";  // --aa: a name of antialiasingMethodNames
+  int samples = 3;                     // --samples: per axis (grid, jitter), in all (random)
+  double threshold = 0.3;              // --threshold: pov1, pov2
+  int depth = 3;                       // --depth: pov1, pov2
+  std::uint64_t seed = 0;              // --seed: jitter, random
   int threads = 0;
   bool statistics = false;  // --stats: print POV-Ray-style render statistics to stderr
   bool noShadows = false;   // --no-shadows: lights are never occluded (quick previews)

@@ -4,6 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <iterator>
+#include <string>
+#include <vector>
+
 namespace {
 
 void addSceneInput(CLI::App& command, hillray::cli::SceneInput& input) {
@@ -40,11 +44,25 @@ int main(int argc, char** argv) {
   renderApp->add_option("-o,--output", render.output, "image file (format from its name: .png, .ppm, .tif, ...)")
       ->required();
   addSizeOptions(*renderApp, render.size);
-  renderApp->add_option("--aa", render.antialiasing, "antialiasing method")
-      ->check(CLI::IsMember({"none", "grid"}))
+  renderApp->add_option("--aa", render.antialiasing,
+                        "antialiasing method: none, grid, jitter (stratified), random, "
+                        "pov1 / pov2 (POV-Ray's +AM1 / +AM2 with -J)")
+      ->check(CLI::IsMember(std::vector<std::string>(std::begin(hillray::antialiasingMethodNames),
+                                                     std::end(hillray::antialiasingMethodNames))))
       ->capture_default_str();
-  renderApp->add_option("--samples", render.samples, "grid: samples per axis (n x n per pixel)")
+  renderApp->add_option("--samples", render.samples,
+                        "grid, jitter: samples per axis (n x n per pixel); random: samples per pixel")
       ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  renderApp->add_option("--threshold", render.threshold,
+                        "pov1, pov2: colour difference that triggers supersampling (POV-Ray +A)")
+      ->check(CLI::Range(0.0, 3.0))
+      ->capture_default_str();
+  renderApp->add_option("--depth", render.depth,
+                        "pov1: R x R supersampling grid; pov2: recursion depth (POV-Ray +R)")
+      ->check(CLI::Range(1, 9))
+      ->capture_default_str();
+  renderApp->add_option("--seed", render.seed, "jitter, random: seed of the sample positions")
       ->capture_default_str();
   renderApp->add_option("--threads", render.threads, "worker threads (0: one per core)")
       ->check(CLI::Range(0, 1024))

@@ -204,7 +204,7 @@ std::string describeStatus(int status) {
 bool povrayAvailable() { return findOnPath(kPovrayExecutable).has_value(); }
 
 Image8 renderWithPovray(const fs::path& povFile, int width, int height,
-                        const fs::path& outputPng) {
+                        const fs::path& outputPng, const std::vector<std::string>& extraOptions) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("POV-Ray image size must be positive, not " +
                                 std::to_string(width) + "x" + std::to_string(height));
@@ -232,6 +232,7 @@ Image8 renderWithPovray(const fs::path& povFile, int width, int height,
       "-UA",             std::string("+I") + kSceneName,
       std::string("+O") + kImageName,
       "+W" + std::to_string(width), "+H" + std::to_string(height)};
+  arguments.insert(arguments.end(), extraOptions.begin(), extraOptions.end());
   const int status =
       runInDirectory(*executable, arguments, childEnvironment(ini), work.path(), log);
 

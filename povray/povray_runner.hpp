@@ -5,6 +5,8 @@
 #include "render/image.hpp"
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace hillray {
 
@@ -18,7 +20,10 @@ bool povrayAvailable();
 // povray.conf's I/O restrictions (which permit the current directory) do not matter;
 // POVINI points at a generated ini so no povray.ini is read. Includes are searched beside
 // `povFile`. The child gets stdin from /dev/null; its output never reaches the terminal.
+// `extraOptions` are appended to the command line after the recipe's, so they override it:
+// e.g. {"+A0.3", "+AM2", "+R3", "-J"} for antialiasing (povray-reference.md section 4).
 Image8 renderWithPovray(const std::filesystem::path& povFile, int width, int height,
-                        const std::filesystem::path& outputPng);
+                        const std::filesystem::path& outputPng,
+                        const std::vector<std::string>& extraOptions = {});
 
 }  // namespace hillray

@@ -27,6 +27,9 @@ add_library(hillray_render STATIC
   textures.cpp
   render_statistics.cpp
   antialiasing.cpp
+  antialiasing/pov_method1.cpp
+  antialiasing/pov_method2.cpp
+  antialiasing/stochastic.cpp
   renderer.cpp
   image.cpp
   image_io.cpp

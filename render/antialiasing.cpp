@@ -1,13 +1,41 @@
 #include "render/antialiasing.hpp"
 
+#include "render/antialiasing/pov_method1.hpp"
+#include "render/antialiasing/pov_method2.hpp"
+#include "render/antialiasing/stochastic.hpp"
+
+#include <iterator>
 #include <stdexcept>
 
 namespace hillray {
 
 AntialiasingMethod parseAntialiasingMethod(const std::string& name) {
-  if (name == "none") return AntialiasingMethod::none;
-  if (name == "grid") return AntialiasingMethod::grid;
-  throw std::invalid_argument("unknown antialiasing method '" + name + "' (known: none, grid)");
+  std::string known;
+  for (size_t i = 0; i < std::size(antialiasingMethodNames); ++i) {
+    if (name == antialiasingMethodNames[i]) return static_cast<AntialiasingMethod>(i);
+    known += (i == 0 ? "" : ", ") + std::string(antialiasingMethodNames[i]);
+  }
+  throw std::invalid_argument("unknown antialiasing method '" + name + "' (known: " + known + ")");
+}
+
+int nominalSamplesPerPixel(const AntialiasingSettings& settings) {
+  const int n = settings.samplesPerAxis;
+  switch (settings.method) {
+    case AntialiasingMethod::none:
+      return 1;
+    case AntialiasingMethod::grid:
+    case AntialiasingMethod::jitter:
+      return n * n;
+    case AntialiasingMethod::random:
+      return n;
+    case AntialiasingMethod::pov1:
+      return settings.depth * settings.depth + 1;
+    case AntialiasingMethod::pov2: {
+      const int side = (1 << (settings.depth - 1)) + 1;
+      return side * side;
+    }
+  }
+  return 1;
 }
 
 std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& settings) {
@@ -16,6 +44,14 @@ std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& setting
       return std::make_unique<CentreSampling>();
     case AntialiasingMethod::grid:
       return std::make_unique<GridSupersampling>(settings.samplesPerAxis);
+    case AntialiasingMethod::jitter:
+      return std::make_unique<JitteredSupersampling>(settings.samplesPerAxis, settings.seed);
+    case AntialiasingMethod::random:
+      return std::make_unique<RandomSupersampling>(settings.samplesPerAxis, settings.seed);
+    case AntialiasingMethod::pov1:
+      return std::make_unique<PovMethod1>(settings.threshold, settings.depth);
+    case AntialiasingMethod::pov2:
+      return std::make_unique<PovMethod2>(settings.threshold, settings.depth);
   }
   throw std::invalid_argument("unknown antialiasing method");
 }

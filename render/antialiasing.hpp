@@ -6,6 +6,7 @@
 #include "render/color.hpp"
 #include "render/image.hpp"
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,14 +30,28 @@ class Antialiaser {
   virtual void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const = 0;
 };
 
-enum class AntialiasingMethod { none, grid };
+// none: one ray per pixel centre. grid / jitter: n x n samples per pixel on a regular or a
+// stratified grid; random: n uniform samples. pov1 / pov2: POV-Ray 3.7's adaptive methods
+// (+AM1, +AM2, with -J), sample for sample (povray-reference.md section 4).
+enum class AntialiasingMethod { none, grid, jitter, random, pov1, pov2 };
 
 struct AntialiasingSettings {
   AntialiasingMethod method = AntialiasingMethod::none;
-  int samplesPerAxis = 3;  // grid: n x n samples per pixel
+  int samplesPerAxis = 3;   // grid, jitter: n x n samples per pixel; random: n samples in all
+  double threshold = 0.3;   // pov1, pov2: POV-Ray's +A<threshold>
+  int depth = 3;            // pov1, pov2: POV-Ray's +R<depth>, 1..9
+  std::uint64_t seed = 0;   // jitter, random
 };
 
-// Parses a method name as the command line writes it ("none", "grid"); throws
+// The names the command line accepts, in the order help text lists them.
+inline constexpr const char* antialiasingMethodNames[] = {"none",   "grid", "jitter",
+                                                          "random", "pov1", "pov2"};
+
+// Samples per pixel a method traces where it supersamples (for statistics): n*n for grid and
+// jitter, n for random, the full supersampling grid for pov1 ((R*R + 1)) and pov2.
+int nominalSamplesPerPixel(const AntialiasingSettings& settings);
+
+// Parses a method name as the command line writes it (antialiasingMethodNames); throws
 // std::invalid_argument naming the known methods otherwise.
 AntialiasingMethod parseAntialiasingMethod(const std::string& name);
 

@@ -149,10 +149,7 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
     statistics = RenderStatistics{};
     statistics.width = settings.width;
     statistics.height = settings.height;
-    statistics.samplesPerPixel = settings.antialiasing.method == AntialiasingMethod::grid
-                                     ? settings.antialiasing.samplesPerAxis *
-                                           settings.antialiasing.samplesPerAxis
-                                     : 1;
+    statistics.samplesPerPixel = nominalSamplesPerPixel(settings.antialiasing);
     statistics.effects = traced;
     statistics.maxRecursionDepth = maxDepth;
     statistics.seconds =

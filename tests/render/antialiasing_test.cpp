@@ -1,0 +1,315 @@
+// The antialiasing family on synthetic images (a tracer that is a function of image position,
+// no scene): which positions each method samples, how many, and how close it gets to the
+// exact pixel coverage of a straight edge. POV-Ray's own renders are compared in
+// tests/povray/povray_antialiasing_test.cpp.
+#include "render/antialiasing.hpp"
+#include "render/antialiasing/pov_method1.hpp"
+#include "render/antialiasing/pov_method2.hpp"
+#include "render/antialiasing/stochastic.hpp"
+#include "render/renderer.hpp"
+#include "render/sample_hash.hpp"
+#include "render/shapes/cube.hpp"
+#include "render/shapes/sphere.hpp"
+#include "tests/render/render_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace hillray {
+namespace {
+
+using testing_support::object;
+
+constexpr int kSize = 32;  // one tile, one POV-Ray block
+
+// Counts the samples that land in each pixel.
+struct SampleCounter {
+  std::map<std::pair<int, int>, int> perPixel;
+  std::map<std::pair<int, int>, int> interior;  // samples on no pixel border
+  int total = 0;
+  SampleTracer wrap(SampleTracer inner) {
+    return [this, inner](double x, double y) {
+      ++perPixel[{int(std::floor(x)), int(std::floor(y))}];
+      if (x != std::floor(x) && y != std::floor(y)) ++interior[{int(std::floor(x)), int(std::floor(y))}];
+      ++total;
+      return inner(x, y);
+    };
+  }
+};
+
+// White left of the vertical line x = edge, black right of it.
+SampleTracer verticalEdge(double edge) {
+  return [edge](double x, double) { return Color(x < edge ? 1.0 : 0.0); };
+}
+
+// White below the line y = slope * x + offset (in image coordinates, y down).
+SampleTracer slantedEdge(double slope, double offset) {
+  return [=](double x, double y) { return Color(y > slope * x + offset ? 1.0 : 0.0); };
+}
+
+// The exact fraction of each pixel of the tile that slantedEdge covers.
+std::vector<double> exactCoverage(double slope, double offset, int size) {
+  std::vector<double> coverage(size * size);
+  constexpr int steps = 4096;  // midpoint rule on a piecewise linear integrand
+  for (int j = 0; j < size; ++j) {
+    for (int i = 0; i < size; ++i) {
+      double sum = 0.0;
+      for (int k = 0; k < steps; ++k) {
+        const double x = i + (k + 0.5) / steps;
+        sum += std::clamp(j + 1.0 - (slope * x + offset), 0.0, 1.0);
+      }
+      coverage[j * size + i] = sum / steps;
+    }
+  }
+  return coverage;
+}
+
+double rmse(const Image& image, const std::vector<double>& reference) {
+  double sum = 0.0;
+  for (size_t i = 0; i < reference.size(); ++i) {
+    const double d = image.pixels[i].r - reference[i];
+    sum += d * d;
+  }
+  return std::sqrt(sum / reference.size());
+}
+
+Image renderTileWith(const Antialiaser& method, const SampleTracer& trace, int size = kSize) {
+  Image image(size, size);
+  method.renderTile(Tile{0, 0, size, size}, trace, image);
+  return image;
+}
+
+TEST(AntialiasingTest, ParsesEveryMethodName) {
+  EXPECT_EQ(parseAntialiasingMethod("none"), AntialiasingMethod::none);
+  EXPECT_EQ(parseAntialiasingMethod("grid"), AntialiasingMethod::grid);
+  EXPECT_EQ(parseAntialiasingMethod("jitter"), AntialiasingMethod::jitter);
+  EXPECT_EQ(parseAntialiasingMethod("random"), AntialiasingMethod::random);
+  EXPECT_EQ(parseAntialiasingMethod("pov1"), AntialiasingMethod::pov1);
+  EXPECT_EQ(parseAntialiasingMethod("pov2"), AntialiasingMethod::pov2);
+  try {
+    parseAntialiasingMethod("stochastic");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("none, grid, jitter, random, pov1, pov2"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+// Forced (threshold 0): every pixel of the block is supersampled once, the reference row and
+// column never; R = 3 adds 9 samples to the centre: (w + h) + w*h*(1 + 9) in all.
+TEST(AntialiasingTest, PovMethod1ForcedSupersamplesEveryBlockPixelOnce) {
+  SampleCounter counter;
+  const Tile tile{0, 0, 7, 5};
+  Image image(7, 5);
+  PovMethod1(0.0, 3).renderTile(tile, counter.wrap(verticalEdge(3.3)), image);
+  EXPECT_EQ(counter.total, (7 + 5) + 7 * 5 * 10);
+  for (int y = 0; y < 5; ++y) {
+    for (int x = 0; x < 7; ++x) EXPECT_EQ((counter.perPixel[{x, y}]), 10) << x << "," << y;
+  }
+  EXPECT_EQ((counter.perPixel[{-1, 2}]), 1);
+  EXPECT_EQ((counter.perPixel[{3, -1}]), 1);
+  // The edge pixel: centre (3.5) black, grid x offsets {-1/3, 0, 1/3} -> one column of three
+  // white; the centre counts twice: 3 / 10.
+  EXPECT_NEAR(image.at(3, 2).r, 0.3, 1e-7);  // summed in float, as POV-Ray does
+  EXPECT_DOUBLE_EQ(image.at(2, 2).r, 1.0);
+}
+
+// Adaptive: the samples go only to the pixels either side of the edge, and to the one right of
+// those, which differs from its left neighbour's supersampled value (0.3) as POV-Ray compares.
+TEST(AntialiasingTest, PovMethod1SupersamplesOnlyEdgePixels) {
+  SampleCounter counter;
+  const Image image = renderTileWith(PovMethod1(0.3, 3), counter.wrap(verticalEdge(10.3)));
+  int supersampled = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const int samples = counter.perPixel[{x, y}];
+      if (x >= 9 && x <= 11) {
+        EXPECT_EQ(samples, 10) << x << "," << y;
+      } else {
+        EXPECT_EQ(samples, 1) << x << "," << y;
+      }
+      supersampled += samples > 1;
+    }
+  }
+  EXPECT_EQ(supersampled, 3 * kSize);
+  EXPECT_DOUBLE_EQ(image.at(9, 0).r, 1.0);  // all 10 samples left of 10.3
+  EXPECT_NEAR(image.at(10, 0).r, 0.3, 1e-7);  // one grid column (x = 10.17) of three white
+  EXPECT_DOUBLE_EQ(image.at(11, 0).r, 0.0);
+}
+
+// Forced R = 3: corners shared within the block plus 21 per pixel (edge midpoints re-traced
+// per pixel), and the weights are a tent over the 5 x 5 grid.
+TEST(AntialiasingTest, PovMethod2ForcedTracesTwentyOneSamplesPerPixel) {
+  SampleCounter counter;
+  Image image(6, 4);
+  PovMethod2(0.0, 3).renderTile(Tile{0, 0, 6, 4}, counter.wrap(verticalEdge(2.3)), image);
+  EXPECT_EQ(counter.total, 7 * 5 + 6 * 4 * 21);
+  // Pixel 2: grid columns x = 2, 2.25 white, 2.5, 2.75, 3 black; column weights (tent)
+  // 1/8, 2/8, 2/8, 2/8, 1/8 -> 3/8.
+  EXPECT_NEAR(image.at(2, 1).r, 3.0 / 8.0, 1e-12);
+}
+
+TEST(AntialiasingTest, PovMethod2UnsubdividedPixelIsTheMeanOfItsCorners) {
+  SampleCounter counter;
+  // R = 1: never subdivides, a 4-corner box filter.
+  Image image(4, 4);
+  PovMethod2(0.0, 1).renderTile(Tile{0, 0, 4, 4}, counter.wrap(verticalEdge(2.5)), image);
+  EXPECT_EQ(counter.total, 5 * 5);
+  EXPECT_DOUBLE_EQ(image.at(2, 0).r, 0.5);  // corners x = 2 white, x = 3 black
+  EXPECT_DOUBLE_EQ(image.at(1, 0).r, 1.0);
+}
+
+TEST(AntialiasingTest, PovMethod2SubdividesOnlyEdgePixels) {
+  SampleCounter counter;
+  renderTileWith(PovMethod2(0.3, 3), counter.wrap(verticalEdge(10.3)));
+  int subdivided = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      // Corners and edge midpoints lie on pixel borders; only a subdivided pixel gets
+      // samples inside it (its centre and, a level down, its quadrants' centres).
+      const int samples = counter.interior[{x, y}];
+      if (x == 10) {
+        EXPECT_EQ(samples, 6) << x << "," << y;  // centre, 3 + 2 in the left quadrants
+      } else {
+        EXPECT_EQ(samples, 0) << x << "," << y;
+      }
+      subdivided += samples > 0;
+    }
+  }
+  EXPECT_EQ(subdivided, kSize);
+}
+
+TEST(AntialiasingTest, SampleHashIsAPureFunctionOfItsInputs) {
+  EXPECT_EQ(sampleHash(1, 2, 3, 4, 0), sampleHash(1, 2, 3, 4, 0));
+  EXPECT_NE(sampleHash(1, 2, 3, 4, 0), sampleHash(2, 2, 3, 4, 0));
+  EXPECT_NE(sampleHash(1, 2, 3, 4, 0), sampleHash(1, 3, 2, 4, 0));
+  EXPECT_NE(sampleHash(1, 2, 3, 4, 0), sampleHash(1, 2, 3, 4, 1));
+  double sum = 0.0;
+  for (int i = 0; i < 10000; ++i) {
+    const double u = sampleUniform(7, i, -i, 0, 0);
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    sum += u;
+  }
+  EXPECT_NEAR(sum / 10000, 0.5, 0.01);
+}
+
+TEST(AntialiasingTest, JitterPutsOneSampleInEachStratum) {
+  std::vector<std::pair<double, double>> points;
+  const SampleTracer record = [&](double x, double y) {
+    points.emplace_back(x, y);
+    return Color(0.0);
+  };
+  Image image(1, 1);
+  JitteredSupersampling(4, 99).renderTile(Tile{0, 0, 1, 1}, record, image);
+  ASSERT_EQ(points.size(), 16u);
+  std::vector<int> strata(16, 0);
+  for (const auto& [x, y] : points) ++strata[int(y * 4) * 4 + int(x * 4)];
+  for (int count : strata) EXPECT_EQ(count, 1);
+}
+
+// Jitter and random: the error against the exact coverage of an edge falls as samples rise,
+// and jitter beats the regular grid at equal sample counts.
+TEST(AntialiasingTest, StochasticErrorFallsWithSamples) {
+  const double slope = 0.37, offset = 4.1;
+  const std::vector<double> exact = exactCoverage(slope, offset, kSize);
+  const SampleTracer edge = slantedEdge(slope, offset);
+  double previousJitter = 1.0, previousRandom = 1.0;
+  for (int n : {2, 4, 8}) {
+    const double jitter = rmse(renderTileWith(JitteredSupersampling(n, 5), edge), exact);
+    const double random = rmse(renderTileWith(RandomSupersampling(n * n, 5), edge), exact);
+    EXPECT_LT(jitter, previousJitter) << n;
+    EXPECT_LT(random, previousRandom) << n;
+    EXPECT_LT(jitter, random) << n;  // stratification helps
+    previousJitter = jitter;
+    previousRandom = random;
+  }
+}
+
+TEST(AntialiasingTest, JitterBeatsGridOnANearlyHorizontalEdge) {
+  // A nearly axis-aligned edge is the regular grid's worst case: whole rows of samples switch
+  // together, so its error is a staircase; jitter turns it into noise of smaller RMS. (At
+  // 2 x 2 the two tie in expectation: each row's error is uniform in +-1/4 either way.)
+  const double slope = 0.03, offset = 15.2;
+  const std::vector<double> exact = exactCoverage(slope, offset, kSize);
+  const SampleTracer edge = slantedEdge(slope, offset);
+  for (int n : {4, 8}) {
+    const double grid = rmse(renderTileWith(GridSupersampling(n), edge), exact);
+    double jitter = 0.0;
+    for (std::uint64_t seed = 0; seed < 4; ++seed) {
+      jitter += rmse(renderTileWith(JitteredSupersampling(n, seed), edge), exact) / 4;
+    }
+    EXPECT_LT(jitter, grid) << n << " x " << n << ": jitter " << jitter << ", grid " << grid;
+    RecordProperty("grid_rmse_" + std::to_string(n), std::to_string(grid));
+    RecordProperty("jitter_rmse_" + std::to_string(n), std::to_string(jitter));
+  }
+}
+
+// A scene with edges, for the whole-renderer checks.
+Scene edgeScene() {
+  Scene scene;
+  scene.settings.background = Color(0.1, 0.1, 0.2);
+  scene.settings.globalAmbient = Color(1.0);
+  Material red;
+  red.ambient = Color(0.8, 0.1, 0.1);
+  red.diffuse = Color(0.0);
+  Material white;
+  white.ambient = Color(0.9);
+  white.diffuse = Color(0.0);
+  scene.objects.push_back(object(std::make_shared<Sphere>(), Transform::scale({1.3, 1.3, 1.3}), red));
+  scene.objects.push_back(object(std::make_shared<Cube>(),
+                                 Transform::translate({1.5, 0.4, -1}) * Transform::scale({0.7, 0.7, 0.7}),
+                                 white));
+  scene.camera = CameraSpec{{0, 0, 8}, {0, 0, 0}, {0.2, 1, 0}, 40};
+  return scene;
+}
+
+Image renderEdgeScene(AntialiasingMethod method, int samples, std::uint64_t seed, int threads) {
+  RenderSettings settings;
+  settings.width = 70;  // three tiles across, so tiles run on different threads
+  settings.height = 40;
+  settings.threads = threads;
+  settings.antialiasing.method = method;
+  settings.antialiasing.samplesPerAxis = samples;
+  settings.antialiasing.seed = seed;
+  return renderScene(edgeScene(), settings);
+}
+
+TEST(AntialiasingTest, StochasticImagesDoNotDependOnThreadsButOnTheSeed) {
+  for (AntialiasingMethod method : {AntialiasingMethod::jitter, AntialiasingMethod::random}) {
+    const Image one = renderEdgeScene(method, 3, 11, 1);
+    const Image three = renderEdgeScene(method, 3, 11, 3);
+    EXPECT_EQ(one.pixels, three.pixels);
+    const Image otherSeed = renderEdgeScene(method, 3, 12, 3);
+    EXPECT_NE(one.pixels, otherSeed.pixels);
+  }
+}
+
+TEST(AntialiasingTest, StochasticSceneErrorFallsTowardsAConvergedReference) {
+  const Image reference = renderEdgeScene(AntialiasingMethod::grid, 16, 0, 0);
+  auto error = [&](const Image& image) {
+    double sum = 0.0;
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+      const Color d = image.pixels[i] - reference.pixels[i];
+      sum += glm::dot(d, d);
+    }
+    return std::sqrt(sum / (3.0 * image.pixels.size()));
+  };
+  const double jitter2 = error(renderEdgeScene(AntialiasingMethod::jitter, 2, 1, 0));
+  const double jitter6 = error(renderEdgeScene(AntialiasingMethod::jitter, 6, 1, 0));
+  const double random4 = error(renderEdgeScene(AntialiasingMethod::random, 4, 1, 0));
+  const double random36 = error(renderEdgeScene(AntialiasingMethod::random, 36, 1, 0));
+  EXPECT_LT(jitter6, jitter2);
+  EXPECT_LT(random36, random4);
+  EXPECT_LT(jitter6, random36);
+}
+
+}  // namespace
+}  // namespace hillray
