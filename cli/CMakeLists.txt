@@ -3,6 +3,7 @@ add_executable(hillray
   main.cpp
   progress_bar.cpp
   commands.cpp
+  accuracy_command.cpp
   scene_json.cpp
 )
 target_link_libraries(hillray PRIVATE hillray_interpreter hillray_povray CLI11::CLI11)

@@ -1,5 +1,6 @@
 // hillray: render F.S. Hill's SDL scene scripts, and compare them with POV-Ray.
 
+#include "cli/accuracy_command.hpp"
 #include "cli/commands.hpp"
 
 #include <CLI/CLI.hpp>
@@ -103,11 +104,38 @@ int main(int argc, char** argv) {
   compareApp->add_option("--povray-image", compare.povrayImage, "also keep POV-Ray's render here");
   compareApp->add_option("--hillray-image", compare.hillrayImage, "also keep hillray's render here");
 
+  AccuracyOptions accuracy;
+  CLI::App* accuracyApp = app.add_subcommand(
+      "accuracy", "time each antialiasing method and setting, and measure its error");
+  addSceneInput(*accuracyApp, accuracy.input);
+  accuracyApp->add_option("-o,--output", accuracy.outputDirectory,
+                          "directory for accuracy.md, accuracy.csv and accuracy.png")
+      ->required();
+  addSizeOptions(*accuracyApp, accuracy.size);
+  accuracyApp->add_option("--runs", accuracy.runs, "timing runs per setting (the median counts)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  accuracyApp->add_option("--reference-samples", accuracy.referenceSamples,
+                          "reference: samples per axis (n x n per pixel)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  accuracyApp->add_option("--threads", accuracy.threads, "worker threads (0: one per core)")
+      ->check(CLI::Range(0, 1024));
+  accuracyApp->add_option("--target-rmse", accuracy.targetRmse,
+                          "print the fastest setting with at most this RMSE (8-bit steps)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  accuracyApp->add_option("--time-budget", accuracy.timeBudget,
+                          "print the most accurate setting within this many seconds")
+      ->check(CLI::PositiveNumber);
+  accuracyApp->add_flag("--no-povray", accuracy.noPovray, "leave out POV-Ray's +AM1/+AM2 rows");
+
   CLI11_PARSE(app, argc, argv);
 
   if (renderApp->parsed()) return renderCommand(render);
   if (checkApp->parsed()) return checkCommand(check);
   if (exportApp->parsed()) return exportPovCommand(exportPov);
   if (compareApp->parsed()) return compareCommand(compare);
+  if (accuracyApp->parsed()) return accuracyCommand(accuracy);
   return 1;
 }

@@ -37,6 +37,7 @@ add_library(hillray_render STATIC
   image_files_pnm.cpp
   png_files.cpp
   image_compare.cpp
+  image_error.cpp
 )
 target_include_directories(hillray_render PUBLIC ${HILLRAY_INCLUDE_ROOT})
 target_link_libraries(hillray_render PUBLIC glm::glm Threads::Threads PRIVATE PNG::PNG ${CMAKE_DL_LIBS})

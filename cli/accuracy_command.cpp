@@ -1,0 +1,577 @@
+#include "cli/accuracy_command.hpp"
+
+#include "grammar/parser.hpp"
+#include "interpreter/file_search.hpp"
+#include "interpreter/interpreter.hpp"
+#include "povray/pov_export.hpp"
+#include "povray/povray_runner.hpp"
+#include "render/default_camera.hpp"
+#include "render/image_error.hpp"
+#include "render/renderer.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace hillray::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The fields the adaptive and stochastic methods may carry. Set only where
+// AntialiasingSettings has them, so this file builds whatever methods it knows.
+template <typename S>
+constexpr bool hasSeed = requires(S s) { s.seed = 1u; };
+template <typename S>
+constexpr bool hasThreshold = requires(S s) { s.threshold = 0.1; };
+template <typename S>
+constexpr bool hasDepth = requires(S s) { s.depth = 3; };
+
+template <typename S>
+void setSeed(S& settings, unsigned seed) {
+  if constexpr (hasSeed<S>) settings.seed = static_cast<decltype(settings.seed)>(seed);
+}
+template <typename S>
+void setThreshold(S& settings, double threshold) {
+  if constexpr (hasThreshold<S>) settings.threshold = threshold;
+}
+template <typename S>
+void setDepth(S& settings, int depth) {
+  if constexpr (hasDepth<S>) settings.depth = depth;
+}
+template <typename S>
+unsigned defaultSeed(const S& settings) {
+  if constexpr (hasSeed<S>) {
+    return static_cast<unsigned>(settings.seed);
+  } else {
+    return 0;
+  }
+}
+
+// Whether renderWithPovray can pass options (+A...) to POV-Ray in this build.
+template <typename Options>
+constexpr bool povrayTakesOptions = requires(const Options& options) {
+  renderWithPovray(fs::path{}, 1, 1, fs::path{}, options);
+};
+
+// Calls renderWithPovray with `options`; only reached when povrayTakesOptions.
+template <typename Options>
+Image8 renderPovrayWith(const fs::path& pov, int width, int height, const fs::path& png,
+                        const Options& options) {
+  if constexpr (povrayTakesOptions<Options>) {
+    return renderWithPovray(pov, width, height, png, options);
+  } else {
+    throw std::logic_error("renderWithPovray takes no options");
+  }
+}
+
+Image linearImage(const Image8& image8) {
+  Image image(image8.width, image8.height);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      for (int c = 0; c < 3; ++c) image.at(x, y)[c] = image8.value(x, y, c) / 255.0;
+    }
+  }
+  return image;
+}
+
+// The method of that command-line name, if this build's antialiasing knows it.
+std::optional<AntialiasingMethod> knownMethod(const std::string& name) {
+  try {
+    return parseAntialiasingMethod(name);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
+struct Trial {
+  std::string method;
+  std::string setting;
+  AntialiasingSettings antialiasing;
+};
+
+struct Row {
+  std::string method;
+  std::string setting;
+  double samplesPerPixel = 0;
+  double seconds = 0;
+  ImageError error;
+};
+
+// POV-Ray's threshold choices (+A0.3, +A0.1) with +R3, for the adaptive methods.
+constexpr double kThresholds[] = {0.3, 0.1};
+constexpr int kAdaptiveDepth = 3;
+constexpr int kGridSizes[] = {2, 3, 4};
+// random takes n samples in all (not n x n): the same sample counts as grid's.
+constexpr int kRandomSamples[] = {4, 9, 16};
+// The reference's seed differs from every trial's, so no trial shares its sample positions.
+constexpr unsigned kReferenceSeedOffset = 0x5eed;
+
+std::vector<Trial> trials() {
+  std::vector<Trial> list;
+  list.push_back({"none", "-", AntialiasingSettings{}});
+  for (const std::string name : {"grid", "jitter", "random"}) {
+    const std::optional<AntialiasingMethod> method = knownMethod(name);
+    if (!method) continue;
+    const bool random = name == "random";
+    for (int n : random ? std::vector<int>(std::begin(kRandomSamples), std::end(kRandomSamples))
+                        : std::vector<int>(std::begin(kGridSizes), std::end(kGridSizes))) {
+      AntialiasingSettings settings;
+      settings.method = *method;
+      settings.samplesPerAxis = n;
+      list.push_back({name, "n=" + std::to_string(n), settings});
+    }
+  }
+  if constexpr (hasThreshold<AntialiasingSettings>) {
+    for (const char* name : {"pov1", "pov2"}) {
+      const std::optional<AntialiasingMethod> method = knownMethod(name);
+      if (!method) continue;
+      for (double threshold : kThresholds) {
+        AntialiasingSettings settings;
+        settings.method = *method;
+        setThreshold(settings, threshold);
+        setDepth(settings, kAdaptiveDepth);
+        std::ostringstream setting;
+        setting << "a=" << threshold;
+        if (hasDepth<AntialiasingSettings>) setting << " r=" << kAdaptiveDepth;
+        list.push_back({name, setting.str(), settings});
+      }
+    }
+  }
+  return list;
+}
+
+// The converged reference: jittered samples (so no trial's regular grid lines up with it)
+// when this build has jitter with a seed, else the regular grid; n x n per pixel.
+Trial referenceTrial(int samplesPerAxis, bool preferJitter) {
+  Trial reference{"grid", "n=" + std::to_string(samplesPerAxis), AntialiasingSettings{}};
+  const std::optional<AntialiasingMethod> jitter = knownMethod("jitter");
+  if (preferJitter && jitter && hasSeed<AntialiasingSettings>) {
+    reference.method = "jitter";
+    reference.antialiasing.method = *jitter;
+    setSeed(reference.antialiasing, defaultSeed(reference.antialiasing) + kReferenceSeedOffset);
+  } else {
+    reference.antialiasing.method = AntialiasingMethod::grid;
+  }
+  reference.antialiasing.samplesPerAxis = samplesPerAxis;
+  return reference;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+struct Measured {
+  Image image;
+  double seconds = 0;
+  double samplesPerPixel = 0;
+};
+
+Measured renderTimed(const Scene& scene, RenderSettings settings, int runs) {
+  Measured result;
+  std::vector<double> times;
+  for (int run = 0; run < runs; ++run) {
+    RenderStatistics statistics;
+    settings.statistics = &statistics;
+    const auto start = std::chrono::steady_clock::now();
+    Image image = renderScene(scene, settings);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (run == 0) {
+      result.image = std::move(image);
+      const double pixels = static_cast<double>(settings.width) * settings.height;
+      result.samplesPerPixel = static_cast<double>(statistics.rays(RayKind::primary)) / pixels;
+    }
+  }
+  result.seconds = median(times);
+  return result;
+}
+
+void writeTextFileAtomically(const fs::path& path, const std::string& text) {
+  fs::path temporary = path;
+  temporary += ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      throw std::runtime_error("cannot write '" + path.string() + "'");
+    }
+  }
+  fs::rename(temporary, path);
+}
+
+std::string number(double value, int precision) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", precision, value);
+  return buffer;
+}
+
+std::string describeRow(const Row& row) {
+  return row.method + (row.setting == "-" ? "" : " " + row.setting);
+}
+
+std::string csvText(const std::vector<Row>& rows) {
+  std::string text =
+      "method,setting,samples_per_pixel,seconds,rmse,psnr,max_error,share_off,"
+      "edge_rmse,edge_max_error,edge_share_off\n";
+  for (const Row& row : rows) {
+    const ErrorMeasures& a = row.error.all;
+    const ErrorMeasures& e = row.error.edges;
+    const std::string samples = row.samplesPerPixel > 0 ? number(row.samplesPerPixel, 3) : "";
+    text += row.method + "," + row.setting + "," + samples + "," +
+            number(row.seconds, 6) + "," + number(a.rmse, 4) + "," + number(a.psnr, 2) + "," +
+            number(a.maxError, 2) + "," + number(a.shareOff, 5) + "," + number(e.rmse, 4) + "," +
+            number(e.maxError, 2) + "," + number(e.shareOff, 5) + "\n";
+  }
+  return text;
+}
+
+// The fastest row within the target error, and the most accurate row within the budget.
+const Row* fastestWithin(const std::vector<Row>& rows, double targetRmse) {
+  const Row* best = nullptr;
+  for (const Row& row : rows) {
+    if (row.error.all.rmse <= targetRmse && (!best || row.seconds < best->seconds)) best = &row;
+  }
+  return best;
+}
+const Row* mostAccurateWithin(const std::vector<Row>& rows, double budget) {
+  const Row* best = nullptr;
+  for (const Row& row : rows) {
+    if (row.seconds <= budget && (!best || row.error.all.rmse < best->error.all.rmse)) best = &row;
+  }
+  return best;
+}
+
+std::vector<std::string> recommendations(const std::vector<Row>& rows,
+                                         const AccuracyOptions& options) {
+  std::vector<std::string> lines;
+  if (const Row* row = fastestWithin(rows, options.targetRmse)) {
+    lines.push_back("target RMSE " + number(options.targetRmse, 3) + ": " + describeRow(*row) +
+                    " (RMSE " + number(row->error.all.rmse, 3) + ", " +
+                    number(row->seconds, 4) + " s)");
+  } else {
+    lines.push_back("target RMSE " + number(options.targetRmse, 3) +
+                    ": no setting reaches it");
+  }
+  if (options.timeBudget) {
+    if (const Row* row = mostAccurateWithin(rows, *options.timeBudget)) {
+      lines.push_back("time budget " + number(*options.timeBudget, 4) + " s: " +
+                      describeRow(*row) + " (RMSE " + number(row->error.all.rmse, 3) + ", " +
+                      number(row->seconds, 4) + " s)");
+    } else {
+      lines.push_back("time budget " + number(*options.timeBudget, 4) +
+                      " s: no setting is that fast");
+    }
+  }
+  return lines;
+}
+
+// gnuplot input: one data block per method (seconds, RMSE, setting), and the script.
+std::string plotData(const std::vector<Row>& rows, std::vector<std::string>& methods) {
+  std::string text;
+  for (const Row& row : rows) {
+    if (std::find(methods.begin(), methods.end(), row.method) == methods.end()) {
+      methods.push_back(row.method);
+    }
+  }
+  for (const std::string& method : methods) {
+    text += "# " + method + "\n";
+    for (const Row& row : rows) {
+      if (row.method != method) continue;
+      // A perfect row has no place on a log axis; gnuplot skips non-positive values.
+      const std::string label = row.setting.substr(0, row.setting.find(' '));  // "a=0.3"
+      text += number(row.seconds, 6) + " " + number(row.error.all.rmse, 4) + " \"" +
+              (label == "-" ? "" : label) + "\"\n";
+    }
+    text += "\n\n";
+  }
+  return text;
+}
+
+std::string plotScript(const std::vector<std::string>& methods, const std::string& title) {
+  std::string script =
+      "# Written by hillray accuracy: run `gnuplot accuracy.gp` in this directory.\n"
+      "set terminal pngcairo size 860,600 font \"sans,10\"\n"
+      "set output \"accuracy.png.tmp\"\n"
+      "set title \"" + title + "\"\n"
+      "set logscale xy\n"
+      "set xlabel \"seconds (median)\"\n"
+      "set ylabel \"RMSE against the reference (8-bit steps)\"\n"
+      "set grid\n"
+      "set key outside right top\n"
+      "set offsets graph 0.05, graph 0.15, graph 0.05, graph 0.05\n"
+      "plot ";
+  // Distinct colours and point shapes for up to ten methods; POV-Ray's own rows dashed.
+  static const char* const colours[] = {"#000000", "#0072b2", "#e69f00", "#009e73", "#cc79a7",
+                                        "#d55e00", "#56b4e9", "#f0e442", "#8c564b", "#7f7f7f"};
+  for (size_t i = 0; i < methods.size(); ++i) {
+    if (i > 0) script += ", \\\n     ";
+    const bool povray = methods[i].rfind("povray", 0) == 0;
+    script += "\"accuracy-plot.dat\" index " + std::to_string(i) +
+              " using 1:2 with linespoints lw 2 pt " + std::to_string(4 + static_cast<int>(i % 10)) +
+              " ps 1.2 lc rgb \"" + colours[i % 10] + "\"" + (povray ? " dt 2" : "") +
+              " title \"" + methods[i] + "\"";
+    script += ", \"\" index " + std::to_string(i) +
+              " using 1:2:3 with labels offset char 0.6,0.6 left font \",8\" notitle";
+  }
+  return script + "\n";
+}
+
+// Runs gnuplot on DIR/accuracy.gp; returns "" when DIR/accuracy.png was made, else why not.
+std::string runGnuplot(const fs::path& relativeDirectory) {
+  // Absolute: the log is opened after the child has changed into the directory.
+  const fs::path directory = fs::absolute(relativeDirectory);
+  const fs::path log = directory / ".gnuplot.log";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::string program = "gnuplot";
+  std::string script = "accuracy.gp";
+  char* argv[] = {program.data(), script.data(), nullptr};
+  pid_t child = 0;
+  const int spawnError = posix_spawnp(&child, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  std::error_code ignored;
+  if (spawnError != 0) {
+    fs::remove(log, ignored);
+    return spawnError == ENOENT ? "gnuplot is not installed (scripts/install-deps adds gnuplot-nox)"
+                                : std::string("gnuplot could not be run: ") +
+                                      std::strerror(spawnError);
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::ifstream in(log);
+  std::string output((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::remove(log, ignored);
+  const fs::path made = directory / "accuracy.png.tmp";
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(made)) {
+    fs::remove(made, ignored);
+    while (!output.empty() && output.back() == '\n') output.pop_back();
+    return "gnuplot failed" + (output.empty() ? std::string() : ": " + output);
+  }
+  fs::rename(made, directory / "accuracy.png");
+  return "";
+}
+
+std::string markdownText(const AccuracyOptions& options, const Trial& reference,
+                         double referenceSeconds, const std::vector<Row>& rows,
+                         const std::vector<std::string>& notes,
+                         const std::vector<std::string>& advice, const std::string& plotProblem) {
+  std::ostringstream md;
+  md << "# What accuracy costs: " << options.input.scene.filename().string() << "\n\n";
+  md << "Scene `" << options.input.scene.string() << "` at " << options.size.width << "x"
+     << options.size.height << ". Reference: " << reference.method << " "
+     << options.referenceSamples << "x" << options.referenceSamples << " samples per pixel"
+     << (reference.method == "jitter" ? " with a seed of its own" : "") << " ("
+     << number(referenceSeconds, 3) << " s). Seconds: the median of " << options.runs
+     << " in-process render" << (options.runs == 1 ? "" : "s") << " (threads: "
+     << (options.threads == 0 ? std::string("one per core") : std::to_string(options.threads))
+     << "). Samples per pixel: primary rays over pixels.\n\n";
+  md << "Errors are in 8-bit steps (1/255) on colours clamped to [0, 1], over R, G and B. "
+        "*Off*: the share of pixels with a channel more than one 8-bit step from the "
+        "reference. *Edge* columns: the same on the reference's edge pixels only (a channel "
+        "differs from a 4-neighbour's by more than "
+     << kEdgeThreshold8 << " steps";
+  if (!rows.empty()) md << "; " << rows.front().error.edges.pixels << " pixels here";
+  md << ").\n\n";
+  md << "| method | setting | samples/pixel | seconds | RMSE | PSNR dB | max | off | edge RMSE | "
+        "edge max | edge off |\n";
+  md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const Row& row : rows) {
+    const ErrorMeasures& a = row.error.all;
+    const ErrorMeasures& e = row.error.edges;
+    md << "| " << row.method << " | " << row.setting << " | "
+       << (row.samplesPerPixel > 0 ? number(row.samplesPerPixel, 2) : std::string("?"))
+       << " | " << number(row.seconds, 4) << " | " << number(a.rmse, 3) << " | "
+       << number(a.psnr, 2) << " | " << number(a.maxError, 1) << " | "
+       << number(100.0 * a.shareOff, 2) << " % | " << number(e.rmse, 3) << " | "
+       << number(e.maxError, 1) << " | " << number(100.0 * e.shareOff, 2) << " % |\n";
+  }
+  md << "\n";
+  for (const std::string& note : notes) md << note << "\n\n";
+  md << "## Best settings\n\n";
+  for (const std::string& line : advice) md << "- " << line << "\n";
+  md << "\n## Plot\n\n";
+  if (plotProblem.empty()) {
+    md << "![RMSE against time, log-log](accuracy.png)\n";
+  } else {
+    md << "The plot (accuracy.png) was not made: " << plotProblem
+       << ". Its data and script are accuracy-plot.dat and accuracy.gp.\n";
+  }
+  return md.str();
+}
+
+// Parsing and evaluation as the other commands do it (commands.cpp).
+struct LoadedScene {
+  ast::Program program;
+  Evaluation evaluation;
+};
+
+LoadedScene loadScene(const SceneInput& input) {
+  LoadedScene loaded;
+  loaded.program = parseFile(input.scene);
+  EvaluationOptions options;
+  options.searchDirectories = searchPath(input.includeDirectories);
+  options.teapotTessellation = input.teapotTessellation;
+  loaded.evaluation = evaluate(loaded.program, options);
+  for (const Diagnostic& warning : loaded.evaluation.warnings) {
+    std::cerr << formatDiagnostic(warning);
+  }
+  return loaded;
+}
+
+int run(const AccuracyOptions& options) {
+  const fs::path& directory = options.outputDirectory;
+  fs::create_directories(directory);
+  const LoadedScene loaded = loadScene(options.input);
+  const Scene& scene = loaded.evaluation.scene;
+
+  RenderSettings base;
+  base.width = options.size.width;
+  base.height = options.size.height;
+  base.threads = options.threads;
+
+  Trial reference = referenceTrial(options.referenceSamples, true);
+  std::cerr << "hillray: accuracy: reference " << reference.method << " " << reference.setting
+            << "\n";
+  RenderSettings referenceSettings = base;
+  referenceSettings.antialiasing = reference.antialiasing;
+  Measured referenceRender;
+  try {
+    referenceRender = renderTimed(scene, referenceSettings, 1);
+  } catch (const std::exception&) {
+    if (reference.method == "grid") throw;
+    reference = referenceTrial(options.referenceSamples, false);  // jitter would not render
+    referenceSettings.antialiasing = reference.antialiasing;
+    referenceRender = renderTimed(scene, referenceSettings, 1);
+  }
+
+  std::vector<Row> rows;
+  std::vector<std::string> notes;
+  for (const Trial& trial : trials()) {
+    std::cerr << "hillray: accuracy: " << trial.method << " " << trial.setting << "\n";
+    RenderSettings settings = base;
+    settings.antialiasing = trial.antialiasing;
+    try {
+      const Measured measured = renderTimed(scene, settings, options.runs);
+      rows.push_back({trial.method, trial.setting, measured.samplesPerPixel, measured.seconds,
+                      measureError(measured.image, referenceRender.image)});
+    } catch (const std::exception& error) {
+      notes.push_back("Skipped " + trial.method + " " + trial.setting + ": " + error.what() + ".");
+    }
+  }
+  if (options.noPovray) {
+    notes.push_back("POV-Ray's rows (povray-am1, povray-am2) were not asked for (--no-povray).");
+  } else if (povrayAvailable() && povrayTakesOptions<std::vector<std::string>>) {
+    const fs::path pov = fs::absolute(directory) / ".accuracy-scene.pov";
+    writeTextFileAtomically(pov, exportPov(scene, cameraFor(scene), base.width, base.height));
+    for (const char* method : {"1", "2"}) {
+      for (double threshold : kThresholds) {
+        std::ostringstream setting;
+        setting << "a=" << threshold << " r=" << kAdaptiveDepth;
+        const std::string name = std::string("povray-am") + method;
+        std::cerr << "hillray: accuracy: " << name << " " << setting.str() << "\n";
+        std::ostringstream a;
+        a << "+A" << threshold;
+        const std::vector<std::string> povOptions = {a.str(), std::string("+AM") + method,
+                                                     "+R" + std::to_string(kAdaptiveDepth), "-J"};
+        try {
+          std::vector<double> times;
+          Image8 image8;
+          for (int run = 0; run < options.runs; ++run) {
+            const auto start = std::chrono::steady_clock::now();
+            image8 = renderPovrayWith(pov, base.width, base.height,
+                                      fs::absolute(directory) / ".accuracy-povray.png", povOptions);
+            times.push_back(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          }
+          rows.push_back({name, setting.str(), 0, median(times),
+                          measureError(linearImage(image8), referenceRender.image)});
+        } catch (const std::exception& error) {
+          notes.push_back("Skipped " + name + " " + setting.str() + ": " + error.what());
+        }
+      }
+    }
+    std::error_code ignored;
+    fs::remove(pov, ignored);
+    fs::remove(fs::absolute(directory) / ".accuracy-povray.png", ignored);
+    notes.push_back(
+        "POV-Ray rows: the whole `povray` process is timed (parsing and start-up included), "
+        "with `+A<a> +AM<m> +R3 -J`; its samples per pixel are not known here (?). Its image is "
+        "8-bit, so its error includes rounding to 8 bits (about 0.29 steps RMSE on its own).");
+  } else if (povrayAvailable()) {
+    notes.push_back(
+        "POV-Ray's rows (povray-am1, povray-am2 at +A0.3 and +A0.1 with +R3) are not "
+        "measured: renderWithPovray (povray/povray_runner.hpp) always renders with -A and has "
+        "no way yet to pass +A/+AM options.");
+  } else {
+    notes.push_back("POV-Ray's rows (povray-am1, povray-am2) are not measured: `povray` is not "
+                    "installed (scripts/install-deps).");
+  }
+
+  writeTextFileAtomically(directory / "accuracy.csv", csvText(rows));
+  std::vector<std::string> methods;
+  writeTextFileAtomically(directory / "accuracy-plot.dat", plotData(rows, methods));
+  const std::string title = "hillray accuracy: " + options.input.scene.filename().string() + " " +
+                            std::to_string(options.size.width) + "x" +
+                            std::to_string(options.size.height);
+  writeTextFileAtomically(directory / "accuracy.gp", plotScript(methods, title));
+  const std::string plotProblem = runGnuplot(directory);
+  const std::vector<std::string> advice = recommendations(rows, options);
+  writeTextFileAtomically(directory / "accuracy.md",
+                          markdownText(options, reference, referenceRender.seconds, rows, notes,
+                                       advice, plotProblem));
+
+  std::printf("%-10s %-10s %8s %10s %9s %8s\n", "method", "setting", "spp", "seconds", "RMSE",
+              "PSNR");
+  for (const Row& row : rows) {
+    const std::string samples = row.samplesPerPixel > 0 ? number(row.samplesPerPixel, 2) : "?";
+    std::printf("%-10s %-10s %8s %10.4f %9.3f %8.2f\n", row.method.c_str(), row.setting.c_str(),
+                samples.c_str(), row.seconds, row.error.all.rmse, row.error.all.psnr);
+  }
+  for (const std::string& line : advice) std::printf("%s\n", line.c_str());
+  if (!plotProblem.empty()) std::printf("plot not made: %s\n", plotProblem.c_str());
+  std::printf("wrote %s\n", (directory / "accuracy.md").string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+int accuracyCommand(const AccuracyOptions& options) {
+  try {
+    return run(options);
+  } catch (const SourceError& error) {
+    std::cerr << error.what();
+  } catch (const std::exception& error) {
+    std::cerr << "hillray: error: " << error.what() << "\n";
+  }
+  return 1;
+}
+
+}  // namespace hillray::cli
