@@ -99,6 +99,7 @@ int renderCommand(const RenderOptions& options) {
     settings.antialiasing.threshold = options.threshold;
     settings.antialiasing.depth = options.depth;
     settings.antialiasing.seed = options.seed;
+    settings.antialiasing.filter = options.filter;
     settings.shadows = !options.noShadows;
     if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
     settings.alpha = options.alpha;

@@ -32,6 +32,7 @@ struct RenderOptions {
   double threshold = 0.3;              // --threshold: pov1, pov2
   int depth = 3;                       // --depth: pov1, pov2
   std::uint64_t seed = 0;              // --seed: jitter, random
+  std::string filter = "box";          // --filter: grid, jitter, random
   int threads = 0;
   bool statistics = false;  // --stats: print POV-Ray-style render statistics to stderr
   bool noShadows = false;   // --no-shadows: lights are never occluded (quick previews)

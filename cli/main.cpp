@@ -2,10 +2,12 @@
 
 #include "cli/accuracy_command.hpp"
 #include "cli/commands.hpp"
+#include "render/antialiasing/filtered.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -64,6 +66,18 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 9))
       ->capture_default_str();
   renderApp->add_option("--seed", render.seed, "jitter, random: seed of the sample positions")
+      ->capture_default_str();
+  renderApp->add_option("--filter", render.filter,
+                        "grid, jitter, random: reconstruction filter box|tent|gaussian|mitchell"
+                        "[:RADIUS] (default radii 0.5, 1, 1.5, 2 pixels)")
+      ->check([](const std::string& text) {
+        try {
+          hillray::parseReconstructionFilter(text);
+          return std::string();
+        } catch (const std::invalid_argument& error) {
+          return std::string(error.what());
+        }
+      })
       ->capture_default_str();
   renderApp->add_option("--threads", render.threads, "worker threads (0: one per core)")
       ->check(CLI::Range(0, 1024))

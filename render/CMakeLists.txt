@@ -30,6 +30,7 @@ add_library(hillray_render STATIC
   antialiasing/pov_method1.cpp
   antialiasing/pov_method2.cpp
   antialiasing/stochastic.cpp
+  antialiasing/filtered.cpp
   renderer.cpp
   image.cpp
   image_io.cpp

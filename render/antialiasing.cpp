@@ -1,5 +1,6 @@
 #include "render/antialiasing.hpp"
 
+#include "render/antialiasing/filtered.hpp"
 #include "render/antialiasing/pov_method1.hpp"
 #include "render/antialiasing/pov_method2.hpp"
 #include "render/antialiasing/stochastic.hpp"
@@ -39,6 +40,17 @@ int nominalSamplesPerPixel(const AntialiasingSettings& settings) {
 }
 
 std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& settings) {
+  const ReconstructionFilter filter = parseReconstructionFilter(settings.filter);
+  if (!filter.isPixelBox()) {
+    switch (settings.method) {
+      case AntialiasingMethod::grid:
+      case AntialiasingMethod::jitter:
+      case AntialiasingMethod::random:
+        return std::make_unique<FilteredSupersampling>(settings, filter);
+      default:
+        throw std::invalid_argument("a reconstruction filter needs --aa grid, jitter or random");
+    }
+  }
   switch (settings.method) {
     case AntialiasingMethod::none:
       return std::make_unique<CentreSampling>();

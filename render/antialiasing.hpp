@@ -41,6 +41,9 @@ struct AntialiasingSettings {
   double threshold = 0.3;   // pov1, pov2: POV-Ray's +A<threshold>
   int depth = 3;            // pov1, pov2: POV-Ray's +R<depth>, 1..9
   std::uint64_t seed = 0;   // jitter, random
+  // grid, jitter, random: reconstruction filter, "box", "tent", "gaussian" or "mitchell",
+  // optionally ":RADIUS" (render/antialiasing/filtered.hpp); "box" averages each pixel's own.
+  std::string filter = "box";
 };
 
 // The names the command line accepts, in the order help text lists them.

@@ -3,6 +3,7 @@
 // exact pixel coverage of a straight edge. POV-Ray's own renders are compared in
 // tests/povray/povray_antialiasing_test.cpp.
 #include "render/antialiasing.hpp"
+#include "render/antialiasing/filtered.hpp"
 #include "render/antialiasing/pov_method1.hpp"
 #include "render/antialiasing/pov_method2.hpp"
 #include "render/antialiasing/stochastic.hpp"
@@ -309,6 +310,92 @@ TEST(AntialiasingTest, StochasticSceneErrorFallsTowardsAConvergedReference) {
   EXPECT_LT(jitter6, jitter2);
   EXPECT_LT(random36, random4);
   EXPECT_LT(jitter6, random36);
+}
+
+TEST(AntialiasingFilterTest, ParsesNamesAndRadii) {
+  EXPECT_EQ(parseReconstructionFilter("box").radius, 0.5);
+  EXPECT_EQ(parseReconstructionFilter("tent").radius, 1.0);
+  EXPECT_EQ(parseReconstructionFilter("gaussian").radius, 1.5);
+  EXPECT_EQ(parseReconstructionFilter("mitchell").radius, 2.0);
+  const ReconstructionFilter custom = parseReconstructionFilter("mitchell:1.25");
+  EXPECT_EQ(custom.kind, FilterKind::mitchell);
+  EXPECT_EQ(custom.radius, 1.25);
+  for (const char* bad : {"cubic", "tent:", "tent:0", "tent:-1", "tent:1x", "box:99"}) {
+    EXPECT_THROW(parseReconstructionFilter(bad), std::invalid_argument) << bad;
+  }
+  AntialiasingSettings settings;
+  settings.method = AntialiasingMethod::pov1;
+  settings.filter = "tent";
+  EXPECT_THROW(makeAntialiaser(settings), std::invalid_argument);
+}
+
+TEST(AntialiasingFilterTest, WeightsAreNormalisedAndVanishAtTheRadius) {
+  for (const char* name : {"tent", "gaussian", "mitchell"}) {
+    const ReconstructionFilter filter = parseReconstructionFilter(name);
+    EXPECT_GT(filter.weight(0, 0), 0.0) << name;
+    EXPECT_NEAR(filter.weight(filter.radius, 0), 0.0, 1e-12) << name;
+    EXPECT_EQ(filter.weight(filter.radius * 1.01, 0), 0.0) << name;
+  }
+}
+
+// box:0.5 through the filtering path gives the unfiltered methods' images.
+TEST(AntialiasingFilterTest, PixelBoxReproducesTheUnfilteredMethods) {
+  const SampleTracer edge = slantedEdge(0.37, 4.1);
+  const ReconstructionFilter box = parseReconstructionFilter("box");
+  for (AntialiasingMethod method : {AntialiasingMethod::grid, AntialiasingMethod::jitter,
+                                    AntialiasingMethod::random}) {
+    AntialiasingSettings settings;
+    settings.method = method;
+    settings.samplesPerAxis = 3;
+    settings.seed = 4;
+    const Image filtered = renderTileWith(FilteredSupersampling(settings, box), edge);
+    const Image plain = renderTileWith(*makeAntialiaser(settings), edge);
+    for (size_t i = 0; i < plain.pixels.size(); ++i) {
+      ASSERT_NEAR(filtered.pixels[i].r, plain.pixels[i].r, 1e-12) << i;
+    }
+  }
+}
+
+// Wide filters reach into neighbouring tiles: rendering tile by tile gives the image that
+// one tile covering everything gives, and a constant stays constant up to the image border.
+TEST(AntialiasingFilterTest, FilteredTilesJoinWithoutSeams) {
+  const SampleTracer edge = slantedEdge(0.37, 4.1);
+  for (const char* name : {"tent", "gaussian", "mitchell:3"}) {
+    AntialiasingSettings settings;
+    settings.method = AntialiasingMethod::jitter;
+    settings.samplesPerAxis = 2;
+    settings.seed = 9;
+    const FilteredSupersampling method(settings, parseReconstructionFilter(name));
+    Image whole(40, 24), tiled(40, 24);
+    method.renderTile(Tile{0, 0, 40, 24}, edge, whole);
+    for (const Tile& tile : {Tile{0, 0, 17, 10}, Tile{17, 0, 40, 10}, Tile{0, 10, 17, 24},
+                             Tile{17, 10, 40, 24}}) {
+      method.renderTile(tile, edge, tiled);
+    }
+    EXPECT_EQ(whole.pixels, tiled.pixels) << name;
+    Image flat(9, 9);
+    method.renderTile(Tile{0, 0, 9, 9}, [](double, double) { return Color(0.25, 0.5, 1.0); }, flat);
+    for (const Color& c : flat.pixels) {
+      ASSERT_NEAR(c.r, 0.25, 1e-12) << name;
+      ASSERT_NEAR(c.b, 1.0, 1e-12) << name;
+    }
+  }
+}
+
+TEST(AntialiasingFilterTest, FilteredRenderDoesNotDependOnThreads) {
+  RenderSettings settings;
+  settings.width = 70;
+  settings.height = 40;
+  settings.antialiasing.method = AntialiasingMethod::random;
+  settings.antialiasing.samplesPerAxis = 4;
+  settings.antialiasing.filter = "gaussian";
+  settings.threads = 1;
+  const Image one = renderScene(edgeScene(), settings);
+  settings.threads = 3;
+  const Image three = renderScene(edgeScene(), settings);
+  EXPECT_EQ(one.pixels, three.pixels);
+  settings.antialiasing.filter = "box";
+  EXPECT_NE(renderScene(edgeScene(), settings).pixels, one.pixels);
 }
 
 }  // namespace
