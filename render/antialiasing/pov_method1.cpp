@@ -32,6 +32,11 @@ void PovMethod1::renderTile(const Tile& tile, const SampleTracer& trace, Image& 
   const int height = tile.y1 - tile.y0 + 1;  // plus the reference row above
   std::vector<PovColour> pixels(static_cast<size_t>(width) * height);
   std::vector<char> done(pixels.size(), 0);  // POV-Ray's "supersampled" flag
+  // A pixel left alone is its centre sample, written unrounded: hillray's double colour is
+  // what matches POV-Ray's float one without antialiasing (100 %), where rounding the double
+  // to float first can flip a value that lies on a half-step (pixel (31, 58) of
+  // cubes_and_spheres at 100x75: 139.5000 in 8-bit units).
+  std::vector<Color> centres(pixels.size());
   auto index = [&](int x, int y) {
     return static_cast<size_t>(y - tile.y0 + 1) * width + (x - tile.x0 + 1);
   };
@@ -57,7 +62,8 @@ void PovMethod1::renderTile(const Tile& tile, const SampleTracer& trace, Image& 
     done[index(tile.x0 - 1, y)] = 1;
     for (int x = tile.x0; x < tile.x1; ++x) {
       const size_t current = index(x, y), left = index(x - 1, y), top = index(x, y - 1);
-      pixels[current] = tracePov(trace, x, y);
+      centres[current] = trace(x + 0.5, y + 0.5);
+      pixels[current] = PovColour(centres[current]);
       const Color encodedLeft = pov_aa::encodeForThreshold(Color(pixels[left]));
       const Color encodedTop = pov_aa::encodeForThreshold(Color(pixels[top]));
       const Color encodedCurrent = pov_aa::encodeForThreshold(Color(pixels[current]));
@@ -78,7 +84,10 @@ void PovMethod1::renderTile(const Tile& tile, const SampleTracer& trace, Image& 
     }
   }
   for (int y = tile.y0; y < tile.y1; ++y) {
-    for (int x = tile.x0; x < tile.x1; ++x) image.at(x, y) = Color(pixels[index(x, y)]);
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      const size_t i = index(x, y);
+      image.at(x, y) = done[i] ? Color(pixels[i]) : centres[i];
+    }
   }
 }
 

@@ -77,14 +77,12 @@ TEST_P(PovrayAntialiasingTest, MatchesPovRay) {
   const Image8 theirs = renderWithPovray(pov, kWidth, kHeight, scratch.path() / "pov.png", options);
 
   const ImageDifference difference = compareImages(ours, theirs);
-  // Forced modes and adaptive +AM2 match 100 %. Adaptive +AM1 (R3 T0.3 and R2 T0.1) has 2 of
-  // 22 500 values off by one, red and green of pixel (31, 58): 139.498 in hillray and 139.502
-  // in POV-Ray (from +FP16 renders), a sum that lands within float rounding of a half-step
-  // (povray-reference.md 2.1; both sum in float, but POV-Ray's samples are float all through
-  // the shading). So allow one value in 10 000 off by one.
-  EXPECT_GE(difference.exactMatchPercent, 99.99)
-      << c.name << ": " << difference.equalValues << " of " << difference.values
-      << " values equal, max difference " << difference.maxDifference;
+  // Every case matches 100 %: POV-Ray sums and divides its samples in 32-bit float and so
+  // does hillray (render/antialiasing/pov_method1.cpp), which matters where a value lies on a
+  // half-step of the 8-bit encoding (this scene's background 0.1 is 25.5 exactly).
+  EXPECT_EQ(difference.equalValues, difference.values)
+      << c.name << ": " << difference.exactMatchPercent << " % of values equal, max difference "
+      << difference.maxDifference;
   EXPECT_LE(difference.maxDifference, 1) << c.name;
   RecordProperty("exact_match_percent", std::to_string(difference.exactMatchPercent));
 
