@@ -117,6 +117,7 @@ struct Row {
 // POV-Ray's threshold choices (+A0.3, +A0.1) with +R3, for the adaptive methods.
 constexpr double kThresholds[] = {0.3, 0.1};
 constexpr int kAdaptiveDepth = 3;
+constexpr int kAdaptiveMaxSamplesPerAxis = 8;
 constexpr int kGridSizes[] = {2, 3, 4};
 // random takes n samples in all (not n x n): the same sample counts as grid's.
 constexpr int kRandomSamples[] = {4, 9, 16};
@@ -152,6 +153,18 @@ std::vector<Trial> trials() {
         if (hasDepth<AntialiasingSettings>) setting << " r=" << kAdaptiveDepth;
         list.push_back({name, setting.str(), settings});
       }
+    }
+  }
+  // hillray's own adaptive method: the same thresholds, up to 8 x 8 samples per edge pixel.
+  if (const std::optional<AntialiasingMethod> method = knownMethod("adaptive")) {
+    for (double threshold : kThresholds) {
+      AntialiasingSettings settings;
+      settings.method = *method;
+      settings.threshold = threshold;
+      settings.samplesPerAxis = kAdaptiveMaxSamplesPerAxis;
+      std::ostringstream setting;
+      setting << "a=" << threshold << " max=" << kAdaptiveMaxSamplesPerAxis * kAdaptiveMaxSamplesPerAxis;
+      list.push_back({"adaptive", setting.str(), settings});
     }
   }
   return list;

@@ -29,6 +29,7 @@ add_library(hillray_render STATIC
   antialiasing.cpp
   antialiasing/pov_method1.cpp
   antialiasing/pov_method2.cpp
+  antialiasing/adaptive.cpp
   antialiasing/stochastic.cpp
   antialiasing/filtered.cpp
   renderer.cpp

@@ -1,5 +1,6 @@
 #include "render/antialiasing.hpp"
 
+#include "render/antialiasing/adaptive.hpp"
 #include "render/antialiasing/filtered.hpp"
 #include "render/antialiasing/pov_method1.hpp"
 #include "render/antialiasing/pov_method2.hpp"
@@ -35,6 +36,8 @@ int nominalSamplesPerPixel(const AntialiasingSettings& settings) {
       const int side = (1 << (settings.depth - 1)) + 1;
       return side * side;
     }
+    case AntialiasingMethod::adaptive:
+      return n * n;
   }
   return 1;
 }
@@ -64,6 +67,9 @@ std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& setting
       return std::make_unique<PovMethod1>(settings.threshold, settings.depth);
     case AntialiasingMethod::pov2:
       return std::make_unique<PovMethod2>(settings.threshold, settings.depth);
+    case AntialiasingMethod::adaptive:
+      return std::make_unique<AdaptiveSampling>(settings.threshold, settings.samplesPerAxis * settings.samplesPerAxis,
+                                                settings.seed);
   }
   throw std::invalid_argument("unknown antialiasing method");
 }

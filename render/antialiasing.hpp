@@ -32,8 +32,11 @@ class Antialiaser {
 
 // none: one ray per pixel centre. grid / jitter: n x n samples per pixel on a regular or a
 // stratified grid; random: n uniform samples. pov1 / pov2: POV-Ray 3.7's adaptive methods
-// (+AM1, +AM2, with -J), sample for sample (povray-reference.md section 4).
-enum class AntialiasingMethod { none, grid, jitter, random, pov1, pov2 };
+// (+AM1, +AM2, with -J), sample for sample (povray-reference.md section 4). adaptive:
+// hillray's own, one sample on flat pixels and low-discrepancy samples on edges until the
+// pixel's error estimate is small (render/antialiasing/adaptive.hpp; --samples N allows up to
+// N x N samples per pixel, --threshold T decides edges and the error target).
+enum class AntialiasingMethod { none, grid, jitter, random, pov1, pov2, adaptive };
 
 struct AntialiasingSettings {
   AntialiasingMethod method = AntialiasingMethod::none;
@@ -47,8 +50,8 @@ struct AntialiasingSettings {
 };
 
 // The names the command line accepts, in the order help text lists them.
-inline constexpr const char* antialiasingMethodNames[] = {"none",   "grid", "jitter",
-                                                          "random", "pov1", "pov2"};
+inline constexpr const char* antialiasingMethodNames[] = {"none", "grid", "jitter",  "random",
+                                                          "pov1", "pov2", "adaptive"};
 
 // Samples per pixel a method traces where it supersamples (for statistics): n*n for grid and
 // jitter, n for random, the full supersampling grid for pov1 ((R*R + 1)) and pov2.
