@@ -3,6 +3,7 @@ add_executable(hillray
   main.cpp
   progress_bar.cpp
   commands.cpp
+  scene_loading.cpp
   accuracy_command.cpp
   scene_json.cpp
 )

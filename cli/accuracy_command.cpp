@@ -1,5 +1,7 @@
 #include "cli/accuracy_command.hpp"
 
+#include "cli/scene_loading.hpp"
+
 #include "grammar/parser.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/interpreter.hpp"
@@ -440,24 +442,6 @@ std::string markdownText(const AccuracyOptions& options, const Trial& reference,
   return md.str();
 }
 
-// Parsing and evaluation as the other commands do it (commands.cpp).
-struct LoadedScene {
-  ast::Program program;
-  Evaluation evaluation;
-};
-
-LoadedScene loadScene(const SceneInput& input) {
-  LoadedScene loaded;
-  loaded.program = parseFile(input.scene);
-  EvaluationOptions options;
-  options.searchDirectories = searchPath(input.includeDirectories);
-  options.teapotTessellation = input.teapotTessellation;
-  loaded.evaluation = evaluate(loaded.program, options);
-  for (const Diagnostic& warning : loaded.evaluation.warnings) {
-    std::cerr << formatDiagnostic(warning);
-  }
-  return loaded;
-}
 
 int run(const AccuracyOptions& options) {
   const fs::path& directory = options.outputDirectory;

@@ -1,5 +1,7 @@
 #include "cli/commands.hpp"
 
+#include "cli/scene_loading.hpp"
+
 #include "cli/progress_bar.hpp"
 #include "cli/scene_json.hpp"
 #include "grammar/parser.hpp"
@@ -23,24 +25,6 @@
 namespace hillray::cli {
 namespace {
 
-// A loaded scene: the program must outlive the scene, whose provenance points into it.
-struct LoadedScene {
-  ast::Program program;
-  Evaluation evaluation;
-};
-
-LoadedScene loadScene(const SceneInput& input) {
-  LoadedScene loaded;
-  loaded.program = parseFile(input.scene);
-  EvaluationOptions options;
-  options.searchDirectories = searchPath(input.includeDirectories);
-  options.teapotTessellation = input.teapotTessellation;
-  loaded.evaluation = evaluate(loaded.program, options);
-  for (const Diagnostic& warning : loaded.evaluation.warnings) {
-    std::cerr << formatDiagnostic(warning);
-  }
-  return loaded;
-}
 
 // Runs a command body, turning the errors a user can cause into messages and exit status 1.
 template <typename Body>
