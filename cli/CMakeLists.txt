@@ -4,6 +4,7 @@ add_executable(hillray
   progress_bar.cpp
   commands.cpp
   scene_loading.cpp
+  text_file.cpp
   accuracy_command.cpp
   scene_json.cpp
 )

@@ -1,6 +1,7 @@
 #include "cli/accuracy_command.hpp"
 
 #include "cli/scene_loading.hpp"
+#include "cli/text_file.hpp"
 
 #include "grammar/parser.hpp"
 #include "interpreter/file_search.hpp"
@@ -219,21 +220,6 @@ Measured renderTimed(const Scene& scene, RenderSettings settings, int runs) {
   return result;
 }
 
-void writeTextFileAtomically(const fs::path& path, const std::string& text) {
-  fs::path temporary = path;
-  temporary += ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error("cannot write '" + path.string() + "'");
-    }
-  }
-  fs::rename(temporary, path);
-}
 
 std::string number(double value, int precision) {
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";

@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 
 #include "cli/scene_loading.hpp"
+#include "cli/text_file.hpp"
 
 #include "cli/progress_bar.hpp"
 #include "cli/scene_json.hpp"
@@ -51,21 +52,6 @@ Image renderWithProgress(const Scene& scene, RenderSettings settings) {
   return renderScene(scene, settings);
 }
 
-void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path temporary = path;
-  temporary += ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("cannot write '" + path.string() + "'");
-    }
-  }
-  std::filesystem::rename(temporary, path);
-}
 
 }  // namespace
 

@@ -29,9 +29,6 @@ class Transform {
   Vec3 applyToNormal(const Vec3& n) const {
     return Vec3(glm::transpose(inverse_) * glm::dvec4(n, 0.0));
   }
-  Ray applyToRay(const Ray& ray) const {
-    return Ray{applyToPoint(ray.origin), applyToVector(ray.direction)};
-  }
   // The inverse transform applied, without forming a new Transform.
   Ray applyInverseToRay(const Ray& ray) const {
     return Ray{Point3(inverse_ * glm::dvec4(ray.origin, 1.0)),
