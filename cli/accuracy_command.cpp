@@ -22,9 +22,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -37,53 +40,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The fields the adaptive and stochastic methods may carry. Set only where
-// AntialiasingSettings has them, so this file builds whatever methods it knows.
-template <typename S>
-constexpr bool hasSeed = requires(S s) { s.seed = 1u; };
-template <typename S>
-constexpr bool hasThreshold = requires(S s) { s.threshold = 0.1; };
-template <typename S>
-constexpr bool hasDepth = requires(S s) { s.depth = 3; };
-
-template <typename S>
-void setSeed(S& settings, unsigned seed) {
-  if constexpr (hasSeed<S>) settings.seed = static_cast<decltype(settings.seed)>(seed);
-}
-template <typename S>
-void setThreshold(S& settings, double threshold) {
-  if constexpr (hasThreshold<S>) settings.threshold = threshold;
-}
-template <typename S>
-void setDepth(S& settings, int depth) {
-  if constexpr (hasDepth<S>) settings.depth = depth;
-}
-template <typename S>
-unsigned defaultSeed(const S& settings) {
-  if constexpr (hasSeed<S>) {
-    return static_cast<unsigned>(settings.seed);
-  } else {
-    return 0;
-  }
-}
-
-// Whether renderWithPovray can pass options (+A...) to POV-Ray in this build.
-template <typename Options>
-constexpr bool povrayTakesOptions = requires(const Options& options) {
-  renderWithPovray(fs::path{}, 1, 1, fs::path{}, options);
-};
-
-// Calls renderWithPovray with `options`; only reached when povrayTakesOptions.
-template <typename Options>
-Image8 renderPovrayWith(const fs::path& pov, int width, int height, const fs::path& png,
-                        const Options& options) {
-  if constexpr (povrayTakesOptions<Options>) {
-    return renderWithPovray(pov, width, height, png, options);
-  } else {
-    throw std::logic_error("renderWithPovray takes no options");
-  }
-}
-
 Image linearImage(const Image8& image8) {
   Image image(image8.width, image8.height);
   for (int y = 0; y < image.height; ++y) {
@@ -92,15 +48,6 @@ Image linearImage(const Image8& image8) {
     }
   }
   return image;
-}
-
-// The method of that command-line name, if this build's antialiasing knows it.
-std::optional<AntialiasingMethod> knownMethod(const std::string& name) {
-  try {
-    return parseAntialiasingMethod(name);
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;
-  }
 }
 
 struct Trial {
@@ -112,6 +59,8 @@ struct Trial {
 struct Row {
   std::string method;
   std::string setting;
+  // The reconstruction filter, and so the reference the row is measured against.
+  std::string filter = "box";
   double samplesPerPixel = 0;
   double seconds = 0;
   ImageError error;
@@ -119,74 +68,104 @@ struct Row {
 
 // POV-Ray's threshold choices (+A0.3, +A0.1) with +R3, for the adaptive methods.
 constexpr double kThresholds[] = {0.3, 0.1};
-constexpr int kAdaptiveDepth = 3;
-constexpr int kAdaptiveMaxSamplesPerAxis = 8;
+constexpr int kPovDepth = 3;
 constexpr int kGridSizes[] = {2, 3, 4};
 // random takes n samples in all (not n x n): the same sample counts as grid's.
 constexpr int kRandomSamples[] = {4, 9, 16};
+// The reconstruction filters swept with jitter, at their default radii (filtered.hpp).
+constexpr const char* kFilters[] = {"tent", "gaussian", "mitchell"};
 // The reference's seed differs from every trial's, so no trial shares its sample positions.
-constexpr unsigned kReferenceSeedOffset = 0x5eed;
+constexpr std::uint64_t kReferenceSeedOffset = 0x5eed;
 
-std::vector<Trial> trials() {
+AntialiasingSettings supersampling(AntialiasingMethod method, int n,
+                                   const std::string& filter = "box") {
+  AntialiasingSettings settings;
+  settings.method = method;
+  settings.samplesPerAxis = n;
+  settings.filter = filter;
+  return settings;
+}
+
+// grid and jitter at n x n, random at n in all; box-filtered.
+std::vector<Trial> supersamplingTrials() {
   std::vector<Trial> list;
-  list.push_back({"none", "-", AntialiasingSettings{}});
-  for (const std::string name : {"grid", "jitter", "random"}) {
-    const std::optional<AntialiasingMethod> method = knownMethod(name);
-    if (!method) continue;
-    const bool random = name == "random";
-    for (int n : random ? std::vector<int>(std::begin(kRandomSamples), std::end(kRandomSamples))
-                        : std::vector<int>(std::begin(kGridSizes), std::end(kGridSizes))) {
-      AntialiasingSettings settings;
-      settings.method = *method;
-      settings.samplesPerAxis = n;
-      list.push_back({name, "n=" + std::to_string(n), settings});
+  for (const AntialiasingMethod method : {AntialiasingMethod::grid, AntialiasingMethod::jitter}) {
+    const std::string name = method == AntialiasingMethod::grid ? "grid" : "jitter";
+    for (int n : kGridSizes) {
+      list.push_back({name, "n=" + std::to_string(n), supersampling(method, n)});
     }
   }
-  if constexpr (hasThreshold<AntialiasingSettings>) {
-    for (const char* name : {"pov1", "pov2"}) {
-      const std::optional<AntialiasingMethod> method = knownMethod(name);
-      if (!method) continue;
-      for (double threshold : kThresholds) {
-        AntialiasingSettings settings;
-        settings.method = *method;
-        setThreshold(settings, threshold);
-        setDepth(settings, kAdaptiveDepth);
-        std::ostringstream setting;
-        setting << "a=" << threshold;
-        if (hasDepth<AntialiasingSettings>) setting << " r=" << kAdaptiveDepth;
-        list.push_back({name, setting.str(), settings});
-      }
-    }
+  for (int n : kRandomSamples) {
+    list.push_back({"random", "n=" + std::to_string(n),
+                    supersampling(AntialiasingMethod::random, n)});
   }
-  // hillray's own adaptive method: the same thresholds, up to 8 x 8 samples per edge pixel.
-  if (const std::optional<AntialiasingMethod> method = knownMethod("adaptive")) {
-    for (double threshold : kThresholds) {
-      AntialiasingSettings settings;
-      settings.method = *method;
-      settings.threshold = threshold;
-      settings.samplesPerAxis = kAdaptiveMaxSamplesPerAxis;
-      std::ostringstream setting;
-      setting << "a=" << threshold << " max=" << kAdaptiveMaxSamplesPerAxis * kAdaptiveMaxSamplesPerAxis;
-      list.push_back({"adaptive", setting.str(), settings});
+  return list;
+}
+
+// jitter at n x n with each wider reconstruction filter: setting "n=3 tent".
+std::vector<Trial> filteredTrials() {
+  std::vector<Trial> list;
+  for (const char* filter : kFilters) {
+    for (int n : kGridSizes) {
+      list.push_back({"jitter", "n=" + std::to_string(n) + " " + filter,
+                      supersampling(AntialiasingMethod::jitter, n, filter)});
     }
   }
   return list;
 }
 
-// The converged reference: jittered samples (so no trial's regular grid lines up with it)
-// when this build has jitter with a seed, else the regular grid; n x n per pixel.
-Trial referenceTrial(int samplesPerAxis, bool preferJitter) {
-  Trial reference{"grid", "n=" + std::to_string(samplesPerAxis), AntialiasingSettings{}};
-  const std::optional<AntialiasingMethod> jitter = knownMethod("jitter");
-  if (preferJitter && jitter && hasSeed<AntialiasingSettings>) {
-    reference.method = "jitter";
-    reference.antialiasing.method = *jitter;
-    setSeed(reference.antialiasing, defaultSeed(reference.antialiasing) + kReferenceSeedOffset);
-  } else {
-    reference.antialiasing.method = AntialiasingMethod::grid;
+// POV-Ray's methods 1 and 2 at its threshold choices, with +R3.
+std::vector<Trial> povTrials() {
+  std::vector<Trial> list;
+  for (const AntialiasingMethod method : {AntialiasingMethod::pov1, AntialiasingMethod::pov2}) {
+    for (double threshold : kThresholds) {
+      AntialiasingSettings settings;
+      settings.method = method;
+      settings.threshold = threshold;
+      settings.depth = kPovDepth;
+      std::ostringstream setting;
+      setting << "a=" << threshold << " r=" << kPovDepth;
+      list.push_back({method == AntialiasingMethod::pov1 ? "pov1" : "pov2", setting.str(),
+                      settings});
+    }
   }
-  reference.antialiasing.samplesPerAxis = samplesPerAxis;
-  return reference;
+  return list;
+}
+
+// hillray's own adaptive method: the same thresholds, up to 8 x 8 samples per edge pixel.
+std::vector<Trial> adaptiveTrials() {
+  constexpr int kMaxSamplesPerAxis = 8;
+  std::vector<Trial> list;
+  for (double threshold : kThresholds) {
+    AntialiasingSettings settings;
+    settings.method = AntialiasingMethod::adaptive;
+    settings.threshold = threshold;
+    settings.samplesPerAxis = kMaxSamplesPerAxis;
+    std::ostringstream setting;
+    setting << "a=" << threshold << " max=" << kMaxSamplesPerAxis * kMaxSamplesPerAxis;
+    list.push_back({"adaptive", setting.str(), settings});
+  }
+  return list;
+}
+
+std::vector<Trial> trials() {
+  std::vector<Trial> list;
+  list.push_back({"none", "-", AntialiasingSettings{}});
+  for (const std::vector<Trial>& family :
+       {supersamplingTrials(), filteredTrials(), povTrials(), adaptiveTrials()}) {
+    list.insert(list.end(), family.begin(), family.end());
+  }
+  return list;
+}
+
+// The converged reference for rows with `filter`: jittered samples (so no trial's regular grid
+// lines up with it), n x n per pixel, with a seed of its own, reconstructed with that filter.
+Trial referenceTrial(int samplesPerAxis, const std::string& filter) {
+  AntialiasingSettings settings =
+      supersampling(AntialiasingMethod::jitter, samplesPerAxis, filter);
+  settings.seed = AntialiasingSettings{}.seed + kReferenceSeedOffset;
+  return {"jitter", "n=" + std::to_string(samplesPerAxis) + (filter == "box" ? "" : " " + filter),
+          settings};
 }
 
 double median(std::vector<double> values) {
@@ -248,10 +227,16 @@ std::string csvText(const std::vector<Row>& rows) {
   return text;
 }
 
-// The fastest row within the target error, and the most accurate row within the budget.
+// Whether the row is measured against the box-filtered reference, which every method but the
+// filtered jitter rows shares: only those rows' errors can be compared with each other.
+bool againstBoxReference(const Row& row) { return row.filter == "box"; }
+
+// Of the rows against the box reference: the fastest within the target error, and the most
+// accurate within the budget.
 const Row* fastestWithin(const std::vector<Row>& rows, double targetRmse) {
   const Row* best = nullptr;
   for (const Row& row : rows) {
+    if (!againstBoxReference(row)) continue;
     if (row.error.all.rmse <= targetRmse && (!best || row.seconds < best->seconds)) best = &row;
   }
   return best;
@@ -259,10 +244,15 @@ const Row* fastestWithin(const std::vector<Row>& rows, double targetRmse) {
 const Row* mostAccurateWithin(const std::vector<Row>& rows, double budget) {
   const Row* best = nullptr;
   for (const Row& row : rows) {
+    if (!againstBoxReference(row)) continue;
     if (row.seconds <= budget && (!best || row.error.all.rmse < best->error.all.rmse)) best = &row;
   }
   return best;
 }
+
+constexpr const char* kBestSettingsScope =
+    "Best settings consider only the rows measured against the box-filtered reference: every "
+    "row but the filtered jitter rows (`n=3 tent` etc.), whose references differ.";
 
 std::vector<std::string> recommendations(const std::vector<Row>& rows,
                                          const AccuracyOptions& options) {
@@ -288,18 +278,23 @@ std::vector<std::string> recommendations(const std::vector<Row>& rows,
   return lines;
 }
 
-// gnuplot input: one data block per method (seconds, RMSE, setting), and the script.
-std::string plotData(const std::vector<Row>& rows, std::vector<std::string>& methods) {
+// The plot's curve for the row: its method, with its filter when not box ("jitter+tent").
+std::string curveName(const Row& row) {
+  return row.filter == "box" ? row.method : row.method + "+" + row.filter;
+}
+
+// gnuplot input: one data block per curve (seconds, RMSE, setting), and the script.
+std::string plotData(const std::vector<Row>& rows, std::vector<std::string>& curves) {
   std::string text;
   for (const Row& row : rows) {
-    if (std::find(methods.begin(), methods.end(), row.method) == methods.end()) {
-      methods.push_back(row.method);
+    if (std::find(curves.begin(), curves.end(), curveName(row)) == curves.end()) {
+      curves.push_back(curveName(row));
     }
   }
-  for (const std::string& method : methods) {
-    text += "# " + method + "\n";
+  for (const std::string& curve : curves) {
+    text += "# " + curve + "\n";
     for (const Row& row : rows) {
-      if (row.method != method) continue;
+      if (curveName(row) != curve) continue;
       // A perfect row has no place on a log axis; gnuplot skips non-positive values.
       const std::string label = row.setting.substr(0, row.setting.find(' '));  // "a=0.3"
       text += number(row.seconds, 6) + " " + number(row.error.all.rmse, 4) + " \"" +
@@ -310,7 +305,7 @@ std::string plotData(const std::vector<Row>& rows, std::vector<std::string>& met
   return text;
 }
 
-std::string plotScript(const std::vector<std::string>& methods, const std::string& title) {
+std::string plotScript(const std::vector<std::string>& curves, const std::string& title) {
   std::string script =
       "# Written by hillray accuracy: run `gnuplot accuracy.gp` in this directory.\n"
       "set terminal pngcairo size 860,600 font \"sans,10\"\n"
@@ -318,21 +313,26 @@ std::string plotScript(const std::vector<std::string>& methods, const std::strin
       "set title \"" + title + "\"\n"
       "set logscale xy\n"
       "set xlabel \"seconds (median)\"\n"
-      "set ylabel \"RMSE against the reference (8-bit steps)\"\n"
+      "set ylabel \"RMSE against the reference (8-bit steps; dotted: their filter's)\"\n"
       "set grid\n"
       "set key outside right top\n"
       "set offsets graph 0.05, graph 0.15, graph 0.05, graph 0.05\n"
       "plot ";
-  // Distinct colours and point shapes for up to ten methods; POV-Ray's own rows dashed.
-  static const char* const colours[] = {"#000000", "#0072b2", "#e69f00", "#009e73", "#cc79a7",
-                                        "#d55e00", "#56b4e9", "#f0e442", "#8c564b", "#7f7f7f"};
-  for (size_t i = 0; i < methods.size(); ++i) {
+  // Distinct colours and point shapes for up to twelve curves; POV-Ray's own rows dashed,
+  // the filtered rows (measured against references of their own) dotted.
+  static const char* const colours[] = {"#000000", "#0072b2", "#e69f00", "#009e73",
+                                        "#cc79a7", "#d55e00", "#56b4e9", "#f0e442",
+                                        "#8c564b", "#7f7f7f", "#17becf", "#bcbd22"};
+  constexpr size_t kStyles = std::size(colours);
+  for (size_t i = 0; i < curves.size(); ++i) {
     if (i > 0) script += ", \\\n     ";
-    const bool povray = methods[i].rfind("povray", 0) == 0;
+    const bool povray = curves[i].rfind("povray", 0) == 0;
+    const bool filtered = curves[i].find('+') != std::string::npos;
     script += "\"accuracy-plot.dat\" index " + std::to_string(i) +
-              " using 1:2 with linespoints lw 2 pt " + std::to_string(4 + static_cast<int>(i % 10)) +
-              " ps 1.2 lc rgb \"" + colours[i % 10] + "\"" + (povray ? " dt 2" : "") +
-              " title \"" + methods[i] + "\"";
+              " using 1:2 with linespoints lw 2 pt " +
+              std::to_string(4 + static_cast<int>(i % kStyles)) + " ps 1.2 lc rgb \"" +
+              colours[i % kStyles] + "\"" + (povray ? " dt 2" : filtered ? " dt 3" : "") +
+              " title \"" + curves[i] + "\"";
     script += ", \"\" index " + std::to_string(i) +
               " using 1:2:3 with labels offset char 0.6,0.6 left font \",8\" notitle";
   }
@@ -388,9 +388,9 @@ std::string markdownText(const AccuracyOptions& options, const Trial& reference,
   md << "# What accuracy costs: " << options.input.scene.filename().string() << "\n\n";
   md << "Scene `" << options.input.scene.string() << "` at " << options.size.width << "x"
      << options.size.height << ". Reference: " << reference.method << " "
-     << options.referenceSamples << "x" << options.referenceSamples << " samples per pixel"
-     << (reference.method == "jitter" ? " with a seed of its own" : "") << " ("
-     << number(referenceSeconds, 3) << " s). Seconds: the median of " << options.runs
+     << options.referenceSamples << "x" << options.referenceSamples
+     << " samples per pixel with a seed of its own, box filter (" << number(referenceSeconds, 3)
+     << " s). Seconds: the median of " << options.runs
      << " in-process render" << (options.runs == 1 ? "" : "s") << " (threads: "
      << (options.threads == 0 ? std::string("one per core") : std::to_string(options.threads))
      << "). Samples per pixel: primary rays over pixels.\n\n";
@@ -416,7 +416,7 @@ std::string markdownText(const AccuracyOptions& options, const Trial& reference,
   }
   md << "\n";
   for (const std::string& note : notes) md << note << "\n\n";
-  md << "## Best settings\n\n";
+  md << "## Best settings\n\n" << kBestSettingsScope << "\n\n";
   for (const std::string& line : advice) md << "- " << line << "\n";
   md << "\n## Plot\n\n";
   if (plotProblem.empty()) {
@@ -440,20 +440,23 @@ int run(const AccuracyOptions& options) {
   base.height = options.size.height;
   base.threads = options.threads;
 
-  Trial reference = referenceTrial(options.referenceSamples, true);
-  std::cerr << "hillray: accuracy: reference " << reference.method << " " << reference.setting
-            << "\n";
-  RenderSettings referenceSettings = base;
-  referenceSettings.antialiasing = reference.antialiasing;
-  Measured referenceRender;
-  try {
-    referenceRender = renderTimed(scene, referenceSettings, 1);
-  } catch (const std::exception&) {
-    if (reference.method == "grid") throw;
-    reference = referenceTrial(options.referenceSamples, false);  // jitter would not render
-    referenceSettings.antialiasing = reference.antialiasing;
-    referenceRender = renderTimed(scene, referenceSettings, 1);
-  }
+  // The converged references, one per reconstruction filter, each rendered once when a row
+  // first needs it: a filtered row is measured against the reference with its own filter.
+  std::map<std::string, Measured> references;
+  const auto referenceFor = [&](const std::string& filter) -> const Measured& {
+    auto found = references.find(filter);
+    if (found == references.end()) {
+      const Trial reference = referenceTrial(options.referenceSamples, filter);
+      std::cerr << "hillray: accuracy: reference " << reference.method << " " << reference.setting
+                << "\n";
+      RenderSettings settings = base;
+      settings.antialiasing = reference.antialiasing;
+      found = references.emplace(filter, renderTimed(scene, settings, 1)).first;
+    }
+    return found->second;
+  };
+  const Trial reference = referenceTrial(options.referenceSamples, "box");
+  const Image& boxReference = referenceFor("box").image;
 
   std::vector<Row> rows;
   std::vector<std::string> notes;
@@ -463,39 +466,59 @@ int run(const AccuracyOptions& options) {
     settings.antialiasing = trial.antialiasing;
     try {
       const Measured measured = renderTimed(scene, settings, options.runs);
-      rows.push_back({trial.method, trial.setting, measured.samplesPerPixel, measured.seconds,
-                      measureError(measured.image, referenceRender.image)});
+      const Image& against = referenceFor(trial.antialiasing.filter).image;
+      rows.push_back({trial.method, trial.setting, trial.antialiasing.filter,
+                      measured.samplesPerPixel, measured.seconds,
+                      measureError(measured.image, against)});
     } catch (const std::exception& error) {
       notes.push_back("Skipped " + trial.method + " " + trial.setting + ": " + error.what() + ".");
     }
   }
+  if (references.size() > 1) {
+    std::ostringstream note;
+    note << "Filtered rows (setting `n=3 tent`: jitter with `--filter tent` at its default "
+            "radius) are measured against a reference rendered with that same filter (jitter "
+         << options.referenceSamples << "x" << options.referenceSamples
+         << ", the reference's seed;";
+    const char* separator = " ";
+    for (const char* filter : kFilters) {
+      const auto found = references.find(filter);
+      if (found == references.end()) continue;
+      note << separator << filter << " " << number(found->second.seconds, 3) << " s";
+      separator = ", ";
+    }
+    note << "), edge pixels included, so they measure sampling error rather than the filter's "
+            "blur. Their errors are not comparable with the other rows', which share the box "
+            "reference.";
+    notes.push_back(note.str());
+  }
   if (options.noPovray) {
     notes.push_back("POV-Ray's rows (povray-am1, povray-am2) were not asked for (--no-povray).");
-  } else if (povrayAvailable() && povrayTakesOptions<std::vector<std::string>>) {
+  } else if (povrayAvailable()) {
     const fs::path pov = fs::absolute(directory) / ".accuracy-scene.pov";
     writeTextFileAtomically(pov, exportPov(scene, cameraFor(scene), base.width, base.height));
     for (const char* method : {"1", "2"}) {
       for (double threshold : kThresholds) {
         std::ostringstream setting;
-        setting << "a=" << threshold << " r=" << kAdaptiveDepth;
+        setting << "a=" << threshold << " r=" << kPovDepth;
         const std::string name = std::string("povray-am") + method;
         std::cerr << "hillray: accuracy: " << name << " " << setting.str() << "\n";
         std::ostringstream a;
         a << "+A" << threshold;
         const std::vector<std::string> povOptions = {a.str(), std::string("+AM") + method,
-                                                     "+R" + std::to_string(kAdaptiveDepth), "-J"};
+                                                     "+R" + std::to_string(kPovDepth), "-J"};
         try {
           std::vector<double> times;
           Image8 image8;
           for (int run = 0; run < options.runs; ++run) {
             const auto start = std::chrono::steady_clock::now();
-            image8 = renderPovrayWith(pov, base.width, base.height,
+            image8 = renderWithPovray(pov, base.width, base.height,
                                       fs::absolute(directory) / ".accuracy-povray.png", povOptions);
             times.push_back(
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
           }
-          rows.push_back({name, setting.str(), 0, median(times),
-                          measureError(linearImage(image8), referenceRender.image)});
+          rows.push_back({name, setting.str(), "box", 0, median(times),
+                          measureError(linearImage(image8), boxReference)});
         } catch (const std::exception& error) {
           notes.push_back("Skipped " + name + " " + setting.str() + ": " + error.what());
         }
@@ -508,11 +531,6 @@ int run(const AccuracyOptions& options) {
         "POV-Ray rows: the whole `povray` process is timed (parsing and start-up included), "
         "with `+A<a> +AM<m> +R3 -J`; its samples per pixel are not known here (?). Its image is "
         "8-bit, so its error includes rounding to 8 bits (about 0.29 steps RMSE on its own).");
-  } else if (povrayAvailable()) {
-    notes.push_back(
-        "POV-Ray's rows (povray-am1, povray-am2 at +A0.3 and +A0.1 with +R3) are not "
-        "measured: renderWithPovray (povray/povray_runner.hpp) always renders with -A and has "
-        "no way yet to pass +A/+AM options.");
   } else {
     notes.push_back("POV-Ray's rows (povray-am1, povray-am2) are not measured: `povray` is not "
                     "installed (scripts/install-deps).");
@@ -528,16 +546,17 @@ int run(const AccuracyOptions& options) {
   const std::string plotProblem = runGnuplot(directory);
   const std::vector<std::string> advice = recommendations(rows, options);
   writeTextFileAtomically(directory / "accuracy.md",
-                          markdownText(options, reference, referenceRender.seconds, rows, notes,
+                          markdownText(options, reference, referenceFor("box").seconds, rows, notes,
                                        advice, plotProblem));
 
-  std::printf("%-10s %-10s %8s %10s %9s %8s\n", "method", "setting", "spp", "seconds", "RMSE",
+  std::printf("%-10s %-13s %8s %10s %9s %8s\n", "method", "setting", "spp", "seconds", "RMSE",
               "PSNR");
   for (const Row& row : rows) {
     const std::string samples = row.samplesPerPixel > 0 ? number(row.samplesPerPixel, 2) : "?";
-    std::printf("%-10s %-10s %8s %10.4f %9.3f %8.2f\n", row.method.c_str(), row.setting.c_str(),
+    std::printf("%-10s %-13s %8s %10.4f %9.3f %8.2f\n", row.method.c_str(), row.setting.c_str(),
                 samples.c_str(), row.seconds, row.error.all.rmse, row.error.all.psnr);
   }
+  std::printf("%s\n", kBestSettingsScope);
   for (const std::string& line : advice) std::printf("%s\n", line.c_str());
   if (!plotProblem.empty()) std::printf("plot not made: %s\n", plotProblem.c_str());
   std::printf("wrote %s\n", (directory / "accuracy.md").string().c_str());

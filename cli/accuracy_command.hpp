@@ -2,6 +2,9 @@
 // `hillray accuracy SCENE -o DIR`: what antialiasing accuracy costs. Renders a converged
 // reference, then each antialiasing method at a range of settings, timing each (median of
 // several runs) and measuring its error against the reference (render/image_error.hpp).
+// jitter is also swept with the tent, gaussian and mitchell reconstruction filters; those rows
+// are measured against a reference rendered with the same filter, and the best-setting picks
+// leave them out.
 // Writes DIR/accuracy.csv, DIR/accuracy.md and (with gnuplot) DIR/accuracy.png, and prints
 // the best setting for a target error and for a time budget.
 
@@ -20,8 +23,8 @@ struct AccuracyOptions {
   int referenceSamples = 16;   // reference: samples per axis (16 x 16 per pixel)
   int threads = 0;
   double targetRmse = 1.0;     // in 8-bit steps: report the fastest setting within it
-  std::optional<double> timeBudget;
-  bool noPovray = false;       // --no-povray: leave out POV-Ray's +AM1/+AM2 rows  // seconds: report the most accurate setting within it
+  std::optional<double> timeBudget;  // seconds: report the most accurate setting within it
+  bool noPovray = false;       // --no-povray: leave out POV-Ray's +AM1/+AM2 rows
 };
 
 int accuracyCommand(const AccuracyOptions& options);

@@ -1,6 +1,8 @@
-// `hillray accuracy`: the files it writes, and that supersampling lowers the error.
+// `hillray accuracy`: the files it writes, that supersampling lowers the error, and that the
+// filtered jitter rows are measured against a reference with their own filter.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,40 +31,73 @@ std::vector<std::string> split(const std::string& line, char separator) {
   return fields;
 }
 
-TEST(AccuracyCommand, WritesTableWhereSupersamplingLowersTheError) {
-  const fs::path directory =
-      fs::temp_directory_path() / ("hillray-accuracy-test-" + std::to_string(getpid()));
-  fs::create_directories(directory);
-  // A cube and a sphere against the black background: silhouettes everywhere.
-  std::ofstream(directory / "edges.sdl") << "camera { eye 0 0 6 look 0 0 0 }\n"
-                                            "light 4 5 6 1 1 1\n"
-                                            "push translate -1.5 0 0 cube pop\n"
-                                            "push translate 1.5 0 0 sphere pop\n";
-  const std::string command = "cd '" + directory.string() + "' && '" HILLRAY_BINARY
-                              "' accuracy edges.sdl -o out --width 24 --height 18 --runs 1 "
-                              "--reference-samples 8 --time-budget 10 --no-povray >stdout.txt 2>stderr.txt";
-  const int raw = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << readFile(directory / "stderr.txt");
+struct CsvRows {
+  std::map<std::string, double> rmse;  // "method setting" -> RMSE
+  std::map<std::string, double> samples;
+  std::map<std::string, double> seconds;
+  int rows = 0;
+};
 
-  std::istringstream csv(readFile(directory / "out/accuracy.csv"));
+// Reads DIR/accuracy.csv, checking its header and that each method and setting has one row.
+CsvRows readCsv(const fs::path& path) {
+  CsvRows result;
+  std::istringstream csv(readFile(path));
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("method,setting,samples_per_pixel,seconds,rmse,psnr,max_error,share_off",
                          0),
             0u)
       << header;
-  std::map<std::string, double> rmse;  // "method setting" -> RMSE
-  std::map<std::string, double> samples;
-  int rows = 0;
   for (std::string line; std::getline(csv, line);) {
     const std::vector<std::string> fields = split(line, ',');
-    ASSERT_GE(fields.size(), 8u) << line;
-    ++rows;
+    EXPECT_GE(fields.size(), 8u) << line;
+    if (fields.size() < 8) continue;
+    ++result.rows;
     const std::string key = fields[0] + " " + fields[1];
-    EXPECT_EQ(rmse.count(key), 0u) << "one row per method and setting: " << key;
-    samples[key] = std::stod(fields[2]);
-    rmse[key] = std::stod(fields[4]);
+    EXPECT_EQ(result.rmse.count(key), 0u) << "one row per method and setting: " << key;
+    result.samples[key] = std::stod(fields[2]);
+    result.seconds[key] = std::stod(fields[3]);
+    result.rmse[key] = std::stod(fields[4]);
   }
+  return result;
+}
+
+// Runs `hillray accuracy` on a small scene of silhouettes in a fresh directory (removed by the
+// destructor) and keeps what it wrote: out/accuracy.*, stdout.txt and stderr.txt.
+struct AccuracyRun {
+  fs::path directory;
+  int status = -1;
+
+  explicit AccuracyRun(const std::string& name) {
+    directory = fs::temp_directory_path() /
+                ("hillray-accuracy-" + name + "-" + std::to_string(getpid()));
+    fs::remove_all(directory);
+    fs::create_directories(directory);
+    // A cube and a sphere against the black background: silhouettes everywhere.
+    std::ofstream(directory / "edges.sdl") << "camera { eye 0 0 6 look 0 0 0 }\n"
+                                              "light 4 5 6 1 1 1\n"
+                                              "push translate -1.5 0 0 cube pop\n"
+                                              "push translate 1.5 0 0 sphere pop\n";
+    const std::string command =
+        "cd '" + directory.string() + "' && '" HILLRAY_BINARY
+        "' accuracy edges.sdl -o out --width 24 --height 18 --runs 1 "
+        "--reference-samples 8 --time-budget 10 --no-povray >stdout.txt 2>stderr.txt";
+    status = std::system(command.c_str());
+  }
+  ~AccuracyRun() { fs::remove_all(directory); }
+  bool succeeded() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+  std::string file(const std::string& name) const { return readFile(directory / name); }
+};
+
+TEST(AccuracyCommand, WritesTableWhereSupersamplingLowersTheError) {
+  const AccuracyRun run("table");
+  const fs::path& directory = run.directory;
+  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
+
+  const CsvRows csv = readCsv(directory / "out/accuracy.csv");
+  std::map<std::string, double> rmse = csv.rmse;  // operator[]: a copy
+  std::map<std::string, double> samples = csv.samples;
+  const int rows = csv.rows;
   ASSERT_EQ(rmse.count("none -"), 1u);
   for (const char* grid : {"grid n=2", "grid n=3", "grid n=4"}) ASSERT_EQ(rmse.count(grid), 1u);
   EXPECT_GE(rows, 4);
@@ -72,21 +107,81 @@ TEST(AccuracyCommand, WritesTableWhereSupersamplingLowersTheError) {
   EXPECT_LT(rmse["grid n=2"], rmse["none -"]);
   EXPECT_LT(rmse["grid n=4"], rmse["grid n=2"]);
 
-  const std::string md = readFile(directory / "out/accuracy.md");
+  const std::string md = run.file("out/accuracy.md");
   EXPECT_NE(md.find("| method | setting |"), std::string::npos) << md;
   EXPECT_NE(md.find("| grid | n=4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("## Best settings"), std::string::npos) << md;
   // The plot is there, or accuracy.md says why not.
   EXPECT_TRUE(fs::exists(directory / "out/accuracy.png") ||
               md.find("The plot (accuracy.png) was not made") != std::string::npos);
-  const std::string out = readFile(directory / "stdout.txt");
+  const std::string out = run.file("stdout.txt");
   EXPECT_NE(out.find("target RMSE"), std::string::npos) << out;
   EXPECT_NE(out.find("time budget"), std::string::npos) << out;
   // No temporary files are left behind.
   for (const auto& entry : fs::directory_iterator(directory / "out")) {
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
   }
-  fs::remove_all(directory);
+}
+
+// jitter with the tent, gaussian and mitchell filters: each filter's rows are measured against
+// a reference rendered with that filter, so they measure sampling error and converge with n.
+// Against the box reference they would not: a wider filter's image stays blurrier than it
+// (here about 4-5 steps RMSE at n=4, twice box jitter's), however many samples it takes.
+TEST(AccuracyCommand, FilteredRowsAreMeasuredAgainstTheirOwnFiltersReference) {
+  const AccuracyRun run("filters");
+  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
+  const CsvRows csv = readCsv(run.directory / "out/accuracy.csv");
+  ASSERT_EQ(csv.rmse.count("jitter n=4"), 1u);
+  const double boxJitter4 = csv.rmse.at("jitter n=4");
+  for (const std::string filter : {"tent", "gaussian", "mitchell"}) {
+    SCOPED_TRACE(filter);
+    for (const char* n : {"n=2", "n=3", "n=4"}) {
+      const std::string key = std::string("jitter ") + n + " " + filter;
+      ASSERT_EQ(csv.rmse.count(key), 1u) << key;
+      EXPECT_TRUE(std::isfinite(csv.rmse.at(key))) << key;
+      EXPECT_GT(csv.rmse.at(key), 0.0) << key;
+    }
+    const double rmse2 = csv.rmse.at("jitter n=2 " + filter);
+    const double rmse4 = csv.rmse.at("jitter n=4 " + filter);
+    // Converges towards its reference: jitter's error falls about as n^-1.5 (0.35 from 2 to 4).
+    EXPECT_LT(rmse4, 0.6 * rmse2);
+    // Spreading the same samples over a wider support lowers the noise: no worse than box.
+    EXPECT_LE(rmse4, boxJitter4);
+  }
+
+  // Each filter is its own curve in the plot.
+  const std::string data = run.file("out/accuracy-plot.dat");
+  const std::string script = run.file("out/accuracy.gp");
+  for (const char* curve : {"jitter+tent", "jitter+gaussian", "jitter+mitchell"}) {
+    EXPECT_NE(data.find(std::string("# ") + curve + "\n"), std::string::npos) << data;
+    EXPECT_NE(script.find(std::string("title \"") + curve + "\""), std::string::npos) << script;
+  }
+
+  // accuracy.md says which reference the filtered rows are measured against.
+  const std::string md = run.file("out/accuracy.md");
+  EXPECT_NE(md.find("| jitter | n=3 tent |"), std::string::npos) << md;
+  EXPECT_NE(md.find("measured against a reference rendered with that same filter"),
+            std::string::npos)
+      << md;
+
+  // The time budget's pick (the most accurate row, all are within 10 s) is the best row against
+  // the box reference, though here a filtered row (jitter n=4 gaussian, against its own
+  // reference) has a lower RMSE still.
+  std::string bestKey;
+  for (const auto& [key, rmse] : csv.rmse) {
+    const bool filtered = key.find(" tent") != std::string::npos ||
+                          key.find(" gaussian") != std::string::npos ||
+                          key.find(" mitchell") != std::string::npos;
+    if (!filtered && (bestKey.empty() || rmse < csv.rmse.at(bestKey))) bestKey = key;
+  }
+  const std::string out = run.file("stdout.txt");
+  EXPECT_NE(out.find("Best settings consider only the rows measured against the box-filtered "
+                     "reference"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("time budget 10.0000 s: " + bestKey + " ("), std::string::npos)
+      << bestKey << "\n" << out;
+  EXPECT_NE(md.find("Best settings consider only"), std::string::npos) << md;
 }
 
 }  // namespace
