@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ struct RenderOptions {
   ImageSize size;
   std::string antialiasing = "none";  // --aa: a name of antialiasingMethodNames
   int samples = 3;                     // --samples: per axis (grid, jitter), in all (random)
-  double threshold = 0.3;              // --threshold: pov1, pov2
+  std::optional<double> threshold;     // --threshold: pov1, pov2, adaptive (unset: the method's default)
   int depth = 3;                       // --depth: pov1, pov2
   std::uint64_t seed = 0;              // --seed: jitter, random
   std::string filter = "box";          // --filter: grid, jitter, random

@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
   addSizeOptions(*renderApp, render.size);
   renderApp->add_option("--aa", render.antialiasing,
                         "antialiasing method: none, grid, jitter (stratified), random, "
-                        "pov1 / pov2 (POV-Ray's +AM1 / +AM2 with -J)")
+                        "pov1 / pov2 (POV-Ray's +AM1 / +AM2 with -J), adaptive (hillray's own: "
+                        "docs/antialiasing.md)")
       ->check(CLI::IsMember(std::vector<std::string>(std::begin(hillray::antialiasingMethodNames),
                                                      std::end(hillray::antialiasingMethodNames))))
       ->capture_default_str();
@@ -58,9 +59,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   renderApp->add_option("--threshold", render.threshold,
-                        "pov1, pov2: colour difference that triggers supersampling (POV-Ray +A)")
-      ->check(CLI::Range(0.0, 3.0))
-      ->capture_default_str();
+                        "colour difference that triggers supersampling: pov1, pov2 as POV-Ray's +A "
+                        "(default 0.3); adaptive in linear colour, 1 = full scale (default 0.05)")
+      ->check(CLI::Range(0.0, 3.0));
   renderApp->add_option("--depth", render.depth,
                         "pov1: R x R supersampling grid; pov2: recursion depth (POV-Ray +R)")
       ->check(CLI::Range(1, 9))

@@ -37,9 +37,13 @@ int nominalSamplesPerPixel(const AntialiasingSettings& settings) {
       return side * side;
     }
     case AntialiasingMethod::adaptive:
-      return n * n;
+      return (AdaptiveSampling::finestCellsPerPixelSide + 1) * (AdaptiveSampling::finestCellsPerPixelSide + 1);
   }
   return 1;
+}
+
+double defaultThreshold(AntialiasingMethod method) {
+  return method == AntialiasingMethod::adaptive ? 0.05 : 0.3;
 }
 
 std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& settings) {
@@ -68,8 +72,7 @@ std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& setting
     case AntialiasingMethod::pov2:
       return std::make_unique<PovMethod2>(settings.threshold, settings.depth);
     case AntialiasingMethod::adaptive:
-      return std::make_unique<AdaptiveSampling>(settings.threshold, settings.samplesPerAxis * settings.samplesPerAxis,
-                                                settings.seed);
+      return std::make_unique<AdaptiveSampling>(settings.threshold);
   }
   throw std::invalid_argument("unknown antialiasing method");
 }

@@ -33,15 +33,17 @@ class Antialiaser {
 // none: one ray per pixel centre. grid / jitter: n x n samples per pixel on a regular or a
 // stratified grid; random: n uniform samples. pov1 / pov2: POV-Ray 3.7's adaptive methods
 // (+AM1, +AM2, with -J), sample for sample (povray-reference.md section 4). adaptive:
-// hillray's own, one sample on flat pixels and low-discrepancy samples on edges until the
-// pixel's error estimate is small (render/antialiasing/adaptive.hpp; --samples N allows up to
-// N x N samples per pixel, --threshold T decides edges and the error target).
+// hillray's own: pixel corners everywhere, and on edges a quadtree of cells split as deep as
+// the error each could add asks, following thin features from pixel to pixel
+// (render/antialiasing/adaptive.hpp; --threshold T).
 enum class AntialiasingMethod { none, grid, jitter, random, pov1, pov2, adaptive };
 
 struct AntialiasingSettings {
   AntialiasingMethod method = AntialiasingMethod::none;
   int samplesPerAxis = 3;   // grid, jitter: n x n samples per pixel; random: n samples in all
-  double threshold = 0.3;   // pov1, pov2: POV-Ray's +A<threshold>
+  // pov1, pov2: POV-Ray's +A<threshold>; adaptive: the largest channel difference (linear
+  // colour, 1 = full scale) a pixel may show and stay flat.
+  double threshold = 0.3;
   int depth = 3;            // pov1, pov2: POV-Ray's +R<depth>, 1..9
   std::uint64_t seed = 0;   // jitter, random
   // grid, jitter, random: reconstruction filter, "box", "tent", "gaussian" or "mitchell",
@@ -56,6 +58,12 @@ inline constexpr const char* antialiasingMethodNames[] = {"none", "grid", "jitte
 // Samples per pixel a method traces where it supersamples (for statistics): n*n for grid and
 // jitter, n for random, the full supersampling grid for pov1 ((R*R + 1)) and pov2.
 int nominalSamplesPerPixel(const AntialiasingSettings& settings);
+
+// The threshold a method uses when none is given: POV-Ray's +A default, 0.3, for pov1 and
+// pov2; 0.05 for adaptive (its threshold is in linear colour, where 0.05 is about 13 of 255
+// steps: on examples/showcase.sdl it gives an RMSE near 0.3 steps at 640 x 480 for 1.7 rays per
+// pixel, docs/antialiasing.md).
+double defaultThreshold(AntialiasingMethod method);
 
 // Parses a method name as the command line writes it (antialiasingMethodNames); throws
 // std::invalid_argument naming the known methods otherwise.

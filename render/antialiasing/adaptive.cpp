@@ -1,102 +1,311 @@
 #include "render/antialiasing/adaptive.hpp"
 
-#include "render/antialiasing/pov_metric.hpp"
 #include "render/sample_hash.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 namespace hillray {
 namespace {
 
-// Samples are added this many at a time; the error is first judged once an edge pixel has
-// minimumEdgeSamples (with fewer, a sample variance says little, and a few samples that
-// happen to agree would stop a pixel the edge crosses).
-constexpr int roundSize = 4;
-constexpr int minimumEdgeSamples = 9;
-// A pixel is done when the standard error of its mean is below this share of the threshold:
-// the threshold is the size of a step worth supersampling, and a quarter of it is well under
-// what shows.
-constexpr double targetErrorShareOfThreshold = 0.25;
+// A cell inside an edge pixel is split while the error it could add to its pixel (its
+// corners' spread times its share of the pixel's area) is at least this share of the
+// threshold. Measured with bench/antialiasing_bench on examples/showcase.sdl: 0.25 and 1 give
+// points on the same error-against-time curve as 0.5 (they trade error for time as a different
+// threshold would), so the threshold alone is the one knob.
+constexpr double cellErrorShareOfThreshold = 0.5;
 
-// The R2 sequence's generator: 1/g and 1/g^2 with g the plastic number, the real root of
-// x^3 = x + 1 (Roberts, "The unreasonable effectiveness of quasirandom sequences", 2018).
-constexpr double plasticNumber = 1.32471795724474602596;
-constexpr double r2StepX = 1.0 / plasticNumber;
-constexpr double r2StepY = 1.0 / (plasticNumber * plasticNumber);
+// The range of colours seen, as the output shows them: clamped to [0, 1] (a highlight brighter
+// than white differs from white by nothing visible). Single precision: it only decides where to
+// sample, and keeps the cells small.
+struct ColourRange {
+  glm::vec3 lo = glm::vec3(std::numeric_limits<float>::infinity());
+  glm::vec3 hi = glm::vec3(-std::numeric_limits<float>::infinity());
 
-double fractionalPart(double v) { return v - std::floor(v); }
+  void add(const Color& c) {
+    const glm::vec3 shown = glm::clamp(glm::vec3(c), 0.0f, 1.0f);
+    lo = glm::min(lo, shown);
+    hi = glm::max(hi, shown);
+  }
+  // The largest channel difference (0 while empty).
+  double spread() const {
+    const glm::vec3 range = glm::max(hi - lo, glm::vec3(0.0f));
+    return std::max(range.r, std::max(range.g, range.b));
+  }
+};
+
+// The tile's sample points on a lattice of `scale` cells per pixel side (a power of two),
+// each traced at most once: neighbouring pixels and cells share the points on their common
+// borders. Pixel corners, which every pixel needs, are held in a dense array. The few other
+// points (a dense lattice of the whole tile at 16 cells per pixel would be 8 MB) are held in an
+// open-addressing hash table in which each pixel's points fall in one window of consecutive
+// slots, so a split pixel's lookups share cache lines. Both are kept per thread and reused from
+// tile to tile; a stamp per slot says whether it belongs to the current tile, so the table is
+// never cleared.
+class SampleLattice {
+ public:
+  SampleLattice(const Tile& tile, int scale)
+      : scale_(scale), x0_(tile.x0), y0_(tile.y0), cornersPerRow_(tile.x1 - tile.x0 + 1),
+        storage_(threadStorage()) {
+    if ((tile.x1 - tile.x0 + 1) * scale > 0xffff || (tile.y1 - tile.y0 + 1) * scale > 0xffff) {
+      throw std::invalid_argument("adaptive antialiasing: tile too large for its lattice keys");
+    }
+    storage_.corners.resize(size_t(cornersPerRow_) * (tile.y1 - tile.y0 + 1));
+    storage_.cornerTraced.assign(storage_.corners.size(), 0);
+    Table& table = storage_.table;
+    if (++table.stamp == 0) {  // the counter wrapped: forget every old stamp
+      for (Slot& slot : table.slots) slot.stamp = 0;
+      table.stamp = 1;
+    }
+    table.used = 0;
+  }
+
+  // The colour at lattice point (gx, gy) (lattice units from the image's origin; on the tile or
+  // inside it), or null if it has not been traced. The pointer lasts until the next insert.
+  const Color* find(int gx, int gy) const {
+    if (isCorner(gx, gy)) {
+      const size_t i = cornerIndex(gx, gy);
+      return storage_.cornerTraced[i] ? &storage_.corners[i] : nullptr;
+    }
+    const Slot& slot = *slotFor(key(gx, gy));
+    return slot.stamp == storage_.table.stamp ? &slot.colour : nullptr;
+  }
+
+  // Stores the colour traced at a point not yet in the lattice.
+  void insert(int gx, int gy, const Color& colour) {
+    if (isCorner(gx, gy)) {
+      const size_t i = cornerIndex(gx, gy);
+      storage_.corners[i] = colour;
+      storage_.cornerTraced[i] = 1;
+      return;
+    }
+    Table& table = storage_.table;
+    if (2 * (table.used + 1) > table.slots.size()) grow();
+    *slotFor(key(gx, gy)) = Slot{key(gx, gy), table.stamp, colour};
+    ++table.used;
+  }
+
+ private:
+  // The point's lattice coordinates from the tile's upper-left corner, 16 bits each.
+  using Key = std::uint32_t;
+  struct Slot {
+    Key key = 0;
+    std::uint32_t stamp = 0;
+    Color colour;
+  };
+  struct Table {
+    std::vector<Slot> slots = std::vector<Slot>(initialSlots);
+    std::uint32_t stamp = 0;
+    size_t used = 0;
+  };
+  struct Storage {
+    std::vector<Color> corners;
+    std::vector<char> cornerTraced;
+    Table table;
+  };
+  static constexpr size_t initialSlots = 4096;  // a power of two
+
+  static Storage& threadStorage() {
+    thread_local Storage storage;
+    return storage;
+  }
+  bool isCorner(int gx, int gy) const { return ((gx | gy) & (scale_ - 1)) == 0; }
+  size_t cornerIndex(int gx, int gy) const {
+    return size_t(gy / scale_ - y0_) * cornersPerRow_ + size_t(gx / scale_ - x0_);
+  }
+  Key key(int gx, int gy) const {
+    return (Key(gy - y0_ * scale_) << 16) | Key(gx - x0_ * scale_);
+  }
+
+  // The slot holding `key` for this tile, or the free (stale) slot where it would go. The
+  // probe starts in its pixel's window: a hash of the pixel plus the point's place in it.
+  Slot* slotFor(Key key) const {
+    Table& table = storage_.table;
+    const size_t mask = table.slots.size() - 1;
+    const int lx = int(key & 0xffff), ly = int(key >> 16);
+    const std::uint64_t pixel = (std::uint64_t(ly / scale_) << 32) | std::uint64_t(lx / scale_);
+    const size_t place = size_t(ly % scale_) * scale_ + size_t(lx % scale_);
+    for (size_t i = (splitMix64(pixel) + place) & mask;; i = (i + 1) & mask) {
+      Slot& slot = table.slots[i];
+      if (slot.stamp != table.stamp || slot.key == key) return &slot;
+    }
+  }
+
+  void grow() {
+    Table& table = storage_.table;
+    std::vector<Slot> old(table.slots.size() * 2);
+    old.swap(table.slots);
+    for (const Slot& slot : old) {
+      if (slot.stamp == table.stamp) *slotFor(slot.key) = slot;
+    }
+  }
+
+  int scale_, x0_, y0_, cornersPerRow_;
+  Storage& storage_;
+};
+
+// The cells of one tile: a quadtree per pixel, each leaf knowing the range of the colours at its
+// corners and at every point traced on its boundary since it was made (by a neighbouring cell,
+// in this pixel or the next, splitting along their common edge). A leaf splits when that range
+// times its share of the pixel reaches the tolerance (a pixel: when the range reaches the
+// threshold); splitting traces new points, which widen the ranges of the leaves they touch,
+// which may split in turn. The work list is taken in a fixed order (last in, first out, from
+// the corners' raster order), so the result is a pure function of the tile.
+class TileCells {
+ public:
+  TileCells(const Tile& tile, const SampleTracer& trace, double threshold, double cellTolerance)
+      : tile_(tile), width_(tile.x1 - tile.x0), trace_(trace), lattice_(tile, scale),
+        threshold_(threshold), cellTolerance_(cellTolerance), cells_(threadCells()) {
+    cells_.clear();
+    const size_t pixels = size_t(width_) * (tile.y1 - tile.y0);
+    cells_.reserve(4 * pixels);
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      for (int x = tile.x0; x < tile.x1; ++x) cells_.emplace_back(x * scale, y * scale, scale);
+    }
+    for (int gy = tile.y0 * scale; gy <= tile.y1 * scale; gy += scale) {
+      for (int gx = tile.x0 * scale; gx <= tile.x1 * scale; gx += scale) traceAndTell(gx, gy);
+    }
+  }
+
+  // Splits cells until none is left to split.
+  void refine() {
+    while (!pending_.empty()) {
+      const std::uint32_t index = pending_.back();
+      pending_.pop_back();
+      split(index);
+    }
+  }
+
+  // The mean colour of pixel (x, y): its leaves' corner means, weighted by area.
+  Color pixel(int x, int y) const { return mean(std::uint32_t(y - tile_.y0) * width_ + (x - tile_.x0)); }
+
+ private:
+  static constexpr int scale = AdaptiveSampling::finestCellsPerPixelSide;
+  static constexpr std::uint32_t noChildren = 0;  // cell 0 is a pixel, never anyone's child
+
+  struct Cell {
+    Cell(int gx, int gy, int side) : gx(gx), gy(gy), side(side) {}
+    int gx, gy;  // upper-left lattice point
+    int side;    // in lattice units; a pixel's is `scale`
+    // The four children are consecutive: upper left, upper right, lower left, lower right.
+    std::uint32_t firstChild = noChildren;
+    ColourRange boundary;  // the colours traced on its boundary
+    bool pending = false;
+  };
+
+  static std::vector<Cell>& threadCells() {
+    thread_local std::vector<Cell> cells;
+    return cells;
+  }
+
+  bool wantsSplit(const Cell& cell) const {
+    if (cell.side == 1 || cell.firstChild != noChildren) return false;
+    const double contrast = cell.boundary.spread();
+    if (cell.side == scale) return contrast >= threshold_;
+    const double shareOfPixel = double(cell.side * cell.side) / double(scale * scale);
+    return contrast * shareOfPixel >= cellTolerance_;
+  }
+
+  void tell(std::uint32_t index, const Color& colour) {
+    Cell& cell = cells_[index];
+    cell.boundary.add(colour);
+    if (!cell.pending && wantsSplit(cell)) {
+      cell.pending = true;
+      pending_.push_back(index);
+    }
+  }
+
+  // The leaf holding the finest lattice cell whose upper-left point is (gx, gy), if that cell
+  // lies in the tile.
+  std::optional<std::uint32_t> leafAt(int gx, int gy) const {
+    if (gx < tile_.x0 * scale || gy < tile_.y0 * scale || gx >= tile_.x1 * scale || gy >= tile_.y1 * scale) {
+      return std::nullopt;
+    }
+    std::uint32_t index = std::uint32_t(gy / scale - tile_.y0) * width_ + std::uint32_t(gx / scale - tile_.x0);
+    while (cells_[index].firstChild != noChildren) {
+      const Cell& cell = cells_[index];
+      const int half = cell.side / 2;
+      index = cell.firstChild + (gx >= cell.gx + half ? 1 : 0) + (gy >= cell.gy + half ? 2 : 0);
+    }
+    return index;
+  }
+
+  // Traces lattice point (gx, gy) if it is new, and tells every leaf it lies on.
+  Color traceAndTell(int gx, int gy) {
+    if (const Color* known = lattice_.find(gx, gy)) return *known;
+    const Color colour = trace_(double(gx) / scale, double(gy) / scale);
+    lattice_.insert(gx, gy, colour);
+    const std::optional<std::uint32_t> touched[4] = {leafAt(gx, gy), leafAt(gx - 1, gy),
+                                                     leafAt(gx, gy - 1), leafAt(gx - 1, gy - 1)};
+    for (int i = 0; i < 4; ++i) {
+      if (!touched[i] || std::find(touched, touched + i, touched[i]) != touched + i) continue;
+      tell(*touched[i], colour);
+    }
+    return colour;
+  }
+
+  void split(std::uint32_t index) {
+    const Cell parent = cells_[index];
+    const int half = parent.side / 2;
+    const std::uint32_t first = std::uint32_t(cells_.size());
+    for (int child = 0; child < 4; ++child) {
+      cells_.emplace_back(parent.gx + (child & 1) * half, parent.gy + (child >> 1) * half, half);
+    }
+    cells_[index].firstChild = first;
+    // The children's corners on a 3 x 3 grid. A point traced now tells every leaf it touches
+    // (the children and their neighbours); one traced before (the parent's corners, and points
+    // a neighbour traced) tells the children only (the neighbours have heard of it).
+    for (int j = 0; j <= 2; ++j) {
+      for (int i = 0; i <= 2; ++i) {
+        const int gx = parent.gx + i * half, gy = parent.gy + j * half;
+        const Color* known = lattice_.find(gx, gy);
+        if (!known) {
+          traceAndTell(gx, gy);
+          continue;
+        }
+        const Color colour = *known;
+        for (int child = 0; child < 4; ++child) {
+          const int ci = i - (child & 1), cj = j - (child >> 1);  // the point's corner of the child
+          if (ci >= 0 && ci <= 1 && cj >= 0 && cj <= 1) tell(first + child, colour);
+        }
+      }
+    }
+  }
+
+  Color mean(std::uint32_t index) const {
+    const Cell& cell = cells_[index];
+    if (cell.firstChild != noChildren) {
+      return 0.25 * (mean(cell.firstChild) + mean(cell.firstChild + 1) + mean(cell.firstChild + 2) +
+                     mean(cell.firstChild + 3));
+    }
+    return 0.25 * (*lattice_.find(cell.gx, cell.gy) + *lattice_.find(cell.gx + cell.side, cell.gy) +
+                   *lattice_.find(cell.gx, cell.gy + cell.side) +
+                   *lattice_.find(cell.gx + cell.side, cell.gy + cell.side));
+  }
+
+  Tile tile_;
+  std::uint32_t width_;
+  const SampleTracer& trace_;
+  SampleLattice lattice_;
+  double threshold_, cellTolerance_;
+  std::vector<Cell>& cells_;
+  std::vector<std::uint32_t> pending_;
+};
 
 }  // namespace
 
-AdaptiveSampling::AdaptiveSampling(double threshold, int maxSamples, std::uint64_t seed)
-    : threshold_(threshold), maxSamples_(maxSamples), seed_(seed) {
+AdaptiveSampling::AdaptiveSampling(double threshold) : threshold_(threshold) {
   if (!(threshold > 0.0)) throw std::invalid_argument("adaptive antialiasing needs a threshold above 0");
-  if (maxSamples < 1) throw std::invalid_argument("adaptive antialiasing needs at least 1 sample");
 }
 
 void AdaptiveSampling::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
-  // Centres of the tile and a one-pixel margin (clipped to the image).
-  const int mx0 = std::max(tile.x0 - 1, 0), my0 = std::max(tile.y0 - 1, 0);
-  const int mx1 = std::min(tile.x1 + 1, image.width), my1 = std::min(tile.y1 + 1, image.height);
-  const int stride = mx1 - mx0;
-  std::vector<Color> encodedCentre(static_cast<size_t>(stride) * (my1 - my0));
-  std::vector<Color> centre(encodedCentre.size());
-  for (int y = my0; y < my1; ++y) {
-    for (int x = mx0; x < mx1; ++x) {
-      const size_t i = static_cast<size_t>(y - my0) * stride + (x - mx0);
-      centre[i] = trace(x + 0.5, y + 0.5);
-      encodedCentre[i] = pov_aa::encodeForThreshold(centre[i]);
-    }
-  }
-  const double targetError = targetErrorShareOfThreshold * threshold_;
-
+  TileCells cells(tile, trace, threshold_, cellErrorShareOfThreshold * threshold_);
+  cells.refine();
   for (int y = tile.y0; y < tile.y1; ++y) {
-    for (int x = tile.x0; x < tile.x1; ++x) {
-      const size_t i = static_cast<size_t>(y - my0) * stride + (x - mx0);
-      bool edge = false;
-      for (int dy = -1; dy <= 1 && !edge; ++dy) {
-        for (int dx = -1; dx <= 1 && !edge; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if ((dx == 0 && dy == 0) || nx < mx0 || nx >= mx1 || ny < my0 || ny >= my1) continue;
-          const size_t j = static_cast<size_t>(ny - my0) * stride + (nx - mx0);
-          edge = pov_aa::encodedDistance(encodedCentre[i], encodedCentre[j]) >= threshold_;
-        }
-      }
-      if (!edge || maxSamples_ == 1) {
-        image.at(x, y) = centre[i];
-        continue;
-      }
-      // The centre counts as the first sample; the R2 points follow, shifted per pixel.
-      const double shiftX = sampleUniform(seed_, x, y, 0, 0);
-      const double shiftY = sampleUniform(seed_, x, y, 0, 1);
-      Color sum = centre[i];
-      Color encodedSum = encodedCentre[i];
-      Color encodedSquares = encodedCentre[i] * encodedCentre[i];
-      int count = 1;
-      while (count < maxSamples_) {
-        const int roundEnd = std::min(count + roundSize, maxSamples_);
-        for (; count < roundEnd; ++count) {
-          const double u = fractionalPart(shiftX + count * r2StepX);
-          const double v = fractionalPart(shiftY + count * r2StepY);
-          const Color c = trace(x + u, y + v);
-          const Color e = pov_aa::encodeForThreshold(c);
-          sum += c;
-          encodedSum += e;
-          encodedSquares += e * e;
-        }
-        // Standard error of the mean, summed over the channels as the metric sums them.
-        const Color mean = encodedSum / double(count);
-        const Color variance = glm::max(encodedSquares / double(count) - mean * mean, Color(0.0)) *
-                               (double(count) / double(count - 1));
-        const double standardError = (std::sqrt(variance.r) + std::sqrt(variance.g) +
-                                      std::sqrt(variance.b)) / std::sqrt(double(count));
-        if (count >= minimumEdgeSamples && standardError < targetError) break;
-      }
-      image.at(x, y) = sum / double(count);
-    }
+    for (int x = tile.x0; x < tile.x1; ++x) image.at(x, y) = cells.pixel(x, y);
   }
 }
 

@@ -1,20 +1,31 @@
 #pragma once
-// hillray's own adaptive antialiasing (`--aa adaptive`): one ray per pixel where the image is
-// flat, and, where it is not, low-discrepancy samples added in rounds until the pixel's own
-// error estimate falls below a target.
+// hillray's own adaptive antialiasing (`--aa adaptive --threshold T`): one sample per pixel
+// where the image is flat, and, where it is not, a quadtree of cells refined only as deep as
+// the error each cell could add to its pixel asks for, following thin features from pixel to
+// pixel. Designed to beat POV-Ray's methods 1 and 2 on error per unit of time (measured in
+// docs/antialiasing.md).
 //
-// 1. Every pixel of the tile, and of a one-pixel margin around it, is traced at its centre.
-// 2. A pixel whose centre differs from any of its 8 neighbours' by at least `threshold` (POV-Ray's
-//    metric: gamma-2.5-encoded |dr| + |dg| + |db|, render/antialiasing/pov_metric.hpp) is an edge
-//    pixel; every other pixel keeps its single centre sample.
-// 3. An edge pixel gets samples from the R2 low-discrepancy sequence (Roberts 2018: the 2D
-//    Kronecker sequence of the plastic number), shifted per pixel by a hash of (seed, x, y)
-//    so neighbouring pixels do not share patterns, in rounds of `roundSize`, up to
-//    `maxSamples`. After each round the standard error of the pixel's mean (in the same
-//    encoded space) is estimated from its samples; the pixel stops once that error is below
-//    threshold / 4 (a quarter of a just-visible step, named below).
-// The image is a pure function of the scene, the settings and the seed: thread count and
-// tile order do not change it (the margin makes tile borders decide as interiors do).
+// 1. Samples lie on a lattice of `finestCellsPerPixelSide` cells per pixel side and are each
+//    traced once per tile: pixels and cells share the points on their common borders (POV-Ray's
+//    method 2 traces a pixel's border points again for each pixel that needs them).
+// 2. Every pixel corner is traced (about one ray per pixel). A pixel is flat when everything
+//    traced on its four edges (at first, its corners) spreads by less than T in every channel
+//    (linear colour clamped to [0, 1], the units the output shows; method 2 compares
+//    gamma-2.5-encoded colours, which spends samples on dark steps no one sees); a flat pixel
+//    is its corners' mean, exact for a colour that varies linearly across it.
+// 3. Another pixel is split into quadrants, and each quadrant again while its corners' spread
+//    times its share of the pixel's area is at least T / 2: the error a cell can add to its
+//    pixel bounds how deep it goes, so a faint shading step stops at the first split and a
+//    black-on-white silhouette goes down to 1/8 or 1/16 of a pixel. A leaf is its corners' mean.
+// 4. Thin features: a feature thinner than a pixel can pass between all four corners (a gap
+//    between floor tiles, a far pole). Every cell, a whole pixel included, keeps the range of
+//    all the points traced on its boundary, not only its corners: when a neighbour's
+//    refinement traces a point of the feature on their common edge, the cell splits after
+//    all, and the refinement follows the feature across it and on to the next. A work list
+//    runs until no cell is left to split.
+// No random numbers: the image is a pure function of the scene and T. Features are followed
+// within a tile, which are POV-Ray's fixed 32 x 32 blocks, so thread count and tile order do
+// not change the image.
 
 #include "render/antialiasing.hpp"
 
@@ -22,14 +33,16 @@ namespace hillray {
 
 class AdaptiveSampling final : public Antialiaser {
  public:
-  // maxSamples >= 1 per pixel; threshold > 0.
-  AdaptiveSampling(double threshold, int maxSamples, std::uint64_t seed);
+  // Cells go down to 1/16 of a pixel side (at most 17 x 17 samples per pixel); with T / 2 as
+  // the cell tolerance only thresholds below about 0.01 reach that depth.
+  static constexpr int finestCellsPerPixelSide = 16;
+
+  // threshold > 0: the colour difference (linear, 1 = full scale) that makes a pixel an edge.
+  explicit AdaptiveSampling(double threshold);
   void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
 
  private:
   double threshold_;
-  int maxSamples_;
-  std::uint64_t seed_;
 };
 
 }  // namespace hillray

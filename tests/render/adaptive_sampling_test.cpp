@@ -1,84 +1,161 @@
-// hillray's own adaptive antialiasing: one sample on flat pixels, many only on edges, and an
-// image that does not depend on how the image is cut into tiles.
+// hillray's own adaptive antialiasing: samples only where the image is not flat, cells only as
+// deep as their possible error asks, thin features followed from pixel to pixel, and error
+// falling as the threshold falls.
 #include "render/antialiasing.hpp"
+#include "render/antialiasing/adaptive.hpp"
+#include "render/antialiasing/pov_method2.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <utility>
 
 namespace hillray {
 namespace {
 
-// A vertical edge at x = 10.3 across a 20 x 6 image: white left of it, black right of it.
-Color edgeScene(double x, double) { return x < 10.3 ? Color(1.0) : Color(0.0); }
+// Counts, per pixel, the samples strictly inside it (on no pixel border).
+struct InteriorSampleCounter {
+  std::map<std::pair<int, int>, int> perPixel;
+  int total = 0;
+  SampleTracer wrap(SampleTracer inner) {
+    return [this, inner](double x, double y) {
+      ++total;
+      if (x != std::floor(x) && y != std::floor(y)) ++perPixel[{int(std::floor(x)), int(std::floor(y))}];
+      return inner(x, y);
+    };
+  }
+};
 
-AntialiasingSettings adaptive(double threshold, int samplesPerAxis) {
-  AntialiasingSettings settings;
-  settings.method = AntialiasingMethod::adaptive;
-  settings.threshold = threshold;
-  settings.samplesPerAxis = samplesPerAxis;
-  settings.seed = 7;
-  return settings;
-}
-
-TEST(AdaptiveSamplingTest, ExtraSamplesGoOnlyToEdgePixels) {
-  Image image(20, 6);
-  std::vector<int> samplesInColumn(20, 0);
-  const SampleTracer trace = [&](double x, double y) {
-    ++samplesInColumn[static_cast<int>(x)];
-    return edgeScene(x, y);
-  };
-  makeAntialiaser(adaptive(0.1, 8))->renderTile(Tile{0, 0, 20, 6}, trace, image);
-  for (int column = 0; column < 20; ++column) {
-    const bool edge = column == 9 || column == 10;  // their centres differ across the edge
-    if (edge) {
-      EXPECT_GT(samplesInColumn[column], 6) << column;
-    } else {
-      EXPECT_EQ(samplesInColumn[column], 6) << column;  // the centre of each of 6 rows
+// The mean of `scene` over each pixel, by a 64 x 64 midpoint rule (the reference).
+Image converged(const SampleTracer& scene, int width, int height) {
+  Image image(width, height);
+  constexpr int n = 64;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      Color sum(0.0);
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) sum += scene(x + (i + 0.5) / n, y + (j + 0.5) / n);
+      }
+      image.at(x, y) = sum / double(n * n);
     }
   }
-  // The pixel the edge crosses converges near its coverage, 0.3; flat pixels are exact.
-  EXPECT_NEAR(image.at(10, 3).r, 0.3, 0.08);
+  return image;
+}
+
+double rmse(const Image& image, const Image& reference) {
+  double sum = 0;
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    const Color d = image.pixels[i] - reference.pixels[i];
+    sum += d.r * d.r + d.g * d.g + d.b * d.b;
+  }
+  return std::sqrt(sum / (3.0 * static_cast<double>(image.pixels.size())));
+}
+
+Image render(const Antialiaser& method, const SampleTracer& scene, int width, int height) {
+  Image image(width, height);
+  method.renderTile(Tile{0, 0, width, height}, scene, image);
+  return image;
+}
+
+TEST(AdaptiveSamplingTest, ExtraSamplesGoOnlyToPixelsTheEdgeCrosses) {
+  // A vertical edge at x = 10.3: white left of it, black right of it.
+  const SampleTracer edge = [](double x, double) { return x < 10.3 ? Color(1.0) : Color(0.0); };
+  InteriorSampleCounter counter;
+  const Image image = render(AdaptiveSampling(0.1), counter.wrap(edge), 20, 6);
+  for (int y = 0; y < 6; ++y) {
+    for (int x = 0; x < 20; ++x) {
+      if (x == 10) {
+        EXPECT_GT((counter.perPixel[{x, y}]), 0) << x << "," << y;
+      } else {
+        EXPECT_EQ((counter.perPixel[{x, y}]), 0) << x << "," << y;
+      }
+    }
+  }
+  // Flat pixels cost their corners alone: 21 x 7 of them, plus the edge column's refinement.
+  EXPECT_LT(counter.total, 21 * 7 + 6 * 40);
+  // Full contrast at threshold 0.1 refines down to cells of 1/8 pixel: the leaf the edge
+  // crosses, [10.25, 10.375], is half white, so the estimate is 0.25 + 0.125 / 2.
+  EXPECT_DOUBLE_EQ(image.at(10, 3).r, 0.3125);
   EXPECT_EQ(image.at(2, 3), Color(1.0));
   EXPECT_EQ(image.at(17, 3), Color(0.0));
 }
 
-TEST(AdaptiveSamplingTest, TilesDoNotChangeTheImage) {
-  const SampleTracer trace = [](double x, double y) {
-    return (x - 9.7) * (x - 9.7) + (y - 5.2) * (y - 5.2) < 16.0 ? Color(0.9, 0.5, 0.1) : Color(0.1);
+TEST(AdaptiveSamplingTest, FaintStepsStopAtTheFirstSplit) {
+  // A step of 0.15 (above the threshold 0.1, below the 0.2 a quarter-pixel cell needs at
+  // tolerance 0.05) against a full-contrast one: the faint pixel gets its centre and four edge
+  // midpoints only (its centre the one interior sample); the full one goes deeper.
+  const SampleTracer steps = [](double x, double y) {
+    if (y < 3) return x < 5.3 ? Color(0.5) : Color(0.65);
+    return x < 5.3 ? Color(1.0) : Color(0.0);
   };
-  const auto method = makeAntialiaser(adaptive(0.1, 6));
-  Image whole(20, 12), pieces(20, 12);
-  method->renderTile(Tile{0, 0, 20, 12}, trace, whole);
-  for (int y = 0; y < 12; y += 5) {
-    for (int x = 0; x < 20; x += 7) {
-      method->renderTile(Tile{x, y, std::min(x + 7, 20), std::min(y + 5, 12)}, trace, pieces);
-    }
-  }
-  EXPECT_EQ(whole.pixels, pieces.pixels);
+  InteriorSampleCounter counter;
+  render(AdaptiveSampling(0.1), counter.wrap(steps), 10, 6);
+  EXPECT_EQ((counter.perPixel[{5, 1}]), 1);
+  EXPECT_GT((counter.perPixel[{5, 4}]), 8);
 }
 
-TEST(AdaptiveSamplingTest, ErrorFallsBelowOneSamplePerPixel) {
-  // A disc: the exact coverage of each pixel, against adaptive and centre-only sampling.
-  const SampleTracer disc = [](double x, double y) {
-    return (x - 10) * (x - 10) + (y - 6) * (y - 6) < 25.0 ? Color(1.0) : Color(0.0);
+TEST(AdaptiveSamplingTest, FollowsAThinLineBetweenCorners) {
+  // A line 0.16 pixels high, y = 2.5 + x / 4: it passes through a pixel corner only every
+  // fourth column (x = 2, 6, 10, ...), and between all four corners of the pixels in between.
+  const SampleTracer line = [](double x, double y) {
+    return std::abs(y - (2.5 + 0.25 * x)) < 0.08 ? Color(1.0) : Color(0.0);
   };
-  Image reference(20, 12), centre(20, 12), adaptiveImage(20, 12);
-  AntialiasingSettings grid;
-  grid.method = AntialiasingMethod::grid;
-  grid.samplesPerAxis = 32;
-  makeAntialiaser(grid)->renderTile(Tile{0, 0, 20, 12}, disc, reference);
-  makeAntialiaser(AntialiasingSettings{})->renderTile(Tile{0, 0, 20, 12}, disc, centre);
-  makeAntialiaser(adaptive(0.05, 8))->renderTile(Tile{0, 0, 20, 12}, disc, adaptiveImage);
-  auto rmse = [&](const Image& image) {
-    double sum = 0;
-    for (size_t i = 0; i < image.pixels.size(); ++i) {
-      const double d = image.pixels[i].r - reference.pixels[i].r;
-      sum += d * d;
+  constexpr int width = 24, height = 10;
+  const Image reference = converged(line, width, height);
+  InteriorSampleCounter counter;
+  const Image adaptive = render(AdaptiveSampling(0.1), counter.wrap(line), width, height);
+  // Every pixel the line covers by more than 1 % was refined.
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      if (reference.at(x, y).r > 0.01) {
+        EXPECT_GT((counter.perPixel[{x, y}]), 0) << x << "," << y;
+      }
     }
-    return std::sqrt(sum / static_cast<double>(image.pixels.size()));
+  }
+  // POV-Ray's method 2 sees the line only where it crosses a corner.
+  const Image pov2 = render(PovMethod2(0.1, 4), line, width, height);
+  EXPECT_LT(rmse(adaptive, reference), 0.25 * rmse(pov2, reference));
+}
+
+TEST(AdaptiveSamplingTest, ErrorFallsAsTheThresholdFalls) {
+  // A disc with a soft radial gradient: the exact mean of each pixel, against adaptive at
+  // falling thresholds and centre-only sampling.
+  const SampleTracer disc = [](double x, double y) {
+    const double r2 = (x - 10) * (x - 10) + (y - 6.3) * (y - 6.3);
+    return r2 < 25.0 ? Color(1.0 - r2 / 50.0, 0.4, 0.2) : Color(0.05, 0.1, 0.3);
   };
-  EXPECT_LT(rmse(adaptiveImage), 0.5 * rmse(centre));
+  const Image reference = converged(disc, 20, 12);
+  const double centreError = rmse(render(CentreSampling(), disc, 20, 12), reference);
+  double previousError = centreError;
+  int previousSamples = 20 * 12;
+  for (double threshold : {0.3, 0.1, 0.03, 0.01}) {
+    InteriorSampleCounter counter;
+    const double error = rmse(render(AdaptiveSampling(threshold), counter.wrap(disc), 20, 12), reference);
+    EXPECT_LT(error, previousError) << threshold;
+    EXPECT_GT(counter.total, previousSamples) << threshold;
+    previousError = error;
+    previousSamples = counter.total;
+  }
+  EXPECT_LT(previousError, 0.1 * centreError);
+}
+
+TEST(AdaptiveSamplingTest, TileOrderAndStorageReuseDoNotChangeTheImage) {
+  // The same tiles in two orders on one thread: the per-thread sample table is reused from tile
+  // to tile, and nothing of one tile may leak into the next.
+  const SampleTracer disc = [](double x, double y) {
+    return (x - 9.7) * (x - 9.7) + (y - 5.2) * (y - 5.2) < 16.0 ? Color(0.9, 0.5, 0.1) : Color(0.1);
+  };
+  const AdaptiveSampling method(0.05);
+  const Tile tiles[] = {{0, 0, 10, 6}, {10, 0, 20, 6}, {0, 6, 10, 12}, {10, 6, 20, 12}};
+  Image forward(20, 12), backward(20, 12);
+  for (const Tile& tile : tiles) method.renderTile(tile, disc, forward);
+  for (int i = 3; i >= 0; --i) method.renderTile(tiles[i], disc, backward);
+  EXPECT_EQ(forward.pixels, backward.pixels);
+}
+
+TEST(AdaptiveSamplingTest, RejectsAThresholdOfZero) {
+  EXPECT_THROW(AdaptiveSampling(0.0), std::invalid_argument);
 }
 
 }  // namespace

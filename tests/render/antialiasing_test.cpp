@@ -293,6 +293,14 @@ TEST(AntialiasingTest, StochasticImagesDoNotDependOnThreadsButOnTheSeed) {
   }
 }
 
+TEST(AntialiasingTest, AdaptiveImageDoesNotDependOnThreads) {
+  // Its per-thread sample storage is reused from tile to tile: nothing may leak between tiles.
+  const Image one = renderEdgeScene(AntialiasingMethod::adaptive, 3, 0, 1);
+  const Image three = renderEdgeScene(AntialiasingMethod::adaptive, 3, 0, 3);
+  EXPECT_EQ(one.pixels, three.pixels);
+  EXPECT_NE(one.pixels, renderEdgeScene(AntialiasingMethod::none, 1, 0, 1).pixels);
+}
+
 TEST(AntialiasingTest, StochasticSceneErrorFallsTowardsAConvergedReference) {
   const Image reference = renderEdgeScene(AntialiasingMethod::grid, 16, 0, 0);
   auto error = [&](const Image& image) {
