@@ -6,3 +6,7 @@ target_link_libraries(mesh_load_bench PRIVATE hillray_interpreter benchmark::ben
 
 add_executable(scene_parse_bench scene_parse_bench.cpp)
 target_link_libraries(scene_parse_bench PRIVATE hillray_interpreter benchmark::benchmark)
+
+add_executable(antialiasing_bench antialiasing_bench.cpp)
+target_link_libraries(antialiasing_bench PRIVATE hillray_interpreter hillray_render benchmark::benchmark)
+target_compile_definitions(antialiasing_bench PRIVATE HILLRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

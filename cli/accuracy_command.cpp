@@ -66,9 +66,15 @@ struct Row {
   ImageError error;
 };
 
-// POV-Ray's threshold choices (+A0.3, +A0.1) with +R3, for the adaptive methods.
-constexpr double kThresholds[] = {0.3, 0.1};
-constexpr int kPovDepth = 3;
+// POV-Ray's methods at its default threshold (+A0.3) and below, with its default depth (+R3),
+// and one deeper setting: the same for hillray's pov1/pov2 and for POV-Ray's own renders.
+struct PovSetting {
+  double threshold;
+  int depth;
+};
+constexpr PovSetting kPovSettings[] = {{0.3, 3}, {0.1, 3}, {0.03, 3}, {0.1, 4}};
+// hillray's own adaptive method, whose threshold is in linear colour (adaptive.hpp).
+constexpr double kAdaptiveThresholds[] = {0.2, 0.1, 0.05, 0.02, 0.01};
 constexpr int kGridSizes[] = {2, 3, 4};
 // random takes n samples in all (not n x n): the same sample counts as grid's.
 constexpr int kRandomSamples[] = {4, 9, 16};
@@ -114,35 +120,37 @@ std::vector<Trial> filteredTrials() {
   return list;
 }
 
-// POV-Ray's methods 1 and 2 at its threshold choices, with +R3.
+std::string povSettingName(const PovSetting& pov) {
+  std::ostringstream setting;
+  setting << "a=" << pov.threshold << " r=" << pov.depth;
+  return setting.str();
+}
+
+// POV-Ray's methods 1 and 2 at kPovSettings.
 std::vector<Trial> povTrials() {
   std::vector<Trial> list;
   for (const AntialiasingMethod method : {AntialiasingMethod::pov1, AntialiasingMethod::pov2}) {
-    for (double threshold : kThresholds) {
+    for (const PovSetting& pov : kPovSettings) {
       AntialiasingSettings settings;
       settings.method = method;
-      settings.threshold = threshold;
-      settings.depth = kPovDepth;
-      std::ostringstream setting;
-      setting << "a=" << threshold << " r=" << kPovDepth;
-      list.push_back({method == AntialiasingMethod::pov1 ? "pov1" : "pov2", setting.str(),
-                      settings});
+      settings.threshold = pov.threshold;
+      settings.depth = pov.depth;
+      const std::string setting = povSettingName(pov);
+      list.push_back({method == AntialiasingMethod::pov1 ? "pov1" : "pov2", setting, settings});
     }
   }
   return list;
 }
 
-// hillray's own adaptive method: the same thresholds, up to 8 x 8 samples per edge pixel.
+// hillray's own adaptive method at kAdaptiveThresholds.
 std::vector<Trial> adaptiveTrials() {
-  constexpr int kMaxSamplesPerAxis = 8;
   std::vector<Trial> list;
-  for (double threshold : kThresholds) {
+  for (double threshold : kAdaptiveThresholds) {
     AntialiasingSettings settings;
     settings.method = AntialiasingMethod::adaptive;
     settings.threshold = threshold;
-    settings.samplesPerAxis = kMaxSamplesPerAxis;
     std::ostringstream setting;
-    setting << "a=" << threshold << " max=" << kMaxSamplesPerAxis * kMaxSamplesPerAxis;
+    setting << "a=" << threshold;
     list.push_back({"adaptive", setting.str(), settings});
   }
   return list;
@@ -498,15 +506,14 @@ int run(const AccuracyOptions& options) {
     const fs::path pov = fs::absolute(directory) / ".accuracy-scene.pov";
     writeTextFileAtomically(pov, exportPov(scene, cameraFor(scene), base.width, base.height));
     for (const char* method : {"1", "2"}) {
-      for (double threshold : kThresholds) {
-        std::ostringstream setting;
-        setting << "a=" << threshold << " r=" << kPovDepth;
+      for (const PovSetting& povSetting : kPovSettings) {
+        const std::string setting = povSettingName(povSetting);
         const std::string name = std::string("povray-am") + method;
-        std::cerr << "hillray: accuracy: " << name << " " << setting.str() << "\n";
+        std::cerr << "hillray: accuracy: " << name << " " << setting << "\n";
         std::ostringstream a;
-        a << "+A" << threshold;
+        a << "+A" << povSetting.threshold;
         const std::vector<std::string> povOptions = {a.str(), std::string("+AM") + method,
-                                                     "+R" + std::to_string(kPovDepth), "-J"};
+                                                     "+R" + std::to_string(povSetting.depth), "-J"};
         try {
           std::vector<double> times;
           Image8 image8;
@@ -517,10 +524,10 @@ int run(const AccuracyOptions& options) {
             times.push_back(
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
           }
-          rows.push_back({name, setting.str(), "box", 0, median(times),
+          rows.push_back({name, setting, "box", 0, median(times),
                           measureError(linearImage(image8), boxReference)});
         } catch (const std::exception& error) {
-          notes.push_back("Skipped " + name + " " + setting.str() + ": " + error.what());
+          notes.push_back("Skipped " + name + " " + setting + ": " + error.what());
         }
       }
     }
