@@ -301,11 +301,19 @@ std::string plotData(const std::vector<Row>& rows, std::vector<std::string>& cur
   }
   for (const std::string& curve : curves) {
     text += "# " + curve + "\n";
+    // In order of time, so each curve's line runs left to right.
+    std::vector<const Row*> points;
     for (const Row& row : rows) {
-      if (curveName(row) != curve) continue;
-      // A perfect row has no place on a log axis; gnuplot skips non-positive values.
-      const std::string label = row.setting.substr(0, row.setting.find(' '));  // "a=0.3"
-      text += number(row.seconds, 6) + " " + number(row.error.all.rmse, 4) + " \"" +
+      if (curveName(row) == curve) points.push_back(&row);
+    }
+    std::stable_sort(points.begin(), points.end(),
+                     [](const Row* a, const Row* b) { return a->seconds < b->seconds; });
+    for (const Row* row : points) {
+      // A perfect row has no place on a log axis; gnuplot skips non-positive values. The label
+      // is the setting without the filter (the curve names it): "a=0.1,r=4", "n=3".
+      std::string label = row->filter == "box" ? row->setting : row->setting.substr(0, row->setting.find(' '));
+      std::replace(label.begin(), label.end(), ' ', ',');
+      text += number(row->seconds, 6) + " " + number(row->error.all.rmse, 4) + " \"" +
               (label == "-" ? "" : label) + "\"\n";
     }
     text += "\n\n";
@@ -316,7 +324,7 @@ std::string plotData(const std::vector<Row>& rows, std::vector<std::string>& cur
 std::string plotScript(const std::vector<std::string>& curves, const std::string& title) {
   std::string script =
       "# Written by hillray accuracy: run `gnuplot accuracy.gp` in this directory.\n"
-      "set terminal pngcairo size 860,600 font \"sans,10\"\n"
+      "set terminal pngcairo size 1100,750 font \"sans,10\"\n"
       "set output \"accuracy.png.tmp\"\n"
       "set title \"" + title + "\"\n"
       "set logscale xy\n"
@@ -536,7 +544,7 @@ int run(const AccuracyOptions& options) {
     fs::remove(fs::absolute(directory) / ".accuracy-povray.png", ignored);
     notes.push_back(
         "POV-Ray rows: the whole `povray` process is timed (parsing and start-up included), "
-        "with `+A<a> +AM<m> +R3 -J`; its samples per pixel are not known here (?). Its image is "
+        "with `+A<a> +AM<m> +R<r> -J`; its samples per pixel are not known here (?). Its image is "
         "8-bit, so its error includes rounding to 8 bits (about 0.29 steps RMSE on its own).");
   } else {
     notes.push_back("POV-Ray's rows (povray-am1, povray-am2) are not measured: `povray` is not "

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -42,14 +44,33 @@ struct ColourRange {
 // borders. Pixel corners, which every pixel needs, are held in a dense array. The few other
 // points (a dense lattice of the whole tile at 16 cells per pixel would be 8 MB) are held in an
 // open-addressing hash table in which each pixel's points fall in one window of consecutive
-// slots, so a split pixel's lookups share cache lines. Both are kept per thread and reused from
-// tile to tile; a stamp per slot says whether it belongs to the current tile, so the table is
-// never cleared.
+// slots, so a split pixel's lookups share cache lines. Their storage is reused from tile to
+// tile (TileStorage); a stamp per slot says whether it belongs to the current tile, so the table
+// is never cleared.
 class SampleLattice {
+  using Key = std::uint32_t;  // the point's lattice coordinates from the tile's corner, 16 bits each
+  struct Slot {
+    Key key = 0;
+    std::uint32_t stamp = 0;
+    Color colour;
+  };
+  struct Table {
+    std::vector<Slot> slots = std::vector<Slot>(initialSlots);
+    std::uint32_t stamp = 0;
+    size_t used = 0;
+  };
+  static constexpr size_t initialSlots = 4096;  // a power of two
+
  public:
-  SampleLattice(const Tile& tile, int scale)
+  struct Storage {
+    std::vector<Color> corners;
+    std::vector<char> cornerTraced;
+    Table table;
+  };
+
+  SampleLattice(const Tile& tile, int scale, Storage& storage)
       : scale_(scale), x0_(tile.x0), y0_(tile.y0), cornersPerRow_(tile.x1 - tile.x0 + 1),
-        storage_(threadStorage()) {
+        storage_(storage) {
     if ((tile.x1 - tile.x0 + 1) * scale > 0xffff || (tile.y1 - tile.y0 + 1) * scale > 0xffff) {
       throw std::invalid_argument("adaptive antialiasing: tile too large for its lattice keys");
     }
@@ -89,29 +110,6 @@ class SampleLattice {
   }
 
  private:
-  // The point's lattice coordinates from the tile's upper-left corner, 16 bits each.
-  using Key = std::uint32_t;
-  struct Slot {
-    Key key = 0;
-    std::uint32_t stamp = 0;
-    Color colour;
-  };
-  struct Table {
-    std::vector<Slot> slots = std::vector<Slot>(initialSlots);
-    std::uint32_t stamp = 0;
-    size_t used = 0;
-  };
-  struct Storage {
-    std::vector<Color> corners;
-    std::vector<char> cornerTraced;
-    Table table;
-  };
-  static constexpr size_t initialSlots = 4096;  // a power of two
-
-  static Storage& threadStorage() {
-    thread_local Storage storage;
-    return storage;
-  }
   bool isCorner(int gx, int gy) const { return ((gx | gy) & (scale_ - 1)) == 0; }
   size_t cornerIndex(int gx, int gy) const {
     return size_t(gy / scale_ - y0_) * cornersPerRow_ + size_t(gx / scale_ - x0_);
@@ -147,6 +145,63 @@ class SampleLattice {
   Storage& storage_;
 };
 
+// One square of a pixel's quadtree (the pixel itself at the root).
+struct Cell {
+  static constexpr std::uint32_t noChildren = 0;  // cell 0 is a pixel, never anyone's child
+  Cell(int gx, int gy, int side) : gx(gx), gy(gy), side(side) {}
+  int gx, gy;  // upper-left lattice point
+  int side;    // in lattice units; a pixel's is finestCellsPerPixelSide
+  // The four children are consecutive: upper left, upper right, lower left, lower right.
+  std::uint32_t firstChild = noChildren;
+  ColourRange boundary;  // the colours traced on its boundary
+  bool pending = false;
+};
+
+// What one tile's sampling needs in memory: the lattice's points and the cells.
+struct TileStorage {
+  SampleLattice::Storage lattice;
+  std::vector<Cell> cells;
+  std::vector<std::uint32_t> pending;  // the work list
+};
+
+// A tile takes its storage from a process-wide pool and gives it back when done, so memory that
+// one busy tile had to fault in serves the next tiles, threads and renders. (Worker threads
+// live for one render, so storage kept per thread would be faulted in again by every render; on
+// this project's machine that cost a tenth of a small render's time.)
+class PooledTileStorage {
+ public:
+  PooledTileStorage() {
+    Pool& pool = thePool();
+    const std::lock_guard lock(pool.mutex);
+    if (pool.free.empty()) {
+      storage_ = std::make_unique<TileStorage>();
+    } else {
+      storage_ = std::move(pool.free.back());
+      pool.free.pop_back();
+    }
+  }
+  ~PooledTileStorage() {
+    Pool& pool = thePool();
+    const std::lock_guard lock(pool.mutex);
+    pool.free.push_back(std::move(storage_));
+  }
+  PooledTileStorage(const PooledTileStorage&) = delete;
+  PooledTileStorage& operator=(const PooledTileStorage&) = delete;
+
+  TileStorage& operator*() const { return *storage_; }
+
+ private:
+  struct Pool {
+    std::mutex mutex;
+    std::vector<std::unique_ptr<TileStorage>> free;  // at most one per thread that ever sampled
+  };
+  static Pool& thePool() {
+    static Pool pool;
+    return pool;
+  }
+  std::unique_ptr<TileStorage> storage_;
+};
+
 // The cells of one tile: a quadtree per pixel, each leaf knowing the range of the colours at its
 // corners and at every point traced on its boundary since it was made (by a neighbouring cell,
 // in this pixel or the next, splitting along their common edge). A leaf splits when that range
@@ -156,17 +211,29 @@ class SampleLattice {
 // the corners' raster order), so the result is a pure function of the tile.
 class TileCells {
  public:
-  TileCells(const Tile& tile, const SampleTracer& trace, double threshold, double cellTolerance)
-      : tile_(tile), width_(tile.x1 - tile.x0), trace_(trace), lattice_(tile, scale),
-        threshold_(threshold), cellTolerance_(cellTolerance), cells_(threadCells()) {
+  TileCells(const Tile& tile, const SampleTracer& trace, double threshold, double cellTolerance,
+            TileStorage& storage)
+      : tile_(tile), width_(tile.x1 - tile.x0), trace_(trace), lattice_(tile, scale, storage.lattice),
+        threshold_(threshold), cellTolerance_(cellTolerance), cells_(storage.cells),
+        pending_(storage.pending) {
     cells_.clear();
+    pending_.clear();
     const size_t pixels = size_t(width_) * (tile.y1 - tile.y0);
     cells_.reserve(4 * pixels);
     for (int y = tile.y0; y < tile.y1; ++y) {
       for (int x = tile.x0; x < tile.x1; ++x) cells_.emplace_back(x * scale, y * scale, scale);
     }
+    // Every corner first, then each pixel hears of its four (all pixels are leaves yet).
     for (int gy = tile.y0 * scale; gy <= tile.y1 * scale; gy += scale) {
-      for (int gx = tile.x0 * scale; gx <= tile.x1 * scale; gx += scale) traceAndTell(gx, gy);
+      for (int gx = tile.x0 * scale; gx <= tile.x1 * scale; gx += scale) {
+        lattice_.insert(gx, gy, trace_(double(gx) / scale, double(gy) / scale));
+      }
+    }
+    for (std::uint32_t index = 0; index < pixels; ++index) {
+      const Cell& pixel = cells_[index];
+      for (int corner = 0; corner < 4; ++corner) {
+        tell(index, *lattice_.find(pixel.gx + (corner & 1) * scale, pixel.gy + (corner >> 1) * scale));
+      }
     }
   }
 
@@ -184,22 +251,7 @@ class TileCells {
 
  private:
   static constexpr int scale = AdaptiveSampling::finestCellsPerPixelSide;
-  static constexpr std::uint32_t noChildren = 0;  // cell 0 is a pixel, never anyone's child
-
-  struct Cell {
-    Cell(int gx, int gy, int side) : gx(gx), gy(gy), side(side) {}
-    int gx, gy;  // upper-left lattice point
-    int side;    // in lattice units; a pixel's is `scale`
-    // The four children are consecutive: upper left, upper right, lower left, lower right.
-    std::uint32_t firstChild = noChildren;
-    ColourRange boundary;  // the colours traced on its boundary
-    bool pending = false;
-  };
-
-  static std::vector<Cell>& threadCells() {
-    thread_local std::vector<Cell> cells;
-    return cells;
-  }
+  static constexpr std::uint32_t noChildren = Cell::noChildren;
 
   bool wantsSplit(const Cell& cell) const {
     if (cell.side == 1 || cell.firstChild != noChildren) return false;
@@ -292,7 +344,7 @@ class TileCells {
   SampleLattice lattice_;
   double threshold_, cellTolerance_;
   std::vector<Cell>& cells_;
-  std::vector<std::uint32_t> pending_;
+  std::vector<std::uint32_t>& pending_;
 };
 
 }  // namespace
@@ -302,7 +354,8 @@ AdaptiveSampling::AdaptiveSampling(double threshold) : threshold_(threshold) {
 }
 
 void AdaptiveSampling::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
-  TileCells cells(tile, trace, threshold_, cellErrorShareOfThreshold * threshold_);
+  const PooledTileStorage storage;
+  TileCells cells(tile, trace, threshold_, cellErrorShareOfThreshold * threshold_, *storage);
   cells.refine();
   for (int y = tile.y0; y < tile.y1; ++y) {
     for (int x = tile.x0; x < tile.x1; ++x) image.at(x, y) = cells.pixel(x, y);
