@@ -285,9 +285,8 @@ class TileCells {
     return index;
   }
 
-  // Traces lattice point (gx, gy) if it is new, and tells every leaf it lies on.
-  Color traceAndTell(int gx, int gy) {
-    if (const Color* known = lattice_.find(gx, gy)) return *known;
+  // Traces lattice point (gx, gy), not traced before, and tells every leaf it lies on.
+  void traceAndTell(int gx, int gy) {
     const Color colour = trace_(double(gx) / scale, double(gy) / scale);
     lattice_.insert(gx, gy, colour);
     const std::optional<std::uint32_t> touched[4] = {leafAt(gx, gy), leafAt(gx - 1, gy),
@@ -296,7 +295,6 @@ class TileCells {
       if (!touched[i] || std::find(touched, touched + i, touched[i]) != touched + i) continue;
       tell(*touched[i], colour);
     }
-    return colour;
   }
 
   void split(std::uint32_t index) {

@@ -141,8 +141,8 @@ TEST(AdaptiveSamplingTest, ErrorFallsAsTheThresholdFalls) {
 }
 
 TEST(AdaptiveSamplingTest, TileOrderAndStorageReuseDoNotChangeTheImage) {
-  // The same tiles in two orders on one thread: the per-thread sample table is reused from tile
-  // to tile, and nothing of one tile may leak into the next.
+  // The same tiles in two orders: tile storage is pooled and reused from tile to tile, and
+  // nothing of one tile may leak into the next.
   const SampleTracer disc = [](double x, double y) {
     return (x - 9.7) * (x - 9.7) + (y - 5.2) * (y - 5.2) < 16.0 ? Color(0.9, 0.5, 0.1) : Color(0.1);
   };

@@ -294,7 +294,8 @@ TEST(AntialiasingTest, StochasticImagesDoNotDependOnThreadsButOnTheSeed) {
 }
 
 TEST(AntialiasingTest, AdaptiveImageDoesNotDependOnThreads) {
-  // Its per-thread sample storage is reused from tile to tile: nothing may leak between tiles.
+  // Its tile storage is pooled and reused from tile to tile and thread to thread: nothing may
+  // leak between tiles.
   const Image one = renderEdgeScene(AntialiasingMethod::adaptive, 3, 0, 1);
   const Image three = renderEdgeScene(AntialiasingMethod::adaptive, 3, 0, 3);
   EXPECT_EQ(one.pixels, three.pixels);
