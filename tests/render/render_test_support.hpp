@@ -17,7 +17,11 @@ inline void expectNear(const Color& a, const Color& b, double tolerance = 1e-12)
 
 inline SceneObject object(std::shared_ptr<const Shape> shape, const Transform& worldFromObject,
                           const Material& material) {
-  return SceneObject{std::move(shape), worldFromObject, material, {}};
+  SceneObject object;
+  object.shape = std::move(shape);
+  object.worldFromObject = worldFromObject;
+  object.material = material;
+  return object;
 }
 
 }  // namespace hillray::testing_support

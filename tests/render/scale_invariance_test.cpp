@@ -5,6 +5,7 @@
 #include "render/shapes/cube.hpp"
 #include "render/shapes/sphere.hpp"
 #include "render/shapes/torus.hpp"
+#include "tests/render/render_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,14 +29,15 @@ Scene sceneAtScale(double s) {
   glass.diffuse = Color(0.1);
   glass.transparency = 0.8;
   glass.speedOfLight = 1 / 1.5;
-  scene.objects.push_back({std::make_shared<Cube>(),
-                           world * Transform::translate({0, -0.5, 0}) * Transform::scale({4, 0.5, 4}), floor, {}});
+  scene.objects.push_back(testing_support::object(
+      std::make_shared<Cube>(), world * Transform::translate({0, -0.5, 0}) * Transform::scale({4, 0.5, 4}), floor));
   // Resting exactly on the floor: the contact is the hardest place for shadow rays.
-  scene.objects.push_back({std::make_shared<Sphere>(), world * Transform::translate({0, 1, 0}), red, {}});
-  scene.objects.push_back({std::make_shared<Sphere>(),
-                           world * Transform::translate({1.6, 0.6, 1}) * Transform::scale(Vec3(0.6)), glass, {}});
-  scene.objects.push_back({std::make_shared<Torus>(),
-                           world * Transform::translate({-1.6, 0.2, 1}) * Transform::rotate(90, {1, 0, 0}), red, {}});
+  scene.objects.push_back(
+      testing_support::object(std::make_shared<Sphere>(), world * Transform::translate({0, 1, 0}), red));
+  scene.objects.push_back(testing_support::object(
+      std::make_shared<Sphere>(), world * Transform::translate({1.6, 0.6, 1}) * Transform::scale(Vec3(0.6)), glass));
+  scene.objects.push_back(testing_support::object(
+      std::make_shared<Torus>(), world * Transform::translate({-1.6, 0.2, 1}) * Transform::rotate(90, {1, 0, 0}), red));
   scene.lights.push_back({s * Point3(5, 8, 4), Color(0.8)});
   scene.lights.push_back({s * Point3(-6, 4, 2), Color(0.3)});
   scene.camera = CameraSpec{s * Point3(4, 3, 6), s * Point3(0, 0.5, 0), Vec3(0, 1, 0), 45};
