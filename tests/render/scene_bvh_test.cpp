@@ -111,7 +111,9 @@ TEST(SceneBvhTest, NearestHitEqualsTestingEveryObject) {
   for (int count : {0, 1, 2, 3, 5, 17, 100, 1000}) {
     const Scene scene = randomScene(random, count, false);
     const int hits = expectSameAsEveryObject(scene, random, 3000);
-    if (count >= 100) EXPECT_GT(hits, 100);  // the test tests something
+    if (count >= 100) {
+      EXPECT_GT(hits, 100);  // the test tests something
+    }
   }
 }
 
