@@ -103,14 +103,14 @@ void registerAll() {
       {"adaptive/a=0.02", AntialiasingMethod::adaptive, 0.02, 0},
       {"adaptive/a=0.01", AntialiasingMethod::adaptive, 0.01, 0},
   };
-  struct Scene {
+  struct BenchScene {
     const char* name;
     const char* path;
     std::vector<int> widths;
   };
-  const Scene scenes[] = {{"BM_Showcase/", "examples/showcase.sdl", {160, 640}},
+  const BenchScene scenes[] = {{"BM_Showcase/", "examples/showcase.sdl", {160, 640}},
                           {"BM_CubesAndSpheres/", "tests/golden/heldout/cubes_and_spheres.sdl", {160}}};
-  for (const Scene& sc : scenes) {
+  for (const BenchScene& sc : scenes) {
     for (const Setting& s : settings) {
       const std::string path = sc.path;
       benchmark::internal::Benchmark* bench = benchmark::RegisterBenchmark(

@@ -66,7 +66,7 @@ int renderCommand(const RenderOptions& options) {
     settings.threads = options.threads;
     settings.antialiasing.method = parseAntialiasingMethod(options.antialiasing);
     settings.antialiasing.samplesPerAxis = options.samples;
-    settings.antialiasing.threshold = options.threshold.value_or(defaultThreshold(settings.antialiasing.method));
+    settings.antialiasing.threshold = options.threshold;
     settings.antialiasing.depth = options.depth;
     settings.antialiasing.seed = options.seed;
     settings.antialiasing.filter = options.filter;

@@ -48,6 +48,7 @@ double defaultThreshold(AntialiasingMethod method) {
 
 std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& settings) {
   const ReconstructionFilter filter = parseReconstructionFilter(settings.filter);
+  const double threshold = settings.threshold.value_or(defaultThreshold(settings.method));
   if (!filter.isPixelBox()) {
     switch (settings.method) {
       case AntialiasingMethod::grid:
@@ -68,11 +69,11 @@ std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& setting
     case AntialiasingMethod::random:
       return std::make_unique<RandomSupersampling>(settings.samplesPerAxis, settings.seed);
     case AntialiasingMethod::pov1:
-      return std::make_unique<PovMethod1>(settings.threshold, settings.depth);
+      return std::make_unique<PovMethod1>(threshold, settings.depth);
     case AntialiasingMethod::pov2:
-      return std::make_unique<PovMethod2>(settings.threshold, settings.depth);
+      return std::make_unique<PovMethod2>(threshold, settings.depth);
     case AntialiasingMethod::adaptive:
-      return std::make_unique<AdaptiveSampling>(settings.threshold);
+      return std::make_unique<AdaptiveSampling>(threshold);
   }
   throw std::invalid_argument("unknown antialiasing method");
 }

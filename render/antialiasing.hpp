@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace hillray {
@@ -42,8 +43,8 @@ struct AntialiasingSettings {
   AntialiasingMethod method = AntialiasingMethod::none;
   int samplesPerAxis = 3;   // grid, jitter: n x n samples per pixel; random: n samples in all
   // pov1, pov2: POV-Ray's +A<threshold>; adaptive: the largest channel difference (linear
-  // colour, 1 = full scale) a pixel may show and stay flat.
-  double threshold = 0.3;
+  // colour, 1 = full scale) a pixel may show and stay flat. Unset: defaultThreshold(method).
+  std::optional<double> threshold;
   int depth = 3;            // pov1, pov2: POV-Ray's +R<depth>, 1..9
   std::uint64_t seed = 0;   // jitter, random
   // grid, jitter, random: reconstruction filter, "box", "tent", "gaussian" or "mitchell",
@@ -56,7 +57,8 @@ inline constexpr const char* antialiasingMethodNames[] = {"none", "grid", "jitte
                                                           "pov1", "pov2", "adaptive"};
 
 // Samples per pixel a method traces where it supersamples (for statistics): n*n for grid and
-// jitter, n for random, the full supersampling grid for pov1 ((R*R + 1)) and pov2.
+// jitter, n for random, the full supersampling grid for pov1 ((R*R + 1)) and pov2, and for
+// adaptive the most one pixel can take (17 x 17).
 int nominalSamplesPerPixel(const AntialiasingSettings& settings);
 
 // The threshold a method uses when none is given: POV-Ray's +A default, 0.3, for pov1 and

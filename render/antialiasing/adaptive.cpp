@@ -41,12 +41,13 @@ struct ColourRange {
 
 // The tile's sample points on a lattice of `scale` cells per pixel side (a power of two),
 // each traced at most once: neighbouring pixels and cells share the points on their common
-// borders. Pixel corners, which every pixel needs, are held in a dense array. The few other
-// points (a dense lattice of the whole tile at 16 cells per pixel would be 8 MB) are held in an
-// open-addressing hash table in which each pixel's points fall in one window of consecutive
-// slots, so a split pixel's lookups share cache lines. Their storage is reused from tile to
-// tile (TileStorage); a stamp per slot says whether it belongs to the current tile, so the table
-// is never cleared.
+// borders. Pixel corners, which every pixel needs, are held in a dense array. The other points
+// are held in an open-addressing hash table, so memory follows the points traced: a dense
+// lattice of the whole tile would be 8 MB at 16 cells per pixel, where a tile of the showcase
+// traces a few thousand points. Each pixel's points start their probes in one window of 256
+// consecutive slots (a hash of the pixel plus the point's place in it), so they stay within a
+// few kilobytes of each other. The storage is reused from tile to tile (TileStorage); a stamp
+// per slot says whether it belongs to the current tile, so the table is never cleared.
 class SampleLattice {
   using Key = std::uint32_t;  // the point's lattice coordinates from the tile's corner, 16 bits each
   struct Slot {
@@ -66,6 +67,9 @@ class SampleLattice {
     std::vector<Color> corners;
     std::vector<char> cornerTraced;
     Table table;
+    size_t byteSize() const {
+      return corners.capacity() * sizeof(Color) + cornerTraced.capacity() + table.slots.capacity() * sizeof(Slot);
+    }
   };
 
   SampleLattice(const Tile& tile, int scale, Storage& storage)
@@ -148,12 +152,24 @@ class SampleLattice {
 // One square of a pixel's quadtree (the pixel itself at the root).
 struct Cell {
   static constexpr std::uint32_t noChildren = 0;  // cell 0 is a pixel, never anyone's child
+  // Points traced on its edges between its corners are remembered, so that its children can be
+  // told of them when it splits: the first few by position; of more, only that there were.
+  static constexpr int rememberedEdgePoints = 2;
+
   Cell(int gx, int gy, int side) : gx(gx), gy(gy), side(side) {}
+  bool hasCorner(int x, int y) const { return (x == gx || x == gx + side) && (y == gy || y == gy + side); }
+  bool hasOnBoundary(int x, int y) const {
+    return x >= gx && x <= gx + side && y >= gy && y <= gy + side &&
+           (x == gx || x == gx + side || y == gy || y == gy + side);
+  }
+
   int gx, gy;  // upper-left lattice point
   int side;    // in lattice units; a pixel's is finestCellsPerPixelSide
   // The four children are consecutive: upper left, upper right, lower left, lower right.
   std::uint32_t firstChild = noChildren;
   ColourRange boundary;  // the colours traced on its boundary
+  std::int32_t edgePoints[rememberedEdgePoints][2] = {};
+  std::uint8_t edgePointCount = 0;  // above rememberedEdgePoints: search the edges
   bool pending = false;
 };
 
@@ -167,7 +183,10 @@ struct TileStorage {
 // A tile takes its storage from a process-wide pool and gives it back when done, so memory that
 // one busy tile had to fault in serves the next tiles, threads and renders. (Worker threads
 // live for one render, so storage kept per thread would be faulted in again by every render; on
-// this project's machine that cost a tenth of a small render's time.)
+// this project's machine that cost a tenth of a small render's time.) The pool holds one
+// storage per tile ever rendered at the same time (per worker thread, in practice), for the
+// rest of the process; a storage that grew past `keptBytes` (a tile refined to the finest
+// cells almost everywhere can take tens of megabytes) is freed instead of kept.
 class PooledTileStorage {
  public:
   PooledTileStorage() {
@@ -175,6 +194,8 @@ class PooledTileStorage {
     const std::lock_guard lock(pool.mutex);
     if (pool.free.empty()) {
       storage_ = std::make_unique<TileStorage>();
+      // Room for every storage there is, so giving one back never allocates (nor throws).
+      pool.free.reserve(++pool.storages);
     } else {
       storage_ = std::move(pool.free.back());
       pool.free.pop_back();
@@ -183,7 +204,11 @@ class PooledTileStorage {
   ~PooledTileStorage() {
     Pool& pool = thePool();
     const std::lock_guard lock(pool.mutex);
-    pool.free.push_back(std::move(storage_));
+    if (bytes(*storage_) <= keptBytes) {
+      pool.free.push_back(std::move(storage_));
+    } else {
+      --pool.storages;  // freed with storage_
+    }
   }
   PooledTileStorage(const PooledTileStorage&) = delete;
   PooledTileStorage& operator=(const PooledTileStorage&) = delete;
@@ -191,20 +216,27 @@ class PooledTileStorage {
   TileStorage& operator*() const { return *storage_; }
 
  private:
+  static constexpr size_t keptBytes = 4u << 20;
   struct Pool {
     std::mutex mutex;
-    std::vector<std::unique_ptr<TileStorage>> free;  // at most one per thread that ever sampled
+    std::vector<std::unique_ptr<TileStorage>> free;
+    size_t storages = 0;  // in use and free
   };
   static Pool& thePool() {
     static Pool pool;
     return pool;
   }
+  static size_t bytes(const TileStorage& storage) {
+    return storage.lattice.byteSize() + storage.cells.capacity() * sizeof(Cell) +
+           storage.pending.capacity() * sizeof(std::uint32_t);
+  }
   std::unique_ptr<TileStorage> storage_;
 };
 
 // The cells of one tile: a quadtree per pixel, each leaf knowing the range of the colours at its
-// corners and at every point traced on its boundary since it was made (by a neighbouring cell,
-// in this pixel or the next, splitting along their common edge). A leaf splits when that range
+// corners and at every other point traced on its boundary (by a neighbouring cell, in this pixel
+// or the next, splitting along their common edge; those traced before the leaf was made are
+// passed on from its parent). A leaf splits when that range
 // times its share of the pixel reaches the tolerance (a pixel: when the range reaches the
 // threshold); splitting traces new points, which widen the ranges of the leaves they touch,
 // which may split in turn. The work list is taken in a fixed order (last in, first out, from
@@ -232,7 +264,8 @@ class TileCells {
     for (std::uint32_t index = 0; index < pixels; ++index) {
       const Cell& pixel = cells_[index];
       for (int corner = 0; corner < 4; ++corner) {
-        tell(index, *lattice_.find(pixel.gx + (corner & 1) * scale, pixel.gy + (corner >> 1) * scale));
+        const int gx = pixel.gx + (corner & 1) * scale, gy = pixel.gy + (corner >> 1) * scale;
+        tell(index, gx, gy, *lattice_.find(gx, gy));
       }
     }
   }
@@ -261,9 +294,17 @@ class TileCells {
     return contrast * shareOfPixel >= cellTolerance_;
   }
 
-  void tell(std::uint32_t index, const Color& colour) {
+  // Tells leaf `index` of the colour traced at lattice point (gx, gy), on its boundary.
+  void tell(std::uint32_t index, int gx, int gy, const Color& colour) {
     Cell& cell = cells_[index];
     cell.boundary.add(colour);
+    if (!cell.hasCorner(gx, gy)) {
+      if (cell.edgePointCount < Cell::rememberedEdgePoints) {
+        cell.edgePoints[cell.edgePointCount][0] = gx;
+        cell.edgePoints[cell.edgePointCount][1] = gy;
+      }
+      if (cell.edgePointCount <= Cell::rememberedEdgePoints) ++cell.edgePointCount;
+    }
     if (!cell.pending && wantsSplit(cell)) {
       cell.pending = true;
       pending_.push_back(index);
@@ -293,7 +334,7 @@ class TileCells {
                                                      leafAt(gx, gy - 1), leafAt(gx - 1, gy - 1)};
     for (int i = 0; i < 4; ++i) {
       if (!touched[i] || std::find(touched, touched + i, touched[i]) != touched + i) continue;
-      tell(*touched[i], colour);
+      tell(*touched[i], gx, gy, colour);
     }
   }
 
@@ -319,9 +360,36 @@ class TileCells {
         const Color colour = *known;
         for (int child = 0; child < 4; ++child) {
           const int ci = i - (child & 1), cj = j - (child >> 1);  // the point's corner of the child
-          if (ci >= 0 && ci <= 1 && cj >= 0 && cj <= 1) tell(first + child, colour);
+          if (ci >= 0 && ci <= 1 && cj >= 0 && cj <= 1) tell(first + child, gx, gy, colour);
         }
       }
+    }
+    // Points a neighbour traced on the parent's edges, between the 3 x 3: the children on whose
+    // edges they lie must hear of them too.
+    if (parent.edgePointCount > Cell::rememberedEdgePoints) {
+      for (int k = 1; k < parent.side; ++k) {
+        if (k == half) continue;  // a child's corner, told above
+        tellChildrenOfEdgePoint(first, parent.gx + k, parent.gy);
+        tellChildrenOfEdgePoint(first, parent.gx + k, parent.gy + parent.side);
+        tellChildrenOfEdgePoint(first, parent.gx, parent.gy + k);
+        tellChildrenOfEdgePoint(first, parent.gx + parent.side, parent.gy + k);
+      }
+    } else {
+      for (int k = 0; k < parent.edgePointCount; ++k) {
+        tellChildrenOfEdgePoint(first, parent.edgePoints[k][0], parent.edgePoints[k][1]);
+      }
+    }
+  }
+
+  // If lattice point (gx, gy), on the edge of the cell whose children begin at `first`, has been
+  // traced, tells the children on whose boundary it lies (it is none's corner).
+  void tellChildrenOfEdgePoint(std::uint32_t first, int gx, int gy) {
+    const Color* known = lattice_.find(gx, gy);
+    if (!known) return;
+    const Color colour = *known;
+    for (std::uint32_t child = first; child < first + 4; ++child) {
+      const Cell& c = cells_[child];
+      if (c.hasOnBoundary(gx, gy) && !c.hasCorner(gx, gy)) tell(child, gx, gy, colour);
     }
   }
 
@@ -348,7 +416,11 @@ class TileCells {
 }  // namespace
 
 AdaptiveSampling::AdaptiveSampling(double threshold) : threshold_(threshold) {
-  if (!(threshold > 0.0)) throw std::invalid_argument("adaptive antialiasing needs a threshold above 0");
+  // Above 1 no two colours clamped to [0, 1] could differ by the threshold: nothing would be
+  // refined, which is `--aa none` with corners, not what anyone asking for adaptive means.
+  if (!(threshold > 0.0 && threshold <= 1.0)) {
+    throw std::invalid_argument("adaptive antialiasing needs a threshold above 0 and at most 1");
+  }
 }
 
 void AdaptiveSampling::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {

@@ -34,10 +34,12 @@ namespace hillray {
 class AdaptiveSampling final : public Antialiaser {
  public:
   // Cells go down to 1/16 of a pixel side (at most 17 x 17 samples per pixel); with T / 2 as
-  // the cell tolerance only thresholds below about 0.01 reach that depth.
+  // the cell tolerance only thresholds at or below 1/32 reach that depth (a cell of 1/8 pixel
+  // side splits when its spread / 64 is at least T / 2, and a spread is at most 1).
   static constexpr int finestCellsPerPixelSide = 16;
 
-  // threshold > 0: the colour difference (linear, 1 = full scale) that makes a pixel an edge.
+  // 0 < threshold <= 1: the colour difference (linear, 1 = full scale) that makes a pixel an
+  // edge; std::invalid_argument otherwise.
   explicit AdaptiveSampling(double threshold);
   void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
 

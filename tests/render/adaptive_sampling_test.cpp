@@ -95,27 +95,43 @@ TEST(AdaptiveSamplingTest, FaintStepsStopAtTheFirstSplit) {
   EXPECT_GT((counter.perPixel[{5, 4}]), 8);
 }
 
-TEST(AdaptiveSamplingTest, FollowsAThinLineBetweenCorners) {
-  // A line 0.16 pixels high, y = 2.5 + x / 4: it passes through a pixel corner only every
-  // fourth column (x = 2, 6, 10, ...), and between all four corners of the pixels in between.
-  const SampleTracer line = [](double x, double y) {
-    return std::abs(y - (2.5 + 0.25 * x)) < 0.08 ? Color(1.0) : Color(0.0);
-  };
+// Renders `line` (white on black) with adaptive at `threshold` and with POV-Ray's method 2,
+// against its converged mean: every pixel it covers partly (by 1 to 99 %) must have been
+// refined, and the error must be well below method 2's.
+void expectLineFollowed(const SampleTracer& line, double threshold) {
   constexpr int width = 24, height = 10;
   const Image reference = converged(line, width, height);
   InteriorSampleCounter counter;
-  const Image adaptive = render(AdaptiveSampling(0.1), counter.wrap(line), width, height);
-  // Every pixel the line covers by more than 1 % was refined.
+  const Image adaptive = render(AdaptiveSampling(threshold), counter.wrap(line), width, height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      if (reference.at(x, y).r > 0.01) {
-        EXPECT_GT((counter.perPixel[{x, y}]), 0) << x << "," << y;
+      if (reference.at(x, y).r > 0.01 && reference.at(x, y).r < 0.99) {
+        EXPECT_GT((counter.perPixel[{x, y}]), 0) << x << "," << y << " at threshold " << threshold;
       }
     }
   }
-  // POV-Ray's method 2 sees the line only where it crosses a corner.
   const Image pov2 = render(PovMethod2(0.1, 4), line, width, height);
-  EXPECT_LT(rmse(adaptive, reference), 0.25 * rmse(pov2, reference));
+  EXPECT_LT(rmse(adaptive, reference), 0.25 * rmse(pov2, reference)) << threshold;
+}
+
+TEST(AdaptiveSamplingTest, FollowsAThinLineBetweenCorners) {
+  // A line 0.16 pixels high, y = 2.5 + x / 4: it passes through a pixel corner only every
+  // fourth column (x = 2, 6, 10, ...), and between all four corners of the pixels in between.
+  expectLineFollowed([](double x, double y) {
+    return std::abs(y - (2.5 + 0.25 * x)) < 0.08 ? Color(1.0) : Color(0.0);
+  }, 0.1);
+}
+
+TEST(AdaptiveSamplingTest, FollowsAThinLineThatMissesEveryCorner) {
+  // A line at a slope of 0.13 that no pixel corner lies on, running out of a white block
+  // (x < 2.3) whose edge is refined: it is found there and followed through the points each
+  // refinement traces on the edges it shares with the next cells and pixels. Followed as long as
+  // it is wider than the finest cells the threshold allows: 1/8 pixel at 0.1, 1/16 at 0.01.
+  for (const auto& [threshold, halfWidth] : {std::pair{0.1, 0.08}, std::pair{0.01, 0.04}}) {
+    expectLineFollowed([halfWidth = halfWidth](double x, double y) {
+      return x < 2.3 || std::abs(y - (3.37 + 0.13 * x)) < halfWidth ? Color(1.0) : Color(0.0);
+    }, threshold);
+  }
 }
 
 TEST(AdaptiveSamplingTest, ErrorFallsAsTheThresholdFalls) {
@@ -154,8 +170,23 @@ TEST(AdaptiveSamplingTest, TileOrderAndStorageReuseDoNotChangeTheImage) {
   EXPECT_EQ(forward.pixels, backward.pixels);
 }
 
-TEST(AdaptiveSamplingTest, RejectsAThresholdOfZero) {
+TEST(AdaptiveSamplingTest, RejectsThresholdsOutsideZeroToOne) {
   EXPECT_THROW(AdaptiveSampling(0.0), std::invalid_argument);
+  EXPECT_THROW(AdaptiveSampling(1.5), std::invalid_argument);  // nothing could ever be refined
+  EXPECT_NO_THROW(AdaptiveSampling(1.0));
+}
+
+TEST(AdaptiveSamplingTest, UnsetThresholdMeansItsOwnDefault) {
+  // 0.05 for adaptive, not POV-Ray's 0.3: the settings leave the threshold to the method.
+  const SampleTracer disc = [](double x, double y) {
+    return (x - 6.2) * (x - 6.2) + (y - 4.1) * (y - 4.1) < 9.0 ? Color(0.6, 0.5, 0.4) : Color(0.5);
+  };
+  AntialiasingSettings settings;
+  settings.method = AntialiasingMethod::adaptive;
+  const Image byDefault = render(*makeAntialiaser(settings), disc, 12, 8);
+  EXPECT_EQ(byDefault.pixels, render(AdaptiveSampling(0.05), disc, 12, 8).pixels);
+  EXPECT_NE(byDefault.pixels, render(AdaptiveSampling(0.3), disc, 12, 8).pixels);
+  EXPECT_DOUBLE_EQ(defaultThreshold(AntialiasingMethod::pov2), 0.3);
 }
 
 }  // namespace
