@@ -23,8 +23,4 @@ inline double encodedDistance(const Color& a, const Color& b) {
   return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
 }
 
-inline bool differ(const Color& a, const Color& b, double threshold) {
-  return encodedDistance(encodeForThreshold(a), encodeForThreshold(b)) >= threshold;
-}
-
 }  // namespace hillray::pov_aa
