@@ -19,6 +19,9 @@ class PerspectiveCamera {
   // The direction is unit length.
   Ray generateRay(double x, double y) const;
 
+  // Where every primary ray starts.
+  const Point3& eye() const { return eye_; }
+
  private:
   Point3 eye_;
   Vec3 direction_;  // POV's Direction: towards look, length |right| / (2 tan(hfov/2))

@@ -39,6 +39,7 @@ struct TraceContext {
   const SceneIntersector& intersector;
   const PerspectiveCamera& camera;
   int maxRecursionDepth;
+  InteriorStack cameraInteriors;  // what the camera's eye is inside
 };
 
 // The camera-ray tracer for one set of effects; the dispatch table below holds one per set,
@@ -46,7 +47,8 @@ struct TraceContext {
 template <unsigned EffectBits>
 SampleTracer makeSampleTracer(const TraceContext& context) {
   return [tracer = WhittedTracer<Effects{EffectBits}>(context.scene, context.intersector,
-                                                      context.maxRecursionDepth),
+                                                      context.maxRecursionDepth,
+                                                      context.cameraInteriors),
           &camera = context.camera](double x, double y) {
     return tracer.radiance(camera.generateRay(x, y));
   };
@@ -84,7 +86,9 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
       settings.allEffectsPath ? allEffects : liveEffects(scene, settings.shadows, maxDepth);
   // With shadows off, even the all-effects path must not cast feelers.
   const Effects traced{settings.shadows ? effects.bits : effects.bits & ~unsigned(Effects::shadows)};
-  const TraceContext context{scene, intersector, camera, maxDepth};
+  const TraceContext context{scene, intersector, camera, maxDepth,
+                             effects.has(Effects::refraction) ? interiorsAround(scene, camera.eye())
+                                                              : InteriorStack{}};
   const SampleTracer trace = sampleTracers[traced.bits](context);
   const SampleTracer coverage = makeCoverageTracer(context);
   const std::unique_ptr<Antialiaser> antialiaser = makeAntialiaser(settings.antialiasing);

@@ -1,5 +1,7 @@
 #include "render/whitted.hpp"
 
+#include "render/csg.hpp"
+
 #include "render/float_error.hpp"
 #include "render/textures.hpp"
 
@@ -92,6 +94,26 @@ void InteriorStack::remove(const SceneObject* object) {
   }
 }
 
+InteriorStack interiorsAround(const Scene& scene, const Point3& point) {
+  // A ray from the point in a fixed direction no face of an axis-aligned or evenly turned
+  // solid is parallel to: the point is inside where the ray's first span begins at -infinity
+  // (csg.hpp: the winding count starts where it never goes negative, so a ray that starts
+  // inside meets a leaving crossing first). Asked through a one-operand union, the Boolean
+  // machinery's span list of a single solid.
+  const Ray probe{point, glm::normalize(Vec3(0.5377, 0.6211, 0.5701))};
+  InteriorStack interiors;
+  for (const SceneObject& object : scene.objects) {
+    if (object.isBoolean() || !(object.material.transparency > scene.settings.minTransparency)) continue;
+    if (solidKindOf(*object.shape) == SolidKind::patch) continue;
+    SceneObject alone;
+    alone.operation = BooleanOperation::unionOf;
+    alone.operands = {object};
+    const std::vector<CsgSpanEnds> spans = CsgTree(alone).spans(probe);
+    if (!spans.empty() && spans.front().tIn == -infinity) interiors.push(&object);
+  }
+  return interiors;
+}
+
 double crossSurface(InteriorStack& interiors, const SceneObject* object) {
   const auto indexOf = [](const SceneObject* o) { return 1.0 / o->material.speedOfLight; };
   if (interiors.contains(object)) {  // leaving it, into the next one out or the air
@@ -105,13 +127,16 @@ double crossSurface(InteriorStack& interiors, const SceneObject* object) {
 
 template <Effects E>
 WhittedTracer<E>::WhittedTracer(const Scene& scene, const SceneIntersector& intersector,
-                                int maxRecursionDepth)
-    : scene_(scene), intersector_(intersector), maxDepth_(maxRecursionDepth) {}
+                                int maxRecursionDepth, const InteriorStack& cameraInteriors)
+    : scene_(scene), intersector_(intersector), maxDepth_(maxRecursionDepth),
+      cameraInteriors_(cameraInteriors) {}
 
 template <Effects E>
 Color WhittedTracer<E>::radiance(const Ray& ray) const {
   threadCounters().count(RayKind::primary);
-  return trace(ray, Path{});
+  Path path;
+  if constexpr (E.has(Effects::refraction)) path.interiors = cameraInteriors_;
+  return trace(ray, path);
 }
 
 template <Effects E>

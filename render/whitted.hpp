@@ -57,15 +57,25 @@ class InteriorStack {
 // is 1 / speedOfLight; outside everything it is 1.
 double crossSurface(InteriorStack& interiors, const SceneObject* object);
 
+// The transparent objects (those that refract: transparency above the scene's
+// minTransparency) whose solid holds `point`, in scene order, so the last is taken as the
+// innermost: the interiors a ray starting there is in, as POV-Ray sets a camera ray's
+// containers from the objects holding the camera. A point on a surface counts as outside.
+// Boolean objects are not looked into (their refraction tracks interiors per operand; see
+// docs/povray.md), nor are patches (a square holds nothing).
+InteriorStack interiorsAround(const Scene& scene, const Point3& point);
+
 template <Effects E>
 class WhittedTracer {
  public:
   // Scene and intersector must outlive the tracer. maxRecursionDepth overrides the scene's.
-  WhittedTracer(const Scene& scene, const SceneIntersector& intersector, int maxRecursionDepth);
+  // Camera rays start inside `cameraInteriors` (interiorsAround the camera's eye).
+  WhittedTracer(const Scene& scene, const SceneIntersector& intersector, int maxRecursionDepth,
+                const InteriorStack& cameraInteriors = {});
   WhittedTracer(const Scene& scene, const SceneIntersector& intersector)
       : WhittedTracer(scene, intersector, scene.settings.maxRecursionDepth) {}
 
-  // The colour seen along a camera ray (depth 0, weight 1, in no object).
+  // The colour seen along a camera ray (depth 0, weight 1, inside the camera's interiors).
   Color radiance(const Ray& ray) const;
 
  private:
@@ -95,6 +105,7 @@ class WhittedTracer {
   const Scene& scene_;
   const SceneIntersector& intersector_;
   int maxDepth_;
+  InteriorStack cameraInteriors_;
 };
 
 }  // namespace hillray

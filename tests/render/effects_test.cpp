@@ -266,6 +266,32 @@ TEST(InteriorStackTest, IndexRatiosOfNestedAndOverlappingObjects) {
   EXPECT_EQ(stack.innermost(), B);
 }
 
+TEST(InteriorStackTest, CameraInteriorsAreTheTransparentSolidsHoldingTheEye) {
+  Scene scene;
+  Material glass, water, opaque;
+  glass.transparency = 0.8;
+  glass.speedOfLight = 1.0 / 1.5;
+  water.transparency = 0.9;
+  water.speedOfLight = 0.75;
+  scene.objects.push_back(object(std::make_shared<Sphere>(), Transform::scale(Vec3(3.0)), water));
+  scene.objects.push_back(object(std::make_shared<Cube>(), Transform::translate({0.5, 0, 0}), glass));
+  scene.objects.push_back(object(std::make_shared<Sphere>(), Transform::scale(Vec3(5.0)), opaque));
+  scene.objects.push_back(object(std::make_shared<Sphere>(), Transform::translate({8, 0, 0}), glass));
+
+  // In the water sphere and the glass cube (scene order: the cube innermost); the opaque
+  // sphere holds it too, but does not refract; the far glass sphere does not hold it.
+  const InteriorStack both = interiorsAround(scene, Point3(0.2, 0.1, 0.3));
+  ASSERT_EQ(both.size(), 2);
+  EXPECT_TRUE(both.contains(&scene.objects[0]));
+  EXPECT_EQ(both.innermost(), &scene.objects[1]);
+  const InteriorStack waterOnly = interiorsAround(scene, Point3(-2, 0, 0));
+  ASSERT_EQ(waterOnly.size(), 1);
+  EXPECT_EQ(waterOnly.innermost(), &scene.objects[0]);
+  EXPECT_TRUE(interiorsAround(scene, Point3(0, 4, 0)).empty());
+  // On the cube's face counts as outside the cube.
+  EXPECT_EQ(interiorsAround(scene, Point3(1.5, 0.2, 0.1)).size(), 1);
+}
+
 TEST(CheckerboardTest, CellsAndParameters) {
   const Checkerboard unit;
   EXPECT_EQ(unit.value({0.5, 0.5, 0.5}), 1.0);
