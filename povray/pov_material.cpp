@@ -1,5 +1,7 @@
 #include "povray/pov_material.hpp"
 
+#include "render/textures.hpp"
+
 #include "povray/pov_format.hpp"
 
 #include <cmath>
@@ -91,6 +93,27 @@ std::string singleLayer(const Material& m, const Color& ambientTotal, double ref
   finish.specular = m.specular.r;
   finish.exponent = m.specularExponent;
   finish.reflection = reflection;
+  if (m.texture == checkerboardTexture) {
+    // Hill's checkerboard scales ambient and diffuse alike (render/textures.hpp), which a
+    // `checker` pigment does here, as the ambient follows the pigment; in object space, as the
+    // texture is written before the object's matrix.
+    const Checkerboard board = Checkerboard::fromParameters(m.textureParameters);
+    std::ostringstream out;
+    out << indent << "texture {  // Hill material, single layer, checkerboard (texture -1)\n";
+    const auto colour = [&](double factor) {
+      const Color c = factor * m.diffuse / opacity;
+      std::ostringstream text;
+      text << "rgbt <" << number(c.r) << ", " << number(c.g) << ", " << number(c.b) << ", "
+           << number(transmit) << ">";
+      return text.str();
+    };
+    out << indent << "  pigment { checker " << colour(1.0) << ", " << colour(board.oddFactor)
+        << " scale <" << number(board.cellSize.x) << ", " << number(board.cellSize.y) << ", "
+        << number(board.cellSize.z) << "> }\n";
+    out << finishBlock(finish, indent + "  ");
+    out << indent << "}\n";
+    return out.str();
+  }
   return textureBlock("Hill material, single layer", "rgbt", m.diffuse / opacity, transmit,
                       finish, indent);
 }
@@ -98,6 +121,10 @@ std::string singleLayer(const Material& m, const Color& ambientTotal, double ref
 std::string layered(const Material& m, const Color& ambientTotal, double reflection,
                     double transmit, const std::string& indent,
                     std::vector<std::string>& notes) {
+  if (m.texture == checkerboardTexture) {
+    notes.push_back("checkerboard (texture -1) not written: it has no form in the layered "
+                    "recipe, so POV-Ray shows this material untextured");
+  }
   const Color white(1.0);
   std::string bottomLayers;  // written first: POV-Ray's last texture is the top layer
   const bool hasSpecular = m.specular != Color(0.0);

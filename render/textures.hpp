@@ -11,7 +11,7 @@
 // The value is Hill's texture modulation: it scales the material's ambient and diffuse
 // colours (not emissive, not specular), so the odd cells show the material k times darker.
 // (One scalar on both keeps the checkerboard expressible as a POV-Ray `checker` pigment under
-// the exporter's single-layer recipe, whose ambient follows the pigment.)
+// the exporter's single-layer recipe, whose ambient follows the pigment: povray/pov_material.)
 //
 // `parameters n p1 .. pn` sets it up, by count:
 //   n = 1: s            cubic cells of edge s            (default s = 1, k = 0.5)
