@@ -459,15 +459,25 @@ int run(const AccuracyOptions& options) {
   // The converged references, one per reconstruction filter, each rendered once when a row
   // first needs it: a filtered row is measured against the reference with its own filter.
   std::map<std::string, Measured> references;
+  std::map<std::string, std::string> failedReferences;  // filter -> why it could not render
   const auto referenceFor = [&](const std::string& filter) -> const Measured& {
     auto found = references.find(filter);
     if (found == references.end()) {
+      if (const auto failed = failedReferences.find(filter); failed != failedReferences.end()) {
+        throw std::runtime_error(failed->second);  // tried once: not again for every row
+      }
       const Trial reference = referenceTrial(options.referenceSamples, filter);
       std::cerr << "hillray: accuracy: reference " << reference.method << " " << reference.setting
                 << "\n";
       RenderSettings settings = base;
       settings.antialiasing = reference.antialiasing;
-      found = references.emplace(filter, renderTimed(scene, settings, 1)).first;
+      try {
+        found = references.emplace(filter, renderTimed(scene, settings, 1)).first;
+      } catch (const std::exception& error) {
+        failedReferences[filter] = "its reference (" + reference.method + " " +
+                                   reference.setting + ") did not render: " + error.what();
+        throw std::runtime_error(failedReferences[filter]);
+      }
     }
     return found->second;
   };
