@@ -137,8 +137,7 @@ bool needsShadowProxy(const SceneObject& object, const SceneSettings& settings) 
     }
     return false;
   }
-  return object.material.transparency > 0.0 &&
-         !(object.material.transparency > settings.minTransparency);
+  return object.material.transparency > 0.0 && !tracesRefraction(object.material, settings);
 }
 
 enum class Pass {

@@ -37,10 +37,10 @@ double roughnessFor(double exponent) {
 
 // Hill's thresholds: strictly above them the secondary ray is traced.
 double tracedReflectivity(const Material& m, const SceneSettings& s) {
-  return m.reflectivity > s.minReflectivity ? m.reflectivity : 0.0;
+  return tracesReflection(m, s) ? m.reflectivity : 0.0;
 }
 double tracedTransparency(const Material& m, const SceneSettings& s) {
-  return m.transparency > s.minTransparency ? m.transparency : 0.0;
+  return tracesRefraction(m, s) ? m.transparency : 0.0;
 }
 
 // Every finish value is written: POV-Ray's defaults (ambient 0.1, diffuse 0.6) are not Hill's.
@@ -65,17 +65,27 @@ std::string finishBlock(const Finish& f, const std::string& indent) {
   return out.str();
 }
 
-// kind is "rgbt" or "rgbf"; `last` is the transmit or filter value.
-std::string textureBlock(const std::string& comment, const std::string& kind,
-                         const Color& colour, double last, const Finish& finish,
-                         const std::string& indent) {
+// A colour with its fourth component: kind is "rgbt" or "rgbf", `last` the transmit or filter.
+std::string colourValue(const std::string& kind, const Color& colour, double last) {
+  return kind + " <" + number(colour.r) + ", " + number(colour.g) + ", " + number(colour.b) +
+         ", " + number(last) + ">";
+}
+
+// A texture of the pigment `pigment` (what goes between its braces) and `finish`.
+std::string textureBlock(const std::string& comment, const std::string& pigment,
+                         const Finish& finish, const std::string& indent) {
   std::ostringstream out;
   out << indent << "texture {  // " << comment << "\n";
-  out << indent << "  pigment { " << kind << " <" << number(colour.r) << ", "
-      << number(colour.g) << ", " << number(colour.b) << ", " << number(last) << "> }\n";
+  out << indent << "  pigment { " << pigment << " }\n";
   out << finishBlock(finish, indent + "  ");
   out << indent << "}\n";
   return out.str();
+}
+
+std::string textureBlock(const std::string& comment, const std::string& kind,
+                         const Color& colour, double last, const Finish& finish,
+                         const std::string& indent) {
+  return textureBlock(comment, colourValue(kind, colour, last), finish, indent);
 }
 
 // POV-Ray stores pigment transmit as a float and takes opacity as 1 - t in float; dividing by
@@ -98,21 +108,13 @@ std::string singleLayer(const Material& m, const Color& ambientTotal, double ref
     // `checker` pigment does here, as the ambient follows the pigment; in object space, as the
     // texture is written before the object's matrix.
     const Checkerboard board = Checkerboard::fromParameters(m.textureParameters);
-    std::ostringstream out;
-    out << indent << "texture {  // Hill material, single layer, checkerboard (texture -1)\n";
-    const auto colour = [&](double factor) {
-      const Color c = factor * m.diffuse / opacity;
-      std::ostringstream text;
-      text << "rgbt <" << number(c.r) << ", " << number(c.g) << ", " << number(c.b) << ", "
-           << number(transmit) << ">";
-      return text.str();
-    };
-    out << indent << "  pigment { checker " << colour(1.0) << ", " << colour(board.oddFactor)
-        << " scale <" << number(board.cellSize.x) << ", " << number(board.cellSize.y) << ", "
-        << number(board.cellSize.z) << "> }\n";
-    out << finishBlock(finish, indent + "  ");
-    out << indent << "}\n";
-    return out.str();
+    const Color even = m.diffuse / opacity;
+    const std::string pigment = "checker " + colourValue("rgbt", even, transmit) + ", " +
+                                colourValue("rgbt", board.oddFactor * m.diffuse / opacity, transmit) +
+                                " scale <" + number(board.cellSize.x) + ", " +
+                                number(board.cellSize.y) + ", " + number(board.cellSize.z) + ">";
+    return textureBlock("Hill material, single layer, checkerboard (texture -1)", pigment, finish,
+                        indent);
   }
   return textureBlock("Hill material, single layer", "rgbt", m.diffuse / opacity, transmit,
                       finish, indent);

@@ -60,6 +60,15 @@ struct SceneSettings {
   int maxRecursionDepth = 3;
 };
 
+// Hill's thresholds: a mirror ray, or a transmitted one, is traced only when the material's
+// reflectivity, or transparency, lies strictly above the scene's minimum.
+inline bool tracesReflection(const Material& m, const SceneSettings& s) {
+  return m.reflectivity > s.minReflectivity;
+}
+inline bool tracesRefraction(const Material& m, const SceneSettings& s) {
+  return m.transparency > s.minTransparency;
+}
+
 // The world-space box that holds the object (a Boolean: the box of what it can keep).
 Bounds3 worldBoundsOf(const SceneObject& object);
 

@@ -55,8 +55,8 @@ Effects liveEffects(const Scene& scene, bool shadowsWanted, int maxRecursionDept
   unsigned bits = 0;
   if (lights && shadowsWanted) bits |= Effects::shadows;
   forEachMaterial(scene.objects, [&](const Material& m) {
-    if (secondaryRays && m.reflectivity > settings.minReflectivity) bits |= Effects::reflection;
-    if (secondaryRays && m.transparency > settings.minTransparency) bits |= Effects::refraction;
+    if (secondaryRays && tracesReflection(m, settings)) bits |= Effects::reflection;
+    if (secondaryRays && tracesRefraction(m, settings)) bits |= Effects::refraction;
     if (lights && m.specular != Color(0.0)) bits |= Effects::specular;
     if (m.texture != 0) bits |= Effects::texture;
   });
@@ -103,7 +103,7 @@ InteriorStack interiorsAround(const Scene& scene, const Point3& point) {
   const Ray probe{point, glm::normalize(Vec3(0.5377, 0.6211, 0.5701))};
   InteriorStack interiors;
   for (const SceneObject& object : scene.objects) {
-    if (object.isBoolean() || !(object.material.transparency > scene.settings.minTransparency)) continue;
+    if (object.isBoolean() || !tracesRefraction(object.material, scene.settings)) continue;
     if (solidKindOf(*object.shape) == SolidKind::patch) continue;
     SceneObject alone;
     alone.operation = BooleanOperation::unionOf;
@@ -162,8 +162,7 @@ Color WhittedTracer<E>::shade(const Ray& ray, const SurfaceInteraction& hit, con
       colour += secondary(direction, hit, n, path, level);
     } else {
       const Material& m = hit.object->material;
-      counters.depthCutoffs += (m.reflectivity > scene_.settings.minReflectivity) +
-                               (m.transparency > scene_.settings.minTransparency);
+      counters.depthCutoffs += tracesReflection(m, scene_.settings) + tracesRefraction(m, scene_.settings);
     }
   }
   return colour;
@@ -216,7 +215,7 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
   bool totalInternalReflection = false;
 
   if constexpr (E.has(Effects::refraction)) {
-    if (m.transparency > settings.minTransparency) {
+    if (tracesRefraction(m, settings)) {
       Path child = path;
       child.depth = childDepth;
       child.weight = path.weight * m.transparency;
@@ -243,7 +242,7 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
   }
 
   if constexpr (E.has(Effects::reflection)) {
-    if (!totalInternalReflection && m.reflectivity > settings.minReflectivity) {
+    if (!totalInternalReflection && tracesReflection(m, settings)) {
       Path child = path;
       child.depth = childDepth;
       child.weight = path.weight * m.reflectivity;

@@ -4,6 +4,7 @@
 #include "render/antialiasing.hpp"
 #include "render/antialiasing/adaptive.hpp"
 #include "render/antialiasing/pov_method2.hpp"
+#include "render/image_error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -43,14 +44,8 @@ Image converged(const SampleTracer& scene, int width, int height) {
   return image;
 }
 
-double rmse(const Image& image, const Image& reference) {
-  double sum = 0;
-  for (size_t i = 0; i < image.pixels.size(); ++i) {
-    const Color d = image.pixels[i] - reference.pixels[i];
-    sum += d.r * d.r + d.g * d.g + d.b * d.b;
-  }
-  return std::sqrt(sum / (3.0 * static_cast<double>(image.pixels.size())));
-}
+// In 8-bit steps over R, G and B, as `hillray accuracy` measures (the scenes here lie in [0, 1]).
+double rmse(const Image& image, const Image& reference) { return measureError(image, reference).all.rmse; }
 
 Image render(const Antialiaser& method, const SampleTracer& scene, int width, int height) {
   Image image(width, height);
