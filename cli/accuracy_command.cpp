@@ -9,7 +9,7 @@
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
 #include "render/default_camera.hpp"
-#include "render/image_error.hpp"
+#include "image/image_error.hpp"
 #include "render/renderer.hpp"
 
 #include <fcntl.h>
@@ -39,16 +39,6 @@ namespace hillray::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-Image linearImage(const Image8& image8) {
-  Image image(image8.width, image8.height);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      for (int c = 0; c < 3; ++c) image.at(x, y)[c] = image8.value(x, y, c) / 255.0;
-    }
-  }
-  return image;
-}
 
 struct Trial {
   std::string method;

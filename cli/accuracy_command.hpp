@@ -1,7 +1,7 @@
 #pragma once
 // `hillray accuracy SCENE -o DIR`: what antialiasing accuracy costs. Renders a converged
 // reference, then each antialiasing method at a range of settings, timing each (median of
-// several runs) and measuring its error against the reference (render/image_error.hpp).
+// several runs) and measuring its error against the reference (image/image_error.hpp).
 // jitter is also swept with the tent, gaussian and mitchell reconstruction filters; those rows
 // are measured against a reference rendered with the same filter, and the best-setting picks
 // leave them out.

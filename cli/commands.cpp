@@ -11,8 +11,8 @@
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
 #include "render/default_camera.hpp"
-#include "render/image_compare.hpp"
-#include "render/image_io.hpp"
+#include "image/image_compare.hpp"
+#include "image/image_io.hpp"
 #include "render/renderer.hpp"
 
 #include <unistd.h>

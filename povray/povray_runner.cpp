@@ -1,6 +1,6 @@
 #include "povray/povray_runner.hpp"
 
-#include "render/image_io.hpp"
+#include "image/image_io.hpp"
 
 #include <cerrno>
 #include <cstdlib>

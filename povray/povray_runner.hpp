@@ -2,7 +2,7 @@
 // Runs the installed POV-Ray 3.7 hermetically with the reference recipe of
 // povray-reference.md section 0 (no display, no antialiasing, 8-bit PNG, linear file gamma).
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 #include <filesystem>
 #include <string>

@@ -3,8 +3,8 @@
 // and how to combine them into pixel colours. Methods work a tile at a time (not a pixel at a
 // time) because POV-Ray's adaptive methods look at neighbouring pixels within a block.
 
-#include "render/color.hpp"
-#include "render/image.hpp"
+#include "image/color.hpp"
+#include "image/image.hpp"
 
 #include <cstdint>
 #include <functional>

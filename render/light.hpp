@@ -1,6 +1,6 @@
 #pragma once
 
-#include "render/color.hpp"
+#include "image/color.hpp"
 #include "render/geometry.hpp"
 
 namespace hillray {

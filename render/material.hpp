@@ -1,7 +1,7 @@
 #pragma once
 // A surface material as Hill's SDL describes it, with Hill's defaults (sdl.md, part 1).
 
-#include "render/color.hpp"
+#include "image/color.hpp"
 
 #include <vector>
 

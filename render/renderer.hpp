@@ -3,7 +3,7 @@
 // chosen antialiasing method.
 
 #include "render/antialiasing.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
 

@@ -3,7 +3,7 @@
 // with their materials, lights, the camera and scene-wide settings.
 
 #include "render/camera_spec.hpp"
-#include "render/color.hpp"
+#include "image/color.hpp"
 #include "render/light.hpp"
 #include "render/material.hpp"
 #include "render/shapes/shape.hpp"

@@ -3,7 +3,7 @@
 // Antialias_Gamma 2.5 as max(c, 0)^(1/2.5) (no upper clamp), then |dr| + |dg| + |db| (+ the
 // transmit difference, always 0 here), compared with >= threshold.
 
-#include "render/color.hpp"
+#include "image/color.hpp"
 
 #include <algorithm>
 #include <cmath>

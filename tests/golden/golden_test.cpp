@@ -4,8 +4,8 @@
 // values must be equal.
 #include "grammar/parser.hpp"
 #include "interpreter/interpreter.hpp"
-#include "render/image_compare.hpp"
-#include "render/image_io.hpp"
+#include "image/image_compare.hpp"
+#include "image/image_io.hpp"
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
 #include "render/default_camera.hpp"
-#include "render/image_compare.hpp"
+#include "image/image_compare.hpp"
 #include "render/renderer.hpp"
 #include "tests/support/scratch_directory.hpp"
 

@@ -4,7 +4,7 @@
 #include "render/antialiasing.hpp"
 #include "render/antialiasing/adaptive.hpp"
 #include "render/antialiasing/pov_method2.hpp"
-#include "render/image_error.hpp"
+#include "image/image_error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // A scene scaled by 1e-4 or 1e4, camera and lights too, renders the same image: no tolerance
 // in the tracer is an absolute distance (hit points carry their own error bounds).
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/renderer.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/sphere.hpp"

@@ -1,4 +1,4 @@
-#include "render/image_compare.hpp"
+#include "image/image_compare.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,8 @@
 #pragma once
 // The samples of an image file as its format stores them, shared by the format back ends
-// (png_files.cpp, image_files_pnm.cpp, the OpenImageIO module behind
-// image_files_oiio_loader.cpp). image_io.cpp converts between these and Image / Image8.
+// (image_files_png.cpp, image_files_pnm.cpp, the OpenImageIO module behind
+// image_files_oiio_loader.cpp; the list is image_file_formats.hpp). image_io.cpp converts
+// between these and Image / Image8.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "render/png_files.hpp"
+#include "image/image_files_png.hpp"
 
 #include <png.h>
 

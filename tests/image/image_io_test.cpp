@@ -1,6 +1,6 @@
-#include "render/image.hpp"
-#include "render/image_files_oiio_loader.hpp"
-#include "render/image_io.hpp"
+#include "image/image.hpp"
+#include "image/image_files_oiio_loader.hpp"
+#include "image/image_io.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 // else); where the build put it; beside the running executable (/proc/self/exe). It stays
 // loaded until the process ends.
 
-#include "render/image_files.hpp"
+#include "image/image_files.hpp"
 
 #include <filesystem>
 #include <optional>

@@ -12,7 +12,7 @@
 // in every format: colour channels hold the pixel's colour whatever its alpha; note that
 // OpenEXR's own convention is premultiplied colour.
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 #include <filesystem>
 

@@ -2,7 +2,7 @@
 // PNG through libpng, without OpenImageIO: every render writes a PNG and every golden test
 // reads two, and OpenImageIO costs 0.3 s of start-up per process (docs/performance.md).
 
-#include "render/image_files.hpp"
+#include "image/image_files.hpp"
 
 #include <filesystem>
 

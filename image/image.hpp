@@ -1,7 +1,7 @@
 #pragma once
 // A linear-colour image, row 0 at the top (PNG order), and its 8- and 16-bit quantisation.
 
-#include "render/color.hpp"
+#include "image/color.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -50,5 +50,9 @@ struct Image8 {
 };
 
 Image8 quantise(const Image& image);
+
+// The 8-bit image as linear colour, value / 255 per channel: R, G and B of RGB (+ alpha),
+// grey repeated in R, G and B; alpha is dropped. quantise(linearImage(q)) == q for RGB.
+Image linearImage(const Image8& image);
 
 }  // namespace hillray

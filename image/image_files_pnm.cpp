@@ -1,4 +1,4 @@
-#include "render/image_files_pnm.hpp"
+#include "image/image_files_pnm.hpp"
 
 #include <cerrno>
 #include <cstdio>

@@ -17,7 +17,7 @@
 // kEdgeThreshold8. These are the silhouettes, shadow borders and texture steps where
 // antialiasing matters; the measures restricted to them are in `edges`.
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 #include <vector>
 

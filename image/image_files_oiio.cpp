@@ -2,7 +2,7 @@
 // OpenImageIO. Built as a MODULE library and dlopened on first use, so that a process pays
 // OpenImageIO's start-up only when it reads or writes a format other than PNG or PPM.
 
-#include "render/image_files_oiio.hpp"
+#include "image/image_files_oiio.hpp"
 
 #include <OpenImageIO/imageio.h>
 

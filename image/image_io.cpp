@@ -1,9 +1,7 @@
-#include "render/image_io.hpp"
+#include "image/image_io.hpp"
 
-#include "render/image_files.hpp"
-#include "render/image_files_oiio_loader.hpp"
-#include "render/image_files_pnm.hpp"
-#include "render/png_files.hpp"
+#include "image/image_file_formats.hpp"
+#include "image/image_files.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -67,46 +65,35 @@ std::runtime_error readError(const fs::path& path, const std::string& what) {
   return std::runtime_error("cannot read image '" + path.string() + "': " + what);
 }
 
-enum class Writer { png, ppm, openImageIO };
-
+// The format chosen to write a file, and what it can write there.
 struct OutputFormat {
-  Writer writer = Writer::png;
-  bool alpha = false;          // can hold an alpha channel
-  bool floatSamples = false;   // holds floating-point samples: written unclamped
+  const image_files::FileFormatInfo* format = nullptr;
+  image_files::OutputSupport support;
 };
 
-std::string lowercaseExtension(const fs::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
-// The writer for the format `path`'s extension names; throws if there is none. Asks
-// OpenImageIO (loading it) only for extensions other than .png and .ppm.
+// The format `path`'s extension names; throws if there is none. Asks OpenImageIO (loading
+// it) only for extensions no other format names.
 OutputFormat outputFormatFor(const fs::path& path) {
-  const std::string extension = lowercaseExtension(path);
+  const std::string extension = image_files::lowercaseExtension(path);
   if (extension.empty()) {
     throw writeError(path, "no file extension to choose an image format from "
                            "(use .png, .ppm, .tif, .jpg, ...)");
   }
-  if (extension == ".png") return {Writer::png, true, false};
-  if (extension == ".ppm") return {Writer::ppm, false, false};
-  image_files::oiio::FormatSupport support;
+  const image_files::FileFormatInfo& format = image_files::formatForExtension(extension);
+  image_files::OutputSupport support;
   try {
-    support = image_files::oiio::formatSupport(path);
+    support = format.outputSupport(path);
   } catch (const std::runtime_error& e) {
     throw writeError(path, e.what());
   }
   if (!support.writable) {
     throw writeError(path, "unknown image file extension '" + path.extension().string() + "'");
   }
-  const bool floatSamples = extension == ".exr" || extension == ".hdr";
-  return {Writer::openImageIO, support.alpha, floatSamples};
+  return {&format, support};
 }
 
 void checkAlpha(const fs::path& path, const OutputFormat& format, bool alpha) {
-  if (alpha && !format.alpha) {
+  if (alpha && !format.support.alpha) {
     throw writeError(path, "the '" + path.extension().string() +
                                "' format cannot hold an alpha channel (.png, .tif and .exr can)");
   }
@@ -128,11 +115,7 @@ void writeRaster(const fs::path& path, const OutputFormat& format, const Raster&
   const fs::path temporary = temporaryPathFor(path);
   TemporaryFileGuard guard(temporary);
   try {
-    switch (format.writer) {
-      case Writer::png: image_files::png::write(temporary, raster); break;
-      case Writer::ppm: image_files::pnm::write(temporary, raster); break;
-      case Writer::openImageIO: image_files::oiio::write(temporary, raster); break;
-    }
+    format.format->write(temporary, raster);
   } catch (const std::runtime_error& e) {
     throw writeError(path, e.what());
   }
@@ -156,7 +139,7 @@ Raster rasterOf(const Image& image, const OutputFormat& format, const ImageWrite
   raster.width = image.width;
   raster.height = image.height;
   raster.channels = options.alpha ? 4 : 3;
-  raster.type = format.floatSamples          ? SampleType::float32
+  raster.type = format.support.floatSamples    ? SampleType::float32
                 : options.bitsPerChannel == 16 ? SampleType::uint16
                                                : SampleType::uint8;
   raster.allocate();
@@ -188,17 +171,18 @@ bool hasAlpha(int channels) { return channels == 2 || channels == 4; }
 
 Raster readRaster(const fs::path& path, std::optional<SampleType> type) {
   try {
-    // PNG and binary PGM/PPM by content, whatever the name; everything else through
-    // OpenImageIO, which knows the format by name or content. A file that cannot be opened
-    // is reported without loading OpenImageIO.
-    if (image_files::png::hasPngSignature(path)) return image_files::png::read(path);
-    if (image_files::pnm::hasBinaryPnmSignature(path)) return image_files::pnm::read(path);
+    // By content, whatever the name: the formats that recognise their own content (PNG,
+    // binary PGM/PPM) first, then the catch-all, OpenImageIO, which knows formats by name or
+    // content. A file that cannot be opened is reported without loading OpenImageIO.
     if (FILE* file = std::fopen(path.c_str(), "rb")) {
       std::fclose(file);
     } else {
       throw std::runtime_error(std::strerror(errno));
     }
-    return image_files::oiio::read(path, type);
+    for (const image_files::FileFormatInfo& format : image_files::fileFormats()) {
+      if (!format.recognises || format.recognises(path)) return format.read(path, type);
+    }
+    throw std::runtime_error("no image format recognises the file");  // unreachable: a catch-all
   } catch (const std::runtime_error& e) {
     throw readError(path, e.what());
   }
@@ -261,7 +245,7 @@ void writeImage8(const fs::path& path, const Image8& image) {
   raster.width = image.width;
   raster.height = image.height;
   raster.channels = image.channels;
-  if (format.floatSamples) {
+  if (format.support.floatSamples) {
     raster.type = SampleType::float32;
     raster.f32.reserve(image.values.size());
     for (std::uint8_t v : image.values) raster.f32.push_back(static_cast<float>(v / 255.0));

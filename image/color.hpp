@@ -1,6 +1,6 @@
 #pragma once
 // Linear RGB colour. Values are not clamped anywhere inside the tracer, only when an image is
-// quantised for a file (render/image.hpp), as POV-Ray does.
+// quantised for a file (image/image.hpp), as POV-Ray does.
 
 #include <glm/glm.hpp>
 

@@ -1,6 +1,6 @@
-#include "render/image_files_oiio_loader.hpp"
+#include "image/image_files_oiio_loader.hpp"
 
-#include "render/image_files_oiio.hpp"
+#include "image/image_files_oiio.hpp"
 
 #include <dlfcn.h>
 

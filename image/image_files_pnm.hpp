@@ -3,7 +3,7 @@
 // exact and needs no OpenImageIO. It is also more exact than OpenImageIO 2.4's reader, which
 // reads 16-bit samples above 32768 one too low.
 
-#include "render/image_files.hpp"
+#include "image/image_files.hpp"
 
 #include <filesystem>
 

@@ -1,4 +1,4 @@
-#include "render/image_error.hpp"
+#include "image/image_error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Channel-by-channel comparison of two 8-bit images, as `hillray compare` reports it.
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace hillray {
 

@@ -1,4 +1,4 @@
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace hillray {
 
@@ -14,6 +14,17 @@ Image8 quantise(const Image& image) {
     result.values.push_back(quantise8(pixel.b));
   }
   return result;
+}
+
+Image linearImage(const Image8& image8) {
+  Image image(image8.width, image8.height);
+  const bool grey = image8.channels < 3;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      for (int c = 0; c < 3; ++c) image.at(x, y)[c] = image8.value(x, y, grey ? 0 : c) / 255.0;
+    }
+  }
+  return image;
 }
 
 }  // namespace hillray

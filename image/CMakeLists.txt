@@ -1,0 +1,32 @@
+# Images: linear-colour images and their 8- and 16-bit quantisation, image files (the format
+# family image_file_formats.cpp lists), comparison and error measures. Knows nothing of scenes:
+# the renderer writes into an Image, so render/ depends on image/, never the other way.
+# PNG files go through libpng directly (image_files_png.cpp), not OpenImageIO: see below.
+find_package(PNG REQUIRED)
+
+add_library(hillray_image STATIC
+  image.cpp
+  image_io.cpp
+  image_file_formats.cpp
+  image_files_png.cpp
+  image_files_pnm.cpp
+  image_files_oiio_loader.cpp
+  image_compare.cpp
+  image_error.cpp
+)
+target_include_directories(hillray_image PUBLIC ${HILLRAY_INCLUDE_ROOT})
+target_link_libraries(hillray_image PUBLIC glm::glm PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+
+# OpenImageIO binds ~260 shared libraries at load time (0.3 s per process), so hillray_image
+# does not link it: this module holds every OpenImageIO call and image_files_oiio_loader.cpp
+# dlopens it when a format other than PNG or PPM is first written or read. Its build location
+# is compiled in; an installed copy is looked for beside the executable.
+add_library(hillray_oiio_images MODULE image_files_oiio.cpp)
+target_include_directories(hillray_oiio_images PRIVATE ${HILLRAY_INCLUDE_ROOT})
+target_link_libraries(hillray_oiio_images PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(hillray_oiio_images PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_definitions(hillray_image PRIVATE
+  HILLRAY_OIIO_MODULE_PATH="$<TARGET_FILE:hillray_oiio_images>")
+# Whatever links hillray_image can load the module, so building it builds the module.
+add_dependencies(hillray_image hillray_oiio_images)

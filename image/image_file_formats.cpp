@@ -1,0 +1,75 @@
+#include "image/image_file_formats.hpp"
+
+#include "image/image_files_oiio_loader.hpp"
+#include "image/image_files_png.hpp"
+#include "image/image_files_pnm.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstddef>
+#include <string>
+
+namespace hillray::image_files {
+namespace {
+
+namespace fs = std::filesystem;
+
+// OpenImageIO's answer for the extension; formats of floating-point samples are written as
+// 32-bit floats.
+OutputSupport openImageIOSupport(const fs::path& path) {
+  const oiio::FormatSupport support = oiio::formatSupport(path);
+  const std::string extension = lowercaseExtension(path);
+  return {support.writable, support.alpha, extension == ".exr" || extension == ".hdr"};
+}
+
+constexpr std::array<FileFormatInfo, 3> kFileFormats{{
+    {FileFormat::png, ".png", png::hasPngSignature,
+     [](const fs::path&) { return OutputSupport{true, true, false}; }, png::write,
+     [](const fs::path& path, std::optional<SampleType>) { return png::read(path); }},
+    {FileFormat::pnm, ".ppm", pnm::hasBinaryPnmSignature,
+     [](const fs::path&) { return OutputSupport{true, false, false}; }, pnm::write,
+     [](const fs::path& path, std::optional<SampleType>) { return pnm::read(path); }},
+    {FileFormat::openImageIO, "", nullptr, openImageIOSupport, oiio::write, oiio::read},
+}};
+
+// Every member has its row, at its enumerator's index; the catch-all (no extension, no
+// content test) is the last row and the only one.
+constexpr bool tableIsComplete() {
+  for (std::size_t i = 0; i < kFileFormats.size(); ++i) {
+    if (static_cast<std::size_t>(kFileFormats[i].format) != i) return false;
+    const bool catchAll = kFileFormats[i].extension.empty() || kFileFormats[i].recognises == nullptr;
+    const bool last = i + 1 == kFileFormats.size();
+    if (catchAll != last) return false;
+    if (last && !(kFileFormats[i].extension.empty() && kFileFormats[i].recognises == nullptr)) {
+      return false;
+    }
+  }
+  return static_cast<std::size_t>(FileFormat::openImageIO) + 1 == kFileFormats.size();
+}
+static_assert(tableIsComplete(),
+              "the image file format table must list every FileFormat, in order, catch-all last");
+
+}  // namespace
+
+std::string lowercaseExtension(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+std::span<const FileFormatInfo> fileFormats() { return kFileFormats; }
+
+const FileFormatInfo& fileFormat(FileFormat format) {
+  return kFileFormats[static_cast<std::size_t>(format)];
+}
+
+const FileFormatInfo& formatForExtension(std::string_view extension) {
+  for (const FileFormatInfo& info : kFileFormats) {
+    if (!info.extension.empty() && info.extension == extension) return info;
+  }
+  return kFileFormats.back();
+}
+
+}  // namespace hillray::image_files
