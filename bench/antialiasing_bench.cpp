@@ -6,9 +6,9 @@
 // against a converged reference (jitter 16 x 16 per pixel, in 8-bit steps) and its primary
 // rays per pixel, so error per unit of time can be read off directly (docs/antialiasing.md).
 #include "grammar/parser.hpp"
+#include "image/image_error.hpp"
 #include "interpreter/interpreter.hpp"
 #include "render/antialiasing.hpp"
-#include "image/image_error.hpp"
 #include "render/render_statistics.hpp"
 #include "render/renderer.hpp"
 

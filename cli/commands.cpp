@@ -6,13 +6,13 @@
 #include "cli/progress_bar.hpp"
 #include "cli/scene_json.hpp"
 #include "grammar/parser.hpp"
+#include "image/image_compare.hpp"
+#include "image/image_io.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/interpreter.hpp"
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
 #include "render/default_camera.hpp"
-#include "image/image_compare.hpp"
-#include "image/image_io.hpp"
 #include "render/renderer.hpp"
 
 #include <unistd.h>

@@ -3,9 +3,9 @@
 // same scene (scripts/make-references regenerates them). At least 99.9 % of 8-bit channel
 // values must be equal.
 #include "grammar/parser.hpp"
-#include "interpreter/interpreter.hpp"
 #include "image/image_compare.hpp"
 #include "image/image_io.hpp"
+#include "interpreter/interpreter.hpp"
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>

@@ -3,11 +3,11 @@
 // Also counts the supersampled pixels from the primary-ray total, to show that the adaptive
 // modes spend their samples on a small fraction of the image.
 #include "grammar/parser.hpp"
+#include "image/image_compare.hpp"
 #include "interpreter/interpreter.hpp"
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
 #include "render/default_camera.hpp"
-#include "image/image_compare.hpp"
 #include "render/renderer.hpp"
 #include "tests/support/scratch_directory.hpp"
 
