@@ -28,6 +28,7 @@ set(HILLRAY_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(HILLRAY_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(grammar)
+add_subdirectory(platform)
 add_subdirectory(image)
 add_subdirectory(render)
 add_subdirectory(interpreter)

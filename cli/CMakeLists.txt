@@ -4,8 +4,7 @@ add_executable(hillray
   progress_bar.cpp
   commands.cpp
   scene_loading.cpp
-  text_file.cpp
   accuracy_command.cpp
   scene_json.cpp
 )
-target_link_libraries(hillray PRIVATE hillray_interpreter hillray_povray CLI11::CLI11)
+target_link_libraries(hillray PRIVATE hillray_interpreter hillray_povray hillray_platform CLI11::CLI11)

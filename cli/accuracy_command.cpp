@@ -1,21 +1,18 @@
 #include "cli/accuracy_command.hpp"
 
 #include "cli/scene_loading.hpp"
-#include "cli/text_file.hpp"
 
 #include "grammar/parser.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/interpreter.hpp"
+#include "platform/atomic_file.hpp"
+#include "platform/process.hpp"
+#include "platform/temporary_directory.hpp"
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
 #include "render/default_camera.hpp"
 #include "image/image_error.hpp"
 #include "render/renderer.hpp"
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -32,8 +29,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-extern char** environ;
 
 namespace hillray::cli {
 namespace {
@@ -346,43 +341,35 @@ std::string plotScript(const std::vector<std::string>& curves, const std::string
 }
 
 // Runs gnuplot on DIR/accuracy.gp; returns "" when DIR/accuracy.png was made, else why not.
-std::string runGnuplot(const fs::path& relativeDirectory) {
-  // Absolute: the log is opened after the child has changed into the directory.
-  const fs::path directory = fs::absolute(relativeDirectory);
-  const fs::path log = directory / ".gnuplot.log";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::string program = "gnuplot";
-  std::string script = "accuracy.gp";
-  char* argv[] = {program.data(), script.data(), nullptr};
-  pid_t child = 0;
-  const int spawnError = posix_spawnp(&child, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  std::error_code ignored;
-  if (spawnError != 0) {
-    fs::remove(log, ignored);
-    return spawnError == ENOENT ? "gnuplot is not installed (scripts/install-deps adds gnuplot-nox)"
-                                : std::string("gnuplot could not be run: ") +
-                                      std::strerror(spawnError);
+std::string runGnuplot(const fs::path& directory) {
+  const std::optional<fs::path> gnuplot = platform::findExecutable("gnuplot");
+  if (!gnuplot) return "gnuplot is not installed (scripts/install-deps adds gnuplot-nox)";
+  const platform::TemporaryDirectory scratch(directory, ".hillray-gnuplot-");
+  platform::ProcessSpec run;
+  run.executable = *gnuplot;
+  run.arguments = {"gnuplot", "accuracy.gp"};
+  run.workingDirectory = directory;
+  run.outputFile = scratch.path() / "gnuplot.log";
+  platform::ProcessExit ended;
+  try {
+    ended = platform::runProcess(run);
+  } catch (const std::runtime_error& error) {
+    return std::string("gnuplot could not be run: ") + error.what();
   }
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
-  std::ifstream in(log);
+  std::ifstream in(run.outputFile);
   std::string output((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  fs::remove(log, ignored);
   const fs::path made = directory / "accuracy.png.tmp";
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(made)) {
-    fs::remove(made, ignored);
+  std::error_code error;
+  if (!ended.succeeded() || !fs::exists(made)) {
+    fs::remove(made, error);
     while (!output.empty() && output.back() == '\n') output.pop_back();
     return "gnuplot failed" + (output.empty() ? std::string() : ": " + output);
   }
-  fs::rename(made, directory / "accuracy.png");
+  fs::rename(made, directory / "accuracy.png", error);
+  if (error) {
+    fs::remove(made, error);
+    return "cannot rename gnuplot's accuracy.png.tmp onto accuracy.png: " + error.message();
+  }
   return "";
 }
 
@@ -511,8 +498,10 @@ int run(const AccuracyOptions& options) {
   if (options.noPovray) {
     notes.push_back("POV-Ray's rows (povray-am1, povray-am2) were not asked for (--no-povray).");
   } else if (povrayAvailable()) {
-    const fs::path pov = fs::absolute(directory) / ".accuracy-scene.pov";
-    writeTextFileAtomically(pov, exportPov(scene, cameraFor(scene), base.width, base.height));
+    // The exported scene and POV-Ray's image, removed when the rows are measured.
+    const platform::TemporaryDirectory scratch(directory, ".hillray-accuracy-");
+    const fs::path pov = scratch.path() / "scene.pov";
+    platform::writeTextFileAtomically(pov, exportPov(scene, cameraFor(scene), base.width, base.height));
     for (const char* method : {"1", "2"}) {
       for (const PovSetting& povSetting : kPovSettings) {
         const std::string setting = povSettingName(povSetting);
@@ -527,8 +516,8 @@ int run(const AccuracyOptions& options) {
           Image8 image8;
           for (int run = 0; run < options.runs; ++run) {
             const auto start = std::chrono::steady_clock::now();
-            image8 = renderWithPovray(pov, base.width, base.height,
-                                      fs::absolute(directory) / ".accuracy-povray.png", povOptions);
+            image8 = renderWithPovray(pov, base.width, base.height, scratch.path() / "povray.png",
+                                      povOptions);
             times.push_back(
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
           }
@@ -539,9 +528,6 @@ int run(const AccuracyOptions& options) {
         }
       }
     }
-    std::error_code ignored;
-    fs::remove(pov, ignored);
-    fs::remove(fs::absolute(directory) / ".accuracy-povray.png", ignored);
     notes.push_back(
         "POV-Ray rows: the whole `povray` process is timed (parsing and start-up included), "
         "with `+A<a> +AM<m> +R<r> -J`; its samples per pixel are not known here (?). Its image is "
@@ -551,16 +537,16 @@ int run(const AccuracyOptions& options) {
                     "installed (scripts/install-deps).");
   }
 
-  writeTextFileAtomically(directory / "accuracy.csv", csvText(rows));
+  platform::writeTextFileAtomically(directory / "accuracy.csv", csvText(rows));
   std::vector<std::string> methods;
-  writeTextFileAtomically(directory / "accuracy-plot.dat", plotData(rows, methods));
+  platform::writeTextFileAtomically(directory / "accuracy-plot.dat", plotData(rows, methods));
   const std::string title = "hillray accuracy: " + options.input.scene.filename().string() + " " +
                             std::to_string(options.size.width) + "x" +
                             std::to_string(options.size.height);
-  writeTextFileAtomically(directory / "accuracy.gp", plotScript(methods, title));
+  platform::writeTextFileAtomically(directory / "accuracy.gp", plotScript(methods, title));
   const std::string plotProblem = runGnuplot(directory);
   const std::vector<std::string> advice = recommendations(rows, options);
-  writeTextFileAtomically(directory / "accuracy.md",
+  platform::writeTextFileAtomically(directory / "accuracy.md",
                           markdownText(options, reference, referenceFor("box").seconds, rows, notes,
                                        advice, plotProblem));
 

@@ -1,7 +1,6 @@
 #include "cli/commands.hpp"
 
 #include "cli/scene_loading.hpp"
-#include "cli/text_file.hpp"
 
 #include "cli/progress_bar.hpp"
 #include "cli/scene_json.hpp"
@@ -10,12 +9,12 @@
 #include "image/image_io.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/interpreter.hpp"
+#include "platform/atomic_file.hpp"
+#include "platform/temporary_directory.hpp"
 #include "povray/pov_export.hpp"
 #include "povray/povray_runner.hpp"
 #include "render/default_camera.hpp"
 #include "render/renderer.hpp"
-
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -116,8 +115,9 @@ int exportPovCommand(const ExportOptions& options) {
   return reportingErrors([&] {
     const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;
-    writeTextFileAtomically(options.output, exportPov(scene, cameraFor(scene), options.size.width,
-                                                      options.size.height));
+    platform::writeTextFileAtomically(
+        options.output,
+        exportPov(scene, cameraFor(scene), options.size.width, options.size.height));
     return 0;
   });
 }
@@ -140,19 +140,12 @@ int compareCommand(const CompareOptions& options) {
     settings.threads = options.threads;
     const Image8 ours = quantise(renderWithProgress(scene, settings));
 
-    const std::filesystem::path workDirectory =
-        std::filesystem::temp_directory_path() / ("hillray-compare-" + std::to_string(getpid()));
-    std::filesystem::create_directories(workDirectory);
-    struct RemoveOnExit {
-      std::filesystem::path path;
-      ~RemoveOnExit() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path, ignored);
-      }
-    } cleanup{workDirectory};
-    const std::filesystem::path povFile = workDirectory / "scene.pov";
-    writeTextFileAtomically(povFile, exportPov(scene, cameraFor(scene), size.width, size.height));
-    const Image8 theirs = renderWithPovray(povFile, size.width, size.height, workDirectory / "povray.png");
+    const platform::TemporaryDirectory work("hillray-compare-");
+    const std::filesystem::path povFile = work.path() / "scene.pov";
+    platform::writeTextFileAtomically(povFile,
+                                      exportPov(scene, cameraFor(scene), size.width, size.height));
+    const Image8 theirs =
+        renderWithPovray(povFile, size.width, size.height, work.path() / "povray.png");
 
     const ImageDifference difference = compareImages(ours, theirs);
     writeImage8(differencePath, difference.differenceImage);

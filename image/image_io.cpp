@@ -2,18 +2,14 @@
 
 #include "image/image_file_formats.hpp"
 #include "image/image_files.hpp"
+#include "platform/atomic_file.hpp"
 
-#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <atomic>
-#include <cctype>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <unistd.h>
 
 namespace hillray {
 namespace {
@@ -21,41 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using image_files::Raster;
 using image_files::SampleType;
-
-// Distinguishes temporary files of concurrent writes within one process; the process id
-// distinguishes processes.
-std::atomic<unsigned> temporaryCounter{0};
-
-// The temporary file a write goes to before it is renamed onto `target`: hidden, in the same
-// directory (so the rename is atomic and never crosses file systems), and ending in the
-// target's own extension, so that anything keyed on the name sees the same format:
-// `dir/out.png` -> `dir/.out.png.tmp-<pid>-<n>.png`.
-fs::path temporaryPathFor(const fs::path& target) {
-  const std::string name = "." + target.filename().string() + ".tmp-" +
-                           std::to_string(::getpid()) + "-" +
-                           std::to_string(temporaryCounter.fetch_add(1)) +
-                           target.extension().string();
-  return target.parent_path() / name;
-}
-
-// Removes the temporary file unless released; never throws.
-class TemporaryFileGuard {
- public:
-  explicit TemporaryFileGuard(fs::path path) : path_(std::move(path)) {}
-  ~TemporaryFileGuard() {
-    if (!released_) {
-      std::error_code ignored;
-      fs::remove(path_, ignored);
-    }
-  }
-  TemporaryFileGuard(const TemporaryFileGuard&) = delete;
-  TemporaryFileGuard& operator=(const TemporaryFileGuard&) = delete;
-  void release() { released_ = true; }
-
- private:
-  fs::path path_;
-  bool released_ = false;
-};
 
 std::runtime_error writeError(const fs::path& path, const std::string& what) {
   return std::runtime_error("cannot write image '" + path.string() + "': " + what);
@@ -112,21 +73,12 @@ OutputFormat checkedOutputFormat(const fs::path& path, const ImageWriteOptions& 
 // Writes `raster` to a temporary file beside `path` and renames it onto `path`; on any
 // failure nothing is left behind and `path` is untouched.
 void writeRaster(const fs::path& path, const OutputFormat& format, const Raster& raster) {
-  const fs::path temporary = temporaryPathFor(path);
-  TemporaryFileGuard guard(temporary);
   try {
-    format.format->write(temporary, raster);
+    platform::writeFileAtomically(
+        path, [&](const fs::path& temporary) { format.format->write(temporary, raster); });
   } catch (const std::runtime_error& e) {
     throw writeError(path, e.what());
   }
-
-  std::error_code renameError;
-  fs::rename(temporary, path, renameError);
-  if (renameError) {
-    throw writeError(path, "cannot rename temporary file '" + temporary.string() +
-                               "' onto it: " + renameError.message());
-  }
-  guard.release();
 }
 
 std::string describeSize(int width, int height) {

@@ -29,8 +29,8 @@ struct ImageWriteOptions {
 };
 
 // Writes `image` in the format its extension names. The file is written under a temporary name
-// beside `path` and renamed, so an interrupted or failed write never leaves a broken or
-// half-written image at `path`, nor the temporary file. Throws std::runtime_error on failure.
+// beside `path` and renamed (platform/atomic_file.hpp), so an interrupted or failed write never
+// leaves a broken or half-written image at `path`, nor the temporary file. Throws std::runtime_error on failure.
 void writeImage(const std::filesystem::path& path, const Image& image,
                 const ImageWriteOptions& options = {});
 // Writes 8-bit samples as they are: 1 to 4 channels (grey, grey + alpha, RGB, RGB + alpha).

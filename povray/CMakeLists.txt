@@ -7,4 +7,4 @@ add_library(hillray_povray STATIC
   povray_runner.cpp
 )
 target_include_directories(hillray_povray PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_povray PUBLIC hillray_render)
+target_link_libraries(hillray_povray PUBLIC hillray_render PRIVATE hillray_platform)

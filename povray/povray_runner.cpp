@@ -1,24 +1,18 @@
 #include "povray/povray_runner.hpp"
 
 #include "image/image_io.hpp"
+#include "platform/atomic_file.hpp"
+#include "platform/process.hpp"
+#include "platform/temporary_directory.hpp"
 
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
-#include <algorithm>
 #include <deque>
-#include <fcntl.h>
 #include <fstream>
 #include <optional>
-#include <spawn.h>
 #include <stdexcept>
 #include <string>
-#include <sys/wait.h>
 #include <system_error>
-#include <unistd.h>
+#include <utility>
 #include <vector>
-
-extern char** environ;
 
 namespace hillray {
 namespace {
@@ -68,55 +62,6 @@ std::string hermeticIni(const fs::path& povFile) {
   return ini;
 }
 
-std::optional<fs::path> findOnPath(const std::string& name) {
-  const char* pathVariable = std::getenv("PATH");
-  if (pathVariable == nullptr) return std::nullopt;
-  const std::string path = pathVariable;
-  size_t start = 0;
-  while (start <= path.size()) {
-    const size_t end = std::min(path.find(':', start), path.size());
-    const std::string directory = path.substr(start, end - start);
-    const fs::path candidate = fs::path(directory.empty() ? "." : directory) / name;
-    std::error_code error;
-    if (fs::is_regular_file(candidate, error) && ::access(candidate.c_str(), X_OK) == 0) {
-      return candidate;
-    }
-    start = end + 1;
-  }
-  return std::nullopt;
-}
-
-// A private directory beside the output image (so the result is renamed, never copied,
-// across file systems), removed with everything in it when the render is over.
-class WorkingDirectory {
- public:
-  explicit WorkingDirectory(const fs::path& parent) {
-    std::string pattern = (parent / ".hillray-povray-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      throw std::runtime_error("cannot create a working directory for POV-Ray in '" +
-                               parent.string() + "': " + std::strerror(errno));
-    }
-    path_ = fs::absolute(pattern);
-  }
-  ~WorkingDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  WorkingDirectory(const WorkingDirectory&) = delete;
-  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-void writeTextFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
 // The last lines of POV-Ray's output, with the working copy's name replaced by the caller's.
 std::string logTail(const fs::path& log, const fs::path& povFile) {
   const std::string workingName = std::string("'") + kSceneName + "'";
@@ -136,72 +81,9 @@ std::string logTail(const fs::path& log, const fs::path& povFile) {
   return tail.empty() ? "  (POV-Ray printed nothing)\n" : tail;
 }
 
-// The parent's environment with POVINI replaced.
-std::vector<std::string> childEnvironment(const fs::path& ini) {
-  std::vector<std::string> variables;
-  const std::string povini = "POVINI=";
-  for (char** entry = environ; entry != nullptr && *entry != nullptr; ++entry) {
-    if (std::strncmp(*entry, povini.c_str(), povini.size()) != 0) variables.emplace_back(*entry);
-  }
-  variables.push_back(povini + ini.string());
-  return variables;
-}
-
-std::vector<char*> pointers(std::vector<std::string>& strings) {
-  std::vector<char*> result;
-  for (std::string& s : strings) result.push_back(s.data());
-  result.push_back(nullptr);
-  return result;
-}
-
-// Runs `executable` with `arguments` in `directory`, stdin from /dev/null and stdout and
-// stderr into `log`; returns the wait status. No shell is involved.
-int runInDirectory(const fs::path& executable, std::vector<std::string> arguments,
-                   std::vector<std::string> environment, const fs::path& directory,
-                   const fs::path& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  struct ActionsGuard {
-    posix_spawn_file_actions_t* actions;
-    ~ActionsGuard() { posix_spawn_file_actions_destroy(actions); }
-  } actionsGuard{&actions};
-  constexpr mode_t kLogMode = 0644;
-  if (posix_spawn_file_actions_addchdir_np(&actions, directory.c_str()) != 0 ||
-      posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0) != 0 ||
-      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                       O_WRONLY | O_CREAT | O_TRUNC, kLogMode) != 0 ||
-      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO) != 0) {
-    throw std::runtime_error("cannot prepare to run POV-Ray");
-  }
-
-  std::vector<char*> argv = pointers(arguments);
-  std::vector<char*> envp = pointers(environment);
-  pid_t child = 0;
-  const int spawnError =
-      posix_spawn(&child, executable.c_str(), &actions, nullptr, argv.data(), envp.data());
-  if (spawnError != 0) {
-    throw std::runtime_error("cannot run '" + executable.string() +
-                             "': " + std::strerror(spawnError));
-  }
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0) {
-    if (errno != EINTR) {
-      throw std::runtime_error(std::string("waiting for POV-Ray failed: ") +
-                               std::strerror(errno));
-    }
-  }
-  return status;
-}
-
-std::string describeStatus(int status) {
-  if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
-  return "wait status " + std::to_string(status);
-}
-
 }  // namespace
 
-bool povrayAvailable() { return findOnPath(kPovrayExecutable).has_value(); }
+bool povrayAvailable() { return platform::findExecutable(kPovrayExecutable).has_value(); }
 
 Image8 renderWithPovray(const fs::path& povFile, int width, int height,
                         const fs::path& outputPng, const std::vector<std::string>& extraOptions) {
@@ -209,12 +91,14 @@ Image8 renderWithPovray(const fs::path& povFile, int width, int height,
     throw std::invalid_argument("POV-Ray image size must be positive, not " +
                                 std::to_string(width) + "x" + std::to_string(height));
   }
-  const std::optional<fs::path> executable = findOnPath(kPovrayExecutable);
+  const std::optional<fs::path> executable = platform::findExecutable(kPovrayExecutable);
   if (!executable) throw std::runtime_error("POV-Ray ('povray') is not on PATH");
 
   const fs::path outputDirectory =
       outputPng.parent_path().empty() ? fs::path(".") : outputPng.parent_path();
-  WorkingDirectory work(outputDirectory);
+  // A private directory beside the output image (so the result is renamed, never copied,
+  // across file systems), removed with everything in it when the render is over.
+  const platform::TemporaryDirectory work(outputDirectory, ".hillray-povray-");
   const fs::path scene = work.path() / kSceneName;
   std::error_code copyError;
   fs::copy_file(povFile, scene, copyError);
@@ -223,7 +107,7 @@ Image8 renderWithPovray(const fs::path& povFile, int width, int height,
                              "': " + copyError.message());
   }
   const fs::path ini = work.path() / kIniName;
-  writeTextFile(ini, hermeticIni(povFile));
+  platform::writeTextFileAtomically(ini, hermeticIni(povFile));
   const fs::path log = work.path() / kLogName;
 
   std::vector<std::string> arguments = {
@@ -233,13 +117,18 @@ Image8 renderWithPovray(const fs::path& povFile, int width, int height,
       std::string("+O") + kImageName,
       "+W" + std::to_string(width), "+H" + std::to_string(height)};
   arguments.insert(arguments.end(), extraOptions.begin(), extraOptions.end());
-  const int status =
-      runInDirectory(*executable, arguments, childEnvironment(ini), work.path(), log);
+  platform::ProcessSpec run;
+  run.executable = *executable;
+  run.arguments = std::move(arguments);
+  run.workingDirectory = work.path();
+  run.outputFile = log;
+  run.environment = {{"POVINI", ini.string()}};
+  const platform::ProcessExit ended = platform::runProcess(run);
 
   const fs::path rendered = work.path() / kImageName;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(rendered)) {
+  if (!ended.succeeded() || !fs::exists(rendered)) {
     throw std::runtime_error("POV-Ray failed on '" + povFile.string() + "' (" +
-                             describeStatus(status) +
+                             ended.describe() +
                              (fs::exists(rendered) ? "" : ", no image written") +
                              "); the end of its output:\n" + logTail(log, povFile));
   }

@@ -1,0 +1,9 @@
+# The few operating-system services the other libraries share, each written once: writing a
+# file atomically, a temporary directory removed with its contents, running a program.
+# Knows nothing of hillray's data; every other library may use it.
+add_library(hillray_platform STATIC
+  atomic_file.cpp
+  temporary_directory.cpp
+  process.cpp
+)
+target_include_directories(hillray_platform PUBLIC ${HILLRAY_INCLUDE_ROOT})
