@@ -1,6 +1,6 @@
 // hillray: render F.S. Hill's SDL scene scripts, and compare them with POV-Ray.
 
-#include "cli/accuracy_command.hpp"
+#include "cli/accuracy/accuracy_command.hpp"
 #include "cli/commands.hpp"
 #include "render/antialiasing/filtered.hpp"
 

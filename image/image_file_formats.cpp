@@ -38,12 +38,10 @@ constexpr std::array<FileFormatInfo, 3> kFileFormats{{
 constexpr bool tableIsComplete() {
   for (std::size_t i = 0; i < kFileFormats.size(); ++i) {
     if (static_cast<std::size_t>(kFileFormats[i].format) != i) return false;
-    const bool catchAll = kFileFormats[i].extension.empty() || kFileFormats[i].recognises == nullptr;
+    const FileFormatInfo& row = kFileFormats[i];
     const bool last = i + 1 == kFileFormats.size();
-    if (catchAll != last) return false;
-    if (last && !(kFileFormats[i].extension.empty() && kFileFormats[i].recognises == nullptr)) {
-      return false;
-    }
+    // The catch-all has neither an extension nor a content test; every other row has both.
+    if (row.extension.empty() != last || (row.recognises == nullptr) != last) return false;
   }
   return static_cast<std::size_t>(FileFormat::openImageIO) + 1 == kFileFormats.size();
 }

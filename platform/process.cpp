@@ -103,13 +103,14 @@ ProcessExit runProcess(const ProcessSpec& spec) {
                                                   : fs::absolute(spec.outputFile);
   constexpr mode_t kOutputMode = 0644;
   FileActions actions;
+  posix_spawn_file_actions_t* const steps = actions.get();
   if (!actions.initialised() ||
       (!spec.workingDirectory.empty() &&
-       posix_spawn_file_actions_addchdir_np(actions.get(), spec.workingDirectory.c_str()) != 0) ||
-      posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0) != 0 ||
-      posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, output.c_str(),
+       posix_spawn_file_actions_addchdir_np(steps, spec.workingDirectory.c_str()) != 0) ||
+      posix_spawn_file_actions_addopen(steps, STDIN_FILENO, "/dev/null", O_RDONLY, 0) != 0 ||
+      posix_spawn_file_actions_addopen(steps, STDOUT_FILENO, output.c_str(),
                                        O_WRONLY | O_CREAT | O_TRUNC, kOutputMode) != 0 ||
-      posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO) != 0) {
+      posix_spawn_file_actions_adddup2(steps, STDOUT_FILENO, STDERR_FILENO) != 0) {
     throw failure("cannot prepare its standard input and output");
   }
 
@@ -119,11 +120,13 @@ ProcessExit runProcess(const ProcessSpec& spec) {
   std::vector<char*> envp = pointers(environment);
   pid_t child = 0;
   const int spawnError =
-      posix_spawn(&child, spec.executable.c_str(), actions.get(), nullptr, argv.data(), envp.data());
+      posix_spawn(&child, spec.executable.c_str(), steps, nullptr, argv.data(), envp.data());
   if (spawnError != 0) throw failure(std::strerror(spawnError));
   int status = 0;
   while (::waitpid(child, &status, 0) < 0) {
-    if (errno != EINTR) throw failure(std::string("waiting for it failed: ") + std::strerror(errno));
+    if (errno != EINTR) {
+      throw failure(std::string("waiting for it failed: ") + std::strerror(errno));
+    }
   }
   return ProcessExit{status};
 }

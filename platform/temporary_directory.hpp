@@ -9,7 +9,8 @@ namespace hillray::platform {
 
 class TemporaryDirectory {
  public:
-  // Creates `parent/<prefix>XXXXXX` (an empty parent: the current directory) with a unique suffix, readable only by the user (mkdtemp).
+  // Creates `parent/<prefix>XXXXXX` (an empty parent: the current directory) with a unique
+  // suffix, readable only by the user (mkdtemp).
   // Throws std::runtime_error "cannot create a temporary directory in 'PARENT': why".
   TemporaryDirectory(const std::filesystem::path& parent, std::string_view prefix);
   // Under the system's temporary directory ($TMPDIR, else /tmp).

@@ -86,10 +86,9 @@ TEST(AtomicFile, AFailedRenameLeavesNoTemporary) {
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
     const std::string message = e.what();
-    EXPECT_EQ(message.rfind("cannot write '" + target.string() + "': cannot rename temporary file '",
-                            0),
-              0u)
-        << message;
+    const std::string expected =
+        "cannot write '" + target.string() + "': cannot rename temporary file '";
+    EXPECT_EQ(message.rfind(expected, 0), 0u) << message;
   }
   EXPECT_EQ(dir.entryCount(), 1) << "only the directory that was in the way";
   EXPECT_TRUE(fs::is_directory(target / "content"));

@@ -7,6 +7,10 @@
 // leave them out.
 // Writes DIR/accuracy.csv, DIR/accuracy.md and (with gnuplot) DIR/accuracy.png, and prints
 // the best setting for a target error and for a time budget.
+//
+// The parts, in the order the data flows: trials.hpp (the catalogue: what is measured),
+// measurement.hpp (rendering, timing, measuring, POV-Ray's rows), summary.hpp (the best
+// settings, stdout), and the writers csv_writer.hpp, markdown_writer.hpp, gnuplot_writer.hpp.
 
 #include "cli/commands.hpp"
 

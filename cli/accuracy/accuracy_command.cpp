@@ -1,0 +1,58 @@
+#include "cli/accuracy/accuracy_command.hpp"
+
+#include "cli/accuracy/csv_writer.hpp"
+#include "cli/accuracy/gnuplot_writer.hpp"
+#include "cli/accuracy/markdown_writer.hpp"
+#include "cli/accuracy/measurement.hpp"
+#include "cli/accuracy/summary.hpp"
+#include "cli/scene_loading.hpp"
+#include "grammar/diagnostic.hpp"
+#include "platform/atomic_file.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace hillray::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const AccuracyOptions& options) {
+  const fs::path& directory = options.outputDirectory;
+  fs::create_directories(directory);
+  const LoadedScene loaded = loadScene(options.input);
+  const accuracy::Measurements measurements = accuracy::measure(loaded.evaluation.scene, options);
+  const std::vector<accuracy::Row>& rows = measurements.rows;
+
+  platform::writeTextFileAtomically(directory / "accuracy.csv", accuracy::csvText(rows));
+  std::vector<std::string> curves;
+  platform::writeTextFileAtomically(directory / "accuracy-plot.dat",
+                                    accuracy::plotData(rows, curves));
+  const std::string title = "hillray accuracy: " + options.input.scene.filename().string() + " " +
+                            std::to_string(options.size.width) + "x" +
+                            std::to_string(options.size.height);
+  platform::writeTextFileAtomically(directory / "accuracy.gp", accuracy::plotScript(curves, title));
+  const std::string plotProblem = accuracy::runGnuplot(directory);
+  const std::vector<std::string> best = accuracy::bestSettings(rows, options);
+  platform::writeTextFileAtomically(
+      directory / "accuracy.md", accuracy::markdownText(options, measurements, best, plotProblem));
+  accuracy::printSummary(rows, best, plotProblem, directory / "accuracy.md");
+  return 0;
+}
+
+}  // namespace
+
+int accuracyCommand(const AccuracyOptions& options) {
+  try {
+    return run(options);
+  } catch (const SourceError& error) {
+    std::cerr << error.what();
+  } catch (const std::exception& error) {
+    std::cerr << "hillray: error: " << error.what() << "\n";
+  }
+  return 1;
+}
+
+}  // namespace hillray::cli

@@ -1,0 +1,45 @@
+#pragma once
+// The trial catalogue of `hillray accuracy`: which antialiasing methods are measured at which
+// settings, the reference each is measured against, and POV-Ray's own runs. Only lists: the
+// measuring is measurement.hpp's.
+
+#include "render/antialiasing.hpp"
+
+#include <string>
+#include <vector>
+
+namespace hillray::cli::accuracy {
+
+// One hillray render to time and measure: its method and setting as the tables show them
+// ("jitter", "n=3 tent"), and the settings it renders with.
+struct Trial {
+  std::string method;
+  std::string setting;
+  AntialiasingSettings antialiasing;
+};
+
+// One POV-Ray render: its method ("povray-am1"), setting ("a=0.3 r=3") and the options given
+// to povray after the reference recipe's.
+struct PovrayTrial {
+  std::string method;
+  std::string setting;
+  std::vector<std::string> options;
+};
+
+// The reconstruction filters swept with jitter, at their default radii (filtered.hpp); each has
+// a reference of its own.
+inline constexpr const char* kFilters[] = {"tent", "gaussian", "mitchell"};
+
+// Every hillray trial, in the order of the tables: no antialiasing; grid, jitter and random;
+// jitter with each filter; pov1 and pov2; adaptive.
+std::vector<Trial> trials();
+
+// The converged reference for rows with `filter`: jittered samples (so no trial's regular grid
+// lines up with it), samplesPerAxis x samplesPerAxis per pixel, with a seed of its own,
+// reconstructed with that filter.
+Trial referenceTrial(int samplesPerAxis, const std::string& filter);
+
+// POV-Ray's +AM1 and +AM2 at the settings of hillray's pov1 and pov2 trials.
+std::vector<PovrayTrial> povrayTrials();
+
+}  // namespace hillray::cli::accuracy
