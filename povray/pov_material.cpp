@@ -1,6 +1,10 @@
 #include "povray/pov_material.hpp"
 
-#include "render/textures.hpp"
+#include "render/textures/checkerboard.hpp"
+#include "render/textures/marble.hpp"
+#include "render/textures/solid_texture.hpp"
+#include "render/textures/turbulence.hpp"
+#include "render/textures/wood.hpp"
 
 #include "povray/pov_format.hpp"
 
@@ -92,40 +96,132 @@ std::string textureBlock(const std::string& comment, const std::string& kind,
 // the same value cancels it exactly (povray-reference.md 3.6).
 double povOpacity(double transmit) { return 1.0 - double(static_cast<float>(transmit)); }
 
-std::string singleLayer(const Material& m, const Color& ambientTotal, double reflection,
-                        double transmit, const std::string& indent) {
-  const double opacity = povOpacity(transmit);
+// The POV-Ray pattern whose value is Hill's wood or marble (render/textures/wood.hpp,
+// marble.hpp): POV-Ray's pattern with its own default wave (the triangle wave), noise_generator
+// 2, the turbulence with POV-Ray's default octaves, omega and lambda written out, and the scale.
+// Written inside the object, before its matrix, so that it is in the object's own space.
+std::string noisePattern(const char* name, const NoisePatternParameters& p) {
+  std::string pattern = std::string(name) + " noise_generator 2";
+  if (p.turbulence != 0.0) {
+    pattern += " turbulence " + number(p.turbulence) + " octaves " +
+               std::to_string(turbulenceOctaves) + " omega " + number(turbulenceOmega) +
+               " lambda " + number(turbulenceLambda);
+  }
+  return pattern + " scale " + vector(p.scale);
+}
+
+// A solid texture as a POV-Ray pattern and the texture's values at the pattern's two ends, in
+// POV-Ray's order: the checker's first (even) and second (odd) cells, or wood's and marble's
+// index 0 and 1 (where the value is the index itself, so a two-entry map from 0 to 1 gives it).
+struct PovPattern {
+  std::string pattern;
+  bool checker = false;
+  double firstValue = 0.0;
+  double secondValue = 1.0;
+};
+
+PovPattern povPattern(SolidTexture texture, const std::vector<double>& parameters) {
+  switch (texture) {
+    case SolidTexture::checkerboard: {
+      const Checkerboard board = Checkerboard::fromParameters(parameters);
+      return {"scale " + vector(board.cellSize), true, 1.0, board.oddFactor};
+    }
+    case SolidTexture::wood:
+      return {noisePattern("wood", Wood::fromParameters(parameters).parameters)};
+    case SolidTexture::marble:
+      return {noisePattern("marble", Marble::fromParameters(parameters).parameters)};
+  }
+  return {};
+}
+
+// The single-layer finish with the texture's value `factor` applied to ambient and diffuse
+// (`factor` 1: the material itself), for a pigment of diffuse / opacity, so the ambient is
+// written relative to the diffuse colour. `ambientLight` is the material's ambient times the
+// global ambient (emissive apart).
+Finish singleLayerFinish(const Material& m, const Color& ambientLight, double reflection,
+                         double factor) {
   Finish finish;
   for (int c = 0; c < 3; ++c) {
-    finish.ambient[c] = m.diffuse[c] != 0.0 ? ambientTotal[c] / m.diffuse[c] : 0.0;
+    const double ambient = factor * ambientLight[c] + m.emissive[c];
+    finish.ambient[c] = m.diffuse[c] != 0.0 ? ambient / m.diffuse[c] : 0.0;
   }
-  finish.diffuse = 1.0;
+  finish.diffuse = factor;
   finish.specular = m.specular.r;
   finish.exponent = m.specularExponent;
   finish.reflection = reflection;
-  if (m.texture == checkerboardTexture) {
-    // Hill's checkerboard scales ambient and diffuse alike (render/textures.hpp), which a
-    // `checker` pigment does here, as the ambient follows the pigment; in object space, as the
-    // texture is written before the object's matrix.
-    const Checkerboard board = Checkerboard::fromParameters(m.textureParameters);
-    const Color even = m.diffuse / opacity;
-    const std::string pigment = "checker " + colourValue("rgbt", even, transmit) + ", " +
-                                colourValue("rgbt", board.oddFactor * m.diffuse / opacity, transmit) +
-                                " scale <" + number(board.cellSize.x) + ", " +
-                                number(board.cellSize.y) + ", " + number(board.cellSize.z) + ">";
-    return textureBlock("Hill material, single layer, checkerboard (texture -1)", pigment, finish,
+  return finish;
+}
+
+// A solid texture in the single-layer recipe. Without emissive light the pattern goes into the
+// pigment (its colours v * diffuse / opacity), which scales ambient and diffuse at once, as the
+// ambient follows the pigment. With emissive light that would scale the emission too, which
+// Hill's texture leaves alone; then the pattern picks between two whole textures,
+// `texture_map` (or a checker of textures), which differ only in their finish's ambient and
+// diffuse: POV-Ray blends the two lit colours by the pattern's value, and the emission, the
+// highlight, reflection and transmission are the same in both.
+std::string texturedSingleLayer(const Material& m, SolidTexture texture, const Color& ambientLight,
+                                double reflection, double transmit, const std::string& indent) {
+  const double opacity = povOpacity(transmit);
+  const PovPattern pattern = povPattern(texture, m.textureParameters);
+  const std::string name = solidTextureName(texture);
+  const std::string comment = "Hill material, single layer, " + name + " (texture " +
+                              std::to_string(static_cast<int>(texture)) + ")";
+  const Color colour = m.diffuse / opacity;
+  if (m.emissive == Color(0.0)) {
+    const std::string first =
+        colourValue("rgbt", pattern.firstValue * m.diffuse / opacity, transmit);
+    const std::string second =
+        colourValue("rgbt", pattern.secondValue * m.diffuse / opacity, transmit);
+    const std::string pigment =
+        pattern.checker ? "checker " + first + ", " + second + " " + pattern.pattern
+                        : pattern.pattern + " color_map { [0 " + first + "] [1 " + second + "] }";
+    return textureBlock(comment, pigment, singleLayerFinish(m, ambientLight, reflection, 1.0),
                         indent);
   }
+  // One of the two textures: the pigment and the finish with the factor applied, on lines of
+  // their own between `head` ("texture {" or "[0") and `tail`, indented by `at`.
+  const auto entry = [&](const std::string& at, const std::string& head, double factor,
+                         const std::string& tail) {
+    return at + head + "\n" + at + "  pigment { " + colourValue("rgbt", colour, transmit) +
+           " }\n" + finishBlock(singleLayerFinish(m, ambientLight, reflection, factor), at + "  ") +
+           at + tail + "\n";
+  };
+  std::ostringstream out;
+  out << indent << "texture {  // " << comment << ", emissive kept out of the pattern\n";
+  if (pattern.checker) {
+    out << indent << "  checker\n";
+    out << entry(indent + "  ", "texture {", pattern.firstValue, "}");
+    out << entry(indent + "  ", "texture {", pattern.secondValue, "}");
+    out << indent << "  " << pattern.pattern << "\n";
+  } else {
+    out << indent << "  " << pattern.pattern << "\n";
+    out << indent << "  texture_map {\n";
+    out << entry(indent + "    ", "[0", pattern.firstValue, "]");
+    out << entry(indent + "    ", "[1", pattern.secondValue, "]");
+    out << indent << "  }\n";
+  }
+  out << indent << "}\n";
+  return out.str();
+}
+
+std::string singleLayer(const Material& m, const Color& ambientLight, double reflection,
+                        double transmit, const std::string& indent) {
+  if (const std::optional<SolidTexture> texture = solidTextureOf(m.texture)) {
+    return texturedSingleLayer(m, *texture, ambientLight, reflection, transmit, indent);
+  }
+  const double opacity = povOpacity(transmit);
   return textureBlock("Hill material, single layer", "rgbt", m.diffuse / opacity, transmit,
-                      finish, indent);
+                      singleLayerFinish(m, ambientLight, reflection, 1.0), indent);
 }
 
 std::string layered(const Material& m, const Color& ambientTotal, double reflection,
                     double transmit, const std::string& indent,
                     std::vector<std::string>& notes) {
-  if (m.texture == checkerboardTexture) {
-    notes.push_back("checkerboard (texture -1) not written: it has no form in the layered "
-                    "recipe, so POV-Ray shows this material untextured");
+  if (const std::optional<SolidTexture> texture = solidTextureOf(m.texture)) {
+    notes.push_back(std::string(solidTextureName(*texture)) + " (texture " +
+                    std::to_string(m.texture) +
+                    ") not written: it has no form in the layered recipe, so POV-Ray shows "
+                    "this material untextured");
   }
   const Color white(1.0);
   std::string bottomLayers;  // written first: POV-Ray's last texture is the top layer
@@ -174,7 +270,8 @@ std::string layered(const Material& m, const Color& ambientTotal, double reflect
 PovMaterial translateMaterial(const Material& m, const SceneSettings& settings,
                               const std::string& indent) {
   PovMaterial result;
-  const Color ambientTotal = m.ambient * settings.globalAmbient + m.emissive;
+  const Color ambientLight = m.ambient * settings.globalAmbient;
+  const Color ambientTotal = ambientLight + m.emissive;
   const double reflection = tracedReflectivity(m, settings);
   const double transmit = tracedTransparency(m, settings);
 
@@ -197,7 +294,7 @@ PovMaterial translateMaterial(const Material& m, const SceneSettings& settings,
   }
   const bool single = isGrey(m.specular) && transmit < 1.0 && diffuseCoversAmbient;
   result.layered = !single;
-  result.textures = single ? singleLayer(m, ambientTotal, reflection, transmit, indent)
+  result.textures = single ? singleLayer(m, ambientLight, reflection, transmit, indent)
                            : layered(m, ambientTotal, reflection, transmit, indent,
                                      result.notes);
   if (transmit > 0.0) {

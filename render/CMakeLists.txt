@@ -24,7 +24,15 @@ add_library(hillray_render STATIC
   scene_bvh.cpp
   csg.cpp
   whitted.cpp
-  textures.cpp
+  textures/solid_texture.cpp
+  textures/checkerboard.cpp
+  textures/noise_lattice.cpp
+  textures/noise.cpp
+  textures/turbulence.cpp
+  textures/waves.cpp
+  textures/noise_pattern_parameters.cpp
+  textures/wood.cpp
+  textures/marble.cpp
   render_statistics.cpp
   antialiasing.cpp
   antialiasing/pov_method1.cpp
@@ -42,6 +50,13 @@ add_library(hillray_render STATIC
   image_error.cpp
 )
 target_include_directories(hillray_render PUBLIC ${HILLRAY_INCLUDE_ROOT})
+# The noise textures reproduce POV-Ray's arithmetic rounding for rounding (textures/noise.hpp):
+# no fused multiply-adds there, whatever the target (Debian's POV-Ray is built for plain x86-64,
+# which has none).
+set_source_files_properties(
+  textures/noise.cpp textures/turbulence.cpp textures/waves.cpp
+  textures/noise_pattern_parameters.cpp textures/wood.cpp textures/marble.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(hillray_render PUBLIC glm::glm Threads::Threads PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 
 # OpenImageIO binds ~260 shared libraries at load time (0.3 s per process), so hillray_render

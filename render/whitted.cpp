@@ -3,7 +3,7 @@
 #include "render/csg.hpp"
 
 #include "render/float_error.hpp"
-#include "render/textures.hpp"
+#include "render/textures/solid_texture.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +25,8 @@ Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
 }
 
 // The object-space point at which a solid texture is evaluated: the hit point taken back into
-// the object's space, then pushed into the solid past its rounding-error bound (textures.hpp).
+// the object's space, then pushed into the solid past its rounding-error bound
+// (render/textures/solid_texture.hpp).
 Point3 solidTexturePoint(const SurfaceInteraction& hit) {
   const Transform& worldFromObject = hit.object->worldFromObject;
   Vec3 objectError;

@@ -31,7 +31,7 @@ constexpr int smallWidth = 160;
 constexpr int smallHeight = 120;
 
 // tests/golden/<dir>/NAME.sdl is compared with tests/golden/references/<dir>_NAME.png.
-constexpr const char* smallSceneDirectories[] = {"shapes", "effects", "booleans"};
+constexpr const char* smallSceneDirectories[] = {"shapes", "effects", "booleans", "textures"};
 
 struct GoldenCase {
   std::string name;

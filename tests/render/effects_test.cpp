@@ -7,7 +7,7 @@
 #include "render/renderer.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/sphere.hpp"
-#include "render/textures.hpp"
+#include "render/textures/checkerboard.hpp"
 #include "render/whitted.hpp"
 
 #include "tests/render/render_test_support.hpp"

@@ -1,0 +1,25 @@
+#pragma once
+// POV-Ray 3.7's turbulence: the lattice noise (render/textures/noise.hpp) summed over octaves,
+// each at `lambda` times the frequency and `omega` times the weight of the one before, as
+// POV-Ray 3.7.0.10 computes them (source/backend/texture/texture.cpp, Turbulence and
+// DTurbulence), with POV-Ray's defaults, the only values hillray uses: 6 octaves, omega 0.5,
+// lambda 2 (exported as such, povray/pov_material.cpp).
+//
+// * turbulence(p), for `noise_generator 2`: clamp(2 n(p) - 0.5, 0, 1) for the first octave,
+//   plus omega^i (2 n(lambda^i p) - 0.5) for the others, unclamped (n = latticeNoise). Roughly
+//   in [0, 2]. `marble` adds turbulence times its amount to x.
+// * turbulenceVector(p): the same sum of the vector noise, sum of omega^i N(lambda^i p)
+//   (N = latticeNoiseVector). `wood` displaces its point by it.
+
+#include "render/geometry.hpp"
+
+namespace hillray {
+
+inline constexpr int turbulenceOctaves = 6;
+inline constexpr double turbulenceOmega = 0.5;
+inline constexpr double turbulenceLambda = 2.0;
+
+double turbulence(const Point3& p);
+Vec3 turbulenceVector(const Point3& p);
+
+}  // namespace hillray

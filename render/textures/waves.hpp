@@ -1,0 +1,23 @@
+#pragma once
+// How POV-Ray 3.7 turns a pattern's raw value into the index of its colour map
+// (source/backend/pattern/pattern.cpp, Evaluate_TPat; source/backend/texture/texture.cpp,
+// cycloidal and Triangle_Wave), for the settings hillray's patterns use.
+//
+// * colourMapIndex(value): POV-Ray first folds the value by the pattern's frequency and phase,
+//   fmod(value * frequency + phase, 1.00001), a negative result raised by whole units into
+//   [0, 1) (POV-Ray's modulus is its own constant, a little above 1); then applies the
+//   pattern's wave. hillray's patterns keep frequency 1 and phase 0, and wood and marble take
+//   POV-Ray's default wave for them, the triangle wave, which rises from 0 to 1 over the first
+//   half of each unit and falls back over the second. So the index runs 0 to 1 and back over
+//   each unit of the raw value, continuously but for steps of 2e-5 where the fold wraps (at
+//   the multiples of 1.00001).
+// * cycloidal(v): sin(2 pi v) as POV-Ray forms it, from v's fractional part; wood's turbulence
+//   is made with it.
+
+namespace hillray {
+
+double triangleWave(double value);
+double cycloidal(double value);
+double colourMapIndex(double patternValue);
+
+}  // namespace hillray

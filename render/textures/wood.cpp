@@ -1,0 +1,31 @@
+#include "render/textures/wood.hpp"
+
+#include <cmath>
+
+#include "render/textures/turbulence.hpp"
+#include "render/textures/waves.hpp"
+
+namespace hillray {
+
+NoisePatternParameters Wood::defaults() { return {Vec3(0.25), 0.05}; }
+
+Wood Wood::fromParameters(const std::vector<double>& parameters) {
+  return Wood{NoisePatternParameters::fromParameters(parameters, defaults())};
+}
+
+double Wood::rings(const Point3& q, double turbulence) {
+  double x = q.x;
+  double y = q.y;
+  if (turbulence != 0.0) {
+    const Vec3 displacement = turbulenceVector(q);
+    x = cycloidal((q.x + displacement.x) * turbulence) + q.x;
+    y = cycloidal((q.y + displacement.y) * turbulence) + q.y;
+  }
+  return std::sqrt(x * x + y * y);
+}
+
+double Wood::value(const Point3& objectPoint) const {
+  return colourMapIndex(rings(parameters.patternPoint(objectPoint), parameters.turbulence));
+}
+
+}  // namespace hillray

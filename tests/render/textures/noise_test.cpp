@@ -1,0 +1,304 @@
+// hillray's noise, turbulence, wave and the wood and marble patterns against POV-Ray 3.7.0.10.
+//
+// How the reference numbers were obtained: the functions Noise (OriNoise), DNoise (OriDNoise),
+// Turbulence, DTurbulence, cycloidal, Triangle_Wave, InitTextureTable and the RTable of
+// source/backend/texture/texture.cpp, and marble_pattern and wood_pattern of
+// source/backend/pattern/pattern.cpp, were cut unchanged out of POV-Ray's source at tag
+// v3.7.0.10 into a throw-away program (outside this repository) with a few lines of stand-ins
+// for POV-Ray's types, plus Evaluate_TPat's fold for frequency 1, phase 0 and the triangle
+// wave, compiled with g++ -O2 for x86-64 (as Debian's POV-Ray is: no fused multiply-add) and
+// run on the points below with octaves 6, omega 0.5, lambda 2, noise_generator 2 and
+// turbulence <t, t, t>; it printed each result as a C hex float. hillray must give the same
+// doubles to the last bit. (The same program and hillray also agreed bit for bit on 200 000
+// random points: coordinates in [-3, 3], [-5000, 5000] and [-1e6, 1e6], and within 1e-16 to
+// 1e-9 of integers, where the cell choice is delicate.)
+#include "render/textures/noise.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/textures/marble.hpp"
+#include "render/textures/noise_lattice.hpp"
+#include "render/textures/turbulence.hpp"
+#include "render/textures/waves.hpp"
+#include "render/textures/wood.hpp"
+
+namespace hillray {
+namespace {
+
+struct PovRayReference {
+  Point3 point;
+  double turbulenceAmount;
+  double noise;                // Noise(p, 2)
+  Vec3 noiseVector;            // DNoise(p)
+  double turbulence;           // Turbulence(p, 2)
+  Vec3 turbulenceVector;       // DTurbulence(p)
+  double marble, marbleIndex;  // marble_pattern(p) with turbulence t, and after the wave
+  double wood, woodIndex;      // wood_pattern(p) with turbulence t, and after the wave
+};
+
+const PovRayReference povRayValues[] = {
+    // (0.75, 1.25, -2.25), t = 0.25
+    {{0x1.8p-1, 0x1.4p+0, -0x1.2p+1},
+     0x1p-2,
+     0x1.1f7b87666e62p-1,
+     {0x1.8042f564302b5p-4, -0x1.3df1a8969a0acp-4, 0x1.0e1a59ef73c0bp-2},
+     0x1.ef6540fa55955p-1,
+     {-0x1.45fb9aa4710dfp-4, -0x1.95e2a676fe641p-3, 0x1.43b2bd5dd8225p-2},
+     0x1.fbd9503e95655p-1,
+     0x1.09abf05aa6acp-6,
+     0x1.627613fe4de56p+1,
+     0x1.d8a93c75e61cp-2},
+    // (0.10000000000000001, 0.20000000000000001, 0.29999999999999999), t = 0.5
+    {{0x1.999999999999ap-4, 0x1.999999999999ap-3, 0x1.3333333333333p-2},
+     0x1.0000000000000p-1,
+     0x1.ab346361a5e83p-2,
+     {-0x1.9b2688a1f0ac6p-3, -0x1.9c912bba49373p-4, -0x1.d84ccc1ca4614p-2},
+     0x1.fea422e5ce938p-1,
+     {-0x1.92fbec2e6bff2p-5, -0x1.a84d1c5e00938p-3, -0x1.1c1898dfbf9a1p-1},
+     0x1.328544a61a7cfp-1,
+     0x1.9af576b3cb062p-1,
+     0x1.41713c8399152p-2,
+     0x1.41713c8399152p-1},
+    // (-0.34999999999999998, 1.7, 2.2000000000000002), t = 1
+    {{-0x1.6666666666666p-2, 0x1.b333333333333p+0, 0x1.199999999999ap+1},
+     0x1.0000000000000p+0,
+     0x1.b7ab282c10dc2p-2,
+     {-0x1.6843279b273fcp-3, 0x1.ada165a9c712fp-4, 0x1.3cf4d6fb51922p-1},
+     0x1.7c9b9cc3ce6c8p-1,
+     {-0x1.3bd33fc745325p-2, -0x1.4a2424dcae78cp-4, 0x1.5f1ccaec7bb4fp-1},
+     0x1.92d0d3213672ap-2,
+     0x1.92d0d3213672ap-1,
+     0x1.21293c70cac18p+0,
+     0x1.0944a558f3d3p-2},
+    // (3, -4, 5), t = 0.05
+    {{0x1.8000000000000p+1, -0x1.0000000000000p+2, 0x1.4000000000000p+2},
+     0x1.999999999999ap-5,
+     0x1.68e8f39f662cbp-1,
+     {0x1.8bdb7f1737543p-2, -0x1.146cfc829cfddp-3, -0x1.450d2806af46bp-3},
+     0x1.6bbe4b1998e9ap+0,
+     {0x1.884c91deba353p-2, -0x1.85ff972474539p-4, -0x1.57eefb2aae298p-2},
+     0x1.8917f513d705dp+1,
+     0x1.22df2d6a9364p-3,
+     0x1.92c627142ad8ep+2,
+     0x1.2c52b6ba86e3p-1},
+    // (-9.9999999999999994e-12, 1.9999999999989999, -7), t = 0.3
+    {{-0x1.5fd7fe1796495p-37, 0x1.fffffffffee68p+0, -0x1.c000000000000p+2},
+     0x1.3333333333333p-2,
+     0x1.c86dcaaf19c52p-2,
+     {-0x1.23d5347a6e045p-3, -0x1.d629d84012e71p-4, -0x1.fb8800eadf645p-2},
+     0x1.17339ce87c2dap+0,
+     {0x1.7908c8fa01e93p-5, 0x1.06365cb517eb6p-5, -0x1.4b09dadfa53a8p-1},
+     0x1.4f0abc4a02a22p-2,
+     0x1.4f0abc4a02a22p-1,
+     0x1.5e0422f019039p+0,
+     0x1.780deca9b2f1cp-1},
+    // (123.456, -654.32100000000003, 42), t = 0.5
+    {{0x1.edd2f1a9fbe77p+6, -0x1.472916872b021p+9, 0x1.5000000000000p+5},
+     0x1.0000000000000p-1,
+     0x1.65d24ede812d6p-1,
+     {0x1.7f3f6e14829e6p-2, -0x1.935428c4f9fap-3, -0x1.66d2568b1b065p-2},
+     0x1.6edb82aa8b718p+0,
+     {0x1.9503798689f9bp-2, -0x1.398450f1d53bcp-2, -0x1.45141505e3893p-2},
+     0x1.f0b0a8af50fe5p+6,
+     0x1.5ec740a66904p-2,
+     0x1.4d5811e0c911ep+9,
+     0x1.4642dac03525p-1},
+    // (-2500.75, 10000.5, -10000.25), t = 2
+    {{-0x1.3898000000000p+11, 0x1.3884000000000p+13, -0x1.3882000000000p+13},
+     0x1.0000000000000p+1,
+     0x1.deced27c5e3eep-2,
+     {-0x1.90ed0c9107faap-4, -0x1.144c4284dfcdbp-6, -0x1.56144794ea076p-3},
+     0x1.a391a1427e2d8p-1,
+     {-0x1.d8943d7e0fd06p-3, -0x1.25e65b59c2e9ep-5, -0x1.f2e3c8711d798p-3},
+     -0x1.38638dcbd7b04p+11,
+     0x1.608a01cc7b2ap-3,
+     0x1.421f9a196d215p+13,
+     0x1.38fcf0184cebp-2},
+    // (0.5, 0.5, 0.5), t = 0
+    {{0x1.0000000000000p-1, 0x1.0000000000000p-1, 0x1.0000000000000p-1},
+     0x0.0p+0,
+     0x1.e47f618e9b3dp-2,
+     {-0x1.627745dcae168p-4, -0x1.989ca0b516cd8p-3, 0x1.2d872d864b086p-4},
+     0x1.21ad6a39cdc92p+0,
+     {0x1.6799cd710c877p-4, -0x1.b9571814c9bb9p-3, 0x1.3216ea2750a7p-4},
+     0x1p-1,
+     0x1p+0,
+     0x1.6a09e667f3bcdp-1,
+     0x1.2bec333018866p-1},
+    // (1234567.8899999999, -987654.321, 0.001), t = 0.7
+    {{0x1.2d687e3d70a3dp+20, -0x1.e240ca45a1cacp+19, 0x1.0624dd2f1a9fcp-10},
+     0x1.6666666666666p-1,
+     0x1.2735c01bdc671p-1,
+     {0x1.fe75f57afde46p-4, 0x1.cac718add76e6p-4, 0x1.39871f989df7ap-5},
+     0x1.43a0d8008186cp+0,
+     {0x1.c9083936e7ef4p-3, 0x1.d0594c47ceaf4p-3, 0x1.371ee162190f3p-4},
+     0x1.2d688c6613b0ap+20,
+     0x1.b7aa711b6332p-1,
+     0x1.81fd9268a5fc6p+20,
+     0x1.5cb63c287d1f8p-1},
+};
+
+TEST(NoiseTest, LatticeNoiseIsPovRaysToTheLastBit) {
+  for (const PovRayReference& r : povRayValues) {
+    SCOPED_TRACE(testing::Message()
+                 << "p = (" << r.point.x << ", " << r.point.y << ", " << r.point.z << ")");
+    EXPECT_EQ(latticeNoise(r.point), r.noise);
+    EXPECT_EQ(latticeNoiseVector(r.point), r.noiseVector);
+  }
+}
+
+TEST(NoiseTest, TurbulenceIsPovRaysToTheLastBit) {
+  for (const PovRayReference& r : povRayValues) {
+    SCOPED_TRACE(testing::Message()
+                 << "p = (" << r.point.x << ", " << r.point.y << ", " << r.point.z << ")");
+    EXPECT_EQ(turbulence(r.point), r.turbulence);
+    EXPECT_EQ(turbulenceVector(r.point), r.turbulenceVector);
+  }
+}
+
+TEST(NoiseTest, WoodAndMarblePatternsArePovRaysToTheLastBit) {
+  for (const PovRayReference& r : povRayValues) {
+    SCOPED_TRACE(testing::Message() << "p = (" << r.point.x << ", " << r.point.y << ", "
+                                    << r.point.z << "), t = " << r.turbulenceAmount);
+    const double marble = Marble::bands(r.point, r.turbulenceAmount);
+    const double wood = Wood::rings(r.point, r.turbulenceAmount);
+    EXPECT_EQ(marble, r.marble);
+    EXPECT_EQ(colourMapIndex(marble), r.marbleIndex);
+    EXPECT_EQ(wood, r.wood);
+    EXPECT_EQ(colourMapIndex(wood), r.woodIndex);
+  }
+}
+
+TEST(NoiseTest, HashIsPovRaysPermutationStoredTwice) {
+  // Entries printed by the same program from POV-Ray's InitTextureTable.
+  EXPECT_EQ(noiseHash[0], 2291);
+  EXPECT_EQ(noiseHash[1], 2574);
+  EXPECT_EQ(noiseHash[2], 3654);
+  EXPECT_EQ(noiseHash[3], 1557);
+  EXPECT_EQ(noiseHash[4095], 3088);
+  std::array<bool, noiseHashPeriod> seen{};
+  for (int i = 0; i < noiseHashPeriod; ++i) {
+    ASSERT_LT(noiseHash[i], noiseHashPeriod);
+    EXPECT_FALSE(seen[noiseHash[i]]) << "entry " << i << " repeats " << noiseHash[i];
+    seen[noiseHash[i]] = true;
+    EXPECT_EQ(noiseHash[noiseHashPeriod + i], noiseHash[i]);
+  }
+}
+
+TEST(NoiseTest, NoiseIsInTheUnitIntervalAndContinuousAcrossCells) {
+  for (int i = 0; i < 2000; ++i) {
+    const Point3 p(0.37 * i - 300.0, 0.011 * i * i - 17.0, std::sin(0.1 * i) * 40.0);
+    const double n = latticeNoise(p);
+    EXPECT_GE(n, 0.0);
+    EXPECT_LE(n, 1.0);
+  }
+  // Either side of a lattice plane, and of the plane x = 0 where POV-Ray's floor changes form,
+  // the values meet.
+  for (double x : {0.0, 1.0, -1.0, 17.0, -4096.0}) {
+    const Point3 below(std::nextafter(x, -1e9) - 1e-9, 0.3, 0.6);
+    const Point3 above(x + 1e-9, 0.3, 0.6);
+    EXPECT_NEAR(latticeNoise(below), latticeNoise(above), 1e-8) << "x = " << x;
+    EXPECT_LT(glm::length(latticeNoiseVector(below) - latticeNoiseVector(above)), 1e-8)
+        << "x = " << x;
+  }
+}
+
+TEST(NoiseTest, LatticeRepeatsEvery4096Cells) {
+  const Point3 p(0.25, 0.5, 0.75);
+  for (const Vec3& shift : {Vec3(4096, 0, 0), Vec3(0, -4096, 0), Vec3(0, 0, 8192)}) {
+    EXPECT_NEAR(latticeNoise(p + shift), latticeNoise(p), 1e-12);
+  }
+  EXPECT_GT(std::abs(latticeNoise(p + Vec3(1, 0, 0)) - latticeNoise(p)), 1e-3);
+}
+
+TEST(WavesTest, TriangleWaveAndCycloidal) {
+  EXPECT_EQ(triangleWave(0.0), 0.0);
+  EXPECT_EQ(triangleWave(0.25), 0.5);
+  EXPECT_EQ(triangleWave(0.5), 1.0);
+  EXPECT_EQ(triangleWave(0.75), 0.5);
+  EXPECT_EQ(triangleWave(1.25), 0.5);
+  EXPECT_EQ(triangleWave(-0.25), 0.5);
+  EXPECT_NEAR(cycloidal(0.25), 1.0, 1e-15);
+  EXPECT_NEAR(cycloidal(-0.25), -1.0, 1e-15);
+  EXPECT_NEAR(cycloidal(3.125), std::sin(0.25 * M_PI), 1e-15);
+  EXPECT_EQ(cycloidal(0.0), 0.0);
+}
+
+TEST(WavesTest, ColourMapIndexRisesAndFallsOverEachUnit) {
+  EXPECT_EQ(colourMapIndex(0.0), 0.0);
+  EXPECT_EQ(colourMapIndex(0.25), 0.5);
+  EXPECT_EQ(colourMapIndex(0.5), 1.0);
+  EXPECT_NEAR(colourMapIndex(2.75), 0.5, 1e-4);   // the fold's modulus is 1.00001
+  EXPECT_NEAR(colourMapIndex(-0.25), 0.5, 1e-4);  // negative values fold into [0, 1)
+  for (int i = -400; i <= 400; ++i) {
+    const double index = colourMapIndex(i * 0.0137);
+    EXPECT_GE(index, 0.0);
+    EXPECT_LE(index, 1.0);
+  }
+}
+
+TEST(NoisePatternTest, ParametersByCount) {
+  const NoisePatternParameters defaults{Vec3(0.25), 0.05};
+  using P = NoisePatternParameters;
+  EXPECT_EQ(P::fromParameters({}, defaults).scale, Vec3(0.25));
+  EXPECT_EQ(P::fromParameters({0.5}, defaults).scale, Vec3(0.5));
+  EXPECT_EQ(P::fromParameters({0.5}, defaults).turbulence, 0.05);
+  EXPECT_EQ(P::fromParameters({0.5, 0.2}, defaults).turbulence, 0.2);
+  EXPECT_EQ(P::fromParameters({1, 2, 3}, defaults).scale, Vec3(1, 2, 3));
+  EXPECT_EQ(P::fromParameters({1, 2, 3, 0}, defaults).turbulence, 0.0);
+  // Lists of another form give the defaults, with a reason for the warning.
+  EXPECT_EQ(P::fromParameters({1, 2, 3, 4, 5}, defaults).scale, Vec3(0.25));
+  EXPECT_EQ(P::fromParameters({-1, 0.1}, defaults).turbulence, 0.05);
+  EXPECT_FALSE(P::parametersProblem({1, 2, 3, 0.5}));
+  EXPECT_EQ(P::parametersProblem({1, 2, 3, 4, 5}).value_or(""),
+            "reads 0 to 4 parameters (s | s t | sx sy sz | sx sy sz t), not 5");
+  EXPECT_EQ(P::parametersProblem({0}).value_or(""), "scale 0 is not a positive number");
+  EXPECT_EQ(P::parametersProblem({1, -0.5}).value_or(""), "turbulence -0.5 is not a number >= 0");
+}
+
+TEST(NoisePatternTest, WoodRingsAroundZInTheScaledObjectSpace) {
+  // Without turbulence the wood is the triangle wave of the distance from the z axis, in units
+  // of the scale: rings every 0.25 by default.
+  const Wood plain = Wood::fromParameters({0.25, 0.0});
+  EXPECT_EQ(plain.value({0.0, 0.0, 0.7}), 0.0);
+  EXPECT_NEAR(plain.value({0.125, 0.0, -3.0}), 1.0, 1e-12);
+  EXPECT_NEAR(plain.value({0.0, 0.0625, 0.0}), 0.5, 1e-12);
+  EXPECT_NEAR(plain.value({0.06, 0.08, 5.0}), plain.value({0.1, 0.0, -5.0}), 1e-12);
+  // A per-axis scale stretches the rings into ellipses.
+  const Wood oval = Wood::fromParameters({0.5, 0.25, 1.0, 0.0});
+  EXPECT_NEAR(oval.value({0.25, 0.0, 0.0}), oval.value({0.0, 0.125, 0.0}), 1e-12);
+  // The defaults: several rings between the axis and a unit sphere's rim.
+  const Wood wood = Wood::fromParameters({});
+  EXPECT_EQ(wood.parameters.scale, Vec3(0.25));
+  EXPECT_EQ(wood.parameters.turbulence, 0.05);
+  int crossings = 0;
+  for (int i = 1; i <= 1000; ++i) {
+    const double a = wood.value({0.001 * (i - 1), 0.0, 0.3}), b = wood.value({0.001 * i, 0.0, 0.3});
+    if ((a - 0.5) * (b - 0.5) < 0.0) ++crossings;
+  }
+  EXPECT_GE(crossings, 6);  // each ring crosses the middle value twice
+}
+
+TEST(NoisePatternTest, MarbleBandsAcrossXInTheScaledObjectSpace) {
+  const Marble plain = Marble::fromParameters({0.5, 0.0});
+  EXPECT_EQ(plain.value({0.0, 0.3, 0.3}), 0.0);
+  EXPECT_NEAR(plain.value({0.25, -2.0, 7.0}), 1.0, 1e-12);
+  EXPECT_NEAR(plain.value({0.125, 0.0, 0.0}), 0.5, 1e-12);
+  const Marble marble = Marble::fromParameters({});
+  EXPECT_EQ(marble.parameters.scale, Vec3(0.5));
+  EXPECT_EQ(marble.parameters.turbulence, 0.5);
+  // Turbulence moves the bands: along y (where the plain bands are constant) the value varies.
+  double lowest = 1.0, highest = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const double v = marble.value({0.1, 0.01 * i, 0.2});
+    lowest = std::min(lowest, v);
+    highest = std::max(highest, v);
+  }
+  EXPECT_GT(highest - lowest, 0.3);
+}
+
+}  // namespace
+}  // namespace hillray
