@@ -5,6 +5,7 @@ add_library(hillray_interpreter STATIC
   boolean_assembler.cpp
   file_search.cpp
   suggestions.cpp
+  texture_warnings.cpp
   mesh_files/hill_mesh_reader.cpp
   mesh_files/obj_mesh_reader.cpp
   mesh_files/mesh_library.cpp

@@ -8,6 +8,7 @@
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
 #include "interpreter/suggestions.hpp"
+#include "interpreter/texture_warnings.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
@@ -348,11 +349,13 @@ class Interpreter {
       case ast::Keyword::surfaceRoughness: material.surfaceRoughness = number(a[0]); break;
       case ast::Keyword::texture:
         material.texture = wholeNumber(a[0], -1'000'000, 1'000'000, "texture");
+        textureWarnings_.textureStatement(material.texture, a[0].location);
         break;
       case ast::Keyword::parameters: runParameters(command); break;
       case ast::Keyword::defaultMaterials:
         material = Material();
         reflectivityLocation_ = transparencyLocation_ = SourceLocation{};
+        textureWarnings_.materialReset();
         break;
       case ast::Keyword::cube: addShape(shared<Cube>(), command.location); break;
       case ast::Keyword::sphere: addShape(shared<Sphere>(), command.location); break;
@@ -400,6 +403,7 @@ class Interpreter {
     }
     material_.textureParameters.clear();
     for (size_t i = 1; i < a.size(); ++i) material_.textureParameters.push_back(number(a[i]));
+    textureWarnings_.parametersStatement(command.location);
   }
 
   void runBox(const ast::Command& command) {
@@ -427,6 +431,7 @@ class Interpreter {
       fail(location, "the scene makes more than " + std::to_string(limits::maxObjects) + " objects");
     }
     noteThresholdUse();
+    textureWarnings_.objectMade(material_);
     booleans_.add(SceneObject{std::move(shape), worldFromObject, material_, provenanceOf(location), {}, {}});
   }
 
@@ -540,6 +545,7 @@ class Interpreter {
   SourceLocation transparencyLocation_;
   std::map<LocationKey, std::pair<SourceLocation, double>> reflectivityUses_;
   std::map<LocationKey, std::pair<SourceLocation, double>> transparencyUses_;
+  TextureWarnings textureWarnings_{evaluation_.warnings};
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
   std::vector<fs::path> includeChain_;

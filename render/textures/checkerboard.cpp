@@ -20,7 +20,7 @@ std::string formatNumber(double value) {
 std::optional<std::string> Checkerboard::parametersProblem(const std::vector<double>& p) {
   const size_t n = p.size();
   if (n > 4) {
-    return "reads 0 to 4 parameters (s | s k | sx sy sz | sx sy sz k), not " + std::to_string(n);
+    return "it reads 0 to 4 numbers (s | s k | sx sy sz | sx sy sz k), not " + std::to_string(n);
   }
   const size_t edges = n >= 3 ? 3 : std::min<size_t>(n, 1);  // s, or sx sy sz
   for (size_t i = 0; i < edges; ++i) {

@@ -21,7 +21,7 @@ std::string formatNumber(double value) {
 std::optional<std::string> NoisePatternParameters::parametersProblem(const std::vector<double>& p) {
   const size_t n = p.size();
   if (n > 4) {
-    return "reads 0 to 4 parameters (s | s t | sx sy sz | sx sy sz t), not " + std::to_string(n);
+    return "it reads 0 to 4 numbers (s | s t | sx sy sz | sx sy sz t), not " + std::to_string(n);
   }
   const size_t scales = n >= 3 ? 3 : std::min<size_t>(n, 1);  // s, or sx sy sz
   for (size_t i = 0; i < scales; ++i) {

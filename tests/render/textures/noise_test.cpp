@@ -254,7 +254,7 @@ TEST(NoisePatternTest, ParametersByCount) {
   EXPECT_EQ(P::fromParameters({-1, 0.1}, defaults).turbulence, 0.05);
   EXPECT_FALSE(P::parametersProblem({1, 2, 3, 0.5}));
   EXPECT_EQ(P::parametersProblem({1, 2, 3, 4, 5}).value_or(""),
-            "reads 0 to 4 parameters (s | s t | sx sy sz | sx sy sz t), not 5");
+            "it reads 0 to 4 numbers (s | s t | sx sy sz | sx sy sz t), not 5");
   EXPECT_EQ(P::parametersProblem({0}).value_or(""), "scale 0 is not a positive number");
   EXPECT_EQ(P::parametersProblem({1, -0.5}).value_or(""), "turbulence -0.5 is not a number >= 0");
 }
