@@ -1,20 +1,21 @@
 #include "interpreter/texture_warnings.hpp"
 
-#include "render/textures/solid_texture.hpp"
-
 #include <string>
 #include <utility>
+
+#include "render/textures/solid_texture.hpp"
 
 namespace hillray {
 
 void TextureWarnings::textureStatement(int textureNumber, const SourceLocation& location) {
   if (textureNumber >= 0 || solidTextureOf(textureNumber)) return;
-  warnings_.push_back(Diagnostic{
-      Severity::warning, location,
-      "texture " + std::to_string(textureNumber) +
-          " is not a solid texture hillray knows (-1 checkerboard, -2 wood, -3 marble): "
-          "objects made with it are drawn untextured",
-      {}});
+  warnings_.push_back(
+      Diagnostic{Severity::warning,
+                 location,
+                 "texture " + std::to_string(textureNumber) +
+                     " is not a solid texture hillray knows (-1 checkerboard, -2 wood, -3 marble): "
+                     "objects made with it are drawn untextured",
+                 {}});
 }
 
 void TextureWarnings::objectMade(const Material& material) {
@@ -27,7 +28,8 @@ void TextureWarnings::objectMade(const Material& material) {
       solidTextureParametersProblem(*texture, material.textureParameters);
   if (!problem) return;
   const std::string name = solidTextureName(*texture);
-  warnings_.push_back(Diagnostic{Severity::warning, parametersLocation_,
+  warnings_.push_back(Diagnostic{Severity::warning,
+                                 parametersLocation_,
                                  "`parameters` do not fit the " + name + " (texture " +
                                      std::to_string(material.texture) + "): " + *problem +
                                      "; the defaults are used",

@@ -11,13 +11,13 @@
 //
 // Positive texture numbers (pixmaps) are not judged here.
 
-#include "grammar/diagnostic.hpp"
-#include "render/material.hpp"
-
 #include <cstdint>
 #include <set>
 #include <tuple>
 #include <vector>
+
+#include "grammar/diagnostic.hpp"
+#include "render/material.hpp"
 
 namespace hillray {
 

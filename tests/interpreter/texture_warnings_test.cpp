@@ -1,8 +1,8 @@
 // Solid textures that would not render as written are warned about, at the statement to
 // change (interpreter/texture_warnings.hpp).
-#include "tests/interpreter/interpreter_test_support.hpp"
-
 #include <gtest/gtest.h>
+
+#include "tests/interpreter/interpreter_test_support.hpp"
 
 namespace hillray {
 namespace {
@@ -49,10 +49,10 @@ TEST(TextureWarningTest, ParametersThatDoNotFitTheTextureAreWarnedAtTheParameter
 
 TEST(TextureWarningTest, ParametersAreJudgedByTheTextureTheObjectIsMadeWith) {
   // Hill's room2.dat: parameters for a pixmap, left in the material for a checkerboard.
-  const Evaluated e = run(
-      "texture 1 parameters 4 -1 -1 1 1 cube\n"  // a pixmap's window: not judged here
-      "texture -1 cylinder cylinder\n"           // the checkerboard cannot read it: once
-      "texture -3 sphere");                      // nor the marble
+  const Evaluated e =
+      run("texture 1 parameters 4 -1 -1 1 1 cube\n"  // a pixmap's window: not judged here
+          "texture -1 cylinder cylinder\n"           // the checkerboard cannot read it: once
+          "texture -3 sphere");                      // nor the marble
   const std::vector<std::string> m = messages(e);
   ASSERT_EQ(m.size(), 2u) << testing::PrintToString(m);
   EXPECT_EQ(m[0],
@@ -69,9 +69,9 @@ TEST(TextureWarningTest, ParametersAreJudgedByTheTextureTheObjectIsMadeWith) {
 }
 
 TEST(TextureWarningTest, EachValueOfAParametersStatementIsJudged) {
-  const Evaluated e = run(
-      "def slab(t) { texture -3 parameters 2 .5 t cube }\n"
-      "use slab(.2) use slab(-1) use slab(-1) use slab(-2)");
+  const Evaluated e =
+      run("def slab(t) { texture -3 parameters 2 .5 t cube }\n"
+          "use slab(.2) use slab(-1) use slab(-1) use slab(-2)");
   const std::vector<std::string> m = messages(e);
   ASSERT_EQ(m.size(), 2u) << testing::PrintToString(m);
   EXPECT_NE(m[0].find("turbulence -1 is not a number >= 0"), std::string::npos) << m[0];
