@@ -1,5 +1,11 @@
-# Benchmarks (Google Benchmark, Debian libbenchmark-dev). Not part of the test suite.
-find_package(benchmark REQUIRED)
+# Benchmarks (Google Benchmark, Debian libbenchmark-dev). Not part of the test suite, and
+# optional: without the package the rest of the project builds and bench/ is skipped.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): the benchmarks in bench/ are not built")
+  return()
+endif()
+message(STATUS "Google Benchmark ${benchmark_VERSION} found: building the benchmarks in bench/")
 
 add_executable(mesh_load_bench mesh_load_bench.cpp)
 target_link_libraries(mesh_load_bench PRIVATE hillray_interpreter benchmark::benchmark)

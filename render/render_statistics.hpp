@@ -77,7 +77,7 @@ struct ShapeIntersectionCounts {
 struct RenderStatistics {
   int width = 0;
   int height = 0;
-  int samplesPerPixel = 1;  // the antialiasing grid's n x n, 1 without antialiasing
+  int samplesPerPixel = 1;  // per pixel where the method supersamples: nominalSamplesPerPixel
   Effects effects;
   int maxRecursionDepth = 0;  // in force (scene, or --max-depth)
   double seconds = 0.0;
