@@ -5,6 +5,8 @@ add_library(hillray_grammar STATIC
   diagnostic.cpp
   ast.cpp
   number_conversion.cpp
+  error_text.cpp
+  did_you_mean.cpp
   errors.cpp
   errors_expression.cpp
   parser.cpp

@@ -75,6 +75,8 @@ struct KeywordInfo {
   Keyword keyword;
   std::string_view spelling;
   int arity;  // how many arguments follow; -1 for a list (parameters)
+  // What the arguments mean, one word each, for "usage:" notes ("dx dy dz"); empty for none.
+  std::string_view parameters;
 };
 
 const KeywordInfo& keywordInfo(Keyword keyword);
@@ -236,6 +238,7 @@ struct CameraFieldInfo {
   CameraField field;
   std::string_view spelling;
   int arity;  // how many arguments follow (3, or 1 for viewAngle)
+  std::string_view parameters;  // what they mean, one word each ("x y z")
 };
 
 const CameraFieldInfo& cameraFieldInfo(CameraField field);

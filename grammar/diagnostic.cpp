@@ -1,5 +1,10 @@
 #include "grammar/diagnostic.hpp"
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdio>
+#include <string_view>
+
 namespace hillray {
 
 namespace {
@@ -8,18 +13,101 @@ const char* severityName(Severity severity) {
   return severity == Severity::warning ? "warning" : "error";
 }
 
-// Spaces up to the column, except that tabs in the source line are copied so the caret lines
-// up with the character above it however the terminal expands tabs.
-std::string caretLine(std::string_view sourceLine, std::uint32_t column) {
-  std::string caret;
-  for (std::uint32_t i = 0; i + 1 < column; ++i) {
-    caret += (i < sourceLine.size() && sourceLine[i] == '\t') ? '\t' : ' ';
+// The bytes of the character at line[i]: a well-formed UTF-8 sequence's, else 1 (ASCII, or a
+// stray byte, which a terminal shows as one character).
+std::size_t characterLength(std::string_view line, std::size_t i) {
+  const auto lead = static_cast<unsigned char>(line[i]);
+  const std::size_t length = (lead >= 0xC2 && lead <= 0xDF)   ? 2
+                             : (lead >= 0xE0 && lead <= 0xEF) ? 3
+                             : (lead >= 0xF0 && lead <= 0xF4) ? 4
+                                                              : 1;
+  if (length == 1 || i + length > line.size()) return 1;
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((static_cast<unsigned char>(line[i + k]) & 0xC0) != 0x80) return 1;
   }
-  caret += '^';
-  return caret;
+  return length;
 }
 
+// The byte offset `count` characters after byte `from` (at most the line's end).
+std::size_t advance(std::string_view line, std::size_t from, std::size_t count) {
+  for (; count > 0 && from < line.size(); --count) from += characterLength(line, from);
+  return from;
+}
+
+// The characters that start in line[from, to).
+std::size_t charactersIn(std::string_view line, std::size_t from, std::size_t to) {
+  std::size_t count = 0;
+  for (std::size_t i = from; i < to && i < line.size(); i += characterLength(line, i)) ++count;
+  return count;
+}
+
+// A space for each character of line[from, caret), except that tabs are copied so the caret
+// lines up with the character above it however the terminal expands tabs; one space per byte
+// past the line's end.
+std::string caretLine(std::string_view line, std::size_t from, std::size_t caret) {
+  std::string text;
+  for (std::size_t i = from; i < caret && i < line.size(); i += characterLength(line, i)) {
+    text += line[i] == '\t' ? '\t' : ' ';
+  }
+  if (caret > line.size()) text.append(caret - line.size(), ' ');
+  text += '^';
+  return text;
+}
+
+// The source line and the caret line under it. A line of more than maxShownCharacters
+// characters is cut to shownCharacters around the caret, with "..." where it was cut, so an
+// error on a 100 MB line prints a line, not 100 MB.
+constexpr std::size_t maxShownCharacters = 120;
+constexpr std::size_t shownCharacters = 110;
+constexpr std::size_t shownBeforeCaret = 70;
+constexpr std::string_view cutMark = "...";
+
+void appendLineAndCaret(std::string& text, std::string_view line, std::size_t caret) {
+  const std::size_t characters = charactersIn(line, 0, line.size());
+  if (characters <= maxShownCharacters) {
+    text += line;
+    text += '\n';
+    text += caretLine(line, 0, caret);
+    text += '\n';
+    return;
+  }
+  // The window, in characters: shownBeforeCaret before the caret where there are so many,
+  // and no further than the line's end.
+  const std::size_t caretCharacter = charactersIn(line, 0, caret);
+  std::size_t first = caretCharacter > shownBeforeCaret ? caretCharacter - shownBeforeCaret : 0;
+  first = std::min(first, characters - shownCharacters);
+  const std::size_t begin = advance(line, 0, first);
+  const std::size_t end = advance(line, begin, shownCharacters);
+  if (begin > 0) text += cutMark;
+  text += line.substr(begin, end - begin);
+  if (end < line.size()) text += cutMark;
+  text += '\n';
+  if (begin > 0) text.append(cutMark.size(), ' ');
+  text += caretLine(line, begin, caret);
+  text += '\n';
+}
+
+constexpr std::size_t maxShownTextBytes = 40;
+
 }  // namespace
+
+std::string shownText(std::string_view text) {
+  std::string shown;
+  for (const char c : text.substr(0, maxShownTextBytes)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      shown += c;
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", byte);
+      shown += escaped;
+    }
+  }
+  if (text.size() > maxShownTextBytes) shown += "...";
+  return shown;
+}
+
+std::string quotedText(std::string_view text) { return "`" + shownText(text) + "`"; }
 
 std::string formatDiagnostic(const Diagnostic& diagnostic) {
   const SourceLocation& where = diagnostic.location;
@@ -35,11 +123,8 @@ std::string formatDiagnostic(const Diagnostic& diagnostic) {
   text += diagnostic.message;
   text += '\n';
   if (where.file != nullptr && where.line != 0) {
-    const std::string_view sourceLine = where.file->lineText(where.line);
-    text += sourceLine;
-    text += '\n';
-    text += caretLine(sourceLine, where.column == 0 ? 1 : where.column);
-    text += '\n';
+    appendLineAndCaret(text, where.file->lineText(where.line),
+                       where.column == 0 ? 0 : where.column - 1);
   }
   for (const std::string& note : diagnostic.notes) {
     text += note;

@@ -3,13 +3,16 @@
 //   file:line:col: error: message
 //   <the source line>
 //   <caret under the column>
-// followed by optional note lines.
+// followed by optional note lines. The caret is placed by characters (UTF-8 sequences count as
+// one, tabs are copied), and a source line longer than 120 characters is shown as the 110
+// around the caret, with "..." where it is cut.
 
 #include "grammar/source.hpp"
 
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hillray {
@@ -24,6 +27,13 @@ struct Diagnostic {
 };
 
 std::string formatDiagnostic(const Diagnostic& diagnostic);
+
+// Something the user wrote, as a message shows it: at most its first 40 bytes (then "..."),
+// bytes other than printable ASCII as \xNN, so that a message stays short and printable
+// whatever the input.
+std::string shownText(std::string_view text);
+// shownText in backquotes: "`cube`".
+std::string quotedText(std::string_view text);
 
 // Thrown by the parser and the interpreter for an error in the user's input.
 // what() is the whole formatDiagnostic() text.

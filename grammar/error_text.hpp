@@ -1,6 +1,7 @@
 #pragma once
-// Helpers shared by errors.cpp and errors_expression.cpp: quoting what was found, and the
-// word lists for "did you mean".
+// Helpers shared by errors.cpp and errors_expression.cpp (implemented in error_text.cpp):
+// the token found (shown with quotedText(), diagnostic.hpp), lines and columns, and the statement
+// words for "did you mean" (did_you_mean.hpp).
 
 #include "grammar/diagnostic.hpp"
 #include "grammar/errors.hpp"
@@ -14,8 +15,6 @@ namespace hillray::grammar::error_text {
 bool isLetter(char c);
 bool isDigit(char c);
 
-// `token`, shortened and with unprintable bytes as \xNN.
-std::string quoted(std::string_view token);
 // The token at the start of `rest`: a brace on its own, else everything up to white space, a
 // brace, a comment or the end.
 std::string_view tokenAt(std::string_view rest);
@@ -27,7 +26,7 @@ std::string_view identifierAt(std::string_view rest);
 std::string describeFound(std::string_view rest);
 std::string describeExpressionFound(std::string_view rest);
 
-std::string suggestion(std::string_view word, const std::vector<std::string_view>& candidates);
+// The words that start a statement (every keyword, and the reserved words but `else`).
 std::vector<std::string_view> statementWords();
 
 std::string lineOf(const SourceLocation& location);

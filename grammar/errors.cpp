@@ -1,159 +1,16 @@
+// The messages for statements (errors.hpp); expressions are in errors_expression.cpp.
+
 #include "grammar/errors.hpp"
 
+#include "grammar/did_you_mean.hpp"
 #include "grammar/error_text.hpp"
 #include "grammar/keyword_table.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 #include <vector>
 
 namespace hillray::grammar {
-
-namespace error_text {
-
-namespace {
-
-constexpr std::size_t maxQuotedToken = 40;
-
-bool isSeparatorStart(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f' ||
-         c == '!';
-}
-bool isIdentifierChar(char c) { return isLetter(c) || isDigit(c) || c == '.' || c == '_'; }
-
-// Bytes as they can be shown in a message: printable ASCII as is, others as \xNN.
-std::string printable(std::string_view bytes) {
-  std::string shown;
-  for (const char c : bytes) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte < 0x7f) {
-      shown += c;
-    } else {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02X", byte);
-      shown += escaped;
-    }
-  }
-  return shown;
-}
-
-char lowered(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
-
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    current[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitute = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitute});
-    }
-    std::swap(previous, current);
-  }
-  return previous[b.size()];
-}
-
-bool equalIgnoringCase(std::string_view a, std::string_view b) {
-  return a.size() == b.size() &&
-         std::equal(a.begin(), a.end(), b.begin(),
-                    [](char x, char y) { return lowered(x) == lowered(y); });
-}
-
-}  // namespace
-
-bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
-
-std::string quoted(std::string_view token) {
-  if (token.size() > maxQuotedToken) {
-    return "`" + printable(token.substr(0, maxQuotedToken)) + "...`";
-  }
-  return "`" + printable(token) + "`";
-}
-
-std::string_view tokenAt(std::string_view rest) {
-  if (rest.empty()) return {};
-  if (rest.front() == '{' || rest.front() == '}') return rest.substr(0, 1);
-  std::size_t length = 0;
-  while (length < rest.size() && !isSeparatorStart(rest[length]) && rest[length] != '{' &&
-         rest[length] != '}') {
-    ++length;
-  }
-  return rest.substr(0, length);
-}
-
-std::string_view expressionTokenAt(std::string_view rest) {
-  if (rest.empty()) return {};
-  if (isIdentifierChar(rest.front())) {
-    std::size_t length = 0;
-    while (length < rest.size() && isIdentifierChar(rest[length])) ++length;
-    return rest.substr(0, length);
-  }
-  for (const std::string_view twoCharacters : {"<=", ">=", "==", "!=", "&&", "||"}) {
-    if (rest.substr(0, 2) == twoCharacters) return rest.substr(0, 2);
-  }
-  return rest.substr(0, 1);
-}
-
-std::string_view identifierAt(std::string_view rest) {
-  std::size_t length = 0;
-  while (length < rest.size() && isIdentifierChar(rest[length])) ++length;
-  return rest.substr(0, length);
-}
-
-std::string describeFound(std::string_view rest) {
-  if (rest.empty()) return "end of file";
-  return quoted(tokenAt(rest));
-}
-
-std::string describeExpressionFound(std::string_view rest) {
-  if (rest.empty()) return "end of file";
-  return quoted(expressionTokenAt(rest));
-}
-
-// "note: did you mean `cube`?" for a word close to one of `candidates`, else empty.
-std::string suggestion(std::string_view word, const std::vector<std::string_view>& candidates) {
-  for (const std::string_view candidate : candidates) {
-    if (equalIgnoringCase(word, candidate)) {
-      return "note: did you mean `" + std::string(candidate) + "`? (keywords are case-sensitive)";
-    }
-  }
-  const std::size_t allowed = word.size() <= 4 ? 1 : 2;
-  std::string_view best;
-  std::size_t bestDistance = allowed + 1;
-  for (const std::string_view candidate : candidates) {
-    const std::size_t distance = editDistance(word, candidate);
-    if (distance < bestDistance) {
-      bestDistance = distance;
-      best = candidate;
-    }
-  }
-  if (best.empty()) return {};
-  return "note: did you mean `" + std::string(best) + "`?";
-}
-
-// The words that start a statement.
-std::vector<std::string_view> statementWords() {
-  std::vector<std::string_view> words;
-  for (const auto& info : ast::wordTable) {
-    if (info.reserved && info.word != ast::Word::else_) words.push_back(info.spelling);
-  }
-  for (const auto& info : ast::keywordTable) words.push_back(info.spelling);
-  return words;
-}
-
-std::string lineOf(const SourceLocation& location) { return std::to_string(location.line); }
-
-std::string lineAndColumnOf(const SourceLocation& location) {
-  return "line " + std::to_string(location.line) + ", column " + std::to_string(location.column);
-}
-
-Diagnostic error(const ErrorSite& site, std::string message, std::vector<std::string> notes) {
-  return Diagnostic{Severity::error, site.location, std::move(message), std::move(notes)};
-}
-
-}  // namespace error_text
 
 using namespace error_text;
 
@@ -171,10 +28,18 @@ std::vector<std::string_view> cameraFieldWords() {
   return words;
 }
 
+// "note: usage: USAGE", the one form of every usage note.
+std::string usageNote(std::string_view usage) { return "note: usage: " + std::string(usage); }
+
+// A fixed-arity keyword's usage: "note: usage: translate dx dy dz".
 std::string usageNote(std::string_view keyword, std::string_view parameters) {
-  std::string note = "note: usage: " + std::string(keyword);
-  if (!parameters.empty()) note += " " + std::string(parameters);
-  return note;
+  if (parameters.empty()) return usageNote(keyword);
+  return usageNote(std::string(keyword) + " " + std::string(parameters));
+}
+
+// The usage of a statement that declares or names something, and what a name is.
+std::string nameUsageNote(std::string_view usage) {
+  return usageNote(usage) + " (a name is a letter, then letters, digits, `.` or `_`)";
 }
 
 // For an argument that is not one: `a+1` or `2*i` needs parentheses, `1,` has a comma.
@@ -223,7 +88,7 @@ Diagnostic missingArgumentError(const ErrorSite& site, std::string_view keyword,
 
 Diagnostic missingValueError(const ErrorSite& site, std::string_view keyword,
                              std::string_view what, std::string_view usage) {
-  std::vector<std::string> notes{"note: usage: " + std::string(usage)};
+  std::vector<std::string> notes{usageNote(usage)};
   addArgumentNotes(tokenAt(site.rest), notes);
   return error(site,
                "`" + std::string(keyword) + "` expects " + std::string(what) + ", found " +
@@ -240,10 +105,8 @@ Diagnostic notAStatementError(const ErrorSite& site, const ParseState& state) {
                    {"note: an `else` must follow the `}` of an `if (...) { ... }` block"});
     }
     std::vector<std::string> notes;
-    if (std::string note = suggestion(word, statementWords()); !note.empty()) {
-      notes.push_back(std::move(note));
-    }
-    return error(site, "unknown statement " + quoted(word), std::move(notes));
+    addDidYouMean(notes, word, statementWords(), "keywords");
+    return error(site, "unknown statement " + quotedText(word), std::move(notes));
   }
   const bool isNumber = looksLikeNumber(token);
   if (isNumber || (!site.rest.empty() && site.rest.front() == '(')) {
@@ -259,7 +122,7 @@ Diagnostic notAStatementError(const ErrorSite& site, const ParseState& state) {
       }
     }
     if (isNumber) {
-      return error(site, "unexpected number " + quoted(token) + ", expected a statement",
+      return error(site, "unexpected number " + quotedText(token) + ", expected a statement",
                    std::move(notes));
     }
     return error(site, "unexpected `(`, expected a statement", std::move(notes));
@@ -292,8 +155,7 @@ Diagnostic missingNameError(const ErrorSite& site, std::string_view keyword,
                             std::string_view usage) {
   return error(site, "`" + std::string(keyword) + "` expects a name, found " +
                          describeFound(site.rest),
-               {"note: usage: " + std::string(usage) +
-                " (a name is a letter, then letters, digits, `.` or `_`)"});
+               {nameUsageNote(usage)});
 }
 
 Diagnostic missingDeclaredNameError(const ErrorSite& site, std::string_view keyword,
@@ -310,8 +172,7 @@ Diagnostic missingDeclaredNameError(const ErrorSite& site, std::string_view keyw
   return error(site,
                "`" + std::string(keyword) + "` expects a " + std::string(role) +
                    " name, found " + describeExpressionFound(site.rest),
-               {"note: usage: " + std::string(usage) +
-                " (a name is a letter, then letters, digits, `.` or `_`)"});
+               {nameUsageNote(usage)});
 }
 
 Diagnostic missingOpenBraceError(const ErrorSite& site, std::string_view after,
@@ -319,12 +180,12 @@ Diagnostic missingOpenBraceError(const ErrorSite& site, std::string_view after,
   return error(site,
                "expected `{` after `" + std::string(after) + "`, found " +
                    describeFound(site.rest),
-               {"note: usage: " + std::string(usage)});
+               {usageNote(usage)});
 }
 
 Diagnostic expectedAfterError(const ErrorSite& site, std::string_view expected,
                               std::string_view after, std::string_view usage) {
-  std::vector<std::string> notes{"note: usage: " + std::string(usage)};
+  std::vector<std::string> notes{usageNote(usage)};
   if (!site.rest.empty() && isLetter(site.rest.front())) {
     const std::string_view word = identifierAt(site.rest);
     // Suggest only the words that were expected (`form` -> `from`).
@@ -334,9 +195,7 @@ Diagnostic expectedAfterError(const ErrorSite& site, std::string_view expected,
         candidates.push_back(candidate);
       }
     }
-    if (std::string note = suggestion(word, candidates); !note.empty()) {
-      notes.push_back(std::move(note));
-    }
+    addDidYouMean(notes, word, candidates, "keywords");
   }
   return error(site,
                "expected " + std::string(expected) + " after " + std::string(after) +
@@ -364,11 +223,9 @@ Diagnostic unknownCameraSettingError(const ErrorSite& site, const ParseState& st
   std::string message;
   if (!site.rest.empty() && isLetter(site.rest.front())) {
     const std::string_view word = identifierAt(site.rest);
-    message = "unknown camera setting " + quoted(word) +
+    message = "unknown camera setting " + quotedText(word) +
               " (expected eye, look, up or viewAngle)";
-    if (std::string note = suggestion(word, cameraFieldWords()); !note.empty()) {
-      notes.push_back(std::move(note));
-    }
+    addDidYouMean(notes, word, cameraFieldWords(), "keywords");
     addForgottenBraceNote(word, "camera", state, notes);
   } else {
     message = "expected a camera setting (eye, look, up or viewAngle), found " +
@@ -378,14 +235,13 @@ Diagnostic unknownCameraSettingError(const ErrorSite& site, const ParseState& st
 }
 
 Diagnostic unknownPolyhedronItemError(const ErrorSite& site, const ParseState& state) {
-  std::vector<std::string> notes{"note: usage: polyhedron { face nx ny nz bx by bz ... }"};
+  std::vector<std::string> notes{usageNote(polyhedronUsage)};
   if (!site.rest.empty() && isLetter(site.rest.front())) {
     const std::string_view word = identifierAt(site.rest);
-    if (std::string note = suggestion(word, {"face"}); !note.empty()) {
-      notes.push_back(std::move(note));
-    }
+    const std::string_view expected[] = {ast::wordTableEntry(ast::Word::face).spelling};
+    addDidYouMean(notes, word, expected, "keywords");
     addForgottenBraceNote(word, "polyhedron", state, notes);
-    return error(site, "unknown polyhedron item " + quoted(word) + " (expected `face`)",
+    return error(site, "unknown polyhedron item " + quotedText(word) + " (expected `face`)",
                  std::move(notes));
   }
   if (looksLikeNumber(tokenAt(site.rest))) {
@@ -397,10 +253,10 @@ Diagnostic unknownPolyhedronItemError(const ErrorSite& site, const ParseState& s
 
 Diagnostic missingFileNameError(const ErrorSite& site, std::string_view keyword, bool quotedOnly,
                                 std::string_view usage) {
-  std::vector<std::string> notes{"note: usage: " + std::string(usage)};
+  std::vector<std::string> notes{usageNote(usage)};
   const std::string_view token = tokenAt(site.rest);
   if (!quotedOnly && ast::isReservedWord(identifierAt(site.rest)) && !token.empty()) {
-    notes.push_back("note: " + quoted(identifierAt(site.rest)) +
+    notes.push_back("note: " + quotedText(identifierAt(site.rest)) +
                     " is a keyword; a file of that name must be quoted: \"" +
                     std::string(identifierAt(site.rest)) + "\"");
   }
@@ -411,11 +267,11 @@ Diagnostic missingFileNameError(const ErrorSite& site, std::string_view keyword,
 
 Diagnostic missingPixmapFileError(const ErrorSite& site, const ParseState& state) {
   Diagnostic diagnostic =
-      missingFileNameError(site, "makePixmap", false, "makePixmap INDEX FILE");
+      missingFileNameError(site, "makePixmap", false, pixmapUsage);
   if (!state.operands.empty()) {
     const ast::Expression& index = state.operands.back().expression;
     if (const auto* name = std::get_if<ast::NameReference>(&index.node)) {
-      diagnostic.notes.push_back("note: " + error_text::quoted(name->name) + " at " +
+      diagnostic.notes.push_back("note: " + quotedText(name->name) + " at " +
                                  lineAndColumnOf(index.location) +
                                  " was read as the pixmap index; is the index missing?");
     }

@@ -21,6 +21,10 @@ struct ErrorSite {
   std::string_view rest;
 };
 
+// Usages that errors.cpp's functions quote too.
+inline constexpr std::string_view polyhedronUsage = "polyhedron { face nx ny nz bx by bz ... }";
+inline constexpr std::string_view pixmapUsage = "makePixmap INDEX FILE";
+
 // ---- Statements (errors.cpp) ----
 Diagnostic missingArgumentError(const ErrorSite& site, std::string_view keyword, int arity,
                                 std::string_view parameters);
@@ -86,8 +90,7 @@ template <ast::Keyword K>
 struct error_message<argument<K>> {
   static Diagnostic make(const ErrorSite& site, const ParseState&) {
     const auto& info = ast::keywordTableEntry(K);
-    return missingArgumentError(site, info.spelling, info.arity,
-                                ast::keywordParameters[static_cast<std::size_t>(K)]);
+    return missingArgumentError(site, info.spelling, info.arity, info.parameters);
   }
 };
 
@@ -95,8 +98,7 @@ template <ast::CameraField F>
 struct error_message<camera_argument<F>> {
   static Diagnostic make(const ErrorSite& site, const ParseState&) {
     const auto& info = ast::cameraFieldTableEntry(F);
-    return missingArgumentError(site, info.spelling, info.arity,
-                                ast::cameraFieldParameters[static_cast<std::size_t>(F)]);
+    return missingArgumentError(site, info.spelling, info.arity, info.parameters);
   }
 };
 
@@ -178,16 +180,15 @@ HILLRAY_ERROR_MESSAGE(include_path,
                       missingFileNameError(site, "include", true, "include \"file.sdl\""));
 HILLRAY_ERROR_MESSAGE(mesh_path,
                       missingFileNameError(site, "mesh", false, "mesh FILE  or  mesh \"FILE\""));
-HILLRAY_ERROR_MESSAGE(pixmap_index, missingValueError(site, "makePixmap", "a pixmap index",
-                                                      "makePixmap INDEX FILE"));
+HILLRAY_ERROR_MESSAGE(pixmap_index,
+                      missingValueError(site, "makePixmap", "a pixmap index", pixmapUsage));
 HILLRAY_ERROR_MESSAGE(pixmap_path, missingPixmapFileError(site, state));
 HILLRAY_ERROR_MESSAGE(string_close, unterminatedStringError(site, state));
 
 // ---- Blocks of settings -------------------------------------------------------------------
 
 HILLRAY_ERROR_MESSAGE(block_open<polyhedron_statement>,
-                      missingOpenBraceError(site, "polyhedron",
-                                            "polyhedron { face nx ny nz bx by bz ... }"));
+                      missingOpenBraceError(site, "polyhedron", polyhedronUsage));
 HILLRAY_ERROR_MESSAGE(unknown_polyhedron_item, unknownPolyhedronItemError(site, state));
 HILLRAY_ERROR_MESSAGE(block_open<camera_statement>,
                       missingOpenBraceError(site, "camera",

@@ -72,7 +72,7 @@ Diagnostic closingParenthesisError(const ErrorSite& site, const ParseState& stat
 
 Diagnostic keywordAsNameError(const ErrorSite& site) {
   const std::string_view word = identifierAt(site.rest);
-  return error(site, quoted(word) + " is a keyword, not a name",
+  return error(site, quotedText(word) + " is a keyword, not a name",
                {"note: keywords are reserved and cannot be variables or functions"});
 }
 

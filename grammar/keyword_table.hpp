@@ -1,9 +1,9 @@
 #pragma once
 // The one place that spells the language's words: the fixed-arity statements (keywordTable),
-// the other statement and clause words (wordTable) and the camera settings. The grammar
-// (rules*.hpp) builds its keyword rules from these tables at compile time, and keywordInfo()
-// and the error messages answer from them at run time, so a spelling or arity is never
-// written twice.
+// the other statement and clause words (wordTable) and the camera settings, each with its
+// arity and the names of its parameters for usage notes. The grammar (rules*.hpp) builds its
+// keyword rules from these tables at compile time, and keywordInfo() and the error messages
+// answer from them at run time, so a spelling, arity or usage is never written twice.
 
 #include "grammar/ast.hpp"
 
@@ -14,73 +14,51 @@
 namespace hillray::ast {
 
 inline constexpr std::array<KeywordInfo, 45> keywordTable{{
-    {Keyword::light, "light", 6},
-    {Keyword::translate, "translate", 3},
-    {Keyword::scale, "scale", 3},
-    {Keyword::rotate, "rotate", 4},
-    {Keyword::push, "push", 0},
-    {Keyword::pop, "pop", 0},
-    {Keyword::identityAffine, "identityAffine", 0},
-    {Keyword::background, "background", 3},
-    {Keyword::globalAmbient, "globalAmbient", 3},
-    {Keyword::minReflectivity, "minReflectivity", 1},
-    {Keyword::minTransparency, "minTransparency", 1},
-    {Keyword::maxRecursionDepth, "maxRecursionDepth", 1},
-    {Keyword::ambient, "ambient", 3},
-    {Keyword::diffuse, "diffuse", 3},
-    {Keyword::specular, "specular", 3},
-    {Keyword::emissive, "emissive", 3},
-    {Keyword::specularExponent, "specularExponent", 1},
-    {Keyword::exponent, "exponent", 1},
-    {Keyword::reflectivity, "reflectivity", 1},
-    {Keyword::transparency, "transparency", 1},
-    {Keyword::speedOfLight, "speedOfLight", 1},
-    {Keyword::specularFraction, "specularFraction", 1},
-    {Keyword::surfaceRoughness, "surfaceRoughness", 1},
-    {Keyword::texture, "texture", 1},
-    {Keyword::parameters, "parameters", -1},
-    {Keyword::defaultMaterials, "defaultMaterials", 0},
-    {Keyword::cube, "cube", 0},
-    {Keyword::sphere, "sphere", 0},
-    {Keyword::taperedCylinder, "taperedCylinder", 1},
-    {Keyword::cylinder, "cylinder", 0},
-    {Keyword::cone, "cone", 0},
-    {Keyword::square, "square", 0},
-    {Keyword::plane, "plane", 0},
-    {Keyword::torus, "torus", 0},
-    {Keyword::teapot, "teapot", 0},
-    {Keyword::tetrahedron, "tetrahedron", 0},
-    {Keyword::octahedron, "octahedron", 0},
-    {Keyword::dodecahedron, "dodecahedron", 0},
-    {Keyword::icosahedron, "icosahedron", 0},
-    {Keyword::buckyball, "buckyball", 0},
-    {Keyword::diamond, "diamond", 0},
-    {Keyword::box, "box", 6},
-    {Keyword::unionOf, "union", 0},
-    {Keyword::intersectionOf, "intersection", 0},
-    {Keyword::differenceOf, "difference", 0},
-}};
-
-// What the arguments of each keyword mean, for "usage:" notes in error messages.
-inline constexpr std::array<std::string_view, keywordTable.size()> keywordParameters{{
-    "x y z r g b",     // light
-    "dx dy dz",        // translate
-    "sx sy sz",        // scale
-    "angle ux uy uz",  // rotate
-    "", "", "",        // push pop identityAffine
-    "r g b",           // background
-    "r g b",           // globalAmbient
-    "f", "f", "n",     // minReflectivity minTransparency maxRecursionDepth
-    "r g b", "r g b", "r g b", "r g b",  // ambient diffuse specular emissive
-    "f", "f", "f", "f", "f", "f", "f",   // specularExponent .. surfaceRoughness
-    "n",               // texture
-    "n p1 .. pn",      // parameters
-    "",                // defaultMaterials
-    "", "",            // cube sphere
-    "s",               // taperedCylinder
-    "", "", "", "", "", "", "", "", "", "", "", "",  // cylinder .. diamond
-    "x0 y0 z0 x1 y1 z1",  // box
-    "", "", "",        // union intersection difference (operands: the next two objects)
+    {Keyword::light, "light", 6, "x y z r g b"},
+    {Keyword::translate, "translate", 3, "dx dy dz"},
+    {Keyword::scale, "scale", 3, "sx sy sz"},
+    {Keyword::rotate, "rotate", 4, "angle ux uy uz"},
+    {Keyword::push, "push", 0, ""},
+    {Keyword::pop, "pop", 0, ""},
+    {Keyword::identityAffine, "identityAffine", 0, ""},
+    {Keyword::background, "background", 3, "r g b"},
+    {Keyword::globalAmbient, "globalAmbient", 3, "r g b"},
+    {Keyword::minReflectivity, "minReflectivity", 1, "f"},
+    {Keyword::minTransparency, "minTransparency", 1, "f"},
+    {Keyword::maxRecursionDepth, "maxRecursionDepth", 1, "n"},
+    {Keyword::ambient, "ambient", 3, "r g b"},
+    {Keyword::diffuse, "diffuse", 3, "r g b"},
+    {Keyword::specular, "specular", 3, "r g b"},
+    {Keyword::emissive, "emissive", 3, "r g b"},
+    {Keyword::specularExponent, "specularExponent", 1, "f"},
+    {Keyword::exponent, "exponent", 1, "f"},
+    {Keyword::reflectivity, "reflectivity", 1, "f"},
+    {Keyword::transparency, "transparency", 1, "f"},
+    {Keyword::speedOfLight, "speedOfLight", 1, "f"},
+    {Keyword::specularFraction, "specularFraction", 1, "f"},
+    {Keyword::surfaceRoughness, "surfaceRoughness", 1, "f"},
+    {Keyword::texture, "texture", 1, "n"},
+    {Keyword::parameters, "parameters", -1, "n p1 .. pn"},
+    {Keyword::defaultMaterials, "defaultMaterials", 0, ""},
+    {Keyword::cube, "cube", 0, ""},
+    {Keyword::sphere, "sphere", 0, ""},
+    {Keyword::taperedCylinder, "taperedCylinder", 1, "s"},
+    {Keyword::cylinder, "cylinder", 0, ""},
+    {Keyword::cone, "cone", 0, ""},
+    {Keyword::square, "square", 0, ""},
+    {Keyword::plane, "plane", 0, ""},
+    {Keyword::torus, "torus", 0, ""},
+    {Keyword::teapot, "teapot", 0, ""},
+    {Keyword::tetrahedron, "tetrahedron", 0, ""},
+    {Keyword::octahedron, "octahedron", 0, ""},
+    {Keyword::dodecahedron, "dodecahedron", 0, ""},
+    {Keyword::icosahedron, "icosahedron", 0, ""},
+    {Keyword::buckyball, "buckyball", 0, ""},
+    {Keyword::diamond, "diamond", 0, ""},
+    {Keyword::box, "box", 6, "x0 y0 z0 x1 y1 z1"},
+    {Keyword::unionOf, "union", 0, ""},
+    {Keyword::intersectionOf, "intersection", 0, ""},
+    {Keyword::differenceOf, "difference", 0, ""},
 }};
 
 // The words of the statements that are not a keyword and its numbers, and of their clauses.
@@ -117,17 +95,10 @@ inline constexpr std::array<WordInfo, 15> wordTable{{
 }};
 
 inline constexpr std::array<CameraFieldInfo, 4> cameraFieldTable{{
-    {CameraField::eye, "eye", 3},
-    {CameraField::look, "look", 3},
-    {CameraField::up, "up", 3},
-    {CameraField::viewAngle, "viewAngle", 1},
-}};
-
-inline constexpr std::array<std::string_view, cameraFieldTable.size()> cameraFieldParameters{{
-    "x y z",
-    "x y z",
-    "x y z",
-    "degrees",
+    {CameraField::eye, "eye", 3, "x y z"},
+    {CameraField::look, "look", 3, "x y z"},
+    {CameraField::up, "up", 3, "x y z"},
+    {CameraField::viewAngle, "viewAngle", 1, "degrees"},
 }};
 
 constexpr const KeywordInfo& keywordTableEntry(Keyword keyword) {
@@ -179,5 +150,33 @@ constexpr bool tablesAreInEnumOrder() {
          static_cast<std::size_t>(CameraField::viewAngle) + 1 == cameraFieldTable.size();
 }
 static_assert(tablesAreInEnumOrder(), "keyword tables must list every enumerator, in order");
+
+// The number of words in a usage's parameter list ("dx dy dz" has 3).
+constexpr int wordCount(std::string_view words) {
+  int count = 0;
+  bool inWord = false;
+  for (const char c : words) {
+    if (c == ' ') {
+      inWord = false;
+    } else if (!inWord) {
+      inWord = true;
+      ++count;
+    }
+  }
+  return count;
+}
+
+// Each usage names as many parameters as its statement takes numbers (a list, arity -1, may
+// name any).
+constexpr bool parametersMatchArities() {
+  for (const auto& info : keywordTable) {
+    if (info.arity >= 0 && wordCount(info.parameters) != info.arity) return false;
+  }
+  for (const auto& info : cameraFieldTable) {
+    if (wordCount(info.parameters) != info.arity) return false;
+  }
+  return true;
+}
+static_assert(parametersMatchArities(), "a keyword's parameters must name each of its arguments");
 
 }  // namespace hillray::ast

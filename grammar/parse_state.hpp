@@ -84,7 +84,6 @@ struct ParseState {
   ast::Repeat pendingRepeat;
   bool pendingRepeatHasStep = false;
   bool pendingElseIf = false;
-  ast::BooleanOperation pendingBoolean = ast::BooleanOperation::unionOf;
   std::string pendingPath;
   SourceLocation pendingPathLocation;
 

@@ -4,7 +4,6 @@ add_library(hillray_interpreter STATIC
   expression_evaluator.cpp
   boolean_assembler.cpp
   file_search.cpp
-  suggestions.cpp
   mesh_files/hill_mesh_reader.cpp
   mesh_files/obj_mesh_reader.cpp
   mesh_files/mesh_library.cpp

@@ -1,7 +1,7 @@
 #include "interpreter/expression_evaluator.hpp"
 
 #include "grammar/diagnostic.hpp"
-#include "interpreter/suggestions.hpp"
+#include "grammar/did_you_mean.hpp"
 
 #include <cmath>
 #include <functional>
@@ -83,8 +83,10 @@ class Evaluator {
     }
     std::vector<std::string> candidates = environment_.visibleNames();
     for (const BuiltinConstant& constant : builtinConstants) candidates.push_back(constant.name);
-    fail(location, "`" + reference.name + "` is not defined (bind it with `let`)",
-         didYouMean(reference.name, candidates));
+    std::vector<std::string> notes;
+    addDidYouMean(notes, reference.name, candidates, "names");
+    fail(location, quotedText(reference.name) + " is not defined (bind it with `let`)",
+         std::move(notes));
   }
 
   double evaluate(const ast::UnaryExpression& unary, const SourceLocation&) const {
@@ -141,8 +143,9 @@ class Evaluator {
       for (size_t i = 0; i < call.arguments.size(); ++i) arguments[i] = (*this)(call.arguments[i]);
       return finiteOrFail(function.apply(arguments), location, "`" + call.function + "` here");
     }
-    fail(location, "unknown function `" + call.function + "`",
-         didYouMean(call.function, builtinFunctionNames()));
+    std::vector<std::string> notes;
+    addDidYouMean(notes, call.function, builtinFunctionNames(), "names");
+    fail(location, "unknown function " + quotedText(call.function), std::move(notes));
   }
 
   const Environment& environment_;

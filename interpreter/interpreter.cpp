@@ -1,5 +1,6 @@
 #include "interpreter/interpreter.hpp"
 
+#include "grammar/did_you_mean.hpp"
 #include "grammar/parser.hpp"
 #include "interpreter/boolean_assembler.hpp"
 #include "interpreter/environment.hpp"
@@ -7,7 +8,6 @@
 #include "interpreter/expression_evaluator.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
-#include "interpreter/suggestions.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
@@ -83,7 +83,7 @@ class Interpreter {
     warnAboutThresholds();
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
     for (const auto& [name, definition] : definitions_) {
-      if (!definition.used) warn(definition.node->nameLocation, "`" + name + "` is defined but never used");
+      if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
     }
     return std::move(evaluation_);
   }
@@ -92,6 +92,7 @@ class Interpreter {
   struct DefinitionEntry {
     const ast::Definition* node;
     bool used = false;
+    bool active = false;  // its body is running: a `use` of it now recurses (O(1) to check)
   };
 
   // ---- statements -------------------------------------------------------------------------
@@ -118,7 +119,7 @@ class Interpreter {
   void run(const ast::Definition& definition) {
     const auto [it, inserted] = definitions_.try_emplace(definition.name, DefinitionEntry{&definition});
     if (!inserted) {
-      fail(definition.nameLocation, "`" + definition.name + "` is already defined",
+      fail(definition.nameLocation, quotedText(definition.name) + " is already defined",
            {"note: first defined at " + describe(it->second.node->nameLocation)});
     }
   }
@@ -126,34 +127,37 @@ class Interpreter {
   void run(const ast::Use& use) {
     const auto it = definitions_.find(use.name);
     if (it == definitions_.end()) {
-      std::vector<std::string> names;
+      std::vector<std::string_view> names;
       for (const auto& [name, entry] : definitions_) names.push_back(name);
-      fail(use.location, "`" + use.name + "` is not defined", didYouMean(use.name, names));
+      std::vector<std::string> notes;
+      addDidYouMean(notes, use.name, names, "names");
+      fail(use.location, quotedText(use.name) + " is not defined", std::move(notes));
     }
-    const ast::Definition& definition = *it->second.node;
-    it->second.used = true;
-    for (const std::string& active : useChain_) {
-      if (active == use.name) {
-        std::string chain;
-        for (const std::string& name : useChain_) chain += name + " -> ";
-        fail(use.location, "`use " + use.name + "` recurses: " + chain + use.name);
-      }
+    DefinitionEntry& entry = it->second;
+    const ast::Definition& definition = *entry.node;
+    entry.used = true;
+    if (entry.active) {
+      std::string chain;
+      for (const std::string& name : useChain_) chain += shownText(name) + " -> ";
+      fail(use.location, "`use " + shownText(use.name) + "` recurses: " + chain + shownText(use.name));
     }
     if (useChain_.size() >= limits::maxUseDepth) {
       fail(use.location, "`use` nested more than " + std::to_string(limits::maxUseDepth) + " deep");
     }
     if (use.arguments.size() != definition.parameters.size()) {
-      fail(use.location, "`" + use.name + "` takes " + std::to_string(definition.parameters.size()) +
+      fail(use.location, quotedText(use.name) + " takes " + std::to_string(definition.parameters.size()) +
                              " argument" + (definition.parameters.size() == 1 ? "" : "s") +
                              ", given " + std::to_string(use.arguments.size()),
-           {"note: `" + use.name + "` is defined at " + describe(definition.nameLocation)});
+           {"note: " + quotedText(use.name) + " is defined at " + describe(definition.nameLocation)});
     }
     std::vector<double> values;
     for (const ast::Expression& argument : use.arguments) values.push_back(number(argument));
     const Environment::ScopeGuard scope(environment_);
     for (size_t i = 0; i < values.size(); ++i) environment_.bind(definition.parameters[i].name, values[i]);
     useChain_.push_back(use.name);
+    entry.active = true;
     runBlock(definition.body);
+    entry.active = false;
     useChain_.pop_back();
   }
 

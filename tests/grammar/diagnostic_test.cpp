@@ -80,6 +80,88 @@ TEST(DiagnosticFormat, NonUtf8BytesInTheLineAreKept) {
   EXPECT_EQ(formatDiagnostic(diagnostic), "l.sdl:1:1: error: unknown\ncubez ! \xe9t\xe9\n^\n");
 }
 
+TEST(DiagnosticFormat, TheCaretCountsAUtf8CharacterAsOne) {
+  // "ä" is two bytes: the caret under `x` is 16 characters in, at byte column 18.
+  const SourceFile file{"u.sdl", "mesh \"h\xc3\xa4us.obj\" x\n"};
+  const Diagnostic diagnostic{Severity::error, SourceLocation{&file, 1, 18}, "here", {}};
+  EXPECT_EQ(formatDiagnostic(diagnostic),
+            "u.sdl:1:18: error: here\n"
+            "mesh \"h\xc3\xa4us.obj\" x\n"
+            "                ^\n");
+}
+
+TEST(DiagnosticFormat, StrayBytesCountAsOneCharacterEach) {
+  // \xe9 (Latin-1 e acute) is not followed by continuation bytes: one character each.
+  const SourceFile file{"l.sdl", "\xe9t\xe9 x\n"};
+  const Diagnostic diagnostic{Severity::error, SourceLocation{&file, 1, 5}, "here", {}};
+  EXPECT_EQ(formatDiagnostic(diagnostic), "l.sdl:1:5: error: here\n\xe9t\xe9 x\n    ^\n");
+}
+
+TEST(DiagnosticFormat, ALineOf120CharactersIsShownWhole) {
+  const std::string line(120, 'a');
+  const SourceFile file{"w.sdl", line + "\n"};
+  const Diagnostic diagnostic{Severity::error, SourceLocation{&file, 1, 100}, "m", {}};
+  EXPECT_EQ(formatDiagnostic(diagnostic),
+            "w.sdl:1:100: error: m\n" + line + "\n" + std::string(99, ' ') + "^\n");
+}
+
+// A long line is shown as the 110 characters around the caret (70 before it), with "..."
+// where it is cut, and the caret still under its character.
+TEST(DiagnosticFormat, ALongLineIsCutAroundTheCaret) {
+  std::string line;
+  for (int i = 0; i < 1000; ++i) line += static_cast<char>('a' + i % 26);
+  const SourceFile file{"long.sdl", "cube\n" + line + "\n"};
+  const Diagnostic diagnostic{Severity::error, SourceLocation{&file, 2, 501}, "m", {}};
+  EXPECT_EQ(formatDiagnostic(diagnostic),
+            "long.sdl:2:501: error: m\n..." + line.substr(430, 110) + "...\n" +
+                std::string(3 + 70, ' ') + "^\n");
+}
+
+TEST(DiagnosticFormat, ALongLineCutNearItsStartOrEndIsCutOnOneSide) {
+  const std::string line = std::string(300, 'x') + "y";
+  const SourceFile file{"e.sdl", line};
+  const Diagnostic start{Severity::error, SourceLocation{&file, 1, 3}, "m", {}};
+  EXPECT_EQ(formatDiagnostic(start),
+            "e.sdl:1:3: error: m\n" + line.substr(0, 110) + "...\n  ^\n");
+  // On the last character, and just after the end (an error at the end of the input).
+  const Diagnostic last{Severity::error, SourceLocation{&file, 1, 301}, "m", {}};
+  EXPECT_EQ(formatDiagnostic(last), "e.sdl:1:301: error: m\n..." + line.substr(191) + "\n" +
+                                        std::string(3 + 109, ' ') + "^\n");
+  const Diagnostic after{Severity::error, SourceLocation{&file, 1, 302}, "m", {}};
+  EXPECT_EQ(formatDiagnostic(after), "e.sdl:1:302: error: m\n..." + line.substr(191) + "\n" +
+                                         std::string(3 + 110, ' ') + "^\n");
+}
+
+TEST(DiagnosticFormat, ALongLineIsCutBetweenUtf8CharactersAndKeepsItsTabs) {
+  // 200 two-byte characters, a tab, then the error, then 200 more.
+  std::string umlauts;
+  for (int i = 0; i < 200; ++i) umlauts += "\xc3\xa4";
+  const std::string line = umlauts + "\tx" + umlauts;
+  const SourceFile file{"u.sdl", line + "\n"};
+  const std::uint32_t column = 400 + 1 + 1;  // the bytes before `x` (umlauts, tab), plus one
+  const Diagnostic diagnostic{Severity::error, SourceLocation{&file, 1, column}, "m", {}};
+  // 70 characters before `x`: 69 umlauts and the tab; then `x` and 39 umlauts.
+  std::string shown;
+  for (int i = 0; i < 69; ++i) shown += "\xc3\xa4";
+  shown += "\tx";
+  for (int i = 0; i < 39; ++i) shown += "\xc3\xa4";
+  EXPECT_EQ(formatDiagnostic(diagnostic), "u.sdl:1:" + std::to_string(column) + ": error: m\n..." +
+                                              shown + "...\n" + std::string(3 + 69, ' ') +
+                                              "\t^\n");
+}
+
+TEST(DiagnosticFormat, ATenMegabyteLinePrintsAShortDiagnostic) {
+  const SourceFile file{"huge.sdl", "translate 1 2 3" + std::string(10'000'000, ' ') + "4\n"};
+  const Diagnostic diagnostic{Severity::error, SourceLocation{&file, 1, 10'000'016},
+                              "unexpected number `4`, expected a statement", {}};
+  const std::string text = formatDiagnostic(diagnostic);
+  EXPECT_LT(text.size(), 400u);
+  // Near the end, the window is the line's last 110 characters.
+  EXPECT_NE(text.find("\n..." + std::string(109, ' ') + "4\n" + std::string(3 + 109, ' ') + "^\n"),
+            std::string::npos)
+      << text;
+}
+
 TEST(DiagnosticSourceError, CarriesTheDiagnostic) {
   const SourceFile file{"s.sdl", "x\n"};
   const SourceError failure(Diagnostic{Severity::error, SourceLocation{&file, 1, 1}, "oops", {}});

@@ -197,6 +197,66 @@ TEST(LanguageErrorTest, RunawayLoopsAndRecursionStop) {
   EXPECT_NE(errorOf("repeat i from 0 to 1 step 0 { }").message.find("step"), std::string::npos);
 }
 
+// The grammar's one "did you mean" rule (grammar/did_you_mean.hpp) serves names too. It
+// changed three things for them: a 5-letter name may be 2 edits off (it was 1), a name of
+// 12 letters or more at most 3 (it was a third of its length), and a name differing only
+// in case is suggested first, saying so.
+TEST(LanguageErrorTest, NamesAreSuggestedByTheOneRule) {
+  EXPECT_EQ(errorOf("let angle = 30\nrotate angel 0 1 0").notes,
+            std::vector<std::string>{"note: did you mean `angle`?"});
+  EXPECT_EQ(errorOf("let width = 1\nscale Width 1 1").notes,
+            std::vector<std::string>{"note: did you mean `width`? (names are case-sensitive)"});
+  EXPECT_TRUE(errorOf("def legHeightRight { cube }\nuse legHeightLeft").notes.empty());
+  EXPECT_EQ(errorOf("def legHeight { cube }\nuse legHieght").notes,
+            std::vector<std::string>{"note: did you mean `legHeight`?"});
+  EXPECT_EQ(errorOf("translate (sqr(2)) 0 0").notes,
+            std::vector<std::string>{"note: did you mean `sqrt`?"});
+}
+
+// Issue 16: a 300 KB misspelt name against a 300 KB defined one computed a 300 K x 300 K
+// distance table (minutes). Only a band of the table is computed now, and the messages show
+// the first 40 bytes of a name.
+TEST(LanguageErrorTest, AHugeUnknownNameIsLocatedAndShortened) {
+  const std::string defined(300'000, 'a');
+  const std::string used = std::string(299'999, 'a') + "b";
+  auto e = errorOf("def " + defined + " { cube }\nuse " + used);
+  EXPECT_EQ(e.line, 2u);
+  EXPECT_EQ(e.column, 1u);
+  EXPECT_EQ(e.message, "`" + std::string(40, 'a') + "...` is not defined");
+  EXPECT_EQ(e.notes, std::vector<std::string>{"note: did you mean `" + std::string(40, 'a') + "...`?"});
+  EXPECT_LT(e.formatted.size(), 1000u);
+  e = errorOf("let " + defined + " = 1\ntranslate " + std::string(300'000, 'b') + " 0 0");
+  EXPECT_EQ(e.line, 2u);
+  EXPECT_EQ(e.column, 11u);
+  EXPECT_TRUE(e.notes.empty());
+  EXPECT_LT(e.formatted.size(), 1000u);
+}
+
+// A chain of `use` as deep as allowed: each `use` checks recursion by a flag on its
+// definition, not by comparing names along the chain (issue 16: 31 s for a 254-deep chain
+// run repeatedly).
+TEST(LanguageErrorTest, RecursionIsFoundAtTheEndOfTheDeepestChain) {
+  std::string chain = "def a0 { cube }\n";
+  for (int i = 1; i < 255; ++i) {
+    chain += "def a" + std::to_string(i) + " { use a" + std::to_string(i - 1) + " }\n";
+  }
+  // Used over and over, the chain runs, and a definition used twice in a row is no recursion.
+  const Evaluated ran = run(chain + "repeat i from 1 to 200 { use a254 use a254 }");
+  EXPECT_EQ(ran.scene().objects.size(), 400u);
+  // Closing the chain into a cycle is found at its deepest `use`, naming every link.
+  std::string cycle = "def b0 { use b254 }\n";
+  std::string expected = "`use b254` recurses: b254";
+  for (int i = 1; i < 255; ++i) {
+    cycle += "def b" + std::to_string(i) + " { use b" + std::to_string(i - 1) + " }\n";
+  }
+  for (int i = 253; i >= 0; --i) expected += " -> b" + std::to_string(i);
+  expected += " -> b254";
+  const auto e = errorOf(cycle + "use b254");
+  EXPECT_EQ(e.message, expected);
+  EXPECT_EQ(e.line, 1u);
+  EXPECT_EQ(e.column, 10u);
+}
+
 TEST(LanguageErrorTest, PrefixBooleanShortOfOperands) {
   const auto e = errorOf("cube\nunion sphere");
   EXPECT_EQ(e.line, 2u);
