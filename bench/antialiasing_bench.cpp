@@ -8,7 +8,7 @@
 #include "grammar/parser.hpp"
 #include "image/image_error.hpp"
 #include "interpreter/interpreter.hpp"
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 #include "render/render_statistics.hpp"
 #include "render/renderer.hpp"
 

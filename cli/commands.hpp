@@ -2,7 +2,7 @@
 // The subcommands of `hillray`. Each returns the process exit status; errors in the user's
 // input are reported on stderr in the file:line:col form and give a non-zero status.
 
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 
 #include <cstdint>
 #include <filesystem>

@@ -32,7 +32,7 @@ add_library(hillray_render STATIC
   textures/wood.cpp
   textures/marble.cpp
   render_statistics.cpp
-  antialiasing.cpp
+  antialiasing/antialiasing.cpp
   antialiasing/pov_method1.cpp
   antialiasing/pov_method2.cpp
   antialiasing/adaptive.cpp

@@ -2,7 +2,7 @@
 // Renders a scene to a linear image: tiles handed out to worker threads, each traced with the
 // chosen antialiasing method.
 
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 #include "image/image.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"

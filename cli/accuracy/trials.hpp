@@ -3,7 +3,7 @@
 // settings, the reference each is measured against, and POV-Ray's own runs. Only lists: the
 // measuring is measurement.hpp's.
 
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 // filter's radius of its centre c, including samples of neighbouring pixels; a tile traces the
 // samples of a margin of pixels around it (within the image), so tiles stay independent.
 // Sample positions are those of the unfiltered methods, so box:0.5 reproduces them.
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 
 #include <cstdint>
 #include <string>

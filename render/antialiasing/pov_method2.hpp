@@ -1,5 +1,5 @@
 #pragma once
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 
 namespace hillray {
 

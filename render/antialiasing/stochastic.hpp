@@ -2,7 +2,7 @@
 // Stochastic supersampling. Every random number is sampleUniform(seed, pixel x, pixel y,
 // sample index, dimension) (render/sample_hash.hpp), so images are the same for any thread
 // count and tile order, and each seed gives one fixed image.
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 
 #include <cstdint>
 

@@ -1,7 +1,7 @@
 // hillray's own adaptive antialiasing: samples only where the image is not flat, cells only as
 // deep as their possible error asks, thin features followed from pixel to pixel, and error
 // falling as the threshold falls.
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 #include "render/antialiasing/adaptive.hpp"
 #include "render/antialiasing/pov_method2.hpp"
 #include "image/image_error.hpp"

@@ -2,7 +2,7 @@
 // no scene): which positions each method samples, how many, and how close it gets to the
 // exact pixel coverage of a straight edge. POV-Ray's own renders are compared in
 // tests/povray/povray_antialiasing_test.cpp.
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 #include "render/antialiasing/filtered.hpp"
 #include "render/antialiasing/pov_method1.hpp"
 #include "render/antialiasing/pov_method2.hpp"

@@ -1,4 +1,4 @@
-#include "render/antialiasing.hpp"
+#include "render/antialiasing/antialiasing.hpp"
 
 #include "render/antialiasing/adaptive.hpp"
 #include "render/antialiasing/filtered.hpp"
