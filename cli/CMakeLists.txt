@@ -3,6 +3,7 @@
 add_library(hillray_cli STATIC
   progress_bar.cpp
   commands.cpp
+  antialiasing_options.cpp
   scene_loading.cpp
   scene_json.cpp
   accuracy/accuracy_command.cpp

@@ -63,12 +63,7 @@ int renderCommand(const RenderOptions& options) {
     settings.width = options.size.width;
     settings.height = options.size.height;
     settings.threads = options.threads;
-    settings.antialiasing.method = parseAntialiasingMethod(options.antialiasing);
-    settings.antialiasing.samplesPerAxis = options.samples;
-    settings.antialiasing.threshold = options.threshold;
-    settings.antialiasing.depth = options.depth;
-    settings.antialiasing.seed = options.seed;
-    settings.antialiasing.filter = options.filter;
+    settings.antialiasing = options.antialiasing;
     settings.shadows = !options.noShadows;
     if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
     settings.alpha = options.alpha;

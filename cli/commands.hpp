@@ -4,9 +4,7 @@
 
 #include "render/antialiasing/antialiasing.hpp"
 
-#include <cstdint>
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,12 +26,7 @@ struct RenderOptions {
   SceneInput input;
   std::filesystem::path output;
   ImageSize size;
-  std::string antialiasing = "none";  // --aa: a name of antialiasingMethodNames
-  int samples = 3;                     // --samples: per axis (grid, jitter), in all (random)
-  std::optional<double> threshold;     // --threshold: pov1, pov2, adaptive (unset: the method's default)
-  int depth = 3;                       // --depth: pov1, pov2
-  std::uint64_t seed = 0;              // --seed: jitter, random
-  std::string filter = "box";          // --filter: grid, jitter, random
+  AntialiasingSettings antialiasing;  // --aa and its options (cli/antialiasing_options.hpp)
   int threads = 0;
   bool statistics = false;  // --stats: print POV-Ray-style render statistics to stderr
   bool noShadows = false;   // --no-shadows: lights are never occluded (quick previews)

@@ -1,12 +1,11 @@
 // hillray: render F.S. Hill's SDL scene scripts, and compare them with POV-Ray.
 
 #include "cli/accuracy/accuracy_command.hpp"
+#include "cli/antialiasing_options.hpp"
 #include "cli/commands.hpp"
-#include "render/antialiasing/filtered.hpp"
 
 #include <CLI/CLI.hpp>
 
-#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,6 +21,56 @@ void addSceneInput(CLI::App& command, hillray::cli::SceneInput& input) {
                      "teapot: quads per side of each of its 32 Bezier patches")
       ->check(CLI::Range(1, 128))
       ->capture_default_str();
+}
+
+// --aa and the options of its methods, bound straight into the settings; the names, flags and
+// help text come from the method table (cli/antialiasing_options.hpp).
+void addAntialiasingOptions(CLI::App& command, hillray::AntialiasingSettings& settings) {
+  using hillray::AntialiasingOption;
+  using namespace hillray::cli;
+  command
+      .add_option_function<std::string>(
+          "--aa",
+          [&settings](const std::string& name) {
+            settings.method = hillray::parseAntialiasingMethod(name);
+          },
+          antialiasingMethodHelp())
+      ->check(CLI::IsMember(antialiasingMethodNames()))
+      ->default_str(std::string(hillray::antialiasingMethod(settings.method).name));
+  command
+      .add_option(antialiasingFlag(AntialiasingOption::samples), settings.samplesPerAxis,
+                  antialiasingOptionHelp(AntialiasingOption::samples))
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  command
+      .add_option(antialiasingFlag(AntialiasingOption::threshold), settings.threshold,
+                  antialiasingOptionHelp(AntialiasingOption::threshold))
+      ->check(CLI::Range(0.0, 3.0));
+  command
+      .add_option(antialiasingFlag(AntialiasingOption::depth), settings.depth,
+                  antialiasingOptionHelp(AntialiasingOption::depth))
+      ->check(CLI::Range(1, 9))
+      ->capture_default_str();
+  command
+      .add_option(antialiasingFlag(AntialiasingOption::seed), settings.seed,
+                  antialiasingOptionHelp(AntialiasingOption::seed))
+      ->capture_default_str();
+  command
+      .add_option_function<std::string>(
+          antialiasingFlag(AntialiasingOption::filter),
+          [&settings](const std::string& text) {
+            settings.filter = hillray::parseReconstructionFilter(text);
+          },
+          antialiasingOptionHelp(AntialiasingOption::filter))
+      ->check([](const std::string& text) {
+        try {
+          hillray::parseReconstructionFilter(text);
+          return std::string();
+        } catch (const std::invalid_argument& error) {
+          return std::string(error.what());
+        }
+      })
+      ->default_str(hillray::filterText(settings.filter));
 }
 
 void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
@@ -47,39 +96,7 @@ int main(int argc, char** argv) {
   renderApp->add_option("-o,--output", render.output, "image file (format from its name: .png, .ppm, .tif, ...)")
       ->required();
   addSizeOptions(*renderApp, render.size);
-  renderApp->add_option("--aa", render.antialiasing,
-                        "antialiasing method: none, grid, jitter (stratified), random, "
-                        "pov1 / pov2 (POV-Ray's +AM1 / +AM2 with -J), adaptive (hillray's own: "
-                        "docs/antialiasing.md)")
-      ->check(CLI::IsMember(std::vector<std::string>(std::begin(hillray::antialiasingMethodNames),
-                                                     std::end(hillray::antialiasingMethodNames))))
-      ->capture_default_str();
-  renderApp->add_option("--samples", render.samples,
-                        "grid, jitter: samples per axis (n x n per pixel); random: samples per pixel")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  renderApp->add_option("--threshold", render.threshold,
-                        "colour difference that triggers supersampling: pov1, pov2 as POV-Ray's +A "
-                        "(default 0.3); adaptive in linear colour, 1 = full scale (default 0.05)")
-      ->check(CLI::Range(0.0, 3.0));
-  renderApp->add_option("--depth", render.depth,
-                        "pov1: R x R supersampling grid; pov2: recursion depth (POV-Ray +R)")
-      ->check(CLI::Range(1, 9))
-      ->capture_default_str();
-  renderApp->add_option("--seed", render.seed, "jitter, random: seed of the sample positions")
-      ->capture_default_str();
-  renderApp->add_option("--filter", render.filter,
-                        "grid, jitter, random: reconstruction filter box|tent|gaussian|mitchell"
-                        "[:RADIUS] (default radii 0.5, 1, 1.5, 2 pixels)")
-      ->check([](const std::string& text) {
-        try {
-          hillray::parseReconstructionFilter(text);
-          return std::string();
-        } catch (const std::invalid_argument& error) {
-          return std::string(error.what());
-        }
-      })
-      ->capture_default_str();
+  addAntialiasingOptions(*renderApp, render.antialiasing);
   renderApp->add_option("--threads", render.threads, "worker threads (0: one per core)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();

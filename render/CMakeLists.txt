@@ -33,11 +33,13 @@ add_library(hillray_render STATIC
   textures/marble.cpp
   render_statistics.cpp
   antialiasing/antialiasing.cpp
+  antialiasing/centre_sampling.cpp
+  antialiasing/sample_patterns.cpp
+  antialiasing/reconstruction_filter.cpp
+  antialiasing/supersampling.cpp
   antialiasing/pov_method1.cpp
   antialiasing/pov_method2.cpp
   antialiasing/adaptive.cpp
-  antialiasing/stochastic.cpp
-  antialiasing/filtered.cpp
   renderer.cpp
 )
 target_include_directories(hillray_render PUBLIC ${HILLRAY_INCLUDE_ROOT})

@@ -67,13 +67,14 @@ class References {
       : scene_(scene), base_(base), samplesPerAxis_(samplesPerAxis) {}
 
   // Throws, naming the reference, if it cannot be rendered; tried once, not for every row.
-  const Measured& forFilter(const std::string& filter) {
+  const Measured& forFilter(const ReconstructionFilter& reconstruction) {
+    const std::string filter = filterText(reconstruction);
     auto found = rendered_.find(filter);
     if (found != rendered_.end()) return found->second;
     if (const auto failed = failed_.find(filter); failed != failed_.end()) {
       throw std::runtime_error(failed->second);
     }
-    const Trial reference = referenceTrial(samplesPerAxis_, filter);
+    const Trial reference = referenceTrial(samplesPerAxis_, reconstruction);
     std::cerr << "hillray: accuracy: reference " << reference.method << " " << reference.setting
               << "\n";
     RenderSettings settings = base_;
@@ -89,8 +90,8 @@ class References {
 
   // Rendered, not counting the box reference.
   bool anyFiltered() const { return rendered_.size() > 1; }
-  const Measured* find(const std::string& filter) const {
-    const auto found = rendered_.find(filter);
+  const Measured* find(const ReconstructionFilter& reconstruction) const {
+    const auto found = rendered_.find(filterText(reconstruction));
     return found == rendered_.end() ? nullptr : &found->second;
   }
 
@@ -98,8 +99,8 @@ class References {
   const Scene& scene_;
   RenderSettings base_;
   int samplesPerAxis_;
-  std::map<std::string, Measured> rendered_;
-  std::map<std::string, std::string> failed_;  // filter -> why it could not render
+  std::map<std::string, Measured> rendered_;  // by filterText
+  std::map<std::string, std::string> failed_;  // filterText -> why it could not render
 };
 
 void measureTrials(const Scene& scene, const RenderSettings& base, const AccuracyOptions& options,
@@ -111,7 +112,7 @@ void measureTrials(const Scene& scene, const RenderSettings& base, const Accurac
     try {
       const Measured measured = renderTimed(scene, settings, options.runs);
       const Image& against = references.forFilter(trial.antialiasing.filter).image;
-      result.rows.push_back({trial.method, trial.setting, trial.antialiasing.filter,
+      result.rows.push_back({trial.method, trial.setting, filterText(trial.antialiasing.filter),
                              measured.samplesPerPixel, measured.seconds,
                              measureError(measured.image, against)});
     } catch (const std::exception& error) {
@@ -128,10 +129,10 @@ std::string filteredReferencesNote(const AccuracyOptions& options, const Referen
        << options.referenceSamples << "x" << options.referenceSamples
        << ", the reference's seed;";
   const char* separator = " ";
-  for (const char* filter : kFilters) {
-    const Measured* reference = references.find(filter);
+  for (const FilterKind kind : kFilters) {
+    const Measured* reference = references.find(defaultFilter(kind));
     if (!reference) continue;
-    note << separator << filter << " " << number(reference->seconds, 3) << " s";
+    note << separator << filterKindInfo(kind).name << " " << number(reference->seconds, 3) << " s";
     separator = ", ";
   }
   note << "), edge pixels included, so they measure sampling error rather than the filter's "
@@ -178,8 +179,8 @@ Measurements measure(const Scene& scene, const AccuracyOptions& options) {
 
   Measurements result;
   References references(scene, base, options.referenceSamples);
-  result.reference = referenceTrial(options.referenceSamples, "box");
-  const Measured& boxReference = references.forFilter("box");
+  result.reference = referenceTrial(options.referenceSamples);
+  const Measured& boxReference = references.forFilter(ReconstructionFilter{});
   result.referenceSeconds = boxReference.seconds;
 
   measureTrials(scene, base, options, references, result);

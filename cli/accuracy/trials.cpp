@@ -22,7 +22,7 @@ constexpr int kRandomSamples[] = {4, 9, 16};
 constexpr std::uint64_t kReferenceSeedOffset = 0x5eed;
 
 AntialiasingSettings supersampling(AntialiasingMethod method, int n,
-                                   const std::string& filter = "box") {
+                                   const ReconstructionFilter& filter = {}) {
   AntialiasingSettings settings;
   settings.method = method;
   settings.samplesPerAxis = n;
@@ -34,7 +34,7 @@ AntialiasingSettings supersampling(AntialiasingMethod method, int n,
 std::vector<Trial> supersamplingTrials() {
   std::vector<Trial> list;
   for (const AntialiasingMethod method : {AntialiasingMethod::grid, AntialiasingMethod::jitter}) {
-    const std::string name = method == AntialiasingMethod::grid ? "grid" : "jitter";
+    const std::string name(antialiasingMethod(method).name);
     for (int n : kGridSizes) {
       list.push_back({name, "n=" + std::to_string(n), supersampling(method, n)});
     }
@@ -49,9 +49,10 @@ std::vector<Trial> supersamplingTrials() {
 // jitter at n x n with each wider reconstruction filter: setting "n=3 tent".
 std::vector<Trial> filteredTrials() {
   std::vector<Trial> list;
-  for (const char* filter : kFilters) {
+  for (const FilterKind kind : kFilters) {
+    const ReconstructionFilter filter = defaultFilter(kind);
     for (int n : kGridSizes) {
-      list.push_back({"jitter", "n=" + std::to_string(n) + " " + filter,
+      list.push_back({"jitter", "n=" + std::to_string(n) + " " + filterText(filter),
                       supersampling(AntialiasingMethod::jitter, n, filter)});
     }
   }
@@ -74,7 +75,7 @@ std::vector<Trial> povTrials() {
       settings.threshold = pov.threshold;
       settings.depth = pov.depth;
       const std::string setting = povSettingName(pov);
-      list.push_back({method == AntialiasingMethod::pov1 ? "pov1" : "pov2", setting, settings});
+      list.push_back({std::string(antialiasingMethod(method).name), setting, settings});
     }
   }
   return list;
@@ -106,12 +107,13 @@ std::vector<Trial> trials() {
   return list;
 }
 
-Trial referenceTrial(int samplesPerAxis, const std::string& filter) {
+Trial referenceTrial(int samplesPerAxis, const ReconstructionFilter& filter) {
   AntialiasingSettings settings =
       supersampling(AntialiasingMethod::jitter, samplesPerAxis, filter);
   settings.seed = AntialiasingSettings{}.seed + kReferenceSeedOffset;
-  return {"jitter", "n=" + std::to_string(samplesPerAxis) + (filter == "box" ? "" : " " + filter),
-          settings};
+  const std::string setting = "n=" + std::to_string(samplesPerAxis) +
+                              (filter == ReconstructionFilter{} ? "" : " " + filterText(filter));
+  return {"jitter", setting, settings};
 }
 
 std::vector<PovrayTrial> povrayTrials() {

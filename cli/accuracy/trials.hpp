@@ -26,9 +26,9 @@ struct PovrayTrial {
   std::vector<std::string> options;
 };
 
-// The reconstruction filters swept with jitter, at their default radii (filtered.hpp); each has
-// a reference of its own.
-inline constexpr const char* kFilters[] = {"tent", "gaussian", "mitchell"};
+// The reconstruction filters swept with jitter, at their default radii
+// (render/antialiasing/reconstruction_filter.hpp); each has a reference of its own.
+inline constexpr FilterKind kFilters[] = {FilterKind::tent, FilterKind::gaussian, FilterKind::mitchell};
 
 // Every hillray trial, in the order of the tables: no antialiasing; grid, jitter and random;
 // jitter with each filter; pov1 and pov2; adaptive.
@@ -37,7 +37,7 @@ std::vector<Trial> trials();
 // The converged reference for rows with `filter`: jittered samples (so no trial's regular grid
 // lines up with it), samplesPerAxis x samplesPerAxis per pixel, with a seed of its own,
 // reconstructed with that filter.
-Trial referenceTrial(int samplesPerAxis, const std::string& filter);
+Trial referenceTrial(int samplesPerAxis, const ReconstructionFilter& filter = {});
 
 // POV-Ray's +AM1 and +AM2 at the settings of hillray's pov1 and pov2 trials.
 std::vector<PovrayTrial> povrayTrials();

@@ -27,7 +27,7 @@
 // within a tile, which are POV-Ray's fixed 32 x 32 blocks, so thread count and tile order do
 // not change the image.
 
-#include "render/antialiasing/antialiasing.hpp"
+#include "render/antialiasing/antialiaser.hpp"
 
 namespace hillray {
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "render/antialiasing/antialiasing.hpp"
+#include "render/antialiasing/antialiaser.hpp"
 
 namespace hillray {
 

@@ -12,6 +12,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -37,28 +38,29 @@ TEST(AccuracyTrials, EachTrialIsNamedByItsMethodOnceWithItsFilter) {
     SCOPED_TRACE(trial.method + " " + trial.setting);
     EXPECT_TRUE(names.insert(trial.method + " " + trial.setting).second) << "listed twice";
     EXPECT_EQ(parseAntialiasingMethod(trial.method), trial.antialiasing.method);
-    const std::string& filter = trial.antialiasing.filter;
-    if (filter != "box") {
+    if (trial.antialiasing.filter != ReconstructionFilter{}) {
       EXPECT_EQ(trial.method, "jitter");
-      EXPECT_NE(trial.setting.find(" " + filter), std::string::npos);
+      EXPECT_NE(trial.setting.find(" " + filterText(trial.antialiasing.filter)), std::string::npos);
     }
   }
-  for (const char* filter : kFilters) {
-    EXPECT_EQ(names.count(std::string("jitter n=3 ") + filter), 1u) << filter;
+  for (const FilterKind filter : kFilters) {
+    const std::string_view name = filterKindInfo(filter).name;
+    EXPECT_EQ(names.count("jitter n=3 " + std::string(name)), 1u) << name;
   }
 }
 
 TEST(AccuracyTrials, TheReferenceHasASeedOfItsOwnAndTheRowsFilter) {
-  const Trial reference = referenceTrial(16, "box");
+  const Trial reference = referenceTrial(16);
   EXPECT_EQ(reference.method, "jitter");
   EXPECT_EQ(reference.setting, "n=16");
   EXPECT_EQ(reference.antialiasing.samplesPerAxis, 16);
   for (const Trial& trial : trials()) {
     EXPECT_NE(trial.antialiasing.seed, reference.antialiasing.seed) << trial.method;
   }
-  const Trial tent = referenceTrial(8, "tent");
+  const Trial tent = referenceTrial(8, defaultFilter(FilterKind::tent));
   EXPECT_EQ(tent.setting, "n=8 tent");
-  EXPECT_EQ(tent.antialiasing.filter, "tent");
+  EXPECT_EQ(tent.antialiasing.filter, defaultFilter(FilterKind::tent));
+  EXPECT_EQ(referenceTrial(8, {FilterKind::mitchell, 1.25}).setting, "n=8 mitchell:1.25");
   EXPECT_EQ(tent.antialiasing.seed, reference.antialiasing.seed);
 }
 
@@ -149,7 +151,7 @@ TEST(AccuracyMarkdown, SaysHowItWasMeasuredAndWhyThePlotIsMissing) {
   measurements.rows = {row("grid", "n=2", "box", 4, 0.002, 1.25),
                        row("povray-am2", "a=0.3 r=3", "box", 0, 0.5, 2.0)};
   measurements.notes = {"First note.", "Second note."};
-  measurements.reference = referenceTrial(8, "box");
+  measurements.reference = referenceTrial(8);
   measurements.referenceSeconds = 0.0421;
   const std::string md =
       markdownText(options, measurements, {"target RMSE 1.000: no setting reaches it"},

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -121,6 +122,45 @@ TEST_F(CliTest, RenderWritesTheImageOfTheRequestedSize) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
         << "temporary left behind: " << entry.path();
   }
+}
+
+// --aa and its options are bound into the render's settings: each one given reaches the image.
+TEST_F(CliTest, AntialiasingOptionsReachTheRenderer) {
+  write("scene.sdl", tinyScene);
+  const std::string size = " --width 24 --height 16";
+  const std::string jitter = "render scene.sdl" + size + " --aa jitter";
+  for (const auto& [file, options] :
+       {std::pair<std::string, std::string>{"tent.png", " --samples 2 --seed 5 --filter tent"},
+        {"tent-again.png", " --filter tent --seed 5 --samples 2"},
+        {"tent-seed6.png", " --samples 2 --seed 6 --filter tent"},
+        {"box.png", " --samples 2 --seed 5"},
+        {"box-given.png", " --samples 2 --seed 5 --filter box:0.5"},
+        {"box-3.png", " --samples 3 --seed 5"}}) {
+    const CommandResult run = hillray(jitter + options + " -o " + file);
+    ASSERT_EQ(run.status, 0) << options << ": " << run.err;
+  }
+  const std::string tent = readFile(directory_ / "tent.png");
+  EXPECT_EQ(readFile(directory_ / "tent-again.png"), tent);
+  EXPECT_NE(readFile(directory_ / "tent-seed6.png"), tent);
+  EXPECT_NE(readFile(directory_ / "box.png"), tent);
+  EXPECT_EQ(readFile(directory_ / "box-given.png"), readFile(directory_ / "box.png"));
+  EXPECT_NE(readFile(directory_ / "box-3.png"), readFile(directory_ / "box.png"));
+
+  const CommandResult refused = hillray("render scene.sdl" + size + " --aa pov1 --filter tent -o x.png");
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("a reconstruction filter needs --aa grid, jitter or random"),
+            std::string::npos)
+      << refused.err;
+  const CommandResult unknown = hillray("render scene.sdl --aa bogus -o x.png");
+  EXPECT_NE(unknown.status, 0);
+  EXPECT_NE(unknown.err.find("{none,grid,jitter,random,pov1,pov2,adaptive}"), std::string::npos)
+      << unknown.err;
+  const CommandResult badFilter = hillray("render scene.sdl --filter tent:0 -o x.png");
+  EXPECT_NE(badFilter.status, 0);
+  EXPECT_NE(badFilter.err.find("--filter: filter radius in 'tent:0' must be a number in (0, 16]"),
+            std::string::npos)
+      << badFilter.err;
+  EXPECT_FALSE(fs::exists(directory_ / "x.png"));
 }
 
 TEST_F(CliTest, SixteenBitPngWithAlphaAndStatistics) {

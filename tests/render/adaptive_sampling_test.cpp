@@ -3,6 +3,7 @@
 // falling as the threshold falls.
 #include "render/antialiasing/antialiasing.hpp"
 #include "render/antialiasing/adaptive.hpp"
+#include "render/antialiasing/centre_sampling.hpp"
 #include "render/antialiasing/pov_method2.hpp"
 #include "image/image_error.hpp"
 
@@ -181,7 +182,7 @@ TEST(AdaptiveSamplingTest, UnsetThresholdMeansItsOwnDefault) {
   const Image byDefault = render(*makeAntialiaser(settings), disc, 12, 8);
   EXPECT_EQ(byDefault.pixels, render(AdaptiveSampling(0.05), disc, 12, 8).pixels);
   EXPECT_NE(byDefault.pixels, render(AdaptiveSampling(0.3), disc, 12, 8).pixels);
-  EXPECT_DOUBLE_EQ(defaultThreshold(AntialiasingMethod::pov2), 0.3);
+  EXPECT_DOUBLE_EQ(antialiasingMethod(AntialiasingMethod::adaptive).defaultThreshold, 0.05);
 }
 
 }  // namespace

@@ -1,12 +1,13 @@
 // The antialiasing family on synthetic images (a tracer that is a function of image position,
-// no scene): which positions each method samples, how many, and how close it gets to the
-// exact pixel coverage of a straight edge. POV-Ray's own renders are compared in
+// no scene): the method table, which positions each method samples, how many, and how close it
+// gets to the exact pixel coverage of a straight edge. POV-Ray's own renders are compared in
 // tests/povray/povray_antialiasing_test.cpp.
 #include "render/antialiasing/antialiasing.hpp"
-#include "render/antialiasing/filtered.hpp"
 #include "render/antialiasing/pov_method1.hpp"
 #include "render/antialiasing/pov_method2.hpp"
-#include "render/antialiasing/stochastic.hpp"
+#include "render/antialiasing/reconstruction_filter.hpp"
+#include "render/antialiasing/sample_patterns.hpp"
+#include "render/antialiasing/supersampling.hpp"
 #include "render/renderer.hpp"
 #include "render/sample_hash.hpp"
 #include "render/shapes/cube.hpp"
@@ -86,21 +87,108 @@ Image renderTileWith(const Antialiaser& method, const SampleTracer& trace, int s
   return image;
 }
 
-TEST(AntialiasingTest, ParsesEveryMethodName) {
-  EXPECT_EQ(parseAntialiasingMethod("none"), AntialiasingMethod::none);
-  EXPECT_EQ(parseAntialiasingMethod("grid"), AntialiasingMethod::grid);
-  EXPECT_EQ(parseAntialiasingMethod("jitter"), AntialiasingMethod::jitter);
-  EXPECT_EQ(parseAntialiasingMethod("random"), AntialiasingMethod::random);
-  EXPECT_EQ(parseAntialiasingMethod("pov1"), AntialiasingMethod::pov1);
+TEST(AntialiasingTest, TheTableListsEveryMethodOnceByItsName) {
+  ASSERT_EQ(antialiasingMethods().size(), size_t(AntialiasingMethod::count));
+  for (size_t i = 0; i < size_t(AntialiasingMethod::count); ++i) {
+    const auto method = static_cast<AntialiasingMethod>(i);
+    const AntialiasingMethodInfo& row = antialiasingMethod(method);
+    EXPECT_EQ(row.method, method);
+    EXPECT_EQ(parseAntialiasingMethod(row.name), method) << row.name;
+    EXPECT_EQ(&antialiasingMethods()[i], &row);
+  }
   EXPECT_EQ(parseAntialiasingMethod("pov2"), AntialiasingMethod::pov2);
+  EXPECT_THROW(antialiasingMethod(AntialiasingMethod::count), std::invalid_argument);
   try {
     parseAntialiasingMethod("stochastic");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("none, grid, jitter, random, pov1, pov2"),
+    EXPECT_NE(std::string(error.what()).find("none, grid, jitter, random, pov1, pov2, adaptive)"),
               std::string::npos)
         << error.what();
   }
+}
+
+TEST(AntialiasingTest, NominalSamplesPerPixelComeFromEachMethodsRow) {
+  AntialiasingSettings settings;
+  settings.samplesPerAxis = 3;
+  settings.depth = 3;
+  const std::pair<AntialiasingMethod, int> expected[] = {
+      {AntialiasingMethod::none, 1},   {AntialiasingMethod::grid, 9},  {AntialiasingMethod::jitter, 9},
+      {AntialiasingMethod::random, 3}, {AntialiasingMethod::pov1, 10}, {AntialiasingMethod::pov2, 25},
+      {AntialiasingMethod::adaptive, 17 * 17}};
+  for (const auto& [method, samples] : expected) {
+    settings.method = method;
+    EXPECT_EQ(nominalSamplesPerPixel(settings), samples) << antialiasingMethod(method).name;
+  }
+}
+
+// A smooth, not linear, shading with a hard edge across it: every option a method takes changes
+// its image here.
+Color shadedEdge(double x, double y) {
+  const double s = std::sin(0.9 * x) * std::cos(0.8 * y);
+  return Color((y > 0.37 * x + 4.1 ? 0.6 : 0.1) + 0.3 * s * s);
+}
+
+// Sets `option` to the first or the second of two values that differ.
+void setOption(AntialiasingSettings& settings, AntialiasingOption option, bool second) {
+  switch (option) {
+    case AntialiasingOption::samples:
+      settings.samplesPerAxis = second ? 3 : 2;
+      return;
+    case AntialiasingOption::threshold:
+      settings.threshold = second ? 0.5 : 0.002;
+      return;
+    case AntialiasingOption::depth:
+      settings.depth = second ? 3 : 2;
+      return;
+    case AntialiasingOption::seed:
+      settings.seed = second ? 2 : 1;
+      return;
+    case AntialiasingOption::filter:
+      settings.filter = second ? parseReconstructionFilter("tent") : ReconstructionFilter{};
+      return;
+    case AntialiasingOption::count:
+      break;
+  }
+  FAIL() << "no such option";
+}
+
+// The table's "which options apply" is what the command line will warn by: an option the table
+// gives a method changes its image; one it does not leaves the image alone (the filter, which
+// only the default box leaves alone, is refused).
+TEST(AntialiasingTest, OptionsChangeTheImageExactlyWhereTheTableSaysTheyApply) {
+  for (const AntialiasingMethodInfo& row : antialiasingMethods()) {
+    for (size_t o = 0; o < size_t(AntialiasingOption::count); ++o) {
+      const auto option = static_cast<AntialiasingOption>(o);
+      SCOPED_TRACE(std::string(row.name) + " option " + std::to_string(o));
+      AntialiasingSettings settings;
+      settings.method = row.method;
+      setOption(settings, option, false);
+      const Image first = renderTileWith(*makeAntialiaser(settings), shadedEdge);
+      setOption(settings, option, true);
+      if (option == AntialiasingOption::filter && !row.uses(option)) {
+        EXPECT_THROW(makeAntialiaser(settings), std::invalid_argument);
+        continue;
+      }
+      const Image second = renderTileWith(*makeAntialiaser(settings), shadedEdge);
+      if (row.uses(option)) {
+        EXPECT_NE(first.pixels, second.pixels) << "applies but changes nothing";
+      } else {
+        EXPECT_EQ(first.pixels, second.pixels) << "does not apply but changes the image";
+      }
+    }
+  }
+}
+
+TEST(AntialiasingTest, UnsetThresholdIsTheMethodsDefault) {
+  EXPECT_DOUBLE_EQ(antialiasingMethod(AntialiasingMethod::pov1).defaultThreshold, 0.3);
+  EXPECT_DOUBLE_EQ(antialiasingMethod(AntialiasingMethod::pov2).defaultThreshold, 0.3);
+  EXPECT_DOUBLE_EQ(antialiasingMethod(AntialiasingMethod::adaptive).defaultThreshold, 0.05);
+  AntialiasingSettings settings;
+  settings.method = AntialiasingMethod::pov1;
+  EXPECT_DOUBLE_EQ(thresholdOf(settings), 0.3);
+  settings.threshold = 0.1;
+  EXPECT_DOUBLE_EQ(thresholdOf(settings), 0.1);
 }
 
 // Forced (threshold 0): every pixel of the block is supersampled once, the reference row and
@@ -203,17 +291,77 @@ TEST(AntialiasingTest, SampleHashIsAPureFunctionOfItsInputs) {
 }
 
 TEST(AntialiasingTest, JitterPutsOneSampleInEachStratum) {
-  std::vector<std::pair<double, double>> points;
-  const SampleTracer record = [&](double x, double y) {
-    points.emplace_back(x, y);
-    return Color(0.0);
-  };
-  Image image(1, 1);
-  JitteredSupersampling(4, 99).renderTile(Tile{0, 0, 1, 1}, record, image);
+  std::vector<SamplePoint> points;
+  jitterSamples(4, 99, 3, 5, points);
   ASSERT_EQ(points.size(), 16u);
   std::vector<int> strata(16, 0);
-  for (const auto& [x, y] : points) ++strata[int(y * 4) * 4 + int(x * 4)];
+  for (const auto& [x, y] : points) {
+    ASSERT_EQ(int(std::floor(x)), 3);
+    ASSERT_EQ(int(std::floor(y)), 5);
+    ++strata[int((y - 5) * 4) * 4 + int((x - 3) * 4)];
+  }
   for (int count : strata) EXPECT_EQ(count, 1);
+}
+
+TEST(AntialiasingTest, GridSamplesAreTheCentresOfAnNByNGrid) {
+  std::vector<SamplePoint> points;
+  gridSamples(2, 77, 4, 1, points);
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_EQ(points[0].x, 4.25);
+  EXPECT_EQ(points[0].y, 1.25);
+  EXPECT_EQ(points[1].x, 4.75);
+  EXPECT_EQ(points[3].y, 1.75);
+  randomSamples(5, 1, 0, 0, points);
+  EXPECT_EQ(points.size(), 5u);  // n in all, not n x n
+}
+
+// The patterns are pure functions of (samples, seed, pixel): whichever tile, thread or
+// neighbour asks, in whatever order, a pixel gets the same samples; they move with the seed.
+TEST(AntialiasingTest, SamplePatternsArePureFunctionsOfThePixel) {
+  for (const SamplePlacement place : {gridSamples, jitterSamples, randomSamples}) {
+    std::vector<SamplePoint> first, other, again;
+    place(3, 11, 7, 2, first);
+    place(3, 11, 8, 2, other);
+    place(3, 12, 7, 2, other);
+    place(3, 11, 7, 2, again);
+    ASSERT_EQ(first.size(), again.size());
+    for (size_t i = 0; i < first.size(); ++i) {
+      EXPECT_EQ(first[i].x, again[i].x);
+      EXPECT_EQ(first[i].y, again[i].y);
+      EXPECT_GE(first[i].x, 7.0);
+      EXPECT_LT(first[i].x, 8.0);
+      EXPECT_GE(first[i].y, 2.0);
+      EXPECT_LT(first[i].y, 3.0);
+    }
+  }
+  std::vector<SamplePoint> a, b;
+  jitterSamples(2, 1, 0, 0, a);
+  jitterSamples(2, 2, 0, 0, b);
+  EXPECT_NE(a[0].x, b[0].x);
+}
+
+// Box averaging traces exactly the pattern's samples, pixel by pixel, and averages them.
+TEST(AntialiasingTest, BoxAveragingTracesThePatternsSamples) {
+  std::vector<std::pair<double, double>> traced;
+  const SampleTracer record = [&](double x, double y) {
+    traced.emplace_back(x, y);
+    return Color(x - std::floor(x));
+  };
+  const SamplePattern pattern{randomSamples, 4, 21};
+  Image image(2, 1);
+  BoxAveraging(pattern).renderTile(Tile{0, 0, 2, 1}, record, image);
+  std::vector<SamplePoint> expected, second;
+  pattern.pixel(0, 0, expected);
+  pattern.pixel(1, 0, second);
+  expected.insert(expected.end(), second.begin(), second.end());
+  ASSERT_EQ(traced.size(), expected.size());
+  double mean = 0.0;
+  for (size_t i = 0; i < traced.size(); ++i) {
+    EXPECT_EQ(traced[i].first, expected[i].x);
+    EXPECT_EQ(traced[i].second, expected[i].y);
+    if (i >= 4) mean += (expected[i].x - 1.0) / 4;
+  }
+  EXPECT_DOUBLE_EQ(image.at(1, 0).r, mean);
 }
 
 // Jitter and random: the error against the exact coverage of an edge falls as samples rise,
@@ -224,8 +372,8 @@ TEST(AntialiasingTest, StochasticErrorFallsWithSamples) {
   const SampleTracer edge = slantedEdge(slope, offset);
   double previousJitter = 1.0, previousRandom = 1.0;
   for (int n : {2, 4, 8}) {
-    const double jitter = rmse(renderTileWith(JitteredSupersampling(n, 5), edge), exact);
-    const double random = rmse(renderTileWith(RandomSupersampling(n * n, 5), edge), exact);
+    const double jitter = rmse(renderTileWith(BoxAveraging({jitterSamples, n, 5}), edge), exact);
+    const double random = rmse(renderTileWith(BoxAveraging({randomSamples, n * n, 5}), edge), exact);
     EXPECT_LT(jitter, previousJitter) << n;
     EXPECT_LT(random, previousRandom) << n;
     EXPECT_LT(jitter, random) << n;  // stratification helps
@@ -242,10 +390,10 @@ TEST(AntialiasingTest, JitterBeatsGridOnANearlyHorizontalEdge) {
   const std::vector<double> exact = exactCoverage(slope, offset, kSize);
   const SampleTracer edge = slantedEdge(slope, offset);
   for (int n : {4, 8}) {
-    const double grid = rmse(renderTileWith(GridSupersampling(n), edge), exact);
+    const double grid = rmse(renderTileWith(BoxAveraging({gridSamples, n, 0}), edge), exact);
     double jitter = 0.0;
     for (std::uint64_t seed = 0; seed < 4; ++seed) {
-      jitter += rmse(renderTileWith(JitteredSupersampling(n, seed), edge), exact) / 4;
+      jitter += rmse(renderTileWith(BoxAveraging({jitterSamples, n, seed}), edge), exact) / 4;
     }
     EXPECT_LT(jitter, grid) << n << " x " << n << ": jitter " << jitter << ", grid " << grid;
     RecordProperty("grid_rmse_" + std::to_string(n), std::to_string(grid));
@@ -334,8 +482,27 @@ TEST(AntialiasingFilterTest, ParsesNamesAndRadii) {
   }
   AntialiasingSettings settings;
   settings.method = AntialiasingMethod::pov1;
-  settings.filter = "tent";
-  EXPECT_THROW(makeAntialiaser(settings), std::invalid_argument);
+  settings.filter = parseReconstructionFilter("tent");
+  try {
+    makeAntialiaser(settings);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "a reconstruction filter needs --aa grid, jitter or random");
+  }
+}
+
+TEST(AntialiasingFilterTest, FilterTextReadsBackAsTheSameFilter) {
+  EXPECT_EQ(filterText(ReconstructionFilter{}), "box");
+  EXPECT_EQ(filterText(defaultFilter(FilterKind::gaussian)), "gaussian");
+  EXPECT_EQ(filterText({FilterKind::mitchell, 1.25}), "mitchell:1.25");
+  for (const char* text : {"box", "tent:0.1", "gaussian:3", "mitchell:16", "tent:0.3333333333333333"}) {
+    const ReconstructionFilter filter = parseReconstructionFilter(text);
+    EXPECT_EQ(parseReconstructionFilter(filterText(filter)), filter) << text;
+  }
+  ASSERT_EQ(filterKinds().size(), size_t(FilterKind::count));
+  for (const FilterKindInfo& kind : filterKinds()) {
+    EXPECT_EQ(parseReconstructionFilter(std::string(kind.name)), defaultFilter(kind.kind));
+  }
 }
 
 TEST(AntialiasingFilterTest, WeightsAreNormalisedAndVanishAtTheRadius) {
@@ -357,7 +524,10 @@ TEST(AntialiasingFilterTest, PixelBoxReproducesTheUnfilteredMethods) {
     settings.method = method;
     settings.samplesPerAxis = 3;
     settings.seed = 4;
-    const Image filtered = renderTileWith(FilteredSupersampling(settings, box), edge);
+    const SamplePlacement place = method == AntialiasingMethod::grid     ? gridSamples
+                                  : method == AntialiasingMethod::jitter ? jitterSamples
+                                                                         : randomSamples;
+    const Image filtered = renderTileWith(FilteredReconstruction({place, 3, 4}, box), edge);
     const Image plain = renderTileWith(*makeAntialiaser(settings), edge);
     for (size_t i = 0; i < plain.pixels.size(); ++i) {
       ASSERT_NEAR(filtered.pixels[i].r, plain.pixels[i].r, 1e-12) << i;
@@ -370,11 +540,7 @@ TEST(AntialiasingFilterTest, PixelBoxReproducesTheUnfilteredMethods) {
 TEST(AntialiasingFilterTest, FilteredTilesJoinWithoutSeams) {
   const SampleTracer edge = slantedEdge(0.37, 4.1);
   for (const char* name : {"tent", "gaussian", "mitchell:3"}) {
-    AntialiasingSettings settings;
-    settings.method = AntialiasingMethod::jitter;
-    settings.samplesPerAxis = 2;
-    settings.seed = 9;
-    const FilteredSupersampling method(settings, parseReconstructionFilter(name));
+    const FilteredReconstruction method({jitterSamples, 2, 9}, parseReconstructionFilter(name));
     Image whole(40, 24), tiled(40, 24);
     method.renderTile(Tile{0, 0, 40, 24}, edge, whole);
     for (const Tile& tile : {Tile{0, 0, 17, 10}, Tile{17, 0, 40, 10}, Tile{0, 10, 17, 24},
@@ -397,13 +563,13 @@ TEST(AntialiasingFilterTest, FilteredRenderDoesNotDependOnThreads) {
   settings.height = 40;
   settings.antialiasing.method = AntialiasingMethod::random;
   settings.antialiasing.samplesPerAxis = 4;
-  settings.antialiasing.filter = "gaussian";
+  settings.antialiasing.filter = parseReconstructionFilter("gaussian");
   settings.threads = 1;
   const Image one = renderScene(edgeScene(), settings);
   settings.threads = 3;
   const Image three = renderScene(edgeScene(), settings);
   EXPECT_EQ(one.pixels, three.pixels);
-  settings.antialiasing.filter = "box";
+  settings.antialiasing.filter = ReconstructionFilter{};
   EXPECT_NE(renderScene(edgeScene(), settings).pixels, one.pixels);
 }
 

@@ -1,0 +1,89 @@
+#include "render/antialiasing/supersampling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace hillray {
+namespace {
+
+void requireSamples(const SamplePattern& pattern) {
+  if (pattern.samples < 1) throw std::invalid_argument("supersampling needs at least 1 sample");
+}
+
+}  // namespace
+
+BoxAveraging::BoxAveraging(SamplePattern pattern) : pattern_(pattern) { requireSamples(pattern_); }
+
+void BoxAveraging::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
+  std::vector<SamplePoint> points;
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      pattern_.pixel(x, y, points);
+      Color sum(0.0);
+      for (const SamplePoint& point : points) sum += trace(point.x, point.y);
+      image.at(x, y) = sum * (1.0 / static_cast<double>(points.size()));
+    }
+  }
+}
+
+FilteredReconstruction::FilteredReconstruction(SamplePattern pattern, ReconstructionFilter filter)
+    : pattern_(pattern), filter_(filter) {
+  requireSamples(pattern_);
+}
+
+void FilteredReconstruction::renderTile(const Tile& tile, const SampleTracer& trace,
+                                        Image& image) const {
+  // A sample of pixel p lies in [p, p + 1): it can reach pixels up to this many away.
+  const int margin = std::max(0, static_cast<int>(std::ceil(filter_.radius - 0.5)));
+  const int x0 = std::max(0, tile.x0 - margin), x1 = std::min(image.width, tile.x1 + margin);
+  const int y0 = std::max(0, tile.y0 - margin), y1 = std::min(image.height, tile.y1 + margin);
+  const int tileWidth = tile.x1 - tile.x0;
+  std::vector<Color> sums(static_cast<size_t>(tileWidth) * (tile.y1 - tile.y0), Color(0.0));
+  std::vector<double> weights(sums.size(), 0.0);
+  std::vector<SamplePoint> points;
+  for (int py = y0; py < y1; ++py) {
+    for (int px = x0; px < x1; ++px) {
+      pattern_.pixel(px, py, points);
+      for (const auto& [sx, sy] : points) {
+        const int qx0 = std::max(tile.x0, static_cast<int>(std::floor(sx - filter_.radius - 0.5)));
+        const int qx1 = std::min(tile.x1 - 1, static_cast<int>(std::ceil(sx + filter_.radius - 0.5)));
+        const int qy0 = std::max(tile.y0, static_cast<int>(std::floor(sy - filter_.radius - 0.5)));
+        const int qy1 = std::min(tile.y1 - 1, static_cast<int>(std::ceil(sy + filter_.radius - 0.5)));
+        if (qx0 > qx1 || qy0 > qy1) continue;
+        Color colour(0.0);
+        bool traced = false;
+        for (int qy = qy0; qy <= qy1; ++qy) {
+          for (int qx = qx0; qx <= qx1; ++qx) {
+            const double w = filter_.weight(sx - (qx + 0.5), sy - (qy + 0.5));
+            if (w == 0.0) continue;
+            if (!traced) {
+              colour = trace(sx, sy);
+              traced = true;
+            }
+            const size_t i = static_cast<size_t>(qy - tile.y0) * tileWidth + (qx - tile.x0);
+            sums[i] += w * colour;
+            weights[i] += w;
+          }
+        }
+      }
+    }
+  }
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      const size_t i = static_cast<size_t>(y - tile.y0) * tileWidth + (x - tile.x0);
+      // Mitchell's negative lobes could cancel in principle; a pixel always has its own
+      // samples near its centre, so the sum is positive in practice.
+      image.at(x, y) = weights[i] != 0.0 ? sums[i] / weights[i] : Color(0.0);
+    }
+  }
+}
+
+std::unique_ptr<Antialiaser> makeSupersampling(const SamplePattern& pattern,
+                                               const ReconstructionFilter& filter) {
+  if (filter.isPixelBox()) return std::make_unique<BoxAveraging>(pattern);
+  return std::make_unique<FilteredReconstruction>(pattern, filter);
+}
+
+}  // namespace hillray
