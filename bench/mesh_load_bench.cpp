@@ -1,10 +1,16 @@
-// Loading large meshes: a 1,000,000-triangle OBJ through readObjMesh (tinyobjloader) and the
-// TriangleMesh build (BVH), and a Hill-format file of the same grid through readHillMesh.
+// Loading large meshes: 1,000,000-triangle files read into MeshData (file read + parse) and
+// built into a TriangleMesh (BVH), timed apart, for OBJ and Hill's format. The readers run on
+// 1 and 2 threads, the OBJ reader against tinyobjloader (the reader before it) in the same
+// run, after a check that all of them give the same mesh; the ratios of real time are printed
+// at the end. "CPU" is the process's CPU time, all threads together: on a busy machine the
+// real time of the 2-thread runs says more about the other processes than about the reader.
 // The files are generated once, in the system temporary directory, and removed at exit.
 //
 //   build/bench/mesh_load_bench --benchmark_min_time=1
 
+#include "bench/tinyobj_reference.hpp"
 #include "interpreter/mesh_files/hill_mesh_reader.hpp"
+#include "interpreter/mesh_files/mesh_text.hpp"
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 
@@ -12,10 +18,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -53,25 +59,48 @@ class TempFile {
   fs::path path_;
 };
 
+void writeObjVertices(std::FILE* out) {
+  for (int j = 0; j <= gridY; ++j)
+    for (int i = 0; i <= gridX; ++i) {
+      const GridVertex v = gridVertex(i, j);
+      std::fprintf(out, "v %.6f %.6f %.6f\n", v.x, v.y, v.z);
+    }
+  for (int j = 0; j <= gridY; ++j)
+    for (int i = 0; i <= gridX; ++i) {
+      const GridVertex v = gridVertex(i, j);
+      std::fprintf(out, "vn %.6f %.6f %.6f\n", v.nx, v.ny, v.nz);
+    }
+}
+
+// Two triangles per grid cell.
 const TempFile& objFile() {
   static const TempFile file = [] {
     TempFile f(".obj");
     std::FILE* out = std::fopen(f.path().c_str(), "wb");
     std::fprintf(out, "# %d x %d grid, %d triangles\no grid\n", gridX, gridY, 2 * gridX * gridY);
-    for (int j = 0; j <= gridY; ++j)
-      for (int i = 0; i <= gridX; ++i) {
-        const GridVertex v = gridVertex(i, j);
-        std::fprintf(out, "v %.6f %.6f %.6f\n", v.x, v.y, v.z);
-      }
-    for (int j = 0; j <= gridY; ++j)
-      for (int i = 0; i <= gridX; ++i) {
-        const GridVertex v = gridVertex(i, j);
-        std::fprintf(out, "vn %.6f %.6f %.6f\n", v.nx, v.ny, v.nz);
-      }
+    writeObjVertices(out);
     for (int j = 0; j < gridY; ++j)
       for (int i = 0; i < gridX; ++i) {
         const int a = j * (gridX + 1) + i + 1, b = a + 1, c = a + gridX + 2, d = a + gridX + 1;
         std::fprintf(out, "f %d//%d %d//%d %d//%d\nf %d//%d %d//%d %d//%d\n", a, a, b, b, c, c, a, a, c, c, d, d);
+      }
+    std::fclose(out);
+    return f;
+  }();
+  return file;
+}
+
+// One quad per grid cell (the readers split each into two triangles).
+const TempFile& objQuadFile() {
+  static const TempFile file = [] {
+    TempFile f("-quads.obj");
+    std::FILE* out = std::fopen(f.path().c_str(), "wb");
+    std::fprintf(out, "# %d x %d grid of quads\n", gridX, gridY);
+    writeObjVertices(out);
+    for (int j = 0; j < gridY; ++j)
+      for (int i = 0; i < gridX; ++i) {
+        const int a = j * (gridX + 1) + i + 1, b = a + 1, c = a + gridX + 2, d = a + gridX + 1;
+        std::fprintf(out, "f %d//%d %d//%d %d//%d %d//%d\n", a, a, b, b, c, c, d, d);
       }
     std::fclose(out);
     return f;
@@ -106,67 +135,176 @@ const TempFile& hillFile() {
   return file;
 }
 
-void reportFile(benchmark::State& state, const fs::path& path, std::size_t triangles) {
+MeshChunking onThreads(int threads) {
+  MeshChunking chunking;
+  chunking.threads = static_cast<unsigned>(threads);
+  return chunking;
+}
+
+MeshData readObj(const fs::path& path, int threads) {
+  return readObjMesh(MeshText::read(path, path.string()), onThreads(threads));
+}
+MeshData readHill(const fs::path& path, int threads) {
+  return readHillMesh(MeshText::read(path, path.string()), nullptr, onThreads(threads));
+}
+
+void report(benchmark::State& state, const fs::path& path, std::size_t triangles) {
   state.counters["MB"] = double(fs::file_size(path)) / 1e6;
   state.counters["triangles"] = double(triangles);
 }
 
-void BM_ObjRead(benchmark::State& state) {
+void BM_ReadFileText(benchmark::State& state) {
   const fs::path& path = objFile().path();
+  for (auto _ : state) {
+    const MeshText text = MeshText::read(path, path.string());
+    benchmark::DoNotOptimize(text.text().data());
+  }
+  report(state, path, 0);
+}
+
+void BM_ObjReadTinyobjloader(benchmark::State& state, const TempFile& (*which)()) {
+  const fs::path& path = which().path();
   std::size_t triangles = 0;
   for (auto _ : state) {
-    MeshData data = readObjMesh(path);
+    MeshData data = bench::readObjMeshWithTinyobjloader(path);
     triangles = data.triangles.size();
     benchmark::DoNotOptimize(data.positions.data());
   }
-  reportFile(state, path, triangles);
+  report(state, path, triangles);
 }
 
-void BM_ObjReadAndBuild(benchmark::State& state) {
-  const fs::path& path = objFile().path();
-  std::size_t triangles = 0, bytes = 0;
+void BM_ObjRead(benchmark::State& state, const TempFile& (*which)()) {
+  const fs::path& path = which().path();
+  std::size_t triangles = 0;
   for (auto _ : state) {
-    TriangleMesh mesh(readObjMesh(path));
-    triangles = mesh.triangleCount();
-    bytes = mesh.memoryBytes();
-    benchmark::DoNotOptimize(mesh.objectBounds());
+    MeshData data = readObj(path, static_cast<int>(state.range(0)));
+    triangles = data.triangles.size();
+    benchmark::DoNotOptimize(data.positions.data());
   }
-  reportFile(state, path, triangles);
-  state.counters["bytes/triangle"] = double(bytes) / double(triangles);
+  report(state, path, triangles);
 }
 
-void BM_BuildOnly(benchmark::State& state) {
-  const MeshData data = readObjMesh(objFile().path());
-  for (auto _ : state) {
-    TriangleMesh mesh(data);
-    benchmark::DoNotOptimize(mesh.objectBounds());
-  }
-  state.counters["triangles"] = double(data.triangles.size());
-}
-
-void BM_HillReadAndBuild(benchmark::State& state) {
+void BM_HillRead(benchmark::State& state) {
   const fs::path& path = hillFile().path();
   std::size_t triangles = 0;
   for (auto _ : state) {
-    // As MeshLibrary does it: the whole file as a SourceFile, then the reader.
-    auto file = std::make_shared<SourceFile>();
-    file->name = path.string();
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    file->text = std::move(text).str();
-    TriangleMesh mesh(readHillMesh(file));
-    triangles = mesh.triangleCount();
-    benchmark::DoNotOptimize(mesh.objectBounds());
+    MeshData data = readHill(path, static_cast<int>(state.range(0)));
+    triangles = data.triangles.size();
+    benchmark::DoNotOptimize(data.positions.data());
   }
-  reportFile(state, path, triangles);
+  report(state, path, triangles);
 }
 
-BENCHMARK(BM_ObjRead)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ObjReadAndBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_BuildOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_HillReadAndBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_Build(benchmark::State& state, bool hill) {
+  const MeshData data = hill ? readHill(hillFile().path(), 2) : readObj(objFile().path(), 2);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    TriangleMesh mesh(data);
+    bytes = mesh.memoryBytes();
+    benchmark::DoNotOptimize(mesh.objectBounds());
+  }
+  state.counters["triangles"] = double(data.triangles.size());
+  state.counters["bytes/triangle"] = double(bytes) / double(data.triangles.size());
+}
+
+void BM_ObjReadAndBuildTinyobjloader(benchmark::State& state) {
+  for (auto _ : state) {
+    TriangleMesh mesh(bench::readObjMeshWithTinyobjloader(objFile().path()));
+    benchmark::DoNotOptimize(mesh.objectBounds());
+  }
+  report(state, objFile().path(), 2 * gridX * gridY);
+}
+
+void BM_ReadAndBuild(benchmark::State& state, bool hill) {
+  const fs::path& path = hill ? hillFile().path() : objFile().path();
+  for (auto _ : state) {
+    TriangleMesh mesh(hill ? readHill(path, 2) : readObj(path, 2));
+    benchmark::DoNotOptimize(mesh.objectBounds());
+  }
+  report(state, path, 2 * gridX * gridY);
+}
+
+BENCHMARK(BM_ReadFileText)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_ObjReadTinyobjloader, triangles, objFile)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_ObjRead, triangles, objFile)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_ObjReadTinyobjloader, quads, objQuadFile)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_ObjRead, quads, objQuadFile)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_HillRead)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Build, obj, false)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Build, hill, true)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_ObjReadAndBuildTinyobjloader)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_ReadAndBuild, obj, false)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_ReadAndBuild, hill, true)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+bool same(const MeshData& a, const MeshData& b) {
+  const auto bytesEqual = [](const auto& x, const auto& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
+  };
+  return bytesEqual(a.positions, b.positions) && bytesEqual(a.normals, b.normals) &&
+         bytesEqual(a.triangles, b.triangles);
+}
+
+// Every reader and thread count gives the same mesh, bit for bit.
+bool checkReadersAgree() {
+  bool ok = true;
+  for (const TempFile& (*which)() : {objFile, objQuadFile}) {
+    const fs::path& path = which().path();
+    const MeshData reference = bench::readObjMeshWithTinyobjloader(path);
+    const bool one = same(reference, readObj(path, 1)), two = same(reference, readObj(path, 2));
+    std::printf("%s: chunked reader on 1 thread %s tinyobjloader, on 2 threads %s\n", path.filename().c_str(),
+                one ? "==" : "!=", two ? "==" : "!=");
+    ok = ok && one && two;
+  }
+  const bool hill = same(readHill(hillFile().path(), 1), readHill(hillFile().path(), 2));
+  std::printf("%s: 1 thread %s 2 threads\n", hillFile().path().filename().c_str(), hill ? "==" : "!=");
+  return ok && hill;
+}
+
+// The console output, and the times kept by name (without the /process_time/real_time
+// suffixes) for the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  RatioReporter() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_ColorTabular : OO_Tabular) {}
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs)
+      if (run.run_type == Run::RT_Iteration) {
+        std::string name = run.benchmark_name();
+        for (const std::string suffix : {"/real_time", "/process_time"})
+          if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+            name.resize(name.size() - suffix.size());
+        times_[name] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
+      }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void printRatio(const std::string& slower, const std::string& faster) const {
+    const auto a = times_.find(slower), b = times_.find(faster);
+    if (a == times_.end() || b == times_.end()) return;
+    std::printf("%-34s / %-26s = %5.2f real, %5.2f CPU\n", slower.c_str(), faster.c_str(),
+                a->second.first / b->second.first, a->second.second / b->second.second);
+  }
+
+ private:
+  std::map<std::string, std::pair<double, double>> times_;  // real, CPU
+};
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (!checkReadersAgree()) {
+    std::fprintf(stderr, "the readers disagree\n");
+    return 1;
+  }
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\nratios (same run):\n");
+  reporter.printRatio("BM_ObjReadTinyobjloader/triangles", "BM_ObjRead/triangles/2");
+  reporter.printRatio("BM_ObjReadTinyobjloader/triangles", "BM_ObjRead/triangles/1");
+  reporter.printRatio("BM_ObjRead/triangles/1", "BM_ObjRead/triangles/2");
+  reporter.printRatio("BM_ObjReadTinyobjloader/quads", "BM_ObjRead/quads/2");
+  reporter.printRatio("BM_HillRead/1", "BM_HillRead/2");
+  reporter.printRatio("BM_ObjReadAndBuildTinyobjloader", "BM_ReadAndBuild/obj");
+  benchmark::Shutdown();
+  return 0;
+}

@@ -5,9 +5,11 @@ add_library(hillray_interpreter STATIC
   boolean_assembler.cpp
   file_search.cpp
   suggestions.cpp
+  mesh_files/text_chunks.cpp
+  mesh_files/mesh_text.cpp
   mesh_files/hill_mesh_reader.cpp
   mesh_files/obj_mesh_reader.cpp
   mesh_files/mesh_library.cpp
 )
 target_include_directories(hillray_interpreter PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_interpreter PUBLIC hillray_grammar hillray_render PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(hillray_interpreter PUBLIC hillray_grammar hillray_render)

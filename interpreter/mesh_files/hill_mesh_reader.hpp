@@ -12,15 +12,27 @@
 // thing here; TriangleMesh makes a triangle whose three normals agree flat.
 //
 // Errors throw SourceError located in the mesh file (line:column of the offending token, or of
-// the end of the file for a truncated one) and keep the SourceFile alive. Text after the last
-// face is not an error (Hill's reader stops reading there): it is reported as a warning into
-// `warnings` when given.
+// the end of the file for a truncated one) and keep its SourceFile (MeshText::sourceFile)
+// alive. Text after the last face is not an error (Hill's reader stops reading there): it is
+// reported as a warning into `warnings` when given.
 //
-// The counts in the header are checked against what the file can hold before anything is
-// reserved: every number takes at least one byte and one separator, so a file of S bytes holds
-// at most (S + 1) / 2 numbers; a header that claims more is an error, not an allocation.
+// The counts in the header are checked against the limits (mesh_limits.hpp: vertices, normals,
+// and faces, each of which makes at least one triangle) and against what the file can hold
+// before anything is allocated: every number takes at least one byte and one separator, so a
+// file of S bytes holds at most (S + 1) / 2 numbers; a header that claims more is an error,
+// not an allocation. A face that would take the mesh past the triangle limit is an error at
+// its corner count.
+//
+// The text is read in chunks on all cores (text_chunks.hpp): the tokens of each chunk are
+// counted, which tells every chunk which of its tokens are coordinates and which face data;
+// the chunks then parse the coordinates into place and the face numbers into an array, which
+// one pass turns into faces, in order, with the checks above. The mesh, the errors and the
+// warning are the same wherever the chunks are cut.
 
 #include "grammar/diagnostic.hpp"
+#include "interpreter/mesh_files/mesh_limits.hpp"
+#include "interpreter/mesh_files/mesh_text.hpp"
+#include "interpreter/mesh_files/text_chunks.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 
 #include <memory>
@@ -28,7 +40,9 @@
 
 namespace hillray {
 
-MeshData readHillMesh(std::shared_ptr<const SourceFile> file,
-                      std::vector<Diagnostic>* warnings = nullptr);
+MeshData readHillMesh(const MeshText& text, std::vector<Diagnostic>* warnings = nullptr,
+                      const MeshChunking& chunking = {}, const MeshLimits& limits = {});
+MeshData readHillMesh(std::shared_ptr<const SourceFile> file, std::vector<Diagnostic>* warnings = nullptr,
+                      const MeshChunking& chunking = {}, const MeshLimits& limits = {});
 
 }  // namespace hillray

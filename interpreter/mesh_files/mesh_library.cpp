@@ -3,15 +3,16 @@
 #include "interpreter/file_search.hpp"
 
 #include "interpreter/mesh_files/hill_mesh_reader.hpp"
+#include "interpreter/mesh_files/mesh_text.hpp"
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
-#include <fstream>
 #include <iterator>
-#include <sstream>
+#include <new>
+#include <optional>
 #include <string_view>
 #include <system_error>
 
@@ -88,36 +89,31 @@ std::shared_ptr<const TriangleMesh> MeshLibrary::load(const std::string& name, c
 
 std::shared_ptr<const TriangleMesh> MeshLibrary::read(const fs::path& path, const std::string& shownName,
                                                       const SourceLocation& where) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) failAt(where, "cannot open the mesh file '" + shownName + "'");
-  std::string head(4096, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-
-  MeshFormat format = formatByContent(head);
+  std::optional<MeshText> text(MeshText::read(path, shownName, &where));
+  MeshFormat format = formatByContent(text->text().substr(0, 4096));
   if (format == MeshFormat::unknown) format = lowercaseExtension(path) == ".obj" ? MeshFormat::obj : MeshFormat::hill;
 
   MeshData data;
-  if (format == MeshFormat::obj) {
-    in.close();
-    data = readObjMesh(path);
-  } else {
-    auto file = std::make_shared<SourceFile>();
-    file->name = shownName;
-    in.clear();
-    in.seekg(0);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) failAt(where, "cannot read the mesh file '" + shownName + "'");
-    file->text = std::move(text).str();
-    std::vector<Diagnostic> fileWarnings;
-    data = readHillMesh(file, &fileWarnings);
-    if (!fileWarnings.empty()) {
-      warnedFiles_.push_back(file);
-      for (Diagnostic& d : fileWarnings) warnings_.push_back(std::move(d));
-    }
+  std::vector<Diagnostic> fileWarnings;
+  try {
+    data = format == MeshFormat::obj ? readObjMesh(*text) : readHillMesh(*text, &fileWarnings);
+  } catch (const std::bad_alloc&) {
+    failAt(where, "out of memory reading the mesh file '" + shownName + "' (" + std::to_string(text->text().size()) +
+                      " bytes)");
   }
-  auto mesh = std::make_shared<const TriangleMesh>(std::move(data), "mesh");
+  if (!fileWarnings.empty()) {
+    warnedFiles_.push_back(text->sourceFile());
+    for (Diagnostic& d : fileWarnings) warnings_.push_back(std::move(d));
+  }
+  text.reset();  // the text is not needed to build the mesh (warnings keep their SourceFile alive)
+  const std::size_t triangles = data.triangles.size();
+  std::shared_ptr<const TriangleMesh> mesh;
+  try {
+    mesh = std::make_shared<const TriangleMesh>(std::move(data), "mesh");
+  } catch (const std::bad_alloc&) {
+    failAt(where, "out of memory building the mesh of '" + shownName + "' (" + std::to_string(triangles) +
+                      " triangles)");
+  }
   if (mesh->triangleCount() == 0) {
     Diagnostic d;
     d.severity = Severity::warning;

@@ -11,6 +11,10 @@
 // the extension does (.obj: OBJ; anything else: Hill's format, whose reader then reports a
 // located error).
 //
+// Before a file is read it must be a regular file of at most limits::maxMeshFileBytes
+// (mesh_file_text.hpp), else a SourceError at the mesh statement; running out of memory while
+// reading or building a mesh is one too, naming the file.
+//
 // A file is read once: meshes are cached by canonical path, so every `mesh` statement naming
 // the same file (by whatever relative path) gets the same shared TriangleMesh.
 

@@ -3,6 +3,7 @@
 #include "interpreter/mesh_files/hill_mesh_reader.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
+#include "interpreter/mesh_files/mesh_limits.hpp"
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
 #include "tests/support/scratch_directory.hpp"
 
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <optional>
+#include <sys/stat.h>
 
 namespace hillray {
 namespace {
@@ -161,25 +163,46 @@ TEST(HillMesh, ErrorsAreLocatedInTheMeshFile) {
 TEST(HillMesh, AnAbsurdHeaderIsRejectedBeforeAnythingIsAllocated) {
   const auto start = std::chrono::steady_clock::now();
   Diagnostic d = hillError("1000000000000 0 1\n0 0 0\n");
-  EXPECT_EQ(d.message, "a mesh may have at most 4294967295 vertices; the header claims 1000000000000");
+  EXPECT_EQ(d.message, "a mesh may have at most 20000000 vertices; the header claims 1000000000000");
   EXPECT_EQ(d.location.line, 1u);
   EXPECT_EQ(d.location.column, 1u);
-  // Within the index range but beyond the file: nothing big is reserved; it fails where it ends.
-  d = hillError("4000000000 0 1\n0 0 0\n");
-  EXPECT_EQ(d.message, "expected 4000000000 vertices, the file ends after 1");
+  // Within the limits but beyond the file: nothing big is reserved; it fails where it ends.
+  d = hillError("19000000 0 1\n0 0 0\n");
+  EXPECT_EQ(d.message, "expected 19000000 vertices, the file ends after 1");
   ASSERT_EQ(d.notes.size(), 1u);
   EXPECT_EQ(d.notes[0],
-            "the header claims 4000000000 vertices, 0 normals and 1 face, which take at least 12000000010 "
-            "numbers; a file of 21 bytes holds at most 11");
+            "the header claims 19000000 vertices, 0 normals and 1 face, which take at least 57000010 "
+            "numbers; a file of 19 bytes holds at most 10");
+  d = hillError("3 1 19999999\n0 0 0 1 0 0 0 1 0\n0 0 1\n3 0 1 2 0 0 0\n");
+  EXPECT_EQ(d.message, "expected 19999999 faces, the file ends after 1");
   d = hillError("3 1 99999999999999999\n0 0 0 1 0 0 0 1 0\n0 0 1\n3 0 1 2 0 0 0\n");
-  EXPECT_EQ(d.message, "expected 99999999999999999 faces, the file ends after 1");
+  EXPECT_EQ(d.message,
+            "a mesh may have at most 20000000 triangles; the header claims 99999999999999999 faces, each of at least one");
+  EXPECT_EQ(d.location.column, 5u);
   d = hillError("3 1 184467440737095516150\n");
   EXPECT_EQ(d.message, "the number of faces '184467440737095516150' is too large");
   d = hillError("3 3000000000 1\n");
-  EXPECT_EQ(d.message, "a mesh may have at most 2147483647 normals; the header claims 3000000000");
+  EXPECT_EQ(d.message, "a mesh may have at most 20000000 normals; the header claims 3000000000");
+  EXPECT_EQ(d.location.column, 3u);
   d = hillError("3 1 1\n0 0 0 1 0 0 0 1 0\n0 0 1\n100000000000 0 1 2\n");
   EXPECT_EQ(d.message, "face 0 claims 100000000000 corners, more than the rest of the file can hold");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+}
+
+TEST(HillMesh, TheTriangleLimitStopsAtTheFaceThatCrossesIt) {
+  MeshLimits limits;
+  limits.triangles = 3;
+  const std::string text = "4 1 2\n0 0 0 1 0 0 1 1 0 0 1 0\n0 0 1\n4 0 1 2 3 0 0 0 0\n4 0 1 2 3 0 0 0 0\n";
+  try {
+    readHillMesh(textFile(text), nullptr, {}, limits);
+    ADD_FAILURE() << "no error";
+  } catch (const SourceError& e) {
+    EXPECT_EQ(e.diagnostic().message, "a mesh may have at most 3 triangles; face 1 takes it past that");
+    EXPECT_EQ(e.diagnostic().location.line, 5u);
+    EXPECT_EQ(e.diagnostic().location.column, 1u);
+  }
+  limits.triangles = 4;
+  EXPECT_EQ(readHillMesh(textFile(text), nullptr, {}, limits).triangles.size(), 4u);
 }
 
 TEST(HillMesh, FacesOfManyCornersAreFans) {
@@ -268,6 +291,23 @@ TEST(ObjMesh, ErrorsNameTheFile) {
   }
 }
 
+TEST(MeshText, ALargeFileIsReadInPartsByteForByte) {
+  ScratchDirectory dir;
+  const fs::path path = dir.path() / "large.obj";
+  std::string text(20 << 20, '\0');  // read in parts of at least 8 MiB, on several threads
+  std::uint32_t x = 12345;
+  for (char& c : text) c = static_cast<char>((x = x * 1664525u + 1013904223u) >> 24);
+  write(path, text);
+  const MeshText read = MeshText::read(path, "large.obj");
+  ASSERT_EQ(read.text().size(), text.size());
+  EXPECT_TRUE(read.text() == text);
+  EXPECT_EQ(read.sourceFile()->text, text);
+  EXPECT_EQ(read.sourceFile()->name, "large.obj");
+  EXPECT_EQ(MeshText::read(dir.path() / "large.obj", "x").text().substr(0, 100), text.substr(0, 100));
+  write(path, "");
+  EXPECT_TRUE(MeshText::read(path, "empty").text().empty());
+}
+
 class MeshLibraryTest : public ::testing::Test {
  protected:
   ScratchDirectory dir;
@@ -352,6 +392,62 @@ TEST_F(MeshLibraryTest, AbsurdNamesAreRejected) {
   EXPECT_THROW(library.load("", dir.path(), where), SourceError);
   EXPECT_THROW(library.load(std::string("a\0b", 3), dir.path(), where), SourceError);
   EXPECT_THROW(library.load(std::string(300, 'y'), dir.path(), where), SourceError);  // > NAME_MAX
+}
+
+TEST_F(MeshLibraryTest, AFileOverTheSizeLimitIsRefusedBeforeItIsRead) {
+  const fs::path path = dir.path() / "huge.obj";
+  write(path, "v 0 0 0\n");
+  fs::resize_file(path, limits::maxMeshFileBytes + 1);  // sparse: no disk, no time
+  MeshLibrary library({});
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    library.load("huge.obj", dir.path(), where);
+    ADD_FAILURE() << "no error";
+  } catch (const SourceError& e) {
+    EXPECT_EQ(e.diagnostic().message, "mesh file '" + path.string() + "' is 1073741825 bytes; hillray reads mesh files "
+                                      "of at most 1073741824 bytes");
+    EXPECT_EQ(e.diagnostic().location.file, &scene);
+    EXPECT_EQ(e.diagnostic().location.column, 6u);
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+}
+
+TEST_F(MeshLibraryTest, OnlyRegularFilesAreRead) {
+  // The search passes over anything else; reading refuses it too (a FIFO without a writer
+  // must not block, a device must not be read for ever).
+  fs::create_directories(dir.path() / "folder.3vn");
+  const fs::path fifo = dir.path() / "pipe.obj";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  MeshLibrary library({});
+  EXPECT_THROW(library.load("pipe.obj", dir.path(), where), SourceError);
+  for (const fs::path& path : {dir.path() / "folder.3vn", fifo, fs::path("/dev/zero")}) {
+    try {
+      MeshText::read(path, path.string(), &where);
+      ADD_FAILURE() << path;
+    } catch (const SourceError& e) {
+      EXPECT_EQ(e.diagnostic().message.substr(0, e.diagnostic().message.find(" is not")),
+                "the mesh file '" + path.string() + "'")
+          << e.what();
+      EXPECT_NE(e.diagnostic().message.find("is not a regular file"), std::string::npos) << e.what();
+      EXPECT_EQ(e.diagnostic().location.file, &scene);
+    }
+  }
+}
+
+TEST_F(MeshLibraryTest, ObjErrorsAreLocatedInTheMeshFile) {
+  write(dir.path() / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nv 1e2147483648 0 0\n");
+  MeshLibrary library({});
+  try {
+    library.load("bad.obj", dir.path(), where);
+    ADD_FAILURE();
+  } catch (const SourceError& e) {
+    ASSERT_NE(e.diagnostic().location.file, nullptr);
+    EXPECT_EQ(e.diagnostic().location.file->name, (dir.path() / "bad.obj").string());
+    EXPECT_EQ(e.diagnostic().location.line, 5u);
+    EXPECT_EQ(e.diagnostic().location.column, 3u);
+    EXPECT_EQ(e.diagnostic().message, "the number '1e2147483648' is out of range");
+    EXPECT_EQ(e.diagnostic().location.file->lineText(5), "v 1e2147483648 0 0");
+  }
 }
 
 TEST_F(MeshLibraryTest, WarningsAreCollected) {
