@@ -1,8 +1,8 @@
 # Benchmarks (Google Benchmark, Debian libbenchmark-dev). Not part of the test suite.
 find_package(benchmark REQUIRED)
 
-add_executable(mesh_load_bench mesh_load_bench.cpp tinyobj_reference.cpp)
-target_link_libraries(mesh_load_bench PRIVATE hillray_interpreter benchmark::benchmark tinyobjloader::tinyobjloader)
+add_executable(mesh_load_bench mesh_load_bench.cpp)
+target_link_libraries(mesh_load_bench PRIVATE hillray_interpreter benchmark::benchmark)
 
 add_executable(scene_parse_bench scene_parse_bench.cpp)
 target_link_libraries(scene_parse_bench PRIVATE hillray_interpreter benchmark::benchmark)

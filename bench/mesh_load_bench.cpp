@@ -1,14 +1,13 @@
 // Loading large meshes: 1,000,000-triangle files read into MeshData (file read + parse) and
 // built into a TriangleMesh (BVH), timed apart, for OBJ and Hill's format. The readers run on
-// 1 and 2 threads, the OBJ reader against tinyobjloader (the reader before it) in the same
-// run, after a check that all of them give the same mesh; the ratios of real time are printed
-// at the end. "CPU" is the process's CPU time, all threads together: on a busy machine the
+// 1 and 2 threads in the same run, after a check that both give the same mesh; the ratios are
+// printed at the end. (Until tinyobjloader was dropped, the OBJ reader also ran against it
+// here: docs/performance.md has those figures.) "CPU" is the process's CPU time, all threads together: on a busy machine the
 // real time of the 2-thread runs says more about the other processes than about the reader.
 // The files are generated once, in the system temporary directory, and removed at exit.
 //
 //   build/bench/mesh_load_bench --benchmark_min_time=1
 
-#include "bench/tinyobj_reference.hpp"
 #include "interpreter/mesh_files/hill_mesh_reader.hpp"
 #include "interpreter/mesh_files/mesh_text.hpp"
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
@@ -162,17 +161,6 @@ void BM_ReadFileText(benchmark::State& state) {
   report(state, path, 0);
 }
 
-void BM_ObjReadTinyobjloader(benchmark::State& state, const TempFile& (*which)()) {
-  const fs::path& path = which().path();
-  std::size_t triangles = 0;
-  for (auto _ : state) {
-    MeshData data = bench::readObjMeshWithTinyobjloader(path);
-    triangles = data.triangles.size();
-    benchmark::DoNotOptimize(data.positions.data());
-  }
-  report(state, path, triangles);
-}
-
 void BM_ObjRead(benchmark::State& state, const TempFile& (*which)()) {
   const fs::path& path = which().path();
   std::size_t triangles = 0;
@@ -207,14 +195,6 @@ void BM_Build(benchmark::State& state, bool hill) {
   state.counters["bytes/triangle"] = double(bytes) / double(data.triangles.size());
 }
 
-void BM_ObjReadAndBuildTinyobjloader(benchmark::State& state) {
-  for (auto _ : state) {
-    TriangleMesh mesh(bench::readObjMeshWithTinyobjloader(objFile().path()));
-    benchmark::DoNotOptimize(mesh.objectBounds());
-  }
-  report(state, objFile().path(), 2 * gridX * gridY);
-}
-
 void BM_ReadAndBuild(benchmark::State& state, bool hill) {
   const fs::path& path = hill ? hillFile().path() : objFile().path();
   for (auto _ : state) {
@@ -224,36 +204,34 @@ void BM_ReadAndBuild(benchmark::State& state, bool hill) {
   report(state, path, 2 * gridX * gridY);
 }
 
-BENCHMARK(BM_ReadFileText)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_ObjReadTinyobjloader, triangles, objFile)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_ObjRead, triangles, objFile)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_ObjReadTinyobjloader, quads, objQuadFile)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_ObjRead, quads, objQuadFile)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_HillRead)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Build, obj, false)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Build, hill, true)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_ObjReadAndBuildTinyobjloader)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_ReadAndBuild, obj, false)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_ReadAndBuild, hill, true)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+// Times in milliseconds; real time, and the CPU time of all threads.
+#define MESH_BENCHMARK(registration) registration->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()
+
+MESH_BENCHMARK(BENCHMARK(BM_ReadFileText));
+MESH_BENCHMARK(BENCHMARK_CAPTURE(BM_ObjRead, triangles, objFile)->Arg(1)->Arg(2));
+MESH_BENCHMARK(BENCHMARK_CAPTURE(BM_ObjRead, quads, objQuadFile)->Arg(1)->Arg(2));
+MESH_BENCHMARK(BENCHMARK(BM_HillRead)->Arg(1)->Arg(2));
+MESH_BENCHMARK(BENCHMARK_CAPTURE(BM_Build, obj, false));
+MESH_BENCHMARK(BENCHMARK_CAPTURE(BM_Build, hill, true));
+MESH_BENCHMARK(BENCHMARK_CAPTURE(BM_ReadAndBuild, obj, false));
+MESH_BENCHMARK(BENCHMARK_CAPTURE(BM_ReadAndBuild, hill, true));
 
 bool same(const MeshData& a, const MeshData& b) {
   const auto bytesEqual = [](const auto& x, const auto& y) {
-    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
+    return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0);
   };
   return bytesEqual(a.positions, b.positions) && bytesEqual(a.normals, b.normals) &&
          bytesEqual(a.triangles, b.triangles);
 }
 
-// Every reader and thread count gives the same mesh, bit for bit.
+// Both thread counts give the same mesh, bit for bit.
 bool checkReadersAgree() {
   bool ok = true;
   for (const TempFile& (*which)() : {objFile, objQuadFile}) {
     const fs::path& path = which().path();
-    const MeshData reference = bench::readObjMeshWithTinyobjloader(path);
-    const bool one = same(reference, readObj(path, 1)), two = same(reference, readObj(path, 2));
-    std::printf("%s: chunked reader on 1 thread %s tinyobjloader, on 2 threads %s\n", path.filename().c_str(),
-                one ? "==" : "!=", two ? "==" : "!=");
-    ok = ok && one && two;
+    const bool agree = same(readObj(path, 1), readObj(path, 2));
+    std::printf("%s: 1 thread %s 2 threads\n", path.filename().c_str(), agree ? "==" : "!=");
+    ok = ok && agree;
   }
   const bool hill = same(readHill(hillFile().path(), 1), readHill(hillFile().path(), 2));
   std::printf("%s: 1 thread %s 2 threads\n", hillFile().path().filename().c_str(), hill ? "==" : "!=");
@@ -299,12 +277,11 @@ int main(int argc, char** argv) {
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::printf("\nratios (same run):\n");
-  reporter.printRatio("BM_ObjReadTinyobjloader/triangles", "BM_ObjRead/triangles/2");
-  reporter.printRatio("BM_ObjReadTinyobjloader/triangles", "BM_ObjRead/triangles/1");
   reporter.printRatio("BM_ObjRead/triangles/1", "BM_ObjRead/triangles/2");
-  reporter.printRatio("BM_ObjReadTinyobjloader/quads", "BM_ObjRead/quads/2");
+  reporter.printRatio("BM_ObjRead/quads/1", "BM_ObjRead/quads/2");
   reporter.printRatio("BM_HillRead/1", "BM_HillRead/2");
-  reporter.printRatio("BM_ObjReadAndBuildTinyobjloader", "BM_ReadAndBuild/obj");
+  reporter.printRatio("BM_Build/obj", "BM_ObjRead/triangles/2");
+  reporter.printRatio("BM_Build/hill", "BM_HillRead/2");
   benchmark::Shutdown();
   return 0;
 }
