@@ -17,6 +17,9 @@ find_package(tinyobjloader REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Closed families (ShapeKind, the antialiasing methods, ...) are switched on without `default:`;
+# a member a switch forgets is then a build error, not a warning.
+add_compile_options(-Werror=switch)
 # GCC 12 reports std::string appends inlined at -O2 as overlapping memcpy (a false positive,
 # GCC bug 105329); it says nothing about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

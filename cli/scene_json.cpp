@@ -119,7 +119,8 @@ void writeMaterial(JsonWriter& json, const Material& m) {
 void writeObject(JsonWriter& json, const SceneObject& object) {
   json.beginObject();
   json.key("kind");
-  json.value(object.isBoolean() ? booleanName(*object.operation) : object.shape->kind());
+  json.value(object.isBoolean() ? booleanName(*object.operation)
+                                : shapeKindName(object.shape->kind()));
   json.key("source");
   json.beginObject();
   json.field("file", object.provenance.file);

@@ -18,6 +18,7 @@
 #include "render/shapes/teapot.hpp"
 #include "render/shapes/torus.hpp"
 
+#include <array>
 #include <cmath>
 #include <cfloat>
 #include <map>
@@ -62,6 +63,49 @@ using LocationKey = std::tuple<const SourceFile*, std::uint32_t, std::uint32_t>;
 LocationKey keyOf(const SourceLocation& location) {
   return {location.file, location.line, location.column};
 }
+
+// The shapes a keyword makes without arguments: the keyword, the kind of shape it makes and
+// how. Each is made once per evaluation, when first named, and that one instance serves every
+// object that names it. (taperedCylinder takes an argument and is made each time; box places
+// the cube; the polyhedron and mesh statements make theirs from their own data.)
+struct GenericShape {
+  ast::Keyword keyword;
+  ShapeKind kind;
+  std::shared_ptr<const Shape> (*make)(const EvaluationOptions& options);
+};
+
+template <class ShapeType>
+std::shared_ptr<const Shape> makeDefault(const EvaluationOptions&) {
+  return std::make_shared<const ShapeType>();
+}
+template <double SmallRadius, ShapeKind Kind>
+std::shared_ptr<const Shape> makeTaperedCylinder(const EvaluationOptions&) {
+  return std::make_shared<const TaperedCylinder>(SmallRadius, Kind);
+}
+template <std::shared_ptr<const ConvexPolyhedron> (*Make)()>
+std::shared_ptr<const Shape> makeBuiltIn(const EvaluationOptions&) {
+  return Make();
+}
+std::shared_ptr<const Shape> makeTeapotShape(const EvaluationOptions& options) {
+  return makeTeapot(options.teapotTessellation);
+}
+
+constexpr auto genericShapeTable = std::to_array<GenericShape>({
+    {ast::Keyword::cube, ShapeKind::cube, makeDefault<Cube>},
+    {ast::Keyword::sphere, ShapeKind::sphere, makeDefault<Sphere>},
+    {ast::Keyword::cylinder, ShapeKind::cylinder, makeTaperedCylinder<1.0, ShapeKind::cylinder>},
+    {ast::Keyword::cone, ShapeKind::cone, makeTaperedCylinder<0.0, ShapeKind::cone>},
+    {ast::Keyword::square, ShapeKind::square, makeDefault<Square>},
+    {ast::Keyword::plane, ShapeKind::plane, makeDefault<Plane>},
+    {ast::Keyword::torus, ShapeKind::torus, makeDefault<Torus>},
+    {ast::Keyword::teapot, ShapeKind::teapot, makeTeapotShape},
+    {ast::Keyword::tetrahedron, ShapeKind::tetrahedron, makeBuiltIn<makeTetrahedron>},
+    {ast::Keyword::octahedron, ShapeKind::octahedron, makeBuiltIn<makeOctahedron>},
+    {ast::Keyword::dodecahedron, ShapeKind::dodecahedron, makeBuiltIn<makeDodecahedron>},
+    {ast::Keyword::icosahedron, ShapeKind::icosahedron, makeBuiltIn<makeIcosahedron>},
+    {ast::Keyword::buckyball, ShapeKind::buckyball, makeBuiltIn<makeBuckyball>},
+    {ast::Keyword::diamond, ShapeKind::diamond, makeBuiltIn<makeDiamond>},
+});
 
 class Interpreter {
  public:
@@ -240,7 +284,8 @@ class Interpreter {
       halfSpaces.push_back(HalfSpace{normal, glm::dot(normal, point)});
     }
     try {
-      addShape(std::make_shared<ConvexPolyhedron>("polyhedron", std::move(halfSpaces)), polyhedron.location);
+      addShape(std::make_shared<ConvexPolyhedron>(ShapeKind::polyhedron, std::move(halfSpaces)),
+               polyhedron.location);
     } catch (const std::invalid_argument& error) {
       fail(polyhedron.location, std::string("this polyhedron is not a bounded convex solid: ") + error.what());
     }
@@ -354,29 +399,28 @@ class Interpreter {
         material = Material();
         reflectivityLocation_ = transparencyLocation_ = SourceLocation{};
         break;
-      case ast::Keyword::cube: addShape(shared<Cube>(), command.location); break;
-      case ast::Keyword::sphere: addShape(shared<Sphere>(), command.location); break;
+      case ast::Keyword::cube:
+      case ast::Keyword::sphere:
+      case ast::Keyword::cylinder:
+      case ast::Keyword::cone:
+      case ast::Keyword::square:
+      case ast::Keyword::plane:
+      case ast::Keyword::torus:
+      case ast::Keyword::teapot:
+      case ast::Keyword::tetrahedron:
+      case ast::Keyword::octahedron:
+      case ast::Keyword::dodecahedron:
+      case ast::Keyword::icosahedron:
+      case ast::Keyword::buckyball:
+      case ast::Keyword::diamond:
+        addShape(genericShape(command.keyword), command.location);
+        break;
       case ast::Keyword::taperedCylinder: {
         const double s = number(a[0]);
         if (!(s >= 0.0)) fail(a[0].location, "the small radius of a taperedCylinder must not be negative");
         addShape(std::make_shared<TaperedCylinder>(s), command.location);
         break;
       }
-      case ast::Keyword::cylinder: addShape(sharedCylinder(1.0, "cylinder"), command.location); break;
-      case ast::Keyword::cone: addShape(sharedCylinder(0.0, "cone"), command.location); break;
-      case ast::Keyword::square: addShape(shared<Square>(), command.location); break;
-      case ast::Keyword::plane: addShape(shared<Plane>(), command.location); break;
-      case ast::Keyword::torus: addShape(shared<Torus>(), command.location); break;
-      case ast::Keyword::teapot:
-        if (!teapot_) teapot_ = makeTeapot(options_.teapotTessellation);
-        addShape(teapot_, command.location);
-        break;
-      case ast::Keyword::tetrahedron: addShape(builtIn(0, makeTetrahedron), command.location); break;
-      case ast::Keyword::octahedron: addShape(builtIn(1, makeOctahedron), command.location); break;
-      case ast::Keyword::dodecahedron: addShape(builtIn(2, makeDodecahedron), command.location); break;
-      case ast::Keyword::icosahedron: addShape(builtIn(3, makeIcosahedron), command.location); break;
-      case ast::Keyword::buckyball: addShape(builtIn(4, makeBuckyball), command.location); break;
-      case ast::Keyword::diamond: addShape(builtIn(5, makeDiamond), command.location); break;
       case ast::Keyword::box: runBox(command); break;
       case ast::Keyword::unionOf:
         booleans_.openPrefix(BooleanOperation::unionOf, command.location, provenanceOf(command.location));
@@ -412,7 +456,7 @@ class Interpreter {
     // The generic cube spans [-1, 1]: scale it to the half size and move it to the centre.
     const Transform placement =
         Transform::translate(0.5 * (corner0 + corner1)) * Transform::scale(halfSize);
-    addShape(shared<Cube>(), command.location, current_ * placement);
+    addShape(genericShape(ast::Keyword::cube), command.location, current_ * placement);
   }
 
   // ---- objects ------------------------------------------------------------------------------
@@ -430,24 +474,18 @@ class Interpreter {
     booleans_.add(SceneObject{std::move(shape), worldFromObject, material_, provenanceOf(location), {}, {}});
   }
 
-  template <typename ShapeType>
-  std::shared_ptr<const Shape> shared() {
-    static_assert(std::is_default_constructible_v<ShapeType>);
-    auto& slot = genericShapes_[typeid(ShapeType).name()];
-    if (!slot) slot = std::make_shared<ShapeType>();
-    return slot;
-  }
-
-  std::shared_ptr<const Shape> sharedCylinder(double smallRadius, const char* kind) {
-    auto& slot = genericShapes_[kind];
-    if (!slot) slot = std::make_shared<TaperedCylinder>(smallRadius, kind);
-    return slot;
-  }
-
-  template <typename Make>
-  std::shared_ptr<const Shape> builtIn(int index, Make make) {
-    if (!polyhedra_[index]) polyhedra_[index] = make();
-    return polyhedra_[index];
+  // The one instance of the keyword's shape (genericShapeTable), made when first named.
+  std::shared_ptr<const Shape> genericShape(ast::Keyword keyword) {
+    for (const GenericShape& entry : genericShapeTable) {
+      if (entry.keyword != keyword) continue;
+      std::shared_ptr<const Shape>& slot = genericShapes_[static_cast<std::size_t>(entry.kind)];
+      if (!slot) {
+        slot = entry.make(options_);
+        if (slot->kind() != entry.kind) throw std::logic_error("genericShapeTable: wrong kind");
+      }
+      return slot;
+    }
+    throw std::logic_error("genericShapeTable: no shape for this keyword");
   }
 
   static BooleanOperation booleanOf(ast::BooleanOperation operation) {
@@ -545,9 +583,7 @@ class Interpreter {
   std::vector<fs::path> includeChain_;
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;
-  std::map<std::string, std::shared_ptr<const Shape>> genericShapes_;
-  std::shared_ptr<const Shape> polyhedra_[6];
-  std::shared_ptr<const Shape> teapot_;
+  std::array<std::shared_ptr<const Shape>, shapeKindCount> genericShapes_;  // by ShapeKind
 };
 
 }  // namespace

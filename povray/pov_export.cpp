@@ -122,7 +122,7 @@ void collectMeshes(const SceneObject& object, pov::MeshNames& names,
     for (const SceneObject& operand : object.operands) collectMeshes(operand, names, order);
     return;
   }
-  const auto* mesh = dynamic_cast<const TriangleMesh*>(object.shape.get());
+  const TriangleMesh* mesh = pov::meshOf(*object.shape);
   if (mesh == nullptr || names.count(mesh) != 0) return;
   names.emplace(mesh, "HillrayMesh" + std::to_string(order.size() + 1));
   order.push_back(mesh);
@@ -168,7 +168,7 @@ class ObjectWriter {
     const std::string inner = indent + "  ";
     const pov::ShapeText shape = pov::shapeText(*object.shape, meshes_, inner);
     const pov::PovMaterial material = pov::translateMaterial(object.material, settings_, inner);
-    const std::string kind(object.shape->kind());
+    const std::string kind(shapeKindName(object.shape->kind()));
     if (pass == Pass::visible) {
       anyLayered_ = anyLayered_ || material.layered;
       out << indent << "// " << kind << " from " << provenanceText(object.provenance) << "\n";

@@ -29,7 +29,7 @@ Mat4 yAxisToZAxis() {
 
 std::string polyhedronOpening(const ConvexPolyhedron& solid, const std::string& indent) {
   std::ostringstream out;
-  out << "intersection {  // " << solid.kind() << ": " << solid.faces().size()
+  out << "intersection {  // " << shapeKindName(solid.kind()) << ": " << solid.faces().size()
       << " half-spaces n.p <= d\n";
   for (const HalfSpace& face : solid.faces()) {
     out << indent << "plane { " << vector(face.normal) << ", " << number(face.offset) << " }\n";
@@ -40,51 +40,92 @@ std::string polyhedronOpening(const ConvexPolyhedron& solid, const std::string& 
   return out.str();
 }
 
+// Closed, as POV-Ray's cone and cylinder are without `open`: the base disk at z = 0 and
+// (s > 0) the cap disk at z = 1.
+std::string taperedCylinderOpening(const TaperedCylinder& tapered) {
+  const double s = tapered.smallRadius();
+  const std::string name(shapeKindName(tapered.kind()));
+  return s == 1.0 ? "cylinder { <0, 0, 0>, <0, 0, 1>, 1  // " + name + "\n"
+                  : "cone { <0, 0, 0>, 1, <0, 0, 1>, " + number(s) + "  // " + name + "\n";
+}
+
+std::string meshOpening(const TriangleMesh& mesh, const MeshNames& meshes) {
+  const std::string name(shapeKindName(mesh.kind()));
+  const auto found = meshes.find(&mesh);
+  if (found == meshes.end()) {
+    throw std::invalid_argument("POV-Ray export: a " + name + " mesh that was not declared");
+  }
+  return "object { " + found->second + "  // " + name + ", " +
+         std::to_string(mesh.triangleCount()) + " triangles\n";
+}
+
 }  // namespace
+
+const TriangleMesh* meshOf(const Shape& shape) {
+  switch (shape.kind()) {
+    case ShapeKind::teapot:
+    case ShapeKind::mesh:
+      return &static_cast<const TriangleMesh&>(shape);
+    case ShapeKind::cube:
+    case ShapeKind::sphere:
+    case ShapeKind::taperedCylinder:
+    case ShapeKind::cylinder:
+    case ShapeKind::cone:
+    case ShapeKind::square:
+    case ShapeKind::plane:
+    case ShapeKind::torus:
+    case ShapeKind::tetrahedron:
+    case ShapeKind::octahedron:
+    case ShapeKind::dodecahedron:
+    case ShapeKind::icosahedron:
+    case ShapeKind::buckyball:
+    case ShapeKind::diamond:
+    case ShapeKind::polyhedron:
+      break;
+  }
+  return nullptr;
+}
 
 ShapeText shapeText(const Shape& shape, const MeshNames& meshes, const std::string& indent) {
   ShapeText text;
-  if (const auto* mesh = dynamic_cast<const TriangleMesh*>(&shape)) {
-    const auto found = meshes.find(mesh);
-    if (found == meshes.end()) {
-      throw std::invalid_argument("POV-Ray export: a " + std::string(shape.kind()) +
-                                  " mesh that was not declared");
-    }
-    text.opening = "object { " + found->second + "  // " + std::string(shape.kind()) + ", " +
-                   std::to_string(mesh->triangleCount()) + " triangles\n";
-    return text;
-  }
-  if (const auto* solid = dynamic_cast<const ConvexPolyhedron*>(&shape)) {
-    text.opening = polyhedronOpening(*solid, indent);
-    return text;
-  }
-  if (const auto* tapered = dynamic_cast<const TaperedCylinder*>(&shape)) {
-    const double s = tapered->smallRadius();
-    // Closed, as POV-Ray's cone and cylinder are without `open`: the base disk at z = 0 and
-    // (s > 0) the cap disk at z = 1.
-    text.opening = s == 1.0 ? "cylinder { <0, 0, 0>, <0, 0, 1>, 1  // " +
-                                  std::string(shape.kind()) + "\n"
-                            : "cone { <0, 0, 0>, 1, <0, 0, 1>, " + number(s) + "  // " +
-                                  std::string(shape.kind()) + "\n";
-    return text;
-  }
-  const std::string_view kind = shape.kind();
-  if (kind == "cube") {
-    text.opening = "box { <-1, -1, -1>, <1, 1, 1>\n";  // Hill's generic cube
-  } else if (kind == "sphere") {
-    text.opening = "sphere { <0, 0, 0>, 1\n";  // Hill's generic sphere
-  } else if (kind == "square") {
-    // A patch in z = 0 (no inside), closed explicitly by repeating the first corner.
-    text.opening = "polygon { 5, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0>, <-1, -1, 0>\n";
-  } else if (kind == "plane") {
-    text.opening = "plane { <0, 0, 1>, 0  // inside: z < 0\n";
-  } else if (kind == "torus") {
-    text.opening = "torus { " + number(Torus::majorRadius) + ", " + number(Torus::minorRadius) +
-                   "  // POV's axis y turned to Hill's z in the matrix\n";
-    text.objectFix = yAxisToZAxis();
-  } else {
-    throw std::invalid_argument("POV-Ray export does not support the shape '" +
-                                std::string(kind) + "'");
+  // Each kind is made by one class (render/shapes/shape.hpp), so the casts below are exact.
+  switch (shape.kind()) {
+    case ShapeKind::cube:
+      text.opening = "box { <-1, -1, -1>, <1, 1, 1>\n";  // Hill's generic cube
+      break;
+    case ShapeKind::sphere:
+      text.opening = "sphere { <0, 0, 0>, 1\n";  // Hill's generic sphere
+      break;
+    case ShapeKind::taperedCylinder:
+    case ShapeKind::cylinder:
+    case ShapeKind::cone:
+      text.opening = taperedCylinderOpening(static_cast<const TaperedCylinder&>(shape));
+      break;
+    case ShapeKind::square:
+      // A patch in z = 0 (no inside), closed explicitly by repeating the first corner.
+      text.opening = "polygon { 5, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0>, <-1, -1, 0>\n";
+      break;
+    case ShapeKind::plane:
+      text.opening = "plane { <0, 0, 1>, 0  // inside: z < 0\n";
+      break;
+    case ShapeKind::torus:
+      text.opening = "torus { " + number(Torus::majorRadius) + ", " + number(Torus::minorRadius) +
+                     "  // POV's axis y turned to Hill's z in the matrix\n";
+      text.objectFix = yAxisToZAxis();
+      break;
+    case ShapeKind::tetrahedron:
+    case ShapeKind::octahedron:
+    case ShapeKind::dodecahedron:
+    case ShapeKind::icosahedron:
+    case ShapeKind::buckyball:
+    case ShapeKind::diamond:
+    case ShapeKind::polyhedron:
+      text.opening = polyhedronOpening(static_cast<const ConvexPolyhedron&>(shape), indent);
+      break;
+    case ShapeKind::teapot:
+    case ShapeKind::mesh:
+      text.opening = meshOpening(static_cast<const TriangleMesh&>(shape), meshes);
+      break;
   }
   return text;
 }
@@ -94,7 +135,8 @@ std::string meshDeclaration(const TriangleMesh& mesh, const std::string& name) {
   const auto& normals = mesh.normals();
   const auto& triangles = mesh.triangles();
   std::ostringstream out;
-  out << "#declare " << name << " = mesh2 {  // " << mesh.kind() << ": " << positions.size()
+  out << "#declare " << name << " = mesh2 {  // " << shapeKindName(mesh.kind()) << ": "
+      << positions.size()
       << " vertices, " << normals.size() << " normals, " << triangles.size()
       << " triangles (float32, exact)\n";
   out << "  vertex_vectors { " << positions.size();

@@ -35,9 +35,12 @@ struct ShapeText {
   Mat4 objectFix{1.0};      // POV's object space to Hill's: right-multiplies the world matrix
 };
 
-// Throws std::invalid_argument for a shape kind it does not know, or a mesh not in `meshes`.
-// `indent` prefixes the lines inside the object (polyhedron planes).
+// Every ShapeKind has its text (a switch the compiler checks). Throws std::invalid_argument
+// for a mesh not in `meshes`. `indent` prefixes the lines inside the object (polyhedron planes).
 ShapeText shapeText(const Shape& shape, const MeshNames& meshes, const std::string& indent);
+
+// The shape as the triangle mesh it is (the teapot, a mesh file's), or null.
+const TriangleMesh* meshOf(const Shape& shape);
 
 // `#declare NAME = mesh2 { vertex_vectors ... normal_vectors ... face_indices ...
 // normal_indices ... }` with every float32 value written exactly. A flat triangle (normal

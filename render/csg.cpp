@@ -1,29 +1,12 @@
 #include "render/csg.hpp"
 
 #include "render/float_error.hpp"
-#include "render/shapes/plane.hpp"
-#include "render/shapes/square.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace hillray {
-
-SolidKind solidKindOf(const Shape& shape) {
-  if (dynamic_cast<const Plane*>(&shape) != nullptr) return SolidKind::halfSpace;
-  if (dynamic_cast<const Square*>(&shape) != nullptr) return SolidKind::patch;
-  return SolidKind::solid;
-}
-
-Bounds3 solidObjectBounds(const Shape& shape) {
-  switch (solidKindOf(shape)) {
-    case SolidKind::halfSpace: return Bounds3{Point3(-infinity), Point3(infinity, infinity, 0.0)};
-    case SolidKind::patch: return Bounds3{};
-    case SolidKind::solid: break;
-  }
-  return shape.objectBounds();
-}
 
 Bounds3 conservativeWorldBounds(const Transform& worldFromObject, const Bounds3& objectBox) {
   if (objectBox.empty()) return Bounds3{};

@@ -58,17 +58,8 @@
 
 namespace hillray {
 
-// How a shape takes part in a Boolean.
-enum class SolidKind {
-  solid,      // bounded and closed: cube, sphere, cylinders, torus, polyhedra, meshes, teapot
-  halfSpace,  // the plane: z <= 0 in object space
-  patch,      // the square: contains nothing
-};
-SolidKind solidKindOf(const Shape& shape);
-
-// The object-space box of the shape as a solid: the half-space's box for a plane, empty for a
-// square, the shape's bounds otherwise.
-Bounds3 solidObjectBounds(const Shape& shape);
+// How a shape takes part in a Boolean is its kind's SolidKind, and the box of it as a solid
+// solidObjectBounds (both render/shapes/shape.hpp).
 
 // The world box of `objectBox` under `worldFromObject`, widened by the rounding of the
 // transform (render/float_error.hpp), so a hit computed in object space is never outside it.

@@ -22,7 +22,7 @@ SceneIntersector::SceneIntersector(const Scene& scene) {
       entry.csg = int(csg_.size());
       csg_.emplace_back(object);
       entry.worldBounds = csg_.back().bounds();
-      entry.statsKind = shapeKindId(booleanName(*object.operation));
+      entry.statsKind = shapeKindId(*object.operation);
     } else {
       entry.worldBounds = conservativeWorldBounds(object.worldFromObject, object.shape->objectBounds());
       entry.statsKind = shapeKindId(object.shape->kind());

@@ -1,24 +1,11 @@
 #include "render/render_statistics.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <cstdio>
-#include <mutex>
 
 namespace hillray {
 namespace {
-
-struct KindRegistry {
-  std::mutex mutex;
-  std::array<std::string, maxShapeKinds> names{"other"};
-  int size = 1;
-};
-
-KindRegistry& registry() {
-  static KindRegistry instance;
-  return instance;
-}
 
 std::string line() { return std::string(76, '-') + "\n"; }
 
@@ -29,26 +16,14 @@ std::string capitalised(std::string text) {
 
 }  // namespace
 
-ShapeKindId shapeKindId(std::string_view kind) {
-  KindRegistry& r = registry();
-  const std::lock_guard lock(r.mutex);
-  for (int id = 1; id < r.size; ++id) {
-    if (r.names[id] == kind) return static_cast<ShapeKindId>(id);
-  }
-  if (r.size == maxShapeKinds) return 0;
-  r.names[r.size] = std::string(kind);
-  return static_cast<ShapeKindId>(r.size++);
-}
-
-std::string shapeKindName(ShapeKindId id) {
-  KindRegistry& r = registry();
-  const std::lock_guard lock(r.mutex);
-  return id < r.size ? r.names[id] : std::string("other");
+std::string_view shapeKindIdName(ShapeKindId id) {
+  if (id < shapeKindCount) return shapeKindName(static_cast<ShapeKind>(id));
+  return booleanName(static_cast<BooleanOperation>(id - shapeKindCount));
 }
 
 void ThreadCounters::merge(const ThreadCounters& other) {
   for (int i = 0; i < rayKindCount; ++i) rays[i] += other.rays[i];
-  for (int i = 0; i < maxShapeKinds; ++i) {
+  for (int i = 0; i < shapeKindIdCount; ++i) {
     intersectionTests[i] += other.intersectionTests[i];
     intersectionHits[i] += other.intersectionHits[i];
   }
@@ -66,10 +41,10 @@ std::uint64_t RenderStatistics::totalRays() const {
 
 std::vector<ShapeIntersectionCounts> RenderStatistics::intersectionsByShape() const {
   std::vector<ShapeIntersectionCounts> result;
-  for (int id = 0; id < maxShapeKinds; ++id) {
+  for (int id = 0; id < shapeKindIdCount; ++id) {
     if (counters.intersectionTests[id] == 0) continue;
-    result.push_back({shapeKindName(static_cast<ShapeKindId>(id)), counters.intersectionTests[id],
-                      counters.intersectionHits[id]});
+    result.push_back({std::string(shapeKindIdName(static_cast<ShapeKindId>(id))),
+                      counters.intersectionTests[id], counters.intersectionHits[id]});
   }
   return result;
 }

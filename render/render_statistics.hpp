@@ -9,10 +9,13 @@
 //
 // The hook for the scene intersector (render/intersection.cpp):
 //   at construction, per object:   entry.statsKind = shapeKindId(object.shape->kind());
+//                                  (a top-level Boolean: shapeKindId(*object.operation))
 //   per shape test, before it:     countIntersectionTest(entry.statsKind);
 //   when shape->intersect is true: countIntersectionHit(entry.statsKind);
 
 #include "render/effects.hpp"
+#include "render/scene.hpp"
+#include "render/shapes/shape.hpp"
 
 #include <array>
 #include <cstdint>
@@ -22,14 +25,18 @@
 
 namespace hillray {
 
-// A small integer per shape kind ("sphere", "cube", ...), for array-indexed counters.
+// What intersection tests are counted under, as a small integer for array-indexed counters:
+// each shape kind (its ShapeKind's value), then each Boolean operation (a top-level Boolean
+// is one test of the whole Boolean; its leaves count as their shapes as well).
 using ShapeKindId = std::uint8_t;
-inline constexpr int maxShapeKinds = 64;
+inline constexpr int shapeKindIdCount = shapeKindCount + booleanOperationCount;
 
-// The id of a kind name, registering it on first use (thread-safe; meant for set-up time, not
-// the hot loop). Id 0 is "other": what all kinds beyond maxShapeKinds - 1 share.
-ShapeKindId shapeKindId(std::string_view kind);
-std::string shapeKindName(ShapeKindId id);
+constexpr ShapeKindId shapeKindId(ShapeKind kind) { return static_cast<ShapeKindId>(kind); }
+constexpr ShapeKindId shapeKindId(BooleanOperation operation) {
+  return static_cast<ShapeKindId>(shapeKindCount + static_cast<int>(operation));
+}
+// "cube", ..., "mesh", "union", "intersection", "difference".
+std::string_view shapeKindIdName(ShapeKindId id);
 
 enum class RayKind : int {
   primary,
@@ -43,8 +50,8 @@ inline constexpr int rayKindCount = 6;
 
 struct ThreadCounters {
   std::array<std::uint64_t, rayKindCount> rays{};
-  std::array<std::uint64_t, maxShapeKinds> intersectionTests{};
-  std::array<std::uint64_t, maxShapeKinds> intersectionHits{};
+  std::array<std::uint64_t, shapeKindIdCount> intersectionTests{};
+  std::array<std::uint64_t, shapeKindIdCount> intersectionHits{};
   std::uint64_t shadowRaysBlocked = 0;  // feelers stopped by an opaque surface
   std::uint64_t weightCutoffs = 0;      // secondary rays not traced: weight below 1/255
   std::uint64_t depthCutoffs = 0;       // secondary rays not spawned: maxRecursionDepth reached
@@ -77,7 +84,7 @@ struct ShapeIntersectionCounts {
 struct RenderStatistics {
   int width = 0;
   int height = 0;
-  int samplesPerPixel = 1;  // the antialiasing grid's n x n, 1 without antialiasing
+  int samplesPerPixel = 1;  // per pixel where the method supersamples: nominalSamplesPerPixel
   Effects effects;
   int maxRecursionDepth = 0;  // in force (scene, or --max-depth)
   double seconds = 0.0;
@@ -85,7 +92,8 @@ struct RenderStatistics {
 
   std::uint64_t rays(RayKind kind) const { return counters.rays[static_cast<int>(kind)]; }
   std::uint64_t totalRays() const;
-  // The shape kinds with at least one test, in id order.
+  // The shape kinds and Booleans with at least one test, in id order (ShapeKind's, then union,
+  // intersection, difference): a fixed order, as POV-Ray's table of shapes.
   std::vector<ShapeIntersectionCounts> intersectionsByShape() const;
 };
 

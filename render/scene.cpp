@@ -1,15 +1,13 @@
 #include "render/scene.hpp"
 
-#include "render/csg.hpp"
-
 #include <cmath>
 
 namespace hillray {
 
 namespace {
 
-// The world box of an operand as a solid (a plane's half-space, nothing for a square: see
-// render/csg.hpp).
+// The world box of an operand as a solid (a plane's half-space, nothing for a square:
+// solidObjectBounds, render/shapes/shape.hpp).
 Bounds3 solidWorldBoundsOf(const SceneObject& object) {
   if (object.isBoolean()) return worldBoundsOf(object);
   return object.worldFromObject.applyToBounds(solidObjectBounds(*object.shape));
@@ -55,7 +53,7 @@ void countKinds(const SceneObject& object, std::map<std::string, int, std::less<
     ++counts[std::string(booleanName(*object.operation))];
     for (const SceneObject& operand : object.operands) countKinds(operand, counts);
   } else {
-    ++counts[std::string(object.shape->kind())];
+    ++counts[std::string(shapeKindName(object.shape->kind()))];
   }
 }
 

@@ -27,6 +27,8 @@ struct Provenance {
 };
 
 enum class BooleanOperation { unionOf, intersectionOf, differenceOf };
+inline constexpr int booleanOperationCount = 3;
+static_assert(static_cast<int>(BooleanOperation::differenceOf) + 1 == booleanOperationCount);
 
 // A shape placed in the world with its material; or a Boolean of other objects, each with
 // its own placement and material (Hill's objects take both when they are made).

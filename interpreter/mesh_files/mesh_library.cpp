@@ -117,7 +117,7 @@ std::shared_ptr<const TriangleMesh> MeshLibrary::read(const fs::path& path, cons
       for (Diagnostic& d : fileWarnings) warnings_.push_back(std::move(d));
     }
   }
-  auto mesh = std::make_shared<const TriangleMesh>(std::move(data), "mesh");
+  auto mesh = std::make_shared<const TriangleMesh>(std::move(data), ShapeKind::mesh);
   if (mesh->triangleCount() == 0) {
     Diagnostic d;
     d.severity = Severity::warning;

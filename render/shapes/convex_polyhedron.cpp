@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace hillray {
@@ -115,8 +116,15 @@ std::vector<Point3> cornersOf(const std::vector<HalfSpace>& faces) {
 
 }  // namespace
 
-ConvexPolyhedron::ConvexPolyhedron(std::string kind, std::vector<HalfSpace> faces)
-    : kind_(std::move(kind)), faces_(normalised(std::move(faces))) {
+ConvexPolyhedron::ConvexPolyhedron(ShapeKind kind, std::vector<HalfSpace> faces)
+    : Shape(kind), faces_(normalised(std::move(faces))) {
+  const bool ownKind = kind == ShapeKind::tetrahedron || kind == ShapeKind::octahedron ||
+                       kind == ShapeKind::dodecahedron || kind == ShapeKind::icosahedron ||
+                       kind == ShapeKind::buckyball || kind == ShapeKind::diamond ||
+                       kind == ShapeKind::polyhedron;
+  if (!ownKind) {
+    throw std::invalid_argument("a convex polyhedron cannot be a " + std::string(shapeKindName(kind)));
+  }
   if (unbounded(faces_)) {
     throw std::invalid_argument(
         "the faces do not enclose a bounded solid: it extends to infinity in some direction");

@@ -6,7 +6,6 @@
 
 #include "render/shapes/shape.hpp"
 
-#include <string>
 #include <vector>
 
 namespace hillray {
@@ -22,10 +21,10 @@ class ConvexPolyhedron final : public Shape {
  public:
   // Throws std::invalid_argument (with a message fit to show the user) for fewer than four
   // faces, a zero or non-finite normal, a non-finite offset, or half-spaces whose intersection
-  // is empty, encloses no volume, or is unbounded.
-  ConvexPolyhedron(std::string kind, std::vector<HalfSpace> faces);
+  // is empty, encloses no volume, or is unbounded; and for a kind that is not a polyhedron's
+  // (tetrahedron ... diamond, polyhedron).
+  ConvexPolyhedron(ShapeKind kind, std::vector<HalfSpace> faces);
 
-  std::string_view kind() const override { return kind_; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   // The box of the vertices, widened by their computation's tolerance.
   Bounds3 objectBounds() const override { return bounds_; }
@@ -37,7 +36,6 @@ class ConvexPolyhedron final : public Shape {
   const std::vector<Point3>& vertices() const { return vertices_; }
 
  private:
-  std::string kind_;
   std::vector<HalfSpace> faces_;
   std::vector<Point3> vertices_;
   Bounds3 bounds_;

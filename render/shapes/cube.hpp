@@ -8,7 +8,8 @@ namespace hillray {
 
 class Cube final : public Shape {
  public:
-  std::string_view kind() const override { return "cube"; }
+  Cube() : Shape(ShapeKind::cube) {}
+
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   Bounds3 objectBounds() const override { return Bounds3{Point3(-1.0), Point3(1.0)}; }
 };

@@ -7,7 +7,8 @@ namespace hillray {
 
 class Plane final : public Shape {
  public:
-  std::string_view kind() const override { return "plane"; }
+  Plane() : Shape(ShapeKind::plane) {}
+
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   // Infinite in x and y, flat in z. Scene::worldBounds leaves non-finite bounds out of the
   // scene's frame; SceneIntersector's slab test accepts them (tests/render/plane_test.cpp).

@@ -80,7 +80,7 @@ std::vector<HalfSpace> hullFaces(const std::vector<Point3>& vertices) {
 // Scales the vertices so that the farthest lies on the unit sphere. The farthest are
 // normalised one by one (so each is at distance 1 to within an ulp); the others share their
 // scale factor.
-std::shared_ptr<const ConvexPolyhedron> build(const char* kind, std::vector<Point3> vertices) {
+std::shared_ptr<const ConvexPolyhedron> build(ShapeKind kind, std::vector<Point3> vertices) {
   double radius = 0.0;
   for (const Point3& v : vertices) radius = std::max(radius, glm::length(v));
   for (Point3& v : vertices) {
@@ -94,7 +94,7 @@ std::shared_ptr<const ConvexPolyhedron> build(const char* kind, std::vector<Poin
 
 std::shared_ptr<const ConvexPolyhedron> makeTetrahedron() {
   static const auto solid =
-      build("tetrahedron", {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}});
+      build(ShapeKind::tetrahedron, {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}});
   return solid;
 }
 
@@ -102,7 +102,7 @@ std::shared_ptr<const ConvexPolyhedron> makeOctahedron() {
   static const auto solid = [] {
     std::vector<Point3> vertices;
     addEvenPermutations(vertices, 1.0, 0.0, 0.0);
-    return build("octahedron", vertices);
+    return build(ShapeKind::octahedron, vertices);
   }();
   return solid;
 }
@@ -114,7 +114,7 @@ std::shared_ptr<const ConvexPolyhedron> makeDodecahedron() {
       vertices.push_back({signs & 1 ? -1.0 : 1.0, signs & 2 ? -1.0 : 1.0, signs & 4 ? -1.0 : 1.0});
     }
     addEvenPermutations(vertices, 0.0, phi - 1.0, phi);  // 1/phi = phi - 1, exactly here
-    return build("dodecahedron", vertices);
+    return build(ShapeKind::dodecahedron, vertices);
   }();
   return solid;
 }
@@ -123,7 +123,7 @@ std::shared_ptr<const ConvexPolyhedron> makeIcosahedron() {
   static const auto solid = [] {
     std::vector<Point3> vertices;
     addEvenPermutations(vertices, 0.0, 1.0, phi);
-    return build("icosahedron", vertices);
+    return build(ShapeKind::icosahedron, vertices);
   }();
   return solid;
 }
@@ -134,7 +134,7 @@ std::shared_ptr<const ConvexPolyhedron> makeBuckyball() {
     addEvenPermutations(vertices, 0.0, 1.0, 3.0 * phi);
     addEvenPermutations(vertices, 1.0, 2.0 + phi, 2.0 * phi);
     addEvenPermutations(vertices, phi, 2.0, 2.0 * phi + 1.0);
-    return build("buckyball", vertices);
+    return build(ShapeKind::buckyball, vertices);
   }();
   return solid;
 }
@@ -155,7 +155,7 @@ std::shared_ptr<const ConvexPolyhedron> makeDiamond() {
       vertices.push_back({cosines[k], sines[k], -girdleHalfThickness});
     }
     vertices.push_back({0.0, 0.0, culetDepth});
-    return build("diamond", vertices);
+    return build(ShapeKind::diamond, vertices);
   }();
   return solid;
 }

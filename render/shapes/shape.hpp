@@ -1,12 +1,126 @@
 #pragma once
-// The shape family: one small interface, one file per generic shape (pbrt-v4's spirit).
-// A shape lives in its own object space; SceneObject (render/scene.hpp) places it in the world.
+// The shape family: one small interface, one file per generic shape (pbrt-v4's spirit), and
+// the closed list of what a shape can be (ShapeKind). A shape lives in its own object space;
+// SceneObject (render/scene.hpp) places it in the world.
+//
+// Code that treats kinds differently (the POV-Ray export, the contract test) switches on
+// ShapeKind with no `default:`; the build makes a forgotten member an error (-Werror=switch),
+// so a new kind is added where the compiler says (docs/architecture.md, "Adding a shape").
 
 #include "render/geometry.hpp"
 
+#include <array>
+#include <cstdint>
 #include <string_view>
 
 namespace hillray {
+
+// What a shape is, for export, statistics and Booleans. Each kind is made by one class, so code
+// that needs the class's data may static_cast after switching on the kind; the classes that
+// make several kinds check in their constructors that they are given one of theirs.
+enum class ShapeKind : std::uint8_t {
+  cube,             // Cube (also what `box` places)
+  sphere,           // Sphere
+  taperedCylinder,  // TaperedCylinder, any small radius s
+  cylinder,         // TaperedCylinder, s = 1
+  cone,             // TaperedCylinder, s = 0
+  square,           // Square
+  plane,            // Plane
+  torus,            // Torus
+  teapot,           // TriangleMesh (render/shapes/teapot.hpp)
+  tetrahedron,      // ConvexPolyhedron (render/shapes/platonic_solids.hpp), as the next five
+  octahedron,
+  dodecahedron,
+  icosahedron,
+  buckyball,
+  diamond,
+  polyhedron,       // ConvexPolyhedron from `polyhedron { face ... }`
+  mesh,             // TriangleMesh read from a mesh file
+};
+
+// The word that makes the shape in the SDL ("cube", "taperedCylinder"; "polyhedron" and "mesh"
+// for the statements): its name in `check`, `check --json`, statistics and export comments.
+// Empty for a value that is no member.
+constexpr std::string_view shapeKindName(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::cube: return "cube";
+    case ShapeKind::sphere: return "sphere";
+    case ShapeKind::taperedCylinder: return "taperedCylinder";
+    case ShapeKind::cylinder: return "cylinder";
+    case ShapeKind::cone: return "cone";
+    case ShapeKind::square: return "square";
+    case ShapeKind::plane: return "plane";
+    case ShapeKind::torus: return "torus";
+    case ShapeKind::teapot: return "teapot";
+    case ShapeKind::tetrahedron: return "tetrahedron";
+    case ShapeKind::octahedron: return "octahedron";
+    case ShapeKind::dodecahedron: return "dodecahedron";
+    case ShapeKind::icosahedron: return "icosahedron";
+    case ShapeKind::buckyball: return "buckyball";
+    case ShapeKind::diamond: return "diamond";
+    case ShapeKind::polyhedron: return "polyhedron";
+    case ShapeKind::mesh: return "mesh";
+  }
+  return {};
+}
+
+namespace detail {
+// The members are 0, 1, 2, ... : counted by the names the switch above gives them, so the
+// count follows the enum without being written down.
+constexpr int countShapeKinds() {
+  int count = 0;
+  while (count < 256 && !shapeKindName(static_cast<ShapeKind>(count)).empty()) ++count;
+  return count;
+}
+constexpr bool noShapeKindsBeyond(int count) {
+  for (int value = count; value < 256; ++value) {
+    if (!shapeKindName(static_cast<ShapeKind>(value)).empty()) return false;
+  }
+  return true;
+}
+}  // namespace detail
+
+inline constexpr int shapeKindCount = detail::countShapeKinds();
+static_assert(detail::noShapeKindsBeyond(shapeKindCount),
+              "ShapeKind members must be numbered 0, 1, 2, ... without gaps");
+
+// Every kind, in the enum's order.
+inline constexpr std::array<ShapeKind, shapeKindCount> allShapeKinds = [] {
+  std::array<ShapeKind, shapeKindCount> kinds{};
+  for (int i = 0; i < shapeKindCount; ++i) kinds[i] = static_cast<ShapeKind>(i);
+  return kinds;
+}();
+
+// What a shape is the surface of, which is how it takes part in a Boolean (render/csg.hpp).
+enum class SolidKind : std::uint8_t {
+  solid,      // bounded and closed: the surface of the solid it encloses
+  halfSpace,  // the plane: the half-space z <= 0 of its object space, as POV-Ray's plane
+  patch,      // the square: a zero-thickness patch, containing nothing
+};
+
+constexpr SolidKind solidKindOf(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::plane: return SolidKind::halfSpace;
+    case ShapeKind::square: return SolidKind::patch;
+    case ShapeKind::cube:
+    case ShapeKind::sphere:
+    case ShapeKind::taperedCylinder:
+    case ShapeKind::cylinder:
+    case ShapeKind::cone:
+    case ShapeKind::torus:
+    case ShapeKind::teapot:
+    case ShapeKind::tetrahedron:
+    case ShapeKind::octahedron:
+    case ShapeKind::dodecahedron:
+    case ShapeKind::icosahedron:
+    case ShapeKind::buckyball:
+    case ShapeKind::diamond:
+    case ShapeKind::polyhedron:
+    case ShapeKind::mesh:  // a mesh file's surface is taken as closed (csg.hpp's winding count)
+      return SolidKind::solid;
+  }
+  return SolidKind::solid;
+}
 
 // The nearest intersection of an object-space ray with a shape.
 struct ShapeHit {
@@ -25,14 +139,32 @@ class Shape {
  public:
   virtual ~Shape() = default;
 
-  // The keyword that makes this shape in the SDL, e.g. "cube"; used in statistics and export.
-  virtual std::string_view kind() const = 0;
+  ShapeKind kind() const { return kind_; }
 
   // The nearest hit with tMin < t < tMax, if any. `ray` is in object space; its direction
   // need not be unit length.
   virtual bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const = 0;
 
   virtual Bounds3 objectBounds() const = 0;
+
+ protected:
+  explicit Shape(ShapeKind kind) : kind_(kind) {}
+
+ private:
+  ShapeKind kind_;
 };
+
+inline SolidKind solidKindOf(const Shape& shape) { return solidKindOf(shape.kind()); }
+
+// The object-space box of the shape as a solid: the half-space's box for a plane, empty for a
+// square, the shape's bounds otherwise.
+inline Bounds3 solidObjectBounds(const Shape& shape) {
+  switch (solidKindOf(shape)) {
+    case SolidKind::halfSpace: return Bounds3{Point3(-infinity), Point3(infinity, infinity, 0.0)};
+    case SolidKind::patch: return Bounds3{};
+    case SolidKind::solid: break;
+  }
+  return shape.objectBounds();
+}
 
 }  // namespace hillray

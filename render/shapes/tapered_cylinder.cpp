@@ -22,11 +22,18 @@ struct Candidate {
 
 }  // namespace
 
-TaperedCylinder::TaperedCylinder(double smallRadius, std::string kind)
-    : smallRadius_(smallRadius), kind_(std::move(kind)) {
+TaperedCylinder::TaperedCylinder(double smallRadius, ShapeKind kind)
+    : Shape(kind), smallRadius_(smallRadius) {
   if (!(std::isfinite(smallRadius) && smallRadius >= 0.0)) {
     throw std::invalid_argument("a tapered cylinder's small radius must be a finite number >= 0, got " +
                                 std::to_string(smallRadius));
+  }
+  const bool ownKind = kind == ShapeKind::taperedCylinder ||
+                       (kind == ShapeKind::cylinder && smallRadius == 1.0) ||
+                       (kind == ShapeKind::cone && smallRadius == 0.0);
+  if (!ownKind) {
+    throw std::invalid_argument("a tapered cylinder of small radius " + std::to_string(smallRadius) +
+                                " is no " + std::string(shapeKindName(kind)));
   }
 }
 

@@ -6,16 +6,14 @@
 
 #include "render/shapes/shape.hpp"
 
-#include <string>
-
 namespace hillray {
 
 class TaperedCylinder final : public Shape {
  public:
-  // Throws std::invalid_argument unless smallRadius is finite and >= 0.
-  explicit TaperedCylinder(double smallRadius, std::string kind = "taperedCylinder");
+  // Throws std::invalid_argument unless smallRadius is finite and >= 0, and `kind` is
+  // taperedCylinder, cylinder (s = 1) or cone (s = 0).
+  explicit TaperedCylinder(double smallRadius, ShapeKind kind = ShapeKind::taperedCylinder);
 
-  std::string_view kind() const override { return kind_; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   Bounds3 objectBounds() const override;
 
@@ -23,7 +21,6 @@ class TaperedCylinder final : public Shape {
 
  private:
   double smallRadius_;
-  std::string kind_;
 };
 
 }  // namespace hillray

@@ -154,7 +154,7 @@ std::shared_ptr<const TriangleMesh> build(int n) {
         }
       }
   }
-  return std::make_shared<const TriangleMesh>(std::move(data), "teapot");
+  return std::make_shared<const TriangleMesh>(std::move(data), ShapeKind::teapot);
 }
 
 }  // namespace

@@ -13,7 +13,8 @@ class Torus final : public Shape {
   static constexpr double majorRadius = 1.0;  // of the tube's centre circle
   static constexpr double minorRadius = 0.2;  // of the tube
 
-  std::string_view kind() const override { return "torus"; }
+  Torus() : Shape(ShapeKind::torus) {}
+
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   Bounds3 objectBounds() const override {
     constexpr double outer = majorRadius + minorRadius;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 // The watertightness of the edge test below rests on a*b - c*d being evaluated as two rounded
@@ -47,8 +48,11 @@ struct TriangleMesh::RayPrecomputation {
   }
 };
 
-TriangleMesh::TriangleMesh(MeshData data, std::string kind)
-    : kind_(std::move(kind)), positions_(std::move(data.positions)), normals_(std::move(data.normals)) {
+TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
+    : Shape(kind), positions_(std::move(data.positions)), normals_(std::move(data.normals)) {
+  if (kind != ShapeKind::mesh && kind != ShapeKind::teapot) {
+    throw std::invalid_argument("a triangle mesh cannot be a " + std::string(shapeKindName(kind)));
+  }
   const std::size_t vertexCount = positions_.size();
   const std::size_t normalCount = normals_.size();
 
@@ -130,7 +134,7 @@ TriangleMesh::TriangleMesh(MeshData data, std::string kind)
 std::size_t TriangleMesh::memoryBytes() const {
   return sizeof(*this) + positions_.capacity() * sizeof(glm::vec3) +
          normals_.capacity() * sizeof(glm::vec3) +
-         triangles_.capacity() * sizeof(MeshData::Triangle) + bvh_.memoryBytes() + kind_.capacity();
+         triangles_.capacity() * sizeof(MeshData::Triangle) + bvh_.memoryBytes();
 }
 
 bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin,

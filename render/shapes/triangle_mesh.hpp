@@ -45,10 +45,10 @@ struct MeshHit {
 class TriangleMesh final : public Shape {
  public:
   // Throws std::invalid_argument if an index is out of range (the readers check indices
-  // with located errors first; this is the last line of defence).
-  explicit TriangleMesh(MeshData data, std::string kind = "mesh");
+  // with located errors first; this is the last line of defence), or unless `kind` is mesh or
+  // teapot.
+  explicit TriangleMesh(MeshData data, ShapeKind kind = ShapeKind::mesh);
 
-  std::string_view kind() const override { return kind_; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   bool intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const;
   Bounds3 objectBounds() const override { return bounds_; }
@@ -77,7 +77,6 @@ class TriangleMesh final : public Shape {
   void fillHit(std::uint32_t triangle, const Ray& ray, double t, const double b[3],
                MeshHit& hit) const;
 
-  std::string kind_;
   std::vector<glm::vec3> positions_;
   std::vector<glm::vec3> normals_;
   std::vector<MeshData::Triangle> triangles_;

@@ -1,4 +1,5 @@
 // hillray's additions to Hill's SDL (sdl.md part 2) and the rest of Hill's statements.
+#include "grammar/keyword_table.hpp"
 #include "tests/interpreter/interpreter_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -83,7 +84,32 @@ TEST(LanguageTest, BoxIsACubeUnderATransform) {
   const Bounds3 b = worldBoundsOf(e.scene().objects[0]);
   EXPECT_EQ(b.lower, Point3(10, 0, 0));
   EXPECT_EQ(b.upper, Point3(12, 4, 6));
-  EXPECT_EQ(e.scene().objects[0].shape->kind(), "cube");
+  EXPECT_EQ(e.scene().objects[0].shape->kind(), ShapeKind::cube);
+}
+
+// Every shape keyword without arguments makes the kind it spells, one instance however often
+// it is named (the interpreter's genericShapeTable).
+TEST(LanguageTest, EachShapeKeywordMakesItsKindOnce) {
+  int shapeKeywords = 0;
+  for (const ast::KeywordInfo& info : ast::keywordTable) {
+    const std::string word(info.spelling);
+    if (info.arity != 0) continue;
+    ShapeKind kind{};
+    bool isShape = false;
+    for (const ShapeKind k : allShapeKinds) {
+      if (shapeKindName(k) == word) kind = k, isShape = true;
+    }
+    if (!isShape) continue;
+    ++shapeKeywords;
+    const Evaluated e = run(word + "\n" + word);
+    ASSERT_EQ(e.scene().objects.size(), 2u) << word;
+    EXPECT_EQ(e.scene().objects[0].shape->kind(), kind) << word;
+    EXPECT_EQ(e.scene().objects[0].shape, e.scene().objects[1].shape) << word;
+  }
+  EXPECT_EQ(shapeKeywords, 14);  // cube ... diamond, all but taperedCylinder, box and the statements
+  const Evaluated tapered = run("taperedCylinder .5 taperedCylinder .5");
+  EXPECT_EQ(tapered.scene().objects[0].shape->kind(), ShapeKind::taperedCylinder);
+  EXPECT_NE(tapered.scene().objects[0].shape, tapered.scene().objects[1].shape);
 }
 
 TEST(LanguageTest, PrefixBooleansTakeTheNextTwoObjects) {
@@ -95,12 +121,12 @@ TEST(LanguageTest, PrefixBooleansTakeTheNextTwoObjects) {
   ASSERT_TRUE(difference.isBoolean());
   EXPECT_EQ(*difference.operation, BooleanOperation::differenceOf);
   ASSERT_EQ(difference.operands.size(), 2u);
-  EXPECT_EQ(difference.operands[0].shape->kind(), "cube");
+  EXPECT_EQ(difference.operands[0].shape->kind(), ShapeKind::cube);
   EXPECT_EQ(difference.operands[1].material.diffuse, Color(1, 0, 0));
   const SceneObject& outer = e.scene().objects[1];
   EXPECT_EQ(*outer.operation, BooleanOperation::unionOf);
   EXPECT_TRUE(outer.operands[0].isBoolean());
-  EXPECT_EQ(outer.operands[1].shape->kind(), "sphere");
+  EXPECT_EQ(outer.operands[1].shape->kind(), ShapeKind::sphere);
 }
 
 TEST(LanguageTest, BracedBooleansTakeEveryObjectInside) {

@@ -1,5 +1,6 @@
 #include "povray/pov_export.hpp"
 #include "povray/pov_format.hpp"
+#include "povray/pov_shapes.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
 #include "render/shapes/platonic_solids.hpp"
@@ -9,6 +10,7 @@
 #include "render/shapes/teapot.hpp"
 #include "render/shapes/torus.hpp"
 #include "render/shapes/triangle_mesh.hpp"
+#include "tests/support/example_shapes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,15 +24,6 @@
 
 namespace hillray {
 namespace {
-
-// The one kind of shape the exporter does not know, for its error; the other tests use the
-// real shapes.
-class UnsupportedShape final : public Shape {
- public:
-  std::string_view kind() const override { return "blob"; }
-  bool intersect(const Ray&, double, double, ShapeHit&) const override { return false; }
-  Bounds3 objectBounds() const override { return Bounds3{}; }
-};
 
 SceneObject objectOf(std::shared_ptr<const Shape> shape, const Material& material = Material{},
                      const Transform& transform = Transform{}) {
@@ -244,8 +237,26 @@ TEST(PovExport, DiffuseZeroWhereAmbientIsNotNeedsLayers) {
   EXPECT_EQ(occurrences(exportOne(sphereOf(m)), "texture {"), 3);  // L2 T, L1, L0
 }
 
-TEST(PovExport, UnknownShapeKindIsAnError) {
-  EXPECT_THROW(exportOne(objectOf(std::make_shared<UnsupportedShape>())), std::invalid_argument);
+// The exporter's switch covers the closed list of kinds (the build checks that); here each
+// kind's object is written, named, and placed by its matrix.
+TEST(PovExport, EveryShapeKindIsWrittenAsAPovObject) {
+  for (const ShapeKind kind : allShapeKinds) {
+    const std::string name(shapeKindName(kind));
+    const std::string pov = exportOne(objectOf(testing_support::exampleShape(kind)));
+    EXPECT_NE(pov.find("// " + name + " from scene.sdl:12:5"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("matrix <"), std::string::npos) << name;
+    const bool isMesh = kind == ShapeKind::mesh || kind == ShapeKind::teapot;
+    EXPECT_EQ(pov.find("#declare HillrayMesh1 = mesh2 { // " + name + ":") != std::string::npos,
+              isMesh)
+        << name;
+  }
+}
+
+TEST(PovExport, AMeshThatWasNotDeclaredIsAnError) {
+  const auto mesh = testing_support::exampleShape(ShapeKind::mesh);
+  EXPECT_THROW(pov::shapeText(*mesh, pov::MeshNames{}, "  "), std::invalid_argument);
+  EXPECT_EQ(pov::meshOf(*mesh), mesh.get());
+  EXPECT_EQ(pov::meshOf(*testing_support::exampleShape(ShapeKind::polyhedron)), nullptr);
 }
 
 TEST(PovExport, TaperedCylinderIsAClosedConeWithHillsRadii) {
@@ -259,10 +270,10 @@ TEST(PovExport, TaperedCylinderIsAClosedConeWithHillsRadii) {
 
 TEST(PovExport, CylinderAndConeAreTheirTaperedCylinders) {
   const std::string cylinder =
-      exportOne(objectOf(std::make_shared<TaperedCylinder>(1.0, "cylinder")));
+      exportOne(objectOf(std::make_shared<TaperedCylinder>(1.0, ShapeKind::cylinder)));
   EXPECT_NE(cylinder.find("cylinder { <0, 0, 0>, <0, 0, 1>, 1"), std::string::npos) << cylinder;
   EXPECT_EQ(cylinder.find("open"), std::string::npos);
-  const std::string cone = exportOne(objectOf(std::make_shared<TaperedCylinder>(0.0, "cone")));
+  const std::string cone = exportOne(objectOf(std::make_shared<TaperedCylinder>(0.0, ShapeKind::cone)));
   EXPECT_NE(cone.find("cone { <0, 0, 0>, 1, <0, 0, 1>, 0"), std::string::npos) << cone;
   EXPECT_NE(cone.find("// cone from scene.sdl:12:5"), std::string::npos) << cone;
 }

@@ -17,17 +17,17 @@ namespace {
 
 // The cube as half-spaces with deliberately unnormalised normals.
 ConvexPolyhedron halfSpaceCube() {
-  return ConvexPolyhedron("box", {{{0, 2, 0}, 2},
-                                  {{0, -3, 0}, 3},
-                                  {{0.5, 0, 0}, 0.5},
-                                  {{-1, 0, 0}, 1},
-                                  {{0, 0, 4}, 4},
-                                  {{0, 0, -1}, 1}});
+  return ConvexPolyhedron(ShapeKind::polyhedron, {{{0, 2, 0}, 2},
+                                                 {{0, -3, 0}, 3},
+                                                 {{0.5, 0, 0}, 0.5},
+                                                 {{-1, 0, 0}, 1},
+                                                 {{0, 0, 4}, 4},
+                                                 {{0, 0, -1}, 1}});
 }
 
 std::string messageOf(std::vector<HalfSpace> faces) {
   try {
-    ConvexPolyhedron("polyhedron", std::move(faces));
+    ConvexPolyhedron(ShapeKind::polyhedron, std::move(faces));
   } catch (const std::invalid_argument& error) {
     return error.what();
   }
@@ -36,7 +36,7 @@ std::string messageOf(std::vector<HalfSpace> faces) {
 
 TEST(ConvexPolyhedronTest, NormalisesFacesAndFindsTheCorners) {
   const ConvexPolyhedron box = halfSpaceCube();
-  EXPECT_EQ(box.kind(), "box");
+  EXPECT_EQ(box.kind(), ShapeKind::polyhedron);
   ASSERT_EQ(box.faces().size(), 6u);
   EXPECT_EQ(box.faces()[0].normal, Vec3(0, 1, 0));
   EXPECT_EQ(box.faces()[0].offset, 1.0);
@@ -133,7 +133,7 @@ TEST(ConvexPolyhedronTest, RejectsEmptyAndFlatSolids) {
 TEST(ConvexPolyhedronTest, RedundantFacesAreHarmless) {
   std::vector<HalfSpace> faces = halfSpaceCube().faces();
   faces.push_back({{1, 1, 1}, 10});  // far outside the cube: touches nothing
-  const ConvexPolyhedron box("box", faces);
+  const ConvexPolyhedron box(ShapeKind::polyhedron, faces);
   EXPECT_EQ(box.vertices().size(), 8u);
   ShapeHit hit;
   ASSERT_TRUE(box.intersect(Ray{{4, 4, 4}, {-1, -1, -1}}, 0.0, infinity, hit));
@@ -143,7 +143,7 @@ TEST(ConvexPolyhedronTest, RedundantFacesAreHarmless) {
 TEST(ConvexPolyhedronTest, HitPointLiesOnTheFacePlaneOfAnObliqueFace) {
   // A tetrahedron with the oblique face x + y + z = 1.
   const ConvexPolyhedron corner(
-      "corner", {{{-1, 0, 0}, 0}, {{0, -1, 0}, 0}, {{0, 0, -1}, 0}, {{1, 1, 1}, 1}});
+      ShapeKind::polyhedron, {{{-1, 0, 0}, 0}, {{0, -1, 0}, 0}, {{0, 0, -1}, 0}, {{1, 1, 1}, 1}});
   ShapeHit hit;
   const Point3 from(3.1, 2.7, 2.3);
   ASSERT_TRUE(corner.intersect(Ray{from, Point3(0.3, 0.31, 0.33) - from}, 0.0, infinity, hit));
@@ -155,7 +155,7 @@ TEST(ConvexPolyhedronTest, HitPointLiesOnTheFacePlaneOfAnObliqueFace) {
 
 TEST(ConvexPolyhedronTest, RaysSpawnedOffTheSurfaceDoNotReHitOutwardAndCrossInward) {
   const ConvexPolyhedron corner(
-      "corner", {{{-1, 0, 0}, 0}, {{0, -1, 0}, 0}, {{0, 0, -1}, 0}, {{1, 1, 1}, 1}});
+      ShapeKind::polyhedron, {{{-1, 0, 0}, 0}, {{0, -1, 0}, 0}, {{0, 0, -1}, 0}, {{1, 1, 1}, 1}});
   std::mt19937_64 random(11);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   for (int i = 0; i < 2000; ++i) {

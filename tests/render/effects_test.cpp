@@ -17,6 +17,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <set>
+#include <string_view>
 
 namespace hillray {
 namespace {
@@ -501,10 +503,44 @@ TEST(StatisticsTest, MaxDepthOverridesTheScene) {
   EXPECT_NE(text.find("Max Level: 1/1"), std::string::npos);
 }
 
-TEST(StatisticsTest, CountersMergeAndKindIdsAreStable) {
-  const ShapeKindId sphere = shapeKindId("sphere-for-test");
-  EXPECT_EQ(shapeKindId("sphere-for-test"), sphere);
-  EXPECT_EQ(shapeKindName(sphere), "sphere-for-test");
+TEST(StatisticsTest, EveryShapeKindAndBooleanHasItsOwnCounter) {
+  std::set<ShapeKindId> ids;
+  std::set<std::string_view> names;
+  for (const ShapeKind kind : allShapeKinds) {
+    ids.insert(shapeKindId(kind));
+    names.insert(shapeKindIdName(shapeKindId(kind)));
+    EXPECT_EQ(shapeKindIdName(shapeKindId(kind)), shapeKindName(kind));
+  }
+  for (const BooleanOperation operation :
+       {BooleanOperation::unionOf, BooleanOperation::intersectionOf, BooleanOperation::differenceOf}) {
+    ids.insert(shapeKindId(operation));
+    names.insert(shapeKindIdName(shapeKindId(operation)));
+    EXPECT_EQ(shapeKindIdName(shapeKindId(operation)), booleanName(operation));
+  }
+  EXPECT_EQ(ids.size(), std::size_t(shapeKindIdCount));
+  EXPECT_EQ(names.size(), std::size_t(shapeKindIdCount));
+  EXPECT_LT(*ids.rbegin(), shapeKindIdCount);
+}
+
+TEST(StatisticsTest, RowsFollowTheKindsFixedOrder) {
+  RenderStatistics stats;
+  stats.counters.intersectionTests[shapeKindId(BooleanOperation::unionOf)] = 4;
+  stats.counters.intersectionTests[shapeKindId(ShapeKind::sphere)] = 3;
+  stats.counters.intersectionHits[shapeKindId(ShapeKind::sphere)] = 1;
+  stats.counters.intersectionTests[shapeKindId(ShapeKind::cube)] = 2;
+  const std::vector<ShapeIntersectionCounts> rows = stats.intersectionsByShape();
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].kind, "cube");
+  EXPECT_EQ(rows[1].kind, "sphere");
+  EXPECT_EQ(rows[1].hits, 1u);
+  EXPECT_EQ(rows[2].kind, "union");
+  const std::string text = formatStatistics(stats);
+  EXPECT_LT(text.find("Cube "), text.find("Sphere "));
+  EXPECT_LT(text.find("Sphere "), text.find("Union "));
+}
+
+TEST(StatisticsTest, CountersMerge) {
+  const ShapeKindId sphere = shapeKindId(ShapeKind::sphere);
   ThreadCounters a, b;
   a.count(RayKind::shadow);
   a.maxLevel = 3;

@@ -36,7 +36,7 @@ std::vector<Point3> faceVertices(const ConvexPolyhedron& solid, const HalfSpace&
 TEST_P(SolidTest, HasItsKindCountsAndUnitCircumradius) {
   const SolidCase& c = GetParam();
   const auto solid = c.make();
-  EXPECT_EQ(solid->kind(), c.kind);
+  EXPECT_EQ(shapeKindName(solid->kind()), c.kind);
   EXPECT_EQ(solid->vertices().size(), c.vertices);
   EXPECT_EQ(solid->faces().size(), c.faces);
   EXPECT_EQ(c.make(), solid);  // one shared instance
@@ -108,7 +108,7 @@ TEST(RegularSolidTest, InradiiMatchTheClosedForms) {
       {makeIcosahedron(), dodecahedralRatio},
   };
   for (const auto& [solid, expected] : cases) {
-    for (const HalfSpace& face : solid->faces()) EXPECT_NEAR(face.offset, expected, 1e-15) << solid->kind();
+    for (const HalfSpace& face : solid->faces()) EXPECT_NEAR(face.offset, expected, 1e-15) << shapeKindName(solid->kind());
   }
 }
 

@@ -19,8 +19,13 @@ double wallResidual(double s, const Point3& p) {
 }
 
 TEST(TaperedCylinderTest, KindsBoundsAndRejectedRadii) {
-  EXPECT_EQ(TaperedCylinder(0.5).kind(), "taperedCylinder");
-  EXPECT_EQ(TaperedCylinder(1.0, "cylinder").kind(), "cylinder");
+  EXPECT_EQ(TaperedCylinder(0.5).kind(), ShapeKind::taperedCylinder);
+  EXPECT_EQ(TaperedCylinder(1.0, ShapeKind::cylinder).kind(), ShapeKind::cylinder);
+  EXPECT_EQ(TaperedCylinder(0.0, ShapeKind::cone).kind(), ShapeKind::cone);
+  // A kind is what the shape is: a cylinder has s = 1, a cone s = 0, and no other kind.
+  EXPECT_THROW(TaperedCylinder(0.5, ShapeKind::cylinder), std::invalid_argument);
+  EXPECT_THROW(TaperedCylinder(1.0, ShapeKind::cone), std::invalid_argument);
+  EXPECT_THROW(TaperedCylinder(1.0, ShapeKind::sphere), std::invalid_argument);
   EXPECT_EQ(TaperedCylinder(2.0).objectBounds().upper, Point3(2, 2, 1));
   EXPECT_EQ(TaperedCylinder(0.0).objectBounds().lower, Point3(-1, -1, 0));
   EXPECT_THROW(TaperedCylinder{-0.5}, std::invalid_argument);
@@ -29,7 +34,7 @@ TEST(TaperedCylinderTest, KindsBoundsAndRejectedRadii) {
 }
 
 TEST(TaperedCylinderTest, CylinderWallBaseAndCap) {
-  const TaperedCylinder cylinder(1.0, "cylinder");
+  const TaperedCylinder cylinder(1.0, ShapeKind::cylinder);
   ShapeHit hit;
   ASSERT_TRUE(cylinder.intersect(Ray{{5, 0, 0.5}, {-1, 0, 0}}, 0.0, infinity, hit));
   EXPECT_EQ(hit.t, 4.0);
@@ -62,7 +67,7 @@ TEST(TaperedCylinderTest, RaysAlongTheAxis) {
 }
 
 TEST(TaperedCylinderTest, ConeApexAndNoCap) {
-  const TaperedCylinder cone(0.0, "cone");
+  const TaperedCylinder cone(0.0, ShapeKind::cone);
   ShapeHit hit;
   ASSERT_TRUE(cone.intersect(Ray{{0, 0, 5}, {0, 0, -1}}, 0.0, infinity, hit));
   EXPECT_EQ(hit.t, 4.0);
@@ -77,7 +82,7 @@ TEST(TaperedCylinderTest, ConeApexAndNoCap) {
 
 TEST(TaperedCylinderTest, ConeRayParallelToAGeneratorCrossesOnce) {
   // Direction (1, 0, -1) is a generator's: the quadratic is linear.
-  const TaperedCylinder cone(0.0, "cone");
+  const TaperedCylinder cone(0.0, ShapeKind::cone);
   ShapeHit hit;
   ASSERT_TRUE(cone.intersect(Ray{{-3, 0, 3.5}, {1, 0, -1}}, 0.0, infinity, hit));
   EXPECT_EQ(hit.t, 2.75);
@@ -94,7 +99,7 @@ TEST(TaperedCylinderTest, ConeRayParallelToAGeneratorCrossesOnce) {
 }
 
 TEST(TaperedCylinderTest, RaysParallelToTheCylinderWall) {
-  const TaperedCylinder cylinder(1.0, "cylinder");
+  const TaperedCylinder cylinder(1.0, ShapeKind::cylinder);
   ShapeHit hit;
   EXPECT_FALSE(cylinder.intersect(Ray{{1.5, 0, -3}, {0, 0, 1}}, 0.0, infinity, hit));
   // On the wall itself: the base rim.

@@ -40,7 +40,7 @@ TEST(Teapot, TriangleCountFollowsTheTessellation) {
     // has one corner collapsed, so one triangle of each of its quads is dropped.
     EXPECT_EQ(teapot->triangleCount(), std::size_t(32 * t * t * 2 - 8 * t)) << "tessellation " << t;
     EXPECT_EQ(teapot->droppedTriangleCount(), std::size_t(8 * t));
-    EXPECT_EQ(teapot->kind(), "teapot");
+    EXPECT_EQ(teapot->kind(), ShapeKind::teapot);
   }
   EXPECT_EQ(makeTeapot(8), makeTeapot(8));  // built once, shared
   EXPECT_EQ(makeTeapot().get(), makeTeapot(8).get());

@@ -58,7 +58,7 @@ bool referenceHit(const Ray& ray, double tMin, double tEnd, int samples, double&
 }
 
 TEST(TorusTest, KindAndBounds) {
-  EXPECT_EQ(Torus().kind(), "torus");
+  EXPECT_EQ(Torus().kind(), ShapeKind::torus);
   EXPECT_EQ(Torus().objectBounds().lower, Point3(-1.2, -1.2, -0.2));
   EXPECT_EQ(Torus().objectBounds().upper, Point3(1.2, 1.2, 0.2));
 }

@@ -25,7 +25,7 @@ Ray ray(Point3 o, Vec3 d) { return Ray{o, d}; }
 TEST(TriangleMesh, SingleTriangleHitsAndMisses) {
   const TriangleMesh mesh(oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}));
   ASSERT_EQ(mesh.triangleCount(), 1u);
-  EXPECT_EQ(mesh.kind(), "mesh");
+  EXPECT_EQ(mesh.kind(), ShapeKind::mesh);
 
   MeshHit hit;
   ASSERT_TRUE(mesh.intersect(ray({0.25, 0.25, 1}, {0, 0, -1}), 0.0, infinity, hit));
