@@ -34,6 +34,41 @@ inline Point3 transformPointWithError(const Mat4& m, const Point3& p, const Vec3
   return result;
 }
 
+// What taking a point near the world hit point pWorld back into object space (the origin of a
+// ray spawned off it, through Transform::applyInverseToRay) may add, as a world-space error box
+// to widen the hit's bound by, so that spawnRay's offset clears the round trip too and the
+// object-space origin stays on the side of the surface it was spawned to. Two parts, both in
+// object space and taken to the world by |M| (M = worldFromObject):
+//  - the round trip as it comes out at the hit: fl(M^-1 pWorld) - pObject. It holds the
+//    rounding of M p and of M^-1, and the stored inverse's own disagreement with M: a rotation's
+//    inverse is its transpose, exact only for an exactly orthogonal matrix, and a few ulps of
+//    that are multiplied by the scale ratio under an anisotropic scale (1e-14 of the point at
+//    ratios of 1000 with a tilt);
+//  - twice the rounding of applying M^-1 once more to the nearby origin,
+//    gamma(3) (|M^-1| |pWorld| + |M^-1's translation|).
+// Why |M| suffices: the origin is moved past the world box along the world normal
+// n_w = M^-T n / |M^-T n|, which moves it along the object normal n by the box's extent there
+// times |M^-T n|, and |M^-T n| . |M| b >= |M^T M^-T n| . b = |n| . b.
+inline Vec3 objectRoundTripError(const Mat4& worldFromObject, const Mat4& objectFromWorld,
+                                 const Point3& pWorld, const Point3& pObject) {
+  const Point3 back(objectFromWorld * glm::dvec4(pWorld, 1.0));
+  Vec3 objectBound;
+  for (int row = 0; row < 3; ++row) {
+    const double rounding = gamma(3) * (std::abs(objectFromWorld[0][row] * pWorld.x) +
+                                        std::abs(objectFromWorld[1][row] * pWorld.y) +
+                                        std::abs(objectFromWorld[2][row] * pWorld.z) +
+                                        std::abs(objectFromWorld[3][row]));
+    objectBound[row] = std::abs(back[row] - pObject[row]) + 2.0 * rounding;
+  }
+  Vec3 worldBound;
+  for (int row = 0; row < 3; ++row) {
+    worldBound[row] = std::abs(worldFromObject[0][row]) * objectBound.x +
+                      std::abs(worldFromObject[1][row]) * objectBound.y +
+                      std::abs(worldFromObject[2][row]) * objectBound.z;
+  }
+  return worldBound * (1.0 + gamma(4));  // the sums and products above, rounded up
+}
+
 // The origin for a ray leaving the surface point p (error bound pError, unit normal n) in
 // direction w: p pushed along n just past the error box, to the side w points into, then
 // rounded one more ulp away from p so the addition itself cannot fall back inside.

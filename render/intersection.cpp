@@ -65,6 +65,9 @@ bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& intera
   interaction.t = hit.t;
   interaction.point = transformPointWithError(worldFromObject.matrix(), hit.point, hit.pointError,
                                               interaction.pointError);
+  // Spawned rays go back into object space: their offset must clear that rounding too.
+  interaction.pointError += objectRoundTripError(worldFromObject.matrix(), worldFromObject.inverse(),
+                                                 interaction.point, hit.point);
   const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
   interaction.normal = orientation * glm::normalize(worldFromObject.applyToNormal(hit.normal));
   interaction.geometricNormal =
