@@ -95,10 +95,22 @@ bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeH
   } else {
     const double discriminant = b * b - a * c;
     if (discriminant >= 0.0) {
-      // The stable pair c/q and q/a (no cancellation between b and the root).
+      // The stable pair c/q and q/a (no cancellation between b and the root), each then
+      // polished by one Newton step on the wall's implicit function along the ray: where the
+      // ray crosses a thin part of the solid (near the cone's apex the chord is short while b
+      // is not) b^2 - a c cancels, and the roots lose digits (1e-14 of t across a tip 0.02
+      // wide) that the step gives back, F being evaluated at a point on the wall, to a few
+      // ulps of its terms.
+      const auto polish = [&](double t) {
+        const Point3 p = o + t * d;
+        const double r = 1.0 + k * p.z;
+        const double f = p.x * p.x + p.y * p.y - r * r;
+        const double slope = 2.0 * (p.x * d.x + p.y * d.y - k * r * d.z);
+        return slope != 0.0 ? t - f / slope : t;
+      };
       const double q = -(b + std::copysign(std::sqrt(discriminant), b));
-      const double t0 = q == 0.0 ? 0.0 : c / q;
-      const double t1 = q / a;
+      const double t0 = polish(q == 0.0 ? 0.0 : c / q);
+      const double t1 = polish(q / a);
       if (onWall(t0)) consider(t0, Part::wall);
       if (t1 != t0 && onWall(t1)) consider(t1, Part::wall);
     }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -109,6 +110,25 @@ TEST(TaperedCylinderTest, RaysParallelToTheCylinderWall) {
   ASSERT_TRUE(cylinder.intersect(Ray{{-5, 0, 0}, {1, 0, 0}}, 0.0, infinity, hit));
   EXPECT_EQ(hit.t, 4.0);
   EXPECT_EQ(hit.point, Point3(-1, 0, 0));
+}
+
+// A ray through the cone's tip, 0.017 from the apex, crosses the wall twice 0.02 apart: the
+// quadratic's b^2 - a c cancels four digits there, which cost its roots 1e-14 of t (twice the
+// tolerance Booleans give them) until each root was polished by a Newton step. Found by the
+// shape contract test (tests/render/shape_contract_test.cpp); the exact roots from the ray's
+// doubles, to 40 digits.
+TEST(TaperedCylinderTest, RaysThroughTheConesTipFindTheirRootsToAFewUlps) {
+  const TaperedCylinder cone(0.0, ShapeKind::cone);
+  const Ray ray{{0.04433267268512342, -0.95919278329915691, 0.98407093055640704},
+                {-0.017942027368585224, 0.55996631559366816, -0.00073552053258558298}};
+  const double entering = 1.694981775876229130312936517727926912409;
+  const double leaving = 1.732548030592762265168275021411865643589;
+  const double fewUlps = 4.0 * std::numeric_limits<double>::epsilon() * leaving;
+  ShapeHit hit;
+  ASSERT_TRUE(cone.intersect(ray, 0.0, infinity, hit));
+  EXPECT_NEAR(hit.t, entering, fewUlps);
+  ASSERT_TRUE(cone.intersect(ray, hit.t, infinity, hit));
+  EXPECT_NEAR(hit.t, leaving, fewUlps);
 }
 
 TEST(TaperedCylinderTest, GrazingTheWall) {
