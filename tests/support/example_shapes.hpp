@@ -6,6 +6,14 @@
 #include "render/shapes/shape.hpp"
 
 #include <memory>
+#include <ostream>
+
+namespace hillray {
+
+// GoogleTest prints a kind by its name (test names, failed comparisons).
+inline void PrintTo(ShapeKind kind, std::ostream* out) { *out << shapeKindName(kind); }
+
+}  // namespace hillray
 
 namespace hillray::testing_support {
 

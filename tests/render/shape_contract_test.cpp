@@ -1,0 +1,962 @@
+// The contract every shape keeps (render/shapes/shape.hpp), checked on every ShapeKind with
+// seeded random rays from around, far from and inside each shape, in the spirit of pbrt-v4's
+// shape tests. Each hit is compared with the exact surface, recomputed independently in long
+// double from the numbers that define the shape:
+//
+//   bounds           objectBounds() holds every hit point;
+//   exact crossing   the exact crossing nearest the hit lies within the tolerance Booleans
+//                    give the hit's t (render/csg.cpp: the error box and a few ulps of o + t d,
+//                    along the ray, and across the surface over the incidence's cosine), and
+//                    every exact crossing is reported (but the two of a ray touching it);
+//   surface          the exact surface lies within the error box's extent along the normal,
+//                    which is how far spawnRay moves an origin off it;
+//   normals          face out: just outside the hit along the geometric normal is outside the
+//                    solid and just inside is inside (closed solids, and the plane's
+//                    half-space); along a ray, crossings alternate entering and leaving and
+//                    end outside; the shading normal is on the geometric normal's side; a mesh
+//                    is consistently oriented and encloses a positive volume;
+//   re-intersection  a ray spawned off a hit as the tracer spawns it (spawnRay, with the shape
+//                    placed in the world at random, scales 1/100 to 100 per axis) never meets
+//                    the point it left again; off a flat shape it meets nothing, off a convex
+//                    solid outwards nothing, and off a closed solid inwards it leaves the solid.
+//
+// pointError bounds how far `point` is from the surface, not from the exact crossing along the
+// ray: the shapes put the point onto their surface (the sphere and the tapered cylinder's wall
+// radially, the torus through its tube, faces along their normals), which leaves t's own error
+// along the surface. So the exact crossing lies within pointError of `point` only for near
+// origins and steep incidence; from 10^4 sizes away it is 10^3 to 10^6 times the bound on these
+// rays (all shapes but the planes). What the tracer relies on is the tolerance of t and the
+// surface in the box, and those are checked.
+//
+// The list of shapes is the closed enum itself (allShapeKinds): a new kind is tested once it
+// has its example (tests/support/example_shapes.cpp) and its exact geometry (exactShape below),
+// both switches the compiler keeps complete.
+
+#include "render/float_error.hpp"
+#include "render/intersection.hpp"
+#include "render/scene.hpp"
+#include "render/shapes/convex_polyhedron.hpp"
+#include "render/shapes/shape.hpp"
+#include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/torus.hpp"
+#include "render/shapes/triangle_mesh.hpp"
+#include "tests/support/example_shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hillray {
+namespace {
+
+// ---- exact geometry, in long double -------------------------------------------------------
+
+using Real = long double;
+using RVec = glm::vec<3, Real>;
+constexpr Real realInfinity = std::numeric_limits<Real>::infinity();
+
+RVec widen(const Vec3& v) { return RVec(v.x, v.y, v.z); }
+RVec widen(const glm::vec3& v) { return RVec(v.x, v.y, v.z); }
+
+struct ExactRay {
+  RVec origin;
+  RVec direction;
+  RVec at(Real t) const { return origin + t * direction; }
+};
+
+// A crossing of the exact surface: t and the outward normal there (not unit length).
+struct ExactCrossing {
+  Real t;
+  RVec normal;
+};
+
+// A shape's exact surface (its defining numbers taken as exact), and the solid it bounds.
+class ExactShape {
+ public:
+  virtual ~ExactShape() = default;
+  // Every crossing of the whole line with the surface, ascending in t.
+  virtual std::vector<ExactCrossing> crossings(const ExactRay& ray) const = 0;
+  // The point of the surface nearest p (p is near the surface).
+  virtual RVec nearestSurfacePoint(const RVec& p) const = 0;
+  // Whether q lies strictly inside the solid (the plane: the half-space z < 0). Asked only
+  // of closed solids and the plane.
+  virtual bool inside(const RVec& q) const = 0;
+  // Whether the surface as a whole faces out (a mesh: consistently oriented, enclosing a
+  // positive volume); the other shapes face out by construction, checked hit by hit.
+  virtual bool facesOutAsAWhole() const { return true; }
+  // The surface is closed (encloses its solid); the solid is convex; the shape is flat.
+  bool closed = true;
+  bool convex = true;
+  bool flat = false;
+};
+
+void sortCrossings(std::vector<ExactCrossing>& crossings) {
+  std::sort(crossings.begin(), crossings.end(),
+            [](const ExactCrossing& a, const ExactCrossing& b) { return a.t < b.t; });
+}
+
+// Newton steps on an implicit function along the ray, from a good first guess.
+template <class Implicit, class Gradient>
+Real polish(const ExactRay& ray, Real t, const Implicit& f, const Gradient& gradient) {
+  for (int step = 0; step < 4; ++step) {
+    const RVec p = ray.at(t);
+    const Real slope = glm::dot(gradient(p), ray.direction);
+    if (slope == 0) break;
+    t -= f(p) / slope;
+  }
+  return t;
+}
+
+// The roots of a t^2 + 2 b t + c, by the stable pair.
+int quadraticRoots(Real a, Real b, Real c, Real roots[2]) {
+  if (a == 0) {
+    if (b == 0) return 0;
+    roots[0] = -c / (2 * b);
+    return 1;
+  }
+  const Real discriminant = b * b - a * c;
+  if (discriminant < 0) return 0;
+  const Real q = -(b + std::copysign(std::sqrt(discriminant), b));
+  roots[0] = q == 0 ? 0 : c / q;
+  roots[1] = q / a;
+  return 2;
+}
+
+class ExactSphere final : public ExactShape {
+ public:
+  std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
+    const auto f = [](const RVec& p) { return glm::dot(p, p) - 1; };
+    const auto gradient = [](const RVec& p) { return Real(2) * p; };
+    // From the point of the line nearest the centre, so far origins lose nothing.
+    const Real dd = glm::dot(ray.direction, ray.direction);
+    const Real shift = -glm::dot(ray.origin, ray.direction) / dd;
+    const RVec o = ray.at(shift);
+    Real roots[2];
+    const int count = quadraticRoots(dd, glm::dot(o, ray.direction), glm::dot(o, o) - 1, roots);
+    std::vector<ExactCrossing> result;
+    for (int i = 0; i < count; ++i) {
+      const Real t = polish(ray, shift + roots[i], f, gradient);
+      result.push_back({t, ray.at(t)});
+    }
+    sortCrossings(result);
+    return result;
+  }
+  RVec nearestSurfacePoint(const RVec& p) const override { return p / glm::length(p); }
+  bool inside(const RVec& q) const override { return glm::dot(q, q) < 1; }
+};
+
+// The convex solid of half-spaces n.p <= offset (the cube: the six faces at +-1).
+class ExactConvexPolyhedron final : public ExactShape {
+ public:
+  struct Face {
+    RVec normal;  // unit, or exactly axis-aligned
+    Real offset;
+  };
+  explicit ExactConvexPolyhedron(std::vector<Face> faces) : faces_(std::move(faces)) {}
+
+  std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
+    Real tIn = -realInfinity, tOut = realInfinity;
+    RVec normalIn(0), normalOut(0);
+    for (const Face& face : faces_) {
+      const Real numer = face.offset - glm::dot(face.normal, ray.origin);
+      const Real denom = glm::dot(face.normal, ray.direction);
+      if (denom == 0) {
+        if (numer < 0) return {};
+        continue;
+      }
+      const Real t = numer / denom;
+      if (denom > 0 && t < tOut) tOut = t, normalOut = face.normal;
+      if (denom < 0 && t > tIn) tIn = t, normalIn = face.normal;
+    }
+    if (!(tIn <= tOut) || std::isinf(tIn) || std::isinf(tOut)) return {};
+    return {{tIn, normalIn}, {tOut, normalOut}};
+  }
+  RVec nearestSurfacePoint(const RVec& point) const override {
+    // Project onto the most violated face until none is (alternating projections reach an
+    // edge point in a few steps); from inside, onto the nearest face.
+    RVec p = point;
+    for (int step = 0; step < 16; ++step) {
+      const Face* worst = &faces_[0];
+      Real worstDistance = -realInfinity;
+      for (const Face& face : faces_) {
+        const Real distance = (glm::dot(face.normal, p) - face.offset) / glm::length(face.normal);
+        if (distance > worstDistance) worstDistance = distance, worst = &face;
+      }
+      if (worstDistance == 0) break;
+      p -= worstDistance * worst->normal / glm::length(worst->normal);
+      if (worstDistance < 0) break;
+    }
+    return p;
+  }
+  bool inside(const RVec& q) const override {
+    for (const Face& face : faces_) {
+      if (!(glm::dot(face.normal, q) < face.offset)) return false;
+    }
+    return true;
+  }
+
+ private:
+  std::vector<Face> faces_;
+};
+
+// Hill's tapered cylinder: the wall x^2 + y^2 = (1 + k z)^2 for 0 <= z <= 1, k = s - 1
+// (exact in long double), the base disk z = 0 of radius 1 and the cap z = 1 of radius s.
+class ExactTaperedCylinder final : public ExactShape {
+ public:
+  explicit ExactTaperedCylinder(double smallRadius) : s_(smallRadius), k_(Real(smallRadius) - 1) {}
+
+  std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
+    std::vector<ExactCrossing> result;
+    const RVec& d = ray.direction;
+    const auto f = [this](const RVec& p) {
+      const Real r = 1 + k_ * p.z;
+      return p.x * p.x + p.y * p.y - r * r;
+    };
+    const auto gradient = [this](const RVec& p) { return wallGradient(p); };
+    // The wall, from the point of the line nearest the middle of the axis.
+    const RVec centre(0, 0, 0.5L);
+    const Real shift = glm::dot(centre - ray.origin, d) / glm::dot(d, d);
+    const RVec o = ray.at(shift);
+    const Real rOrigin = 1 + k_ * o.z;
+    Real roots[2];
+    const int count = quadraticRoots(d.x * d.x + d.y * d.y - k_ * k_ * d.z * d.z,
+                                     o.x * d.x + o.y * d.y - k_ * rOrigin * d.z,
+                                     o.x * o.x + o.y * o.y - rOrigin * rOrigin, roots);
+    for (int i = 0; i < count; ++i) {
+      const Real t = polish(ray, shift + roots[i], f, gradient);
+      const RVec p = ray.at(t);
+      if (p.z >= 0 && p.z <= 1 && 1 + k_ * p.z >= 0) result.push_back({t, wallGradient(p)});
+    }
+    if (d.z != 0) {
+      const auto disk = [&](Real z, Real radius, Real normalZ) {
+        const Real t = (z - ray.origin.z) / d.z;
+        const RVec p = ray.at(t);
+        if (p.x * p.x + p.y * p.y <= radius * radius) result.push_back({t, RVec(0, 0, normalZ)});
+      };
+      disk(0, 1, -1);
+      if (s_ > 0) disk(1, s_, 1);
+    }
+    sortCrossings(result);
+    return result;
+  }
+  RVec nearestSurfacePoint(const RVec& p) const override {
+    std::vector<RVec> candidates;
+    const Real rho = std::hypot(p.x, p.y);
+    const auto onCircle = [&](Real radius, Real z) {
+      return rho > 0 ? RVec(p.x * radius / rho, p.y * radius / rho, z) : RVec(radius, 0, z);
+    };
+    // The foot on the wall: Newton steps of the implicit function along its gradient.
+    RVec q = p;
+    for (int step = 0; step < 3; ++step) {
+      const RVec g = wallGradient(q);
+      const Real r = 1 + k_ * q.z;
+      q -= (q.x * q.x + q.y * q.y - r * r) / glm::dot(g, g) * g;
+    }
+    if (q.z >= 0 && q.z <= 1) candidates.push_back(q);
+    candidates.push_back(rho <= 1 ? RVec(p.x, p.y, 0) : onCircle(1, 0));
+    candidates.push_back(rho <= s_ ? RVec(p.x, p.y, 1) : onCircle(s_, 1));
+    RVec best = candidates[0];
+    for (const RVec& c : candidates) {
+      if (glm::length(c - p) < glm::length(best - p)) best = c;
+    }
+    return best;
+  }
+  bool inside(const RVec& q) const override {
+    const Real r = 1 + k_ * q.z;
+    return q.z > 0 && q.z < 1 && q.x * q.x + q.y * q.y < r * r;
+  }
+
+ private:
+  RVec wallGradient(const RVec& p) const {
+    return RVec(2 * p.x, 2 * p.y, -2 * k_ * (1 + k_ * p.z));
+  }
+  Real s_;
+  Real k_;
+};
+
+// The square |x|, |y| <= 1 of z = 0, or (unbounded) the plane z = 0 bounding z <= 0.
+class ExactZPlane final : public ExactShape {
+ public:
+  explicit ExactZPlane(bool unbounded) : unbounded_(unbounded) {
+    closed = unbounded;  // the plane bounds its half-space; the square bounds nothing
+    flat = true;
+  }
+  std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
+    if (ray.direction.z == 0) return {};
+    const Real t = -ray.origin.z / ray.direction.z;
+    const RVec p = ray.at(t);
+    if (!unbounded_ && (std::abs(p.x) > 1 || std::abs(p.y) > 1)) return {};
+    return {{t, RVec(0, 0, 1)}};
+  }
+  RVec nearestSurfacePoint(const RVec& p) const override {
+    if (unbounded_) return RVec(p.x, p.y, 0);
+    return RVec(std::clamp<Real>(p.x, -1, 1), std::clamp<Real>(p.y, -1, 1), 0);
+  }
+  bool inside(const RVec& q) const override { return q.z < 0; }
+
+ private:
+  bool unbounded_;
+};
+
+// The torus (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + y^2) = 0 with Torus's R and r.
+class ExactTorus final : public ExactShape {
+ public:
+  ExactTorus() { convex = false; }
+  std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
+    // The roots of F along the line's stretch through the bounding box, bracketed by sign
+    // changes on a fine grid and bisected to the last bit. (A root pair closer than the grid
+    // spacing, a ray all but tangent to the tube, can be missed; the checks below only look
+    // for the crossing the shape reports and for ones clearly before it.)
+    const Real half[3] = {R_ + r_, R_ + r_, r_};
+    Real lo = -realInfinity, hi = realInfinity;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Real o = ray.origin[axis], d = ray.direction[axis];
+      if (d == 0) {
+        if (std::abs(o) > half[axis]) return {};
+        continue;
+      }
+      Real near = (-half[axis] - o) / d, far = (half[axis] - o) / d;
+      if (near > far) std::swap(near, far);
+      lo = std::max(lo, near);
+      hi = std::min(hi, far);
+    }
+    if (!(lo < hi)) return {};
+    // Sign changes of F along the line on a grid bracket the roots; between grid points where
+    // F does not change sign but its slope does, the extremum is found and, if F changes sign
+    // there, the two roots on either side of it are bracketed too (a ray grazing the tube).
+    const RVec& d = ray.direction;
+    const auto h = [&](Real t) { return implicit(ray.at(t)); };
+    const auto slope = [&](Real t) { return glm::dot(gradient(ray.at(t)), d); };
+    std::vector<ExactCrossing> result;
+    const auto bisect = [&](Real a, Real b, const auto& f) {
+      const bool negativeAtA = f(a) < 0;
+      for (int step = 0; step < 200; ++step) {
+        const Real middle = a + (b - a) / 2;
+        if (middle == a || middle == b) break;
+        if ((f(middle) < 0) == negativeAtA) a = middle;
+        else b = middle;
+      }
+      return std::abs(f(a)) < std::abs(f(b)) ? a : b;
+    };
+    const auto addRoot = [&](Real a, Real b) {
+      const Real root = bisect(a, b, h);
+      result.push_back({root, gradient(ray.at(root))});
+    };
+    constexpr int samples = 1024;
+    for (int i = 0; i < samples; ++i) {
+      const Real a = lo + (hi - lo) * i / samples, b = lo + (hi - lo) * (i + 1) / samples;
+      const Real ha = h(a), hb = h(b);
+      if ((ha < 0) != (hb < 0)) {
+        addRoot(a, b);
+      } else if ((slope(a) < 0) != (slope(b) < 0)) {
+        const Real extremum = bisect(a, b, slope);
+        if ((h(extremum) < 0) != (ha < 0)) {
+          addRoot(a, extremum);
+          addRoot(extremum, b);
+        }
+      }
+    }
+    return result;
+  }
+  RVec nearestSurfacePoint(const RVec& p) const override {
+    const Real rho = std::hypot(p.x, p.y);
+    const RVec centre(R_ * p.x / rho, R_ * p.y / rho, 0);
+    return centre + r_ * (p - centre) / glm::length(p - centre);
+  }
+  bool inside(const RVec& q) const override { return implicit(q) < 0; }
+
+ private:
+  Real implicit(const RVec& p) const {
+    const Real q = glm::dot(p, p) + R_ * R_ - r_ * r_;
+    return q * q - 4 * R_ * R_ * (p.x * p.x + p.y * p.y);
+  }
+  RVec gradient(const RVec& p) const {
+    const Real q = glm::dot(p, p) + R_ * R_ - r_ * r_;
+    return 4 * q * p - 8 * R_ * R_ * RVec(p.x, p.y, 0);
+  }
+  Real R_ = Torus::majorRadius;
+  Real r_ = Torus::minorRadius;
+};
+
+// The triangles of a mesh as built (float32 corners, exact in long double).
+class ExactMesh final : public ExactShape {
+ public:
+  explicit ExactMesh(const TriangleMesh& mesh) {
+    for (const MeshData::Triangle& t : mesh.triangles()) {
+      const std::array<RVec, 3> corners{widen(mesh.positions()[t.vertex[0]]),
+                                        widen(mesh.positions()[t.vertex[1]]),
+                                        widen(mesh.positions()[t.vertex[2]])};
+      triangles_.push_back(corners);
+      Sphere3 sphere;
+      sphere.centre = Vec3((corners[0] + corners[1] + corners[2]) / Real(3));
+      for (const RVec& c : corners) {
+        sphere.radius = std::max(sphere.radius, glm::length(Vec3(c) - sphere.centre));
+      }
+      spheres_.push_back(sphere);
+    }
+    // Closed: every edge is shared by exactly two triangles, once in each direction.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+    for (const MeshData::Triangle& t : mesh.triangles()) {
+      for (int c = 0; c < 3; ++c) ++directed[{t.vertex[c], t.vertex[(c + 1) % 3]}];
+    }
+    closed = true;
+    for (const auto& [edge, uses] : directed) {
+      const auto reverse = directed.find({edge.second, edge.first});
+      if (uses != 1) consistent_ = false;
+      if (uses != 1 || reverse == directed.end() || reverse->second != 1) closed = false;
+    }
+    // Convex: no corner lies outside the plane of any triangle.
+    convex = closed;
+    for (const auto& t : triangles_) {
+      const RVec n = glm::cross(t[1] - t[0], t[2] - t[0]);
+      for (const auto& other : triangles_) {
+        for (const RVec& v : other) {
+          if (glm::dot(n, v - t[0]) > 0) convex = false;
+        }
+      }
+      if (!convex) break;
+    }
+  }
+
+  std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
+    std::vector<ExactCrossing> result;
+    const Vec3 origin(ray.origin), unit = glm::normalize(Vec3(ray.direction));
+    for (std::size_t i = 0; i < triangles_.size(); ++i) {
+      // A prefilter in double: the line passes within the triangle's bounding sphere. Its
+      // rounding is far below the margin (1e-9 of the distances: the test's rays are exact
+      // doubles, so only this arithmetic rounds).
+      const Vec3 toCentre = spheres_[i].centre - origin;
+      const double distance = glm::length(glm::cross(toCentre, unit));
+      const double margin = 1e-9 * (glm::length(toCentre) + spheres_[i].radius);
+      if (distance > spheres_[i].radius + margin) continue;
+      const auto& t = triangles_[i];
+      const RVec e1 = t[1] - t[0], e2 = t[2] - t[0];
+      const RVec pv = glm::cross(ray.direction, e2);
+      const Real det = glm::dot(e1, pv);
+      if (det == 0) continue;
+      const RVec tv = ray.origin - t[0];
+      const Real u = glm::dot(tv, pv) / det;
+      const RVec qv = glm::cross(tv, e1);
+      const Real v = glm::dot(ray.direction, qv) / det;
+      if (u < 0 || v < 0 || u + v > 1) continue;
+      result.push_back({glm::dot(e2, qv) / det, glm::cross(e1, e2)});
+    }
+    sortCrossings(result);
+    return result;
+  }
+  RVec nearestSurfacePoint(const RVec& p) const override {
+    RVec best(realInfinity);
+    Real bestDistance = realInfinity;
+    for (std::size_t i = 0; i < triangles_.size(); ++i) {
+      // No point of a triangle is nearer than its bounding sphere (with a margin for rounding).
+      const Real toSphere = glm::length(widen(spheres_[i].centre) - p) - spheres_[i].radius;
+      if (toSphere > bestDistance * (1 + 1e-9L) + 1e-12L) continue;
+      const auto& t = triangles_[i];
+      const RVec q = nearestOnTriangle(p, t[0], t[1], t[2]);
+      const Real distance = glm::length(q - p);
+      if (distance < bestDistance) best = q, bestDistance = distance;
+    }
+    return best;
+  }
+  // No edge is used twice in the same direction, and the volume the triangles enclose, each
+  // counted with its orientation (the divergence theorem; for an open mesh, the cones of its
+  // triangles to the origin), is positive. The teapot is open (its lid sits in the rim with a
+  // gap, its spout is open at the tip, and the spout and handle end inside the body), so this
+  // is how it is held to facing out.
+  bool facesOutAsAWhole() const override {
+    Real volume = 0;
+    for (const auto& t : triangles_) volume += glm::dot(t[0], glm::cross(t[1], t[2])) / 6;
+    return consistent_ && volume > 0;
+  }
+
+  bool inside(const RVec& q) const override {
+    // Parity of the crossings of a ray in a direction no mesh edge lines up with.
+    const ExactRay probe{q, RVec(0.3141592653589793L, 0.2718281828459045L, 0.9142135623730950L)};
+    int count = 0;
+    for (const ExactCrossing& c : crossings(probe)) count += c.t > 0;
+    return count % 2 == 1;
+  }
+
+ private:
+  // The point of triangle abc nearest p (Voronoi regions of its corners, edges and face).
+  static RVec nearestOnTriangle(const RVec& p, const RVec& a, const RVec& b, const RVec& c) {
+    const RVec ab = b - a, ac = c - a, ap = p - a;
+    const Real d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+    if (d1 <= 0 && d2 <= 0) return a;
+    const RVec bp = p - b;
+    const Real d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) return b;
+    const Real vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+    const RVec cp = p - c;
+    const Real d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) return c;
+    const Real vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+    const Real va = d3 * d6 - d5 * d4;
+    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+      return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+    }
+    const Real denom = 1 / (va + vb + vc);
+    return a + ab * (vb * denom) + ac * (vc * denom);
+  }
+  struct Sphere3 {
+    Vec3 centre{0.0};
+    double radius = 0.0;
+  };
+  std::vector<std::array<RVec, 3>> triangles_;
+  std::vector<Sphere3> spheres_;
+  bool consistent_ = true;  // no edge is used twice in the same direction
+};
+
+std::vector<ExactConvexPolyhedron::Face> cubeFaces() {
+  std::vector<ExactConvexPolyhedron::Face> faces;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const Real sign : {Real(1), Real(-1)}) {
+      RVec n(0);
+      n[axis] = sign;
+      faces.push_back({n, 1});
+    }
+  }
+  return faces;
+}
+
+std::vector<ExactConvexPolyhedron::Face> facesOf(const ConvexPolyhedron& solid) {
+  std::vector<ExactConvexPolyhedron::Face> faces;
+  for (const HalfSpace& face : solid.faces()) faces.push_back({widen(face.normal), face.offset});
+  return faces;
+}
+
+// The exact geometry of each kind. Each kind is made by one class (shape.hpp), whose data the
+// casts read.
+std::unique_ptr<ExactShape> exactShape(const Shape& shape) {
+  switch (shape.kind()) {
+    case ShapeKind::cube: return std::make_unique<ExactConvexPolyhedron>(cubeFaces());
+    case ShapeKind::sphere: return std::make_unique<ExactSphere>();
+    case ShapeKind::taperedCylinder:
+    case ShapeKind::cylinder:
+    case ShapeKind::cone:
+      return std::make_unique<ExactTaperedCylinder>(
+          static_cast<const TaperedCylinder&>(shape).smallRadius());
+    case ShapeKind::square: return std::make_unique<ExactZPlane>(false);
+    case ShapeKind::plane: return std::make_unique<ExactZPlane>(true);
+    case ShapeKind::torus: return std::make_unique<ExactTorus>();
+    case ShapeKind::tetrahedron:
+    case ShapeKind::octahedron:
+    case ShapeKind::dodecahedron:
+    case ShapeKind::icosahedron:
+    case ShapeKind::buckyball:
+    case ShapeKind::diamond:
+    case ShapeKind::polyhedron:
+      return std::make_unique<ExactConvexPolyhedron>(
+          facesOf(static_cast<const ConvexPolyhedron&>(shape)));
+    case ShapeKind::teapot:
+    case ShapeKind::mesh:
+      return std::make_unique<ExactMesh>(static_cast<const TriangleMesh&>(shape));
+  }
+  return nullptr;
+}
+
+// ---- rays -------------------------------------------------------------------------------
+
+// The shape's bounds made finite (the plane's: 4 x 4), for placing rays.
+Bounds3 samplingBox(const Shape& shape) {
+  Bounds3 box = shape.objectBounds();
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!std::isfinite(box.lower[axis])) box.lower[axis] = -2.0;
+    if (!std::isfinite(box.upper[axis])) box.upper[axis] = 2.0;
+  }
+  return box;
+}
+
+class RayMaker {
+ public:
+  RayMaker(const Shape& shape, std::uint64_t seed) : box_(samplingBox(shape)), random_(seed) {}
+
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(random_);
+  }
+  Vec3 unitVector() {
+    for (;;) {
+      const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+      const double length2 = glm::dot(v, v);
+      if (length2 > 1e-6 && length2 <= 1.0) return v / std::sqrt(length2);
+    }
+  }
+  Point3 inBox(const Bounds3& box) {
+    return Point3(uniform(box.lower.x, box.upper.x), uniform(box.lower.y, box.upper.y),
+                  uniform(box.lower.z, box.upper.z));
+  }
+
+  // A ray through a random point of the bounds, from near the shape, far from it or inside
+  // its bounds, with a direction of random length.
+  Ray next() {
+    const Point3 target = inBox(box_);
+    const Vec3 size = box_.upper - box_.lower;
+    const double extent = std::max({size.x, size.y, size.z});
+    Point3 origin;
+    switch (std::uniform_int_distribution<int>(0, 2)(random_)) {
+      case 0: {  // around the shape
+        Bounds3 around{box_.centre() - Vec3(1.5 * extent), box_.centre() + Vec3(1.5 * extent)};
+        origin = inBox(around);
+        break;
+      }
+      case 1:  // far: 10 to 10^4 sizes away
+        origin = box_.centre() + std::pow(10.0, uniform(1.0, 4.0)) * extent * unitVector();
+        break;
+      default:  // within the bounds
+        origin = inBox(box_);
+        break;
+    }
+    const double length = std::pow(10.0, uniform(-2.0, 2.0));
+    return Ray{origin, length * glm::normalize(target - origin)};
+  }
+
+  // A random placement in the world: a rotation, a scale of each axis and a translation.
+  Transform placement() {
+    if (uniform(0, 1) < 0.25) return Transform();
+    const Vec3 scale(std::pow(10.0, uniform(-2, 2)), std::pow(10.0, uniform(-2, 2)),
+                     std::pow(10.0, uniform(-2, 2)));
+    const Vec3 offset = std::pow(10.0, uniform(-2, 3)) * unitVector();
+    return Transform::translate(offset) * Transform::rotate(uniform(0, 360), unitVector()) *
+           Transform::scale(scale);
+  }
+
+ private:
+  Bounds3 box_;
+  std::mt19937_64 random_;
+};
+
+constexpr int raysPerShape = 2000;
+
+// How far from a hit the probes of "just inside" and "just outside" are, in object units: far
+// above every error bound (1e-15 of the shapes' size of 1) and far below their thinnest parts
+// (the diamond's girdle, 0.06 thick).
+constexpr Real probeDistance = 1e-7L;
+
+std::string describe(const Ray& ray) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "ray {(" << ray.origin.x << ", " << ray.origin.y << ", " << ray.origin.z << "), ("
+      << ray.direction.x << ", " << ray.direction.y << ", " << ray.direction.z << ")}";
+  return out.str();
+}
+
+std::string describe(const ShapeHit& hit) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "hit t " << hit.t << " point (" << hit.point.x << ", " << hit.point.y << ", "
+      << hit.point.z << ") error (" << hit.pointError.x << ", " << hit.pointError.y << ", "
+      << hit.pointError.z << ") geometric normal (" << hit.geometricNormal.x << ", "
+      << hit.geometricNormal.y << ", " << hit.geometricNormal.z << ")";
+  return out.str();
+}
+
+// One property checked over many rays: how often it failed, and the first failure in full.
+class Property {
+ public:
+  explicit Property(std::string name) : name_(std::move(name)) {}
+  template <class Describe>
+  void check(bool holds, const Describe& describeFailure) {
+    ++checked_;
+    if (holds) return;
+    if (failures_++ == 0) first_ = describeFailure();
+  }
+  int checked() const { return checked_; }
+  void expectHeld() const {
+    EXPECT_EQ(failures_, 0) << name_ << ": failed " << failures_ << " of " << checked_
+                            << " times; first: " << first_;
+  }
+
+ private:
+  std::string name_;
+  int checked_ = 0;
+  int failures_ = 0;
+  std::string first_;
+};
+
+// How far the hit's t may be from the exact crossing along this ray: the tolerance Booleans
+// give a crossing (render/csg.cpp), for an exact object ray. The hit point's error box, with
+// a few ulps of o + t d, taken along the ray, and across the surface over the cosine of the
+// incidence.
+double crossingTolerance(const ShapeHit& hit, const Ray& ray) {
+  const Vec3& o = ray.origin;
+  const Vec3& d = ray.direction;
+  Vec3 coordinateError;
+  for (int axis = 0; axis < 3; ++axis) {
+    coordinateError[axis] =
+        hit.pointError[axis] + gamma(5) * (std::abs(o[axis]) + std::abs(hit.t) * std::abs(d[axis]));
+  }
+  const double along = glm::dot(coordinateError, glm::abs(d)) / glm::dot(d, d);
+  const double across = glm::dot(coordinateError, glm::abs(hit.geometricNormal)) /
+                        std::abs(glm::dot(hit.geometricNormal, d));
+  return std::max(along, across);
+}
+
+// Every crossing the shape reports along the ray, each the nearest beyond the last (as
+// Booleans gather them), with its tolerance.
+struct ReportedCrossing {
+  ShapeHit hit;
+  double tolerance;
+};
+std::vector<ReportedCrossing> reportedCrossings(const Shape& shape, const Ray& ray) {
+  std::vector<ReportedCrossing> result;
+  double tMin = 0.0;
+  ShapeHit hit;
+  while (result.size() < 64 && shape.intersect(ray, tMin, infinity, hit)) {
+    result.push_back({hit, crossingTolerance(hit, ray)});
+    if (!(hit.t > tMin)) break;  // reported below; never loop
+    tMin = hit.t;
+  }
+  return result;
+}
+
+class ShapeContractTest : public ::testing::TestWithParam<ShapeKind> {
+ protected:
+  void SetUp() override {
+    shape_ = testing_support::exampleShape(GetParam());
+    ASSERT_NE(shape_, nullptr);
+    ASSERT_EQ(shape_->kind(), GetParam());
+    exact_ = exactShape(*shape_);
+    ASSERT_NE(exact_, nullptr);
+  }
+  std::uint64_t seed() const { return 1000 + static_cast<std::uint64_t>(GetParam()); }
+  // Whether the shape has an inside to probe: a closed solid, or the plane's half-space.
+  bool hasInside() const { return exact_->closed; }
+
+  std::shared_ptr<const Shape> shape_;
+  std::unique_ptr<ExactShape> exact_;
+};
+
+// ---- the contract -------------------------------------------------------------------------
+
+TEST_P(ShapeContractTest, HitsAreExactCrossingsWithinTheirErrorBounds) {
+  RayMaker rays(*shape_, seed());
+  const Bounds3 bounds = shape_->objectBounds();
+  Property inBounds("objectBounds holds the hit point");
+  Property ahead("each hit lies beyond tMin, with a non-negative error bound");
+  Property exactCrossing("an exact crossing lies within the hit's tolerance along the ray");
+  Property onSurface("the exact surface lies within the error box along the normal");
+  Property noneMissed("every exact crossing is reported");
+  for (int i = 0; i < raysPerShape; ++i) {
+    const Ray ray = rays.next();
+    const ExactRay exactRay{widen(ray.origin), widen(ray.direction)};
+    const std::vector<ExactCrossing> exact = exact_->crossings(exactRay);
+    const std::vector<ReportedCrossing> reported = reportedCrossings(*shape_, ray);
+    double tMin = 0.0;
+    for (const ReportedCrossing& crossing : reported) {
+      const ShapeHit& hit = crossing.hit;
+      const auto where = [&] { return describe(ray) + ", " + describe(hit); };
+      bool contained = true;
+      for (int axis = 0; axis < 3; ++axis) {
+        contained = contained && hit.point[axis] >= bounds.lower[axis] &&
+                    hit.point[axis] <= bounds.upper[axis];
+      }
+      inBounds.check(contained, where);
+      ahead.check(hit.t > tMin && hit.pointError.x >= 0.0 && hit.pointError.y >= 0.0 &&
+                      hit.pointError.z >= 0.0,
+                  where);
+      tMin = hit.t;
+
+      // The exact crossing it is, the nearest in t.
+      Real nearest = realInfinity;
+      for (const ExactCrossing& c : exact) nearest = std::min(nearest, std::abs(c.t - hit.t));
+      exactCrossing.check(nearest <= crossing.tolerance, [&] {
+        std::ostringstream out;
+        out << where() << ": |t - exact t| = " << double(nearest) << " > tolerance "
+            << crossing.tolerance;
+        return out.str();
+      });
+
+      // The exact surface passes through the error box: its distance from the point is at most
+      // the box's extent along the normal, which is how far a spawned ray's origin is moved.
+      const RVec q = exact_->nearestSurfacePoint(widen(hit.point));
+      const Real distance = glm::length(widen(hit.point) - q);
+      const Real extent = glm::dot(glm::abs(glm::normalize(hit.geometricNormal)), hit.pointError);
+      onSurface.check(distance <= extent, [&] {
+        std::ostringstream out;
+        out << where() << ": distance to the exact surface " << double(distance)
+            << " > the error box's extent along the normal " << double(extent);
+        return out.str();
+      });
+    }
+    // Every exact crossing ahead of the origin is reported, except the two of a ray that
+    // touches the surface (closer together than their tolerance: a tangent point, an edge).
+    for (std::size_t e = 0; e < exact.size(); ++e) {
+      const Real t = exact[e].t;
+      bool found = false;
+      double tolerance = 0.0;
+      for (const ReportedCrossing& r : reported) {
+        tolerance = std::max(tolerance, r.tolerance);
+        found = found || std::abs(Real(r.hit.t) - t) <= r.tolerance;
+      }
+      if (found) continue;
+      // Without a reported crossing near it, its tolerance is that of a hit there with no
+      // error box of its own.
+      ShapeHit atExact;
+      atExact.t = double(t);
+      atExact.geometricNormal = Vec3(exact[e].normal);
+      const double own = crossingTolerance(atExact, ray);
+      const bool touching = (e > 0 && t - exact[e - 1].t <= 2 * own) ||
+                            (e + 1 < exact.size() && exact[e + 1].t - t <= 2 * own);
+      const bool atOrigin = t <= own;
+      noneMissed.check(t < 0 || atOrigin || touching, [&] {
+        std::ostringstream out;
+        out.precision(17);
+        out << describe(ray) << ": exact crossing at t " << double(t) << " not reported ("
+            << reported.size() << " reported)";
+        return out.str();
+      });
+    }
+  }
+  for (const Property* p : {&inBounds, &ahead, &exactCrossing, &onSurface, &noneMissed}) {
+    p->expectHeld();
+  }
+  EXPECT_GT(exactCrossing.checked(), raysPerShape / 2) << "too few rays hit the shape";
+}
+
+TEST_P(ShapeContractTest, NormalsFaceOut) {
+  RayMaker rays(*shape_, seed());
+  Property probes("just outside along the normal is outside, just inside is inside");
+  Property alternate("along a ray, crossings alternate entering and leaving");
+  Property shading("the shading normal is on the geometric normal's side");
+  for (int i = 0; i < raysPerShape; ++i) {
+    const Ray ray = rays.next();
+    const std::vector<ReportedCrossing> reported = reportedCrossings(*shape_, ray);
+    for (const ReportedCrossing& crossing : reported) {
+      const ShapeHit& hit = crossing.hit;
+      const auto where = [&] { return describe(ray) + ", " + describe(hit); };
+      shading.check(glm::dot(hit.normal, hit.geometricNormal) > 0.0, where);
+      if (!hasInside()) continue;
+      const RVec n = glm::normalize(widen(hit.geometricNormal));
+      const RVec p = widen(hit.point);
+      probes.check(exact_->inside(p - probeDistance * n) && !exact_->inside(p + probeDistance * n),
+                   where);
+    }
+    if (!hasInside() || exact_->flat) continue;
+    // The winding count along the ray: +1 entering (the normal against the ray), -1 leaving,
+    // from 1 if the origin is inside; a crossing reported twice within its tolerance (a ray
+    // through an edge two triangles share) counts once. It stays 0 or 1 and ends at 0.
+    int winding = exact_->inside(widen(ray.origin)) ? 1 : 0;
+    const ReportedCrossing* last = nullptr;
+    bool alternates = true;
+    for (const ReportedCrossing& crossing : reported) {
+      const int step = glm::dot(crossing.hit.geometricNormal, ray.direction) < 0.0 ? 1 : -1;
+      if (last != nullptr && crossing.hit.t - last->hit.t <= crossing.tolerance + last->tolerance &&
+          step == (glm::dot(last->hit.geometricNormal, ray.direction) < 0.0 ? 1 : -1)) {
+        continue;
+      }
+      winding += step;
+      alternates = alternates && (winding == 0 || winding == 1);
+      last = &crossing;
+    }
+    alternate.check(alternates && winding == 0, [&] {
+      std::ostringstream out;
+      out << describe(ray) << ": " << reported.size() << " crossings, winding " << winding;
+      for (const ReportedCrossing& c : reported) out << "; " << describe(c.hit);
+      return out.str();
+    });
+  }
+  for (const Property* p : {&probes, &alternate, &shading}) p->expectHeld();
+  EXPECT_TRUE(exact_->facesOutAsAWhole());
+}
+
+TEST_P(ShapeContractTest, SpawnedRaysNeverMeetTheSameSurfacePointAgain) {
+  RayMaker rays(*shape_, seed());
+  Property notAgain("a spawned ray does not meet the point it left");
+  Property flat("a ray spawned off a flat shape meets nothing");
+  Property convexOut("a ray spawned outwards off a convex solid meets nothing");
+  Property closedIn("a ray spawned inwards off a closed solid leaves it");
+  int spawned = 0;
+  for (int i = 0; i < raysPerShape / 4; ++i) {
+    // The shape placed in the world at random, intersected and spawned from as the tracer does.
+    Scene scene;
+    SceneObject object;
+    object.shape = shape_;
+    object.worldFromObject = rays.placement();
+    scene.objects.push_back(object);
+    const SceneIntersector intersector(scene);
+    const Ray objectRay = rays.next();
+    const Ray worldRay{object.worldFromObject.applyToPoint(objectRay.origin),
+                       object.worldFromObject.applyToVector(objectRay.direction)};
+    SurfaceInteraction first;
+    if (!intersector.intersect(worldRay, infinity, first)) continue;
+    for (int j = 0; j < 8; ++j) {
+      const Vec3 w = rays.unitVector();
+      const Ray ray = spawnRay(first, w);
+      ++spawned;
+      SurfaceInteraction again;
+      const bool hit = intersector.intersect(ray, infinity, again);
+      const auto where = [&] {
+        std::ostringstream out;
+        out.precision(17);
+        out << "first " << describe(worldRay) << " at (" << first.point.x << ", "
+            << first.point.y << ", " << first.point.z << ") error (" << first.pointError.x
+            << ", " << first.pointError.y << ", " << first.pointError.z << "), spawned "
+            << describe(ray);
+        if (hit) {
+          out << " meets t " << again.t << " at (" << again.point.x << ", " << again.point.y
+              << ", " << again.point.z << ")";
+        }
+        const Mat4& m = object.worldFromObject.matrix();
+        out << "; worldFromObject columns";
+        for (int column = 0; column < 4; ++column) {
+          out << " (" << m[column][0] << ", " << m[column][1] << ", " << m[column][2] << ")";
+        }
+        const Mat4& mi = object.worldFromObject.inverse();
+        out << "; objectFromWorld columns";
+        for (int column = 0; column < 4; ++column) {
+          out << " (" << mi[column][0] << ", " << mi[column][1] << ", " << mi[column][2] << ")";
+        }
+        const Ray objectSpawned = object.worldFromObject.applyInverseToRay(ray);
+        out << "; in object space: first " << describe(objectRay) << ", spawned "
+            << describe(objectSpawned);
+        ShapeHit objectHit;
+        if (shape_->intersect(objectRay, 0.0, infinity, objectHit)) {
+          out << ", first " << describe(objectHit);
+        }
+        if (shape_->intersect(objectSpawned, 0.0, infinity, objectHit)) {
+          out << ", again " << describe(objectHit);
+        }
+        return out.str();
+      };
+      const bool outwards = glm::dot(w, first.geometricNormal) > 0.0;
+      if (hit) {
+        bool samePoint = true;
+        for (int axis = 0; axis < 3; ++axis) {
+          samePoint = samePoint && std::abs(again.point[axis] - first.point[axis]) <=
+                                       again.pointError[axis] + first.pointError[axis];
+        }
+        notAgain.check(!samePoint, where);
+      }
+      if (exact_->flat) flat.check(!hit, where);
+      if (exact_->closed && exact_->convex && outwards) convexOut.check(!hit, where);
+      if (exact_->closed && !exact_->flat && !outwards) {
+        closedIn.check(hit && glm::dot(again.geometricNormal, w) > 0.0, where);
+      }
+    }
+  }
+  for (const Property* p : {&notAgain, &flat, &convexOut, &closedIn}) p->expectHeld();
+  EXPECT_GT(spawned, raysPerShape);
+}
+
+std::string kindName(const ::testing::TestParamInfo<ShapeKind>& info) {
+  return std::string(shapeKindName(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryShape, ShapeContractTest, ::testing::ValuesIn(allShapeKinds),
+                         kindName);
+
+}  // namespace
+}  // namespace hillray
