@@ -109,7 +109,7 @@ std::shared_ptr<const TriangleMesh> MeshLibrary::read(const fs::path& path, cons
   const std::size_t triangles = data.triangles.size();
   std::shared_ptr<const TriangleMesh> mesh;
   try {
-    mesh = std::make_shared<const TriangleMesh>(std::move(data), "mesh");
+    mesh = std::make_shared<const TriangleMesh>(std::move(data), ShapeKind::mesh);
   } catch (const std::bad_alloc&) {
     failAt(where, "out of memory building the mesh of '" + shownName + "' (" + std::to_string(triangles) +
                       " triangles)");
