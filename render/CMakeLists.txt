@@ -21,7 +21,8 @@ add_library(hillray_render STATIC
   shapes/teapot_patches.cpp
   shapes/teapot.cpp
   intersection.cpp
-  scene_bvh.cpp
+  accel/bvh_builder.cpp
+  accel/object_bvh.cpp
   csg.cpp
   whitted.cpp
   textures.cpp

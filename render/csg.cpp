@@ -1,5 +1,6 @@
 #include "render/csg.hpp"
 
+#include "render/accel/ray_box.hpp"
 #include "render/float_error.hpp"
 #include "render/shapes/plane.hpp"
 #include "render/shapes/square.hpp"
@@ -52,24 +53,6 @@ Bounds3 conservativeWorldBounds(const Transform& worldFromObject, const Bounds3&
 }
 
 namespace {
-
-// Does the ray meet the box for some t in [0, infinity)? Conservative as the intersector's.
-bool rayMeetsBox(const Bounds3& bounds, const Ray& ray) {
-  if (bounds.empty()) return false;
-  double t0 = 0.0;
-  double t1 = infinity;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double inverse = 1.0 / ray.direction[axis];
-    double tNear = (bounds.lower[axis] - ray.origin[axis]) * inverse;
-    double tFar = (bounds.upper[axis] - ray.origin[axis]) * inverse;
-    if (tNear > tFar) std::swap(tNear, tFar);
-    tFar *= 1.0 + 2.0 * gamma(3);
-    if (tNear > t0) t0 = tNear;  // NaN (origin in a slab's plane, parallel ray): no clipping
-    if (tFar < t1) t1 = tFar;
-    if (t0 > t1) return false;
-  }
-  return true;
-}
 
 // A span end: t, its tolerance (below), the hit it is (index into Scratch::hits; -1 for the
 // ends at -infinity and +infinity) and whether the Boolean's outward normal there is -normal.
@@ -339,7 +322,10 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
 void CsgTree::evaluate(std::uint32_t index, const Ray& ray, Scratch& scratch) const {
   const Node& node = nodes_[index];
   const std::size_t first = scratch.spans.size();
-  if (node.kind == NodeKind::patch || !rayMeetsBox(node.bounds, ray)) return;
+  if (node.kind == NodeKind::patch || node.bounds.empty() ||
+      !RayBoxTest(ray).meets(node.bounds, 0.0, infinity)) {
+    return;
+  }
   if (node.kind != NodeKind::boolean) {
     gatherLeaf(node, ray, scratch);
     regularise(scratch.spans, first);

@@ -32,7 +32,7 @@ SceneIntersector::SceneIntersector(const Scene& scene) {
   std::vector<Bounds3> boxes;
   boxes.reserve(entries_.size());
   for (const Entry& entry : entries_) boxes.push_back(entry.worldBounds);
-  bvh_ = SceneBvh(boxes);
+  bvh_ = ObjectBvh(boxes);
 }
 
 bool SceneIntersector::testEntry(const Entry& entry, const Ray& ray, double tMax,
@@ -77,11 +77,11 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
                                  SurfaceInteraction& interaction) const {
   Nearest nearest;
   nearest.t = tMax;
-  const SceneBvhRay bvhRay(ray);
-  bvh_.traverse(ray, nearest.t, [&](std::uint32_t index, double& limit) {
+  const RayBoxTest boxTest(ray);
+  bvh_.traverse(boxTest, nearest.t, [&](std::uint32_t index, double& limit) {
     const Entry& entry = entries_[index];
     // The node's box was met; the object's own box is a cheaper test than most shapes.
-    if (!rayMeetsBounds(entry.worldBounds, bvhRay, limit)) return false;
+    if (!boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
     if (!testEntry(entry, ray, limit, nearest)) return false;
     limit = nearest.t;
     return true;

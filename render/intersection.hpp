@@ -1,10 +1,10 @@
 #pragma once
 // Finding the nearest surface a world-space ray meets among the scene's objects.
 
+#include "render/accel/object_bvh.hpp"
 #include "render/csg.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
-#include "render/scene_bvh.hpp"
 
 #include <vector>
 
@@ -26,7 +26,7 @@ struct SurfaceInteraction {
 };
 
 // The nearest hit among the scene's objects, through a BVH over their world boxes
-// (render/scene_bvh.hpp); Booleans are intersected as solids (render/csg.hpp). Refers to the
+// (render/accel/object_bvh.hpp); Booleans are intersected as solids (render/csg.hpp). Refers to the
 // scene, which must outlive it.
 class SceneIntersector {
  public:
@@ -38,7 +38,7 @@ class SceneIntersector {
   // The same by testing every object in turn, no bounds, no BVH: the reference for tests.
   bool intersectEveryObject(const Ray& ray, double tMax, SurfaceInteraction& interaction) const;
 
-  const SceneBvh& bvh() const { return bvh_; }
+  const ObjectBvh& bvh() const { return bvh_; }
 
  private:
   struct Entry {
@@ -53,7 +53,7 @@ class SceneIntersector {
 
   std::vector<Entry> entries_;
   std::vector<CsgTree> csg_;
-  SceneBvh bvh_;
+  ObjectBvh bvh_;
 };
 
 // A ray leaving a surface point towards `direction`, its origin moved off the surface along

@@ -6,9 +6,10 @@
 // and `offset` is the index of its second child; a leaf holds `count` (> 0) consecutive
 // primitives starting at `offset` in the order build() returns. Bounds are float, which is
 // exact here: the mesh's vertices are float32, so the box of a triangle is made of its own
-// coordinates and contains it exactly. The ray-box test (in double) is conservative.
+// coordinates and contains it exactly. The ray-box test is the accel family's one
+// (render/accel/ray_box.hpp).
 
-#include "render/float_error.hpp"
+#include "render/accel/ray_box.hpp"
 #include "render/geometry.hpp"
 
 #include <cmath>
@@ -33,22 +34,6 @@ struct MeshBvhPrimitive {
   float upper[3];
 };
 
-// Per-ray quantities for the slab test, computed once per ray.
-struct MeshBvhRay {
-  Point3 origin;
-  Vec3 inverseDirection;
-  bool parallel[3];  // direction component exactly 0: no division, an explicit inside test
-  bool negative[3];
-
-  explicit MeshBvhRay(const Ray& ray) : origin(ray.origin) {
-    for (int a = 0; a < 3; ++a) {
-      parallel[a] = ray.direction[a] == 0.0;
-      negative[a] = ray.direction[a] < 0.0;
-      inverseDirection[a] = parallel[a] ? 0.0 : 1.0 / ray.direction[a];
-    }
-  }
-};
-
 class MeshBvh {
  public:
   // The deepest a build goes (forced median splits keep it there); traversal needs one stack
@@ -65,29 +50,11 @@ class MeshBvh {
   std::size_t memoryBytes() const { return nodes_.capacity() * sizeof(MeshBvhNode); }
   Bounds3 bounds() const;
 
-  // Does the ray meet the node's box for some t in [tMin, tMax]? Conservative: the slab
-  // distances are widened by their rounding error (pbrt-v4's 1 + 2 gamma(3)), and a ray
-  // parallel to a slab is tested against it exactly, so a ray running in a face plane of the
-  // box is never lost to 0 * inf.
-  static bool hitsBox(const MeshBvhNode& node, const MeshBvhRay& ray, double tMin, double tMax) {
-    double nearT = tMin;
-    double farT = tMax;
-    for (int a = 0; a < 3; ++a) {
-      const double lower = node.lower[a];
-      const double upper = node.upper[a];
-      if (ray.parallel[a]) {
-        if (ray.origin[a] < lower || ray.origin[a] > upper) return false;
-        continue;
-      }
-      double t0 = ((ray.negative[a] ? upper : lower) - ray.origin[a]) * ray.inverseDirection[a];
-      double t1 = ((ray.negative[a] ? lower : upper) - ray.origin[a]) * ray.inverseDirection[a];
-      t0 -= std::abs(t0) * (2.0 * gamma(3));
-      t1 += std::abs(t1) * (2.0 * gamma(3));
-      if (t0 > nearT) nearT = t0;
-      if (t1 < farT) farT = t1;
-      if (nearT > farT) return false;
-    }
-    return true;
+  // Does the ray meet the node's box for some t in [tMin, tMax]? (render/accel/ray_box.hpp)
+  static bool hitsBox(const MeshBvhNode& node, const RayBoxTest& ray, double tMin, double tMax) {
+    const Bounds3 box{Point3(node.lower[0], node.lower[1], node.lower[2]),
+                      Point3(node.upper[0], node.upper[1], node.upper[2])};
+    return ray.meets(box, tMin, tMax);
   }
 
   // Front-to-back traversal. `leaf(first, count, tMax)` tests a leaf's primitives and
@@ -95,7 +62,7 @@ class MeshBvh {
   template <class LeafFunction>
   bool traverse(const Ray& ray, double tMin, double& tMax, LeafFunction&& leaf) const {
     if (nodes_.empty()) return false;
-    const MeshBvhRay bvhRay(ray);
+    const RayBoxTest bvhRay(ray);
     std::uint32_t stack[maxDepth + 4];
     int top = 0;
     std::uint32_t current = 0;
@@ -107,7 +74,7 @@ class MeshBvh {
           if (leaf(node.offset, node.count, tMax)) found = true;
           if (top == 0) break;
           current = stack[--top];
-        } else if (bvhRay.negative[node.axis]) {
+        } else if (bvhRay.negative(node.axis)) {
           stack[top++] = current + 1;
           current = node.offset;
         } else {

@@ -1,24 +1,12 @@
-#include "render/scene_bvh.hpp"
+#include "render/accel/bvh_builder.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace hillray {
 namespace {
 
-constexpr int binCount = 16;
-constexpr std::uint32_t maxLeafSize = 4;  // also the most a leaf may hold when SAH says split
-// SAH costs, in units of one object test: a node's box test is about a tenth of a typical
-// shape's test (a sphere's quadratic, a mesh's own BVH descent).
-constexpr double traversalCost = 0.125;
-
-bool finiteBox(const Bounds3& b) {
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!std::isfinite(b.lower[axis]) || !std::isfinite(b.upper[axis])) return false;
-  }
-  return true;
-}
+using Parameters = BvhBuildParameters;
 
 double surfaceArea(const Bounds3& b) {
   if (b.empty()) return 0.0;
@@ -28,14 +16,14 @@ double surfaceArea(const Bounds3& b) {
 
 struct Builder {
   const std::vector<Bounds3>& boxes;
-  std::vector<Point3> centres;
+  std::vector<Point3> centres;  // by primitive index
   std::vector<std::uint32_t>& order;
-  std::vector<SceneBvhNode>& nodes;
+  std::vector<BvhNode>& nodes;
   int depth = 0;
 
   std::uint32_t makeLeaf(std::uint32_t first, std::uint32_t count, const Bounds3& bounds) {
     const auto index = std::uint32_t(nodes.size());
-    SceneBvhNode node;
+    BvhNode node;
     node.bounds = bounds;
     node.offset = first;
     node.count = std::uint16_t(count);
@@ -51,7 +39,7 @@ struct Builder {
       bounds.include(boxes[order[i]]);
       centreBounds.include(centres[order[i]]);
     }
-    const bool lastLevel = level + 1 >= SceneBvh::maxDepth;
+    const bool lastLevel = level + 1 >= Parameters::maxDepth;
     if (count == 1 || (lastLevel && count <= std::numeric_limits<std::uint16_t>::max())) {
       return makeLeaf(first, count, bounds);
     }
@@ -65,6 +53,7 @@ struct Builder {
     auto begin = order.begin() + first;
     auto end = order.begin() + first + count;
     if (extent[axis] > 0.0) {
+      constexpr int binCount = Parameters::binCount;
       struct Bin {
         Bounds3 bounds;
         std::uint32_t count = 0;
@@ -107,15 +96,15 @@ struct Builder {
       }
       const double parentArea = surfaceArea(bounds);
       const double splitCost =
-          parentArea > 0.0 ? traversalCost + bestCost / parentArea : infinity;
-      if (count <= maxLeafSize && !(splitCost < double(count))) {
+          parentArea > 0.0 ? Parameters::traversalCost + bestCost / parentArea : infinity;
+      if (count <= Parameters::maxLeafSize && !(splitCost < double(count))) {
         return makeLeaf(first, count, bounds);
       }
       if (bestSplit > 0) {
         auto middle = std::partition(begin, end, [&](std::uint32_t p) { return binOf(p) < bestSplit; });
         mid = std::uint32_t(middle - order.begin());
       }
-    } else if (count <= maxLeafSize) {
+    } else if (count <= Parameters::maxLeafSize) {
       return makeLeaf(first, count, bounds);
     }
     if (mid == first || mid == first + count) {
@@ -138,24 +127,18 @@ struct Builder {
 
 }  // namespace
 
-SceneBvh::SceneBvh(const std::vector<Bounds3>& boxes) {
+Bvh buildBvh(const std::vector<Bounds3>& boxes, std::vector<std::uint32_t> primitives) {
+  Bvh bvh;
+  bvh.order = std::move(primitives);
+  if (bvh.order.empty()) return bvh;
   std::vector<Point3> centres(boxes.size());
-  for (std::uint32_t i = 0; i < boxes.size(); ++i) {
-    const Bounds3& box = boxes[i];
-    if (box.empty()) continue;  // nothing to meet
-    if (!finiteBox(box)) {
-      unbounded_.push_back(i);
-      continue;
-    }
-    centres[i] = box.centre();
-    order_.push_back(i);
-  }
-  if (order_.empty()) return;
-  nodes_.reserve(2 * order_.size());
-  Builder builder{boxes, std::move(centres), order_, nodes_};
-  builder.build(0, std::uint32_t(order_.size()), 0);
-  depth_ = builder.depth;
-  nodes_.shrink_to_fit();
+  for (std::uint32_t p : bvh.order) centres[p] = boxes[p].centre();
+  bvh.nodes.reserve(2 * bvh.order.size());
+  Builder builder{boxes, std::move(centres), bvh.order, bvh.nodes};
+  builder.build(0, std::uint32_t(bvh.order.size()), 0);
+  bvh.depth = builder.depth;
+  bvh.nodes.shrink_to_fit();
+  return bvh;
 }
 
 }  // namespace hillray

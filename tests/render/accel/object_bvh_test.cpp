@@ -1,6 +1,6 @@
-// The scene BVH: the nearest hit through it is the one testing every object finds, exactly.
+// The object BVH: the nearest hit through it is the one testing every object finds, exactly.
 #include "render/intersection.hpp"
-#include "render/scene_bvh.hpp"
+#include "render/accel/object_bvh.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
 #include "render/shapes/platonic_solids.hpp"
@@ -106,7 +106,7 @@ int expectSameAsEveryObject(const Scene& scene, std::mt19937_64& random, int ray
   return hits;
 }
 
-TEST(SceneBvhTest, NearestHitEqualsTestingEveryObject) {
+TEST(ObjectBvhTest, NearestHitEqualsTestingEveryObject) {
   std::mt19937_64 random(1);
   for (int count : {0, 1, 2, 3, 5, 17, 100, 1000}) {
     const Scene scene = randomScene(random, count, false);
@@ -117,7 +117,7 @@ TEST(SceneBvhTest, NearestHitEqualsTestingEveryObject) {
   }
 }
 
-TEST(SceneBvhTest, UnboundedObjectsAreTestedAlways) {
+TEST(ObjectBvhTest, UnboundedObjectsAreTestedAlways) {
   std::mt19937_64 random(2);
   const Scene scene = randomScene(random, 300, true);
   const SceneIntersector intersector(scene);
@@ -125,7 +125,7 @@ TEST(SceneBvhTest, UnboundedObjectsAreTestedAlways) {
   EXPECT_GT(expectSameAsEveryObject(scene, random, 5000), 1000);
 }
 
-TEST(SceneBvhTest, ShadowLengthRaysStopAtTMax) {
+TEST(ObjectBvhTest, ShadowLengthRaysStopAtTMax) {
   std::mt19937_64 random(3);
   const Scene scene = randomScene(random, 500, true);
   const SceneIntersector intersector(scene);
@@ -144,16 +144,16 @@ TEST(SceneBvhTest, ShadowLengthRaysStopAtTMax) {
   }
 }
 
-TEST(SceneBvhTest, TreeIsWellFormed) {
+TEST(ObjectBvhTest, TreeIsWellFormed) {
   std::mt19937_64 random(4);
   const Scene scene = randomScene(random, 2000, true);
   std::vector<Bounds3> boxes;
   for (const SceneObject& object : scene.objects) boxes.push_back(worldBoundsOf(object));
-  const SceneBvh bvh(boxes);
-  EXPECT_LE(bvh.depth(), SceneBvh::maxDepth);
+  const ObjectBvh bvh(boxes);
+  EXPECT_LE(bvh.depth(), ObjectBvh::maxDepth);
   // Every bounded primitive is in exactly one leaf; every leaf's box holds its primitives'.
   std::vector<int> seen(boxes.size(), 0);
-  for (const SceneBvhNode& node : bvh.nodes()) {
+  for (const BvhNode& node : bvh.nodes()) {
     if (node.count == 0) continue;
     EXPECT_LE(node.count, 4);
     for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
@@ -169,24 +169,6 @@ TEST(SceneBvhTest, TreeIsWellFormed) {
   for (std::size_t p = 0; p < boxes.size(); ++p) {
     EXPECT_EQ(seen[p], boxes[p].empty() ? 0 : 1) << p;
   }
-}
-
-TEST(SceneBvhTest, SlabTestIsExactForRaysParallelToASlab) {
-  const Bounds3 box{Point3(-1.0), Point3(1.0)};
-  // In the slab: not clipped by it; outside it: missed; in the slab's plane: not clipped.
-  EXPECT_TRUE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 0.5, 0), Vec3(1, 0, 0)}), infinity));
-  EXPECT_FALSE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 1.5, 0), Vec3(1, 0, 0)}), infinity));
-  EXPECT_TRUE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 1.0, 0), Vec3(1, 0, 0)}), infinity));
-  EXPECT_TRUE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 1.0, 1.0), Vec3(1, 0, 0)}), infinity));
-  // Behind the origin, or beyond tMax: missed.
-  EXPECT_FALSE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(5, 0, 0), Vec3(1, 0, 0)}), infinity));
-  EXPECT_FALSE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 0, 0), Vec3(1, 0, 0)}), 3.9));
-  EXPECT_TRUE(rayMeetsBounds(box, SceneBvhRay(Ray{Point3(-5, 0, 0), Vec3(1, 0, 0)}), 4.0));
-  // An infinite box (a plane's) is met by any ray not parallel and outside its finite slab.
-  const Bounds3 plane{Point3(-infinity, -infinity, 0.0), Point3(infinity, infinity, 0.0)};
-  EXPECT_TRUE(rayMeetsBounds(plane, SceneBvhRay(Ray{Point3(3, 4, 5), Vec3(0.1, 0.2, -1)}), infinity));
-  EXPECT_FALSE(rayMeetsBounds(plane, SceneBvhRay(Ray{Point3(3, 4, 5), Vec3(0.1, 0.2, 1)}), infinity));
-  EXPECT_FALSE(rayMeetsBounds(plane, SceneBvhRay(Ray{Point3(3, 4, 5), Vec3(1, 0, 0)}), infinity));
 }
 
 }  // namespace

@@ -1,0 +1,76 @@
+#pragma once
+// The object level: a BVH over a scene's objects' world boxes (bvh_builder.hpp) and a
+// front-to-back traversal with the one ray-box test (ray_box.hpp).
+//
+// Unbounded objects (a plane: any box coordinate infinite) are not put in the tree, where one
+// infinite box would make every box above it infinite and its SAH meaningless; they are kept
+// in a list the traversal tests always, first. Objects with empty boxes (a Boolean that keeps
+// nothing) are in neither: no ray can meet them.
+
+#include "render/accel/bvh_builder.hpp"
+#include "render/accel/ray_box.hpp"
+#include "render/geometry.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace hillray {
+
+class ObjectBvh {
+ public:
+  ObjectBvh() = default;
+  explicit ObjectBvh(const std::vector<Bounds3>& boxes);
+
+  // Calls test(index, tMax) for every primitive whose box the ray may meet in [0, tMax], the
+  // unbounded ones first, then the tree front to back; test returns true when it found a hit
+  // nearer than tMax, having lowered tMax to it. Returns whether any test did.
+  template <typename Test>
+  bool traverse(const RayBoxTest& ray, double& tMax, Test&& test) const;
+
+  const std::vector<BvhNode>& nodes() const { return bvh_.nodes; }
+  const std::vector<std::uint32_t>& order() const { return bvh_.order; }
+  const std::vector<std::uint32_t>& unbounded() const { return unbounded_; }
+  int depth() const { return bvh_.depth; }
+
+  static constexpr int maxDepth = BvhBuildParameters::maxDepth;
+
+ private:
+  Bvh bvh_;
+  std::vector<std::uint32_t> unbounded_;  // primitive indices tested always
+};
+
+template <typename Test>
+bool ObjectBvh::traverse(const RayBoxTest& ray, double& tMax, Test&& test) const {
+  bool found = false;
+  for (std::uint32_t index : unbounded_) {
+    if (test(index, tMax)) found = true;
+  }
+  const std::vector<BvhNode>& nodes = bvh_.nodes;
+  if (nodes.empty()) return found;
+  std::uint32_t stack[maxDepth + 1];
+  int top = 0;
+  std::uint32_t current = 0;
+  for (;;) {
+    const BvhNode& node = nodes[current];
+    if (ray.meets(node.bounds, 0.0, tMax)) {
+      if (node.count > 0) {
+        for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
+          if (test(bvh_.order[i], tMax)) found = true;
+        }
+      } else if (ray.negative(node.axis)) {
+        stack[top++] = current + 1;
+        current = node.offset;
+        continue;
+      } else {
+        stack[top++] = node.offset;
+        current = current + 1;
+        continue;
+      }
+    }
+    if (top == 0) break;
+    current = stack[--top];
+  }
+  return found;
+}
+
+}  // namespace hillray

@@ -1,0 +1,130 @@
+// The one ray-box test (render/accel/ray_box.hpp): rays parallel to a slab, origins in a
+// slab's plane (the 0 * infinity case), tiny direction components, infinite boxes, and that it
+// never rejects a box holding a point of the ray.
+#include "render/accel/ray_box.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace hillray {
+namespace {
+
+bool meets(const Bounds3& box, Point3 origin, Vec3 direction, double tMin = 0.0,
+           double tMax = infinity) {
+  return RayBoxTest(Ray{origin, direction}).meets(box, tMin, tMax);
+}
+
+const Bounds3 unitBox{Point3(-1.0), Point3(1.0)};
+
+TEST(RayBoxTest, ParallelToASlabInsideOrOutsideIt) {
+  // In the y slab: not clipped by it; outside it: missed, however far the ray runs.
+  EXPECT_TRUE(meets(unitBox, {-5, 0.5, 0}, {1, 0, 0}));
+  EXPECT_FALSE(meets(unitBox, {-5, 1.5, 0}, {1, 0, 0}));
+  EXPECT_FALSE(meets(unitBox, {-5, -1.0000000000000002, 0}, {1, 0, 0}));
+  // Parallel to two slabs at once.
+  EXPECT_TRUE(meets(unitBox, {0.25, 0.5, -7}, {0, 0, 1}));
+  EXPECT_FALSE(meets(unitBox, {0.25, 1.5, -7}, {0, 0, 1}));
+  // Negative zero is zero: the same answers.
+  EXPECT_TRUE(meets(unitBox, {-5, 0.5, 0}, {1, -0.0, -0.0}));
+  EXPECT_FALSE(meets(unitBox, {-5, 1.5, 0}, {1, -0.0, 0}));
+}
+
+TEST(RayBoxTest, OriginInASlabsPlaneWithZeroDirectionIsInside) {
+  // (plane - origin) * (1 / 0) would be 0 * infinity = NaN: the rule compares instead. The box
+  // is closed: its faces, edges and corners belong to it.
+  EXPECT_TRUE(meets(unitBox, {-5, 1.0, 0}, {1, 0, 0}));
+  EXPECT_TRUE(meets(unitBox, {-5, -1.0, 0}, {1, 0, 0}));
+  EXPECT_TRUE(meets(unitBox, {-5, 1.0, 1.0}, {1, 0, 0}));    // along an edge
+  EXPECT_FALSE(meets(unitBox, {-5, 1.0, 1.0}, {-1, 0, 0}));  // away from it
+  EXPECT_TRUE(meets(unitBox, {1.0, 1.0, 1.0}, {0, 0, -1}));  // from a corner along an edge
+  // A flat box (a square's, lower == upper on one axis) seen edge-on from within its plane.
+  const Bounds3 flat{Point3(-1, -1, 0), Point3(1, 1, 0)};
+  EXPECT_TRUE(meets(flat, {-3, 0.5, 0}, {1, 0, 0}));
+  EXPECT_FALSE(meets(flat, {-3, 0.5, 1e-300}, {1, 0, 0}));
+  EXPECT_TRUE(meets(flat, {0.5, 0.5, 3}, {0, 0, -1}));
+}
+
+TEST(RayBoxTest, IntervalEndsAreClosed) {
+  // The box is entered at t = 4 exactly.
+  EXPECT_TRUE(meets(unitBox, {-5, 0, 0}, {1, 0, 0}, 0.0, 4.0));
+  EXPECT_FALSE(meets(unitBox, {-5, 0, 0}, {1, 0, 0}, 0.0, 3.9));
+  // And left at t = 6: a tMin there still meets it, beyond it does not.
+  EXPECT_TRUE(meets(unitBox, {-5, 0, 0}, {1, 0, 0}, 6.0, infinity));
+  EXPECT_FALSE(meets(unitBox, {-5, 0, 0}, {1, 0, 0}, 6.1, infinity));
+  // Behind the origin.
+  EXPECT_FALSE(meets(unitBox, {5, 0, 0}, {1, 0, 0}));
+  // An origin inside: met from t = 0.
+  EXPECT_TRUE(meets(unitBox, {0, 0, 0}, {0.3, -0.2, 0.9}, 0.0, 1e-300));
+}
+
+TEST(RayBoxTest, TinyDirectionComponentsDoNotClip) {
+  // 1 / 1e-310 overflows: the ray is nearly parallel to the x slab. Its origin lies a
+  // subnormal distance outside it, so the ray truly enters it, at t = 1e-320 / 1e-310 = 1e-10.
+  const double tiny = 1e-310;
+  ASSERT_FALSE(std::isfinite(1.0 / tiny));
+  const Bounds3 box{Point3(0.0, -1, -1), Point3(1.0, 1, 1)};
+  EXPECT_TRUE(meets(box, {-1e-320, 0, 0}, {tiny, 0, 1}, 0.0, 0.5));
+  // In the slab's plane: no NaN either.
+  EXPECT_TRUE(meets(box, {0.0, 0, -5}, {tiny, 0, 1}));
+}
+
+TEST(RayBoxTest, InfiniteBoxes) {
+  // A half-space's box: met by a ray not parallel to its finite slab, or inside that slab.
+  const Bounds3 halfSpace{Point3(-infinity), Point3(infinity, infinity, 0.0)};
+  EXPECT_TRUE(meets(halfSpace, {3, 4, 5}, {0.1, 0.2, -1}));
+  EXPECT_FALSE(meets(halfSpace, {3, 4, 5}, {0.1, 0.2, 1}));
+  EXPECT_FALSE(meets(halfSpace, {3, 4, 5}, {1, 0, 0}));
+  EXPECT_TRUE(meets(halfSpace, {3, 4, -5}, {1, 0, 0}));
+  EXPECT_TRUE(meets(halfSpace, {3, 4, 0}, {1, 0, 0}));
+  const Bounds3 plane{Point3(-infinity, -infinity, 0.0), Point3(infinity, infinity, 0.0)};
+  EXPECT_TRUE(meets(plane, {3, 4, 5}, {0.1, 0.2, -1}));
+  EXPECT_FALSE(meets(plane, {3, 4, 5}, {0.1, 0.2, -1}, 0.0, 4.0));
+  EXPECT_FALSE(meets(plane, {3, 4, 5}, {1, 0, 0}));
+  // Empty boxes are met by nothing that crosses or runs parallel to a slab.
+  EXPECT_FALSE(meets(Bounds3{}, {0, 0, 0}, {1, 2, 3}));
+  EXPECT_FALSE(meets(Bounds3{}, {0, 0, 0}, {1, 0, 0}));
+}
+
+// A box of one ulp round a point of the ray computed in long double holds a true point of the
+// ray at that t: the test must never reject it, whatever the ray, and with tMax exactly that t.
+TEST(RayBoxTest, NeverRejectsABoxHoldingAPointOfTheRay) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(-1e3, 1e3);
+  std::uniform_real_distribution<double> exponent(-30.0, 30.0);
+  std::uniform_int_distribution<int> zeroAxis(0, 5);
+  int rejectedFarBoxes = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const Point3 o(coordinate(random), coordinate(random), coordinate(random));
+    Vec3 d(coordinate(random), coordinate(random), coordinate(random));
+    const int zero = zeroAxis(random);
+    if (zero < 3) d[zero] = 0.0;
+    const double t = std::exp2(exponent(random));
+    Bounds3 box;
+    for (int a = 0; a < 3; ++a) {
+      const long double p = static_cast<long double>(o[a]) + static_cast<long double>(t) * d[a];
+      const double rounded = static_cast<double>(p);
+      box.lower[a] = std::nextafter(rounded, -infinity);
+      box.upper[a] = std::nextafter(rounded, infinity);
+    }
+    const RayBoxTest test(Ray{o, d});
+    ASSERT_TRUE(test.meets(box, 0.0, t)) << "ray " << i;
+    ASSERT_TRUE(test.meets(box, t, infinity)) << "ray " << i;
+    // The same box moved well off the ray is rejected (the test is not trivially true).
+    Bounds3 off = box;
+    const int axis = zero < 3 ? (zero + 1) % 3 : 0;
+    const double shift = 1e-3 * (std::abs(box.lower[axis]) + 1.0);
+    off.lower[axis] += shift;
+    off.upper[axis] += shift;
+    Vec3 unit(0.0);
+    unit[axis] = 1.0;
+    if (std::abs(glm::dot(glm::normalize(d), unit)) < 0.5 && !test.meets(off, 0.0, infinity))
+      ++rejectedFarBoxes;
+  }
+  EXPECT_GT(rejectedFarBoxes, 10000);
+}
+
+}  // namespace
+}  // namespace hillray
