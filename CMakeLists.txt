@@ -14,6 +14,7 @@ find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(embree 3 REQUIRED)  # libembree-dev 3.13: the triangle engine (render/accel/)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)

@@ -1,4 +1,5 @@
 # The tracer: scene types, shapes, camera, shading, antialiasing, images. Knows nothing of text.
+# Triangles go through Embree 3 (Debian's libembree-dev): render/accel/embree_triangles.hpp.
 # PNG files go through libpng directly (png_files.cpp), not OpenImageIO: see below.
 find_package(PNG REQUIRED)
 
@@ -17,12 +18,13 @@ add_library(hillray_render STATIC
   shapes/quartic.cpp
   shapes/torus.cpp
   shapes/triangle_mesh.cpp
-  shapes/mesh_bvh.cpp
   shapes/teapot_patches.cpp
   shapes/teapot.cpp
   intersection.cpp
   accel/bvh_builder.cpp
   accel/object_bvh.cpp
+  accel/embree_device.cpp
+  accel/embree_triangles.cpp
   csg.cpp
   whitted.cpp
   textures.cpp
@@ -43,7 +45,7 @@ add_library(hillray_render STATIC
   image_error.cpp
 )
 target_include_directories(hillray_render PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_render PUBLIC glm::glm Threads::Threads PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(hillray_render PUBLIC glm::glm Threads::Threads embree PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 
 # OpenImageIO binds ~260 shared libraries at load time (0.3 s per process), so hillray_render
 # does not link it: this module holds every OpenImageIO call and image_files_oiio_loader.cpp

@@ -14,6 +14,17 @@ struct SceneIntersector::Nearest {
   CsgHit hit;  // for a plain object: hit.object is the object, never flipped
 };
 
+namespace {
+
+bool opaque(const SceneObject& object) {
+  if (object.material.transparency != 0.0) return false;
+  for (const SceneObject& operand : object.operands)
+    if (!opaque(operand)) return false;
+  return true;
+}
+
+}  // namespace
+
 SceneIntersector::SceneIntersector(const Scene& scene) {
   entries_.reserve(scene.objects.size());
   for (const SceneObject& object : scene.objects) {
@@ -28,6 +39,7 @@ SceneIntersector::SceneIntersector(const Scene& scene) {
       entry.statsKind = shapeKindId(object.shape->kind());
     }
     entries_.push_back(entry);
+    allOpaque_ = allOpaque_ && opaque(object);
   }
   std::vector<Bounds3> boxes;
   boxes.reserve(entries_.size());
@@ -87,6 +99,23 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
     return true;
   });
   return finish(nearest, interaction);
+}
+
+bool SceneIntersector::occluded(const Ray& ray, double tMax) const {
+  const RayBoxTest boxTest(ray);
+  return bvh_.any(boxTest, tMax, [&](std::uint32_t index, double limit) {
+    const Entry& entry = entries_[index];
+    if (!boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
+    if (entry.csg >= 0) {
+      Nearest nearest;
+      return testEntry(entry, ray, limit, nearest);
+    }
+    countIntersectionTest(entry.statsKind);
+    const Ray objectRay = entry.object->worldFromObject.applyInverseToRay(ray);
+    if (!entry.object->shape->occludes(objectRay, 0.0, limit)) return false;
+    countIntersectionHit(entry.statsKind);
+    return true;
+  });
 }
 
 bool SceneIntersector::intersectEveryObject(const Ray& ray, double tMax,

@@ -35,6 +35,15 @@ class SceneIntersector {
   // The nearest hit with 0 < t < tMax.
   bool intersect(const Ray& ray, double tMax, SurfaceInteraction& interaction) const;
 
+  // Whether any surface lies at 0 < t < tMax (a shadow feeler in a scene of opaque objects:
+  // any blocker will do, the nearest is not needed). Counted in the render statistics as
+  // intersect() is.
+  bool occluded(const Ray& ray, double tMax) const;
+
+  // Whether every material in the scene (Boolean operands' included) has transparency 0, so
+  // a feeler's first blocker stops it whichever it is.
+  bool allOpaque() const { return allOpaque_; }
+
   // The same by testing every object in turn, no bounds, no BVH: the reference for tests.
   bool intersectEveryObject(const Ray& ray, double tMax, SurfaceInteraction& interaction) const;
 
@@ -54,6 +63,7 @@ class SceneIntersector {
   std::vector<Entry> entries_;
   std::vector<CsgTree> csg_;
   ObjectBvh bvh_;
+  bool allOpaque_ = true;
 };
 
 // A ray leaving a surface point towards `direction`, its origin moved off the surface along

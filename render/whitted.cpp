@@ -269,6 +269,13 @@ template <Effects E>
 double WhittedTracer<E>::shadowFactor(const SurfaceInteraction& from,
                                       const Point3& lightPosition) const {
   ThreadCounters& counters = threadCounters();
+  if (intersector_.allOpaque()) {
+    // Every blocker stops the feeler: any one will do (the same answer as the loop below).
+    counters.count(RayKind::shadow);
+    if (!intersector_.occluded(spawnRay(from, lightPosition - from.point), 1.0)) return 1.0;
+    ++counters.shadowRaysBlocked;
+    return 0.0;
+  }
   double factor = 1.0;
   SurfaceInteraction current = from;
   // Each surface the feeler crosses scales the light by its material's transparency; the

@@ -25,7 +25,26 @@ class ObjectBvh {
   // unbounded ones first, then the tree front to back; test returns true when it found a hit
   // nearer than tMax, having lowered tMax to it. Returns whether any test did.
   template <typename Test>
-  bool traverse(const RayBoxTest& ray, double& tMax, Test&& test) const;
+  bool traverse(const RayBoxTest& ray, double& tMax, Test&& test) const {
+    bool found = false;
+    walk(ray, tMax, [&](std::uint32_t index, double& limit) {
+      if (test(index, limit)) found = true;
+      return true;
+    });
+    return found;
+  }
+
+  // Whether test(index, tMax) is true for some primitive whose box the ray may meet in
+  // [0, tMax]; stops at the first.
+  template <typename Test>
+  bool any(const RayBoxTest& ray, double tMax, Test&& test) const {
+    bool found = false;
+    walk(ray, tMax, [&](std::uint32_t index, double& limit) {
+      found = test(index, limit);
+      return !found;
+    });
+    return found;
+  }
 
   const std::vector<BvhNode>& nodes() const { return bvh_.nodes; }
   const std::vector<std::uint32_t>& order() const { return bvh_.order; }
@@ -35,18 +54,21 @@ class ObjectBvh {
   static constexpr int maxDepth = BvhBuildParameters::maxDepth;
 
  private:
+  // visit(index, tMax) for each candidate in order; it returns false to end the walk.
+  template <typename Visit>
+  void walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const;
+
   Bvh bvh_;
   std::vector<std::uint32_t> unbounded_;  // primitive indices tested always
 };
 
-template <typename Test>
-bool ObjectBvh::traverse(const RayBoxTest& ray, double& tMax, Test&& test) const {
-  bool found = false;
+template <typename Visit>
+void ObjectBvh::walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const {
   for (std::uint32_t index : unbounded_) {
-    if (test(index, tMax)) found = true;
+    if (!visit(index, tMax)) return;
   }
   const std::vector<BvhNode>& nodes = bvh_.nodes;
-  if (nodes.empty()) return found;
+  if (nodes.empty()) return;
   std::uint32_t stack[maxDepth + 1];
   int top = 0;
   std::uint32_t current = 0;
@@ -55,7 +77,7 @@ bool ObjectBvh::traverse(const RayBoxTest& ray, double& tMax, Test&& test) const
     if (ray.meets(node.bounds, 0.0, tMax)) {
       if (node.count > 0) {
         for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
-          if (test(bvh_.order[i], tMax)) found = true;
+          if (!visit(bvh_.order[i], tMax)) return;
         }
       } else if (ray.negative(node.axis)) {
         stack[top++] = current + 1;
@@ -70,7 +92,6 @@ bool ObjectBvh::traverse(const RayBoxTest& ray, double& tMax, Test&& test) const
     if (top == 0) break;
     current = stack[--top];
   }
-  return found;
 }
 
 }  // namespace hillray

@@ -50,9 +50,11 @@ class RayBoxTest {
   }
 
   // Does the ray meet the box for some t in [tMin, tMax]?
-  bool meets(const Bounds3& box, double tMin, double tMax) const {
-    double nearT = tMin;
-    double farT = tMax;
+  bool meets(const Bounds3& box, double tMin, double tMax) const { return clip(box, tMin, tMax); }
+
+  // Narrows [tMin, tMax] to (a conservative cover of) the part of it inside the box; returns
+  // whether anything is left.
+  bool clip(const Bounds3& box, double& tMin, double& tMax) const {
     for (int a = 0; a < 3; ++a) {
       switch (kind_[a]) {
         case SlabKind::crossing: {
@@ -62,8 +64,8 @@ class RayBoxTest {
           double t1 = (farPlane - origin_[a]) * reciprocal_[a];
           t0 *= t0 > 0.0 ? shrink : grow;
           t1 *= t1 > 0.0 ? grow : shrink;
-          if (t0 > nearT) nearT = t0;
-          if (t1 < farT) farT = t1;
+          if (t0 > tMin) tMin = t0;
+          if (t1 < tMax) tMax = t1;
           break;
         }
         case SlabKind::parallel:
@@ -72,7 +74,7 @@ class RayBoxTest {
         case SlabKind::unclipped: break;
       }
     }
-    return nearT <= farT;
+    return tMin <= tMax;
   }
 
   // Whether the ray runs towards -infinity along the axis (front-to-back child order).

@@ -32,6 +32,13 @@ class Shape {
   // need not be unit length.
   virtual bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const = 0;
 
+  // Whether there is any hit with tMin < t < tMax (a shadow feeler's question). Shapes that
+  // can answer it faster than the nearest hit (a mesh: any triangle will do) override it.
+  virtual bool occludes(const Ray& ray, double tMin, double tMax) const {
+    ShapeHit hit;
+    return intersect(ray, tMin, tMax, hit);
+  }
+
   virtual Bounds3 objectBounds() const = 0;
 };
 

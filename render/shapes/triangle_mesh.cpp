@@ -3,6 +3,7 @@
 #include "render/float_error.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -105,32 +106,34 @@ TriangleMesh::TriangleMesh(MeshData data, std::string kind)
     kept.push_back(tri);
   }
 
-  std::vector<MeshBvhPrimitive> boxes(kept.size());
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const glm::vec3& a = positions_[kept[i].vertex[0]];
-    const glm::vec3& b = positions_[kept[i].vertex[1]];
-    const glm::vec3& c = positions_[kept[i].vertex[2]];
-    for (int k = 0; k < 3; ++k) {
-      boxes[i].lower[k] = std::min({a[k], b[k], c[k]});
-      boxes[i].upper[k] = std::max({a[k], b[k], c[k]});
-    }
-  }
-  std::vector<std::uint32_t> order;
-  bvh_ = MeshBvh(boxes, order);
-  boxes = {};
-  triangles_.resize(kept.size());
-  for (std::size_t i = 0; i < order.size(); ++i) triangles_[i] = kept[order[i]];
-  bounds_ = bvh_.bounds();
+  triangles_ = std::move(kept);
+  for (const MeshData::Triangle& t : triangles_)
+    for (int c = 0; c < 3; ++c) bounds_.include(Point3(toDouble(positions_[t.vertex[c]])));
   // A mesh without smooth triangles needs no normals at all.
   bool anySmooth = false;
   for (const MeshData::Triangle& t : triangles_) anySmooth = anySmooth || t.normal[0] >= 0;
   if (!anySmooth) normals_ = {};
+
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+  static_assert(offsetof(MeshData::Triangle, vertex) == 0);
+  auto arrays = [&] {
+    return TriangleArrays{&positions_.data()->x, triangles_.data(), sizeof(MeshData::Triangle),
+                          triangles_.size()};
+  };
+  TriangleGrouping grouping = EmbreeTriangles::group(arrays());
+  if (!grouping.order.empty()) {
+    std::vector<MeshData::Triangle> ordered(triangles_.size());
+    for (std::size_t i = 0; i < ordered.size(); ++i) ordered[i] = triangles_[grouping.order[i]];
+    triangles_ = std::move(ordered);
+  }
+  triangles_.shrink_to_fit();
+  embree_ = EmbreeTriangles(arrays(), std::move(grouping.starts), bounds_);
 }
 
 std::size_t TriangleMesh::memoryBytes() const {
   return sizeof(*this) + positions_.capacity() * sizeof(glm::vec3) +
          normals_.capacity() * sizeof(glm::vec3) +
-         triangles_.capacity() * sizeof(MeshData::Triangle) + bvh_.memoryBytes() + kind_.capacity();
+         triangles_.capacity() * sizeof(MeshData::Triangle) + embree_.memoryBytes() + kind_.capacity();
 }
 
 bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin,
@@ -201,28 +204,39 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
   out.triangle = triangle;
 }
 
+// The exact test of Embree's candidates for one ray.
+class TriangleMesh::RayTest final : public ExactTriangleTest {
+ public:
+  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(mesh), pre_(ray) {}
+
+  bool test(std::uint32_t triangle, double tMin, double tMax, double& t) const override {
+    double b[3];
+    return mesh_.testTriangle(triangle, pre_, tMin, tMax, t, b);
+  }
+
+  const RayPrecomputation& precomputation() const { return pre_; }
+
+ private:
+  const TriangleMesh& mesh_;
+  const RayPrecomputation pre_;
+};
+
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const {
   if (ray.direction == Vec3(0.0)) return false;
-  const RayPrecomputation pre(ray);
-  std::uint32_t best = 0;
-  double bestB[3] = {};
-  double bestT = tMax;
-  const bool found = bvh_.traverse(ray, tMin, bestT, [&](std::uint32_t first, std::uint32_t count, double& limit) {
-    bool any = false;
-    for (std::uint32_t i = first; i < first + count; ++i) {
-      double t, b[3];
-      if (testTriangle(i, pre, tMin, limit, t, b)) {
-        limit = t;
-        best = i;
-        std::copy(b, b + 3, bestB);
-        any = true;
-      }
-    }
-    return any;
-  });
-  if (!found) return false;
-  fillHit(best, ray, bestT, bestB, hit);
+  const RayTest test(*this, ray);
+  const EmbreeTriangles::Nearest nearest = embree_.nearest(ray, tMin, tMax, test);
+  if (!nearest.found) return false;
+  // The winner's barycentric coordinates, by the same test that chose it.
+  double t, b[3];
+  if (!testTriangle(nearest.triangle, test.precomputation(), tMin, tMax, t, b)) return false;
+  fillHit(nearest.triangle, ray, t, b, hit);
   return true;
+}
+
+bool TriangleMesh::occludes(const Ray& ray, double tMin, double tMax) const {
+  if (ray.direction == Vec3(0.0)) return false;
+  const RayTest test(*this, ray);
+  return embree_.any(ray, tMin, tMax, test);
 }
 
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {

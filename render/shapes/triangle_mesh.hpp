@@ -1,7 +1,11 @@
 #pragma once
-// A triangle mesh: float32 vertex data as POV-Ray stores it (source/core/shape/mesh.cpp), a
-// BVH over its triangles (mesh_bvh.hpp) and the watertight ray-triangle test of Woop, Benthin
-// and Wald ("Watertight Ray/Triangle Intersection", JCGT 2013), as pbrt-v4 does it.
+// A triangle mesh: float32 vertex data as POV-Ray stores it (source/core/shape/mesh.cpp), an
+// Embree BVH over small groups of its triangles, built once in object space over those very
+// arrays (render/accel/embree_triangles.hpp), and the watertight ray-triangle test of Woop,
+// Benthin and Wald ("Watertight Ray/Triangle Intersection", JCGT 2013), as pbrt-v4 does it, in
+// double: Embree finds the groups a ray can meet, this test decides every triangle in them, so
+// the nearest hit is exactly the one testing every triangle finds, and hit points keep their
+// error bounds.
 //
 // Build-time rules (POV-Ray's, docs/povray-reference.md 6.4):
 // - normals are normalised; a zero-length normal counts as absent;
@@ -13,7 +17,7 @@
 // normals, its corners 1 and 2 are swapped if the winding disagrees with the sum of its
 // normals. A triangle without normals keeps its winding: normal = (p1 - p0) x (p2 - p0).
 
-#include "render/shapes/mesh_bvh.hpp"
+#include "render/accel/embree_triangles.hpp"
 #include "render/shapes/shape.hpp"
 
 #include <glm/vec3.hpp>
@@ -51,20 +55,23 @@ class TriangleMesh final : public Shape {
   std::string_view kind() const override { return kind_; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   bool intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const;
+  bool occludes(const Ray& ray, double tMin, double tMax) const override;
   Bounds3 objectBounds() const override { return bounds_; }
 
   std::size_t triangleCount() const { return triangles_.size(); }
   std::size_t droppedTriangleCount() const { return dropped_; }
-  // Heap bytes of the vertex, normal, triangle and BVH arrays (capacity, not size).
+  // Heap bytes of the vertex, normal and triangle arrays (capacity, not size) and of Embree's
+  // acceleration structure (as its memory monitor counted them).
   std::size_t memoryBytes() const;
 
-  // The data after the build: normals normalised, degenerate triangles gone, triangles in
-  // BVH order, corners possibly swapped, flat triangles with all normal indices -1. The
-  // POV-Ray exporter can write these as they are (mesh2 with float-exact values).
+  // The data after the build: normals normalised, degenerate triangles gone, triangles in the
+  // order given (unless it is not spatial: then along a Morton curve, embree_triangles.hpp),
+  // corners possibly swapped, flat triangles with all normal indices -1. The POV-Ray exporter
+  // can write these as they are (mesh2 with float-exact values).
   const std::vector<glm::vec3>& positions() const { return positions_; }
   const std::vector<glm::vec3>& normals() const { return normals_; }
   const std::vector<MeshData::Triangle>& triangles() const { return triangles_; }
-  const MeshBvh& bvh() const { return bvh_; }
+  const EmbreeTriangles& accelerator() const { return embree_; }
 
   // The watertight test of one triangle, without the BVH (tests use it as brute force).
   bool intersectTriangle(std::uint32_t triangle, const Ray& ray, double tMin, double tMax,
@@ -72,6 +79,7 @@ class TriangleMesh final : public Shape {
 
  private:
   struct RayPrecomputation;
+  class RayTest;
   bool testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin, double tMax,
                     double& t, double b[3]) const;
   void fillHit(std::uint32_t triangle, const Ray& ray, double t, const double b[3],
@@ -81,7 +89,7 @@ class TriangleMesh final : public Shape {
   std::vector<glm::vec3> positions_;
   std::vector<glm::vec3> normals_;
   std::vector<MeshData::Triangle> triangles_;
-  MeshBvh bvh_;
+  EmbreeTriangles embree_;
   Bounds3 bounds_;
   std::size_t dropped_ = 0;
 };

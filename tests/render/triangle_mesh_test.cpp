@@ -1,14 +1,18 @@
-// TriangleMesh: the watertight ray-triangle test, the BVH, normals, memory.
+// TriangleMesh: the watertight ray-triangle test, Embree's candidates re-tested exactly,
+// normals, memory.
 
 #include "render/shapes/triangle_mesh.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <random>
 #include <utility>
+#include <vector>
 
 namespace hillray {
 namespace {
@@ -223,8 +227,10 @@ void expectNoLeaks(const MeshData& data, Vec3 centre, double radius) {
   auto shoot = [&](const Ray& r, const Point3& aim, const char* from) {
     MeshHit hit;
     ++rays;
-    // The ray reaches `aim` at t = 1; the hit may differ from it by rounding only.
-    if (!mesh.intersect(r, 0.0, infinity, hit) || std::abs(hit.hit.t - 1.0) > 1e-9) {
+    // The ray reaches `aim` at t = 1; the hit may differ from it by rounding only. A shadow
+    // feeler along it is blocked before t = 1 + 1e-9.
+    if (!mesh.intersect(r, 0.0, infinity, hit) || std::abs(hit.hit.t - 1.0) > 1e-9 ||
+        !mesh.occludes(r, 0.0, 1.0 + 1e-9)) {
       if (++leaks <= 5)
         ADD_FAILURE() << "ray from " << from << " leaked at (" << aim.x << ", " << aim.y << ", " << aim.z
                       << ") direction (" << r.direction.x << ", " << r.direction.y << ", " << r.direction.z << ")";
@@ -257,42 +263,143 @@ TEST(TriangleMesh, ClosedMeshFarFromTheOriginLeaksNoRay) {
   expectNoLeaks(sphereMesh(3, Vec3(0.0), 3e4), Vec3(0.0), 3e4);
 }
 
-TEST(TriangleMesh, BvhAgreesWithBruteForce) {
-  std::mt19937_64 rng(1);
+// A UV sphere: `slices` x `stacks`, the poles fans of slivers round one vertex each.
+MeshData uvSphere(int slices, int stacks) {
+  MeshData m;
+  const double pi = 3.14159265358979323846;
+  for (int j = 0; j <= stacks; ++j) {
+    const double theta = pi * j / stacks;
+    for (int i = 0; i < slices; ++i) {
+      const double phi = 2 * pi * i / slices;
+      m.positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+    }
+  }
+  for (int j = 0; j < stacks; ++j)
+    for (int i = 0; i < slices; ++i) {
+      const std::uint32_t a = j * slices + i, b = j * slices + (i + 1) % slices, c = a + slices, d = b + slices;
+      if (j > 0) m.triangles.push_back({{a, b, d}, {-1, -1, -1}});
+      if (j < stacks - 1) m.triangles.push_back({{a, d, c}, {-1, -1, -1}});
+    }
+  return m;
+}
+
+MeshData triangleSoup(std::mt19937_64& rng, std::uint32_t count) {
   std::uniform_real_distribution<float> coordinate(-10.0f, 10.0f);
   std::uniform_real_distribution<float> offset(-1.0f, 1.0f);
   MeshData soup;
-  for (std::uint32_t i = 0; i < 3000; ++i) {
+  for (std::uint32_t i = 0; i < count; ++i) {
     const glm::vec3 c(coordinate(rng), coordinate(rng), coordinate(rng));
     for (int k = 0; k < 3; ++k) soup.positions.push_back(c + glm::vec3(offset(rng), offset(rng), offset(rng)));
     soup.triangles.push_back({{3 * i, 3 * i + 1, 3 * i + 2}, {-1, -1, -1}});
   }
-  for (const MeshData& data : {soup, sphereMesh(5, Vec3(0.5, -0.25, 2.0), 7.0)}) {
-    const TriangleMesh mesh(data);
-    std::uniform_real_distribution<double> origin(-15.0, 15.0), direction(-1.0, 1.0);
-    int hits = 0;
-    for (int i = 0; i < 4000; ++i) {
-      Ray r = ray({origin(rng), origin(rng), origin(rng)}, {direction(rng), direction(rng), direction(rng)});
-      if (i % 10 == 0) r.direction[i / 10 % 3] = 0.0;  // some rays parallel to the box faces
-      const double tMin = i % 7 == 0 ? 0.5 : 0.0;
-      MeshHit bvhHit;
-      const bool bvh = mesh.intersect(r, tMin, infinity, bvhHit);
-      double bestT = infinity;
-      bool brute = false;
-      for (std::uint32_t t = 0; t < mesh.triangleCount(); ++t) {
-        MeshHit h;
-        if (mesh.intersectTriangle(t, r, tMin, bestT, h)) {
-          bestT = h.hit.t;
-          brute = true;
-        }
+  return soup;
+}
+
+// Rays of every kind for a mesh: random, axis-parallel, with tMin > 0, and aimed from random
+// points at its vertices, at points of its edges and a few ulps beside them.
+struct TestRay {
+  Ray ray;
+  double tMin;
+};
+std::vector<TestRay> testRays(const TriangleMesh& mesh, std::mt19937_64& rng, int count) {
+  const Bounds3 box = mesh.objectBounds();
+  const Vec3 centre = box.centre();
+  const double size = glm::length(box.upper - box.lower);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.triangleCount() - 1);
+  std::vector<TestRay> rays;
+  for (int i = 0; i < count; ++i) {
+    const Point3 origin = centre + 1.5 * size * Vec3(u(rng), u(rng), u(rng));
+    Ray r{origin, Vec3(u(rng), u(rng), u(rng))};
+    const MeshData::Triangle& t = mesh.triangles()[pick(rng)];
+    const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1]]);
+    switch (i % 5) {
+      case 0: break;                                     // anywhere
+      case 1: r.direction = p0 - origin; break;          // at a vertex
+      case 2: r.direction = p0 + (p1 - p0) * (double(1 + i % 7) / 8.0) - origin; break;  // an edge
+      case 3: {                                          // beside an edge by a few ulps
+        Point3 aim = p0 + (p1 - p0) * 0.375;
+        for (int a = 0; a < 3; ++a)
+          for (int k = 0; k < i % 4; ++k) aim[a] = std::nextafter(aim[a], u(rng) > 0 ? infinity : -infinity);
+        r.direction = aim - origin;
+        break;
       }
-      ASSERT_EQ(bvh, brute) << "ray " << i;
-      if (bvh) {
-        ++hits;
-        EXPECT_EQ(bvhHit.hit.t, bestT) << "ray " << i;
-      }
+      default: r.direction[i / 5 % 3] = 0.0; break;      // parallel to a box face
     }
-    EXPECT_GT(hits, 100);
+    rays.push_back({r, i % 7 == 0 ? 0.5 : 0.0});
+  }
+  return rays;
+}
+
+// The nearest hit by testing every triangle: the least t, and of equal t the lowest index.
+bool bruteForce(const TriangleMesh& mesh, const Ray& r, double tMin, MeshHit& best) {
+  double bestT = infinity;
+  bool found = false;
+  for (std::uint32_t t = 0; t < mesh.triangleCount(); ++t) {
+    MeshHit h;
+    if (mesh.intersectTriangle(t, r, tMin, bestT, h)) {
+      bestT = h.hit.t;
+      best = h;
+      found = true;
+    }
+  }
+  return found;
+}
+
+TEST(TriangleMesh, EmbreeWithExactReTestsAgreesWithBruteForce) {
+  std::mt19937_64 rng(1);
+  const Vec3 far(1234.5, -678.25, 0.125);
+  const std::vector<MeshData> meshes = {triangleSoup(rng, 2000), sphereMesh(4, Vec3(0.5, -0.25, 2.0), 7.0),
+                                        sphereMesh(3, far, 0.01), uvSphere(60, 30)};
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const TriangleMesh mesh(meshes[m]);
+    int hits = 0;
+    for (const TestRay& test : testRays(mesh, rng, 2000)) {
+      const Ray& r = test.ray;
+      MeshHit viaEmbree, brute;
+      const bool found = mesh.intersect(r, test.tMin, infinity, viaEmbree);
+      ASSERT_EQ(found, bruteForce(mesh, r, test.tMin, brute)) << "mesh " << m;
+      ASSERT_EQ(mesh.occludes(r, test.tMin, infinity), found) << "mesh " << m;
+      if (!found) continue;
+      ++hits;
+      ASSERT_EQ(viaEmbree.hit.t, brute.hit.t) << "mesh " << m;
+      ASSERT_EQ(viaEmbree.triangle, brute.triangle) << "mesh " << m;
+      ASSERT_EQ(viaEmbree.hit.point, brute.hit.point) << "mesh " << m;
+      // Nothing before the nearest hit; the nearest itself within an ulp more.
+      EXPECT_FALSE(mesh.occludes(r, test.tMin, brute.hit.t)) << "mesh " << m;
+      EXPECT_TRUE(mesh.occludes(r, test.tMin, std::nextafter(brute.hit.t, infinity))) << "mesh " << m;
+    }
+    EXPECT_GT(hits, 500) << "mesh " << m;
+  }
+}
+
+// Groups follow the file's order when it is spatial and a Morton curve when it is not; either
+// way every group is a short run of neighbours. A ray from an eye too far away for a float
+// copy within the margin is answered by testing every triangle, with the same answer.
+TEST(TriangleMesh, GroupsAreShortRunsOfNeighbours) {
+  std::mt19937_64 rng(3);
+  const MeshData sphere = sphereMesh(4, Vec3(0.0), 1.0);
+  MeshData shuffled = sphere;
+  std::shuffle(shuffled.triangles.begin(), shuffled.triangles.end(), rng);
+  for (const MeshData* data : {&sphere, static_cast<const MeshData*>(&shuffled)}) {
+    const TriangleMesh mesh(*data);
+    const EmbreeTriangles& groups = mesh.accelerator();
+    ASSERT_GT(groups.groupCount(), 0u);
+    EXPECT_LE(groups.groupCount(), mesh.triangleCount() / 2);  // runs of 2 or more on average
+    EXPECT_GE(groups.groupCount(), mesh.triangleCount() / EmbreeTriangles::groupSize);
+    EXPECT_GT(groups.margin(), 0.0);
+    EXPECT_LT(groups.margin(), 1e-4);
+  }
+  const TriangleMesh mesh(sphere);
+  const Vec3 d = glm::normalize(Vec3(0.3, -0.2, -1.0));
+  for (double distance : {10.0, 1e6, 1e13}) {
+    const Ray r{Point3(0.01, 0.02, 0.0) - distance * d, d};
+    MeshHit viaEmbree, brute;
+    ASSERT_TRUE(mesh.intersect(r, 0.0, infinity, viaEmbree)) << distance;
+    ASSERT_TRUE(bruteForce(mesh, r, 0.0, brute));
+    EXPECT_EQ(viaEmbree.hit.t, brute.hit.t) << distance;
+    EXPECT_EQ(viaEmbree.triangle, brute.triangle) << distance;
+    EXPECT_TRUE(mesh.occludes(r, 0.0, infinity));
   }
 }
 
@@ -313,8 +420,9 @@ TEST(TriangleMesh, MillionTriangleGridStaysUnder100BytesPerTriangle) {
   const TriangleMesh mesh(std::move(grid));
   ASSERT_EQ(mesh.triangleCount(), 1000000u);
   const double perTriangle = double(mesh.memoryBytes()) / mesh.triangleCount();
-  std::printf("[ memory   ] %zu bytes for %zu triangles: %.1f bytes per triangle (%zu BVH nodes)\n",
-              mesh.memoryBytes(), mesh.triangleCount(), perTriangle, mesh.bvh().nodes().size());
+  std::printf("[ memory   ] %zu bytes for %zu triangles: %.1f bytes per triangle (%.1f of them Embree's)\n",
+              mesh.memoryBytes(), mesh.triangleCount(), perTriangle,
+              double(mesh.accelerator().memoryBytes()) / mesh.triangleCount());
   EXPECT_LT(perTriangle, 100.0);
   MeshHit hit;
   ASSERT_TRUE(mesh.intersect(ray({5.0, 2.5, 1.0}, {0, 0, -1}), 0.0, infinity, hit));
