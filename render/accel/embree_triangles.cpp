@@ -233,6 +233,7 @@ EmbreeTriangles::EmbreeTriangles(const TriangleArrays& triangles, std::vector<st
   const double s = std::max(maxNorm(bounds.lower), maxNorm(bounds.upper));
   const double l = glm::length(bounds.upper - bounds.lower);
   margin_ = marginScale * (s + l);
+  reach_ = s + l;
   source_ = std::make_unique<Source>();
   source_->triangles = triangles;
   source_->starts = starts_.data();
@@ -281,6 +282,7 @@ EmbreeTriangles& EmbreeTriangles::operator=(EmbreeTriangles&& other) noexcept {
   starts_ = std::move(other.starts_);  // a vector's storage does not move with it
   bounds_ = other.bounds_;
   margin_ = other.margin_;
+  reach_ = other.reach_;
   embreeBytes_ = std::exchange(other.embreeBytes_, 0);
   return *this;
 }
@@ -292,7 +294,11 @@ EmbreeTriangles::Copy EmbreeTriangles::floatRay(const Ray& ray, double tMin, dou
   const double largest = maxNorm(ray.direction);
   if (!(largest > 0.0)) return Copy::nothingToMeet;
   double nearT = tMin, farT = tMax;
-  if (!RayBoxTest(ray).clip(bounds_, nearT, farT)) return Copy::nothingToMeet;
+  // From tMin, unless that is farther out than S + L: then from the box entry (file comment).
+  if (maxNorm(ray.origin + tMin * ray.direction) > reach_ &&
+      !RayBoxTest(ray).clip(bounds_, nearT, farT)) {
+    return Copy::nothingToMeet;
+  }
   const Vec3 scaled = ray.direction / largest;
   const double scaledLength = glm::length(scaled);
   out.length = largest * scaledLength;

@@ -6,22 +6,23 @@
 // watertight test), so the nearest hit is exactly the one testing every triangle finds, and
 // hit points keep their error bounds.
 //
-// Why no hit is lost. Embree traces a float copy of the ray: its origin is the exact ray's
-// point where the ray enters the mesh's box (or at tMin, if later), rounded to float, and its
-// direction is the exact one normalised and rounded; it is parameterised by distance s. Let
-// S = max |box coordinate| and L = the box's diagonal. Where the float copy is within the box
-// it lies within rho = sqrt(3) u (S + L) of the exact ray (u = 2^-24: the rounding of its
-// origin, and of its direction over a distance up to L), and Embree's box tests err by a few
-// u of the coordinates (at most 8 u S). margin = 2^-18 (S + L) = 64 u (S + L) is several times
-// their sum. A triangle the exact ray meets at X, with tMin < t < tMax, lies in a group whose
-// widened box holds the ball of radius margin round X; the float copy passes within rho of X,
-// so it runs through that ball, and so through the box, over an interval of s round s(X) far
-// longer than any error of Embree's test: Embree visits the group, provided its s interval
-// holds s(X) +- margin. It does: the float copy starts 2 margin before tMin (or the box
-// entry), runs to 2 margin past tMax (or the box exit), and each nearer exact hit found
-// lowers its far end only to that hit's s plus 2 margin. The candidates are tested in
-// Embree's order; the best is the least t, and of equal t the lowest triangle index, so the
-// answer does not depend on that order (nor, so, on the BVH or the thread count).
+// Why no hit is lost. Embree traces a float copy of the ray, parameterised by distance s: its
+// origin is the exact ray's point at tMin, rounded to float (or, when that point is farther
+// out than S + L in max norm, the point where the ray enters the mesh's box), its direction
+// the exact one normalised and rounded. Let S = max |box coordinate| and L = the box's
+// diagonal. Within the box the float copy lies within rho = 3 sqrt(3) u (S + L) of the exact
+// ray (u = 2^-24: the rounding of its origin, of max norm at most S + L, and of its direction
+// over a distance up to 2 (S + L)), and Embree's box tests err by a few u of the coordinates
+// (at most 8 u (S + L)). margin = 2^-18 (S + L) = 64 u (S + L) is several times their sum. A
+// triangle the exact ray meets at X, with tMin < t < tMax, lies in a group whose widened box
+// holds the ball of radius margin round X; the float copy passes within rho of X, so it runs
+// through that ball, and so through the box, over an interval of s round s(X) far longer than
+// any error of Embree's test: Embree visits the group, provided its s interval holds
+// s(X) +- margin. It does: the float copy starts 2 margin before tMin (or the box entry), runs
+// to 2 margin past tMax (or the box exit), and each nearer exact hit found lowers its far end
+// only to that hit's s plus 2 margin. The candidates are tested in Embree's order; the best is
+// the least t, and of equal t the lowest triangle index, so the answer does not depend on that
+// order (nor, so, on the BVH or the thread count).
 //
 // Groups are runs of at most groupSize consecutive triangles, cut where the next triangle is
 // far from the run (its box would more than double the run's diagonal): meshes read from
@@ -125,6 +126,7 @@ class EmbreeTriangles {
   std::vector<std::uint32_t> starts_;
   Bounds3 bounds_;
   double margin_ = 0.0;
+  double reach_ = 0.0;  // S + L: float copies start no farther out (max norm)
   std::size_t embreeBytes_ = 0;
 };
 
