@@ -24,6 +24,7 @@ add_library(hillray_render STATIC
   accel/bvh_builder.cpp
   accel/object_bvh.cpp
   accel/embree_device.cpp
+  accel/embree_bvh.cpp
   accel/embree_triangles.cpp
   csg.cpp
   whitted.cpp

@@ -127,7 +127,7 @@ TriangleMesh::TriangleMesh(MeshData data, std::string kind)
     triangles_ = std::move(ordered);
   }
   triangles_.shrink_to_fit();
-  embree_ = EmbreeTriangles(arrays(), std::move(grouping.starts), bounds_);
+  embree_ = EmbreeTriangles(arrays(), std::move(grouping.starts));
 }
 
 std::size_t TriangleMesh::memoryBytes() const {

@@ -1,0 +1,269 @@
+#include "render/accel/embree_bvh.hpp"
+
+#include "render/accel/embree_device.hpp"
+#include "render/accel/ray_box.hpp"
+#include "render/float_error.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <utility>
+
+namespace hillray {
+namespace {
+
+std::atomic<std::uint64_t> builds{0};
+
+// Builds one at a time, so the memory monitor's count over a build is that build's alone
+// (each build already uses every core).
+std::mutex buildMutex;
+
+constexpr float floatInfinity = std::numeric_limits<float>::infinity();
+
+// The float nearest x, then one step up (or down): no less (no more) than x.
+float roundUp(double x) { return std::nextafter(static_cast<float>(x), floatInfinity); }
+float roundDown(double x) { return std::nextafter(static_cast<float>(x), -floatInfinity); }
+
+double maxNorm(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
+// What the bounds callback reads, during the build only.
+struct BuildSource {
+  const std::function<Bounds3(std::uint32_t)>* boxOf;
+  double margin;
+};
+
+void primitiveBounds(const RTCBoundsFunctionArguments* args) {
+  const BuildSource& source = *static_cast<const BuildSource*>(args->geometryUserPtr);
+  const Bounds3 box = (*source.boxOf)(args->primID);
+  RTCBounds& out = *args->bounds_o;
+  out.lower_x = roundDown(box.lower.x - source.margin);
+  out.lower_y = roundDown(box.lower.y - source.margin);
+  out.lower_z = roundDown(box.lower.z - source.margin);
+  out.upper_x = roundUp(box.upper.x + source.margin);
+  out.upper_y = roundUp(box.upper.y + source.margin);
+  out.upper_z = roundUp(box.upper.z + source.margin);
+}
+
+}  // namespace
+
+// The float copy of a ray, starting at t0 of the exact ray and parameterised by distance s:
+// exact t = t0 + s / length.
+struct EmbreeBvh::FloatRay {
+  float origin[3];
+  float direction[3];
+  float sFar = 0.0f;
+  double t0 = 0.0;
+  double length = 1.0;  // |d| of the exact ray
+};
+
+struct EmbreeBvh::Query : RTCIntersectContext {
+  const PrimitiveTest* test = nullptr;
+  double t0 = 0.0, length = 1.0;  // the float copy's start and parameter scale (FloatRay)
+  double tMin = 0.0, tMax = infinity;
+  double margin = 0.0;
+
+  // The answer so far.
+  Nearest best;
+  float sFar = floatInfinity;  // Embree's tfar, as this query keeps it
+
+  bool better(double t, std::uint32_t id) const {
+    return !best.found || t < best.t || (t == best.t && id < best.id);
+  }
+};
+
+namespace {
+
+using Query = EmbreeBvh::Query;
+
+void intersectPrimitive(const RTCIntersectFunctionNArguments* args) {
+  if (args->valid[0] == 0) return;
+  Query& query = *static_cast<Query*>(args->context);
+  double t;
+  std::uint32_t id;
+  const double limit = query.best.found ? query.best.t : query.tMax;
+  if (!query.test->test(args->primID, query.tMin, limit, query.best.found, t, id) ||
+      !query.better(t, id)) {
+    return;
+  }
+  query.best = EmbreeBvh::Nearest{true, args->primID, id, t};
+  query.sFar = std::min(query.sFar, roundUp((t - query.t0) * query.length + 2.0 * query.margin));
+  RTCRayHit& rayHit = *reinterpret_cast<RTCRayHit*>(args->rayhit);
+  rayHit.ray.tfar = query.sFar;
+  rayHit.hit.geomID = args->geomID;
+  rayHit.hit.primID = args->primID;
+}
+
+void occludedPrimitive(const RTCOccludedFunctionNArguments* args) {
+  if (args->valid[0] == 0) return;
+  Query& query = *static_cast<Query*>(args->context);
+  if (!query.test->any(args->primID, query.tMin, query.tMax)) return;
+  query.best.found = true;
+  reinterpret_cast<RTCRay*>(args->ray)->tfar = -floatInfinity;  // Embree's "occluded"
+}
+
+RTCRayHit floatRayHit(const float origin[3], const float direction[3], float sFar) {
+  RTCRayHit rayHit;
+  rayHit.ray.org_x = origin[0];
+  rayHit.ray.org_y = origin[1];
+  rayHit.ray.org_z = origin[2];
+  rayHit.ray.dir_x = direction[0];
+  rayHit.ray.dir_y = direction[1];
+  rayHit.ray.dir_z = direction[2];
+  rayHit.ray.tnear = 0.0f;
+  rayHit.ray.tfar = sFar;
+  rayHit.ray.time = 0.0f;
+  rayHit.ray.mask = ~0u;
+  rayHit.ray.id = 0;
+  rayHit.ray.flags = 0;
+  rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rayHit.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rayHit;
+}
+
+}  // namespace
+
+EmbreeBvh::EmbreeBvh() = default;
+
+EmbreeBvh::EmbreeBvh(std::size_t count, const std::function<Bounds3(std::uint32_t)>& boxOf,
+                     const char* name)
+    : count_(count) {
+  if (count == 0) return;
+  for (std::uint32_t i = 0; i < count; ++i) bounds_.include(boxOf(i));
+  const double s = std::max(maxNorm(bounds_.lower), maxNorm(bounds_.upper));
+  const double l = glm::length(bounds_.upper - bounds_.lower);
+  margin_ = marginScale * (s + l);
+  reach_ = s + l;
+  BuildSource source{&boxOf, margin_};
+
+  const std::lock_guard lock(buildMutex);
+  const std::int64_t before = embreeBytesInUse();
+  RTCDevice device = embreeDevice();
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_COMPACT);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(count));
+  rtcSetGeometryUserData(geometry, &source);
+  rtcSetGeometryBoundsFunction(geometry, primitiveBounds, nullptr);
+  rtcSetGeometryIntersectFunction(geometry, intersectPrimitive);
+  rtcSetGeometryOccludedFunction(geometry, occludedPrimitive);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcCommitScene(scene);
+  rtcSetGeometryUserData(geometry, nullptr);  // `source` is gone after the build
+  rtcReleaseGeometry(geometry);
+  try {
+    throwIfEmbreeError(name);
+  } catch (...) {
+    rtcReleaseScene(scene);
+    throw;
+  }
+  scene_ = scene;
+  embreeBytes_ = std::size_t(std::max<std::int64_t>(0, embreeBytesInUse() - before));
+  builds.fetch_add(1, std::memory_order_relaxed);
+}
+
+EmbreeBvh::~EmbreeBvh() {
+  if (scene_ != nullptr) rtcReleaseScene(scene_);
+}
+
+EmbreeBvh::EmbreeBvh(EmbreeBvh&& other) noexcept { *this = std::move(other); }
+
+EmbreeBvh& EmbreeBvh::operator=(EmbreeBvh&& other) noexcept {
+  if (this == &other) return *this;
+  if (scene_ != nullptr) rtcReleaseScene(scene_);
+  scene_ = std::exchange(other.scene_, nullptr);
+  count_ = std::exchange(other.count_, 0);
+  bounds_ = other.bounds_;
+  margin_ = other.margin_;
+  reach_ = other.reach_;
+  embreeBytes_ = std::exchange(other.embreeBytes_, 0);
+  return *this;
+}
+
+std::uint64_t EmbreeBvh::buildCount() { return builds.load(std::memory_order_relaxed); }
+
+EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, FloatRay& out) const {
+  const double largest = maxNorm(ray.direction);
+  if (!(largest > 0.0)) return Copy::nothingToMeet;
+  double nearT = tMin, farT = tMax;
+  // From tMin, unless that is farther out than S + L: then from the box entry (file comment).
+  if (maxNorm(ray.origin + tMin * ray.direction) > reach_ &&
+      !RayBoxTest(ray).clip(bounds_, nearT, farT)) {
+    return Copy::nothingToMeet;
+  }
+  const Vec3 scaled = ray.direction / largest;
+  const double scaledLength = glm::length(scaled);
+  out.length = largest * scaledLength;
+  const Vec3 unit = scaled / scaledLength;
+  out.t0 = nearT - 2.0 * margin_ / out.length;
+  const Point3 start = ray.origin + out.t0 * ray.direction;
+  // The start's own rounding (a distant origin cancels against a long t0) must stay well
+  // inside the margin.
+  const double startError =
+      gamma(3) * (maxNorm(ray.origin) + std::abs(out.t0) * maxNorm(ray.direction));
+  bool finite = startError <= 0.125 * margin_;
+  for (int a = 0; a < 3; ++a) {
+    out.origin[a] = static_cast<float>(start[a]);
+    out.direction[a] = static_cast<float>(unit[a]);
+    finite = finite && std::isfinite(out.origin[a]) && std::isfinite(out.direction[a]);
+  }
+  out.sFar = farT == infinity ? floatInfinity : roundUp((farT - out.t0) * out.length + 2.0 * margin_);
+  finite = finite && !std::isnan(out.sFar);
+  return finite ? Copy::made : Copy::notRepresentable;
+}
+
+EmbreeBvh::Nearest EmbreeBvh::nearest(const Ray& ray, double tMin, double tMax,
+                                      const PrimitiveTest& test) const {
+  if (scene_ == nullptr || !(tMin < tMax)) return Nearest{};
+  FloatRay floatCopy;
+  const Copy copy = floatRay(ray, tMin, tMax, floatCopy);
+  if (copy == Copy::nothingToMeet) return Nearest{};
+  Query query;
+  rtcInitIntersectContext(&query);
+  query.test = &test;
+  query.tMin = tMin;
+  query.tMax = tMax;
+  if (copy == Copy::notRepresentable) {
+    for (std::uint32_t p = 0; p < count_; ++p) {
+      double t;
+      std::uint32_t id;
+      const double limit = query.best.found ? query.best.t : tMax;
+      if (test.test(p, tMin, limit, query.best.found, t, id) && query.better(t, id))
+        query.best = Nearest{true, p, id, t};
+    }
+    return query.best;
+  }
+  query.t0 = floatCopy.t0;
+  query.length = floatCopy.length;
+  query.margin = margin_;
+  query.sFar = floatCopy.sFar;
+  RTCRayHit rayHit = floatRayHit(floatCopy.origin, floatCopy.direction, floatCopy.sFar);
+  rtcIntersect1(scene_, &query, &rayHit);
+  return query.best;
+}
+
+bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test) const {
+  if (scene_ == nullptr || !(tMin < tMax)) return false;
+  FloatRay floatCopy;
+  const Copy copy = floatRay(ray, tMin, tMax, floatCopy);
+  if (copy == Copy::nothingToMeet) return false;
+  if (copy == Copy::notRepresentable) {
+    for (std::uint32_t p = 0; p < count_; ++p)
+      if (test.any(p, tMin, tMax)) return true;
+    return false;
+  }
+  Query query;
+  rtcInitIntersectContext(&query);
+  query.test = &test;
+  query.tMin = tMin;
+  query.tMax = tMax;
+  RTCRay occlusionRay = floatRayHit(floatCopy.origin, floatCopy.direction, floatCopy.sFar).ray;
+  rtcOccluded1(scene_, &query, &occlusionRay);
+  return query.best.found;
+}
+
+}  // namespace hillray

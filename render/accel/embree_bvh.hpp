@@ -1,0 +1,103 @@
+#pragma once
+// Embree's BVH over boxes whose contents only the owner can test exactly: each primitive is an
+// Embree user primitive with the owner's box widened by `margin`; Embree (built in parallel,
+// traversed with its SIMD float kernels) decides which primitives a ray can meet, the owner's
+// exact test in double decides each of them (PrimitiveTest). Used for a mesh's runs of
+// triangles (embree_triangles.hpp) and for the objects of a scene (render/intersection.hpp).
+//
+// Why no hit is lost. Embree traces a float copy of the ray, parameterised by distance s: its
+// origin is the exact ray's point at tMin, rounded to float (or, when that point is farther
+// out than S + L in max norm, the point where the ray enters the box of all primitives), its
+// direction the exact one normalised and rounded. Let S = max |coordinate| of that box and L
+// its diagonal. Within the box the float copy lies within rho = 3 sqrt(3) u (S + L) of the
+// exact ray (u = 2^-24: the rounding of its origin, of max norm at most S + L, and of its
+// direction over a distance up to 2 (S + L)), and Embree's box tests err by a few u of the
+// coordinates (at most 8 u (S + L)). margin = 2^-18 (S + L) = 64 u (S + L) is several times
+// their sum. A primitive holding a point X of the exact ray, tMin < t(X) < tMax, has a widened
+// box holding the ball of radius margin round X; the float copy passes within rho of X, so it
+// runs through that ball, and so through the box, over an interval of s round s(X) far longer
+// than any error of Embree's test: Embree visits the primitive, provided its s interval holds
+// s(X) +- margin. It does: the float copy starts 2 margin before tMin (or the box entry), runs
+// to 2 margin past tMax (or the box exit), and each nearer exact hit found lowers its far end
+// only to that hit's s plus 2 margin. The hits are tested in Embree's order; the best is the
+// least t, and of equal t the lowest id the test reports, so the answer does not depend on
+// that order (nor, so, on the BVH or the thread count).
+//
+// A ray whose float copy cannot be made within the margin (an origin some 10^9 box sizes
+// away, whose start point's own rounding would exceed it; a non-finite one) is answered by
+// testing every primitive.
+
+#include "render/geometry.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+namespace hillray {
+
+class PrimitiveTest {
+ public:
+  // The exact nearest hit in `primitive` with tMin < t < tMax (tMax included when
+  // `includeTMax`: a hit at the best t so far may still win on its id): its t and an id that
+  // orders equal-t hits (a triangle index, an object index).
+  virtual bool test(std::uint32_t primitive, double tMin, double tMax, bool includeTMax,
+                    double& t, std::uint32_t& id) const = 0;
+  // Whether there is any exact hit in `primitive` with tMin < t < tMax.
+  virtual bool any(std::uint32_t primitive, double tMin, double tMax) const = 0;
+
+ protected:
+  ~PrimitiveTest() = default;
+};
+
+class EmbreeBvh {
+ public:
+  static constexpr double marginScale = 0x1p-18;  // margin = marginScale (S + L)
+
+  EmbreeBvh();
+  // Over `count` primitives whose exact boxes boxOf(i) gives (finite, not empty; called
+  // during the build only). `name` says what is built, for an Embree error.
+  EmbreeBvh(std::size_t count, const std::function<Bounds3(std::uint32_t)>& boxOf,
+            const char* name);
+  ~EmbreeBvh();
+  EmbreeBvh(EmbreeBvh&& other) noexcept;
+  EmbreeBvh& operator=(EmbreeBvh&& other) noexcept;
+  EmbreeBvh(const EmbreeBvh&) = delete;
+  EmbreeBvh& operator=(const EmbreeBvh&) = delete;
+
+  struct Nearest {
+    bool found = false;
+    std::uint32_t primitive = 0;
+    std::uint32_t id = 0;
+    double t = 0.0;
+  };
+  // The exact nearest hit with tMin < t < tMax (tMin >= 0).
+  Nearest nearest(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test) const;
+  // Whether there is any exact hit with tMin < t < tMax.
+  bool any(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test) const;
+
+  std::size_t size() const { return count_; }
+  double margin() const { return margin_; }
+  const Bounds3& bounds() const { return bounds_; }
+  // Bytes Embree allocated for the structure (its memory monitor, counted over the build).
+  std::size_t memoryBytes() const { return embreeBytes_; }
+  // Embree scenes built in this process so far.
+  static std::uint64_t buildCount();
+
+  struct Query;  // one query's state, seen by Embree's callbacks (embree_bvh.cpp)
+
+ private:
+  struct FloatRay;
+  enum class Copy { made, nothingToMeet, notRepresentable };
+  Copy floatRay(const Ray& ray, double tMin, double tMax, FloatRay& out) const;
+
+  RTCScene scene_ = nullptr;
+  std::size_t count_ = 0;
+  Bounds3 bounds_;
+  double margin_ = 0.0;
+  double reach_ = 0.0;  // S + L: float copies start no farther out (max norm)
+  std::size_t embreeBytes_ = 0;
+};
+
+}  // namespace hillray
