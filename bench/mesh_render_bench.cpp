@@ -15,7 +15,9 @@
 // - raw Embree on those rays: rtcIntersect1 for the camera rays, rtcOccluded1 for the feelers,
 //   with Embree's default scene flags and with ROBUST, ROBUST | COMPACT; and the camera rays in
 //   packets of 16 (4 x 4 pixels, rtcIntersect16) for reference;
-// - the ratios hillray / Embree (default flags, single rays).
+// - the ratios hillray / Embree (default flags, single rays), in CPU time (the process's user
+//   and system time over the step, every thread): on a machine shared with other work it
+//   moves much less than wall time, which is reported too.
 
 #include "render/accel/embree_device.hpp"
 #include "render/camera.hpp"
@@ -36,6 +38,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <sys/resource.h>
 
 namespace {
 
@@ -73,9 +77,39 @@ double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+// CPU seconds of the whole process so far (user + system, every thread): on a machine shared
+// with other work, CPU time moves much less than wall time, so the ratios use it.
+double cpuSeconds() {
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  auto toSeconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return toSeconds(usage.ru_utime) + toSeconds(usage.ru_stime);
+}
+
+// Wall and CPU seconds of one measured step.
+struct Timing {
+  double wall = 0.0, cpu = 0.0;
+};
+
+class Stopwatch {
+ public:
+  Stopwatch() : wall_(Clock::now()), cpu_(cpuSeconds()) {}
+  Timing elapsed() const { return {seconds(wall_), cpuSeconds() - cpu_}; }
+
+ private:
+  Clock::time_point wall_;
+  double cpu_;
+};
+
+Timing median(const std::vector<Timing>& timings) {
+  std::vector<double> wall, cpu;
+  for (const Timing& t : timings) {
+    wall.push_back(t.wall);
+    cpu.push_back(t.cpu);
+  }
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
 // Calls work(begin, end) over [0, count) in chunks, on `threads` threads.
@@ -125,13 +159,13 @@ RTCRay embreeRay(const FloatRay& f) {
 
 struct EmbreeScene {
   RTCScene scene = nullptr;
-  double buildSeconds = 0.0;
+  Timing build;
   double bytesPerTriangle = 0.0;
 };
 
 EmbreeScene buildEmbree(const TriangleMesh& mesh, RTCSceneFlags flags) {
-  // Embree's own copy of the arrays' layout: float3 vertices (one spare for its 16-byte loads)
-  // and 3 indices per triangle.
+  // Embree's own layout of the arrays: float3 vertices (one spare for its 16-byte loads) and
+  // 3 indices per triangle.
   static std::vector<float> vertices;
   static std::vector<std::uint32_t> indices;
   vertices.clear();
@@ -142,7 +176,7 @@ EmbreeScene buildEmbree(const TriangleMesh& mesh, RTCSceneFlags flags) {
     indices.insert(indices.end(), {t.vertex[0], t.vertex[1], t.vertex[2]});
   EmbreeScene result;
   const std::int64_t before = embreeBytesInUse();
-  const auto start = Clock::now();
+  const Stopwatch watch;
   RTCDevice device = embreeDevice();
   result.scene = rtcNewScene(device);
   rtcSetSceneFlags(result.scene, flags);
@@ -155,7 +189,7 @@ EmbreeScene buildEmbree(const TriangleMesh& mesh, RTCSceneFlags flags) {
   rtcAttachGeometry(result.scene, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(result.scene);
-  result.buildSeconds = seconds(start);
+  result.build = watch.elapsed();
   result.bytesPerTriangle = double(embreeBytesInUse() - before) / double(mesh.triangleCount());
   return result;
 }
@@ -184,120 +218,148 @@ Rays renderRays(const Scene& scene, const SceneIntersector& intersector) {
   return rays;
 }
 
+// One pass over the rays: the camera rays, then the shadow rays.
 struct Traced {
-  double seconds = 0.0;
+  Timing camera, shadow;
   std::size_t hits = 0, blocked = 0;
-  double cameraSeconds = 0.0;  // of which the camera rays
 };
 
-Traced traceHillray(const SceneIntersector& intersector, const Rays& rays) {
+template <class Camera, class Shadow>
+Traced trace(std::size_t cameraCount, std::size_t shadowCount, Camera&& cameraRay, Shadow&& shadowRay) {
+  Traced traced;
   std::atomic<std::size_t> hits{0}, blocked{0};
-  const auto start = Clock::now();
-  parallelFor(rays.camera.size(), [&](std::size_t begin, std::size_t end) {
+  Stopwatch watch;
+  parallelFor(cameraCount, [&](std::size_t begin, std::size_t end) {
     std::size_t n = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      SurfaceInteraction hit;
-      n += intersector.intersect(rays.camera[i], infinity, hit);
-    }
+    for (std::size_t i = begin; i < end; ++i) n += cameraRay(i);
     hits += n;
   });
-  const double camera = seconds(start);
-  parallelFor(rays.shadow.size(), [&](std::size_t begin, std::size_t end) {
+  traced.camera = watch.elapsed();
+  watch = Stopwatch();
+  parallelFor(shadowCount, [&](std::size_t begin, std::size_t end) {
     std::size_t n = 0;
-    for (std::size_t i = begin; i < end; ++i) n += intersector.occluded(rays.shadow[i], 1.0);
+    for (std::size_t i = begin; i < end; ++i) n += shadowRay(i);
     blocked += n;
   });
-  return {seconds(start), hits.load(), blocked.load(), camera};
+  traced.shadow = watch.elapsed();
+  traced.hits = hits;
+  traced.blocked = blocked;
+  return traced;
+}
+
+Traced traceHillray(const SceneIntersector& intersector, const Rays& rays) {
+  return trace(
+      rays.camera.size(), rays.shadow.size(),
+      [&](std::size_t i) {
+        SurfaceInteraction hit;
+        return intersector.intersect(rays.camera[i], infinity, hit);
+      },
+      [&](std::size_t i) { return intersector.occluded(rays.shadow[i], 1.0); });
 }
 
 Traced traceEmbree(RTCScene scene, const std::vector<FloatRay>& camera,
                    const std::vector<FloatRay>& shadow) {
-  std::atomic<std::size_t> hits{0}, blocked{0};
-  const auto start = Clock::now();
-  parallelFor(camera.size(), [&](std::size_t begin, std::size_t end) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    std::size_t n = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      RTCRayHit rayHit;
-      rayHit.ray = embreeRay(camera[i]);
-      rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(scene, &context, &rayHit);
-      n += rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-    }
-    hits += n;
-  });
-  const double cameraSeconds = seconds(start);
-  parallelFor(shadow.size(), [&](std::size_t begin, std::size_t end) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    std::size_t n = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      RTCRay ray = embreeRay(shadow[i]);
-      rtcOccluded1(scene, &context, &ray);
-      n += ray.tfar < 0.0f;
-    }
-    blocked += n;
-  });
-  return {seconds(start), hits.load(), blocked.load(), cameraSeconds};
+  return trace(
+      camera.size(), shadow.size(),
+      [&](std::size_t i) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        RTCRayHit rayHit;
+        rayHit.ray = embreeRay(camera[i]);
+        rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene, &context, &rayHit);
+        return rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      },
+      [&](std::size_t i) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        RTCRay ray = embreeRay(shadow[i]);
+        rtcOccluded1(scene, &context, &ray);
+        return ray.tfar < 0.0f;
+      });
 }
 
-// Camera rays in 4 x 4 pixel packets (rtcIntersect16).
+// Camera rays in 4 x 4 pixel packets (rtcIntersect16); the count is of rays that hit.
 Traced traceEmbreePackets(RTCScene scene, const std::vector<FloatRay>& camera) {
-  std::atomic<std::size_t> hits{0};
   const int blocksX = width / 4, blocksY = height / 4;
-  const auto start = Clock::now();
-  parallelFor(std::size_t(blocksX) * blocksY, [&](std::size_t begin, std::size_t end) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    std::size_t n = 0;
-    for (std::size_t block = begin; block < end; ++block) {
-      const int bx = int(block % blocksX) * 4, by = int(block / blocksX) * 4;
-      alignas(64) RTCRayHit16 packet;
-      alignas(64) int valid[16];
-      for (int k = 0; k < 16; ++k) {
-        const FloatRay& f = camera[std::size_t(by + k / 4) * width + bx + k % 4];
-        valid[k] = -1;
-        packet.ray.org_x[k] = f.origin[0];
-        packet.ray.org_y[k] = f.origin[1];
-        packet.ray.org_z[k] = f.origin[2];
-        packet.ray.dir_x[k] = f.direction[0];
-        packet.ray.dir_y[k] = f.direction[1];
-        packet.ray.dir_z[k] = f.direction[2];
-        packet.ray.tnear[k] = 0.0f;
-        packet.ray.tfar[k] = f.tMax;
-        packet.ray.time[k] = 0.0f;
-        packet.ray.mask[k] = ~0u;
-        packet.ray.id[k] = 0;
-        packet.ray.flags[k] = 0;
-        packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-      }
-      rtcIntersect16(valid, scene, &context, &packet);
-      for (int k = 0; k < 16; ++k) n += packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
-    }
-    hits += n;
-  });
-  return {seconds(start), hits.load(), 0, seconds(start)};
+  return trace(
+      std::size_t(blocksX) * blocksY, 0,
+      [&](std::size_t block) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        const int bx = int(block % blocksX) * 4, by = int(block / blocksX) * 4;
+        alignas(64) RTCRayHit16 packet;
+        alignas(64) int valid[16];
+        for (int k = 0; k < 16; ++k) {
+          const FloatRay& f = camera[std::size_t(by + k / 4) * width + bx + k % 4];
+          valid[k] = -1;
+          packet.ray.org_x[k] = f.origin[0];
+          packet.ray.org_y[k] = f.origin[1];
+          packet.ray.org_z[k] = f.origin[2];
+          packet.ray.dir_x[k] = f.direction[0];
+          packet.ray.dir_y[k] = f.direction[1];
+          packet.ray.dir_z[k] = f.direction[2];
+          packet.ray.tnear[k] = 0.0f;
+          packet.ray.tfar[k] = f.tMax;
+          packet.ray.time[k] = 0.0f;
+          packet.ray.mask[k] = ~0u;
+          packet.ray.id[k] = 0;
+          packet.ray.flags[k] = 0;
+          packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+          packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, scene, &context, &packet);
+        std::size_t n = 0;
+        for (int k = 0; k < 16; ++k) n += packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+        return n;
+      },
+      [](std::size_t) { return false; });
+}
+
+// Medians over runs of each figure of a Traced.
+struct TracedMedian {
+  Timing camera, shadow, total;
+  std::size_t hits = 0, blocked = 0;
+};
+
+TracedMedian medianOf(const std::vector<Traced>& runs) {
+  std::vector<Timing> camera, shadow, total;
+  for (const Traced& t : runs) {
+    camera.push_back(t.camera);
+    shadow.push_back(t.shadow);
+    total.push_back({t.camera.wall + t.shadow.wall, t.camera.cpu + t.shadow.cpu});
+  }
+  return {median(camera), median(shadow), median(total), runs.back().hits, runs.back().blocked};
+}
+
+void row(const char* what, const Timing& t, const char* bytes = "", const char* counts = "") {
+  std::printf("| %s | %.3f | %.3f | %s | %s |\n", what, t.wall, t.cpu, bytes, counts);
+}
+
+std::string format(const char* pattern, double a, double b = 0.0) {
+  char text[128];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  const bool hillrayOnly = argc > 2 && std::string(argv[2]) == "hillray";
   const MeshData data = uvSphere();
 
   // hillray's mesh build, `runs` times; the last mesh is kept.
-  std::vector<double> builds;
+  std::vector<Timing> builds;
   std::shared_ptr<const TriangleMesh> mesh;
   for (int r = 0; r < runs; ++r) {
     mesh.reset();
     MeshData copy = data;
-    const auto start = Clock::now();
+    const Stopwatch watch;
     mesh = std::make_shared<const TriangleMesh>(std::move(copy));
-    builds.push_back(seconds(start));
+    builds.push_back(watch.elapsed());
   }
   const std::size_t triangles = mesh->triangleCount();
 
@@ -316,91 +378,91 @@ int main(int argc, char** argv) {
   settings.width = width;
   settings.height = height;
   settings.threads = threads;
-  std::vector<double> renders;
-  RenderStatistics statistics;
-  settings.statistics = &statistics;
-  const bool hillrayOnly = argc > 2 && std::string(argv[2]) == "hillray";
+  std::vector<Timing> renders;
   for (int r = 0; r < (hillrayOnly ? 0 : runs); ++r) {
+    const Stopwatch watch;
     renderScene(scene, settings);
-    renders.push_back(statistics.seconds);
+    renders.push_back(watch.elapsed());
   }
 
   const SceneIntersector intersector(scene);
   const Rays rays = renderRays(scene, intersector);
-  std::vector<double> hillrayTraces, hillrayCamera;
-  Traced hillray;
-  for (int r = 0; r < runs; ++r) {
-    hillray = traceHillray(intersector, rays);
-    hillrayTraces.push_back(hillray.seconds);
-    hillrayCamera.push_back(hillray.cameraSeconds);
-  }
-
-  if (argc > 2 && std::string(argv[2]) == "hillray") {
-    std::printf("hillray intersector on the render's rays: %.3f s (camera rays %.3f s)\n",
-                median(hillrayTraces), median(hillrayCamera));
+  std::vector<Traced> hillrayRuns;
+  for (int r = 0; r < runs; ++r) hillrayRuns.push_back(traceHillray(intersector, rays));
+  const TracedMedian hillray = medianOf(hillrayRuns);
+  if (hillrayOnly) {
+    std::printf("hillray intersector on the render's rays: %.3f s wall, %.3f s CPU (camera rays %.3f s CPU)\n",
+                hillray.total.wall, hillray.total.cpu, hillray.camera.cpu);
     return 0;
   }
+
   std::vector<FloatRay> cameraRays, shadowRays;
   for (const Ray& ray : rays.camera) cameraRays.push_back(floatCopy(ray, infinity));
   for (const Ray& ray : rays.shadow) shadowRays.push_back(floatCopy(ray, 1.0));
 
   std::printf("# mesh_render_bench: %zu triangles, %dx%d, %d threads, median of %d runs\n\n",
               triangles, width, height, threads, runs);
-  std::printf("%zu camera rays (%zu hit), %zu shadow rays (%zu blocked)\n\n", rays.camera.size(),
-              hillray.hits, rays.shadow.size(), hillray.blocked);
-  std::printf("| what | seconds | bytes / triangle | hits | blocked |\n|---|---|---|---|---|\n");
-  std::printf("| hillray mesh build (TriangleMesh) | %.3f | %.1f | | |\n", median(builds),
-              double(mesh->memoryBytes()) / double(triangles));
+  std::printf("%zu camera rays, %zu shadow rays\n\n", rays.camera.size(), rays.shadow.size());
+  std::printf("| what | wall s | CPU s | bytes / triangle | hits / blocked |\n|---|---|---|---|---|\n");
+  row("hillray mesh build (TriangleMesh: checks, runs, Embree user-primitive BVH)", median(builds),
+      format("%.1f (all of the mesh)", double(mesh->memoryBytes()) / double(triangles)).c_str());
 
   struct Variant {
     const char* name;
     RTCSceneFlags flags;
   };
-  const Variant variants[] = {{"default", RTC_SCENE_FLAG_NONE},
+  const Variant variants[] = {{"default flags", RTC_SCENE_FLAG_NONE},
                               {"ROBUST", RTC_SCENE_FLAG_ROBUST},
                               {"ROBUST|COMPACT", RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT)}};
-  double embreeDefault = 0.0, packetsDefault = 0.0;
-  std::vector<std::string> traceRows;
+  struct EmbreeResult {
+    TracedMedian single, packets;
+  };
+  std::vector<EmbreeResult> results;
   for (const Variant& variant : variants) {
-    std::vector<double> embreeBuilds, traces, cameraTraces, packets;
+    std::vector<Timing> embreeBuilds;
     EmbreeScene embree;
-    Traced traced, packeted;
     for (int r = 0; r < runs; ++r) {
       if (embree.scene != nullptr) rtcReleaseScene(embree.scene);
       embree = buildEmbree(*mesh, variant.flags);
-      embreeBuilds.push_back(embree.buildSeconds);
+      embreeBuilds.push_back(embree.build);
     }
+    std::vector<Traced> single, packets;
     for (int r = 0; r < runs; ++r) {
-      traced = traceEmbree(embree.scene, cameraRays, shadowRays);
-      traces.push_back(traced.seconds);
-      cameraTraces.push_back(traced.cameraSeconds);
-      packeted = traceEmbreePackets(embree.scene, cameraRays);
-      packets.push_back(packeted.seconds);
+      single.push_back(traceEmbree(embree.scene, cameraRays, shadowRays));
+      packets.push_back(traceEmbreePackets(embree.scene, cameraRays));
     }
-    std::printf("| Embree build, %s | %.3f | %.1f (Embree alone) | | |\n", variant.name,
-                median(embreeBuilds), embree.bytesPerTriangle);
-    char row[256];
-    std::snprintf(row, sizeof row,
-                  "| Embree rtcIntersect1 + rtcOccluded1, %s | %.3f (camera %.3f) | | %zu | %zu |\n",
-                  variant.name, median(traces), median(cameraTraces), traced.hits, traced.blocked);
-    traceRows.push_back(row);
-    std::snprintf(row, sizeof row, "| Embree camera rays in packets of 16, %s | %.3f | | %zu | |\n",
-                  variant.name, median(packets), packeted.hits);
-    traceRows.push_back(row);
-    if (embreeDefault == 0.0) {
-      embreeDefault = median(traces);
-      packetsDefault = median(packets);
-    }
+    results.push_back({medianOf(single), medianOf(packets)});
+    row((std::string("Embree build, ") + variant.name).c_str(), median(embreeBuilds),
+        format("%.1f (Embree's BVH and triangles)", embree.bytesPerTriangle).c_str());
     rtcReleaseScene(embree.scene);
   }
-  std::printf("| hillray render (renderScene: trace and shade) | %.3f | | | |\n", median(renders));
-  std::printf("| hillray intersector on the same rays | %.3f (camera %.3f) | | %zu | %zu |\n",
-              median(hillrayTraces), median(hillrayCamera), hillray.hits, hillray.blocked);
-  for (const std::string& row : traceRows) std::printf("%s", row.c_str());
-  std::printf("\nhillray render / Embree (default, single rays): %.2f\n", median(renders) / embreeDefault);
-  std::printf("hillray intersector / Embree (default, single rays): %.2f\n",
-              median(hillrayTraces) / embreeDefault);
-  std::printf("Embree camera packets of 16 / single camera and shadow rays (default): %.2f\n",
-              packetsDefault / embreeDefault);
+  const Timing render = median(renders);
+  row("hillray render (renderScene: trace and shade)", render);
+  row("hillray intersector, camera rays (nearest hit)", hillray.camera, "",
+      format("%.0f", double(hillray.hits)).c_str());
+  row("hillray intersector, shadow rays (any hit)", hillray.shadow, "",
+      format("%.0f", double(hillray.blocked)).c_str());
+  for (std::size_t v = 0; v < results.size(); ++v) {
+    const std::string name = variants[v].name;
+    row(("Embree rtcIntersect1, camera rays, " + name).c_str(), results[v].single.camera, "",
+        format("%.0f", double(results[v].single.hits)).c_str());
+    row(("Embree rtcOccluded1, shadow rays, " + name).c_str(), results[v].single.shadow, "",
+        format("%.0f", double(results[v].single.blocked)).c_str());
+    row(("Embree rtcIntersect16, camera rays in 4x4 packets, " + name).c_str(),
+        results[v].packets.camera, "", format("%.0f", double(results[v].packets.hits)).c_str());
+  }
+  const Timing embree = results[0].single.total;
+  std::printf("\nRatios (CPU time; wall time in brackets), against Embree with default flags, single rays:\n");
+  std::printf("  hillray render / Embree camera + shadow rays: %.2f (%.2f)\n", render.cpu / embree.cpu,
+              render.wall / embree.wall);
+  std::printf("  hillray intersector / Embree, camera + shadow rays: %.2f (%.2f)\n",
+              hillray.total.cpu / embree.cpu, hillray.total.wall / embree.wall);
+  std::printf("  hillray intersector / Embree, camera rays: %.2f (%.2f)\n",
+              hillray.camera.cpu / results[0].single.camera.cpu,
+              hillray.camera.wall / results[0].single.camera.wall);
+  std::printf("  Embree ROBUST|COMPACT / default, camera + shadow rays: %.2f\n",
+              results[2].single.total.cpu / embree.cpu);
+  std::printf("  Embree camera packets of 16 / single camera rays: %.2f\n",
+              results[0].packets.camera.cpu / results[0].single.camera.cpu);
   return 0;
 }
