@@ -15,7 +15,9 @@
 //   origin whatever its rounding, the sign of a product being exact.)
 // - A direction component of 0 gives r = +-infinity: the ray is parallel to the slab. An
 //   origin inside the slab gives -infinity and +infinity (no clipping), one outside it gives
-//   two infinities of one sign (rejected), and one exactly in a slab's plane gives
+//   two infinities of one sign (a near t of +infinity or a far t of -infinity: the interval
+//   is empty, unless tMax is infinite and no other axis bounds it, a conservative yes), and
+//   one exactly in a slab's plane gives
 //   0 * infinity = NaN, which the comparisons below ignore: no clipping, so the closed box
 //   holds a ray running in its face.
 // - A nonzero component whose reciprocal overflows (|d| below about 5.6e-309) is given r = NaN:
