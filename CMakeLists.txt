@@ -13,6 +13,7 @@ find_package(pegtl 3.2 REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(embree 3 REQUIRED)  # libembree-dev 3.13: the triangle engine (render/accel/)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)

@@ -14,6 +14,17 @@ struct SceneIntersector::Nearest {
   CsgHit hit;  // for a plain object: hit.object is the object, never flipped
 };
 
+namespace {
+
+bool opaque(const SceneObject& object) {
+  if (object.material.transparency != 0.0) return false;
+  for (const SceneObject& operand : object.operands)
+    if (!opaque(operand)) return false;
+  return true;
+}
+
+}  // namespace
+
 SceneIntersector::SceneIntersector(const Scene& scene) {
   entries_.reserve(scene.objects.size());
   for (const SceneObject& object : scene.objects) {
@@ -28,11 +39,12 @@ SceneIntersector::SceneIntersector(const Scene& scene) {
       entry.statsKind = shapeKindId(object.shape->kind());
     }
     entries_.push_back(entry);
+    allOpaque_ = allOpaque_ && opaque(object);
   }
   std::vector<Bounds3> boxes;
   boxes.reserve(entries_.size());
   for (const Entry& entry : entries_) boxes.push_back(entry.worldBounds);
-  bvh_ = SceneBvh(boxes);
+  bvh_ = ObjectBvh(boxes);
 }
 
 bool SceneIntersector::testEntry(const Entry& entry, const Ray& ray, double tMax,
@@ -80,16 +92,33 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
                                  SurfaceInteraction& interaction) const {
   Nearest nearest;
   nearest.t = tMax;
-  const SceneBvhRay bvhRay(ray);
-  bvh_.traverse(ray, nearest.t, [&](std::uint32_t index, double& limit) {
+  const RayBoxTest boxTest(ray);
+  bvh_.traverse(boxTest, nearest.t, [&](std::uint32_t index, double& limit) {
     const Entry& entry = entries_[index];
     // The node's box was met; the object's own box is a cheaper test than most shapes.
-    if (!rayMeetsBounds(entry.worldBounds, bvhRay, limit)) return false;
+    if (!boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
     if (!testEntry(entry, ray, limit, nearest)) return false;
     limit = nearest.t;
     return true;
   });
   return finish(nearest, interaction);
+}
+
+bool SceneIntersector::occluded(const Ray& ray, double tMax) const {
+  const RayBoxTest boxTest(ray);
+  return bvh_.any(boxTest, tMax, [&](std::uint32_t index, double limit) {
+    const Entry& entry = entries_[index];
+    if (!boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
+    if (entry.csg >= 0) {
+      Nearest nearest;
+      return testEntry(entry, ray, limit, nearest);
+    }
+    countIntersectionTest(entry.statsKind);
+    const Ray objectRay = entry.object->worldFromObject.applyInverseToRay(ray);
+    if (!entry.object->shape->occludes(objectRay, 0.0, limit)) return false;
+    countIntersectionHit(entry.statsKind);
+    return true;
+  });
 }
 
 bool SceneIntersector::intersectEveryObject(const Ray& ray, double tMax,

@@ -1,10 +1,10 @@
 #pragma once
 // Finding the nearest surface a world-space ray meets among the scene's objects.
 
+#include "render/accel/object_bvh.hpp"
 #include "render/csg.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
-#include "render/scene_bvh.hpp"
 
 #include <vector>
 
@@ -26,7 +26,7 @@ struct SurfaceInteraction {
 };
 
 // The nearest hit among the scene's objects, through a BVH over their world boxes
-// (render/scene_bvh.hpp); Booleans are intersected as solids (render/csg.hpp). Refers to the
+// (render/accel/object_bvh.hpp); Booleans are intersected as solids (render/csg.hpp). Refers to the
 // scene, which must outlive it.
 class SceneIntersector {
  public:
@@ -35,10 +35,19 @@ class SceneIntersector {
   // The nearest hit with 0 < t < tMax.
   bool intersect(const Ray& ray, double tMax, SurfaceInteraction& interaction) const;
 
+  // Whether any surface lies at 0 < t < tMax (a shadow feeler in a scene of opaque objects:
+  // any blocker will do, the nearest is not needed). Counted in the render statistics as
+  // intersect() is.
+  bool occluded(const Ray& ray, double tMax) const;
+
+  // Whether every material in the scene (Boolean operands' included) has transparency 0, so
+  // a feeler's first blocker stops it whichever it is.
+  bool allOpaque() const { return allOpaque_; }
+
   // The same by testing every object in turn, no bounds, no BVH: the reference for tests.
   bool intersectEveryObject(const Ray& ray, double tMax, SurfaceInteraction& interaction) const;
 
-  const SceneBvh& bvh() const { return bvh_; }
+  const ObjectBvh& bvh() const { return bvh_; }
 
  private:
   struct Entry {
@@ -53,7 +62,8 @@ class SceneIntersector {
 
   std::vector<Entry> entries_;
   std::vector<CsgTree> csg_;
-  SceneBvh bvh_;
+  ObjectBvh bvh_;
+  bool allOpaque_ = true;
 };
 
 // A ray leaving a surface point towards `direction`, its origin moved off the surface along
