@@ -4,12 +4,18 @@
 #include "interpreter/file_search.hpp"
 
 #include <iostream>
+#include <new>
+#include <stdexcept>
 
 namespace hillray::cli {
 
 LoadedScene loadScene(const SceneInput& input) {
   LoadedScene loaded;
-  loaded.program = parseFile(input.scene);
+  try {
+    loaded.program = parseFile(input.scene);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("out of memory reading and parsing scene file '" + input.scene.string() + "'");
+  }
   EvaluationOptions options;
   options.searchDirectories = searchPath(input.includeDirectories);
   options.teapotTessellation = input.teapotTessellation;

@@ -19,5 +19,26 @@ inline constexpr std::size_t maxStatementsExecuted = 50'000'000;
 inline constexpr std::size_t maxObjects = 2'000'000;
 // Booleans nested in Booleans: the scene graph is walked recursively.
 inline constexpr std::size_t maxBooleanDepth = 256;
+// Transforms saved by `push` and not yet popped: each costs about 270 bytes, so this is about
+// 27 MB (Hill's scenes push a few deep).
+inline constexpr std::size_t maxPushDepth = 100'000;
+// `include` statements executed in one scene, a file included again counted again.
+inline constexpr std::size_t maxIncludes = 100'000;
+// The text of the files included, each file counted once however often it is included (it is
+// read and parsed once): what they keep alive while the scene exists is a few times this.
+inline constexpr std::size_t maxIncludedBytes = std::size_t{256} << 20;
 
 }  // namespace hillray::limits
+
+namespace hillray {
+
+// The limits one evaluation applies that a caller may lower: the ones above, or smaller ones
+// where a caller must finish every input in milliseconds (the fuzz targets, fuzz/) or a test
+// must reach one without writing 256 MB. The messages name the limit applied.
+struct EvaluationLimits {
+  std::size_t statementsExecuted = limits::maxStatementsExecuted;
+  std::size_t objects = limits::maxObjects;
+  std::size_t includedBytes = limits::maxIncludedBytes;
+};
+
+}  // namespace hillray

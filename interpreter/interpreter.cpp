@@ -24,6 +24,7 @@
 #include <cfloat>
 #include <map>
 #include <memory>
+#include <new>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -119,14 +120,19 @@ class Interpreter {
       std::error_code error;
       if (fs::is_regular_file(file->name, error)) includeChain_.push_back(fs::weakly_canonical(file->name, error));
     }
-    runBlock(program.statements);
-    booleans_.finish();
+    try {
+      runBlock(program.statements);
+      booleans_.finish();
+    } catch (const SourceError& error) {
+      rethrowKeepingItsFile(error);
+    }
     if (!stack_.empty()) {
       warn(pushLocations_.back(), "`push` is never popped (" + std::to_string(stack_.size()) +
                                       " left on the stack at the end of the scene)");
     }
     warnAboutThresholds();
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
+    evaluation_.warnedMeshFiles = meshes_.warnedFiles();
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
     }
@@ -134,6 +140,19 @@ class Interpreter {
   }
 
  private:
+  // Included files' programs end with the evaluation: an error located in one is thrown again
+  // holding that file, so that its diagnostic() can still be read where it is caught.
+  [[noreturn]] void rethrowKeepingItsFile(const SourceError& error) {
+    if (error.file() == nullptr) {
+      for (const auto& included : evaluation_.includedPrograms) {
+        for (const auto& file : included->files) {
+          if (file.get() == error.diagnostic().location.file) throw SourceError(error.diagnostic(), file);
+        }
+      }
+    }
+    throw;
+  }
+
   struct DefinitionEntry {
     const ast::Definition* node;
     bool used = false;
@@ -144,9 +163,21 @@ class Interpreter {
 
   void runBlock(const ast::Block& statements) {
     for (const ast::Statement& statement : statements) {
-      if (++statementsExecuted_ > limits::maxStatementsExecuted) failTooMuchWork(statement);
-      ast::visit([this](const auto& node) { run(node); }, statement);
+      if (++statementsExecuted_ > options_.limits.statementsExecuted) failTooMuchWork(statement);
+      try {
+        ast::visit([this](const auto& node) { run(node); }, statement);
+      } catch (const std::bad_alloc&) {
+        failOutOfMemory(statement);  // the innermost statement: the one that was being run
+      }
     }
+  }
+
+  // Memory ran out below every limit (a machine with little of it): an error at the statement,
+  // saying how much the scene holds so far.
+  [[noreturn]] void failOutOfMemory(const ast::Statement& statement) {
+    const SourceLocation where = ast::visit([](const auto& node) { return node.location; }, statement);
+    fail(where, "out of memory evaluating this statement (the scene holds " + std::to_string(objectCount_) +
+                    " objects, " + std::to_string(stack_.size()) + " pushed transforms)");
   }
 
   void runScopedBlock(const ast::Block& statements) {
@@ -157,7 +188,7 @@ class Interpreter {
   [[noreturn]] void failTooMuchWork(const ast::Statement& statement) {
     const SourceLocation where =
         ast::visit([](const auto& node) { return node.location; }, statement);
-    fail(where, "the scene executes more than " + std::to_string(limits::maxStatementsExecuted) +
+    fail(where, "the scene executes more than " + std::to_string(options_.limits.statementsExecuted) +
                     " statements (a loop that runs away?)");
   }
 
@@ -221,9 +252,9 @@ class Interpreter {
     }
     const double iterations = std::floor(span) + 1.0;
     for (double k = 0; k < iterations; ++k) {
-      if (++statementsExecuted_ > limits::maxStatementsExecuted) {
+      if (++statementsExecuted_ > options_.limits.statementsExecuted) {
         fail(repeat.location, "`repeat` runs more than " +
-                                  std::to_string(limits::maxStatementsExecuted) + " times");
+                                  std::to_string(options_.limits.statementsExecuted) + " times");
       }
       const Environment::ScopeGuard scope(environment_);
       environment_.bind(repeat.variable, from + k * step);
@@ -249,11 +280,48 @@ class Interpreter {
     if (includeChain_.size() >= limits::maxIncludeDepth) {
       fail(include.location, "`include` nested more than " + std::to_string(limits::maxIncludeDepth) + " deep");
     }
-    auto program = std::make_shared<const ast::Program>(parseFile(path));
-    evaluation_.includedPrograms.push_back(program);
+    if (++includesExecuted_ > limits::maxIncludes) {
+      fail(include.location, "the scene executes more than " + std::to_string(limits::maxIncludes) +
+                                 " `include` statements");
+    }
+    const std::shared_ptr<const ast::Program> program = includedProgram(include, path, identity.empty() ? path : identity);
     includeChain_.push_back(identity);
     runBlock(program->statements);
     includeChain_.pop_back();
+  }
+
+  // The file's program, read and parsed the first time it is included and kept (with its
+  // definitions) as long as the evaluation; the same program again for each later include.
+  std::shared_ptr<const ast::Program> includedProgram(const ast::Include& include, const fs::path& path,
+                                                      const fs::path& identity) {
+    if (const auto known = includedByIdentity_.find(identity); known != includedByIdentity_.end()) {
+      return known->second;
+    }
+    // Refused before the file is read when its size says so; counted again once read (files
+    // of /proc claim 0 bytes).
+    std::error_code sizeError;
+    const std::uintmax_t claimed = fs::file_size(path, sizeError);
+    if (!sizeError && includedBytes_ + claimed > options_.limits.includedBytes) failTooMuchIncluded(include);
+    std::shared_ptr<const ast::Program> program;
+    try {
+      program = std::make_shared<const ast::Program>(parseFile(path));
+    } catch (const SourceError& error) {
+      if (error.diagnostic().location.file != nullptr) throw;
+      // The file could not be read (a directory, a file of /proc, ...): say which statement.
+      Diagnostic located = error.diagnostic();
+      located.location = include.pathLocation;
+      throw SourceError(std::move(located));
+    }
+    for (const auto& file : program->files) includedBytes_ += file->text.size();
+    if (includedBytes_ > options_.limits.includedBytes) failTooMuchIncluded(include);
+    evaluation_.includedPrograms.push_back(program);
+    includedByIdentity_.emplace(identity, program);
+    return program;
+  }
+
+  [[noreturn]] void failTooMuchIncluded(const ast::Include& include) {
+    fail(include.location, "the files included add up to more than " + std::to_string(options_.limits.includedBytes) +
+                               " bytes (each file counted once)");
   }
 
   void run(const ast::Mesh& mesh) {
@@ -354,6 +422,10 @@ class Interpreter {
         break;
       }
       case ast::Keyword::push:
+        if (stack_.size() >= limits::maxPushDepth) {
+          fail(command.location, "more than " + std::to_string(limits::maxPushDepth) +
+                                     " transforms pushed and not popped (a `push` without its `pop`?)");
+        }
         stack_.push_back(current_);
         pushLocations_.push_back(command.location);
         break;
@@ -475,8 +547,8 @@ class Interpreter {
 
   void addShape(std::shared_ptr<const Shape> shape, const SourceLocation& location,
                 const Transform& worldFromObject) {
-    if (++objectCount_ > limits::maxObjects) {
-      fail(location, "the scene makes more than " + std::to_string(limits::maxObjects) + " objects");
+    if (++objectCount_ > options_.limits.objects) {
+      fail(location, "the scene makes more than " + std::to_string(options_.limits.objects) + " objects");
     }
     noteThresholdUse();
     textureWarnings_.objectMade(material_);
@@ -591,6 +663,9 @@ class Interpreter {
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
   std::vector<fs::path> includeChain_;
+  std::map<fs::path, std::shared_ptr<const ast::Program>> includedByIdentity_;
+  std::size_t includesExecuted_ = 0;
+  std::size_t includedBytes_ = 0;
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;
   std::array<std::shared_ptr<const Shape>, shapeKindCount> genericShapes_;  // by ShapeKind

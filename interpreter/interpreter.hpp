@@ -7,6 +7,7 @@
 
 #include "grammar/ast.hpp"
 #include "grammar/diagnostic.hpp"
+#include "interpreter/evaluation_limits.hpp"
 #include "render/scene.hpp"
 
 #include <filesystem>
@@ -20,6 +21,7 @@ struct EvaluationOptions {
   // the command line's -I directories, then the HILLRAY_PATH entries.
   std::vector<std::filesystem::path> searchDirectories;
   int teapotTessellation = 8;  // quads per Bezier patch side
+  EvaluationLimits limits;     // statements executed and objects made (evaluation_limits.hpp)
 };
 
 struct Evaluation {
@@ -27,10 +29,14 @@ struct Evaluation {
   std::vector<Diagnostic> warnings;
   // Keeps included files (and their definitions) alive as long as the scene and warnings.
   std::vector<std::shared_ptr<const ast::Program>> includedPrograms;
+  // Keeps the mesh files that warnings point into (text after the last face) alive as long.
+  std::vector<std::shared_ptr<const SourceFile>> warnedMeshFiles;
 };
 
 // Throws SourceError for an error in the script (undefined or redefined def, pop on an empty
-// stack, recursive use, a singular transform, a degenerate camera, a missing mesh, ...).
+// stack, recursive use, a singular transform, a degenerate camera, a missing mesh, ...). Its
+// location stays valid after the evaluation is gone: in the program given, or in a file the
+// error keeps alive (SourceError::file).
 Evaluation evaluate(const ast::Program& program, const EvaluationOptions& options = {});
 
 }  // namespace hillray
