@@ -53,8 +53,7 @@ void addArgumentNotes(std::string_view token, std::vector<std::string>& notes) {
       isLetter(token.front()) || isDigit(token.front()) || token.front() == '.';
   if (startsAsOperand &&
       token.find_first_of("+-*/^<>=&|(", 1) != std::string_view::npos) {
-    notes.push_back("note: an expression argument must be in parentheses: (" +
-                    std::string(token.substr(0, 40)) + ")");
+    notes.push_back("note: an expression argument must be in parentheses: (" + shownText(token) + ")");
   }
 }
 

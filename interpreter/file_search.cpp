@@ -45,12 +45,26 @@ fs::path findFile(const std::string& name, const fs::path& firstDirectory,
     std::error_code error;
     if (fs::is_regular_file(candidate, error)) return candidate;
   }
+  // The name as messages show it (printable ASCII, \xNN for other bytes); whole in the notes.
+  const auto printable = [](const std::string& text) {
+    std::string shown;
+    for (const char c : text) {
+      const auto byte = static_cast<unsigned char>(c);
+      if (byte >= 0x20 && byte < 0x7f) {
+        shown += c;
+      } else {
+        static constexpr char hex[] = "0123456789ABCDEF";
+        shown += {'\\', 'x', hex[byte >> 4], hex[byte & 15]};
+      }
+    }
+    return shown;
+  };
   std::vector<std::string> notes;
-  for (const fs::path& candidate : candidates) notes.push_back("note: looked for " + candidate.string());
+  for (const fs::path& candidate : candidates) notes.push_back("note: looked for " + printable(candidate.string()));
   if (!written.is_absolute()) {
     notes.push_back("note: add directories to search with -I DIR or HILLRAY_PATH=DIR1:DIR2");
   }
-  throw SourceError(Diagnostic{Severity::error, where, what + " `" + name + "` not found", std::move(notes)});
+  throw SourceError(Diagnostic{Severity::error, where, what + " " + quotedText(name) + " not found", std::move(notes)});
 }
 
 }  // namespace hillray

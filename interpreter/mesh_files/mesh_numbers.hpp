@@ -15,6 +15,8 @@
 // An index (a face corner, a count) is a whole number, read digit by digit: only whether it is
 // a whole number and its value up to a bound matter.
 
+#include "grammar/diagnostic.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -108,13 +110,9 @@ inline bool readDigits(const char*& p, const char* end, std::uint64_t cap, std::
   return p != start;
 }
 
-// A token as messages show it: quoted, cut after 40 bytes.
-inline std::string quoted(std::string_view token) {
-  constexpr std::size_t shown = 40;
-  std::string s(token.substr(0, shown));
-  if (token.size() > shown) s += "...";
-  return "'" + s + "'";
-}
+// A token as messages show it: quoted, cut after 40 bytes, bytes other than printable ASCII
+// as \xNN (shownText), so that no control byte of a mesh file reaches the terminal.
+inline std::string quoted(std::string_view token) { return "'" + shownText(token) + "'"; }
 
 // What is wrong with a token that did not parse as `how`.
 inline std::string coordinateError(std::string_view token, Parsed how) {

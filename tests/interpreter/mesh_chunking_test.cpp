@@ -361,10 +361,11 @@ TEST(ChunkedHill, EverySpaceSeparatesAndNoOtherByteDoes) {
   ASSERT_TRUE(ok.ok) << ok.error;
   EXPECT_EQ(ok.mesh.triangles.size(), 1u);
   const std::string glued = "3 1 1\n0 0 0\n1 0\xa0" "0\n0 1 0\n0 0 1\n3 0 1 2 0 0 0\n";
-  EXPECT_EQ(readMeshText(Format::hill, glued).error, "3:3: expected a number, found '0\xa0" "0'");
+  // The message shows such bytes as \xNN (the fuzz targets found them echoed raw).
+  EXPECT_EQ(readMeshText(Format::hill, glued).error, "3:3: expected a number, found '0\\xA00'");
   const std::string control = "3 1 1\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1\x01" "2 0 0 0\n";
   EXPECT_EQ(readMeshText(Format::hill, control).error,
-            "6:5: expected a vertex index (a whole number), found '1\x01" "2'");
+            "6:5: expected a vertex index (a whole number), found '1\\x012'");
   for (const std::string& t : {text, glued, control}) expectTheSameWhereverTheCutsFall(Format::hill, t);
 }
 
