@@ -26,6 +26,23 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
+# Sanitizers over the whole build, tests included (docs/fuzzing.md; scripts/build-fuzz builds build-fuzz/
+# with -DHILLRAY_SANITIZE=address,undefined). Any report stops the program: UB fails a test.
+# HILLRAY_FUZZ (clang only, scripts/fuzz) adds libFuzzer's coverage instrumentation and builds
+# the fuzzers of fuzz/.
+set(HILLRAY_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), e.g. address,undefined")
+option(HILLRAY_FUZZ "Build the libFuzzer fuzzers of fuzz/ (clang)" OFF)
+if(HILLRAY_SANITIZE)
+  add_compile_options(-fsanitize=${HILLRAY_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HILLRAY_SANITIZE})
+endif()
+if(HILLRAY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HILLRAY_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # The source tree root is the include root: #include "render/scene.hpp".
 set(HILLRAY_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(HILLRAY_VERSION="${PROJECT_VERSION}")
@@ -37,6 +54,7 @@ add_subdirectory(render)
 add_subdirectory(interpreter)
 add_subdirectory(povray)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 add_subdirectory(bench)
 
 include(CTest)
