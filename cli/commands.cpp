@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 namespace hillray::cli {
@@ -33,6 +34,10 @@ int reportingErrors(Body&& body) {
     return body();
   } catch (const SourceError& error) {
     std::cerr << error.what();  // the formatted diagnostic (its source may be gone by now)
+  } catch (const std::bad_alloc&) {
+    // Where memory can run out, the code says what it was building (the scene's statement, a
+    // mesh, the image); this is only what is left.
+    std::cerr << "hillray: error: out of memory\n";
   } catch (const std::exception& error) {
     std::cerr << "hillray: error: " << error.what() << "\n";
   }
@@ -48,7 +53,13 @@ std::string formatVector(const Vec3& v) {
 Image renderWithProgress(const Scene& scene, RenderSettings settings) {
   ProgressBar progress("rendering");
   settings.onProgress = [&progress](int done, int total) { progress.update(done, total); };
-  return renderScene(scene, settings);
+  try {
+    return renderScene(scene, settings);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("out of memory rendering the " + std::to_string(settings.width) + "x" +
+                             std::to_string(settings.height) + " image (building its acceleration "
+                             "structures, or the image itself)");
+  }
 }
 
 

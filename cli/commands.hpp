@@ -15,6 +15,10 @@ struct ImageSize {
   int height = 480;
 };
 
+// The most pixels --width times --height may make: an image of this size holds 1.5 GB of
+// colour while it is rendered, and writing it takes more. Larger is refused before any work.
+inline constexpr long long maxImagePixels = 8192LL * 8192LL;
+
 // What every command that reads a scene takes.
 struct SceneInput {
   std::filesystem::path scene;

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,6 +46,15 @@ void addAntialiasingOptions(CLI::App& command, hillray::AntialiasingSettings& se
   command
       .add_option(antialiasingFlag(AntialiasingOption::threshold), settings.threshold,
                   antialiasingOptionHelp(AntialiasingOption::threshold))
+      // CLI::Range lets NaN through (every comparison with it is false): a finite check first.
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            double value = 0.0;
+            return CLI::detail::lexical_cast(text, value) && std::isfinite(value)
+                       ? std::string()
+                       : "the threshold must be a finite number, not " + text;
+          },
+          "FINITE"))
       ->check(CLI::Range(0.0, 3.0));
   command
       .add_option(antialiasingFlag(AntialiasingOption::depth), settings.depth,
@@ -80,6 +90,16 @@ void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
   command.add_option("--height", size.height, "image height in pixels")
       ->check(CLI::Range(1, 65536))
       ->capture_default_str();
+  // Refused before any pixel is allocated, like a width out of range (the same exit status).
+  command.parse_complete_callback([&size] {
+    const long long pixels = static_cast<long long>(size.width) * size.height;
+    if (pixels > hillray::cli::maxImagePixels) {
+      throw CLI::ValidationError("--width, --height",
+                                 std::to_string(size.width) + "x" + std::to_string(size.height) + " is " +
+                                     std::to_string(pixels) + " pixels; hillray makes images of at most " +
+                                     std::to_string(hillray::cli::maxImagePixels) + " pixels (8192x8192)");
+    }
+  });
 }
 
 }  // namespace

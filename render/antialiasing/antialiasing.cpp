@@ -8,8 +8,10 @@
 #include "render/antialiasing/supersampling.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace hillray {
@@ -149,6 +151,10 @@ int nominalSamplesPerPixel(const AntialiasingSettings& settings) {
 
 std::unique_ptr<Antialiaser> makeAntialiaser(const AntialiasingSettings& settings) {
   const AntialiasingMethodInfo& row = antialiasingMethod(settings.method);
+  if (settings.threshold && !std::isfinite(*settings.threshold)) {
+    throw std::invalid_argument("the antialiasing threshold must be a finite number, not " +
+                                std::to_string(*settings.threshold));
+  }
   if (!settings.filter.isPixelBox() && !row.uses(AntialiasingOption::filter)) {
     throw std::invalid_argument("a reconstruction filter needs --aa " +
                                 methodsUsing(AntialiasingOption::filter));
