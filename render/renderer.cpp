@@ -10,8 +10,10 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -19,19 +21,15 @@
 namespace hillray {
 namespace {
 
-std::vector<Tile> tilesOf(int width, int height) {
-  std::vector<Tile> tiles;
-  for (int y = 0; y < height; y += tileSize) {
-    for (int x = 0; x < width; x += tileSize) {
-      tiles.push_back({x, y, std::min(x + tileSize, width), std::min(y + tileSize, height)});
-    }
-  }
-  return tiles;
-}
-
 int threadCount(int requested) {
   if (requested > 0) return requested;
   return std::max(1u, std::thread::hardware_concurrency());
+}
+
+std::uint64_t raysCounted(const ThreadCounters& counters) {
+  std::uint64_t total = 0;
+  for (std::uint64_t n : counters.rays) total += n;
+  return total;
 }
 
 struct TraceContext {
@@ -73,93 +71,271 @@ SampleTracer makeCoverageTracer(const TraceContext& context) {
   };
 }
 
-}  // namespace
-
-Image renderScene(const Scene& scene, const RenderSettings& settings) {
+const RenderSettings& checkedSize(const RenderSettings& settings) {
   if (settings.width <= 0 || settings.height <= 0) {
     throw std::invalid_argument("image width and height must be positive");
   }
-  const PerspectiveCamera camera(cameraFor(scene), settings.width, settings.height);
-  const SceneIntersector intersector(scene);
-  const int maxDepth = settings.maxRecursionDepth.value_or(scene.settings.maxRecursionDepth);
+  return settings;
+}
+
+Effects tracedEffects(const Scene& scene, const RenderSettings& settings, int maxDepth) {
   const Effects effects =
       settings.allEffectsPath ? allEffects : liveEffects(scene, settings.shadows, maxDepth);
   // With shadows off, even the all-effects path must not cast feelers.
-  const Effects traced{settings.shadows ? effects.bits : effects.bits & ~unsigned(Effects::shadows)};
-  const TraceContext context{scene, intersector, camera, maxDepth,
-                             effects.has(Effects::refraction) ? interiorsAround(scene, camera.eye())
-                                                              : InteriorStack{}};
-  const SampleTracer trace = sampleTracers[traced.bits](context);
-  const SampleTracer coverage = makeCoverageTracer(context);
-  const std::unique_ptr<Antialiaser> antialiaser = makeAntialiaser(settings.antialiasing);
-  const auto start = std::chrono::steady_clock::now();
+  return Effects{settings.shadows ? effects.bits : effects.bits & ~unsigned(Effects::shadows)};
+}
 
-  Image image(settings.width, settings.height);
-  Image coverageImage;
-  if (settings.alpha) coverageImage = Image(settings.width, settings.height);
+}  // namespace
+
+std::vector<Tile> frameTiles(int width, int height) {
+  std::vector<Tile> tiles;
+  for (int y = 0; y < height; y += tileSize) {
+    for (int x = 0; x < width; x += tileSize) {
+      tiles.push_back({x, y, std::min(x + tileSize, width), std::min(y + tileSize, height)});
+    }
+  }
+  return tiles;
+}
+
+std::vector<int> tilesMeeting(const std::vector<Tile>& tiles, const Tile& region) {
+  std::vector<int> indices;
+  for (size_t i = 0; i < tiles.size(); ++i) {
+    const Tile& t = tiles[i];
+    if (t.x0 < region.x1 && region.x0 < t.x1 && t.y0 < region.y1 && region.y0 < t.y1) {
+      indices.push_back(static_cast<int>(i));
+    }
+  }
+  return indices;
+}
+
+struct TileRenderer::Context {
+  Context(const Scene& scene, const RenderSettings& settings)
+      : settings(checkedSize(settings)),
+        camera(cameraFor(scene), settings.width, settings.height),
+        intersector(scene),
+        maxDepth(settings.maxRecursionDepth.value_or(scene.settings.maxRecursionDepth)),
+        traced(tracedEffects(scene, settings, maxDepth)),
+        trace(scene, intersector, camera, maxDepth,
+              traced.has(Effects::refraction) ? interiorsAround(scene, camera.eye()) : InteriorStack{}),
+        colourTracer(sampleTracers[traced.bits](trace)),
+        coverageTracer(makeCoverageTracer(trace)),
+        antialiaser(makeAntialiaser(settings.antialiasing)),
+        tiles(frameTiles(settings.width, settings.height)) {
+    if (settings.alpha) coverage = Image(settings.width, settings.height);
+  }
+
+  // Colour, and coverage into image.alpha; counts into the calling thread's counters.
+  void render(int index, Image& image) {
+    const Tile& tile = tiles[static_cast<size_t>(index)];
+    antialiaser->renderTile(tile, colourTracer, image);
+    if (!settings.alpha) return;
+    const ThreadCounters counted = threadCounters();  // the coverage pass is not counted
+    antialiaser->renderTile(tile, coverageTracer, coverage);
+    threadCounters() = counted;
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        image.alpha[static_cast<size_t>(y) * image.width + x] = coverage.at(x, y).r;
+      }
+    }
+  }
+
+  void check(std::span<const int> indices, const Image& image) const {
+    if (image.width != settings.width || image.height != settings.height ||
+        image.pixels.size() != static_cast<size_t>(image.width) * image.height ||
+        (settings.alpha && image.alpha.size() != image.pixels.size())) {
+      throw std::invalid_argument("the image to render into is not the frame's size (TileRenderer::blankImage)");
+    }
+    for (int index : indices) {
+      if (index < 0 || static_cast<size_t>(index) >= tiles.size()) {
+        throw std::invalid_argument("tile " + std::to_string(index) + " is not a tile of the frame");
+      }
+    }
+  }
+
+  void addTime(std::chrono::steady_clock::time_point start) {
+    const std::lock_guard lock(totalsMutex);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  const RenderSettings settings;
+  const PerspectiveCamera camera;
+  const SceneIntersector intersector;
+  const int maxDepth;
+  const Effects traced;
+  const TraceContext trace;
+  const SampleTracer colourTracer;
+  const SampleTracer coverageTracer;
+  const std::unique_ptr<Antialiaser> antialiaser;
+  const std::vector<Tile> tiles;
+  Image coverage;  // scratch for the coverage pass; each tile writes only its own pixels
+
+  std::atomic<std::uint64_t> rays{0};
+  mutable std::mutex totalsMutex;
   ThreadCounters totals;
-  const std::vector<Tile> tiles = tilesOf(settings.width, settings.height);
-  const int total = static_cast<int>(tiles.size());
-  std::atomic<int> nextTile{0};
-  std::atomic<int> tilesDone{0};
-  std::mutex mutex;
-  std::condition_variable tileFinished;
+  double seconds = 0.0;
+};
+
+TileRenderer::TileRenderer(const Scene& scene, const RenderSettings& settings)
+    : context_(std::make_unique<Context>(scene, settings)) {}
+
+TileRenderer::~TileRenderer() = default;
+
+int TileRenderer::width() const { return context_->settings.width; }
+int TileRenderer::height() const { return context_->settings.height; }
+const std::vector<Tile>& TileRenderer::tiles() const { return context_->tiles; }
+
+Image TileRenderer::blankImage() const {
+  Image image(width(), height());
+  if (context_->settings.alpha) image.alpha.assign(image.pixels.size(), 0.0);
+  return image;
+}
+
+void TileRenderer::renderTile(int index, Image& image) {
+  Context& context = *context_;
+  const int indices[] = {index};
+  context.check(indices, image);
+  const auto start = std::chrono::steady_clock::now();
+  const ThreadCounters saved = std::exchange(threadCounters(), ThreadCounters{});
+  context.render(index, image);
+  const ThreadCounters counted = std::exchange(threadCounters(), saved);
+  context.rays += raysCounted(counted);
+  {
+    const std::lock_guard lock(context.totalsMutex);
+    context.totals.merge(counted);
+  }
+  context.addTime(start);
+}
+
+std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& image,
+                                           const TileSetControl& control) {
+  Context& context = *context_;
+  context.check(indices, image);
+  const auto start = std::chrono::steady_clock::now();
+  const int total = static_cast<int>(indices.size());
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;  // guards the three below
+  std::condition_variable changed;
+  std::vector<int> finishedQueue;
+  std::exception_ptr failure;
+  const int workers = std::min(threadCount(context.settings.threads), total);
+  int workersRunning = workers;
 
   auto work = [&] {
     threadCounters() = ThreadCounters{};
-    for (int index = nextTile++; index < total; index = nextTile++) {
-      antialiaser->renderTile(tiles[index], trace, image);
-      if (settings.alpha) {
-        const ThreadCounters counted = threadCounters();  // the coverage pass is not counted
-        antialiaser->renderTile(tiles[index], coverage, coverageImage);
-        threadCounters() = counted;
-      }
-      if (++tilesDone == total) {
+    std::uint64_t raysReported = 0;
+    try {
+      while (!stop.load()) {
+        const int k = next++;
+        if (k >= total) break;
+        context.render(indices[k], image);
+        const std::uint64_t rays = raysCounted(threadCounters());
+        context.rays += rays - raysReported;
+        raysReported = rays;
         const std::lock_guard lock(mutex);  // so the notification cannot slip past the wait
-        tileFinished.notify_one();
+        finishedQueue.push_back(indices[k]);
+        changed.notify_one();
       }
+    } catch (...) {
+      const std::lock_guard lock(mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+    }
+    {
+      const std::lock_guard lock(context.totalsMutex);
+      context.totals.merge(threadCounters());
     }
     const std::lock_guard lock(mutex);
-    totals.merge(threadCounters());
+    --workersRunning;
+    changed.notify_one();
   };
 
-  const int workers = std::min(threadCount(settings.threads), std::max(total, 1));
   std::vector<std::jthread> threads;
   threads.reserve(workers);
   for (int i = 0; i < workers; ++i) threads.emplace_back(work);
 
-  if (settings.onProgress) {
+  // The calling thread reports finished tiles and asks whether to stop.
+  std::vector<int> finished;
+  finished.reserve(indices.size());
+  std::exception_ptr callbackFailure;
+  {
     using namespace std::chrono_literals;
     std::unique_lock lock(mutex);
-    int reported = -1;
-    // Reports ten times a second at most, and once at the end.
-    while (reported < total) {
-      tileFinished.wait_for(lock, 100ms, [&] { return tilesDone.load() == total; });
-      const int done = tilesDone.load();
-      if (done != reported) {
-        reported = done;
-        settings.onProgress(done, total);
+    for (;;) {
+      changed.wait_for(lock, 100ms, [&] { return !finishedQueue.empty() || workersRunning == 0; });
+      const bool workersDone = workersRunning == 0;
+      std::vector<int> batch;
+      batch.swap(finishedQueue);
+      lock.unlock();
+      for (int index : batch) {
+        finished.push_back(index);
+        if (callbackFailure || !control.onTileDone) continue;
+        try {
+          control.onTileDone(index);
+        } catch (...) {
+          callbackFailure = std::current_exception();
+          stop = true;
+        }
       }
+      if (!callbackFailure && !stop.load() && control.shouldStop) {
+        try {
+          if (control.shouldStop()) stop = true;
+        } catch (...) {
+          callbackFailure = std::current_exception();
+          stop = true;
+        }
+      }
+      lock.lock();
+      if (workersDone && finishedQueue.empty()) break;
     }
   }
   threads.clear();  // joins
+  context.addTime(start);
+  if (failure) std::rethrow_exception(failure);
+  if (callbackFailure) std::rethrow_exception(callbackFailure);
+  return finished;
+}
 
-  if (settings.alpha) {
-    image.alpha.resize(coverageImage.pixels.size());
-    for (size_t i = 0; i < coverageImage.pixels.size(); ++i) image.alpha[i] = coverageImage.pixels[i].r;
+std::uint64_t TileRenderer::raysTraced() const { return context_->rays.load(); }
+
+RenderStatistics TileRenderer::statistics() const {
+  const Context& context = *context_;
+  RenderStatistics statistics;
+  statistics.width = context.settings.width;
+  statistics.height = context.settings.height;
+  statistics.samplesPerPixel = nominalSamplesPerPixel(context.settings.antialiasing);
+  statistics.effects = context.traced;
+  statistics.maxRecursionDepth = context.maxDepth;
+  const std::lock_guard lock(context.totalsMutex);
+  statistics.seconds = context.seconds;
+  statistics.counters = context.totals;
+  return statistics;
+}
+
+Image renderScene(const Scene& scene, const RenderSettings& settings) {
+  TileRenderer renderer(scene, settings);
+  Image image = renderer.blankImage();
+  std::vector<int> all(renderer.tiles().size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  const int total = static_cast<int>(all.size());
+
+  TileSetControl control;
+  int done = 0;
+  if (settings.onProgress) {
+    // Ten times a second at most, and once at the end.
+    auto lastReport = std::chrono::steady_clock::time_point{};
+    control.onTileDone = [&](int) {
+      ++done;
+      const auto now = std::chrono::steady_clock::now();
+      if (done == total || now - lastReport >= std::chrono::milliseconds(100)) {
+        lastReport = now;
+        settings.onProgress(done, total);
+      }
+    };
   }
-  if (settings.statistics != nullptr) {
-    RenderStatistics& statistics = *settings.statistics;
-    statistics = RenderStatistics{};
-    statistics.width = settings.width;
-    statistics.height = settings.height;
-    statistics.samplesPerPixel = nominalSamplesPerPixel(settings.antialiasing);
-    statistics.effects = traced;
-    statistics.maxRecursionDepth = maxDepth;
-    statistics.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    statistics.counters = totals;
-  }
+  renderer.renderTiles(all, image, control);
+  if (settings.onProgress && total == 0) settings.onProgress(0, 0);
+  if (settings.statistics != nullptr) *settings.statistics = renderer.statistics();
   return image;
 }
 

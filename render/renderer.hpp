@@ -1,14 +1,24 @@
 #pragma once
-// Renders a scene to a linear image: tiles handed out to worker threads, each traced with the
-// chosen antialiasing method.
+// Renders a scene to a linear image, a set of tiles at a time: the frame is cut into numbered
+// tiles, any set of them is handed out to worker threads, each traced with the chosen
+// antialiasing method, and each finished tile is reported to the caller.
+//
+// A tile's pixels depend only on the scene, the settings and the tile, never on which other
+// tiles are rendered, in which order, on how many threads or in which process: so a render may
+// stop after some tiles and be finished later (`render --continue`), cover only the tiles of a
+// region (`--region`), or be shared out tile by tile, and the image is the same.
 
 #include "render/antialiasing/antialiasing.hpp"
 #include "image/image.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
 
+#include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <span>
+#include <vector>
 
 namespace hillray {
 
@@ -26,17 +36,76 @@ struct RenderSettings {
   // Trace through the instantiation with every effect compiled in, whatever the scene calls
   // for: for tests, which check that the choice of effects never changes the image.
   bool allEffectsPath = false;
-  // If set, receives the render's statistics.
+  // renderScene only: if set, receives the render's statistics.
   RenderStatistics* statistics = nullptr;
-  // Called on the calling thread as tiles complete (tilesDone of tilesTotal), at most ten
-  // times a second and once at the end.
+  // renderScene only: called on the calling thread as tiles complete (tilesDone of
+  // tilesTotal), at most ten times a second and once at the end.
   std::function<void(int tilesDone, int tilesTotal)> onProgress;
 };
 
 // POV-Ray's render block size (+BS default): method 1 antialiasing depends on block borders.
 inline constexpr int tileSize = 32;
 
-// Throws std::invalid_argument for a non-positive size or a degenerate camera.
+// The frame's tiles: tileSize squares from the top-left corner, row by row, the last column
+// and row cut at the frame's edge. Tile i is the same rectangle in every render of a frame of
+// this size, so its index names it across runs and processes.
+std::vector<Tile> frameTiles(int width, int height);
+
+// The indices (ascending) of the tiles that share at least one pixel with `region`.
+std::vector<int> tilesMeeting(const std::vector<Tile>& tiles, const Tile& region);
+
+// What the caller of TileRenderer::renderTiles hears and says while the tiles are rendered.
+struct TileSetControl {
+  // Called on the calling thread once for each finished tile, in the order they finish; the
+  // tile's pixels are in the image by then (the other tiles may be half-written).
+  std::function<void(int tileIndex)> onTileDone;
+  // Polled on the calling thread after finished tiles and at least ten times a second; once it
+  // returns true no further tile is started (those under way are finished and reported).
+  std::function<bool()> shouldStop;
+};
+
+class TileRenderer {
+ public:
+  // Prepares the camera, the intersector and the tracer once for every tile. Throws
+  // std::invalid_argument for a non-positive size or a degenerate camera. `scene` must
+  // outlive the renderer; settings.statistics and settings.onProgress are not used.
+  TileRenderer(const Scene& scene, const RenderSettings& settings);
+  ~TileRenderer();
+  TileRenderer(const TileRenderer&) = delete;
+  TileRenderer& operator=(const TileRenderer&) = delete;
+
+  int width() const;
+  int height() const;
+  const std::vector<Tile>& tiles() const;  // frameTiles(width(), height())
+
+  // A frame-sized image to render into: black, and with alpha 0 when settings.alpha.
+  Image blankImage() const;
+
+  // Renders tile `index` into `image` (frame-sized, as blankImage) on the calling thread.
+  void renderTile(int index, Image& image);
+
+  // Renders the tiles `indices` (each once) into `image` on settings.threads worker threads.
+  // Returns the indices finished, in the order they finished: all of them unless
+  // control.shouldStop said stop. Exceptions from the callbacks propagate after the workers
+  // have stopped.
+  std::vector<int> renderTiles(std::span<const int> indices, Image& image,
+                               const TileSetControl& control = {});
+
+  // Rays traced so far (every kind), counted as tiles finish; safe to read during
+  // renderTiles, from its callbacks.
+  std::uint64_t raysTraced() const;
+
+  // The statistics of every tile rendered so far; `seconds` is the time spent in renderTile
+  // and renderTiles.
+  RenderStatistics statistics() const;
+
+ private:
+  struct Context;
+  std::unique_ptr<Context> context_;
+};
+
+// Renders every tile of the frame. Throws std::invalid_argument for a non-positive size or a
+// degenerate camera.
 Image renderScene(const Scene& scene, const RenderSettings& settings);
 
 }  // namespace hillray
