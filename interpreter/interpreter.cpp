@@ -73,7 +73,10 @@ class Interpreter {
     // The main file counts as included, so that a file including it back is a cycle.
     for (const auto& file : program.files) {
       std::error_code error;
-      if (fs::is_regular_file(file->name, error)) includeChain_.push_back(fs::weakly_canonical(file->name, error));
+      if (fs::is_regular_file(file->name, error)) {
+        includeChain_.push_back(fs::weakly_canonical(file->name, error));
+        recordFileRead(file->name);
+      }
     }
     runBlock(program.statements);
     booleans_.finish();
@@ -90,6 +93,11 @@ class Interpreter {
   }
 
  private:
+  void recordFileRead(const fs::path& path) {
+    const fs::path normal = fs::absolute(path).lexically_normal();
+    if (filesRecorded_.insert(normal).second) evaluation_.filesRead.push_back(path);
+  }
+
   struct DefinitionEntry {
     const ast::Definition* node;
     bool used = false;
@@ -195,6 +203,7 @@ class Interpreter {
   void run(const ast::Include& include) {
     const fs::path path = findFile(include.path, directoryOf(include.location),
                                    options_.searchDirectories, include.pathLocation, "included file");
+    recordFileRead(path);
     std::error_code ignored;
     const fs::path identity = fs::weakly_canonical(path, ignored);
     for (const fs::path& active : includeChain_) {
@@ -223,6 +232,7 @@ class Interpreter {
       located.notes.push_back("note: the mesh was named at " + describe(mesh.pathLocation));
       throw SourceError(std::move(located), error.file());
     }
+    recordFileRead(meshes_.filesFound().back());
     addShape(std::move(shape), mesh.location);
   }
 
@@ -233,6 +243,7 @@ class Interpreter {
     }
     const fs::path path = findFile(pixmap.path, directoryOf(pixmap.location),
                                    options_.searchDirectories, pixmap.pathLocation, "pixmap file");
+    recordFileRead(path);
     evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
   }
 
@@ -553,6 +564,7 @@ class Interpreter {
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
   std::vector<fs::path> includeChain_;
+  std::set<fs::path> filesRecorded_;  // Evaluation::filesRead, to keep each once
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;
   std::map<std::string, std::shared_ptr<const Shape>> genericShapes_;

@@ -27,6 +27,10 @@ struct Evaluation {
   std::vector<Diagnostic> warnings;
   // Keeps included files (and their definitions) alive as long as the scene and warnings.
   std::vector<std::shared_ptr<const ast::Program>> includedPrograms;
+  // Every file the scene read, each once, in the order first met: the program's own files,
+  // then each included, mesh and pixmap file as found (interpreter/file_search.hpp). What
+  // `hillray watch` watches and `render --continue` checks for changes.
+  std::vector<std::filesystem::path> filesRead;
 };
 
 // Throws SourceError for an error in the script (undefined or redefined def, pop on an empty

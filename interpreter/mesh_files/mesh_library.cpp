@@ -77,6 +77,7 @@ std::shared_ptr<const TriangleMesh> MeshLibrary::load(const std::string& name, c
                                                       const SourceLocation& where) {
   const fs::path found = findFile(name, sceneDirectory, searchDirectories_, where, "mesh file");
   std::lock_guard lock(mutex_);
+  filesFound_.push_back(found);
   std::error_code ec;
   const fs::path canonical = fs::canonical(found, ec);
   const std::string key = ec ? fs::absolute(found, ec).lexically_normal().string() : canonical.string();

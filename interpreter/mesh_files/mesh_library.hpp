@@ -39,6 +39,9 @@ class MeshLibrary {
 
   const std::vector<std::filesystem::path>& searchDirectories() const { return searchDirectories_; }
 
+  // The file each load() call found, one entry per call (cached or not), in call order.
+  const std::vector<std::filesystem::path>& filesFound() const { return filesFound_; }
+
  private:
   std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& path, const std::string& shownName,
                                            const SourceLocation& where);
@@ -47,6 +50,7 @@ class MeshLibrary {
   std::map<std::string, std::shared_ptr<const TriangleMesh>> cache_;  // by canonical path
   std::vector<std::shared_ptr<const SourceFile>> warnedFiles_;         // keep warning locations valid
   std::vector<Diagnostic> warnings_;
+  std::vector<std::filesystem::path> filesFound_;
   std::mutex mutex_;
 };
 

@@ -1,0 +1,61 @@
+// Evaluation::filesRead: every file a scene read, each once, as `watch` and `--continue` need.
+#include "grammar/parser.hpp"
+#include "interpreter/interpreter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace hillray {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FilesReadTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = fs::temp_directory_path() / ("hillray-files-read-test-" + std::to_string(::getpid()));
+    fs::create_directories(directory_ / "parts");
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path path = directory_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  fs::path directory_;
+};
+
+fs::path normal(const fs::path& path) { return fs::absolute(path).lexically_normal(); }
+
+TEST_F(FilesReadTest, TheSceneThenEachIncludeMeshAndPixmapOnceInTheOrderMet) {
+  write("parts/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  write("parts/look.sdl", "diffuse 0 1 0\n");
+  write("parts/shapes.sdl", "include \"look.sdl\"\nmesh tri.obj\n");
+  write("neat.bmp", "not really an image");
+  const fs::path scene = write("scene.sdl",
+                               "include \"parts/shapes.sdl\"\n"
+                               "makePixmap 1 neat.bmp\n"
+                               "include \"parts/look.sdl\"\n"   // again: listed once
+                               "include \"parts/shapes.sdl\"\n"
+                               "sphere\n");
+  const ast::Program program = parseFile(scene);
+  const Evaluation evaluation = evaluate(program);
+  std::vector<fs::path> read;
+  for (const fs::path& file : evaluation.filesRead) read.push_back(normal(file));
+  const std::vector<fs::path> expected{normal(scene), normal(directory_ / "parts/shapes.sdl"),
+                                       normal(directory_ / "parts/look.sdl"), normal(directory_ / "parts/tri.obj"),
+                                       normal(directory_ / "neat.bmp")};
+  EXPECT_EQ(read, expected);
+}
+
+TEST_F(FilesReadTest, AProgramFromTextReadsNoFile) {
+  const ast::Program program = parseText("sphere\n", "not-a-file.sdl");
+  EXPECT_TRUE(evaluate(program).filesRead.empty());
+}
+
+}  // namespace
+}  // namespace hillray
