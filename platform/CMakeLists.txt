@@ -1,9 +1,13 @@
 # The few operating-system services the other libraries share, each written once: writing a
-# file atomically, a temporary directory removed with its contents, running a program.
+# file atomically, a temporary directory removed with its contents, running a program, the
+# terminal, Ctrl-C as a request to stop, waiting for files to change.
 # Knows nothing of hillray's data; every other library may use it.
 add_library(hillray_platform STATIC
   atomic_file.cpp
   temporary_directory.cpp
   process.cpp
+  terminal.cpp
+  interrupt.cpp
+  file_watcher.cpp
 )
 target_include_directories(hillray_platform PUBLIC ${HILLRAY_INCLUDE_ROOT})
