@@ -122,7 +122,10 @@ TEST_P(TileSetsTest, AnySplitOrderAndThreadCountGivesTheWholeRendersPixels) {
 INSTANTIATE_TEST_SUITE_P(Methods, TileSetsTest,
                          ::testing::Values(AntialiasingMethod::none, AntialiasingMethod::grid,
                                            AntialiasingMethod::jitter, AntialiasingMethod::pov1,
-                                           AntialiasingMethod::pov2, AntialiasingMethod::adaptive));
+                                           AntialiasingMethod::pov2, AntialiasingMethod::adaptive),
+                         [](const ::testing::TestParamInfo<AntialiasingMethod>& info) {
+                           return std::string(antialiasingMethod(info.param).name);
+                         });
 
 TEST(TileRendererTest, WideFilterTilesMatchTheWholeRender) {
   const Scene scene = testScene();
