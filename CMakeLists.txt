@@ -15,6 +15,10 @@ find_package(OpenImageIO REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(Threads REQUIRED)
+# libchafa draws pictures in the terminal; Debian 12's chafa.pc requires glib-2.0, whose
+# headers come from libglib2.0-dev (which libchafa-dev does not pull in).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CHAFA REQUIRED IMPORTED_TARGET chafa)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports std::string appends inlined at -O2 as overlapping memcpy (a false positive,

@@ -2,6 +2,13 @@
 # which live in hillray_cli so the tests can call them and their parts too.
 add_library(hillray_cli STATIC
   progress_bar.cpp
+  terminal_pictures.cpp
+  render_display.cpp
+  image_region.cpp
+  render_state.cpp
+  render_job.cpp
+  view_command.cpp
+  watch_command.cpp
   commands.cpp
   antialiasing_options.cpp
   scene_loading.cpp
@@ -16,6 +23,9 @@ add_library(hillray_cli STATIC
 )
 target_include_directories(hillray_cli PUBLIC ${HILLRAY_INCLUDE_ROOT})
 target_link_libraries(hillray_cli PUBLIC hillray_interpreter hillray_povray hillray_platform)
+# Pictures in the terminal (cli/terminal_pictures.cpp): libchafa, found through pkg-config.
+target_link_libraries(hillray_cli PRIVATE PkgConfig::CHAFA)
 
-add_executable(hillray main.cpp)
+# main.cpp and terminal_options.cpp are the only files that know CLI11.
+add_executable(hillray main.cpp terminal_options.cpp)
 target_link_libraries(hillray PRIVATE hillray_cli CLI11::CLI11)

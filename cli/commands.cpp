@@ -3,6 +3,7 @@
 #include "cli/scene_loading.hpp"
 
 #include "cli/progress_bar.hpp"
+#include "cli/render_job.hpp"
 #include "cli/scene_json.hpp"
 #include "grammar/parser.hpp"
 #include "image/image_compare.hpp"
@@ -56,28 +57,9 @@ Image renderWithProgress(const Scene& scene, RenderSettings settings) {
 
 int renderCommand(const RenderOptions& options) {
   return reportingErrors([&] {
-    const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
-    checkImageOutputPath(options.output, writeOptions);
+    checkImageOutputPath(options.output, ImageWriteOptions{options.bitDepth, options.alpha});
     const LoadedScene loaded = loadScene(options.input);
-    RenderSettings settings;
-    settings.width = options.size.width;
-    settings.height = options.size.height;
-    settings.threads = options.threads;
-    settings.antialiasing = options.antialiasing;
-    settings.shadows = !options.noShadows;
-    if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
-    settings.alpha = options.alpha;
-    RenderStatistics statistics;
-    if (options.statistics) settings.statistics = &statistics;
-    const auto start = std::chrono::steady_clock::now();
-    const Image image = renderWithProgress(loaded.evaluation.scene, settings);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (options.statistics) std::cerr << formatStatistics(statistics);
-    writeImage(options.output, image, writeOptions);
-    std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x"
-              << image.height << ", " << seconds << " s)\n";
-    return 0;
+    return renderToFile(loaded, options);
   });
 }
 

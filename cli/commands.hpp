@@ -2,9 +2,12 @@
 // The subcommands of `hillray`. Each returns the process exit status; errors in the user's
 // input are reported on stderr in the file:line:col form and give a non-zero status.
 
+#include "cli/image_region.hpp"
+#include "cli/terminal_pictures.hpp"
 #include "render/antialiasing/antialiasing.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +36,11 @@ struct RenderOptions {
   int maxDepth = -1;        // --max-depth N: overrides maxRecursionDepth (-1: the scene's)
   bool alpha = false;       // --alpha: write coverage as the image's alpha channel
   int bitDepth = 8;         // --bit-depth 8|16, for formats of integer samples
+  // The terminal workflow (cli/render_job.hpp, docs/terminal.md).
+  PreviewChoice preview;              // --preview
+  bool continueRender = false;        // --continue: finish from OUT.hillray-state
+  std::optional<RegionSpec> region;   // --region x0:y0:x1:y1 (none: the whole frame)
+  bool crop = false;                  // --crop: write only the region
 };
 
 struct CheckOptions {

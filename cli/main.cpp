@@ -3,6 +3,8 @@
 #include "cli/accuracy/accuracy_command.hpp"
 #include "cli/antialiasing_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/terminal_options.hpp"
+#include "cli/watch_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -113,6 +115,18 @@ int main(int argc, char** argv) {
   renderApp->add_flag("--alpha", render.alpha,
                       "alpha channel: 1 where a camera ray meets an object, 0 on the background");
 
+  // The terminal workflow: render's --preview, --continue, --region, --crop; watch; view
+  // (cli/terminal_options.hpp).
+  addRenderTerminalOptions(*renderApp, render);
+  RenderOptions watch;
+  CLI::App* watchApp = app.add_subcommand("watch", watchSummary);
+  addSceneInput(*watchApp, watch.input);
+  addSizeOptions(*watchApp, watch.size);
+  addAntialiasingOptions(*watchApp, watch.antialiasing);
+  addWatchOptions(*watchApp, watch);
+  ViewOptions view;
+  CLI::App* viewApp = addViewCommand(app, view);
+
   CheckOptions check;
   CLI::App* checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");
   addSceneInput(*checkApp, check.input);
@@ -165,6 +179,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (renderApp->parsed()) return renderCommand(render);
+  if (watchApp->parsed()) return watchCommand(watch);
+  if (viewApp->parsed()) return viewCommand(view);
   if (checkApp->parsed()) return checkCommand(check);
   if (exportApp->parsed()) return exportPovCommand(exportPov);
   if (compareApp->parsed()) return compareCommand(compare);

@@ -1,0 +1,231 @@
+#include "cli/render_job.hpp"
+
+#include "cli/antialiasing_options.hpp"
+#include "cli/render_display.hpp"
+#include "image/image_io.hpp"
+#include "platform/interrupt.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace hillray::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A hidden hook for the tests: raise SIGINT (a real one, through the handler) once this many
+// tiles of a run have finished, so an interrupt lands at a known point.
+constexpr const char* interruptHookVariable = "HILLRAY_TEST_INTERRUPT_AFTER_TILES";
+
+int interruptHookTiles() {
+  const char* text = std::getenv(interruptHookVariable);
+  if (text == nullptr) return -1;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  return (end != text && *end == '\0' && value >= 0 && value < 1000000) ? static_cast<int>(value) : -1;
+}
+
+std::string exactNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+std::string optionsText(const RenderOptions& options, const Tile& region) {
+  const AntialiasingSettings& aa = options.antialiasing;
+  const AntialiasingMethodInfo& method = antialiasingMethod(aa.method);
+  std::ostringstream text;
+  text << "--width=" << options.size.width << " --height=" << options.size.height << " --aa=" << method.name;
+  if (method.uses(AntialiasingOption::samples)) {
+    text << " " << antialiasingFlag(AntialiasingOption::samples) << "=" << aa.samplesPerAxis;
+  }
+  if (method.uses(AntialiasingOption::threshold)) {
+    text << " " << antialiasingFlag(AntialiasingOption::threshold) << "=" << exactNumber(thresholdOf(aa));
+  }
+  if (method.uses(AntialiasingOption::depth)) {
+    text << " " << antialiasingFlag(AntialiasingOption::depth) << "=" << aa.depth;
+  }
+  if (method.uses(AntialiasingOption::seed)) {
+    text << " " << antialiasingFlag(AntialiasingOption::seed) << "=" << aa.seed;
+  }
+  if (method.uses(AntialiasingOption::filter)) {
+    text << " " << antialiasingFlag(AntialiasingOption::filter) << "=" << filterText(aa.filter);
+  }
+  text << " --no-shadows=" << (options.noShadows ? "yes" : "no");
+  text << " --max-depth=" << (options.maxDepth >= 0 ? std::to_string(options.maxDepth) : std::string("scene"));
+  text << " --alpha=" << (options.alpha ? "yes" : "no");
+  text << " --bit-depth=" << options.bitDepth;
+  text << " --teapot-tessellation=" << options.input.teapotTessellation;
+  text << " --region=" << regionText(region);
+  text << " --crop=" << (options.crop ? "yes" : "no");
+  return text.str();
+}
+
+std::string absoluteText(const fs::path& path) {
+  std::error_code error;
+  const fs::path absolute = fs::absolute(path, error);
+  return (error ? path : absolute).lexically_normal().string();
+}
+
+}  // namespace
+
+RenderSettings renderSettingsFor(const RenderOptions& options) {
+  RenderSettings settings;
+  settings.width = options.size.width;
+  settings.height = options.size.height;
+  settings.threads = options.threads;
+  settings.antialiasing = options.antialiasing;
+  settings.shadows = !options.noShadows;
+  if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
+  settings.alpha = options.alpha;
+  return settings;
+}
+
+Tile renderRegion(const RenderOptions& options) {
+  if (!options.region) return Tile{0, 0, options.size.width, options.size.height};
+  return resolveRegion(*options.region, options.size.width, options.size.height);
+}
+
+RenderIdentity renderIdentity(const LoadedScene& loaded, const RenderOptions& options, const Tile& region) {
+  RenderIdentity identity;
+  identity.scene = absoluteText(options.input.scene);
+  identity.options = optionsText(options, region);
+  identity.width = options.size.width;
+  identity.height = options.size.height;
+  identity.alpha = options.alpha;
+  for (const fs::path& file : loaded.evaluation.filesRead) identity.files.push_back(fingerprint(file));
+  return identity;
+}
+
+Image outputImage(const Image& frame, const Tile& region, bool crop) {
+  const bool whole = region.x0 == 0 && region.y0 == 0 && region.x1 == frame.width && region.y1 == frame.height;
+  if (whole) return frame;
+  const bool alpha = !frame.alpha.empty();
+  if (crop) {
+    Image part(region.x1 - region.x0, region.y1 - region.y0);
+    if (alpha) part.alpha.resize(part.pixels.size());
+    for (int y = region.y0; y < region.y1; ++y) {
+      for (int x = region.x0; x < region.x1; ++x) {
+        part.at(x - region.x0, y - region.y0) = frame.at(x, y);
+        if (alpha) {
+          part.alpha[static_cast<size_t>(y - region.y0) * part.width + (x - region.x0)] =
+              frame.alpha[static_cast<size_t>(y) * frame.width + x];
+        }
+      }
+    }
+    return part;
+  }
+  Image out(frame.width, frame.height);
+  if (alpha) out.alpha.assign(out.pixels.size(), 0.0);
+  for (int y = region.y0; y < region.y1; ++y) {
+    for (int x = region.x0; x < region.x1; ++x) {
+      const size_t i = static_cast<size_t>(y) * frame.width + x;
+      out.pixels[i] = frame.pixels[i];
+      if (alpha) out.alpha[i] = frame.alpha[i];
+    }
+  }
+  return out;
+}
+
+int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
+  const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
+  const Tile region = renderRegion(options);
+  const fs::path statePath = stateFileFor(options.output);
+  TileRenderer renderer(loaded.evaluation.scene, renderSettingsFor(options));
+  const std::vector<int> wanted = tilesMeeting(renderer.tiles(), region);
+
+  // What an earlier, interrupted run left.
+  RenderState state;
+  state.identity = renderIdentity(loaded, options, region);
+  state.image = renderer.blankImage();
+  if (options.continueRender) {
+    std::error_code error;
+    if (fs::exists(statePath, error)) {
+      RenderState stored = readRenderState(statePath);
+      const std::string mismatch = identityMismatch(stored.identity, state.identity);
+      if (!mismatch.empty()) {
+        throw std::runtime_error("cannot continue from '" + statePath.string() + "': " + mismatch +
+                                 "; render without --continue to start again");
+      }
+      state.tiles = std::move(stored.tiles);
+      state.image = std::move(stored.image);
+      std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
+                << wanted.size() << " tiles already rendered\n";
+    } else {
+      std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
+    }
+  }
+  const std::set<int> already(state.tiles.begin(), state.tiles.end());
+  std::vector<int> remaining;
+  for (const int index : wanted) {
+    if (already.count(index) == 0) remaining.push_back(index);
+  }
+  const int total = static_cast<int>(wanted.size());
+  const int doneAtStart = total - static_cast<int>(remaining.size());
+
+  const platform::InterruptScope interrupt;
+  DisplayOptions displayOptions;
+  displayOptions.protocol = previewProtocol(options.preview);
+  displayOptions.live = options.preview.live;
+  displayOptions.doneAtStart = doneAtStart;
+  RenderDisplay display("rendering", displayOptions);
+  const int hookTiles = interruptHookTiles();
+  int doneThisRun = 0;
+  bool stopping = false;
+  TileSetControl control;
+  control.onTileDone = [&](int index) {
+    state.tiles.push_back(index);
+    ++doneThisRun;
+    display.tileDone(state.image, renderer.tiles()[static_cast<size_t>(index)], doneAtStart + doneThisRun, total,
+                     renderer.raysTraced());
+    if (doneThisRun == hookTiles) std::raise(SIGINT);
+  };
+  control.shouldStop = [&] {
+    if (interrupt.requested() && !stopping) {
+      stopping = true;
+      display.stopping();
+    }
+    return stopping;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  display.begin(state.image);
+  renderer.renderTiles(remaining, state.image, control);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const bool complete = static_cast<int>(state.tiles.size()) >= total;
+
+  if (!complete && state.tiles.empty()) {
+    display.finish(nullptr);
+    std::cerr << "hillray: interrupted before any tile was finished: nothing written\n";
+    display.restore();
+    return interruptedExitStatus;
+  }
+  const Image image = outputImage(state.image, region, options.crop);
+  display.finish(&image);
+  if (options.statistics) std::cerr << formatStatistics(renderer.statistics());
+  if (!complete) {
+    writeRenderState(statePath, state);
+    writeImage(options.output, image, writeOptions);
+    std::cerr << "hillray: interrupted: " << state.tiles.size() << " of " << total << " tiles kept in "
+              << options.output.string() << " and " << statePath.string()
+              << "; the same command with --continue finishes the image\n";
+    display.restore();
+    return interruptedExitStatus;
+  }
+  writeImage(options.output, image, writeOptions);
+  std::error_code ignored;
+  fs::remove(statePath, ignored);  // it described an image that is now finished
+  std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x" << image.height << ", "
+            << seconds << " s)\n";
+  display.restore();
+  return 0;
+}
+
+}  // namespace hillray::cli

@@ -1,0 +1,80 @@
+#pragma once
+// The state file an interrupted render leaves beside its image (OUT.hillray-state), from which
+// `render --continue` finishes the same image: what the render depends on (to refuse a state
+// that belongs to another scene or other options), which tiles are finished, and their pixels
+// as the renderer made them, linear colour in IEEE-754 binary64 (and alpha), so the finished
+// image is quantised once, at the end, from exactly the numbers an uninterrupted render has.
+//
+// Layout (version 1): text lines, then the pixels, then a last line:
+//   hillray-render-state 1
+//   scene <bytes> <absolute path>
+//   options <bytes> <key=value ...>
+//   size <width> <height> <channels: 3, or 4 with alpha>
+//   file <size> <hash, 16 hex digits> <bytes> <path>      one per file the scene read
+//   tiles <count> <index> <index> ...                      frame tile indices (render/renderer.hpp)
+//   pixels <bytes>
+//   <per tile in that order, row by row: channels x 8 bytes per pixel, little-endian>
+//   end
+// Strings are preceded by their length in bytes, so paths may hold any character. The hash is
+// 64-bit FNV-1a of the file's bytes: it tells an edited file from an unchanged one, it is not
+// meant to withstand a forger.
+
+#include "image/image.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hillray::cli {
+
+struct FileFingerprint {
+  std::string path;
+  std::uint64_t size = 0;
+  std::uint64_t hash = 0;
+
+  bool operator==(const FileFingerprint&) const = default;
+};
+
+// What a render's image depends on, besides the program.
+struct RenderIdentity {
+  std::string scene;    // absolute path of the scene file
+  std::string options;  // "key=value" words separated by spaces, in a fixed order
+  int width = 0;
+  int height = 0;
+  bool alpha = false;
+  std::vector<FileFingerprint> files;  // every file the scene read, the scene first
+};
+
+struct RenderState {
+  RenderIdentity identity;
+  std::vector<int> tiles;  // finished
+  Image image;             // frame-sized; only the finished tiles' pixels are kept and restored
+};
+
+// OUT.hillray-state
+std::filesystem::path stateFileFor(const std::filesystem::path& output);
+
+// 64-bit FNV-1a.
+std::uint64_t contentHash(std::string_view bytes);
+
+// The file's size and hash; throws std::runtime_error if it cannot be read.
+FileFingerprint fingerprint(const std::filesystem::path& file);
+
+// Writes `state` atomically (platform/atomic_file.hpp); the tiles are those of frameTiles for
+// the identity's size. Throws std::runtime_error if it cannot.
+void writeRenderState(const std::filesystem::path& path, const RenderState& state);
+
+// Reads a state file written by writeRenderState. The tiles' pixels go into a frame-sized
+// image (alpha filled when the state has it). Throws std::runtime_error naming the file for a
+// file that is not a state file, another version, a truncated one or one whose tiles are not
+// tiles of the frame.
+RenderState readRenderState(const std::filesystem::path& path);
+
+// Why `stored` is not a state of the render `now` describes, as a message (empty: it is):
+// the scene, a changed or added or missing file, an option that differs (naming it with both
+// values), the size.
+std::string identityMismatch(const RenderIdentity& stored, const RenderIdentity& now);
+
+}  // namespace hillray::cli
