@@ -133,24 +133,40 @@ fs::path stateFileFor(const fs::path& output) {
   return state;
 }
 
-std::uint64_t contentHash(std::string_view bytes) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV-1a 64 offset basis
+namespace {
+
+constexpr std::uint64_t fnvOffsetBasis = 0xcbf29ce484222325ull;
+constexpr std::uint64_t fnvPrime = 0x100000001b3ull;
+
+std::uint64_t hashOnward(std::uint64_t hash, std::string_view bytes) {
   for (const char c : bytes) {
     hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ull;  // FNV-1a 64 prime
+    hash *= fnvPrime;
   }
   return hash;
 }
 
+}  // namespace
+
+std::uint64_t contentHash(std::string_view bytes) { return hashOnward(fnvOffsetBasis, bytes); }
+
 FileFingerprint fingerprint(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in || in.bad()) throw std::runtime_error("cannot read '" + file.string() + "'");
-  const std::string content = std::move(bytes).str();
+  if (!in) throw std::runtime_error("cannot read '" + file.string() + "'");
+  // In pieces: a mesh file may be large.
+  std::vector<char> buffer(1 << 16);
+  std::uint64_t hash = fnvOffsetBasis;
+  std::uint64_t size = 0;
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto got = static_cast<size_t>(in.gcount());
+    hash = hashOnward(hash, std::string_view(buffer.data(), got));
+    size += got;
+  }
+  if (in.bad()) throw std::runtime_error("cannot read '" + file.string() + "'");
   std::error_code error;
   const fs::path absolute = fs::absolute(file, error);
-  return FileFingerprint{(error ? file : absolute).lexically_normal().string(), content.size(), contentHash(content)};
+  return FileFingerprint{(error ? file : absolute).lexically_normal().string(), size, hash};
 }
 
 void writeRenderState(const fs::path& path, const RenderState& state) {
