@@ -13,7 +13,6 @@ find_package(pegtl 3.2 REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(tinyobjloader REQUIRED)
 find_package(Threads REQUIRED)
 # libchafa draws pictures in the terminal; Debian 12's chafa.pc requires glib-2.0, whose
 # headers come from libglib2.0-dev (which libchafa-dev does not pull in).
@@ -21,6 +20,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHAFA REQUIRED IMPORTED_TARGET chafa)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Closed families (ShapeKind, the antialiasing methods, ...) are switched on without `default:`;
+# a member a switch forgets is then a build error, not a warning.
+add_compile_options(-Werror=switch)
 # GCC 12 reports std::string appends inlined at -O2 as overlapping memcpy (a false positive,
 # GCC bug 105329); it says nothing about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

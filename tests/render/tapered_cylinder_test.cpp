@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -19,8 +20,13 @@ double wallResidual(double s, const Point3& p) {
 }
 
 TEST(TaperedCylinderTest, KindsBoundsAndRejectedRadii) {
-  EXPECT_EQ(TaperedCylinder(0.5).kind(), "taperedCylinder");
-  EXPECT_EQ(TaperedCylinder(1.0, "cylinder").kind(), "cylinder");
+  EXPECT_EQ(TaperedCylinder(0.5).kind(), ShapeKind::taperedCylinder);
+  EXPECT_EQ(TaperedCylinder(1.0, ShapeKind::cylinder).kind(), ShapeKind::cylinder);
+  EXPECT_EQ(TaperedCylinder(0.0, ShapeKind::cone).kind(), ShapeKind::cone);
+  // A kind is what the shape is: a cylinder has s = 1, a cone s = 0, and no other kind.
+  EXPECT_THROW(TaperedCylinder(0.5, ShapeKind::cylinder), std::invalid_argument);
+  EXPECT_THROW(TaperedCylinder(1.0, ShapeKind::cone), std::invalid_argument);
+  EXPECT_THROW(TaperedCylinder(1.0, ShapeKind::sphere), std::invalid_argument);
   EXPECT_EQ(TaperedCylinder(2.0).objectBounds().upper, Point3(2, 2, 1));
   EXPECT_EQ(TaperedCylinder(0.0).objectBounds().lower, Point3(-1, -1, 0));
   EXPECT_THROW(TaperedCylinder{-0.5}, std::invalid_argument);
@@ -29,7 +35,7 @@ TEST(TaperedCylinderTest, KindsBoundsAndRejectedRadii) {
 }
 
 TEST(TaperedCylinderTest, CylinderWallBaseAndCap) {
-  const TaperedCylinder cylinder(1.0, "cylinder");
+  const TaperedCylinder cylinder(1.0, ShapeKind::cylinder);
   ShapeHit hit;
   ASSERT_TRUE(cylinder.intersect(Ray{{5, 0, 0.5}, {-1, 0, 0}}, 0.0, infinity, hit));
   EXPECT_EQ(hit.t, 4.0);
@@ -62,7 +68,7 @@ TEST(TaperedCylinderTest, RaysAlongTheAxis) {
 }
 
 TEST(TaperedCylinderTest, ConeApexAndNoCap) {
-  const TaperedCylinder cone(0.0, "cone");
+  const TaperedCylinder cone(0.0, ShapeKind::cone);
   ShapeHit hit;
   ASSERT_TRUE(cone.intersect(Ray{{0, 0, 5}, {0, 0, -1}}, 0.0, infinity, hit));
   EXPECT_EQ(hit.t, 4.0);
@@ -77,7 +83,7 @@ TEST(TaperedCylinderTest, ConeApexAndNoCap) {
 
 TEST(TaperedCylinderTest, ConeRayParallelToAGeneratorCrossesOnce) {
   // Direction (1, 0, -1) is a generator's: the quadratic is linear.
-  const TaperedCylinder cone(0.0, "cone");
+  const TaperedCylinder cone(0.0, ShapeKind::cone);
   ShapeHit hit;
   ASSERT_TRUE(cone.intersect(Ray{{-3, 0, 3.5}, {1, 0, -1}}, 0.0, infinity, hit));
   EXPECT_EQ(hit.t, 2.75);
@@ -94,7 +100,7 @@ TEST(TaperedCylinderTest, ConeRayParallelToAGeneratorCrossesOnce) {
 }
 
 TEST(TaperedCylinderTest, RaysParallelToTheCylinderWall) {
-  const TaperedCylinder cylinder(1.0, "cylinder");
+  const TaperedCylinder cylinder(1.0, ShapeKind::cylinder);
   ShapeHit hit;
   EXPECT_FALSE(cylinder.intersect(Ray{{1.5, 0, -3}, {0, 0, 1}}, 0.0, infinity, hit));
   // On the wall itself: the base rim.
@@ -104,6 +110,25 @@ TEST(TaperedCylinderTest, RaysParallelToTheCylinderWall) {
   ASSERT_TRUE(cylinder.intersect(Ray{{-5, 0, 0}, {1, 0, 0}}, 0.0, infinity, hit));
   EXPECT_EQ(hit.t, 4.0);
   EXPECT_EQ(hit.point, Point3(-1, 0, 0));
+}
+
+// A ray through the cone's tip, 0.017 from the apex, crosses the wall twice 0.02 apart: the
+// quadratic's b^2 - a c cancels four digits there, which cost its roots 1e-14 of t (twice the
+// tolerance Booleans give them) until each root was polished by a Newton step. Found by the
+// shape contract test (tests/render/shape_contract_test.cpp); the exact roots from the ray's
+// doubles, to 40 digits.
+TEST(TaperedCylinderTest, RaysThroughTheConesTipFindTheirRootsToAFewUlps) {
+  const TaperedCylinder cone(0.0, ShapeKind::cone);
+  const Ray ray{{0.04433267268512342, -0.95919278329915691, 0.98407093055640704},
+                {-0.017942027368585224, 0.55996631559366816, -0.00073552053258558298}};
+  const double entering = 1.694981775876229130312936517727926912409;
+  const double leaving = 1.732548030592762265168275021411865643589;
+  const double fewUlps = 4.0 * std::numeric_limits<double>::epsilon() * leaving;
+  ShapeHit hit;
+  ASSERT_TRUE(cone.intersect(ray, 0.0, infinity, hit));
+  EXPECT_NEAR(hit.t, entering, fewUlps);
+  ASSERT_TRUE(cone.intersect(ray, hit.t, infinity, hit));
+  EXPECT_NEAR(hit.t, leaving, fewUlps);
 }
 
 TEST(TaperedCylinderTest, GrazingTheWall) {
