@@ -13,6 +13,7 @@ find_package(pegtl 3.2 REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(embree 3 REQUIRED)  # libembree-dev 3.13: the triangle engine (render/accel/)
 find_package(Threads REQUIRED)
 # libchafa draws pictures in the terminal; Debian 12's chafa.pc requires glib-2.0, whose
 # headers come from libglib2.0-dev (which libchafa-dev does not pull in).
