@@ -118,7 +118,10 @@ class Interpreter {
     // The main file counts as included, so that a file including it back is a cycle.
     for (const auto& file : program.files) {
       std::error_code error;
-      if (fs::is_regular_file(file->name, error)) includeChain_.push_back(fs::weakly_canonical(file->name, error));
+      if (fs::is_regular_file(file->name, error)) {
+        includeChain_.push_back(fs::weakly_canonical(file->name, error));
+        recordFileRead(file->name);
+      }
     }
     try {
       runBlock(program.statements);
@@ -151,6 +154,11 @@ class Interpreter {
       }
     }
     throw;
+  }
+
+  void recordFileRead(const fs::path& path) {
+    const fs::path normal = fs::absolute(path).lexically_normal();
+    if (filesRecorded_.insert(normal).second) evaluation_.filesRead.push_back(path);
   }
 
   struct DefinitionEntry {
@@ -270,11 +278,12 @@ class Interpreter {
   void run(const ast::Include& include) {
     const fs::path path = findFile(include.path, directoryOf(include.location),
                                    options_.searchDirectories, include.pathLocation, "included file");
+    recordFileRead(path);
     std::error_code ignored;
     const fs::path identity = fs::weakly_canonical(path, ignored);
     for (const fs::path& active : includeChain_) {
       if (active == identity) {
-        fail(include.location, "`include \"" + include.path + "\"` includes itself (an include cycle)");
+        fail(include.location, quotedText("include \"" + include.path + "\"") + " includes itself (an include cycle)");
       }
     }
     if (includeChain_.size() >= limits::maxIncludeDepth) {
@@ -335,6 +344,7 @@ class Interpreter {
       located.notes.push_back("note: the mesh was named at " + describe(mesh.pathLocation));
       throw SourceError(std::move(located), error.file());
     }
+    recordFileRead(meshes_.filesFound().back());
     addShape(std::move(shape), mesh.location);
   }
 
@@ -345,6 +355,7 @@ class Interpreter {
     }
     const fs::path path = findFile(pixmap.path, directoryOf(pixmap.location),
                                    options_.searchDirectories, pixmap.pathLocation, "pixmap file");
+    recordFileRead(path);
     evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
   }
 
@@ -666,6 +677,7 @@ class Interpreter {
   std::map<fs::path, std::shared_ptr<const ast::Program>> includedByIdentity_;
   std::size_t includesExecuted_ = 0;
   std::size_t includedBytes_ = 0;
+  std::set<fs::path> filesRecorded_;  // Evaluation::filesRead, to keep each once
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;
   std::array<std::shared_ptr<const Shape>, shapeKindCount> genericShapes_;  // by ShapeKind

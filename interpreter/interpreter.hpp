@@ -31,6 +31,10 @@ struct Evaluation {
   std::vector<std::shared_ptr<const ast::Program>> includedPrograms;
   // Keeps the mesh files that warnings point into (text after the last face) alive as long.
   std::vector<std::shared_ptr<const SourceFile>> warnedMeshFiles;
+  // Every file the scene read, each once, in the order first met: the program's own files,
+  // then each included, mesh and pixmap file as found (interpreter/file_search.hpp). What
+  // `hillray watch` watches and `render --continue` checks for changes.
+  std::vector<std::filesystem::path> filesRead;
 };
 
 // Throws SourceError for an error in the script (undefined or redefined def, pop on an empty
