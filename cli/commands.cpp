@@ -70,7 +70,13 @@ int renderCommand(const RenderOptions& options) {
   return reportingErrors([&] {
     checkImageOutputPath(options.output, ImageWriteOptions{options.bitDepth, options.alpha});
     const LoadedScene loaded = loadScene(options.input);
-    return renderToFile(loaded, options);
+    try {
+      return renderToFile(loaded, options);
+    } catch (const std::bad_alloc&) {
+      throw std::runtime_error("out of memory rendering the " + std::to_string(options.size.width) + "x" +
+                               std::to_string(options.size.height) +
+                               " image (building its acceleration structures, the image, or writing it)");
+    }
   });
 }
 

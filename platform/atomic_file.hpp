@@ -13,6 +13,18 @@
 // The temporary file is hidden, in the target's directory (so the rename never crosses file
 // systems) and ends in the target's own extension, so that a writer that chooses a format
 // by the name (OpenImageIO) sees the target's: `dir/out.png` -> `dir/.out.png.tmp-<pid>-<n>.png`.
+//
+// What is at the path decides how it is written:
+// - a regular file, or nothing: as above;
+// - a symbolic link (to a link, ...): the file it finally points to is written as above, in
+//   that file's directory; the link itself stays (a link to nothing makes the file it names);
+// - a device or a FIFO (/dev/null, /dev/stdout as a pipe): written through, never replaced:
+//   the temporary file is made in the system's temporary directory and copied into it; a
+//   FIFO (or socket) nobody reads is an error at once, not a wait;
+// - a directory: an error ("it is a directory").
+// SIGINT and SIGTERM wait while the file is written (platform/interrupt.hpp): one arriving
+// meanwhile is raised again when the write is over, so a killed command leaves the old file
+// or the new one, and never a temporary file. (SIGKILL cannot be waited for.)
 
 #include <filesystem>
 #include <functional>

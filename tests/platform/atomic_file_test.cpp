@@ -1,10 +1,13 @@
 // platform/atomic_file.hpp: a file is replaced whole or not at all, and no temporary file is
 // left behind either way.
 #include "platform/atomic_file.hpp"
+#include "platform/interrupt.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -76,8 +79,7 @@ TEST(AtomicFile, AFailingWriterLeavesTheTargetUntouchedAndNoTemporary) {
   EXPECT_EQ(dir.entryCount(), 1);
 }
 
-TEST(AtomicFile, AFailedRenameLeavesNoTemporary) {
-  // The target is a non-empty directory: the file is written, the rename fails.
+TEST(AtomicFile, ADirectoryInTheWayIsAnErrorAndLeavesNoTemporary) {
   ScratchDirectory dir("hillray-atomic-file");
   const fs::path target = dir.path() / "taken.txt";
   fs::create_directories(target / "content");
@@ -85,13 +87,105 @@ TEST(AtomicFile, AFailedRenameLeavesNoTemporary) {
     writeTextFileAtomically(target, "text");
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
-    const std::string message = e.what();
-    const std::string expected =
-        "cannot write '" + target.string() + "': cannot rename temporary file '";
-    EXPECT_EQ(message.rfind(expected, 0), 0u) << message;
+    EXPECT_EQ(std::string(e.what()), "cannot write '" + target.string() + "': it is a directory");
   }
   EXPECT_EQ(dir.entryCount(), 1) << "only the directory that was in the way";
   EXPECT_TRUE(fs::is_directory(target / "content"));
+}
+
+TEST(AtomicFile, ALinkToADirectoryIsAnErrorToo) {
+  ScratchDirectory dir("hillray-atomic-file");
+  const fs::path target = dir.path() / "link.txt";
+  fs::create_directories(dir.path() / "folder");
+  fs::create_directory_symlink("folder", target);
+  EXPECT_THROW(writeTextFileAtomically(target, "text"), std::runtime_error);
+  EXPECT_TRUE(fs::is_symlink(target));
+  EXPECT_EQ(dir.entryCount(), 2);
+}
+
+TEST(AtomicFile, ASymbolicLinkIsFollowedAndKept) {
+  ScratchDirectory dir("hillray-atomic-file");
+  fs::create_directories(dir.path() / "real");
+  fs::create_symlink("real/target.txt", dir.path() / "link.txt");
+  fs::create_symlink("link.txt", dir.path() / "link2.txt");
+  writeTextFileAtomically(dir.path() / "link2.txt", "through two links");
+  EXPECT_TRUE(fs::is_symlink(dir.path() / "link.txt"));
+  EXPECT_TRUE(fs::is_symlink(dir.path() / "link2.txt"));
+  EXPECT_EQ(readFile(dir.path() / "real" / "target.txt"), "through two links");
+  writeTextFileAtomically(dir.path() / "link.txt", "again");
+  EXPECT_EQ(readFile(dir.path() / "real" / "target.txt"), "again");
+  EXPECT_EQ(dir.entryCount(), 3);
+  // A loop of links is an error, not a hang.
+  fs::create_symlink("loop-b", dir.path() / "loop-a");
+  fs::create_symlink("loop-a", dir.path() / "loop-b");
+  EXPECT_THROW(writeTextFileAtomically(dir.path() / "loop-a", "x"), std::runtime_error);
+  EXPECT_EQ(dir.entryCount(), 5);
+}
+
+TEST(AtomicFile, ADeviceIsWrittenThrough) {
+  writeTextFileAtomically("/dev/null", "nothing");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  if (fs::exists("/dev/full")) {
+    try {
+      writeTextFileAtomically("/dev/full", "too much");
+      ADD_FAILURE() << "writing /dev/full succeeded";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), "cannot write '/dev/full': cannot write it: No space left on device");
+    }
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  }
+}
+
+// SIGTERM raised in the middle of the write: the write finishes, the signal then does what it
+// does (here: the default, the process ends), and only the whole file is left.
+TEST(AtomicFileDeathTest, ASignalWaitsForTheWriteAndLeavesNoTemporary) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  ScratchDirectory dir("hillray-atomic-file");
+  const fs::path target = dir.path() / "out.txt";
+  EXPECT_EXIT(
+      {
+        writeFileAtomically(target, [](const fs::path& temporary) {
+          std::ofstream(temporary, std::ios::binary) << "first half, ";
+          std::raise(SIGTERM);
+          std::ofstream(temporary, std::ios::binary | std::ios::app) << "second half";
+        });
+        std::_Exit(0);  // not reached: SIGTERM is raised again once the file is whole
+      },
+      ::testing::KilledBySignal(SIGTERM), "");
+  EXPECT_EQ(readFile(target), "first half, second half");
+  EXPECT_EQ(dir.entryCount(), 1);
+  // A write that fails after the signal: its temporary file is removed, then the signal acts.
+  const fs::path failed = dir.path() / "failed.txt";
+  EXPECT_EXIT(
+      {
+        try {
+          writeFileAtomically(failed, [](const fs::path& temporary) {
+            std::ofstream(temporary, std::ios::binary) << "part";
+            std::raise(SIGINT);
+            throw std::runtime_error("the writer failed");
+          });
+        } catch (const std::runtime_error&) {
+        }
+        std::_Exit(0);
+      },
+      ::testing::KilledBySignal(SIGINT), "");
+  EXPECT_FALSE(fs::exists(failed));
+  EXPECT_EQ(dir.entryCount(), 1);
+}
+
+// Inside an InterruptScope (a render, which polls the request itself), a signal during the
+// write only sets the request again.
+TEST(AtomicFile, InsideAnInterruptScopeASignalStaysARequest) {
+  ScratchDirectory dir("hillray-atomic-file");
+  const InterruptScope scope;
+  writeFileAtomically(dir.path() / "out.txt", [](const fs::path& temporary) {
+    std::ofstream(temporary, std::ios::binary) << "whole";
+    std::raise(SIGINT);
+  });
+  EXPECT_TRUE(scope.requested());
+  EXPECT_EQ(scope.signal(), SIGINT);
+  EXPECT_EQ(readFile(dir.path() / "out.txt"), "whole");
+  EXPECT_EQ(dir.entryCount(), 1);
 }
 
 TEST(AtomicFile, AMissingDirectoryIsReportedWithTheSystemsReason) {
