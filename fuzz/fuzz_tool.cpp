@@ -5,6 +5,9 @@
 //                                                     writes target NAME's seeds (seed_sources.hpp),
 //                                                     from the source tree SOURCE and, if it
 //                                                     exists, the shared corpus SHARED
+//   hillray_fuzz_tool run NAME FILE...                runs target NAME on each file, as the fuzzer
+//                                                     would (no sanitizers in a normal build):
+//                                                     "ok" or the broken promise, exit 1 if any
 // The build runs `dictionaries` (fuzz/CMakeLists.txt).
 
 #include "fuzz/dictionaries.hpp"
@@ -13,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <string_view>
 
@@ -30,7 +34,8 @@ bool writeFile(const fs::path& path, std::string_view bytes) {
 }
 
 int usage() {
-  std::cerr << "usage: hillray_fuzz_tool list | dictionaries DIRECTORY | seeds NAME SOURCE SHARED DIRECTORY\n";
+  std::cerr << "usage: hillray_fuzz_tool list | dictionaries DIRECTORY | seeds NAME SOURCE SHARED DIRECTORY | "
+               "run NAME FILE...\n";
   return 2;
 }
 
@@ -64,6 +69,26 @@ int main(int argc, char** argv) {
       if (!writeFile(directory / seed.name, seed.bytes)) return 1;
     }
     return 0;
+  }
+  if (command == "run" && argc >= 4) {
+    const TargetInfo* target = findTarget(argv[2]);
+    if (target == nullptr) {
+      std::cerr << "hillray_fuzz_tool: no target is called " << argv[2] << "\n";
+      return 2;
+    }
+    int status = 0;
+    for (int i = 3; i < argc; ++i) {
+      std::ifstream in(argv[i], std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      try {
+        target->run(Bytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+        std::cout << argv[i] << ": ok\n";
+      } catch (const Finding& finding) {
+        std::cout << argv[i] << ": " << finding.what() << "\n";
+        status = 1;
+      }
+    }
+    return status;
   }
   return usage();
 }

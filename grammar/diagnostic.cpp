@@ -62,10 +62,20 @@ constexpr std::size_t shownCharacters = 110;
 constexpr std::size_t shownBeforeCaret = 70;
 constexpr std::string_view cutMark = "...";
 
+// The source line's bytes, but for control bytes (other than a tab) and DEL, shown as '?': one
+// character each, so the caret still lines up, and none reaches the terminal (an escape
+// sequence) or cuts the message short (a NUL ends what() for a C string reader).
+void appendSource(std::string& text, std::string_view part) {
+  for (const char c : part) {
+    const auto byte = static_cast<unsigned char>(c);
+    text += (byte < 0x20 && c != '\t') || byte == 0x7f ? '?' : c;
+  }
+}
+
 void appendLineAndCaret(std::string& text, std::string_view line, std::size_t caret) {
   const std::size_t characters = charactersIn(line, 0, line.size());
   if (characters <= maxShownCharacters) {
-    text += line;
+    appendSource(text, line);
     text += '\n';
     text += caretLine(line, 0, caret);
     text += '\n';
@@ -79,7 +89,7 @@ void appendLineAndCaret(std::string& text, std::string_view line, std::size_t ca
   const std::size_t begin = advance(line, 0, first);
   const std::size_t end = advance(line, begin, shownCharacters);
   if (begin > 0) text += cutMark;
-  text += line.substr(begin, end - begin);
+  appendSource(text, line.substr(begin, end - begin));
   if (end < line.size()) text += cutMark;
   text += '\n';
   if (begin > 0) text.append(cutMark.size(), ' ');

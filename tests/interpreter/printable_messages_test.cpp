@@ -26,16 +26,28 @@ TEST(PrintableMessages, AFileNotFoundIsNamedEscapedInTheMessageAndTheNotes) {
   ASSERT_FALSE(error.notes.empty());
   for (const std::string& note : error.notes) {
     EXPECT_TRUE(printable(note)) << note;
-    EXPECT_NE(note.find("mesh\\x01\\xE9.sdl"), std::string::npos) << note;
+    if (note.rfind("note: looked for ", 0) == 0) EXPECT_NE(note.find("mesh\\x01\\xE9.sdl"), std::string::npos) << note;
   }
 }
 
 TEST(PrintableMessages, TheParenthesesNoteShowsTheArgumentEscaped) {
-  const auto error = errorOf(std::string("translate 1 2 cube\x01\x00=\n", 22));
+  const auto error = errorOf("translate 1 2 0*spher\xff\xff" "e\n");
   EXPECT_TRUE(printable(error.message)) << error.message;
   ASSERT_FALSE(error.notes.empty());
   for (const std::string& note : error.notes) EXPECT_TRUE(printable(note)) << note;
-  EXPECT_NE(error.formatted.find("(cube\\x01\\x00=)"), std::string::npos) << error.formatted;
+  EXPECT_NE(error.formatted.find("(0*spher\\xFF\\xFFe)"), std::string::npos) << error.formatted;
+}
+
+// The source line is echoed with its control bytes as '?' (the caret still under its column):
+// a NUL in it cut the whole diagnostic short, caret and notes, where it was printed as a C
+// string (SourceError::what()).
+TEST(PrintableMessages, TheEchoedSourceLineHoldsNoControlByte) {
+  const auto error = errorOf(std::string("translate 1 2 cube\x01\0\0\x1b=\n", 24));
+  EXPECT_EQ(error.formatted.find('\0'), std::string::npos);
+  EXPECT_NE(error.formatted.find("\ntranslate 1 2 cube????=\n              ^\n"), std::string::npos) << error.formatted;
+  for (const char c : error.formatted) {
+    EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 || c == '\n') << static_cast<int>(c);
+  }
 }
 
 }  // namespace

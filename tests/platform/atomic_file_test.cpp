@@ -139,7 +139,7 @@ TEST(AtomicFile, ADeviceIsWrittenThrough) {
 // SIGTERM raised in the middle of the write: the write finishes, the signal then does what it
 // does (here: the default, the process ends), and only the whole file is left.
 TEST(AtomicFileDeathTest, ASignalWaitsForTheWriteAndLeavesNoTemporary) {
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  // The "fast" style (the default): the child is a fork, so it writes where the parent looks.
   ScratchDirectory dir("hillray-atomic-file");
   const fs::path target = dir.path() / "out.txt";
   EXPECT_EXIT(
