@@ -2,6 +2,7 @@
 // The subcommands of `hillray`. Each returns the process exit status; errors in the user's
 // input are reported on stderr in the file:line:col form and give a non-zero status.
 
+#include "interpreter/read_policy.hpp"
 #include "render/antialiasing/antialiasing.hpp"
 
 #include <filesystem>
@@ -20,6 +21,7 @@ struct SceneInput {
   std::filesystem::path scene;
   std::vector<std::filesystem::path> includeDirectories;  // -I DIR, searched before HILLRAY_PATH
   int teapotTessellation = 8;  // --teapot-tessellation N: quads per Bezier patch side
+  ReadAccess readAccess;       // --allow-read DIR, --io unrestricted (interpreter/read_policy.hpp)
 };
 
 struct RenderOptions {

@@ -21,6 +21,18 @@ void addSceneInput(CLI::App& command, hillray::cli::SceneInput& input) {
                      "teapot: quads per side of each of its 32 Bezier patches")
       ->check(CLI::Range(1, 128))
       ->capture_default_str();
+  // The rule of which files a scene may read (interpreter/read_policy.hpp, docs/language.md).
+  command.add_option("--allow-read", input.readAccess.allowedDirectories,
+                     "let the scene read files under DIR too (repeatable). By default a scene reads only "
+                     "under its own directory, the -I and HILLRAY_PATH directories and the current directory")
+      ->check(CLI::ExistingDirectory);
+  command
+      .add_option_function<std::string>(
+          "--io", [&input](const std::string& mode) { input.readAccess.unrestricted = mode == "unrestricted"; },
+          "restricted: a scene reads files only where --allow-read says; unrestricted: anywhere (for scenes you "
+          "trust). Nothing a scene says ever writes a file")
+      ->check(CLI::IsMember({"restricted", "unrestricted"}))
+      ->default_str("restricted");
 }
 
 // --aa and the options of its methods, bound straight into the settings; the names, flags and

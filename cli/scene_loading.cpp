@@ -13,6 +13,7 @@ LoadedScene loadScene(const SceneInput& input) {
   EvaluationOptions options;
   options.searchDirectories = searchPath(input.includeDirectories);
   options.teapotTessellation = input.teapotTessellation;
+  options.readAccess = input.readAccess;
   loaded.evaluation = evaluate(loaded.program, options);
   for (const Diagnostic& warning : loaded.evaluation.warnings) {
     std::cerr << formatDiagnostic(warning);

@@ -12,4 +12,4 @@ add_library(hillray_grammar STATIC
   parser.cpp
 )
 target_include_directories(hillray_grammar PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_grammar PUBLIC taocpp::pegtl)
+target_link_libraries(hillray_grammar PUBLIC taocpp::pegtl hillray_platform)

@@ -54,30 +54,39 @@ std::string caretLine(std::string_view line, std::size_t from, std::size_t caret
   return text;
 }
 
-// The source line and the caret line under it. A line of more than maxShownCharacters
-// characters is cut to shownCharacters around the caret, with "..." where it was cut, so an
+// The source line and the caret line under it. A line of more than `window.maxWhole`
+// characters is cut to `window.shown` around the caret, with "..." where it was cut, so an
 // error on a 100 MB line prints a line, not 100 MB.
-constexpr std::size_t maxShownCharacters = 120;
-constexpr std::size_t shownCharacters = 110;
-constexpr std::size_t shownBeforeCaret = 70;
+struct QuoteWindow {
+  std::size_t maxWhole;     // a line of at most this many characters is shown whole
+  std::size_t shown;        // else this many around the caret
+  std::size_t beforeCaret;  // of them, at most this many before it
+};
+// A scene script: enough to see the statement.
+constexpr QuoteWindow sceneWindow{120, 110, 70};
+// A data file (a mesh, a point file): the number or word at the caret and a little around it,
+// not whole lines of a file that may not be the scene author's to show (docs/language.md,
+// "Files a scene may read").
+constexpr QuoteWindow dataWindow{40, 40, 20};
 constexpr std::string_view cutMark = "...";
 
-void appendLineAndCaret(std::string& text, std::string_view line, std::size_t caret) {
+void appendLineAndCaret(std::string& text, std::string_view line, std::size_t caret,
+                        const QuoteWindow& window) {
   const std::size_t characters = charactersIn(line, 0, line.size());
-  if (characters <= maxShownCharacters) {
+  if (characters <= window.maxWhole) {
     text += line;
     text += '\n';
     text += caretLine(line, 0, caret);
     text += '\n';
     return;
   }
-  // The window, in characters: shownBeforeCaret before the caret where there are so many,
-  // and no further than the line's end.
+  // The window, in characters: beforeCaret before the caret where there are so many, and no
+  // further than the line's end.
   const std::size_t caretCharacter = charactersIn(line, 0, caret);
-  std::size_t first = caretCharacter > shownBeforeCaret ? caretCharacter - shownBeforeCaret : 0;
-  first = std::min(first, characters - shownCharacters);
+  std::size_t first = caretCharacter > window.beforeCaret ? caretCharacter - window.beforeCaret : 0;
+  first = std::min(first, characters - window.shown);
   const std::size_t begin = advance(line, 0, first);
-  const std::size_t end = advance(line, begin, shownCharacters);
+  const std::size_t end = advance(line, begin, window.shown);
   if (begin > 0) text += cutMark;
   text += line.substr(begin, end - begin);
   if (end < line.size()) text += cutMark;
@@ -123,8 +132,8 @@ std::string formatDiagnostic(const Diagnostic& diagnostic) {
   text += diagnostic.message;
   text += '\n';
   if (where.file != nullptr && where.line != 0) {
-    appendLineAndCaret(text, where.file->lineText(where.line),
-                       where.column == 0 ? 0 : where.column - 1);
+    appendLineAndCaret(text, where.file->lineText(where.line), where.column == 0 ? 0 : where.column - 1,
+                       where.file->kind == SourceKind::scene ? sceneWindow : dataWindow);
   }
   for (const std::string& note : diagnostic.notes) {
     text += note;

@@ -5,7 +5,9 @@
 //   <caret under the column>
 // followed by optional note lines. The caret is placed by characters (UTF-8 sequences count as
 // one, tabs are copied), and a source line longer than 120 characters is shown as the 110
-// around the caret, with "..." where it is cut.
+// around the caret, with "..." where it is cut. A line of a file that is not a scene (a mesh,
+// a point file: SourceKind::data) is shown whole only up to 40 characters, else as the 40
+// around the caret.
 
 #include "grammar/source.hpp"
 

@@ -5,9 +5,8 @@
 #include "grammar/parse_state.hpp"
 #include "grammar/rules.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
+#include "platform/regular_file.hpp"
+
 #include <iterator>
 #include <memory>
 #include <system_error>
@@ -17,7 +16,8 @@ namespace hillray {
 
 ast::Program parseText(std::string text, std::string name) {
   ast::Program program;
-  program.files.push_back(std::make_unique<SourceFile>(SourceFile{std::move(name), std::move(text)}));
+  program.files.push_back(
+      std::make_unique<SourceFile>(SourceFile{std::move(name), std::move(text), SourceKind::scene}));
   const SourceFile& file = *program.files.back();
 
   grammar::ParseState state;
@@ -52,36 +52,25 @@ ast::Program parseText(std::string text, std::string name) {
   return program;
 }
 
-namespace {
-
-[[noreturn]] void cannotRead(const std::filesystem::path& path, int reason) {
-  throw SourceError(Diagnostic{Severity::error,
-                               {},
-                               "cannot read scene file '" + path.string() +
-                                   "': " + std::strerror(reason != 0 ? reason : EIO),
-                               {}});
-}
-
-}  // namespace
-
 ast::Program parseFile(const std::filesystem::path& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) cannotRead(path, EISDIR);
-  errno = 0;
-  std::ifstream stream(path, std::ios::binary | std::ios::ate);
-  if (!stream) cannotRead(path, errno);
-  const std::streamoff size = stream.tellg();
-  if (size > static_cast<std::streamoff>(maxSceneFileBytes)) {
-    throw SourceError(Diagnostic{Severity::error, {},
-                                 "scene file '" + path.string() + "' is " + std::to_string(size) +
-                                     " bytes; hillray reads scene files of at most " +
-                                     std::to_string(maxSceneFileBytes) + " bytes",
-                                 {}});
+  // A FIFO, a device or a directory is refused by kind, without waiting on it
+  // (platform/regular_file.hpp); the text is read to the end of the file, whatever size the
+  // file claims (files of /proc claim 0).
+  std::string text;
+  try {
+    const platform::RegularFile file(path);
+    if (file.size() > maxSceneFileBytes) {
+      throw SourceError(Diagnostic{Severity::error, {},
+                                   "scene file '" + path.string() + "' is " + std::to_string(file.size()) +
+                                       " bytes; hillray reads scene files of at most " +
+                                       std::to_string(maxSceneFileBytes) + " bytes",
+                                   {}});
+    }
+    text = file.readAll(maxSceneFileBytes);
+  } catch (const platform::FileReadError& error) {
+    throw SourceError(
+        Diagnostic{Severity::error, {}, "cannot read scene file '" + path.string() + "': " + error.what(), {}});
   }
-  std::string text(size > 0 ? static_cast<size_t>(size) : 0, '\0');
-  stream.seekg(0);
-  stream.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (stream.bad() || stream.gcount() != static_cast<std::streamsize>(text.size())) cannotRead(path, errno);
   return parseText(std::move(text), path.string());
 }
 

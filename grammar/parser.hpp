@@ -16,7 +16,8 @@ ast::Program parseText(std::string text, std::string name);
 // Larger scene files are refused before they are read (a 10 MB scene is a very large one).
 inline constexpr std::size_t maxSceneFileBytes = std::size_t{256} << 20;
 
-// Reads the file (an unreadable file is a SourceError without a location) and parses it.
+// Reads the file (an unreadable file, or one that is not a regular file: a FIFO, a device, a
+// directory, is a SourceError without a location) and parses it.
 ast::Program parseFile(const std::filesystem::path& path);
 
 }  // namespace hillray

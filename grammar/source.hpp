@@ -8,9 +8,16 @@
 
 namespace hillray {
 
+// What a file is to its diagnostics. A scene script is quoted as code (up to 120 characters of
+// a line); any other file a scene names (a mesh, a point file) is data that may not be the
+// scene author's to show: a diagnostic quotes at most a short window of it around the caret
+// (grammar/diagnostic.hpp). Data is the default, so a reader that forgets to say shows less.
+enum class SourceKind { data, scene };
+
 struct SourceFile {
   std::string name;  // as given by the user (shown in diagnostics)
   std::string text;
+  SourceKind kind = SourceKind::data;
 
   // The text of 1-based line `line` without its line end ("\n" or "\r\n"); empty past the end.
   std::string_view lineText(std::uint32_t line) const;

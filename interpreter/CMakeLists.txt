@@ -4,6 +4,7 @@ add_library(hillray_interpreter STATIC
   expression_evaluator.cpp
   boolean_assembler.cpp
   file_search.cpp
+  read_policy.cpp
   texture_warnings.cpp
   mesh_files/text_chunks.cpp
   mesh_files/mesh_text.cpp

@@ -110,8 +110,8 @@ constexpr auto genericShapeTable = std::to_array<GenericShape>({
 
 class Interpreter {
  public:
-  explicit Interpreter(const EvaluationOptions& options)
-      : options_(options), meshes_(options.searchDirectories), booleans_(evaluation_.scene.objects) {}
+  Interpreter(const EvaluationOptions& options, FileSearch files)
+      : options_(options), files_(std::move(files)), meshes_(files_), booleans_(evaluation_.scene.objects) {}
 
   Evaluation run(const ast::Program& program) {
     // The main file counts as included, so that a file including it back is a cycle.
@@ -237,8 +237,8 @@ class Interpreter {
   }
 
   void run(const ast::Include& include) {
-    const fs::path path = findFile(include.path, directoryOf(include.location),
-                                   options_.searchDirectories, include.pathLocation, "included file");
+    const fs::path path =
+        findFile(include.path, directoryOf(include.location), files_, include.pathLocation, includedFile);
     std::error_code ignored;
     const fs::path identity = fs::weakly_canonical(path, ignored);
     for (const fs::path& active : includeChain_) {
@@ -249,7 +249,16 @@ class Interpreter {
     if (includeChain_.size() >= limits::maxIncludeDepth) {
       fail(include.location, "`include` nested more than " + std::to_string(limits::maxIncludeDepth) + " deep");
     }
-    auto program = std::make_shared<const ast::Program>(parseFile(path));
+    std::shared_ptr<const ast::Program> program;
+    try {
+      program = std::make_shared<const ast::Program>(parseFile(path));
+    } catch (const SourceError& error) {
+      if (error.diagnostic().location.file != nullptr) throw;
+      // The file could not be read (it changed since it was found): say which statement.
+      Diagnostic located = error.diagnostic();
+      located.location = include.pathLocation;
+      throw SourceError(std::move(located));
+    }
     evaluation_.includedPrograms.push_back(program);
     includeChain_.push_back(identity);
     runBlock(program->statements);
@@ -275,8 +284,8 @@ class Interpreter {
     if (index < 1 || index != std::floor(index) || index > 1e6) {
       fail(pixmap.index.location, "a pixmap index is a whole number from 1 (texture n uses pixmap n)");
     }
-    const fs::path path = findFile(pixmap.path, directoryOf(pixmap.location),
-                                   options_.searchDirectories, pixmap.pathLocation, "pixmap file");
+    const fs::path path =
+        findFile(pixmap.path, directoryOf(pixmap.location), files_, pixmap.pathLocation, pixmapFile);
     evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
   }
 
@@ -575,6 +584,7 @@ class Interpreter {
   static constexpr int maxRecursionDepthLimit = 64;
 
   const EvaluationOptions& options_;
+  const FileSearch files_;
   Evaluation evaluation_;
   MeshLibrary meshes_;
   BooleanAssembler booleans_;
@@ -599,7 +609,11 @@ class Interpreter {
 }  // namespace
 
 Evaluation evaluate(const ast::Program& program, const EvaluationOptions& options) {
-  return Interpreter(options).run(program);
+  const fs::path sceneDirectory =
+      program.files.empty() ? fs::path(".") : directoryOf(SourceLocation{program.files.front().get(), 0, 0});
+  FileSearch files{options.searchDirectories,
+                   ReadPolicy::forScene(sceneDirectory, options.searchDirectories, options.readAccess)};
+  return Interpreter(options, std::move(files)).run(program);
 }
 
 }  // namespace hillray

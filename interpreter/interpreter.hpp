@@ -7,6 +7,7 @@
 
 #include "grammar/ast.hpp"
 #include "grammar/diagnostic.hpp"
+#include "interpreter/read_policy.hpp"
 #include "render/scene.hpp"
 
 #include <filesystem>
@@ -19,6 +20,9 @@ struct EvaluationOptions {
   // Where `mesh`, `makePixmap` and `include` look after the including file's own directory:
   // the command line's -I directories, then the HILLRAY_PATH entries.
   std::vector<std::filesystem::path> searchDirectories;
+  // Which files the scene may read (interpreter/read_policy.hpp): by default only under the
+  // main file's directory, the search directories and the current directory.
+  ReadAccess readAccess;
   int teapotTessellation = 8;  // quads per Bezier patch side
 };
 

@@ -3,6 +3,7 @@
 # Knows nothing of hillray's data; every other library may use it.
 add_library(hillray_platform STATIC
   atomic_file.cpp
+  regular_file.cpp
   temporary_directory.cpp
   process.cpp
 )

@@ -72,11 +72,11 @@ std::string lowercaseExtension(const fs::path& path) {
 
 }  // namespace
 
-MeshLibrary::MeshLibrary(std::vector<fs::path> searchDirectories) : searchDirectories_(std::move(searchDirectories)) {}
+MeshLibrary::MeshLibrary(FileSearch search) : search_(std::move(search)) {}
 
 std::shared_ptr<const TriangleMesh> MeshLibrary::load(const std::string& name, const fs::path& sceneDirectory,
                                                       const SourceLocation& where) {
-  const fs::path found = findFile(name, sceneDirectory, searchDirectories_, where, "mesh file");
+  const fs::path found = findFile(name, sceneDirectory, search_, where, meshFile);
   std::lock_guard lock(mutex_);
   std::error_code ec;
   const fs::path canonical = fs::canonical(found, ec);

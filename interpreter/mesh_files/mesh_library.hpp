@@ -4,7 +4,7 @@
 // Search order for a relative name: the scene file's directory, then each search directory in
 // order (the CLI's -I options, then HILLRAY_PATH: interpreter/file_search.hpp). An absolute
 // name is used as it is. Not found: a SourceError at the mesh statement listing every place
-// searched.
+// searched. Only files the read policy allows are read (interpreter/read_policy.hpp).
 //
 // Format by content: Hill's format starts with three whole numbers; OBJ with a line starting
 // with '#', v, vn, vt, f, o, g, s, l, p, mtllib or usemtl. When the content decides nothing,
@@ -19,6 +19,7 @@
 // the same file (by whatever relative path) gets the same shared TriangleMesh.
 
 #include "grammar/diagnostic.hpp"
+#include "interpreter/file_search.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 
 #include <filesystem>
@@ -32,7 +33,8 @@ namespace hillray {
 
 class MeshLibrary {
  public:
-  explicit MeshLibrary(std::vector<std::filesystem::path> searchDirectories);
+  // `search`: where mesh files are looked for and which may be read (file_search.hpp).
+  explicit MeshLibrary(FileSearch search);
 
   std::shared_ptr<const TriangleMesh> load(const std::string& name, const std::filesystem::path& sceneDirectory,
                                            const SourceLocation& where);
@@ -41,13 +43,13 @@ class MeshLibrary {
   // dropped degenerate triangles). Mesh-file locations stay valid as long as the library.
   const std::vector<Diagnostic>& warnings() const { return warnings_; }
 
-  const std::vector<std::filesystem::path>& searchDirectories() const { return searchDirectories_; }
+  const std::vector<std::filesystem::path>& searchDirectories() const { return search_.directories; }
 
  private:
   std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& path, const std::string& shownName,
                                            const SourceLocation& where);
 
-  std::vector<std::filesystem::path> searchDirectories_;
+  FileSearch search_;
   std::map<std::string, std::shared_ptr<const TriangleMesh>> cache_;  // by canonical path
   std::vector<std::shared_ptr<const SourceFile>> warnedFiles_;         // keep warning locations valid
   std::vector<Diagnostic> warnings_;

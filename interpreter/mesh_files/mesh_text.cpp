@@ -2,15 +2,15 @@
 
 #include "interpreter/mesh_files/mesh_limits.hpp"
 #include "interpreter/mesh_files/text_chunks.hpp"
+#include "platform/regular_file.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fcntl.h>
 #include <new>
+#include <optional>
 #include <sys/mman.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 namespace hillray {
@@ -24,20 +24,6 @@ namespace {
   d.message = std::move(message);
   throw SourceError(std::move(d));
 }
-
-class FileDescriptor {
- public:
-  explicit FileDescriptor(int fd) : fd_(fd) {}
-  ~FileDescriptor() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  FileDescriptor(const FileDescriptor&) = delete;
-  FileDescriptor& operator=(const FileDescriptor&) = delete;
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-};
 
 // Parts of the file each thread reads at least (smaller files are read by one).
 constexpr std::size_t minimumPartBytes = std::size_t{8} << 20;
@@ -86,16 +72,15 @@ const std::shared_ptr<const SourceFile>& MeshText::sourceFile() const {
 SourceLocation MeshText::locate(std::size_t offset) const { return locateOffset(*sourceFile(), offset); }
 
 MeshText MeshText::read(const std::filesystem::path& path, const std::string& shownName, const SourceLocation* where) {
-  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused below).
-  const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
-  if (fd.get() < 0) fail(where, "cannot open the mesh file '" + shownName + "': " + std::strerror(errno));
-  struct stat status {};
-  if (::fstat(fd.get(), &status) != 0)
-    fail(where, "cannot read the mesh file '" + shownName + "': " + std::strerror(errno));
-  if (!S_ISREG(status.st_mode))
-    fail(where, "the mesh file '" + shownName + "' is not a regular file" +
-                    (S_ISDIR(status.st_mode) ? " (it is a directory)" : ""));
-  const auto size = static_cast<std::uint64_t>(status.st_size);
+  // Refuses a FIFO, a device or a directory by kind, without blocking (platform/regular_file.hpp).
+  std::optional<platform::RegularFile> file;
+  try {
+    file.emplace(path);
+  } catch (const platform::FileReadError& error) {
+    fail(where, "cannot read the mesh file '" + shownName + "': " + error.what());
+  }
+  const int descriptor = file->descriptor();
+  const std::uint64_t size = file->size();
   if (size > limits::maxMeshFileBytes)
     fail(where, "mesh file '" + shownName + "' is " + std::to_string(size) +
                     " bytes; hillray reads mesh files of at most " + std::to_string(limits::maxMeshFileBytes) +
@@ -110,7 +95,7 @@ MeshText MeshText::read(const std::filesystem::path& path, const std::string& sh
   forEachChunk(parts, chunkThreads(chunking, parts), [&](std::size_t part) {
     const std::size_t begin = size / parts * part, end = part + 1 == parts ? size : size / parts * (part + 1);
     for (std::size_t done = begin; done < end;) {
-      const ssize_t got = ::pread(fd.get(), bytes->data + done, end - done, static_cast<off_t>(done));
+      const ssize_t got = ::pread(descriptor, bytes->data + done, end - done, static_cast<off_t>(done));
       if (got < 0 && errno == EINTR) continue;
       if (got < 0) {
         error = errno;

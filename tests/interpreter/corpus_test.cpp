@@ -59,6 +59,14 @@ std::string located(const Diagnostic& d) {
 
 bool corpusPresent() { return fs::is_directory(corpus / "scenes"); }
 
+// As a user runs the corpus: `-I data -I meshes`, and the default rule of which files a scene
+// may read (interpreter/read_policy.hpp), which must let every corpus file be read.
+EvaluationOptions corpusOptions() {
+  EvaluationOptions options;
+  options.searchDirectories = {corpus / "data", corpus / "meshes"};
+  return options;
+}
+
 TEST(CorpusTest, EverySceneHasTheKnownOutcome) {
   if (!corpusPresent()) GTEST_SKIP() << "../shared/corpus/hill is absent: the corpus tests run in CI";
   size_t seen = 0;
@@ -69,7 +77,7 @@ TEST(CorpusTest, EverySceneHasTheKnownOutcome) {
     ++seen;
     try {
       const ast::Program program = parseFile(entry.path());
-      const Evaluation evaluation = evaluate(program);
+      const Evaluation evaluation = evaluate(program, corpusOptions());
       ASSERT_TRUE(expected->second.objects) << name << " loads, but should fail at "
                                             << expected->second.errorAt;
       EXPECT_EQ(evaluation.scene.objects.size(), *expected->second.objects) << name;
@@ -136,10 +144,11 @@ TEST(CorpusTest, EveryMeshHasTheKnownOutcome) {
     const auto expected = meshOutcomes.find(name);
     ASSERT_NE(expected, meshOutcomes.end()) << "no expected outcome for the new corpus mesh " << name;
     ++seen;
-    const std::string scene = "mesh \"" + entry.path().string() + "\"\n";
+    // Named bare, found through -I meshes, from a scene in scenes/.
+    const std::string scene = "mesh \"" + name + "\"\n";
     try {
-      const ast::Program program = parseText(scene, "meshes.sdl");
-      const Evaluation evaluation = evaluate(program);
+      const ast::Program program = parseText(scene, (corpus / "scenes" / "meshes.sdl").string());
+      const Evaluation evaluation = evaluate(program, corpusOptions());
       ASSERT_TRUE(expected->second.errorAt.empty()) << name << " loads, but should fail";
       ASSERT_EQ(evaluation.scene.objects.size(), 1u);
       const auto& mesh = dynamic_cast<const TriangleMesh&>(*evaluation.scene.objects[0].shape);

@@ -30,6 +30,12 @@ std::shared_ptr<const SourceFile> textFile(std::string text, std::string name = 
   return f;
 }
 
+// These tests are about the search and the readers: any file may be read (the rule of which
+// may is tested in read_policy_test.cpp).
+FileSearch anywhere(std::vector<fs::path> directories = {}) {
+  return FileSearch{std::move(directories), ReadPolicy::unrestricted()};
+}
+
 void write(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -90,7 +96,7 @@ TEST(HillMesh, EveryCorpusMeshLoadsOrFailsWithALocatedError) {
   for (const auto& entry : fs::directory_iterator(meshCorpus)) {
     if (entry.path().extension() != ".3vn") continue;
     ++files;
-    MeshLibrary library({});
+    MeshLibrary library(anywhere());
     SourceFile scene{"scene.sdl", "mesh " + entry.path().filename().string() + "\n"};
     const SourceLocation where{&scene, 1, 6};
     if (entry.path().filename() == "house.3vn") {
@@ -322,7 +328,7 @@ TEST_F(MeshLibraryTest, SearchesTheSceneDirectoryThenTheSearchPathInOrder) {
   write(dir.path() / "b" / "thing.3vn", square);
   write(dir.path() / "a" / "other.3vn", square);
   write(dir.path() / "b" / "other.3vn", "3 1 1\n0 0 0 1 0 0 0 1 0\n0 0 1\n3 0 1 2 0 0 0\n");
-  MeshLibrary library({dir.path() / "a", dir.path() / "b"});
+  MeshLibrary library(anywhere({dir.path() / "a", dir.path() / "b"}));
   EXPECT_EQ(library.load("thing.3vn", dir.path() / "scene", where)->triangleCount(), 2u);
   EXPECT_EQ(library.load("other.3vn", dir.path() / "scene", where)->triangleCount(), 2u);  // a/ first
   write(dir.path() / "scene" / "other2.3vn", "3 1 1\n0 0 0 1 0 0 0 1 0\n0 0 1\n3 0 1 2 0 0 0\n");
@@ -331,7 +337,7 @@ TEST_F(MeshLibraryTest, SearchesTheSceneDirectoryThenTheSearchPathInOrder) {
 }
 
 TEST_F(MeshLibraryTest, NotFoundNamesEveryPlaceSearched) {
-  MeshLibrary library({dir.path() / "a", dir.path() / "b"});
+  MeshLibrary library(anywhere({dir.path() / "a", dir.path() / "b"}));
   try {
     library.load("thing.3vn", dir.path() / "scene", where);
     ADD_FAILURE();
@@ -351,7 +357,7 @@ TEST_F(MeshLibraryTest, NotFoundNamesEveryPlaceSearched) {
 TEST_F(MeshLibraryTest, AFileIsReadOnceWhateverPathNamesIt) {
   fs::create_directories(dir.path() / "sub");
   write(dir.path() / "thing.3vn", square);
-  MeshLibrary library({});
+  MeshLibrary library(anywhere());
   const auto first = library.load("thing.3vn", dir.path(), where);
   const auto second = library.load("sub/../thing.3vn", dir.path(), where);
   const auto third = library.load((dir.path() / "thing.3vn").string(), "/nonexistent", where);
@@ -363,7 +369,7 @@ TEST_F(MeshLibraryTest, FormatComesFromTheContent) {
   write(dir.path() / "hill.obj", square);
   write(dir.path() / "obj.3vn", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   write(dir.path() / "comment.dat", "# made by hand\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  MeshLibrary library({});
+  MeshLibrary library(anywhere());
   EXPECT_EQ(library.load("hill.obj", dir.path(), where)->triangleCount(), 2u);
   EXPECT_EQ(library.load("obj.3vn", dir.path(), where)->triangleCount(), 1u);
   EXPECT_EQ(library.load("comment.dat", dir.path(), where)->triangleCount(), 1u);
@@ -380,7 +386,7 @@ TEST_F(MeshLibraryTest, FormatComesFromTheContent) {
 }
 
 TEST_F(MeshLibraryTest, AbsurdNamesAreRejected) {
-  MeshLibrary library({});
+  MeshLibrary library(anywhere());
   const std::string huge(1 << 20, 'x');
   try {
     library.load(huge, dir.path(), where);
@@ -398,7 +404,7 @@ TEST_F(MeshLibraryTest, AFileOverTheSizeLimitIsRefusedBeforeItIsRead) {
   const fs::path path = dir.path() / "huge.obj";
   write(path, "v 0 0 0\n");
   fs::resize_file(path, limits::maxMeshFileBytes + 1);  // sparse: no disk, no time
-  MeshLibrary library({});
+  MeshLibrary library(anywhere());
   const auto start = std::chrono::steady_clock::now();
   try {
     library.load("huge.obj", dir.path(), where);
@@ -413,22 +419,31 @@ TEST_F(MeshLibraryTest, AFileOverTheSizeLimitIsRefusedBeforeItIsRead) {
 }
 
 TEST_F(MeshLibraryTest, OnlyRegularFilesAreRead) {
-  // The search passes over anything else; reading refuses it too (a FIFO without a writer
-  // must not block, a device must not be read for ever).
+  // The search passes over anything else and refuses it by kind when nothing else is found;
+  // reading refuses it too (a FIFO without a writer must not block, a device must not be read
+  // for ever), for a path swapped after the search.
   fs::create_directories(dir.path() / "folder.3vn");
   const fs::path fifo = dir.path() / "pipe.obj";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  MeshLibrary library({});
-  EXPECT_THROW(library.load("pipe.obj", dir.path(), where), SourceError);
-  for (const fs::path& path : {dir.path() / "folder.3vn", fifo, fs::path("/dev/zero")}) {
+  MeshLibrary library(anywhere());
+  try {
+    library.load("pipe.obj", dir.path(), where);
+    ADD_FAILURE() << "a FIFO was read";
+  } catch (const SourceError& e) {
+    EXPECT_EQ(e.diagnostic().message, "`mesh` may not read `pipe.obj`: it is a FIFO, not a regular file") << e.what();
+    ASSERT_FALSE(e.diagnostic().notes.empty());
+    EXPECT_EQ(e.diagnostic().notes[0].rfind("note: `pipe.obj` is " + fifo.string(), 0), 0u) << e.what();
+  }
+  const std::vector<std::pair<fs::path, std::string>> kinds = {
+      {dir.path() / "folder.3vn", "a directory"}, {fifo, "a FIFO"}, {"/dev/zero", "a character device"}};
+  for (const auto& [path, kind] : kinds) {
     try {
       MeshText::read(path, path.string(), &where);
       ADD_FAILURE() << path;
     } catch (const SourceError& e) {
-      EXPECT_EQ(e.diagnostic().message.substr(0, e.diagnostic().message.find(" is not")),
-                "the mesh file '" + path.string() + "'")
+      EXPECT_EQ(e.diagnostic().message,
+                "cannot read the mesh file '" + path.string() + "': it is " + kind + ", not a regular file")
           << e.what();
-      EXPECT_NE(e.diagnostic().message.find("is not a regular file"), std::string::npos) << e.what();
       EXPECT_EQ(e.diagnostic().location.file, &scene);
     }
   }
@@ -436,7 +451,7 @@ TEST_F(MeshLibraryTest, OnlyRegularFilesAreRead) {
 
 TEST_F(MeshLibraryTest, ObjErrorsAreLocatedInTheMeshFile) {
   write(dir.path() / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nv 1e2147483648 0 0\n");
-  MeshLibrary library({});
+  MeshLibrary library(anywhere());
   try {
     library.load("bad.obj", dir.path(), where);
     ADD_FAILURE();
@@ -453,7 +468,7 @@ TEST_F(MeshLibraryTest, ObjErrorsAreLocatedInTheMeshFile) {
 TEST_F(MeshLibraryTest, WarningsAreCollected) {
   write(dir.path() / "tail.3vn", std::string(square) + "extra\n");
   write(dir.path() / "flat.3vn", "3 1 1\n0 0 0 1 1 1 2 2 2\n0 0 1\n3 0 1 2 0 0 0\n");
-  MeshLibrary library({});
+  MeshLibrary library(anywhere());
   library.load("tail.3vn", dir.path(), where);
   library.load("flat.3vn", dir.path(), where);
   ASSERT_EQ(library.warnings().size(), 2u);
