@@ -134,7 +134,7 @@ TEST_F(CliReadAccessTest, AllowReadAndIoUnrestrictedLetItBeRead) {
 }
 
 TEST_F(CliReadAccessTest, EveryCommandThatReadsASceneTakesTheFlags) {
-  for (const std::string command : {"render", "check", "export-pov", "compare", "accuracy"}) {
+  for (const std::string command : {"render", "watch", "check", "export-pov", "compare", "accuracy"}) {
     SCOPED_TRACE(command);
     const CommandResult help = hillray(command + " --help");
     EXPECT_EQ(help.status, 0);
