@@ -226,6 +226,19 @@ TEST_F(ReadPolicyScenes, DevicesFifosAndDirectoriesAreRefusedByKindWherever) {
   }
 }
 
+TEST_F(ReadPolicyScenes, AnErrorInAMeshFileQuotesOnlyAShortWindowOfIt) {
+  // A file allowed but not a mesh (say a private note beside the scene): its error shows the
+  // 40 characters around the caret, not its line.
+  const std::string line = "v 1 2 x " + marker + " and the rest of a long private line that goes on and on";
+  write(scenes() / "notes.obj", line + "\n");
+  const std::string error = errorOfScene("mesh notes.obj\n");
+  ASSERT_NE(error.find("notes.obj:1:"), std::string::npos) << error;
+  const std::size_t quoted = error.find('\n') + 1;
+  const std::string shown = error.substr(quoted, error.find('\n', quoted) - quoted);
+  EXPECT_LE(shown.size(), 40u + 3) << error;  // and "..." where it is cut
+  EXPECT_EQ(error.find("goes on and on"), std::string::npos) << error;
+}
+
 TEST(ReadPolicy, ComparesWholeComponentsOfResolvedPaths) {
   ScratchDirectory root("hillray-read-policy-paths");
   fs::create_directories(root.path() / "ab");
