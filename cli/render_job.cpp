@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <set>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,8 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A hidden hook for the tests: raise SIGINT (a real one, through the handler) once this many
-// tiles of a run have finished, so an interrupt lands at a known point.
+// A hidden hook for the tests: render this many tiles of a run, raise SIGINT (a real one,
+// through the handler), then go on with the rest, which the stop request ends before a tile
+// starts: the interrupt lands at a known point however fast or busy the machine is.
 constexpr const char* interruptHookVariable = "HILLRAY_TEST_INTERRUPT_AFTER_TILES";
 
 int interruptHookTiles() {
@@ -186,7 +188,6 @@ int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
     ++doneThisRun;
     display.tileDone(state.image, renderer.tiles()[static_cast<size_t>(index)], doneAtStart + doneThisRun, total,
                      renderer.raysTraced());
-    if (doneThisRun == hookTiles) std::raise(SIGINT);
   };
   control.shouldStop = [&] {
     if (interrupt.requested() && !stopping) {
@@ -197,7 +198,14 @@ int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
   };
   const auto start = std::chrono::steady_clock::now();
   display.begin(state.image);
-  renderer.renderTiles(remaining, state.image, control);
+  if (hookTiles >= 0 && hookTiles < static_cast<int>(remaining.size())) {
+    const std::span<const int> tiles(remaining);
+    renderer.renderTiles(tiles.first(static_cast<size_t>(hookTiles)), state.image, control);
+    std::raise(SIGINT);
+    renderer.renderTiles(tiles.subspan(static_cast<size_t>(hookTiles)), state.image, control);
+  } else {
+    renderer.renderTiles(remaining, state.image, control);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool complete = static_cast<int>(state.tiles.size()) >= total;
 

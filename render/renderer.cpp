@@ -210,6 +210,7 @@ std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& 
                                            const TileSetControl& control) {
   Context& context = *context_;
   context.check(indices, image);
+  if (control.shouldStop && control.shouldStop()) return {};  // a stop asked for already
   const auto start = std::chrono::steady_clock::now();
   const int total = static_cast<int>(indices.size());
   std::atomic<int> next{0};

@@ -59,8 +59,9 @@ struct TileSetControl {
   // Called on the calling thread once for each finished tile, in the order they finish; the
   // tile's pixels are in the image by then (the other tiles may be half-written).
   std::function<void(int tileIndex)> onTileDone;
-  // Polled on the calling thread after finished tiles and at least ten times a second; once it
-  // returns true no further tile is started (those under way are finished and reported).
+  // Polled on the calling thread before the first tile, after finished tiles and at least ten
+  // times a second; once it returns true no further tile is started (those under way are
+  // finished and reported).
   std::function<bool()> shouldStop;
 };
 
