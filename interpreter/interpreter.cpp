@@ -111,8 +111,8 @@ constexpr auto genericShapeTable = std::to_array<GenericShape>({
 
 class Interpreter {
  public:
-  explicit Interpreter(const EvaluationOptions& options)
-      : options_(options), meshes_(options.searchDirectories), booleans_(evaluation_.scene.objects) {}
+  Interpreter(const EvaluationOptions& options, FileSearch files)
+      : options_(options), files_(std::move(files)), meshes_(files_), booleans_(evaluation_.scene.objects) {}
 
   Evaluation run(const ast::Program& program) {
     // The main file counts as included, so that a file including it back is a cycle.
@@ -276,8 +276,8 @@ class Interpreter {
   }
 
   void run(const ast::Include& include) {
-    const fs::path path = findFile(include.path, directoryOf(include.location),
-                                   options_.searchDirectories, include.pathLocation, "included file");
+    const fs::path path =
+        findFile(include.path, directoryOf(include.location), files_, include.pathLocation, includedFile);
     recordFileRead(path);
     std::error_code ignored;
     const fs::path identity = fs::weakly_canonical(path, ignored);
@@ -353,8 +353,8 @@ class Interpreter {
     if (index < 1 || index != std::floor(index) || index > 1e6) {
       fail(pixmap.index.location, "a pixmap index is a whole number from 1 (texture n uses pixmap n)");
     }
-    const fs::path path = findFile(pixmap.path, directoryOf(pixmap.location),
-                                   options_.searchDirectories, pixmap.pathLocation, "pixmap file");
+    const fs::path path =
+        findFile(pixmap.path, directoryOf(pixmap.location), files_, pixmap.pathLocation, pixmapFile);
     recordFileRead(path);
     evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
   }
@@ -658,6 +658,7 @@ class Interpreter {
   static constexpr int maxRecursionDepthLimit = 64;
 
   const EvaluationOptions& options_;
+  const FileSearch files_;
   Evaluation evaluation_;
   MeshLibrary meshes_;
   BooleanAssembler booleans_;
@@ -686,7 +687,11 @@ class Interpreter {
 }  // namespace
 
 Evaluation evaluate(const ast::Program& program, const EvaluationOptions& options) {
-  return Interpreter(options).run(program);
+  const fs::path sceneDirectory =
+      program.files.empty() ? fs::path(".") : directoryOf(SourceLocation{program.files.front().get(), 0, 0});
+  FileSearch files{options.searchDirectories,
+                   ReadPolicy::forScene(sceneDirectory, options.searchDirectories, options.readAccess)};
+  return Interpreter(options, std::move(files)).run(program);
 }
 
 }  // namespace hillray
