@@ -68,33 +68,16 @@ struct Crossing {
 // t is computed from, o + t d, which the hit point's bound need not hold (a cube's hit is put
 // exactly on its face plane, so its bound across the face is zero, while its t is not exact).
 // All three are relative to the magnitudes involved: no fixed epsilon, scale-free.
-struct ObjectRayError {
-  Vec3 origin{0.0};     // bound on the error of each coordinate of the object ray's origin
-  Vec3 direction{0.0};  // and of its direction
-};
-
-ObjectRayError objectRayError(const Mat4& objectFromWorld, const Ray& worldRay) {
-  ObjectRayError error;
-  const Mat4& m = objectFromWorld;
-  for (int row = 0; row < 3; ++row) {
-    error.origin[row] = gamma(3) * (std::abs(m[0][row] * worldRay.origin.x) +
-                                    std::abs(m[1][row] * worldRay.origin.y) +
-                                    std::abs(m[2][row] * worldRay.origin.z) + std::abs(m[3][row]));
-    error.direction[row] = gamma(3) * (std::abs(m[0][row] * worldRay.direction.x) +
-                                       std::abs(m[1][row] * worldRay.direction.y) +
-                                       std::abs(m[2][row] * worldRay.direction.z));
-  }
-  return error;
-}
-
-double crossingTolerance(const ShapeHit& hit, const Ray& objectRay, const ObjectRayError& rayError) {
+// (b) is the object ray's own bound (Ray::originError, directionError), which
+// Transform::applyInverseToRay works out.
+double crossingTolerance(const ShapeHit& hit, const Ray& objectRay) {
   const Vec3& o = objectRay.origin;
   const Vec3& d = objectRay.direction;
   const double t = std::abs(hit.t);
   Vec3 coordinateError;
   for (int axis = 0; axis < 3; ++axis) {
-    coordinateError[axis] = hit.pointError[axis] + rayError.origin[axis] +
-                            t * rayError.direction[axis] +
+    coordinateError[axis] = hit.pointError[axis] + objectRay.originError[axis] +
+                            t * objectRay.directionError[axis] +
                             gamma(5) * (std::abs(o[axis]) + t * std::abs(d[axis]));
   }
   // Along the ray: the error box's extent in t. Across the surface: the box's extent along
@@ -249,20 +232,26 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
   const SceneObject& object = *node.object;
   const Shape& shape = *object.shape;
   const Ray objectRay = object.worldFromObject.applyInverseToRay(ray);
-  const ObjectRayError rayError = objectRayError(object.worldFromObject.inverse(), ray);
+  // The operands are intersected as the plain rays they are: a Boolean resolves seams, tangent
+  // rays and coplanar faces by its crossings' tolerances (which take the ray's error bound in,
+  // below), and closing the operands' faces under the bound as well would move crossings
+  // across one another where two operands' surfaces meet.
+  Ray plainRay = objectRay;
+  plainRay.originError = Vec3(0.0);
+  plainRay.directionError = Vec3(0.0);
 
   scratch.crossings.clear();
   double tMin = 0.0;
   ShapeHit hit;
   for (;;) {
     countIntersectionTest(node.statsKind);
-    if (!shape.intersect(objectRay, tMin, infinity, hit)) break;
+    if (!shape.intersect(plainRay, tMin, infinity, hit)) break;
     countIntersectionHit(node.statsKind);
     tMin = hit.t;  // strictly beyond this one next time, on the same ray
     const double facing = glm::dot(hit.geometricNormal, objectRay.direction);
     if (!(facing != 0.0)) continue;  // running in the surface: no crossing
     const int winding = facing < 0.0 ? +1 : -1;
-    const double tolerance = crossingTolerance(hit, objectRay, rayError);
+    const double tolerance = crossingTolerance(hit, objectRay);
     // At the origin, within rounding: a ray spawned off the Boolean's surface where two
     // operands' surfaces meet (an edge of the Boolean) starts past both of them, not only past
     // the one it was spawned from, so this crossing is behind it.

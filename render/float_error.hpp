@@ -44,8 +44,11 @@ inline Point3 transformPointWithError(const Mat4& m, const Point3& p, const Vec3
 //    inverse is its transpose, exact only for an exactly orthogonal matrix, and a few ulps of
 //    that are multiplied by the scale ratio under an anisotropic scale (1e-14 of the point at
 //    ratios of 1000 with a tilt);
-//  - twice the rounding of applying M^-1 once more to the nearby origin,
-//    gamma(3) (|M^-1| |pWorld| + |M^-1's translation|).
+//  - three times the rounding of applying M^-1 to a point there,
+//    gamma(4) (|M^-1| |pWorld| + |M^-1's translation|): once for the exact M^-1 pWorld against
+//    the computed one, once for applying M^-1 to the nearby origin, and once for the origin's
+//    own error bound (Ray::originError, Transform::applyInverseToRay), within which flat faces
+//    count a point as on them (render/geometry.hpp): the origin must be clear of that too.
 // Why |M| suffices: the origin is moved past the world box along the world normal
 // n_w = M^-T n / |M^-T n|, which moves it along the object normal n by the box's extent there
 // times |M^-T n|, and |M^-T n| . |M| b >= |M^T M^-T n| . b = |n| . b.
@@ -54,11 +57,11 @@ inline Vec3 objectRoundTripError(const Mat4& worldFromObject, const Mat4& object
   const Point3 back(objectFromWorld * glm::dvec4(pWorld, 1.0));
   Vec3 objectBound;
   for (int row = 0; row < 3; ++row) {
-    const double rounding = gamma(3) * (std::abs(objectFromWorld[0][row] * pWorld.x) +
+    const double rounding = gamma(4) * (std::abs(objectFromWorld[0][row] * pWorld.x) +
                                         std::abs(objectFromWorld[1][row] * pWorld.y) +
                                         std::abs(objectFromWorld[2][row] * pWorld.z) +
                                         std::abs(objectFromWorld[3][row]));
-    objectBound[row] = std::abs(back[row] - pObject[row]) + 2.0 * rounding;
+    objectBound[row] = std::abs(back[row] - pObject[row]) + 3.0 * rounding;
   }
   Vec3 worldBound;
   for (int row = 0; row < 3; ++row) {

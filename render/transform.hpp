@@ -2,7 +2,10 @@
 // An affine transform kept together with its inverse, so that rays can be taken into object
 // space and normals out of it (inverse transpose) without inverting per ray.
 
+#include "render/float_error.hpp"
 #include "render/geometry.hpp"
+
+#include <cmath>
 
 namespace hillray {
 
@@ -29,10 +32,23 @@ class Transform {
   Vec3 applyToNormal(const Vec3& n) const {
     return Vec3(glm::transpose(inverse_) * glm::dvec4(n, 0.0));
   }
-  // The inverse transform applied, without forming a new Transform.
+  // The inverse transform applied, without forming a new Transform, with the bound on what it
+  // rounds (and on the error the ray carried in) as the result's originError and
+  // directionError (render/geometry.hpp). Each coordinate is a sum of four terms, the product
+  // and three additions of the first rounded: gamma(4) of the terms' magnitudes.
   Ray applyInverseToRay(const Ray& ray) const {
-    return Ray{Point3(inverse_ * glm::dvec4(ray.origin, 1.0)),
+    Ray result{Point3(inverse_ * glm::dvec4(ray.origin, 1.0)),
                Vec3(inverse_ * glm::dvec4(ray.direction, 0.0))};
+    const Mat4& m = inverse_;
+    for (int row = 0; row < 3; ++row) {
+      const Vec3 entries(std::abs(m[0][row]), std::abs(m[1][row]), std::abs(m[2][row]));
+      result.originError[row] =
+          gamma(4) * (glm::dot(entries, glm::abs(ray.origin)) + std::abs(m[3][row])) +
+          (1.0 + gamma(4)) * glm::dot(entries, ray.originError);
+      result.directionError[row] = gamma(4) * glm::dot(entries, glm::abs(ray.direction)) +
+                                   (1.0 + gamma(4)) * glm::dot(entries, ray.directionError);
+    }
+    return result;
   }
   Bounds3 applyToBounds(const Bounds3& bounds) const;
 

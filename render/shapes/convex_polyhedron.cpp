@@ -160,14 +160,22 @@ bool ConvexPolyhedron::intersect(const Ray& ray, double tMin, double tMax, Shape
   // Cyrus-Beck, as for the cube: for face plane m.p = offset, numer = offset - m.S and
   // denom = m.c; the ray crosses the plane at t = numer / denom, entering where denom < 0 and
   // leaving where denom > 0. The candidate interval (tIn, tOut) is chopped plane by plane.
+  //
+  // Closed under rounding, as the cube (render/shapes/cube.cpp): a point within the ray's own
+  // error bound (Ray::errorAt(t), the rounding of the inverse transform) of a face plane counts
+  // as on it, so two solids sharing a face overlap by their bounds and no ray slips between.
+  // For a ray without error (a world ray, as the tests give) this is the plain test.
   double tIn = -infinity;
   double tOut = infinity;
   std::size_t faceIn = faces_.size();
   std::size_t faceOut = faces_.size();
   for (std::size_t face = 0; face < faces_.size(); ++face) {
     const HalfSpace& plane = faces_[face];
-    const double numer = plane.offset - glm::dot(plane.normal, ray.origin);
-    const double denom = glm::dot(plane.normal, ray.direction);
+    const Vec3 magnitude = glm::abs(plane.normal);
+    const double numer =
+        plane.offset - glm::dot(plane.normal, ray.origin) + glm::dot(magnitude, ray.originError);
+    const double denom =
+        glm::dot(plane.normal, ray.direction) - glm::dot(magnitude, ray.directionError);
     if (denom == 0.0) {
       // Parallel: wholly outside when the origin is (numer < 0); inside or exactly in the
       // plane, this plane does not clip (the solid is closed, so a ray running in a face

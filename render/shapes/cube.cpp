@@ -22,14 +22,23 @@ bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   // Candidate interval (tIn, tOut) of the ray inside all six half-spaces, chopped plane by
   // plane. For plane m.p = 1 the lecture's numer = m.(B - S) = 1 - sign*S[axis] and
   // denom = m.c = sign*c[axis]; the ray crosses the plane at t = numer / denom.
+  //
+  // Closed under rounding: the ray's point at t >= 0 is known to within
+  // ray.errorAt(t) = originError + t directionError per coordinate (render/geometry.hpp), and a
+  // point that close to a face plane counts as on it. So each half-space is
+  // sign*S[axis] + t sign*c[axis] <= 1 + originError[axis] + t directionError[axis], the plane
+  // with numer + originError[axis] and denom - directionError[axis]. Two cubes sharing a face,
+  // each seeing the world ray through its own inverse transform, then overlap by their bounds,
+  // and a ray along the seam meets one or both (docs/robustness.md). For a world ray (no error)
+  // this is the plain test.
   double tIn = -infinity;
   double tOut = infinity;
   int faceIn = -1;
   int faceOut = -1;
   for (int face = 0; face < 6; ++face) {
     const FacePlane& plane = facePlanes[face];
-    const double numer = 1.0 - plane.sign * ray.origin[plane.axis];
-    const double denom = plane.sign * ray.direction[plane.axis];
+    const double numer = 1.0 - plane.sign * ray.origin[plane.axis] + ray.originError[plane.axis];
+    const double denom = plane.sign * ray.direction[plane.axis] - ray.directionError[plane.axis];
     if (denom == 0.0) {
       // Parallel to the plane: wholly outside when the origin is outside (numer < 0).
       // An origin exactly on the plane (numer == 0) grazes the face: no entering or leaving
