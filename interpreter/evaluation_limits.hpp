@@ -20,4 +20,9 @@ inline constexpr std::size_t maxObjects = 2'000'000;
 // Booleans nested in Booleans: the scene graph is walked recursively.
 inline constexpr std::size_t maxBooleanDepth = 256;
 
+// Faces of one `polyhedron`: its corners are found by clipping a box by each face in turn,
+// O(n^2) in the faces (render/shapes/half_space_intersection.hpp): 2000 faces take about
+// 0.5 s, 5000 about 3 s.
+inline constexpr std::size_t maxPolyhedronFaces = 5'000;
+
 }  // namespace hillray::limits

@@ -292,6 +292,11 @@ class Interpreter {
   }
 
   void run(const ast::Polyhedron& polyhedron) {
+    if (polyhedron.faces.size() > limits::maxPolyhedronFaces) {
+      fail(polyhedron.faces[limits::maxPolyhedronFaces].location,
+           "a polyhedron may have at most " + std::to_string(limits::maxPolyhedronFaces) +
+               " faces; this one has " + std::to_string(polyhedron.faces.size()));
+    }
     std::vector<HalfSpace> halfSpaces;
     for (const ast::PolyhedronFace& face : polyhedron.faces) {
       const Vec3 normal = vec3(face.arguments, 0);

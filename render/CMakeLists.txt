@@ -9,6 +9,7 @@ add_library(hillray_render STATIC
   shapes/cube.cpp
   shapes/sphere.cpp
   shapes/convex_polyhedron.cpp
+  shapes/half_space_intersection.cpp
   shapes/platonic_solids.cpp
   shapes/tapered_cylinder.cpp
   shapes/square.cpp

@@ -194,3 +194,71 @@ TEST(ConvexPolyhedronTest, ScaledRaysScaleTheHitParameter) {
 
 }  // namespace
 }  // namespace hillray
+
+namespace hillray {
+namespace {
+
+std::vector<HalfSpace> slab(double halfThickness, double size) {
+  return {{{1, 0, 0}, size}, {{-1, 0, 0}, size}, {{0, 1, 0}, size},
+          {{0, -1, 0}, size}, {{0, 0, 1}, halfThickness}, {{0, 0, -1}, halfThickness}};
+}
+
+// Issue 15 defect 3: a solid 2e-9 thick was refused as enclosing no volume (a tolerance of
+// 1e-9 of its size). Flatness is now decided against the corners' own rounding, at any scale.
+TEST(ConvexPolyhedronTest, ThinSolidsEncloseAVolumeAtAnyScale) {
+  for (const double size : {1.0, 1e-12, 1e12}) {
+    for (const double thinness : {1e-9, 1e-12, 1e-14}) {
+      const ConvexPolyhedron thin(ShapeKind::polyhedron, slab(thinness * size, size));
+      EXPECT_EQ(thin.vertices().size(), 8u) << size << " " << thinness;
+      EXPECT_LE(thin.objectBounds().upper.z, thinness * size * (1 + 1e-12));
+      ShapeHit hit;
+      ASSERT_TRUE(thin.intersect(Ray{{0.3 * size, 0.2 * size, 5 * size}, {0, 0, -1}}, 0.0, infinity, hit));
+      EXPECT_LE(std::abs(hit.point.z - thinness * size), hit.pointError.z);
+    }
+    // Flat within rounding, and the message says where and how thin.
+    const std::string flat = messageOf(slab(0.0, size));
+    EXPECT_NE(flat.find("no volume: the solid is flat against face 5"), std::string::npos) << flat;
+    EXPECT_NE(flat.find("within the rounding of its corners"), std::string::npos) << flat;
+  }
+}
+
+// A polyhedron of n faces tangent to the unit sphere at n points spread over it (a Fibonacci
+// spiral): each corner is where three faces meet, so it has 2n - 4 corners, all just outside
+// the sphere.
+std::vector<HalfSpace> tangentFaces(int n) {
+  std::vector<HalfSpace> faces;
+  const double turn = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n;
+    const double r = std::sqrt(1.0 - z * z);
+    faces.push_back({{r * std::cos(turn * i), r * std::sin(turn * i), z}, 1.0});
+  }
+  return faces;
+}
+
+// Issue 16 item 2: the corners were found from every triple of faces, each tested against
+// every face (2000 faces: over 60 s). Clipping is O(n^2); this test is the correctness half
+// (the time is in the commit message and docs/language.md's limits).
+TEST(ConvexPolyhedronTest, ManyFacesMakeTheirCorners) {
+  for (const int n : {50, 2000}) {
+    const ConvexPolyhedron solid(ShapeKind::polyhedron, tangentFaces(n));
+    EXPECT_EQ(solid.vertices().size(), std::size_t(2 * n - 4)) << n;
+    for (const Point3& v : solid.vertices()) {
+      EXPECT_GE(glm::length(v), 1.0 - 1e-12);
+      EXPECT_LT(glm::length(v), 1.2);
+    }
+  }
+}
+
+// The platonic solids' corners where four or more faces meet (the octahedron's) come out
+// once each, and a face through an existing corner adds none.
+TEST(ConvexPolyhedronTest, CornersWhereManyFacesMeetComeOutOnce) {
+  std::vector<HalfSpace> octahedron;
+  for (int i = 0; i < 8; ++i) octahedron.push_back({{i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0}, 1.0});
+  EXPECT_EQ(ConvexPolyhedron(ShapeKind::polyhedron, octahedron).vertices().size(), 6u);
+  octahedron.push_back({{1, 1, 0}, 1.0});  // through the corners (1, 0, 0) and (0, 1, 0)
+  EXPECT_EQ(ConvexPolyhedron(ShapeKind::polyhedron, octahedron).vertices().size(), 6u);
+}
+
+}  // namespace
+}  // namespace hillray
