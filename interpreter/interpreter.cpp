@@ -25,6 +25,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -337,8 +338,18 @@ class Interpreter {
       }
     }
     const Vec3 view = spec.look - spec.eye;
+    if (!std::isfinite(view.x) || !std::isfinite(view.y) || !std::isfinite(view.z) ||
+        !std::isfinite(glm::dot(view, view))) {
+      fail(camera.location, "camera eye and look are too far apart: look - eye overflows a double "
+                            "(every camera ray would be NaN)");
+    }
     if (glm::dot(view, view) == 0.0) fail(camera.location, "camera eye and look are the same point");
     const Vec3 side = glm::cross(spec.up, view);
+    if (!std::isfinite(side.x) || !std::isfinite(side.y) || !std::isfinite(side.z) ||
+        !std::isfinite(glm::dot(side, side))) {
+      fail(camera.location, "camera up and the direction of view are too large: their cross "
+                            "product overflows a double");
+    }
     if (glm::dot(side, side) == 0.0) {
       fail(camera.location, "camera up is zero or parallel to the direction of view");
     }
@@ -353,13 +364,17 @@ class Interpreter {
       case ast::Keyword::light:
         evaluation_.scene.lights.push_back(PointLight{vec3(a, 0), vec3(a, 3)});
         break;
-      case ast::Keyword::translate: current_ = current_ * Transform::translate(vec3(a, 0)); break;
+      case ast::Keyword::translate:
+        current_ = current_ * Transform::translate(vec3(a, 0));
+        checkPlacement(current_, command.location, "translate");
+        break;
       case ast::Keyword::scale: {
         const Vec3 factors = vec3(a, 0);
         for (int axis = 0; axis < 3; ++axis) {
           if (factors[axis] == 0.0) fail(a[axis].location, "scale factor 0 flattens everything after it");
         }
         current_ = current_ * Transform::scale(factors);
+        checkPlacement(current_, command.location, "scale");
         break;
       }
       case ast::Keyword::rotate: {
@@ -367,6 +382,7 @@ class Interpreter {
         const Vec3 axis = vec3(a, 1);
         if (glm::dot(axis, axis) == 0.0) fail(a[1].location, "rotation axis is zero");
         current_ = current_ * Transform::rotate(angle, axis);
+        checkPlacement(current_, command.location, "rotate");
         break;
       }
       case ast::Keyword::push:
@@ -395,7 +411,15 @@ class Interpreter {
         warn(command.location, "`exponent` is not Hill's keyword (his parser rejects it); "
                                "hillray reads it as `specularExponent`");
         [[fallthrough]];
-      case ast::Keyword::specularExponent: material.specularExponent = number(a[0]); break;
+      case ast::Keyword::specularExponent: {
+        const double exponent = number(a[0]);
+        if (exponent < 0.0) {
+          fail(a[0].location, "specularExponent must not be negative: the highlight max(0, n.h)^e "
+                              "would be infinite where n.h is 0");
+        }
+        material.specularExponent = exponent;
+        break;
+      }
       case ast::Keyword::reflectivity:
         material.reflectivity = unitFraction(a[0], "reflectivity");
         reflectivityLocation_ = command.location;
@@ -480,7 +504,30 @@ class Interpreter {
     // The generic cube spans [-1, 1]: scale it to the half size and move it to the centre.
     const Transform placement =
         Transform::translate(0.5 * (corner0 + corner1)) * Transform::scale(halfSize);
+    checkPlacement(current_ * placement, command.location, "box");
     addShape(genericShape(ast::Keyword::cube), command.location, current_ * placement);
+  }
+
+  // A transform the tracer cannot honour is refused where it is made (docs/language.md):
+  // entries overflowed to infinity (or the inverse's, when scales multiplied below the
+  // smallest double), or a squash beyond maxPlacementCondition (render/transform.hpp).
+  void checkPlacement(const Transform& transform, const SourceLocation& location, const char* what) {
+    if (!transform.isFinite()) {
+      fail(location, std::string("after this `") + what +
+                         "` the transform is not finite: its scales multiply past the largest "
+                         "double (about 1.8e308) or below the smallest (about 2.2e-308)");
+    }
+    const double condition = transform.conditionBound();
+    if (!(condition <= maxPlacementCondition)) {
+      std::ostringstream message;
+      message.precision(3);
+      message << "after this `" << what << "` the transform stretches one direction about "
+              << condition << " times more than another; hillray places objects only up to "
+              << maxPlacementCondition << " (2^40), beyond which rounding in the object's own "
+              << "space is as large as the flattened object (a thin sheet would shadow itself "
+              << "or vanish)";
+      fail(location, message.str());
+    }
   }
 
   // ---- objects ------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -51,6 +52,35 @@ Transform Transform::rotate(double angleDegrees, const Vec3& axis) {
 
 Transform Transform::operator*(const Transform& other) const {
   return Transform(matrix_ * other.matrix_, other.inverse_ * inverse_);
+}
+
+bool Transform::isFinite() const {
+  for (int column = 0; column < 4; ++column) {
+    for (int row = 0; row < 4; ++row) {
+      if (!std::isfinite(matrix_[column][row]) || !std::isfinite(inverse_[column][row])) return false;
+    }
+  }
+  return true;
+}
+
+double Transform::conditionBound() const {
+  double matrixSquares = 0.0, inverseSquares = 0.0;
+  for (int column = 0; column < 3; ++column) {
+    for (int row = 0; row < 3; ++row) {
+      matrixSquares += matrix_[column][row] * matrix_[column][row];
+      inverseSquares += inverse_[column][row] * inverse_[column][row];
+    }
+  }
+  // Each sum of squares may overflow where the product of the norms would not: take the roots
+  // first, and of the largest entry's multiple where a square overflows.
+  const auto norm = [](const Mat4& m, double squares) {
+    if (std::isfinite(squares) && squares > 0.0) return std::sqrt(squares);
+    double largest = 0.0;
+    for (int column = 0; column < 3; ++column)
+      for (int row = 0; row < 3; ++row) largest = std::max(largest, std::abs(m[column][row]));
+    return 3.0 * largest;  // ||A||_F <= 3 max |a_ij|
+  };
+  return norm(matrix_, matrixSquares) * norm(inverse_, inverseSquares);
 }
 
 Bounds3 Transform::applyToBounds(const Bounds3& bounds) const {

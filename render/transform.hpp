@@ -9,6 +9,15 @@
 
 namespace hillray {
 
+// The largest condition number (Transform::conditionBound) of a transform that places an object:
+// 2^40, about 1.1e12 (a scale of 1e-12 on one axis). The bound on a spawned ray's offset
+// grows as the condition number times the unit roundoff (1.1e-16) times the point's size;
+// at 2^40 it is about 1.2e-4 of the point's size, below a pixel in images up to some 4000 pixels across, and
+// at 1e16 it is the object's size itself: the flat shape shadows itself and its silhouette
+// speckles (issue: a sphere under `scale 1 1e-16 1`; at 1e-160 curved shapes overflow their
+// quadratics and vanish). Beyond it the interpreter refuses the transform (docs/language.md).
+inline constexpr double maxPlacementCondition = 1099511627776.0;
+
 class Transform {
  public:
   Transform() = default;  // identity
@@ -51,6 +60,16 @@ class Transform {
     return result;
   }
   Bounds3 applyToBounds(const Bounds3& bounds) const;
+
+  // Whether every entry of the matrix and of its inverse is a finite number: not so when scales
+  // multiplied past the largest double (the matrix overflows) or below the smallest (it
+  // underflows towards zero, and its inverse overflows).
+  bool isFinite() const;
+  // An upper bound on the linear part's condition number, how many times more it stretches
+  // one direction than another: ||A||_F ||A^-1||_F >= sigma_max / sigma_min, within a factor 3
+  // of it. What rounding does to a point taken into object space and back grows with it
+  // (render/float_error.hpp, objectRoundTripError).
+  double conditionBound() const;
 
   bool operator==(const Transform&) const = default;
 
