@@ -9,6 +9,7 @@
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
 #include "interpreter/texture_warnings.hpp"
+#include "render/ray_tree_budget.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
@@ -130,6 +131,7 @@ class Interpreter {
                                       " left on the stack at the end of the scene)");
     }
     warnAboutThresholds();
+    warnAboutRayTrees();
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
@@ -609,6 +611,13 @@ class Interpreter {
     if (material_.transparency > 0.0 && transparencyLocation_.file != nullptr) {
       transparencyUses_.emplace(keyOf(transparencyLocation_), std::pair(transparencyLocation_, material_.transparency));
     }
+    if (material_.reflectivity > 0.0 && material_.transparency > 0.0 &&
+        reflectivityLocation_.file != nullptr && transparencyLocation_.file != nullptr) {
+      const SourceLocation& later =
+          keyOf(reflectivityLocation_) < keyOf(transparencyLocation_) ? transparencyLocation_ : reflectivityLocation_;
+      branchingUses_.emplace(std::pair(keyOf(reflectivityLocation_), keyOf(transparencyLocation_)),
+                             BranchingUse{later, material_.reflectivity, material_.transparency});
+    }
   }
 
   void warnAboutThresholds() {
@@ -625,6 +634,24 @@ class Interpreter {
                             formatNumber(settings.minTransparency) +
                             ": no refracted rays will be traced for it (its shadows are still lightened)");
       }
+    }
+  }
+
+  // A material that both reflects and refracts with weights that stay above the cut-off makes
+  // a ray tree that doubles at each level: warn when it can outgrow the tracer's budget.
+  void warnAboutRayTrees() {
+    const SceneSettings& settings = evaluation_.scene.settings;
+    for (const auto& [key, use] : branchingUses_) {
+      const double r = use.reflectivity > settings.minReflectivity ? use.reflectivity : 0.0;
+      const double t = use.transparency > settings.minTransparency ? use.transparency : 0.0;
+      const std::int64_t size = rayTreeSize(r, t, settings.maxRecursionDepth);
+      if (size <= maxRaysPerCameraRay) continue;
+      warn(use.location, "reflectivity " + formatNumber(use.reflectivity) + " with transparency " +
+                             formatNumber(use.transparency) + " at maxRecursionDepth " +
+                             std::to_string(settings.maxRecursionDepth) + " makes a ray tree of up to " +
+                             formatNumber(double(size)) + " rays per camera ray; hillray traces at most " +
+                             std::to_string(maxRaysPerCameraRay) +
+                             ", sharing them by weight, and counts the rays it cuts (render --stats: ray budget)");
     }
   }
 
@@ -650,6 +677,11 @@ class Interpreter {
   SourceLocation transparencyLocation_;
   std::map<LocationKey, std::pair<SourceLocation, double>> reflectivityUses_;
   std::map<LocationKey, std::pair<SourceLocation, double>> transparencyUses_;
+  struct BranchingUse {
+    SourceLocation location;  // the later of the two statements
+    double reflectivity, transparency;
+  };
+  std::map<std::pair<LocationKey, LocationKey>, BranchingUse> branchingUses_;
   TextureWarnings textureWarnings_{evaluation_.warnings};
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;

@@ -30,6 +30,7 @@ void ThreadCounters::merge(const ThreadCounters& other) {
   shadowRaysBlocked += other.shadowRaysBlocked;
   weightCutoffs += other.weightCutoffs;
   depthCutoffs += other.depthCutoffs;
+  budgetCutoffs += other.budgetCutoffs;
   maxLevel = std::max(maxLevel, other.maxLevel);
 }
 
@@ -85,8 +86,8 @@ std::string formatStatistics(const RenderStatistics& s) {
       ull(s.rays(RayKind::internallyReflected)));
   add("Refracted Rays:    %15llu\n", ull(s.rays(RayKind::refracted)));
   add("Transmitted Rays:  %15llu\n", ull(s.rays(RayKind::transmitted)));
-  add("Not traced: weight below 1/255 %llu, depth limit %llu\n", ull(s.counters.weightCutoffs),
-      ull(s.counters.depthCutoffs));
+  add("Not traced: weight below 1/255 %llu, depth limit %llu, ray budget %llu\n",
+      ull(s.counters.weightCutoffs), ull(s.counters.depthCutoffs), ull(s.counters.budgetCutoffs));
   out += line();
   out += "Effects live:      " + effectNames(s.effects) + "\n";
   add("Render Time:       %.3f s\n", s.seconds);

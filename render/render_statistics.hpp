@@ -55,6 +55,8 @@ struct ThreadCounters {
   std::uint64_t shadowRaysBlocked = 0;  // feelers stopped by an opaque surface
   std::uint64_t weightCutoffs = 0;      // secondary rays not traced: weight below 1/255
   std::uint64_t depthCutoffs = 0;       // secondary rays not spawned: maxRecursionDepth reached
+  std::uint64_t budgetCutoffs = 0;      // secondary rays not traced: the camera ray's tree used
+                                        // its budget (render/ray_tree_budget.hpp)
   int maxLevel = 0;                     // deepest surface level reached (primary hit: 1)
 
   void count(RayKind kind) { ++rays[static_cast<int>(kind)]; }

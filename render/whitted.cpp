@@ -214,6 +214,14 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
   const SceneSettings& settings = scene_.settings;
   Color colour(0.0);
   bool totalInternalReflection = false;
+  // The children share what is left of this ray's budget in proportion to their weights.
+  const double reflectionWeight = tracesReflection(m, settings) ? m.reflectivity : 0.0;
+  const double refractionWeight = tracesRefraction(m, settings) ? m.transparency : 0.0;
+  const auto shareOf = [&](double weight, double otherWeight) -> std::int64_t {
+    const double available = double(path.budget - 1);
+    const double total = weight + otherWeight;
+    return total > 0.0 ? std::int64_t(available * (weight / total)) : 0;
+  };
 
   if constexpr (E.has(Effects::refraction)) {
     if (tracesRefraction(m, settings)) {
@@ -222,6 +230,7 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
       child.weight = path.weight * m.transparency;
       child.continued = false;
       const double eta = crossSurface(child.interiors, hit.object);
+      child.budget = shareOf(refractionWeight, reflectionWeight);
       if (std::abs(eta - 1.0) < sameIndexTolerance) {
         child.continued = true;
         colour += m.transparency * traceSecondary(RayKind::transmitted, hit, d, child);
@@ -233,6 +242,7 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
           // inside, and is added unfiltered; the surface's own reflection is not added (POV-Ray).
           totalInternalReflection = true;
           child.interiors = path.interiors;
+          child.budget = shareOf(refractionWeight, 0.0);  // no mirror ray of its own follows
           colour += traceSecondary(RayKind::internallyReflected, hit, mirrorDirection(d, n), child);
         } else {
           const Vec3 refracted = eta * d + (eta * cosine - std::sqrt(k)) * n;
@@ -248,6 +258,7 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
       child.depth = childDepth;
       child.weight = path.weight * m.reflectivity;
       child.continued = false;
+      child.budget = shareOf(reflectionWeight, refractionWeight);
       colour += m.reflectivity * traceSecondary(RayKind::reflected, hit, mirrorDirection(d, n), child);
     }
   }
@@ -260,6 +271,10 @@ Color WhittedTracer<E>::traceSecondary(RayKind kind, const SurfaceInteraction& f
   ThreadCounters& counters = threadCounters();
   if (child.weight < weightCutoff) {
     ++counters.weightCutoffs;
+    return Color(0.0);
+  }
+  if (child.budget < 1) {
+    ++counters.budgetCutoffs;
     return Color(0.0);
   }
   counters.count(kind);

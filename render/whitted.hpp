@@ -20,13 +20,18 @@
 //    have its depth. (POV-Ray's "continued" rays.)
 //  - a ray whose weight (the product of the reflectivities and transparencies along its path)
 //    is below 1/255 is not traced and gives black.
+//  - a camera ray's whole tree traces at most maxRaysPerCameraRay rays, shared at each surface
+//    between its mirror and refracted rays in proportion to their weights; a ray left with no
+//    share is not traced and gives black (render/ray_tree_budget.hpp).
 
 #include "render/effects.hpp"
 #include "render/intersection.hpp"
+#include "render/ray_tree_budget.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
 
 #include <array>
+#include <cstdint>
 #include <type_traits>
 
 namespace hillray {
@@ -84,6 +89,7 @@ class WhittedTracer {
     int depth = 0;
     double weight = 1.0;
     bool continued = false;  // a straight-on ray: the surface it meets adds no level
+    std::int64_t budget = maxRaysPerCameraRay;  // rays this ray's tree may trace, itself included
     [[no_unique_address]] std::conditional_t<E.has(Effects::refraction), InteriorStack, NoInteriors>
         interiors;
   };
