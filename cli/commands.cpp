@@ -92,9 +92,11 @@ int exportPovCommand(const ExportOptions& options) {
   return reportingErrors([&] {
     const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;
+    std::vector<std::string> inexact;
     platform::writeTextFileAtomically(
         options.output,
-        exportPov(scene, cameraFor(scene), options.size.width, options.size.height));
+        exportPov(scene, cameraFor(scene), options.size.width, options.size.height, inexact));
+    for (const std::string& what : inexact) std::cerr << "warning: POV-Ray cannot show " << what << "\n";
     return 0;
   });
 }
@@ -119,8 +121,12 @@ int compareCommand(const CompareOptions& options) {
 
     const platform::TemporaryDirectory work("hillray-compare-");
     const std::filesystem::path povFile = work.path() / "scene.pov";
-    platform::writeTextFileAtomically(povFile,
-                                      exportPov(scene, cameraFor(scene), size.width, size.height));
+    std::vector<std::string> inexact;
+    platform::writeTextFileAtomically(
+        povFile, exportPov(scene, cameraFor(scene), size.width, size.height, inexact));
+    for (const std::string& what : inexact) {
+      std::cerr << "warning: POV-Ray cannot show " << what << " (the images differ there)\n";
+    }
     const Image8 theirs =
         renderWithPovray(povFile, size.width, size.height, work.path() / "povray.png");
 

@@ -151,6 +151,8 @@ class ObjectWriter {
       : settings_(settings), meshes_(meshes) {}
 
   bool anyLayered() const { return anyLayered_; }
+  // What POV-Ray cannot show as hillray does, one line per object and remark.
+  const std::vector<std::string>& inexact() const { return inexact_; }
 
   void write(std::ostream& out, const SceneObject& object, const std::string& indent, Pass pass,
              bool topLevel) {
@@ -173,6 +175,9 @@ class ObjectWriter {
       anyLayered_ = anyLayered_ || material.layered;
       out << indent << "// " << kind << " from " << provenanceText(object.provenance) << "\n";
       for (const std::string& note : material.notes) out << indent << "//   " << note << "\n";
+      for (const std::string& what : material.inexact) {
+        inexact_.push_back(kind + " from " + provenanceText(object.provenance) + ": " + what);
+      }
       out << indent << shape.opening << material.textures;
       out << material.interior;
       if (material.noShadow) out << inner << "no_shadow\n";
@@ -220,12 +225,19 @@ class ObjectWriter {
 
   const SceneSettings& settings_;
   const pov::MeshNames& meshes_;
+  std::vector<std::string> inexact_;
   bool anyLayered_ = false;
 };
 
 }  // namespace
 
 std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, int height) {
+  std::vector<std::string> inexact;
+  return exportPov(scene, camera, width, height, inexact);
+}
+
+std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, int height,
+                      std::vector<std::string>& inexact) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("POV-Ray export needs a positive image size, not " +
                                 std::to_string(width) + "x" + std::to_string(height));
@@ -255,6 +267,7 @@ std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, i
     out << pov::meshDeclaration(*mesh, meshNames.at(mesh));
   }
   out << objects.str();
+  inexact = writer.inexact();
   return out.str();
 }
 

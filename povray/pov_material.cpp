@@ -8,7 +8,9 @@
 
 #include "povray/pov_format.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,8 +37,13 @@ constexpr double kSmallestLayeredSpecular = 1e-6;
 
 bool isGrey(const Color& c) { return c.r == c.g && c.g == c.b; }
 
+// POV-Ray keeps roughness in a float: 1/exponent for exponents up to 1/FLT_MIN (8.5e37);
+// beyond, the smallest normal float, whose exponent 8.5e37 gives the same highlight to double
+// precision (n.h^e is 0 for every n.h below 1 - 1e-16 at either exponent, 1 at n.h = 1). Below
+// 1e-30 (roughness above 1e30) as for 0: n.h^e is 1 to float precision.
 double roughnessFor(double exponent) {
-  return exponent == 0.0 ? kRoughnessForZeroExponent : 1.0 / exponent;
+  if (exponent <= 1.0 / kRoughnessForZeroExponent) return kRoughnessForZeroExponent;
+  return std::max(1.0 / exponent, double(std::numeric_limits<float>::min()));
 }
 
 // Hill's thresholds: strictly above them the secondary ray is traced.
@@ -146,7 +153,7 @@ Finish singleLayerFinish(const Material& m, const Color& ambientLight, double re
     finish.ambient[c] = m.diffuse[c] != 0.0 ? ambient / m.diffuse[c] : 0.0;
   }
   finish.diffuse = factor;
-  finish.specular = m.specular.r;
+  finish.specular = std::max(0.0, m.specular.r);  // a negative one is noted by translateMaterial
   finish.exponent = m.specularExponent;
   finish.reflection = reflection;
   return finish;
@@ -231,7 +238,7 @@ std::string layered(const Material& m, const Color& ambientTotal, double reflect
     bottomLayers = textureBlock("L2: transmission T", "rgbt", white,
                                 kBelowUpperLayersScale * transmit, Finish{}, indent);
   } else {
-    Color specular = m.specular;
+    Color specular = glm::max(m.specular, Color(0.0));  // negative channels: noted by translateMaterial
     if (transmit > 0.0) {
       for (int c = 0; c < 3; ++c) {
         if (specular[c] <= 0.0) {
@@ -286,6 +293,23 @@ PovMaterial translateMaterial(const Material& m, const SceneSettings& settings,
                            "attenuates shadows by the transparency (Hill)");
     result.noShadow = true;
     result.shadowProxyTransmit = m.transparency;
+  }
+
+  if (m.specular.r < 0.0 || m.specular.g < 0.0 || m.specular.b < 0.0) {
+    // Hill's model adds specular * highlight, so a negative specular darkens the highlight;
+    // POV-Ray's specular is a brightness and cannot subtract.
+    const std::string what = "specular " + number(m.specular.r) + " " + number(m.specular.g) + " " +
+                             number(m.specular.b) +
+                             " darkens the highlight in hillray; POV-Ray cannot subtract a highlight, "
+                             "so its negative channels are written as 0";
+    result.notes.push_back(what);
+    result.inexact.push_back(what);
+  }
+  if (m.specular != Color(0.0) && m.specularExponent > 1.0 / double(std::numeric_limits<float>::min())) {
+    result.notes.push_back("specularExponent " + number(m.specularExponent) +
+                           " is beyond POV-Ray's float roughness: written as roughness " +
+                           number(roughnessFor(m.specularExponent)) +
+                           ", the same highlight to double precision");
   }
 
   bool diffuseCoversAmbient = true;

@@ -35,6 +35,9 @@ struct PovMaterial {
   bool noShadow = false; // the visible object casts no shadow (its proxy does)
   std::optional<double> shadowProxyTransmit;  // set: add a shadow-only stand-in with this T
   std::vector<std::string> notes;             // remarks for a comment above the object
+  // What POV-Ray cannot show as hillray does (a negative specular: POV-Ray cannot subtract a
+  // highlight), each also in `notes`: the exporter's caller warns about these.
+  std::vector<std::string> inexact;
 };
 
 // `indent` prefixes every line written.
