@@ -20,7 +20,9 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   const double c = glm::dot(o, o) - 1.0;
   const Vec3 nearest = o - (b / a) * d;
   const double discriminant = a * (1.0 - glm::dot(nearest, nearest));
-  if (discriminant < 0.0) return false;
+  // A double root is a ray touching the sphere without entering it (a tangent): no crossing,
+  // as in POV-Ray; shading it would use a normal perpendicular to the ray.
+  if (!(discriminant > 0.0)) return false;
   const double root = std::sqrt(discriminant);
   const double q = -(b + std::copysign(root, b));
   double t0 = q == 0.0 ? 0.0 : c / q;

@@ -94,7 +94,10 @@ bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeH
     }
   } else {
     const double discriminant = b * b - a * c;
-    if (discriminant >= 0.0) {
+    // A double root with a > 0 touches the wall without crossing it (a ray tangent to the side,
+    // or through the cone's apex flatter than its wall): no crossing, as the sphere's tangent.
+    // With a < 0 (steeper than the wall) it is the apex of a ray through it into the solid.
+    if (discriminant > 0.0 || (discriminant == 0.0 && a < 0.0)) {
       // The stable pair c/q and q/a (no cancellation between b and the root), each then
       // polished by one Newton step on the wall's implicit function along the ray: where the
       // ray crosses a thin part of the solid (near the cone's apex the chord is short while b
