@@ -9,6 +9,7 @@ add_library(hillray_render STATIC
   shapes/cube.cpp
   shapes/sphere.cpp
   shapes/convex_polyhedron.cpp
+  shapes/half_space_intersection.cpp
   shapes/platonic_solids.cpp
   shapes/tapered_cylinder.cpp
   shapes/square.cpp
@@ -26,6 +27,7 @@ add_library(hillray_render STATIC
   accel/embree_triangles.cpp
   csg.cpp
   whitted.cpp
+  ray_tree_budget.cpp
   textures/solid_texture.cpp
   textures/checkerboard.cpp
   textures/noise_lattice.cpp

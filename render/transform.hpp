@@ -2,9 +2,21 @@
 // An affine transform kept together with its inverse, so that rays can be taken into object
 // space and normals out of it (inverse transpose) without inverting per ray.
 
+#include "render/float_error.hpp"
 #include "render/geometry.hpp"
 
+#include <cmath>
+
 namespace hillray {
+
+// The largest condition number (Transform::conditionBound) of a transform that places an object:
+// 2^40, about 1.1e12 (a scale of 1e-12 on one axis). The bound on a spawned ray's offset
+// grows as the condition number times the unit roundoff (1.1e-16) times the point's size;
+// at 2^40 it is about 1.2e-4 of the point's size, below a pixel in images up to some 4000 pixels across, and
+// at 1e16 it is the object's size itself: the flat shape shadows itself and its silhouette
+// speckles (issue: a sphere under `scale 1 1e-16 1`; at 1e-160 curved shapes overflow their
+// quadratics and vanish). Beyond it the interpreter refuses the transform (docs/language.md).
+inline constexpr double maxPlacementCondition = 1099511627776.0;
 
 class Transform {
  public:
@@ -29,12 +41,35 @@ class Transform {
   Vec3 applyToNormal(const Vec3& n) const {
     return Vec3(glm::transpose(inverse_) * glm::dvec4(n, 0.0));
   }
-  // The inverse transform applied, without forming a new Transform.
+  // The inverse transform applied, without forming a new Transform, with the bound on what it
+  // rounds (and on the error the ray carried in) as the result's originError and
+  // directionError (render/geometry.hpp). Each coordinate is a sum of four terms, the product
+  // and three additions of the first rounded: gamma(4) of the terms' magnitudes.
   Ray applyInverseToRay(const Ray& ray) const {
-    return Ray{Point3(inverse_ * glm::dvec4(ray.origin, 1.0)),
+    Ray result{Point3(inverse_ * glm::dvec4(ray.origin, 1.0)),
                Vec3(inverse_ * glm::dvec4(ray.direction, 0.0))};
+    const Mat4& m = inverse_;
+    for (int row = 0; row < 3; ++row) {
+      const Vec3 entries(std::abs(m[0][row]), std::abs(m[1][row]), std::abs(m[2][row]));
+      result.originError[row] =
+          gamma(4) * (glm::dot(entries, glm::abs(ray.origin)) + std::abs(m[3][row])) +
+          (1.0 + gamma(4)) * glm::dot(entries, ray.originError);
+      result.directionError[row] = gamma(4) * glm::dot(entries, glm::abs(ray.direction)) +
+                                   (1.0 + gamma(4)) * glm::dot(entries, ray.directionError);
+    }
+    return result;
   }
   Bounds3 applyToBounds(const Bounds3& bounds) const;
+
+  // Whether every entry of the matrix and of its inverse is a finite number: not so when scales
+  // multiplied past the largest double (the matrix overflows) or below the smallest (it
+  // underflows towards zero, and its inverse overflows).
+  bool isFinite() const;
+  // An upper bound on the linear part's condition number, how many times more it stretches
+  // one direction than another: ||A||_F ||A^-1||_F >= sigma_max / sigma_min, within a factor 3
+  // of it. What rounding does to a point taken into object space and back grows with it
+  // (render/float_error.hpp, objectRoundTripError).
+  double conditionBound() const;
 
   bool operator==(const Transform&) const = default;
 
