@@ -10,6 +10,7 @@ add_library(hillray_image STATIC
   image_file_formats.cpp
   image_files_png.cpp
   image_files_pnm.cpp
+  image_files_bmp.cpp
   image_files_oiio_loader.cpp
   image_compare.cpp
   image_error.cpp

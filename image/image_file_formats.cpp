@@ -1,5 +1,6 @@
 #include "image/image_file_formats.hpp"
 
+#include "image/image_files_bmp.hpp"
 #include "image/image_files_oiio_loader.hpp"
 #include "image/image_files_png.hpp"
 #include "image/image_files_pnm.hpp"
@@ -23,13 +24,16 @@ OutputSupport openImageIOSupport(const fs::path& path) {
   return {support.writable, support.alpha, extension == ".exr" || extension == ".hdr"};
 }
 
-constexpr std::array<FileFormatInfo, 3> kFileFormats{{
+constexpr std::array<FileFormatInfo, 4> kFileFormats{{
     {FileFormat::png, ".png", png::hasPngSignature,
      [](const fs::path&) { return OutputSupport{true, true, false}; }, png::write,
      [](const fs::path& path, std::optional<SampleType>) { return png::read(path); }},
     {FileFormat::pnm, ".ppm", pnm::hasBinaryPnmSignature,
      [](const fs::path&) { return OutputSupport{true, false, false}; }, pnm::write,
      [](const fs::path& path, std::optional<SampleType>) { return pnm::read(path); }},
+    {FileFormat::bmp, ".bmp", bmp::hasBmpSignature,
+     [](const fs::path&) { return OutputSupport{true, false, false}; }, bmp::write,
+     [](const fs::path& path, std::optional<SampleType>) { return bmp::read(path); }},
     {FileFormat::openImageIO, "", nullptr, openImageIOSupport, oiio::write, oiio::read},
 }};
 

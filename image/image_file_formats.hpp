@@ -1,6 +1,6 @@
 #pragma once
 // The image file formats: a closed family. Each member is a back end (image_files_png.cpp,
-// image_files_pnm.cpp, and OpenImageIO through image_files_oiio_loader.cpp for everything else)
+// image_files_pnm.cpp, image_files_bmp.cpp, and OpenImageIO through image_files_oiio_loader.cpp for everything else)
 // and one row of the table in image_file_formats.cpp; image_io.cpp reaches the back ends only
 // through that table. A member added to FileFormat without its row is a build error (the
 // static_assert beside the table).
@@ -17,7 +17,7 @@ namespace hillray::image_files {
 
 // In the order a file's content is tried against them when it is read. openImageIO, which
 // takes whatever no other member does, stays last.
-enum class FileFormat { png, pnm, openImageIO };
+enum class FileFormat { png, pnm, bmp, openImageIO };
 
 // What a format can write under one file name.
 struct OutputSupport {

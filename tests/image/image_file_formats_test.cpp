@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 TEST(ImageFileFormats, ListEveryMemberAtItsIndexWithTheCatchAllLast) {
   const auto formats = fileFormats();
-  ASSERT_EQ(formats.size(), 3u);
+  ASSERT_EQ(formats.size(), 4u);
   for (std::size_t i = 0; i < formats.size(); ++i) {
     EXPECT_EQ(static_cast<std::size_t>(formats[i].format), i);
     EXPECT_EQ(&fileFormat(formats[i].format), &formats[i]);
