@@ -9,6 +9,7 @@
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
 #include "interpreter/texture_warnings.hpp"
+#include "image/image_io.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
@@ -126,6 +127,7 @@ class Interpreter {
                                       " left on the stack at the end of the scene)");
     }
     warnAboutThresholds();
+    textureWarnings_.sceneFinished(evaluation_.scene);
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
@@ -277,7 +279,19 @@ class Interpreter {
     }
     const fs::path path = findFile(pixmap.path, directoryOf(pixmap.location),
                                    options_.searchDirectories, pixmap.pathLocation, "pixmap file");
-    evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
+    std::shared_ptr<const Image> picture;
+    try {
+      Image image = readImage(path);
+      image.alpha.clear();  // pictures are opaque (docs/language.md)
+      picture = std::make_shared<const Image>(std::move(image));
+    } catch (const std::exception& error) {
+      fail(pixmap.pathLocation, "pixmap file `" + pixmap.path + "` (" + path.string() +
+                                    ") cannot be read as a picture: " + error.what());
+    }
+    std::vector<Pixmap>& pixmaps = evaluation_.scene.pixmaps;
+    const int whole = static_cast<int>(index);
+    std::erase_if(pixmaps, [whole](const Pixmap& p) { return p.index == whole; });
+    pixmaps.push_back(Pixmap{whole, path.string(), std::move(picture)});
   }
 
   void run(const ast::Polyhedron& polyhedron) {
@@ -394,8 +408,14 @@ class Interpreter {
         material.speedOfLight = speed;
         break;
       }
-      case ast::Keyword::specularFraction: material.specularFraction = number(a[0]); break;
-      case ast::Keyword::surfaceRoughness: material.surfaceRoughness = number(a[0]); break;
+      case ast::Keyword::specularFraction:
+        material.specularFraction = number(a[0]);
+        warnCookTorrance(command.location, "specularFraction");
+        break;
+      case ast::Keyword::surfaceRoughness:
+        material.surfaceRoughness = number(a[0]);
+        warnCookTorrance(command.location, "surfaceRoughness");
+        break;
       case ast::Keyword::texture:
         material.texture = wholeNumber(a[0], -1'000'000, 1'000'000, "texture");
         textureWarnings_.textureStatement(material.texture, a[0].location);
@@ -479,7 +499,7 @@ class Interpreter {
       fail(location, "the scene makes more than " + std::to_string(limits::maxObjects) + " objects");
     }
     noteThresholdUse();
-    textureWarnings_.objectMade(material_);
+    textureWarnings_.objectMade(material_, shape->kind(), location);
     booleans_.add(SceneObject{std::move(shape), worldFromObject, material_, provenanceOf(location), {}, {}});
   }
 
@@ -537,6 +557,15 @@ class Interpreter {
     evaluation_.warnings.push_back(Diagnostic{Severity::warning, location, std::move(message), {}});
   }
 
+  // Hill's Cook-Torrance parameters are read and kept, but neither hillray nor POV-Ray shades
+  // with them: one warning per statement (a loop runs it many times).
+  void warnCookTorrance(const SourceLocation& location, const char* keyword) {
+    if (!cookTorranceWarned_.insert(keyOf(location)).second) return;
+    warn(location, std::string("`") + keyword +
+                       "` (Cook-Torrance, Hill ch. 8) is read but not rendered: hillray shades "
+                       "with Phong-Blinn highlights (specular, specularExponent), as POV-Ray does");
+  }
+
   // Remembers which reflectivity/transparency statements objects were made under, to warn at
   // the end (when the thresholds are final) about those no secondary ray will be traced for.
   void noteThresholdUse() {
@@ -586,6 +615,7 @@ class Interpreter {
   SourceLocation reflectivityLocation_;
   SourceLocation transparencyLocation_;
   std::map<LocationKey, std::pair<SourceLocation, double>> reflectivityUses_;
+  std::set<LocationKey> cookTorranceWarned_;
   std::map<LocationKey, std::pair<SourceLocation, double>> transparencyUses_;
   TextureWarnings textureWarnings_{evaluation_.warnings};
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;

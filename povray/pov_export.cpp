@@ -6,6 +6,8 @@
 #include "render/camera.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <optional>
 #include <vector>
 #include <cmath>
 #include <sstream>
@@ -147,8 +149,8 @@ enum class Pass {
 
 class ObjectWriter {
  public:
-  ObjectWriter(const SceneSettings& settings, const pov::MeshNames& meshes)
-      : settings_(settings), meshes_(meshes) {}
+  ObjectWriter(const Scene& scene, const pov::MeshNames& meshes)
+      : scene_(scene), settings_(scene.settings), meshes_(meshes) {}
 
   bool anyLayered() const { return anyLayered_; }
 
@@ -167,7 +169,9 @@ class ObjectWriter {
     if (!object.shape) throw std::invalid_argument("scene object without a shape");
     const std::string inner = indent + "  ";
     const pov::ShapeText shape = pov::shapeText(*object.shape, meshes_, inner);
-    const pov::PovMaterial material = pov::translateMaterial(object.material, settings_, inner);
+    const std::optional<pov::PovPicture> picture = pictureOf(object);
+    const pov::PovMaterial material = pov::translateMaterial(
+        object.material, settings_, inner, picture ? &*picture : nullptr);
     const std::string kind(shapeKindName(object.shape->kind()));
     if (pass == Pass::visible) {
       anyLayered_ = anyLayered_ || material.layered;
@@ -218,6 +222,22 @@ class ObjectWriter {
     out << indent << "}\n";
   }
 
+  // The picture the object shows, if its texture is a pixmap that was made and its shape
+  // takes pictures (as the renderer decides: render/whitted.cpp).
+  std::optional<pov::PovPicture> pictureOf(const SceneObject& object) const {
+    const Material& m = object.material;
+    if (m.texture <= 0 || scene_.picture(m.texture) == nullptr) return std::nullopt;
+    const std::optional<ImageProjection> projection = imageProjectionOf(object.shape->kind());
+    if (!projection) return std::nullopt;
+    for (const Pixmap& pixmap : scene_.pixmaps) {
+      if (pixmap.index != m.texture) continue;
+      return pov::PovPicture{std::filesystem::absolute(pixmap.path).string(), *projection,
+                             m.textureParameters};
+    }
+    return std::nullopt;
+  }
+
+  const Scene& scene_;
   const SceneSettings& settings_;
   const pov::MeshNames& meshes_;
   bool anyLayered_ = false;
@@ -234,7 +254,7 @@ std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, i
   std::vector<const TriangleMesh*> meshOrder;
   for (const SceneObject& object : scene.objects) collectMeshes(object, meshNames, meshOrder);
 
-  ObjectWriter writer(scene.settings, meshNames);
+  ObjectWriter writer(scene, meshNames);
   std::ostringstream objects;
   for (const SceneObject& object : scene.objects) {
     writer.write(objects, object, "", Pass::visible, true);

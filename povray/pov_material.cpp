@@ -7,6 +7,7 @@
 #include "render/textures/wood.hpp"
 
 #include "povray/pov_format.hpp"
+#include "povray/pov_image_map.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -204,6 +205,56 @@ std::string texturedSingleLayer(const Material& m, SolidTexture texture, const C
   return out.str();
 }
 
+// The pigment body of the picture over the whole shape: one image_map, or the part pattern
+// with one image_map per part (the cube's faces). `transmitAll` goes on every image_map.
+std::string picturePigment(const PovPicture& picture, double transmitAll) {
+  const int parts = imagePartCount(picture.projection);
+  if (parts == 1) return imageMapPigmentBody(picture, 0, transmitAll);
+  std::string body = imagePartPattern(picture.projection) + " pigment_map {";
+  for (int part = 0; part < parts; ++part) {
+    // Two equal entries around the part's value (k + 0.5) / parts: no blending with the next.
+    const std::string image = imageMapPigmentBody(picture, part, transmitAll);
+    body += " [" + number(double(part) / parts) + " " + image + "]";
+    body += " [" + number(double(part + 1) / parts) + " " + image + "]";
+  }
+  return body + " }";
+}
+
+// A picture in the single-layer recipe (no emissive, grey specular, T < 1): the texel is the
+// pigment, with `transmit all T`, so the finish's ambient Ig / (1 - T) and diffuse 1 / (1 - T)
+// give texel * Ig and texel * light * n.l, as the texel replaces ambient and diffuse. A wall's
+// disks, which take no picture, keep the untextured material: the part pattern picks between
+// the two whole textures.
+std::string pictureSingleLayer(const Material& m, const SceneSettings& settings,
+                               const Color& ambientLight, double reflection, double transmit,
+                               const PovPicture& picture, const std::string& indent) {
+  const double opacity = povOpacity(transmit);
+  Finish finish;
+  finish.ambient = settings.globalAmbient / opacity;
+  finish.diffuse = 1.0 / opacity;
+  finish.specular = m.specular.r;
+  finish.exponent = m.specularExponent;
+  finish.reflection = reflection;
+  const std::string comment = "Hill material, single layer, picture " + std::to_string(m.texture) +
+                              " on " + imageProjectionName(picture.projection);
+  if (picture.projection != ImageProjection::wall) {
+    return textureBlock(comment, picturePigment(picture, transmit), finish, indent);
+  }
+  const std::string inner = indent + "    ";
+  std::ostringstream out;
+  out << indent << "texture {  // " << comment << "; the disks untextured\n";
+  out << indent << "  " << imagePartPattern(picture.projection) << "\n";
+  out << indent << "  texture_map {\n";
+  out << indent << "    [0\n" << inner << "  pigment { " << picturePigment(picture, transmit)
+      << " }\n" << finishBlock(finish, inner + "  ") << indent << "    ]\n";
+  out << indent << "    [1\n" << inner << "  pigment { "
+      << colourValue("rgbt", m.diffuse / opacity, transmit) << " }\n"
+      << finishBlock(singleLayerFinish(m, ambientLight, reflection, 1.0), inner + "  ") << indent
+      << "    ]\n";
+  out << indent << "  }\n" << indent << "}\n";
+  return out.str();
+}
+
 std::string singleLayer(const Material& m, const Color& ambientLight, double reflection,
                         double transmit, const std::string& indent) {
   if (const std::optional<SolidTexture> texture = solidTextureOf(m.texture)) {
@@ -214,9 +265,9 @@ std::string singleLayer(const Material& m, const Color& ambientLight, double ref
                       singleLayerFinish(m, ambientLight, reflection, 1.0), indent);
 }
 
-std::string layered(const Material& m, const Color& ambientTotal, double reflection,
-                    double transmit, const std::string& indent,
-                    std::vector<std::string>& notes) {
+std::string layered(const Material& m, const SceneSettings& settings, const Color& ambientTotal,
+                    double reflection, double transmit, const PovPicture* picture,
+                    const std::string& indent, std::vector<std::string>& notes) {
   if (const std::optional<SolidTexture> texture = solidTextureOf(m.texture)) {
     notes.push_back(std::string(solidTextureName(*texture)) + " (texture " +
                     std::to_string(m.texture) +
@@ -255,10 +306,34 @@ std::string layered(const Material& m, const Color& ambientTotal, double reflect
   Finish diffuse;
   diffuse.diffuse = 1.0;
   std::string result = bottomLayers;
-  result += textureBlock("L1: diffuse", "rgbt", kBelowUpperLayersScale * m.diffuse,
-                         kUpperLayerTransmit, diffuse, indent);
+  if (picture == nullptr) {
+    result += textureBlock("L1: diffuse", "rgbt", kBelowUpperLayersScale * m.diffuse,
+                           kUpperLayerTransmit, diffuse, indent);
+  } else {
+    // The texel replaces ambient and diffuse: the picture with `transmit all 0.5` and a finish
+    // scaled by 1 / (0.5 * 0.5) gives texel * Ig + texel * light * n.l under the top layer.
+    Finish texelFinish;
+    texelFinish.ambient = kBelowUpperLayersScale * settings.globalAmbient;
+    texelFinish.diffuse = kBelowUpperLayersScale;
+    std::string pigment;
+    if (picture->projection != ImageProjection::wall) {
+      pigment = picturePigment(*picture, kUpperLayerTransmit);
+    } else {
+      // The disks take the untextured diffuse colour; their ambient is then diffuse * Ig.
+      pigment = imagePartPattern(ImageProjection::wall) + " pigment_map { [0 " +
+                imageMapPigmentBody(*picture, 0, kUpperLayerTransmit) + "] [1 " +
+                colourValue("rgbt", m.diffuse, kUpperLayerTransmit) + "] }";
+      if (m.ambient != m.diffuse) {
+        notes.push_back("the disks of this pictured wall show ambient = diffuse * globalAmbient "
+                        "(the layered recipe has one ambient for the picture and them)");
+      }
+    }
+    result += textureBlock("L1: picture " + std::to_string(m.texture) + " on " +
+                               imageProjectionName(picture->projection),
+                           pigment, texelFinish, indent);
+  }
   Finish top;
-  top.ambient = kAmbientLayerScale * ambientTotal;
+  top.ambient = kAmbientLayerScale * (picture == nullptr ? ambientTotal : m.emissive);
   top.reflection = reflection;
   result += textureBlock("L0 (top): ambient + emissive, reflection", "rgbt", white,
                          kUpperLayerTransmit, top, indent);
@@ -268,7 +343,7 @@ std::string layered(const Material& m, const Color& ambientTotal, double reflect
 }  // namespace
 
 PovMaterial translateMaterial(const Material& m, const SceneSettings& settings,
-                              const std::string& indent) {
+                              const std::string& indent, const PovPicture* picture) {
   PovMaterial result;
   const Color ambientLight = m.ambient * settings.globalAmbient;
   const Color ambientTotal = ambientLight + m.emissive;
@@ -292,11 +367,25 @@ PovMaterial translateMaterial(const Material& m, const SceneSettings& settings,
   for (int c = 0; c < 3; ++c) {
     if (m.diffuse[c] == 0.0 && ambientTotal[c] != 0.0) diffuseCoversAmbient = false;
   }
-  const bool single = isGrey(m.specular) && transmit < 1.0 && diffuseCoversAmbient;
-  result.layered = !single;
-  result.textures = single ? singleLayer(m, ambientLight, reflection, transmit, indent)
-                           : layered(m, ambientTotal, reflection, transmit, indent,
-                                     result.notes);
+  if (picture != nullptr) {
+    if (povImageFileType(picture->path).empty()) {
+      result.notes.push_back("POV-Ray 3.7 reads no files like " + picture->path +
+                             ": convert the picture to PNG for POV-Ray");
+    }
+    // The texel replaces ambient and diffuse, so only emission keeps the single layer off.
+    const bool single = isGrey(m.specular) && transmit < 1.0 && m.emissive == Color(0.0);
+    result.layered = !single;
+    result.textures =
+        single ? pictureSingleLayer(m, settings, ambientLight, reflection, transmit, *picture, indent)
+               : layered(m, settings, ambientTotal, reflection, transmit, picture, indent,
+                         result.notes);
+  } else {
+    const bool single = isGrey(m.specular) && transmit < 1.0 && diffuseCoversAmbient;
+    result.layered = !single;
+    result.textures = single ? singleLayer(m, ambientLight, reflection, transmit, indent)
+                             : layered(m, settings, ambientTotal, reflection, transmit, nullptr,
+                                       indent, result.notes);
+  }
   if (transmit > 0.0) {
     if (!(m.speedOfLight > 0.0)) {
       throw std::invalid_argument("speedOfLight must be positive, not " +

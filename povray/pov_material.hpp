@@ -19,6 +19,7 @@
 //   only shadow rays see (POV-Ray's image rays are primary and refracted rays, so refracted
 //   rays skip it too). Its shadow factor is T per crossing, as Hill's.
 
+#include "povray/pov_image_map.hpp"
 #include "render/material.hpp"
 #include "render/scene.hpp"
 
@@ -37,9 +38,10 @@ struct PovMaterial {
   std::vector<std::string> notes;             // remarks for a comment above the object
 };
 
-// `indent` prefixes every line written.
+// `indent` prefixes every line written. `picture`: the material's texture is a picture the
+// shape takes (povray/pov_image_map.hpp); null otherwise (untextured or a solid texture).
 PovMaterial translateMaterial(const Material& material, const SceneSettings& settings,
-                              const std::string& indent);
+                              const std::string& indent, const PovPicture* picture = nullptr);
 
 // The texture of the shadow-only stand-in: black, no lighting, transmit `transmit`.
 std::string shadowProxyTexture(double transmit, const std::string& indent);

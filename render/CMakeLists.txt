@@ -35,6 +35,7 @@ add_library(hillray_render STATIC
   textures/noise_pattern_parameters.cpp
   textures/wood.cpp
   textures/marble.cpp
+  textures/image_texture.cpp
   render_statistics.cpp
   antialiasing/antialiasing.cpp
   antialiasing/centre_sampling.cpp

@@ -3,6 +3,7 @@
 // with their materials, lights, the camera and scene-wide settings.
 
 #include "render/camera_spec.hpp"
+#include "image/image.hpp"
 #include "image/color.hpp"
 #include "render/light.hpp"
 #include "render/material.hpp"
@@ -47,10 +48,13 @@ struct SceneObject {
   bool isBoolean() const { return operation.has_value(); }
 };
 
-// Hill's `makePixmap INDEX FILE`: the image a positive texture number refers to.
+// Hill's `makePixmap INDEX FILE`: the image a positive texture number refers to
+// (render/textures/image_texture.hpp). A later `makePixmap` of the same index replaces it, for
+// every object (Hill's course code kept one picture per index, looked up when drawing).
 struct Pixmap {
   int index = 0;
   std::string path;  // resolved, as found on disk
+  std::shared_ptr<const Image> picture;  // linear colour, value / 255 of 8-bit files; opaque
 };
 
 // Hill's scene statements and their defaults (sdl.md part 1).
@@ -82,6 +86,14 @@ struct Scene {
   std::optional<CameraSpec> camera;  // absent: frame the scene (render/default_camera.hpp)
   SceneSettings settings;
   std::vector<Pixmap> pixmaps;
+
+  // The picture `makePixmap index` made, or null.
+  const Image* picture(int index) const {
+    for (const Pixmap& pixmap : pixmaps) {
+      if (pixmap.index == index) return pixmap.picture.get();
+    }
+    return nullptr;
+  }
 
   Bounds3 worldBounds() const;
   // How many objects of each kind (shape kinds and Boolean names), operands included.

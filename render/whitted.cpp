@@ -3,10 +3,12 @@
 #include "render/csg.hpp"
 
 #include "render/float_error.hpp"
+#include "render/textures/image_texture.hpp"
 #include "render/textures/solid_texture.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace hillray {
 namespace {
@@ -37,6 +39,22 @@ Point3 solidTexturePoint(const SurfaceInteraction& hit) {
   const Vec3 outward =
       glm::normalize(glm::transpose(glm::dmat3(worldFromObject.matrix())) * hit.normal);
   return offsetRayOrigin(p, objectError, outward, -outward);
+}
+
+// The picture's colour at the hit, if the material's texture is a pixmap that was made and
+// the shape takes pictures there (render/textures/image_texture.hpp).
+std::optional<Color> imageTexel(const Scene& scene, const SurfaceInteraction& hit) {
+  const SceneObject& object = *hit.object;
+  const Image* picture = scene.picture(object.material.texture);
+  if (picture == nullptr) return std::nullopt;
+  const std::optional<ImageProjection> projection = imageProjectionOf(object.shape->kind());
+  if (!projection) return std::nullopt;
+  const Vec3 objectNormal = glm::transpose(glm::dmat3(object.worldFromObject.matrix())) * hit.normal;
+  const Point3 objectPoint = solidTexturePoint(hit);
+  const std::optional<ImagePart> part = imagePartAt(*projection, objectPoint, objectNormal);
+  if (!part) return std::nullopt;
+  return imageTextureColour(*picture, *projection, object.material.textureParameters, *part,
+                            objectPoint);
 }
 
 template <typename Visit>
@@ -176,10 +194,12 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
   Color ambient = material.ambient;
   Color diffuse = material.diffuse;
   if constexpr (E.has(Effects::texture)) {
-    if (material.texture != 0) {
+    if (material.texture < 0) {
       const double value = solidTextureValue(material, solidTexturePoint(hit));
       ambient *= value;
       diffuse *= value;
+    } else if (material.texture > 0) {
+      if (const std::optional<Color> texel = imageTexel(scene_, hit)) ambient = diffuse = *texel;
     }
   }
   Color colour = material.emissive + ambient * scene_.settings.globalAmbient;

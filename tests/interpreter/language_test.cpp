@@ -362,12 +362,52 @@ TEST_F(FileTest, MissingPixmapNamesWhereItLooked) {
 }
 
 TEST_F(FileTest, PixmapFoundBesideTheScene) {
-  write("neat.bmp", "not really an image");
+  // A 2x1 binary PPM under a .bmp name: the content decides how it is read.
+  write("neat.bmp", std::string("P6\n2 1\n255\n") + std::string("\xff\x00\x00\x00\x00\xff", 6));
   const std::string scene = write("scene.sdl", "makePixmap 2 neat.bmp texture 2 sphere");
   const ast::Program program = parseFile(scene);
   const Evaluation e = evaluate(program);
   ASSERT_EQ(e.scene.pixmaps.size(), 1u);
   EXPECT_EQ(e.scene.pixmaps[0].index, 2);
+  ASSERT_NE(e.scene.picture(2), nullptr);
+  EXPECT_EQ(e.scene.picture(2)->width, 2);
+  EXPECT_EQ(e.scene.picture(2)->at(1, 0), Color(0.0, 0.0, 1.0));
+  EXPECT_TRUE(e.warnings.empty());
+}
+
+TEST_F(FileTest, UnreadablePixmapIsALocatedError) {
+  write("neat.bmp", "not really an image");
+  const std::string scene = write("scene.sdl", "makePixmap 2 neat.bmp");
+  const auto e = errorOf("makePixmap 2 neat.bmp", EvaluationOptions{}, scene);
+  EXPECT_NE(e.message.find("pixmap file `neat.bmp`"), std::string::npos) << e.message;
+  EXPECT_NE(e.message.find("cannot be read as a picture"), std::string::npos) << e.message;
+  EXPECT_EQ(e.column, 14u);
+}
+
+TEST_F(FileTest, PicturesThatCannotShowAreWarnedAbout) {
+  write("pic.ppm", std::string("P6\n1 1\n255\n") + "abc");
+  const std::string scene = write(
+      "scene.sdl",
+      "makePixmap 1 pic.ppm\ntexture 1 torus\ntexture 3 sphere\n"
+      "texture 1 parameters 4 0 0 1 1 cylinder\nspecularFraction .5 surfaceRoughness .2\n");
+  const Evaluation e = evaluate(parseFile(scene));
+  std::vector<std::string> messages;
+  for (const Diagnostic& w : e.warnings) {
+    messages.push_back(std::to_string(w.location.line) + ":" + std::to_string(w.location.column) +
+                       " " + w.message);
+  }
+  const auto has = [&](const std::string& start, const std::string& part) {
+    for (const std::string& m : messages) {
+      if (m.rfind(start, 0) == 0 && m.find(part) != std::string::npos) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has("2:11 ", "a torus takes no picture")) << ::testing::PrintToString(messages);
+  EXPECT_TRUE(has("3:9 ", "no `makePixmap 3 FILE`")) << ::testing::PrintToString(messages);
+  EXPECT_TRUE(has("4:11 ", "d must be a + 360")) << ::testing::PrintToString(messages);
+  EXPECT_TRUE(has("5:1 ", "`specularFraction` (Cook-Torrance")) << ::testing::PrintToString(messages);
+  EXPECT_TRUE(has("5:21 ", "`surfaceRoughness` (Cook-Torrance")) << ::testing::PrintToString(messages);
+  EXPECT_EQ(messages.size(), 5u) << ::testing::PrintToString(messages);
 }
 
 }  // namespace

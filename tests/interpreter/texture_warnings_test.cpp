@@ -50,17 +50,21 @@ TEST(TextureWarningTest, ParametersThatDoNotFitTheTextureAreWarnedAtTheParameter
 TEST(TextureWarningTest, ParametersAreJudgedByTheTextureTheObjectIsMadeWith) {
   // Hill's room2.dat: parameters for a pixmap, left in the material for a checkerboard.
   const Evaluated e =
-      run("texture 1 parameters 4 -1 -1 1 1 cube\n"  // a pixmap's window: not judged here
+      run("texture 1 parameters 4 -1 -1 1 1 cube\n"  // a pixmap's window: fits the cube
           "texture -1 cylinder cylinder\n"           // the checkerboard cannot read it: once
           "texture -3 sphere");                      // nor the marble
   const std::vector<std::string> m = messages(e);
-  ASSERT_EQ(m.size(), 2u) << testing::PrintToString(m);
+  ASSERT_EQ(m.size(), 3u) << testing::PrintToString(m);
   EXPECT_EQ(m[0],
             "`parameters` do not fit the checkerboard (texture -1): cell edge -1 is not a "
             "positive number; the defaults are used");
   EXPECT_EQ(m[1],
             "`parameters` do not fit the marble (texture -3): scale -1 is not a positive "
             "number; the defaults are used");
+  // The window fits the cube's faces; but no makePixmap 1 makes the picture (said at the end).
+  EXPECT_EQ(m[2],
+            "texture 1 names pixmap 1, which no `makePixmap 1 FILE` in the scene makes: objects "
+            "made with it are drawn untextured");
   for (const Diagnostic& d : e.evaluation.warnings) EXPECT_EQ(d.location.line, 1u);
   // Parameters written after the texture count too; defaultMaterials clears them.
   EXPECT_EQ(run("texture -3 parameters 2 1 -1 sphere").evaluation.warnings.size(), 1u);

@@ -1,0 +1,95 @@
+// room2.dat (../shared/corpus/hill/scenes) with stand-ins for its two bitmaps, neat.bmp and
+// cool.bmp, which were never published: made here as 24-bit BMP files and found through a
+// search directory (-I), the scene renders completely, and its pictures show.
+#include "grammar/parser.hpp"
+#include "image/image_io.hpp"
+#include "interpreter/interpreter.hpp"
+#include "render/renderer.hpp"
+#include "tests/support/scratch_directory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace hillray {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path room2 = fs::path(HILLRAY_SHARED_DIR) / "corpus/hill/scenes/room2.dat";
+
+// A stand-in picture: w x h texels, colours from the seed, no two texels alike.
+void writeStandIn(const fs::path& path, int seed) {
+  Image8 picture;
+  picture.width = 12;
+  picture.height = 9;
+  for (int y = 0; y < picture.height; ++y) {
+    for (int x = 0; x < picture.width; ++x) {
+      picture.values.push_back(static_cast<std::uint8_t>(30 + 18 * x + seed));
+      picture.values.push_back(static_cast<std::uint8_t>(220 - 22 * y));
+      picture.values.push_back(static_cast<std::uint8_t>((seed * 37 + 11 * x * y) % 256));
+    }
+  }
+  writeImage8(path, picture);
+}
+
+// room2.dat's text. `taperedTube` (lines 171, 175 and 241) is another branch's shape: until
+// it is in the language these lines are left out, and the rest of the file must still render.
+// ASSERTION TO REVISIT AT THE MERGE: once `taperedTube` parses, the whole file is used.
+std::string room2Text() {
+  std::ifstream in(room2, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  bool tubesKnown = true;
+  try {
+    parseText("taperedTube 1 .05", "probe.sdl");
+  } catch (const std::exception&) {
+    tubesKnown = false;
+  }
+  if (tubesKnown) return text.str();
+  std::string withoutTubes;
+  std::string line;
+  while (std::getline(text, line)) {
+    if (line.find("taperedTube") == std::string::npos) withoutTubes += line + "\n";
+  }
+  return withoutTubes;
+}
+
+Image8 renderRoom2(const fs::path& pictures) {
+  const ast::Program program = parseText(room2Text(), room2.string());
+  EvaluationOptions options;
+  options.searchDirectories = {pictures};
+  const Evaluation evaluation = evaluate(program, options);
+  EXPECT_EQ(evaluation.scene.pixmaps.size(), 2u);
+  for (const Diagnostic& warning : evaluation.warnings) {
+    EXPECT_EQ(warning.message.find("picture"), std::string::npos) << warning.message;
+    EXPECT_EQ(warning.message.find("pixmap"), std::string::npos) << warning.message;
+  }
+  RenderSettings settings;
+  settings.width = 96;
+  settings.height = 72;
+  return quantise(renderScene(evaluation.scene, settings));
+}
+
+TEST(Room2Pictures, RendersWithStandInBitmapsFoundThroughASearchDirectory) {
+  if (!fs::exists(room2)) GTEST_SKIP() << "../shared/corpus/hill is absent: the corpus tests run in CI";
+  testing_support::ScratchDirectory first("hillray-room2");
+  testing_support::ScratchDirectory second("hillray-room2");
+  writeStandIn(first.path() / "neat.bmp", 0);
+  writeStandIn(first.path() / "cool.bmp", 90);
+  writeStandIn(second.path() / "neat.bmp", 50);  // another wall picture, the same cube picture
+  writeStandIn(second.path() / "cool.bmp", 90);
+  const Image8 a = renderRoom2(first.path());
+  const Image8 b = renderRoom2(second.path());
+  ASSERT_EQ(a.values.size(), b.values.size());
+  // The wall (texture 1, neat.bmp) shows its picture: changing the picture changes the image.
+  size_t differing = 0;
+  for (size_t i = 0; i < a.values.size(); ++i) differing += a.values[i] != b.values[i];
+  EXPECT_GT(differing, a.values.size() / 50) << "the wall's picture does not show";
+}
+
+}  // namespace
+}  // namespace hillray
