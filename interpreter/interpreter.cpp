@@ -118,7 +118,10 @@ class Interpreter {
     // The main file counts as included, so that a file including it back is a cycle.
     for (const auto& file : program.files) {
       std::error_code error;
-      if (fs::is_regular_file(file->name, error)) includeChain_.push_back(fs::weakly_canonical(file->name, error));
+      if (fs::is_regular_file(file->name, error)) {
+        includeChain_.push_back(fs::weakly_canonical(file->name, error));
+        recordFileRead(file->name);
+      }
     }
     runBlock(program.statements);
     booleans_.finish();
@@ -136,6 +139,11 @@ class Interpreter {
   }
 
  private:
+  void recordFileRead(const fs::path& path) {
+    const fs::path normal = fs::absolute(path).lexically_normal();
+    if (filesRecorded_.insert(normal).second) evaluation_.filesRead.push_back(path);
+  }
+
   struct DefinitionEntry {
     const ast::Definition* node;
     bool used = false;
@@ -241,6 +249,7 @@ class Interpreter {
   void run(const ast::Include& include) {
     const fs::path path = findFile(include.path, directoryOf(include.location),
                                    options_.searchDirectories, include.pathLocation, "included file");
+    recordFileRead(path);
     std::error_code ignored;
     const fs::path identity = fs::weakly_canonical(path, ignored);
     for (const fs::path& active : includeChain_) {
@@ -269,6 +278,7 @@ class Interpreter {
       located.notes.push_back("note: the mesh was named at " + describe(mesh.pathLocation));
       throw SourceError(std::move(located), error.file());
     }
+    recordFileRead(meshes_.filesFound().back());
     addShape(std::move(shape), mesh.location);
   }
 
@@ -288,6 +298,7 @@ class Interpreter {
       fail(pixmap.pathLocation, "pixmap file `" + pixmap.path + "` (" + path.string() +
                                     ") cannot be read as a picture: " + error.what());
     }
+    recordFileRead(path);
     std::vector<Pixmap>& pixmaps = evaluation_.scene.pixmaps;
     const int whole = static_cast<int>(index);
     std::erase_if(pixmaps, [whole](const Pixmap& p) { return p.index == whole; });
@@ -621,6 +632,7 @@ class Interpreter {
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
   std::vector<fs::path> includeChain_;
+  std::set<fs::path> filesRecorded_;  // Evaluation::filesRead, to keep each once
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;
   std::array<std::shared_ptr<const Shape>, shapeKindCount> genericShapes_;  // by ShapeKind
