@@ -365,6 +365,15 @@ struct action<pixmap_statement> {
   }
 };
 
+template <>
+struct action<background_image_statement> {
+  template <typename ActionInput>
+  static void apply(const ActionInput& in, ParseState& state) {
+    state.currentStatements().push_back(ast::Statement{ast::BackgroundImage{
+        std::move(state.pendingPath), locationOf(in, state), state.pendingPathLocation}});
+  }
+};
+
 // ---- polyhedron { face ... } --------------------------------------------------------------
 
 template <>

@@ -212,6 +212,13 @@ struct MakePixmap {
   SourceLocation pathLocation;
 };
 
+// backgroundImage FILE
+struct BackgroundImage {
+  std::string path;
+  SourceLocation location;
+  SourceLocation pathLocation;
+};
+
 // polyhedron { face nx ny nz bx by bz ... }: outward normal and a point on each face plane
 struct PolyhedronFace {
   SourceLocation location;  // of `face`
@@ -261,7 +268,8 @@ struct Statement {
   using Node = std::variant<Command, std::unique_ptr<Definition>, std::unique_ptr<Use>,
                             std::unique_ptr<Let>, std::unique_ptr<Repeat>, std::unique_ptr<If>,
                             std::unique_ptr<Include>, std::unique_ptr<Mesh>,
-                            std::unique_ptr<MakePixmap>, std::unique_ptr<Polyhedron>,
+                            std::unique_ptr<MakePixmap>, std::unique_ptr<BackgroundImage>,
+                            std::unique_ptr<Polyhedron>,
                             std::unique_ptr<BooleanBlock>, std::unique_ptr<Camera>>;
   Node node;
 

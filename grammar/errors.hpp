@@ -183,6 +183,9 @@ HILLRAY_ERROR_MESSAGE(mesh_path,
 HILLRAY_ERROR_MESSAGE(pixmap_index,
                       missingValueError(site, "makePixmap", "a pixmap index", pixmapUsage));
 HILLRAY_ERROR_MESSAGE(pixmap_path, missingPixmapFileError(site, state));
+HILLRAY_ERROR_MESSAGE(background_image_path,
+                      missingFileNameError(site, "backgroundImage", false,
+                                           "backgroundImage FILE  or  backgroundImage \"FILE\""));
 HILLRAY_ERROR_MESSAGE(string_close, unterminatedStringError(site, state));
 
 // ---- Blocks of settings -------------------------------------------------------------------

@@ -63,8 +63,8 @@ inline constexpr std::array<KeywordInfo, 45> keywordTable{{
 
 // The words of the statements that are not a keyword and its numbers, and of their clauses.
 enum class Word {
-  def, use, camera, let, repeat, if_, else_, include, mesh, makePixmap, polyhedron,
-  from, to, step, face,
+  def, use, camera, let, repeat, if_, else_, include, mesh, makePixmap, backgroundImage,
+  polyhedron, from, to, step, face,
 };
 
 struct WordInfo {
@@ -76,7 +76,7 @@ struct WordInfo {
   bool reserved;
 };
 
-inline constexpr std::array<WordInfo, 15> wordTable{{
+inline constexpr std::array<WordInfo, 16> wordTable{{
     {Word::def, "def", true},
     {Word::use, "use", true},
     {Word::camera, "camera", true},
@@ -87,6 +87,7 @@ inline constexpr std::array<WordInfo, 15> wordTable{{
     {Word::include, "include", true},
     {Word::mesh, "mesh", true},
     {Word::makePixmap, "makePixmap", true},
+    {Word::backgroundImage, "backgroundImage", true},
     {Word::polyhedron, "polyhedron", true},
     {Word::from, "from", false},
     {Word::to, "to", false},

@@ -181,6 +181,11 @@ struct pixmap_path : pegtl::seq<file_name> {};
 struct pixmap_statement : pegtl::seq<pixmap_keyword, skip, pegtl::must<pixmap_index>, skip,
                                      pegtl::must<pixmap_path>> {};
 
+struct background_image_keyword : table_word<ast::Word::backgroundImage> {};
+struct background_image_path : pegtl::seq<file_name> {};
+struct background_image_statement
+    : pegtl::seq<background_image_keyword, skip, pegtl::must<background_image_path>> {};
+
 // ---- polyhedron { face nx ny nz bx by bz ... } --------------------------------------------
 
 struct face_argument : pegtl::seq<argument_value> {};
@@ -231,6 +236,7 @@ struct camera_statement
 struct statement
     : pegtl::sor<definition, use_statement, camera_statement, let_statement, repeat_statement,
                  if_statement, include_statement, mesh_statement, pixmap_statement,
+                 background_image_statement,
                  polyhedron_statement, boolean_block<ast::BooleanOperation::unionOf>,
                  boolean_block<ast::BooleanOperation::intersectionOf>,
                  boolean_block<ast::BooleanOperation::differenceOf>, any_command> {};

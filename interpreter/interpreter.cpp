@@ -305,6 +305,23 @@ class Interpreter {
     pixmaps.push_back(Pixmap{whole, path.string(), std::move(picture)});
   }
 
+  void run(const ast::BackgroundImage& statement) {
+    const fs::path path = findFile(statement.path, directoryOf(statement.location),
+                                   options_.searchDirectories, statement.pathLocation,
+                                   "backgroundImage file");
+    try {
+      Image image = readImage(path);
+      image.alpha.clear();  // pictures are opaque (docs/language.md)
+      evaluation_.scene.settings.backgroundImage = std::make_shared<const Image>(std::move(image));
+    } catch (const std::exception& error) {
+      fail(statement.pathLocation, "backgroundImage file `" + statement.path + "` (" +
+                                       path.string() + ") cannot be read as a picture: " +
+                                       error.what());
+    }
+    evaluation_.scene.settings.backgroundImagePath = path.string();
+    recordFileRead(path);
+  }
+
   void run(const ast::Polyhedron& polyhedron) {
     std::vector<HalfSpace> halfSpaces;
     for (const ast::PolyhedronFace& face : polyhedron.faces) {

@@ -3,6 +3,7 @@ add_library(hillray_povray STATIC
   pov_format.cpp
   pov_material.cpp
   pov_image_map.cpp
+  pov_backdrop.cpp
   pov_shapes.cpp
   pov_export.cpp
   povray_runner.cpp

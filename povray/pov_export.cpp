@@ -1,5 +1,6 @@
 #include "povray/pov_export.hpp"
 
+#include "povray/pov_backdrop.hpp"
 #include "povray/pov_format.hpp"
 #include "povray/pov_material.hpp"
 #include "povray/pov_shapes.hpp"
@@ -271,6 +272,11 @@ std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, i
       << cameraBlock(camera, width, height);
   for (const PointLight& light : scene.lights) out << lightBlock(light);
   if (!scene.lights.empty()) out << "\n";
+  if (const std::optional<Backdrop> backdrop =
+          Backdrop::forScene(scene, PerspectiveCamera(camera, width, height))) {
+    out << pov::backdropBlock(*backdrop,
+                              std::filesystem::absolute(scene.settings.backgroundImagePath).string());
+  }
   for (const TriangleMesh* mesh : meshOrder) {
     out << pov::meshDeclaration(*mesh, meshNames.at(mesh));
   }

@@ -36,6 +36,7 @@ add_library(hillray_render STATIC
   textures/wood.cpp
   textures/marble.cpp
   textures/image_texture.cpp
+  backdrop.cpp
   render_statistics.cpp
   antialiasing/antialiasing.cpp
   antialiasing/centre_sampling.cpp

@@ -21,6 +21,10 @@ class PerspectiveCamera {
 
   // Where every primary ray starts.
   const Point3& eye() const { return eye_; }
+  // The ray through (x, y) goes along direction + (x/W - 1/2) right + (1/2 - y/H) up.
+  const Vec3& direction() const { return direction_; }
+  const Vec3& right() const { return right_; }
+  const Vec3& up() const { return up_; }
 
  private:
   Point3 eye_;

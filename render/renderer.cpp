@@ -38,6 +38,7 @@ struct TraceContext {
   const PerspectiveCamera& camera;
   int maxRecursionDepth;
   InteriorStack cameraInteriors;  // what the camera's eye is inside
+  std::optional<Backdrop> backdrop;  // the scene's backgroundImage, if any
 };
 
 // The camera-ray tracer for one set of effects; the dispatch table below holds one per set,
@@ -46,7 +47,8 @@ template <unsigned EffectBits>
 SampleTracer makeSampleTracer(const TraceContext& context) {
   return [tracer = WhittedTracer<Effects{EffectBits}>(context.scene, context.intersector,
                                                       context.maxRecursionDepth,
-                                                      context.cameraInteriors),
+                                                      context.cameraInteriors,
+                                                      context.backdrop ? &*context.backdrop : nullptr),
           &camera = context.camera](double x, double y) {
     return tracer.radiance(camera.generateRay(x, y));
   };
@@ -116,7 +118,8 @@ struct TileRenderer::Context {
         maxDepth(settings.maxRecursionDepth.value_or(scene.settings.maxRecursionDepth)),
         traced(tracedEffects(scene, settings, maxDepth)),
         trace(scene, intersector, camera, maxDepth,
-              traced.has(Effects::refraction) ? interiorsAround(scene, camera.eye()) : InteriorStack{}),
+              traced.has(Effects::refraction) ? interiorsAround(scene, camera.eye()) : InteriorStack{},
+              Backdrop::forScene(scene, camera)),
         colourTracer(sampleTracers[traced.bits](trace)),
         coverageTracer(makeCoverageTracer(trace)),
         antialiaser(makeAntialiaser(settings.antialiasing)),

@@ -60,6 +60,9 @@ struct Pixmap {
 // Hill's scene statements and their defaults (sdl.md part 1).
 struct SceneSettings {
   Color background{0.0, 0.0, 0.6};
+  // `backgroundImage FILE`: the picture behind everything (render/backdrop.hpp), or null.
+  std::shared_ptr<const Image> backgroundImage;
+  std::string backgroundImagePath;  // as found on disk
   Color globalAmbient{0.1};
   double minReflectivity = 0.5;
   double minTransparency = 0.5;

@@ -146,9 +146,10 @@ double crossSurface(InteriorStack& interiors, const SceneObject* object) {
 
 template <Effects E>
 WhittedTracer<E>::WhittedTracer(const Scene& scene, const SceneIntersector& intersector,
-                                int maxRecursionDepth, const InteriorStack& cameraInteriors)
+                                int maxRecursionDepth, const InteriorStack& cameraInteriors,
+                                const Backdrop* backdrop)
     : scene_(scene), intersector_(intersector), maxDepth_(maxRecursionDepth),
-      cameraInteriors_(cameraInteriors) {}
+      cameraInteriors_(cameraInteriors), backdrop_(backdrop) {}
 
 template <Effects E>
 Color WhittedTracer<E>::radiance(const Ray& ray) const {
@@ -161,7 +162,12 @@ Color WhittedTracer<E>::radiance(const Ray& ray) const {
 template <Effects E>
 Color WhittedTracer<E>::trace(const Ray& ray, const Path& path) const {
   SurfaceInteraction hit;
-  if (!intersector_.intersect(ray, infinity, hit)) return scene_.settings.background;
+  if (!intersector_.intersect(ray, infinity, hit)) {
+    if (backdrop_ != nullptr && !path.mirrored) {
+      if (const std::optional<Color> picture = backdrop_->seen(ray)) return *picture;
+    }
+    return scene_.settings.background;
+  }
   return shade(ray, hit, path);
 }
 
@@ -283,6 +289,11 @@ Color WhittedTracer<E>::traceSecondary(RayKind kind, const SurfaceInteraction& f
     return Color(0.0);
   }
   counters.count(kind);
+  if (kind == RayKind::reflected || kind == RayKind::internallyReflected) {
+    Path mirrored = child;
+    mirrored.mirrored = true;
+    return trace(spawnRay(from, direction), mirrored);
+  }
   return trace(spawnRay(from, direction), child);
 }
 

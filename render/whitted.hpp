@@ -22,6 +22,7 @@
 //    is below 1/255 is not traced and gives black.
 
 #include "render/effects.hpp"
+#include "render/backdrop.hpp"
 #include "render/intersection.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
@@ -70,8 +71,9 @@ class WhittedTracer {
  public:
   // Scene and intersector must outlive the tracer. maxRecursionDepth overrides the scene's.
   // Camera rays start inside `cameraInteriors` (interiorsAround the camera's eye).
+  // `backdrop`: the scene's backgroundImage for the camera (render/backdrop.hpp), or null.
   WhittedTracer(const Scene& scene, const SceneIntersector& intersector, int maxRecursionDepth,
-                const InteriorStack& cameraInteriors = {});
+                const InteriorStack& cameraInteriors = {}, const Backdrop* backdrop = nullptr);
   WhittedTracer(const Scene& scene, const SceneIntersector& intersector)
       : WhittedTracer(scene, intersector, scene.settings.maxRecursionDepth) {}
 
@@ -84,6 +86,7 @@ class WhittedTracer {
     int depth = 0;
     double weight = 1.0;
     bool continued = false;  // a straight-on ray: the surface it meets adds no level
+    bool mirrored = false;   // a mirror ray, or one that came from one: it misses the backdrop
     [[no_unique_address]] std::conditional_t<E.has(Effects::refraction), InteriorStack, NoInteriors>
         interiors;
   };
@@ -106,6 +109,7 @@ class WhittedTracer {
   const SceneIntersector& intersector_;
   int maxDepth_;
   InteriorStack cameraInteriors_;
+  const Backdrop* backdrop_;
 };
 
 }  // namespace hillray
