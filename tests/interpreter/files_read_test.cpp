@@ -35,7 +35,7 @@ TEST_F(FilesReadTest, TheSceneThenEachIncludeMeshAndPixmapOnceInTheOrderMet) {
   write("parts/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   write("parts/look.sdl", "diffuse 0 1 0\n");
   write("parts/shapes.sdl", "include \"look.sdl\"\nmesh tri.obj\n");
-  write("neat.bmp", "not really an image");
+  write("neat.bmp", std::string("P6\n1 1\n255\n") + "abc");  // a picture: makePixmap reads it
   const fs::path scene = write("scene.sdl",
                                "include \"parts/shapes.sdl\"\n"
                                "makePixmap 1 neat.bmp\n"
