@@ -9,6 +9,7 @@
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
 #include "interpreter/texture_warnings.hpp"
+#include "image/image_io.hpp"
 #include "render/ray_tree_budget.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
@@ -132,6 +133,7 @@ class Interpreter {
     }
     warnAboutThresholds();
     warnAboutRayTrees();
+    textureWarnings_.sceneFinished(evaluation_.scene);
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
@@ -299,8 +301,36 @@ class Interpreter {
     }
     const fs::path path =
         findFile(pixmap.path, directoryOf(pixmap.location), files_, pixmap.pathLocation, pixmapFile);
+    std::shared_ptr<const Image> picture;
+    try {
+      Image image = readImage(path);
+      image.alpha.clear();  // pictures are opaque (docs/language.md)
+      picture = std::make_shared<const Image>(std::move(image));
+    } catch (const std::exception& error) {
+      fail(pixmap.pathLocation, "pixmap file `" + pixmap.path + "` (" + path.string() +
+                                    ") cannot be read as a picture: " + error.what());
+    }
     recordFileRead(path);
-    evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
+    std::vector<Pixmap>& pixmaps = evaluation_.scene.pixmaps;
+    const int whole = static_cast<int>(index);
+    std::erase_if(pixmaps, [whole](const Pixmap& p) { return p.index == whole; });
+    pixmaps.push_back(Pixmap{whole, path.string(), std::move(picture)});
+  }
+
+  void run(const ast::BackgroundImage& statement) {
+    const fs::path path = findFile(statement.path, directoryOf(statement.location), files_,
+                                   statement.pathLocation, backgroundImageFile);
+    try {
+      Image image = readImage(path);
+      image.alpha.clear();  // pictures are opaque (docs/language.md)
+      evaluation_.scene.settings.backgroundImage = std::make_shared<const Image>(std::move(image));
+    } catch (const std::exception& error) {
+      fail(statement.pathLocation, "backgroundImage file `" + statement.path + "` (" +
+                                       path.string() + ") cannot be read as a picture: " +
+                                       error.what());
+    }
+    evaluation_.scene.settings.backgroundImagePath = path.string();
+    recordFileRead(path);
   }
 
   void run(const ast::Polyhedron& polyhedron) {
@@ -445,8 +475,14 @@ class Interpreter {
         material.speedOfLight = speed;
         break;
       }
-      case ast::Keyword::specularFraction: material.specularFraction = number(a[0]); break;
-      case ast::Keyword::surfaceRoughness: material.surfaceRoughness = number(a[0]); break;
+      case ast::Keyword::specularFraction:
+        material.specularFraction = number(a[0]);
+        warnCookTorrance(command.location, "specularFraction");
+        break;
+      case ast::Keyword::surfaceRoughness:
+        material.surfaceRoughness = number(a[0]);
+        warnCookTorrance(command.location, "surfaceRoughness");
+        break;
       case ast::Keyword::texture:
         material.texture = wholeNumber(a[0], -1'000'000, 1'000'000, "texture");
         textureWarnings_.textureStatement(material.texture, a[0].location);
@@ -553,7 +589,7 @@ class Interpreter {
       fail(location, "the scene makes more than " + std::to_string(limits::maxObjects) + " objects");
     }
     noteThresholdUse();
-    textureWarnings_.objectMade(material_);
+    textureWarnings_.objectMade(material_, shape->kind(), location);
     booleans_.add(SceneObject{std::move(shape), worldFromObject, material_, provenanceOf(location), {}, {}});
   }
 
@@ -609,6 +645,15 @@ class Interpreter {
 
   void warn(const SourceLocation& location, std::string message) {
     evaluation_.warnings.push_back(Diagnostic{Severity::warning, location, std::move(message), {}});
+  }
+
+  // Hill's Cook-Torrance parameters are read and kept, but neither hillray nor POV-Ray shades
+  // with them: one warning per statement (a loop runs it many times).
+  void warnCookTorrance(const SourceLocation& location, const char* keyword) {
+    if (!cookTorranceWarned_.insert(keyOf(location)).second) return;
+    warn(location, std::string("`") + keyword +
+                       "` (Cook-Torrance, Hill ch. 8) is read but not rendered: hillray shades "
+                       "with Phong-Blinn highlights (specular, specularExponent), as POV-Ray does");
   }
 
   // Remembers which reflectivity/transparency statements objects were made under, to warn at
@@ -686,6 +731,7 @@ class Interpreter {
   SourceLocation reflectivityLocation_;
   SourceLocation transparencyLocation_;
   std::map<LocationKey, std::pair<SourceLocation, double>> reflectivityUses_;
+  std::set<LocationKey> cookTorranceWarned_;
   std::map<LocationKey, std::pair<SourceLocation, double>> transparencyUses_;
   struct BranchingUse {
     SourceLocation location;  // the later of the two statements

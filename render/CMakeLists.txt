@@ -37,6 +37,8 @@ add_library(hillray_render STATIC
   textures/noise_pattern_parameters.cpp
   textures/wood.cpp
   textures/marble.cpp
+  textures/image_texture.cpp
+  backdrop.cpp
   render_statistics.cpp
   antialiasing/antialiasing.cpp
   antialiasing/centre_sampling.cpp

@@ -25,6 +25,7 @@
 //    share is not traced and gives black (render/ray_tree_budget.hpp).
 
 #include "render/effects.hpp"
+#include "render/backdrop.hpp"
 #include "render/intersection.hpp"
 #include "render/ray_tree_budget.hpp"
 #include "render/render_statistics.hpp"
@@ -75,8 +76,9 @@ class WhittedTracer {
  public:
   // Scene and intersector must outlive the tracer. maxRecursionDepth overrides the scene's.
   // Camera rays start inside `cameraInteriors` (interiorsAround the camera's eye).
+  // `backdrop`: the scene's backgroundImage for the camera (render/backdrop.hpp), or null.
   WhittedTracer(const Scene& scene, const SceneIntersector& intersector, int maxRecursionDepth,
-                const InteriorStack& cameraInteriors = {});
+                const InteriorStack& cameraInteriors = {}, const Backdrop* backdrop = nullptr);
   WhittedTracer(const Scene& scene, const SceneIntersector& intersector)
       : WhittedTracer(scene, intersector, scene.settings.maxRecursionDepth) {}
 
@@ -90,6 +92,7 @@ class WhittedTracer {
     double weight = 1.0;
     bool continued = false;  // a straight-on ray: the surface it meets adds no level
     std::int64_t budget = maxRaysPerCameraRay;  // rays this ray's tree may trace, itself included
+    bool mirrored = false;   // a mirror ray, or one that came from one: it misses the backdrop
     [[no_unique_address]] std::conditional_t<E.has(Effects::refraction), InteriorStack, NoInteriors>
         interiors;
   };
@@ -112,6 +115,7 @@ class WhittedTracer {
   const SceneIntersector& intersector_;
   int maxDepth_;
   InteriorStack cameraInteriors_;
+  const Backdrop* backdrop_;
 };
 
 }  // namespace hillray
