@@ -7,6 +7,8 @@ add_library(hillray_grammar STATIC
   number_conversion.cpp
   error_text.cpp
   did_you_mean.cpp
+  curly_quotes.cpp
+  recovery.cpp
   errors.cpp
   errors_expression.cpp
   parser.cpp

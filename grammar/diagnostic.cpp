@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
+#include <stdexcept>
 #include <string_view>
 
 namespace hillray {
@@ -109,36 +110,115 @@ std::string shownText(std::string_view text) {
 
 std::string quotedText(std::string_view text) { return "`" + shownText(text) + "`"; }
 
-std::string formatDiagnostic(const Diagnostic& diagnostic) {
+namespace {
+
+// ANSI SGR sequences, as compilers colour their messages.
+constexpr std::string_view kBold = "\x1b[1m";
+constexpr std::string_view kRed = "\x1b[1;31m";
+constexpr std::string_view kMagenta = "\x1b[1;35m";
+constexpr std::string_view kCyan = "\x1b[1;36m";
+constexpr std::string_view kGreen = "\x1b[1;32m";
+constexpr std::string_view kReset = "\x1b[0m";
+
+// `text` between `colour` and a reset when colouring, else as it is.
+std::string painted(std::string_view text, std::string_view colour, DiagnosticStyle style) {
+  if (!style.colour || text.empty()) return std::string(text);
+  return std::string(colour) + std::string(text) + std::string(kReset);
+}
+
+constexpr std::string_view kNotePrefix = "note:";
+
+// A note line, its "note:" painted.
+std::string noteLine(std::string_view note, DiagnosticStyle style) {
+  if (note.substr(0, kNotePrefix.size()) == kNotePrefix) {
+    return painted(kNotePrefix, kCyan, style) + std::string(note.substr(kNotePrefix.size()));
+  }
+  return std::string(note);
+}
+
+}  // namespace
+
+std::string contextNoteMessage(const ContextNote& note) {
+  switch (note.kind) {
+    case ContextNote::Kind::use: return "in `use " + shownText(note.name) + "`";
+    case ContextNote::Kind::include: return "included from";
+    case ContextNote::Kind::omitted: break;
+  }
+  return "(" + std::to_string(note.omittedSteps) + " more `use` and `include` steps)";
+}
+
+std::string formatContextNote(const ContextNote& note) {
+  std::string text = "note: " + contextNoteMessage(note);
+  if (note.kind == ContextNote::Kind::omitted) return text;
+  text += note.kind == ContextNote::Kind::use ? " at " : " ";
+  text += note.file;
+  if (note.line != 0) text += ':' + std::to_string(note.line) + ':' + std::to_string(note.column);
+  return text;
+}
+
+std::string formatDiagnostic(const Diagnostic& diagnostic, DiagnosticStyle style) {
   const SourceLocation& where = diagnostic.location;
   std::string text;
   if (where.file != nullptr && where.line != 0) {
-    text += where.file->name + ':' + std::to_string(where.line) + ':' +
-            std::to_string(where.column) + ": ";
+    text += painted(where.file->name + ':' + std::to_string(where.line) + ':' +
+                        std::to_string(where.column) + ":",
+                    kBold, style) +
+            " ";
   } else if (where.file != nullptr) {
-    text += where.file->name + ": ";
+    text += painted(where.file->name + ":", kBold, style) + " ";
   }
-  text += severityName(diagnostic.severity);
-  text += ": ";
-  text += diagnostic.message;
+  const bool warning = diagnostic.severity == Severity::warning;
+  text += painted(std::string(severityName(diagnostic.severity)) + ":", warning ? kMagenta : kRed,
+                  style);
+  text += ' ';
+  text += painted(diagnostic.message, kBold, style);
   text += '\n';
   if (where.file != nullptr && where.line != 0) {
-    appendLineAndCaret(text, where.file->lineText(where.line),
+    std::string excerpt;
+    appendLineAndCaret(excerpt, where.file->lineText(where.line),
                        where.column == 0 ? 0 : where.column - 1);
+    if (style.colour) {
+      // The caret line is the second of the two: paint its caret.
+      const std::size_t caret = excerpt.rfind('^');
+      excerpt.replace(caret, 1, painted("^", kGreen, style));
+    }
+    text += excerpt;
   }
   for (const std::string& note : diagnostic.notes) {
-    text += note;
+    text += noteLine(note, style);
+    text += '\n';
+  }
+  for (const ContextNote& note : diagnostic.context) {
+    text += noteLine(formatContextNote(note), style);
     text += '\n';
   }
   return text;
 }
 
+namespace {
+
+std::string formatAll(const std::vector<Diagnostic>& diagnostics) {
+  std::string text;
+  for (const Diagnostic& diagnostic : diagnostics) text += formatDiagnostic(diagnostic);
+  return text;
+}
+
+}  // namespace
+
 SourceError::SourceError(Diagnostic diagnostic)
-    : std::runtime_error(formatDiagnostic(diagnostic)), diagnostic_(std::move(diagnostic)) {}
+    : SourceError(std::move(diagnostic), nullptr) {}
 
 SourceError::SourceError(Diagnostic diagnostic, std::shared_ptr<const SourceFile> file)
-    : std::runtime_error(formatDiagnostic(diagnostic)),
-      diagnostic_(std::move(diagnostic)),
-      file_(std::move(file)) {}
+    : std::runtime_error(formatDiagnostic(diagnostic)), file_(std::move(file)) {
+  diagnostics_.push_back(std::move(diagnostic));
+}
+
+SourceError::SourceError(std::vector<Diagnostic> diagnostics,
+                         std::shared_ptr<const SourceFile> file)
+    : std::runtime_error(formatAll(diagnostics)),
+      diagnostics_(std::move(diagnostics)),
+      file_(std::move(file)) {
+  if (diagnostics_.empty()) throw std::logic_error("a SourceError needs a diagnostic");
+}
 
 }  // namespace hillray

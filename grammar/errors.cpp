@@ -2,6 +2,7 @@
 
 #include "grammar/errors.hpp"
 
+#include "grammar/curly_quotes.hpp"
 #include "grammar/did_you_mean.hpp"
 #include "grammar/error_text.hpp"
 #include "grammar/keyword_table.hpp"
@@ -64,6 +65,10 @@ bool isStatementWord(std::string_view word) {
 }
 
 }  // namespace
+
+void addCurlyQuoteNote(Diagnostic& diagnostic, const ErrorSite& site) {
+  if (auto note = curlyQuoteNote(tokenAt(site.rest))) diagnostic.notes.push_back(std::move(*note));
+}
 
 SourceLocation endOfInputLocation(const SourceFile& file) {
   const std::string_view text = file.text;

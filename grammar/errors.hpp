@@ -53,6 +53,9 @@ Diagnostic missingFileNameError(const ErrorSite& site, std::string_view keyword,
 Diagnostic missingPixmapFileError(const ErrorSite& site, const ParseState& state);
 Diagnostic unterminatedStringError(const ErrorSite& site, const ParseState& state);
 
+// Something after the one expression of a value (`-D NAME=VALUE`).
+Diagnostic valueEndError(const ErrorSite& site);
+
 // ---- Expressions (errors_expression.cpp) ----
 // "expected an expression <after>, found ..."; at the end of the input inside parentheses,
 // the unclosed `(` instead.
@@ -137,6 +140,7 @@ HILLRAY_ERROR_MESSAGE(let_name, missingDeclaredNameError(site, "let", "variable"
 HILLRAY_ERROR_MESSAGE(let_equals,
                       expectedAfterError(site, "`=`", "`let " + state.pendingName + "`", letUsage));
 HILLRAY_ERROR_MESSAGE(let_value, expectedExpressionError(site, state, "after `=`"));
+HILLRAY_ERROR_MESSAGE(value_end, valueEndError(site));
 
 // ---- repeat -------------------------------------------------------------------------------
 
@@ -246,12 +250,18 @@ ErrorSite siteOf(const ParseInput& in, const ParseState& state) {
   return site;
 }
 
+// A curly quote in the token at the site: a note saying to use straight quotes.
+void addCurlyQuoteNote(Diagnostic& diagnostic, const ErrorSite& site);
+
 template <typename Rule>
 struct error_control : pegtl::normal<Rule> {
   template <typename ParseInput>
   [[noreturn]] static void raise(const ParseInput& in, ParseState& state) {
     static_assert(hasErrorMessage<Rule>, "a rule in must<> or raise<> has no error message");
-    throw SourceError(error_message<Rule>::make(siteOf(in, state), state));
+    const ErrorSite site = siteOf(in, state);
+    Diagnostic diagnostic = error_message<Rule>::make(site, state);
+    addCurlyQuoteNote(diagnostic, site);
+    throw SourceError(std::move(diagnostic));
   }
 
   // must<R> matches R without rewinding on failure (PEGTL's rewind_mode::dontcare, since it

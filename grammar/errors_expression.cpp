@@ -70,6 +70,11 @@ Diagnostic closingParenthesisError(const ErrorSite& site, const ParseState& stat
   return error(site, std::move(message), std::move(notes));
 }
 
+Diagnostic valueEndError(const ErrorSite& site) {
+  return error(site, "unexpected " + describeExpressionFound(site.rest) + " after the value",
+               {"note: a value is one expression, as after `let NAME =`"});
+}
+
 Diagnostic keywordAsNameError(const ErrorSite& site) {
   const std::string_view word = identifierAt(site.rest);
   return error(site, quotedText(word) + " is a keyword, not a name",

@@ -4,6 +4,7 @@
 // the stacks of the expression being read.
 
 #include "grammar/ast.hpp"
+#include "grammar/diagnostic.hpp"
 #include "grammar/source.hpp"
 
 #include <cstddef>
@@ -86,6 +87,34 @@ struct ParseState {
   bool pendingElseIf = false;
   std::string pendingPath;
   SourceLocation pendingPathLocation;
+
+  // ---- Error recovery (recovery.hpp) ----
+  std::vector<Diagnostic> errors;  // the errors recovered from so far, in the order found
+
+  // The sizes of the stacks when a statement starts: an error in it puts them back.
+  struct Checkpoint {
+    std::size_t operands = 0, operators = 0, calls = 0, openParentheses = 0, openBlocks = 0;
+    std::size_t expressionNesting = 0;
+  };
+  Checkpoint checkpoint() const {
+    return {operands.size(),        operators.size(),  calls.size(),
+            openParentheses.size(), openBlocks.size(), expressionNesting};
+  }
+  // Drops what the failed statement left: its operands and operators, the blocks it opened
+  // (with the half-built nodes in them).
+  void restore(const Checkpoint& at) {
+    truncate(operands, at.operands);
+    truncate(operators, at.operators);
+    truncate(calls, at.calls);
+    truncate(openParentheses, at.openParentheses);
+    truncate(openBlocks, at.openBlocks);
+    expressionNesting = at.expressionNesting;
+  }
+
+  template <typename T>
+  static void truncate(std::vector<T>& stack, std::size_t size) {
+    if (stack.size() > size) stack.erase(stack.begin() + static_cast<std::ptrdiff_t>(size), stack.end());
+  }
 
   ast::Expression popOperand() {
     ast::Expression expression = std::move(operands.back().expression);

@@ -16,9 +16,12 @@
 // - Recursion goes through braced blocks, each `{` counted against maxBlockNesting, and
 //   through expressions, each `(`, unary operator and `^` counted against
 //   maxExpressionNesting (parse_state.hpp), so no input can overflow the stack.
+// - Each statement position is wrapped in recover_statement (recovery.hpp): an error there is
+//   recorded and parsing resumes at the next statement, so one run reports every error.
 
 #include "grammar/ast.hpp"
 #include "grammar/keyword_table.hpp"
+#include "grammar/recovery.hpp"
 #include "grammar/rules_expression.hpp"
 #include "grammar/rules_lexical.hpp"
 
@@ -50,7 +53,8 @@ struct not_a_statement : pegtl::raise<not_a_statement> {};
 struct unmatched_close_brace
     : pegtl::seq<pegtl::at<close_brace_char>, pegtl::raise<unmatched_close_brace>> {};
 
-struct block_item : pegtl::sor<unclosed_block, statement, not_a_statement> {};
+struct block_item
+    : pegtl::sor<unclosed_block, recover_statement<pegtl::sor<statement, not_a_statement>>> {};
 
 template <typename Owner>
 struct block : pegtl::seq<pegtl::must<block_open<Owner>>, skip,
@@ -235,7 +239,15 @@ struct statement
                  boolean_block<ast::BooleanOperation::intersectionOf>,
                  boolean_block<ast::BooleanOperation::differenceOf>, any_command> {};
 
-struct top_level_item : pegtl::sor<statement, unmatched_close_brace, not_a_statement> {};
+struct top_level_item
+    : recover_statement<pegtl::sor<statement, unmatched_close_brace, not_a_statement>> {};
 struct program : pegtl::seq<skip, pegtl::until<pegtl::eof, top_level_item, skip>> {};
+
+// ---- A value alone: `-D NAME=VALUE` on the command line -----------------------------------
+
+// One expression, as after `let NAME =`, and nothing else.
+struct value_end : pegtl::eof {};
+struct value_text
+    : pegtl::seq<operand_skip, pegtl::must<let_value>, operator_skip, pegtl::must<value_end>> {};
 
 }  // namespace hillray::grammar

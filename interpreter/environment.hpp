@@ -2,11 +2,17 @@
 // The names a script has bound with `let`, `repeat` and def parameters, in nested scopes.
 // Scoping is dynamic, like the rest of Hill's `use`: a definition's body sees the caller's
 // names, plus its own parameters, which shadow them.
+//
+// Names given on the command line (`-D NAME=VALUE`, `clock` with --frames) are fixed in the
+// outermost scope, the scope of the files' top level: a top-level `let` of such a name (the
+// value the scene gives it when the command line does not) leaves it as given. In any inner
+// scope a name is bound as usual, shadowing the fixed one.
 
 #include "grammar/source.hpp"
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -16,8 +22,18 @@ class Environment {
  public:
   Environment() { scopes_.emplace_back(); }
 
-  // Binds (or rebinds) `name` in the innermost scope.
-  void bind(const std::string& name, double value) { scopes_.back()[name] = value; }
+  // Binds (or rebinds) `name` in the innermost scope, unless that is the outermost scope and
+  // the name is fixed there.
+  void bind(const std::string& name, double value) {
+    if (scopes_.size() == 1 && fixed_.count(name) != 0) return;
+    scopes_.back()[name] = value;
+  }
+
+  // Binds `name` in the outermost scope and fixes it there (see above).
+  void fix(const std::string& name, double value) {
+    scopes_.front()[name] = value;
+    fixed_.insert(name);
+  }
 
   std::optional<double> lookup(const std::string& name) const {
     for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope) {
@@ -52,6 +68,7 @@ class Environment {
 
  private:
   std::vector<std::map<std::string, double, std::less<>>> scopes_;
+  std::set<std::string, std::less<>> fixed_;
 };
 
 }  // namespace hillray

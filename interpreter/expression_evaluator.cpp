@@ -46,12 +46,14 @@ const BuiltinFunction builtinFunctions[] = {
     {"degrees", 1, [](const double* a) { return a[0] * (180.0 / M_PI); }},
 };
 
-// Names every script can use without binding them.
+// Names every script can use without binding them. `clock` is the animation clock, 0 unless
+// the command line sets it (--frames, -D clock=...: EvaluationOptions::predefinedNames), as in
+// POV-Ray. A script may bind either name itself.
 struct BuiltinConstant {
   const char* name;
   double value;
 };
-const BuiltinConstant builtinConstants[] = {{"pi", M_PI}};
+const BuiltinConstant builtinConstants[] = {{"pi", M_PI}, {"clock", 0.0}};
 
 double finiteOrFail(double value, const SourceLocation& location, const std::string& what) {
   if (!std::isfinite(value)) {
@@ -155,6 +157,12 @@ class Evaluator {
 
 double evaluateExpression(const ast::Expression& expression, const Environment& environment) {
   return Evaluator(environment)(expression);
+}
+
+std::vector<std::string> builtinConstantNames() {
+  std::vector<std::string> names;
+  for (const BuiltinConstant& constant : builtinConstants) names.emplace_back(constant.name);
+  return names;
 }
 
 std::vector<std::string> builtinFunctionNames() {

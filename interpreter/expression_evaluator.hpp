@@ -6,6 +6,9 @@
 #include "grammar/ast.hpp"
 #include "interpreter/environment.hpp"
 
+#include <string>
+#include <vector>
+
 namespace hillray {
 
 // Throws SourceError: unknown name or function, wrong argument count, a non-finite result.
@@ -13,5 +16,7 @@ double evaluateExpression(const ast::Expression& expression, const Environment& 
 
 // Names every built-in function, for documentation and "did you mean" notes.
 std::vector<std::string> builtinFunctionNames();
+// Names every predefined name (pi, clock).
+std::vector<std::string> builtinConstantNames();
 
 }  // namespace hillray

@@ -1,5 +1,6 @@
 #include "interpreter/file_search.hpp"
 
+#include "grammar/curly_quotes.hpp"
 #include "grammar/diagnostic.hpp"
 
 #include <cstdlib>
@@ -50,6 +51,7 @@ fs::path findFile(const std::string& name, const fs::path& firstDirectory,
   if (!written.is_absolute()) {
     notes.push_back("note: add directories to search with -I DIR or HILLRAY_PATH=DIR1:DIR2");
   }
+  if (auto note = curlyQuoteNote(name)) notes.push_back(std::move(*note));
   throw SourceError(Diagnostic{Severity::error, where, what + " `" + name + "` not found", std::move(notes)});
 }
 

@@ -75,7 +75,12 @@ class Interpreter {
       std::error_code error;
       if (fs::is_regular_file(file->name, error)) includeChain_.push_back(fs::weakly_canonical(file->name, error));
     }
-    runBlock(program.statements);
+    for (const auto& [name, value] : options_.predefinedNames) environment_.fix(name, value);
+    try {
+      runBlock(program.statements);
+    } catch (const SourceError& error) {
+      throw withContext(error);
+    }
     booleans_.finish();
     if (!stack_.empty()) {
       warn(pushLocations_.back(), "`push` is never popped (" + std::to_string(stack_.size()) +
@@ -90,6 +95,51 @@ class Interpreter {
   }
 
  private:
+  // A `use` or `include` whose statements are running: the chain an error notes.
+  struct ContextFrame {
+    ContextNote::Kind kind;
+    std::string name;  // of the definition a `use` runs
+    SourceLocation location;
+  };
+
+  // The error with the chain of running `use` and `include` statements as its context (as
+  // context_ was when it was thrown: frames are popped only on the way out of a statement that
+  // succeeded), and with its file kept alive if an included program, about to be destroyed
+  // with the evaluation, holds it.
+  SourceError withContext(const SourceError& error) const {
+    // Innermost first; in a longer chain than maxContextNotes, the innermost ones, a note of how
+    // many are left out, and the outermost (the statement of the scene file itself).
+    const auto noteOf = [](const ContextFrame& frame) {
+      return ContextNote{frame.kind, frame.name,
+                         frame.location.file ? frame.location.file->name : "",
+                         frame.location.line, frame.location.column};
+    };
+    std::vector<ContextNote> notes;
+    const std::size_t count = context_.size();
+    const std::size_t innermost = count > maxContextNotes ? maxContextNotes - 2 : count;
+    for (std::size_t k = 0; k < innermost; ++k) notes.push_back(noteOf(context_[count - 1 - k]));
+    if (count > maxContextNotes) {
+      ContextNote omitted;
+      omitted.kind = ContextNote::Kind::omitted;
+      omitted.omittedSteps = count - innermost - 1;
+      notes.push_back(std::move(omitted));
+      notes.push_back(noteOf(context_.front()));
+    }
+    std::vector<Diagnostic> diagnostics = error.diagnostics();
+    for (Diagnostic& diagnostic : diagnostics) {
+      diagnostic.context.insert(diagnostic.context.end(), notes.begin(), notes.end());
+    }
+    std::shared_ptr<const SourceFile> file = error.file();
+    if (!file) {
+      for (const auto& included : evaluation_.includedPrograms) {
+        for (const auto& owned : included->files) {
+          if (owned.get() == diagnostics.front().location.file) file = owned;
+        }
+      }
+    }
+    return SourceError(std::move(diagnostics), std::move(file));
+  }
+
   struct DefinitionEntry {
     const ast::Definition* node;
     bool used = false;
@@ -156,9 +206,11 @@ class Interpreter {
     const Environment::ScopeGuard scope(environment_);
     for (size_t i = 0; i < values.size(); ++i) environment_.bind(definition.parameters[i].name, values[i]);
     useChain_.push_back(use.name);
+    context_.push_back(ContextFrame{ContextNote::Kind::use, use.name, use.location});
     entry.active = true;
     runBlock(definition.body);
     entry.active = false;
+    context_.pop_back();
     useChain_.pop_back();
   }
 
@@ -205,11 +257,13 @@ class Interpreter {
     if (includeChain_.size() >= limits::maxIncludeDepth) {
       fail(include.location, "`include` nested more than " + std::to_string(limits::maxIncludeDepth) + " deep");
     }
+    context_.push_back(ContextFrame{ContextNote::Kind::include, "", include.location});
     auto program = std::make_shared<const ast::Program>(parseFile(path));
     evaluation_.includedPrograms.push_back(program);
     includeChain_.push_back(identity);
     runBlock(program->statements);
     includeChain_.pop_back();
+    context_.pop_back();
   }
 
   void run(const ast::Mesh& mesh) {
@@ -552,6 +606,7 @@ class Interpreter {
   TextureWarnings textureWarnings_{evaluation_.warnings};
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
+  std::vector<ContextFrame> context_;
   std::vector<fs::path> includeChain_;
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;

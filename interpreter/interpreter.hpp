@@ -11,6 +11,8 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace hillray {
@@ -20,7 +22,13 @@ struct EvaluationOptions {
   // the command line's -I directories, then the HILLRAY_PATH entries.
   std::vector<std::filesystem::path> searchDirectories;
   int teapotTessellation = 8;  // quads per Bezier patch side
+  // Names bound before the scene runs: `-D NAME=VALUE` and, for --frames, `clock`. A `let` of
+  // one of them at the top level of the scene (or of a file it includes there) keeps the value
+  // given here; inside a block `let` shadows it as usual (interpreter/environment.hpp).
+  std::vector<std::pair<std::string, double>> predefinedNames;
 };
+
+inline constexpr std::size_t maxContextNotes = 10;
 
 struct Evaluation {
   Scene scene;
@@ -30,7 +38,10 @@ struct Evaluation {
 };
 
 // Throws SourceError for an error in the script (undefined or redefined def, pop on an empty
-// stack, recursive use, a singular transform, a degenerate camera, a missing mesh, ...).
+// stack, recursive use, a singular transform, a degenerate camera, a missing mesh, ...): the
+// first one met, evaluation stops there. Its diagnostic's context lists the `use` and
+// `include` statements that led to it, innermost first (at most maxContextNotes of them; a
+// note says how many more were left out).
 Evaluation evaluate(const ast::Program& program, const EvaluationOptions& options = {});
 
 }  // namespace hillray
