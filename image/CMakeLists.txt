@@ -12,6 +12,7 @@ add_library(hillray_image STATIC
   image_files_pnm.cpp
   image_files_oiio_loader.cpp
   image_compare.cpp
+  image_difference_maps.cpp
   image_error.cpp
 )
 target_include_directories(hillray_image PUBLIC ${HILLRAY_INCLUDE_ROOT})

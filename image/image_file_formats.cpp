@@ -15,20 +15,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The extensions OpenImageIO writes with 16-bit integer samples (TIFF, and the netpbm names
+// other than .ppm, which the pnm row writes); the others it writes in 8 bits (JPEG, BMP, ...)
+// or in floats.
+constexpr std::array<std::string_view, 4> kSixteenBitExtensions{".tif", ".tiff", ".pgm", ".pnm"};
+
 // OpenImageIO's answer for the extension; formats of floating-point samples are written as
 // 32-bit floats.
 OutputSupport openImageIOSupport(const fs::path& path) {
   const oiio::FormatSupport support = oiio::formatSupport(path);
   const std::string extension = lowercaseExtension(path);
-  return {support.writable, support.alpha, extension == ".exr" || extension == ".hdr"};
+  const bool sixteenBits = std::find(kSixteenBitExtensions.begin(), kSixteenBitExtensions.end(),
+                                     extension) != kSixteenBitExtensions.end();
+  return {support.writable, support.alpha, extension == ".exr" || extension == ".hdr", sixteenBits};
 }
 
 constexpr std::array<FileFormatInfo, 3> kFileFormats{{
     {FileFormat::png, ".png", png::hasPngSignature,
-     [](const fs::path&) { return OutputSupport{true, true, false}; }, png::write,
+     [](const fs::path&) { return OutputSupport{true, true, false, true}; }, png::write,
      [](const fs::path& path, std::optional<SampleType>) { return png::read(path); }},
     {FileFormat::pnm, ".ppm", pnm::hasBinaryPnmSignature,
-     [](const fs::path&) { return OutputSupport{true, false, false}; }, pnm::write,
+     [](const fs::path&) { return OutputSupport{true, false, false, true}; }, pnm::write,
      [](const fs::path& path, std::optional<SampleType>) { return pnm::read(path); }},
     {FileFormat::openImageIO, "", nullptr, openImageIOSupport, oiio::write, oiio::read},
 }};

@@ -24,6 +24,7 @@ struct OutputSupport {
   bool writable = false;      // there is a writer for the name's extension
   bool alpha = false;         // ... which can hold an alpha channel
   bool floatSamples = false;  // ... which holds floating-point samples (written unclamped)
+  bool sixteenBits = false;   // ... which holds 16-bit integer samples
 };
 
 struct FileFormatInfo {

@@ -67,6 +67,10 @@ OutputFormat checkedOutputFormat(const fs::path& path, const ImageWriteOptions& 
   }
   const OutputFormat format = outputFormatFor(path);
   checkAlpha(path, format, options.alpha);
+  if (options.bitsPerChannel == 16 && !format.support.sixteenBits && !format.support.floatSamples) {
+    throw writeError(path, "the '" + path.extension().string() +
+                               "' format cannot hold 16 bits per channel (.png, .ppm and .tif can)");
+  }
   return format;
 }
 
@@ -148,6 +152,8 @@ void checkRead(const fs::path& path, const Raster& raster) {
 }
 
 }  // namespace
+
+bool writesFloatSamples(const fs::path& path) { return outputFormatFor(path).support.floatSamples; }
 
 void checkImageOutputPath(const fs::path& path, const ImageWriteOptions& options) {
   checkedOutputFormat(path, options);

@@ -19,9 +19,9 @@
 namespace hillray {
 
 struct ImageWriteOptions {
-  // 8 or 16, for formats of integer samples. Formats of floating-point samples (.exr, .hdr)
-  // always hold 32-bit floats; formats that cannot hold 16 bits (JPEG, BMP, ...) are
-  // converted to what they hold by OpenImageIO.
+  // 8 or 16, for formats of integer samples: PNG, PPM and TIFF hold 16; for formats that hold
+  // only 8 (JPEG, BMP, ...) 16 is refused. Formats of floating-point samples (.exr, .hdr)
+  // always hold 32-bit floats, whatever this says.
   int bitsPerChannel = 8;
   // Write Image::alpha (1 everywhere if the image has none) as a fourth channel. Only for
   // formats that hold alpha (PNG, TIFF, OpenEXR, ...): for others writing fails.
@@ -42,6 +42,11 @@ void writeImage8(const std::filesystem::path& path, const Image8& image);
 // making the image.
 void checkImageOutputPath(const std::filesystem::path& path,
                           const ImageWriteOptions& options = {});
+
+// Whether files of this name are written with floating-point samples (.exr, .hdr), for which
+// ImageWriteOptions::bitsPerChannel does not apply. Throws as checkImageOutputPath does for a
+// name it cannot write.
+bool writesFloatSamples(const std::filesystem::path& path);
 
 // Reads any format as 8-bit RGB: alpha dropped, grey repeated in R, G and B, 16-bit samples
 // rounded to the nearest 8-bit value, floating-point ones clamped and quantised.

@@ -5,6 +5,7 @@ add_library(hillray_povray STATIC
   pov_shapes.cpp
   pov_export.cpp
   povray_runner.cpp
+  povray_antialiasing.cpp
 )
 target_include_directories(hillray_povray PUBLIC ${HILLRAY_INCLUDE_ROOT})
 target_link_libraries(hillray_povray PUBLIC hillray_render PRIVATE hillray_platform)
