@@ -3,6 +3,10 @@
 add_library(hillray_cli STATIC
   progress_bar.cpp
   commands.cpp
+  error_reporting.cpp
+  diagnostics_json.cpp
+  frames.cpp
+  options_file.cpp
   antialiasing_options.cpp
   scene_loading.cpp
   scene_json.cpp

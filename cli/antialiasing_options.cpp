@@ -1,5 +1,7 @@
 #include "cli/antialiasing_options.hpp"
 
+#include "cli/exit_status.hpp"
+
 #include <iterator>
 #include <sstream>
 
@@ -90,6 +92,21 @@ std::string antialiasingOptionHelp(AntialiasingOption option) {
   }
   if (option == AntialiasingOption::filter) help << filtersHelp();
   return help.str();
+}
+
+void checkAntialiasingOptionsApply(AntialiasingMethod method,
+                                   const std::vector<AntialiasingOption>& given) {
+  const AntialiasingMethodInfo& info = antialiasingMethod(method);
+  for (const AntialiasingOption option : given) {
+    if (info.uses(option)) continue;
+    std::string methods;
+    for (const AntialiasingMethodInfo& other : antialiasingMethods()) {
+      if (!other.uses(option)) continue;
+      methods += (methods.empty() ? "" : ", ") + std::string(other.name);
+    }
+    throw UsageError(antialiasingFlag(option) + " does not apply to --aa " + std::string(info.name) +
+                     " (it applies to " + methods + ")");
+  }
 }
 
 }  // namespace hillray::cli

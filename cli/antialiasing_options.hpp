@@ -25,4 +25,10 @@ std::string antialiasingMethodHelp();
 // threshold's says each group's default, the filter's adds the filters and their default radii.
 std::string antialiasingOptionHelp(AntialiasingOption option);
 
+// Refuses (UsageError, exit status 2) an option given that the method does not use, naming the
+// methods it applies to: "--samples does not apply to --aa none (it applies to grid, jitter,
+// random)". The method table says which apply (AntialiasingMethodInfo::uses).
+void checkAntialiasingOptionsApply(AntialiasingMethod method,
+                                   const std::vector<AntialiasingOption>& given);
+
 }  // namespace hillray::cli

@@ -2,16 +2,23 @@
 
 #include "cli/scene_loading.hpp"
 
+#include "cli/antialiasing_options.hpp"
+#include "cli/diagnostics_json.hpp"
+#include "cli/error_reporting.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/frames.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/scene_json.hpp"
 #include "grammar/parser.hpp"
 #include "image/image_compare.hpp"
+#include "image/image_difference_maps.hpp"
 #include "image/image_io.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/interpreter.hpp"
 #include "platform/atomic_file.hpp"
 #include "platform/temporary_directory.hpp"
 #include "povray/pov_export.hpp"
+#include "povray/povray_antialiasing.hpp"
 #include "povray/povray_runner.hpp"
 #include "render/default_camera.hpp"
 #include "render/renderer.hpp"
@@ -20,24 +27,13 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <set>
 #include <sstream>
+#include <string>
 
 namespace hillray::cli {
 namespace {
-
-
-// Runs a command body, turning the errors a user can cause into messages and exit status 1.
-template <typename Body>
-int reportingErrors(Body&& body) {
-  try {
-    return body();
-  } catch (const SourceError& error) {
-    std::cerr << error.what();  // the formatted diagnostic (its source may be gone by now)
-  } catch (const std::exception& error) {
-    std::cerr << "hillray: error: " << error.what() << "\n";
-  }
-  return 1;
-}
 
 std::string formatVector(const Vec3& v) {
   std::ostringstream out;
@@ -45,49 +41,150 @@ std::string formatVector(const Vec3& v) {
   return out.str();
 }
 
-Image renderWithProgress(const Scene& scene, RenderSettings settings) {
+Image renderWithProgress(const Scene& scene, RenderSettings settings, const MessageOptions& messages) {
+  if (messages.quiet) return renderScene(scene, settings);
   ProgressBar progress("rendering");
   settings.onProgress = [&progress](int done, int total) { progress.update(done, total); };
   return renderScene(scene, settings);
 }
 
+// -o's default: the scene's name with .png, in the current directory (as POV-Ray writes its
+// image in the current directory).
+std::filesystem::path defaultOutput(const SceneInput& input) {
+  return input.scene.stem().string() + ".png";
+}
+
+// An output image the command cannot write (its extension, options its format cannot hold, a
+// directory that is not there) is a usage error, found before any time is spent.
+void checkOutput(const std::filesystem::path& path, const ImageWriteOptions& options = {}) {
+  try {
+    checkImageOutputPath(path, options);
+    if (options.bitsPerChannel == 16 && writesFloatSamples(path)) {
+      throw std::runtime_error("--bit-depth applies to formats of integer samples (.png, .ppm, "
+                               ".tif): '" + path.extension().string() + "' holds 32-bit floats");
+    }
+  } catch (const std::runtime_error& error) {
+    throw UsageError(error.what());
+  }
+}
+
+// Renders `scene` and writes it to `output`.
+void renderImage(const RenderOptions& options, const Scene& scene,
+                 const std::filesystem::path& output, const ImageWriteOptions& writeOptions) {
+  RenderSettings settings;
+  settings.width = options.size.width;
+  settings.height = options.size.height;
+  settings.threads = options.threads;
+  settings.antialiasing = options.antialiasing;
+  settings.shadows = !options.noShadows;
+  if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
+  settings.alpha = options.alpha;
+  RenderStatistics statistics;
+  if (options.statistics) settings.statistics = &statistics;
+  const auto start = std::chrono::steady_clock::now();
+  const Image image = renderWithProgress(scene, settings, options.input.messages);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.statistics) std::cerr << formatStatistics(statistics);
+  writeImage(output, image, writeOptions);
+  if (!options.input.messages.quiet) {
+    std::cerr << "hillray: wrote " << output.string() << " (" << image.width << "x"
+              << image.height << ", " << seconds << " s)\n";
+  }
+}
+
+// The scene of each frame: the program parsed once, evaluated with the command line's names
+// and the frame's; a warning is printed once, by the first frame that gives it.
+class FrameScenes {
+ public:
+  explicit FrameScenes(const SceneInput& input)
+      : input_(input), names_(commandLineNames(input.definitions)), program_(parseFile(input.scene)) {}
+
+  Evaluation evaluate(const NamedValues& frameNames) {
+    Evaluation evaluation = evaluateScene(program_, input_, mergedNames(names_, frameNames));
+    std::vector<Diagnostic> fresh;
+    for (const Diagnostic& warning : evaluation.warnings) {
+      if (reported_.insert(formatDiagnostic(warning)).second) fresh.push_back(warning);
+    }
+    reportWarnings(fresh, input_.messages);
+    return evaluation;
+  }
+
+ private:
+  const SceneInput& input_;
+  NamedValues names_;
+  ast::Program program_;
+  std::set<std::string> reported_;
+};
 
 }  // namespace
 
 int renderCommand(const RenderOptions& options) {
-  return reportingErrors([&] {
+  return reportingErrors(options.input.messages, [&] {
+    checkAntialiasingOptionsApply(options.antialiasing.method, options.antialiasingGiven);
     const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
-    checkImageOutputPath(options.output, writeOptions);
-    const LoadedScene loaded = loadScene(options.input);
-    RenderSettings settings;
-    settings.width = options.size.width;
-    settings.height = options.size.height;
-    settings.threads = options.threads;
-    settings.antialiasing = options.antialiasing;
-    settings.shadows = !options.noShadows;
-    if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
-    settings.alpha = options.alpha;
-    RenderStatistics statistics;
-    if (options.statistics) settings.statistics = &statistics;
-    const auto start = std::chrono::steady_clock::now();
-    const Image image = renderWithProgress(loaded.evaluation.scene, settings);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (options.statistics) std::cerr << formatStatistics(statistics);
-    writeImage(options.output, image, writeOptions);
-    std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x"
-              << image.height << ", " << seconds << " s)\n";
-    return 0;
+    const std::filesystem::path output =
+        options.output.empty() ? defaultOutput(options.input) : options.output;
+    if (options.frames.empty()) {
+      if (hasFrameNumber(output)) {
+        throw UsageError("-o " + output.string() + " has a frame number but no --frames is given");
+      }
+      checkOutput(withoutFramePattern(output), writeOptions);
+      FrameScenes scenes(options.input);
+      renderImage(options, scenes.evaluate({}).scene, withoutFramePattern(output), writeOptions);
+      return int(exitSuccess);
+    }
+    // --frames A:B: the scene evaluated again for each frame, with its clock.
+    const FrameRange range = parseFrameRange(options.frames);
+    checkOutput(frameOutputPath(output, range.first, range), writeOptions);
+    FrameScenes scenes(options.input);
+    for (int frame = range.first; frame <= range.last; ++frame) {
+      const Evaluation evaluation = scenes.evaluate({{"clock", clockAt(range, frame)}});
+      renderImage(options, evaluation.scene, frameOutputPath(output, frame, range), writeOptions);
+    }
+    return int(exitSuccess);
   });
 }
 
+namespace {
+
+// check --diagnostics json: every error and warning, as JSON on stdout; exit status 1 if there
+// is an error (a warning, under --warnings-as-errors).
+int checkDiagnosticsJson(const CheckOptions& options) {
+  std::vector<Diagnostic> diagnostics;
+  const auto print = [&] {
+    std::cout << diagnosticsToJson(diagnostics);
+    for (const Diagnostic& diagnostic : diagnostics) {
+      if (diagnostic.severity == Severity::error) return int(exitSceneError);
+    }
+    return int(exitSuccess);
+  };
+  const NamedValues names = commandLineNames(options.input.definitions);  // a UsageError escapes
+  try {
+    const ast::Program program = parseFile(options.input.scene);
+    const Evaluation evaluation = evaluateScene(program, options.input, names);
+    diagnostics = options.input.messages.warningsAsErrors ? warningsAsErrors(evaluation.warnings)
+                                                          : evaluation.warnings;
+    return print();  // while the program and evaluation hold the files
+  } catch (const SourceError& error) {
+    diagnostics = error.diagnostics();
+    return print();  // while the error holds the file
+  } catch (const std::exception& error) {
+    diagnostics = {Diagnostic{Severity::error, {}, error.what(), {}}};
+    return print();
+  }
+}
+
+}  // namespace
+
 int checkCommand(const CheckOptions& options) {
-  return reportingErrors([&] {
+  return reportingErrors(options.input.messages, [&] {
+    if (options.diagnosticsJson) return checkDiagnosticsJson(options);
     const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;
     if (options.json) {
       std::cout << sceneToJson(scene, cameraFor(scene));
-      return 0;
+      return int(exitSuccess);
     }
     std::cout << "scene: " << options.input.scene.string() << "\n";
     std::cout << "objects: " << scene.objects.size() << "\n";
@@ -102,28 +199,50 @@ int checkCommand(const CheckOptions& options) {
     std::cout << "background: " << formatVector(scene.settings.background) << "\n";
     std::cout << "globalAmbient: " << formatVector(scene.settings.globalAmbient) << "\n";
     std::cout << "warnings: " << loaded.evaluation.warnings.size() << "\n";
-    return 0;
+    return int(exitSuccess);
   });
 }
 
 int exportPovCommand(const ExportOptions& options) {
-  return reportingErrors([&] {
+  return reportingErrors(options.input.messages, [&] {
     const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;
     platform::writeTextFileAtomically(
         options.output,
         exportPov(scene, cameraFor(scene), options.size.width, options.size.height));
-    return 0;
+    return int(exitSuccess);
   });
 }
 
+namespace {
+
+void printWorstPixels(const std::vector<PixelDifference>& worst) {
+  if (worst.empty()) return;
+  std::printf("worst pixels (x y from the top left: hillray, POV-Ray, largest channel difference):\n");
+  for (const PixelDifference& pixel : worst) {
+    std::printf("  %4d %4d   %3d %3d %3d   %3d %3d %3d   %3d\n", pixel.x, pixel.y, pixel.a[0],
+                pixel.a[1], pixel.a[2], pixel.b[0], pixel.b[1], pixel.b[2], pixel.difference);
+  }
+}
+
+}  // namespace
+
 int compareCommand(const CompareOptions& options) {
-  return reportingErrors([&] {
+  return reportingErrors(options.input.messages, [&] {
+    checkAntialiasingOptionsApply(options.antialiasing.method, options.antialiasingGiven);
+    const std::optional<std::vector<std::string>> povrayOptions =
+        povrayAntialiasingOptions(options.antialiasing);
+    if (!povrayOptions) {
+      throw UsageError("compare --aa " +
+                       std::string(antialiasingMethod(options.antialiasing.method).name) +
+                       ": POV-Ray has no such method (compare takes none, pov1 or pov2)");
+    }
     if (!povrayAvailable()) throw std::runtime_error("`povray` is not installed (scripts/install-deps)");
     std::filesystem::path differencePath = options.differenceImage;
     if (differencePath.empty()) differencePath = options.input.scene.stem().string() + "-diff.png";
-    for (const auto& path : {differencePath, options.povrayImage, options.hillrayImage}) {
-      if (!path.empty()) checkImageOutputPath(path);
+    for (const auto& path : {differencePath, options.heatMap, options.sideBySide,
+                             options.povrayImage, options.hillrayImage}) {
+      if (!path.empty()) checkOutput(path);
     }
     const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;
@@ -133,17 +252,23 @@ int compareCommand(const CompareOptions& options) {
     settings.width = size.width;
     settings.height = size.height;
     settings.threads = options.threads;
-    const Image8 ours = quantise(renderWithProgress(scene, settings));
+    settings.antialiasing = options.antialiasing;
+    const Image8 ours = quantise(renderWithProgress(scene, settings, options.input.messages));
 
     const platform::TemporaryDirectory work("hillray-compare-");
     const std::filesystem::path povFile = work.path() / "scene.pov";
     platform::writeTextFileAtomically(povFile,
                                       exportPov(scene, cameraFor(scene), size.width, size.height));
-    const Image8 theirs =
-        renderWithPovray(povFile, size.width, size.height, work.path() / "povray.png");
+    const Image8 theirs = renderWithPovray(povFile, size.width, size.height,
+                                           work.path() / "povray.png", *povrayOptions);
 
     const ImageDifference difference = compareImages(ours, theirs);
     writeImage8(differencePath, difference.differenceImage);
+    if (!options.heatMap.empty()) writeImage8(options.heatMap, heatMap(ours, theirs));
+    if (!options.sideBySide.empty()) {
+      const Image8 panels[] = {ours, theirs, heatMap(ours, theirs)};
+      writeImage8(options.sideBySide, sideBySide(panels));
+    }
     if (!options.povrayImage.empty()) writeImage8(options.povrayImage, theirs);
     if (!options.hillrayImage.empty()) writeImage8(options.hillrayImage, ours);
 
@@ -153,8 +278,19 @@ int compareCommand(const CompareOptions& options) {
     std::printf("max difference: %d\n", difference.maxDifference);
     std::printf("RMSE: %.6f\n", difference.rmse);
     std::printf("PSNR: %.2f dB\n", difference.psnr);
+    printWorstPixels(worstPixels(ours, theirs, static_cast<std::size_t>(options.worstPixels)));
     std::printf("difference image: %s\n", differencePath.string().c_str());
-    return 0;
+    if (!options.heatMap.empty()) std::printf("heat map: %s\n", options.heatMap.string().c_str());
+    if (!options.sideBySide.empty()) {
+      std::printf("side by side: %s\n", options.sideBySide.string().c_str());
+    }
+    std::fflush(stdout);
+    if (options.minMatch && difference.exactMatchPercent < *options.minMatch) {
+      std::fprintf(stderr, "hillray: compare: exact match %.4f %% is below --min-match %g %%\n",
+                   difference.exactMatchPercent, *options.minMatch);
+      return int(exitBelowMinMatch);
+    }
+    return int(exitSuccess);
   });
 }
 

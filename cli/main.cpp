@@ -3,31 +3,70 @@
 #include "cli/accuracy/accuracy_command.hpp"
 #include "cli/antialiasing_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/error_reporting.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/options_file.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
 
+// What every command that reads a scene takes: the scene, where its files are, the names the
+// command line binds, and how messages are shown.
 void addSceneInput(CLI::App& command, hillray::cli::SceneInput& input) {
   command.add_option("scene", input.scene, "scene script")->required()->check(CLI::ExistingFile);
   command.add_option("-I,--include-dir", input.includeDirectories,
                      "directory to search for meshes, pixmaps and includes (after the scene's own; "
-                     "then HILLRAY_PATH)");
+                     "then HILLRAY_PATH)")
+      ->allow_extra_args(false);
   command.add_option("--teapot-tessellation", input.teapotTessellation,
                      "teapot: quads per side of each of its 32 Bezier patches")
       ->check(CLI::Range(1, 128))
       ->capture_default_str();
+  command.add_option("-D,--define", input.definitions,
+                     "NAME=VALUE: bind NAME before the scene runs (VALUE: an expression); a "
+                     "top-level `let NAME` in the scene keeps this value")
+      ->allow_extra_args(false);
+  using hillray::cli::ColourChoice;
+  static const std::map<std::string, ColourChoice> colourChoices{
+      {"auto", ColourChoice::automatic}, {"always", ColourChoice::always}, {"never", ColourChoice::never}};
+  command.add_option("--color", input.messages.colour,
+                     "colour diagnostics: auto (on a terminal, unless NO_COLOR is set), always, never")
+      ->transform(CLI::CheckedTransformer(colourChoices, CLI::ignore_case))
+      ->default_str("auto");
+  command.add_flag("-q,--quiet", input.messages.quiet,
+                   "no progress bar and no \"wrote\" lines (errors and warnings are still printed)");
+  command.add_flag("--warnings-as-errors", input.messages.warningsAsErrors,
+                   "fail (exit status 1) on any warning");
 }
+
+// The antialiasing options a command has, to list those given once the command line is parsed
+// (an option given that the method does not use is refused: checkAntialiasingOptionsApply).
+struct AntialiasingOptionFlags {
+  std::vector<std::pair<CLI::Option*, hillray::AntialiasingOption>> options;
+  std::vector<hillray::AntialiasingOption> given() const {
+    std::vector<hillray::AntialiasingOption> list;
+    for (const auto& [flag, option] : options) {
+      if (flag->count() > 0) list.push_back(option);
+    }
+    return list;
+  }
+};
 
 // --aa and the options of its methods, bound straight into the settings; the names, flags and
 // help text come from the method table (cli/antialiasing_options.hpp).
-void addAntialiasingOptions(CLI::App& command, hillray::AntialiasingSettings& settings) {
+AntialiasingOptionFlags addAntialiasingOptions(CLI::App& command,
+                                               hillray::AntialiasingSettings& settings) {
   using hillray::AntialiasingOption;
   using namespace hillray::cli;
+  AntialiasingOptionFlags flags;
   command
       .add_option_function<std::string>(
           "--aa",
@@ -71,6 +110,11 @@ void addAntialiasingOptions(CLI::App& command, hillray::AntialiasingSettings& se
         }
       })
       ->default_str(hillray::filterText(settings.filter));
+  for (std::size_t i = 0; i < std::size_t(AntialiasingOption::count); ++i) {
+    const auto option = AntialiasingOption(i);
+    flags.options.emplace_back(command.get_option(antialiasingFlag(option)), option);
+  }
+  return flags;
 }
 
 void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
@@ -82,6 +126,28 @@ void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
       ->capture_default_str();
 }
 
+// Parses the command line (options files expanded); nothing when the command is to run, else
+// the exit status: 0 for --help and --version, 2 for a usage error (CLI11's own codes, 105 for
+// a missing file, 106 for a missing option, 109 for an unknown one..., are all usage errors).
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> arguments(argv + 1, argv + argc);
+  try {
+    arguments = hillray::cli::expandOptionsFiles(arguments);
+  } catch (const hillray::cli::UsageError& error) {
+    hillray::cli::printError(error.what(), {});
+    return hillray::cli::exitUsageError;
+  }
+  std::vector<char*> pointers{argv[0]};
+  for (std::string& argument : arguments) pointers.push_back(argument.data());
+  try {
+    app.parse(static_cast<int>(pointers.size()), pointers.data());
+  } catch (const CLI::ParseError& error) {
+    const int status = app.exit(error);  // prints the help, the version or the error
+    return status == 0 ? hillray::cli::exitSuccess : hillray::cli::exitUsageError;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,14 +155,26 @@ int main(int argc, char** argv) {
   CLI::App app{"hillray: a ray tracer for F.S. Hill's SDL scene scripts"};
   app.set_version_flag("--version", std::string("hillray ") + HILLRAY_VERSION);
   app.require_subcommand(1);
+  app.footer(
+      "An argument @FILE is replaced by the options FILE holds, one per line (# starts a comment "
+      "line).\n"
+      "Exit status: 0 success; 1 an error in the scene or while rendering or writing; 2 a usage "
+      "error; 3 compare --min-match not met.\n"
+      "Each command's options: hillray COMMAND --help.");
 
   RenderOptions render;
   CLI::App* renderApp = app.add_subcommand("render", "render a scene to an image file");
   addSceneInput(*renderApp, render.input);
-  renderApp->add_option("-o,--output", render.output, "image file (format from its name: .png, .ppm, .tif, ...)")
-      ->required();
+  renderApp->add_option("-o,--output", render.output,
+                        "image file (format from its name: .png, .ppm, .tif, ...; default: the "
+                        "scene's name with .png, in the current directory); with --frames, a %d "
+                        "or %04d in it is the frame number");
+  renderApp->add_option("--frames", render.frames,
+                        "A:B: render frames A to B, with `clock` from 0 at A to 1 at B (the frame "
+                        "number goes before -o's extension, or at its %d)");
   addSizeOptions(*renderApp, render.size);
-  addAntialiasingOptions(*renderApp, render.antialiasing);
+  const AntialiasingOptionFlags renderAntialiasing =
+      addAntialiasingOptions(*renderApp, render.antialiasing);
   renderApp->add_option("--threads", render.threads, "worker threads (0: one per core)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
@@ -116,7 +194,15 @@ int main(int argc, char** argv) {
   CheckOptions check;
   CLI::App* checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");
   addSceneInput(*checkApp, check.input);
-  checkApp->add_flag("--json", check.json, "print the evaluated scene graph as JSON (docs/scene-json.md)");
+  CLI::Option* checkJson = checkApp->add_flag(
+      "--json", check.json, "print the evaluated scene graph as JSON (docs/scene-json.md)");
+  checkApp
+      ->add_option_function<std::string>(
+          "--diagnostics", [&check](const std::string& format) { check.diagnosticsJson = format == "json"; },
+          "text: errors and warnings on stderr (the default); json: as JSON on stdout "
+          "(docs/diagnostics-json.md)")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->excludes(checkJson);
 
   ExportOptions exportPov;
   CLI::App* exportApp = app.add_subcommand("export-pov", "write the scene as POV-Ray 3.7 SDL");
@@ -129,10 +215,22 @@ int main(int argc, char** argv) {
       app.add_subcommand("compare", "render with hillray and POV-Ray, and measure the difference");
   addSceneInput(*compareApp, compare.input);
   addSizeOptions(*compareApp, compare.size);
+  const AntialiasingOptionFlags compareAntialiasing =
+      addAntialiasingOptions(*compareApp, compare.antialiasing);
   compareApp->add_option("--threads", compare.threads, "worker threads (0: one per core)")
       ->check(CLI::Range(0, 1024));
   compareApp->add_option("--diff", compare.differenceImage,
-                         "difference image (default: SCENE-STEM-diff.png)");
+                         "difference image, |a - b| x 16 (default: SCENE-STEM-diff.png)");
+  compareApp->add_option("--heat-map", compare.heatMap,
+                         "false-colour image of the differences, scaled to the largest");
+  compareApp->add_option("--side-by-side", compare.sideBySide,
+                         "hillray's render, POV-Ray's and the heat map in one image");
+  compareApp->add_option("--worst", compare.worstPixels, "print the N pixels that differ most")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  compareApp->add_option("--min-match", compare.minMatch,
+                         "exit status 3 if fewer than P % of the channel values are equal")
+      ->check(CLI::Range(0.0, 100.0));
   compareApp->add_option("--povray-image", compare.povrayImage, "also keep POV-Ray's render here");
   compareApp->add_option("--hillray-image", compare.hillrayImage, "also keep hillray's render here");
 
@@ -162,12 +260,14 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   accuracyApp->add_flag("--no-povray", accuracy.noPovray, "leave out POV-Ray's +AM1/+AM2 rows");
 
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> status = parseCommandLine(app, argc, argv)) return *status;
+  render.antialiasingGiven = renderAntialiasing.given();
+  compare.antialiasingGiven = compareAntialiasing.given();
 
   if (renderApp->parsed()) return renderCommand(render);
   if (checkApp->parsed()) return checkCommand(check);
   if (exportApp->parsed()) return exportPovCommand(exportPov);
   if (compareApp->parsed()) return compareCommand(compare);
   if (accuracyApp->parsed()) return accuracyCommand(accuracy);
-  return 1;
+  return exitUsageError;
 }

@@ -78,11 +78,20 @@ std::optional<Suggestion> closestCandidate(std::string_view word,
   return best;
 }
 
+namespace {
+
+constexpr std::string_view kDidYouMean = "note: did you mean `";
+constexpr std::string_view kDidYouMeanEnd = "`?";
+
+}  // namespace
+
 void addDidYouMean(std::vector<std::string>& notes, std::string_view word,
                    std::span<const std::string_view> candidates, std::string_view what) {
   const auto suggestion = closestCandidate(word, candidates);
   if (!suggestion) return;
-  std::string note = "note: did you mean " + quotedText(suggestion->candidate) + "?";
+  // Candidates are keywords and names: quotedText leaves them as they are.
+  std::string note = std::string(kDidYouMean) + shownText(suggestion->candidate) +
+                     std::string(kDidYouMeanEnd);
   if (suggestion->differsOnlyInCase) note += " (" + std::string(what) + " are case-sensitive)";
   notes.push_back(std::move(note));
 }
@@ -91,6 +100,15 @@ void addDidYouMean(std::vector<std::string>& notes, std::string_view word,
                    const std::vector<std::string>& candidates, std::string_view what) {
   const std::vector<std::string_view> views(candidates.begin(), candidates.end());
   addDidYouMean(notes, word, views, what);
+}
+
+std::optional<std::string> suggestionInNotes(const std::vector<std::string>& notes) {
+  for (const std::string& note : notes) {
+    if (note.compare(0, kDidYouMean.size(), kDidYouMean) != 0) continue;
+    const std::size_t end = note.find(kDidYouMeanEnd, kDidYouMean.size());
+    if (end != std::string::npos) return note.substr(kDidYouMean.size(), end - kDidYouMean.size());
+  }
+  return std::nullopt;
 }
 
 }  // namespace hillray

@@ -57,4 +57,8 @@ void addDidYouMean(std::vector<std::string>& notes, std::string_view word,
 void addDidYouMean(std::vector<std::string>& notes, std::string_view word,
                    const std::vector<std::string>& candidates, std::string_view what);
 
+// The word a "did you mean" note of addDidYouMean's suggests, if `notes` holds one (for
+// `check --diagnostics json`'s suggestion).
+std::optional<std::string> suggestionInNotes(const std::vector<std::string>& notes);
+
 }  // namespace hillray

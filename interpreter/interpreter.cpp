@@ -79,7 +79,7 @@ class Interpreter {
     try {
       runBlock(program.statements);
     } catch (const SourceError& error) {
-      throw withContext(error);
+      throw withContext(error, program);
     }
     booleans_.finish();
     if (!stack_.empty()) {
@@ -104,9 +104,10 @@ class Interpreter {
 
   // The error with the chain of running `use` and `include` statements as its context (as
   // context_ was when it was thrown: frames are popped only on the way out of a statement that
-  // succeeded), and with its file kept alive if an included program, about to be destroyed
-  // with the evaluation, holds it.
-  SourceError withContext(const SourceError& error) const {
+  // succeeded), and with the file it points into kept alive: that of an included program,
+  // about to be destroyed with the evaluation, or of the main one, which may be gone by the
+  // time the error is caught.
+  SourceError withContext(const SourceError& error, const ast::Program& program) const {
     // Innermost first; in a longer chain than maxContextNotes, the innermost ones, a note of how
     // many are left out, and the outermost (the statement of the scene file itself).
     const auto noteOf = [](const ContextFrame& frame) {
@@ -130,12 +131,14 @@ class Interpreter {
       diagnostic.context.insert(diagnostic.context.end(), notes.begin(), notes.end());
     }
     std::shared_ptr<const SourceFile> file = error.file();
-    if (!file) {
-      for (const auto& included : evaluation_.includedPrograms) {
-        for (const auto& owned : included->files) {
-          if (owned.get() == diagnostics.front().location.file) file = owned;
-        }
+    const auto findOwner = [&](const ast::Program& owner) {
+      for (const auto& owned : owner.files) {
+        if (owned.get() == diagnostics.front().location.file) file = owned;
       }
+    };
+    if (!file) findOwner(program);
+    for (const auto& included : evaluation_.includedPrograms) {
+      if (!file) findOwner(*included);
     }
     return SourceError(std::move(diagnostics), std::move(file));
   }

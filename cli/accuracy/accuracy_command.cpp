@@ -1,5 +1,7 @@
 #include "cli/accuracy/accuracy_command.hpp"
 
+#include "cli/error_reporting.hpp"
+
 #include "cli/accuracy/csv_writer.hpp"
 #include "cli/accuracy/gnuplot_writer.hpp"
 #include "cli/accuracy/markdown_writer.hpp"
@@ -45,14 +47,7 @@ int run(const AccuracyOptions& options) {
 }  // namespace
 
 int accuracyCommand(const AccuracyOptions& options) {
-  try {
-    return run(options);
-  } catch (const SourceError& error) {
-    std::cerr << error.what();
-  } catch (const std::exception& error) {
-    std::cerr << "hillray: error: " << error.what() << "\n";
-  }
-  return 1;
+  return reportingErrors(options.input.messages, [&] { return run(options); });
 }
 
 }  // namespace hillray::cli

@@ -1,71 +1,19 @@
 // The `hillray` command as a user runs it: exit status, messages, and files written or not.
+#include "tests/cli/cli_test_support.hpp"
+
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("hillray-cli-test-" + std::to_string(getpid()) + "-" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path path = directory_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
-
-  // Runs hillray with `arguments` (already shell-quoted where needed) in the test directory.
-  CommandResult hillray(const std::string& arguments) {
-    const fs::path out = directory_ / "stdout.txt";
-    const fs::path err = directory_ / "stderr.txt";
-    const std::string command = "cd '" + directory_.string() + "' && '" HILLRAY_BINARY "' " +
-                                arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int raw = std::system(command.c_str());
-    CommandResult run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = readFile(out);
-    run.err = readFile(err);
-    return run;
-  }
-
-  fs::path directory_;
-};
-
-const char* const tinyScene =
-    "camera { eye 0 0 6 look 0 0 0 }\n"
-    "light 4 5 6 1 1 1\n"
-    "push translate -1.5 0 0 cube pop\n"
-    "push translate 1.5 0 0 sphere pop\n";
+using hillray::cli_test::CliTest;
+using hillray::cli_test::CommandResult;
+using hillray::cli_test::readFile;
+using hillray::cli_test::tinyScene;
 
 TEST_F(CliTest, SyntaxErrorIsLocatedQuotedAndFatal) {
   write("bad.sdl", "light 1 2 3 1 1 1\n  translate 1 2\ncube\n");
@@ -99,7 +47,7 @@ TEST_F(CliTest, BadInputNeverOverwritesAnExistingImage) {
 TEST_F(CliTest, UnknownImageFormatFailsBeforeRendering) {
   write("scene.sdl", tinyScene);
   const CommandResult run = hillray("render scene.sdl -o out.xyz");
-  EXPECT_NE(run.status, 0);
+  EXPECT_EQ(run.status, 2);  // a usage error
   EXPECT_NE(run.err.find("unknown image file extension '.xyz'"), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(directory_ / "out.xyz"));
 }
@@ -147,8 +95,8 @@ TEST_F(CliTest, AntialiasingOptionsReachTheRenderer) {
   EXPECT_NE(readFile(directory_ / "box-3.png"), readFile(directory_ / "box.png"));
 
   const CommandResult refused = hillray("render scene.sdl" + size + " --aa pov1 --filter tent -o x.png");
-  EXPECT_EQ(refused.status, 1);
-  EXPECT_NE(refused.err.find("a reconstruction filter needs --aa grid, jitter or random"),
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("--filter does not apply to --aa pov1 (it applies to grid, jitter, random)"),
             std::string::npos)
       << refused.err;
   const CommandResult unknown = hillray("render scene.sdl --aa bogus -o x.png");
