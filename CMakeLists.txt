@@ -23,6 +23,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
+# Where `cmake --install build --prefix PREFIX` (or scripts/install PREFIX) puts things:
+# PREFIX/bin/hillray, PREFIX/lib/hillray/ (the OpenImageIO module), PREFIX/share/man/man1,
+# PREFIX/share/doc/hillray, PREFIX/share/hillray/editors.
+include(GNUInstallDirs)
+
 # The source tree root is the include root: #include "render/scene.hpp".
 set(HILLRAY_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(HILLRAY_VERSION="${PROJECT_VERSION}")
@@ -34,7 +39,11 @@ add_subdirectory(render)
 add_subdirectory(interpreter)
 add_subdirectory(povray)
 add_subdirectory(cli)
+add_subdirectory(editors)
 add_subdirectory(bench)
+
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 include(CTest)
 if(BUILD_TESTING)

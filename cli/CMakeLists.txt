@@ -23,3 +23,24 @@ target_link_libraries(hillray_cli PUBLIC hillray_interpreter hillray_povray hill
 
 add_executable(hillray main.cpp)
 target_link_libraries(hillray PRIVATE hillray_cli CLI11::CLI11)
+install(TARGETS hillray RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The man page, from `hillray --help-all` (help2man, with the sections of hillray.h2m), built
+# with the binary and installed beside it. Without help2man (scripts/install-deps installs it)
+# there is no man page; the rest builds and installs.
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(
+    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hillray.1
+    COMMAND ${HELP2MAN} --no-info --help-option=--help-all --version-option=--version
+            --name "ray tracer for F.S. Hill's SDL scene scripts"
+            --include ${CMAKE_CURRENT_SOURCE_DIR}/hillray.h2m
+            --output ${CMAKE_CURRENT_BINARY_DIR}/hillray.1 $<TARGET_FILE:hillray>
+    DEPENDS hillray ${CMAKE_CURRENT_SOURCE_DIR}/hillray.h2m
+    COMMENT "Writing the man page hillray.1 (help2man)"
+    VERBATIM)
+  add_custom_target(hillray_man_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/hillray.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hillray.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page (scripts/install-deps installs help2man)")
+endif()

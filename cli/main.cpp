@@ -9,7 +9,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -34,12 +33,17 @@ void addSceneInput(CLI::App& command, hillray::cli::SceneInput& input) {
                      "NAME=VALUE: bind NAME before the scene runs (VALUE: an expression); a "
                      "top-level `let NAME` in the scene keeps this value")
       ->allow_extra_args(false);
-  using hillray::cli::ColourChoice;
-  static const std::map<std::string, ColourChoice> colourChoices{
-      {"auto", ColourChoice::automatic}, {"always", ColourChoice::always}, {"never", ColourChoice::never}};
-  command.add_option("--color", input.messages.colour,
-                     "colour diagnostics: auto (on a terminal, unless NO_COLOR is set), always, never")
-      ->transform(CLI::CheckedTransformer(colourChoices, CLI::ignore_case))
+  command
+      .add_option_function<std::string>(
+          "--color",
+          [&input](const std::string& choice) {
+            using hillray::cli::ColourChoice;
+            input.messages.colour = choice == "always"  ? ColourChoice::always
+                                    : choice == "never" ? ColourChoice::never
+                                                        : ColourChoice::automatic;
+          },
+          "colour diagnostics: auto (on a terminal, unless NO_COLOR is set), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
       ->default_str("auto");
   command.add_flag("-q,--quiet", input.messages.quiet,
                    "no progress bar and no \"wrote\" lines (errors and warnings are still printed)");
@@ -154,6 +158,7 @@ int main(int argc, char** argv) {
   using namespace hillray::cli;
   CLI::App app{"hillray: a ray tracer for F.S. Hill's SDL scene scripts"};
   app.set_version_flag("--version", std::string("hillray ") + HILLRAY_VERSION);
+  app.set_help_all_flag("--help-all", "print the help of every command and exit");
   app.require_subcommand(1);
   app.footer(
       "An argument @FILE is replaced by the options FILE holds, one per line (# starts a comment "

@@ -21,13 +21,20 @@ target_link_libraries(hillray_image PUBLIC glm::glm PRIVATE hillray_platform PNG
 # OpenImageIO binds ~260 shared libraries at load time (0.3 s per process), so hillray_image
 # does not link it: this module holds every OpenImageIO call and image_files_oiio_loader.cpp
 # dlopens it when a format other than PNG or PPM is first written or read. Its build location
-# is compiled in; an installed copy is looked for beside the executable.
+# is compiled in; an installed copy is looked for relative to the executable (below).
 add_library(hillray_oiio_images MODULE image_files_oiio.cpp)
 target_include_directories(hillray_oiio_images PRIVATE ${HILLRAY_INCLUDE_ROOT})
 target_link_libraries(hillray_oiio_images PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(hillray_oiio_images PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# Installed, the module goes to PREFIX/lib/hillray (GNUInstallDirs' LIBDIR), the executable to
+# PREFIX/bin: the loader looks for it there relative to the executable, so the tree can be moved.
+set(HILLRAY_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/hillray)
+file(RELATIVE_PATH HILLRAY_OIIO_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/hillray)
 target_compile_definitions(hillray_image PRIVATE
-  HILLRAY_OIIO_MODULE_PATH="$<TARGET_FILE:hillray_oiio_images>")
+  HILLRAY_OIIO_MODULE_PATH="$<TARGET_FILE:hillray_oiio_images>"
+  HILLRAY_OIIO_MODULE_INSTALL_DIRECTORY="${HILLRAY_OIIO_MODULE_FROM_BINDIR}")
+install(TARGETS hillray_oiio_images LIBRARY DESTINATION ${HILLRAY_MODULE_INSTALL_DIR})
 # Whatever links hillray_image can load the module, so building it builds the module.
 add_dependencies(hillray_image hillray_oiio_images)

@@ -4,6 +4,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
@@ -14,6 +15,9 @@
 
 #ifndef HILLRAY_OIIO_MODULE_PATH
 #error "HILLRAY_OIIO_MODULE_PATH (the module's build location) must be defined"
+#endif
+#ifndef HILLRAY_OIIO_MODULE_INSTALL_DIRECTORY
+#error "HILLRAY_OIIO_MODULE_INSTALL_DIRECTORY (the installed module's directory, relative to the executable's) must be defined"
 #endif
 
 namespace hillray::image_files::oiio {
@@ -29,13 +33,15 @@ std::vector<fs::path> candidatePaths() {
     return {fs::path(chosen)};
   }
   const fs::path built(HILLRAY_OIIO_MODULE_PATH);
-  std::vector<fs::path> paths{built};
+  std::vector<fs::path> paths;
   std::error_code error;
   const fs::path executable = fs::read_symlink("/proc/self/exe", error);
   if (!error) {
-    const fs::path beside = executable.parent_path() / built.filename();
-    if (beside != built) paths.push_back(beside);
+    const fs::path directory = executable.parent_path();
+    paths.push_back((directory / HILLRAY_OIIO_MODULE_INSTALL_DIRECTORY / built.filename()).lexically_normal());
+    paths.push_back(directory / built.filename());
   }
+  if (std::find(paths.begin(), paths.end(), built) == paths.end()) paths.push_back(built);
   return paths;
 }
 

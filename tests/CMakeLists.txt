@@ -9,6 +9,12 @@ target_link_libraries(hillray_tests PRIVATE
 target_compile_definitions(hillray_tests PRIVATE
   HILLRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HILLRAY_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-  HILLRAY_BINARY="$<TARGET_FILE:hillray>")
-add_dependencies(hillray_tests hillray)
+  HILLRAY_BINARY="$<TARGET_FILE:hillray>"
+  HILLRAY_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  HILLRAY_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  HILLRAY_HAS_MAN_PAGE=$<BOOL:${HELP2MAN}>)
+add_dependencies(hillray_tests hillray hillray_editor_files_generated)
+if(HELP2MAN)
+  add_dependencies(hillray_tests hillray_man_page)
+endif()
 gtest_discover_tests(hillray_tests DISCOVERY_TIMEOUT 60)
