@@ -1,0 +1,44 @@
+// `cmake --install` (scripts/install): the command, its man page, the docs and editor files
+// land under the prefix, and the installed hillray loads its own OpenImageIO module.
+#include "tests/cli/cli_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+namespace hillray::cli_test {
+namespace {
+
+class Install : public CliTest {};
+
+TEST_F(Install, PutsHillrayItsManPageAndItsModuleUnderThePrefix) {
+  const fs::path prefix = directory_ / "prefix";
+  const std::string install = "'" HILLRAY_CMAKE_COMMAND "' --install '" HILLRAY_BUILD_DIR "' --prefix '" +
+                              prefix.string() + "' >'" + (directory_ / "install.log").string() + "' 2>&1";
+  ASSERT_EQ(std::system(install.c_str()), 0) << readFile(directory_ / "install.log");
+  const fs::path hillray = prefix / "bin" / "hillray";
+  ASSERT_TRUE(fs::exists(hillray));
+  if (HILLRAY_HAS_MAN_PAGE) {
+    const std::string man = readFile(prefix / "share" / "man" / "man1" / "hillray.1");
+    EXPECT_NE(man.find(".TH HILLRAY"), std::string::npos);
+    EXPECT_NE(man.find("EXIT STATUS"), std::string::npos);
+    EXPECT_NE(man.find("\\-\\-frames"), std::string::npos);  // every command's options
+  }
+  EXPECT_TRUE(fs::exists(prefix / "share" / "doc" / "hillray" / "tutorial.md"));
+  EXPECT_TRUE(fs::exists(prefix / "share" / "hillray" / "editors" / "vim" / "syntax" / "hillray.vim"));
+
+  // The installed binary runs, and for a TIFF loads the module installed beside it (glibc's
+  // LD_DEBUG names each library it opens), not the build tree's.
+  write("scene.sdl", tinyScene);
+  const std::string render = "cd '" + directory_.string() + "' && LD_DEBUG=files '" + hillray.string() +
+                             "' render scene.sdl --width 8 --height 6 -o out.tif 2>debug.txt";
+  ASSERT_EQ(std::system(render.c_str()), 0) << readFile(directory_ / "debug.txt");
+  const std::string debug = readFile(directory_ / "debug.txt");
+  EXPECT_NE(debug.find("file=" + (prefix / "lib").string()), std::string::npos) << debug.substr(0, 2000);
+  EXPECT_EQ(debug.find("file=" HILLRAY_BUILD_DIR "/image/"), std::string::npos);
+  EXPECT_TRUE(fs::exists(directory_ / "out.tif"));
+}
+
+}  // namespace
+}  // namespace hillray::cli_test
