@@ -136,6 +136,11 @@ int renderCommand(const RenderOptions& options) {
     }
     // --frames A:B: the scene evaluated again for each frame, with its clock.
     const FrameRange range = parseFrameRange(options.frames);
+    for (const auto& [name, value] : commandLineNames(options.input.definitions)) {
+      if (name == "clock") {
+        throw UsageError("-D clock and --frames both set `clock`: --frames sets it for each frame");
+      }
+    }
     checkOutput(frameOutputPath(output, range.first, range), writeOptions);
     FrameScenes scenes(options.input);
     for (int frame = range.first; frame <= range.last; ++frame) {

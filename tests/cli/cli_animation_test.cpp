@@ -77,7 +77,8 @@ TEST_F(CliAnimation, FramesRenderWithTheClockFromZeroToOne) {
 TEST_F(CliAnimation, FrameOptionsThatCannotWorkAreUsageErrors) {
   write("moving.sdl", "light 4 5 6 1 1 1\ntranslate clock 0 0 sphere\n");
   for (const char* bad : {"--frames 3:1", "--frames 3", "--frames a:b", "-o 'x%d.png'",
-                          "--frames 0:1 -o 'x%s.png'", "--frames 0:1 -o 'x%d%d.png'"}) {
+                          "--frames 0:1 -o 'x%s.png'", "--frames 0:1 -o 'x%d%d.png'",
+                          "--frames 0:2 -D clock=0.3"}) {
     const CommandResult run = hillray(std::string("render moving.sdl --width 8 --height 6 ") + bad);
     EXPECT_EQ(run.status, 2) << bad << "\n" << run.err;
   }

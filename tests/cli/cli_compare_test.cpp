@@ -32,7 +32,7 @@ double exactMatch(const std::string& out) {
 }
 
 // A checkerboard cube: the faces whose outside is up an axis lie on a cell boundary, where
-// POV-Ray shows the other shade (docs/povray.md, known differences), so the images differ.
+// POV-Ray shows the other shade (docs/povray.md, the export's limits), so the images differ.
 const char* const checkerCube =
     "camera { eye 3 4 5 look 0 0 0 }\nlight 10 10 10 1 1 1\ntexture -1\ncube\n";
 

@@ -26,6 +26,7 @@ TEST_F(Install, PutsHillrayItsManPageAndItsModuleUnderThePrefix) {
     EXPECT_NE(man.find("\\-\\-frames"), std::string::npos);  // every command's options
   }
   EXPECT_TRUE(fs::exists(prefix / "share" / "doc" / "hillray" / "tutorial.md"));
+  EXPECT_TRUE(fs::exists(prefix / "share" / "doc" / "hillray" / "examples" / "tutorial" / "step5.sdl"));
   EXPECT_TRUE(fs::exists(prefix / "share" / "hillray" / "editors" / "vim" / "syntax" / "hillray.vim"));
 
   // The installed binary runs, and for a TIFF loads the module installed beside it (glibc's
