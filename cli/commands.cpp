@@ -56,10 +56,12 @@ std::filesystem::path defaultOutput(const SceneInput& input) {
 
 // An output image the command cannot write (its extension, options its format cannot hold, a
 // directory that is not there) is a usage error, found before any time is spent.
-void checkOutput(const std::filesystem::path& path, const ImageWriteOptions& options = {}) {
+// --bit-depth (given, or 16) has no meaning for a format of float samples.
+void checkOutput(const std::filesystem::path& path, const ImageWriteOptions& options = {},
+                 bool bitDepthGiven = false) {
   try {
     checkImageOutputPath(path, options);
-    if (options.bitsPerChannel == 16 && writesFloatSamples(path)) {
+    if ((bitDepthGiven || options.bitsPerChannel == 16) && writesFloatSamples(path)) {
       throw std::runtime_error("--bit-depth applies to formats of integer samples (.png, .ppm, "
                                ".tif): '" + path.extension().string() + "' holds 32-bit floats");
     }
@@ -129,7 +131,7 @@ int renderCommand(const RenderOptions& options) {
       if (hasFrameNumber(output)) {
         throw UsageError("-o " + output.string() + " has a frame number but no --frames is given");
       }
-      checkOutput(withoutFramePattern(output), writeOptions);
+      checkOutput(withoutFramePattern(output), writeOptions, options.bitDepthGiven);
       FrameScenes scenes(options.input);
       renderImage(options, scenes.evaluate({}).scene, withoutFramePattern(output), writeOptions);
       return int(exitSuccess);
@@ -141,7 +143,7 @@ int renderCommand(const RenderOptions& options) {
         throw UsageError("-D clock and --frames both set `clock`: --frames sets it for each frame");
       }
     }
-    checkOutput(frameOutputPath(output, range.first, range), writeOptions);
+    checkOutput(frameOutputPath(output, range.first, range), writeOptions, options.bitDepthGiven);
     FrameScenes scenes(options.input);
     for (int frame = range.first; frame <= range.last; ++frame) {
       const Evaluation evaluation = scenes.evaluate({{"clock", clockAt(range, frame)}});

@@ -51,6 +51,7 @@ struct RenderOptions {
   int maxDepth = -1;        // --max-depth N: overrides maxRecursionDepth (-1: the scene's)
   bool alpha = false;       // --alpha: write coverage as the image's alpha channel
   int bitDepth = 8;         // --bit-depth 8|16, for formats of integer samples
+  bool bitDepthGiven = false;  // --bit-depth was given: refused for a format of float samples
 };
 
 struct CheckOptions {

@@ -190,9 +190,10 @@ int main(int argc, char** argv) {
   renderApp->add_option("--max-depth", render.maxDepth,
                         "override the scene's maxRecursionDepth (0: no reflected or refracted rays)")
       ->check(CLI::Range(0, 255));
-  renderApp->add_option("--bit-depth", render.bitDepth, "bits per channel of PNG, TIFF, PPM output")
-      ->check(CLI::IsMember({8, 16}))
-      ->capture_default_str();
+  CLI::Option* bitDepth =
+      renderApp->add_option("--bit-depth", render.bitDepth, "bits per channel of PNG, TIFF, PPM output")
+          ->check(CLI::IsMember({8, 16}))
+          ->capture_default_str();
   renderApp->add_flag("--alpha", render.alpha,
                       "alpha channel: 1 where a camera ray meets an object, 0 on the background");
 
@@ -267,6 +268,7 @@ int main(int argc, char** argv) {
 
   if (const std::optional<int> status = parseCommandLine(app, argc, argv)) return *status;
   render.antialiasingGiven = renderAntialiasing.given();
+  render.bitDepthGiven = bitDepth->count() > 0;
   compare.antialiasingGiven = compareAntialiasing.given();
 
   if (renderApp->parsed()) return renderCommand(render);

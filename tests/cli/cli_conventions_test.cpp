@@ -53,6 +53,7 @@ TEST_F(CliConventions, OptionsThatDoNotApplyAreRefused) {
       {"--aa pov2 --seed 3", "--seed does not apply to --aa pov2 (it applies to jitter, random)"},
       {"--bit-depth 16 -o x.jpg", "the '.jpg' format cannot hold 16 bits per channel"},
       {"--bit-depth 16 -o x.exr", "--bit-depth applies to formats of integer samples"},
+      {"--bit-depth 8 -o x.exr", "--bit-depth applies to formats of integer samples"},
       {"--alpha -o x.ppm", "cannot hold an alpha channel"},
   };
   for (const auto& test : cases) {
