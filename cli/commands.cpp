@@ -8,6 +8,7 @@
 #include "cli/exit_status.hpp"
 #include "cli/frames.hpp"
 #include "cli/progress_bar.hpp"
+#include "cli/render_job.hpp"
 #include "cli/scene_json.hpp"
 #include "grammar/parser.hpp"
 #include "image/image_compare.hpp"
@@ -54,47 +55,6 @@ std::filesystem::path defaultOutput(const SceneInput& input) {
   return input.scene.stem().string() + ".png";
 }
 
-// An output image the command cannot write (its extension, options its format cannot hold, a
-// directory that is not there) is a usage error, found before any time is spent.
-// --bit-depth (given, or 16) has no meaning for a format of float samples.
-void checkOutput(const std::filesystem::path& path, const ImageWriteOptions& options = {},
-                 bool bitDepthGiven = false) {
-  try {
-    checkImageOutputPath(path, options);
-    if ((bitDepthGiven || options.bitsPerChannel == 16) && writesFloatSamples(path)) {
-      throw std::runtime_error("--bit-depth applies to formats of integer samples (.png, .ppm, "
-                               ".tif): '" + path.extension().string() + "' holds 32-bit floats");
-    }
-  } catch (const std::runtime_error& error) {
-    throw UsageError(error.what());
-  }
-}
-
-// Renders `scene` and writes it to `output`.
-void renderImage(const RenderOptions& options, const Scene& scene,
-                 const std::filesystem::path& output, const ImageWriteOptions& writeOptions) {
-  RenderSettings settings;
-  settings.width = options.size.width;
-  settings.height = options.size.height;
-  settings.threads = options.threads;
-  settings.antialiasing = options.antialiasing;
-  settings.shadows = !options.noShadows;
-  if (options.maxDepth >= 0) settings.maxRecursionDepth = options.maxDepth;
-  settings.alpha = options.alpha;
-  RenderStatistics statistics;
-  if (options.statistics) settings.statistics = &statistics;
-  const auto start = std::chrono::steady_clock::now();
-  const Image image = renderWithProgress(scene, settings, options.input.messages);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (options.statistics) std::cerr << formatStatistics(statistics);
-  writeImage(output, image, writeOptions);
-  if (!options.input.messages.quiet) {
-    std::cerr << "hillray: wrote " << output.string() << " (" << image.width << "x"
-              << image.height << ", " << seconds << " s)\n";
-  }
-}
-
 // The scene of each frame: the program parsed once, evaluated with the command line's names
 // and the frame's; a warning is printed once, by the first frame that gives it.
 class FrameScenes {
@@ -102,8 +62,11 @@ class FrameScenes {
   explicit FrameScenes(const SceneInput& input)
       : input_(input), names_(commandLineNames(input.definitions)), program_(parseFile(input.scene)) {}
 
+  // The names bound before the scene runs: the command line's and the frame's.
+  NamedValues names(const NamedValues& frameNames) const { return mergedNames(names_, frameNames); }
+
   Evaluation evaluate(const NamedValues& frameNames) {
-    Evaluation evaluation = evaluateScene(program_, input_, mergedNames(names_, frameNames));
+    Evaluation evaluation = evaluateScene(program_, input_, names(frameNames));
     std::vector<Diagnostic> fresh;
     for (const Diagnostic& warning : evaluation.warnings) {
       if (reported_.insert(formatDiagnostic(warning)).second) fresh.push_back(warning);
@@ -124,17 +87,18 @@ class FrameScenes {
 int renderCommand(const RenderOptions& options) {
   return reportingErrors(options.input.messages, [&] {
     checkAntialiasingOptionsApply(options.antialiasing.method, options.antialiasingGiven);
-    const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
     const std::filesystem::path output =
         options.output.empty() ? defaultOutput(options.input) : options.output;
+    RenderOptions job = options;  // with each image's own output name
     if (options.frames.empty()) {
       if (hasFrameNumber(output)) {
         throw UsageError("-o " + output.string() + " has a frame number but no --frames is given");
       }
-      checkOutput(withoutFramePattern(output), writeOptions, options.bitDepthGiven);
+      job.output = withoutFramePattern(output);
+      checkRenderOutput(job.output, options);
       FrameScenes scenes(options.input);
-      renderImage(options, scenes.evaluate({}).scene, withoutFramePattern(output), writeOptions);
-      return int(exitSuccess);
+      const Evaluation evaluation = scenes.evaluate({});
+      return renderToFile(evaluation, scenes.names({}), job);
     }
     // --frames A:B: the scene evaluated again for each frame, with its clock.
     const FrameRange range = parseFrameRange(options.frames);
@@ -143,11 +107,24 @@ int renderCommand(const RenderOptions& options) {
         throw UsageError("-D clock and --frames both set `clock`: --frames sets it for each frame");
       }
     }
-    checkOutput(frameOutputPath(output, range.first, range), writeOptions, options.bitDepthGiven);
+    checkRenderOutput(frameOutputPath(output, range.first, range), options);
     FrameScenes scenes(options.input);
     for (int frame = range.first; frame <= range.last; ++frame) {
-      const Evaluation evaluation = scenes.evaluate({{"clock", clockAt(range, frame)}});
-      renderImage(options, evaluation.scene, frameOutputPath(output, frame, range), writeOptions);
+      job.output = frameOutputPath(output, frame, range);
+      // --continue: a frame written whole (its image, no state file) is done; the interrupted
+      // frame is continued, the frames after it rendered.
+      std::error_code error;
+      if (options.continueRender && std::filesystem::exists(job.output, error) &&
+          !std::filesystem::exists(stateFileFor(job.output), error)) {
+        if (!options.input.messages.quiet) {
+          std::cerr << "hillray: " << job.output.string() << " is finished: frame " << frame << " skipped\n";
+        }
+        continue;
+      }
+      const NamedValues frameNames{{"clock", clockAt(range, frame)}};
+      const Evaluation evaluation = scenes.evaluate(frameNames);
+      const int status = renderToFile(evaluation, scenes.names(frameNames), job);
+      if (status != int(exitSuccess)) return status;  // interrupted: no later frame is started
     }
     return int(exitSuccess);
   });
@@ -249,7 +226,7 @@ int compareCommand(const CompareOptions& options) {
     if (differencePath.empty()) differencePath = options.input.scene.stem().string() + "-diff.png";
     for (const auto& path : {differencePath, options.heatMap, options.sideBySide,
                              options.povrayImage, options.hillrayImage}) {
-      if (!path.empty()) checkOutput(path);
+      if (!path.empty()) checkRenderOutput(path, RenderOptions{});  // 8 bits, no alpha
     }
     const LoadedScene loaded = loadScene(options.input);
     const Scene& scene = loaded.evaluation.scene;

@@ -2,6 +2,8 @@
 // The subcommands of `hillray`. Each returns the process exit status (cli/exit_status.hpp);
 // errors in the user's input are reported on stderr in the file:line:col form.
 
+#include "cli/image_region.hpp"
+#include "cli/terminal_pictures.hpp"
 #include "render/antialiasing/antialiasing.hpp"
 
 #include <filesystem>
@@ -52,6 +54,11 @@ struct RenderOptions {
   bool alpha = false;       // --alpha: write coverage as the image's alpha channel
   int bitDepth = 8;         // --bit-depth 8|16, for formats of integer samples
   bool bitDepthGiven = false;  // --bit-depth was given: refused for a format of float samples
+  // The terminal workflow (cli/render_job.hpp, docs/terminal.md).
+  PreviewChoice preview;              // --preview
+  bool continueRender = false;        // --continue: finish from OUT.hillray-state
+  std::optional<RegionSpec> region;   // --region x0:y0:x1:y1 (none: the whole frame)
+  bool crop = false;                  // --crop: write only the region
 };
 
 struct CheckOptions {

@@ -6,6 +6,8 @@
 #include "cli/error_reporting.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/options_file.hpp"
+#include "cli/terminal_options.hpp"
+#include "cli/watch_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -197,6 +199,18 @@ int main(int argc, char** argv) {
   renderApp->add_flag("--alpha", render.alpha,
                       "alpha channel: 1 where a camera ray meets an object, 0 on the background");
 
+  // The terminal workflow: render's --preview, --continue, --region, --crop; watch; view
+  // (cli/terminal_options.hpp).
+  addRenderTerminalOptions(*renderApp, render);
+  RenderOptions watch;
+  CLI::App* watchApp = app.add_subcommand("watch", watchSummary);
+  addSceneInput(*watchApp, watch.input);
+  addSizeOptions(*watchApp, watch.size);
+  const AntialiasingOptionFlags watchAntialiasing = addAntialiasingOptions(*watchApp, watch.antialiasing);
+  addWatchOptions(*watchApp, watch);
+  ViewOptions view;
+  CLI::App* viewApp = addViewCommand(app, view);
+
   CheckOptions check;
   CLI::App* checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");
   addSceneInput(*checkApp, check.input);
@@ -270,8 +284,12 @@ int main(int argc, char** argv) {
   render.antialiasingGiven = renderAntialiasing.given();
   render.bitDepthGiven = bitDepth->count() > 0;
   compare.antialiasingGiven = compareAntialiasing.given();
+  watch.antialiasingGiven = watchAntialiasing.given();
+  watch.bitDepthGiven = watchApp->get_option("--bit-depth")->count() > 0;
 
   if (renderApp->parsed()) return renderCommand(render);
+  if (watchApp->parsed()) return watchCommand(watch);
+  if (viewApp->parsed()) return viewCommand(view);
   if (checkApp->parsed()) return checkCommand(check);
   if (exportApp->parsed()) return exportPovCommand(exportPov);
   if (compareApp->parsed()) return compareCommand(compare);

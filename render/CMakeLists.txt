@@ -1,5 +1,6 @@
 # The tracer: scene types, shapes, camera, shading, antialiasing; it renders into an Image
 # (image/). Knows nothing of text.
+# Triangles go through Embree 3 (Debian's libembree-dev): render/accel/embree_triangles.hpp.
 add_library(hillray_render STATIC
   transform.cpp
   scene.cpp
@@ -15,11 +16,14 @@ add_library(hillray_render STATIC
   shapes/quartic.cpp
   shapes/torus.cpp
   shapes/triangle_mesh.cpp
-  shapes/mesh_bvh.cpp
   shapes/teapot_patches.cpp
   shapes/teapot.cpp
   intersection.cpp
-  scene_bvh.cpp
+  accel/bvh_builder.cpp
+  accel/object_bvh.cpp
+  accel/embree_device.cpp
+  accel/embree_bvh.cpp
+  accel/embree_triangles.cpp
   csg.cpp
   whitted.cpp
   textures/solid_texture.cpp
@@ -50,4 +54,4 @@ set_source_files_properties(
   textures/noise.cpp textures/turbulence.cpp textures/waves.cpp
   textures/noise_pattern_parameters.cpp textures/wood.cpp textures/marble.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads)
+target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads embree)

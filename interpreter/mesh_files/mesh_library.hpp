@@ -11,6 +11,10 @@
 // the extension does (.obj: OBJ; anything else: Hill's format, whose reader then reports a
 // located error).
 //
+// Before a file is read it must be a regular file of at most limits::maxMeshFileBytes
+// (mesh_file_text.hpp), else a SourceError at the mesh statement; running out of memory while
+// reading or building a mesh is one too, naming the file.
+//
 // A file is read once: meshes are cached by canonical path, so every `mesh` statement naming
 // the same file (by whatever relative path) gets the same shared TriangleMesh.
 
@@ -39,6 +43,9 @@ class MeshLibrary {
 
   const std::vector<std::filesystem::path>& searchDirectories() const { return searchDirectories_; }
 
+  // The file each load() call found, one entry per call (cached or not), in call order.
+  const std::vector<std::filesystem::path>& filesFound() const { return filesFound_; }
+
  private:
   std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& path, const std::string& shownName,
                                            const SourceLocation& where);
@@ -47,6 +54,7 @@ class MeshLibrary {
   std::map<std::string, std::shared_ptr<const TriangleMesh>> cache_;  // by canonical path
   std::vector<std::shared_ptr<const SourceFile>> warnedFiles_;         // keep warning locations valid
   std::vector<Diagnostic> warnings_;
+  std::vector<std::filesystem::path> filesFound_;
   std::mutex mutex_;
 };
 

@@ -86,6 +86,53 @@ TEST_F(CliAnimation, FrameOptionsThatCannotWorkAreUsageErrors) {
   EXPECT_TRUE(fs::exists(directory_ / "100%.png"));
 }
 
+// An animation stopped by Ctrl-C: the interrupted frame keeps its tiles, the later frames are
+// not started; --continue skips the frames written whole, finishes the interrupted one and
+// renders the rest, each as an uninterrupted run writes it.
+TEST_F(CliAnimation, AnInterruptedAnimationContinuesWhereItStopped) {
+  write("moving.sdl",
+        "camera { eye 0 0 8 look 0 0 0 }\nlight 4 5 6 1 1 1\n"
+        "translate (-2 + 4 * clock) 0 0 sphere\n");
+  // 48 tiles, enough that the render is still under way when the interrupt is seen.
+  const std::string options = " --frames 0:2 --width 256 --height 192 --aa grid --samples 2 --threads 1";
+  ASSERT_EQ(hillray("render moving.sdl -o whole.png" + options).status, 0);
+  const CommandResult stopped =
+      hillray("render moving.sdl -o part.png" + options, "HILLRAY_TEST_INTERRUPT_AFTER_TILES=2 ");
+  ASSERT_EQ(stopped.status, 130) << stopped.err;
+  EXPECT_TRUE(fs::exists(directory_ / "part0.png.hillray-state"));
+  EXPECT_FALSE(fs::exists(directory_ / "part1.png"));
+  const CommandResult continued = hillray("render moving.sdl -o part.png --continue" + options);
+  ASSERT_EQ(continued.status, 0) << continued.err;
+  EXPECT_NE(continued.err.find("continuing part0.png"), std::string::npos) << continued.err;
+  for (const char* frame : {"0", "1", "2"}) {
+    EXPECT_EQ(readFile(directory_ / (std::string("part") + frame + ".png")),
+              readFile(directory_ / (std::string("whole") + frame + ".png")))
+        << frame;
+  }
+  EXPECT_FALSE(fs::exists(directory_ / "part0.png.hillray-state"));
+  // A frame lost after the fact is rendered again; the frames written whole are left alone.
+  ASSERT_TRUE(fs::remove(directory_ / "part2.png"));
+  const CommandResult again = hillray("render moving.sdl -o part.png --continue" + options);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("part0.png is finished: frame 0 skipped"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("part1.png is finished: frame 1 skipped"), std::string::npos) << again.err;
+  EXPECT_EQ(readFile(directory_ / "part2.png"), readFile(directory_ / "whole2.png"));
+}
+
+// A render's -D values are part of what --continue checks: another value is another image.
+TEST_F(CliAnimation, ContinueRefusesAnotherDefinedValue) {
+  write("scene.sdl", "light 1 2 3 1 1 1\nlet r = 1\nscale r r r sphere\n");
+  const std::string options = " --width 256 --height 192 --aa grid --samples 2 --threads 1 -o out.png";
+  ASSERT_EQ(hillray("render scene.sdl -D r=0.5" + options, "HILLRAY_TEST_INTERRUPT_AFTER_TILES=1 ").status, 130);
+  const CommandResult other = hillray("render scene.sdl -D r=0.75 --continue" + options);
+  EXPECT_EQ(other.status, 1);
+  EXPECT_NE(other.err.find("the render options differ (-Dr was 0.5, now 0.75)"), std::string::npos)
+      << other.err;
+  const CommandResult same = hillray("render scene.sdl -D r=0.5 --continue" + options);
+  EXPECT_EQ(same.status, 0) << same.err;
+  EXPECT_NE(same.err.find("continuing out.png"), std::string::npos) << same.err;
+}
+
 TEST_F(CliAnimation, OptionsFileHoldsOneOptionPerLine) {
   write("scene.sdl", "light 1 2 3 1 1 1\nlet r = 1\nscale r r r sphere\n");
   write("size.opts", "# the size\n--width 12\n\n   --height=10\n");

@@ -41,6 +41,16 @@ TEST_F(CliConventions, OutputDefaultsToTheScenesNameInTheCurrentDirectory) {
   EXPECT_NE(run.err.find("hillray: wrote room.png"), std::string::npos) << run.err;
 }
 
+// watch too (it renders until Ctrl-C: `timeout` sends one after a few seconds).
+TEST_F(CliConventions, WatchOutputDefaultsToTheScenesName) {
+  write("scenes/room.sdl", tinyScene);
+  const CommandResult run =
+      hillray("watch scenes/room.sdl --width 8 --height 6", "timeout -s INT --preserve-status 8 ");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(fs::exists(directory_ / "room.png"));
+  EXPECT_NE(run.err.find("hillray: wrote room.png"), std::string::npos) << run.err;
+}
+
 TEST_F(CliConventions, OptionsThatDoNotApplyAreRefused) {
   write("scene.sdl", tinyScene);
   const struct {
@@ -60,6 +70,11 @@ TEST_F(CliConventions, OptionsThatDoNotApplyAreRefused) {
     const CommandResult run = hillray(std::string("render scene.sdl --width 8 --height 6 ") + test.options);
     EXPECT_EQ(run.status, 2) << test.options;
     EXPECT_NE(run.err.find(test.message), std::string::npos) << test.options << "\n" << run.err;
+    // watch refuses them before it starts watching (`timeout`: were it to start, it would not end).
+    const CommandResult watch =
+        hillray(std::string("watch scene.sdl --width 8 --height 6 ") + test.options, "timeout 20 ");
+    EXPECT_EQ(watch.status, 2) << test.options << "\n" << watch.err;
+    EXPECT_NE(watch.err.find(test.message), std::string::npos) << test.options << "\n" << watch.err;
   }
   // Those that do apply are taken; the method's default options need not be given.
   EXPECT_EQ(hillray("render scene.sdl --width 8 --height 6 --aa jitter --samples 2 --seed 4 -o j.png").status, 0);

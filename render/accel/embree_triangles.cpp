@@ -1,0 +1,191 @@
+#include "render/accel/embree_triangles.hpp"
+
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace hillray {
+namespace {
+
+constexpr float floatInfinity = std::numeric_limits<float>::infinity();
+
+struct FloatBox {
+  float lower[3] = {floatInfinity, floatInfinity, floatInfinity};
+  float upper[3] = {-floatInfinity, -floatInfinity, -floatInfinity};
+
+  void include(const float* p) {
+    for (int a = 0; a < 3; ++a) {
+      lower[a] = std::min(lower[a], p[a]);
+      upper[a] = std::max(upper[a], p[a]);
+    }
+  }
+  void include(const FloatBox& b) {
+    include(b.lower);
+    include(b.upper);
+  }
+  double diagonal() const {
+    double sum = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double e = double(upper[a]) - double(lower[a]);
+      sum += e * e;
+    }
+    return std::sqrt(sum);
+  }
+};
+
+FloatBox triangleBox(const TriangleArrays& triangles, std::size_t triangle) {
+  FloatBox box;
+  const std::uint32_t* corners = triangles.corners(triangle);
+  for (int c = 0; c < 3; ++c) box.include(triangles.positions + 3 * std::size_t(corners[c]));
+  return box;
+}
+
+// A run grows while the next triangle's box at most doubles its diagonal (the next face is a
+// neighbour, not a jump across the mesh).
+constexpr double runGrowthLimit = 2.0;
+// Runs shorter than this on average mean the order is not spatial: sort first.
+constexpr double shortestUsefulRuns = 2.5;
+
+std::vector<std::uint32_t> runStarts(const TriangleArrays& triangles,
+                                     const std::vector<std::uint32_t>* order) {
+  std::vector<std::uint32_t> starts;
+  FloatBox run;
+  std::uint32_t inRun = 0;
+  for (std::size_t i = 0; i < triangles.triangleCount; ++i) {
+    const FloatBox box = triangleBox(triangles, order != nullptr ? (*order)[i] : i);
+    FloatBox merged = run;
+    merged.include(box);
+    const bool fresh =
+        inRun == 0 || inRun == EmbreeTriangles::groupSize ||
+        merged.diagonal() > runGrowthLimit * std::max(run.diagonal(), box.diagonal());
+    if (fresh) {
+      starts.push_back(static_cast<std::uint32_t>(i));
+      run = box;
+      inRun = 1;
+    } else {
+      run = merged;
+      ++inRun;
+    }
+  }
+  starts.push_back(static_cast<std::uint32_t>(triangles.triangleCount));
+  return starts;
+}
+
+// Spreads the low 10 bits of x to every third bit.
+std::uint32_t spreadBits(std::uint32_t x) {
+  x &= 0x3ffu;
+  x = (x | (x << 16)) & 0x030000ffu;
+  x = (x | (x << 8)) & 0x0300f00fu;
+  x = (x | (x << 4)) & 0x030c30c3u;
+  x = (x | (x << 2)) & 0x09249249u;
+  return x;
+}
+
+// The triangles along a Morton curve over their box centres (10 bits an axis); ties keep the
+// given order.
+std::vector<std::uint32_t> mortonOrder(const TriangleArrays& triangles) {
+  FloatBox all;
+  for (std::size_t i = 0; i < triangles.triangleCount; ++i) all.include(triangleBox(triangles, i));
+  std::vector<std::uint64_t> keys(triangles.triangleCount);
+  for (std::size_t i = 0; i < triangles.triangleCount; ++i) {
+    const FloatBox box = triangleBox(triangles, i);
+    std::uint32_t code = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = double(all.upper[a]) - double(all.lower[a]);
+      const double centre = 0.5 * (double(box.lower[a]) + double(box.upper[a]));
+      const double unit = extent > 0.0 ? (centre - double(all.lower[a])) / extent : 0.0;
+      const auto cell = static_cast<std::uint32_t>(std::clamp(unit * 1024.0, 0.0, 1023.0));
+      code |= spreadBits(cell) << a;
+    }
+    keys[i] = (std::uint64_t(code) << 32) | i;
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> order(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) order[i] = static_cast<std::uint32_t>(keys[i]);
+  return order;
+}
+
+}  // namespace
+
+TriangleGrouping EmbreeTriangles::group(const TriangleArrays& triangles) {
+  TriangleGrouping grouping;
+  grouping.starts = runStarts(triangles, nullptr);
+  const std::size_t runs = grouping.starts.size() - 1;
+  if (runs > 0 && double(triangles.triangleCount) / double(runs) < shortestUsefulRuns) {
+    grouping.order = mortonOrder(triangles);
+    grouping.starts = runStarts(triangles, &grouping.order);
+  }
+  return grouping;
+}
+
+namespace {
+
+std::atomic<std::uint64_t> meshBuilds{0};
+
+// A group's triangles through the owner's exact test.
+class GroupTest final : public PrimitiveTest {
+ public:
+  GroupTest(const std::vector<std::uint32_t>& starts, const ExactTriangleTest& exact)
+      : starts_(starts), exact_(exact) {}
+
+  bool test(std::uint32_t group, double tMin, double tMax, bool includeTMax, double& t,
+            std::uint32_t& id) const override {
+    const double limit = includeTMax ? std::nextafter(tMax, infinity) : tMax;
+    bool found = false;
+    for (std::uint32_t triangle = starts_[group]; triangle < starts_[group + 1]; ++triangle) {
+      double hitT;
+      if (!exact_.test(triangle, tMin, limit, hitT)) continue;
+      if (!found || hitT < t) {  // ascending indices: of equal t the first is the lowest
+        found = true;
+        t = hitT;
+        id = triangle;
+      }
+    }
+    return found;
+  }
+
+  bool any(std::uint32_t group, double tMin, double tMax) const override {
+    double t;
+    for (std::uint32_t triangle = starts_[group]; triangle < starts_[group + 1]; ++triangle)
+      if (exact_.test(triangle, tMin, tMax, t)) return true;
+    return false;
+  }
+
+ private:
+  const std::vector<std::uint32_t>& starts_;
+  const ExactTriangleTest& exact_;
+};
+
+}  // namespace
+
+EmbreeTriangles::EmbreeTriangles(const TriangleArrays& triangles, std::vector<std::uint32_t> starts)
+    : starts_(std::move(starts)) {
+  if (triangles.triangleCount == 0 || starts_.size() < 2) return;
+  auto boxOf = [&](std::uint32_t group) {
+    FloatBox box;
+    for (std::uint32_t t = starts_[group]; t < starts_[group + 1]; ++t)
+      box.include(triangleBox(triangles, t));
+    return Bounds3{Point3(box.lower[0], box.lower[1], box.lower[2]),
+                   Point3(box.upper[0], box.upper[1], box.upper[2])};
+  };
+  bvh_ = EmbreeBvh(starts_.size() - 1, boxOf, "building a triangle mesh's BVH");
+  meshBuilds.fetch_add(1, std::memory_order_relaxed);
+}
+
+std::uint64_t EmbreeTriangles::buildCount() { return meshBuilds.load(std::memory_order_relaxed); }
+
+EmbreeTriangles::Nearest EmbreeTriangles::nearest(const Ray& ray, double tMin, double tMax,
+                                                  const ExactTriangleTest& exact) const {
+  const EmbreeBvh::Nearest hit = bvh_.nearest(ray, tMin, tMax, GroupTest(starts_, exact));
+  return Nearest{hit.found, hit.id, hit.t};
+}
+
+bool EmbreeTriangles::any(const Ray& ray, double tMin, double tMax,
+                          const ExactTriangleTest& exact) const {
+  return bvh_.any(ray, tMin, tMax, GroupTest(starts_, exact));
+}
+
+}  // namespace hillray

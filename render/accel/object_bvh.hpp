@@ -1,0 +1,97 @@
+#pragma once
+// The object level: a BVH over a scene's objects' world boxes (bvh_builder.hpp) and a
+// front-to-back traversal with the one ray-box test (ray_box.hpp).
+//
+// Unbounded objects (a plane: any box coordinate infinite) are not put in the tree, where one
+// infinite box would make every box above it infinite and its SAH meaningless; they are kept
+// in a list the traversal tests always, first. Objects with empty boxes (a Boolean that keeps
+// nothing) are in neither: no ray can meet them.
+
+#include "render/accel/bvh_builder.hpp"
+#include "render/accel/ray_box.hpp"
+#include "render/geometry.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace hillray {
+
+class ObjectBvh {
+ public:
+  ObjectBvh() = default;
+  explicit ObjectBvh(const std::vector<Bounds3>& boxes);
+
+  // Calls test(index, tMax) for every primitive whose box the ray may meet in [0, tMax], the
+  // unbounded ones first, then the tree front to back; test returns true when it found a hit
+  // nearer than tMax, having lowered tMax to it. Returns whether any test did.
+  template <typename Test>
+  bool traverse(const RayBoxTest& ray, double& tMax, Test&& test) const {
+    bool found = false;
+    walk(ray, tMax, [&](std::uint32_t index, double& limit) {
+      if (test(index, limit)) found = true;
+      return true;
+    });
+    return found;
+  }
+
+  // Whether test(index, tMax) is true for some primitive whose box the ray may meet in
+  // [0, tMax]; stops at the first.
+  template <typename Test>
+  bool any(const RayBoxTest& ray, double tMax, Test&& test) const {
+    bool found = false;
+    walk(ray, tMax, [&](std::uint32_t index, double& limit) {
+      found = test(index, limit);
+      return !found;
+    });
+    return found;
+  }
+
+  const std::vector<BvhNode>& nodes() const { return bvh_.nodes; }
+  const std::vector<std::uint32_t>& order() const { return bvh_.order; }
+  const std::vector<std::uint32_t>& unbounded() const { return unbounded_; }
+  int depth() const { return bvh_.depth; }
+
+  static constexpr int maxDepth = BvhBuildParameters::maxDepth;
+
+ private:
+  // visit(index, tMax) for each candidate in order; it returns false to end the walk.
+  template <typename Visit>
+  void walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const;
+
+  Bvh bvh_;
+  std::vector<std::uint32_t> unbounded_;  // primitive indices tested always
+};
+
+template <typename Visit>
+void ObjectBvh::walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const {
+  for (std::uint32_t index : unbounded_) {
+    if (!visit(index, tMax)) return;
+  }
+  const std::vector<BvhNode>& nodes = bvh_.nodes;
+  if (nodes.empty()) return;
+  std::uint32_t stack[maxDepth + 1];
+  int top = 0;
+  std::uint32_t current = 0;
+  for (;;) {
+    const BvhNode& node = nodes[current];
+    if (ray.meets(node.bounds, 0.0, tMax)) {
+      if (node.count > 0) {
+        for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
+          if (!visit(bvh_.order[i], tMax)) return;
+        }
+      } else if (ray.negative(node.axis)) {
+        stack[top++] = current + 1;
+        current = node.offset;
+        continue;
+      } else {
+        stack[top++] = node.offset;
+        current = current + 1;
+        continue;
+      }
+    }
+    if (top == 0) break;
+    current = stack[--top];
+  }
+}
+
+}  // namespace hillray
