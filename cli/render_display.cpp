@@ -28,6 +28,7 @@ RenderDisplay::RenderDisplay(std::string label, const DisplayOptions& options)
     : fd_(options.fd),
       terminal_(platform::isTerminal(options.fd)),
       live_(options.live),
+      quiet_(options.quiet),
       protocol_(terminal_ && !platform::dumbTerminal() ? options.protocol : std::nullopt),
       bar_(std::move(label), ProgressBar::Options{options.fd, std::chrono::milliseconds(5000), options.doneAtStart}),
       picture_(options.picture) {
@@ -61,19 +62,21 @@ void RenderDisplay::tileDone(const Image& image, const Tile& tile, int done, int
                                                                         pictureCost_ * livePictureCostFactor);
     if (!picture_ || now - lastPicture_ >= interval) {
       drawPicture(shown_);
-      bar_.redraw();
+      if (!quiet_) bar_.redraw();
     }
   }
-  bar_.update(done, total, rays);
+  if (!quiet_) bar_.update(done, total, rays);
 }
 
-void RenderDisplay::stopping() { bar_.setNote("stopping: finishing the tiles under way"); }
+void RenderDisplay::stopping() {
+  if (!quiet_) bar_.setNote("stopping: finishing the tiles under way");
+}
 
 void RenderDisplay::finish(const Image* image) {
   if (protocol_ && picture_ != nullptr && (live_ || ownPicture_ == std::nullopt)) {
     // In place above the bar: the live picture a last time, or the picture given.
     drawPicture(live_ || image == nullptr ? shown_ : *image);
-    bar_.redraw();
+    if (!quiet_) bar_.redraw();
   }
   bar_.finish();
   if (!live_ && protocol_ && picture_ == nullptr && image != nullptr) drawPicture(*image);

@@ -27,6 +27,7 @@ struct DisplayOptions {
   // preview picture); else a picture of the display's own.
   TerminalPicture* picture = nullptr;
   int doneAtStart = 0;  // tiles already finished (a continued render)
+  bool quiet = false;   // -q: no progress bar (the picture is still drawn if asked for)
   int fd = STDERR_FILENO;
 };
 
@@ -61,6 +62,7 @@ class RenderDisplay {
   int fd_;
   bool terminal_;
   bool live_;
+  bool quiet_;
   std::optional<PictureProtocol> protocol_;
   ProgressBar bar_;
   std::optional<TerminalPicture> ownPicture_;

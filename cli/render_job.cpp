@@ -1,6 +1,7 @@
 #include "cli/render_job.hpp"
 
 #include "cli/antialiasing_options.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/render_display.hpp"
 #include "image/image_io.hpp"
 #include "platform/interrupt.hpp"
@@ -96,14 +97,17 @@ Tile renderRegion(const RenderOptions& options) {
   return resolveRegion(*options.region, options.size.width, options.size.height);
 }
 
-RenderIdentity renderIdentity(const LoadedScene& loaded, const RenderOptions& options, const Tile& region) {
+RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& names,
+                              const RenderOptions& options, const Tile& region) {
   RenderIdentity identity;
   identity.scene = absoluteText(options.input.scene);
   identity.options = optionsText(options, region);
+  // As -DNAME=VALUE, one word each, so that a refused --continue names the one that differs.
+  for (const auto& [name, value] : names) identity.options += " -D" + name + "=" + exactNumber(value);
   identity.width = options.size.width;
   identity.height = options.size.height;
   identity.alpha = options.alpha;
-  for (const fs::path& file : loaded.evaluation.filesRead) identity.files.push_back(fingerprint(file));
+  for (const fs::path& file : evaluation.filesRead) identity.files.push_back(fingerprint(file));
   return identity;
 }
 
@@ -137,16 +141,30 @@ Image outputImage(const Image& frame, const Tile& region, bool crop) {
   return out;
 }
 
-int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
+void checkRenderOutput(const fs::path& path, const RenderOptions& options) {
   const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
+  try {
+    checkImageOutputPath(path, writeOptions);
+    if ((options.bitDepthGiven || options.bitDepth == 16) && writesFloatSamples(path)) {
+      throw std::runtime_error("--bit-depth applies to formats of integer samples (.png, .ppm, "
+                               ".tif): '" + path.extension().string() + "' holds 32-bit floats");
+    }
+  } catch (const std::runtime_error& error) {
+    throw UsageError(error.what());
+  }
+}
+
+int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
+  const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
+  const bool quiet = options.input.messages.quiet;
   const Tile region = renderRegion(options);
   const fs::path statePath = stateFileFor(options.output);
-  TileRenderer renderer(loaded.evaluation.scene, renderSettingsFor(options));
+  TileRenderer renderer(evaluation.scene, renderSettingsFor(options));
   const std::vector<int> wanted = tilesMeeting(renderer.tiles(), region);
 
   // What an earlier, interrupted run left.
   RenderState state;
-  state.identity = renderIdentity(loaded, options, region);
+  state.identity = renderIdentity(evaluation, names, options, region);
   state.image = renderer.blankImage();
   if (options.continueRender) {
     std::error_code error;
@@ -159,10 +177,10 @@ int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
       }
       state.tiles = std::move(stored.tiles);
       state.image = std::move(stored.image);
-      std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
+      if (!quiet) std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
                 << wanted.size() << " tiles already rendered\n";
     } else {
-      std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
+      if (!quiet) std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
     }
   }
   const std::set<int> already(state.tiles.begin(), state.tiles.end());
@@ -178,6 +196,7 @@ int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
   displayOptions.protocol = previewProtocol(options.preview);
   displayOptions.live = options.preview.live;
   displayOptions.doneAtStart = doneAtStart;
+  displayOptions.quiet = quiet;
   RenderDisplay display("rendering", displayOptions);
   const int hookTiles = interruptHookTiles();
   int doneThisRun = 0;
@@ -230,8 +249,10 @@ int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
   writeImage(options.output, image, writeOptions);
   std::error_code ignored;
   fs::remove(statePath, ignored);  // it described an image that is now finished
-  std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x" << image.height << ", "
-            << seconds << " s)\n";
+  if (!quiet) {
+    std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x" << image.height << ", "
+              << seconds << " s)\n";
+  }
   display.restore();
   return 0;
 }

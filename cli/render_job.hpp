@@ -23,16 +23,25 @@ RenderSettings renderSettingsFor(const RenderOptions& options);
 // The pixels --region names (the whole frame without one). Throws std::invalid_argument.
 Tile renderRegion(const RenderOptions& options);
 
-// What the image depends on: the scene, every file it read, the options that change OUT's
-// bytes (not the thread count, which changes nothing).
-RenderIdentity renderIdentity(const LoadedScene& loaded, const RenderOptions& options, const Tile& region);
+// What the image depends on: the scene, every file it read, the names bound before it ran (-D,
+// and `clock` under --frames), the options that change OUT's bytes (not the thread count,
+// which changes nothing).
+RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& names,
+                              const RenderOptions& options, const Tile& region);
+
+// An output image the command cannot write (its extension, options its format cannot hold:
+// --bit-depth 16 for 8-bit formats, --bit-depth at all for float ones, --alpha where there is
+// no alpha channel) is a usage error (UsageError), found before any time is spent.
+void checkRenderOutput(const std::filesystem::path& path, const RenderOptions& options);
 
 // The image as written: the frame with everything outside `region` black (alpha 0), or with
 // `crop` the region alone.
 Image outputImage(const Image& frame, const Tile& region, bool crop);
 
-// Renders and writes options.output (and on an interrupt the state file); returns the exit
-// status (0, or interruptedExitStatus). Throws for errors, as the commands report them.
-int renderToFile(const LoadedScene& loaded, const RenderOptions& options);
+// Renders the scene `evaluation` made (evaluated with `names` bound) and writes
+// options.output (and on an interrupt the state file); returns the exit status (0, or
+// interruptedExitStatus). Under -q no progress bar and no "wrote" line. Throws for errors, as
+// the commands report them.
+int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options);
 
 }  // namespace hillray::cli

@@ -1,5 +1,8 @@
 #include "cli/watch_command.hpp"
 
+#include "cli/antialiasing_options.hpp"
+#include "cli/error_reporting.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/render_display.hpp"
 #include "cli/render_job.hpp"
 #include "cli/scene_loading.hpp"
@@ -112,6 +115,9 @@ class Watch {
     std::optional<LoadedScene> loaded;
     try {
       loaded.emplace(loadScene(options_.input));
+    } catch (const AlreadyReported&) {  // --warnings-as-errors: the warnings printed as errors
+      showFailure("");
+      return false;
     } catch (const std::exception& error) {
       showFailure(error.what());
       for (const fs::path& file : filesNamedBy(error.what())) {
@@ -137,8 +143,10 @@ class Watch {
       if (!image) return changed_;
       writeImage(options_.output, *image, ImageWriteOptions{options_.bitDepth, options_.alpha});
       lastGood_ = quantise(*image);
-      std::cerr << "hillray: wrote " << options_.output.string() << " (" << image->width << "x" << image->height
-                << ")\n";
+      if (!options_.input.messages.quiet) {
+        std::cerr << "hillray: wrote " << options_.output.string() << " (" << image->width << "x"
+                  << image->height << ")\n";
+      }
     } catch (const std::exception& error) {
       showFailure(error.what());
     }
@@ -170,6 +178,7 @@ class Watch {
     displayOptions.protocol = protocol_;
     displayOptions.live = options_.preview.live;
     displayOptions.picture = picture;
+    displayOptions.quiet = options_.input.messages.quiet;
     RenderDisplay display("rendering", displayOptions);
     display.begin(start.width == image.width && start.height == image.height ? start : image);
     int done = 0;
@@ -228,8 +237,14 @@ class Watch {
 }  // namespace
 
 int watchCommand(const RenderOptions& options) {
-  Watch watch(options);
-  return watch.run();
+  return reportingErrors(options.input.messages, [&] {
+    checkAntialiasingOptionsApply(options.antialiasing.method, options.antialiasingGiven);
+    RenderOptions resolved = options;
+    if (resolved.output.empty()) resolved.output = options.input.scene.stem().string() + ".png";
+    checkRenderOutput(resolved.output, resolved);
+    Watch watch(resolved);
+    return watch.run();
+  });
 }
 
 }  // namespace hillray::cli

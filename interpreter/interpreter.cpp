@@ -125,7 +125,12 @@ class Interpreter {
         recordFileRead(file->name);
       }
     }
-    runBlock(program.statements);
+    for (const auto& [name, value] : options_.predefinedNames) environment_.fix(name, value);
+    try {
+      runBlock(program.statements);
+    } catch (const SourceError& error) {
+      throw withContext(error, program);
+    }
     booleans_.finish();
     if (!stack_.empty()) {
       warn(pushLocations_.back(), "`push` is never popped (" + std::to_string(stack_.size()) +
@@ -142,6 +147,54 @@ class Interpreter {
   }
 
  private:
+  // A `use` or `include` whose statements are running: the chain an error notes.
+  struct ContextFrame {
+    ContextNote::Kind kind;
+    std::string name;  // of the definition a `use` runs
+    SourceLocation location;
+  };
+
+  // The error with the chain of running `use` and `include` statements as its context (as
+  // context_ was when it was thrown: frames are popped only on the way out of a statement that
+  // succeeded), and with the file it points into kept alive: that of an included program,
+  // about to be destroyed with the evaluation, or of the main one, which may be gone by the
+  // time the error is caught.
+  SourceError withContext(const SourceError& error, const ast::Program& program) const {
+    // Innermost first; in a longer chain than maxContextNotes, the innermost ones, a note of how
+    // many are left out, and the outermost (the statement of the scene file itself).
+    const auto noteOf = [](const ContextFrame& frame) {
+      return ContextNote{frame.kind, frame.name,
+                         frame.location.file ? frame.location.file->name : "",
+                         frame.location.line, frame.location.column};
+    };
+    std::vector<ContextNote> notes;
+    const std::size_t count = context_.size();
+    const std::size_t innermost = count > maxContextNotes ? maxContextNotes - 2 : count;
+    for (std::size_t k = 0; k < innermost; ++k) notes.push_back(noteOf(context_[count - 1 - k]));
+    if (count > maxContextNotes) {
+      ContextNote omitted;
+      omitted.kind = ContextNote::Kind::omitted;
+      omitted.omittedSteps = count - innermost - 1;
+      notes.push_back(std::move(omitted));
+      notes.push_back(noteOf(context_.front()));
+    }
+    std::vector<Diagnostic> diagnostics = error.diagnostics();
+    for (Diagnostic& diagnostic : diagnostics) {
+      diagnostic.context.insert(diagnostic.context.end(), notes.begin(), notes.end());
+    }
+    std::shared_ptr<const SourceFile> file = error.file();
+    const auto findOwner = [&](const ast::Program& owner) {
+      for (const auto& owned : owner.files) {
+        if (owned.get() == diagnostics.front().location.file) file = owned;
+      }
+    };
+    if (!file) findOwner(program);
+    for (const auto& included : evaluation_.includedPrograms) {
+      if (!file) findOwner(*included);
+    }
+    return SourceError(std::move(diagnostics), std::move(file));
+  }
+
   void recordFileRead(const fs::path& path) {
     const fs::path normal = fs::absolute(path).lexically_normal();
     if (filesRecorded_.insert(normal).second) evaluation_.filesRead.push_back(path);
@@ -213,9 +266,11 @@ class Interpreter {
     const Environment::ScopeGuard scope(environment_);
     for (size_t i = 0; i < values.size(); ++i) environment_.bind(definition.parameters[i].name, values[i]);
     useChain_.push_back(use.name);
+    context_.push_back(ContextFrame{ContextNote::Kind::use, use.name, use.location});
     entry.active = true;
     runBlock(definition.body);
     entry.active = false;
+    context_.pop_back();
     useChain_.pop_back();
   }
 
@@ -263,6 +318,7 @@ class Interpreter {
     if (includeChain_.size() >= limits::maxIncludeDepth) {
       fail(include.location, "`include` nested more than " + std::to_string(limits::maxIncludeDepth) + " deep");
     }
+    context_.push_back(ContextFrame{ContextNote::Kind::include, "", include.location});
     std::shared_ptr<const ast::Program> program;
     try {
       program = std::make_shared<const ast::Program>(parseFile(path));
@@ -277,6 +333,7 @@ class Interpreter {
     includeChain_.push_back(identity);
     runBlock(program->statements);
     includeChain_.pop_back();
+    context_.pop_back();
   }
 
   void run(const ast::Mesh& mesh) {
@@ -741,6 +798,7 @@ class Interpreter {
   TextureWarnings textureWarnings_{evaluation_.warnings};
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
+  std::vector<ContextFrame> context_;
   std::vector<fs::path> includeChain_;
   std::set<fs::path> filesRecorded_;  // Evaluation::filesRead, to keep each once
   std::size_t statementsExecuted_ = 0;

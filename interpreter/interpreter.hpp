@@ -12,6 +12,8 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace hillray {
@@ -24,7 +26,13 @@ struct EvaluationOptions {
   // main file's directory, the search directories and the current directory.
   ReadAccess readAccess;
   int teapotTessellation = 8;  // quads per Bezier patch side
+  // Names bound before the scene runs: `-D NAME=VALUE` and, for --frames, `clock`. A `let` of
+  // one of them at the top level of the scene (or of a file it includes there) keeps the value
+  // given here; inside a block `let` shadows it as usual (interpreter/environment.hpp).
+  std::vector<std::pair<std::string, double>> predefinedNames;
 };
+
+inline constexpr std::size_t maxContextNotes = 10;
 
 struct Evaluation {
   Scene scene;
@@ -38,7 +46,10 @@ struct Evaluation {
 };
 
 // Throws SourceError for an error in the script (undefined or redefined def, pop on an empty
-// stack, recursive use, a singular transform, a degenerate camera, a missing mesh, ...).
+// stack, recursive use, a singular transform, a degenerate camera, a missing mesh, ...): the
+// first one met, evaluation stops there. Its diagnostic's context lists the `use` and
+// `include` statements that led to it, innermost first (at most maxContextNotes of them; a
+// note says how many more were left out).
 Evaluation evaluate(const ast::Program& program, const EvaluationOptions& options = {});
 
 }  // namespace hillray
