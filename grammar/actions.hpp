@@ -303,7 +303,7 @@ struct action<if_statement> {
   }
 };
 
-// ---- include, mesh, makePixmap ------------------------------------------------------------
+// ---- include, mesh, extrude, makePixmap ------------------------------------------------------------
 
 template <>
 struct action<string_open> {
@@ -351,6 +351,15 @@ struct action<mesh_statement> {
   template <typename ActionInput>
   static void apply(const ActionInput& in, ParseState& state) {
     state.currentStatements().push_back(ast::Statement{ast::Mesh{
+        std::move(state.pendingPath), locationOf(in, state), state.pendingPathLocation}});
+  }
+};
+
+template <>
+struct action<extrude_statement> {
+  template <typename ActionInput>
+  static void apply(const ActionInput& in, ParseState& state) {
+    state.currentStatements().push_back(ast::Statement{ast::Extrude{
         std::move(state.pendingPath), locationOf(in, state), state.pendingPathLocation}});
   }
 };

@@ -52,6 +52,7 @@ enum class Keyword {
   cube,
   sphere,
   taperedCylinder,  // s
+  taperedTube,      // s w (the course's tube: sdl.md part 3)
   cylinder,
   cone,
   square,
@@ -204,6 +205,13 @@ struct Mesh {
   SourceLocation pathLocation;
 };
 
+// extrude FILE   (the course's extruded quad-strip: FILE holds its points; bare or quoted)
+struct Extrude {
+  std::string path;
+  SourceLocation location;
+  SourceLocation pathLocation;
+};
+
 // makePixmap INDEX FILE
 struct MakePixmap {
   Expression index;
@@ -260,7 +268,7 @@ struct Camera {
 struct Statement {
   using Node = std::variant<Command, std::unique_ptr<Definition>, std::unique_ptr<Use>,
                             std::unique_ptr<Let>, std::unique_ptr<Repeat>, std::unique_ptr<If>,
-                            std::unique_ptr<Include>, std::unique_ptr<Mesh>,
+                            std::unique_ptr<Include>, std::unique_ptr<Mesh>, std::unique_ptr<Extrude>,
                             std::unique_ptr<MakePixmap>, std::unique_ptr<Polyhedron>,
                             std::unique_ptr<BooleanBlock>, std::unique_ptr<Camera>>;
   Node node;

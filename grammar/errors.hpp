@@ -174,12 +174,15 @@ HILLRAY_ERROR_MESSAGE(block_open<if_statement>,
 HILLRAY_ERROR_MESSAGE(block_open<else_tag>,
                       expectedAfterError(site, "`{` or `if`", "`else`", ifUsage));
 
-// ---- include, mesh, makePixmap ------------------------------------------------------------
+// ---- include, mesh, extrude, makePixmap ------------------------------------------------------------
 
 HILLRAY_ERROR_MESSAGE(include_path,
                       missingFileNameError(site, "include", true, "include \"file.sdl\""));
 HILLRAY_ERROR_MESSAGE(mesh_path,
                       missingFileNameError(site, "mesh", false, "mesh FILE  or  mesh \"FILE\""));
+HILLRAY_ERROR_MESSAGE(extrude_path,
+                      missingFileNameError(site, "extrude", false,
+                                           "extrude FILE  or  extrude \"FILE\""));
 HILLRAY_ERROR_MESSAGE(pixmap_index,
                       missingValueError(site, "makePixmap", "a pixmap index", pixmapUsage));
 HILLRAY_ERROR_MESSAGE(pixmap_path, missingPixmapFileError(site, state));

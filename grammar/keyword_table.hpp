@@ -13,7 +13,7 @@
 
 namespace hillray::ast {
 
-inline constexpr std::array<KeywordInfo, 45> keywordTable{{
+inline constexpr std::array<KeywordInfo, 46> keywordTable{{
     {Keyword::light, "light", 6, "x y z r g b"},
     {Keyword::translate, "translate", 3, "dx dy dz"},
     {Keyword::scale, "scale", 3, "sx sy sz"},
@@ -43,6 +43,7 @@ inline constexpr std::array<KeywordInfo, 45> keywordTable{{
     {Keyword::cube, "cube", 0, ""},
     {Keyword::sphere, "sphere", 0, ""},
     {Keyword::taperedCylinder, "taperedCylinder", 1, "s"},
+    {Keyword::taperedTube, "taperedTube", 2, "smallRadius thickness"},
     {Keyword::cylinder, "cylinder", 0, ""},
     {Keyword::cone, "cone", 0, ""},
     {Keyword::square, "square", 0, ""},
@@ -63,7 +64,7 @@ inline constexpr std::array<KeywordInfo, 45> keywordTable{{
 
 // The words of the statements that are not a keyword and its numbers, and of their clauses.
 enum class Word {
-  def, use, camera, let, repeat, if_, else_, include, mesh, makePixmap, polyhedron,
+  def, use, camera, let, repeat, if_, else_, include, mesh, extrude, makePixmap, polyhedron,
   from, to, step, face,
 };
 
@@ -76,7 +77,7 @@ struct WordInfo {
   bool reserved;
 };
 
-inline constexpr std::array<WordInfo, 15> wordTable{{
+inline constexpr std::array<WordInfo, 16> wordTable{{
     {Word::def, "def", true},
     {Word::use, "use", true},
     {Word::camera, "camera", true},
@@ -86,6 +87,7 @@ inline constexpr std::array<WordInfo, 15> wordTable{{
     {Word::else_, "else", true},
     {Word::include, "include", true},
     {Word::mesh, "mesh", true},
+    {Word::extrude, "extrude", true},
     {Word::makePixmap, "makePixmap", true},
     {Word::polyhedron, "polyhedron", true},
     {Word::from, "from", false},

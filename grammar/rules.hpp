@@ -164,7 +164,7 @@ struct if_statement
     : pegtl::seq<if_keyword, skip, if_condition, skip, block<if_statement>,
                  pegtl::star<else_if_clause>, pegtl::opt<else_clause>> {};
 
-// ---- include "file", mesh FILE, makePixmap INDEX FILE -------------------------------------
+// ---- include "file", mesh FILE, extrude FILE, makePixmap INDEX FILE -----------------------
 
 struct include_keyword : table_word<ast::Word::include> {};
 struct include_path : pegtl::seq<quoted_string> {};
@@ -174,6 +174,10 @@ struct include_statement
 struct mesh_keyword : table_word<ast::Word::mesh> {};
 struct mesh_path : pegtl::seq<file_name> {};
 struct mesh_statement : pegtl::seq<mesh_keyword, skip, pegtl::must<mesh_path>> {};
+
+struct extrude_keyword : table_word<ast::Word::extrude> {};
+struct extrude_path : pegtl::seq<file_name> {};
+struct extrude_statement : pegtl::seq<extrude_keyword, skip, pegtl::must<extrude_path>> {};
 
 struct pixmap_keyword : table_word<ast::Word::makePixmap> {};
 struct pixmap_index : pegtl::seq<argument_value> {};
@@ -230,7 +234,7 @@ struct camera_statement
 
 struct statement
     : pegtl::sor<definition, use_statement, camera_statement, let_statement, repeat_statement,
-                 if_statement, include_statement, mesh_statement, pixmap_statement,
+                 if_statement, include_statement, mesh_statement, extrude_statement, pixmap_statement,
                  polyhedron_statement, boolean_block<ast::BooleanOperation::unionOf>,
                  boolean_block<ast::BooleanOperation::intersectionOf>,
                  boolean_block<ast::BooleanOperation::differenceOf>, any_command> {};

@@ -5,6 +5,7 @@ add_library(hillray_interpreter STATIC
   boolean_assembler.cpp
   file_search.cpp
   texture_warnings.cpp
+  strip_file_reader.cpp
   mesh_files/text_chunks.cpp
   mesh_files/mesh_text.cpp
   mesh_files/hill_mesh_reader.cpp

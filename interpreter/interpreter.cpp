@@ -8,6 +8,7 @@
 #include "interpreter/expression_evaluator.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
+#include "interpreter/strip_file_reader.hpp"
 #include "interpreter/texture_warnings.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
@@ -16,9 +17,11 @@
 #include "render/shapes/sphere.hpp"
 #include "render/shapes/square.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/tapered_tube.hpp"
 #include "render/shapes/teapot.hpp"
 #include "render/shapes/torus.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cfloat>
@@ -127,6 +130,7 @@ class Interpreter {
     }
     warnAboutThresholds();
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
+    for (const auto& file : meshes_.warnedFiles()) evaluation_.dataFiles.push_back(file);
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
     }
@@ -268,6 +272,32 @@ class Interpreter {
       throw SourceError(std::move(located), error.file());
     }
     addShape(std::move(shape), mesh.location);
+  }
+
+  // The strip's points from its file (read once per file, by canonical path), extruded.
+  void run(const ast::Extrude& extrude) {
+    const fs::path path = findFile(extrude.path, directoryOf(extrude.location),
+                                   options_.searchDirectories, extrude.pathLocation, "extrude file");
+    std::error_code error;
+    const fs::path canonical = fs::weakly_canonical(path, error);
+    const std::string key = error ? path.lexically_normal().string() : canonical.string();
+    std::shared_ptr<const TriangleMesh>& shape = extrusions_[key];
+    if (!shape) {
+      try {
+        ExtrusionFile file = readExtrusionFile(path, extrude.pathLocation);
+        shape = std::move(file.shape);
+        if (!file.warnings.empty()) evaluation_.dataFiles.push_back(std::move(file.file));
+        for (Diagnostic& warning : file.warnings) evaluation_.warnings.push_back(std::move(warning));
+      } catch (const SourceError& failure) {
+        extrusions_.erase(key);
+        if (failure.diagnostic().location.file == extrude.location.file) throw;
+        // An error inside the point file: say which statement read it.
+        Diagnostic located = failure.diagnostic();
+        located.notes.push_back("note: the points were named at " + describe(extrude.pathLocation));
+        throw SourceError(std::move(located), failure.file());
+      }
+    }
+    addShape(shape, extrude.location);
   }
 
   void run(const ast::MakePixmap& pixmap) {
@@ -426,6 +456,17 @@ class Interpreter {
         const double s = number(a[0]);
         if (!(s >= 0.0)) fail(a[0].location, "the small radius of a taperedCylinder must not be negative");
         addShape(std::make_shared<TaperedCylinder>(s), command.location);
+        break;
+      }
+      case ast::Keyword::taperedTube: {
+        const double s = number(a[0]);
+        const double w = number(a[1]);
+        if (!(s > 0.0)) fail(a[0].location, "the small radius of a taperedTube must be positive");
+        if (!(w > 0.0 && w < std::min(1.0, s))) {
+          fail(a[1].location, "a taperedTube's thickness must lie strictly between 0 and the smaller "
+                              "of its radii (1 and " + formatNumber(s) + ")");
+        }
+        addShape(std::make_shared<TaperedTube>(s, w), command.location);
         break;
       }
       case ast::Keyword::box: runBox(command); break;
@@ -594,6 +635,7 @@ class Interpreter {
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;
   std::array<std::shared_ptr<const Shape>, shapeKindCount> genericShapes_;  // by ShapeKind
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> extrusions_;  // by canonical path
 };
 
 }  // namespace

@@ -16,7 +16,7 @@
 namespace hillray {
 
 struct EvaluationOptions {
-  // Where `mesh`, `makePixmap` and `include` look after the including file's own directory:
+  // Where `mesh`, `extrude`, `makePixmap` and `include` look after the including file's own directory:
   // the command line's -I directories, then the HILLRAY_PATH entries.
   std::vector<std::filesystem::path> searchDirectories;
   int teapotTessellation = 8;  // quads per Bezier patch side
@@ -27,6 +27,8 @@ struct Evaluation {
   std::vector<Diagnostic> warnings;
   // Keeps included files (and their definitions) alive as long as the scene and warnings.
   std::vector<std::shared_ptr<const ast::Program>> includedPrograms;
+  // Keeps the data files (meshes, strip point files) that warnings point into alive as long.
+  std::vector<std::shared_ptr<const SourceFile>> dataFiles;
 };
 
 // Throws SourceError for an error in the script (undefined or redefined def, pop on an empty

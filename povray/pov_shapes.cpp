@@ -3,6 +3,7 @@
 #include "povray/pov_format.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/tapered_tube.hpp"
 #include "render/shapes/torus.hpp"
 
 #include <sstream>
@@ -13,6 +14,10 @@ namespace {
 
 // A float32 as the double it equals: POV-Ray reads the double and stores it as the same float.
 std::string exact(float value) { return number(double(value)); }
+
+// The direction of POV-Ray's inside test for closed meshes: an extrusion's faces are
+// vertical or horizontal, so a ray this way runs along none of them.
+constexpr const char* insideVector = "<0.2718281828, 0.3141592654, 0.9109471>";
 
 std::string floatVector(const glm::vec3& v) {
   return "<" + exact(v.x) + ", " + exact(v.y) + ", " + exact(v.z) + ">";
@@ -49,6 +54,33 @@ std::string taperedCylinderOpening(const TaperedCylinder& tapered) {
                   : "cone { <0, 0, 0>, 1, <0, 0, 1>, " + number(s) + "  // " + name + "\n";
 }
 
+// The tube as the tapered cylinder minus its hole: the hole is the inner wall's cone carried on
+// past both ends (by delta, as far as its radii stay at least half their end values), so that
+// POV-Ray cuts the annuli out of the outer cone's base and cap disks exactly, with no
+// coincident surfaces; its own end disks lie outside the outer cone and show nowhere.
+std::string taperedTubeOpening(const TaperedTube& tube, const std::string& indent) {
+  const double s = tube.smallRadius();
+  double delta = 1.0;
+  while (tube.innerRadius(-delta) < 0.5 * tube.innerRadius(0.0) ||
+         tube.innerRadius(1.0 + delta) < 0.5 * tube.innerRadius(1.0)) {
+    delta /= 2.0;
+  }
+  std::ostringstream out;
+  out << "difference {  // taperedTube " << number(s) << " " << number(tube.thickness())
+      << ": the tapered cylinder minus its hole\n";
+  if (s == 1.0) {
+    out << indent << "cylinder { <0, 0, 0>, <0, 0, 1>, 1 }\n"
+        << indent << "cylinder { <0, 0, " << number(-delta) << ">, <0, 0, " << number(1.0 + delta)
+        << ">, " << number(tube.innerRadius(0.0)) << " }\n";
+  } else {
+    out << indent << "cone { <0, 0, 0>, 1, <0, 0, 1>, " << number(s) << " }\n"
+        << indent << "cone { <0, 0, " << number(-delta) << ">, " << number(tube.innerRadius(-delta))
+        << ", <0, 0, " << number(1.0 + delta) << ">, " << number(tube.innerRadius(1.0 + delta))
+        << " }\n";
+  }
+  return out.str();
+}
+
 std::string meshOpening(const TriangleMesh& mesh, const MeshNames& meshes) {
   const std::string name(shapeKindName(mesh.kind()));
   const auto found = meshes.find(&mesh);
@@ -65,12 +97,14 @@ const TriangleMesh* meshOf(const Shape& shape) {
   switch (shape.kind()) {
     case ShapeKind::teapot:
     case ShapeKind::mesh:
+    case ShapeKind::extrude:
       return &static_cast<const TriangleMesh&>(shape);
     case ShapeKind::cube:
     case ShapeKind::sphere:
     case ShapeKind::taperedCylinder:
     case ShapeKind::cylinder:
     case ShapeKind::cone:
+    case ShapeKind::taperedTube:
     case ShapeKind::square:
     case ShapeKind::plane:
     case ShapeKind::torus:
@@ -101,6 +135,9 @@ ShapeText shapeText(const Shape& shape, const MeshNames& meshes, const std::stri
     case ShapeKind::cone:
       text.opening = taperedCylinderOpening(static_cast<const TaperedCylinder&>(shape));
       break;
+    case ShapeKind::taperedTube:
+      text.opening = taperedTubeOpening(static_cast<const TaperedTube&>(shape), indent);
+      break;
     case ShapeKind::square:
       // A patch in z = 0 (no inside), closed explicitly by repeating the first corner.
       text.opening = "polygon { 5, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0>, <-1, -1, 0>\n";
@@ -124,6 +161,7 @@ ShapeText shapeText(const Shape& shape, const MeshNames& meshes, const std::stri
       break;
     case ShapeKind::teapot:
     case ShapeKind::mesh:
+    case ShapeKind::extrude:
       text.opening = meshOpening(static_cast<const TriangleMesh&>(shape), meshes);
       break;
   }
@@ -164,6 +202,11 @@ std::string meshDeclaration(const TriangleMesh& mesh, const std::string& name) {
       }
     }
     out << "\n  }\n";
+  }
+  if (mesh.kind() == ShapeKind::extrude) {
+    // Closed by construction: a solid for POV-Ray's Booleans, whose inside test counts the
+    // crossings of a ray this way (one no face or edge of the prism lines up with).
+    out << "  inside_vector " << insideVector << "\n";
   }
   out << "}\n\n";
   return out.str();

@@ -8,6 +8,8 @@
 //   taperedCylinder s  cone { <0,0,0>, 1, <0,0,1>, s }    closed (POV's default): base and cap
 //   cylinder           cylinder { <0,0,0>, <0,0,1>, 1 }   disks as Hill's; s = 0 ends in the apex
 //   cone               cone { <0,0,0>, 1, <0,0,1>, 0 }
+//   taperedTube s w    difference { cone { <0,0,0>, 1, <0,0,1>, s } cone { the hole, carried
+//                      past both ends } } (cylinders for s = 1): the annuli cut exactly
 //   square             polygon { 5, <-1,-1,0>, <1,-1,0>, <1,1,0>, <-1,1,0>, <-1,-1,0> }
 //   plane              plane { <0,0,1>, 0 }              inside is z < 0, as Hill's half-space
 //   torus              torus { 1, 0.2 }, whose axis is POV's y, turned by the exact rotation
@@ -17,6 +19,7 @@
 //                      (unit outward normals, offsets as ConvexPolyhedron::faces() holds them;
 //                      bounded_by keeps the oblique planes from making it infinite)
 //   meshes, teapot     a #declared mesh2 with the float32 data, instanced by `object { NAME }`
+//   extrude            the same, with an inside_vector: a closed solid for POV-Ray's Booleans
 
 #include "render/geometry.hpp"
 #include "render/shapes/shape.hpp"

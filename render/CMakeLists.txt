@@ -11,11 +11,13 @@ add_library(hillray_render STATIC
   shapes/convex_polyhedron.cpp
   shapes/platonic_solids.cpp
   shapes/tapered_cylinder.cpp
+  shapes/tapered_tube.cpp
   shapes/square.cpp
   shapes/plane.cpp
   shapes/quartic.cpp
   shapes/torus.cpp
   shapes/triangle_mesh.cpp
+  shapes/extrusion.cpp
   shapes/teapot_patches.cpp
   shapes/teapot.cpp
   intersection.cpp

@@ -40,6 +40,8 @@ class MeshLibrary {
   // Warnings from the files read so far (text after the last face, a mesh without triangles,
   // dropped degenerate triangles). Mesh-file locations stay valid as long as the library.
   const std::vector<Diagnostic>& warnings() const { return warnings_; }
+  // The files those warnings point into (an Evaluation keeps them alive after the library).
+  const std::vector<std::shared_ptr<const SourceFile>>& warnedFiles() const { return warnedFiles_; }
 
   const std::vector<std::filesystem::path>& searchDirectories() const { return searchDirectories_; }
 

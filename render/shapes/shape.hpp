@@ -24,6 +24,7 @@ enum class ShapeKind : std::uint8_t {
   taperedCylinder,  // TaperedCylinder, any small radius s
   cylinder,         // TaperedCylinder, s = 1
   cone,             // TaperedCylinder, s = 0
+  taperedTube,      // TaperedTube
   square,           // Square
   plane,            // Plane
   torus,            // Torus
@@ -36,10 +37,11 @@ enum class ShapeKind : std::uint8_t {
   diamond,
   polyhedron,       // ConvexPolyhedron from `polyhedron { face ... }`
   mesh,             // TriangleMesh read from a mesh file
+  extrude,          // TriangleMesh of an extruded quad-strip (render/shapes/extrusion.hpp)
 };
 
-// The word that makes the shape in the SDL ("cube", "taperedCylinder"; "polyhedron" and "mesh"
-// for the statements): its name in `check`, `check --json`, statistics and export comments.
+// The word that makes the shape in the SDL ("cube", "taperedCylinder"; "polyhedron", "mesh"
+// and "extrude" for the statements): its name in `check`, `check --json`, statistics and export comments.
 // Empty for a value that is no member.
 constexpr std::string_view shapeKindName(ShapeKind kind) {
   switch (kind) {
@@ -48,6 +50,7 @@ constexpr std::string_view shapeKindName(ShapeKind kind) {
     case ShapeKind::taperedCylinder: return "taperedCylinder";
     case ShapeKind::cylinder: return "cylinder";
     case ShapeKind::cone: return "cone";
+    case ShapeKind::taperedTube: return "taperedTube";
     case ShapeKind::square: return "square";
     case ShapeKind::plane: return "plane";
     case ShapeKind::torus: return "torus";
@@ -60,6 +63,7 @@ constexpr std::string_view shapeKindName(ShapeKind kind) {
     case ShapeKind::diamond: return "diamond";
     case ShapeKind::polyhedron: return "polyhedron";
     case ShapeKind::mesh: return "mesh";
+    case ShapeKind::extrude: return "extrude";
   }
   return {};
 }
@@ -107,6 +111,7 @@ constexpr SolidKind solidKindOf(ShapeKind kind) {
     case ShapeKind::taperedCylinder:
     case ShapeKind::cylinder:
     case ShapeKind::cone:
+    case ShapeKind::taperedTube:
     case ShapeKind::torus:
     case ShapeKind::teapot:
     case ShapeKind::tetrahedron:
@@ -117,6 +122,7 @@ constexpr SolidKind solidKindOf(ShapeKind kind) {
     case ShapeKind::diamond:
     case ShapeKind::polyhedron:
     case ShapeKind::mesh:  // a mesh file's surface is taken as closed (csg.hpp's winding count)
+    case ShapeKind::extrude:  // closed by construction (extrusion.hpp)
       return SolidKind::solid;
   }
   return SolidKind::solid;

@@ -51,7 +51,7 @@ struct TriangleMesh::RayPrecomputation {
 
 TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
     : Shape(kind), positions_(std::move(data.positions)), normals_(std::move(data.normals)) {
-  if (kind != ShapeKind::mesh && kind != ShapeKind::teapot) {
+  if (kind != ShapeKind::mesh && kind != ShapeKind::teapot && kind != ShapeKind::extrude) {
     throw std::invalid_argument("a triangle mesh cannot be a " + std::string(shapeKindName(kind)));
   }
   const std::size_t vertexCount = positions_.size();
@@ -196,6 +196,10 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
   out.hit.t = t;
   out.hit.point = b[0] * p0 + b[1] * p1 + b[2] * p2;
   out.hit.pointError = gamma(7) * (glm::abs(b[0] * p0) + glm::abs(b[1] * p1) + glm::abs(b[2] * p2));
+  // The exact point lies in the triangle's box: clamped into it, a coordinate only comes
+  // nearer (within the same bound), and a face in a coordinate plane (an extrusion's walls
+  // and ends) gets its plane's coordinate exactly, inside the mesh's bounds.
+  out.hit.point = glm::clamp(out.hit.point, glm::min(p0, glm::min(p1, p2)), glm::max(p0, glm::max(p1, p2)));
   out.geometricNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
   out.hit.normal = out.hit.geometricNormal = out.geometricNormal;
   if (tri.normal[0] >= 0) {

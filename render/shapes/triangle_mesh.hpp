@@ -49,8 +49,8 @@ struct MeshHit {
 class TriangleMesh final : public Shape {
  public:
   // Throws std::invalid_argument if an index is out of range (the readers check indices
-  // with located errors first; this is the last line of defence), or unless `kind` is mesh or
-  // teapot.
+  // with located errors first; this is the last line of defence), or unless `kind` is mesh,
+  // teapot or extrude.
   explicit TriangleMesh(MeshData data, ShapeKind kind = ShapeKind::mesh);
 
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;

@@ -245,19 +245,17 @@ TEST_P(GrammarCorpus, ParsesOrStopsAtItsKnownError) {
   }
 }
 
-// Every file is in Hill's language except:
-// - room2.dat uses `taperedTube`, which is in neither Hill's statement list (sdl.md part 1)
-//   nor ast::Keyword;
-// - stacked_cubes*.dat use `extrude FILE`, not Hill's and not ours;
-// - testscene2.dat ends with a `texture` that has no number.
+// Every file is in Hill's language or the course's (room2.dat's `taperedTube`, stacked_cubes*.dat's
+// `extrude FILE`: sdl.md part 3), except testscene2.dat, which ends with a `texture` that has no
+// number.
 INSTANTIATE_TEST_SUITE_P(
     GrammarHillScenes, GrammarCorpus,
     ::testing::Values(
         CorpusExpectation{"myScene.dat", "", 0, 0}, CorpusExpectation{"bookScene.dat", "", 0, 0},
-        CorpusExpectation{"room2.dat", "unknown statement `taperedTube`", 171, 3},
+        CorpusExpectation{"room2.dat", "", 0, 0},
         CorpusExpectation{"scene1.txt", "", 0, 0},
-        CorpusExpectation{"stacked_cubes.dat", "unknown statement `extrude`", 176, 2},
-        CorpusExpectation{"stacked_cubes2.dat", "unknown statement `extrude`", 206, 2},
+        CorpusExpectation{"stacked_cubes.dat", "", 0, 0},
+        CorpusExpectation{"stacked_cubes2.dat", "", 0, 0},
         CorpusExpectation{"testscene2.dat", "`texture` expects 1 number, found end of file", 8,
                           8}),
     [](const ::testing::TestParamInfo<CorpusExpectation>& info) {

@@ -179,8 +179,8 @@ TEST(ParserStatementErrors, ADanglingKeywordBeforeTheNextStatement) {
 }
 
 TEST(ParserStatementErrors, UnknownStatementsOfOtherDialects) {
-  expectError("push\n\textrude hlArch2.dat\npop", 2, 2, "unknown statement `extrude`");
-  expectError("taperedTube 1.0 .05", 1, 1, "unknown statement `taperedTube`");
+  expectError("push\n\textrudes hlArch2.dat\npop", 2, 2, "unknown statement `extrudes`");
+  EXPECT_EQ(errorOf("taperedTub 1.0 .05").notes.at(0), "note: did you mean `taperedTube`?");
   EXPECT_EQ(errorOf("repaet i from 0 to 1 {}").notes.at(0), "note: did you mean `repeat`?");
   EXPECT_EQ(errorOf("incude \"a\"").notes.at(0), "note: did you mean `include`?");
   EXPECT_EQ(errorOf("Union { }").notes.at(0),

@@ -13,9 +13,11 @@ namespace hillray {
 namespace {
 
 using grammar_test::commandAt;
+using grammar_test::errorOf;
 using grammar_test::expectAt;
 using grammar_test::formatted;
 using grammar_test::nodeAt;
+using grammar_test::numberOf;
 
 TEST(ParserLet, NameValueAndLocations) {
   const ast::Program program = parseText("cube\n  let width = 2 * (a + 1)\n", "l.sdl");
@@ -191,6 +193,29 @@ TEST(ParserMesh, FileNameMayStartLikeAKeyword) {
   EXPECT_EQ(nodeAt<ast::Mesh>(program.statements, 0).path, "cube.3vn");
   EXPECT_EQ(nodeAt<ast::Mesh>(program.statements, 1).path, "cube-2.obj");
   EXPECT_EQ(nodeAt<ast::Mesh>(program.statements, 2).path, "cube");
+}
+
+TEST(ParserExtrude, BareAndQuotedFileNames) {
+  const ast::Program program =
+      parseText("push\n\textrude hlArch.dat\npop extrude \"my arch.pts\" taperedTube 1.0 .05", "e.sdl");
+  ASSERT_EQ(program.statements.size(), 5u);
+  const auto& first = nodeAt<ast::Extrude>(program.statements, 1);
+  EXPECT_EQ(first.path, "hlArch.dat");
+  expectAt(first.location, 2, 2);
+  expectAt(first.pathLocation, 2, 10);
+  const auto& quoted = nodeAt<ast::Extrude>(program.statements, 3);
+  EXPECT_EQ(quoted.path, "my arch.pts");
+  expectAt(quoted.pathLocation, 3, 13);
+  const ast::Command& tube = commandAt(program.statements, 4);
+  EXPECT_EQ(tube.keyword, ast::Keyword::taperedTube);
+  ASSERT_EQ(tube.arguments.size(), 2u);
+  EXPECT_DOUBLE_EQ(numberOf(tube.arguments[1]), 0.05);
+}
+
+TEST(ParserExtrude, MissingFileName) {
+  const Diagnostic diagnostic = errorOf("extrude\n");
+  EXPECT_EQ(diagnostic.message, "`extrude` expects a file name, found end of file");
+  EXPECT_EQ(diagnostic.notes.at(0), "note: usage: extrude FILE  or  extrude \"FILE\"");
 }
 
 TEST(ParserMakePixmap, IndexAndFile) {

@@ -21,7 +21,7 @@ using grammar_test::expectAt;
 using grammar_test::numberOf;
 
 TEST(ParserCommands, EveryKeywordWithItsArity) {
-  ASSERT_EQ(ast::allKeywords().size(), 45u);
+  ASSERT_EQ(ast::allKeywords().size(), 46u);
   for (const ast::KeywordInfo& info : ast::allKeywords()) {
     const int count = info.arity >= 0 ? info.arity : 5;  // a list: any number
     std::string text = std::string(info.spelling);
@@ -57,6 +57,7 @@ TEST(ParserCommands, KeywordTable) {
       {K::texture, "texture", 1}, {K::parameters, "parameters", -1},
       {K::defaultMaterials, "defaultMaterials", 0}, {K::cube, "cube", 0},
       {K::sphere, "sphere", 0}, {K::taperedCylinder, "taperedCylinder", 1},
+      {K::taperedTube, "taperedTube", 2},
       {K::cylinder, "cylinder", 0}, {K::cone, "cone", 0}, {K::square, "square", 0},
       {K::plane, "plane", 0}, {K::torus, "torus", 0}, {K::teapot, "teapot", 0},
       {K::tetrahedron, "tetrahedron", 0}, {K::octahedron, "octahedron", 0},

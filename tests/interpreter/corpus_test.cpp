@@ -24,6 +24,7 @@ struct Outcome {
   std::optional<size_t> objects;  // loads, with this many top-level objects
   std::string errorAt;            // or fails: "file:line:col" of the error
   std::string errorText;          // and a piece of its message
+  bool withData = false;          // evaluated with -I ../shared/corpus/hill/data
 };
 
 // What each file must give. A new file in the corpus without an entry fails the test below.
@@ -31,11 +32,11 @@ const std::map<std::string, Outcome> sceneOutcomes = {
     {"bookScene.dat", {19, "", ""}},
     {"myScene.dat", {7, "", ""}},
     {"scene1.txt", {8, "", ""}},
-    // `taperedTube` (line 171) is no statement of Hill's or hillray's; the file's other problem,
-    // the absent neat.bmp, is checked separately below.
-    {"room2.dat", {std::nullopt, "room2.dat:171:3", "unknown statement `taperedTube`"}},
-    {"stacked_cubes.dat", {std::nullopt, "stacked_cubes.dat:176:2", "unknown statement `extrude`"}},
-    {"stacked_cubes2.dat", {std::nullopt, "stacked_cubes2.dat:206:2", "unknown statement `extrude`"}},
+    // Its bitmaps neat.bmp and cool.bmp were never published.
+    {"room2.dat", {std::nullopt, "room2.dat:3:14", "pixmap file `neat.bmp` not found"}},
+    // hlArch2.dat was never published (only hlArch.dat, in data/).
+    {"stacked_cubes.dat", {std::nullopt, "stacked_cubes.dat:176:10", "extrude file `hlArch2.dat` not found", true}},
+    {"stacked_cubes2.dat", {220, "", "", true}},
     {"testscene2.dat", {std::nullopt, "testscene2.dat:8:8", "`texture` expects 1 number"}},
 };
 
@@ -67,9 +68,12 @@ TEST(CorpusTest, EverySceneHasTheKnownOutcome) {
     const auto expected = sceneOutcomes.find(name);
     ASSERT_NE(expected, sceneOutcomes.end()) << "no expected outcome for the new corpus file " << name;
     ++seen;
+    std::optional<ast::Program> program;  // outlives the error, which points into its text
     try {
-      const ast::Program program = parseFile(entry.path());
-      const Evaluation evaluation = evaluate(program);
+      program = parseFile(entry.path());
+      EvaluationOptions options;
+      if (expected->second.withData) options.searchDirectories.push_back(corpus / "data");
+      const Evaluation evaluation = evaluate(*program, options);
       ASSERT_TRUE(expected->second.objects) << name << " loads, but should fail at "
                                             << expected->second.errorAt;
       EXPECT_EQ(evaluation.scene.objects.size(), *expected->second.objects) << name;
@@ -105,26 +109,63 @@ TEST(CorpusTest, MySceneWarnsAboutItsUnpoppedPush) {
   EXPECT_TRUE(warned);
 }
 
-TEST(CorpusTest, Room2IsMissingItsPixmap) {
-  // Without the unknown `taperedTube` lines, room2.dat's first problem in execution order is
-  // the absent neat.bmp of its line 3.
+TEST(CorpusTest, Room2MakesItsTaperedTubes) {
+  // Without its two makePixmap lines (the bitmaps were never published), room2.dat loads,
+  // with the three tapered tubes of its lines 171, 175 and 241.
   if (!corpusPresent()) GTEST_SKIP() << "../shared/corpus/hill is absent: the corpus tests run in CI";
   std::ifstream in(corpus / "scenes/room2.dat", std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  std::string withoutTubes;
+  std::string withoutPixmaps;
   std::string line;
   while (std::getline(text, line)) {
-    if (line.find("taperedTube") == std::string::npos) withoutTubes += line + "\n";
+    withoutPixmaps += (line.find("makePixmap") == std::string::npos ? line : std::string()) + "\n";
   }
-  const ast::Program program = parseText(withoutTubes, (corpus / "scenes/room2.dat").string());
+  const ast::Program program = parseText(withoutPixmaps, (corpus / "scenes/room2.dat").string());
+  const Evaluation evaluation = evaluate(program);
+  EXPECT_EQ(evaluation.scene.objectCountsByKind().at("taperedTube"), 3);
+}
+
+TEST(CorpusTest, StackedCubesNamesTheMissingArchAndWhereItLooked) {
+  if (!corpusPresent()) GTEST_SKIP() << "../shared/corpus/hill is absent: the corpus tests run in CI";
+  const ast::Program program = parseFile(corpus / "scenes/stacked_cubes.dat");
+  EvaluationOptions options;
+  options.searchDirectories.push_back(corpus / "data");
+  try {
+    evaluate(program, options);
+    ADD_FAILURE() << "stacked_cubes.dat loads although hlArch2.dat was never published";
+  } catch (const SourceError& error) {
+    const std::vector<std::string>& notes = error.diagnostic().notes;
+    ASSERT_GE(notes.size(), 2u) << error.what();
+    EXPECT_EQ(notes[0], "note: looked for " + (corpus / "scenes/hlArch2.dat").string());
+    EXPECT_EQ(notes[1], "note: looked for " + (corpus / "data/hlArch2.dat").string());
+  }
+}
+
+TEST(CorpusTest, StackedCubes2ExtrudesItsArchTwice) {
+  // archWall is used for the front and the back: two extrusions of the one hlArch.dat.
+  if (!corpusPresent()) GTEST_SKIP() << "../shared/corpus/hill is absent: the corpus tests run in CI";
+  const ast::Program program = parseFile(corpus / "scenes/stacked_cubes2.dat");
+  EvaluationOptions options;
+  options.searchDirectories.push_back(corpus / "data");
+  const Evaluation evaluation = evaluate(program, options);
+  EXPECT_EQ(evaluation.scene.objectCountsByKind().at("extrude"), 2);
+  const Shape* first = nullptr;
+  for (const SceneObject& object : evaluation.scene.objects) {
+    if (object.shape->kind() != ShapeKind::extrude) continue;
+    if (first == nullptr) first = object.shape.get();
+    EXPECT_EQ(object.shape.get(), first) << "the file is read once";
+  }
+  // 17 segments of four quadrilaterals and two end faces: 70 rectangles, 140 triangles.
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(static_cast<const TriangleMesh*>(first)->triangleCount(), 140u);
+  // Without -I it stops at the arch, naming the file.
   try {
     evaluate(program);
-    ADD_FAILURE() << "room2.dat loads although neat.bmp is absent";
+    ADD_FAILURE() << "stacked_cubes2.dat loads without -I data";
   } catch (const SourceError& error) {
-    EXPECT_EQ(located(error.diagnostic()), "room2.dat:3:14") << error.what();
-    EXPECT_NE(error.diagnostic().message.find("pixmap file `neat.bmp` not found"), std::string::npos)
-        << error.what();
+    EXPECT_EQ(located(error.diagnostic()), "stacked_cubes2.dat:206:10") << error.what();
+    EXPECT_NE(error.diagnostic().message.find("extrude file `hlArch.dat` not found"), std::string::npos);
   }
 }
 

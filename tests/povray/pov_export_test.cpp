@@ -7,6 +7,7 @@
 #include "render/shapes/sphere.hpp"
 #include "render/shapes/square.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/tapered_tube.hpp"
 #include "render/shapes/teapot.hpp"
 #include "render/shapes/torus.hpp"
 #include "render/shapes/triangle_mesh.hpp"
@@ -245,7 +246,8 @@ TEST(PovExport, EveryShapeKindIsWrittenAsAPovObject) {
     const std::string pov = exportOne(objectOf(testing_support::exampleShape(kind)));
     EXPECT_NE(pov.find("// " + name + " from scene.sdl:12:5"), std::string::npos) << pov;
     EXPECT_NE(pov.find("matrix <"), std::string::npos) << name;
-    const bool isMesh = kind == ShapeKind::mesh || kind == ShapeKind::teapot;
+    const bool isMesh =
+        kind == ShapeKind::mesh || kind == ShapeKind::teapot || kind == ShapeKind::extrude;
     EXPECT_EQ(pov.find("#declare HillrayMesh1 = mesh2 { // " + name + ":") != std::string::npos,
               isMesh)
         << name;
@@ -276,6 +278,29 @@ TEST(PovExport, CylinderAndConeAreTheirTaperedCylinders) {
   const std::string cone = exportOne(objectOf(std::make_shared<TaperedCylinder>(0.0, ShapeKind::cone)));
   EXPECT_NE(cone.find("cone { <0, 0, 0>, 1, <0, 0, 1>, 0"), std::string::npos) << cone;
   EXPECT_NE(cone.find("// cone from scene.sdl:12:5"), std::string::npos) << cone;
+}
+
+TEST(PovExport, TaperedTubeIsTheConeMinusItsHoleCarriedPastBothEnds) {
+  // s = 0.6, w = 0.15: the hole's line r = 0.85 - 0.4 z, carried to z = -1 (1.25) and z = 2
+  // (0.05 < 0.45 / 2, so d halves: z = 1.5 gives 0.25, at least half of 0.45).
+  const std::string pov = exportOne(objectOf(std::make_shared<TaperedTube>(0.6, 0.15)));
+  EXPECT_NE(pov.find("difference { // taperedTube 0.6 0.15"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("cone { <0, 0, 0>, 1, <0, 0, 1>, 0.6 }"), std::string::npos) << pov;
+  // (0.85 - 0.4 * 1.5 rounds to 0.2499999999999999, which POV-Ray reads as that double.)
+  EXPECT_NE(pov.find("cone { <0, 0, -0.5>, 1.05, <0, 0, 1.5>, 0.2499999999999999 }"), std::string::npos) << pov;
+  EXPECT_EQ(occurrences(pov, "texture {"), 1) << "one texture, on the difference";
+  const std::string straight = exportOne(objectOf(std::make_shared<TaperedTube>(1.0, 0.05)));
+  EXPECT_NE(straight.find("cylinder { <0, 0, 0>, <0, 0, 1>, 1 }"), std::string::npos) << straight;
+  EXPECT_NE(straight.find("cylinder { <0, 0, -1>, <0, 0, 2>, 0.95 }"), std::string::npos) << straight;
+}
+
+TEST(PovExport, ExtrusionIsAMeshWithAnInsideVector) {
+  const std::string pov = exportOne(objectOf(testing_support::exampleShape(ShapeKind::extrude)));
+  EXPECT_NE(pov.find("#declare HillrayMesh1 = mesh2 { // extrude:"), std::string::npos) << pov;
+  EXPECT_NE(pov.find("inside_vector <"), std::string::npos) << pov;
+  EXPECT_EQ(pov.find("normal_vectors"), std::string::npos) << "flat faces";
+  const std::string plain = exportOne(objectOf(testing_support::exampleShape(ShapeKind::mesh)));
+  EXPECT_EQ(plain.find("inside_vector"), std::string::npos) << "a mesh file's surface is not known closed";
 }
 
 TEST(PovExport, TorusIsTurnedFromPovsYAxisToHillsZAxisInsideTheMatrix) {

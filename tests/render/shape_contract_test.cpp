@@ -38,6 +38,7 @@
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/shape.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/tapered_tube.hpp"
 #include "render/shapes/torus.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 #include "tests/support/example_shapes.hpp"
@@ -285,6 +286,97 @@ class ExactTaperedCylinder final : public ExactShape {
   Real k_;
 };
 
+// The course's tapered tube: the outer wall x^2 + y^2 = (1 + k z)^2 and the inner wall
+// x^2 + y^2 = (1 - w + k z)^2 for 0 <= z <= 1, k = s - 1 and 1 - w exact in long double, and
+// the annuli between them at z = 0 and z = 1. The solid lies between the walls.
+class ExactTaperedTube final : public ExactShape {
+ public:
+  ExactTaperedTube(double smallRadius, double thickness)
+      : k_(Real(smallRadius) - 1), innerBase_(1 - Real(thickness)) {
+    convex = false;
+  }
+
+  std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
+    std::vector<ExactCrossing> result;
+    const RVec& d = ray.direction;
+    // Each wall from the point of the line nearest the middle of the axis.
+    const RVec centre(0, 0, 0.5L);
+    const Real shift = glm::dot(centre - ray.origin, d) / glm::dot(d, d);
+    const RVec o = ray.at(shift);
+    for (const Real r0 : {Real(1), innerBase_}) {
+      const Real sign = r0 == 1 ? 1 : -1;  // the inner wall's outward normal faces the axis
+      const auto f = [&](const RVec& p) {
+        const Real r = r0 + k_ * p.z;
+        return p.x * p.x + p.y * p.y - r * r;
+      };
+      const auto gradient = [&](const RVec& p) { return wallGradient(r0, p); };
+      const Real rOrigin = r0 + k_ * o.z;
+      Real roots[2];
+      const int count = quadraticRoots(d.x * d.x + d.y * d.y - k_ * k_ * d.z * d.z,
+                                       o.x * d.x + o.y * d.y - k_ * rOrigin * d.z,
+                                       o.x * o.x + o.y * o.y - rOrigin * rOrigin, roots);
+      for (int i = 0; i < count; ++i) {
+        const Real t = polish(ray, shift + roots[i], f, gradient);
+        const RVec p = ray.at(t);
+        if (p.z >= 0 && p.z <= 1) result.push_back({t, sign * wallGradient(r0, p)});
+      }
+    }
+    if (d.z != 0) {
+      const auto annulus = [&](Real z, Real normalZ) {
+        const Real t = (z - ray.origin.z) / d.z;
+        const RVec p = ray.at(t);
+        const Real rho2 = p.x * p.x + p.y * p.y;
+        const Real outer = 1 + k_ * z, inner = innerBase_ + k_ * z;
+        if (rho2 <= outer * outer && rho2 >= inner * inner) result.push_back({t, RVec(0, 0, normalZ)});
+      };
+      annulus(0, -1);
+      annulus(1, 1);
+    }
+    sortCrossings(result);
+    return result;
+  }
+  RVec nearestSurfacePoint(const RVec& p) const override {
+    std::vector<RVec> candidates;
+    const Real rho = std::hypot(p.x, p.y);
+    const auto onCircle = [&](Real radius, Real z) {
+      return rho > 0 ? RVec(p.x * radius / rho, p.y * radius / rho, z) : RVec(radius, 0, z);
+    };
+    for (const Real r0 : {Real(1), innerBase_}) {
+      // The foot on the wall: Newton steps of the implicit function along its gradient.
+      RVec q = p;
+      for (int step = 0; step < 3; ++step) {
+        const RVec g = wallGradient(r0, q);
+        const Real r = r0 + k_ * q.z;
+        q -= (q.x * q.x + q.y * q.y - r * r) / glm::dot(g, g) * g;
+      }
+      if (q.z >= 0 && q.z <= 1) candidates.push_back(q);
+    }
+    for (const Real z : {Real(0), Real(1)}) {
+      const Real outer = 1 + k_ * z, inner = innerBase_ + k_ * z;
+      // Over the annulus: straight down onto it (exactly); else onto its nearer rim.
+      candidates.push_back(rho >= inner && rho <= outer ? RVec(p.x, p.y, z)
+                                                        : onCircle(std::clamp(rho, inner, outer), z));
+    }
+    RVec best = candidates[0];
+    for (const RVec& c : candidates) {
+      if (glm::length(c - p) < glm::length(best - p)) best = c;
+    }
+    return best;
+  }
+  bool inside(const RVec& q) const override {
+    const Real rho2 = q.x * q.x + q.y * q.y;
+    const Real outer = 1 + k_ * q.z, inner = innerBase_ + k_ * q.z;
+    return q.z > 0 && q.z < 1 && rho2 < outer * outer && rho2 > inner * inner;
+  }
+
+ private:
+  RVec wallGradient(Real r0, const RVec& p) const {
+    return RVec(2 * p.x, 2 * p.y, -2 * k_ * (r0 + k_ * p.z));
+  }
+  Real k_;
+  Real innerBase_;
+};
+
 // The square |x|, |y| <= 1 of z = 0, or (unbounded) the plane z = 0 bounding z <= 0.
 class ExactZPlane final : public ExactShape {
  public:
@@ -508,8 +600,9 @@ class ExactMesh final : public ExactShape {
     if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
       return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
     }
-    const Real denom = 1 / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
+    // Over the face: p moved onto its plane along the normal (p itself when it lies in it).
+    const RVec n = glm::cross(ab, ac);
+    return p - (glm::dot(ap, n) / glm::dot(n, n)) * n;
   }
   struct Sphere3 {
     Vec3 centre{0.0};
@@ -549,6 +642,10 @@ std::unique_ptr<ExactShape> exactShape(const Shape& shape) {
     case ShapeKind::cone:
       return std::make_unique<ExactTaperedCylinder>(
           static_cast<const TaperedCylinder&>(shape).smallRadius());
+    case ShapeKind::taperedTube: {
+      const auto& tube = static_cast<const TaperedTube&>(shape);
+      return std::make_unique<ExactTaperedTube>(tube.smallRadius(), tube.thickness());
+    }
     case ShapeKind::square: return std::make_unique<ExactZPlane>(false);
     case ShapeKind::plane: return std::make_unique<ExactZPlane>(true);
     case ShapeKind::torus: return std::make_unique<ExactTorus>();
@@ -563,6 +660,7 @@ std::unique_ptr<ExactShape> exactShape(const Shape& shape) {
           facesOf(static_cast<const ConvexPolyhedron&>(shape)));
     case ShapeKind::teapot:
     case ShapeKind::mesh:
+    case ShapeKind::extrude:
       return std::make_unique<ExactMesh>(static_cast<const TriangleMesh&>(shape));
   }
   return nullptr;

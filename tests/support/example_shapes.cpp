@@ -2,11 +2,13 @@
 
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
+#include "render/shapes/extrusion.hpp"
 #include "render/shapes/plane.hpp"
 #include "render/shapes/platonic_solids.hpp"
 #include "render/shapes/sphere.hpp"
 #include "render/shapes/square.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/tapered_tube.hpp"
 #include "render/shapes/teapot.hpp"
 #include "render/shapes/torus.hpp"
 #include "render/shapes/triangle_mesh.hpp"
@@ -82,6 +84,18 @@ std::shared_ptr<const Shape> icosphere(int levels) {
   return std::make_shared<const TriangleMesh>(std::move(data), ShapeKind::mesh);
 }
 
+// An arch of six segments, wound clockwise (the extrusion turns it), with a pointed foot: its
+// last waist is a single point, so its last segment is a triangle. Not convex, down to its
+// fourth segment, whose corner at (-0.2, 0.95) is reflex.
+std::shared_ptr<const Shape> archExtrusion() {
+  const std::vector<glm::vec2> points{{0.6f, 0.0f},   {1.0f, 0.0f},   {0.6f, 0.4f},
+                                      {1.0f, 0.6f},   {0.3f, 0.7f},   {0.5f, 1.0f},
+                                      {0.0f, 0.75f},  {0.0f, 1.1f},   {-0.2f, 0.95f},
+                                      {-0.5f, 1.0f},  {-0.6f, 0.4f},  {-1.0f, 0.6f},
+                                      {-0.8f, 0.0f},  {-0.8f, 0.0f}};
+  return makeExtrusion(points);
+}
+
 }  // namespace
 
 std::shared_ptr<const Shape> exampleShape(ShapeKind kind) {
@@ -92,6 +106,7 @@ std::shared_ptr<const Shape> exampleShape(ShapeKind kind) {
     case ShapeKind::cylinder:
       return std::make_shared<const TaperedCylinder>(1.0, ShapeKind::cylinder);
     case ShapeKind::cone: return std::make_shared<const TaperedCylinder>(0.0, ShapeKind::cone);
+    case ShapeKind::taperedTube: return std::make_shared<const TaperedTube>(0.6, 0.15);
     case ShapeKind::square: return std::make_shared<const Square>();
     case ShapeKind::plane: return std::make_shared<const Plane>();
     case ShapeKind::torus: return std::make_shared<const Torus>();
@@ -104,6 +119,7 @@ std::shared_ptr<const Shape> exampleShape(ShapeKind kind) {
     case ShapeKind::diamond: return makeDiamond();
     case ShapeKind::polyhedron: return irregularPolyhedron();
     case ShapeKind::mesh: return icosphere(2);
+    case ShapeKind::extrude: return archExtrusion();
   }
   return nullptr;
 }

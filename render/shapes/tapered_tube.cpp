@@ -1,0 +1,167 @@
+#include "render/shapes/tapered_tube.hpp"
+
+#include "render/float_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hillray {
+namespace {
+
+enum class Part { outerWall, innerWall, base, cap };
+
+struct Candidate {
+  double t = infinity;  // parameter along the (possibly shifted) ray
+  Part part = Part::outerWall;
+};
+
+}  // namespace
+
+TaperedTube::TaperedTube(double smallRadius, double thickness)
+    : Shape(ShapeKind::taperedTube), smallRadius_(smallRadius), thickness_(thickness) {
+  if (!(std::isfinite(smallRadius) && std::isfinite(thickness) && thickness > 0.0 &&
+        thickness < std::min(1.0, smallRadius))) {
+    throw std::invalid_argument("a tapered tube's thickness must lie strictly between 0 and the "
+                                "smaller of its radii 1 and " + std::to_string(smallRadius) +
+                                ", got " + std::to_string(thickness));
+  }
+}
+
+Bounds3 TaperedTube::objectBounds() const {
+  const double r = std::max(1.0, smallRadius_);
+  return Bounds3{Point3(-r, -r, 0.0), Point3(r, r, 1.0)};
+}
+
+bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  const double k = taper();
+  const double innerBase = innerBaseRadius();
+  const Vec3& d = ray.direction;
+
+  // As the tapered cylinder does (tapered_cylinder.cpp): an origin outside the bounding sphere
+  // about (0, 0, 1/2) moves along the ray to the point nearest that centre, so that every term
+  // below is of the size of the shape; origins near the surface (spawned rays) stay put.
+  const Point3 centre(0.0, 0.0, 0.5);
+  const double boundingRadius2 = std::max(1.0, smallRadius_ * smallRadius_) + 0.25;
+  const double dd = glm::dot(d, d);
+  Point3 o = ray.origin;
+  double shift = 0.0;
+  if (glm::dot(o - centre, o - centre) > boundingRadius2) {
+    shift = glm::dot(centre - o, d) / dd;
+    o += shift * d;
+  }
+
+  Candidate candidates[6];
+  int count = 0;
+  const auto consider = [&](double t, Part part) {
+    const double total = shift + t;
+    if (total > tMin && total < tMax) candidates[count++] = {t, part};
+  };
+  const auto inSlab = [&](double t) {
+    const double z = o.z + t * d.z;
+    return z >= 0.0 && z <= 1.0;
+  };
+
+  // A wall x^2 + y^2 = (r0 + k z)^2 along the ray: A t^2 + 2 B t + C = 0. Within the slab
+  // 0 <= z <= 1 both walls' radii are positive, so every root there is on the wall itself
+  // (not on the mirror nappe of its cone beyond the apex).
+  const double a = d.x * d.x + d.y * d.y - k * k * d.z * d.z;
+  const auto wall = [&](double r0, Part part) {
+    const double rOrigin = r0 + k * o.z;
+    const double b = o.x * d.x + o.y * d.y - k * rOrigin * d.z;
+    const double c = o.x * o.x + o.y * o.y - rOrigin * rOrigin;
+    if (a == 0.0) {
+      // Parallel to the axis (s = 1) or to a generator: one crossing unless b = 0 too; then
+      // the ray runs inside or outside this wall without crossing it, or (c = 0) in it, and
+      // meets the closed solid where it enters the slab, at a rim.
+      if (b != 0.0) {
+        const double t = -c / (2.0 * b);
+        if (inSlab(t)) consider(t, part);
+      } else if (c == 0.0 && d.z != 0.0) {
+        consider(-o.z / d.z, part);
+        consider((1.0 - o.z) / d.z, part);
+      }
+      return;
+    }
+    const double discriminant = b * b - a * c;
+    if (discriminant < 0.0) return;
+    // The stable pair c/q and q/a, each polished by one Newton step on the wall's function
+    // along the ray (where the ray crosses the thin wall obliquely b^2 - a c cancels).
+    const auto polish = [&](double t) {
+      const Point3 p = o + t * d;
+      const double r = r0 + k * p.z;
+      const double f = p.x * p.x + p.y * p.y - r * r;
+      const double slope = 2.0 * (p.x * d.x + p.y * d.y - k * r * d.z);
+      return slope != 0.0 ? t - f / slope : t;
+    };
+    const double q = -(b + std::copysign(std::sqrt(discriminant), b));
+    const double t0 = polish(q == 0.0 ? 0.0 : c / q);
+    const double t1 = polish(q / a);
+    if (inSlab(t0)) consider(t0, part);
+    if (t1 != t0 && inSlab(t1)) consider(t1, part);
+  };
+  wall(1.0, Part::outerWall);
+  wall(innerBase, Part::innerWall);
+
+  // The annuli, with the walls' own radii at their heights (so that a rim is where both the
+  // wall and the annulus put it). A ray parallel to them does not cross them; one in their
+  // plane meets the solid at a wall.
+  if (d.z != 0.0) {
+    const auto annulus = [&](double zPlane, Part part) {
+      const double t = (zPlane - o.z) / d.z;
+      const double x = o.x + t * d.x;
+      const double y = o.y + t * d.y;
+      const double rho2 = x * x + y * y;
+      const double outer = outerRadius(zPlane), inner = innerRadius(zPlane);
+      if (rho2 <= outer * outer && rho2 >= inner * inner) consider(t, part);
+    };
+    annulus(0.0, Part::base);
+    annulus(1.0, Part::cap);
+  }
+
+  if (count == 0) return false;
+  const Candidate* nearest = &candidates[0];
+  for (int i = 1; i < count; ++i) {
+    if (candidates[i].t < nearest->t) nearest = &candidates[i];
+  }
+  const double t = nearest->t;
+  Point3 p = o + t * d;
+  switch (nearest->part) {
+    case Part::outerWall:
+    case Part::innerWall: {
+      // Onto the wall: (x, y) scaled radially to r(z). What remains is the rounding of r(z)
+      // (of 1 - w and s - 1 too) and of the scaling: a few ulps of the terms.
+      const bool outer = nearest->part == Part::outerWall;
+      p.z = std::clamp(p.z, 0.0, 1.0);
+      const double r0 = outer ? 1.0 : innerBase;
+      const double r = r0 + k * p.z;
+      const double rho = std::hypot(p.x, p.y);
+      if (rho > 0.0) {
+        p.x *= r / rho;
+        p.y *= r / rho;
+      }
+      hit.pointError =
+          Vec3(gamma(7) * (std::abs(p.x) + std::abs(p.y) + std::abs(k * p.z) + 1.0));
+      // The gradient of x^2 + y^2 - r(z)^2, turned towards the axis for the inner wall (the
+      // solid lies outside it).
+      const Vec3 gradient(p.x, p.y, -k * r);
+      hit.normal = outer ? gradient : -gradient;
+      break;
+    }
+    case Part::base:
+    case Part::cap:
+      // On the annulus's plane exactly; x and y carry the rounding of o + t d.
+      p.z = nearest->part == Part::base ? 0.0 : 1.0;
+      hit.pointError = Vec3(gamma(5) * (std::abs(o.x) + std::abs(t * d.x)),
+                            gamma(5) * (std::abs(o.y) + std::abs(t * d.y)), 0.0);
+      hit.normal = Vec3(0.0, 0.0, nearest->part == Part::base ? -1.0 : 1.0);
+      break;
+  }
+  hit.geometricNormal = hit.normal;
+  hit.t = shift + t;
+  hit.point = p;
+  return true;
+}
+
+}  // namespace hillray

@@ -1,0 +1,44 @@
+#pragma once
+// The course code's tapered tube (`taperedTube s w`): Hill's tapered cylinder (axis +z, radius
+// 1 at z = 0, s at z = 1) with a coaxial hole, so that its wall is w thick. Both walls keep the
+// taper k = s - 1, and both radii are reduced by w at each end:
+//
+//   outer wall  x^2 + y^2 = (1 + k z)^2           0 <= z <= 1, facing away from the axis
+//   inner wall  x^2 + y^2 = (1 - w + k z)^2       0 <= z <= 1, facing the axis
+//   base        z = 0,  1 - w <= rho <= 1          facing -z
+//   cap         z = 1,  s - w <= rho <= s          facing +z
+//
+// (rho = sqrt(x^2 + y^2)). The thickness is measured across the axis, as the radii are given,
+// not perpendicular to a sloping wall. 0 < w < min(1, s): the hole is open at both ends and
+// every radius is positive, so neither wall reaches its apex.
+
+#include "render/shapes/shape.hpp"
+
+namespace hillray {
+
+class TaperedTube final : public Shape {
+ public:
+  // Throws std::invalid_argument unless smallRadius and thickness are finite numbers with
+  // 0 < thickness < min(1, smallRadius).
+  TaperedTube(double smallRadius, double thickness);
+
+  bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  Bounds3 objectBounds() const override;
+
+  double smallRadius() const { return smallRadius_; }
+  double thickness() const { return thickness_; }
+
+  // The radius of the outer and the inner wall at height z: 1 + k z and (1 - w) + k z, as
+  // intersect() computes them.
+  double outerRadius(double z) const { return 1.0 + taper() * z; }
+  double innerRadius(double z) const { return innerBaseRadius() + taper() * z; }
+
+ private:
+  double taper() const { return smallRadius_ - 1.0; }
+  double innerBaseRadius() const { return 1.0 - thickness_; }
+
+  double smallRadius_;
+  double thickness_;
+};
+
+}  // namespace hillray
