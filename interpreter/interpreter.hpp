@@ -29,6 +29,10 @@ struct Evaluation {
   std::vector<std::shared_ptr<const ast::Program>> includedPrograms;
   // Keeps the data files (meshes, strip point files) that warnings point into alive as long.
   std::vector<std::shared_ptr<const SourceFile>> dataFiles;
+  // Every file the scene read, each once, in the order first met: the program's own files,
+  // then each included, mesh, extrude and pixmap file as found (interpreter/file_search.hpp). What
+  // `hillray watch` watches and `render --continue` checks for changes.
+  std::vector<std::filesystem::path> filesRead;
 };
 
 // Throws SourceError for an error in the script (undefined or redefined def, pop on an empty

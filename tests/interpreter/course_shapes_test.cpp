@@ -56,6 +56,10 @@ TEST(ExtrudeStatement, FindsThePointsThroughTheSearchPathAndReadsThemOnce) {
   EXPECT_EQ(&first, evaluated.scene().objects[1].shape.get());
   EXPECT_EQ(static_cast<const TriangleMesh&>(first).triangleCount(), 28u);
   EXPECT_TRUE(evaluated.evaluation.warnings.empty());
+  // Recorded once among the files read (what `watch` watches).
+  int recorded = 0;
+  for (const fs::path& file : evaluated.evaluation.filesRead) recorded += file.filename() == "u.pts";
+  EXPECT_EQ(recorded, 1);
   // Without the directory: not found, naming every place looked.
   const auto missing = errorOf("\n  extrude u.pts");
   EXPECT_EQ(missing.message, "extrude file `u.pts` not found");
