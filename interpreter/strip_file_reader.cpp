@@ -1,15 +1,14 @@
 #include "interpreter/strip_file_reader.hpp"
 
 #include "interpreter/mesh_files/mesh_numbers.hpp"
+#include "platform/regular_file.hpp"
 #include "render/shapes/extrusion.hpp"
 
 #include <glm/vec2.hpp>
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <new>
-#include <sstream>
 #include <system_error>
 #include <string>
 #include <string_view>
@@ -155,24 +154,22 @@ ExtrusionFile readExtrusion(std::shared_ptr<const SourceFile> file) {
 
 ExtrusionFile readExtrusionFile(const std::filesystem::path& path, const SourceLocation& where) {
   const std::string shown = path.string();
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    failAt(where, "the extrude file '" + shown + "' is not a regular file");
+  // Refuses a FIFO, a device or a directory by kind, without blocking (platform/regular_file.hpp).
+  std::string text;
+  try {
+    const platform::RegularFile file(path);
+    if (file.size() > maxStripFileBytes) {
+      failAt(where, "extrude file '" + shown + "' is " + std::to_string(file.size()) +
+                        " bytes; hillray reads point files of at most " + std::to_string(maxStripFileBytes) +
+                        " bytes");
+    }
+    text = file.readAll(maxStripFileBytes);
+  } catch (const platform::FileReadError& error) {
+    failAt(where, "cannot read the extrude file '" + shown + "': " + error.what());
   }
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (error) failAt(where, "cannot read the extrude file '" + shown + "': " + error.message());
-  if (size > maxStripFileBytes) {
-    failAt(where, "extrude file '" + shown + "' is " + std::to_string(size) +
-                      " bytes; hillray reads point files of at most " + std::to_string(maxStripFileBytes) +
-                      " bytes");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) failAt(where, "cannot read the extrude file '" + shown + "'");
   auto file = std::make_shared<SourceFile>();
   file->name = shown;
-  file->text = std::move(text).str();
+  file->text = std::move(text);
   return readExtrusion(std::move(file));
 }
 

@@ -24,7 +24,6 @@ struct Outcome {
   std::optional<size_t> objects;  // loads, with this many top-level objects
   std::string errorAt;            // or fails: "file:line:col" of the error
   std::string errorText;          // and a piece of its message
-  bool withData = false;          // evaluated with -I ../shared/corpus/hill/data
 };
 
 // What each file must give. A new file in the corpus without an entry fails the test below.
@@ -35,8 +34,8 @@ const std::map<std::string, Outcome> sceneOutcomes = {
     // Its bitmaps neat.bmp and cool.bmp were never published.
     {"room2.dat", {std::nullopt, "room2.dat:3:14", "pixmap file `neat.bmp` not found"}},
     // hlArch2.dat was never published (only hlArch.dat, in data/).
-    {"stacked_cubes.dat", {std::nullopt, "stacked_cubes.dat:176:10", "extrude file `hlArch2.dat` not found", true}},
-    {"stacked_cubes2.dat", {220, "", "", true}},
+    {"stacked_cubes.dat", {std::nullopt, "stacked_cubes.dat:176:10", "extrude file `hlArch2.dat` not found"}},
+    {"stacked_cubes2.dat", {220, "", ""}},
     {"testscene2.dat", {std::nullopt, "testscene2.dat:8:8", "`texture` expects 1 number"}},
 };
 
@@ -60,6 +59,14 @@ std::string located(const Diagnostic& d) {
 
 bool corpusPresent() { return fs::is_directory(corpus / "scenes"); }
 
+// As a user runs the corpus: `-I data -I meshes`, and the default rule of which files a scene
+// may read (interpreter/read_policy.hpp), which must let every corpus file be read.
+EvaluationOptions corpusOptions() {
+  EvaluationOptions options;
+  options.searchDirectories = {corpus / "data", corpus / "meshes"};
+  return options;
+}
+
 TEST(CorpusTest, EverySceneHasTheKnownOutcome) {
   if (!corpusPresent()) GTEST_SKIP() << "../shared/corpus/hill is absent: the corpus tests run in CI";
   size_t seen = 0;
@@ -71,9 +78,7 @@ TEST(CorpusTest, EverySceneHasTheKnownOutcome) {
     std::optional<ast::Program> program;  // outlives the error, which points into its text
     try {
       program = parseFile(entry.path());
-      EvaluationOptions options;
-      if (expected->second.withData) options.searchDirectories.push_back(corpus / "data");
-      const Evaluation evaluation = evaluate(*program, options);
+      const Evaluation evaluation = evaluate(*program, corpusOptions());
       ASSERT_TRUE(expected->second.objects) << name << " loads, but should fail at "
                                             << expected->second.errorAt;
       EXPECT_EQ(evaluation.scene.objects.size(), *expected->second.objects) << name;
@@ -177,10 +182,11 @@ TEST(CorpusTest, EveryMeshHasTheKnownOutcome) {
     const auto expected = meshOutcomes.find(name);
     ASSERT_NE(expected, meshOutcomes.end()) << "no expected outcome for the new corpus mesh " << name;
     ++seen;
-    const std::string scene = "mesh \"" + entry.path().string() + "\"\n";
+    // Named bare, found through -I meshes, from a scene in scenes/.
+    const std::string scene = "mesh \"" + name + "\"\n";
     try {
-      const ast::Program program = parseText(scene, "meshes.sdl");
-      const Evaluation evaluation = evaluate(program);
+      const ast::Program program = parseText(scene, (corpus / "scenes" / "meshes.sdl").string());
+      const Evaluation evaluation = evaluate(program, corpusOptions());
       ASSERT_TRUE(expected->second.errorAt.empty()) << name << " loads, but should fail";
       ASSERT_EQ(evaluation.scene.objects.size(), 1u);
       const auto& mesh = dynamic_cast<const TriangleMesh&>(*evaluation.scene.objects[0].shape);
