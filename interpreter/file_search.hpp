@@ -41,10 +41,11 @@ inline constexpr FileRole includedFile{"include", "included file"};
 inline constexpr FileRole meshFile{"mesh", "mesh file"};
 inline constexpr FileRole pixmapFile{"makePixmap", "pixmap file"};
 inline constexpr FileRole backgroundImageFile{"backgroundImage", "backgroundImage file"};
+inline constexpr FileRole extrudeFile{"extrude", "extrude file"};
 
 // Every statement that names a file. A statement added here is held to the rule by
 // tests/interpreter/read_policy_test.cpp, which fails until it knows how to write one.
-inline constexpr std::array fileRoles{includedFile, meshFile, pixmapFile, backgroundImageFile};
+inline constexpr std::array fileRoles{includedFile, meshFile, pixmapFile, backgroundImageFile, extrudeFile};
 
 // Where a scene's files are looked for, and which of them it may read.
 struct FileSearch {

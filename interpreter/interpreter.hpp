@@ -19,7 +19,7 @@
 namespace hillray {
 
 struct EvaluationOptions {
-  // Where `mesh`, `makePixmap` and `include` look after the including file's own directory:
+  // Where `mesh`, `extrude`, `makePixmap` and `include` look after the including file's own directory:
   // the command line's -I directories, then the HILLRAY_PATH entries.
   std::vector<std::filesystem::path> searchDirectories;
   // Which files the scene may read (interpreter/read_policy.hpp): by default only under the
@@ -39,8 +39,10 @@ struct Evaluation {
   std::vector<Diagnostic> warnings;
   // Keeps included files (and their definitions) alive as long as the scene and warnings.
   std::vector<std::shared_ptr<const ast::Program>> includedPrograms;
+  // Keeps the data files (meshes, strip point files) that warnings point into alive as long.
+  std::vector<std::shared_ptr<const SourceFile>> dataFiles;
   // Every file the scene read, each once, in the order first met: the program's own files,
-  // then each included, mesh and pixmap file as found (interpreter/file_search.hpp). What
+  // then each included, mesh, extrude and pixmap file as found (interpreter/file_search.hpp). What
   // `hillray watch` watches and `render --continue` checks for changes.
   std::vector<std::filesystem::path> filesRead;
 };

@@ -63,6 +63,7 @@ std::optional<ImageProjection> imageProjectionOf(ShapeKind kind) {
     case ShapeKind::cylinder:
     case ShapeKind::cone: return ImageProjection::wall;
     case ShapeKind::sphere: return ImageProjection::sphere;
+    case ShapeKind::taperedTube:
     case ShapeKind::plane:
     case ShapeKind::torus:
     case ShapeKind::teapot:
@@ -73,7 +74,8 @@ std::optional<ImageProjection> imageProjectionOf(ShapeKind kind) {
     case ShapeKind::buckyball:
     case ShapeKind::diamond:
     case ShapeKind::polyhedron:
-    case ShapeKind::mesh: return std::nullopt;
+    case ShapeKind::mesh:
+    case ShapeKind::extrude: return std::nullopt;
   }
   return std::nullopt;
 }

@@ -67,6 +67,7 @@ const std::map<std::string, StatementExample, std::less<>> examples = {
     {"mesh", {"mesh \"NAME\"", "secret.obj", "# " + marker + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}},
     {"makePixmap", {"makePixmap 1 \"NAME\"", "secret.bmp", pictureWithMarker()}},
     {"backgroundImage", {"backgroundImage \"NAME\"", "secret_backdrop.bmp", pictureWithMarker()}},
+    {"extrude", {"extrude \"NAME\"", "secret.pts", "4\n0 0  1 0\n0 1  1 1\n! " + marker + "\n"}},
 };
 
 std::string withName(std::string statement, const std::string& name) {
