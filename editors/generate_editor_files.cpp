@@ -42,9 +42,11 @@ Words languageWords() {
   for (const auto& info : hillray::ast::wordTable) {
     switch (info.word) {
       case Word::mesh:
+      case Word::extrude:
       case Word::polyhedron: words.shapes.emplace_back(info.spelling); break;
       case Word::camera:
       case Word::makePixmap:
+      case Word::backgroundImage:
       case Word::face: words.commands.emplace_back(info.spelling); break;
       case Word::def:
       case Word::use:

@@ -77,7 +77,8 @@ inline FlatFace squareFace(const Point3& centre, const Vec3& normal, const Vec3&
 }
 
 // Every flat face of `shape` (for a mesh, every `meshStride`-th triangle); none for the shapes
-// without flat faces (sphere, torus) and for the teapot, which is not convex.
+// without flat faces (sphere, torus) and for those that need not be convex (the teapot, the
+// tapered tube with its hole, an extrusion such as an arch), which may shade their own faces.
 inline std::vector<FlatFace> flatFacesOf(const Shape& shape, int meshStride = 16) {
   std::vector<FlatFace> faces;
   const Vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
@@ -129,7 +130,9 @@ inline std::vector<FlatFace> flatFacesOf(const Shape& shape, int meshStride = 16
     }
     case ShapeKind::sphere:
     case ShapeKind::torus:
-    case ShapeKind::teapot: break;
+    case ShapeKind::teapot:
+    case ShapeKind::taperedTube:
+    case ShapeKind::extrude: break;
   }
   return faces;
 }

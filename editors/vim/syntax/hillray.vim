@@ -14,11 +14,11 @@ syn keyword hillrayCommand light translate scale rotate push pop identityAffine 
 syn keyword hillrayCommand globalAmbient minReflectivity minTransparency maxRecursionDepth ambient
 syn keyword hillrayCommand diffuse specular emissive specularExponent exponent reflectivity
 syn keyword hillrayCommand transparency speedOfLight specularFraction surfaceRoughness texture
-syn keyword hillrayCommand parameters defaultMaterials camera makePixmap face eye look up
-syn keyword hillrayCommand viewAngle
-syn keyword hillrayShape cube sphere taperedCylinder cylinder cone square plane torus teapot
-syn keyword hillrayShape tetrahedron octahedron dodecahedron icosahedron buckyball diamond box
-syn keyword hillrayShape union intersection difference mesh polyhedron
+syn keyword hillrayCommand parameters defaultMaterials camera makePixmap backgroundImage face eye
+syn keyword hillrayCommand look up viewAngle
+syn keyword hillrayShape cube sphere taperedCylinder taperedTube cylinder cone square plane torus
+syn keyword hillrayShape teapot tetrahedron octahedron dodecahedron icosahedron buckyball diamond
+syn keyword hillrayShape box union intersection difference mesh extrude polyhedron
 syn keyword hillrayFunction contained sqrt abs sin cos tan asin acos atan atan2 exp log pow floor
 syn keyword hillrayFunction contained ceil round min max mod radians degrees
 syn keyword hillrayConstant pi clock
