@@ -5,6 +5,7 @@
 #include "image/image_io.hpp"
 #include "interpreter/interpreter.hpp"
 #include "render/renderer.hpp"
+#include "render/shapes/shape.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -36,26 +37,12 @@ void writeStandIn(const fs::path& path, int seed) {
   writeImage8(path, picture);
 }
 
-// room2.dat's text. `taperedTube` (lines 171, 175 and 241) is another branch's shape: until
-// it is in the language these lines are left out, and the rest of the file must still render.
-// ASSERTION TO REVISIT AT THE MERGE: once `taperedTube` parses, the whole file is used.
+// room2.dat's text, whole (its three taperedTubes included).
 std::string room2Text() {
   std::ifstream in(room2, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  bool tubesKnown = true;
-  try {
-    parseText("taperedTube 1 .05", "probe.sdl");
-  } catch (const std::exception&) {
-    tubesKnown = false;
-  }
-  if (tubesKnown) return text.str();
-  std::string withoutTubes;
-  std::string line;
-  while (std::getline(text, line)) {
-    if (line.find("taperedTube") == std::string::npos) withoutTubes += line + "\n";
-  }
-  return withoutTubes;
+  return text.str();
 }
 
 Image8 renderRoom2(const fs::path& pictures) {
@@ -64,6 +51,11 @@ Image8 renderRoom2(const fs::path& pictures) {
   options.searchDirectories = {pictures};
   const Evaluation evaluation = evaluate(program, options);
   EXPECT_EQ(evaluation.scene.pixmaps.size(), 2u);
+  size_t tubes = 0;
+  for (const SceneObject& object : evaluation.scene.objects) {
+    tubes += !object.isBoolean() && object.shape->kind() == ShapeKind::taperedTube;
+  }
+  EXPECT_EQ(tubes, 3u);
   for (const Diagnostic& warning : evaluation.warnings) {
     EXPECT_EQ(warning.message.find("picture"), std::string::npos) << warning.message;
     EXPECT_EQ(warning.message.find("pixmap"), std::string::npos) << warning.message;
