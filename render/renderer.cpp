@@ -117,9 +117,10 @@ struct TileRenderer::Context {
         intersector(scene),
         maxDepth(settings.maxRecursionDepth.value_or(scene.settings.maxRecursionDepth)),
         traced(tracedEffects(scene, settings, maxDepth)),
-        trace(scene, intersector, camera, maxDepth,
+        // Braces, not parentheses: clang before 16 has no parenthesised aggregate initialisation.
+        trace{scene, intersector, camera, maxDepth,
               traced.has(Effects::refraction) ? interiorsAround(scene, camera.eye()) : InteriorStack{},
-              Backdrop::forScene(scene, camera)),
+              Backdrop::forScene(scene, camera)},
         colourTracer(sampleTracers[traced.bits](trace)),
         coverageTracer(makeCoverageTracer(trace)),
         antialiaser(makeAntialiaser(settings.antialiasing)),
