@@ -8,6 +8,8 @@ add_library(hillray_cli STATIC
   scene_json.cpp
   accuracy/accuracy_command.cpp
   accuracy/trials.cpp
+  accuracy/dials.cpp
+  accuracy/scene_variants.cpp
   accuracy/measurement.cpp
   accuracy/summary.cpp
   accuracy/csv_writer.cpp

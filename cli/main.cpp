@@ -82,6 +82,31 @@ void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
       ->capture_default_str();
 }
 
+// --dial (the dials to sweep) and, for the tracer dials' renders, --aa and its options.
+void addDialOptions(CLI::App& command, hillray::cli::AccuracyOptions& options) {
+  using namespace hillray::cli::accuracy;
+  std::vector<std::string> names{"all"};
+  for (const DialInfo& dial : dials()) names.emplace_back(dial.name);
+  command
+      .add_option_function<std::vector<std::string>>(
+          "--dial",
+          [&options](const std::vector<std::string>& given) {
+            options.dials.clear();
+            for (const std::string& name : given) {
+              if (name == "all") {
+                for (const DialInfo& dial : dials()) options.dials.push_back(dial.dial);
+              } else {
+                options.dials.push_back(*parseDial(name));
+              }
+            }
+          },
+          "the dials to sweep (comma-separated, or all): " + dialNames())
+      ->delimiter(',')
+      ->check(CLI::IsMember(names))
+      ->default_str("aa");
+  addAntialiasingOptions(command, options.antialiasing);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -161,6 +186,7 @@ int main(int argc, char** argv) {
                           "print the most accurate setting within this many seconds")
       ->check(CLI::PositiveNumber);
   accuracyApp->add_flag("--no-povray", accuracy.noPovray, "leave out POV-Ray's +AM1/+AM2 rows");
+  addDialOptions(*accuracyApp, accuracy);
 
   CLI11_PARSE(app, argc, argv);
 

@@ -56,8 +56,10 @@ std::string globalSettings(const SceneSettings& settings, bool anyLayered) {
   if (anyLayered) {
     out << "  adc_bailout " << kNoWeightCutoff
         << "  // layered textures need it; hillray's 1/255 cut-off is not reproduced\n";
-  } else {
+  } else if (settings.weightCutoff == SceneSettings{}.weightCutoff) {
     out << "  adc_bailout " << kHillWeightCutoff << "  // hillray's ray weight cut-off\n";
+  } else {
+    out << "  adc_bailout " << number(settings.weightCutoff) << "  // the ray weight cut-off\n";
   }
   out << "}\n\n";
   out << "background { rgb " << vector(settings.background) << " }\n\n";

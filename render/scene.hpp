@@ -60,6 +60,10 @@ struct SceneSettings {
   double minReflectivity = 0.5;
   double minTransparency = 0.5;
   int maxRecursionDepth = 3;
+  // Not a statement of Hill's: his fixed cut-off (and POV-Ray's adc_bailout), a secondary ray
+  // whose weight (the product of the reflectivities and transparencies along its path) is
+  // below it is not traced. `hillray accuracy --dial cutoff` varies it.
+  double weightCutoff = 1.0 / 255.0;
 };
 
 // Hill's thresholds: a mirror ray, or a transmitted one, is traced only when the material's

@@ -17,8 +17,6 @@ constexpr double minLightCosine = 1e-10;
 // POV-Ray continues a ray straight on, without refracting it or counting a level, when the
 // index ratio is within EPSILON = 1e-10 of 1 (ComputeRefraction; povray-reference.md 3.3).
 constexpr double sameIndexTolerance = 1e-10;
-// Hill's and POV-Ray's (adc_bailout) ray weight cut-off: a ray of weight below it is not traced.
-constexpr double weightCutoff = 1.0 / 255.0;
 
 Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
   return glm::normalize(d - 2.0 * glm::dot(d, n) * n);
@@ -258,7 +256,7 @@ template <Effects E>
 Color WhittedTracer<E>::traceSecondary(RayKind kind, const SurfaceInteraction& from,
                                        const Vec3& direction, const Path& child) const {
   ThreadCounters& counters = threadCounters();
-  if (child.weight < weightCutoff) {
+  if (child.weight < scene_.settings.weightCutoff) {
     ++counters.weightCutoffs;
     return Color(0.0);
   }

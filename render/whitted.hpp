@@ -19,7 +19,7 @@
 //    spawned like any other, but the surface it then meets adds no level: its own children
 //    have its depth. (POV-Ray's "continued" rays.)
 //  - a ray whose weight (the product of the reflectivities and transparencies along its path)
-//    is below 1/255 is not traced and gives black.
+//    is below 1/255 (SceneSettings::weightCutoff) is not traced and gives black.
 
 #include "render/effects.hpp"
 #include "render/intersection.hpp"

@@ -5,7 +5,7 @@
 #include "cli/accuracy/markdown_writer.hpp"
 #include "cli/accuracy/measurement.hpp"
 #include "cli/accuracy/summary.hpp"
-#include "cli/scene_loading.hpp"
+#include "cli/accuracy/scene_variants.hpp"
 #include "grammar/diagnostic.hpp"
 #include "platform/atomic_file.hpp"
 
@@ -22,12 +22,12 @@ namespace fs = std::filesystem;
 int run(const AccuracyOptions& options) {
   const fs::path& directory = options.outputDirectory;
   fs::create_directories(directory);
-  const LoadedScene loaded = loadScene(options.input);
-  const accuracy::Measurements measurements = accuracy::measure(loaded.evaluation.scene, options);
+  accuracy::SceneVariants scenes(options.input);
+  const accuracy::Measurements measurements = accuracy::measure(scenes, options);
   const std::vector<accuracy::Row>& rows = measurements.rows;
 
   platform::writeTextFileAtomically(directory / "accuracy.csv", accuracy::csvText(rows));
-  std::vector<std::string> curves;
+  std::vector<accuracy::PlotCurve> curves;
   platform::writeTextFileAtomically(directory / "accuracy-plot.dat",
                                     accuracy::plotData(rows, curves));
   const std::string title = "hillray accuracy: " + options.input.scene.filename().string() + " " +
@@ -38,7 +38,7 @@ int run(const AccuracyOptions& options) {
   const std::vector<std::string> best = accuracy::bestSettings(rows, options);
   platform::writeTextFileAtomically(
       directory / "accuracy.md", accuracy::markdownText(options, measurements, best, plotProblem));
-  accuracy::printSummary(rows, best, plotProblem, directory / "accuracy.md");
+  accuracy::printSummary(measurements, best, plotProblem, directory / "accuracy.md");
   return 0;
 }
 

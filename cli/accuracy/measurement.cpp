@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -33,88 +34,60 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-struct Measured {
-  Image image;
-  double seconds = 0;
-  double samplesPerPixel = 0;
-};
-
-// Renders `runs` times; the first run's image, the median time.
-Measured renderTimed(const Scene& scene, RenderSettings settings, int runs) {
-  Measured result;
-  std::vector<double> times;
-  for (int run = 0; run < runs; ++run) {
-    RenderStatistics statistics;
-    settings.statistics = &statistics;
-    const auto start = std::chrono::steady_clock::now();
-    Image image = renderScene(scene, settings);
-    times.push_back(secondsSince(start));
-    if (run == 0) {
-      result.image = std::move(image);
-      const double pixels = static_cast<double>(settings.width) * settings.height;
-      result.samplesPerPixel = static_cast<double>(statistics.rays(RayKind::primary)) / pixels;
-    }
-  }
-  result.seconds = median(times);
-  return result;
-}
-
-// The converged references, one per reconstruction filter, each rendered once when a row
-// first needs it: a filtered row is measured against the reference with its own filter.
+// The converged references, each rendered once when a row first needs it: a filtered aa row is
+// measured against the reference with its own filter, a tracer dial's rows against the dial's.
 class References {
  public:
-  References(const Scene& scene, const RenderSettings& base, int samplesPerAxis)
-      : scene_(scene), base_(base), samplesPerAxis_(samplesPerAxis) {}
+  References(SceneVariants& scenes, const RenderSettings& base) : scenes_(scenes), base_(base) {}
 
   // Throws, naming the reference, if it cannot be rendered; tried once, not for every row.
-  const Measured& forFilter(const ReconstructionFilter& reconstruction) {
-    const std::string filter = filterText(reconstruction);
-    auto found = rendered_.find(filter);
+  const Measured& get(const Trial& reference) {
+    const std::string name = reference.method + " " + reference.setting;
+    auto found = rendered_.find(name);
     if (found != rendered_.end()) return found->second;
-    if (const auto failed = failed_.find(filter); failed != failed_.end()) {
+    if (const auto failed = failed_.find(name); failed != failed_.end()) {
       throw std::runtime_error(failed->second);
     }
-    const Trial reference = referenceTrial(samplesPerAxis_, reconstruction);
-    std::cerr << "hillray: accuracy: reference " << reference.method << " " << reference.setting
-              << "\n";
+    std::cerr << "hillray: accuracy: reference " << name << "\n";
     RenderSettings settings = base_;
     settings.antialiasing = reference.antialiasing;
     try {
-      return rendered_.emplace(filter, renderTimed(scene_, settings, 1)).first->second;
+      const Scene scene = scenes_.with(reference.tracer);
+      return rendered_.emplace(name, renderTimed(scene, settings, 1)).first->second;
     } catch (const std::exception& error) {
-      failed_[filter] = "its reference (" + reference.method + " " + reference.setting +
-                        ") did not render: " + error.what();
-      throw std::runtime_error(failed_[filter]);
+      failed_[name] = "its reference (" + name + ") did not render: " + error.what();
+      throw std::runtime_error(failed_[name]);
     }
   }
 
-  // Rendered, not counting the box reference.
-  bool anyFiltered() const { return rendered_.size() > 1; }
-  const Measured* find(const ReconstructionFilter& reconstruction) const {
-    const auto found = rendered_.find(filterText(reconstruction));
+  const Measured* find(const Trial& reference) const {
+    const auto found = rendered_.find(reference.method + " " + reference.setting);
     return found == rendered_.end() ? nullptr : &found->second;
   }
 
  private:
-  const Scene& scene_;
+  SceneVariants& scenes_;
   RenderSettings base_;
-  int samplesPerAxis_;
-  std::map<std::string, Measured> rendered_;  // by filterText
-  std::map<std::string, std::string> failed_;  // filterText -> why it could not render
+  std::map<std::string, Measured> rendered_;   // by "method setting"
+  std::map<std::string, std::string> failed_;  // "method setting" -> why it could not render
 };
 
-void measureTrials(const Scene& scene, const RenderSettings& base, const AccuracyOptions& options,
-                   References& references, Measurements& result) {
-  for (const Trial& trial : trials()) {
+// The rows of one dial's sweep, each against its reference.
+void measureSweep(const DialInfo& dial, const DialContext& context, SceneVariants& scenes,
+                  const RenderSettings& base, const AccuracyOptions& options,
+                  References& references, Measurements& result) {
+  for (const Trial& trial : dial.sweep(context)) {
     std::cerr << "hillray: accuracy: " << trial.method << " " << trial.setting << "\n";
     RenderSettings settings = base;
     settings.antialiasing = trial.antialiasing;
     try {
+      const Scene scene = scenes.with(trial.tracer);
       const Measured measured = renderTimed(scene, settings, options.runs);
-      const Image& against = references.forFilter(trial.antialiasing.filter).image;
-      result.rows.push_back({trial.method, trial.setting, filterText(trial.antialiasing.filter),
-                             measured.samplesPerPixel, measured.seconds,
-                             measureError(measured.image, against)});
+      const Image& against = references.get(dial.reference(context, trial)).image;
+      Row row{trial.method, trial.setting, filterText(trial.antialiasing.filter),
+              measured.samplesPerPixel, measured.seconds, measureError(measured.image, against)};
+      row.dial = std::string(dial.name);
+      result.rows.push_back(std::move(row));
     } catch (const std::exception& error) {
       result.notes.push_back("Skipped " + trial.method + " " + trial.setting + ": " +
                              error.what() + ".");
@@ -122,7 +95,8 @@ void measureTrials(const Scene& scene, const RenderSettings& base, const Accurac
   }
 }
 
-std::string filteredReferencesNote(const AccuracyOptions& options, const References& references) {
+std::string filteredReferencesNote(const AccuracyOptions& options, const References& references,
+                                   bool& anyFiltered) {
   std::ostringstream note;
   note << "Filtered rows (setting `n=3 tent`: jitter with `--filter tent` at its default "
           "radius) are measured against a reference rendered with that same filter (jitter "
@@ -130,8 +104,10 @@ std::string filteredReferencesNote(const AccuracyOptions& options, const Referen
        << ", the reference's seed;";
   const char* separator = " ";
   for (const FilterKind kind : kFilters) {
-    const Measured* reference = references.find(defaultFilter(kind));
+    const Measured* reference =
+        references.find(referenceTrial(options.referenceSamples, defaultFilter(kind)));
     if (!reference) continue;
+    anyFiltered = true;
     note << separator << filterKindInfo(kind).name << " " << number(reference->seconds, 3) << " s";
     separator = ", ";
   }
@@ -169,28 +145,28 @@ void measurePovray(const Scene& scene, const RenderSettings& base, const Accurac
   }
 }
 
-}  // namespace
 
-Measurements measure(const Scene& scene, const AccuracyOptions& options) {
-  RenderSettings base;
-  base.width = options.size.width;
-  base.height = options.size.height;
-  base.threads = options.threads;
+// The aa dial: the catalogue against the box reference (and the filtered references), then
+// POV-Ray's own rows.
+void measureAntialiasing(const DialContext& context, SceneVariants& scenes,
+                         const RenderSettings& base, const AccuracyOptions& options,
+                         References& references, Measurements& result) {
+  const DialInfo& dial = dialInfo(Dial::aa);
+  DialResult measured{Dial::aa, "", referenceTrial(options.referenceSamples), 0};
+  const Measured& boxReference = references.get(measured.reference);
+  measured.referenceSeconds = boxReference.seconds;
+  result.dials.push_back(measured);
 
-  Measurements result;
-  References references(scene, base, options.referenceSamples);
-  result.reference = referenceTrial(options.referenceSamples);
-  const Measured& boxReference = references.forFilter(ReconstructionFilter{});
-  result.referenceSeconds = boxReference.seconds;
-
-  measureTrials(scene, base, options, references, result);
-  if (references.anyFiltered()) result.notes.push_back(filteredReferencesNote(options, references));
+  measureSweep(dial, context, scenes, base, options, references, result);
+  bool anyFiltered = false;
+  const std::string filtered = filteredReferencesNote(options, references, anyFiltered);
+  if (anyFiltered) result.notes.push_back(filtered);
 
   if (options.noPovray) {
     result.notes.push_back(
         "POV-Ray's rows (povray-am1, povray-am2) were not asked for (--no-povray).");
   } else if (povrayAvailable()) {
-    measurePovray(scene, base, options, boxReference.image, result);
+    measurePovray(scenes.base(), base, options, boxReference.image, result);
     result.notes.push_back(
         "POV-Ray rows: the whole `povray` process is timed (parsing and start-up included), "
         "with `+A<a> +AM<m> +R<r> -J`; its samples per pixel are not known here (?). Its image is "
@@ -198,6 +174,60 @@ Measurements measure(const Scene& scene, const AccuracyOptions& options) {
   } else {
     result.notes.push_back("POV-Ray's rows (povray-am1, povray-am2) are not measured: `povray` is "
                            "not installed (scripts/install-deps).");
+  }
+}
+
+}  // namespace
+
+Measured renderTimed(const Scene& scene, RenderSettings settings, int runs) {
+  Measured result;
+  std::vector<double> times, cpuTimes;
+  for (int run = 0; run < runs; ++run) {
+    RenderStatistics statistics;
+    settings.statistics = &statistics;
+    const std::clock_t cpuStart = std::clock();
+    const auto start = std::chrono::steady_clock::now();
+    Image image = renderScene(scene, settings);
+    times.push_back(secondsSince(start));
+    cpuTimes.push_back(double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
+    if (run == 0) {
+      result.image = std::move(image);
+      const double pixels = static_cast<double>(settings.width) * settings.height;
+      result.samplesPerPixel = static_cast<double>(statistics.rays(RayKind::primary)) / pixels;
+    }
+  }
+  result.seconds = median(times);
+  result.cpuSeconds = median(cpuTimes);
+  return result;
+}
+
+Measurements measure(SceneVariants& scenes, const AccuracyOptions& options) {
+  RenderSettings base;
+  base.width = options.size.width;
+  base.height = options.size.height;
+  base.threads = options.threads;
+  const DialContext context{options.antialiasing, options.referenceSamples};
+
+  Measurements result;
+  References references(scenes, base);
+  for (const Dial dial : options.dials) {
+    const DialInfo& info = dialInfo(dial);
+    if (const std::string moot = info.mootReason(scenes.base()); !moot.empty()) {
+      std::cerr << "hillray: accuracy: dial " << info.name << " skipped: " << moot << "\n";
+      result.dials.push_back({dial, moot, {}, 0});
+      result.notes.push_back("Dial " + std::string(info.name) + " skipped: " + moot + ".");
+      continue;
+    }
+    if (dial == Dial::aa) {
+      measureAntialiasing(context, scenes, base, options, references, result);
+      continue;
+    }
+    DialResult measured{dial, "", info.reference(context, {}), 0};
+    measureSweep(info, context, scenes, base, options, references, result);
+    if (const Measured* reference = references.find(measured.reference)) {
+      measured.referenceSeconds = reference->seconds;
+    }
+    result.dials.push_back(measured);
   }
   return result;
 }

@@ -97,6 +97,13 @@ std::vector<Trial> adaptiveTrials() {
 
 }  // namespace
 
+SceneSettings withDials(SceneSettings settings, const TracerDials& dials) {
+  if (dials.maxRecursionDepth) settings.maxRecursionDepth = *dials.maxRecursionDepth;
+  if (dials.weightCutoff) settings.weightCutoff = *dials.weightCutoff;
+  if (dials.thresholds) settings.minReflectivity = settings.minTransparency = *dials.thresholds;
+  return settings;
+}
+
 std::vector<Trial> trials() {
   std::vector<Trial> list;
   list.push_back({"none", "-", AntialiasingSettings{}});

@@ -111,10 +111,10 @@ TEST(AccuracyCsv, OneLinePerRowWithUnknownSamplesEmptyAndInfinitePsnr) {
       csvText({row("none", "-", "box", 1, 0.25, 3.5),
                row("povray-am1", "a=0.3 r=3", "box", 0, 1.5, 0)});
   EXPECT_EQ(csv,
-            "method,setting,samples_per_pixel,seconds,rmse,psnr,max_error,share_off,"
+            "dial,method,setting,samples_per_pixel,seconds,rmse,psnr,max_error,share_off,"
             "edge_rmse,edge_max_error,edge_share_off\n"
-            "none,-,1.000,0.250000,3.5000,40.00,7.00,0.12500,7.0000,14.00,0.50000\n"
-            "povray-am1,a=0.3 r=3,,1.500000,0.0000,inf,0.00,0.12500,0.0000,0.00,0.50000\n");
+            "aa,none,-,1.000,0.250000,3.5000,40.00,7.00,0.12500,7.0000,14.00,0.50000\n"
+            "aa,povray-am1,a=0.3 r=3,,1.500000,0.0000,inf,0.00,0.12500,0.0000,0.00,0.50000\n");
 }
 
 TEST(AccuracyGnuplot, OneCurvePerMethodAndFilterInOrderOfTime) {
@@ -123,9 +123,10 @@ TEST(AccuracyGnuplot, OneCurvePerMethodAndFilterInOrderOfTime) {
       row("grid", "n=2", "box", 4, 0.2, 3.0),       row("jitter", "n=3 tent", "tent", 9, 0.4, 1.5),
       row("povray-am1", "a=0.1 r=4", "box", 0, 2.0, 1.0),
   };
-  std::vector<std::string> curves;
+  std::vector<PlotCurve> curves;
   const std::string data = plotData(rows, curves);
-  EXPECT_EQ(curves, (std::vector<std::string>{"none", "grid", "jitter+tent", "povray-am1"}));
+  EXPECT_EQ(curves, (std::vector<PlotCurve>{
+                        {"none", "aa"}, {"grid", "aa"}, {"jitter+tent", "aa"}, {"povray-am1", "aa"}}));
   EXPECT_EQ(data,
             "# none\n0.500000 9.0000 \"\"\n\n\n"
             "# grid\n0.200000 3.0000 \"n=2\"\n0.300000 2.0000 \"n=3\"\n\n\n"
@@ -139,6 +140,34 @@ TEST(AccuracyGnuplot, OneCurvePerMethodAndFilterInOrderOfTime) {
             std::string::npos)
       << script;
   EXPECT_NE(script.find("dt 2 title \"povray-am1\""), std::string::npos) << "POV-Ray dashed";
+  EXPECT_EQ(script.find("multiplot"), std::string::npos) << "one dial, one plot";
+}
+
+// With several dials, one plot per dial: each dial's curves in its own panel.
+TEST(AccuracyGnuplot, OnePlotPerDial) {
+  std::vector<Row> rows = {row("none", "-", "box", 1, 0.5, 9.0), row("grid", "n=2", "box", 4, 0.2, 3.0),
+                           row("depth", "1", "box", 1, 0.1, 4.0), row("depth", "2", "box", 1, 0.2, 1.0),
+                           row("tessellation", "4", "box", 1, 0.1, 2.0)};
+  rows[2].dial = rows[3].dial = "depth";
+  rows[4].dial = "tessellation";
+  std::vector<PlotCurve> curves;
+  const std::string data = plotData(rows, curves);
+  ASSERT_EQ(curves.size(), 4u);
+  EXPECT_EQ(curves[2], (PlotCurve{"depth", "depth"}));
+  EXPECT_NE(data.find("# depth\n0.100000 4.0000 \"1\"\n0.200000 1.0000 \"2\"\n"), std::string::npos)
+      << data;
+  const std::string script = plotScript(curves, "t");
+  EXPECT_NE(script.find("set multiplot layout 2,2 title \"t\"\n"), std::string::npos) << script;
+  const size_t aa = script.find("plot \"accuracy-plot.dat\" index 0 ");
+  const size_t depth = script.find("set title \"dial depth\"\nplot \"accuracy-plot.dat\" index 2 ");
+  const size_t tessellation =
+      script.find("set title \"dial tessellation\"\nplot \"accuracy-plot.dat\" index 3 ");
+  EXPECT_NE(aa, std::string::npos) << script;
+  EXPECT_NE(depth, std::string::npos) << script;
+  EXPECT_NE(tessellation, std::string::npos) << script;
+  EXPECT_LT(aa, depth);
+  EXPECT_LT(depth, tessellation);
+  EXPECT_NE(script.find("unset multiplot\n"), std::string::npos);
 }
 
 TEST(AccuracyMarkdown, SaysHowItWasMeasuredAndWhyThePlotIsMissing) {
@@ -151,17 +180,23 @@ TEST(AccuracyMarkdown, SaysHowItWasMeasuredAndWhyThePlotIsMissing) {
   measurements.rows = {row("grid", "n=2", "box", 4, 0.002, 1.25),
                        row("povray-am2", "a=0.3 r=3", "box", 0, 0.5, 2.0)};
   measurements.notes = {"First note.", "Second note."};
-  measurements.reference = referenceTrial(8);
-  measurements.referenceSeconds = 0.0421;
+  measurements.dials = {{Dial::aa, "", referenceTrial(8), 0.0421},
+                        {Dial::tessellation, "the scene has no teapot", {}, 0}};
   const std::string md =
       markdownText(options, measurements, {"target RMSE 1.000: no setting reaches it"},
                    "gnuplot is not installed");
   EXPECT_EQ(md.rfind("# What accuracy costs: edges.sdl\n\nScene `scenes/edges.sdl` at 24x18. "
-                     "Reference: jitter 8x8 samples per pixel with a seed of its own, box filter "
-                     "(0.042 s). Seconds: the median of 1 in-process render (threads: one per "
-                     "core).",
+                     "Seconds: the median of 1 in-process render (threads: one per core).",
                      0),
             0u)
+      << md;
+  EXPECT_NE(md.find("## Dial aa: antialiasing: method and setting\n\nReference: jitter 8x8 samples "
+                    "per pixel with a seed of its own, box filter (0.042 s).\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("## Dial tessellation: the teapot's quads per patch side\n\nSkipped: the scene "
+                    "has no teapot.\n"),
+            std::string::npos)
       << md;
   EXPECT_NE(md.find("; 10 pixels here)."), std::string::npos) << md;
   EXPECT_NE(md.find("| grid | n=2 | 4.00 | 0.0020 | 1.250 | 40.00 | 2.5 | 12.50 % | 2.500 | "
@@ -169,14 +204,15 @@ TEST(AccuracyMarkdown, SaysHowItWasMeasuredAndWhyThePlotIsMissing) {
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| povray-am2 | a=0.3 r=3 | ? |"), std::string::npos) << md;
-  EXPECT_NE(md.find("\n\nFirst note.\n\nSecond note.\n\n## Best settings\n\n"), std::string::npos)
+  EXPECT_NE(md.find("\n\n## Notes\n\nFirst note.\n\nSecond note.\n\n## Best settings\n\n"),
+            std::string::npos)
       << md;
   EXPECT_NE(md.find("- target RMSE 1.000: no setting reaches it\n"), std::string::npos) << md;
   EXPECT_NE(md.find("The plot (accuracy.png) was not made: gnuplot is not installed. Its data "
                     "and script are accuracy-plot.dat and accuracy.gp.\n"),
             std::string::npos)
       << md;
-  EXPECT_NE(markdownText(options, measurements, {}, "").find("![RMSE against time, log-log]"),
+  EXPECT_NE(markdownText(options, measurements, {}, "").find("![RMSE against time, log-log, one plot per dial](accuracy.png)"),
             std::string::npos);
 }
 

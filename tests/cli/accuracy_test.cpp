@@ -35,6 +35,8 @@ struct CsvRows {
   std::map<std::string, double> rmse;  // "method setting" -> RMSE
   std::map<std::string, double> samples;
   std::map<std::string, double> seconds;
+  std::map<std::string, std::string> dial;  // "method setting" -> its dial
+  std::vector<std::string> order;           // the keys in the file's order
   int rows = 0;
 };
 
@@ -44,20 +46,22 @@ CsvRows readCsv(const fs::path& path) {
   std::istringstream csv(readFile(path));
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("method,setting,samples_per_pixel,seconds,rmse,psnr,max_error,share_off",
-                         0),
+  EXPECT_EQ(header.rfind(
+                "dial,method,setting,samples_per_pixel,seconds,rmse,psnr,max_error,share_off", 0),
             0u)
       << header;
   for (std::string line; std::getline(csv, line);) {
     const std::vector<std::string> fields = split(line, ',');
-    EXPECT_GE(fields.size(), 8u) << line;
-    if (fields.size() < 8) continue;
+    EXPECT_GE(fields.size(), 9u) << line;
+    if (fields.size() < 9) continue;
     ++result.rows;
-    const std::string key = fields[0] + " " + fields[1];
+    const std::string key = fields[1] + " " + fields[2];
     EXPECT_EQ(result.rmse.count(key), 0u) << "one row per method and setting: " << key;
-    result.samples[key] = std::stod(fields[2]);
-    result.seconds[key] = std::stod(fields[3]);
-    result.rmse[key] = std::stod(fields[4]);
+    result.dial[key] = fields[0];
+    result.order.push_back(key);
+    result.samples[key] = fields[3].empty() ? 0.0 : std::stod(fields[3]);
+    result.seconds[key] = std::stod(fields[4]);
+    result.rmse[key] = std::stod(fields[5]);
   }
   return result;
 }

@@ -1,0 +1,31 @@
+#pragma once
+// The scene as each trial renders it: the scene's settings with the trial's tracer dials
+// (trials.hpp) in their place, and the scene loaded again for another teapot tessellation
+// (which is fixed when the script is evaluated). Each tessellation is loaded once.
+
+#include "cli/accuracy/trials.hpp"
+#include "cli/scene_loading.hpp"
+
+#include <map>
+#include <memory>
+
+namespace hillray::cli::accuracy {
+
+class SceneVariants {
+ public:
+  // Loads the scene at input.teapotTessellation (throws SourceError).
+  explicit SceneVariants(const SceneInput& input);
+
+  // The scene as the command's options give it.
+  const Scene& base() const;
+  // The scene with `dials` applied: a copy (its shapes are shared, not copied).
+  Scene with(const TracerDials& dials);
+
+ private:
+  const Scene& loadedAt(int tessellation);
+
+  SceneInput input_;
+  std::map<int, std::unique_ptr<LoadedScene>> loaded_;  // by teapot tessellation
+};
+
+}  // namespace hillray::cli::accuracy
