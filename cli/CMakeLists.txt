@@ -13,6 +13,7 @@ add_library(hillray_cli STATIC
   accuracy/measurement.cpp
   accuracy/summary.cpp
   accuracy/csv_writer.cpp
+  accuracy/error_map_writer.cpp
   accuracy/markdown_writer.cpp
   accuracy/gnuplot_writer.cpp
 )

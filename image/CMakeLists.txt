@@ -13,6 +13,7 @@ add_library(hillray_image STATIC
   image_files_oiio_loader.cpp
   image_compare.cpp
   image_error.cpp
+  error_map.cpp
 )
 target_include_directories(hillray_image PUBLIC ${HILLRAY_INCLUDE_ROOT})
 target_link_libraries(hillray_image PUBLIC glm::glm PRIVATE hillray_platform PNG::PNG ${CMAKE_DL_LIBS})

@@ -1,6 +1,7 @@
 #include "cli/accuracy/accuracy_command.hpp"
 
 #include "cli/accuracy/csv_writer.hpp"
+#include "cli/accuracy/error_map_writer.hpp"
 #include "cli/accuracy/gnuplot_writer.hpp"
 #include "cli/accuracy/markdown_writer.hpp"
 #include "cli/accuracy/measurement.hpp"
@@ -27,6 +28,7 @@ int run(const AccuracyOptions& options) {
   const std::vector<accuracy::Row>& rows = measurements.rows;
 
   platform::writeTextFileAtomically(directory / "accuracy.csv", accuracy::csvText(rows));
+  accuracy::writeErrorMaps(directory, rows);
   std::vector<accuracy::PlotCurve> curves;
   platform::writeTextFileAtomically(directory / "accuracy-plot.dat",
                                     accuracy::plotData(rows, curves));

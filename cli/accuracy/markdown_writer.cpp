@@ -1,5 +1,6 @@
 #include "cli/accuracy/markdown_writer.hpp"
 
+#include "cli/accuracy/error_map_writer.hpp"
 #include "cli/accuracy/number_text.hpp"
 #include "cli/accuracy/summary.hpp"
 
@@ -42,6 +43,35 @@ void referenceSentence(std::ostringstream& md, const AccuracyOptions& options,
   md << "\n\n";
 }
 
+// The dial's error maps, six to a line of a table, each captioned with its setting.
+void errorMaps(std::ostringstream& md, const std::vector<Row>& rows, const std::string& dial) {
+  constexpr int kPerLine = 6;
+  std::vector<std::string> cells;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].dial != dial) continue;
+    const std::string file = errorMapFile(rows, i);
+    if (file.empty()) continue;
+    const std::string name = describeRow(rows[i]);
+    cells.push_back("![" + name + "](" + file + ")<br>" + name);
+  }
+  if (cells.empty()) return;
+  md << "Where each setting's error lies: per pixel the largest channel error, black up to "
+     << number(kErrorMapFloor, 1) << " step, then from dark blue (1 step) to pale yellow ("
+     << number(kErrorMapFullScale, 0) << " steps and more), logarithmically: ![the scale]("
+     << kErrorMapLegendFile << ")\n\n";
+  for (size_t i = 0; i < cells.size(); i += kPerLine) {
+    md << "|";
+    for (size_t j = i; j < i + kPerLine; ++j) md << " " << (j < cells.size() ? cells[j] : "") << " |";
+    md << "\n";
+    if (i == 0) {
+      md << "|";
+      for (int j = 0; j < kPerLine; ++j) md << "---|";
+      md << "\n";
+    }
+  }
+  md << "\n";
+}
+
 }  // namespace
 
 std::string markdownText(const AccuracyOptions& options, const Measurements& measurements,
@@ -70,6 +100,7 @@ std::string markdownText(const AccuracyOptions& options, const Measurements& mea
     }
     referenceSentence(md, options, dial);
     table(md, rows, std::string(info.name));
+    errorMaps(md, rows, std::string(info.name));
   }
   if (!measurements.notes.empty()) md << "## Notes\n\n";
   for (const std::string& note : measurements.notes) md << note << "\n\n";

@@ -1,6 +1,6 @@
 #pragma once
-// accuracy.md: the report a person reads: how the rows were measured, the table, the notes,
-// the best settings and the plot.
+// accuracy.md: the report a person reads: how the rows were measured, each dial's table and
+// error maps (error_map_writer.hpp), the notes, the best settings and the plot.
 
 #include "cli/accuracy/accuracy_command.hpp"
 #include "cli/accuracy/measurement.hpp"

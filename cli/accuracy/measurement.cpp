@@ -87,6 +87,7 @@ void measureSweep(const DialInfo& dial, const DialContext& context, SceneVariant
       Row row{trial.method, trial.setting, filterText(trial.antialiasing.filter),
               measured.samplesPerPixel, measured.seconds, measureError(measured.image, against)};
       row.dial = std::string(dial.name);
+      row.errorMap = errorMap(measured.image, against);
       result.rows.push_back(std::move(row));
     } catch (const std::exception& error) {
       result.notes.push_back("Skipped " + trial.method + " " + trial.setting + ": " +
@@ -137,8 +138,11 @@ void measurePovray(const Scene& scene, const RenderSettings& base, const Accurac
                                   trial.options);
         times.push_back(secondsSince(start));
       }
-      result.rows.push_back({trial.method, trial.setting, "box", 0, median(times),
-                             measureError(linearImage(image8), boxReference)});
+      const Image image = linearImage(image8);
+      Row row{trial.method, trial.setting, "box", 0, median(times),
+              measureError(image, boxReference)};
+      row.errorMap = errorMap(image, boxReference);
+      result.rows.push_back(std::move(row));
     } catch (const std::exception& error) {
       result.notes.push_back("Skipped " + trial.method + " " + trial.setting + ": " + error.what());
     }

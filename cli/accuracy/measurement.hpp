@@ -9,6 +9,7 @@
 #include "cli/accuracy/dials.hpp"
 #include "cli/accuracy/scene_variants.hpp"
 #include "cli/accuracy/trials.hpp"
+#include "image/error_map.hpp"
 #include "image/image_error.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
@@ -28,6 +29,7 @@ struct Row {
   double seconds = 0;          // the median of the timing runs
   ImageError error;
   std::string dial = "aa";     // the dial the row turns (dials.hpp's name)
+  Image8 errorMap = {};        // where its error lies (image/error_map.hpp); empty: none made
 };
 
 // A dial asked for: measured, or skipped as moot.

@@ -1,6 +1,8 @@
 // `hillray accuracy --dial`: each tracer dial's error falls (not necessarily strictly) as the
 // dial rises, on a scene built to need it; a dial the scene makes moot is skipped with its
 // reason. Tiny images (24x18), one timing run.
+#include "image/image_io.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -124,6 +126,25 @@ TEST(AccuracyDials, DepthAndCutoffErrorsFallOnFacingMirrors) {
   EXPECT_NE(md.find("| cutoff | 1/255 |"), std::string::npos) << md;
   const std::string out = run.file("stdout.txt");
   EXPECT_NE(out.find("depth: target RMSE 1.000: depth "), std::string::npos) << out;
+
+  // Each setting's error map is embedded: depth 2 (the sweep's third) shows the inner
+  // reflections it loses, depth 24 (its eleventh) next to nothing.
+  EXPECT_NE(md.find("| ![depth 0](maps/depth-01.png)<br>depth 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("![the scale](maps/legend.png)"), std::string::npos) << md;
+  const auto litPixels = [&](const std::string& file) {
+    const hillray::Image8 map = hillray::readImage8(run.directory / "out" / file);
+    EXPECT_EQ(map.width, 24);
+    int lit = 0;
+    for (int y = 0; y < map.height; ++y) {
+      for (int x = 0; x < map.width; ++x) {
+        lit += map.value(x, y, 0) + map.value(x, y, 1) + map.value(x, y, 2) > 0 ? 1 : 0;
+      }
+    }
+    return lit;
+  };
+  EXPECT_GT(litPixels("maps/depth-03.png"), 20);
+  EXPECT_GT(litPixels("maps/depth-03.png"), 4 * litPixels("maps/depth-11.png"));
+  EXPECT_TRUE(fs::exists(run.directory / "out/maps/cutoff-06.png"));  // 1/255
 }
 
 // A glass sphere of transparency .3 and reflectivity .2 in front of a striped wall: under
