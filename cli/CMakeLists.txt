@@ -10,6 +10,8 @@ add_library(hillray_cli STATIC
   accuracy/trials.cpp
   accuracy/dials.cpp
   accuracy/scene_variants.cpp
+  accuracy/pilot.cpp
+  accuracy/target_render.cpp
   accuracy/measurement.cpp
   accuracy/summary.cpp
   accuracy/csv_writer.cpp

@@ -2,6 +2,7 @@
 
 #include "cli/scene_loading.hpp"
 
+#include "cli/accuracy/target_render.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/scene_json.hpp"
 #include "grammar/parser.hpp"
@@ -56,6 +57,7 @@ Image renderWithProgress(const Scene& scene, RenderSettings settings) {
 
 int renderCommand(const RenderOptions& options) {
   return reportingErrors([&] {
+    if (options.targetRmse || options.timeBudget) return renderToGoal(options);
     const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
     checkImageOutputPath(options.output, writeOptions);
     const LoadedScene loaded = loadScene(options.input);

@@ -5,6 +5,7 @@
 #include "render/antialiasing/antialiasing.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ struct RenderOptions {
   int maxDepth = -1;        // --max-depth N: overrides maxRecursionDepth (-1: the scene's)
   bool alpha = false;       // --alpha: write coverage as the image's alpha channel
   int bitDepth = 8;         // --bit-depth 8|16, for formats of integer samples
+  // --target-rmse E / --time-budget S: the settings are chosen by a pilot
+  // (cli/accuracy/target_render.hpp); --verify renders the converged reference too.
+  std::optional<double> targetRmse;
+  std::optional<double> timeBudget;
+  bool verify = false;
 };
 
 struct CheckOptions {

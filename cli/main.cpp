@@ -82,6 +82,24 @@ void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
       ->capture_default_str();
 }
 
+// --target-rmse, --time-budget and --verify: settings chosen by a pilot (docs/accuracy.md).
+void addGoalOptions(CLI::App& command, hillray::cli::RenderOptions& options) {
+  CLI::Option* target = command.add_option(
+      "--target-rmse", options.targetRmse,
+      "choose the settings (antialiasing, depth, cut-off, thresholds, tessellation) by a pilot: "
+      "the cheapest predicted within this RMSE (8-bit steps) of the converged image");
+  target->check(CLI::PositiveNumber);
+  command
+      .add_option("--time-budget", options.timeBudget,
+                  "choose the settings by a pilot: the most accurate predicted within this many "
+                  "CPU seconds (all threads)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(target);
+  command.add_flag("--verify", options.verify,
+                   "with --target-rmse or --time-budget: also render the converged reference and "
+                   "print the error achieved");
+}
+
 // --dial (the dials to sweep) and, for the tracer dials' renders, --aa and its options.
 void addDialOptions(CLI::App& command, hillray::cli::AccuracyOptions& options) {
   using namespace hillray::cli::accuracy;
@@ -137,6 +155,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   renderApp->add_flag("--alpha", render.alpha,
                       "alpha channel: 1 where a camera ray meets an object, 0 on the background");
+  addGoalOptions(*renderApp, render);
 
   CheckOptions check;
   CLI::App* checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");
