@@ -15,6 +15,10 @@ find_package(OpenImageIO REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(embree 3 REQUIRED)  # libembree-dev 3.13: the triangle engine (render/accel/)
 find_package(Threads REQUIRED)
+# libchafa draws pictures in the terminal; Debian 12's chafa.pc requires glib-2.0, whose
+# headers come from libglib2.0-dev (which libchafa-dev does not pull in).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CHAFA REQUIRED IMPORTED_TARGET chafa)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Closed families (ShapeKind, the antialiasing methods, ...) are switched on without `default:`;

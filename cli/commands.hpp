@@ -2,6 +2,8 @@
 // The subcommands of `hillray`. Each returns the process exit status; errors in the user's
 // input are reported on stderr in the file:line:col form and give a non-zero status.
 
+#include "cli/image_region.hpp"
+#include "cli/terminal_pictures.hpp"
 #include "render/antialiasing/antialiasing.hpp"
 
 #include <filesystem>
@@ -39,6 +41,11 @@ struct RenderOptions {
   std::optional<double> targetRmse;
   std::optional<double> timeBudget;
   bool verify = false;
+  // The terminal workflow (cli/render_job.hpp, docs/terminal.md).
+  PreviewChoice preview;              // --preview
+  bool continueRender = false;        // --continue: finish from OUT.hillray-state
+  std::optional<RegionSpec> region;   // --region x0:y0:x1:y1 (none: the whole frame)
+  bool crop = false;                  // --crop: write only the region
 };
 
 struct CheckOptions {
