@@ -527,7 +527,12 @@ TEST_F(TerminalWorkflowTest, WatchTakesEveryOptionOfRenderButContinue) {
     const size_t dashes = line.find("--");
     if (dashes == std::string::npos || line.find_first_not_of(' ') != line.find('-')) continue;
     const std::string flag = line.substr(dashes, line.find_first_of(" ,", dashes) - dashes);
-    if (flag == "--continue" || flag == "--help") continue;
+    // --target-rmse, --time-budget and --verify choose a render's settings by a pilot
+    // (docs/accuracy.md): one render, not watch's render on every change.
+    if (flag == "--continue" || flag == "--help" || flag == "--target-rmse" ||
+        flag == "--time-budget" || flag == "--verify") {
+      continue;
+    }
     EXPECT_NE(watch.out.find(flag), std::string::npos) << flag << " is an option of render but not of watch";
     ++checked;
   }
