@@ -2,6 +2,7 @@
 
 #include "cli/scene_loading.hpp"
 
+#include "cli/accuracy/target_render.hpp"
 #include "cli/antialiasing_options.hpp"
 #include "cli/diagnostics_json.hpp"
 #include "cli/error_reporting.hpp"
@@ -90,6 +91,11 @@ int renderCommand(const RenderOptions& options) {
     const std::filesystem::path output =
         options.output.empty() ? defaultOutput(options.input) : options.output;
     RenderOptions job = options;  // with each image's own output name
+    if (options.targetRmse || options.timeBudget) {
+      if (!options.frames.empty()) throw UsageError("--target-rmse and --time-budget render one image, not --frames");
+      job.output = withoutFramePattern(output);
+      return renderToGoal(job);
+    }
     if (options.frames.empty()) {
       if (hasFrameNumber(output)) {
         throw UsageError("-o " + output.string() + " has a frame number but no --frames is given");

@@ -56,6 +56,11 @@ struct RenderOptions {
   bool alpha = false;       // --alpha: write coverage as the image's alpha channel
   int bitDepth = 8;         // --bit-depth 8|16, for formats of integer samples
   bool bitDepthGiven = false;  // --bit-depth was given: refused for a format of float samples
+  // --target-rmse E / --time-budget S: the settings are chosen by a pilot
+  // (cli/accuracy/target_render.hpp); --verify renders the converged reference too.
+  std::optional<double> targetRmse;
+  std::optional<double> timeBudget;
+  bool verify = false;
   // The terminal workflow (cli/render_job.hpp, docs/terminal.md).
   PreviewChoice preview;              // --preview
   bool continueRender = false;        // --continue: finish from OUT.hillray-state
