@@ -19,9 +19,14 @@ add_library(hillray_cli STATIC
   scene_json.cpp
   accuracy/accuracy_command.cpp
   accuracy/trials.cpp
+  accuracy/dials.cpp
+  accuracy/scene_variants.cpp
+  accuracy/pilot.cpp
+  accuracy/target_render.cpp
   accuracy/measurement.cpp
   accuracy/summary.cpp
   accuracy/csv_writer.cpp
+  accuracy/error_map_writer.cpp
   accuracy/markdown_writer.cpp
   accuracy/gnuplot_writer.cpp
 )

@@ -166,6 +166,49 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   return std::nullopt;
 }
 
+// --target-rmse, --time-budget and --verify: settings chosen by a pilot (docs/accuracy.md).
+void addGoalOptions(CLI::App& command, hillray::cli::RenderOptions& options) {
+  CLI::Option* target = command.add_option(
+      "--target-rmse", options.targetRmse,
+      "choose the settings (antialiasing, depth, cut-off, thresholds, tessellation) by a pilot: "
+      "the cheapest predicted within this RMSE (8-bit steps) of the converged image");
+  target->check(CLI::PositiveNumber);
+  command
+      .add_option("--time-budget", options.timeBudget,
+                  "choose the settings by a pilot: the most accurate predicted within this many "
+                  "CPU seconds (all threads)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(target);
+  command.add_flag("--verify", options.verify,
+                   "with --target-rmse or --time-budget: also render the converged reference and "
+                   "print the error achieved");
+}
+
+// --dial (the dials to sweep) and, for the tracer dials' renders, --aa and its options.
+void addDialOptions(CLI::App& command, hillray::cli::AccuracyOptions& options) {
+  using namespace hillray::cli::accuracy;
+  std::vector<std::string> names{"all"};
+  for (const DialInfo& dial : dials()) names.emplace_back(dial.name);
+  command
+      .add_option_function<std::vector<std::string>>(
+          "--dial",
+          [&options](const std::vector<std::string>& given) {
+            options.dials.clear();
+            for (const std::string& name : given) {
+              if (name == "all") {
+                for (const DialInfo& dial : dials()) options.dials.push_back(dial.dial);
+              } else {
+                options.dials.push_back(*parseDial(name));
+              }
+            }
+          },
+          "the dials to sweep (comma-separated, or all): " + dialNames())
+      ->delimiter(',')
+      ->check(CLI::IsMember(names))
+      ->default_str("aa");
+  addAntialiasingOptions(command, options.antialiasing);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -210,6 +253,7 @@ int main(int argc, char** argv) {
           ->capture_default_str();
   renderApp->add_flag("--alpha", render.alpha,
                       "alpha channel: 1 where a camera ray meets an object, 0 on the background");
+  addGoalOptions(*renderApp, render);
 
   // The terminal workflow: render's --preview, --continue, --region, --crop; watch; view
   // (cli/terminal_options.hpp).
@@ -291,6 +335,7 @@ int main(int argc, char** argv) {
                           "print the most accurate setting within this many seconds")
       ->check(CLI::PositiveNumber);
   accuracyApp->add_flag("--no-povray", accuracy.noPovray, "leave out POV-Ray's +AM1/+AM2 rows");
+  addDialOptions(*accuracyApp, accuracy);
 
   if (const std::optional<int> status = parseCommandLine(app, argc, argv)) return *status;
   render.antialiasingGiven = renderAntialiasing.given();

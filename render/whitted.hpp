@@ -19,7 +19,7 @@
 //    spawned like any other, but the surface it then meets adds no level: its own children
 //    have its depth. (POV-Ray's "continued" rays.)
 //  - a ray whose weight (the product of the reflectivities and transparencies along its path)
-//    is below 1/255 is not traced and gives black.
+//    is below 1/255 (SceneSettings::weightCutoff) is not traced and gives black.
 //  - a camera ray's whole tree traces at most maxRaysPerCameraRay rays, shared at each surface
 //    between its mirror and refracted rays in proportion to their weights; a ray left with no
 //    share is not traced and gives black (render/ray_tree_budget.hpp).

@@ -528,7 +528,12 @@ TEST_F(TerminalWorkflowTest, WatchTakesEveryOptionOfRenderButContinue) {
     if (dashes == std::string::npos || line.find_first_not_of(' ') != line.find('-')) continue;
     const std::string flag = line.substr(dashes, line.find_first_of(" ,", dashes) - dashes);
     // One image at a time: watch has no --continue, and no --frames (-D clock=T shows a frame).
-    if (flag == "--continue" || flag == "--frames" || flag == "--help") continue;
+    // --target-rmse, --time-budget and --verify choose a render's settings by a pilot
+    // (docs/accuracy.md): one render, not watch's render on every change.
+    if (flag == "--continue" || flag == "--frames" || flag == "--help" || flag == "--target-rmse" ||
+        flag == "--time-budget" || flag == "--verify") {
+      continue;
+    }
     EXPECT_NE(watch.out.find(flag), std::string::npos) << flag << " is an option of render but not of watch";
     ++checked;
   }
