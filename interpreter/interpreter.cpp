@@ -85,9 +85,13 @@ template <class ShapeType>
 std::shared_ptr<const Shape> makeDefault(const EvaluationOptions&) {
   return std::make_shared<const ShapeType>();
 }
-template <double SmallRadius, ShapeKind Kind>
-std::shared_ptr<const Shape> makeTaperedCylinder(const EvaluationOptions&) {
-  return std::make_shared<const TaperedCylinder>(SmallRadius, Kind);
+// (Two functions rather than a template on the radius: clang before 18 takes no double as a
+// template argument.)
+std::shared_ptr<const Shape> makeCylinder(const EvaluationOptions&) {
+  return std::make_shared<const TaperedCylinder>(1.0, ShapeKind::cylinder);
+}
+std::shared_ptr<const Shape> makeCone(const EvaluationOptions&) {
+  return std::make_shared<const TaperedCylinder>(0.0, ShapeKind::cone);
 }
 template <std::shared_ptr<const ConvexPolyhedron> (*Make)()>
 std::shared_ptr<const Shape> makeBuiltIn(const EvaluationOptions&) {
@@ -100,8 +104,8 @@ std::shared_ptr<const Shape> makeTeapotShape(const EvaluationOptions& options) {
 constexpr auto genericShapeTable = std::to_array<GenericShape>({
     {ast::Keyword::cube, ShapeKind::cube, makeDefault<Cube>},
     {ast::Keyword::sphere, ShapeKind::sphere, makeDefault<Sphere>},
-    {ast::Keyword::cylinder, ShapeKind::cylinder, makeTaperedCylinder<1.0, ShapeKind::cylinder>},
-    {ast::Keyword::cone, ShapeKind::cone, makeTaperedCylinder<0.0, ShapeKind::cone>},
+    {ast::Keyword::cylinder, ShapeKind::cylinder, makeCylinder},
+    {ast::Keyword::cone, ShapeKind::cone, makeCone},
     {ast::Keyword::square, ShapeKind::square, makeDefault<Square>},
     {ast::Keyword::plane, ShapeKind::plane, makeDefault<Plane>},
     {ast::Keyword::torus, ShapeKind::torus, makeDefault<Torus>},
