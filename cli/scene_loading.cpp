@@ -108,9 +108,10 @@ void reportWarnings(const std::vector<Diagnostic>& warnings, const MessageOption
 }
 
 NamedValues mergedNames(NamedValues base, const NamedValues& extra) {
-  for (const auto& [name, value] : extra) {
-    std::erase_if(base, [&](const auto& named) { return named.first == name; });
-    base.emplace_back(name, value);
+  for (const auto& named : extra) {
+    // (Not a structured binding: clang before 16 cannot capture one in a lambda.)
+    std::erase_if(base, [&](const auto& earlier) { return earlier.first == named.first; });
+    base.push_back(named);
   }
   return base;
 }
