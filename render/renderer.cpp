@@ -326,9 +326,10 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
 
   TileSetControl control;
   int done = 0;
+  // Declared out here: the callback below, which refers to it, runs in renderTiles.
+  auto lastReport = std::chrono::steady_clock::time_point{};
   if (settings.onProgress) {
     // Ten times a second at most, and once at the end.
-    auto lastReport = std::chrono::steady_clock::time_point{};
     control.onTileDone = [&](int) {
       ++done;
       const auto now = std::chrono::steady_clock::now();
