@@ -47,21 +47,10 @@ bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeH
   const double k = s - 1.0;  // the radius is r(z) = 1 + k z
   const Vec3& d = ray.direction;
 
-  // Precondition: an origin outside the bounding sphere (about (0, 0, 1/2), through the rims)
-  // moves along the ray to the point nearest that centre, and the shift is added back to t.
-  // Every term below is then of the size of the shape, whatever the distance of the origin,
-  // which is what the sphere's nearest-point discriminant achieves (Haines et al., Ray
-  // Tracing Gems ch. 7). Origins near the surface (spawned rays) are left where they are, so
-  // roots near t = 0 keep their full precision.
-  const Point3 centre(0.0, 0.0, 0.5);
-  const double boundingRadius2 = std::max(1.0, s * s) + 0.25;
-  const double dd = glm::dot(d, d);
-  Point3 o = ray.origin;
-  double shift = 0.0;
-  if (glm::dot(o - centre, o - centre) > boundingRadius2) {
-    shift = glm::dot(centre - o, d) / dd;
-    o += shift * d;
-  }
+  // Solved from an origin near the shape (taperedShapeOrigin, tapered_cylinder.hpp).
+  const TaperedOrigin near = taperedShapeOrigin(ray, s);
+  const Point3& o = near.origin;
+  const double shift = near.shift;
 
   Candidate candidates[4];
   int count = 0;

@@ -6,7 +6,31 @@
 
 #include "render/shapes/shape.hpp"
 
+#include <algorithm>
+
 namespace hillray {
+
+// The ray origin the tapered shapes (this one and the tapered tube) solve from. An origin
+// outside the bounding sphere about (0, 0, 1/2), through the rims of radii 1 and smallRadius,
+// moves along the ray to the point nearest that centre, and `shift` is added back to t. Every
+// term of their quadratics is then of the size of the shape, whatever the distance of the
+// origin, which is what the sphere's nearest-point discriminant achieves (Haines et al., Ray
+// Tracing Gems ch. 7). Origins near the surface (spawned rays) are left where they are, so
+// roots near t = 0 keep their full precision.
+struct TaperedOrigin {
+  Point3 origin;
+  double shift = 0.0;
+};
+inline TaperedOrigin taperedShapeOrigin(const Ray& ray, double smallRadius) {
+  const Point3 centre(0.0, 0.0, 0.5);
+  const double boundingRadius2 = std::max(1.0, smallRadius * smallRadius) + 0.25;
+  TaperedOrigin near{ray.origin, 0.0};
+  if (glm::dot(near.origin - centre, near.origin - centre) > boundingRadius2) {
+    near.shift = glm::dot(centre - near.origin, ray.direction) / glm::dot(ray.direction, ray.direction);
+    near.origin += near.shift * ray.direction;
+  }
+  return near;
+}
 
 class TaperedCylinder final : public Shape {
  public:

@@ -1,6 +1,7 @@
 #include "render/shapes/tapered_tube.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shapes/tapered_cylinder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,18 +40,10 @@ bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& 
   const double innerBase = innerBaseRadius();
   const Vec3& d = ray.direction;
 
-  // As the tapered cylinder does (tapered_cylinder.cpp): an origin outside the bounding sphere
-  // about (0, 0, 1/2) moves along the ray to the point nearest that centre, so that every term
-  // below is of the size of the shape; origins near the surface (spawned rays) stay put.
-  const Point3 centre(0.0, 0.0, 0.5);
-  const double boundingRadius2 = std::max(1.0, smallRadius_ * smallRadius_) + 0.25;
-  const double dd = glm::dot(d, d);
-  Point3 o = ray.origin;
-  double shift = 0.0;
-  if (glm::dot(o - centre, o - centre) > boundingRadius2) {
-    shift = glm::dot(centre - o, d) / dd;
-    o += shift * d;
-  }
+  // Solved from an origin near the shape, as the tapered cylinder is (tapered_cylinder.hpp).
+  const TaperedOrigin near = taperedShapeOrigin(ray, smallRadius_);
+  const Point3& o = near.origin;
+  const double shift = near.shift;
 
   Candidate candidates[6];
   int count = 0;
