@@ -28,6 +28,11 @@ inline constexpr std::size_t maxIncludes = 100'000;
 // read and parsed once): what they keep alive while the scene exists is a few times this.
 inline constexpr std::size_t maxIncludedBytes = std::size_t{256} << 20;
 
+// Faces of one `polyhedron`: its corners are found by clipping a box by each face in turn,
+// O(n^2) in the faces (render/shapes/half_space_intersection.hpp): 2000 faces take about
+// 0.5 s, 5000 about 3 s.
+inline constexpr std::size_t maxPolyhedronFaces = 5'000;
+
 }  // namespace hillray::limits
 
 namespace hillray {

@@ -1,7 +1,7 @@
 #pragma once
 // Finding a file a scene names: the one way every statement that names a file (`include`,
-// `mesh`, `makePixmap`, and each added later: fileRoles below) turns the name into a path,
-// and so the one place the rule of which files a scene may read is applied
+// `mesh`, `makePixmap`, `backgroundImage`, and each added later: fileRoles below) turns the
+// name into a path, and so the one place the rule of which files a scene may read is applied
 // (interpreter/read_policy.hpp).
 //
 // A relative name is looked for first in the directory of the file that names it, then in
@@ -40,10 +40,12 @@ struct FileRole {
 inline constexpr FileRole includedFile{"include", "included file"};
 inline constexpr FileRole meshFile{"mesh", "mesh file"};
 inline constexpr FileRole pixmapFile{"makePixmap", "pixmap file"};
+inline constexpr FileRole backgroundImageFile{"backgroundImage", "backgroundImage file"};
+inline constexpr FileRole extrudeFile{"extrude", "extrude file"};
 
 // Every statement that names a file. A statement added here is held to the rule by
 // tests/interpreter/read_policy_test.cpp, which fails until it knows how to write one.
-inline constexpr std::array fileRoles{includedFile, meshFile, pixmapFile};
+inline constexpr std::array fileRoles{includedFile, meshFile, pixmapFile, backgroundImageFile, extrudeFile};
 
 // Where a scene's files are looked for, and which of them it may read.
 struct FileSearch {

@@ -8,7 +8,10 @@
 #include "interpreter/expression_evaluator.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
+#include "interpreter/strip_file_reader.hpp"
 #include "interpreter/texture_warnings.hpp"
+#include "image/image_io.hpp"
+#include "render/ray_tree_budget.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
@@ -16,9 +19,11 @@
 #include "render/shapes/sphere.hpp"
 #include "render/shapes/square.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/tapered_tube.hpp"
 #include "render/shapes/teapot.hpp"
 #include "render/shapes/torus.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cfloat>
@@ -26,6 +31,7 @@
 #include <memory>
 #include <new>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -80,9 +86,13 @@ template <class ShapeType>
 std::shared_ptr<const Shape> makeDefault(const EvaluationOptions&) {
   return std::make_shared<const ShapeType>();
 }
-template <double SmallRadius, ShapeKind Kind>
-std::shared_ptr<const Shape> makeTaperedCylinder(const EvaluationOptions&) {
-  return std::make_shared<const TaperedCylinder>(SmallRadius, Kind);
+// (Two functions rather than a template on the radius: clang before 18 takes no double as a
+// template argument.)
+std::shared_ptr<const Shape> makeCylinder(const EvaluationOptions&) {
+  return std::make_shared<const TaperedCylinder>(1.0, ShapeKind::cylinder);
+}
+std::shared_ptr<const Shape> makeCone(const EvaluationOptions&) {
+  return std::make_shared<const TaperedCylinder>(0.0, ShapeKind::cone);
 }
 template <std::shared_ptr<const ConvexPolyhedron> (*Make)()>
 std::shared_ptr<const Shape> makeBuiltIn(const EvaluationOptions&) {
@@ -95,8 +105,8 @@ std::shared_ptr<const Shape> makeTeapotShape(const EvaluationOptions& options) {
 constexpr auto genericShapeTable = std::to_array<GenericShape>({
     {ast::Keyword::cube, ShapeKind::cube, makeDefault<Cube>},
     {ast::Keyword::sphere, ShapeKind::sphere, makeDefault<Sphere>},
-    {ast::Keyword::cylinder, ShapeKind::cylinder, makeTaperedCylinder<1.0, ShapeKind::cylinder>},
-    {ast::Keyword::cone, ShapeKind::cone, makeTaperedCylinder<0.0, ShapeKind::cone>},
+    {ast::Keyword::cylinder, ShapeKind::cylinder, makeCylinder},
+    {ast::Keyword::cone, ShapeKind::cone, makeCone},
     {ast::Keyword::square, ShapeKind::square, makeDefault<Square>},
     {ast::Keyword::plane, ShapeKind::plane, makeDefault<Plane>},
     {ast::Keyword::torus, ShapeKind::torus, makeDefault<Torus>},
@@ -123,19 +133,22 @@ class Interpreter {
         recordFileRead(file->name);
       }
     }
+    for (const auto& [name, value] : options_.predefinedNames) environment_.fix(name, value);
     try {
       runBlock(program.statements);
-      booleans_.finish();
     } catch (const SourceError& error) {
-      rethrowKeepingItsFile(error);
+      throw withContext(error, program);
     }
+    booleans_.finish();
     if (!stack_.empty()) {
       warn(pushLocations_.back(), "`push` is never popped (" + std::to_string(stack_.size()) +
                                       " left on the stack at the end of the scene)");
     }
     warnAboutThresholds();
+    warnAboutRayTrees();
+    textureWarnings_.sceneFinished(evaluation_.scene);
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
-    evaluation_.warnedMeshFiles = meshes_.warnedFiles();
+    for (const auto& file : meshes_.warnedFiles()) evaluation_.dataFiles.push_back(file);
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
     }
@@ -143,17 +156,52 @@ class Interpreter {
   }
 
  private:
-  // Included files' programs end with the evaluation: an error located in one is thrown again
-  // holding that file, so that its diagnostic() can still be read where it is caught.
-  [[noreturn]] void rethrowKeepingItsFile(const SourceError& error) {
-    if (error.file() == nullptr) {
-      for (const auto& included : evaluation_.includedPrograms) {
-        for (const auto& file : included->files) {
-          if (file.get() == error.diagnostic().location.file) throw SourceError(error.diagnostic(), file);
-        }
-      }
+  // A `use` or `include` whose statements are running: the chain an error notes.
+  struct ContextFrame {
+    ContextNote::Kind kind;
+    std::string name;  // of the definition a `use` runs
+    SourceLocation location;
+  };
+
+  // The error with the chain of running `use` and `include` statements as its context (as
+  // context_ was when it was thrown: frames are popped only on the way out of a statement that
+  // succeeded), and with the file it points into kept alive: that of an included program,
+  // about to be destroyed with the evaluation, or of the main one, which may be gone by the
+  // time the error is caught.
+  SourceError withContext(const SourceError& error, const ast::Program& program) const {
+    // Innermost first; in a longer chain than maxContextNotes, the innermost ones, a note of how
+    // many are left out, and the outermost (the statement of the scene file itself).
+    const auto noteOf = [](const ContextFrame& frame) {
+      return ContextNote{frame.kind, frame.name,
+                         frame.location.file ? frame.location.file->name : "",
+                         frame.location.line, frame.location.column};
+    };
+    std::vector<ContextNote> notes;
+    const std::size_t count = context_.size();
+    const std::size_t innermost = count > maxContextNotes ? maxContextNotes - 2 : count;
+    for (std::size_t k = 0; k < innermost; ++k) notes.push_back(noteOf(context_[count - 1 - k]));
+    if (count > maxContextNotes) {
+      ContextNote omitted;
+      omitted.kind = ContextNote::Kind::omitted;
+      omitted.omittedSteps = count - innermost - 1;
+      notes.push_back(std::move(omitted));
+      notes.push_back(noteOf(context_.front()));
     }
-    throw;
+    std::vector<Diagnostic> diagnostics = error.diagnostics();
+    for (Diagnostic& diagnostic : diagnostics) {
+      diagnostic.context.insert(diagnostic.context.end(), notes.begin(), notes.end());
+    }
+    std::shared_ptr<const SourceFile> file = error.file();
+    const auto findOwner = [&](const ast::Program& owner) {
+      for (const auto& owned : owner.files) {
+        if (owned.get() == diagnostics.front().location.file) file = owned;
+      }
+    };
+    if (!file) findOwner(program);
+    for (const auto& included : evaluation_.includedPrograms) {
+      if (!file) findOwner(*included);
+    }
+    return SourceError(std::move(diagnostics), std::move(file));
   }
 
   void recordFileRead(const fs::path& path) {
@@ -239,9 +287,11 @@ class Interpreter {
     const Environment::ScopeGuard scope(environment_);
     for (size_t i = 0; i < values.size(); ++i) environment_.bind(definition.parameters[i].name, values[i]);
     useChain_.push_back(use.name);
+    context_.push_back(ContextFrame{ContextNote::Kind::use, use.name, use.location});
     entry.active = true;
     runBlock(definition.body);
     entry.active = false;
+    context_.pop_back();
     useChain_.pop_back();
   }
 
@@ -293,10 +343,12 @@ class Interpreter {
       fail(include.location, "the scene executes more than " + std::to_string(limits::maxIncludes) +
                                  " `include` statements");
     }
+    context_.push_back(ContextFrame{ContextNote::Kind::include, "", include.location});
     const std::shared_ptr<const ast::Program> program = includedProgram(include, path, identity.empty() ? path : identity);
     includeChain_.push_back(identity);
     runBlock(program->statements);
     includeChain_.pop_back();
+    context_.pop_back();
   }
 
   // The file's program, read and parsed the first time it is included and kept (with its
@@ -348,6 +400,33 @@ class Interpreter {
     addShape(std::move(shape), mesh.location);
   }
 
+  // The strip's points from its file (read once per file, by canonical path), extruded.
+  void run(const ast::Extrude& extrude) {
+    const fs::path path =
+        findFile(extrude.path, directoryOf(extrude.location), files_, extrude.pathLocation, extrudeFile);
+    recordFileRead(path);
+    std::error_code error;
+    const fs::path canonical = fs::weakly_canonical(path, error);
+    const std::string key = error ? path.lexically_normal().string() : canonical.string();
+    std::shared_ptr<const TriangleMesh>& shape = extrusions_[key];
+    if (!shape) {
+      try {
+        ExtrusionFile file = readExtrusionFile(path, extrude.pathLocation);
+        shape = std::move(file.shape);
+        if (!file.warnings.empty()) evaluation_.dataFiles.push_back(std::move(file.file));
+        for (Diagnostic& warning : file.warnings) evaluation_.warnings.push_back(std::move(warning));
+      } catch (const SourceError& failure) {
+        extrusions_.erase(key);
+        if (failure.diagnostic().location.file == extrude.location.file) throw;
+        // An error inside the point file: say which statement read it.
+        Diagnostic located = failure.diagnostic();
+        located.notes.push_back("note: the points were named at " + describe(extrude.pathLocation));
+        throw SourceError(std::move(located), failure.file());
+      }
+    }
+    addShape(shape, extrude.location);
+  }
+
   void run(const ast::MakePixmap& pixmap) {
     const double index = number(pixmap.index);
     if (index < 1 || index != std::floor(index) || index > 1e6) {
@@ -355,11 +434,44 @@ class Interpreter {
     }
     const fs::path path =
         findFile(pixmap.path, directoryOf(pixmap.location), files_, pixmap.pathLocation, pixmapFile);
+    std::shared_ptr<const Image> picture;
+    try {
+      Image image = readImage(path);
+      image.alpha.clear();  // pictures are opaque (docs/language.md)
+      picture = std::make_shared<const Image>(std::move(image));
+    } catch (const std::exception& error) {
+      fail(pixmap.pathLocation, "pixmap file `" + pixmap.path + "` (" + path.string() +
+                                    ") cannot be read as a picture: " + error.what());
+    }
     recordFileRead(path);
-    evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
+    std::vector<Pixmap>& pixmaps = evaluation_.scene.pixmaps;
+    const int whole = static_cast<int>(index);
+    std::erase_if(pixmaps, [whole](const Pixmap& p) { return p.index == whole; });
+    pixmaps.push_back(Pixmap{whole, path.string(), std::move(picture)});
+  }
+
+  void run(const ast::BackgroundImage& statement) {
+    const fs::path path = findFile(statement.path, directoryOf(statement.location), files_,
+                                   statement.pathLocation, backgroundImageFile);
+    try {
+      Image image = readImage(path);
+      image.alpha.clear();  // pictures are opaque (docs/language.md)
+      evaluation_.scene.settings.backgroundImage = std::make_shared<const Image>(std::move(image));
+    } catch (const std::exception& error) {
+      fail(statement.pathLocation, "backgroundImage file `" + statement.path + "` (" +
+                                       path.string() + ") cannot be read as a picture: " +
+                                       error.what());
+    }
+    evaluation_.scene.settings.backgroundImagePath = path.string();
+    recordFileRead(path);
   }
 
   void run(const ast::Polyhedron& polyhedron) {
+    if (polyhedron.faces.size() > limits::maxPolyhedronFaces) {
+      fail(polyhedron.faces[limits::maxPolyhedronFaces].location,
+           "a polyhedron may have at most " + std::to_string(limits::maxPolyhedronFaces) +
+               " faces; this one has " + std::to_string(polyhedron.faces.size()));
+    }
     std::vector<HalfSpace> halfSpaces;
     for (const ast::PolyhedronFace& face : polyhedron.faces) {
       const Vec3 normal = vec3(face.arguments, 0);
@@ -400,8 +512,18 @@ class Interpreter {
       }
     }
     const Vec3 view = spec.look - spec.eye;
+    if (!std::isfinite(view.x) || !std::isfinite(view.y) || !std::isfinite(view.z) ||
+        !std::isfinite(glm::dot(view, view))) {
+      fail(camera.location, "camera eye and look are too far apart: look - eye overflows a double "
+                            "(every camera ray would be NaN)");
+    }
     if (glm::dot(view, view) == 0.0) fail(camera.location, "camera eye and look are the same point");
     const Vec3 side = glm::cross(spec.up, view);
+    if (!std::isfinite(side.x) || !std::isfinite(side.y) || !std::isfinite(side.z) ||
+        !std::isfinite(glm::dot(side, side))) {
+      fail(camera.location, "camera up and the direction of view are too large: their cross "
+                            "product overflows a double");
+    }
     if (glm::dot(side, side) == 0.0) {
       fail(camera.location, "camera up is zero or parallel to the direction of view");
     }
@@ -416,13 +538,17 @@ class Interpreter {
       case ast::Keyword::light:
         evaluation_.scene.lights.push_back(PointLight{vec3(a, 0), vec3(a, 3)});
         break;
-      case ast::Keyword::translate: current_ = current_ * Transform::translate(vec3(a, 0)); break;
+      case ast::Keyword::translate:
+        current_ = current_ * Transform::translate(vec3(a, 0));
+        checkPlacement(current_, command.location, "translate");
+        break;
       case ast::Keyword::scale: {
         const Vec3 factors = vec3(a, 0);
         for (int axis = 0; axis < 3; ++axis) {
           if (factors[axis] == 0.0) fail(a[axis].location, "scale factor 0 flattens everything after it");
         }
         current_ = current_ * Transform::scale(factors);
+        checkPlacement(current_, command.location, "scale");
         break;
       }
       case ast::Keyword::rotate: {
@@ -430,6 +556,7 @@ class Interpreter {
         const Vec3 axis = vec3(a, 1);
         if (glm::dot(axis, axis) == 0.0) fail(a[1].location, "rotation axis is zero");
         current_ = current_ * Transform::rotate(angle, axis);
+        checkPlacement(current_, command.location, "rotate");
         break;
       }
       case ast::Keyword::push:
@@ -462,7 +589,15 @@ class Interpreter {
         warn(command.location, "`exponent` is not Hill's keyword (his parser rejects it); "
                                "hillray reads it as `specularExponent`");
         [[fallthrough]];
-      case ast::Keyword::specularExponent: material.specularExponent = number(a[0]); break;
+      case ast::Keyword::specularExponent: {
+        const double exponent = number(a[0]);
+        if (exponent < 0.0) {
+          fail(a[0].location, "specularExponent must not be negative: the highlight max(0, n.h)^e "
+                              "would be infinite where n.h is 0");
+        }
+        material.specularExponent = exponent;
+        break;
+      }
       case ast::Keyword::reflectivity:
         material.reflectivity = unitFraction(a[0], "reflectivity");
         reflectivityLocation_ = command.location;
@@ -477,8 +612,14 @@ class Interpreter {
         material.speedOfLight = speed;
         break;
       }
-      case ast::Keyword::specularFraction: material.specularFraction = number(a[0]); break;
-      case ast::Keyword::surfaceRoughness: material.surfaceRoughness = number(a[0]); break;
+      case ast::Keyword::specularFraction:
+        material.specularFraction = number(a[0]);
+        warnCookTorrance(command.location, "specularFraction");
+        break;
+      case ast::Keyword::surfaceRoughness:
+        material.surfaceRoughness = number(a[0]);
+        warnCookTorrance(command.location, "surfaceRoughness");
+        break;
       case ast::Keyword::texture:
         material.texture = wholeNumber(a[0], -1'000'000, 1'000'000, "texture");
         textureWarnings_.textureStatement(material.texture, a[0].location);
@@ -509,6 +650,17 @@ class Interpreter {
         const double s = number(a[0]);
         if (!(s >= 0.0)) fail(a[0].location, "the small radius of a taperedCylinder must not be negative");
         addShape(std::make_shared<TaperedCylinder>(s), command.location);
+        break;
+      }
+      case ast::Keyword::taperedTube: {
+        const double s = number(a[0]);
+        const double w = number(a[1]);
+        if (!(s > 0.0)) fail(a[0].location, "the small radius of a taperedTube must be positive");
+        if (!(w > 0.0 && w < std::min(1.0, s))) {
+          fail(a[1].location, "a taperedTube's thickness must lie strictly between 0 and the smaller "
+                              "of its radii (1 and " + formatNumber(s) + ")");
+        }
+        addShape(std::make_shared<TaperedTube>(s, w), command.location);
         break;
       }
       case ast::Keyword::box: runBox(command); break;
@@ -547,7 +699,30 @@ class Interpreter {
     // The generic cube spans [-1, 1]: scale it to the half size and move it to the centre.
     const Transform placement =
         Transform::translate(0.5 * (corner0 + corner1)) * Transform::scale(halfSize);
+    checkPlacement(current_ * placement, command.location, "box");
     addShape(genericShape(ast::Keyword::cube), command.location, current_ * placement);
+  }
+
+  // A transform the tracer cannot honour is refused where it is made (docs/language.md):
+  // entries overflowed to infinity (or the inverse's, when scales multiplied below the
+  // smallest double), or a squash beyond maxPlacementCondition (render/transform.hpp).
+  void checkPlacement(const Transform& transform, const SourceLocation& location, const char* what) {
+    if (!transform.isFinite()) {
+      fail(location, std::string("after this `") + what +
+                         "` the transform is not finite: its scales multiply past the largest "
+                         "double (about 1.8e308) or below the smallest (about 2.2e-308)");
+    }
+    const double condition = transform.conditionBound();
+    if (!(condition <= maxPlacementCondition)) {
+      std::ostringstream message;
+      message.precision(3);
+      message << "after this `" << what << "` the transform stretches one direction about "
+              << condition << " times more than another; hillray places objects only up to "
+              << maxPlacementCondition << " (2^40), beyond which rounding in the object's own "
+              << "space is as large as the flattened object (a thin sheet would shadow itself "
+              << "or vanish)";
+      fail(location, message.str());
+    }
   }
 
   // ---- objects ------------------------------------------------------------------------------
@@ -562,7 +737,7 @@ class Interpreter {
       fail(location, "the scene makes more than " + std::to_string(options_.limits.objects) + " objects");
     }
     noteThresholdUse();
-    textureWarnings_.objectMade(material_);
+    textureWarnings_.objectMade(material_, shape->kind(), location);
     booleans_.add(SceneObject{std::move(shape), worldFromObject, material_, provenanceOf(location), {}, {}});
   }
 
@@ -620,6 +795,15 @@ class Interpreter {
     evaluation_.warnings.push_back(Diagnostic{Severity::warning, location, std::move(message), {}});
   }
 
+  // Hill's Cook-Torrance parameters are read and kept, but neither hillray nor POV-Ray shades
+  // with them: one warning per statement (a loop runs it many times).
+  void warnCookTorrance(const SourceLocation& location, const char* keyword) {
+    if (!cookTorranceWarned_.insert(keyOf(location)).second) return;
+    warn(location, std::string("`") + keyword +
+                       "` (Cook-Torrance, Hill ch. 8) is read but not rendered: hillray shades "
+                       "with Phong-Blinn highlights (specular, specularExponent), as POV-Ray does");
+  }
+
   // Remembers which reflectivity/transparency statements objects were made under, to warn at
   // the end (when the thresholds are final) about those no secondary ray will be traced for.
   void noteThresholdUse() {
@@ -628,6 +812,13 @@ class Interpreter {
     }
     if (material_.transparency > 0.0 && transparencyLocation_.file != nullptr) {
       transparencyUses_.emplace(keyOf(transparencyLocation_), std::pair(transparencyLocation_, material_.transparency));
+    }
+    if (material_.reflectivity > 0.0 && material_.transparency > 0.0 &&
+        reflectivityLocation_.file != nullptr && transparencyLocation_.file != nullptr) {
+      const SourceLocation& later =
+          keyOf(reflectivityLocation_) < keyOf(transparencyLocation_) ? transparencyLocation_ : reflectivityLocation_;
+      branchingUses_.emplace(std::pair(keyOf(reflectivityLocation_), keyOf(transparencyLocation_)),
+                             BranchingUse{later, material_.reflectivity, material_.transparency});
     }
   }
 
@@ -645,6 +836,24 @@ class Interpreter {
                             formatNumber(settings.minTransparency) +
                             ": no refracted rays will be traced for it (its shadows are still lightened)");
       }
+    }
+  }
+
+  // A material that both reflects and refracts with weights that stay above the cut-off makes
+  // a ray tree that doubles at each level: warn when it can outgrow the tracer's budget.
+  void warnAboutRayTrees() {
+    const SceneSettings& settings = evaluation_.scene.settings;
+    for (const auto& [key, use] : branchingUses_) {
+      const double r = use.reflectivity > settings.minReflectivity ? use.reflectivity : 0.0;
+      const double t = use.transparency > settings.minTransparency ? use.transparency : 0.0;
+      const std::int64_t size = rayTreeSize(r, t, settings.maxRecursionDepth);
+      if (size <= maxRaysPerCameraRay) continue;
+      warn(use.location, "reflectivity " + formatNumber(use.reflectivity) + " with transparency " +
+                             formatNumber(use.transparency) + " at maxRecursionDepth " +
+                             std::to_string(settings.maxRecursionDepth) + " makes a ray tree of up to " +
+                             formatNumber(double(size)) + " rays per camera ray; hillray traces at most " +
+                             std::to_string(maxRaysPerCameraRay) +
+                             ", sharing them by weight, and counts the rays it cuts (render --stats: ray budget)");
     }
   }
 
@@ -670,10 +879,17 @@ class Interpreter {
   SourceLocation reflectivityLocation_;
   SourceLocation transparencyLocation_;
   std::map<LocationKey, std::pair<SourceLocation, double>> reflectivityUses_;
+  std::set<LocationKey> cookTorranceWarned_;
   std::map<LocationKey, std::pair<SourceLocation, double>> transparencyUses_;
+  struct BranchingUse {
+    SourceLocation location;  // the later of the two statements
+    double reflectivity, transparency;
+  };
+  std::map<std::pair<LocationKey, LocationKey>, BranchingUse> branchingUses_;
   TextureWarnings textureWarnings_{evaluation_.warnings};
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
+  std::vector<ContextFrame> context_;
   std::vector<fs::path> includeChain_;
   std::map<fs::path, std::shared_ptr<const ast::Program>> includedByIdentity_;
   std::size_t includesExecuted_ = 0;
@@ -682,6 +898,7 @@ class Interpreter {
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;
   std::array<std::shared_ptr<const Shape>, shapeKindCount> genericShapes_;  // by ShapeKind
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> extrusions_;  // by canonical path
 };
 
 }  // namespace

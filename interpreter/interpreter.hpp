@@ -13,12 +13,14 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace hillray {
 
 struct EvaluationOptions {
-  // Where `mesh`, `makePixmap` and `include` look after the including file's own directory:
+  // Where `mesh`, `extrude`, `makePixmap` and `include` look after the including file's own directory:
   // the command line's -I directories, then the HILLRAY_PATH entries.
   std::vector<std::filesystem::path> searchDirectories;
   // Which files the scene may read (interpreter/read_policy.hpp): by default only under the
@@ -26,25 +28,32 @@ struct EvaluationOptions {
   ReadAccess readAccess;
   int teapotTessellation = 8;  // quads per Bezier patch side
   EvaluationLimits limits;     // statements executed and objects made (evaluation_limits.hpp)
+  // Names bound before the scene runs: `-D NAME=VALUE` and, for --frames, `clock`. A `let` of
+  // one of them at the top level of the scene (or of a file it includes there) keeps the value
+  // given here; inside a block `let` shadows it as usual (interpreter/environment.hpp).
+  std::vector<std::pair<std::string, double>> predefinedNames;
 };
+
+inline constexpr std::size_t maxContextNotes = 10;
 
 struct Evaluation {
   Scene scene;
   std::vector<Diagnostic> warnings;
   // Keeps included files (and their definitions) alive as long as the scene and warnings.
   std::vector<std::shared_ptr<const ast::Program>> includedPrograms;
-  // Keeps the mesh files that warnings point into (text after the last face) alive as long.
-  std::vector<std::shared_ptr<const SourceFile>> warnedMeshFiles;
+  // Keeps the data files (meshes, strip point files) that warnings point into alive as long.
+  std::vector<std::shared_ptr<const SourceFile>> dataFiles;
   // Every file the scene read, each once, in the order first met: the program's own files,
-  // then each included, mesh and pixmap file as found (interpreter/file_search.hpp). What
+  // then each included, mesh, extrude and pixmap file as found (interpreter/file_search.hpp). What
   // `hillray watch` watches and `render --continue` checks for changes.
   std::vector<std::filesystem::path> filesRead;
 };
 
 // Throws SourceError for an error in the script (undefined or redefined def, pop on an empty
-// stack, recursive use, a singular transform, a degenerate camera, a missing mesh, ...). Its
-// location stays valid after the evaluation is gone: in the program given, or in a file the
-// error keeps alive (SourceError::file).
+// stack, recursive use, a singular transform, a degenerate camera, a missing mesh, ...): the
+// first one met, evaluation stops there. Its diagnostic's context lists the `use` and
+// `include` statements that led to it, innermost first (at most maxContextNotes of them; a
+// note says how many more were left out).
 Evaluation evaluate(const ast::Program& program, const EvaluationOptions& options = {});
 
 }  // namespace hillray

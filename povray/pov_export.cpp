@@ -1,11 +1,14 @@
 #include "povray/pov_export.hpp"
 
+#include "povray/pov_backdrop.hpp"
 #include "povray/pov_format.hpp"
 #include "povray/pov_material.hpp"
 #include "povray/pov_shapes.hpp"
 #include "render/camera.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <optional>
 #include <vector>
 #include <cmath>
 #include <sstream>
@@ -56,8 +59,10 @@ std::string globalSettings(const SceneSettings& settings, bool anyLayered) {
   if (anyLayered) {
     out << "  adc_bailout " << kNoWeightCutoff
         << "  // layered textures need it; hillray's 1/255 cut-off is not reproduced\n";
-  } else {
+  } else if (settings.weightCutoff == SceneSettings{}.weightCutoff) {
     out << "  adc_bailout " << kHillWeightCutoff << "  // hillray's ray weight cut-off\n";
+  } else {
+    out << "  adc_bailout " << number(settings.weightCutoff) << "  // the ray weight cut-off\n";
   }
   out << "}\n\n";
   out << "background { rgb " << vector(settings.background) << " }\n\n";
@@ -147,10 +152,12 @@ enum class Pass {
 
 class ObjectWriter {
  public:
-  ObjectWriter(const SceneSettings& settings, const pov::MeshNames& meshes)
-      : settings_(settings), meshes_(meshes) {}
+  ObjectWriter(const Scene& scene, const pov::MeshNames& meshes)
+      : scene_(scene), settings_(scene.settings), meshes_(meshes) {}
 
   bool anyLayered() const { return anyLayered_; }
+  // What POV-Ray cannot show as hillray does, one line per object and remark.
+  const std::vector<std::string>& inexact() const { return inexact_; }
 
   void write(std::ostream& out, const SceneObject& object, const std::string& indent, Pass pass,
              bool topLevel) {
@@ -167,12 +174,17 @@ class ObjectWriter {
     if (!object.shape) throw std::invalid_argument("scene object without a shape");
     const std::string inner = indent + "  ";
     const pov::ShapeText shape = pov::shapeText(*object.shape, meshes_, inner);
-    const pov::PovMaterial material = pov::translateMaterial(object.material, settings_, inner);
+    const std::optional<pov::PovPicture> picture = pictureOf(object);
+    const pov::PovMaterial material = pov::translateMaterial(
+        object.material, settings_, inner, picture ? &*picture : nullptr);
     const std::string kind(shapeKindName(object.shape->kind()));
     if (pass == Pass::visible) {
       anyLayered_ = anyLayered_ || material.layered;
       out << indent << "// " << kind << " from " << provenanceText(object.provenance) << "\n";
       for (const std::string& note : material.notes) out << indent << "//   " << note << "\n";
+      for (const std::string& what : material.inexact) {
+        inexact_.push_back(kind + " from " + provenanceText(object.provenance) + ": " + what);
+      }
       out << indent << shape.opening << material.textures;
       out << material.interior;
       if (material.noShadow) out << inner << "no_shadow\n";
@@ -218,14 +230,37 @@ class ObjectWriter {
     out << indent << "}\n";
   }
 
+  // The picture the object shows, if its texture is a pixmap that was made and its shape
+  // takes pictures (as the renderer decides: render/whitted.cpp).
+  std::optional<pov::PovPicture> pictureOf(const SceneObject& object) const {
+    const Material& m = object.material;
+    if (m.texture <= 0 || scene_.picture(m.texture) == nullptr) return std::nullopt;
+    const std::optional<ImageProjection> projection = imageProjectionOf(object.shape->kind());
+    if (!projection) return std::nullopt;
+    for (const Pixmap& pixmap : scene_.pixmaps) {
+      if (pixmap.index != m.texture) continue;
+      return pov::PovPicture{std::filesystem::absolute(pixmap.path).string(), *projection,
+                             m.textureParameters};
+    }
+    return std::nullopt;
+  }
+
+  const Scene& scene_;
   const SceneSettings& settings_;
   const pov::MeshNames& meshes_;
+  std::vector<std::string> inexact_;
   bool anyLayered_ = false;
 };
 
 }  // namespace
 
 std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, int height) {
+  std::vector<std::string> inexact;
+  return exportPov(scene, camera, width, height, inexact);
+}
+
+std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, int height,
+                      std::vector<std::string>& inexact) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("POV-Ray export needs a positive image size, not " +
                                 std::to_string(width) + "x" + std::to_string(height));
@@ -234,7 +269,7 @@ std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, i
   std::vector<const TriangleMesh*> meshOrder;
   for (const SceneObject& object : scene.objects) collectMeshes(object, meshNames, meshOrder);
 
-  ObjectWriter writer(scene.settings, meshNames);
+  ObjectWriter writer(scene, meshNames);
   std::ostringstream objects;
   for (const SceneObject& object : scene.objects) {
     writer.write(objects, object, "", Pass::visible, true);
@@ -251,10 +286,16 @@ std::string exportPov(const Scene& scene, const CameraSpec& camera, int width, i
       << cameraBlock(camera, width, height);
   for (const PointLight& light : scene.lights) out << lightBlock(light);
   if (!scene.lights.empty()) out << "\n";
+  if (const std::optional<Backdrop> backdrop =
+          Backdrop::forScene(scene, PerspectiveCamera(camera, width, height))) {
+    out << pov::backdropBlock(*backdrop,
+                              std::filesystem::absolute(scene.settings.backgroundImagePath).string());
+  }
   for (const TriangleMesh* mesh : meshOrder) {
     out << pov::meshDeclaration(*mesh, meshNames.at(mesh));
   }
   out << objects.str();
+  inexact = writer.inexact();
   return out.str();
 }
 

@@ -9,13 +9,16 @@ add_library(hillray_render STATIC
   shapes/cube.cpp
   shapes/sphere.cpp
   shapes/convex_polyhedron.cpp
+  shapes/half_space_intersection.cpp
   shapes/platonic_solids.cpp
   shapes/tapered_cylinder.cpp
+  shapes/tapered_tube.cpp
   shapes/square.cpp
   shapes/plane.cpp
   shapes/quartic.cpp
   shapes/torus.cpp
   shapes/triangle_mesh.cpp
+  shapes/extrusion.cpp
   shapes/teapot_patches.cpp
   shapes/teapot.cpp
   intersection.cpp
@@ -26,6 +29,7 @@ add_library(hillray_render STATIC
   accel/embree_triangles.cpp
   csg.cpp
   whitted.cpp
+  ray_tree_budget.cpp
   textures/solid_texture.cpp
   textures/checkerboard.cpp
   textures/noise_lattice.cpp
@@ -35,6 +39,8 @@ add_library(hillray_render STATIC
   textures/noise_pattern_parameters.cpp
   textures/wood.cpp
   textures/marble.cpp
+  textures/image_texture.cpp
+  backdrop.cpp
   render_statistics.cpp
   antialiasing/antialiasing.cpp
   antialiasing/centre_sampling.cpp

@@ -3,10 +3,12 @@
 #include "render/csg.hpp"
 
 #include "render/float_error.hpp"
+#include "render/textures/image_texture.hpp"
 #include "render/textures/solid_texture.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace hillray {
 namespace {
@@ -17,8 +19,6 @@ constexpr double minLightCosine = 1e-10;
 // POV-Ray continues a ray straight on, without refracting it or counting a level, when the
 // index ratio is within EPSILON = 1e-10 of 1 (ComputeRefraction; povray-reference.md 3.3).
 constexpr double sameIndexTolerance = 1e-10;
-// Hill's and POV-Ray's (adc_bailout) ray weight cut-off: a ray of weight below it is not traced.
-constexpr double weightCutoff = 1.0 / 255.0;
 
 Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
   return glm::normalize(d - 2.0 * glm::dot(d, n) * n);
@@ -37,6 +37,22 @@ Point3 solidTexturePoint(const SurfaceInteraction& hit) {
   const Vec3 outward =
       glm::normalize(glm::transpose(glm::dmat3(worldFromObject.matrix())) * hit.normal);
   return offsetRayOrigin(p, objectError, outward, -outward);
+}
+
+// The picture's colour at the hit, if the material's texture is a pixmap that was made and
+// the shape takes pictures there (render/textures/image_texture.hpp).
+std::optional<Color> imageTexel(const Scene& scene, const SurfaceInteraction& hit) {
+  const SceneObject& object = *hit.object;
+  const Image* picture = scene.picture(object.material.texture);
+  if (picture == nullptr) return std::nullopt;
+  const std::optional<ImageProjection> projection = imageProjectionOf(object.shape->kind());
+  if (!projection) return std::nullopt;
+  const Vec3 objectNormal = glm::transpose(glm::dmat3(object.worldFromObject.matrix())) * hit.normal;
+  const Point3 objectPoint = solidTexturePoint(hit);
+  const std::optional<ImagePart> part = imagePartAt(*projection, objectPoint, objectNormal);
+  if (!part) return std::nullopt;
+  return imageTextureColour(*picture, *projection, object.material.textureParameters, *part,
+                            objectPoint);
 }
 
 template <typename Visit>
@@ -128,9 +144,10 @@ double crossSurface(InteriorStack& interiors, const SceneObject* object) {
 
 template <Effects E>
 WhittedTracer<E>::WhittedTracer(const Scene& scene, const SceneIntersector& intersector,
-                                int maxRecursionDepth, const InteriorStack& cameraInteriors)
+                                int maxRecursionDepth, const InteriorStack& cameraInteriors,
+                                const Backdrop* backdrop)
     : scene_(scene), intersector_(intersector), maxDepth_(maxRecursionDepth),
-      cameraInteriors_(cameraInteriors) {}
+      cameraInteriors_(cameraInteriors), backdrop_(backdrop) {}
 
 template <Effects E>
 Color WhittedTracer<E>::radiance(const Ray& ray) const {
@@ -143,7 +160,12 @@ Color WhittedTracer<E>::radiance(const Ray& ray) const {
 template <Effects E>
 Color WhittedTracer<E>::trace(const Ray& ray, const Path& path) const {
   SurfaceInteraction hit;
-  if (!intersector_.intersect(ray, infinity, hit)) return scene_.settings.background;
+  if (!intersector_.intersect(ray, infinity, hit)) {
+    if (backdrop_ != nullptr && !path.mirrored) {
+      if (const std::optional<Color> picture = backdrop_->seen(ray)) return *picture;
+    }
+    return scene_.settings.background;
+  }
   return shade(ray, hit, path);
 }
 
@@ -176,10 +198,12 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
   Color ambient = material.ambient;
   Color diffuse = material.diffuse;
   if constexpr (E.has(Effects::texture)) {
-    if (material.texture != 0) {
+    if (material.texture < 0) {
       const double value = solidTextureValue(material, solidTexturePoint(hit));
       ambient *= value;
       diffuse *= value;
+    } else if (material.texture > 0) {
+      if (const std::optional<Color> texel = imageTexel(scene_, hit)) ambient = diffuse = *texel;
     }
   }
   Color colour = material.emissive + ambient * scene_.settings.globalAmbient;
@@ -214,6 +238,14 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
   const SceneSettings& settings = scene_.settings;
   Color colour(0.0);
   bool totalInternalReflection = false;
+  // The children share what is left of this ray's budget in proportion to their weights.
+  const double reflectionWeight = tracesReflection(m, settings) ? m.reflectivity : 0.0;
+  const double refractionWeight = tracesRefraction(m, settings) ? m.transparency : 0.0;
+  const auto shareOf = [&](double weight, double otherWeight) -> std::int64_t {
+    const double available = double(path.budget - 1);
+    const double total = weight + otherWeight;
+    return total > 0.0 ? std::int64_t(available * (weight / total)) : 0;
+  };
 
   if constexpr (E.has(Effects::refraction)) {
     if (tracesRefraction(m, settings)) {
@@ -222,6 +254,7 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
       child.weight = path.weight * m.transparency;
       child.continued = false;
       const double eta = crossSurface(child.interiors, hit.object);
+      child.budget = shareOf(refractionWeight, reflectionWeight);
       if (std::abs(eta - 1.0) < sameIndexTolerance) {
         child.continued = true;
         colour += m.transparency * traceSecondary(RayKind::transmitted, hit, d, child);
@@ -233,6 +266,7 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
           // inside, and is added unfiltered; the surface's own reflection is not added (POV-Ray).
           totalInternalReflection = true;
           child.interiors = path.interiors;
+          child.budget = shareOf(refractionWeight, 0.0);  // no mirror ray of its own follows
           colour += traceSecondary(RayKind::internallyReflected, hit, mirrorDirection(d, n), child);
         } else {
           const Vec3 refracted = eta * d + (eta * cosine - std::sqrt(k)) * n;
@@ -248,6 +282,7 @@ Color WhittedTracer<E>::secondary(const Vec3& d, const SurfaceInteraction& hit, 
       child.depth = childDepth;
       child.weight = path.weight * m.reflectivity;
       child.continued = false;
+      child.budget = shareOf(reflectionWeight, refractionWeight);
       colour += m.reflectivity * traceSecondary(RayKind::reflected, hit, mirrorDirection(d, n), child);
     }
   }
@@ -258,11 +293,20 @@ template <Effects E>
 Color WhittedTracer<E>::traceSecondary(RayKind kind, const SurfaceInteraction& from,
                                        const Vec3& direction, const Path& child) const {
   ThreadCounters& counters = threadCounters();
-  if (child.weight < weightCutoff) {
+  if (child.weight < scene_.settings.weightCutoff) {
     ++counters.weightCutoffs;
     return Color(0.0);
   }
+  if (child.budget < 1) {
+    ++counters.budgetCutoffs;
+    return Color(0.0);
+  }
   counters.count(kind);
+  if (kind == RayKind::reflected || kind == RayKind::internallyReflected) {
+    Path mirrored = child;
+    mirrored.mirrored = true;
+    return trace(spawnRay(from, direction), mirrored);
+  }
   return trace(spawnRay(from, direction), child);
 }
 

@@ -19,14 +19,20 @@
 //    spawned like any other, but the surface it then meets adds no level: its own children
 //    have its depth. (POV-Ray's "continued" rays.)
 //  - a ray whose weight (the product of the reflectivities and transparencies along its path)
-//    is below 1/255 is not traced and gives black.
+//    is below 1/255 (SceneSettings::weightCutoff) is not traced and gives black.
+//  - a camera ray's whole tree traces at most maxRaysPerCameraRay rays, shared at each surface
+//    between its mirror and refracted rays in proportion to their weights; a ray left with no
+//    share is not traced and gives black (render/ray_tree_budget.hpp).
 
 #include "render/effects.hpp"
+#include "render/backdrop.hpp"
 #include "render/intersection.hpp"
+#include "render/ray_tree_budget.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
 
 #include <array>
+#include <cstdint>
 #include <type_traits>
 
 namespace hillray {
@@ -70,8 +76,9 @@ class WhittedTracer {
  public:
   // Scene and intersector must outlive the tracer. maxRecursionDepth overrides the scene's.
   // Camera rays start inside `cameraInteriors` (interiorsAround the camera's eye).
+  // `backdrop`: the scene's backgroundImage for the camera (render/backdrop.hpp), or null.
   WhittedTracer(const Scene& scene, const SceneIntersector& intersector, int maxRecursionDepth,
-                const InteriorStack& cameraInteriors = {});
+                const InteriorStack& cameraInteriors = {}, const Backdrop* backdrop = nullptr);
   WhittedTracer(const Scene& scene, const SceneIntersector& intersector)
       : WhittedTracer(scene, intersector, scene.settings.maxRecursionDepth) {}
 
@@ -84,6 +91,8 @@ class WhittedTracer {
     int depth = 0;
     double weight = 1.0;
     bool continued = false;  // a straight-on ray: the surface it meets adds no level
+    std::int64_t budget = maxRaysPerCameraRay;  // rays this ray's tree may trace, itself included
+    bool mirrored = false;   // a mirror ray, or one that came from one: it misses the backdrop
     [[no_unique_address]] std::conditional_t<E.has(Effects::refraction), InteriorStack, NoInteriors>
         interiors;
   };
@@ -106,6 +115,7 @@ class WhittedTracer {
   const SceneIntersector& intersector_;
   int maxDepth_;
   InteriorStack cameraInteriors_;
+  const Backdrop* backdrop_;
 };
 
 }  // namespace hillray

@@ -80,7 +80,7 @@ TEST(DiagnosticLifetime, AMeshFilesWarningKeepsThatFile) {
   }
   ASSERT_EQ(evaluation->warnings.size(), 1u);
   const SourceLocation& where = evaluation->warnings[0].location;
-  const auto& kept = evaluation->warnedMeshFiles;
+  const auto& kept = evaluation->dataFiles;
   EXPECT_TRUE(std::any_of(kept.begin(), kept.end(), [&](const auto& file) { return file.get() == where.file; }));
   ASSERT_NE(where.file, nullptr);
   EXPECT_EQ(where.line, 7u);

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -37,10 +38,36 @@ struct StatementExample {
 
 const std::string marker = "SECRET-MARKER-7d1f";
 
+// A 1x1 24-bit BMP (a picture makePixmap and backgroundImage read), the marker after its pixels.
+std::string pictureWithMarker() {
+  std::string bmp = "BM";
+  auto word = [&bmp](std::uint32_t value, int bytes) {
+    for (int i = 0; i < bytes; ++i) bmp.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
+  };
+  word(58, 4);  // file size (the pixels' end: the marker follows)
+  word(0, 4);
+  word(54, 4);  // pixel data offset
+  word(40, 4);  // BITMAPINFOHEADER
+  word(1, 4);
+  word(1, 4);   // 1x1, bottom-up
+  word(1, 2);   // planes
+  word(24, 2);  // bits per pixel
+  word(0, 4);   // uncompressed
+  word(4, 4);   // image size: one row of 3 bytes padded to 4
+  word(2835, 4);
+  word(2835, 4);
+  word(0, 4);
+  word(0, 4);
+  bmp += std::string("\x20\x40\x60\x00", 4);
+  return bmp + marker + "\n";
+}
+
 const std::map<std::string, StatementExample, std::less<>> examples = {
     {"include", {"include \"NAME\"", "secret.sdl", "! " + marker + "\nsphere\n"}},
     {"mesh", {"mesh \"NAME\"", "secret.obj", "# " + marker + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}},
-    {"makePixmap", {"makePixmap 1 \"NAME\"", "secret.bmp", marker + "\n"}},
+    {"makePixmap", {"makePixmap 1 \"NAME\"", "secret.bmp", pictureWithMarker()}},
+    {"backgroundImage", {"backgroundImage \"NAME\"", "secret_backdrop.bmp", pictureWithMarker()}},
+    {"extrude", {"extrude \"NAME\"", "secret.pts", "4\n0 0  1 0\n0 1  1 1\n! " + marker + "\n"}},
 };
 
 std::string withName(std::string statement, const std::string& name) {
