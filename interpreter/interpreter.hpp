@@ -7,6 +7,7 @@
 
 #include "grammar/ast.hpp"
 #include "grammar/diagnostic.hpp"
+#include "interpreter/evaluation_limits.hpp"
 #include "interpreter/read_policy.hpp"
 #include "render/scene.hpp"
 
@@ -26,6 +27,7 @@ struct EvaluationOptions {
   // main file's directory, the search directories and the current directory.
   ReadAccess readAccess;
   int teapotTessellation = 8;  // quads per Bezier patch side
+  EvaluationLimits limits;     // statements executed and objects made (evaluation_limits.hpp)
   // Names bound before the scene runs: `-D NAME=VALUE` and, for --frames, `clock`. A `let` of
   // one of them at the top level of the scene (or of a file it includes there) keeps the value
   // given here; inside a block `let` shadows it as usual (interpreter/environment.hpp).
