@@ -91,6 +91,7 @@ std::string formatStatistics(const RenderStatistics& s) {
   out += line();
   out += "Effects live:      " + effectNames(s.effects) + "\n";
   add("Render Time:       %.3f s\n", s.seconds);
+  add("                   using %d thread(s) with %.3f CPU-seconds total\n", s.threads, s.cpuSeconds);
   out += line();
   return out;
 }

@@ -89,7 +89,11 @@ struct RenderStatistics {
   int samplesPerPixel = 1;  // per pixel where the method supersamples: nominalSamplesPerPixel
   Effects effects;
   int maxRecursionDepth = 0;  // in force (scene, or --max-depth)
-  double seconds = 0.0;
+  double seconds = 0.0;     // wall-clock time of the render
+  // CPU time of the threads that rendered, all together (CLOCK_THREAD_CPUTIME_ID of each over
+  // its tiles), and how many there were: POV-Ray's "using N thread(s) with S CPU-seconds total".
+  double cpuSeconds = 0.0;
+  int threads = 0;
   ThreadCounters counters;
 
   std::uint64_t rays(RayKind kind) const { return counters.rays[static_cast<int>(kind)]; }

@@ -5,6 +5,8 @@
 #include "render/intersection.hpp"
 #include "render/whitted.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -25,6 +27,16 @@ int threadCount(int requested) {
   if (requested > 0) return requested;
   return std::max(1u, std::thread::hardware_concurrency());
 }
+
+// The calling thread's CPU time so far, in seconds.
+double threadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return double(now.tv_sec) + 1e-9 * double(now.tv_nsec);
+}
+
+// How often at most a worker wakes the calling thread to report finished tiles.
+constexpr std::chrono::milliseconds reportInterval{25};
 
 std::uint64_t raysCounted(const ThreadCounters& counters) {
   std::uint64_t total = 0;
@@ -161,6 +173,13 @@ struct TileRenderer::Context {
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
+  // One thread's CPU time over its tiles, from one of `threadsAtOnce` threads rendering.
+  void addCpuTime(double threadSeconds, int threadsAtOnce) {
+    const std::lock_guard lock(totalsMutex);
+    cpuSeconds += threadSeconds;
+    threadsUsed = std::max(threadsUsed, threadsAtOnce);
+  }
+
   const RenderSettings settings;
   const PerspectiveCamera camera;
   const SceneIntersector intersector;
@@ -177,6 +196,8 @@ struct TileRenderer::Context {
   mutable std::mutex totalsMutex;
   ThreadCounters totals;
   double seconds = 0.0;
+  double cpuSeconds = 0.0;
+  int threadsUsed = 0;
 };
 
 TileRenderer::TileRenderer(const Scene& scene, const RenderSettings& settings)
@@ -199,8 +220,10 @@ void TileRenderer::renderTile(int index, Image& image) {
   const int indices[] = {index};
   context.check(indices, image);
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = threadCpuSeconds();
   const ThreadCounters saved = std::exchange(threadCounters(), ThreadCounters{});
   context.render(index, image);
+  context.addCpuTime(threadCpuSeconds() - cpuStart, 1);
   const ThreadCounters counted = std::exchange(threadCounters(), saved);
   context.rays += raysCounted(counted);
   {
@@ -222,11 +245,13 @@ std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& 
   std::mutex mutex;  // guards the three below
   std::condition_variable changed;
   std::vector<int> finishedQueue;
+  std::chrono::steady_clock::time_point lastWake{};
   std::exception_ptr failure;
   const int workers = std::min(threadCount(context.settings.threads), total);
   int workersRunning = workers;
 
   auto work = [&] {
+    const double cpuStart = threadCpuSeconds();
     threadCounters() = ThreadCounters{};
     std::uint64_t raysReported = 0;
     try {
@@ -239,7 +264,14 @@ std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& 
         raysReported = rays;
         const std::lock_guard lock(mutex);  // so the notification cannot slip past the wait
         finishedQueue.push_back(indices[k]);
-        changed.notify_one();
+        // Waking the calling thread for every tile cost a few per cent of a small render's
+        // CPU time in the kernel; at most every reportInterval is enough for progress (the
+        // wait's own timeout picks up the rest, and the last worker's exit wakes it at once).
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastWake >= reportInterval) {
+          lastWake = now;
+          changed.notify_one();
+        }
       }
     } catch (...) {
       const std::lock_guard lock(mutex);
@@ -250,6 +282,7 @@ std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& 
       const std::lock_guard lock(context.totalsMutex);
       context.totals.merge(threadCounters());
     }
+    context.addCpuTime(threadCpuSeconds() - cpuStart, workers);
     const std::lock_guard lock(mutex);
     --workersRunning;
     changed.notify_one();
@@ -267,7 +300,7 @@ std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& 
     using namespace std::chrono_literals;
     std::unique_lock lock(mutex);
     for (;;) {
-      changed.wait_for(lock, 100ms, [&] { return !finishedQueue.empty() || workersRunning == 0; });
+      changed.wait_for(lock, 4 * reportInterval, [&] { return !finishedQueue.empty() || workersRunning == 0; });
       const bool workersDone = workersRunning == 0;
       std::vector<int> batch;
       batch.swap(finishedQueue);
@@ -313,6 +346,8 @@ RenderStatistics TileRenderer::statistics() const {
   statistics.maxRecursionDepth = context.maxDepth;
   const std::lock_guard lock(context.totalsMutex);
   statistics.seconds = context.seconds;
+  statistics.cpuSeconds = context.cpuSeconds;
+  statistics.threads = context.threadsUsed;
   statistics.counters = context.totals;
   return statistics;
 }

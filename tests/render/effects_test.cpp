@@ -503,6 +503,20 @@ TEST(StatisticsTest, MaxDepthOverridesTheScene) {
   EXPECT_NE(text.find("Max Level: 1/1"), std::string::npos);
 }
 
+TEST(StatisticsTest, CpuTimeOfTheRenderingThreads) {
+  // Two threads render: their CPU time is summed and shown as POV-Ray shows its own.
+  RenderStatistics stats;
+  RenderSettings settings = smallRender(2);
+  settings.threads = 2;
+  settings.statistics = &stats;
+  renderScene(everythingScene(), settings);
+  EXPECT_EQ(stats.threads, 2);
+  EXPECT_GT(stats.cpuSeconds, 0.0);
+  const std::string text = formatStatistics(stats);
+  EXPECT_NE(text.find("using 2 thread(s) with "), std::string::npos);
+  EXPECT_NE(text.find(" CPU-seconds total"), std::string::npos);
+}
+
 TEST(StatisticsTest, EveryShapeKindAndBooleanHasItsOwnCounter) {
   std::set<ShapeKindId> ids;
   std::set<std::string_view> names;
