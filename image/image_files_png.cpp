@@ -68,11 +68,13 @@ bool writeRows(std::FILE* file, int width, int height, int bitDepth, int colorTy
   png_set_gAMA_fixed(png, info, PNG_GAMMA_LINEAR);  // 100000: gamma 1.0, as POV-Ray writes
   // libpng's default (zlib level 6, every filter tried on every row) spent about a quarter of
   // a 640x480 textured render's CPU time (examples/wood_and_marble.sdl, perf); the Sub filter
-  // with level 3 takes the whole process's CPU time down by 18 % there, and its files are 7 %
-  // smaller on noise textures and 19 % larger on flat shading (examples/showcase.sdl), where
-  // they are small anyway. The pixels are the same either way.
+  // with level 3 took the whole process's CPU time down by 18 % there, its files 7 % smaller
+  // on noise textures and 19 % larger on flat shading (examples/showcase.sdl), where they are
+  // small anyway. Level 1 (zlib's fastest matching) then takes 13 ms instead of 23 ms on
+  // that render's image for files 4 % larger (9 % on examples/showcase.sdl, 14 % on the
+  // held-out Whitted scene at 1280x960). The pixels are the same either way.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_compression_level(png, 3);
+  png_set_compression_level(png, 1);
   png_write_info(png, info);
   png_write_image(png, rows);
   png_write_end(png, nullptr);

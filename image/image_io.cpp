@@ -99,6 +99,17 @@ Raster rasterOf(const Image& image, const OutputFormat& format, const ImageWrite
                 : options.bitsPerChannel == 16 ? SampleType::uint16
                                                : SampleType::uint8;
   raster.allocate();
+  if (raster.type == SampleType::uint8 && raster.channels == 3) {
+    // The common case (every PNG render) without the per-sample switch below: the same values.
+    std::uint8_t* out = raster.u8.data();
+    for (const Color& colour : image.pixels) {
+      out[0] = quantise8(colour.r);
+      out[1] = quantise8(colour.g);
+      out[2] = quantise8(colour.b);
+      out += 3;
+    }
+    return raster;
+  }
   const int channels = raster.channels;
   const auto alphaOf = [&](size_t p) { return image.alpha.empty() ? 1.0 : image.alpha[p]; };
   for (size_t p = 0; p < image.pixels.size(); ++p) {

@@ -8,8 +8,10 @@
 
 #include "render/geometry.hpp"
 
+#include <bit>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 
 namespace hillray {
 
@@ -72,6 +74,17 @@ inline Vec3 objectRoundTripError(const Mat4& worldFromObject, const Mat4& object
   return worldBound * (1.0 + gamma(4));  // the sums and products above, rounded up
 }
 
+// std::nextafter(x, infinity) and std::nextafter(x, -infinity), the same values (NaN stays
+// NaN, an infinity towards itself stays, either zero steps to the smallest subnormal), inline:
+// the library's call was one in a hundred of a render's cycles, three per spawned ray.
+inline double nextUp(double x) {
+  if (!(x < infinity)) return x;  // NaN, +infinity
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  return std::bit_cast<double>(x > 0.0 ? bits + 1 : bits - 1);
+}
+inline double nextDown(double x) { return -nextUp(-x); }
+
 // The origin for a ray leaving the surface point p (error bound pError, unit normal n) in
 // direction w: p pushed along n just past the error box, to the side w points into, then
 // rounded one more ulp away from p so the addition itself cannot fall back inside.
@@ -81,8 +94,8 @@ inline Point3 offsetRayOrigin(const Point3& p, const Vec3& pError, const Vec3& n
   if (glm::dot(w, n) < 0.0) offset = -offset;
   Point3 origin = p + offset;
   for (int axis = 0; axis < 3; ++axis) {
-    if (offset[axis] > 0.0) origin[axis] = std::nextafter(origin[axis], infinity);
-    else if (offset[axis] < 0.0) origin[axis] = std::nextafter(origin[axis], -infinity);
+    if (offset[axis] > 0.0) origin[axis] = nextUp(origin[axis]);
+    else if (offset[axis] < 0.0) origin[axis] = nextDown(origin[axis]);
   }
   return origin;
 }

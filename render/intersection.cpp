@@ -3,6 +3,8 @@
 #include "render/float_error.hpp"
 #include "render/render_statistics.hpp"
 
+#include <bit>
+#include <cstdint>
 #include <utility>
 
 namespace hillray {
@@ -15,6 +17,12 @@ struct SceneIntersector::Nearest {
 };
 
 namespace {
+
+bool sameBits(const Vec3& a, const Vec3& b) {
+  return std::bit_cast<std::uint64_t>(a.x) == std::bit_cast<std::uint64_t>(b.x) &&
+         std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y) &&
+         std::bit_cast<std::uint64_t>(a.z) == std::bit_cast<std::uint64_t>(b.z);
+}
 
 bool opaque(const SceneObject& object) {
   if (object.material.transparency != 0.0) return false;
@@ -82,8 +90,12 @@ bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& intera
                                                  interaction.point, hit.point);
   const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
   interaction.normal = orientation * glm::normalize(worldFromObject.applyToNormal(hit.normal));
+  // Every shape but a smooth mesh gives the same vector twice: transformed once (bit for bit
+  // the same, so even a zero's sign is kept).
   interaction.geometricNormal =
-      orientation * glm::normalize(worldFromObject.applyToNormal(hit.geometricNormal));
+      sameBits(hit.geometricNormal, hit.normal)
+          ? interaction.normal
+          : orientation * glm::normalize(worldFromObject.applyToNormal(hit.geometricNormal));
   interaction.object = &object;
   return true;
 }
@@ -93,10 +105,10 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
   Nearest nearest;
   nearest.t = tMax;
   const RayBoxTest boxTest(ray);
-  bvh_.traverse(boxTest, nearest.t, [&](std::uint32_t index, double& limit) {
+  bvh_.traverse(boxTest, nearest.t, [&](std::uint32_t index, double& limit, bool boxMet) {
     const Entry& entry = entries_[index];
     // The node's box was met; the object's own box is a cheaper test than most shapes.
-    if (!boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
+    if (!boxMet && !boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
     if (!testEntry(entry, ray, limit, nearest)) return false;
     limit = nearest.t;
     return true;
@@ -106,9 +118,9 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
 
 bool SceneIntersector::occluded(const Ray& ray, double tMax) const {
   const RayBoxTest boxTest(ray);
-  return bvh_.any(boxTest, tMax, [&](std::uint32_t index, double limit) {
+  return bvh_.any(boxTest, tMax, [&](std::uint32_t index, double limit, bool boxMet) {
     const Entry& entry = entries_[index];
-    if (!boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
+    if (!boxMet && !boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
     if (entry.csg >= 0) {
       Nearest nearest;
       return testEntry(entry, ray, limit, nearest);

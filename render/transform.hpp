@@ -49,13 +49,19 @@ class Transform {
     Ray result{Point3(inverse_ * glm::dvec4(ray.origin, 1.0)),
                Vec3(inverse_ * glm::dvec4(ray.direction, 0.0))};
     const Mat4& m = inverse_;
+    // A world ray (a camera ray, a spawned one) carries no error in: the terms for it would
+    // add zeros to non-negative sums, which changes no bit, so they are left out.
+    const bool exactRay = ray.originError == Vec3(0.0) && ray.directionError == Vec3(0.0);
+    const Vec3 absOrigin = glm::abs(ray.origin);
+    const Vec3 absDirection = glm::abs(ray.direction);
     for (int row = 0; row < 3; ++row) {
       const Vec3 entries(std::abs(m[0][row]), std::abs(m[1][row]), std::abs(m[2][row]));
-      result.originError[row] =
-          gamma(4) * (glm::dot(entries, glm::abs(ray.origin)) + std::abs(m[3][row])) +
-          (1.0 + gamma(4)) * glm::dot(entries, ray.originError);
-      result.directionError[row] = gamma(4) * glm::dot(entries, glm::abs(ray.direction)) +
-                                   (1.0 + gamma(4)) * glm::dot(entries, ray.directionError);
+      result.originError[row] = gamma(4) * (glm::dot(entries, absOrigin) + std::abs(m[3][row]));
+      result.directionError[row] = gamma(4) * glm::dot(entries, absDirection);
+      if (!exactRay) {
+        result.originError[row] += (1.0 + gamma(4)) * glm::dot(entries, ray.originError);
+        result.directionError[row] += (1.0 + gamma(4)) * glm::dot(entries, ray.directionError);
+      }
     }
     return result;
   }

@@ -21,26 +21,28 @@ class ObjectBvh {
   ObjectBvh() = default;
   explicit ObjectBvh(const std::vector<Bounds3>& boxes);
 
-  // Calls test(index, tMax) for every primitive whose box the ray may meet in [0, tMax], the
-  // unbounded ones first, then the tree front to back; test returns true when it found a hit
-  // nearer than tMax, having lowered tMax to it. Returns whether any test did.
+  // Calls test(index, tMax, boxMet) for every primitive whose box the ray may meet in
+  // [0, tMax], the unbounded ones first, then the tree front to back; test returns true when
+  // it found a hit nearer than tMax, having lowered tMax to it. Returns whether any test did.
+  // boxMet says the ray is already known to meet the primitive's own box in [0, tMax]: it
+  // is the only one in its leaf, whose box is then exactly its box, tested with this tMax.
   template <typename Test>
   bool traverse(const RayBoxTest& ray, double& tMax, Test&& test) const {
     bool found = false;
-    walk(ray, tMax, [&](std::uint32_t index, double& limit) {
-      if (test(index, limit)) found = true;
+    walk(ray, tMax, [&](std::uint32_t index, double& limit, bool boxMet) {
+      if (test(index, limit, boxMet)) found = true;
       return true;
     });
     return found;
   }
 
-  // Whether test(index, tMax) is true for some primitive whose box the ray may meet in
-  // [0, tMax]; stops at the first.
+  // Whether test(index, tMax, boxMet) is true for some primitive whose box the ray may meet
+  // in [0, tMax]; stops at the first.
   template <typename Test>
   bool any(const RayBoxTest& ray, double tMax, Test&& test) const {
     bool found = false;
-    walk(ray, tMax, [&](std::uint32_t index, double& limit) {
-      found = test(index, limit);
+    walk(ray, tMax, [&](std::uint32_t index, double& limit, bool boxMet) {
+      found = test(index, limit, boxMet);
       return !found;
     });
     return found;
@@ -54,7 +56,7 @@ class ObjectBvh {
   static constexpr int maxDepth = BvhBuildParameters::maxDepth;
 
  private:
-  // visit(index, tMax) for each candidate in order; it returns false to end the walk.
+  // visit(index, tMax, boxMet) for each candidate in order; it returns false to end the walk.
   template <typename Visit>
   void walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const;
 
@@ -65,7 +67,7 @@ class ObjectBvh {
 template <typename Visit>
 void ObjectBvh::walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const {
   for (std::uint32_t index : unbounded_) {
-    if (!visit(index, tMax)) return;
+    if (!visit(index, tMax, false)) return;
   }
   const std::vector<BvhNode>& nodes = bvh_.nodes;
   if (nodes.empty()) return;
@@ -76,8 +78,9 @@ void ObjectBvh::walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const {
     const BvhNode& node = nodes[current];
     if (ray.meets(node.bounds, 0.0, tMax)) {
       if (node.count > 0) {
+        const bool single = node.count == 1;
         for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
-          if (!visit(bvh_.order[i], tMax)) return;
+          if (!visit(bvh_.order[i], tMax, single)) return;
         }
       } else if (ray.negative(node.axis)) {
         stack[top++] = current + 1;

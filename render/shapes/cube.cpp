@@ -16,9 +16,8 @@ struct FacePlane {
 constexpr FacePlane facePlanes[6] = {{1, +1.0}, {1, -1.0}, {0, +1.0},
                                      {0, -1.0}, {2, +1.0}, {2, -1.0}};
 
-}  // namespace
-
-bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+// The nearest crossing with tMin < t < tMax, if any: its t and its face.
+bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit, int& faceHit) {
   // Candidate interval (tIn, tOut) of the ray inside all six half-spaces, chopped plane by
   // plane. For plane m.p = 1 the lecture's numer = m.(B - S) = 1 - sign*S[axis] and
   // denom = m.c = sign*c[axis]; the ray crosses the plane at t = numer / denom.
@@ -73,6 +72,23 @@ bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
     return false;
   }
   if (!(t < tMax)) return false;
+  tHit = t;
+  faceHit = face;
+  return true;
+}
+
+}  // namespace
+
+bool Cube::occludes(const Ray& ray, double tMin, double tMax) const {
+  double t;
+  int face;
+  return nearestCrossing(ray, tMin, tMax, t, face);
+}
+
+bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  double t;
+  int face;
+  if (!nearestCrossing(ray, tMin, tMax, t, face)) return false;
 
   const FacePlane& plane = facePlanes[face];
   Point3 p = ray.at(t);

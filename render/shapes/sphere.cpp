@@ -7,7 +7,10 @@
 
 namespace hillray {
 
-bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+namespace {
+
+// The nearest crossing t with tMin < t < tMax, if any.
+bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit) {
   // |o + t d|^2 = 1, i.e. a t^2 + 2 b t + c = 0 with a = d.d, b = o.d, c = o.o - 1.
   // The discriminant b^2 - a c is formed as a (1 - |o - (b/a) d|^2), from the point of the
   // line nearest the centre, which does not cancel catastrophically for distant origins or
@@ -34,6 +37,20 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   else if (t1 > tMin) t = t1;
   else return false;
   if (!(t < tMax)) return false;
+  tHit = t;
+  return true;
+}
+
+}  // namespace
+
+bool Sphere::occludes(const Ray& ray, double tMin, double tMax) const {
+  double t;
+  return nearestCrossing(ray, tMin, tMax, t);
+}
+
+bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  double t;
+  if (!nearestCrossing(ray, tMin, tMax, t)) return false;
 
   // Re-project onto the sphere; the error of the re-projected point is a few ulps of each
   // coordinate (pbrt-v4's bound for the sphere).

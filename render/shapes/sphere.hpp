@@ -10,6 +10,8 @@ class Sphere final : public Shape {
   Sphere() : Shape(ShapeKind::sphere) {}
 
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  // intersect()'s verdict without the hit point and its normal.
+  bool occludes(const Ray& ray, double tMin, double tMax) const override;
   Bounds3 objectBounds() const override { return Bounds3{Point3(-1.0), Point3(1.0)}; }
 };
 

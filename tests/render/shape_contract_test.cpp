@@ -1053,6 +1053,34 @@ std::string kindName(const ::testing::TestParamInfo<ShapeKind>& info) {
   return std::string(shapeKindName(info.param));
 }
 
+// A shadow feeler's question (Shape::occludes, overridden where it can stop early) has the
+// nearest hit's answer on every interval: the whole ray, up to just before and just after the
+// nearest hit, and from it on.
+TEST_P(ShapeContractTest, OccludesAgreesWithIntersect) {
+  RayMaker rays(*shape_, seed());
+  int met = 0;
+  for (int i = 0; i < raysPerShape; ++i) {
+    const Ray ray = rays.next();
+    ShapeHit nearest;
+    const bool any = shape_->intersect(ray, 0.0, infinity, nearest);
+    met += any;
+    std::vector<std::pair<double, double>> intervals = {{0.0, infinity}};
+    if (any) {
+      intervals.push_back({0.0, nearest.t});
+      intervals.push_back({0.0, std::nextafter(nearest.t, infinity)});
+      intervals.push_back({0.0, 0.5 * nearest.t});
+      intervals.push_back({nearest.t, infinity});
+      intervals.push_back({nearest.t, 2.0 * nearest.t + 1.0});
+    }
+    for (const auto& [tMin, tMax] : intervals) {
+      ShapeHit hit;
+      ASSERT_EQ(shape_->occludes(ray, tMin, tMax), shape_->intersect(ray, tMin, tMax, hit))
+          << describe(ray) << " on (" << tMin << ", " << tMax << ")";
+    }
+  }
+  EXPECT_GT(met, raysPerShape / 2) << "too few rays hit the shape";
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryShape, ShapeContractTest, ::testing::ValuesIn(allShapeKinds),
                          kindName);
 

@@ -11,9 +11,13 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <memory>
 #include <random>
+#include <vector>
 
 namespace hillray {
 namespace {
@@ -25,6 +29,31 @@ Scene sceneOf(std::shared_ptr<const Shape> shape, const Transform& worldFromObje
   object.worldFromObject = worldFromObject;
   scene.objects.push_back(object);
   return scene;
+}
+
+// The inline steps offsetRayOrigin rounds with give std::nextafter's values exactly.
+TEST(SpawnRay, NextUpAndNextDownAreNextafter) {
+  const double special[] = {0.0, -0.0, 1.0, -1.0, std::numeric_limits<double>::denorm_min(),
+                            -std::numeric_limits<double>::denorm_min(),
+                            std::numeric_limits<double>::min(), -std::numeric_limits<double>::min(),
+                            std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+                            infinity, -infinity, 1e-300, -3.5e300, 0.1, -0.7};
+  std::mt19937_64 random(10);
+  std::vector<double> values(std::begin(special), std::end(special));
+  std::uniform_real_distribution<double> uniform(-1e6, 1e6);
+  for (int i = 0; i < 10000; ++i) values.push_back(uniform(random));
+  for (int i = 0; i < 10000; ++i) {
+    double x;
+    const std::uint64_t bits = random();
+    std::memcpy(&x, &bits, sizeof x);
+    if (!std::isnan(x)) values.push_back(x);
+  }
+  for (double x : values) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(nextUp(x)), std::bit_cast<std::uint64_t>(std::nextafter(x, infinity))) << x;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(nextDown(x)), std::bit_cast<std::uint64_t>(std::nextafter(x, -infinity))) << x;
+  }
+  EXPECT_TRUE(std::isnan(nextUp(std::nan(""))));
+  EXPECT_TRUE(std::isnan(nextDown(std::nan(""))));
 }
 
 // A case the shape contract test found: the teapot stretched 5700 times more along one axis
