@@ -142,6 +142,15 @@ PovPattern povPattern(SolidTexture texture, const std::vector<double>& parameter
   return {};
 }
 
+// The pigment body of the pattern with the pigment `first` at its first end and `second` at
+// its second: a checker of the two, or the pattern with a two-entry color_map (POV-Ray
+// interpolates linearly between them, as the value scales Hill's colours linearly).
+std::string patternedPigment(const PovPattern& pattern, const std::string& first,
+                             const std::string& second) {
+  return pattern.checker ? "checker " + first + ", " + second + " " + pattern.pattern
+                         : pattern.pattern + " color_map { [0 " + first + "] [1 " + second + "] }";
+}
+
 // The single-layer finish with the texture's value `factor` applied to ambient and diffuse
 // (`factor` 1: the material itself), for a pigment of diffuse / opacity, so the ambient is
 // written relative to the diffuse colour. `ambientLight` is the material's ambient times the
@@ -180,11 +189,8 @@ std::string texturedSingleLayer(const Material& m, SolidTexture texture, const C
         colourValue("rgbt", pattern.firstValue * m.diffuse / opacity, transmit);
     const std::string second =
         colourValue("rgbt", pattern.secondValue * m.diffuse / opacity, transmit);
-    const std::string pigment =
-        pattern.checker ? "checker " + first + ", " + second + " " + pattern.pattern
-                        : pattern.pattern + " color_map { [0 " + first + "] [1 " + second + "] }";
-    return textureBlock(comment, pigment, singleLayerFinish(m, ambientLight, reflection, 1.0),
-                        indent);
+    return textureBlock(comment, patternedPigment(pattern, first, second),
+                        singleLayerFinish(m, ambientLight, reflection, 1.0), indent);
   }
   // One of the two textures: the pigment and the finish with the factor applied, on lines of
   // their own between `head` ("texture {" or "[0") and `tail`, indented by `at`.
@@ -275,12 +281,7 @@ std::string singleLayer(const Material& m, const Color& ambientLight, double ref
 std::string layered(const Material& m, const SceneSettings& settings, const Color& ambientTotal,
                     double reflection, double transmit, const PovPicture* picture,
                     const std::string& indent, std::vector<std::string>& notes) {
-  if (const std::optional<SolidTexture> texture = solidTextureOf(m.texture)) {
-    notes.push_back(std::string(solidTextureName(*texture)) + " (texture " +
-                    std::to_string(m.texture) +
-                    ") not written: it has no form in the layered recipe, so POV-Ray shows "
-                    "this material untextured");
-  }
+  const std::optional<SolidTexture> texture = solidTextureOf(m.texture);
   const Color white(1.0);
   std::string bottomLayers;  // written first: POV-Ray's last texture is the top layer
   const bool hasSpecular = m.specular != Color(0.0);
@@ -313,7 +314,26 @@ std::string layered(const Material& m, const SceneSettings& settings, const Colo
   Finish diffuse;
   diffuse.diffuse = 1.0;
   std::string result = bottomLayers;
-  if (picture == nullptr) {
+  // A solid texture's value v scales ambient and diffuse, not the emission: the pattern goes
+  // into the pigments of L1 (4 v Kd) and of L0 (per channel (Ke + v Ka Ig) / (Ke + Ka Ig),
+  // under L0's ambient 2 (Ke + Ka Ig)). Both keep transmit 0.5 and no filter, so every
+  // layer's F, and what the layers below them add, is the same at every value.
+  std::optional<PovPattern> pattern;
+  std::string textureName;
+  if (texture) {
+    pattern = povPattern(*texture, m.textureParameters);
+    textureName = std::string(solidTextureName(*texture)) + " (texture " +
+                  std::to_string(m.texture) + ")";
+  }
+  if (picture == nullptr && pattern) {
+    const auto diffuseAt = [&](double value) {
+      return colourValue("rgbt", kBelowUpperLayersScale * value * m.diffuse, kUpperLayerTransmit);
+    };
+    result += textureBlock("L1: diffuse, " + textureName,
+                           patternedPigment(*pattern, diffuseAt(pattern->firstValue),
+                                            diffuseAt(pattern->secondValue)),
+                           diffuse, indent);
+  } else if (picture == nullptr) {
     result += textureBlock("L1: diffuse", "rgbt", kBelowUpperLayersScale * m.diffuse,
                            kUpperLayerTransmit, diffuse, indent);
   } else {
@@ -342,6 +362,21 @@ std::string layered(const Material& m, const SceneSettings& settings, const Colo
   Finish top;
   top.ambient = kAmbientLayerScale * (picture == nullptr ? ambientTotal : m.emissive);
   top.reflection = reflection;
+  if (picture == nullptr && pattern) {
+    const Color ambientLight = m.ambient * settings.globalAmbient;
+    const auto ambientAt = [&](double value) {
+      Color share(1.0);  // a channel with no ambient light at all adds nothing at any value
+      for (int c = 0; c < 3; ++c) {
+        if (ambientTotal[c] != 0.0) share[c] = (m.emissive[c] + value * ambientLight[c]) / ambientTotal[c];
+      }
+      return colourValue("rgbt", share, kUpperLayerTransmit);
+    };
+    result += textureBlock("L0 (top): ambient (" + textureName + ") + emissive, reflection",
+                           patternedPigment(*pattern, ambientAt(pattern->firstValue),
+                                            ambientAt(pattern->secondValue)),
+                           top, indent);
+    return result;
+  }
   result += textureBlock("L0 (top): ambient + emissive, reflection", "rgbt", white,
                          kUpperLayerTransmit, top, indent);
   return result;

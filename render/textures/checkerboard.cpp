@@ -58,8 +58,9 @@ Checkerboard Checkerboard::fromParameters(const std::vector<double>& p) {
 
 double Checkerboard::value(const Point3& p) const {
   // Cell indices as doubles: exact integers up to 2^53, no overflow for far-away points.
-  const double sum =
-      std::floor(p.x / cellSize.x) + std::floor(p.y / cellSize.y) + std::floor(p.z / cellSize.z);
+  const double e = checkerBoundaryTolerance;
+  const double sum = std::floor(p.x / cellSize.x + e) + std::floor(p.y / cellSize.y + e) +
+                     std::floor(p.z / cellSize.z + e);
   return std::fmod(sum, 2.0) == 0.0 ? 1.0 : oddFactor;
 }
 

@@ -13,9 +13,10 @@
 // ambient follows the pigment (povray/pov_material.cpp).
 //
 // The point is the surface point pushed into the solid past its rounding-error bound
-// (render/whitted.cpp), so a face lying exactly on a pattern boundary (the cube's faces at +-1
-// on a checkerboard cell boundary, the plane z = 0) takes the value of the solid behind it
-// everywhere, instead of flickering with the last bit of the point.
+// (render/whitted.cpp), so a face lying exactly on a pattern boundary takes one value
+// everywhere instead of flickering with the last bit of the point; the checkerboard's own
+// tolerance, POV-Ray's (checkerboard.hpp), then picks the cell on the boundary's upper side,
+// as POV-Ray does.
 //
 // Adding a texture: an enumerator here, its case in solid_texture.cpp's switches (the compiler
 // names a missing one), and its POV-Ray form in povray/pov_material.cpp.

@@ -31,15 +31,16 @@ double exactMatch(const std::string& out) {
   return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 13));
 }
 
-// A checkerboard cube: the faces whose outside is up an axis lie on a cell boundary, where
-// POV-Ray shows the other shade (docs/povray.md, the export's limits), so the images differ.
-const char* const checkerCube =
-    "camera { eye 3 4 5 look 0 0 0 }\nlight 10 10 10 1 1 1\ntexture -1\ncube\n";
+// A sphere with a negative specular: hillray darkens its highlight, which POV-Ray cannot do
+// (docs/povray.md: the export writes the channels as 0 and warns), so the images differ there.
+const char* const darkHighlight =
+    "camera { eye 3 4 5 look 0 0 0 }\nlight 10 10 10 1 1 1\n"
+    "diffuse .8 .5 .2 specular -.6 -.6 -.6 specularExponent 20\nsphere\n";
 
 TEST_F(CliCompare, NamesTheWorstPixelsAndWritesTheHeatMapAndSideBySide) {
-  write("checker.sdl", checkerCube);
+  write("highlight.sdl", darkHighlight);
   const CommandResult run = hillray(
-      "compare checker.sdl --width 24 --height 16 --worst 2 --heat-map heat.png "
+      "compare highlight.sdl --width 24 --height 16 --worst 2 --heat-map heat.png "
       "--side-by-side both.png --hillray-image ours.png --povray-image theirs.png");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_LT(exactMatch(run.out), 99.0) << run.out;
@@ -71,8 +72,8 @@ TEST_F(CliCompare, NamesTheWorstPixelsAndWritesTheHeatMapAndSideBySide) {
 }
 
 TEST_F(CliCompare, MinMatchSetsTheExitStatus) {
-  write("checker.sdl", checkerCube);
-  const std::string compare = "compare checker.sdl --width 16 --height 12 --worst 0";
+  write("highlight.sdl", darkHighlight);
+  const std::string compare = "compare highlight.sdl --width 16 --height 12 --worst 0";
   const CommandResult below = hillray(compare + " --min-match 99.5");
   EXPECT_EQ(below.status, 3);
   EXPECT_NE(below.err.find("is below --min-match 99.5 %"), std::string::npos) << below.err;

@@ -7,6 +7,7 @@
 #include "render/renderer.hpp"
 #include "render/shapes/shape.hpp"
 #include "tests/support/scratch_directory.hpp"
+#include "tests/support/stand_in_pictures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,21 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path room2 = fs::path(HILLRAY_SHARED_DIR) / "corpus/hill/scenes/room2.dat";
-
-// A stand-in picture: w x h texels, colours from the seed, no two texels alike.
-void writeStandIn(const fs::path& path, int seed) {
-  Image8 picture;
-  picture.width = 12;
-  picture.height = 9;
-  for (int y = 0; y < picture.height; ++y) {
-    for (int x = 0; x < picture.width; ++x) {
-      picture.values.push_back(static_cast<std::uint8_t>(30 + 18 * x + seed));
-      picture.values.push_back(static_cast<std::uint8_t>(220 - 22 * y));
-      picture.values.push_back(static_cast<std::uint8_t>((seed * 37 + 11 * x * y) % 256));
-    }
-  }
-  writeImage8(path, picture);
-}
 
 // room2.dat's text, whole (its three taperedTubes included).
 std::string room2Text() {
@@ -70,10 +56,10 @@ TEST(Room2Pictures, RendersWithStandInBitmapsFoundThroughASearchDirectory) {
   if (!fs::exists(room2)) GTEST_SKIP() << "../shared/corpus/hill is absent: the corpus tests run in CI";
   testing_support::ScratchDirectory first("hillray-room2");
   testing_support::ScratchDirectory second("hillray-room2");
-  writeStandIn(first.path() / "neat.bmp", 0);
-  writeStandIn(first.path() / "cool.bmp", 90);
-  writeStandIn(second.path() / "neat.bmp", 50);  // another wall picture, the same cube picture
-  writeStandIn(second.path() / "cool.bmp", 90);
+  testing_support::writeRoom2StandIns(first.path());
+  testing_support::writeRoom2StandIns(second.path());
+  // Another wall picture, the same cube picture.
+  testing_support::writeStandInPicture(second.path() / "neat.bmp", 50);
   const Image8 a = renderRoom2(first.path());
   const Image8 b = renderRoom2(second.path());
   ASSERT_EQ(a.values.size(), b.values.size());

@@ -27,14 +27,22 @@ TEST(PovMaterialTest, CheckerboardIsACheckerPigmentOfItsCellsAndShade) {
       << pov.textures;
 }
 
-TEST(PovMaterialTest, LayeredCheckerboardIsWrittenUntexturedWithANote) {
+TEST(PovMaterialTest, LayeredCheckerboardScalesTheDiffuseAndAmbientLayers) {
   Material m = checkered({});
   m.specular = Color(0.5, 0.2, 0.1);  // coloured: the layered recipe
   const PovMaterial pov = translateMaterial(m, SceneSettings{}, "");
   ASSERT_TRUE(pov.layered);
-  EXPECT_EQ(pov.textures.find("checker"), std::string::npos);
-  ASSERT_FALSE(pov.notes.empty());
-  EXPECT_NE(pov.notes.front().find("checkerboard"), std::string::npos);
+  // L1: 4 v diffuse at transmit 0.5, v = 1 in the even cells and 0.5 in the odd ones.
+  EXPECT_NE(pov.textures.find("pigment { checker rgbt <3.2, 1.6, 0.8, 0.5>, rgbt <1.6, 0.8, 0.4, "
+                              "0.5> scale <1, 1, 1> }"),
+            std::string::npos)
+      << pov.textures;
+  // L0: no emission, so the share of its ambient is v itself.
+  EXPECT_NE(pov.textures.find("pigment { checker rgbt <1, 1, 1, 0.5>, rgbt <0.5, 0.5, 0.5, 0.5> "
+                              "scale <1, 1, 1> }"),
+            std::string::npos)
+      << pov.textures;
+  EXPECT_TRUE(pov.notes.empty()) << pov.notes.front();
 }
 
 Material textured(int texture, std::vector<double> parameters) {
@@ -98,14 +106,25 @@ TEST(PovMaterialTest, EmissiveTextureIsATextureMapOfTwoFinishes) {
   EXPECT_TRUE(contains(checker.textures, "diffuse 0.5 ")) << checker.textures;
 }
 
-TEST(PovMaterialTest, LayeredWoodIsWrittenUntexturedWithANote) {
-  Material m = textured(woodTexture, {});
+TEST(PovMaterialTest, LayeredEmissiveWoodKeepsTheEmissionOutOfThePattern) {
+  Material m = textured(woodTexture, {0.5, 0.1});
   m.specular = Color(0.5, 0.2, 0.1);
-  const PovMaterial pov = translateMaterial(m, SceneSettings{}, "");
+  m.emissive = Color(0.3, 0.0, 0.1);
+  SceneSettings settings;
+  settings.globalAmbient = Color(0.5);  // ambient light 0.2 * 0.5 = 0.1 a channel
+  const PovMaterial pov = translateMaterial(m, settings, "");
   ASSERT_TRUE(pov.layered);
-  EXPECT_FALSE(contains(pov.textures, "wood"));
-  ASSERT_FALSE(pov.notes.empty());
-  EXPECT_TRUE(contains(pov.notes.front(), "wood (texture -2) not written")) << pov.notes.front();
+  EXPECT_TRUE(contains(pov.textures,
+                       "pigment { wood noise_generator 2 turbulence 0.1 octaves 6 omega 0.5 "
+                       "lambda 2 scale <0.5, 0.5, 0.5> color_map { [0 rgbt <0, 0, 0, 0.5>] "
+                       "[1 rgbt <3.2, 1.6, 0.8, 0.5>] } }"))
+      << pov.textures;
+  // L0's ambient 2 (emissive + 0.1) is all emission at v = 0: shares 0.3 / 0.4, 0 / 0.1,
+  // 0.1 / 0.2.
+  EXPECT_TRUE(contains(pov.textures, "ambient rgb <0.8, 0.2, 0.4")) << pov.textures;
+  EXPECT_TRUE(contains(pov.textures, "color_map { [0 rgbt <0.7499999999999999, 0, 0.5, 0.5>] "
+                                     "[1 rgbt <1, 1, 1, 0.5>] } }"))
+      << pov.textures;
 }
 
 }  // namespace

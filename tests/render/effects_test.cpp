@@ -301,6 +301,11 @@ TEST(CheckerboardTest, CellsAndParameters) {
   EXPECT_EQ(unit.value({-0.5, 0.5, 0.5}), 0.5);
   EXPECT_EQ(unit.value({-0.5, -0.5, 0.5}), 1.0);
   EXPECT_EQ(unit.value({-0.5, -0.5, -0.5}), 0.5);
+  // POV-Ray's tolerance: a point less than 1e-10 cells below a boundary is in the cell above.
+  EXPECT_EQ(unit.value({0.5, 0.5, 1.0 - 0.5e-10}), 0.5);
+  EXPECT_EQ(unit.value({0.5, 0.5, 1.0 - 2e-10}), 1.0);
+  EXPECT_EQ(unit.value({0.5, 0.5, -0.5e-10}), 1.0);
+  EXPECT_EQ(unit.value({0.5, 0.5, -2e-10}), 0.5);
 
   const Checkerboard sized = Checkerboard::fromParameters({0.25, 0.1});
   EXPECT_EQ(sized.cellSize, Vec3(0.25));
@@ -314,7 +319,8 @@ TEST(CheckerboardTest, CellsAndParameters) {
 
 TEST(CheckerboardTest, ScalesAmbientAndDiffuseOnATurnedCube) {
   // A cube turned and scaled: its face z = 1 lies on a cell boundary; the colour is that of
-  // the cells behind it everywhere (no flicker with rounding), 2 x 2 cells on the face.
+  // the cells on the boundary's upper side, in front of the face, everywhere (no flicker with
+  // rounding), as POV-Ray's checker shows it; 2 x 2 cells on the face.
   Scene scene = emptyScene();
   scene.settings.globalAmbient = Color(1.0);
   Material m;
@@ -331,8 +337,9 @@ TEST(CheckerboardTest, ScalesAmbientAndDiffuseOnATurnedCube) {
     const Point3 p = place.applyToPoint(objectPoint);
     const Vec3 outward = glm::normalize(place.applyToNormal({0, 0, 1}));
     const Color c = traceAll(scene, Ray{p + 3.0 * outward, -outward}).colour;
-    // Cells behind the face: z index 0; parity of floor(x) + floor(y).
-    const bool odd = std::fmod(std::floor(objectPoint.x) + std::floor(objectPoint.y), 2.0) != 0.0;
+    // Cells in front of the face: z index 1; parity of floor(x) + floor(y) + 1.
+    const bool odd =
+        std::fmod(std::floor(objectPoint.x) + std::floor(objectPoint.y) + 1.0, 2.0) != 0.0;
     expectNear(c, odd ? 0.5 * m.ambient : m.ambient, 1e-12);
   }
 }
