@@ -117,7 +117,7 @@ TEST_F(HostileInput, OutputThroughASymbolicLinkWritesItsTargetAndKeepsTheLink) {
 TEST_F(HostileInput, ADeviceIsWrittenThroughNeverReplaced) {
   const CommandResult toNull = hillray("export-pov scene.sdl -o /dev/null");
   EXPECT_EQ(toNull.status, 0) << toNull.err;
-  EXPECT_EQ(hillray("render scene.sdl -o /dev/null --width 4 --height 3").status, 1)  // no extension
+  EXPECT_EQ(hillray("render scene.sdl -o /dev/null --width 4 --height 3").status, 2)  // no extension
       << "an image format needs the name's extension";
   struct stat null {};
   ASSERT_EQ(::stat("/dev/null", &null), 0);
