@@ -53,6 +53,16 @@ add_library(hillray_render STATIC
   renderer.cpp
 )
 target_include_directories(hillray_render PUBLIC ${HILLRAY_INCLUDE_ROOT})
+# GCC clears and copies small structs (a ShapeHit, the nearest hit so far, a SurfaceInteraction:
+# 100-130 bytes, once or more per ray) with `rep stos` / `rep movs`, on which perf put 5 % of
+# the held-out Whitted scene's samples; 16-byte moves up to 512 bytes instead, the library's
+# memset/memcpy beyond. (The whole render's CPU time moved by less than the noise of a busy
+# machine, a few per cent.) Memory operations only: no arithmetic, so no image changes.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(hillray_render PRIVATE
+    -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign
+    -mmemcpy-strategy=vector_loop:512:noalign,libcall:-1:noalign)
+endif()
 # The noise textures reproduce POV-Ray's arithmetic rounding for rounding (textures/noise.hpp):
 # no fused multiply-adds there, whatever the target (Debian's POV-Ray is built for plain x86-64,
 # which has none).
