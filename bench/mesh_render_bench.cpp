@@ -354,7 +354,7 @@ int main(int argc, char** argv) {
   // hillray's mesh build, `runs` times; the last mesh is kept.
   std::vector<Timing> builds;
   std::shared_ptr<const TriangleMesh> mesh;
-  for (int r = 0; r < runs; ++r) {
+  for (int r = 0; r < (hillrayOnly ? 1 : runs); ++r) {
     mesh.reset();
     MeshData copy = data;
     const Stopwatch watch;

@@ -18,6 +18,7 @@ add_library(hillray_render STATIC
   shapes/quartic.cpp
   shapes/torus.cpp
   shapes/triangle_mesh.cpp
+  shapes/triangle_edge_filter.cpp
   shapes/extrusion.cpp
   shapes/teapot_patches.cpp
   shapes/teapot.cpp

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <utility>
@@ -22,9 +23,20 @@ std::mutex buildMutex;
 
 constexpr float floatInfinity = std::numeric_limits<float>::infinity();
 
+// std::nextafter(f, +infinity), inline (the library call cost a per-ray function call).
+float stepUp(float f) {
+  if (f == floatInfinity) return f;
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits += f > 0.0f ? 1u : ~0u;  // a NaN stays a NaN
+  std::memcpy(&f, &bits, sizeof bits);
+  return f;
+}
+
 // The float nearest x, then one step up (or down): no less (no more) than x.
-float roundUp(double x) { return std::nextafter(static_cast<float>(x), floatInfinity); }
-float roundDown(double x) { return std::nextafter(static_cast<float>(x), -floatInfinity); }
+float roundUp(double x) { return stepUp(static_cast<float>(x)); }
+float roundDown(double x) { return -stepUp(static_cast<float>(-x)); }
 
 double maxNorm(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 

@@ -134,24 +134,11 @@ class GroupTest final : public PrimitiveTest {
   bool test(std::uint32_t group, double tMin, double tMax, bool includeTMax, double& t,
             std::uint32_t& id) const override {
     const double limit = includeTMax ? std::nextafter(tMax, infinity) : tMax;
-    bool found = false;
-    for (std::uint32_t triangle = starts_[group]; triangle < starts_[group + 1]; ++triangle) {
-      double hitT;
-      if (!exact_.test(triangle, tMin, limit, hitT)) continue;
-      if (!found || hitT < t) {  // ascending indices: of equal t the first is the lowest
-        found = true;
-        t = hitT;
-        id = triangle;
-      }
-    }
-    return found;
+    return exact_.nearest(starts_[group], starts_[group + 1], tMin, limit, t, id);
   }
 
   bool any(std::uint32_t group, double tMin, double tMax) const override {
-    double t;
-    for (std::uint32_t triangle = starts_[group]; triangle < starts_[group + 1]; ++triangle)
-      if (exact_.test(triangle, tMin, tMax, t)) return true;
-    return false;
+    return exact_.any(starts_[group], starts_[group + 1], tMin, tMax);
   }
 
  private:

@@ -23,8 +23,12 @@ namespace hillray {
 
 class ExactTriangleTest {
  public:
-  // The exact test of `triangle` for the query's ray: a hit with tMin < t < tMax, its t.
-  virtual bool test(std::uint32_t triangle, double tMin, double tMax, double& t) const = 0;
+  // The exact test of the triangles [first, end) of one group for the query's ray: the
+  // nearest hit with tMin < t < tMax, its t and triangle (of equal t the lowest index).
+  virtual bool nearest(std::uint32_t first, std::uint32_t end, double tMin, double tMax,
+                       double& t, std::uint32_t& triangle) const = 0;
+  // Whether one of them has a hit with tMin < t < tMax.
+  virtual bool any(std::uint32_t first, std::uint32_t end, double tMin, double tMax) const = 0;
 
  protected:
   ~ExactTriangleTest() = default;

@@ -1,6 +1,7 @@
 #include "render/shapes/triangle_mesh.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shapes/triangle_edge_filter.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -32,20 +33,29 @@ constexpr double povNormalsEqualTolerance = 1e-10;
 }  // namespace
 
 struct TriangleMesh::RayPrecomputation {
-  Point3 origin;
-  int kx, ky, kz;
+  double origin[3];
+  int axes[3];  // kx, ky, kz
   double sx, sy, sz;
+  TriangleEdgeFilter filter;  // the float pre-test of the edge stage (triangle_edge_filter.hpp)
 
-  explicit RayPrecomputation(const Ray& ray) : origin(ray.origin) {
+  RayPrecomputation() = default;
+  RayPrecomputation(const Ray& ray, double largestVertexCoordinate) {
     // z is the axis of the largest direction component; shear the ray onto +z.
     const Vec3 a = glm::abs(ray.direction);
-    kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
-    kx = (kz + 1) % 3;
-    ky = (kx + 1) % 3;
-    const Vec3& d = ray.direction;
+    const int kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    const int kx = (kz + 1) % 3;
+    const int ky = (kx + 1) % 3;
+    axes[0] = kx;
+    axes[1] = ky;
+    axes[2] = kz;
+    const double d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+    origin[0] = ray.origin.x;
+    origin[1] = ray.origin.y;
+    origin[2] = ray.origin.z;
     sz = 1.0 / d[kz];
     sx = -d[kx] * sz;
     sy = -d[ky] * sz;
+    filter = TriangleEdgeFilter(origin, axes, sx, sy, largestVertexCoordinate);
   }
 };
 
@@ -113,6 +123,10 @@ TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
   triangles_ = std::move(kept);
   for (const MeshData::Triangle& t : triangles_)
     for (int c = 0; c < 3; ++c) bounds_.include(Point3(toDouble(positions_[t.vertex[c]])));
+  if (!triangles_.empty()) {
+    for (int a = 0; a < 3; ++a)
+      largestCoordinate_ = std::max({largestCoordinate_, std::abs(bounds_.lower[a]), std::abs(bounds_.upper[a])});
+  }
   // A mesh without smooth triangles needs no normals at all.
   bool anySmooth = false;
   for (const MeshData::Triangle& t : triangles_) anySmooth = anySmooth || t.normal[0] >= 0;
@@ -144,11 +158,14 @@ bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation&
                                 double tMax, double& tOut, double b[3]) const {
   const MeshData::Triangle& tri = triangles_[triangle];
   // Translate to the ray origin, permute so the ray runs along +z, shear it onto the z axis.
+  // (TriangleEdgeFilter repeats these formulas in float: change them together.)
   Vec3 p[3];
   for (int c = 0; c < 3; ++c) {
-    const glm::vec3& v = positions_[tri.vertex[c]];
-    const Vec3 q(double(v.x) - r.origin.x, double(v.y) - r.origin.y, double(v.z) - r.origin.z);
-    p[c] = Vec3(q[r.kx] + r.sx * q[r.kz], q[r.ky] + r.sy * q[r.kz], q[r.kz]);
+    const float* v = &positions_[tri.vertex[c]].x;
+    double q[3];
+    for (int a = 0; a < 3; ++a) q[a] = double(v[a]) - r.origin[a];
+    const double qx = q[r.axes[0]], qy = q[r.axes[1]], qz = q[r.axes[2]];
+    p[c] = Vec3(qx + r.sx * qz, qy + r.sy * qz, qz);
   }
   // Edge functions: is the origin of the xy plane inside the projected triangle? Zero counts
   // as inside on both sides of a shared edge, so no ray slips between two triangles.
@@ -212,21 +229,68 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
   out.triangle = triangle;
 }
 
-// The exact test of Embree's candidates for one ray.
+// The exact test of Embree's candidates for one ray: a group's triangles through the float
+// pre-test, the ones it keeps through the exact test.
+// The best hit it found is kept with its barycentric coordinates: the nearest Embree reports
+// is the least (t, triangle) of all hits found, which is that one.
 class TriangleMesh::RayTest final : public ExactTriangleTest {
  public:
-  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(mesh), pre_(ray) {}
+  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(mesh), ray_(ray) {}
 
-  bool test(std::uint32_t triangle, double tMin, double tMax, double& t) const override {
-    double b[3];
-    return mesh_.testTriangle(triangle, pre_, tMin, tMax, t, b);
+  bool nearest(std::uint32_t first, std::uint32_t end, double tMin, double tMax, double& t,
+               std::uint32_t& triangle) const override {
+    bool found = false;
+    for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
+      const std::uint32_t candidate = first + std::uint32_t(__builtin_ctz(left));
+      double hitT, b[3];
+      if (!mesh_.testTriangle(candidate, pre_, tMin, tMax, hitT, b)) continue;
+      if (!found || hitT < t) {  // ascending indices: of equal t the first is the lowest
+        found = true;
+        t = hitT;
+        triangle = candidate;
+      }
+      if (!best_.found || hitT < best_.t || (hitT == best_.t && candidate < best_.triangle)) {
+        best_ = Best{true, candidate, hitT, {b[0], b[1], b[2]}};
+      }
+    }
+    return found;
   }
 
-  const RayPrecomputation& precomputation() const { return pre_; }
+  bool any(std::uint32_t first, std::uint32_t end, double tMin, double tMax) const override {
+    for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
+      double t, b[3];
+      if (mesh_.testTriangle(first + std::uint32_t(__builtin_ctz(left)), pre_, tMin, tMax, t, b))
+        return true;
+    }
+    return false;
+  }
+
+  struct Best {
+    bool found = false;
+    std::uint32_t triangle = 0;
+    double t = 0.0;
+    double b[3] = {};
+  };
+  const Best& best() const { return best_; }
 
  private:
+  // Bit k: triangle first + k is worth the exact test. The ray's set-up is made on the first
+  // group Embree offers (many rays meet none).
+  unsigned candidates(std::uint32_t first, std::uint32_t end) const {
+    static_assert(EmbreeTriangles::groupSize <= TriangleEdgeFilter::width);
+    if (!ready_) {
+      pre_ = RayPrecomputation(ray_, mesh_.largestCoordinate_);
+      ready_ = true;
+    }
+    return pre_.filter.mayPass(&mesh_.positions_.data()->x, &mesh_.triangles_[first],
+                               sizeof(MeshData::Triangle), end - first);
+  }
+
   const TriangleMesh& mesh_;
-  const RayPrecomputation pre_;
+  const Ray& ray_;
+  mutable bool ready_ = false;
+  mutable RayPrecomputation pre_;
+  mutable Best best_;
 };
 
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const {
@@ -234,10 +298,12 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& 
   const RayTest test(*this, ray);
   const EmbreeTriangles::Nearest nearest = embree_.nearest(ray, tMin, tMax, test);
   if (!nearest.found) return false;
-  // The winner's barycentric coordinates, by the same test that chose it.
-  double t, b[3];
-  if (!testTriangle(nearest.triangle, test.precomputation(), tMin, tMax, t, b)) return false;
-  fillHit(nearest.triangle, ray, t, b, hit);
+  // The winner's barycentric coordinates, from the same test that chose it.
+  const RayTest::Best& best = test.best();
+  if (!best.found || best.triangle != nearest.triangle || best.t != nearest.t) {
+    throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
+  }
+  fillHit(nearest.triangle, ray, best.t, best.b, hit);
   return true;
 }
 
@@ -257,7 +323,7 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit&
 bool TriangleMesh::intersectTriangle(std::uint32_t triangle, const Ray& ray, double tMin, double tMax,
                                      MeshHit& hit) const {
   if (ray.direction == Vec3(0.0)) return false;
-  const RayPrecomputation pre(ray);
+  const RayPrecomputation pre(ray, largestCoordinate_);
   double t, b[3];
   if (!testTriangle(triangle, pre, tMin, tMax, t, b)) return false;
   fillHit(triangle, ray, t, b, hit);

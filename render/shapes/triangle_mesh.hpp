@@ -90,6 +90,7 @@ class TriangleMesh final : public Shape {
   std::vector<MeshData::Triangle> triangles_;
   EmbreeTriangles embree_;
   Bounds3 bounds_;
+  double largestCoordinate_ = 0.0;  // max |coordinate| of the triangles' vertices
   std::size_t dropped_ = 0;
 };
 

@@ -1,0 +1,112 @@
+// TriangleEdgeFilter: the float pre-test of the mesh's exact triangle test never rejects a
+// triangle the exact test accepts (rays at vertices, along edges and a few ulps beside them,
+// at several scales and far from the origin), and it does reject clear misses.
+
+#include "render/shapes/triangle_edge_filter.hpp"
+#include "render/shapes/triangle_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace hillray {
+namespace {
+
+// A fan of four triangles round one vertex, listed together as a mesh's run would be.
+MeshData fan(const Vec3& centre, double size, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  MeshData m;
+  m.positions.emplace_back(centre + 0.2 * size * Vec3(u(rng), u(rng), u(rng)));
+  for (int k = 0; k < 5; ++k) {
+    const double a = 2.0 * 3.14159265358979 * k / 5.0;
+    m.positions.emplace_back(centre + size * Vec3(std::cos(a), std::sin(a), 0.3 * u(rng)));
+  }
+  for (std::uint32_t k = 1; k <= 4; ++k) m.triangles.push_back({{0, k, k + 1}, {-1, -1, -1}});
+  return m;
+}
+
+// The exact test's set-up for a ray (triangle_mesh.cpp), and its filter.
+TriangleEdgeFilter filterFor(const Ray& ray, double largest) {
+  const Vec3 a = glm::abs(ray.direction);
+  const int kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+  const int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  const int axes[3] = {kx, ky, kz};
+  const double sz = 1.0 / ray.direction[kz];
+  const double origin[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
+  return TriangleEdgeFilter(origin, axes, -ray.direction[kx] * sz, -ray.direction[ky] * sz, largest);
+}
+
+TEST(TriangleEdgeFilter, NeverRejectsATriangleTheExactTestAccepts) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int accepted = 0, rejected = 0, exactRejected = 0, rays = 0;
+  for (const double scale : {1e-3, 1.0, 3e4}) {
+    for (const Vec3 offset : {Vec3(0.0), Vec3(1234.5, -678.25, 0.125)}) {
+      const int rejectedBefore = rejected, exactRejectedBefore = exactRejected;
+      for (int m = 0; m < 40; ++m) {
+        const Vec3 centre = offset + scale * Vec3(u(rng), u(rng), u(rng));
+        const TriangleMesh mesh(fan(centre, scale, rng));
+        ASSERT_EQ(mesh.triangleCount(), 4u);
+        const Bounds3 box = mesh.objectBounds();
+        double largest = 0.0;
+        for (int a = 0; a < 3; ++a)
+          largest = std::max({largest, std::abs(box.lower[a]), std::abs(box.upper[a])});
+        for (int i = 0; i < 400; ++i) {
+          const MeshData::Triangle& t = mesh.triangles()[std::size_t(i) % 4];
+          const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1 + i % 2]]);
+          Point3 aim = centre + scale * Vec3(u(rng), u(rng), u(rng));  // anywhere near
+          if (i % 4 == 1) aim = p0;                                   // a vertex
+          if (i % 4 >= 2) aim = p0 + (p1 - p0) * (0.5 + 0.4 * u(rng)); // an edge
+          if (i % 4 == 3) {                                           // a few ulps beside it
+            for (int a = 0; a < 3; ++a)
+              for (int k = 0; k < 1 + i % 3; ++k)
+                aim[a] = std::nextafter(aim[a], u(rng) > 0 ? infinity : -infinity);
+          }
+          const Point3 origin = aim + 3.0 * scale * Vec3(u(rng), u(rng), u(rng));
+          const Ray r{origin, aim - origin};
+          if (r.direction == Vec3(0.0)) continue;
+          ++rays;
+          const unsigned mask = filterFor(r, largest).mayPass(
+              &mesh.positions().data()->x, mesh.triangles().data(), sizeof(MeshData::Triangle), 4);
+          for (std::uint32_t k = 0; k < 4; ++k) {
+            MeshHit hit;
+            const bool exact = mesh.intersectTriangle(k, r, -infinity, infinity, hit);
+            const bool kept = (mask >> k & 1u) != 0;
+            ASSERT_TRUE(kept || !exact) << "scale " << scale << " ray " << i << " triangle " << k;
+            accepted += exact;
+            if (i % 4 == 0 && !exact) {  // rays aimed anywhere: what the filter should spare
+              ++exactRejected;
+              rejected += !kept;
+            }
+          }
+        }
+      }
+      // Not vacuous: it spares the exact test nearly every triangle a ray aimed anywhere passes
+      // beside (rays aimed at a corner or an edge pass within its bound of the triangles
+      // sharing it, which it keeps), except for triangles small beside their distance from the
+      // origin, where float's rounding of the ray origin alone is as large as they are.
+      if (scale >= 1e-3 * glm::length(offset)) {
+        EXPECT_GT(rejected - rejectedBefore, 0.99 * (exactRejected - exactRejectedBefore))
+            << "scale " << scale << " offset " << offset.x;
+      }
+    }
+  }
+  EXPECT_GT(accepted, rays / 2);  // the rays do meet the fan
+}
+
+TEST(TriangleEdgeFilter, KeepsEverythingOutsideItsRange) {
+  const double origin[3] = {1e13, 0.0, 0.0};
+  const int axes[3] = {1, 2, 0};
+  const TriangleEdgeFilter far(origin, axes, 0.1, 0.2, 1.0);
+  EXPECT_FALSE(far.active());
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::uint32_t corners[3] = {0, 1, 2};
+  EXPECT_EQ(far.mayPass(positions, corners, sizeof corners, 1), 1u);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(TriangleEdgeFilter(origin, axes, nan, 0.0, 1.0).active());
+}
+
+}  // namespace
+}  // namespace hillray
