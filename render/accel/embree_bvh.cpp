@@ -207,10 +207,12 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
       !RayBoxTest(ray).clip(bounds_, nearT, farT)) {
     return Copy::nothingToMeet;
   }
-  const Vec3 scaled = ray.direction / largest;
+  // Scaled by 1 / largest first, so the length cannot overflow; by reciprocals rather than
+  // divisions (a few 2^-53 more in the direction and the length: nothing beside the margin).
+  const Vec3 scaled = ray.direction * (1.0 / largest);
   const double scaledLength = glm::length(scaled);
   out.length = largest * scaledLength;
-  const Vec3 unit = scaled / scaledLength;
+  const Vec3 unit = scaled * (1.0 / scaledLength);
   out.t0 = nearT - 2.0 * margin_ / out.length;
   const Point3 start = ray.origin + out.t0 * ray.direction;
   // The start's own rounding (a distant origin cancels against a long t0) must stay well

@@ -8,10 +8,10 @@
 // Why no hit is lost. Embree traces a float copy of the ray, parameterised by distance s: its
 // origin is the exact ray's point at tMin, rounded to float (or, when that point is farther
 // out than S + L in max norm, the point where the ray enters the box of all primitives), its
-// direction the exact one normalised and rounded. Let S = max |coordinate| of that box and L
-// its diagonal. Within the box the float copy lies within rho = 3 sqrt(3) u (S + L) of the
-// exact ray (u = 2^-24: the rounding of its origin, of max norm at most S + L, and of its
-// direction over a distance up to 2 (S + L)), and Embree's box tests err by a few u of the
+// direction the exact one normalised (in double, to a few 2^-53) and rounded. Let S = max
+// |coordinate| of that box and L its diagonal. Within the box the float copy lies within
+// rho = 3 sqrt(3) u (S + L) of the exact ray, to a few 2^-53 (u = 2^-24: the rounding of its
+// origin, of max norm at most S + L, and of its direction over a distance up to 2 (S + L)), and Embree's box tests err by a few u of the
 // coordinates (at most 8 u (S + L)). margin = 2^-18 (S + L) = 64 u (S + L) is several times
 // their sum. A primitive holding a point X of the exact ray, tMin < t(X) < tMax, has a widened
 // box holding the ball of radius margin round X; the float copy passes within rho of X, so it
