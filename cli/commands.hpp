@@ -19,6 +19,10 @@ struct ImageSize {
   int height = 480;
 };
 
+// The most pixels --width times --height may make: an image of this size holds 1.5 GB of
+// colour while it is rendered, and writing it takes more. Larger is refused before any work.
+inline constexpr long long maxImagePixels = 8192LL * 8192LL;
+
 // --color: whether diagnostics are coloured. auto: when stderr is a terminal, NO_COLOR is
 // unset or empty and TERM is not "dumb".
 enum class ColourChoice { automatic, always, never };

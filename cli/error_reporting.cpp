@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <new>
 #include <string>
 
 namespace hillray::cli {
@@ -45,6 +46,10 @@ int reportingErrors(const MessageOptions& messages, const std::function<int()>& 
     // The error keeps the file its diagnostics point into alive (or they outlive it).
     printDiagnostics(error.diagnostics(), messages);
   } catch (const AlreadyReported&) {
+  } catch (const std::bad_alloc&) {
+    // Where memory can run out, the code says what it was building (the scene's statement, a
+    // mesh, the image); this is only what is left.
+    printError("out of memory", messages);
   } catch (const std::exception& error) {
     printError(error.what(), messages);
   }

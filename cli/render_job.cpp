@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <set>
 #include <span>
 #include <sstream>
@@ -154,7 +155,9 @@ void checkRenderOutput(const fs::path& path, const RenderOptions& options) {
   }
 }
 
-int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
+namespace {
+
+int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
   const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
   const bool quiet = options.input.messages.quiet;
   const Tile region = renderRegion(options);
@@ -255,6 +258,18 @@ int renderToFile(const Evaluation& evaluation, const NamedValues& names, const R
   }
   display.restore();
   return 0;
+}
+
+}  // namespace
+
+int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
+  try {
+    return renderInTiles(evaluation, names, options);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("out of memory rendering the " + std::to_string(options.size.width) + "x" +
+                             std::to_string(options.size.height) +
+                             " image (building its acceleration structures, the image, or writing it)");
+  }
 }
 
 }  // namespace hillray::cli
