@@ -48,7 +48,8 @@ unsigned TriangleEdgeFilter::mayPass(const float* positions, const void* corners
     std::memcpy(index, bytes + std::size_t(lane < count ? lane : 0) * stride, sizeof index);
     for (int c = 0; c < 3; ++c) {
       const float* p = positions + 3 * std::size_t(index[c]);
-      const __m128 xy = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p)));
+      // x and y in one 8-byte load (__m128i may alias the floats), then z.
+      const __m128 xy = _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
       corner[c][lane] = _mm_movelh_ps(xy, _mm_load_ss(p + 2));
     }
   }
