@@ -33,6 +33,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace hillray::cli {
 namespace {
@@ -114,19 +115,27 @@ int renderCommand(const RenderOptions& options) {
       }
     }
     checkRenderOutput(frameOutputPath(output, range.first, range), options);
-    FrameScenes scenes(options.input);
-    for (int frame = range.first; frame <= range.last; ++frame) {
-      job.output = frameOutputPath(output, frame, range);
-      // --continue: a frame written whole (its image, no state file) is done; the interrupted
-      // frame is continued, the frames after it rendered.
+    // --continue: a frame written whole (its image, no state file) is done, and they are all
+    // named in one line; the interrupted frame is continued, the frames after it rendered.
+    std::vector<int> finished;
+    for (int frame = range.first; options.continueRender && frame <= range.last; ++frame) {
+      const std::filesystem::path image = frameOutputPath(output, frame, range);
       std::error_code error;
-      if (options.continueRender && std::filesystem::exists(job.output, error) &&
-          !std::filesystem::exists(stateFileFor(job.output), error)) {
-        if (!options.input.messages.quiet) {
-          std::cerr << "hillray: " << job.output.string() << " is finished: frame " << frame << " skipped\n";
-        }
+      if (std::filesystem::exists(image, error) && !std::filesystem::exists(stateFileFor(image), error)) {
+        finished.push_back(frame);
+      }
+    }
+    if (!finished.empty() && !options.input.messages.quiet) {
+      std::cerr << "hillray: " << output.string() << ": " << skippedFramesMessage(finished) << "\n";
+    }
+    FrameScenes scenes(options.input);
+    auto nextFinished = finished.begin();
+    for (int frame = range.first; frame <= range.last; ++frame) {
+      if (nextFinished != finished.end() && *nextFinished == frame) {
+        ++nextFinished;
         continue;
       }
+      job.output = frameOutputPath(output, frame, range);
       const NamedValues frameNames{{"clock", clockAt(range, frame)}};
       const Evaluation evaluation = scenes.evaluate(frameNames);
       const int status = renderToFile(evaluation, scenes.names(frameNames), job);

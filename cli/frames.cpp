@@ -111,4 +111,22 @@ std::filesystem::path withoutFramePattern(const std::filesystem::path& name) {
   return unescapePercents(name.string());
 }
 
+std::string frameRangesText(const std::vector<int>& frames) {
+  std::string text;
+  for (std::size_t i = 0; i < frames.size();) {
+    std::size_t end = i + 1;  // frames[i..end) are consecutive numbers
+    while (end < frames.size() && frames[end] == frames[end - 1] + 1) ++end;
+    if (!text.empty()) text += ", ";
+    text += std::to_string(frames[i]);
+    if (end - i > 1) text += "-" + std::to_string(frames[end - 1]);
+    i = end;
+  }
+  return text;
+}
+
+std::string skippedFramesMessage(const std::vector<int>& frames) {
+  return std::string(frames.size() == 1 ? "frame " : "frames ") + frameRangesText(frames) +
+         " already finished, skipped";
+}
+
 }  // namespace hillray::cli

@@ -9,7 +9,9 @@
 // its frames.
 
 #include <filesystem>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace hillray::cli {
 
@@ -34,5 +36,12 @@ std::filesystem::path frameOutputPath(const std::filesystem::path& name, int fra
 
 // `name` with `%%` read as `%` (the name of a single image).
 std::filesystem::path withoutFramePattern(const std::filesystem::path& name);
+
+// Frame numbers in ascending order as ranges: {1, 2, 3, 7, 9, 10} -> "1-3, 7, 9-10".
+std::string frameRangesText(const std::vector<int>& frames);
+
+// The one line `render --frames A:B --continue` prints for the frames it skips because they
+// were written whole: "frames 1-3, 7 already finished, skipped" ("frame 4 ..." for one).
+std::string skippedFramesMessage(const std::vector<int>& frames);
 
 }  // namespace hillray::cli

@@ -114,9 +114,21 @@ TEST_F(CliAnimation, AnInterruptedAnimationContinuesWhereItStopped) {
   ASSERT_TRUE(fs::remove(directory_ / "part2.png"));
   const CommandResult again = hillray("render moving.sdl -o part.png --continue" + options);
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_NE(again.err.find("part0.png is finished: frame 0 skipped"), std::string::npos) << again.err;
-  EXPECT_NE(again.err.find("part1.png is finished: frame 1 skipped"), std::string::npos) << again.err;
+  // One line for all the frames skipped, not one per frame.
+  EXPECT_NE(again.err.find("hillray: part.png: frames 0-1 already finished, skipped\n"), std::string::npos)
+      << again.err;
+  EXPECT_EQ(again.err.find("frame 0 "), std::string::npos) << again.err;
   EXPECT_EQ(readFile(directory_ / "part2.png"), readFile(directory_ / "whole2.png"));
+  // Frames skipped on both sides of one rendered again; quiet with -q.
+  ASSERT_TRUE(fs::remove(directory_ / "part1.png"));
+  const CommandResult middle = hillray("render moving.sdl -o part.png --continue" + options);
+  ASSERT_EQ(middle.status, 0) << middle.err;
+  EXPECT_NE(middle.err.find("hillray: part.png: frames 0, 2 already finished, skipped\n"), std::string::npos)
+      << middle.err;
+  EXPECT_EQ(readFile(directory_ / "part1.png"), readFile(directory_ / "whole1.png"));
+  const CommandResult quiet = hillray("render moving.sdl -o part.png --continue -q" + options);
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
 }
 
 // A render's -D values are part of what --continue checks: another value is another image.

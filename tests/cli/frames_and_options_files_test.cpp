@@ -49,6 +49,16 @@ TEST(FrameRange, OutputNames) {
   EXPECT_EQ(withoutFramePattern("50%%.png"), "50%.png");
 }
 
+TEST(FrameRange, SkippedFramesAreNamedAsRanges) {
+  EXPECT_EQ(frameRangesText({}), "");
+  EXPECT_EQ(frameRangesText({4}), "4");
+  EXPECT_EQ(frameRangesText({1, 2}), "1-2");
+  EXPECT_EQ(frameRangesText({1, 2, 3, 7, 9, 10}), "1-3, 7, 9-10");
+  EXPECT_EQ(frameRangesText({0, 2, 4}), "0, 2, 4");
+  EXPECT_EQ(skippedFramesMessage({4}), "frame 4 already finished, skipped");
+  EXPECT_EQ(skippedFramesMessage({1, 2, 3, 40}), "frames 1-3, 40 already finished, skipped");
+}
+
 TEST(OptionsFiles, OneOptionPerLine) {
   testing_support::ScratchDirectory directory("hillray-options-test");
   const std::string inner = (directory.path() / "inner.opts").string();
