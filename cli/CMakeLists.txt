@@ -35,23 +35,29 @@ target_link_libraries(hillray_cli PUBLIC hillray_interpreter hillray_povray hill
 # Pictures in the terminal (cli/terminal_pictures.cpp): libchafa, found through pkg-config.
 target_link_libraries(hillray_cli PRIVATE PkgConfig::CHAFA)
 
-# main.cpp and terminal_options.cpp are the only files that know CLI11.
-add_executable(hillray main.cpp terminal_options.cpp)
+# main.cpp, terminal_options.cpp and man_page.cpp are the only files that know CLI11.
+add_executable(hillray main.cpp terminal_options.cpp man_page.cpp)
 target_link_libraries(hillray PRIVATE hillray_cli CLI11::CLI11)
 install(TARGETS hillray RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The man page, from `hillray --help-all` (help2man, with the sections of hillray.h2m), built
-# with the binary and installed beside it. Without help2man (scripts/install-deps installs it)
-# there is no man page; the rest builds and installs.
+# The man page, by help2man from `hillray --help`, with two include files: hillray.h2m (the
+# prose: DESCRIPTION, ENVIRONMENT, FILES, EXAMPLES, SEE ALSO) and the sections `hillray
+# --man-sections` generates from the command line itself (SYNOPSIS, COMMANDS, OPTIONS, EXIT
+# STATUS: man_page.hpp). Built with the binary and installed beside it. Without help2man
+# (scripts/install-deps installs it) there is no man page; the rest builds and installs.
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
+  set(HILLRAY_MAN_SECTIONS ${CMAKE_CURRENT_BINARY_DIR}/hillray-sections.h2m)
   add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hillray.1
-    COMMAND ${HELP2MAN} --no-info --help-option=--help-all --version-option=--version
+    COMMAND sh -c "\"$1\" --man-sections > \"$2\"" sh $<TARGET_FILE:hillray> ${HILLRAY_MAN_SECTIONS}
+    COMMAND ${HELP2MAN} --no-info --help-option=--help --version-option=--version
             --name "ray tracer for F.S. Hill's SDL scene scripts"
             --include ${CMAKE_CURRENT_SOURCE_DIR}/hillray.h2m
+            --include ${HILLRAY_MAN_SECTIONS}
             --output ${CMAKE_CURRENT_BINARY_DIR}/hillray.1 $<TARGET_FILE:hillray>
     DEPENDS hillray ${CMAKE_CURRENT_SOURCE_DIR}/hillray.h2m
+    BYPRODUCTS ${HILLRAY_MAN_SECTIONS}
     COMMENT "Writing the man page hillray.1 (help2man)"
     VERBATIM)
   add_custom_target(hillray_man_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/hillray.1)

@@ -5,12 +5,14 @@
 #include "cli/commands.hpp"
 #include "cli/error_reporting.hpp"
 #include "cli/exit_status.hpp"
+#include "cli/man_page.hpp"
 #include "cli/options_file.hpp"
 #include "cli/terminal_options.hpp"
 #include "cli/watch_command.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -19,10 +21,31 @@
 
 namespace {
 
+// The groups of options several commands share: --help shows each under its heading, and the
+// man page (man_page.hpp) lists each once, in OPTIONS.
+constexpr const char* kSceneInputGroup = "Scene input";
+constexpr const char* kImageSizeGroup = "Image size";
+constexpr const char* kAntialiasingGroup = "Antialiasing";
+
+// While it lives, the options added to `command` go in `group`; then in CLI11's own again.
+class OptionGroup {
+ public:
+  OptionGroup(CLI::App& command, const char* group) : command_(command) {
+    command_.option_defaults()->group(group);
+  }
+  ~OptionGroup() { command_.option_defaults()->group("Options"); }
+  OptionGroup(const OptionGroup&) = delete;
+  OptionGroup& operator=(const OptionGroup&) = delete;
+
+ private:
+  CLI::App& command_;
+};
+
 // What every command that reads a scene takes: the scene, where its files are, the names the
 // command line binds, and how messages are shown.
 void addSceneInput(CLI::App& command, hillray::cli::SceneInput& input) {
   command.add_option("scene", input.scene, "scene script")->required()->check(CLI::ExistingFile);
+  const OptionGroup group(command, kSceneInputGroup);
   command.add_option("-I,--include-dir", input.includeDirectories,
                      "directory to search for meshes, pixmaps and includes (after the scene's own; "
                      "then HILLRAY_PATH)")
@@ -84,6 +107,7 @@ AntialiasingOptionFlags addAntialiasingOptions(CLI::App& command,
                                                hillray::AntialiasingSettings& settings) {
   using hillray::AntialiasingOption;
   using namespace hillray::cli;
+  const OptionGroup group(command, kAntialiasingGroup);
   AntialiasingOptionFlags flags;
   command
       .add_option_function<std::string>(
@@ -136,6 +160,7 @@ AntialiasingOptionFlags addAntialiasingOptions(CLI::App& command,
 }
 
 void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
+  const OptionGroup group(command, kImageSizeGroup);
   command.add_option("--width", size.width, "image width in pixels")
       ->check(CLI::Range(1, 65536))
       ->capture_default_str();
@@ -221,7 +246,8 @@ int main(int argc, char** argv) {
       "An argument @FILE is replaced by the options FILE holds, one per line (# starts a comment "
       "line).\n"
       "Exit status: 0 success; 1 an error in the scene or while rendering or writing; 2 a usage "
-      "error; 3 compare --min-match not met.\n"
+      "error; 3 compare --min-match not met; 130 stopped by Ctrl-C (render --continue finishes "
+      "it).\n"
       "Each command's options: hillray COMMAND --help.");
 
   RenderOptions render;
@@ -337,6 +363,11 @@ int main(int argc, char** argv) {
   accuracyApp->add_flag("--no-povray", accuracy.noPovray, "leave out POV-Ray's +AM1/+AM2 rows");
   addDialOptions(*accuracyApp, accuracy);
 
+  // For the build: the man page's generated sections (man_page.hpp).
+  if (argc == 2 && std::string(argv[1]) == manSectionsFlag) {
+    std::cout << manPageSections(app);
+    return exitSuccess;
+  }
   if (const std::optional<int> status = parseCommandLine(app, argc, argv)) return *status;
   render.antialiasingGiven = renderAntialiasing.given();
   render.bitDepthGiven = bitDepth->count() > 0;

@@ -22,7 +22,8 @@ TEST_F(Install, PutsHillrayItsManPageAndItsModuleUnderThePrefix) {
   if (HILLRAY_HAS_MAN_PAGE) {
     const std::string man = readFile(prefix / "share" / "man" / "man1" / "hillray.1");
     EXPECT_NE(man.find(".TH HILLRAY"), std::string::npos);
-    EXPECT_NE(man.find("EXIT STATUS"), std::string::npos);
+    EXPECT_NE(man.find(".SH \"EXIT STATUS\""), std::string::npos);
+    EXPECT_NE(man.find(".SH COMMANDS"), std::string::npos);
     EXPECT_NE(man.find("\\-\\-frames"), std::string::npos);  // every command's options
   }
   EXPECT_TRUE(fs::exists(prefix / "share" / "doc" / "hillray" / "tutorial.md"));
