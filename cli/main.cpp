@@ -185,8 +185,14 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(static_cast<int>(pointers.size()), pointers.data());
   } catch (const CLI::ParseError& error) {
-    const int status = app.exit(error);  // prints the help, the version or the error
-    return status == 0 ? hillray::cli::exitSuccess : hillray::cli::exitUsageError;
+    if (error.get_exit_code() == 0) {  // --help, --help-all, --version: printed by CLI11
+      app.exit(error);
+      return hillray::cli::exitSuccess;
+    }
+    // As every other usage error is printed: "hillray: error: ...".
+    hillray::cli::printError(error.what(), {});
+    std::cerr << "Run with --help or --help-all for more information.\n";
+    return hillray::cli::exitUsageError;
   }
   return std::nullopt;
 }

@@ -25,7 +25,13 @@ TEST_F(CliConventions, ExitStatusForEachKindOfFailure) {
   EXPECT_EQ(missingScene.status, 2);
   EXPECT_NE(missingScene.err.find("nowhere.sdl"), std::string::npos) << missingScene.err;
   EXPECT_EQ(hillray("export-pov scene.sdl").status, 2);            // -o is required there
-  EXPECT_EQ(hillray("render scene.sdl --bogus").status, 2);
+  const CommandResult unknown = hillray("render scene.sdl --bogus");
+  EXPECT_EQ(unknown.status, 2);
+  // Printed as hillray's own usage errors are (--aa none --samples 4 below).
+  EXPECT_EQ(missingScene.err.rfind("hillray: error: ", 0), 0u) << missingScene.err;
+  EXPECT_EQ(unknown.err.rfind("hillray: error: ", 0), 0u) << unknown.err;
+  EXPECT_NE(unknown.err.find("--bogus"), std::string::npos) << unknown.err;
+  EXPECT_EQ(hillray("render scene.sdl --aa none --samples 4").err.rfind("hillray: error: ", 0), 0u);
   EXPECT_EQ(hillray("").status, 2);
   EXPECT_EQ(hillray("render scene.sdl --width 0").status, 2);
   EXPECT_EQ(hillray("--help").status, 0);
