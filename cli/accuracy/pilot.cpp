@@ -2,10 +2,13 @@
 
 #include "cli/accuracy/measurement.hpp"
 #include "image/image_error.hpp"
+#include "render/render_statistics.hpp"
+#include "render/renderer.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -13,7 +16,7 @@
 namespace hillray::cli::accuracy {
 namespace {
 
-constexpr int kPilotRuns = 3;          // timing runs per pilot setting; the median counts
+constexpr int kPilotRuns = 3;          // timing runs per pilot setting; the least counts
 constexpr int kReferenceSamples = 16;  // the aa reference: jitter 16 x 16, as `hillray accuracy`
 
 // Merges the set fields of `from` into `into`.
@@ -22,6 +25,88 @@ void merge(TracerDials& into, const TracerDials& from) {
   if (from.weightCutoff) into.weightCutoff = from.weightCutoff;
   if (from.thresholds) into.thresholds = from.thresholds;
   if (from.teapotTessellation) into.teapotTessellation = from.teapotTessellation;
+}
+
+// A pilot render: its image, its CPU time (all threads; the least of the runs, as interference
+// from other work on the machine only adds time) and the rays it traced (every kind, counted:
+// the same in every run).
+struct PilotRender {
+  Image image;
+  double cpuSeconds = 0;
+  double rays = 0;
+};
+
+PilotRender renderCounted(const Scene& scene, RenderSettings settings, int runs) {
+  PilotRender result;
+  for (int run = 0; run < runs; ++run) {
+    RenderStatistics statistics;
+    settings.statistics = &statistics;
+    const std::clock_t start = std::clock();
+    Image image = renderScene(scene, settings);
+    const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
+    if (run == 0) {
+      result.image = std::move(image);
+      result.rays = double(statistics.totalRays());
+      result.cpuSeconds = seconds;
+    }
+    result.cpuSeconds = std::min(result.cpuSeconds, seconds);
+  }
+  return result;
+}
+
+// One setting of a dial as the pilot rendered it: its error (measured), its time and rays.
+struct PilotTrial {
+  Trial trial;
+  double meanSquaredError = 0;
+  PilotRender render;
+};
+
+// One live dial's pilot: each setting, and each reference (a tracer dial's reference is a
+// candidate too), with its error against the dial's reference.
+std::vector<PilotTrial> pilotDial(const DialInfo& dial, SceneVariants& scenes, const RenderSettings& base) {
+  const DialContext context{AntialiasingSettings{}, kReferenceSamples};
+  std::map<std::string, PilotRender> references;
+  std::vector<PilotTrial> trials;
+  const auto render = [&](const Trial& trial, int runs) {
+    RenderSettings settings = base;
+    settings.antialiasing = trial.antialiasing;
+    return renderCounted(scenes.with(trial.tracer), settings, runs);
+  };
+  for (const Trial& trial : dial.pilotSweep(context)) {
+    const Trial reference = dial.reference(context, trial);
+    const std::string key = reference.method + " " + reference.setting;
+    if (!references.count(key)) {
+      std::cerr << "hillray: pilot: reference " << key << "\n";
+      references.emplace(key, render(reference, dial.dial == Dial::aa ? 1 : kPilotRuns));
+      if (dial.dial != Dial::aa) trials.push_back({reference, 0.0, references.at(key)});
+    }
+    PilotRender result = render(trial, kPilotRuns);
+    const double rmse = measureError(result.image, references.at(key).image).all.rmse;
+    trials.push_back({trial, rmse * rmse, std::move(result)});
+  }
+  return trials;
+}
+
+// Whether a dial's renders differ in cost per ray: the aa dial's (adaptive's bookkeeping per
+// sample grows as its threshold falls) and the tessellation dial's (more triangles to test per
+// ray). The others change only how many rays are traced, each shaded as in the plain render.
+bool costPerRayVaries(Dial dial) { return dial == Dial::aa || dial == Dial::tessellation; }
+
+// CPU seconds per ray of the plain render's kind, from the pilot's renders that trace such rays
+// (the plain one, and those of the dials whose cost per ray does not vary): the sum of their
+// times over the sum of their rays, which a few dozen short renders each a little disturbed
+// by other work give far more steadily than one render's time does.
+double plainSecondsPerRay(const PilotRender& plain, const std::vector<Dial>& live,
+                          const std::vector<std::vector<PilotTrial>>& trials) {
+  double seconds = plain.cpuSeconds, rays = plain.rays;
+  for (size_t d = 0; d < live.size(); ++d) {
+    if (costPerRayVaries(live[d])) continue;
+    for (const PilotTrial& trial : trials[d]) {
+      seconds += trial.render.cpuSeconds;
+      rays += trial.render.rays;
+    }
+  }
+  return rays > 0 ? seconds / rays : 0.0;
 }
 
 // The settings no other is both faster and more accurate than, fastest first.
@@ -39,39 +124,29 @@ std::vector<PilotSetting> paretoFront(std::vector<PilotSetting> list) {
   return front;
 }
 
-// One live dial's pilot: each setting against the dial's reference, timed against `plain`.
-std::vector<PilotSetting> pilotDial(const DialInfo& dial, SceneVariants& scenes,
-                                    const RenderSettings& base, const Measured& plain,
-                                    double edgeScale) {
-  const DialContext context{AntialiasingSettings{}, kReferenceSamples};
-  std::map<std::string, Measured> references;
-  std::vector<PilotSetting> measured;
-  const auto render = [&](const Trial& trial, int runs) {
-    RenderSettings settings = base;
-    settings.antialiasing = trial.antialiasing;
-    return renderTimed(scenes.with(trial.tracer), settings, runs);
-  };
-  for (const Trial& trial : dial.pilotSweep(context)) {
-    const Trial reference = dial.reference(context, trial);
-    const std::string key = reference.method + " " + reference.setting;
-    if (!references.count(key)) {
-      std::cerr << "hillray: pilot: reference " << key << "\n";
-      // A tracer dial's reference is a candidate too: timed like the others.
-      references.emplace(key, render(reference, dial.dial == Dial::aa ? 1 : kPilotRuns));
-      if (dial.dial != Dial::aa) {
-        measured.push_back({reference, 0.0, references.at(key).cpuSeconds / plain.cpuSeconds});
-      }
+// A dial's settings as predicted at the full size: each one's time ratio to the plain render.
+// For a dial whose cost per ray does not vary it is the ratio of the rays counted; for the
+// others, of the CPU time to the plain render's as the calibrated cost per ray gives it. The
+// aa dial's error and extra time lie along edges: scaled by `edgeScale`.
+std::vector<PilotSetting> predictedSettings(const DialInfo& dial, const std::vector<PilotTrial>& trials,
+                                            const PilotRender& plain, double secondsPerRay,
+                                            double edgeScale) {
+  std::vector<PilotSetting> settings;
+  const double plainSeconds = secondsPerRay * plain.rays;
+  for (const PilotTrial& trial : trials) {
+    PilotSetting setting{trial.trial, trial.meanSquaredError, 1.0};
+    if (!costPerRayVaries(dial.dial)) {
+      setting.timeRatio = plain.rays > 0 ? trial.render.rays / plain.rays : 1.0;
+    } else if (plainSeconds > 0) {
+      setting.timeRatio = trial.render.cpuSeconds / plainSeconds;
     }
-    const Measured result = render(trial, kPilotRuns);
-    const double rmse = measureError(result.image, references.at(key).image).all.rmse;
-    PilotSetting setting{trial, rmse * rmse, result.cpuSeconds / plain.cpuSeconds};
     if (dial.alongEdges) {
       setting.meanSquaredError *= edgeScale;
       setting.timeRatio = 1.0 + (setting.timeRatio - 1.0) * edgeScale;
     }
-    measured.push_back(setting);
+    settings.push_back(setting);
   }
-  return paretoFront(std::move(measured));
+  return paretoFront(std::move(settings));
 }
 
 }  // namespace
@@ -105,24 +180,30 @@ SettingsChoice chooseSettings(SceneVariants& scenes, ImageSize full, int threads
   base.height = choice.pilotSize.height;
   base.threads = threads;
   std::cerr << "hillray: pilot at " << base.width << "x" << base.height << "\n";
-  const Measured plain = renderTimed(scenes.base(), base, kPilotRuns);
+  const PilotRender plain = renderCounted(scenes.base(), base, kPilotRuns);
   const double edgeScale = double(choice.pilotSize.width) / full.width;
 
   std::vector<Dial> live;
-  std::vector<std::vector<PilotSetting>> fronts;
+  std::vector<std::vector<PilotTrial>> trials;
   for (const DialInfo& dial : dials()) {
     if (const std::string moot = dial.mootReason(scenes.base()); !moot.empty()) {
       choice.mootDials.push_back(std::string(dial.name) + ": " + moot);
       continue;
     }
     live.push_back(dial.dial);
-    fronts.push_back(pilotDial(dial, scenes, base, plain, edgeScale));
+    trials.push_back(pilotDial(dial, scenes, base));
+  }
+  choice.secondsPerRay = plainSecondsPerRay(plain, live, trials);
+  std::vector<std::vector<PilotSetting>> fronts;
+  for (size_t d = 0; d < live.size(); ++d) {
+    fronts.push_back(predictedSettings(dialInfo(live[d]), trials[d], plain, choice.secondsPerRay, edgeScale));
   }
 
   // Every combination of the fronts' settings, as an odometer over their indices.
+  // The plain render at the full size: its rays scale with the pixel count.
   const double pixelScale = double(full.width) * full.height /
                             (double(choice.pilotSize.width) * choice.pilotSize.height);
-  const double plainSeconds = plain.cpuSeconds * pixelScale;
+  const double plainSeconds = choice.secondsPerRay * plain.rays * pixelScale;
   std::vector<size_t> index(fronts.size(), 0), best;
   double bestRmse = 0, bestSeconds = 0;
   bool bestMeets = false;

@@ -1,17 +1,30 @@
 #pragma once
 // What `hillray render --target-rmse E` / `--time-budget S` renders with: a quick pilot at a
-// low resolution measures each live dial's sweep (dials.hpp: the aa dial's none and adaptive
-// thresholds, the tracer dials' sweeps from their coarsest), each setting against its dial's
-// converged reference and timed against the plain render; then every combination of the
+// low resolution renders each live dial's sweep (dials.hpp: the aa dial's none and adaptive
+// thresholds, the tracer dials' sweeps from their coarsest), each setting measured against its
+// dial's converged reference, timed (CPU) and its rays counted; then every combination of the
 // dials' settings is predicted, and the cheapest predicted to reach E (or the most accurate
 // predicted within S) is chosen.
 //
 // The prediction takes the dials as independent: the squared errors add (RMSE = the root of
-// the sum of the dials' mean squared errors), and the times multiply (the plain render's time,
-// scaled to the full size by the pixel count, times each dial's ratio to it). The aa dial's
-// error and extra rays lie along edges, whose share of the pixels falls as 1 / width: its
-// mean squared error and its extra time are scaled by pilot width / full width. How often the
-// prediction holds is measured in docs/accuracy.md.
+// the sum of the dials' mean squared errors), and the times multiply: the plain render's time
+// at the full size, times each dial's ratio to it.
+//   - The plain render's time is its rays (scaled by the pixel count) times a CPU cost per ray
+//     calibrated by the pilot itself, from every pilot render whose rays cost what the plain
+//     render's do (the plain one and the depth, cutoff and thresholds sweeps): their summed
+//     time over their summed rays. One render of a few milliseconds, timed on a shared
+//     machine, is off by tens of percent; a few dozen summed are not.
+//   - The depth, cutoff and thresholds dials change how many rays are traced, not what a ray
+//     costs: a setting's ratio is its counted rays over the plain render's, exact and free of
+//     timing noise (timed ratios of such short renders, multiplied over three dials, put the
+//     prediction off by a factor of 2 to 5 on mirror and glass scenes).
+//   - The aa dial (adaptive's work per sample grows as its threshold falls) and the
+//     tessellation dial (more triangles per ray) change what a ray costs: their ratio is the
+//     setting's CPU time (the least of 3 runs) over the plain render's as calibrated above.
+//   - The aa dial's error and extra rays lie along edges, whose share of the pixels falls as
+//     1 / width: its mean squared error and its extra time are scaled by pilot width / full
+//     width.
+// How often the prediction holds is measured in docs/accuracy.md.
 
 #include "cli/accuracy/dials.hpp"
 #include "cli/accuracy/scene_variants.hpp"
@@ -37,7 +50,7 @@ struct AccuracyGoal {
 struct PilotSetting {
   Trial trial;
   double meanSquaredError = 0;  // 8-bit steps squared, against the dial's reference
-  double timeRatio = 1;         // its CPU time over the plain render's
+  double timeRatio = 1;         // its CPU time over the plain render's (predicted at the full size)
 };
 
 struct ChosenDial {
@@ -48,6 +61,7 @@ struct ChosenDial {
 struct SettingsChoice {
   ImageSize pilotSize;
   double pilotSeconds = 0;            // the pilot's own time, all renders
+  double secondsPerRay = 0;           // the plain render's CPU cost per ray, as calibrated
   std::vector<ChosenDial> dials;      // the live dials, in Dial order
   std::vector<std::string> mootDials;  // "depth: why", the dials left as they are
   bool goalMet = false;               // predicted to meet the goal (else the nearest)

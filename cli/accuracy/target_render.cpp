@@ -19,8 +19,8 @@ int renderToGoal(const RenderOptions& options) {
   const AccuracyGoal goal{options.targetRmse, options.timeBudget};
   const SettingsChoice choice = chooseSettings(scenes, options.size, options.threads, goal);
 
-  std::printf("pilot: %dx%d, %s s\n", choice.pilotSize.width, choice.pilotSize.height,
-              number(choice.pilotSeconds, 3).c_str());
+  std::printf("pilot: %dx%d, %s s, %s CPU ns per ray\n", choice.pilotSize.width, choice.pilotSize.height,
+              number(choice.pilotSeconds, 3).c_str(), number(choice.secondsPerRay * 1e9, 0).c_str());
   for (const std::string& moot : choice.mootDials) std::printf("left as it is: %s\n", moot.c_str());
   for (const ChosenDial& dial : choice.dials) {
     const DialInfo& info = dialInfo(dial.dial);
