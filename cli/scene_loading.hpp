@@ -42,6 +42,9 @@ void reportWarnings(const std::vector<Diagnostic>& warnings, const MessageOption
 // The warnings as errors, with a note saying why (--warnings-as-errors).
 std::vector<Diagnostic> warningsAsErrors(std::vector<Diagnostic> warnings);
 
+// parseFile, with running out of memory named as reading and parsing this scene.
+ast::Program parseSceneFile(const std::filesystem::path& scene);
+
 // Parses the scene and evaluates it with the -D names and `extraNames` (clock, for --frames),
 // then reports its warnings. Throws SourceError, UsageError, AlreadyReported.
 LoadedScene loadScene(const SceneInput& input, const NamedValues& extraNames = {});

@@ -100,13 +100,27 @@ fs::path findFile(const std::string& name, const fs::path& firstDirectory, const
     if (!error && type != fs::file_type::not_found && !notRegular) notRegular.emplace(candidate, type);
   }
   if (notRegular) refuseKind(name, notRegular->first, notRegular->second, where, role);
+  // The name as messages show it (printable ASCII, \xNN for other bytes); whole in the notes.
+  const auto printable = [](const std::string& text) {
+    std::string shown;
+    for (const char c : text) {
+      const auto byte = static_cast<unsigned char>(c);
+      if (byte >= 0x20 && byte < 0x7f) {
+        shown += c;
+      } else {
+        static constexpr char hex[] = "0123456789ABCDEF";
+        shown += {'\\', 'x', hex[byte >> 4], hex[byte & 15]};
+      }
+    }
+    return shown;
+  };
   std::vector<std::string> notes;
-  for (const fs::path& candidate : candidates) notes.push_back("note: looked for " + candidate.string());
+  for (const fs::path& candidate : candidates) notes.push_back("note: looked for " + printable(candidate.string()));
   if (!written.is_absolute()) {
     notes.push_back("note: add directories to search with -I DIR or HILLRAY_PATH=DIR1:DIR2");
   }
   if (auto note = curlyQuoteNote(name)) notes.push_back(std::move(*note));
-  fail(where, what + " `" + name + "` not found", std::move(notes));
+  fail(where, what + " " + quotedText(name) + " not found", std::move(notes));
 }
 
 }  // namespace hillray
