@@ -27,15 +27,7 @@ void merge(TracerDials& into, const TracerDials& from) {
   if (from.teapotTessellation) into.teapotTessellation = from.teapotTessellation;
 }
 
-// A pilot render: its image, its CPU time (all threads; the least of the runs, as interference
-// from other work on the machine only adds time) and the rays it traced (every kind, counted:
-// the same in every run).
-struct PilotRender {
-  Image image;
-  double cpuSeconds = 0;
-  double rays = 0;
-};
-
+// Renders `runs` times: the first run's image and rays, the least CPU time.
 PilotRender renderCounted(const Scene& scene, RenderSettings settings, int runs) {
   PilotRender result;
   for (int run = 0; run < runs; ++run) {
@@ -53,13 +45,6 @@ PilotRender renderCounted(const Scene& scene, RenderSettings settings, int runs)
   }
   return result;
 }
-
-// One setting of a dial as the pilot rendered it: its error (measured), its time and rays.
-struct PilotTrial {
-  Trial trial;
-  double meanSquaredError = 0;
-  PilotRender render;
-};
 
 // One live dial's pilot: each setting, and each reference (a tracer dial's reference is a
 // candidate too), with its error against the dial's reference.
@@ -87,28 +72,6 @@ std::vector<PilotTrial> pilotDial(const DialInfo& dial, SceneVariants& scenes, c
   return trials;
 }
 
-// Whether a dial's renders differ in cost per ray: the aa dial's (adaptive's bookkeeping per
-// sample grows as its threshold falls) and the tessellation dial's (more triangles to test per
-// ray). The others change only how many rays are traced, each shaded as in the plain render.
-bool costPerRayVaries(Dial dial) { return dial == Dial::aa || dial == Dial::tessellation; }
-
-// CPU seconds per ray of the plain render's kind, from the pilot's renders that trace such rays
-// (the plain one, and those of the dials whose cost per ray does not vary): the sum of their
-// times over the sum of their rays, which a few dozen short renders each a little disturbed
-// by other work give far more steadily than one render's time does.
-double plainSecondsPerRay(const PilotRender& plain, const std::vector<Dial>& live,
-                          const std::vector<std::vector<PilotTrial>>& trials) {
-  double seconds = plain.cpuSeconds, rays = plain.rays;
-  for (size_t d = 0; d < live.size(); ++d) {
-    if (costPerRayVaries(live[d])) continue;
-    for (const PilotTrial& trial : trials[d]) {
-      seconds += trial.render.cpuSeconds;
-      rays += trial.render.rays;
-    }
-  }
-  return rays > 0 ? seconds / rays : 0.0;
-}
-
 // The settings no other is both faster and more accurate than, fastest first.
 std::vector<PilotSetting> paretoFront(std::vector<PilotSetting> list) {
   std::stable_sort(list.begin(), list.end(), [](const PilotSetting& a, const PilotSetting& b) {
@@ -124,10 +87,23 @@ std::vector<PilotSetting> paretoFront(std::vector<PilotSetting> list) {
   return front;
 }
 
-// A dial's settings as predicted at the full size: each one's time ratio to the plain render.
-// For a dial whose cost per ray does not vary it is the ratio of the rays counted; for the
-// others, of the CPU time to the plain render's as the calibrated cost per ray gives it. The
-// aa dial's error and extra time lie along edges: scaled by `edgeScale`.
+}  // namespace
+
+bool costPerRayVaries(Dial dial) { return dial == Dial::aa || dial == Dial::tessellation; }
+
+double plainSecondsPerRay(const PilotRender& plain, const std::vector<Dial>& live,
+                          const std::vector<std::vector<PilotTrial>>& trials) {
+  double seconds = plain.cpuSeconds, rays = plain.rays;
+  for (size_t d = 0; d < live.size(); ++d) {
+    if (costPerRayVaries(live[d])) continue;
+    for (const PilotTrial& trial : trials[d]) {
+      seconds += trial.render.cpuSeconds;
+      rays += trial.render.rays;
+    }
+  }
+  return rays > 0 ? seconds / rays : 0.0;
+}
+
 std::vector<PilotSetting> predictedSettings(const DialInfo& dial, const std::vector<PilotTrial>& trials,
                                             const PilotRender& plain, double secondsPerRay,
                                             double edgeScale) {
@@ -148,8 +124,6 @@ std::vector<PilotSetting> predictedSettings(const DialInfo& dial, const std::vec
   }
   return paretoFront(std::move(settings));
 }
-
-}  // namespace
 
 AntialiasingSettings SettingsChoice::antialiasing() const {
   for (const ChosenDial& dial : dials) {

@@ -29,6 +29,7 @@
 #include "cli/accuracy/dials.hpp"
 #include "cli/accuracy/scene_variants.hpp"
 #include "cli/commands.hpp"
+#include "image/image.hpp"
 
 #include <optional>
 #include <string>
@@ -72,6 +73,45 @@ struct SettingsChoice {
   AntialiasingSettings antialiasing() const;
   TracerDials tracer() const;
 };
+
+// The parts of the prediction, for the tests.
+
+// A pilot render: its image, its CPU time (all threads; the least of the runs, as interference
+// from other work on the machine only adds time) and the rays it traced (every kind, counted:
+// the same in every run).
+struct PilotRender {
+  Image image;
+  double cpuSeconds = 0;
+  double rays = 0;
+};
+
+// One setting of a dial as the pilot rendered it: its error against the dial's reference (8-bit
+// steps squared, at the pilot's size), its time and rays.
+struct PilotTrial {
+  Trial trial;
+  double meanSquaredError = 0;
+  PilotRender render;
+};
+
+// Whether a dial's settings change what a ray costs: the aa dial's (adaptive's bookkeeping per
+// sample grows as its threshold falls) and the tessellation dial's (more triangles to test per
+// ray). The others change only how many rays are traced, each shaded as in the plain render.
+bool costPerRayVaries(Dial dial);
+
+// CPU seconds per ray of the plain render's kind, from the pilot's renders that trace such rays
+// (the plain one, and those of the dials in `live` whose cost per ray does not vary, `trials`
+// in the same order): the sum of their times over the sum of their rays.
+double plainSecondsPerRay(const PilotRender& plain, const std::vector<Dial>& live,
+                          const std::vector<std::vector<PilotTrial>>& trials);
+
+// A dial's settings as predicted at the full size, the ones worth choosing (no other both
+// faster and more accurate), fastest first: each one's time ratio to the plain render is its
+// rays over the plain render's where the cost per ray does not vary, else its CPU time over
+// the plain render's as `secondsPerRay` prices it; the aa dial's error and extra time are
+// scaled by `edgeScale` (pilot width / full width).
+std::vector<PilotSetting> predictedSettings(const DialInfo& dial, const std::vector<PilotTrial>& trials,
+                                            const PilotRender& plain, double secondsPerRay,
+                                            double edgeScale);
 
 // The pilot's size for a render of `full`: at most kPilotWidth wide, the same shape.
 inline constexpr int kPilotWidth = 80;
