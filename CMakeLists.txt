@@ -19,6 +19,26 @@ find_package(Threads REQUIRED)
 # headers come from libglib2.0-dev (which libchafa-dev does not pull in).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHAFA REQUIRED IMPORTED_TARGET chafa)
+# MPI (Open MPI: libopenmpi-dev) spreads one render over many processes and machines
+# (cluster/, docs/cluster.md). Optional: HILLRAY_MPI=AUTO (the default) uses it when CMake finds
+# it, ON requires it, OFF builds without it; without it `render` under mpirun is refused with
+# a message, and everything else is the same.
+set(HILLRAY_MPI AUTO CACHE STRING "MPI for distributed renders: AUTO, ON or OFF")
+set_property(CACHE HILLRAY_MPI PROPERTY STRINGS AUTO ON OFF)
+# hillray calls MPI's C functions from C++ (MPI_CXX_SKIP_MPICXX: not the deprecated C++ API).
+set(MPI_CXX_SKIP_MPICXX ON)
+if(HILLRAY_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+elseif(HILLRAY_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  set(HILLRAY_HAVE_MPI ON)
+  message(STATUS "hillray: distributed renders over MPI ${MPI_CXX_VERSION} (HILLRAY_MPI=${HILLRAY_MPI})")
+else()
+  set(HILLRAY_HAVE_MPI OFF)
+  message(STATUS "hillray: built without MPI (HILLRAY_MPI=${HILLRAY_MPI}); `render` under mpirun is refused")
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Closed families (ShapeKind, the antialiasing methods, ...) are switched on without `default:`;
@@ -38,6 +58,7 @@ add_subdirectory(grammar)
 add_subdirectory(platform)
 add_subdirectory(image)
 add_subdirectory(render)
+add_subdirectory(cluster)
 add_subdirectory(interpreter)
 add_subdirectory(povray)
 add_subdirectory(cli)

@@ -7,6 +7,7 @@ add_library(hillray_cli STATIC
   image_region.cpp
   render_state.cpp
   render_job.cpp
+  distributed_render.cpp
   view_command.cpp
   watch_command.cpp
   commands.cpp
@@ -22,7 +23,7 @@ add_library(hillray_cli STATIC
   accuracy/gnuplot_writer.cpp
 )
 target_include_directories(hillray_cli PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_cli PUBLIC hillray_interpreter hillray_povray hillray_platform)
+target_link_libraries(hillray_cli PUBLIC hillray_interpreter hillray_povray hillray_platform hillray_cluster)
 # Pictures in the terminal (cli/terminal_pictures.cpp): libchafa, found through pkg-config.
 target_link_libraries(hillray_cli PRIVATE PkgConfig::CHAFA)
 

@@ -2,6 +2,7 @@
 
 #include "cli/scene_loading.hpp"
 
+#include "cli/distributed_render.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/render_job.hpp"
 #include "cli/scene_json.hpp"
@@ -57,6 +58,7 @@ Image renderWithProgress(const Scene& scene, RenderSettings settings) {
 
 int renderCommand(const RenderOptions& options) {
   return reportingErrors([&] {
+    if (distributedLaunch(options)) return distributedRender(options);
     checkImageOutputPath(options.output, ImageWriteOptions{options.bitDepth, options.alpha});
     const LoadedScene loaded = loadScene(options.input);
     return renderToFile(loaded, options);

@@ -41,6 +41,9 @@ struct RenderOptions {
   bool continueRender = false;        // --continue: finish from OUT.hillray-state
   std::optional<RegionSpec> region;   // --region x0:y0:x1:y1 (none: the whole frame)
   bool crop = false;                  // --crop: write only the region
+  // --distributed: share the render between MPI ranks even if no launcher is seen in the
+  // environment (cli/distributed_render.hpp, docs/cluster.md).
+  bool distributed = false;
 };
 
 struct CheckOptions {

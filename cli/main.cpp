@@ -115,6 +115,9 @@ int main(int argc, char** argv) {
   renderApp->add_flag("--alpha", render.alpha,
                       "alpha channel: 1 where a camera ray meets an object, 0 on the background");
 
+  renderApp->add_flag("--distributed", render.distributed,
+                      "share the render between the ranks of an MPI job (automatic under mpirun or srun; "
+                      "docs/cluster.md)");
   // The terminal workflow: render's --preview, --continue, --region, --crop; watch; view
   // (cli/terminal_options.hpp).
   addRenderTerminalOptions(*renderApp, render);

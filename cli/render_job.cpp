@@ -135,6 +135,40 @@ Image outputImage(const Image& frame, const Tile& region, bool crop) {
   return out;
 }
 
+RenderState startingState(const LoadedScene& loaded, const RenderOptions& options, const Tile& region,
+                          const TileRenderer& renderer, int wantedTiles) {
+  const fs::path statePath = stateFileFor(options.output);
+  RenderState state;
+  state.identity = renderIdentity(loaded, options, region);
+  state.image = renderer.blankImage();
+  if (!options.continueRender) return state;
+  std::error_code error;
+  if (fs::exists(statePath, error)) {
+    RenderState stored = readRenderState(statePath);
+    const std::string mismatch = identityMismatch(stored.identity, state.identity);
+    if (!mismatch.empty()) {
+      throw std::runtime_error("cannot continue from '" + statePath.string() + "': " + mismatch +
+                               "; render without --continue to start again");
+    }
+    state.tiles = std::move(stored.tiles);
+    state.image = std::move(stored.image);
+    std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
+              << wantedTiles << " tiles already rendered\n";
+  } else {
+    std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
+  }
+  return state;
+}
+
+std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int>& finished) {
+  const std::set<int> already(finished.begin(), finished.end());
+  std::vector<int> remaining;
+  for (const int index : wanted) {
+    if (already.count(index) == 0) remaining.push_back(index);
+  }
+  return remaining;
+}
+
 int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
   const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
   const Tile region = renderRegion(options);
@@ -142,32 +176,8 @@ int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
   TileRenderer renderer(loaded.evaluation.scene, renderSettingsFor(options));
   const std::vector<int> wanted = tilesMeeting(renderer.tiles(), region);
 
-  // What an earlier, interrupted run left.
-  RenderState state;
-  state.identity = renderIdentity(loaded, options, region);
-  state.image = renderer.blankImage();
-  if (options.continueRender) {
-    std::error_code error;
-    if (fs::exists(statePath, error)) {
-      RenderState stored = readRenderState(statePath);
-      const std::string mismatch = identityMismatch(stored.identity, state.identity);
-      if (!mismatch.empty()) {
-        throw std::runtime_error("cannot continue from '" + statePath.string() + "': " + mismatch +
-                                 "; render without --continue to start again");
-      }
-      state.tiles = std::move(stored.tiles);
-      state.image = std::move(stored.image);
-      std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
-                << wanted.size() << " tiles already rendered\n";
-    } else {
-      std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
-    }
-  }
-  const std::set<int> already(state.tiles.begin(), state.tiles.end());
-  std::vector<int> remaining;
-  for (const int index : wanted) {
-    if (already.count(index) == 0) remaining.push_back(index);
-  }
+  RenderState state = startingState(loaded, options, region, renderer, static_cast<int>(wanted.size()));
+  const std::vector<int> remaining = tilesLeft(wanted, state.tiles);
   const int total = static_cast<int>(wanted.size());
   const int doneAtStart = total - static_cast<int>(remaining.size());
 

@@ -11,6 +11,8 @@
 #include "image/image.hpp"
 #include "render/renderer.hpp"
 
+#include <vector>
+
 namespace hillray::cli {
 
 // The exit status of a render stopped by Ctrl-C (SIGINT) or SIGTERM: 128 + SIGINT, as a shell
@@ -30,6 +32,15 @@ RenderIdentity renderIdentity(const LoadedScene& loaded, const RenderOptions& op
 // The image as written: the frame with everything outside `region` black (alpha 0), or with
 // `crop` the region alone.
 Image outputImage(const Image& frame, const Tile& region, bool crop);
+
+// The state a render starts from: with --continue and a state file beside OUT, its finished
+// tiles and their pixels (throws std::runtime_error if the state belongs to another scene,
+// file version or options); else no tile finished. Says on stderr which, with --continue.
+RenderState startingState(const LoadedScene& loaded, const RenderOptions& options, const Tile& region,
+                          const TileRenderer& renderer, int wantedTiles);
+
+// The tiles of `wanted` not in `finished`, in `wanted`'s order.
+std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int>& finished);
 
 // Renders and writes options.output (and on an interrupt the state file); returns the exit
 // status (0, or interruptedExitStatus). Throws for errors, as the commands report them.

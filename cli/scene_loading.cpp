@@ -8,14 +8,19 @@
 namespace hillray::cli {
 
 LoadedScene loadScene(const SceneInput& input) {
+  return loadSceneFrom(input.scene, searchPath(input.includeDirectories), input.teapotTessellation, true);
+}
+
+LoadedScene loadSceneFrom(const std::filesystem::path& scene, const std::vector<std::filesystem::path>& searchDirectories,
+                          int teapotTessellation, bool printWarnings) {
   LoadedScene loaded;
-  loaded.program = parseFile(input.scene);
+  loaded.program = parseFile(scene);
   EvaluationOptions options;
-  options.searchDirectories = searchPath(input.includeDirectories);
-  options.teapotTessellation = input.teapotTessellation;
+  options.searchDirectories = searchDirectories;
+  options.teapotTessellation = teapotTessellation;
   loaded.evaluation = evaluate(loaded.program, options);
-  for (const Diagnostic& warning : loaded.evaluation.warnings) {
-    std::cerr << formatDiagnostic(warning);
+  if (printWarnings) {
+    for (const Diagnostic& warning : loaded.evaluation.warnings) std::cerr << formatDiagnostic(warning);
   }
   return loaded;
 }

@@ -5,6 +5,9 @@
 #include "grammar/ast.hpp"
 #include "interpreter/interpreter.hpp"
 
+#include <filesystem>
+#include <vector>
+
 namespace hillray::cli {
 
 // A loaded scene: the program must outlive the scene, whose provenance points into it.
@@ -15,5 +18,11 @@ struct LoadedScene {
 
 // Parses and evaluates `input` (throws SourceError); prints the warnings on stderr.
 LoadedScene loadScene(const SceneInput& input);
+
+// Parses and evaluates `scene` with exactly these search directories (HILLRAY_PATH is not
+// added); prints the warnings on stderr only if `printWarnings`. A distributed render's other
+// ranks load the scene rank 0 sent them this way (cli/distributed_render.hpp).
+LoadedScene loadSceneFrom(const std::filesystem::path& scene, const std::vector<std::filesystem::path>& searchDirectories,
+                          int teapotTessellation, bool printWarnings);
 
 }  // namespace hillray::cli

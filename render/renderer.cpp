@@ -224,11 +224,13 @@ std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& 
   auto work = [&] {
     threadCounters() = ThreadCounters{};
     std::uint64_t raysReported = 0;
+    int tile = -1;
     try {
       while (!stop.load()) {
         const int k = next++;
         if (k >= total) break;
-        context.render(indices[k], image);
+        tile = indices[k];
+        context.render(tile, image);
         const std::uint64_t rays = raysCounted(threadCounters());
         context.rays += rays - raysReported;
         raysReported = rays;
@@ -236,9 +238,13 @@ std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& 
         finishedQueue.push_back(indices[k]);
         changed.notify_one();
       }
+    } catch (const std::exception& error) {
+      const std::lock_guard lock(mutex);
+      if (!failure) failure = std::make_exception_ptr(TileFailure(tile, error.what()));
+      stop = true;
     } catch (...) {
       const std::lock_guard lock(mutex);
-      if (!failure) failure = std::current_exception();
+      if (!failure) failure = std::make_exception_ptr(TileFailure(tile, "an unknown error"));
       stop = true;
     }
     {

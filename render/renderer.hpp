@@ -18,6 +18,8 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace hillray {
@@ -64,6 +66,17 @@ struct TileSetControl {
   std::function<bool()> shouldStop;
 };
 
+// What TileRenderer::renderTiles throws when rendering a tile fails: the error's own message,
+// and which tile it was (a distributed render names it: cli/distributed_render.hpp).
+class TileFailure : public std::runtime_error {
+ public:
+  TileFailure(int tile, const std::string& what) : std::runtime_error(what), tile_(tile) {}
+  int tile() const { return tile_; }
+
+ private:
+  int tile_;
+};
+
 class TileRenderer {
  public:
   // Prepares the camera, the intersector and the tracer once for every tile. Throws
@@ -87,7 +100,7 @@ class TileRenderer {
   // Renders the tiles `indices` (each once) into `image` on settings.threads worker threads.
   // Returns the indices finished, in the order they finished: all of them unless
   // control.shouldStop said stop. Exceptions from the callbacks propagate after the workers
-  // have stopped.
+  // have stopped; a tile that fails to render is thrown as a TileFailure naming it.
   std::vector<int> renderTiles(std::span<const int> indices, Image& image,
                                const TileSetControl& control = {});
 

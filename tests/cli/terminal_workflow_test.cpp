@@ -527,7 +527,8 @@ TEST_F(TerminalWorkflowTest, WatchTakesEveryOptionOfRenderButContinue) {
     const size_t dashes = line.find("--");
     if (dashes == std::string::npos || line.find_first_not_of(' ') != line.find('-')) continue;
     const std::string flag = line.substr(dashes, line.find_first_of(" ,", dashes) - dashes);
-    if (flag == "--continue" || flag == "--help") continue;
+    // --distributed: a render shared between MPI ranks is a batch job (docs/cluster.md).
+    if (flag == "--continue" || flag == "--help" || flag == "--distributed") continue;
     EXPECT_NE(watch.out.find(flag), std::string::npos) << flag << " is an option of render but not of watch";
     ++checked;
   }
