@@ -4,6 +4,7 @@
 
 #include "cli/image_region.hpp"
 #include "cli/terminal_pictures.hpp"
+#include "interpreter/read_policy.hpp"
 #include "render/antialiasing/antialiasing.hpp"
 
 #include <filesystem>
@@ -23,6 +24,7 @@ struct SceneInput {
   std::filesystem::path scene;
   std::vector<std::filesystem::path> includeDirectories;  // -I DIR, searched before HILLRAY_PATH
   int teapotTessellation = 8;  // --teapot-tessellation N: quads per Bezier patch side
+  ReadAccess readAccess;       // --allow-read DIR, --io unrestricted (interpreter/read_policy.hpp)
 };
 
 struct RenderOptions {

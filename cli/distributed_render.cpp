@@ -102,7 +102,13 @@ class Worker {
       mirror.emplace("hillray-rank-" + std::to_string(world_.rank()) + "-");
       const cluster::SceneBundle moved = cluster::writeMirror(bundle, mirror->path());
       std::vector<fs::path> search(moved.searchDirectories.begin(), moved.searchDirectories.end());
-      loaded = loadSceneFrom(moved.scene, search, moved.teapotTessellation, false);
+      // Rank 0 has applied the read policy; here the copies are read under the same rule,
+      // the --allow-read directories moved into the mirror as the files were.
+      ReadAccess access = options_.input.readAccess;
+      for (fs::path& directory : access.allowedDirectories) {
+        directory = cluster::mirroredPath(mirror->path(), fs::absolute(directory).lexically_normal().string());
+      }
+      loaded = loadSceneFrom(moved.scene, search, moved.teapotTessellation, access, false);
       renderer = std::make_unique<TileRenderer>(loaded.evaluation.scene, renderSettingsFor(options_));
     } catch (const std::exception& error) {
       return failed({-1, error.what()});

@@ -20,9 +20,9 @@ struct LoadedScene {
 LoadedScene loadScene(const SceneInput& input);
 
 // Parses and evaluates `scene` with exactly these search directories (HILLRAY_PATH is not
-// added); prints the warnings on stderr only if `printWarnings`. A distributed render's other
+// added) and read access (interpreter/read_policy.hpp); prints the warnings on stderr only if `printWarnings`. A distributed render's other
 // ranks load the scene rank 0 sent them this way (cli/distributed_render.hpp).
 LoadedScene loadSceneFrom(const std::filesystem::path& scene, const std::vector<std::filesystem::path>& searchDirectories,
-                          int teapotTessellation, bool printWarnings);
+                          int teapotTessellation, const ReadAccess& readAccess, bool printWarnings);
 
 }  // namespace hillray::cli

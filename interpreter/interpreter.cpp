@@ -9,6 +9,7 @@
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
 #include "interpreter/texture_warnings.hpp"
+#include "render/ray_tree_budget.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
@@ -25,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -110,8 +112,8 @@ constexpr auto genericShapeTable = std::to_array<GenericShape>({
 
 class Interpreter {
  public:
-  explicit Interpreter(const EvaluationOptions& options)
-      : options_(options), meshes_(options.searchDirectories), booleans_(evaluation_.scene.objects) {}
+  Interpreter(const EvaluationOptions& options, FileSearch files)
+      : options_(options), files_(std::move(files)), meshes_(files_), booleans_(evaluation_.scene.objects) {}
 
   Evaluation run(const ast::Program& program) {
     // The main file counts as included, so that a file including it back is a cycle.
@@ -129,6 +131,7 @@ class Interpreter {
                                       " left on the stack at the end of the scene)");
     }
     warnAboutThresholds();
+    warnAboutRayTrees();
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
@@ -245,8 +248,8 @@ class Interpreter {
   }
 
   void run(const ast::Include& include) {
-    const fs::path path = findFile(include.path, directoryOf(include.location),
-                                   options_.searchDirectories, include.pathLocation, "included file");
+    const fs::path path =
+        findFile(include.path, directoryOf(include.location), files_, include.pathLocation, includedFile);
     recordFileRead(path);
     std::error_code ignored;
     const fs::path identity = fs::weakly_canonical(path, ignored);
@@ -258,7 +261,16 @@ class Interpreter {
     if (includeChain_.size() >= limits::maxIncludeDepth) {
       fail(include.location, "`include` nested more than " + std::to_string(limits::maxIncludeDepth) + " deep");
     }
-    auto program = std::make_shared<const ast::Program>(parseFile(path));
+    std::shared_ptr<const ast::Program> program;
+    try {
+      program = std::make_shared<const ast::Program>(parseFile(path));
+    } catch (const SourceError& error) {
+      if (error.diagnostic().location.file != nullptr) throw;
+      // The file could not be read (it changed since it was found): say which statement.
+      Diagnostic located = error.diagnostic();
+      located.location = include.pathLocation;
+      throw SourceError(std::move(located));
+    }
     evaluation_.includedPrograms.push_back(program);
     includeChain_.push_back(identity);
     runBlock(program->statements);
@@ -285,13 +297,18 @@ class Interpreter {
     if (index < 1 || index != std::floor(index) || index > 1e6) {
       fail(pixmap.index.location, "a pixmap index is a whole number from 1 (texture n uses pixmap n)");
     }
-    const fs::path path = findFile(pixmap.path, directoryOf(pixmap.location),
-                                   options_.searchDirectories, pixmap.pathLocation, "pixmap file");
+    const fs::path path =
+        findFile(pixmap.path, directoryOf(pixmap.location), files_, pixmap.pathLocation, pixmapFile);
     recordFileRead(path);
     evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
   }
 
   void run(const ast::Polyhedron& polyhedron) {
+    if (polyhedron.faces.size() > limits::maxPolyhedronFaces) {
+      fail(polyhedron.faces[limits::maxPolyhedronFaces].location,
+           "a polyhedron may have at most " + std::to_string(limits::maxPolyhedronFaces) +
+               " faces; this one has " + std::to_string(polyhedron.faces.size()));
+    }
     std::vector<HalfSpace> halfSpaces;
     for (const ast::PolyhedronFace& face : polyhedron.faces) {
       const Vec3 normal = vec3(face.arguments, 0);
@@ -332,8 +349,18 @@ class Interpreter {
       }
     }
     const Vec3 view = spec.look - spec.eye;
+    if (!std::isfinite(view.x) || !std::isfinite(view.y) || !std::isfinite(view.z) ||
+        !std::isfinite(glm::dot(view, view))) {
+      fail(camera.location, "camera eye and look are too far apart: look - eye overflows a double "
+                            "(every camera ray would be NaN)");
+    }
     if (glm::dot(view, view) == 0.0) fail(camera.location, "camera eye and look are the same point");
     const Vec3 side = glm::cross(spec.up, view);
+    if (!std::isfinite(side.x) || !std::isfinite(side.y) || !std::isfinite(side.z) ||
+        !std::isfinite(glm::dot(side, side))) {
+      fail(camera.location, "camera up and the direction of view are too large: their cross "
+                            "product overflows a double");
+    }
     if (glm::dot(side, side) == 0.0) {
       fail(camera.location, "camera up is zero or parallel to the direction of view");
     }
@@ -348,13 +375,17 @@ class Interpreter {
       case ast::Keyword::light:
         evaluation_.scene.lights.push_back(PointLight{vec3(a, 0), vec3(a, 3)});
         break;
-      case ast::Keyword::translate: current_ = current_ * Transform::translate(vec3(a, 0)); break;
+      case ast::Keyword::translate:
+        current_ = current_ * Transform::translate(vec3(a, 0));
+        checkPlacement(current_, command.location, "translate");
+        break;
       case ast::Keyword::scale: {
         const Vec3 factors = vec3(a, 0);
         for (int axis = 0; axis < 3; ++axis) {
           if (factors[axis] == 0.0) fail(a[axis].location, "scale factor 0 flattens everything after it");
         }
         current_ = current_ * Transform::scale(factors);
+        checkPlacement(current_, command.location, "scale");
         break;
       }
       case ast::Keyword::rotate: {
@@ -362,6 +393,7 @@ class Interpreter {
         const Vec3 axis = vec3(a, 1);
         if (glm::dot(axis, axis) == 0.0) fail(a[1].location, "rotation axis is zero");
         current_ = current_ * Transform::rotate(angle, axis);
+        checkPlacement(current_, command.location, "rotate");
         break;
       }
       case ast::Keyword::push:
@@ -390,7 +422,15 @@ class Interpreter {
         warn(command.location, "`exponent` is not Hill's keyword (his parser rejects it); "
                                "hillray reads it as `specularExponent`");
         [[fallthrough]];
-      case ast::Keyword::specularExponent: material.specularExponent = number(a[0]); break;
+      case ast::Keyword::specularExponent: {
+        const double exponent = number(a[0]);
+        if (exponent < 0.0) {
+          fail(a[0].location, "specularExponent must not be negative: the highlight max(0, n.h)^e "
+                              "would be infinite where n.h is 0");
+        }
+        material.specularExponent = exponent;
+        break;
+      }
       case ast::Keyword::reflectivity:
         material.reflectivity = unitFraction(a[0], "reflectivity");
         reflectivityLocation_ = command.location;
@@ -475,7 +515,30 @@ class Interpreter {
     // The generic cube spans [-1, 1]: scale it to the half size and move it to the centre.
     const Transform placement =
         Transform::translate(0.5 * (corner0 + corner1)) * Transform::scale(halfSize);
+    checkPlacement(current_ * placement, command.location, "box");
     addShape(genericShape(ast::Keyword::cube), command.location, current_ * placement);
+  }
+
+  // A transform the tracer cannot honour is refused where it is made (docs/language.md):
+  // entries overflowed to infinity (or the inverse's, when scales multiplied below the
+  // smallest double), or a squash beyond maxPlacementCondition (render/transform.hpp).
+  void checkPlacement(const Transform& transform, const SourceLocation& location, const char* what) {
+    if (!transform.isFinite()) {
+      fail(location, std::string("after this `") + what +
+                         "` the transform is not finite: its scales multiply past the largest "
+                         "double (about 1.8e308) or below the smallest (about 2.2e-308)");
+    }
+    const double condition = transform.conditionBound();
+    if (!(condition <= maxPlacementCondition)) {
+      std::ostringstream message;
+      message.precision(3);
+      message << "after this `" << what << "` the transform stretches one direction about "
+              << condition << " times more than another; hillray places objects only up to "
+              << maxPlacementCondition << " (2^40), beyond which rounding in the object's own "
+              << "space is as large as the flattened object (a thin sheet would shadow itself "
+              << "or vanish)";
+      fail(location, message.str());
+    }
   }
 
   // ---- objects ------------------------------------------------------------------------------
@@ -557,6 +620,13 @@ class Interpreter {
     if (material_.transparency > 0.0 && transparencyLocation_.file != nullptr) {
       transparencyUses_.emplace(keyOf(transparencyLocation_), std::pair(transparencyLocation_, material_.transparency));
     }
+    if (material_.reflectivity > 0.0 && material_.transparency > 0.0 &&
+        reflectivityLocation_.file != nullptr && transparencyLocation_.file != nullptr) {
+      const SourceLocation& later =
+          keyOf(reflectivityLocation_) < keyOf(transparencyLocation_) ? transparencyLocation_ : reflectivityLocation_;
+      branchingUses_.emplace(std::pair(keyOf(reflectivityLocation_), keyOf(transparencyLocation_)),
+                             BranchingUse{later, material_.reflectivity, material_.transparency});
+    }
   }
 
   void warnAboutThresholds() {
@@ -576,6 +646,24 @@ class Interpreter {
     }
   }
 
+  // A material that both reflects and refracts with weights that stay above the cut-off makes
+  // a ray tree that doubles at each level: warn when it can outgrow the tracer's budget.
+  void warnAboutRayTrees() {
+    const SceneSettings& settings = evaluation_.scene.settings;
+    for (const auto& [key, use] : branchingUses_) {
+      const double r = use.reflectivity > settings.minReflectivity ? use.reflectivity : 0.0;
+      const double t = use.transparency > settings.minTransparency ? use.transparency : 0.0;
+      const std::int64_t size = rayTreeSize(r, t, settings.maxRecursionDepth);
+      if (size <= maxRaysPerCameraRay) continue;
+      warn(use.location, "reflectivity " + formatNumber(use.reflectivity) + " with transparency " +
+                             formatNumber(use.transparency) + " at maxRecursionDepth " +
+                             std::to_string(settings.maxRecursionDepth) + " makes a ray tree of up to " +
+                             formatNumber(double(size)) + " rays per camera ray; hillray traces at most " +
+                             std::to_string(maxRaysPerCameraRay) +
+                             ", sharing them by weight, and counts the rays it cuts (render --stats: ray budget)");
+    }
+  }
+
   static std::string formatNumber(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", value);
@@ -586,6 +674,7 @@ class Interpreter {
   static constexpr int maxRecursionDepthLimit = 64;
 
   const EvaluationOptions& options_;
+  const FileSearch files_;
   Evaluation evaluation_;
   MeshLibrary meshes_;
   BooleanAssembler booleans_;
@@ -598,6 +687,11 @@ class Interpreter {
   SourceLocation transparencyLocation_;
   std::map<LocationKey, std::pair<SourceLocation, double>> reflectivityUses_;
   std::map<LocationKey, std::pair<SourceLocation, double>> transparencyUses_;
+  struct BranchingUse {
+    SourceLocation location;  // the later of the two statements
+    double reflectivity, transparency;
+  };
+  std::map<std::pair<LocationKey, LocationKey>, BranchingUse> branchingUses_;
   TextureWarnings textureWarnings_{evaluation_.warnings};
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
@@ -611,7 +705,11 @@ class Interpreter {
 }  // namespace
 
 Evaluation evaluate(const ast::Program& program, const EvaluationOptions& options) {
-  return Interpreter(options).run(program);
+  const fs::path sceneDirectory =
+      program.files.empty() ? fs::path(".") : directoryOf(SourceLocation{program.files.front().get(), 0, 0});
+  FileSearch files{options.searchDirectories,
+                   ReadPolicy::forScene(sceneDirectory, options.searchDirectories, options.readAccess)};
+  return Interpreter(options, std::move(files)).run(program);
 }
 
 }  // namespace hillray
