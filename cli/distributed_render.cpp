@@ -1,6 +1,8 @@
 #include "cli/distributed_render.hpp"
 
+#include "cli/exit_status.hpp"
 #include "cli/render_display.hpp"
+#include "cli/rank_scene.hpp"
 #include "cli/render_job.hpp"
 #include "cli/scene_loading.hpp"
 #include "cluster/mpi_launch.hpp"
@@ -17,9 +19,11 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <cstdlib>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -40,10 +44,12 @@ namespace {
 // Hidden hooks for the tests (docs/cluster.md does not list them):
 //   HILLRAY_TEST_RANK_DIES=R:K   rank R (not 0) kills itself (SIGKILL) after sending K tiles
 //   HILLRAY_TEST_TILE_FAILS=T    rendering tile T fails, on whichever rank has it
+//   HILLRAY_TEST_TILE_FAILS=T@C  the same, only in the frame whose clock is C (--frames)
 struct TestHooks {
   int dyingRank = -1;
   int dyingAfterTiles = 0;
   int failingTile = -1;
+  std::optional<double> failingClock;
 };
 
 TestHooks testHooks() {
@@ -53,12 +59,25 @@ TestHooks testHooks() {
     char colon = 0;
     if (!(in >> hooks.dyingRank >> colon >> hooks.dyingAfterTiles) || colon != ':') hooks.dyingRank = -1;
   }
-  if (const char* text = std::getenv("HILLRAY_TEST_TILE_FAILS")) hooks.failingTile = std::atoi(text);
+  if (const char* text = std::getenv("HILLRAY_TEST_TILE_FAILS")) {
+    hooks.failingTile = std::atoi(text);
+    if (const char* at = std::strchr(text, '@')) hooks.failingClock = std::atof(at + 1);
+  }
   return hooks;
 }
 
-void failIfHooked(const TestHooks& hooks, int tile) {
-  if (tile == hooks.failingTile) throw TileFailure(tile, "the test hook HILLRAY_TEST_TILE_FAILS failed it");
+// The clock among the names bound before the scene ran (0 when none is).
+double clockOf(const NamedValues& names) {
+  for (const auto& [name, value] : names) {
+    if (name == "clock") return value;
+  }
+  return 0.0;
+}
+
+void failIfHooked(const TestHooks& hooks, int tile, double clock) {
+  if (tile == hooks.failingTile && (!hooks.failingClock || *hooks.failingClock == clock)) {
+    throw TileFailure(tile, "the test hook HILLRAY_TEST_TILE_FAILS failed it");
+  }
 }
 
 int threadsOf(const RenderSettings& settings) {
@@ -90,28 +109,24 @@ class Worker {
  public:
   Worker(MpiWorld& world, const RenderOptions& options) : world_(world), options_(options), hooks_(testHooks()) {}
 
-  int run(std::string bundleBytes) {
+  // Renders the tiles rank 0 deals for the scene in `bundleBytes`; true when the image was
+  // finished (this rank's statistics sent: the job may go on to another frame), false when the
+  // job is ending (a failure, a stop, a signal).
+  bool run(std::string bundleBytes) {
     const platform::InterruptScope interrupt;
     interrupt_ = &interrupt;
-    std::optional<platform::TemporaryDirectory> mirror;
+    std::optional<MirroredScene> mirror;
     LoadedScene loaded;
     std::unique_ptr<TileRenderer> renderer;
     try {
-      const cluster::SceneBundle bundle = cluster::decodeSceneBundle(bundleBytes);
+      mirror.emplace(bundleBytes, world_.rank(), options_.input.readAccess);
       bundleBytes.clear();
-      mirror.emplace("hillray-rank-" + std::to_string(world_.rank()) + "-");
-      const cluster::SceneBundle moved = cluster::writeMirror(bundle, mirror->path());
-      std::vector<fs::path> search(moved.searchDirectories.begin(), moved.searchDirectories.end());
-      // Rank 0 has applied the read policy; here the copies are read under the same rule,
-      // the --allow-read directories moved into the mirror as the files were.
-      ReadAccess access = options_.input.readAccess;
-      for (fs::path& directory : access.allowedDirectories) {
-        directory = cluster::mirroredPath(mirror->path(), fs::absolute(directory).lexically_normal().string());
-      }
-      loaded = loadSceneFrom(moved.scene, search, moved.teapotTessellation, access, false);
+      loaded = mirror->load();
+      clock_ = clockOf(mirror->names());
       renderer = std::make_unique<TileRenderer>(loaded.evaluation.scene, renderSettingsFor(options_));
     } catch (const std::exception& error) {
-      return failed({-1, error.what()});
+      failed({-1, error.what()});
+      return false;
     }
     const int count = threadsOf(renderSettingsFor(options_));
     Image image = renderer->blankImage();
@@ -123,9 +138,12 @@ class Worker {
       statistics.waitingSeconds += secondsSince(asked);
       if (!message) {
         world_.abandon();
-        return 0;
+        return false;
       }
-      if (message->tag == int(Tag::stop)) return acknowledgeStop();
+      if (message->tag == int(Tag::stop)) {
+        acknowledgeStop();
+        return false;
+      }
       const std::vector<int> tiles = cluster::decodeTileList(message->bytes);
       if (tiles.empty()) break;
       // Ask ahead: the next tiles arrive while these are rendered.
@@ -133,7 +151,7 @@ class Worker {
       bool stop = false;
       TileSetControl control;
       control.onTileDone = [&](int index) {
-        failIfHooked(hooks_, index);
+        failIfHooked(hooks_, index, clock_);
         const auto sending = Clock::now();
         world_.send(0, int(Tag::tileDone),
                     cluster::encodeTileDone(index, renderer->tiles()[static_cast<size_t>(index)], image,
@@ -150,17 +168,22 @@ class Worker {
       try {
         renderer->renderTiles(tiles, image, control);
       } catch (const TileFailure& failure) {
-        return failed({failure.tile(), failure.what()});
+        failed({failure.tile(), failure.what()});
+        return false;
       } catch (const std::exception& error) {
-        return failed({-1, error.what()});
+        failed({-1, error.what()});
+        return false;
       }
-      if (stop) return waitForStop();
+      if (stop) {
+        waitForStop();
+        return false;
+      }
     }
     const RenderStatistics rendered = renderer->statistics();
     statistics.counters = rendered.counters;
     statistics.seconds = rendered.seconds;
     world_.send(0, int(Tag::statistics), cluster::encodeRankStatistics(statistics));
-    return 0;
+    return true;
   }
 
  private:
@@ -212,27 +235,29 @@ class Worker {
     return message;
   }
 
-  int failed(const cluster::Failure& failure) {
+  void failed(const cluster::Failure& failure) {
     world_.send(0, int(Tag::failed), cluster::encodeFailure(failure));
-    return waitForStop();
+    waitForStop();
   }
 
-  int waitForStop() {
-    if (waitFor({Tag::stop})) return acknowledgeStop();
-    world_.abandon();
-    return 0;
+  void waitForStop() {
+    if (waitFor({Tag::stop})) {
+      acknowledgeStop();
+    } else {
+      world_.abandon();
+    }
   }
 
-  int acknowledgeStop() {
+  void acknowledgeStop() {
     world_.send(0, int(Tag::stopped), {});
     if (toldStopping_) world_.abandon();  // a signal: the launcher is ending the job (mpi_world.hpp)
-    return 0;
   }
 
   MpiWorld& world_;
   const RenderOptions& options_;
   const TestHooks hooks_;
   const platform::InterruptScope* interrupt_ = nullptr;
+  double clock_ = 0.0;  // the frame's (test hooks)
   std::deque<Message> pending_;
   bool toldStopping_ = false;
   std::optional<Clock::time_point> interruptSeen_;
@@ -265,14 +290,15 @@ struct Ending {
 
 class Coordinator {
  public:
-  Coordinator(MpiWorld& world, const RenderOptions& options, const LoadedScene& loaded)
+  Coordinator(MpiWorld& world, const RenderOptions& options, const Evaluation& evaluation, const NamedValues& names)
       : world_(world),
         options_(options),
         hooks_(testHooks()),
+        clock_(clockOf(names)),
         region_(renderRegion(options)),
-        renderer_(loaded.evaluation.scene, renderSettingsFor(options)),
+        renderer_(evaluation.scene, renderSettingsFor(options)),
         wanted_(tilesMeeting(renderer_.tiles(), region_)),
-        state_(startingState(loaded, options, region_, renderer_, static_cast<int>(wanted_.size()))),
+        state_(startingState(evaluation, names, options, region_, renderer_, static_cast<int>(wanted_.size()))),
         dealer_(tilesLeft(wanted_, state_.tiles), world.size()),
         rays_(static_cast<size_t>(world.size())),
         rankStatistics_(static_cast<size_t>(world.size())),
@@ -285,6 +311,7 @@ class Coordinator {
     displayOptions.live = options_.preview.live;
     doneAtStart_ = static_cast<int>(state_.tiles.size());
     displayOptions.doneAtStart = doneAtStart_;
+    displayOptions.quiet = options_.input.messages.quiet;
     RenderDisplay display("rendering on " + std::to_string(world_.size()) + " ranks", displayOptions);
     display_ = &display;
     const auto start = Clock::now();
@@ -348,8 +375,10 @@ class Coordinator {
     writeImage(options_.output, image, ImageWriteOptions{options_.bitDepth, options_.alpha});
     std::error_code ignored;
     fs::remove(stateFileFor(options_.output), ignored);
-    std::cerr << "hillray: wrote " << options_.output.string() << " (" << image.width << "x" << image.height << ", "
-              << seconds << " s, " << world_.size() << " ranks)\n";
+    if (!options_.input.messages.quiet) {
+      std::cerr << "hillray: wrote " << options_.output.string() << " (" << image.width << "x" << image.height
+                << ", " << seconds << " s, " << world_.size() << " ranks)\n";
+    }
     display.restore();
     return 0;
   }
@@ -365,7 +394,7 @@ class Coordinator {
         if (tiles.empty()) break;
         TileSetControl control;
         control.onTileDone = [&](int index) {
-          failIfHooked(hooks_, index);
+          failIfHooked(hooks_, index, clock_);
           const std::lock_guard lock(localMutex_);
           localFinished_.push_back(index);
         };
@@ -440,6 +469,7 @@ class Coordinator {
       case Tag::work:
       case Tag::stop:
       case Tag::stopped:
+      case Tag::trialDone:
         break;
     }
     throw std::runtime_error("rank " + std::to_string(rank) + " sent a message rank 0 does not take (tag " +
@@ -571,6 +601,7 @@ class Coordinator {
   MpiWorld& world_;
   const RenderOptions& options_;
   const TestHooks hooks_;
+  const double clock_;  // the frame's (test hooks)
   const Tile region_;
   TileRenderer renderer_;
   const std::vector<int> wanted_;
@@ -591,30 +622,88 @@ class Coordinator {
   std::atomic<bool> localDone_{false};
 };
 
-int coordinate(MpiWorld& world, const RenderOptions& options) {
-  LoadedScene loaded;
+// Rank 0's part of one image: the scene `evaluate` makes (the names it binds returned in
+// `names`) sent to the other ranks, then the tiles dealt, gathered, written to options.output.
+// If the scene cannot be made, the other ranks are told so (an empty message: they end) and
+// the error is thrown.
+int coordinateImage(MpiWorld& world, const RenderOptions& options,
+                    const std::function<Evaluation(NamedValues& names)>& evaluate, bool& sceneSent) {
+  Evaluation evaluation;
+  NamedValues names;
   std::string bundle;
   std::exception_ptr failure;
   try {
-    checkImageOutputPath(options.output, ImageWriteOptions{options.bitDepth, options.alpha});
-    loaded = loadScene(options.input);
-    bundle = cluster::encodeSceneBundle(cluster::bundleScene(options.input.scene, loaded.evaluation.filesRead,
-                                                             searchPath(options.input.includeDirectories),
-                                                             options.input.teapotTessellation));
+    evaluation = evaluate(names);
+    bundle = sceneBundleBytes(options.input, evaluation.filesRead, names);
   } catch (...) {
     failure = std::current_exception();
     bundle.clear();  // says "no scene" to the other ranks, which then end
   }
   world.broadcast(bundle, 0);
   if (failure) std::rethrow_exception(failure);
+  sceneSent = true;
   std::optional<Coordinator> coordinator;
   try {
-    coordinator.emplace(world, options, loaded);  // reads a --continue state: may refuse it
+    coordinator.emplace(world, options, evaluation, names);  // reads a --continue state: may refuse it
   } catch (...) {
     for (int rank = 1; rank < world.size(); ++rank) world.send(rank, int(Tag::stop), {});
     throw;
   }
   return coordinator->run();
+}
+
+// Rank 0: one image, or the frames in turn; at the end an empty scene message tells the
+// other ranks there is no more to render.
+int coordinate(MpiWorld& world, const RenderOptions& options, const std::optional<FramesToRender>& frames) {
+  std::optional<FrameScenes> scenes;
+  const auto scene = [&](const NamedValues& frameNames) {
+    return [&, frameNames](NamedValues& names) {
+      if (!scenes) scenes.emplace(options.input);
+      Evaluation evaluation = scenes->evaluate(frameNames);
+      names = scenes->names(frameNames);
+      return evaluation;
+    };
+  };
+  bool sceneSent = false;
+  if (!frames) return coordinateImage(world, options, scene({}), sceneSent);  // the workers end after one image
+  const auto noMoreFrames = [&] {
+    std::string none;
+    world.broadcast(none, 0);
+  };
+  RenderOptions job = options;
+  const FrameRange& range = frames->range;
+  for (int frame = range.first; frame <= range.last; ++frame) {
+    job.output = frameOutputPath(frames->output, frame, range);
+    if (frameIsFinished(options, job.output, frame)) continue;
+    sceneSent = false;
+    int status = 0;
+    try {
+      status = coordinateImage(world, job, scene({{"clock", clockAt(range, frame)}}), sceneSent);
+    } catch (...) {
+      if (sceneSent) noMoreFrames();  // the other ranks were stopped, and wait for the next frame
+      throw;
+    }
+    if (status == interruptedExitStatus) return status;  // the launcher is ending the job
+    if (status != int(exitSuccess)) {
+      noMoreFrames();  // the other ranks were stopped: no later frame
+      return status;
+    }
+  }
+  noMoreFrames();
+  return int(exitSuccess);
+}
+
+// The other ranks: the images rank 0 sends, until it sends none or the job ends. With
+// --frames every rank takes part in the broadcast after each frame, also after a frame that
+// failed (rank 0 then sends none), unless a signal is ending the job.
+int work(MpiWorld& world, const RenderOptions& options, bool frames) {
+  for (;;) {
+    std::string bundle;
+    world.broadcast(bundle, 0);
+    if (bundle.empty()) return 0;  // no more; or rank 0 could not make the scene, and says why
+    Worker(world, options).run(std::move(bundle));
+    if (!frames || world.abandoned()) return 0;
+  }
 }
 
 }  // namespace
@@ -624,7 +713,7 @@ std::optional<std::string> distributedLaunch(const RenderOptions& options) {
   return cluster::mpiLaunchVariable();
 }
 
-int distributedRender(const RenderOptions& options) {
+int distributedRender(const RenderOptions& options, const std::optional<FramesToRender>& frames) {
   if (!cluster::builtWithMpi()) {
     throw std::runtime_error("started by an MPI launcher (" + distributedLaunch(options).value_or("?") +
                              ") or with --distributed, but this hillray was built without MPI: each rank would "
@@ -632,14 +721,13 @@ int distributedRender(const RenderOptions& options) {
   }
   MpiWorld world;
   if (world.size() == 1) {
-    checkImageOutputPath(options.output, ImageWriteOptions{options.bitDepth, options.alpha});
-    return renderToFile(loadScene(options.input), options);
+    if (frames) return renderFrames(options, frames->output, frames->range);
+    FrameScenes scenes(options.input);
+    const Evaluation evaluation = scenes.evaluate({});
+    return renderToFile(evaluation, scenes.names({}), options);
   }
-  if (world.rank() == 0) return coordinate(world, options);
-  std::string bundle;
-  world.broadcast(bundle, 0);
-  if (bundle.empty()) return 0;  // rank 0 could not load the scene, and says why
-  return Worker(world, options).run(std::move(bundle));
+  if (world.rank() == 0) return coordinate(world, options, frames);
+  return work(world, options, frames.has_value());
 }
 
 }  // namespace hillray::cli

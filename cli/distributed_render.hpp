@@ -19,7 +19,9 @@
 // from which the same command with --continue (distributed or not) finishes the image.
 
 #include "cli/commands.hpp"
+#include "cli/frames.hpp"
 
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -29,10 +31,23 @@ namespace hillray::cli {
 // (cluster/mpi_launch.hpp); none for a plain render.
 std::optional<std::string> distributedLaunch(const RenderOptions& options);
 
+// --frames A:B under mpirun: the frames are rendered one after another, each frame's tiles
+// shared between the ranks as a single image's are (rank 0 evaluates the frame's scene, with
+// its clock, and sends it and its files to the others; it writes each frame's file when its
+// last tile is in). With --continue a finished frame is skipped and the interrupted one
+// continued, as in one process; a failure or a signal ends the job at that frame, and no
+// later frame is started.
+struct FramesToRender {
+  std::filesystem::path output;  // the -o name, with or without a frame number (cli/frames.hpp)
+  FrameRange range;
+};
+
 // The exit status of a rank's part of the job: rank 0's is the job's (0; 1 for an error,
 // naming the rank and the tile; interruptedExitStatus when stopped by a signal); the other
 // ranks end with 0 once they have told rank 0 whatever went wrong with them. Throws what
 // renderCommand reports (a scene error on rank 0, MPI not built in).
-int distributedRender(const RenderOptions& options);
+// options.output is the image's file (frames: none, each frame's file is named from
+// frames->output).
+int distributedRender(const RenderOptions& options, const std::optional<FramesToRender>& frames);
 
 }  // namespace hillray::cli

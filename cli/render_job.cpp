@@ -1,6 +1,7 @@
 #include "cli/render_job.hpp"
 
 #include "cli/antialiasing_options.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/render_display.hpp"
 #include "image/image_io.hpp"
 #include "platform/interrupt.hpp"
@@ -96,14 +97,17 @@ Tile renderRegion(const RenderOptions& options) {
   return resolveRegion(*options.region, options.size.width, options.size.height);
 }
 
-RenderIdentity renderIdentity(const LoadedScene& loaded, const RenderOptions& options, const Tile& region) {
+RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& names,
+                              const RenderOptions& options, const Tile& region) {
   RenderIdentity identity;
   identity.scene = absoluteText(options.input.scene);
   identity.options = optionsText(options, region);
+  // As -DNAME=VALUE, one word each, so that a refused --continue names the one that differs.
+  for (const auto& [name, value] : names) identity.options += " -D" + name + "=" + exactNumber(value);
   identity.width = options.size.width;
   identity.height = options.size.height;
   identity.alpha = options.alpha;
-  for (const fs::path& file : loaded.evaluation.filesRead) identity.files.push_back(fingerprint(file));
+  for (const fs::path& file : evaluation.filesRead) identity.files.push_back(fingerprint(file));
   return identity;
 }
 
@@ -137,11 +141,25 @@ Image outputImage(const Image& frame, const Tile& region, bool crop) {
   return out;
 }
 
-RenderState startingState(const LoadedScene& loaded, const RenderOptions& options, const Tile& region,
-                          const TileRenderer& renderer, int wantedTiles) {
+void checkRenderOutput(const fs::path& path, const RenderOptions& options) {
+  const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
+  try {
+    checkImageOutputPath(path, writeOptions);
+    if ((options.bitDepthGiven || options.bitDepth == 16) && writesFloatSamples(path)) {
+      throw std::runtime_error("--bit-depth applies to formats of integer samples (.png, .ppm, "
+                               ".tif): '" + path.extension().string() + "' holds 32-bit floats");
+    }
+  } catch (const std::runtime_error& error) {
+    throw UsageError(error.what());
+  }
+}
+
+RenderState startingState(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options,
+                          const Tile& region, const TileRenderer& renderer, int wantedTiles) {
+  const bool quiet = options.input.messages.quiet;
   const fs::path statePath = stateFileFor(options.output);
   RenderState state;
-  state.identity = renderIdentity(loaded, options, region);
+  state.identity = renderIdentity(evaluation, names, options, region);
   state.image = renderer.blankImage();
   if (!options.continueRender) return state;
   std::error_code error;
@@ -154,10 +172,10 @@ RenderState startingState(const LoadedScene& loaded, const RenderOptions& option
     }
     state.tiles = std::move(stored.tiles);
     state.image = std::move(stored.image);
-    std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
+    if (!quiet) std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
               << wantedTiles << " tiles already rendered\n";
   } else {
-    std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
+    if (!quiet) std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
   }
   return state;
 }
@@ -171,14 +189,15 @@ std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int
   return remaining;
 }
 
-int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
+int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
   const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
+  const bool quiet = options.input.messages.quiet;
   const Tile region = renderRegion(options);
   const fs::path statePath = stateFileFor(options.output);
-  TileRenderer renderer(loaded.evaluation.scene, renderSettingsFor(options));
+  TileRenderer renderer(evaluation.scene, renderSettingsFor(options));
   const std::vector<int> wanted = tilesMeeting(renderer.tiles(), region);
 
-  RenderState state = startingState(loaded, options, region, renderer, static_cast<int>(wanted.size()));
+  RenderState state = startingState(evaluation, names, options, region, renderer, static_cast<int>(wanted.size()));
   const std::vector<int> remaining = tilesLeft(wanted, state.tiles);
   const int total = static_cast<int>(wanted.size());
   const int doneAtStart = total - static_cast<int>(remaining.size());
@@ -188,6 +207,7 @@ int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
   displayOptions.protocol = previewProtocol(options.preview);
   displayOptions.live = options.preview.live;
   displayOptions.doneAtStart = doneAtStart;
+  displayOptions.quiet = quiet;
   RenderDisplay display("rendering", displayOptions);
   const int hookTiles = interruptHookTiles();
   int doneThisRun = 0;
@@ -240,10 +260,48 @@ int renderToFile(const LoadedScene& loaded, const RenderOptions& options) {
   writeImage(options.output, image, writeOptions);
   std::error_code ignored;
   fs::remove(statePath, ignored);  // it described an image that is now finished
-  std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x" << image.height << ", "
-            << seconds << " s)\n";
+  if (!quiet) {
+    std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x" << image.height << ", "
+              << seconds << " s)\n";
+  }
   display.restore();
   return 0;
+}
+
+FrameRange checkedFrameRange(const RenderOptions& options, const fs::path& output) {
+  const FrameRange range = parseFrameRange(options.frames);
+  for (const auto& [name, value] : commandLineNames(options.input.definitions)) {
+    if (name == "clock") {
+      throw UsageError("-D clock and --frames both set `clock`: --frames sets it for each frame");
+    }
+  }
+  checkRenderOutput(frameOutputPath(output, range.first, range), options);
+  return range;
+}
+
+bool frameIsFinished(const RenderOptions& options, const fs::path& frameOutput, int frame) {
+  std::error_code error;
+  if (!options.continueRender || !fs::exists(frameOutput, error) || fs::exists(stateFileFor(frameOutput), error)) {
+    return false;
+  }
+  if (!options.input.messages.quiet) {
+    std::cerr << "hillray: " << frameOutput.string() << " is finished: frame " << frame << " skipped\n";
+  }
+  return true;
+}
+
+int renderFrames(const RenderOptions& options, const fs::path& output, const FrameRange& range) {
+  FrameScenes scenes(options.input);
+  RenderOptions job = options;  // with each frame's own output name
+  for (int frame = range.first; frame <= range.last; ++frame) {
+    job.output = frameOutputPath(output, frame, range);
+    if (frameIsFinished(options, job.output, frame)) continue;
+    const NamedValues frameNames{{"clock", clockAt(range, frame)}};
+    const Evaluation evaluation = scenes.evaluate(frameNames);
+    const int status = renderToFile(evaluation, scenes.names(frameNames), job);
+    if (status != int(exitSuccess)) return status;  // interrupted: no later frame is started
+  }
+  return int(exitSuccess);
 }
 
 }  // namespace hillray::cli

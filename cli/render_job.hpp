@@ -6,6 +6,7 @@
 // (cli/render_state.hpp) lets `render --continue` finish the same image, byte for byte.
 
 #include "cli/commands.hpp"
+#include "cli/frames.hpp"
 #include "cli/render_state.hpp"
 #include "cli/scene_loading.hpp"
 #include "image/image.hpp"
@@ -25,9 +26,16 @@ RenderSettings renderSettingsFor(const RenderOptions& options);
 // The pixels --region names (the whole frame without one). Throws std::invalid_argument.
 Tile renderRegion(const RenderOptions& options);
 
-// What the image depends on: the scene, every file it read, the options that change OUT's
-// bytes (not the thread count, which changes nothing).
-RenderIdentity renderIdentity(const LoadedScene& loaded, const RenderOptions& options, const Tile& region);
+// What the image depends on: the scene, every file it read, the names bound before it ran (-D,
+// and `clock` under --frames), the options that change OUT's bytes (not the thread count,
+// which changes nothing).
+RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& names,
+                              const RenderOptions& options, const Tile& region);
+
+// An output image the command cannot write (its extension, options its format cannot hold:
+// --bit-depth 16 for 8-bit formats, --bit-depth at all for float ones, --alpha where there is
+// no alpha channel) is a usage error (UsageError), found before any time is spent.
+void checkRenderOutput(const std::filesystem::path& path, const RenderOptions& options);
 
 // The image as written: the frame with everything outside `region` black (alpha 0), or with
 // `crop` the region alone.
@@ -35,15 +43,33 @@ Image outputImage(const Image& frame, const Tile& region, bool crop);
 
 // The state a render starts from: with --continue and a state file beside OUT, its finished
 // tiles and their pixels (throws std::runtime_error if the state belongs to another scene,
-// file version or options); else no tile finished. Says on stderr which, with --continue.
-RenderState startingState(const LoadedScene& loaded, const RenderOptions& options, const Tile& region,
-                          const TileRenderer& renderer, int wantedTiles);
+// file version, names or options); else no tile finished. Says on stderr which, with
+// --continue, unless -q.
+RenderState startingState(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options,
+                          const Tile& region, const TileRenderer& renderer, int wantedTiles);
 
 // The tiles of `wanted` not in `finished`, in `wanted`'s order.
 std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int>& finished);
 
-// Renders and writes options.output (and on an interrupt the state file); returns the exit
-// status (0, or interruptedExitStatus). Throws for errors, as the commands report them.
-int renderToFile(const LoadedScene& loaded, const RenderOptions& options);
+// Renders the scene `evaluation` made (evaluated with `names` bound) and writes
+// options.output (and on an interrupt the state file); returns the exit status (0, or
+// interruptedExitStatus). Under -q no progress bar and no "wrote" line. Throws for errors, as
+// the commands report them.
+int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options);
+
+// --frames: the range, checked against the command line (-D clock is refused: --frames sets
+// it) and the first frame's output name against the options (checkRenderOutput). Throws
+// UsageError.
+FrameRange checkedFrameRange(const RenderOptions& options, const std::filesystem::path& output);
+
+// With --continue, whether frame `frame` is done: its image `frameOutput` is written whole (it
+// exists and has no state file beside it); says on stderr that it is skipped (unless -q). The
+// interrupted frame (with a state file) is not done: it is continued.
+bool frameIsFinished(const RenderOptions& options, const std::filesystem::path& frameOutput, int frame);
+
+// Renders the frames of `range` in turn, each with its clock (cli/frames.hpp), to the files
+// `output` names (with --continue, a finished frame skipped); stops at the first frame that
+// does not end with exit status 0 and returns that status.
+int renderFrames(const RenderOptions& options, const std::filesystem::path& output, const FrameRange& range);
 
 }  // namespace hillray::cli

@@ -1,14 +1,21 @@
 #pragma once
-// Parsing and evaluating the scene a command names, as every command does it.
+// Parsing and evaluating the scene a command names, as every command does it: the names the
+// command line binds (-D NAME=VALUE), the warnings about the scene as a whole (no light, no
+// object), and --warnings-as-errors.
 
 #include "cli/commands.hpp"
 #include "grammar/ast.hpp"
 #include "interpreter/interpreter.hpp"
 
 #include <filesystem>
+#include <set>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace hillray::cli {
+
+using NamedValues = std::vector<std::pair<std::string, double>>;
 
 // A loaded scene: the program must outlive the scene, whose provenance points into it.
 struct LoadedScene {
@@ -16,13 +23,56 @@ struct LoadedScene {
   Evaluation evaluation;
 };
 
-// Parses and evaluates `input` (throws SourceError); prints the warnings on stderr.
-LoadedScene loadScene(const SceneInput& input);
+// The -D definitions, each NAME=VALUE: NAME a name the language allows (a letter, then letters,
+// digits, `.` or `_`; not a keyword), VALUE one expression, evaluated with pi, clock and the
+// names defined before it. Throws UsageError (the value's own errors are located in it).
+NamedValues commandLineNames(const std::vector<std::string>& definitions);
+
+// `base` with each of `extra` added, or replacing the value of the same name.
+NamedValues mergedNames(NamedValues base, const NamedValues& extra);
+
+// Evaluates `program` with `names` bound before it runs (EvaluationOptions::predefinedNames);
+// adds the warnings about the whole scene (no light, no object), located at the scene file.
+// Prints nothing; throws SourceError.
+Evaluation evaluateScene(const ast::Program& program, const SceneInput& input,
+                         const NamedValues& names);
+
+// Prints the warnings on stderr; under --warnings-as-errors prints them as errors and throws
+// AlreadyReported.
+void reportWarnings(const std::vector<Diagnostic>& warnings, const MessageOptions& messages);
+
+// The warnings as errors, with a note saying why (--warnings-as-errors).
+std::vector<Diagnostic> warningsAsErrors(std::vector<Diagnostic> warnings);
+
+// Parses the scene and evaluates it with the -D names and `extraNames` (clock, for --frames),
+// then reports its warnings. Throws SourceError, UsageError, AlreadyReported.
+LoadedScene loadScene(const SceneInput& input, const NamedValues& extraNames = {});
+
+// The scene of each frame of --frames (and of a single image): the program parsed once,
+// evaluated with the command line's names and the frame's; a warning is printed once, by the
+// first frame that gives it. Throws SourceError, UsageError (a -D), AlreadyReported.
+class FrameScenes {
+ public:
+  explicit FrameScenes(const SceneInput& input);
+
+  // The names bound before the scene runs: the command line's and the frame's.
+  NamedValues names(const NamedValues& frameNames) const { return mergedNames(names_, frameNames); }
+
+  Evaluation evaluate(const NamedValues& frameNames);
+
+ private:
+  const SceneInput& input_;
+  NamedValues names_;
+  ast::Program program_;
+  std::set<std::string> reported_;
+};
 
 // Parses and evaluates `scene` with exactly these search directories (HILLRAY_PATH is not
-// added) and read access (interpreter/read_policy.hpp); prints the warnings on stderr only if `printWarnings`. A distributed render's other
-// ranks load the scene rank 0 sent them this way (cli/distributed_render.hpp).
-LoadedScene loadSceneFrom(const std::filesystem::path& scene, const std::vector<std::filesystem::path>& searchDirectories,
-                          int teapotTessellation, const ReadAccess& readAccess, bool printWarnings);
+// added), read access (interpreter/read_policy.hpp) and names bound before it runs, adding
+// the whole-scene warnings as evaluateScene does; prints nothing. A distributed render's
+// other ranks load the scene rank 0 sent them this way (cli/distributed_render.hpp).
+LoadedScene loadSceneFrom(const std::filesystem::path& scene,
+                          const std::vector<std::filesystem::path>& searchDirectories, int teapotTessellation,
+                          const ReadAccess& readAccess, const NamedValues& names);
 
 }  // namespace hillray::cli

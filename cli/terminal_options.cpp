@@ -50,7 +50,9 @@ void addRenderTerminalOptions(CLI::App& render, RenderOptions& options) {
 }
 
 void addWatchOptions(CLI::App& watch, RenderOptions& options) {
-  watch.add_option("-o,--output", options.output, "image file, replaced after each good render")->required();
+  watch.add_option("-o,--output", options.output,
+                   "image file, replaced after each good render (default: the scene's name with .png, "
+                   "in the current directory)");
   watch.add_option("--threads", options.threads, "worker threads (0: one per core)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();

@@ -85,13 +85,33 @@ std::optional<Message> MpiWorld::receive(std::chrono::milliseconds timeout) {
   }
 }
 
+namespace {
+
+// Waits for a non-blocking operation by polling, as receive() does: a rank waiting for rank 0
+// (while it evaluates the next frame's scene, say) does not spin a core, as Open MPI's
+// blocking collectives do.
+void waitPolling(MPI_Request& request, const char* what) {
+  for (;;) {
+    int done = 0;
+    check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), what);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
+}  // namespace
+
 void MpiWorld::broadcast(std::string& bytes, int root) {
   std::uint64_t size = bytes.size();
-  check(MPI_Bcast(&size, 1, MPI_UINT64_T, root, MPI_COMM_WORLD), "MPI_Bcast");
+  MPI_Request request;
+  check(MPI_Ibcast(&size, 1, MPI_UINT64_T, root, MPI_COMM_WORLD, &request), "MPI_Ibcast");
+  waitPolling(request, "MPI_Ibcast");
   bytes.resize(static_cast<size_t>(size));
   for (std::size_t at = 0; at < bytes.size(); at += broadcastPiece) {
     const std::size_t piece = std::min(broadcastPiece, bytes.size() - at);
-    check(MPI_Bcast(bytes.data() + at, static_cast<int>(piece), MPI_BYTE, root, MPI_COMM_WORLD), "MPI_Bcast");
+    check(MPI_Ibcast(bytes.data() + at, static_cast<int>(piece), MPI_BYTE, root, MPI_COMM_WORLD, &request),
+          "MPI_Ibcast");
+    waitPolling(request, "MPI_Ibcast");
   }
 }
 

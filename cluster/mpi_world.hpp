@@ -46,12 +46,13 @@ class MpiWorld {
   std::optional<Message> tryReceive();
   // The next message, waiting for it up to `timeout` (polling; none when it runs out).
   std::optional<Message> receive(std::chrono::milliseconds timeout);
-  // Rank `root`'s `bytes` on every rank (in pieces, so any size goes).
+  // Rank `root`'s `bytes` on every rank (in pieces, so any size goes; waiting by polling).
   void broadcast(std::string& bytes, int root);
   // The job is being ended by its launcher (a rank died, or it was cancelled): skip
   // MPI_Finalize, which waits for every rank and would wait for a dead one until the launcher
   // kills this process too.
   void abandon() { finalize_ = false; }
+  bool abandoned() const { return !finalize_; }
 
  private:
   int rank_ = 0;

@@ -30,10 +30,12 @@ std::string readWhole(const fs::path& path) {
 }  // namespace
 
 SceneBundle bundleScene(const fs::path& scene, const std::vector<fs::path>& filesRead,
-                        const std::vector<fs::path>& searchDirectories, int teapotTessellation) {
+                        const std::vector<fs::path>& searchDirectories, int teapotTessellation,
+                        const std::vector<std::pair<std::string, double>>& names) {
   SceneBundle bundle;
   bundle.scene = normalAbsolute(scene);
   bundle.teapotTessellation = teapotTessellation;
+  bundle.names = names;
   for (const fs::path& directory : searchDirectories) bundle.searchDirectories.push_back(normalAbsolute(directory));
   bool sceneSeen = false;
   for (const fs::path& file : filesRead) sceneSeen = sceneSeen || normalAbsolute(file) == bundle.scene;
@@ -48,6 +50,11 @@ std::string encodeSceneBundle(const SceneBundle& bundle) {
   out.put<std::int32_t>(bundle.teapotTessellation);
   out.put<std::uint64_t>(bundle.searchDirectories.size());
   for (const std::string& directory : bundle.searchDirectories) out.putText(directory);
+  out.put<std::uint64_t>(bundle.names.size());
+  for (const auto& [name, value] : bundle.names) {
+    out.putText(name);
+    out.put<double>(value);
+  }
   out.put<std::uint64_t>(bundle.files.size());
   for (const BundledFile& file : bundle.files) {
     out.putText(file.path);
@@ -63,6 +70,11 @@ SceneBundle decodeSceneBundle(const std::string& bytes) {
   bundle.teapotTessellation = in.get<std::int32_t>();
   const auto directories = in.get<std::uint64_t>();
   for (std::uint64_t i = 0; i < directories && in.left() > 0; ++i) bundle.searchDirectories.push_back(in.getText());
+  const auto names = in.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < names && in.left() > 0; ++i) {
+    std::string name = in.getText();
+    bundle.names.emplace_back(std::move(name), in.get<double>());
+  }
   const auto files = in.get<std::uint64_t>();
   for (std::uint64_t i = 0; i < files && in.left() > 0; ++i) {
     BundledFile file;
@@ -70,7 +82,8 @@ SceneBundle decodeSceneBundle(const std::string& bytes) {
     file.bytes = in.getText();
     bundle.files.push_back(std::move(file));
   }
-  if (bundle.searchDirectories.size() != directories || bundle.files.size() != files) {
+  if (bundle.searchDirectories.size() != directories || bundle.names.size() != names ||
+      bundle.files.size() != files) {
     throw std::runtime_error("a malformed scene message");
   }
   in.finish();

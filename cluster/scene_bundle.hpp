@@ -2,7 +2,8 @@
 // The scene as rank 0 read it, sent to every other rank, so the ranks need not share a file
 // system and cannot read different versions of a file: the scene file, every file it read
 // (Evaluation::filesRead: includes, meshes, pixmaps) with its bytes, the search directories
-// in force (-I, then HILLRAY_PATH) and the options that shape the scene.
+// in force (-I, then HILLRAY_PATH), the names bound before the scene runs (-D, and `clock`
+// for a frame of --frames) and the options that shape the scene.
 //
 // A receiving rank writes the files into a scratch directory of its own at the same absolute
 // paths below it (`/home/a/scene.sdl` -> `ROOT/home/a/scene.sdl`) and evaluates the scene
@@ -15,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hillray::cluster {
@@ -28,13 +30,15 @@ struct SceneBundle {
   std::string scene;                            // absolute, lexically normal
   std::vector<std::string> searchDirectories;   // absolute, lexically normal, in order
   int teapotTessellation = 8;
+  std::vector<std::pair<std::string, double>> names;  // bound before the scene runs, in order
   std::vector<BundledFile> files;               // the scene file first
 };
 
 // Reads `filesRead` (the scene's own file among them) as they are now. Throws
 // std::runtime_error "cannot read 'PATH' to send to the other ranks: why".
 SceneBundle bundleScene(const std::filesystem::path& scene, const std::vector<std::filesystem::path>& filesRead,
-                        const std::vector<std::filesystem::path>& searchDirectories, int teapotTessellation);
+                        const std::vector<std::filesystem::path>& searchDirectories, int teapotTessellation,
+                        const std::vector<std::pair<std::string, double>>& names);
 
 std::string encodeSceneBundle(const SceneBundle& bundle);
 SceneBundle decodeSceneBundle(const std::string& bytes);  // throws std::runtime_error

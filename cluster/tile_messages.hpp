@@ -25,7 +25,9 @@
 
 namespace hillray::cluster {
 
-enum class Tag : int { workRequest = 1, work, tileDone, failed, stopping, statistics, stop, stopped };
+// trialDone is `hillray accuracy`'s: a trial's result (cli/accuracy/distributed_accuracy.cpp),
+// dealt as `work` with the trial's number for a tile's.
+enum class Tag : int { workRequest = 1, work, tileDone, failed, stopping, statistics, stop, stopped, trialDone };
 
 std::string encodeCount(int count);
 int decodeCount(const std::string& bytes);

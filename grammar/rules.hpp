@@ -16,9 +16,12 @@
 // - Recursion goes through braced blocks, each `{` counted against maxBlockNesting, and
 //   through expressions, each `(`, unary operator and `^` counted against
 //   maxExpressionNesting (parse_state.hpp), so no input can overflow the stack.
+// - Each statement position is wrapped in recover_statement (recovery.hpp): an error there is
+//   recorded and parsing resumes at the next statement, so one run reports every error.
 
 #include "grammar/ast.hpp"
 #include "grammar/keyword_table.hpp"
+#include "grammar/recovery.hpp"
 #include "grammar/rules_expression.hpp"
 #include "grammar/rules_lexical.hpp"
 
@@ -50,7 +53,8 @@ struct not_a_statement : pegtl::raise<not_a_statement> {};
 struct unmatched_close_brace
     : pegtl::seq<pegtl::at<close_brace_char>, pegtl::raise<unmatched_close_brace>> {};
 
-struct block_item : pegtl::sor<unclosed_block, statement, not_a_statement> {};
+struct block_item
+    : pegtl::sor<unclosed_block, recover_statement<pegtl::sor<statement, not_a_statement>>> {};
 
 template <typename Owner>
 struct block : pegtl::seq<pegtl::must<block_open<Owner>>, skip,
@@ -164,7 +168,7 @@ struct if_statement
     : pegtl::seq<if_keyword, skip, if_condition, skip, block<if_statement>,
                  pegtl::star<else_if_clause>, pegtl::opt<else_clause>> {};
 
-// ---- include "file", mesh FILE, makePixmap INDEX FILE -------------------------------------
+// ---- include "file", mesh FILE, extrude FILE, makePixmap INDEX FILE -----------------------
 
 struct include_keyword : table_word<ast::Word::include> {};
 struct include_path : pegtl::seq<quoted_string> {};
@@ -175,11 +179,20 @@ struct mesh_keyword : table_word<ast::Word::mesh> {};
 struct mesh_path : pegtl::seq<file_name> {};
 struct mesh_statement : pegtl::seq<mesh_keyword, skip, pegtl::must<mesh_path>> {};
 
+struct extrude_keyword : table_word<ast::Word::extrude> {};
+struct extrude_path : pegtl::seq<file_name> {};
+struct extrude_statement : pegtl::seq<extrude_keyword, skip, pegtl::must<extrude_path>> {};
+
 struct pixmap_keyword : table_word<ast::Word::makePixmap> {};
 struct pixmap_index : pegtl::seq<argument_value> {};
 struct pixmap_path : pegtl::seq<file_name> {};
 struct pixmap_statement : pegtl::seq<pixmap_keyword, skip, pegtl::must<pixmap_index>, skip,
                                      pegtl::must<pixmap_path>> {};
+
+struct background_image_keyword : table_word<ast::Word::backgroundImage> {};
+struct background_image_path : pegtl::seq<file_name> {};
+struct background_image_statement
+    : pegtl::seq<background_image_keyword, skip, pegtl::must<background_image_path>> {};
 
 // ---- polyhedron { face nx ny nz bx by bz ... } --------------------------------------------
 
@@ -230,12 +243,21 @@ struct camera_statement
 
 struct statement
     : pegtl::sor<definition, use_statement, camera_statement, let_statement, repeat_statement,
-                 if_statement, include_statement, mesh_statement, pixmap_statement,
+                 if_statement, include_statement, mesh_statement, extrude_statement, pixmap_statement,
+                 background_image_statement,
                  polyhedron_statement, boolean_block<ast::BooleanOperation::unionOf>,
                  boolean_block<ast::BooleanOperation::intersectionOf>,
                  boolean_block<ast::BooleanOperation::differenceOf>, any_command> {};
 
-struct top_level_item : pegtl::sor<statement, unmatched_close_brace, not_a_statement> {};
+struct top_level_item
+    : recover_statement<pegtl::sor<statement, unmatched_close_brace, not_a_statement>> {};
 struct program : pegtl::seq<skip, pegtl::until<pegtl::eof, top_level_item, skip>> {};
+
+// ---- A value alone: `-D NAME=VALUE` on the command line -----------------------------------
+
+// One expression, as after `let NAME =`, and nothing else.
+struct value_end : pegtl::eof {};
+struct value_text
+    : pegtl::seq<operand_skip, pegtl::must<let_value>, operator_skip, pegtl::must<value_end>> {};
 
 }  // namespace hillray::grammar

@@ -1,5 +1,6 @@
 #include "image/image_file_formats.hpp"
 
+#include "image/image_files_bmp.hpp"
 #include "image/image_files_oiio_loader.hpp"
 #include "image/image_files_png.hpp"
 #include "image/image_files_pnm.hpp"
@@ -15,21 +16,31 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The extensions OpenImageIO writes with 16-bit integer samples (TIFF, and the netpbm names
+// other than .ppm, which the pnm row writes); the others it writes in 8 bits (JPEG, BMP, ...)
+// or in floats.
+constexpr std::array<std::string_view, 4> kSixteenBitExtensions{".tif", ".tiff", ".pgm", ".pnm"};
+
 // OpenImageIO's answer for the extension; formats of floating-point samples are written as
 // 32-bit floats.
 OutputSupport openImageIOSupport(const fs::path& path) {
   const oiio::FormatSupport support = oiio::formatSupport(path);
   const std::string extension = lowercaseExtension(path);
-  return {support.writable, support.alpha, extension == ".exr" || extension == ".hdr"};
+  const bool sixteenBits = std::find(kSixteenBitExtensions.begin(), kSixteenBitExtensions.end(),
+                                     extension) != kSixteenBitExtensions.end();
+  return {support.writable, support.alpha, extension == ".exr" || extension == ".hdr", sixteenBits};
 }
 
-constexpr std::array<FileFormatInfo, 3> kFileFormats{{
+constexpr std::array<FileFormatInfo, 4> kFileFormats{{
     {FileFormat::png, ".png", png::hasPngSignature,
-     [](const fs::path&) { return OutputSupport{true, true, false}; }, png::write,
+     [](const fs::path&) { return OutputSupport{true, true, false, true}; }, png::write,
      [](const fs::path& path, std::optional<SampleType>) { return png::read(path); }},
     {FileFormat::pnm, ".ppm", pnm::hasBinaryPnmSignature,
-     [](const fs::path&) { return OutputSupport{true, false, false}; }, pnm::write,
+     [](const fs::path&) { return OutputSupport{true, false, false, true}; }, pnm::write,
      [](const fs::path& path, std::optional<SampleType>) { return pnm::read(path); }},
+    {FileFormat::bmp, ".bmp", bmp::hasBmpSignature,
+     [](const fs::path&) { return OutputSupport{true, false, false}; }, bmp::write,
+     [](const fs::path& path, std::optional<SampleType>) { return bmp::read(path); }},
     {FileFormat::openImageIO, "", nullptr, openImageIOSupport, oiio::write, oiio::read},
 }};
 

@@ -8,7 +8,9 @@
 #include "interpreter/expression_evaluator.hpp"
 #include "interpreter/file_search.hpp"
 #include "interpreter/mesh_files/mesh_library.hpp"
+#include "interpreter/strip_file_reader.hpp"
 #include "interpreter/texture_warnings.hpp"
+#include "image/image_io.hpp"
 #include "render/ray_tree_budget.hpp"
 #include "render/shapes/convex_polyhedron.hpp"
 #include "render/shapes/cube.hpp"
@@ -17,9 +19,11 @@
 #include "render/shapes/sphere.hpp"
 #include "render/shapes/square.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/tapered_tube.hpp"
 #include "render/shapes/teapot.hpp"
 #include "render/shapes/torus.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cfloat>
@@ -81,9 +85,13 @@ template <class ShapeType>
 std::shared_ptr<const Shape> makeDefault(const EvaluationOptions&) {
   return std::make_shared<const ShapeType>();
 }
-template <double SmallRadius, ShapeKind Kind>
-std::shared_ptr<const Shape> makeTaperedCylinder(const EvaluationOptions&) {
-  return std::make_shared<const TaperedCylinder>(SmallRadius, Kind);
+// (Two functions rather than a template on the radius: clang before 18 takes no double as a
+// template argument.)
+std::shared_ptr<const Shape> makeCylinder(const EvaluationOptions&) {
+  return std::make_shared<const TaperedCylinder>(1.0, ShapeKind::cylinder);
+}
+std::shared_ptr<const Shape> makeCone(const EvaluationOptions&) {
+  return std::make_shared<const TaperedCylinder>(0.0, ShapeKind::cone);
 }
 template <std::shared_ptr<const ConvexPolyhedron> (*Make)()>
 std::shared_ptr<const Shape> makeBuiltIn(const EvaluationOptions&) {
@@ -96,8 +104,8 @@ std::shared_ptr<const Shape> makeTeapotShape(const EvaluationOptions& options) {
 constexpr auto genericShapeTable = std::to_array<GenericShape>({
     {ast::Keyword::cube, ShapeKind::cube, makeDefault<Cube>},
     {ast::Keyword::sphere, ShapeKind::sphere, makeDefault<Sphere>},
-    {ast::Keyword::cylinder, ShapeKind::cylinder, makeTaperedCylinder<1.0, ShapeKind::cylinder>},
-    {ast::Keyword::cone, ShapeKind::cone, makeTaperedCylinder<0.0, ShapeKind::cone>},
+    {ast::Keyword::cylinder, ShapeKind::cylinder, makeCylinder},
+    {ast::Keyword::cone, ShapeKind::cone, makeCone},
     {ast::Keyword::square, ShapeKind::square, makeDefault<Square>},
     {ast::Keyword::plane, ShapeKind::plane, makeDefault<Plane>},
     {ast::Keyword::torus, ShapeKind::torus, makeDefault<Torus>},
@@ -124,7 +132,12 @@ class Interpreter {
         recordFileRead(file->name);
       }
     }
-    runBlock(program.statements);
+    for (const auto& [name, value] : options_.predefinedNames) environment_.fix(name, value);
+    try {
+      runBlock(program.statements);
+    } catch (const SourceError& error) {
+      throw withContext(error, program);
+    }
     booleans_.finish();
     if (!stack_.empty()) {
       warn(pushLocations_.back(), "`push` is never popped (" + std::to_string(stack_.size()) +
@@ -132,7 +145,9 @@ class Interpreter {
     }
     warnAboutThresholds();
     warnAboutRayTrees();
+    textureWarnings_.sceneFinished(evaluation_.scene);
     for (const Diagnostic& warning : meshes_.warnings()) evaluation_.warnings.push_back(warning);
+    for (const auto& file : meshes_.warnedFiles()) evaluation_.dataFiles.push_back(file);
     for (const auto& [name, definition] : definitions_) {
       if (!definition.used) warn(definition.node->nameLocation, quotedText(name) + " is defined but never used");
     }
@@ -140,6 +155,54 @@ class Interpreter {
   }
 
  private:
+  // A `use` or `include` whose statements are running: the chain an error notes.
+  struct ContextFrame {
+    ContextNote::Kind kind;
+    std::string name;  // of the definition a `use` runs
+    SourceLocation location;
+  };
+
+  // The error with the chain of running `use` and `include` statements as its context (as
+  // context_ was when it was thrown: frames are popped only on the way out of a statement that
+  // succeeded), and with the file it points into kept alive: that of an included program,
+  // about to be destroyed with the evaluation, or of the main one, which may be gone by the
+  // time the error is caught.
+  SourceError withContext(const SourceError& error, const ast::Program& program) const {
+    // Innermost first; in a longer chain than maxContextNotes, the innermost ones, a note of how
+    // many are left out, and the outermost (the statement of the scene file itself).
+    const auto noteOf = [](const ContextFrame& frame) {
+      return ContextNote{frame.kind, frame.name,
+                         frame.location.file ? frame.location.file->name : "",
+                         frame.location.line, frame.location.column};
+    };
+    std::vector<ContextNote> notes;
+    const std::size_t count = context_.size();
+    const std::size_t innermost = count > maxContextNotes ? maxContextNotes - 2 : count;
+    for (std::size_t k = 0; k < innermost; ++k) notes.push_back(noteOf(context_[count - 1 - k]));
+    if (count > maxContextNotes) {
+      ContextNote omitted;
+      omitted.kind = ContextNote::Kind::omitted;
+      omitted.omittedSteps = count - innermost - 1;
+      notes.push_back(std::move(omitted));
+      notes.push_back(noteOf(context_.front()));
+    }
+    std::vector<Diagnostic> diagnostics = error.diagnostics();
+    for (Diagnostic& diagnostic : diagnostics) {
+      diagnostic.context.insert(diagnostic.context.end(), notes.begin(), notes.end());
+    }
+    std::shared_ptr<const SourceFile> file = error.file();
+    const auto findOwner = [&](const ast::Program& owner) {
+      for (const auto& owned : owner.files) {
+        if (owned.get() == diagnostics.front().location.file) file = owned;
+      }
+    };
+    if (!file) findOwner(program);
+    for (const auto& included : evaluation_.includedPrograms) {
+      if (!file) findOwner(*included);
+    }
+    return SourceError(std::move(diagnostics), std::move(file));
+  }
+
   void recordFileRead(const fs::path& path) {
     const fs::path normal = fs::absolute(path).lexically_normal();
     if (filesRecorded_.insert(normal).second) evaluation_.filesRead.push_back(path);
@@ -211,9 +274,11 @@ class Interpreter {
     const Environment::ScopeGuard scope(environment_);
     for (size_t i = 0; i < values.size(); ++i) environment_.bind(definition.parameters[i].name, values[i]);
     useChain_.push_back(use.name);
+    context_.push_back(ContextFrame{ContextNote::Kind::use, use.name, use.location});
     entry.active = true;
     runBlock(definition.body);
     entry.active = false;
+    context_.pop_back();
     useChain_.pop_back();
   }
 
@@ -261,6 +326,7 @@ class Interpreter {
     if (includeChain_.size() >= limits::maxIncludeDepth) {
       fail(include.location, "`include` nested more than " + std::to_string(limits::maxIncludeDepth) + " deep");
     }
+    context_.push_back(ContextFrame{ContextNote::Kind::include, "", include.location});
     std::shared_ptr<const ast::Program> program;
     try {
       program = std::make_shared<const ast::Program>(parseFile(path));
@@ -275,6 +341,7 @@ class Interpreter {
     includeChain_.push_back(identity);
     runBlock(program->statements);
     includeChain_.pop_back();
+    context_.pop_back();
   }
 
   void run(const ast::Mesh& mesh) {
@@ -292,6 +359,33 @@ class Interpreter {
     addShape(std::move(shape), mesh.location);
   }
 
+  // The strip's points from its file (read once per file, by canonical path), extruded.
+  void run(const ast::Extrude& extrude) {
+    const fs::path path =
+        findFile(extrude.path, directoryOf(extrude.location), files_, extrude.pathLocation, extrudeFile);
+    recordFileRead(path);
+    std::error_code error;
+    const fs::path canonical = fs::weakly_canonical(path, error);
+    const std::string key = error ? path.lexically_normal().string() : canonical.string();
+    std::shared_ptr<const TriangleMesh>& shape = extrusions_[key];
+    if (!shape) {
+      try {
+        ExtrusionFile file = readExtrusionFile(path, extrude.pathLocation);
+        shape = std::move(file.shape);
+        if (!file.warnings.empty()) evaluation_.dataFiles.push_back(std::move(file.file));
+        for (Diagnostic& warning : file.warnings) evaluation_.warnings.push_back(std::move(warning));
+      } catch (const SourceError& failure) {
+        extrusions_.erase(key);
+        if (failure.diagnostic().location.file == extrude.location.file) throw;
+        // An error inside the point file: say which statement read it.
+        Diagnostic located = failure.diagnostic();
+        located.notes.push_back("note: the points were named at " + describe(extrude.pathLocation));
+        throw SourceError(std::move(located), failure.file());
+      }
+    }
+    addShape(shape, extrude.location);
+  }
+
   void run(const ast::MakePixmap& pixmap) {
     const double index = number(pixmap.index);
     if (index < 1 || index != std::floor(index) || index > 1e6) {
@@ -299,8 +393,36 @@ class Interpreter {
     }
     const fs::path path =
         findFile(pixmap.path, directoryOf(pixmap.location), files_, pixmap.pathLocation, pixmapFile);
+    std::shared_ptr<const Image> picture;
+    try {
+      Image image = readImage(path);
+      image.alpha.clear();  // pictures are opaque (docs/language.md)
+      picture = std::make_shared<const Image>(std::move(image));
+    } catch (const std::exception& error) {
+      fail(pixmap.pathLocation, "pixmap file `" + pixmap.path + "` (" + path.string() +
+                                    ") cannot be read as a picture: " + error.what());
+    }
     recordFileRead(path);
-    evaluation_.scene.pixmaps.push_back(Pixmap{static_cast<int>(index), path.string()});
+    std::vector<Pixmap>& pixmaps = evaluation_.scene.pixmaps;
+    const int whole = static_cast<int>(index);
+    std::erase_if(pixmaps, [whole](const Pixmap& p) { return p.index == whole; });
+    pixmaps.push_back(Pixmap{whole, path.string(), std::move(picture)});
+  }
+
+  void run(const ast::BackgroundImage& statement) {
+    const fs::path path = findFile(statement.path, directoryOf(statement.location), files_,
+                                   statement.pathLocation, backgroundImageFile);
+    try {
+      Image image = readImage(path);
+      image.alpha.clear();  // pictures are opaque (docs/language.md)
+      evaluation_.scene.settings.backgroundImage = std::make_shared<const Image>(std::move(image));
+    } catch (const std::exception& error) {
+      fail(statement.pathLocation, "backgroundImage file `" + statement.path + "` (" +
+                                       path.string() + ") cannot be read as a picture: " +
+                                       error.what());
+    }
+    evaluation_.scene.settings.backgroundImagePath = path.string();
+    recordFileRead(path);
   }
 
   void run(const ast::Polyhedron& polyhedron) {
@@ -445,8 +567,14 @@ class Interpreter {
         material.speedOfLight = speed;
         break;
       }
-      case ast::Keyword::specularFraction: material.specularFraction = number(a[0]); break;
-      case ast::Keyword::surfaceRoughness: material.surfaceRoughness = number(a[0]); break;
+      case ast::Keyword::specularFraction:
+        material.specularFraction = number(a[0]);
+        warnCookTorrance(command.location, "specularFraction");
+        break;
+      case ast::Keyword::surfaceRoughness:
+        material.surfaceRoughness = number(a[0]);
+        warnCookTorrance(command.location, "surfaceRoughness");
+        break;
       case ast::Keyword::texture:
         material.texture = wholeNumber(a[0], -1'000'000, 1'000'000, "texture");
         textureWarnings_.textureStatement(material.texture, a[0].location);
@@ -477,6 +605,17 @@ class Interpreter {
         const double s = number(a[0]);
         if (!(s >= 0.0)) fail(a[0].location, "the small radius of a taperedCylinder must not be negative");
         addShape(std::make_shared<TaperedCylinder>(s), command.location);
+        break;
+      }
+      case ast::Keyword::taperedTube: {
+        const double s = number(a[0]);
+        const double w = number(a[1]);
+        if (!(s > 0.0)) fail(a[0].location, "the small radius of a taperedTube must be positive");
+        if (!(w > 0.0 && w < std::min(1.0, s))) {
+          fail(a[1].location, "a taperedTube's thickness must lie strictly between 0 and the smaller "
+                              "of its radii (1 and " + formatNumber(s) + ")");
+        }
+        addShape(std::make_shared<TaperedTube>(s, w), command.location);
         break;
       }
       case ast::Keyword::box: runBox(command); break;
@@ -553,7 +692,7 @@ class Interpreter {
       fail(location, "the scene makes more than " + std::to_string(limits::maxObjects) + " objects");
     }
     noteThresholdUse();
-    textureWarnings_.objectMade(material_);
+    textureWarnings_.objectMade(material_, shape->kind(), location);
     booleans_.add(SceneObject{std::move(shape), worldFromObject, material_, provenanceOf(location), {}, {}});
   }
 
@@ -609,6 +748,15 @@ class Interpreter {
 
   void warn(const SourceLocation& location, std::string message) {
     evaluation_.warnings.push_back(Diagnostic{Severity::warning, location, std::move(message), {}});
+  }
+
+  // Hill's Cook-Torrance parameters are read and kept, but neither hillray nor POV-Ray shades
+  // with them: one warning per statement (a loop runs it many times).
+  void warnCookTorrance(const SourceLocation& location, const char* keyword) {
+    if (!cookTorranceWarned_.insert(keyOf(location)).second) return;
+    warn(location, std::string("`") + keyword +
+                       "` (Cook-Torrance, Hill ch. 8) is read but not rendered: hillray shades "
+                       "with Phong-Blinn highlights (specular, specularExponent), as POV-Ray does");
   }
 
   // Remembers which reflectivity/transparency statements objects were made under, to warn at
@@ -686,6 +834,7 @@ class Interpreter {
   SourceLocation reflectivityLocation_;
   SourceLocation transparencyLocation_;
   std::map<LocationKey, std::pair<SourceLocation, double>> reflectivityUses_;
+  std::set<LocationKey> cookTorranceWarned_;
   std::map<LocationKey, std::pair<SourceLocation, double>> transparencyUses_;
   struct BranchingUse {
     SourceLocation location;  // the later of the two statements
@@ -695,11 +844,13 @@ class Interpreter {
   TextureWarnings textureWarnings_{evaluation_.warnings};
   std::map<std::string, DefinitionEntry, std::less<>> definitions_;
   std::vector<std::string> useChain_;
+  std::vector<ContextFrame> context_;
   std::vector<fs::path> includeChain_;
   std::set<fs::path> filesRecorded_;  // Evaluation::filesRead, to keep each once
   std::size_t statementsExecuted_ = 0;
   std::size_t objectCount_ = 0;
   std::array<std::shared_ptr<const Shape>, shapeKindCount> genericShapes_;  // by ShapeKind
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> extrusions_;  // by canonical path
 };
 
 }  // namespace

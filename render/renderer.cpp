@@ -38,6 +38,7 @@ struct TraceContext {
   const PerspectiveCamera& camera;
   int maxRecursionDepth;
   InteriorStack cameraInteriors;  // what the camera's eye is inside
+  std::optional<Backdrop> backdrop;  // the scene's backgroundImage, if any
 };
 
 // The camera-ray tracer for one set of effects; the dispatch table below holds one per set,
@@ -46,7 +47,8 @@ template <unsigned EffectBits>
 SampleTracer makeSampleTracer(const TraceContext& context) {
   return [tracer = WhittedTracer<Effects{EffectBits}>(context.scene, context.intersector,
                                                       context.maxRecursionDepth,
-                                                      context.cameraInteriors),
+                                                      context.cameraInteriors,
+                                                      context.backdrop ? &*context.backdrop : nullptr),
           &camera = context.camera](double x, double y) {
     return tracer.radiance(camera.generateRay(x, y));
   };
@@ -115,8 +117,10 @@ struct TileRenderer::Context {
         intersector(scene),
         maxDepth(settings.maxRecursionDepth.value_or(scene.settings.maxRecursionDepth)),
         traced(tracedEffects(scene, settings, maxDepth)),
-        trace(scene, intersector, camera, maxDepth,
-              traced.has(Effects::refraction) ? interiorsAround(scene, camera.eye()) : InteriorStack{}),
+        // Braces, not parentheses: clang before 16 has no parenthesised aggregate initialisation.
+        trace{scene, intersector, camera, maxDepth,
+              traced.has(Effects::refraction) ? interiorsAround(scene, camera.eye()) : InteriorStack{},
+              Backdrop::forScene(scene, camera)},
         colourTracer(sampleTracers[traced.bits](trace)),
         coverageTracer(makeCoverageTracer(trace)),
         antialiaser(makeAntialiaser(settings.antialiasing)),
@@ -328,9 +332,10 @@ Image renderScene(const Scene& scene, const RenderSettings& settings) {
 
   TileSetControl control;
   int done = 0;
+  // Declared out here: the callback below, which refers to it, runs in renderTiles.
+  auto lastReport = std::chrono::steady_clock::time_point{};
   if (settings.onProgress) {
     // Ten times a second at most, and once at the end.
-    auto lastReport = std::chrono::steady_clock::time_point{};
     control.onTileDone = [&](int) {
       ++done;
       const auto now = std::chrono::steady_clock::now();

@@ -3,6 +3,7 @@
 // with their materials, lights, the camera and scene-wide settings.
 
 #include "render/camera_spec.hpp"
+#include "image/image.hpp"
 #include "image/color.hpp"
 #include "render/light.hpp"
 #include "render/material.hpp"
@@ -47,19 +48,29 @@ struct SceneObject {
   bool isBoolean() const { return operation.has_value(); }
 };
 
-// Hill's `makePixmap INDEX FILE`: the image a positive texture number refers to.
+// Hill's `makePixmap INDEX FILE`: the image a positive texture number refers to
+// (render/textures/image_texture.hpp). A later `makePixmap` of the same index replaces it, for
+// every object (Hill's course code kept one picture per index, looked up when drawing).
 struct Pixmap {
   int index = 0;
   std::string path;  // resolved, as found on disk
+  std::shared_ptr<const Image> picture;  // linear colour, value / 255 of 8-bit files; opaque
 };
 
 // Hill's scene statements and their defaults (sdl.md part 1).
 struct SceneSettings {
   Color background{0.0, 0.0, 0.6};
+  // `backgroundImage FILE`: the picture behind everything (render/backdrop.hpp), or null.
+  std::shared_ptr<const Image> backgroundImage;
+  std::string backgroundImagePath;  // as found on disk
   Color globalAmbient{0.1};
   double minReflectivity = 0.5;
   double minTransparency = 0.5;
   int maxRecursionDepth = 3;
+  // Not a statement of Hill's: his fixed cut-off (and POV-Ray's adc_bailout), a secondary ray
+  // whose weight (the product of the reflectivities and transparencies along its path) is
+  // below it is not traced. `hillray accuracy --dial cutoff` varies it.
+  double weightCutoff = 1.0 / 255.0;
 };
 
 // Hill's thresholds: a mirror ray, or a transmitted one, is traced only when the material's
@@ -82,6 +93,14 @@ struct Scene {
   std::optional<CameraSpec> camera;  // absent: frame the scene (render/default_camera.hpp)
   SceneSettings settings;
   std::vector<Pixmap> pixmaps;
+
+  // The picture `makePixmap index` made, or null.
+  const Image* picture(int index) const {
+    for (const Pixmap& pixmap : pixmaps) {
+      if (pixmap.index == index) return pixmap.picture.get();
+    }
+    return nullptr;
+  }
 
   Bounds3 worldBounds() const;
   // How many objects of each kind (shape kinds and Boolean names), operands included.

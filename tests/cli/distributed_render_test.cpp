@@ -1,7 +1,8 @@
 // `hillray render` under mpirun: the image of three ranks is the single process's, byte for
 // byte (the showcase, a mesh scene, every antialiasing method); a rank that dies or a tile
 // that fails ends the job with the rank and tile named and no image, and --continue then
-// finishes the same image. Skipped, saying so, only in a build without MPI.
+// finishes the same image; --frames under mpirun writes the single process's frames, and
+// --continue skips the finished ones. Skipped, saying so, only in a build without MPI.
 #include "cli/antialiasing_options.hpp"
 #include "cluster/mpi_world.hpp"
 #include "tests/support/scratch_directory.hpp"
@@ -174,6 +175,61 @@ TEST_F(DistributedRenderTest, ATileThatFailsIsNamedAndContinueFinishesTheImage) 
   ASSERT_EQ(continued.status, 0) << continued.err;
   ASSERT_EQ(hillray("render scene.sdl -o single.png" + options).status, 0);
   EXPECT_EQ(readFile(path("out.png")), readFile(path("single.png")));
+}
+
+// A scene that moves with the clock and reads a -D name: each frame's scene travels with its
+// names.
+TEST_F(DistributedRenderTest, FramesAreTheSingleProcessFrames) {
+  write("moving.sdl",
+        "camera { eye 0 1 6 look 0 0 0 }\nlight 4 5 6 1 1 1\ninclude \"colours.sdl\"\n"
+        "push translate (-2 + 4 * clock) 0 0 scale ballsize ballsize ballsize sphere pop\n"
+        "push translate 0 -1 0 scale 4 .1 4 cube pop\n");
+  const std::string options = " -D ballsize=0.7 --frames 0:3 --width 80 --height 60 --aa adaptive --threads 1";
+  const CommandResult one = hillray("render moving.sdl -o single.png" + options);
+  ASSERT_EQ(one.status, 0) << one.err;
+  const CommandResult three = distributed("render moving.sdl -o shared%d.png" + options);
+  ASSERT_EQ(three.status, 0) << three.err;
+  for (int frame = 0; frame <= 3; ++frame) {
+    SCOPED_TRACE(frame);
+    const std::string shared = "shared" + std::to_string(frame) + ".png";
+    EXPECT_NE(three.err.find("wrote " + shared + " ("), std::string::npos) << three.err;
+    ASSERT_TRUE(fs::exists(path(shared)));
+    EXPECT_EQ(readFile(path(shared)), readFile(path("single" + std::to_string(frame) + ".png")));
+  }
+  // The frames differ (the clock reached every rank).
+  EXPECT_NE(readFile(path("shared0.png")), readFile(path("shared3.png")));
+}
+
+TEST_F(DistributedRenderTest, AFrameThatFailsStopsTheFramesAndContinueSkipsTheFinishedOnes) {
+  write("moving.sdl",
+        "camera { eye 0 1 6 look 0 0 0 }\nlight 4 5 6 1 1 1\n"
+        "push translate (-2 + 4 * clock) 0 0 sphere pop\n");
+  const std::string options = " --frames 0:2 --width 96 --height 64 --aa grid --samples 2 --threads 1";
+  // Tile 4 of the middle frame (clock 0.5) fails: frame 0 is written, frame 1 is not, frame 2
+  // is not started.
+  const CommandResult failed =
+      distributed("render moving.sdl -o anim.png" + options, "HILLRAY_TEST_TILE_FAILS=4@0.5");
+  EXPECT_EQ(failed.status, 1) << failed.err;
+  EXPECT_NE(failed.err.find(" failed on tile 4 (pixels 32..63 x 32..63): the test hook"), std::string::npos)
+      << failed.err;
+  EXPECT_TRUE(fs::exists(path("anim0.png"))) << failed.err;
+  EXPECT_FALSE(fs::exists(path("anim1.png"))) << failed.err;
+  EXPECT_FALSE(fs::exists(path("anim2.png"))) << failed.err;
+  const std::string frame0 = readFile(path("anim0.png"));
+
+  const CommandResult continued = distributed("render moving.sdl -o anim.png --continue" + options);
+  ASSERT_EQ(continued.status, 0) << continued.err;
+  EXPECT_NE(continued.err.find("anim0.png is finished: frame 0 skipped"), std::string::npos) << continued.err;
+  EXPECT_EQ(continued.err.find("wrote anim0.png"), std::string::npos) << continued.err;
+  EXPECT_NE(continued.err.find("wrote anim2.png"), std::string::npos) << continued.err;
+  ASSERT_EQ(hillray("render moving.sdl -o single.png" + options).status, 0);
+  EXPECT_EQ(frame0, readFile(path("single0.png")));
+  for (int frame = 0; frame <= 2; ++frame) {
+    SCOPED_TRACE(frame);
+    EXPECT_EQ(readFile(path("anim" + std::to_string(frame) + ".png")),
+              readFile(path("single" + std::to_string(frame) + ".png")));
+    EXPECT_FALSE(fs::exists(path("anim" + std::to_string(frame) + ".png.hillray-state")));
+  }
 }
 
 TEST_F(DistributedRenderTest, ASceneErrorIsReportedOnceByRankZero) {

@@ -34,13 +34,15 @@ TEST(SceneBundleTest, AnotherRankResolvesEveryNameToACopyOfTheFileRankZeroRead) 
   write(here.path() / "first" / "tri.3vn", "3 1 1\n0 0 0  1 0 0  0 1 0\n0 0 1\n3 0 1 2 0 0 0\n");
   write(here.path() / "second" / "tri.3vn", "not a mesh\n");
   const std::vector<fs::path> search{here.path() / "first", here.path() / "second"};
-  const cli::LoadedScene loaded = cli::loadSceneFrom(here.path() / "scene" / "scene.sdl", search, 8, ReadAccess{}, false);
+  const cli::LoadedScene loaded = cli::loadSceneFrom(here.path() / "scene" / "scene.sdl", search, 8, ReadAccess{}, {});
   ASSERT_EQ(loaded.evaluation.filesRead.size(), 3u);
 
-  const SceneBundle bundle = bundleScene(here.path() / "scene" / "scene.sdl", loaded.evaluation.filesRead, search, 5);
+  const SceneBundle bundle = bundleScene(here.path() / "scene" / "scene.sdl", loaded.evaluation.filesRead, search, 5,
+                                         {{"clock", 0.25}, {"spin", -3.5}});
   const SceneBundle received = decodeSceneBundle(encodeSceneBundle(bundle));
   EXPECT_EQ(received.scene, bundle.scene);
   EXPECT_EQ(received.teapotTessellation, 5);
+  EXPECT_EQ(received.names, bundle.names);
   ASSERT_EQ(received.files.size(), 3u);
   EXPECT_EQ(received.files[0].path, bundle.scene);  // the scene file first
   EXPECT_EQ(received.files[2].bytes, "3 1 1\n0 0 0  1 0 0  0 1 0\n0 0 1\n3 0 1 2 0 0 0\n");
@@ -51,7 +53,7 @@ TEST(SceneBundleTest, AnotherRankResolvesEveryNameToACopyOfTheFileRankZeroRead) 
   ASSERT_EQ(movedSearch.size(), 2u);
   EXPECT_TRUE(fs::is_directory(movedSearch[1]));
   EXPECT_FALSE(fs::exists(movedSearch[1] / "tri.3vn"));  // never read: not copied
-  const cli::LoadedScene again = cli::loadSceneFrom(moved.scene, movedSearch, 8, ReadAccess{}, false);
+  const cli::LoadedScene again = cli::loadSceneFrom(moved.scene, movedSearch, 8, ReadAccess{}, moved.names);
   ASSERT_EQ(again.evaluation.filesRead.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(fs::absolute(again.evaluation.filesRead[i]).lexically_normal(),
