@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <set>
 #include <span>
 #include <sstream>
@@ -189,7 +190,9 @@ std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int
   return remaining;
 }
 
-int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
+namespace {
+
+int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
   const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
   const bool quiet = options.input.messages.quiet;
   const Tile region = renderRegion(options);
@@ -266,6 +269,18 @@ int renderToFile(const Evaluation& evaluation, const NamedValues& names, const R
   }
   display.restore();
   return 0;
+}
+
+}  // namespace
+
+int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
+  try {
+    return renderInTiles(evaluation, names, options);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("out of memory rendering the " + std::to_string(options.size.width) + "x" +
+                             std::to_string(options.size.height) +
+                             " image (building its acceleration structures, the image, or writing it)");
+  }
 }
 
 FrameRange checkedFrameRange(const RenderOptions& options, const fs::path& output) {

@@ -9,6 +9,9 @@
 #include "interpreter/file_search.hpp"
 
 #include <algorithm>
+#include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string_view>
 
 namespace hillray::cli {
@@ -91,7 +94,7 @@ Evaluation evaluateScene(const ast::Program& program, const SceneInput& input,
 }
 
 FrameScenes::FrameScenes(const SceneInput& input)
-    : input_(input), names_(commandLineNames(input.definitions)), program_(parseFile(input.scene)) {}
+    : input_(input), names_(commandLineNames(input.definitions)), program_(parseSceneFile(input.scene)) {}
 
 Evaluation FrameScenes::evaluate(const NamedValues& frameNames) {
   Evaluation evaluation = evaluateScene(program_, input_, names(frameNames));
@@ -107,7 +110,7 @@ LoadedScene loadSceneFrom(const std::filesystem::path& scene,
                           const std::vector<std::filesystem::path>& searchDirectories, int teapotTessellation,
                           const ReadAccess& readAccess, const NamedValues& names) {
   LoadedScene loaded;
-  loaded.program = parseFile(scene);
+  loaded.program = parseSceneFile(scene);
   EvaluationOptions options;
   options.searchDirectories = searchDirectories;
   options.teapotTessellation = teapotTessellation;
@@ -144,10 +147,18 @@ NamedValues mergedNames(NamedValues base, const NamedValues& extra) {
   return base;
 }
 
+ast::Program parseSceneFile(const std::filesystem::path& scene) {
+  try {
+    return parseFile(scene);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("out of memory reading and parsing scene file '" + scene.string() + "'");
+  }
+}
+
 LoadedScene loadScene(const SceneInput& input, const NamedValues& extraNames) {
   const NamedValues names = mergedNames(commandLineNames(input.definitions), extraNames);
   LoadedScene loaded;
-  loaded.program = parseFile(input.scene);
+  loaded.program = parseSceneFile(input.scene);
   loaded.evaluation = evaluateScene(loaded.program, input, names);
   reportWarnings(loaded.evaluation.warnings, input.messages);
   return loaded;
