@@ -5,6 +5,7 @@
 #include "cli/accuracy/target_render.hpp"
 #include "cli/antialiasing_options.hpp"
 #include "cli/diagnostics_json.hpp"
+#include "cli/distributed_render.hpp"
 #include "cli/error_reporting.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/frames.hpp"
@@ -64,33 +65,6 @@ std::filesystem::path defaultOutput(const SceneInput& input) {
   return input.scene.stem().string() + ".png";
 }
 
-// The scene of each frame: the program parsed once, evaluated with the command line's names
-// and the frame's; a warning is printed once, by the first frame that gives it.
-class FrameScenes {
- public:
-  explicit FrameScenes(const SceneInput& input)
-      : input_(input), names_(commandLineNames(input.definitions)), program_(parseSceneFile(input.scene)) {}
-
-  // The names bound before the scene runs: the command line's and the frame's.
-  NamedValues names(const NamedValues& frameNames) const { return mergedNames(names_, frameNames); }
-
-  Evaluation evaluate(const NamedValues& frameNames) {
-    Evaluation evaluation = evaluateScene(program_, input_, names(frameNames));
-    std::vector<Diagnostic> fresh;
-    for (const Diagnostic& warning : evaluation.warnings) {
-      if (reported_.insert(formatDiagnostic(warning)).second) fresh.push_back(warning);
-    }
-    reportWarnings(fresh, input_.messages);
-    return evaluation;
-  }
-
- private:
-  const SceneInput& input_;
-  NamedValues names_;
-  ast::Program program_;
-  std::set<std::string> reported_;
-};
-
 }  // namespace
 
 int renderCommand(const RenderOptions& options) {
@@ -99,7 +73,11 @@ int renderCommand(const RenderOptions& options) {
     const std::filesystem::path output =
         options.output.empty() ? defaultOutput(options.input) : options.output;
     RenderOptions job = options;  // with each image's own output name
+    const bool distributed = distributedLaunch(options).has_value();
     if (options.targetRmse || options.timeBudget) {
+      if (distributed) {
+        throw UsageError("--target-rmse and --time-budget are not shared between MPI ranks: run them in one process");
+      }
       if (!options.frames.empty()) throw UsageError("--target-rmse and --time-budget render one image, not --frames");
       job.output = withoutFramePattern(output);
       return renderToGoal(job);
@@ -110,45 +88,14 @@ int renderCommand(const RenderOptions& options) {
       }
       job.output = withoutFramePattern(output);
       checkRenderOutput(job.output, options);
+      if (distributed) return distributedRender(job, std::nullopt);
       FrameScenes scenes(options.input);
       const Evaluation evaluation = scenes.evaluate({});
       return renderToFile(evaluation, scenes.names({}), job);
     }
-    // --frames A:B: the scene evaluated again for each frame, with its clock.
-    const FrameRange range = parseFrameRange(options.frames);
-    for (const auto& [name, value] : commandLineNames(options.input.definitions)) {
-      if (name == "clock") {
-        throw UsageError("-D clock and --frames both set `clock`: --frames sets it for each frame");
-      }
-    }
-    checkRenderOutput(frameOutputPath(output, range.first, range), options);
-    // --continue: a frame written whole (its image, no state file) is done, and they are all
-    // named in one line; the interrupted frame is continued, the frames after it rendered.
-    std::vector<int> finished;
-    for (int frame = range.first; options.continueRender && frame <= range.last; ++frame) {
-      const std::filesystem::path image = frameOutputPath(output, frame, range);
-      std::error_code error;
-      if (std::filesystem::exists(image, error) && !std::filesystem::exists(stateFileFor(image), error)) {
-        finished.push_back(frame);
-      }
-    }
-    if (!finished.empty() && !options.input.messages.quiet) {
-      std::cerr << "hillray: " << output.string() << ": " << skippedFramesMessage(finished) << "\n";
-    }
-    FrameScenes scenes(options.input);
-    auto nextFinished = finished.begin();
-    for (int frame = range.first; frame <= range.last; ++frame) {
-      if (nextFinished != finished.end() && *nextFinished == frame) {
-        ++nextFinished;
-        continue;
-      }
-      job.output = frameOutputPath(output, frame, range);
-      const NamedValues frameNames{{"clock", clockAt(range, frame)}};
-      const Evaluation evaluation = scenes.evaluate(frameNames);
-      const int status = renderToFile(evaluation, scenes.names(frameNames), job);
-      if (status != int(exitSuccess)) return status;  // interrupted: no later frame is started
-    }
-    return int(exitSuccess);
+    const FrameRange range = checkedFrameRange(options, output);
+    if (distributed) return distributedRender(job, FramesToRender{output, range});
+    return renderFrames(job, output, range);
   });
 }
 

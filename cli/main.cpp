@@ -307,6 +307,9 @@ int main(int argc, char** argv) {
                       "alpha channel: 1 where a camera ray meets an object, 0 on the background");
   addGoalOptions(*renderApp, render);
 
+  renderApp->add_flag("--distributed", render.distributed,
+                      "share the render between the ranks of an MPI job (automatic under mpirun or srun; "
+                      "docs/cluster.md)");
   // The terminal workflow: render's --preview, --continue, --region, --crop; watch; view
   // (cli/terminal_options.hpp).
   addRenderTerminalOptions(*renderApp, render);
@@ -387,6 +390,9 @@ int main(int argc, char** argv) {
                           "print the most accurate setting within this many seconds")
       ->check(CLI::PositiveNumber);
   accuracyApp->add_flag("--no-povray", accuracy.noPovray, "leave out POV-Ray's +AM1/+AM2 rows");
+  accuracyApp->add_flag("--distributed", accuracy.distributed,
+                        "share the renders between the ranks of an MPI job (automatic under mpirun or srun; "
+                        "docs/cluster.md)");
   addDialOptions(*accuracyApp, accuracy);
 
   // For the build: the man page's generated sections (man_page.hpp).

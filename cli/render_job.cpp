@@ -155,6 +155,41 @@ void checkRenderOutput(const fs::path& path, const RenderOptions& options) {
   }
 }
 
+RenderState startingState(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options,
+                          const Tile& region, const TileRenderer& renderer, int wantedTiles) {
+  const bool quiet = options.input.messages.quiet;
+  const fs::path statePath = stateFileFor(options.output);
+  RenderState state;
+  state.identity = renderIdentity(evaluation, names, options, region);
+  state.image = renderer.blankImage();
+  if (!options.continueRender) return state;
+  std::error_code error;
+  if (fs::exists(statePath, error)) {
+    RenderState stored = readRenderState(statePath);
+    const std::string mismatch = identityMismatch(stored.identity, state.identity);
+    if (!mismatch.empty()) {
+      throw std::runtime_error("cannot continue from '" + statePath.string() + "': " + mismatch +
+                               "; render without --continue to start again");
+    }
+    state.tiles = std::move(stored.tiles);
+    state.image = std::move(stored.image);
+    if (!quiet) std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
+              << wantedTiles << " tiles already rendered\n";
+  } else {
+    if (!quiet) std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
+  }
+  return state;
+}
+
+std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int>& finished) {
+  const std::set<int> already(finished.begin(), finished.end());
+  std::vector<int> remaining;
+  for (const int index : wanted) {
+    if (already.count(index) == 0) remaining.push_back(index);
+  }
+  return remaining;
+}
+
 namespace {
 
 int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
@@ -165,32 +200,8 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
   TileRenderer renderer(evaluation.scene, renderSettingsFor(options));
   const std::vector<int> wanted = tilesMeeting(renderer.tiles(), region);
 
-  // What an earlier, interrupted run left.
-  RenderState state;
-  state.identity = renderIdentity(evaluation, names, options, region);
-  state.image = renderer.blankImage();
-  if (options.continueRender) {
-    std::error_code error;
-    if (fs::exists(statePath, error)) {
-      RenderState stored = readRenderState(statePath);
-      const std::string mismatch = identityMismatch(stored.identity, state.identity);
-      if (!mismatch.empty()) {
-        throw std::runtime_error("cannot continue from '" + statePath.string() + "': " + mismatch +
-                                 "; render without --continue to start again");
-      }
-      state.tiles = std::move(stored.tiles);
-      state.image = std::move(stored.image);
-      if (!quiet) std::cerr << "hillray: continuing " << options.output.string() << ": " << state.tiles.size() << " of "
-                << wanted.size() << " tiles already rendered\n";
-    } else {
-      if (!quiet) std::cerr << "hillray: no " << statePath.string() << " to continue from: rendering the whole image\n";
-    }
-  }
-  const std::set<int> already(state.tiles.begin(), state.tiles.end());
-  std::vector<int> remaining;
-  for (const int index : wanted) {
-    if (already.count(index) == 0) remaining.push_back(index);
-  }
+  RenderState state = startingState(evaluation, names, options, region, renderer, static_cast<int>(wanted.size()));
+  const std::vector<int> remaining = tilesLeft(wanted, state.tiles);
   const int total = static_cast<int>(wanted.size());
   const int doneAtStart = total - static_cast<int>(remaining.size());
 
@@ -270,6 +281,45 @@ int renderToFile(const Evaluation& evaluation, const NamedValues& names, const R
                              std::to_string(options.size.height) +
                              " image (building its acceleration structures, the image, or writing it)");
   }
+}
+
+FrameRange checkedFrameRange(const RenderOptions& options, const fs::path& output) {
+  const FrameRange range = parseFrameRange(options.frames);
+  for (const auto& [name, value] : commandLineNames(options.input.definitions)) {
+    if (name == "clock") {
+      throw UsageError("-D clock and --frames both set `clock`: --frames sets it for each frame");
+    }
+  }
+  checkRenderOutput(frameOutputPath(output, range.first, range), options);
+  return range;
+}
+
+std::vector<int> finishedFrames(const RenderOptions& options, const fs::path& output, const FrameRange& range) {
+  std::vector<int> finished;
+  for (int frame = range.first; options.continueRender && frame <= range.last; ++frame) {
+    const fs::path image = frameOutputPath(output, frame, range);
+    std::error_code error;
+    if (fs::exists(image, error) && !fs::exists(stateFileFor(image), error)) finished.push_back(frame);
+  }
+  if (!finished.empty() && !options.input.messages.quiet) {
+    std::cerr << "hillray: " << output.string() << ": " << skippedFramesMessage(finished) << "\n";
+  }
+  return finished;
+}
+
+int renderFrames(const RenderOptions& options, const fs::path& output, const FrameRange& range) {
+  const std::vector<int> finished = finishedFrames(options, output, range);
+  FrameScenes scenes(options.input);
+  RenderOptions job = options;  // with each frame's own output name
+  for (int frame = range.first; frame <= range.last; ++frame) {
+    if (std::binary_search(finished.begin(), finished.end(), frame)) continue;
+    job.output = frameOutputPath(output, frame, range);
+    const NamedValues frameNames{{"clock", clockAt(range, frame)}};
+    const Evaluation evaluation = scenes.evaluate(frameNames);
+    const int status = renderToFile(evaluation, scenes.names(frameNames), job);
+    if (status != int(exitSuccess)) return status;  // interrupted: no later frame is started
+  }
+  return int(exitSuccess);
 }
 
 }  // namespace hillray::cli

@@ -6,10 +6,13 @@
 // (cli/render_state.hpp) lets `render --continue` finish the same image, byte for byte.
 
 #include "cli/commands.hpp"
+#include "cli/frames.hpp"
 #include "cli/render_state.hpp"
 #include "cli/scene_loading.hpp"
 #include "image/image.hpp"
 #include "render/renderer.hpp"
+
+#include <vector>
 
 namespace hillray::cli {
 
@@ -38,10 +41,36 @@ void checkRenderOutput(const std::filesystem::path& path, const RenderOptions& o
 // `crop` the region alone.
 Image outputImage(const Image& frame, const Tile& region, bool crop);
 
+// The state a render starts from: with --continue and a state file beside OUT, its finished
+// tiles and their pixels (throws std::runtime_error if the state belongs to another scene,
+// file version, names or options); else no tile finished. Says on stderr which, with
+// --continue, unless -q.
+RenderState startingState(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options,
+                          const Tile& region, const TileRenderer& renderer, int wantedTiles);
+
+// The tiles of `wanted` not in `finished`, in `wanted`'s order.
+std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int>& finished);
+
 // Renders the scene `evaluation` made (evaluated with `names` bound) and writes
 // options.output (and on an interrupt the state file); returns the exit status (0, or
 // interruptedExitStatus). Under -q no progress bar and no "wrote" line. Throws for errors, as
 // the commands report them.
 int renderToFile(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options);
+
+// --frames: the range, checked against the command line (-D clock is refused: --frames sets
+// it) and the first frame's output name against the options (checkRenderOutput). Throws
+// UsageError.
+FrameRange checkedFrameRange(const RenderOptions& options, const std::filesystem::path& output);
+
+// With --continue, the frames of `range` already done, in order: each one's image (named from
+// `output`) is written whole (it exists and has no state file beside it). Says so on stderr in
+// one line (unless -q). The interrupted frame (with a state file) is not done: it is continued.
+std::vector<int> finishedFrames(const RenderOptions& options, const std::filesystem::path& output,
+                                const FrameRange& range);
+
+// Renders the frames of `range` in turn, each with its clock (cli/frames.hpp), to the files
+// `output` names (with --continue, a finished frame skipped); stops at the first frame that
+// does not end with exit status 0 and returns that status.
+int renderFrames(const RenderOptions& options, const std::filesystem::path& output, const FrameRange& range);
 
 }  // namespace hillray::cli

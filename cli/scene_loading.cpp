@@ -93,6 +93,34 @@ Evaluation evaluateScene(const ast::Program& program, const SceneInput& input,
   return evaluation;
 }
 
+FrameScenes::FrameScenes(const SceneInput& input)
+    : input_(input), names_(commandLineNames(input.definitions)), program_(parseSceneFile(input.scene)) {}
+
+Evaluation FrameScenes::evaluate(const NamedValues& frameNames) {
+  Evaluation evaluation = evaluateScene(program_, input_, names(frameNames));
+  std::vector<Diagnostic> fresh;
+  for (const Diagnostic& warning : evaluation.warnings) {
+    if (reported_.insert(formatDiagnostic(warning)).second) fresh.push_back(warning);
+  }
+  reportWarnings(fresh, input_.messages);
+  return evaluation;
+}
+
+LoadedScene loadSceneFrom(const std::filesystem::path& scene,
+                          const std::vector<std::filesystem::path>& searchDirectories, int teapotTessellation,
+                          const ReadAccess& readAccess, const NamedValues& names) {
+  LoadedScene loaded;
+  loaded.program = parseSceneFile(scene);
+  EvaluationOptions options;
+  options.searchDirectories = searchDirectories;
+  options.teapotTessellation = teapotTessellation;
+  options.readAccess = readAccess;
+  options.predefinedNames = names;
+  loaded.evaluation = evaluate(loaded.program, options);
+  addSceneWarnings(loaded.program, loaded.evaluation);
+  return loaded;
+}
+
 std::vector<Diagnostic> warningsAsErrors(std::vector<Diagnostic> warnings) {
   for (Diagnostic& diagnostic : warnings) {
     diagnostic.severity = Severity::error;

@@ -7,6 +7,8 @@
 #include "grammar/ast.hpp"
 #include "interpreter/interpreter.hpp"
 
+#include <filesystem>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,5 +50,32 @@ ast::Program parseSceneFile(const std::filesystem::path& scene);
 // Parses the scene and evaluates it with the -D names and `extraNames` (clock, for --frames),
 // then reports its warnings. Throws SourceError, UsageError, AlreadyReported.
 LoadedScene loadScene(const SceneInput& input, const NamedValues& extraNames = {});
+
+// The scene of each frame of --frames (and of a single image): the program parsed once,
+// evaluated with the command line's names and the frame's; a warning is printed once, by the
+// first frame that gives it. Throws SourceError, UsageError (a -D), AlreadyReported.
+class FrameScenes {
+ public:
+  explicit FrameScenes(const SceneInput& input);
+
+  // The names bound before the scene runs: the command line's and the frame's.
+  NamedValues names(const NamedValues& frameNames) const { return mergedNames(names_, frameNames); }
+
+  Evaluation evaluate(const NamedValues& frameNames);
+
+ private:
+  const SceneInput& input_;
+  NamedValues names_;
+  ast::Program program_;
+  std::set<std::string> reported_;
+};
+
+// Parses and evaluates `scene` with exactly these search directories (HILLRAY_PATH is not
+// added), read access (interpreter/read_policy.hpp) and names bound before it runs, adding
+// the whole-scene warnings as evaluateScene does; prints nothing. A distributed render's
+// other ranks load the scene rank 0 sent them this way (cli/distributed_render.hpp).
+LoadedScene loadSceneFrom(const std::filesystem::path& scene,
+                          const std::vector<std::filesystem::path>& searchDirectories, int teapotTessellation,
+                          const ReadAccess& readAccess, const NamedValues& names);
 
 }  // namespace hillray::cli

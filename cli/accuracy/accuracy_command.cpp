@@ -3,6 +3,7 @@
 #include "cli/error_reporting.hpp"
 
 #include "cli/accuracy/csv_writer.hpp"
+#include "cli/accuracy/distributed_accuracy.hpp"
 #include "cli/accuracy/error_map_writer.hpp"
 #include "cli/accuracy/gnuplot_writer.hpp"
 #include "cli/accuracy/markdown_writer.hpp"
@@ -14,6 +15,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,11 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const AccuracyOptions& options) {
+// Writes the files and prints the summary.
+void report(const AccuracyOptions& options, const accuracy::Measurements& measurements) {
   const fs::path& directory = options.outputDirectory;
-  fs::create_directories(directory);
-  accuracy::SceneVariants scenes(options.input);
-  const accuracy::Measurements measurements = accuracy::measure(scenes, options);
   const std::vector<accuracy::Row>& rows = measurements.rows;
 
   platform::writeTextFileAtomically(directory / "accuracy.csv", accuracy::csvText(rows));
@@ -43,6 +43,19 @@ int run(const AccuracyOptions& options) {
   platform::writeTextFileAtomically(
       directory / "accuracy.md", accuracy::markdownText(options, measurements, best, plotProblem));
   accuracy::printSummary(measurements, best, plotProblem, directory / "accuracy.md");
+}
+
+int run(const AccuracyOptions& options) {
+  if (accuracy::accuracyIsDistributed(options)) {
+    // Under mpirun: rank 0 reports, the other ranks have done their part.
+    if (const std::optional<accuracy::Measurements> measurements = accuracy::measureOnRanks(options)) {
+      report(options, *measurements);
+    }
+    return 0;
+  }
+  fs::create_directories(options.outputDirectory);
+  accuracy::SceneVariants scenes(options.input);
+  report(options, accuracy::measure(scenes, options));
   return 0;
 }
 

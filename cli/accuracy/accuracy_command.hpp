@@ -36,6 +36,9 @@ struct AccuracyOptions {
   bool noPovray = false;       // --no-povray: leave out POV-Ray's +AM1/+AM2 rows
   std::vector<accuracy::Dial> dials{accuracy::Dial::aa};  // --dial, in the order given ("all": every dial)
   AntialiasingSettings antialiasing;  // --aa and its options: the tracer dials' antialiasing
+  // --distributed: share the renders between MPI ranks even if no launcher is seen in the
+  // environment (distributed_accuracy.hpp, docs/cluster.md).
+  bool distributed = false;
 };
 
 int accuracyCommand(const AccuracyOptions& options);

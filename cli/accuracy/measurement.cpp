@@ -38,7 +38,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 // measured against the reference with its own filter, a tracer dial's rows against the dial's.
 class References {
  public:
-  References(SceneVariants& scenes, const RenderSettings& base) : scenes_(scenes), base_(base) {}
+  References(TrialRenders& renders, const RenderSettings& base) : renders_(renders), base_(base) {}
 
   // Throws, naming the reference, if it cannot be rendered; tried once, not for every row.
   const Measured& get(const Trial& reference) {
@@ -48,12 +48,11 @@ class References {
     if (const auto failed = failed_.find(name); failed != failed_.end()) {
       throw std::runtime_error(failed->second);
     }
-    std::cerr << "hillray: accuracy: reference " << name << "\n";
     RenderSettings settings = base_;
     settings.antialiasing = reference.antialiasing;
     try {
-      const Scene scene = scenes_.with(reference.tracer);
-      return rendered_.emplace(name, renderTimed(scene, settings, 1)).first->second;
+      return rendered_.emplace(name, renders_.render("reference " + name, reference.tracer, settings, 1))
+          .first->second;
     } catch (const std::exception& error) {
       failed_[name] = "its reference (" + name + ") did not render: " + error.what();
       throw std::runtime_error(failed_[name]);
@@ -66,23 +65,22 @@ class References {
   }
 
  private:
-  SceneVariants& scenes_;
+  TrialRenders& renders_;
   RenderSettings base_;
   std::map<std::string, Measured> rendered_;   // by "method setting"
   std::map<std::string, std::string> failed_;  // "method setting" -> why it could not render
 };
 
 // The rows of one dial's sweep, each against its reference.
-void measureSweep(const DialInfo& dial, const DialContext& context, SceneVariants& scenes,
+void measureSweep(const DialInfo& dial, const DialContext& context, TrialRenders& renders,
                   const RenderSettings& base, const AccuracyOptions& options,
                   References& references, Measurements& result) {
   for (const Trial& trial : dial.sweep(context)) {
-    std::cerr << "hillray: accuracy: " << trial.method << " " << trial.setting << "\n";
     RenderSettings settings = base;
     settings.antialiasing = trial.antialiasing;
     try {
-      const Scene scene = scenes.with(trial.tracer);
-      const Measured measured = renderTimed(scene, settings, options.runs);
+      const Measured measured =
+          renders.render(trial.method + " " + trial.setting, trial.tracer, settings, options.runs);
       const Image& against = references.get(dial.reference(context, trial)).image;
       Row row{trial.method, trial.setting, filterText(trial.antialiasing.filter),
               measured.samplesPerPixel, measured.seconds, measureError(measured.image, against)};
@@ -152,7 +150,7 @@ void measurePovray(const Scene& scene, const RenderSettings& base, const Accurac
 
 // The aa dial: the catalogue against the box reference (and the filtered references), then
 // POV-Ray's own rows.
-void measureAntialiasing(const DialContext& context, SceneVariants& scenes,
+void measureAntialiasing(const DialContext& context, SceneVariants& scenes, TrialRenders& renders,
                          const RenderSettings& base, const AccuracyOptions& options,
                          References& references, Measurements& result) {
   const DialInfo& dial = dialInfo(Dial::aa);
@@ -161,7 +159,7 @@ void measureAntialiasing(const DialContext& context, SceneVariants& scenes,
   measured.referenceSeconds = boxReference.seconds;
   result.dials.push_back(measured);
 
-  measureSweep(dial, context, scenes, base, options, references, result);
+  measureSweep(dial, context, renders, base, options, references, result);
   bool anyFiltered = false;
   const std::string filtered = filteredReferencesNote(options, references, anyFiltered);
   if (anyFiltered) result.notes.push_back(filtered);
@@ -169,6 +167,8 @@ void measureAntialiasing(const DialContext& context, SceneVariants& scenes,
   if (options.noPovray) {
     result.notes.push_back(
         "POV-Ray's rows (povray-am1, povray-am2) were not asked for (--no-povray).");
+  } else if (!renders.runsPovray()) {
+    // (recording the renders hillray makes: POV-Ray's are not among them)
   } else if (povrayAvailable()) {
     measurePovray(scenes.base(), base, options, boxReference.image, result);
     result.notes.push_back(
@@ -205,7 +205,21 @@ Measured renderTimed(const Scene& scene, RenderSettings settings, int runs) {
   return result;
 }
 
+Measured LocalTrialRenders::render(const std::string& label, const TracerDials& tracer,
+                                   const RenderSettings& settings, int runs) {
+  std::cerr << "hillray: accuracy: " << label << "\n";
+  const Scene scene = scenes_.with(tracer);
+  return renderTimed(scene, settings, runs);
+}
+
+void LocalTrialRenders::progress(const std::string& line) { std::cerr << "hillray: accuracy: " << line << "\n"; }
+
 Measurements measure(SceneVariants& scenes, const AccuracyOptions& options) {
+  LocalTrialRenders renders(scenes);
+  return measure(scenes, options, renders);
+}
+
+Measurements measure(SceneVariants& scenes, const AccuracyOptions& options, TrialRenders& renders) {
   RenderSettings base;
   base.width = options.size.width;
   base.height = options.size.height;
@@ -213,21 +227,21 @@ Measurements measure(SceneVariants& scenes, const AccuracyOptions& options) {
   const DialContext context{options.antialiasing, options.referenceSamples};
 
   Measurements result;
-  References references(scenes, base);
+  References references(renders, base);
   for (const Dial dial : options.dials) {
     const DialInfo& info = dialInfo(dial);
     if (const std::string moot = info.mootReason(scenes.base()); !moot.empty()) {
-      std::cerr << "hillray: accuracy: dial " << info.name << " skipped: " << moot << "\n";
+      renders.progress("dial " + std::string(info.name) + " skipped: " + moot);
       result.dials.push_back({dial, moot, {}, 0});
       result.notes.push_back("Dial " + std::string(info.name) + " skipped: " + moot + ".");
       continue;
     }
     if (dial == Dial::aa) {
-      measureAntialiasing(context, scenes, base, options, references, result);
+      measureAntialiasing(context, scenes, renders, base, options, references, result);
       continue;
     }
     DialResult measured{dial, "", info.reference(context, {}), 0};
-    measureSweep(info, context, scenes, base, options, references, result);
+    measureSweep(info, context, renders, base, options, references, result);
     if (const Measured* reference = references.find(measured.reference)) {
       measured.referenceSeconds = reference->seconds;
     }

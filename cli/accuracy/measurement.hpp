@@ -59,10 +59,42 @@ struct Measured {
 };
 Measured renderTimed(const Scene& scene, RenderSettings settings, int runs);
 
+// How measure() has its hillray renders made: here, one after another (LocalTrialRenders), or
+// by the ranks of an MPI job (distributed_accuracy.hpp), which first runs measure() with a
+// recorder to learn every render it will ask for.
+class TrialRenders {
+ public:
+  virtual ~TrialRenders() = default;
+  // The scene with `tracer` (SceneVariants::with) rendered `runs` times with `settings`
+  // (renderTimed); `label` names it in progress lines ("reference jitter n=16", "grid n=3").
+  // Throws what the render throws.
+  virtual Measured render(const std::string& label, const TracerDials& tracer, const RenderSettings& settings,
+                          int runs) = 0;
+  // A line of progress that is not a render ("dial depth skipped: ..."), for stderr.
+  virtual void progress(const std::string& line) = 0;
+  // Whether POV-Ray's rows are run (not while recording).
+  virtual bool runsPovray() const { return true; }
+};
+
+// Renders each trial here when asked, printing "hillray: accuracy: LABEL" on stderr first.
+class LocalTrialRenders : public TrialRenders {
+ public:
+  explicit LocalTrialRenders(SceneVariants& scenes) : scenes_(scenes) {}
+  Measured render(const std::string& label, const TracerDials& tracer, const RenderSettings& settings,
+                  int runs) override;
+  void progress(const std::string& line) override;
+
+ private:
+  SceneVariants& scenes_;
+};
+
 // Renders and measures every setting of every dial asked for, printing progress on stderr.
 // POV-Ray's scratch files go in a temporary directory under options.outputDirectory, removed
 // before this returns. Throws if the aa dial's box-filtered reference cannot be rendered; a
 // trial that fails (or whose reference does) is skipped with a note.
 Measurements measure(SceneVariants& scenes, const AccuracyOptions& options);
+// The same, with the hillray renders made by `renders` (the order of the rows, notes and
+// errors is the same whoever renders).
+Measurements measure(SceneVariants& scenes, const AccuracyOptions& options, TrialRenders& renders);
 
 }  // namespace hillray::cli::accuracy

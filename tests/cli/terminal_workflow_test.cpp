@@ -529,9 +529,10 @@ TEST_F(TerminalWorkflowTest, WatchTakesEveryOptionOfRenderButContinue) {
     const std::string flag = line.substr(dashes, line.find_first_of(" ,", dashes) - dashes);
     // One image at a time: watch has no --continue, and no --frames (-D clock=T shows a frame).
     // --target-rmse, --time-budget and --verify choose a render's settings by a pilot
-    // (docs/accuracy.md): one render, not watch's render on every change.
+    // (docs/accuracy.md): one render, not watch's render on every change. --distributed: a
+    // render shared between MPI ranks is a batch job (docs/cluster.md).
     if (flag == "--continue" || flag == "--frames" || flag == "--help" || flag == "--target-rmse" ||
-        flag == "--time-budget" || flag == "--verify") {
+        flag == "--time-budget" || flag == "--verify" || flag == "--distributed") {
       continue;
     }
     EXPECT_NE(watch.out.find(flag), std::string::npos) << flag << " is an option of render but not of watch";
