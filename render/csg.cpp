@@ -63,21 +63,24 @@ struct Crossing {
 // Tolerance. Two crossings, or two ends of a span, within the sum of their tolerances are
 // taken to be at the same point of the ray. A crossing's tolerance bounds how far its t may be
 // from the true one along this ray: the projection onto the ray of (a) the hit point's own
-// error bound, (b) the rounding of the object ray (the world ray taken through the inverse
-// transform: each operand sees a slightly different ray) and (c) a few ulps of the coordinates
-// t is computed from, o + t d, which the hit point's bound need not hold (a cube's hit is put
-// exactly on its face plane, so its bound across the face is zero, while its t is not exact).
-// All three are relative to the magnitudes involved: no fixed epsilon, scale-free.
-// (b) is the object ray's own bound (Ray::originError, directionError), which
-// Transform::applyInverseToRay works out.
+// error bound, (b) the object ray's own bound (Ray::originError, directionError: what taking the
+// world ray through the inverse transform rounded, Transform::applyInverseToRay; each operand
+// sees a slightly different ray), counted twice: once for that rounding, once because the
+// operands are intersected closed under it (a point within the bound of a flat face counts as
+// on it, render/shapes/cube.cpp: a face's crossing is kept within the interval the closed faces
+// chop, which may move it by up to as much again), and (c) a few
+// ulps of the coordinates t is computed from, o + t d, which the hit point's bound need not hold
+// (a cube's hit is put exactly on its face plane, so its bound across the face is zero, while
+// its t is not exact). All three are relative to the magnitudes involved: no fixed epsilon,
+// scale-free.
 double crossingTolerance(const ShapeHit& hit, const Ray& objectRay) {
   const Vec3& o = objectRay.origin;
   const Vec3& d = objectRay.direction;
   const double t = std::abs(hit.t);
   Vec3 coordinateError;
   for (int axis = 0; axis < 3; ++axis) {
-    coordinateError[axis] = hit.pointError[axis] + objectRay.originError[axis] +
-                            t * objectRay.directionError[axis] +
+    coordinateError[axis] = hit.pointError[axis] +
+                            2.0 * (objectRay.originError[axis] + t * objectRay.directionError[axis]) +
                             gamma(5) * (std::abs(o[axis]) + t * std::abs(d[axis]));
   }
   // Along the ray: the error box's extent in t. Across the surface: the box's extent along
@@ -103,17 +106,25 @@ struct CsgTree::Scratch {
 
 namespace {
 
-// Regularise the list spans[first, end): drop spans of no length, join spans with no gap.
+// Regularise the list spans[first, end): join spans with no gap, then drop spans of no length.
+// Joining first: two operands of a union that share a face, seen by a ray running along it,
+// each give a span with one end on the shared face whose t is ill-determined (the ray grazes
+// it, so its tolerance is long); each alone could be of no length, but they join into one
+// span that is not (docs/robustness.md, "Shared faces").
 std::size_t regularise(std::vector<Span>& spans, std::size_t first) {
   std::size_t kept = first;
   for (std::size_t i = first; i < spans.size(); ++i) {
     const Span span = spans[i];
-    if (sameSpot(span.in, span.out)) continue;
     if (kept > first && sameSpot(spans[kept - 1].out, span.in)) {
       spans[kept - 1].out = span.out;
       continue;
     }
     spans[kept++] = span;
+  }
+  spans.resize(kept);
+  kept = first;
+  for (std::size_t i = first; i < spans.size(); ++i) {
+    if (!sameSpot(spans[i].in, spans[i].out)) spans[kept++] = spans[i];
   }
   spans.resize(kept);
   return kept;
@@ -231,21 +242,14 @@ std::uint32_t CsgTree::compile(const SceneObject& object) {
 void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) const {
   const SceneObject& object = *node.object;
   const Shape& shape = *object.shape;
+  // With its error bound: the operand's faces are closed under it (csg.hpp).
   const Ray objectRay = object.worldFromObject.applyInverseToRay(ray);
-  // The operands are intersected as the plain rays they are: a Boolean resolves seams, tangent
-  // rays and coplanar faces by its crossings' tolerances (which take the ray's error bound in,
-  // below), and closing the operands' faces under the bound as well would move crossings
-  // across one another where two operands' surfaces meet.
-  Ray plainRay = objectRay;
-  plainRay.originError = Vec3(0.0);
-  plainRay.directionError = Vec3(0.0);
-
   scratch.crossings.clear();
   double tMin = 0.0;
   ShapeHit hit;
   for (;;) {
     countIntersectionTest(node.statsKind);
-    if (!shape.intersect(plainRay, tMin, infinity, hit)) break;
+    if (!shape.intersect(objectRay, tMin, infinity, hit)) break;
     countIntersectionHit(node.statsKind);
     tMin = hit.t;  // strictly beyond this one next time, on the same ray
     const double facing = glm::dot(hit.geometricNormal, objectRay.direction);
@@ -300,7 +304,6 @@ void CsgTree::evaluate(std::uint32_t index, const Ray& ray, Scratch& scratch) co
   }
   if (node.kind != NodeKind::boolean) {
     gatherLeaf(node, ray, scratch);
-    regularise(scratch.spans, first);
     return;
   }
   for (std::uint32_t c = 0; c < node.childCount; ++c) {
@@ -323,8 +326,8 @@ void CsgTree::evaluate(std::uint32_t index, const Ray& ray, Scratch& scratch) co
               scratch.spans.begin() + std::ptrdiff_t(resultEnd),
               scratch.spans.begin() + std::ptrdiff_t(first));
     scratch.spans.resize(first + (resultEnd - operandEnd));
-    regularise(scratch.spans, first);
   }
+  regularise(scratch.spans, first);
 }
 
 namespace {

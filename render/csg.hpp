@@ -12,8 +12,11 @@
 // makes the spans; this also makes a self-overlapping closed mesh (the teapot's spout and
 // handle in its body) the union of its shells. The count starts where it never goes negative
 // (a ray starting inside a solid meets a leaving crossing first). A Boolean combines its
-// operands' span lists pairwise in one sweep ((A - B) - C for a difference), and every list is
-// then regularised (below). Two t are "the same point" when they differ by no more than the
+// operands' span lists pairwise in one sweep ((A - B) - C for a difference), and the result is
+// then regularised (below). The operands are intersected as any object is, closed under the
+// object ray's own error bound (render/geometry.hpp: a point within it of a flat face or a
+// triangle counts as on it), so two operands sharing a face overlap by their bounds and a ray
+// along the seam meets one or both, as outside a Boolean. Two t are "the same point" when they differ by no more than the
 // sum of their tolerances: a bound on how far each computed t may be from the true one,
 // from the hit point's error bound, the rounding of the object ray and of o + t d (csg.cpp).
 //
@@ -25,7 +28,11 @@
 //   the rounding of its ends: such spans are dropped. A bounded solid's last entering crossing
 //   without a leaving one (a tangent ray, an open mesh) opens no span.
 // - Spans closer than their ends' tolerance are joined: the seam where two operands of a union
-//   meet (one left, the other entered, at t an ulp apart) is no surface.
+//   meet (one left, the other entered, at t an ulp apart) is no surface. Joining comes before
+//   dropping spans of no length, and a leaf's spans are regularised only in the Boolean that
+//   combines them: a ray running along a face two operands share has, in each, a span ending on
+//   that face at an ill-determined t (its tolerance as long as the span), which alone would be
+//   dropped, while the two join into one.
 // - Coplanar faces: a difference whose subtracted part shares a face with the first operand
 //   (and covers it) removes the face: what is left between the two coincident faces is a span
 //   within rounding, dropped; the first surface hit is then the next one (the subtracted

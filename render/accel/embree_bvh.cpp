@@ -191,8 +191,14 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
   if (!(largest > 0.0)) return Copy::nothingToMeet;
   double nearT = tMin, farT = tMax;
   // From tMin, unless that is farther out than S + L: then from the box entry (file comment).
+  // The box of all primitives widened by the margin, as each primitive's is: a triangle test
+  // closed under the ray's own error bound (triangle_mesh.cpp) meets a ray that skims the box
+  // just outside it, by far less than the margin.
+  Bounds3 widened = bounds_;
+  widened.lower -= Vec3(margin_);
+  widened.upper += Vec3(margin_);
   if (maxNorm(ray.origin + tMin * ray.direction) > reach_ &&
-      !RayBoxTest(ray).clip(bounds_, nearT, farT)) {
+      !RayBoxTest(ray).clip(widened, nearT, farT)) {
     return Copy::nothingToMeet;
   }
   const Vec3 scaled = ray.direction / largest;

@@ -3,6 +3,7 @@
 #include "render/float_error.hpp"
 #include "render/shapes/half_space_intersection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -75,7 +76,8 @@ bool ConvexPolyhedron::intersect(const Ray& ray, double tMin, double tMax, Shape
   // Closed under rounding, as the cube (render/shapes/cube.cpp): a point within the ray's own
   // error bound (Ray::errorAt(t), the rounding of the inverse transform) of a face plane counts
   // as on it, so two solids sharing a face overlap by their bounds and no ray slips between.
-  // For a ray without error (a world ray, as the tests give) this is the plain test.
+  // For a ray without error (a world ray, as the tests give) this is the plain test. As for the
+  // cube, the crossing reported is the face plane's own, kept within the closed interval.
   double tIn = -infinity;
   double tOut = infinity;
   std::size_t faceIn = faces_.size();
@@ -116,6 +118,14 @@ bool ConvexPolyhedron::intersect(const Ray& ray, double tMin, double tMax, Shape
     face = faceOut;
   } else {
     return false;
+  }
+  {
+    const HalfSpace& plane = faces_[face];
+    const double denom = glm::dot(plane.normal, ray.direction);
+    if (denom != 0.0) {
+      const double own = std::clamp((plane.offset - glm::dot(plane.normal, ray.origin)) / denom, tIn, tOut);
+      if (own > tMin) t = own;
+    }
   }
   if (!(t < tMax)) return false;
 

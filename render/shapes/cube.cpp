@@ -2,6 +2,7 @@
 
 #include "render/float_error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hillray {
@@ -15,6 +16,17 @@ struct FacePlane {
 };
 constexpr FacePlane facePlanes[6] = {{1, +1.0}, {1, -1.0}, {0, +1.0},
                                      {0, -1.0}, {2, +1.0}, {2, -1.0}};
+
+// Where the ray crosses face `face`'s own plane (without the closing bound), kept within the
+// closed interval [tIn, tOut] the faces chop, and beyond tMin; `closed` (the closed plane's t)
+// where the plane's own crossing is not (a ray parallel to it) or falls at or before tMin.
+double plainCrossing(const Ray& ray, int face, double closed, double tIn, double tOut, double tMin) {
+  const FacePlane& plane = facePlanes[face];
+  const double denom = plane.sign * ray.direction[plane.axis];
+  if (denom == 0.0) return closed;
+  const double t = std::clamp((1.0 - plane.sign * ray.origin[plane.axis]) / denom, tIn, tOut);
+  return t > tMin ? t : closed;
+}
 
 }  // namespace
 
@@ -30,7 +42,10 @@ bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   // with numer + originError[axis] and denom - directionError[axis]. Two cubes sharing a face,
   // each seeing the world ray through its own inverse transform, then overlap by their bounds,
   // and a ray along the seam meets one or both (docs/robustness.md). For a world ray (no error)
-  // this is the plain test.
+  // this is the plain test. The closing decides which faces the ray meets; the crossing
+  // reported is the face plane's own (plainCrossing), within the closed interval, so a hit is
+  // not moved along the ray by the bound (a Boolean compares crossings of different operands
+  // where their surfaces meet, render/csg.cpp).
   double tIn = -infinity;
   double tOut = infinity;
   int faceIn = -1;
@@ -72,6 +87,7 @@ bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   } else {
     return false;
   }
+  t = plainCrossing(ray, face, t, tIn, tOut, tMin);
   if (!(t < tMax)) return false;
 
   const FacePlane& plane = facePlanes[face];

@@ -35,8 +35,14 @@ struct TriangleMesh::RayPrecomputation {
   Point3 origin;
   int kx, ky, kz;
   double sx, sy, sz;
+  // The ray's own error bound (Ray::originError, directionError): a triangle within it counts
+  // as met (closedEdges). None for a world ray.
+  Vec3 originError, directionError;
+  bool hasError;
 
-  explicit RayPrecomputation(const Ray& ray) : origin(ray.origin) {
+  explicit RayPrecomputation(const Ray& ray)
+      : origin(ray.origin), originError(ray.originError), directionError(ray.directionError),
+        hasError(ray.originError != Vec3(0.0) || ray.directionError != Vec3(0.0)) {
     // z is the axis of the largest direction component; shear the ray onto +z.
     const Vec3 a = glm::abs(ray.direction);
     kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
@@ -140,6 +146,31 @@ std::size_t TriangleMesh::memoryBytes() const {
          triangles_.capacity() * sizeof(MeshData::Triangle) + embree_.memoryBytes();
 }
 
+// Closed under the ray's own error bound, as the cube's faces (render/shapes/cube.cpp): whether
+// a ray the edge test missed passes within that bound of the triangle, so that two meshes
+// sharing a face, each seeing the world ray through its own inverse transform, overlap by their
+// bounds instead of letting a ray along the seam slip between (docs/robustness.md). Near the
+// triangle (t at most the largest of its corners' t, |z_c|) the ray's point is known to within
+// E = originError + t directionError per coordinate; moving the ray by that moves the sheared
+// origin by dx = E[kx] + |sx| E[kz], dy = E[ky] + |sy| E[kz], and edge function e_i =
+// p_j x p_k by at most dx |p_j.y - p_k.y| + dy |p_j.x - p_k.x| (the change is linear in the
+// move). The triangle is met when every e_i is within that slack of one sign, and the slack is
+// less than the determinant: a ray within its bound of the triangle's plane (edge-on) has no
+// well-defined crossing, and the faces it runs into decide.
+bool TriangleMesh::closedEdges(const RayPrecomputation& r, const Vec3 p[3], double e0, double e1,
+                               double e2) {
+  const double tNear = std::max({std::abs(r.sz * p[0].z), std::abs(r.sz * p[1].z), std::abs(r.sz * p[2].z)});
+  const Vec3 e = r.originError + tNear * r.directionError;
+  const double dx = (e[r.kx] + std::abs(r.sx) * e[r.kz]) * (1.0 + gamma(4));
+  const double dy = (e[r.ky] + std::abs(r.sy) * e[r.kz]) * (1.0 + gamma(4));
+  const auto slack = [&](const Vec3& a, const Vec3& b) {
+    return (dx * std::abs(a.y - b.y) + dy * std::abs(a.x - b.x)) * (1.0 + gamma(4));
+  };
+  const double s0 = slack(p[1], p[2]), s1 = slack(p[2], p[0]), s2 = slack(p[0], p[1]);
+  const bool within = (e0 >= -s0 && e1 >= -s1 && e2 >= -s2) || (e0 <= s0 && e1 <= s1 && e2 <= s2);
+  return within && s0 + s1 + s2 < std::abs(e0 + e1 + e2);
+}
+
 bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin,
                                 double tMax, double& tOut, double b[3]) const {
   const MeshData::Triangle& tri = triangles_[triangle];
@@ -155,7 +186,10 @@ bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation&
   const double e0 = p[1].x * p[2].y - p[1].y * p[2].x;
   const double e1 = p[2].x * p[0].y - p[2].y * p[0].x;
   const double e2 = p[0].x * p[1].y - p[0].y * p[1].x;
-  if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0)) return false;
+  if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0) &&
+      !(r.hasError && closedEdges(r, p, e0, e1, e2))) {
+    return false;
+  }
   const double det = e0 + e1 + e2;
   if (det == 0.0) return false;
 

@@ -82,6 +82,7 @@ class TriangleMesh final : public Shape {
   class RayTest;
   bool testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin, double tMax,
                     double& t, double b[3]) const;
+  static bool closedEdges(const RayPrecomputation& r, const Vec3 p[3], double e0, double e1, double e2);
   void fillHit(std::uint32_t triangle, const Ray& ray, double t, const double b[3],
                MeshHit& hit) const;
 
