@@ -51,8 +51,9 @@ double polish(const double* c, int degree, double a, double b, bool aNegative) {
   return x;
 }
 
-// The roots of the degree-`degree` polynomial c in [lo, hi], ascending.
-int rootsIn(const double* c, int degree, double lo, double hi, double* roots) {
+// The roots of the degree-`degree` polynomial c in [lo, hi], ascending; with `crossingsOnly`,
+// not those where p, as evaluated, touches zero without changing sign.
+int rootsIn(const double* c, int degree, double lo, double hi, double* roots, bool crossingsOnly) {
   while (degree > 0 && c[degree] == 0.0) --degree;
   if (degree == 0) return 0;
   if (degree == 1) {
@@ -66,7 +67,7 @@ int rootsIn(const double* c, int degree, double lo, double hi, double* roots) {
   for (int i = 0; i < degree; ++i) derivative[i] = (i + 1) * c[i + 1];
   double breaks[5] = {};
   breaks[0] = lo;
-  const int critical = rootsIn(derivative, degree - 1, lo, hi, breaks + 1);
+  const int critical = rootsIn(derivative, degree - 1, lo, hi, breaks + 1, false);
   breaks[critical + 1] = hi;
 
   int count = 0;
@@ -77,7 +78,14 @@ int rootsIn(const double* c, int degree, double lo, double hi, double* roots) {
     const double b = breaks[piece + 1];
     const double pb = value(c, degree, b);
     if (pb == 0.0) {
-      if (count == 0 || roots[count - 1] != b) roots[count++] = b;
+      // A zero at a root of p' (not at hi): p is monotone on this piece and the next, so it
+      // crosses zero there exactly when its values at their far ends differ in sign.
+      bool touches = false;
+      if (crossingsOnly && piece < critical && pa != 0.0) {
+        const double after = value(c, degree, breaks[piece + 2]);
+        touches = after != 0.0 && (after < 0.0) == (pa < 0.0);
+      }
+      if (!touches && (count == 0 || roots[count - 1] != b)) roots[count++] = b;
     } else if (pa != 0.0 && (pa < 0.0) != (pb < 0.0)) {
       roots[count++] = polish(c, degree, a, b, pa < 0.0);
     }
@@ -90,9 +98,10 @@ int rootsIn(const double* c, int degree, double lo, double hi, double* roots) {
 
 double evaluateQuartic(const QuarticCoefficients& c, double x) { return value(c.data(), 4, x); }
 
-int solveQuartic(const QuarticCoefficients& c, double lo, double hi, std::array<double, 4>& roots) {
+int solveQuartic(const QuarticCoefficients& c, double lo, double hi, std::array<double, 4>& roots,
+                 QuarticRoots which) {
   if (!(lo <= hi)) return 0;
-  return rootsIn(c.data(), 4, lo, hi, roots.data());
+  return rootsIn(c.data(), 4, lo, hi, roots.data(), which == QuarticRoots::crossings);
 }
 
 }  // namespace hillray

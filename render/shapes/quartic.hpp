@@ -14,7 +14,7 @@
 // errors are those of evaluating p by Horner's rule: a simple root is found to within that
 // error divided by |p'|, which is as well as the coefficients determine it. A double root
 // (a ray exactly tangent) shows no sign change unless p rounds to 0 there, and may be
-// missed; two roots closer than about sqrt(epsilon) of the interval are resolved or missed
+// missed (or, with QuarticRoots::crossings, is never reported); two roots closer than about sqrt(epsilon) of the interval are resolved or missed
 // together, as the rounding of the coefficients decides.
 
 #include <array>
@@ -27,8 +27,14 @@ using QuarticCoefficients = std::array<double, 5>;
 
 double evaluateQuartic(const QuarticCoefficients& c, double x);
 
+// Which roots solveQuartic reports: all, or only those where p changes sign (as evaluated): a
+// double root where p, evaluated, is 0 at a root of p' and has one sign on both sides is a
+// curve touching zero without crossing it (a ray tangent to the torus: no hit, as POV-Ray).
+enum class QuarticRoots { all, crossings };
+
 // The real roots of p in [lo, hi], ascending, each once; returns their number (at most 4).
 // A polynomial that is identically zero has none.
-int solveQuartic(const QuarticCoefficients& c, double lo, double hi, std::array<double, 4>& roots);
+int solveQuartic(const QuarticCoefficients& c, double lo, double hi, std::array<double, 4>& roots,
+                 QuarticRoots which = QuarticRoots::all);
 
 }  // namespace hillray

@@ -77,7 +77,10 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
   const QuarticCoefficients c = {k * k - 4.0 * R * R * oxy, 4.0 * n * k - 8.0 * R * R * ouxy,
                                  4.0 * n * n + 2.0 * a * k - 4.0 * R * R * uxy, 4.0 * a * n, a * a};
   std::array<double, 4> roots;
-  const int count = solveQuartic(c, lo, hi, roots);
+  // Only crossings: a ray touching the tube without entering it (the quartic's double root)
+  // is no hit, as the sphere's and the cylinder's tangents, and as in POV-Ray. A ray inside
+  // the tube by more than the quartic's rounding has two roots with a sign change at each.
+  const int count = solveQuartic(c, lo, hi, roots, QuarticRoots::crossings);
   for (int i = 0; i < count; ++i) {
     const double t = (shift + roots[i]) / length;
     if (!(t > tMin)) continue;

@@ -4,7 +4,8 @@
 // or just outside it, by 2^-10 down to 2^-50 of the size, placed as they are and under an
 // inexact rotation.
 //   - a ray that touches is no hit (POV-Ray misses it too); before, it was a hit whose normal
-//     was perpendicular to the ray, a pixel shaded edge-on (issue 15, "smaller");
+//     was perpendicular to the ray, a pixel shaded edge-on (issue 15, "smaller"), on the torus
+//     too (its quartic reported the double root);
 //   - a ray that passes inside is a hit facing the ray (geometric normal . direction < 0);
 //     one that passes outside is none.
 
@@ -71,9 +72,9 @@ TEST_P(GrazingRays, TouchingMissesInsideHitsFacingOutsideMisses) {
         const bool met = intersector.intersect(Ray{from, direction}, infinity, hit);
         return std::pair(met, met ? glm::dot(hit.geometricNormal, glm::normalize(direction)) : 0.0);
       };
-      // Exactly touching is only exact before the rotation. The torus's quartic still reports
-      // a double root as a hit (left open: issue 15, "smaller"), so it is held to the rest only.
-      if (!turned && c.kind != ShapeKind::torus && cast(tangent.touch).first) {
+      // Exactly touching is only exact before the rotation. (The torus's quartic reported its
+      // double root as a hit before it kept only the roots where it changes sign.)
+      if (!turned && cast(tangent.touch).first) {
         ++touchingHits;
         if (first.empty()) first = "touching ray hit";
       }

@@ -78,6 +78,19 @@ TEST(QuarticTest, DoubleRootThatRoundsToZeroIsFoundOnce) {
   EXPECT_EQ(roots[1], 1.0);
 }
 
+TEST(QuarticTest, CrossingsOnlyLeaveOutADoubleRootButNotATripleOne) {
+  std::array<double, 4> roots;
+  // (x - 1)^2 (x + 2)(x - 3): p touches zero at 1 without changing sign (a tangent ray).
+  ASSERT_EQ(solveQuartic(fromRoots({1.0, 1.0, -2.0, 3.0}), -10, 10, roots, QuarticRoots::crossings), 2);
+  EXPECT_EQ(roots[0], -2.0);
+  EXPECT_EQ(roots[1], 3.0);
+  // (x - 1)^3 (x + 2): p crosses zero at 1 (an inflection), which stays.
+  ASSERT_EQ(solveQuartic(fromRoots({1.0, 1.0, 1.0, -2.0}), -10, 10, roots, QuarticRoots::crossings), 2);
+  EXPECT_EQ(roots[1], 1.0);
+  // (x - 1)^2 (x - 2)^2: two touchings, no crossing.
+  EXPECT_EQ(solveQuartic(fromRoots({1.0, 1.0, 2.0, 2.0}), -10, 10, roots, QuarticRoots::crossings), 0);
+}
+
 TEST(QuarticTest, RandomRootsToWithinTheirConditioning) {
   // A simple root x of p moves by about eps sum |c_i x^i| / |p'(x)| when the coefficients
   // are rounded (and evaluated): the error of any method working from the coefficients. The
