@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cfloat>
 #include <cstddef>
 #include <string>
 
@@ -21,6 +22,13 @@ namespace fs = std::filesystem;
 // or in floats.
 constexpr std::array<std::string_view, 4> kSixteenBitExtensions{".tif", ".tiff", ".pgm", ".pnm"};
 
+// The largest finite values of the float files: OpenEXR's 32-bit float channels hold up to
+// FLT_MAX (3.4e38); Radiance HDR shares one 8-bit exponent per pixel (RGBE), which holds values
+// below 2^127 (1.7e38), and an encoder given more wraps the exponent round to a black pixel:
+// the largest float below 2^127.
+constexpr double largestExrSample = FLT_MAX;
+constexpr double largestRgbeSample = 0x1.fffffep126;
+
 // OpenImageIO's answer for the extension; formats of floating-point samples are written as
 // 32-bit floats.
 OutputSupport openImageIOSupport(const fs::path& path) {
@@ -28,7 +36,9 @@ OutputSupport openImageIOSupport(const fs::path& path) {
   const std::string extension = lowercaseExtension(path);
   const bool sixteenBits = std::find(kSixteenBitExtensions.begin(), kSixteenBitExtensions.end(),
                                      extension) != kSixteenBitExtensions.end();
-  return {support.writable, support.alpha, extension == ".exr" || extension == ".hdr", sixteenBits};
+  const bool exr = extension == ".exr", hdr = extension == ".hdr";
+  return {support.writable, support.alpha, exr || hdr, sixteenBits,
+          hdr ? largestRgbeSample : exr ? largestExrSample : 0.0};
 }
 
 constexpr std::array<FileFormatInfo, 4> kFileFormats{{

@@ -25,6 +25,9 @@ struct OutputSupport {
   bool alpha = false;         // ... which can hold an alpha channel
   bool floatSamples = false;  // ... which holds floating-point samples (written unclamped)
   bool sixteenBits = false;   // ... which holds 16-bit integer samples
+  // For float samples: the largest magnitude the file holds as a finite value (larger ones are
+  // written as it, never as infinity; docs/robustness.md, "Colours").
+  double largestFloat = 0.0;
 };
 
 struct FileFormatInfo {

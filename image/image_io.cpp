@@ -4,7 +4,10 @@
 #include "image/image_files.hpp"
 #include "platform/atomic_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cfloat>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <optional>
@@ -89,6 +92,18 @@ std::string describeSize(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height);
 }
 
+// A sample for a file of 32-bit floats (OpenEXR, Radiance HDR): the value rounded to float,
+// but finite: beyond the largest value the file holds (OutputSupport::largestFloat: 3.4e38 for
+// OpenEXR, just below 2^127 for HDR) it would be infinity or wrap round, so it is written as
+// that largest value (of its sign), and a NaN as 0. PNG and the other integer formats clamp to
+// [0, 1] (quantise8); a float file keeps every value it can hold (docs/robustness.md,
+// "Colours").
+float finiteFloatSample(double value, double largest) {
+  if (std::isnan(value)) return 0.0f;
+  if (!(largest > 0.0)) largest = FLT_MAX;
+  return static_cast<float>(std::clamp(value, -largest, largest));
+}
+
 // RGB (+ alpha) samples of `image`, as `format` stores them.
 Raster rasterOf(const Image& image, const OutputFormat& format, const ImageWriteOptions& options) {
   Raster raster;
@@ -109,7 +124,7 @@ Raster rasterOf(const Image& image, const OutputFormat& format, const ImageWrite
       switch (raster.type) {
         case SampleType::uint8: raster.u8[i] = quantise8(values[c]); break;
         case SampleType::uint16: raster.u16[i] = quantise16(values[c]); break;
-        case SampleType::float32: raster.f32[i] = static_cast<float>(values[c]); break;
+        case SampleType::float32: raster.f32[i] = finiteFloatSample(values[c], format.support.largestFloat); break;
       }
     }
   }

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -335,6 +336,39 @@ TEST(ImageIoRoundTrip, OpenExrKeepsFloatsUnclampedWithAlpha) {
   const Image8 back8 = readImage8(file);
   EXPECT_EQ(back8.value(0, 0, 0), 255);  // 3.5
   EXPECT_EQ(back8.value(0, 0, 1), 0);    // -0.25
+}
+
+TEST(ImageIoRoundTrip, FloatFilesHoldOnlyFiniteValues) {
+  // Colours beyond the largest float (1e308: a light of that brightness) would round to
+  // infinity; a float file gets the largest finite float of their sign instead, as PNG
+  // clamps to its own range (issue 15, "smaller"). A NaN is written as 0.
+  ScratchDirectory dir;
+  Image image(2, 2);
+  image.pixels[0] = Color(1e308, -1e308, 0.5);
+  image.pixels[1] = Color(3.0e38, 3.5e38, std::numeric_limits<double>::infinity());
+  image.pixels[2] = Color(std::numeric_limits<double>::quiet_NaN(), 1.0, 2.0);
+  image.pixels[3] = Color(0.25, 0.0, -0.0);
+  const double largest = FLT_MAX;
+  const double expected[4][3] = {{largest, -largest, 0.5},
+                                 {double(3.0e38f), largest, largest},
+                                 {0.0, 1.0, 2.0},
+                                 {0.25, 0.0, 0.0}};
+  for (const char* name : {"bright.exr", "bright.hdr"}) {
+    const fs::path file = dir.path() / name;
+    writeImage(file, image, {});
+    const Image back = readImage(file);
+    ASSERT_EQ(back.width, 2) << name;
+    for (size_t p = 0; p < image.pixels.size(); ++p) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(std::isfinite(back.pixels[p][c])) << name << " " << p << " " << c;
+        if (std::string(name).ends_with(".exr")) {
+          EXPECT_EQ(back.pixels[p][c], expected[p][c]) << p << " " << c;
+        }
+      }
+    }
+    // Radiance HDR shares one exponent per pixel (RGBE): the brightest channel stays bright.
+    EXPECT_GE(back.pixels[0][0], 1e38) << name;
+  }
 }
 
 TEST(ImageIoRoundTrip, OpacityIsWrittenWhenAlphaIsAskedOfAnOpaqueImage) {
