@@ -30,6 +30,22 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
+# Sanitizers over the whole build, tests included (docs/fuzzing.md; scripts/build-fuzz builds build-fuzz/
+# with -DHILLRAY_SANITIZE=address,undefined). Any report stops the program: UB fails a test.
+# HILLRAY_FUZZ (clang only, scripts/fuzz) adds libFuzzer's coverage instrumentation and builds
+# the fuzzers of fuzz/.
+set(HILLRAY_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), e.g. address,undefined")
+option(HILLRAY_FUZZ "Build the libFuzzer fuzzers of fuzz/ (clang)" OFF)
+if(HILLRAY_SANITIZE)
+  add_compile_options(-fsanitize=${HILLRAY_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HILLRAY_SANITIZE})
+endif()
+if(HILLRAY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HILLRAY_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 # Where `cmake --install build --prefix PREFIX` (or scripts/install PREFIX) puts things:
 # PREFIX/bin/hillray, PREFIX/lib/hillray/ (the OpenImageIO module), PREFIX/share/man/man1,
 # PREFIX/share/doc/hillray, PREFIX/share/hillray/editors.
@@ -46,6 +62,7 @@ add_subdirectory(render)
 add_subdirectory(interpreter)
 add_subdirectory(povray)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 add_subdirectory(editors)
 add_subdirectory(bench)
 

@@ -29,6 +29,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -47,7 +48,13 @@ Image renderWithProgress(const Scene& scene, RenderSettings settings, const Mess
   if (messages.quiet) return renderScene(scene, settings);
   ProgressBar progress("rendering");
   settings.onProgress = [&progress](int done, int total) { progress.update(done, total); };
-  return renderScene(scene, settings);
+  try {
+    return renderScene(scene, settings);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("out of memory rendering the " + std::to_string(settings.width) + "x" +
+                             std::to_string(settings.height) + " image (building its acceleration "
+                             "structures, or the image itself)");
+  }
 }
 
 // -o's default: the scene's name with .png, in the current directory (as POV-Ray writes its
@@ -61,7 +68,7 @@ std::filesystem::path defaultOutput(const SceneInput& input) {
 class FrameScenes {
  public:
   explicit FrameScenes(const SceneInput& input)
-      : input_(input), names_(commandLineNames(input.definitions)), program_(parseFile(input.scene)) {}
+      : input_(input), names_(commandLineNames(input.definitions)), program_(parseSceneFile(input.scene)) {}
 
   // The names bound before the scene runs: the command line's and the frame's.
   NamedValues names(const NamedValues& frameNames) const { return mergedNames(names_, frameNames); }
@@ -151,7 +158,7 @@ int checkDiagnosticsJson(const CheckOptions& options) {
   };
   const NamedValues names = commandLineNames(options.input.definitions);  // a UsageError escapes
   try {
-    const ast::Program program = parseFile(options.input.scene);
+    const ast::Program program = parseSceneFile(options.input.scene);
     const Evaluation evaluation = evaluateScene(program, options.input, names);
     diagnostics = options.input.messages.warningsAsErrors ? warningsAsErrors(evaluation.warnings)
                                                           : evaluation.warnings;

@@ -9,6 +9,9 @@
 #include "interpreter/file_search.hpp"
 
 #include <algorithm>
+#include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string_view>
 
 namespace hillray::cli {
@@ -116,10 +119,18 @@ NamedValues mergedNames(NamedValues base, const NamedValues& extra) {
   return base;
 }
 
+ast::Program parseSceneFile(const std::filesystem::path& scene) {
+  try {
+    return parseFile(scene);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("out of memory reading and parsing scene file '" + scene.string() + "'");
+  }
+}
+
 LoadedScene loadScene(const SceneInput& input, const NamedValues& extraNames) {
   const NamedValues names = mergedNames(commandLineNames(input.definitions), extraNames);
   LoadedScene loaded;
-  loaded.program = parseFile(input.scene);
+  loaded.program = parseSceneFile(input.scene);
   loaded.evaluation = evaluateScene(loaded.program, input, names);
   reportWarnings(loaded.evaluation.warnings, input.messages);
   return loaded;
