@@ -39,8 +39,13 @@ struct TriangleMesh::RayPrecomputation {
   // as met (closedEdges). None for a world ray.
   Vec3 originError, directionError;
   bool hasError;
+  // For a ray with error: no triangle of the mesh (inside `box`) has an edge slack above this
+  // (closedEdges' slack with the largest t and sheared coordinates any point of the box can
+  // have), so an edge function farther from zero cannot be closed: one test per triangle
+  // instead of the slack's arithmetic.
+  double slackBound = 0.0;
 
-  explicit RayPrecomputation(const Ray& ray)
+  RayPrecomputation(const Ray& ray, const Bounds3& box)
       : origin(ray.origin), originError(ray.originError), directionError(ray.directionError),
         hasError(ray.originError != Vec3(0.0) || ray.directionError != Vec3(0.0)) {
     // z is the axis of the largest direction component; shear the ray onto +z.
@@ -52,6 +57,21 @@ struct TriangleMesh::RayPrecomputation {
     sz = 1.0 / d[kz];
     sx = -d[kx] * sz;
     sy = -d[ky] * sz;
+    if (!hasError || box.empty()) return;
+    double tFar = 0.0, lx = 0.0, ly = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Point3 c((corner & 1) ? box.upper.x : box.lower.x, (corner & 2) ? box.upper.y : box.lower.y,
+                     (corner & 4) ? box.upper.z : box.lower.z);
+      const Vec3 q = glm::abs(c - origin);
+      tFar = std::max(tFar, std::abs(sz) * q[kz]);
+      lx = std::max(lx, q[kx] + std::abs(sx) * q[kz]);
+      ly = std::max(ly, q[ky] + std::abs(sy) * q[kz]);
+    }
+    const Vec3 e = originError + tFar * directionError;
+    const double dx = e[kx] + std::abs(sx) * e[kz];
+    const double dy = e[ky] + std::abs(sy) * e[kz];
+    const double rounding = (1.0 + gamma(4)) * (1.0 + gamma(4)) * (1.0 + gamma(4));
+    slackBound = 2.0 * (dx * ly + dy * lx) * rounding;
   }
 };
 
@@ -157,6 +177,12 @@ std::size_t TriangleMesh::memoryBytes() const {
 // move). The triangle is met when every e_i is within that slack of one sign, and the slack is
 // less than the determinant: a ray within its bound of the triangle's plane (edge-on) has no
 // well-defined crossing, and the faces it runs into decide.
+// Whether the edge functions are all within `bound` of one sign (closedEdges can only then
+// close the triangle).
+inline bool nearAnEdge(double bound, double e0, double e1, double e2) {
+  return !((e0 < -bound || e1 < -bound || e2 < -bound) && (e0 > bound || e1 > bound || e2 > bound));
+}
+
 bool TriangleMesh::closedEdges(const RayPrecomputation& r, const Vec3 p[3], double e0, double e1,
                                double e2) {
   const double tNear = std::max({std::abs(r.sz * p[0].z), std::abs(r.sz * p[1].z), std::abs(r.sz * p[2].z)});
@@ -187,7 +213,7 @@ bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation&
   const double e1 = p[2].x * p[0].y - p[2].y * p[0].x;
   const double e2 = p[0].x * p[1].y - p[0].y * p[1].x;
   if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0) &&
-      !(r.hasError && closedEdges(r, p, e0, e1, e2))) {
+      !(r.hasError && nearAnEdge(r.slackBound, e0, e1, e2) && closedEdges(r, p, e0, e1, e2))) {
     return false;
   }
   const double det = e0 + e1 + e2;
@@ -249,7 +275,7 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
 // The exact test of Embree's candidates for one ray.
 class TriangleMesh::RayTest final : public ExactTriangleTest {
  public:
-  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(mesh), pre_(ray) {}
+  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(mesh), pre_(ray, mesh.bounds_) {}
 
   bool test(std::uint32_t triangle, double tMin, double tMax, double& t) const override {
     double b[3];
@@ -291,7 +317,7 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit&
 bool TriangleMesh::intersectTriangle(std::uint32_t triangle, const Ray& ray, double tMin, double tMax,
                                      MeshHit& hit) const {
   if (ray.direction == Vec3(0.0)) return false;
-  const RayPrecomputation pre(ray);
+  const RayPrecomputation pre(ray, bounds_);
   double t, b[3];
   if (!testTriangle(triangle, pre, tMin, tMax, t, b)) return false;
   fillHit(triangle, ray, t, b, hit);
