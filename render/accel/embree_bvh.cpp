@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <utility>
@@ -22,9 +23,20 @@ std::mutex buildMutex;
 
 constexpr float floatInfinity = std::numeric_limits<float>::infinity();
 
+// std::nextafter(f, +infinity), inline (the library call cost a per-ray function call).
+float stepUp(float f) {
+  if (f == floatInfinity) return f;
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits += f > 0.0f ? 1u : ~0u;  // a NaN stays a NaN
+  std::memcpy(&f, &bits, sizeof bits);
+  return f;
+}
+
 // The float nearest x, then one step up (or down): no less (no more) than x.
-float roundUp(double x) { return std::nextafter(static_cast<float>(x), floatInfinity); }
-float roundDown(double x) { return std::nextafter(static_cast<float>(x), -floatInfinity); }
+float roundUp(double x) { return stepUp(static_cast<float>(x)); }
+float roundDown(double x) { return -stepUp(static_cast<float>(-x)); }
 
 double maxNorm(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
@@ -201,10 +213,12 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
       !RayBoxTest(ray).clip(widened, nearT, farT)) {
     return Copy::nothingToMeet;
   }
-  const Vec3 scaled = ray.direction / largest;
+  // Scaled by 1 / largest first, so the length cannot overflow; by reciprocals rather than
+  // divisions (a few 2^-53 more in the direction and the length: nothing beside the margin).
+  const Vec3 scaled = ray.direction * (1.0 / largest);
   const double scaledLength = glm::length(scaled);
   out.length = largest * scaledLength;
-  const Vec3 unit = scaled / scaledLength;
+  const Vec3 unit = scaled * (1.0 / scaledLength);
   out.t0 = nearT - 2.0 * margin_ / out.length;
   const Point3 start = ray.origin + out.t0 * ray.direction;
   // The start's own rounding (a distant origin cancels against a long t0) must stay well
