@@ -20,7 +20,8 @@ __m128 absolute(__m128 x) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), x); }
 }  // namespace
 
 TriangleEdgeFilter::TriangleEdgeFilter(const double origin[3], const int axes[3], double sx,
-                                       double sy, double largestVertexCoordinate) {
+                                       double sy, double largestVertexCoordinate,
+                                       double closingSlack) {
   const double r = std::max({std::abs(origin[0]), std::abs(origin[1]), std::abs(origin[2])}) +
                    largestVertexCoordinate;
   if (!(r >= 0x1p-30 && r <= 0x1p40) || !std::isfinite(sx) || !std::isfinite(sy)) return;
@@ -32,7 +33,7 @@ TriangleEdgeFilter::TriangleEdgeFilter(const double origin[3], const int axes[3]
   sx_ = static_cast<float>(sx);
   sy_ = static_cast<float>(sy);
   errorOfQ_ = roundUp(7.0 * floatRoundoff * r);
-  threshold_ = roundUp(0x1p-44 * r * r + 0x1p-100);
+  threshold_ = roundUp(0x1p-44 * r * r + 0x1p-100 + closingSlack);
 }
 
 unsigned TriangleEdgeFilter::mayPass(const float* positions, const void* corners, unsigned stride,

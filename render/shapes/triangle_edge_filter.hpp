@@ -39,8 +39,11 @@ class TriangleEdgeFilter {
   TriangleEdgeFilter() = default;
   // For the ray of the exact test: its origin, axis permutation and shear as that test has
   // them, and the largest vertex coordinate magnitude of the mesh (max norm of its bounds).
+  // `closingSlack` widens the threshold: the exact test closes a triangle whose edge functions
+  // are within its slack of one sign (a ray with an error bound, triangle_mesh.cpp's
+  // closedEdges, never more than this), so the filter keeps those too.
   TriangleEdgeFilter(const double origin[3], const int axes[3], double sx, double sy,
-                     double largestVertexCoordinate);
+                     double largestVertexCoordinate, double closingSlack = 0.0);
 
   // For `count` (1 to width) consecutive triangles, the first's three uint32 corner indices
   // at `corners` and each next one `stride` bytes on, vertex i at positions[3i..3i+2]: bit k

@@ -37,9 +37,20 @@ struct TriangleMesh::RayPrecomputation {
   int axes[3];  // kx, ky, kz
   double sx, sy, sz;
   TriangleEdgeFilter filter;  // the float pre-test of the edge stage (triangle_edge_filter.hpp)
+  // The ray's own error bound (Ray::originError, directionError): a triangle within it counts
+  // as met (closedEdges). None for a world ray.
+  Vec3 originError{0.0}, directionError{0.0};
+  bool hasError = false;
+  // For a ray with error: no triangle of the mesh (inside `box`) has an edge slack above this
+  // (closedEdges' slack with the largest t and sheared coordinates any point of the box can
+  // have), so an edge function farther from zero cannot be closed: one test per triangle
+  // instead of the slack's arithmetic. The float pre-test widens its threshold by as much.
+  double slackBound = 0.0;
 
   RayPrecomputation() = default;
-  RayPrecomputation(const Ray& ray, double largestVertexCoordinate) {
+  RayPrecomputation(const Ray& ray, double largestVertexCoordinate, const Bounds3& box)
+      : originError(ray.originError), directionError(ray.directionError),
+        hasError(ray.originError != Vec3(0.0) || ray.directionError != Vec3(0.0)) {
     // z is the axis of the largest direction component; shear the ray onto +z.
     const Vec3 a = glm::abs(ray.direction);
     const int kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
@@ -55,7 +66,23 @@ struct TriangleMesh::RayPrecomputation {
     sz = 1.0 / d[kz];
     sx = -d[kx] * sz;
     sy = -d[ky] * sz;
-    filter = TriangleEdgeFilter(origin, axes, sx, sy, largestVertexCoordinate);
+    if (hasError && !box.empty()) {
+      double tFar = 0.0, lx = 0.0, ly = 0.0;
+      for (int corner = 0; corner < 8; ++corner) {
+        const Point3 c((corner & 1) ? box.upper.x : box.lower.x, (corner & 2) ? box.upper.y : box.lower.y,
+                       (corner & 4) ? box.upper.z : box.lower.z);
+        const Vec3 q = glm::abs(c - ray.origin);
+        tFar = std::max(tFar, std::abs(sz) * q[kz]);
+        lx = std::max(lx, q[kx] + std::abs(sx) * q[kz]);
+        ly = std::max(ly, q[ky] + std::abs(sy) * q[kz]);
+      }
+      const Vec3 e = originError + tFar * directionError;
+      const double dx = e[kx] + std::abs(sx) * e[kz];
+      const double dy = e[ky] + std::abs(sy) * e[kz];
+      const double rounding = (1.0 + gamma(4)) * (1.0 + gamma(4)) * (1.0 + gamma(4));
+      slackBound = 2.0 * (dx * ly + dy * lx) * rounding;
+    }
+    filter = TriangleEdgeFilter(origin, axes, sx, sy, largestVertexCoordinate, slackBound);
   }
 };
 
@@ -154,6 +181,38 @@ std::size_t TriangleMesh::memoryBytes() const {
          triangles_.capacity() * sizeof(MeshData::Triangle) + embree_.memoryBytes();
 }
 
+// Whether the edge functions are all within `bound` of one sign (closedEdges can only then
+// close the triangle).
+inline bool nearAnEdge(double bound, double e0, double e1, double e2) {
+  return !((e0 < -bound || e1 < -bound || e2 < -bound) && (e0 > bound || e1 > bound || e2 > bound));
+}
+
+// Closed under the ray's own error bound, as the cube's faces (render/shapes/cube.cpp): whether
+// a ray the edge test missed passes within that bound of the triangle, so that two meshes
+// sharing a face, each seeing the world ray through its own inverse transform, overlap by their
+// bounds instead of letting a ray along the seam slip between (docs/robustness.md). Near the
+// triangle (t at most the largest of its corners' t, |z_c|) the ray's point is known to within
+// E = originError + t directionError per coordinate; moving the ray by that moves the sheared
+// origin by dx = E[kx] + |sx| E[kz], dy = E[ky] + |sy| E[kz], and edge function e_i =
+// p_j x p_k by at most dx |p_j.y - p_k.y| + dy |p_j.x - p_k.x| (the change is linear in the
+// move). The triangle is met when every e_i is within that slack of one sign, and the slack is
+// less than the determinant: a ray within its bound of the triangle's plane (edge-on) has no
+// well-defined crossing, and the faces it runs into decide.
+bool TriangleMesh::closedEdges(const RayPrecomputation& r, const Vec3 p[3], double e0, double e1,
+                               double e2) {
+  const int kx = r.axes[0], ky = r.axes[1], kz = r.axes[2];
+  const double tNear = std::max({std::abs(r.sz * p[0].z), std::abs(r.sz * p[1].z), std::abs(r.sz * p[2].z)});
+  const Vec3 e = r.originError + tNear * r.directionError;
+  const double dx = (e[kx] + std::abs(r.sx) * e[kz]) * (1.0 + gamma(4));
+  const double dy = (e[ky] + std::abs(r.sy) * e[kz]) * (1.0 + gamma(4));
+  const auto slack = [&](const Vec3& a, const Vec3& b) {
+    return (dx * std::abs(a.y - b.y) + dy * std::abs(a.x - b.x)) * (1.0 + gamma(4));
+  };
+  const double s0 = slack(p[1], p[2]), s1 = slack(p[2], p[0]), s2 = slack(p[0], p[1]);
+  const bool within = (e0 >= -s0 && e1 >= -s1 && e2 >= -s2) || (e0 <= s0 && e1 <= s1 && e2 <= s2);
+  return within && s0 + s1 + s2 < std::abs(e0 + e1 + e2);
+}
+
 bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin,
                                 double tMax, double& tOut, double b[3]) const {
   const MeshData::Triangle& tri = triangles_[triangle];
@@ -172,7 +231,10 @@ bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation&
   const double e0 = p[1].x * p[2].y - p[1].y * p[2].x;
   const double e1 = p[2].x * p[0].y - p[2].y * p[0].x;
   const double e2 = p[0].x * p[1].y - p[0].y * p[1].x;
-  if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0)) return false;
+  if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0) &&
+      !(r.hasError && nearAnEdge(r.slackBound, e0, e1, e2) && closedEdges(r, p, e0, e1, e2))) {
+    return false;
+  }
   const double det = e0 + e1 + e2;
   if (det == 0.0) return false;
 
@@ -279,7 +341,7 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   unsigned candidates(std::uint32_t first, std::uint32_t end) const {
     static_assert(EmbreeTriangles::groupSize <= TriangleEdgeFilter::width);
     if (!ready_) {
-      pre_ = RayPrecomputation(ray_, mesh_.largestCoordinate_);
+      pre_ = RayPrecomputation(ray_, mesh_.largestCoordinate_, mesh_.bounds_);
       ready_ = true;
     }
     return pre_.filter.mayPass(&mesh_.positions_.data()->x, &mesh_.triangles_[first],
@@ -323,7 +385,7 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit&
 bool TriangleMesh::intersectTriangle(std::uint32_t triangle, const Ray& ray, double tMin, double tMax,
                                      MeshHit& hit) const {
   if (ray.direction == Vec3(0.0)) return false;
-  const RayPrecomputation pre(ray, largestCoordinate_);
+  const RayPrecomputation pre(ray, largestCoordinate_, bounds_);
   double t, b[3];
   if (!testTriangle(triangle, pre, tMin, tMax, t, b)) return false;
   fillHit(triangle, ray, t, b, hit);
