@@ -162,8 +162,9 @@ TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
   static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
   static_assert(offsetof(MeshData::Triangle, vertex) == 0);
   auto arrays = [&] {
-    return TriangleArrays{&positions_.data()->x, triangles_.data(), sizeof(MeshData::Triangle),
-                          triangles_.size()};
+    // (No member access through the null data() of an empty mesh.)
+    return TriangleArrays{positions_.empty() ? nullptr : &positions_.front().x, triangles_.data(),
+                          sizeof(MeshData::Triangle), triangles_.size()};
   };
   TriangleGrouping grouping = EmbreeTriangles::group(arrays());
   if (!grouping.order.empty()) {

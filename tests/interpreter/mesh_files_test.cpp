@@ -42,10 +42,14 @@ void write(const fs::path& path, const std::string& text) {
 }
 
 // The diagnostic of the SourceError that reading `text` throws.
+// The error's diagnostic; the file it points into (held by the error) is kept for the test's
+// lifetime, so that location.file can still be read.
 Diagnostic hillError(const std::string& text) {
+  static std::vector<std::shared_ptr<const SourceFile>> keptFiles;
   try {
     readHillMesh(textFile(text));
   } catch (const SourceError& e) {
+    keptFiles.push_back(e.file());
     return e.diagnostic();
   }
   ADD_FAILURE() << "no error for:\n" << text;
