@@ -43,12 +43,17 @@ double maxNorm(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), s
 // What the bounds callback reads, during the build only.
 struct BuildSource {
   const std::function<Bounds3(std::uint32_t)>* boxOf;
+  const std::vector<std::uint32_t>* inside;  // Embree's primitive -> the owner's (empty: same)
   double margin;
 };
 
+std::uint32_t ownersPrimitive(const std::vector<std::uint32_t>& inside, std::uint32_t embreePrimitive) {
+  return inside.empty() ? embreePrimitive : inside[embreePrimitive];
+}
+
 void primitiveBounds(const RTCBoundsFunctionArguments* args) {
   const BuildSource& source = *static_cast<const BuildSource*>(args->geometryUserPtr);
-  const Bounds3 box = (*source.boxOf)(args->primID);
+  const Bounds3 box = (*source.boxOf)(ownersPrimitive(*source.inside, args->primID));
   RTCBounds& out = *args->bounds_o;
   out.lower_x = roundDown(box.lower.x - source.margin);
   out.lower_y = roundDown(box.lower.y - source.margin);
@@ -72,6 +77,7 @@ struct EmbreeBvh::FloatRay {
 
 struct EmbreeBvh::Query : RTCIntersectContext {
   const PrimitiveTest* test = nullptr;
+  const std::vector<std::uint32_t>* inside = nullptr;  // EmbreeBvh::inside_
   double t0 = 0.0, length = 1.0;  // the float copy's start and parameter scale (FloatRay)
   double tMin = 0.0, tMax = infinity;
   double margin = 0.0;
@@ -92,14 +98,15 @@ using Query = EmbreeBvh::Query;
 void intersectPrimitive(const RTCIntersectFunctionNArguments* args) {
   if (args->valid[0] == 0) return;
   Query& query = *static_cast<Query*>(args->context);
+  const std::uint32_t primitive = ownersPrimitive(*query.inside, args->primID);
   double t;
   std::uint32_t id;
   const double limit = query.best.found ? query.best.t : query.tMax;
-  if (!query.test->test(args->primID, query.tMin, limit, query.best.found, t, id) ||
+  if (!query.test->test(primitive, query.tMin, limit, query.best.found, t, id) ||
       !query.better(t, id)) {
     return;
   }
-  query.best = EmbreeBvh::Nearest{true, args->primID, id, t};
+  query.best = EmbreeBvh::Nearest{true, primitive, id, t};
   query.sFar = std::min(query.sFar, roundUp((t - query.t0) * query.length + 2.0 * query.margin));
   RTCRayHit& rayHit = *reinterpret_cast<RTCRayHit*>(args->rayhit);
   rayHit.ray.tfar = query.sFar;
@@ -110,7 +117,7 @@ void intersectPrimitive(const RTCIntersectFunctionNArguments* args) {
 void occludedPrimitive(const RTCOccludedFunctionNArguments* args) {
   if (args->valid[0] == 0) return;
   Query& query = *static_cast<Query*>(args->context);
-  if (!query.test->any(args->primID, query.tMin, query.tMax)) return;
+  if (!query.test->any(ownersPrimitive(*query.inside, args->primID), query.tMin, query.tMax)) return;
   query.best.found = true;
   reinterpret_cast<RTCRay*>(args->ray)->tfar = -floatInfinity;  // Embree's "occluded"
 }
@@ -143,12 +150,31 @@ EmbreeBvh::EmbreeBvh(std::size_t count, const std::function<Bounds3(std::uint32_
                      const char* name)
     : count_(count) {
   if (count == 0) return;
-  for (std::uint32_t i = 0; i < count; ++i) bounds_.include(boxOf(i));
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const Bounds3 box = boxOf(i);
+    if (std::max(maxNorm(box.lower), maxNorm(box.upper)) > embreeRange) {
+      outside_.push_back(i);
+    } else {
+      bounds_.include(box);
+    }
+  }
+  if (!outside_.empty()) {
+    std::size_t next = 0;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      if (next < outside_.size() && outside_[next] == i) {
+        ++next;
+      } else {
+        inside_.push_back(i);
+      }
+    }
+    if (inside_.empty()) return;
+  }
+  const std::size_t embreeCount = count - outside_.size();
   const double s = std::max(maxNorm(bounds_.lower), maxNorm(bounds_.upper));
   const double l = glm::length(bounds_.upper - bounds_.lower);
   margin_ = marginScale * (s + l);
   reach_ = s + l;
-  BuildSource source{&boxOf, margin_};
+  BuildSource source{&boxOf, &inside_, margin_};
 
   const std::lock_guard lock(buildMutex);
   const std::int64_t before = embreeBytesInUse();
@@ -157,7 +183,7 @@ EmbreeBvh::EmbreeBvh(std::size_t count, const std::function<Bounds3(std::uint32_
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_COMPACT);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(count));
+  rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(embreeCount));
   rtcSetGeometryUserData(geometry, &source);
   rtcSetGeometryBoundsFunction(geometry, primitiveBounds, nullptr);
   rtcSetGeometryIntersectFunction(geometry, intersectPrimitive);
@@ -189,6 +215,8 @@ EmbreeBvh& EmbreeBvh::operator=(EmbreeBvh&& other) noexcept {
   if (scene_ != nullptr) rtcReleaseScene(scene_);
   scene_ = std::exchange(other.scene_, nullptr);
   count_ = std::exchange(other.count_, 0);
+  inside_ = std::move(other.inside_);
+  outside_ = std::move(other.outside_);
   bounds_ = other.bounds_;
   margin_ = other.margin_;
   reach_ = other.reach_;
@@ -229,26 +257,42 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
   for (int a = 0; a < 3; ++a) {
     out.origin[a] = static_cast<float>(start[a]);
     out.direction[a] = static_cast<float>(unit[a]);
-    finite = finite && std::isfinite(out.origin[a]) && std::isfinite(out.direction[a]);
+    // Every start made from a finite ray lies within 8 embreeRange = 2^60, inside Embree's
+    // FLT_LARGE (header comment): a check for non-finite rays, not a bound that ever cuts.
+    finite = finite && std::abs(out.origin[a]) <= float(8 * embreeRange) && std::isfinite(out.direction[a]);
   }
   out.sFar = farT == infinity ? floatInfinity : roundUp((farT - out.t0) * out.length + 2.0 * margin_);
   finite = finite && !std::isnan(out.sFar);
   return finite ? Copy::made : Copy::notRepresentable;
 }
 
+void EmbreeBvh::testOutside(double tMin, const PrimitiveTest& test, Query& query) const {
+  for (const std::uint32_t p : outside_) {
+    double t;
+    std::uint32_t id;
+    const double limit = query.best.found ? query.best.t : query.tMax;
+    if (test.test(p, tMin, limit, query.best.found, t, id) && query.better(t, id))
+      query.best = Nearest{true, p, id, t};
+  }
+}
+
 EmbreeBvh::Nearest EmbreeBvh::nearest(const Ray& ray, double tMin, double tMax,
                                       const PrimitiveTest& test) const {
-  if (scene_ == nullptr || !(tMin < tMax)) return Nearest{};
-  FloatRay floatCopy;
-  const Copy copy = floatRay(ray, tMin, tMax, floatCopy);
-  if (copy == Copy::nothingToMeet) return Nearest{};
+  if (count_ == 0 || !(tMin < tMax)) return Nearest{};
   Query query;
   rtcInitIntersectContext(&query);
   query.test = &test;
+  query.inside = &inside_;
   query.tMin = tMin;
   query.tMax = tMax;
+  testOutside(tMin, test, query);
+  if (scene_ == nullptr) return query.best;
+  FloatRay floatCopy;
+  const Copy copy = floatRay(ray, tMin, tMax, floatCopy);
+  if (copy == Copy::nothingToMeet) return query.best;
   if (copy == Copy::notRepresentable) {
-    for (std::uint32_t p = 0; p < count_; ++p) {
+    for (std::uint32_t i = 0; i < count_ - outside_.size(); ++i) {
+      const std::uint32_t p = ownersPrimitive(inside_, i);
       double t;
       std::uint32_t id;
       const double limit = query.best.found ? query.best.t : tMax;
@@ -267,18 +311,22 @@ EmbreeBvh::Nearest EmbreeBvh::nearest(const Ray& ray, double tMin, double tMax,
 }
 
 bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test) const {
-  if (scene_ == nullptr || !(tMin < tMax)) return false;
+  if (count_ == 0 || !(tMin < tMax)) return false;
+  for (const std::uint32_t p : outside_)
+    if (test.any(p, tMin, tMax)) return true;
+  if (scene_ == nullptr) return false;
   FloatRay floatCopy;
   const Copy copy = floatRay(ray, tMin, tMax, floatCopy);
   if (copy == Copy::nothingToMeet) return false;
   if (copy == Copy::notRepresentable) {
-    for (std::uint32_t p = 0; p < count_; ++p)
-      if (test.any(p, tMin, tMax)) return true;
+    for (std::uint32_t i = 0; i < count_ - outside_.size(); ++i)
+      if (test.any(ownersPrimitive(inside_, i), tMin, tMax)) return true;
     return false;
   }
   Query query;
   rtcInitIntersectContext(&query);
   query.test = &test;
+  query.inside = &inside_;
   query.tMin = tMin;
   query.tMax = tMax;
   RTCRay occlusionRay = floatRayHit(floatCopy.origin, floatCopy.direction, floatCopy.sFar).ray;

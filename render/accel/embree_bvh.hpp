@@ -3,7 +3,7 @@
 // Embree user primitive with the owner's box widened by `margin`; Embree (built in parallel,
 // traversed with its SIMD float kernels) decides which primitives a ray can meet, the owner's
 // exact test in double decides each of them (PrimitiveTest). Used for a mesh's runs of
-// triangles (embree_triangles.hpp) and for the objects of a scene (render/intersection.hpp).
+// triangles (embree_triangles.hpp); a scene's objects have their own BVH (object_bvh.hpp).
 //
 // Why no hit is lost. Embree traces a float copy of the ray, parameterised by distance s: its
 // origin is the exact ray's point at tMin, rounded to float (or, when that point is farther
@@ -26,6 +26,13 @@
 // A ray whose float copy cannot be made within the margin (an origin some 10^9 box sizes
 // away, whose start point's own rounding would exceed it; a non-finite one) is answered by
 // testing every primitive.
+//
+// Embree's own range. Embree leaves out of its BVH a primitive whose box reaches past its
+// FLT_LARGE (1.844e18) and stops on an assertion for a ray whose origin does. So a primitive
+// whose exact box reaches past embreeRange = 2^57 stays outside Embree and is tested for
+// every ray (a real scene has none: a mesh coordinate of 1e21 is a typo or a fuzzer); for the
+// rest S + L is at most (1 + 2 sqrt 3) 2^57, about 6.4e17, so every float copy, which starts
+// within a few margins of that, lies inside Embree's range.
 
 #include "render/geometry.hpp"
 
@@ -34,6 +41,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace hillray {
 
@@ -54,6 +62,7 @@ class PrimitiveTest {
 class EmbreeBvh {
  public:
   static constexpr double marginScale = 0x1p-18;  // margin = marginScale (S + L)
+  static constexpr double embreeRange = 0x1p57;    // primitives past it stay outside Embree
 
   EmbreeBvh();
   // Over `count` primitives whose exact boxes boxOf(i) gives (finite, not empty; called
@@ -79,7 +88,10 @@ class EmbreeBvh {
 
   std::size_t size() const { return count_; }
   double margin() const { return margin_; }
+  // The box of the primitives Embree holds (all but those past embreeRange).
   const Bounds3& bounds() const { return bounds_; }
+  // The primitives past embreeRange, tested for every ray.
+  std::size_t outsideCount() const { return outside_.size(); }
   // Bytes Embree allocated for the structure (its memory monitor, counted over the build).
   std::size_t memoryBytes() const { return embreeBytes_; }
   // Embree scenes built in this process so far.
@@ -91,9 +103,12 @@ class EmbreeBvh {
   struct FloatRay;
   enum class Copy { made, nothingToMeet, notRepresentable };
   Copy floatRay(const Ray& ray, double tMin, double tMax, FloatRay& out) const;
+  void testOutside(double tMin, const PrimitiveTest& test, Query& query) const;
 
   RTCScene scene_ = nullptr;
   std::size_t count_ = 0;
+  std::vector<std::uint32_t> inside_;   // Embree's primitive i is inside_[i] (empty: i itself)
+  std::vector<std::uint32_t> outside_;  // primitives past embreeRange
   Bounds3 bounds_;
   double margin_ = 0.0;
   double reach_ = 0.0;  // S + L: float copies start no farther out (max norm)

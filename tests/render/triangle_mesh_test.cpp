@@ -373,6 +373,47 @@ TEST(TriangleMesh, EmbreeWithExactReTestsAgreesWithBruteForce) {
   }
 }
 
+// Embree stops on an assertion for a ray whose origin lies past its FLT_LARGE (1.8e18) and
+// leaves out of its BVH a box that reaches past it: triangles past EmbreeBvh::embreeRange are
+// tested for every ray instead, with the answer testing every triangle gives (found by the
+// obj_mesh fuzzer: a vertex at 1e21).
+TEST(TriangleMesh, TrianglesPastEmbreesRangeAreTestedForEveryRay) {
+  std::mt19937_64 rng(5);
+  MeshData mesh = triangleSoup(rng, 400);
+  const auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const auto first = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), {a, b, c});
+    mesh.triangles.push_back({{first, first + 1, first + 2}, {-1, -1, -1}});
+  };
+  add({-12, 0.5f, -3}, {12, 0.5f, -3}, {0, 0.5f, 1e21f});  // through the soup, out to 1e21
+  add({1e25f, 0, 0}, {1e25f, 1e24f, 0}, {1e25f, 0, 1e24f});  // all of it far away
+  const TriangleMesh far(mesh);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<TestRay> rays = testRays(far, rng, 1000);  // from as far as 1e25
+  for (int i = 0; i < 3000; ++i)
+    rays.push_back({Ray{Point3(30 * u(rng), 30 * u(rng), 30 * u(rng)), Vec3(u(rng), u(rng), u(rng))}, 0.0});
+  rays.push_back({Ray{Point3(2e25, 1e23, 1e23), Vec3(-1, 0, 0)}, 0.0});  // meets the far one
+  int hits = 0, onTheLongOne = 0, onTheFarOne = 0;
+  for (const TestRay& test : rays) {
+    MeshHit viaEmbree, brute;
+    const bool found = far.intersect(test.ray, test.tMin, infinity, viaEmbree);
+    ASSERT_EQ(found, bruteForce(far, test.ray, test.tMin, brute));
+    ASSERT_EQ(far.occludes(test.ray, test.tMin, infinity), found);
+    if (!found) continue;
+    ++hits;
+    ASSERT_EQ(viaEmbree.hit.t, brute.hit.t);
+    ASSERT_EQ(viaEmbree.triangle, brute.triangle);
+    const MeshData::Triangle& t = far.triangles()[brute.triangle];
+    float reach = 0.0f;
+    for (const std::uint32_t v : t.vertex) reach = std::max({reach, std::abs(far.positions()[v].x), std::abs(far.positions()[v].z)});
+    onTheLongOne += reach == 1e21f;
+    onTheFarOne += reach == 1e25f;
+  }
+  EXPECT_GT(hits, 100) << onTheLongOne << " on the long one";
+  EXPECT_GT(onTheLongOne, 20);
+  EXPECT_GE(onTheFarOne, 1);
+}
+
 // Groups follow the file's order when it is spatial and a Morton curve when it is not; either
 // way every group is a short run of neighbours. A ray from an eye too far away for a float
 // copy within the margin is answered by testing every triangle, with the same answer.
