@@ -1,6 +1,7 @@
 #include "fuzz/diagnostic_checks.hpp"
 
 #include "fuzz/fuzz_target.hpp"
+#include "grammar/curly_quotes.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -21,6 +22,20 @@ bool printable(std::string_view text) {
     const auto byte = static_cast<unsigned char>(c);
     return byte >= 0x20 && byte < 0x7f;
   });
+}
+
+// A note may also name a curly quote as itself (grammar/curly_quotes.hpp, docs/language.md).
+bool printableOrCurlyQuote(std::string_view text) {
+  while (!text.empty()) {
+    if (const std::size_t quote = curlyQuoteLengthAt(text); quote > 0) {
+      text.remove_prefix(quote);
+    } else if (printable(text.substr(0, 1))) {
+      text.remove_prefix(1);
+    } else {
+      return false;
+    }
+  }
+  return true;
 }
 
 std::string excerpt(std::string_view text) { return std::string(text.substr(0, 200)); }
@@ -61,7 +76,9 @@ void checkDiagnostic(const Diagnostic& diagnostic, std::string_view context) {
     fail(where + ": the message is " + std::to_string(diagnostic.message.size()) + " bytes long");
   }
   for (const std::string& note : diagnostic.notes) {
-    if (!printable(note)) fail(where + ": note \"" + excerpt(note) + "\" holds bytes that are not printable ASCII");
+    if (!printableOrCurlyQuote(note)) {
+      fail(where + ": note \"" + excerpt(note) + "\" holds bytes that are not printable ASCII or a curly quote");
+    }
   }
   const std::string formatted = formatDiagnostic(diagnostic);
   std::size_t start = 0;

@@ -36,4 +36,10 @@ std::optional<std::string> curlyQuoteNote(std::string_view text) {
   return note;
 }
 
+std::size_t curlyQuoteLengthAt(std::string_view text) {
+  for (const CurlyQuote& quote : kCurlyQuotes)
+    if (text.substr(0, quote.utf8.size()) == quote.utf8) return quote.utf8.size();
+  return 0;
+}
+
 }  // namespace hillray

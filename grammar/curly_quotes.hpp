@@ -14,4 +14,8 @@ namespace hillray {
 // non-ASCII bytes as \xNN.
 std::optional<std::string> curlyQuoteNote(std::string_view text);
 
+// The length of the curly quote `text` starts with, of those the note names (the only bytes
+// of a diagnostic hillray writes that are not printable ASCII); 0 if it starts with none.
+std::size_t curlyQuoteLengthAt(std::string_view text);
+
 }  // namespace hillray

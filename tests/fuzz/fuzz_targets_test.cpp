@@ -9,6 +9,7 @@
 #include "fuzz/scene_loading.hpp"
 #include "fuzz/scratch_files.hpp"
 #include "fuzz/seed_sources.hpp"
+#include "grammar/curly_quotes.hpp"
 #include "grammar/keyword_table.hpp"
 #include "interpreter/expression_evaluator.hpp"
 
@@ -202,6 +203,26 @@ TEST(FuzzChecks, ADiagnosticMustBeLocatedShortAndPrintable) {
   EXPECT_NE(findingFor(0, 0, "unlocated"), "");
   EXPECT_NE(findingFor(1, 1, "a raw \x1b[2J escape"), "");
   EXPECT_NE(findingFor(1, 1, std::string(1000, 'x')), "");
+}
+
+// A note may name a curly quote as itself, as the parser's note on one does (found by
+// scene_check with libFuzzer's seed 1: the check refused that note); no other byte past ASCII.
+TEST(FuzzChecks, ANoteMayNameACurlyQuoteAndNothingElsePastAscii) {
+  SourceFile file{"f.sdl", "repe\xE2\x80\x9D\n"};
+  const auto findingFor = [&](std::string note) -> std::string {
+    try {
+      checkDiagnostic(Diagnostic{Severity::error, SourceLocation{&file, 1, 1}, "unknown statement `repe`", {std::move(note)}},
+                      "test");
+    } catch (const Finding& finding) {
+      return finding.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(findingFor(*curlyQuoteNote("\xE2\x80\x9D")), "");
+  EXPECT_EQ(findingFor(*curlyQuoteNote("\xE2\x80\x98")), "");
+  EXPECT_NE(findingFor("note: `\xE2\x80` is cut"), "");
+  EXPECT_NE(findingFor("note: \xC3\xA9"), "");
+  EXPECT_NE(findingFor("note: \x1b[2J"), "");
 }
 
 }  // namespace
