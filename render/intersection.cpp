@@ -116,6 +116,36 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
   return finish(nearest, interaction);
 }
 
+std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
+                                                std::span<SurfaceInteraction> interactions) const {
+  const int count = int(rays.size());
+  std::uint32_t found = 0;
+  RayBoxTest boxTests[packetCapacity];
+  for (int i = 0; i < count; ++i) boxTests[i] = RayBoxTest(rays[i]);
+  if (count < 2 || !RayPacketBoxTest::sameSigns(boxTests, count)) {
+    for (int i = 0; i < count; ++i)
+      if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
+    return found;
+  }
+  const RayPacketBoxTest packet(boxTests, count);
+  Nearest nearest[packetCapacity];
+  double limits[packetCapacity];
+  for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
+  const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
+  bvh_.traversePacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
+    const Entry& entry = entries_[index];
+    for (std::uint32_t left = met; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      // As intersect's test, ray by ray.
+      if (!boxMet && !boxTests[i].meets(entry.worldBounds, 0.0, limits[i])) continue;
+      if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) limits[i] = nearest[i].t;
+    }
+  });
+  for (int i = 0; i < count; ++i)
+    if (finish(nearest[i], interactions[std::size_t(i)])) found |= 1u << i;
+  return found;
+}
+
 bool SceneIntersector::occluded(const Ray& ray, double tMax) const {
   const RayBoxTest boxTest(ray);
   return bvh_.any(boxTest, tMax, [&](std::uint32_t index, double limit, bool boxMet) {

@@ -6,6 +6,8 @@
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
 
+#include <cstdint>
+#include <span>
 #include <vector>
 
 namespace hillray {
@@ -34,6 +36,15 @@ class SceneIntersector {
 
   // The nearest hit with 0 < t < tMax.
   bool intersect(const Ray& ray, double tMax, SurfaceInteraction& interaction) const;
+
+  // The nearest hits of a packet of rays (camera rays of neighbouring pixels), at most
+  // packetCapacity: interactions[i] (and bit i of the answer) is, bit for bit, what
+  // intersect(rays[i], infinity, interactions[i]) gives (and returns), the statistics
+  // counted the same. Rays whose direction signs agree (RayPacketBoxTest) share one walk of
+  // the BVH, its box tests two rays at a time; otherwise each is traced alone.
+  static constexpr int packetCapacity = RayPacketBoxTest::capacity;
+  std::uint32_t intersectPacket(std::span<const Ray> rays,
+                                std::span<SurfaceInteraction> interactions) const;
 
   // Whether any surface lies at 0 < t < tMax (a shadow feeler in a scene of opaque objects:
   // any blocker will do, the nearest is not needed). Counted in the render statistics as

@@ -66,12 +66,40 @@ SampleTracer makeSampleTracer(const TraceContext& context) {
   };
 }
 
-using SampleTracerFactory = SampleTracer (*)(const TraceContext&);
+// The same tracer for a batch of samples: their camera rays go through the scene in packets
+// of up to SceneIntersector::packetCapacity, then each hit is shaded as radiance(ray) would.
+template <unsigned EffectBits>
+SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
+  return [tracer = WhittedTracer<Effects{EffectBits}>(context.scene, context.intersector,
+                                                      context.maxRecursionDepth,
+                                                      context.cameraInteriors,
+                                                      context.backdrop ? &*context.backdrop : nullptr),
+          &camera = context.camera, &intersector = context.intersector](
+             std::span<const SamplePosition> positions, std::span<Color> colours) {
+    constexpr std::size_t capacity = SceneIntersector::packetCapacity;
+    Ray rays[capacity];
+    SurfaceInteraction hits[capacity];
+    for (std::size_t first = 0; first < positions.size(); first += capacity) {
+      const std::size_t n = std::min(capacity, positions.size() - first);
+      for (std::size_t i = 0; i < n; ++i)
+        rays[i] = camera.generateRay(positions[first + i].x, positions[first + i].y);
+      const std::uint32_t met = intersector.intersectPacket(std::span<const Ray>(rays, n),
+                                                            std::span<SurfaceInteraction>(hits, n));
+      for (std::size_t i = 0; i < n; ++i)
+        colours[first + i] = tracer.radiance(rays[i], (met >> i) & 1u ? &hits[i] : nullptr);
+    }
+  };
+}
+
+struct SampleTracerFactories {
+  SampleTracer (*one)(const TraceContext&);
+  SampleBatchTracer (*batch)(const TraceContext&);
+};
 
 template <unsigned... EffectBits>
-constexpr std::array<SampleTracerFactory, sizeof...(EffectBits)> sampleTracerTable(
+constexpr std::array<SampleTracerFactories, sizeof...(EffectBits)> sampleTracerTable(
     std::integer_sequence<unsigned, EffectBits...>) {
-  return {&makeSampleTracer<EffectBits>...};
+  return {SampleTracerFactories{&makeSampleTracer<EffectBits>, &makeSampleBatchTracer<EffectBits>}...};
 }
 
 constexpr auto sampleTracers =
@@ -133,7 +161,8 @@ struct TileRenderer::Context {
         trace{scene, intersector, camera, maxDepth,
               traced.has(Effects::refraction) ? interiorsAround(scene, camera.eye()) : InteriorStack{},
               Backdrop::forScene(scene, camera)},
-        colourTracer(sampleTracers[traced.bits](trace)),
+        colourTracer(sampleTracers[traced.bits].one(trace)),
+        colourBatchTracer(sampleTracers[traced.bits].batch(trace)),
         coverageTracer(makeCoverageTracer(trace)),
         antialiaser(makeAntialiaser(settings.antialiasing)),
         tiles(frameTiles(settings.width, settings.height)) {
@@ -143,7 +172,7 @@ struct TileRenderer::Context {
   // Colour, and coverage into image.alpha; counts into the calling thread's counters.
   void render(int index, Image& image) {
     const Tile& tile = tiles[static_cast<size_t>(index)];
-    antialiaser->renderTile(tile, colourTracer, image);
+    antialiaser->renderTileInBatches(tile, colourTracer, colourBatchTracer, image);
     if (!settings.alpha) return;
     const ThreadCounters counted = threadCounters();  // the coverage pass is not counted
     antialiaser->renderTile(tile, coverageTracer, coverage);
@@ -187,6 +216,7 @@ struct TileRenderer::Context {
   const Effects traced;
   const TraceContext trace;
   const SampleTracer colourTracer;
+  const SampleBatchTracer colourBatchTracer;
   const SampleTracer coverageTracer;
   const std::unique_ptr<Antialiaser> antialiaser;
   const std::vector<Tile> tiles;

@@ -158,15 +158,29 @@ Color WhittedTracer<E>::radiance(const Ray& ray) const {
 }
 
 template <Effects E>
+Color WhittedTracer<E>::radiance(const Ray& ray, const SurfaceInteraction* hit) const {
+  threadCounters().count(RayKind::primary);
+  Path path;
+  if constexpr (E.has(Effects::refraction)) path.interiors = cameraInteriors_;
+  return traced(ray, hit, path);
+}
+
+template <Effects E>
 Color WhittedTracer<E>::trace(const Ray& ray, const Path& path) const {
   SurfaceInteraction hit;
-  if (!intersector_.intersect(ray, infinity, hit)) {
+  return traced(ray, intersector_.intersect(ray, infinity, hit) ? &hit : nullptr, path);
+}
+
+// The colour along a ray whose nearest hit is `hit` (null: none).
+template <Effects E>
+Color WhittedTracer<E>::traced(const Ray& ray, const SurfaceInteraction* hit, const Path& path) const {
+  if (hit == nullptr) {
     if (backdrop_ != nullptr && !path.mirrored) {
       if (const std::optional<Color> picture = backdrop_->seen(ray)) return *picture;
     }
     return scene_.settings.background;
   }
-  return shade(ray, hit, path);
+  return shade(ray, *hit, path);
 }
 
 template <Effects E>

@@ -84,6 +84,9 @@ class WhittedTracer {
 
   // The colour seen along a camera ray (depth 0, weight 1, inside the camera's interiors).
   Color radiance(const Ray& ray) const;
+  // The same for a camera ray whose nearest hit the caller found already (`hit`, or null for
+  // none: SceneIntersector::intersectPacket), bit for bit radiance(ray)'s colour.
+  Color radiance(const Ray& ray, const SurfaceInteraction* hit) const;
 
  private:
   struct NoInteriors {};
@@ -98,6 +101,7 @@ class WhittedTracer {
   };
 
   Color trace(const Ray& ray, const Path& path) const;
+  Color traced(const Ray& ray, const SurfaceInteraction* hit, const Path& path) const;
   Color shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path) const;
   // Emissive, ambient and the lights' diffuse and specular; n is the normal facing the ray.
   Color localColour(const Vec3& direction, const SurfaceInteraction& hit, const Vec3& n) const;

@@ -48,6 +48,17 @@ class ObjectBvh {
     return found;
   }
 
+  // The packet form of traverse: calls test(index, rays, boxMet) for each primitive whose box
+  // some ray of `rays` (a bit mask, bit i: ray i) may meet within its tMax[i]; test tests
+  // those rays, lowering each one's tMax[i] to a hit it finds. Each ray sees exactly the
+  // calls, in the same order and with the same tMax, that traverse would make for it alone:
+  // a node is tested for a ray only when its parent was met by that ray, with the ray's tMax
+  // when the node is reached, and the children are visited in the one order the rays' common
+  // direction signs give (RayPacketBoxTest).
+  template <typename Test>
+  void traversePacket(const RayPacketBoxTest& packet, double* tMax, std::uint32_t rays,
+                      Test&& test) const;
+
   const std::vector<BvhNode>& nodes() const { return bvh_.nodes; }
   const std::vector<std::uint32_t>& order() const { return bvh_.order; }
   const std::vector<std::uint32_t>& unbounded() const { return unbounded_; }
@@ -89,6 +100,43 @@ void ObjectBvh::walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const {
       } else {
         stack[top++] = node.offset;
         current = current + 1;
+        continue;
+      }
+    }
+    if (top == 0) break;
+    current = stack[--top];
+  }
+}
+
+template <typename Test>
+void ObjectBvh::traversePacket(const RayPacketBoxTest& packet, double* tMax, std::uint32_t rays,
+                               Test&& test) const {
+  for (std::uint32_t index : unbounded_) test(index, rays, false);
+  const std::vector<BvhNode>& nodes = bvh_.nodes;
+  if (nodes.empty()) return;
+  struct Pending {
+    std::uint32_t node;
+    std::uint32_t rays;  // those that met its parent
+  };
+  Pending stack[maxDepth + 1];
+  int top = 0;
+  Pending current{0, rays};
+  for (;;) {
+    const BvhNode& node = nodes[current.node];
+    const std::uint32_t met = packet.meets(node.bounds, tMax, current.rays);
+    if (met != 0) {
+      if (node.count > 0) {
+        const bool single = node.count == 1;
+        for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
+          test(bvh_.order[i], met, single);
+        }
+      } else if (packet.negative(node.axis)) {
+        stack[top++] = Pending{current.node + 1, met};
+        current = Pending{node.offset, met};
+        continue;
+      } else {
+        stack[top++] = Pending{node.offset, met};
+        current = Pending{current.node + 1, met};
         continue;
       }
     }

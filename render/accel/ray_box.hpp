@@ -34,7 +34,10 @@
 #include "render/float_error.hpp"
 #include "render/geometry.hpp"
 
+#include <emmintrin.h>  // SSE2: part of every x86-64
+
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace hillray {
@@ -42,6 +45,7 @@ namespace hillray {
 // A ray's reciprocal direction, computed once per ray.
 class RayBoxTest {
  public:
+  RayBoxTest() = default;  // to be assigned: a packet's array of them (RayPacketBoxTest)
   explicit RayBoxTest(const Ray& ray) : origin_(ray.origin) {
     for (int a = 0; a < 3; ++a) {
       const double d = ray.direction[a];
@@ -72,12 +76,77 @@ class RayBoxTest {
   // Whether the ray runs towards -infinity along the axis (front-to-back child order).
   bool negative(int axis) const { return negative_[axis]; }
 
- private:
+  const Point3& origin() const { return origin_; }
+  const Vec3& reciprocal() const { return reciprocal_; }
+
   static constexpr double grow = 1.0 + 2.0 * gamma(3);
   static constexpr double shrink = 1.0 - 2.0 * gamma(3);
 
-  Point3 origin_;
-  Vec3 reciprocal_;
+ private:
+  Point3 origin_{0.0};
+  Vec3 reciprocal_{0.0};
+  bool negative_[3] = {};
+};
+
+// The same test for a packet of up to `capacity` rays at once, two rays to an SSE2 register:
+// for each ray, bit for bit the answer of its RayBoxTest::meets(box, 0, tMax) (the same
+// operations in the same order on the same doubles; SSE2's max and min return their second
+// operand when either is NaN, which is the scalar test's "a NaN t keeps the bound"). The
+// rays must agree on the sign of each reciprocal direction component (sameSigns), so one
+// front-to-back order serves them all.
+class RayPacketBoxTest {
+ public:
+  static constexpr int capacity = 16;
+
+  // From the rays' own tests (count in 1..capacity); lanes past count copy ray 0.
+  RayPacketBoxTest(const RayBoxTest* rays, int count) : count_(count) {
+    for (int i = 0; i < capacity; ++i) {
+      const RayBoxTest& ray = rays[i < count ? i : 0];
+      for (int a = 0; a < 3; ++a) {
+        origin_[a][i] = ray.origin()[a];
+        reciprocal_[a][i] = ray.reciprocal()[a];
+      }
+    }
+    for (int a = 0; a < 3; ++a) negative_[a] = rays[0].negative(a);
+  }
+
+  // Whether every ray runs the same way along each axis as ray 0.
+  static bool sameSigns(const RayBoxTest* rays, int count) {
+    for (int i = 1; i < count; ++i)
+      for (int a = 0; a < 3; ++a)
+        if (rays[i].negative(a) != rays[0].negative(a)) return false;
+    return true;
+  }
+
+  // The rays of `active` (bit i: ray i) that meet the box for some t in [0, tMax[i]];
+  // tMax has `capacity` entries (those past count are ignored).
+  std::uint32_t meets(const Bounds3& box, const double* tMax, std::uint32_t active) const {
+    std::uint32_t met = 0;
+    for (int i = 0; i < count_; i += 2) {
+      __m128d lo = _mm_setzero_pd();
+      __m128d hi = _mm_loadu_pd(tMax + i);
+      for (int a = 0; a < 3; ++a) {
+        const __m128d nearPlane = _mm_set1_pd(negative_[a] ? box.upper[a] : box.lower[a]);
+        const __m128d farPlane = _mm_set1_pd(negative_[a] ? box.lower[a] : box.upper[a]);
+        const __m128d o = _mm_load_pd(&origin_[a][i]);
+        const __m128d r = _mm_load_pd(&reciprocal_[a][i]);
+        const __m128d t0 = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(nearPlane, o), r), _mm_set1_pd(RayBoxTest::shrink));
+        const __m128d t1 = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(farPlane, o), r), _mm_set1_pd(RayBoxTest::grow));
+        lo = _mm_max_pd(t0, lo);  // t0 > lo ? t0 : lo
+        hi = _mm_min_pd(t1, hi);  // t1 < hi ? t1 : hi
+      }
+      met |= std::uint32_t(_mm_movemask_pd(_mm_cmple_pd(lo, hi))) << i;
+    }
+    return met & active;
+  }
+
+  bool negative(int axis) const { return negative_[axis]; }
+  int count() const { return count_; }
+
+ private:
+  int count_;
+  alignas(16) double origin_[3][capacity];
+  alignas(16) double reciprocal_[3][capacity];
   bool negative_[3];
 };
 

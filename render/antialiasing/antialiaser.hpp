@@ -8,6 +8,7 @@
 #include "image/image.hpp"
 
 #include <functional>
+#include <span>
 
 namespace hillray {
 
@@ -20,6 +21,17 @@ struct Tile {
 // [i, i+1] x [j, j+1], so its centre is (i + 0.5, j + 0.5).
 using SampleTracer = std::function<Color(double x, double y)>;
 
+// An image position to trace, for a batch.
+struct SamplePosition {
+  double x = 0.0, y = 0.0;
+};
+
+// Traces a batch of camera rays at once: colours[i] is, bit for bit, what the SampleTracer
+// of the same render gives at positions[i] (the renderer sends a batch's camera rays through
+// the scene in packets: render/intersection.hpp). colours has positions' size.
+using SampleBatchTracer =
+    std::function<void(std::span<const SamplePosition> positions, std::span<Color> colours)>;
+
 class Antialiaser {
  public:
   virtual ~Antialiaser() = default;
@@ -27,6 +39,13 @@ class Antialiaser {
   // different tiles: implementations keep no mutable state, and a pixel's colour depends only
   // on the scene and the settings, never on the tile order or the thread.
   virtual void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const = 0;
+  // The same pixels, the method handing batches of samples to `traceBatch` where it can; by
+  // default it traces one sample at a time.
+  virtual void renderTileInBatches(const Tile& tile, const SampleTracer& trace,
+                                   const SampleBatchTracer& traceBatch, Image& image) const {
+    (void)traceBatch;
+    renderTile(tile, trace, image);
+  }
 };
 
 }  // namespace hillray

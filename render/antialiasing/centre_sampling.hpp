@@ -1,5 +1,6 @@
 #pragma once
-// `--aa none`: one ray through each pixel centre, its colour the pixel's.
+// `--aa none`: one ray through each pixel centre, its colour the pixel's. Rendered in batches,
+// the camera rays of a 4 x 4 block of pixels go through the scene as one packet.
 
 #include "render/antialiasing/antialiaser.hpp"
 
@@ -8,6 +9,11 @@ namespace hillray {
 class CentreSampling final : public Antialiaser {
  public:
   void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+  // The tile's pixels in blocks of batchSide x batchSide, one batch each.
+  void renderTileInBatches(const Tile& tile, const SampleTracer& trace,
+                           const SampleBatchTracer& traceBatch, Image& image) const override;
+
+  static constexpr int batchSide = 4;
 };
 
 }  // namespace hillray

@@ -10,8 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <memory>
 #include <random>
+#include <vector>
 
 namespace hillray {
 namespace {
@@ -140,6 +143,79 @@ TEST(ObjectBvhTest, ShadowLengthRaysStopAtTMax) {
       ASSERT_LT(viaBvh.t, tMax);
       ASSERT_EQ(viaBvh.t, reference.t);
       ASSERT_EQ(viaBvh.object, reference.object);
+    }
+  }
+}
+
+bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+bool sameBits(const Vec3& a, const Vec3& b) {
+  return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z);
+}
+
+// A packet of `count` rays: from one point through a small fan of directions (camera rays
+// of neighbouring pixels; the fan may straddle an axis, so their signs may differ), or, for
+// `scattered`, from anywhere with directions of one random sign per axis.
+std::vector<Ray> packetOfRays(std::mt19937_64& random, int count, bool scattered) {
+  std::uniform_real_distribution<double> position(-30.0, 30.0);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> spread(-0.02, 0.02);
+  const Point3 eye(position(random), position(random), position(random));
+  const Vec3 centre(unit(random), unit(random), unit(random));
+  const Vec3 sign(unit(random) < 0 ? -1.0 : 1.0, unit(random) < 0 ? -1.0 : 1.0, unit(random) < 0 ? -1.0 : 1.0);
+  std::vector<Ray> rays;
+  for (int i = 0; i < count; ++i) {
+    if (scattered) {
+      rays.push_back(Ray{Point3(position(random), position(random), position(random)),
+                         sign * glm::abs(Vec3(unit(random), unit(random), unit(random)))});
+    } else {
+      rays.push_back(Ray{eye, centre + Vec3(spread(random), spread(random), spread(random))});
+    }
+    if (i % 7 == 3) rays.back().direction.y = 0.0;  // parallel to a slab, now and then
+  }
+  return rays;
+}
+
+// Every packet's answers are, bit for bit, those of intersect() ray by ray, with the same
+// statistics; returns the hits.
+int expectPacketsAsSingleRays(const Scene& scene, std::mt19937_64& random, int packets) {
+  const SceneIntersector intersector(scene);
+  std::uniform_int_distribution<int> size(1, SceneIntersector::packetCapacity);
+  int hits = 0;
+  for (int p = 0; p < packets; ++p) {
+    const std::vector<Ray> rays = packetOfRays(random, size(random), p % 3 == 2);
+    const int n = int(rays.size());
+    std::vector<SurfaceInteraction> viaPacket(rays.size()), single(rays.size());
+    const ThreadCounters before = threadCounters();
+    const std::uint32_t found = intersector.intersectPacket(rays, viaPacket);
+    const ThreadCounters afterPacket = threadCounters();
+    threadCounters() = before;
+    for (int i = 0; i < n; ++i) {
+      const bool alone = intersector.intersect(rays[std::size_t(i)], infinity, single[std::size_t(i)]);
+      EXPECT_EQ(((found >> i) & 1u) != 0, alone) << "packet " << p << " ray " << i;
+      if (!alone || ((found >> i) & 1u) == 0) continue;
+      ++hits;
+      const SurfaceInteraction& a = viaPacket[std::size_t(i)];
+      const SurfaceInteraction& b = single[std::size_t(i)];
+      EXPECT_TRUE(sameBits(a.t, b.t) && sameBits(a.point, b.point) &&
+                  sameBits(a.pointError, b.pointError) && sameBits(a.normal, b.normal) &&
+                  sameBits(a.geometricNormal, b.geometricNormal) && a.object == b.object)
+          << "packet " << p << " ray " << i;
+    }
+    EXPECT_EQ(found >> n, 0u);
+    EXPECT_EQ(afterPacket.intersectionTests, threadCounters().intersectionTests) << "packet " << p;
+    EXPECT_EQ(afterPacket.intersectionHits, threadCounters().intersectionHits) << "packet " << p;
+  }
+  return hits;
+}
+
+TEST(ObjectBvhTest, PacketsGiveEachRayItsOwnNearestHitBitForBit) {
+  std::mt19937_64 random(5);
+  for (int count : {0, 1, 2, 5, 17, 300, 2000}) {
+    const Scene scene = randomScene(random, count, count == 300);
+    const int hits = expectPacketsAsSingleRays(scene, random, 600);
+    if (count >= 300) {
+      EXPECT_GT(hits, 500);  // the test tests something
     }
   }
 }
