@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include <span>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -537,6 +539,51 @@ TEST(AntialiasingFilterTest, PixelBoxReproducesTheUnfilteredMethods) {
 
 // Wide filters reach into neighbouring tiles: rendering tile by tile gives the image that
 // one tile covering everything gives, and a constant stays constant up to the image border.
+// Every method renders the same pixels whether it hands its samples over in batches or one
+// at a time; none, grid, jitter and random (box or filtered) do use batches, each no larger
+// than a packet, and trace each sample once, as they would alone.
+TEST(AntialiasingTest, BatchedTilesAreTheOneAtATimeTiles) {
+  const SampleTracer edge = slantedEdge(0.37, 4.1);
+  for (const AntialiasingMethodInfo& row : antialiasingMethods()) {
+    for (const char* filter : {"box", "tent", "mitchell:2"}) {
+      AntialiasingSettings settings;
+      settings.method = row.method;
+      if (std::string(filter) != "box") {
+        if (!row.uses(AntialiasingOption::filter)) continue;
+        settings.filter = parseReconstructionFilter(filter);
+      }
+      SCOPED_TRACE(std::string(row.name) + " " + filter);
+      const auto method = makeAntialiaser(settings);
+      int alone = 0, batched = 0, batches = 0;
+      const SampleTracer counted = [&](double x, double y) { ++alone; return edge(x, y); };
+      const SampleBatchTracer inBatches = [&](std::span<const SamplePosition> positions,
+                                              std::span<Color> colours) {
+        ASSERT_EQ(positions.size(), colours.size());
+        EXPECT_LE(positions.size(), 16u);
+        ++batches;
+        for (std::size_t i = 0; i < positions.size(); ++i) {
+          ++batched;
+          colours[i] = edge(positions[i].x, positions[i].y);
+        }
+      };
+      for (const Tile& tile : {Tile{0, 0, 32, 32}, Tile{32, 0, 45, 7}}) {
+        Image one(45, 32), many(45, 32);
+        alone = batched = batches = 0;
+        method->renderTile(tile, counted, one);
+        const int single = alone;
+        alone = 0;
+        method->renderTileInBatches(tile, counted, inBatches, many);
+        EXPECT_EQ(one.pixels, many.pixels);
+        EXPECT_EQ(alone + batched, single);
+        if (row.uses(AntialiasingOption::filter) || row.method == AntialiasingMethod::none) {
+          EXPECT_GT(batches, 0);
+          EXPECT_EQ(alone, 0);
+        }
+      }
+    }
+  }
+}
+
 TEST(AntialiasingFilterTest, FilteredTilesJoinWithoutSeams) {
   const SampleTracer edge = slantedEdge(0.37, 4.1);
   for (const char* name : {"tent", "gaussian", "mitchell:3"}) {
