@@ -2,11 +2,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# What the tests share (tests/support): running a command and capturing what it writes,
+# files, scratch directories, a pseudo-terminal, example shapes, a JSON reader.
+file(GLOB HILLRAY_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(hillray_test_support STATIC ${HILLRAY_TEST_SUPPORT_SOURCES})
+target_link_libraries(hillray_test_support PUBLIC hillray_interpreter hillray_platform GTest::gtest)
+target_compile_definitions(hillray_test_support PRIVATE HILLRAY_BINARY="$<TARGET_FILE:hillray>")
+
 file(GLOB_RECURSE HILLRAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER HILLRAY_TEST_SOURCES EXCLUDE REGEX "/tests/support/[^/]+\\.cpp$")
 add_executable(hillray_tests ${HILLRAY_TEST_SOURCES})
 target_link_libraries(hillray_tests PRIVATE
-  hillray_cli hillray_interpreter hillray_povray hillray_platform hillray_fuzz GTest::gtest
-  GTest::gtest_main)
+  hillray_test_support hillray_cli hillray_interpreter hillray_povray hillray_platform hillray_fuzz
+  GTest::gtest GTest::gtest_main)
 target_compile_definitions(hillray_tests PRIVATE
   HILLRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HILLRAY_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"

@@ -2,28 +2,26 @@
 // dial rises, on a scene built to need it; a dial the scene makes moot is skipped with its
 // reason. Tiny images (24x18), one timing run.
 #include "image/image_io.hpp"
+#include "tests/support/command_runner.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
+namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_support::CommandResult;
+using testing_support::readFile;
+using testing_support::runHillray;
+using testing_support::writeFile;
 
 struct CsvRow {
   std::string dial, method, setting;
@@ -50,23 +48,13 @@ std::vector<CsvRow> readCsv(const fs::path& path) {
 
 // Runs `hillray accuracy` on `scene` with `arguments` in a fresh directory, removed at the end.
 struct DialRun {
-  fs::path directory;
-  int status = -1;
-
-  DialRun(const std::string& name, const std::string& scene, const std::string& arguments) {
-    directory = fs::temp_directory_path() /
-                ("hillray-dials-" + name + "-" + std::to_string(getpid()));
-    fs::remove_all(directory);
-    fs::create_directories(directory);
-    std::ofstream(directory / "scene.sdl") << scene;
-    const std::string command = "cd '" + directory.string() + "' && '" HILLRAY_BINARY
-                                "' accuracy scene.sdl -o out --width 24 --height 18 --runs 1 "
-                                "--no-povray " +
-                                arguments + " >stdout.txt 2>stderr.txt";
-    status = std::system(command.c_str());
+  DialRun(const std::string& name, const std::string& scene, const std::string& arguments)
+      : scratch("hillray-dials-" + name) {
+    writeFile(directory / "scene.sdl", scene);
+    result = runHillray("accuracy scene.sdl -o out --width 24 --height 18 --runs 1 --no-povray " + arguments,
+                        testing_support::CommandOptions(directory));
   }
-  ~DialRun() { fs::remove_all(directory); }
-  bool succeeded() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+  bool succeeded() const { return result.status == 0; }
   std::string file(const std::string& name) const { return readFile(directory / name); }
   // The dial's RMSEs in its sweep's order (coarse to fine).
   std::vector<double> errors(const std::string& dial) const {
@@ -76,6 +64,10 @@ struct DialRun {
     }
     return list;
   }
+
+  testing_support::ScratchDirectory scratch;
+  const fs::path directory = scratch.path();
+  CommandResult result;  // its stdout and stderr
 };
 
 // Falls down the sweep: starts above `coarsest` steps, never rises by more than `slack` steps,
@@ -109,7 +101,7 @@ constexpr const char* kFacingMirrors =
 
 TEST(AccuracyDials, DepthAndCutoffErrorsFallOnFacingMirrors) {
   const DialRun run("mirrors", kFacingMirrors, "--dial depth,cutoff");
-  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
+  ASSERT_TRUE(run.succeeded()) << run.result.err;
   const std::vector<double> depth = run.errors("depth");
   SCOPED_TRACE(run.file("out/accuracy.csv"));
   expectFalls(depth, 1e-9);
@@ -124,7 +116,7 @@ TEST(AccuracyDials, DepthAndCutoffErrorsFallOnFacingMirrors) {
       << md;
   EXPECT_NE(md.find("| depth | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| cutoff | 1/255 |"), std::string::npos) << md;
-  const std::string out = run.file("stdout.txt");
+  const std::string out = run.result.out;
   EXPECT_NE(out.find("depth: target RMSE 1.000: depth "), std::string::npos) << out;
 
   // Each setting's error map is embedded: depth 2 (the sweep's third) shows the inner
@@ -163,7 +155,7 @@ TEST(AccuracyDials, ThresholdsErrorFallsOnWeaklyTransparentGlass) {
                     "transparency .3 speedOfLight .7\n"
                     "push scale 1.3 1.3 1.3 sphere pop\n",
                     "--dial thresholds");
-  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
+  ASSERT_TRUE(run.succeeded()) << run.result.err;
   SCOPED_TRACE(run.file("out/accuracy.csv"));
   const std::vector<double> errors = run.errors("thresholds");
   ASSERT_EQ(errors.size(), 7u);  // 0.9 0.75 0.5 0.25 0.1 0.05 0.02
@@ -182,7 +174,7 @@ TEST(AccuracyDials, TessellationErrorFallsOnTheTeapot) {
                     "ambient .3 .1 .1 diffuse .8 .2 .2 specular .6 .6 .6 specularExponent 40\n"
                     "push rotate 20 0 1 0 teapot pop\n",
                     "--dial tessellation");
-  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
+  ASSERT_TRUE(run.succeeded()) << run.result.err;
   SCOPED_TRACE(run.file("out/accuracy.csv"));
   const std::vector<double> errors = run.errors("tessellation");
   ASSERT_EQ(errors.size(), 6u);  // 1 2 4 8 16 32
@@ -196,10 +188,10 @@ TEST(AccuracyDials, MootDialsAreSkippedWithTheirReasons) {
                     "camera { eye 0 0 6 look 0 0 0 }\nlight 4 5 6 1 1 1\n"
                     "push translate -1.5 0 0 cube pop\npush translate 1.5 0 0 sphere pop\n",
                     "--dial depth,cutoff,thresholds,tessellation");
-  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
+  ASSERT_TRUE(run.succeeded()) << run.result.err;
   EXPECT_TRUE(run.errors("depth").empty());
   EXPECT_TRUE(run.errors("tessellation").empty());
-  const std::string out = run.file("stdout.txt");
+  const std::string out = run.result.out;
   const std::string md = run.file("out/accuracy.md");
   for (const std::string& skipped :
        {std::string("dial depth skipped: no material's reflectivity is above minReflectivity 0.5 "
@@ -225,8 +217,8 @@ TEST(AccuracyDials, CutoffIsMootWhenNoWeightCanFallBelowIt) {
                     "reflectivity .9 push translate -1.5 0 0 cube pop\n"
                     "push translate 1.5 0 0 sphere pop\n",
                     "--dial cutoff");
-  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
-  const std::string out = run.file("stdout.txt");
+  ASSERT_TRUE(run.succeeded()) << run.result.err;
+  const std::string out = run.result.out;
   EXPECT_NE(out.find("dial cutoff skipped: no ray's weight falls below 0.8100 (the smallest traced "
                      "reflectivity 0.9 to the power maxRecursionDepth 2), above every cut-off "
                      "swept"),
@@ -235,3 +227,4 @@ TEST(AccuracyDials, CutoffIsMootWhenNoWeightCanFallBelowIt) {
 }
 
 }  // namespace
+}  // namespace hillray

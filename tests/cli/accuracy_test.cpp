@@ -1,28 +1,27 @@
 // `hillray accuracy`: the files it writes, that supersampling lowers the error, and that the
 // filtered jitter rows are measured against a reference with their own filter.
+#include "tests/support/command_runner.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/scratch_directory.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
+namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_support::CommandResult;
+using testing_support::readFile;
+using testing_support::runHillray;
+using testing_support::writeFile;
 
 std::vector<std::string> split(const std::string& line, char separator) {
   std::vector<std::string> fields;
@@ -67,36 +66,32 @@ CsvRows readCsv(const fs::path& path) {
 }
 
 // Runs `hillray accuracy` on a small scene of silhouettes in a fresh directory (removed by the
-// destructor) and keeps what it wrote: out/accuracy.*, stdout.txt and stderr.txt.
+// destructor) and keeps what it wrote: out/accuracy.*, and its stdout and stderr.
 struct AccuracyRun {
-  fs::path directory;
-  int status = -1;
-
-  explicit AccuracyRun(const std::string& name) {
-    directory = fs::temp_directory_path() /
-                ("hillray-accuracy-" + name + "-" + std::to_string(getpid()));
-    fs::remove_all(directory);
-    fs::create_directories(directory);
+  explicit AccuracyRun(const std::string& name) : scratch("hillray-accuracy-" + name) {
     // A cube and a sphere against the black background: silhouettes everywhere.
-    std::ofstream(directory / "edges.sdl") << "camera { eye 0 0 6 look 0 0 0 }\n"
-                                              "light 4 5 6 1 1 1\n"
-                                              "push translate -1.5 0 0 cube pop\n"
-                                              "push translate 1.5 0 0 sphere pop\n";
-    const std::string command =
-        "cd '" + directory.string() + "' && '" HILLRAY_BINARY
-        "' accuracy edges.sdl -o out --width 24 --height 18 --runs 1 "
-        "--reference-samples 8 --time-budget 10 --no-povray >stdout.txt 2>stderr.txt";
-    status = std::system(command.c_str());
+    writeFile(directory / "edges.sdl",
+              "camera { eye 0 0 6 look 0 0 0 }\n"
+              "light 4 5 6 1 1 1\n"
+              "push translate -1.5 0 0 cube pop\n"
+              "push translate 1.5 0 0 sphere pop\n");
+    result = runHillray(
+        "accuracy edges.sdl -o out --width 24 --height 18 --runs 1 "
+        "--reference-samples 8 --time-budget 10 --no-povray",
+        testing_support::CommandOptions(directory));
   }
-  ~AccuracyRun() { fs::remove_all(directory); }
-  bool succeeded() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+  bool succeeded() const { return result.status == 0; }
   std::string file(const std::string& name) const { return readFile(directory / name); }
+
+  testing_support::ScratchDirectory scratch;
+  const fs::path directory = scratch.path();
+  CommandResult result;
 };
 
 TEST(AccuracyCommand, WritesTableWhereSupersamplingLowersTheError) {
   const AccuracyRun run("table");
   const fs::path& directory = run.directory;
-  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
+  ASSERT_TRUE(run.succeeded()) << run.result.err;
 
   const CsvRows csv = readCsv(directory / "out/accuracy.csv");
   std::map<std::string, double> rmse = csv.rmse;  // operator[]: a copy
@@ -118,7 +113,7 @@ TEST(AccuracyCommand, WritesTableWhereSupersamplingLowersTheError) {
   // The plot is there, or accuracy.md says why not.
   EXPECT_TRUE(fs::exists(directory / "out/accuracy.png") ||
               md.find("The plot (accuracy.png) was not made") != std::string::npos);
-  const std::string out = run.file("stdout.txt");
+  const std::string out = run.result.out;
   EXPECT_NE(out.find("target RMSE"), std::string::npos) << out;
   EXPECT_NE(out.find("time budget"), std::string::npos) << out;
   // No temporary files are left behind.
@@ -133,7 +128,7 @@ TEST(AccuracyCommand, WritesTableWhereSupersamplingLowersTheError) {
 // (here about 4-5 steps RMSE at n=4, twice box jitter's), however many samples it takes.
 TEST(AccuracyCommand, FilteredRowsAreMeasuredAgainstTheirOwnFiltersReference) {
   const AccuracyRun run("filters");
-  ASSERT_TRUE(run.succeeded()) << run.file("stderr.txt");
+  ASSERT_TRUE(run.succeeded()) << run.result.err;
   const CsvRows csv = readCsv(run.directory / "out/accuracy.csv");
   ASSERT_EQ(csv.rmse.count("jitter n=4"), 1u);
   const double boxJitter4 = csv.rmse.at("jitter n=4");
@@ -178,7 +173,7 @@ TEST(AccuracyCommand, FilteredRowsAreMeasuredAgainstTheirOwnFiltersReference) {
                           key.find(" mitchell") != std::string::npos;
     if (!filtered && (bestKey.empty() || rmse < csv.rmse.at(bestKey))) bestKey = key;
   }
-  const std::string out = run.file("stdout.txt");
+  const std::string out = run.result.out;
   EXPECT_NE(out.find("Best settings consider only the rows measured against the box-filtered "
                      "reference"),
             std::string::npos)
@@ -189,3 +184,4 @@ TEST(AccuracyCommand, FilteredRowsAreMeasuredAgainstTheirOwnFiltersReference) {
 }
 
 }  // namespace
+}  // namespace hillray

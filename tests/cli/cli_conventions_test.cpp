@@ -133,13 +133,14 @@ TEST_F(CliConventions, ColourOnlyWhenAskedOrOnATerminal) {
   EXPECT_NE(always.err.find("\x1b[1;31merror:\x1b[0m"), std::string::npos) << always.err;
   EXPECT_EQ(hillray("check bad.sdl --color never").err, plain.err);
   // Under a pseudo-terminal (util-linux's `script`) `auto` colours, unless NO_COLOR is set.
-  if (std::system("command -v script >/dev/null 2>&1") == 0) {
+  if (testing_support::programInstalled("script")) {
     const auto onTerminal = [&](const std::string& environment) {
-      const std::string command = "cd '" + directory_.string() + "' && " + environment +
-                                  "script -qec \"'" HILLRAY_BINARY "' check bad.sdl\" /dev/null >tty.txt";
-      const int raw = std::system(command.c_str());
-      EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 1) << raw;  // check's status: the error
-      return readFile(directory_ / "tty.txt");
+      testing_support::CommandOptions options(directory_);
+      options.prefix = environment;
+      const CommandResult run =
+          testing_support::runCommand("script -qec \"" + testing_support::hillrayCommand() + "check bad.sdl\" /dev/null", options);
+      EXPECT_EQ(run.status, 1) << run.err;  // check's status: the error
+      return run.out;
     };
     EXPECT_NE(onTerminal("").find("\x1b[1;31merror:"), std::string::npos);
     const std::string noColour = onTerminal("NO_COLOR=1 ");

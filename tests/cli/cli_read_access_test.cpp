@@ -2,35 +2,24 @@
 // refusal a user sees, --allow-read and --io on every command that reads a scene, a FIFO as
 // the scene, and the examples and the corpus loading with the defaults, writing nothing but
 // the output they are asked for.
+#include "tests/support/command_runner.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/scratch_directory.hpp"
+
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_support::CommandResult;
+using testing_support::readFile;
+using testing_support::writeFile;
 
 std::set<std::string> entriesOf(const fs::path& directory) {
   std::set<std::string> names;
@@ -41,48 +30,29 @@ std::set<std::string> entriesOf(const fs::path& directory) {
 class CliReadAccessTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    base_ = fs::temp_directory_path() /
-            ("hillray-read-access-test-" + std::to_string(getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(work());
     fs::create_directories(outside());
-    fs::create_directories(output());
   }
-  void TearDown() override { fs::remove_all(base_); }
 
-  // The scenes' folder (and the current directory of each run); a folder beside it; and where
-  // the runs' stdout and stderr go (so that the current directory holds only what hillray wrote).
-  fs::path work() const { return base_ / "work"; }
-  fs::path outside() const { return base_ / "outside"; }
-  fs::path output() const { return base_ / "output"; }
-
-  static fs::path write(const fs::path& path, const std::string& text) {
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
+  // The scenes' folder (and the current directory of each run, which then holds only what
+  // hillray wrote: the runner keeps stdout and stderr elsewhere); a folder beside it.
+  fs::path work() const { return base_.path() / "work"; }
+  fs::path outside() const { return base_.path() / "outside"; }
 
   // Runs hillray with `arguments` (shell-quoted where needed) in work(), for at most a minute.
   CommandResult hillray(const std::string& arguments) {
-    const fs::path out = output() / "stdout.txt";
-    const fs::path err = output() / "stderr.txt";
-    const std::string command = "cd '" + work().string() + "' && timeout 60 '" HILLRAY_BINARY "' " + arguments +
-                                " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int raw = std::system(command.c_str());
-    CommandResult run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = readFile(out);
-    run.err = readFile(err);
-    return run;
+    testing_support::CommandOptions options(work());
+    options.timeoutSeconds = 60;
+    return testing_support::runHillray(arguments, options);
   }
 
-  fs::path base_;
+  testing_support::ScratchDirectory base_{"hillray-read-access-test"};
 };
 
 const std::string marker = "SECRET-MARKER-c41e";
 
 TEST_F(CliReadAccessTest, TheIssuesLeakIsRefusedAtTheStatementWithoutShowingTheFile) {
-  write(work() / "leak.sdl", "include \"/etc/passwd\"\n");
+  writeFile(work() / "leak.sdl", "include \"/etc/passwd\"\n");
   const CommandResult run = hillray("check leak.sdl");
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err.rfind("leak.sdl:1:9: error: `include` may not read `/etc/passwd`: it lies outside the "
@@ -94,7 +64,7 @@ TEST_F(CliReadAccessTest, TheIssuesLeakIsRefusedAtTheStatementWithoutShowingTheF
   EXPECT_NE(run.err.find("--allow-read DIR"), std::string::npos) << run.err;
 
   const std::string hostname = readFile("/etc/hostname");
-  write(work() / "host.sdl", "mesh /etc/hostname\n");
+  writeFile(work() / "host.sdl", "mesh /etc/hostname\n");
   const CommandResult mesh = hillray("check host.sdl");
   EXPECT_EQ(mesh.status, 1);
   EXPECT_NE(mesh.err.find("host.sdl:1:6: error: `mesh` may not read `/etc/hostname`"), std::string::npos) << mesh.err;
@@ -105,8 +75,8 @@ TEST_F(CliReadAccessTest, TheIssuesLeakIsRefusedAtTheStatementWithoutShowingTheF
 }
 
 TEST_F(CliReadAccessTest, AllowReadAndIoUnrestrictedLetItBeRead) {
-  write(outside() / "chair.sdl", "! " + marker + "\ncube\n");
-  write(work() / "room.sdl", "light 1 2 3 1 1 1\ninclude \"" + (outside() / "chair.sdl").string() + "\"\n");
+  writeFile(outside() / "chair.sdl", "! " + marker + "\ncube\n");
+  writeFile(work() / "room.sdl", "light 1 2 3 1 1 1\ninclude \"" + (outside() / "chair.sdl").string() + "\"\n");
   const CommandResult refused = hillray("check room.sdl");
   EXPECT_EQ(refused.status, 1);
   EXPECT_NE(refused.err.find("room.sdl:2:9: error: `include` may not read"), std::string::npos) << refused.err;
@@ -185,3 +155,4 @@ TEST_F(CliReadAccessTest, TheExamplesAndTheCorpusLoadWithTheDefaultsAndWriteOnly
 }
 
 }  // namespace
+}  // namespace hillray

@@ -13,6 +13,7 @@ namespace fs = std::filesystem;
 using hillray::cli_test::CliTest;
 using hillray::cli_test::CommandResult;
 using hillray::cli_test::readFile;
+using hillray::cli_test::povrayInstalled;
 using hillray::cli_test::tinyScene;
 
 TEST_F(CliTest, SyntaxErrorIsLocatedQuotedAndFatal) {
@@ -154,9 +155,7 @@ TEST_F(CliTest, ExportPovWritesAPovRayScene) {
 }
 
 TEST_F(CliTest, CompareAgreesWithPovRay) {
-  if (std::system("command -v povray >/dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "povray is not installed (scripts/install-deps installs it)";
-  }
+  if (!povrayInstalled()) GTEST_SKIP() << "povray is not installed (scripts/install-deps installs it)";
   write("scene.sdl", tinyScene);
   const CommandResult run = hillray("compare scene.sdl --width 80 --height 60 --diff d.png");
   ASSERT_EQ(run.status, 0) << run.err;

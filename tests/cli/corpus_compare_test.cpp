@@ -3,17 +3,14 @@
 // the published hlArch.dat it extrudes, and room2.dat with -I for stand-ins of its two
 // unpublished bitmaps (tests/support/stand_in_pictures.hpp). The other scenes' outcomes are
 // tests/interpreter/corpus_test.cpp's.
+#include "tests/support/command_runner.hpp"
 #include "tests/support/scratch_directory.hpp"
 #include "tests/support/stand_in_pictures.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace hillray {
 namespace {
@@ -26,22 +23,14 @@ const fs::path corpus = fs::path(HILLRAY_SHARED_DIR) / "corpus/hill";
 // 99.99 %, docs/povray.md).
 constexpr double requiredMatchPercent = 99.9;
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Runs `hillray compare SCENE -I DATA --width 160 --height 120` in `work` and returns the share
 // of equal channel values it prints; a failed run or a report without it fails the test.
 double compareShare(const fs::path& work, const fs::path& scene, const fs::path& data) {
-  const std::string command = "cd '" + work.string() + "' && '" HILLRAY_BINARY "' compare '" +
-                              scene.string() + "' -I '" + data.string() +
-                              "' --width 160 --height 120 --diff d.png >out.txt 2>err.txt";
-  const int raw = std::system(command.c_str());
-  const std::string out = readText(work / "out.txt");
-  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << out << readText(work / "err.txt");
+  const testing_support::CommandResult run = testing_support::runHillray(
+      "compare '" + scene.string() + "' -I '" + data.string() + "' --width 160 --height 120 --diff d.png",
+      testing_support::CommandOptions(work));
+  const std::string& out = run.out;
+  EXPECT_EQ(run.status, 0) << out << run.err;
   const std::size_t at = out.find("exact match: ");
   EXPECT_NE(at, std::string::npos) << out;
   return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 13));
@@ -51,9 +40,7 @@ class CorpusCompare : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::is_directory(corpus / "scenes")) GTEST_SKIP() << "../shared/corpus/hill is absent";
-    if (std::system("command -v povray >/dev/null 2>&1") != 0) {
-      GTEST_SKIP() << "povray is not installed";
-    }
+    if (!testing_support::programInstalled("povray")) GTEST_SKIP() << "povray is not installed";
   }
   testing_support::ScratchDirectory work_{"hillray-corpus-compare"};
 };

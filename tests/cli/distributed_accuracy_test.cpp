@@ -2,15 +2,13 @@
 // single process's but for the times (and for the picks that go by time: the fastest setting
 // within the target error). Skipped, saying so, only in a build without MPI.
 #include "cluster/mpi_world.hpp"
+#include "tests/support/command_runner.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -21,12 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_support::CommandResult;
+using testing_support::readFile;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> result;
@@ -59,21 +53,21 @@ class DistributedAccuracyTest : public ::testing::Test {
   void SetUp() override {
     if (!cluster::builtWithMpi()) GTEST_SKIP() << "this build has no MPI (HILLRAY_MPI, docs/cluster.md)";
     // Mirrors and glass, so the tracer dials are live as well as antialiasing.
-    std::ofstream(directory_.path() / "scene.sdl")
-        << "camera { eye 0 1 6 look 0 0 0 }\nlight 4 5 6 1 1 1\n"
-           "reflectivity .6 push translate -1.2 0 0 sphere pop\n"
-           "reflectivity 0 transparency .4 speedOfLight .7 push translate 1.2 0 0 cube pop\n"
-           "transparency 0 push translate 0 -1 0 scale 4 .1 4 cube pop\n";
+    testing_support::writeFile(directory_.path() / "scene.sdl",
+                               "camera { eye 0 1 6 look 0 0 0 }\nlight 4 5 6 1 1 1\n"
+                               "reflectivity .6 push translate -1.2 0 0 sphere pop\n"
+                               "reflectivity 0 transparency .4 speedOfLight .7 push translate 1.2 0 0 cube pop\n"
+                               "transparency 0 push translate 0 -1 0 scale 4 .1 4 cube pop\n");
   }
 
-  int run(const std::string& launcher, const std::string& out) {
-    const std::string command = "cd '" + directory_.path().string() + "' && " + launcher + "'" HILLRAY_BINARY
-                                "' accuracy scene.sdl -o " + out +
-                                " --dial aa,depth,cutoff,thresholds --width 40 --height 30 --runs 2"
-                                " --reference-samples 4 --time-budget 1000 --no-povray >" + out + ".stdout 2>" +
-                                out + ".stderr </dev/null";
-    const int raw = std::system(command.c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  // `hillray accuracy` writing to folder `out`, started by `launcher` (mpirun, or nothing).
+  CommandResult run(const std::string& launcher, const std::string& out) {
+    testing_support::CommandOptions options(directory_.path());
+    options.stdinFromNull = true;
+    return testing_support::runCommand(launcher + testing_support::hillrayCommand() + "accuracy scene.sdl -o " + out +
+                                           " --dial aa,depth,cutoff,thresholds --width 40 --height 30 --runs 2"
+                                           " --reference-samples 4 --time-budget 1000 --no-povray",
+                                       options);
   }
 
   fs::path path(const std::string& name) const { return directory_.path() / name; }
@@ -82,9 +76,11 @@ class DistributedAccuracyTest : public ::testing::Test {
 };
 
 TEST_F(DistributedAccuracyTest, ThreeRanksWriteTheSingleProcessResultsButForTheTimes) {
-  ASSERT_EQ(run("", "single"), 0) << readFile(path("single.stderr"));
-  ASSERT_EQ(run("mpirun --oversubscribe --allow-run-as-root -np 3 ", "shared"), 0) << readFile(path("shared.stderr"));
-  const std::string err = readFile(path("shared.stderr"));
+  const CommandResult single = run("", "single");
+  ASSERT_EQ(single.status, 0) << single.err;
+  const CommandResult shared = run("mpirun --oversubscribe --allow-run-as-root -np 3 ", "shared");
+  ASSERT_EQ(shared.status, 0) << shared.err;
+  const std::string err = shared.err;
   EXPECT_NE(err.find("renders shared between 3 ranks"), std::string::npos) << err;
   // Every rank rendered some (the renders are dealt on request; each takes a while here).
   for (const std::string rank : {"(rank 0, ", "(rank 1, ", "(rank 2, "}) {
@@ -102,18 +98,18 @@ TEST_F(DistributedAccuracyTest, ThreeRanksWriteTheSingleProcessResultsButForTheT
   EXPECT_EQ(readFile(path("shared/accuracy.gp")), readFile(path("single/accuracy.gp")));
   // The summary on stdout: its seconds are the numbers of 4 decimals (spp and PSNR have 2,
   // RMSE 3), and the picks' times are "N s".
-  const auto summary = [&](const std::string& name) {
+  const auto summary = [&](const std::string& stdoutText) {
     static const std::regex fourDecimals("\\b[0-9]+\\.[0-9]{4}\\b");
     static const std::regex seconds("[0-9][0-9.e+-]* s\\b");
     std::string text;
-    for (const std::string& line : lines(readFile(path(name)))) {
+    for (const std::string& line : lines(stdoutText)) {
       if (line.find("target RMSE") != std::string::npos) continue;
       text += std::regex_replace(std::regex_replace(line, seconds, "# s"), fourDecimals, "#") + "\n";
     }
     return std::regex_replace(text, std::regex("wrote (single|shared)/"), "wrote DIR/");
   };
-  EXPECT_EQ(summary("shared.stdout"), summary("single.stdout"));
-  EXPECT_NE(readFile(path("shared.stdout")).find("time budget"), std::string::npos);
+  EXPECT_EQ(summary(shared.out), summary(single.out));
+  EXPECT_NE(shared.out.find("time budget"), std::string::npos);
   // The error maps are the same images: the renders were the same.
   int maps = 0;
   for (const auto& entry : fs::directory_iterator(path("single/maps"))) {

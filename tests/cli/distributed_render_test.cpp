@@ -5,15 +5,13 @@
 // --continue skips the finished ones. Skipped, saying so, only in a build without MPI.
 #include "cli/antialiasing_options.hpp"
 #include "cluster/mpi_world.hpp"
+#include "tests/support/command_runner.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -21,18 +19,9 @@ namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int status = -1;
-  std::string err;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_support::CommandResult;
+using testing_support::hillrayCommand;
+using testing_support::readFile;
 
 // Three ranks on this machine, whatever its cores; as root too (the CI runs as root).
 const std::string mpirun = "mpirun --oversubscribe --allow-run-as-root -np 3 ";
@@ -53,20 +42,18 @@ class DistributedRenderTest : public ::testing::Test {
   }
 
   void write(const std::string& name, const std::string& text) {
-    fs::create_directories((directory_.path() / name).parent_path());
-    std::ofstream(directory_.path() / name, std::ios::binary) << text;
+    testing_support::writeFile(directory_.path() / name, text);
   }
 
   CommandResult run(const std::string& command, const std::string& environment = "") {
-    const fs::path err = directory_.path() / "stderr.txt";
-    const std::string line = "cd '" + directory_.path().string() + "' && " + environment + " " + command +
-                             " >/dev/null 2>'" + err.string() + "' </dev/null";
-    const int raw = std::system(line.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readFile(err)};
+    testing_support::CommandOptions options(directory_.path());
+    options.prefix = environment;
+    options.stdinFromNull = true;
+    return testing_support::runCommand(command, options);
   }
 
   CommandResult hillray(const std::string& arguments, const std::string& environment = "") {
-    return run("'" HILLRAY_BINARY "' " + arguments, environment);
+    return run(hillrayCommand() + arguments, environment);
   }
   CommandResult distributed(const std::string& arguments, const std::string& environment = "",
                             const std::string& mpirunOptions = "") {
@@ -74,7 +61,7 @@ class DistributedRenderTest : public ::testing::Test {
     std::string exports = mpirunOptions;
     std::istringstream words(environment);
     for (std::string word; words >> word;) exports += "-x " + word.substr(0, word.find('=')) + " ";
-    return run(mpirun + exports + "'" HILLRAY_BINARY "' " + arguments, environment);
+    return run(mpirun + exports + hillrayCommand() + arguments, environment);
   }
 
   // The single process's image and three ranks' are the same bytes.

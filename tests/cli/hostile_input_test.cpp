@@ -2,55 +2,25 @@
 // onto what is not a plain file: a symbolic link (followed, never replaced), a device (written
 // through), a FIFO nobody reads (an error, not a wait), a directory (an error).
 
+#include "tests/cli/cli_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+namespace hillray::cli_test {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct CommandResult {
-  int status = -1;
-  std::string err;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class HostileInput : public ::testing::Test {
+// Each run stopped after a minute: a wait where an error is due fails, never hangs.
+class HostileInput : public CliTest {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("hillray-hostile-test-" + std::to_string(getpid()) + "-" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(directory_);
-    std::ofstream(directory_ / "scene.sdl") << "camera { eye 0 0 6 look 0 0 0 }\nlight 4 5 6 1 1 1\nsphere\n";
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
-  // Runs hillray with `arguments` (shell-quoted where needed) in the test directory.
-  CommandResult hillray(const std::string& arguments) {
-    const fs::path err = directory_ / "stderr.txt";
-    const std::string command = "cd '" + directory_.string() + "' && timeout 60 '" HILLRAY_BINARY "' " + arguments +
-                                " >/dev/null 2>'" + err.string() + "'";
-    const int raw = std::system(command.c_str());
-    CommandResult run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.err = readFile(err);
-    return run;
+    commandOptions_.timeoutSeconds = 60;
+    write("scene.sdl", "camera { eye 0 0 6 look 0 0 0 }\nlight 4 5 6 1 1 1\nsphere\n");
   }
 
   // Whether the test directory holds anything but what the test made (a temporary file).
@@ -61,8 +31,6 @@ class HostileInput : public ::testing::Test {
     }
     return names;
   }
-
-  fs::path directory_;
 };
 
 TEST_F(HostileInput, AnImageTooLargeIsRefusedBeforeAnyPixelIsMade) {
@@ -133,10 +101,10 @@ TEST_F(HostileInput, ADeviceIsWrittenThroughNeverReplaced) {
     EXPECT_TRUE(S_ISCHR(full.st_mode));
   }
   // A pipe as the standard output, named through /dev/stdout.
-  const std::string command = "cd '" + directory_.string() + "' && '" HILLRAY_BINARY
-                              "' export-pov scene.sdl -o /dev/stdout | grep -c sphere > count.txt";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  EXPECT_NE(readFile(directory_ / "count.txt"), "0\n");
+  const CommandResult piped = testing_support::runCommand(
+      testing_support::hillrayCommand() + "export-pov scene.sdl -o /dev/stdout | grep -c sphere", testing_support::CommandOptions(directory_));
+  ASSERT_EQ(piped.status, 0);
+  EXPECT_NE(piped.out, "0\n");
 }
 
 TEST_F(HostileInput, AFifoNobodyReadsIsAnErrorNotAWait) {
@@ -158,3 +126,4 @@ TEST_F(HostileInput, ADirectoryIsAnError) {
 }
 
 }  // namespace
+}  // namespace hillray::cli_test

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <string>
 
 namespace hillray::cli_test {
@@ -14,9 +13,9 @@ class Install : public CliTest {};
 
 TEST_F(Install, PutsHillrayItsManPageAndItsModuleUnderThePrefix) {
   const fs::path prefix = directory_ / "prefix";
-  const std::string install = "'" HILLRAY_CMAKE_COMMAND "' --install '" HILLRAY_BUILD_DIR "' --prefix '" +
-                              prefix.string() + "' >'" + (directory_ / "install.log").string() + "' 2>&1";
-  ASSERT_EQ(std::system(install.c_str()), 0) << readFile(directory_ / "install.log");
+  const CommandResult install = testing_support::runCommand(
+      "'" HILLRAY_CMAKE_COMMAND "' --install '" HILLRAY_BUILD_DIR "' --prefix '" + prefix.string() + "'");
+  ASSERT_EQ(install.status, 0) << install.out << install.err;
   const fs::path hillray = prefix / "bin" / "hillray";
   ASSERT_TRUE(fs::exists(hillray));
   if (HILLRAY_HAS_MAN_PAGE) {
@@ -33,10 +32,12 @@ TEST_F(Install, PutsHillrayItsManPageAndItsModuleUnderThePrefix) {
   // The installed binary runs, and for a TIFF loads the module installed beside it (glibc's
   // LD_DEBUG names each library it opens), not the build tree's.
   write("scene.sdl", tinyScene);
-  const std::string render = "cd '" + directory_.string() + "' && LD_DEBUG=files '" + hillray.string() +
-                             "' render scene.sdl --width 8 --height 6 -o out.tif 2>debug.txt";
-  ASSERT_EQ(std::system(render.c_str()), 0) << readFile(directory_ / "debug.txt");
-  const std::string debug = readFile(directory_ / "debug.txt");
+  testing_support::CommandOptions options(directory_);
+  options.prefix = "LD_DEBUG=files";
+  const CommandResult render =
+      testing_support::runCommand("'" + hillray.string() + "' render scene.sdl --width 8 --height 6 -o out.tif", options);
+  ASSERT_EQ(render.status, 0) << render.err;
+  const std::string& debug = render.err;
   EXPECT_NE(debug.find("file=" + (prefix / "lib").string()), std::string::npos) << debug.substr(0, 2000);
   EXPECT_EQ(debug.find("file=" HILLRAY_BUILD_DIR "/image/"), std::string::npos);
   EXPECT_TRUE(fs::exists(directory_ / "out.tif"));

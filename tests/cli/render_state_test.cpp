@@ -3,6 +3,7 @@
 #include "cli/render_state.hpp"
 
 #include "render/renderer.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,6 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <sstream>
 
 namespace hillray::cli {
 namespace {
@@ -43,13 +43,6 @@ RenderState sampleState(bool alpha) {
   state.image.at(0, 0).g = std::numeric_limits<double>::denorm_min();
   state.image.at(1, 0).b = 1e300;
   return state;
-}
-
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
 }
 
 TEST(RenderStateTest, TilesAndIdentityComeBackBitForBit) {
@@ -89,7 +82,7 @@ TEST(RenderStateTest, TruncatedOrForeignFilesAreRefusedNamingTheFile) {
   const testing_support::ScratchDirectory directory;
   const fs::path path = directory.path() / "s.hillray-state";
   writeRenderState(path, sampleState(false));
-  const std::string bytes = readBytes(path);
+  const std::string bytes = testing_support::readFile(path);
   for (const size_t keep : {bytes.size() - 1, bytes.size() - 5, bytes.size() / 2, size_t{30}, size_t{0}}) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, keep);
     try {

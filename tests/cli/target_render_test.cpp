@@ -1,52 +1,41 @@
 // `hillray render --target-rmse E --verify`: the pilot's choice reaches the target against the
 // converged reference, on scenes that need each dial; --time-budget chooses too. Tiny images.
+#include "tests/support/command_runner.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/scratch_directory.hpp"
+
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
+namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_support::CommandResult;
 
-struct GoalRun {
-  fs::path directory;
-  int status = -1;
-  std::string out, err;
-
-  GoalRun(const std::string& name, const std::string& scene, const std::string& arguments) {
-    directory = fs::temp_directory_path() / ("hillray-goal-" + name + "-" + std::to_string(getpid()));
-    fs::remove_all(directory);
-    fs::create_directories(directory);
-    std::ofstream(directory / "scene.sdl") << scene;
-    const std::string command = "cd '" + directory.string() + "' && '" HILLRAY_BINARY
-                                "' render scene.sdl -o out.png --width 32 --height 24 " +
-                                arguments + " >stdout.txt 2>stderr.txt";
-    status = std::system(command.c_str());
-    out = readFile(directory / "stdout.txt");
-    err = readFile(directory / "stderr.txt");
+// Runs `hillray render` on `scene` with `arguments` in a fresh directory, removed at the end;
+// its status, stdout and stderr are the run's.
+struct GoalRun : CommandResult {
+  GoalRun(const std::string& name, const std::string& scene, const std::string& arguments)
+      : scratch("hillray-goal-" + name) {
+    testing_support::writeFile(directory / "scene.sdl", scene);
+    CommandResult::operator=(testing_support::runHillray(
+        "render scene.sdl -o out.png --width 32 --height 24 " + arguments, testing_support::CommandOptions(directory)));
   }
-  ~GoalRun() { fs::remove_all(directory); }
-  bool succeeded() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+  bool succeeded() const { return status == 0; }
   // The number after `label` in stdout; -1 when absent.
   double number(const std::string& label) const {
     std::smatch match;
     if (!std::regex_search(out, match, std::regex(label + " ([0-9.]+)"))) return -1;
     return std::stod(match[1]);
   }
+
+  testing_support::ScratchDirectory scratch;
+  const fs::path directory = scratch.path();
 };
 
 // The camera between facing mirrors (.9): depth matters as much as antialiasing.
@@ -108,3 +97,4 @@ TEST(TargetRender, ATimeBudgetChoosesTooAndExcludesATarget) {
 }
 
 }  // namespace
+}  // namespace hillray

@@ -2,6 +2,7 @@
 // same bytes, region and crop, pictures on a (pseudo-)terminal and the terminal restored after
 // Ctrl-C, `hillray view`, and `hillray watch` following real edits of the scene's files.
 #include "image/image_io.hpp"
+#include "tests/cli/cli_test_support.hpp"
 #include "tests/support/pseudo_terminal.hpp"
 
 #include <gtest/gtest.h>
@@ -12,11 +13,9 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -24,23 +23,13 @@ namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
+using cli_test::CliTest;
+using testing_support::CommandResult;
 using testing_support::escapeSequences;
+using testing_support::readFile;
 using testing_support::runOnTerminal;
 using testing_support::TerminalRun;
 using testing_support::TerminalRunOptions;
-
-struct CommandResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Writes as an editor saving by rename does: a new file, renamed over the old one.
 void saveByRename(const fs::path& path, const std::string& text) {
@@ -70,37 +59,13 @@ const char* const scene =
 const char* const colours = "ambient .2 .05 .05 diffuse .9 .2 .1 specular .5 .5 .5 specularExponent 30\n";
 const std::string size = " --width 256 --height 192";
 
-class TerminalWorkflowTest : public ::testing::Test {
+// hillray() runs with stdin from /dev/null and stderr a file, not a terminal.
+class TerminalWorkflowTest : public CliTest {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("hillray-workflow-test-" + std::to_string(getpid()) + "-" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
+    commandOptions_.stdinFromNull = true;
     write("scene.sdl", scene);
     write("colours.sdl", colours);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path path = directory_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
-
-  // Runs hillray with `arguments` in the test directory, stderr not a terminal.
-  CommandResult hillray(const std::string& arguments, const std::string& environment = "") {
-    const fs::path out = directory_ / "stdout.txt";
-    const fs::path err = directory_ / "stderr.txt";
-    const std::string command = "cd '" + directory_.string() + "' && " + environment + " '" HILLRAY_BINARY "' " +
-                                arguments + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-    const int raw = std::system(command.c_str());
-    CommandResult run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = readFile(out);
-    run.err = readFile(err);
-    return run;
   }
 
   TerminalRun onTerminal(const std::vector<std::string>& arguments, TerminalRunOptions options = {}) {
@@ -114,8 +79,6 @@ class TerminalWorkflowTest : public ::testing::Test {
     }
     return runOnTerminal(argv, options);
   }
-
-  fs::path directory_;
 };
 
 // ---- interrupt and continue -------------------------------------------------------------

@@ -3,6 +3,8 @@
 // loads for *.sdl and that colours what it should.
 #include "grammar/keyword_table.hpp"
 #include "interpreter/expression_evaluator.hpp"
+#include "tests/support/command_runner.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/json_value.hpp"
 #include "tests/support/scratch_directory.hpp"
 
@@ -21,17 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing_support::parseJson;
+using testing_support::readFile;
 
 const char* const kEditorFiles[] = {
     "vim/ftdetect/hillray.vim", "vim/syntax/hillray.vim", "vscode/package.json",
     "vscode/language-configuration.json", "vscode/syntaxes/hillray-sdl.tmLanguage.json"};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 fs::path committed(const std::string& file) { return fs::path(HILLRAY_SOURCE_DIR) / "editors" / file; }
 
@@ -113,7 +109,7 @@ TEST(EditorFiles, VsCodeLanguageConfigurationAndManifest) {
 }
 
 TEST(EditorFiles, VimDetectsAndColoursAScene) {
-  if (std::system("command -v vim >/dev/null 2>&1") != 0) GTEST_SKIP() << "vim is not installed";
+  if (!testing_support::programInstalled("vim")) GTEST_SKIP() << "vim is not installed";
   testing_support::ScratchDirectory directory("hillray-vim-test");
   std::ofstream(directory.path() / "scene.sdl")
       << "def leg {\n  cube ! a comment\n}\ntranslate (sqrt(2) != 1) 1 -2\nteapot\n";

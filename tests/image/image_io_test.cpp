@@ -1,11 +1,12 @@
 #include "image/image.hpp"
 #include "image/image_files_oiio_loader.hpp"
 #include "image/image_io.hpp"
+#include "tests/support/command_runner.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,6 +28,8 @@ namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::CommandResult;
+using testing_support::readFile;
 
 // Every directory the tests write to is new and is removed afterwards.
 class ScratchDirectory : public testing_support::ScratchDirectory {
@@ -186,11 +189,6 @@ TEST(ImageIoWrite, InconsistentImageIsRejectedBeforeWriting) {
 
 // ---------------------------------------------------------------------------------------
 // Formats, bit depths, alpha
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // An image whose channels take many values, including out-of-range ones, and an alpha ramp.
 Image variedImage(bool withAlpha) {
@@ -679,35 +677,24 @@ const bool childModeChecked = [] {
   ::_exit(status);
 }();
 
-struct ChildResult {
-  int status = -1;
-  std::string err;
-};
-
-// Runs `command` (a shell command line) with stderr to a file in `dir`.
-ChildResult runShell(const fs::path& dir, const std::string& command) {
-  const fs::path err = dir / "stderr.txt";
-  const int raw = std::system((command + " 2>'" + err.string() + "'").c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readFile(err)};
-}
-
-ChildResult runThisBinaryAsChild(const fs::path& dir, const std::string& mode,
-                                 const std::string& environment = "") {
+CommandResult runThisBinaryAsChild(const fs::path& dir, const std::string& mode,
+                                   const std::string& environment = "") {
   const fs::path self = fs::read_symlink("/proc/self/exe");
-  return runShell(dir, environment + " " + kChildModeVariable + "='" + mode + ":" +
-                           dir.string() + "' '" + self.string() + "'");
+  testing_support::CommandOptions options;
+  options.prefix = environment + " " + kChildModeVariable + "='" + mode + ":" + dir.string() + "'";
+  return testing_support::runCommand("'" + self.string() + "'", options);
 }
 
 TEST(ImageIoStartUp, PngAndPpmNeverLoadOpenImageIo) {
   ScratchDirectory dir;
-  const ChildResult child = runThisBinaryAsChild(dir.path(), "png-only");
+  const CommandResult child = runThisBinaryAsChild(dir.path(), "png-only");
   EXPECT_EQ(child.status, 0) << child.err;
 }
 
 TEST(ImageIoStartUp, MissingModuleIsAClearErrorAndPngStillWorks) {
   ScratchDirectory dir;
   const std::string missing = (dir.path() / "no-such-module.so").string();
-  const ChildResult child =
+  const CommandResult child =
       runThisBinaryAsChild(dir.path(), "missing-module", "HILLRAY_OIIO_MODULE='" + missing + "'");
   EXPECT_EQ(child.status, 0) << child.err;
   EXPECT_NE(child.err.find("cannot write image '" + (dir.path() / "out.tif").string() + "'"),
@@ -727,18 +714,18 @@ TEST(ImageIoStartUp, HillrayRenderLoadsOpenImageIoOnlyForOtherFormats) {
                                              "light 4 5 6 1 1 1\n"
                                              "push translate 1.5 0 0 sphere pop\n";
   const auto render = [&](const std::string& output) {
-    return runShell(dir.path(), "cd '" + dir.path().string() + "' && LD_DEBUG=files '" +
-                                    HILLRAY_BINARY "' render scene.sdl -o " + output +
-                                    " --width 8 --height 6");
+    testing_support::CommandOptions options(dir.path());
+    options.prefix = "LD_DEBUG=files";
+    return testing_support::runHillray("render scene.sdl -o " + output + " --width 8 --height 6", options);
   };
-  const ChildResult png = render("out.png");
+  const CommandResult png = render("out.png");
   ASSERT_EQ(png.status, 0) << png.err;
   ASSERT_NE(png.err.find("libpng16"), std::string::npos) << "LD_DEBUG=files said nothing";
   EXPECT_EQ(png.err.find("libOpenImageIO"), std::string::npos) << png.err;
   EXPECT_EQ(png.err.find("hillray_oiio_images"), std::string::npos) << png.err;
   EXPECT_TRUE(fs::exists(dir.path() / "out.png"));
 
-  const ChildResult tiff = render("out.tif");
+  const CommandResult tiff = render("out.tif");
   ASSERT_EQ(tiff.status, 0) << tiff.err;
   EXPECT_NE(tiff.err.find("hillray_oiio_images"), std::string::npos) << tiff.err;
   EXPECT_NE(tiff.err.find("libOpenImageIO"), std::string::npos) << tiff.err;

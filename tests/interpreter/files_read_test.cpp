@@ -1,13 +1,12 @@
 // Evaluation::filesRead: every file a scene read, each once, as `watch` and `--continue` need.
 #include "grammar/parser.hpp"
 #include "interpreter/interpreter.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
 
 namespace hillray {
 namespace {
@@ -16,17 +15,12 @@ namespace fs = std::filesystem;
 
 class FilesReadTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    directory_ = fs::temp_directory_path() / ("hillray-files-read-test-" + std::to_string(::getpid()));
-    fs::create_directories(directory_ / "parts");
-  }
-  void TearDown() override { fs::remove_all(directory_); }
+  void SetUp() override { fs::create_directories(directory_ / "parts"); }
   fs::path write(const std::string& name, const std::string& text) {
-    const fs::path path = directory_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
+    return testing_support::writeFile(directory_ / name, text);
   }
-  fs::path directory_;
+  testing_support::ScratchDirectory scratch_{"hillray-files-read-test"};
+  const fs::path directory_ = scratch_.path();
 };
 
 fs::path normal(const fs::path& path) { return fs::absolute(path).lexically_normal(); }

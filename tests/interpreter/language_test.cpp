@@ -1,12 +1,13 @@
 // hillray's additions to Hill's SDL (sdl.md part 2) and the rest of Hill's statements.
 #include "grammar/keyword_table.hpp"
 #include "tests/interpreter/interpreter_test_support.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 namespace hillray {
 namespace {
@@ -309,22 +310,14 @@ TEST(LanguageErrorTest, ValueRanges) {
             std::string::npos);
 }
 
+// A fresh directory for each test, removed after it.
 class FileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("hillray-language-test-" + std::to_string(::getpid()) + "-" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(directory_);
-  }
-  void TearDown() override { std::filesystem::remove_all(directory_); }
   std::string write(const std::string& name, const std::string& text) {
-    const auto path = directory_ / name;
-    std::filesystem::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
+    return testing_support::writeFile(directory_ / name, text).string();
   }
-  std::filesystem::path directory_;
+  testing_support::ScratchDirectory scratch_{"hillray-language-test"};
+  const std::filesystem::path directory_ = scratch_.path();
 };
 
 TEST_F(FileTest, IncludeRunsTheFileInTheCallersState) {

@@ -2,6 +2,7 @@
 // left behind either way.
 #include "platform/atomic_file.hpp"
 #include "platform/interrupt.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -22,12 +22,8 @@ namespace hillray::platform {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::readFile;
 using testing_support::ScratchDirectory;
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 TEST(AtomicFile, WritesTextAsItIsAndLeavesOnlyTheTarget) {
   ScratchDirectory dir("hillray-atomic-file");

@@ -1,6 +1,7 @@
 // platform/process.hpp: the one way another program is run: its status, working directory,
 // output file, environment and stdin, and every failure to start it reported.
 #include "platform/process.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +9,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,12 +17,8 @@ namespace hillray::platform {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::readFile;
 using testing_support::ScratchDirectory;
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 fs::path shell() {
   const std::optional<fs::path> sh = findExecutable("sh");
