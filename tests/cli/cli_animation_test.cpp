@@ -1,6 +1,7 @@
 // Variables and animation from the command line: -D NAME=VALUE, --frames A:B with `clock`,
 // options files (@FILE).
 #include "tests/cli/cli_test_support.hpp"
+#include "tests/support/png_header.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,8 @@
 
 namespace hillray::cli_test {
 namespace {
+
+using testing_support::pngWidth;
 
 class CliAnimation : public CliTest {};
 
@@ -17,12 +20,6 @@ double firstObjectX(const std::string& json) {
   const std::size_t at = json.find(key);
   if (at == std::string::npos) return -1e300;
   return std::stod(json.substr(at + key.size()));
-}
-
-int pngWidth(const std::string& png) {
-  if (png.size() < 24) return -1;
-  return (static_cast<unsigned char>(png[16]) << 24) | (static_cast<unsigned char>(png[17]) << 16) |
-         (static_cast<unsigned char>(png[18]) << 8) | static_cast<unsigned char>(png[19]);
 }
 
 TEST_F(CliAnimation, DefineBindsANameBeforeTheScene) {

@@ -2,6 +2,7 @@
 // to both renderers, and --min-match's exit status. Needs POV-Ray (scripts/install-deps
 // installs it); the images are tiny.
 #include "tests/cli/cli_test_support.hpp"
+#include "tests/support/png_header.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,8 @@
 namespace hillray::cli_test {
 namespace {
 
+using testing_support::pngWidth;
+
 class CliCompare : public CliTest {
  protected:
   void SetUp() override {
@@ -20,11 +23,6 @@ class CliCompare : public CliTest {
     CliTest::SetUp();
   }
 };
-
-int pngWidth(const std::string& png) {
-  return png.size() < 24 ? -1
-                         : (static_cast<unsigned char>(png[18]) << 8) | static_cast<unsigned char>(png[19]);
-}
 
 double exactMatch(const std::string& out) {
   const std::size_t at = out.find("exact match: ");

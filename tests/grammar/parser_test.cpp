@@ -2,11 +2,12 @@
 
 #include "grammar/parser.hpp"
 #include "tests/grammar/grammar_test_support.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <variant>
 
@@ -207,14 +208,10 @@ TEST(ParserCamera, FieldTable) {
 }
 
 TEST(ParserFiles, ParseFileReadsBinaryAndNamesTheFile) {
+  const testing_support::ScratchDirectory directory("hillray-parser-test");
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "hillray_parser_test_scene.sdl";
-  {
-    std::ofstream out(path, std::ios::binary);
-    out << "! \xe9\r\ncube\r\n";
-  }
+      testing_support::writeFile(directory.path() / "hillray_parser_test_scene.sdl", "! \xe9\r\ncube\r\n");
   const ast::Program program = parseFile(path);
-  std::filesystem::remove(path);
   ASSERT_EQ(program.statements.size(), 1u);
   EXPECT_EQ(program.files.at(0)->name, path.string());
   EXPECT_EQ(program.files.at(0)->text, "! \xe9\r\ncube\r\n");
