@@ -26,7 +26,9 @@ TEST(PrintableMessages, AFileNotFoundIsNamedEscapedInTheMessageAndTheNotes) {
   ASSERT_FALSE(error.notes.empty());
   for (const std::string& note : error.notes) {
     EXPECT_TRUE(printable(note)) << note;
-    if (note.rfind("note: looked for ", 0) == 0) EXPECT_NE(note.find("mesh\\x01\\xE9.sdl"), std::string::npos) << note;
+    if (note.rfind("note: looked for ", 0) == 0) {
+      EXPECT_NE(note.find("mesh\\x01\\xE9.sdl"), std::string::npos) << note;
+    }
   }
 }
 
@@ -44,7 +46,7 @@ TEST(PrintableMessages, TheParenthesesNoteShowsTheArgumentEscaped) {
 TEST(PrintableMessages, TheEchoedSourceLineHoldsNoControlByte) {
   const auto error = errorOf(std::string("translate 1 2 cube\x01\0\0\x1b=\n", 24));
   EXPECT_EQ(error.formatted.find('\0'), std::string::npos);
-  EXPECT_NE(error.formatted.find("\ntranslate 1 2 cube????=\n              ^\n"), std::string::npos) << error.formatted;
+  EXPECT_NE(error.formatted.find("\ntranslate 1 2 cube???\?=\n              ^\n"), std::string::npos) << error.formatted;
   for (const char c : error.formatted) {
     EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 || c == '\n') << static_cast<int>(c);
   }
