@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace hillray::image_files::png {
@@ -33,6 +34,10 @@ void onWarning(png_structp, png_const_charp) {}  // e.g. an unusual iCCP profile
 
 // At most 2^28 pixels (2 GiB of 16-bit RGBA): a guard against absurd headers.
 constexpr unsigned long long kMaxPixels = 1ull << 28;
+// Deflate's largest compression ratio: a 258-byte match coded in one bit for its length and
+// one for its distance. A PNG's image data (at least a filter byte and one bit a pixel a row)
+// is at most this many times the file's size.
+constexpr unsigned long long kDeflateMaxRatio = 1032;
 
 struct FileCloser {
   void operator()(std::FILE* file) const { std::fclose(file); }
@@ -210,6 +215,15 @@ Raster read(const fs::path& path) {
   if (static_cast<unsigned long long>(header.width) * header.height > kMaxPixels) {
     throw std::runtime_error("image too large (" + std::to_string(header.width) + "x" +
                              std::to_string(header.height) + ")");
+  }
+  // A header may claim 2^28 pixels in a file of a hundred bytes: such a file ends before its
+  // data, so it is not given the memory first.
+  std::error_code sizeError;
+  const std::uintmax_t fileBytes = fs::file_size(path, sizeError);
+  const unsigned long long leastData = static_cast<unsigned long long>(header.height) * (1 + (header.width + 7ull) / 8);
+  if (!sizeError && leastData > kDeflateMaxRatio * fileBytes) {
+    throw std::runtime_error("the file is too short for a " + std::to_string(header.width) + "x" +
+                             std::to_string(header.height) + " image");
   }
   const bool sixteen = header.bitDepth == 16;
   if (header.bitDepth != 8 && !sixteen) {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace hillray::image_files::pnm {
@@ -77,7 +78,19 @@ Raster read(const std::filesystem::path& path) {
   raster.height = static_cast<int>(height);
   raster.channels = magic[1] == '6' ? 3 : 1;
   const bool wide = maxval > 255;  // two bytes per sample, most significant first
-  std::vector<unsigned char> bytes(raster.sampleCount() * (wide ? 2 : 1));
+  const std::size_t needed = raster.sampleCount() * (wide ? 2 : 1);
+  // A header may claim 2^28 pixels in a file of a few bytes: what is not in the file is not
+  // allocated (and zeroed) first.
+  std::error_code sizeError;
+  const std::uintmax_t fileBytes = std::filesystem::file_size(path, sizeError);
+  const long headerBytes = std::ftell(file.get());
+  if (!sizeError && headerBytes >= 0 && fileBytes >= std::uintmax_t(headerBytes) &&
+      fileBytes - std::uintmax_t(headerBytes) < needed) {
+    throw std::runtime_error("the file holds " + std::to_string(fileBytes - std::uintmax_t(headerBytes)) +
+                             " bytes of samples, a " + std::to_string(width) + "x" + std::to_string(height) +
+                             " image needs " + std::to_string(needed));
+  }
+  std::vector<unsigned char> bytes(needed);
   if (std::fread(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
     throw std::runtime_error(std::ferror(file.get()) ? std::strerror(errno)
                                                      : "file ends before its last sample");
