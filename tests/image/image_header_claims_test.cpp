@@ -4,6 +4,7 @@
 // message that says so; a file that holds what it claims still reads.
 #include "image/image.hpp"
 #include "image/image_io.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -11,8 +12,6 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -20,16 +19,9 @@ namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::readFile;
 using testing_support::ScratchDirectory;
-
-std::string bytesOf(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void writeBytes(const fs::path& file, const std::string& bytes) {
-  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
-}
+using testing_support::writeFile;
 
 std::string messageOfReading(const fs::path& file) {
   try {
@@ -60,31 +52,31 @@ TEST(ImageHeaderClaims, APngClaimingMorePixelsThanItsDataCanHoldIsRefusedUpFront
   Image small(2, 2);
   small.at(1, 1) = Color(1.0, 0.5, 0.25);
   writeImage(file, small);
-  std::string bytes = bytesOf(file);
+  std::string bytes = readFile(file);
   ASSERT_EQ(bytes.substr(12, 4), "IHDR");
   // IHDR's width and height (its data starts at byte 16), then its checksum over type and data.
   putU32(bytes, 16, 16384);
   putU32(bytes, 20, 16384);
   putU32(bytes, 29, pngCrc(bytes.substr(12, 17)));
-  writeBytes(file, bytes);
+  writeFile(file, bytes);
   const std::string message = messageOfReading(file);
   EXPECT_NE(message.find("too short for a 16384x16384 image"), std::string::npos) << message;
   // The checksum is right: the same file with its own size back reads as before.
   putU32(bytes, 16, 2);
   putU32(bytes, 20, 2);
   putU32(bytes, 29, pngCrc(bytes.substr(12, 17)));
-  writeBytes(file, bytes);
+  writeFile(file, bytes);
   EXPECT_EQ(readImage(file).at(1, 1).g, 0.5019607843137255);  // 128 / 255
 }
 
 TEST(ImageHeaderClaims, APnmClaimingMoreSamplesThanItsFileHoldsIsRefusedUpFront) {
   ScratchDirectory dir;
   const fs::path file = dir.path() / "claim.ppm";
-  writeBytes(file, "P6\n16384 16384\n65535\n" + std::string(64, '\x7f'));
+  writeFile(file, "P6\n16384 16384\n65535\n" + std::string(64, '\x7f'));
   const std::string message = messageOfReading(file);
   EXPECT_NE(message.find("holds 64 bytes of samples, a 16384x16384 image needs 1610612736"), std::string::npos)
       << message;
-  writeBytes(file, "P6\n2 1\n255\n" + std::string("\x01\x02\x03\x04\x05\x06", 6));
+  writeFile(file, "P6\n2 1\n255\n" + std::string("\x01\x02\x03\x04\x05\x06", 6));
   EXPECT_EQ(readImage(file).width, 2);
 }
 
