@@ -11,6 +11,7 @@
 #include "render/shapes/tapered_cylinder.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 #include "tests/support/example_shapes.hpp"
+#include "tests/support/scene_objects.hpp"
 
 #include <cmath>
 #include <memory>
@@ -24,11 +25,9 @@ inline Scene sceneOf(std::vector<SceneObject> objects) {
   return scene;
 }
 
+// The shape under `worldFromObject`, with the default material.
 inline SceneObject placed(std::shared_ptr<const Shape> shape, const Transform& worldFromObject) {
-  SceneObject object;
-  object.shape = std::move(shape);
-  object.worldFromObject = worldFromObject;
-  return object;
+  return testing_support::object(std::move(shape), worldFromObject);
 }
 
 // The rotation taking unit vector `from` to unit vector `to` about their cross product, by

@@ -5,13 +5,14 @@
 #include "povray/povray_runner.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/sphere.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/scene_objects.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -23,6 +24,8 @@ namespace hillray {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::object;
+using testing_support::writeFile;
 
 constexpr int kWidth = 64;
 constexpr int kHeight = 48;
@@ -37,10 +40,6 @@ class ScratchDirectory : public testing_support::ScratchDirectory {
  public:
   ScratchDirectory() : testing_support::ScratchDirectory("hillray-povray-test") {}
 };
-
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
 
 // The primary ray through the centre of pixel (i, j), row 0 at the top: gluLookAt +
 // gluPerspective (povray-reference.md 1.2), the camera both tracers must share.
@@ -91,18 +90,9 @@ void expectPixel(const Image8& image, int i, int j, const Color& expected) {
   }
 }
 
-SceneObject objectOf(std::shared_ptr<const Shape> shape, const Material& material,
-                     const Transform& transform) {
-  SceneObject object;
-  object.shape = std::move(shape);
-  object.material = material;
-  object.worldFromObject = transform;
-  return object;
-}
-
 Image8 exportAndRender(const Scene& scene, const CameraSpec& camera, const fs::path& dir) {
   const fs::path pov = dir / "scene.pov";
-  writeText(pov, exportPov(scene, camera, kWidth, kHeight));
+  writeFile(pov, exportPov(scene, camera, kWidth, kHeight));
   return renderWithPovray(pov, kWidth, kHeight, dir / "pov.png");
 }
 
@@ -118,15 +108,15 @@ TEST(PovrayRunnerEndToEnd, SphereCentreMatchesHillShading) {
   sphereMaterial.diffuse = Color(0.7, 0.4, 0.2);
   sphereMaterial.specular = Color(0.3);
   sphereMaterial.specularExponent = 10.0;
-  scene.objects.push_back(objectOf(std::make_shared<Sphere>(), sphereMaterial,
-                                   Transform::translate(sphereCentre) *
-                                       Transform::scale(Vec3(sphereRadius))));
+  scene.objects.push_back(object(std::make_shared<Sphere>(),
+                                 Transform::translate(sphereCentre) * Transform::scale(Vec3(sphereRadius)),
+                                 sphereMaterial));
   Material cubeMaterial;
   cubeMaterial.diffuse = Color(0.2, 0.8, 0.3);
-  scene.objects.push_back(objectOf(
-      std::make_shared<Cube>(), cubeMaterial,
-      Transform::translate(Vec3(-2.2, 1.2, -1.0)) * Transform::rotate(30.0, Vec3(1, 1, 0)) *
-          Transform::scale(Vec3(0.4))));
+  scene.objects.push_back(object(std::make_shared<Cube>(),
+                                 Transform::translate(Vec3(-2.2, 1.2, -1.0)) *
+                                     Transform::rotate(30.0, Vec3(1, 1, 0)) * Transform::scale(Vec3(0.4)),
+                                 cubeMaterial));
   const PointLight light{Point3(5.0, 5.0, 8.0), Color(1.0, 0.9, 0.8)};
   scene.lights.push_back(light);
   CameraSpec camera;
@@ -195,15 +185,16 @@ TEST(PovrayRunnerEndToEnd, WeakTransparencyShadowIsAttenuatedTwice) {
   Material sphereMaterial;
   sphereMaterial.diffuse = Color(0.9, 0.2, 0.2);
   sphereMaterial.transparency = 0.3;  // below minTransparency 0.5
-  scene.objects.push_back(objectOf(std::make_shared<Sphere>(), sphereMaterial,
-                                   Transform::translate(sphereCentre) *
-                                       Transform::scale(Vec3(sphereRadius))));
+  scene.objects.push_back(object(std::make_shared<Sphere>(),
+                                 Transform::translate(sphereCentre) * Transform::scale(Vec3(sphereRadius)),
+                                 sphereMaterial));
   Material floorMaterial;
   floorMaterial.ambient = Color(0.5);
   floorMaterial.diffuse = Color(0.6, 0.7, 0.8);
-  scene.objects.push_back(objectOf(std::make_shared<Cube>(), floorMaterial,
-                                   Transform::translate(Vec3(0.0, floorTop - 0.1, 0.0)) *
-                                       Transform::scale(Vec3(3.0, 0.1, 3.0))));
+  scene.objects.push_back(object(std::make_shared<Cube>(),
+                                 Transform::translate(Vec3(0.0, floorTop - 0.1, 0.0)) *
+                                     Transform::scale(Vec3(3.0, 0.1, 3.0)),
+                                 floorMaterial));
   const PointLight light{Point3(0.0, 10.0, 0.0), Color(1.0)};
   scene.lights.push_back(light);
   CameraSpec camera;
@@ -247,7 +238,7 @@ TEST(PovrayRunner, ParseErrorIsReportedAndNothingIsLeftBehind) {
   SKIP_WITHOUT_POVRAY();
   ScratchDirectory dir;
   const fs::path pov = dir.path() / "broken.pov";
-  writeText(pov, "#version 3.7;\nsphere { 0, 1 bogus_identifier }\n");
+  writeFile(pov, "#version 3.7;\nsphere { 0, 1 bogus_identifier }\n");
   try {
     renderWithPovray(pov, 8, 8, dir.path() / "out.png");
     FAIL() << "expected an exception";
@@ -274,7 +265,7 @@ TEST(PovrayRunner, PathsWithSpacesOutsideTmpWork) {
     }
   } cleanup{dir};
   const fs::path pov = dir / "my scene.pov";
-  writeText(pov,
+  writeFile(pov,
             "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
             "background { rgb <0.2, 0.4, 0.6> }\ncamera { location -5*z look_at 0 }\n");
   const Image8 image = renderWithPovray(pov, 4, 3, dir / "my image.png");
