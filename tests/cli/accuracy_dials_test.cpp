@@ -2,6 +2,7 @@
 // dial rises, on a scene built to need it; a dial the scene makes moot is skipped with its
 // reason. Tiny images (24x18), one timing run.
 #include "image/image_io.hpp"
+#include "tests/cli/accuracy_csv.hpp"
 #include "tests/support/command_runner.hpp"
 #include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
@@ -9,7 +10,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,17 +30,7 @@ struct CsvRow {
 
 std::vector<CsvRow> readCsv(const fs::path& path) {
   std::vector<CsvRow> rows;
-  std::istringstream csv(readFile(path));
-  std::string line;
-  std::getline(csv, line);  // the header
-  while (std::getline(csv, line)) {
-    std::vector<std::string> fields;
-    std::stringstream in(line);
-    for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-    if (fields.size() < 9) {
-      ADD_FAILURE() << line;
-      continue;
-    }
+  for (const std::vector<std::string>& fields : cli_test::readAccuracyCsv(path).rows) {
     rows.push_back({fields[0], fields[1], fields[2], std::stod(fields[5])});
   }
   return rows;

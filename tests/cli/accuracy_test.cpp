@@ -1,5 +1,6 @@
 // `hillray accuracy`: the files it writes, that supersampling lowers the error, and that the
 // filtered jitter rows are measured against a reference with their own filter.
+#include "tests/cli/accuracy_csv.hpp"
 #include "tests/support/command_runner.hpp"
 #include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
@@ -9,7 +10,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,13 +23,6 @@ using testing_support::readFile;
 using testing_support::runHillray;
 using testing_support::writeFile;
 
-std::vector<std::string> split(const std::string& line, char separator) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  for (std::string field; std::getline(in, field, separator);) fields.push_back(field);
-  return fields;
-}
-
 struct CsvRows {
   std::map<std::string, double> rmse;  // "method setting" -> RMSE
   std::map<std::string, double> samples;
@@ -42,17 +35,12 @@ struct CsvRows {
 // Reads DIR/accuracy.csv, checking its header and that each method and setting has one row.
 CsvRows readCsv(const fs::path& path) {
   CsvRows result;
-  std::istringstream csv(readFile(path));
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header.rfind(
+  const cli_test::AccuracyCsv csv = cli_test::readAccuracyCsv(path);
+  EXPECT_EQ(csv.header.rfind(
                 "dial,method,setting,samples_per_pixel,seconds,rmse,psnr,max_error,share_off", 0),
             0u)
-      << header;
-  for (std::string line; std::getline(csv, line);) {
-    const std::vector<std::string> fields = split(line, ',');
-    EXPECT_GE(fields.size(), 9u) << line;
-    if (fields.size() < 9) continue;
+      << csv.header;
+  for (const std::vector<std::string>& fields : csv.rows) {
     ++result.rows;
     const std::string key = fields[1] + " " + fields[2];
     EXPECT_EQ(result.rmse.count(key), 0u) << "one row per method and setting: " << key;
