@@ -39,6 +39,7 @@ constexpr unsigned long long kMaxPixels = 1ull << 28;
 // is at most this many times the file's size.
 constexpr unsigned long long kDeflateMaxRatio = 1032;
 
+
 struct FileCloser {
   void operator()(std::FILE* file) const { std::fclose(file); }
 };
@@ -130,6 +131,11 @@ bool readHeader(std::FILE* file, Reader* reader, Header* header) {
   png_structp png = reader->png;
   png_infop info = reader->info;
   if (setjmp(png_jmpbuf(png))) return false;
+  // Every chunk but IHDR, PLTE, tRNS, IDAT and IEND is skipped unread (libpng reads through it
+  // with a small buffer): the samples and their transparency are all this reader uses, and
+  // libpng 1.6 takes the memory for a text chunk whole, as large as the chunk claims (a file of
+  // 70 bytes claiming a 1.5 GB tEXt chunk took 1.5 GB and 3 s before it turned out to end).
+  png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, nullptr, -1);
   png_init_io(png, file);
   png_read_info(png, info);
   const int colorType = png_get_color_type(png, info);

@@ -8,6 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -54,6 +59,25 @@ void putU32(std::string& bytes, std::size_t at, std::uint32_t value) {
   for (int i = 0; i < 4; ++i) bytes[at + i] = char(value >> (24 - 8 * i));
 }
 
+// How much more memory reading `file` took at its peak, in MB (a child process reads it; at
+// most 255).
+int extraMegabytesOfReading(const fs::path& file) {
+  const pid_t child = fork();
+  if (child == 0) {
+    rusage before{}, after{};
+    getrusage(RUSAGE_SELF, &before);
+    try {
+      readImage(file);
+    } catch (const std::exception&) {
+    }
+    getrusage(RUSAGE_SELF, &after);
+    _exit(static_cast<int>(std::min<long>((after.ru_maxrss - before.ru_maxrss) / 1024, 255)));
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 TEST(ImageHeaderClaims, APngClaimingMorePixelsThanItsDataCanHoldIsRefusedUpFront) {
   ScratchDirectory dir;
   const fs::path file = dir.path() / "claim.png";
@@ -69,12 +93,40 @@ TEST(ImageHeaderClaims, APngClaimingMorePixelsThanItsDataCanHoldIsRefusedUpFront
   writeBytes(file, bytes);
   const std::string message = messageOfReading(file);
   EXPECT_NE(message.find("too short for a 16384x16384 image"), std::string::npos) << message;
+  EXPECT_LT(extraMegabytesOfReading(file), 64);
   // The checksum is right: the same file with its own size back reads as before.
   putU32(bytes, 16, 2);
   putU32(bytes, 20, 2);
   putU32(bytes, 29, pngCrc(bytes.substr(12, 17)));
   writeBytes(file, bytes);
   EXPECT_EQ(readImage(file).at(1, 1).g, 0.5019607843137255);  // 128 / 255
+}
+
+// A text chunk that claims 1.4 GB in a file of 70 bytes: the file's error, without libpng
+// taking (and touching) 1.4 GB for the chunk first; an image with a text chunk still reads.
+TEST(ImageHeaderClaims, APngTextChunkIsSkippedUnreadWhateverItClaims) {
+  ScratchDirectory dir;
+  const fs::path file = dir.path() / "chunk.png";
+  Image small(2, 2);
+  small.at(1, 0) = Color(0.0, 1.0, 0.0);
+  writeImage(file, small);
+  const std::string png = bytesOf(file);
+  const std::size_t afterHeader = 8 + 12 + 13;  // the signature, then IHDR with its 13 bytes
+  std::string claim(8, '\0');
+  putU32(claim, 0, 0x59000000u);
+  claim.replace(4, 4, "tEXt");
+  writeBytes(file, png.substr(0, afterHeader) + claim + "Comment\0a few bytes");
+  EXPECT_NE(messageOfReading(file), "");
+  EXPECT_LT(extraMegabytesOfReading(file), 64);
+  std::string text = "tEXtComment";
+  text += '\0';
+  text += "made by a test";
+  std::string chunk(4, '\0');
+  putU32(chunk, 0, std::uint32_t(text.size() - 4));
+  chunk += text + std::string(4, '\0');
+  putU32(chunk, chunk.size() - 4, pngCrc(text));
+  writeBytes(file, png.substr(0, afterHeader) + chunk + png.substr(afterHeader));
+  EXPECT_EQ(readImage(file).at(1, 0).g, 1.0);
 }
 
 TEST(ImageHeaderClaims, APnmClaimingMoreSamplesThanItsFileHoldsIsRefusedUpFront) {
@@ -84,6 +136,7 @@ TEST(ImageHeaderClaims, APnmClaimingMoreSamplesThanItsFileHoldsIsRefusedUpFront)
   const std::string message = messageOfReading(file);
   EXPECT_NE(message.find("holds 64 bytes of samples, a 16384x16384 image needs 1610612736"), std::string::npos)
       << message;
+  EXPECT_LT(extraMegabytesOfReading(file), 64);
   writeBytes(file, "P6\n2 1\n255\n" + std::string("\x01\x02\x03\x04\x05\x06", 6));
   EXPECT_EQ(readImage(file).width, 2);
 }
