@@ -3,13 +3,13 @@
 
 #include "grammar/parser.hpp"
 #include "grammar/rules.hpp"
+#include "tests/support/files.hpp"
 
 #include <tao/pegtl/contrib/analyze.hpp>
 
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <fstream>
 #include <iterator>
 #include <filesystem>
 #include <string>
@@ -298,8 +298,7 @@ TEST(GrammarCorpusFiles, Room2TexturesAndPixmaps) {
     GTEST_SKIP() << "corpus directory " << sceneDirectory << " is absent";
   }
   // Up to the line before its `taperedTube` (line 171).
-  std::ifstream stream(sceneDirectory / "room2.dat", std::ios::binary);
-  std::string text{std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
+  const std::string text = testing_support::readFile(sceneDirectory / "room2.dat");
   std::size_t end = 0;
   for (int line = 0; line < 170; ++line) end = text.find('\n', end) + 1;
   const ast::Program program = parseText(text.substr(0, end) + "pop pop\n", "room2.dat");

@@ -3,11 +3,11 @@
 #include "grammar/parser.hpp"
 #include "interpreter/interpreter.hpp"
 #include "render/shapes/triangle_mesh.hpp"
+#include "tests/support/files.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -118,9 +118,7 @@ TEST(CorpusTest, Room2MakesItsTaperedTubes) {
   // Without its two makePixmap lines (the bitmaps were never published), room2.dat loads,
   // with the three tapered tubes of its lines 171, 175 and 241.
   if (!corpusPresent()) GTEST_SKIP() << "../shared/corpus/hill is absent: the corpus tests run in CI";
-  std::ifstream in(corpus / "scenes/room2.dat", std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
+  std::istringstream text(testing_support::readFile(corpus / "scenes/room2.dat"));
   std::string withoutPixmaps;
   std::string line;
   while (std::getline(text, line)) {

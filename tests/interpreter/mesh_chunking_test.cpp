@@ -5,13 +5,13 @@
 #include "interpreter/mesh_files/mesh_numbers.hpp"
 #include "interpreter/mesh_files/text_chunks.hpp"
 #include "tests/interpreter/mesh_test_support.hpp"
+#include "tests/support/files.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <random>
 #include <stdexcept>
@@ -297,14 +297,9 @@ TEST(ChunkedObj, LimitsCountTheWholeFile) {
   expectTheSameWhereverTheCutsFall(Format::obj, vertices, 1, limits);
 }
 
-std::string fileText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 TEST(ChunkedObj, TheGoldenMeshes) {
   for (const char* name : {"mesh_ball.obj", "mesh_prism.obj"}) {
-    const std::string text = fileText(fs::path(HILLRAY_SOURCE_DIR) / "tests" / "golden" / "shapes" / name);
+    const std::string text = readFile(fs::path(HILLRAY_SOURCE_DIR) / "tests" / "golden" / "shapes" / name);
     ASSERT_FALSE(text.empty()) << name;
     ASSERT_TRUE(readMeshText(Format::obj, text).ok) << name;
     expectTheSameWhereverTheCutsFall(Format::obj, text, 13);
@@ -374,7 +369,7 @@ TEST(ChunkedHill, TheCorpusMeshes) {
   if (!fs::exists(corpus)) GTEST_SKIP() << "the corpus is not at " << corpus;
   for (const auto& entry : fs::directory_iterator(corpus)) {
     SCOPED_TRACE(entry.path().filename().string());
-    const std::string text = fileText(entry.path());
+    const std::string text = readFile(entry.path());
     expectTheSameWhereverTheCutsFall(Format::hill, text, std::max<std::size_t>(1, text.size() / 40));
   }
 }

@@ -5,6 +5,7 @@
 #include "interpreter/mesh_files/mesh_library.hpp"
 #include "interpreter/mesh_files/mesh_limits.hpp"
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -82,8 +83,7 @@ TEST(HillMesh, ReadsAQuadAsTwoTriangles) {
 TEST(HillMesh, ColumnHas4800VerticesAnd4770Faces) {
   const fs::path path = meshCorpus / "column.3vn";
   if (!fs::exists(path)) GTEST_SKIP() << "the corpus is not at " << path;
-  std::ifstream in(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = testing_support::readFile(path);
   const MeshData m = readHillMesh(textFile(text, path.string()));
   EXPECT_EQ(m.positions.size(), 4800u);
   EXPECT_EQ(m.normals.size(), 4800u);

@@ -6,14 +6,13 @@
 #include "interpreter/interpreter.hpp"
 #include "render/renderer.hpp"
 #include "render/shapes/shape.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/scratch_directory.hpp"
 #include "tests/support/stand_in_pictures.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 namespace hillray {
@@ -23,16 +22,9 @@ namespace fs = std::filesystem;
 
 const fs::path room2 = fs::path(HILLRAY_SHARED_DIR) / "corpus/hill/scenes/room2.dat";
 
-// room2.dat's text, whole (its three taperedTubes included).
-std::string room2Text() {
-  std::ifstream in(room2, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 Image8 renderRoom2(const fs::path& pictures) {
-  const ast::Program program = parseText(room2Text(), room2.string());
+  // room2.dat's text, whole (its three taperedTubes included).
+  const ast::Program program = parseText(testing_support::readFile(room2), room2.string());
   EvaluationOptions options;
   options.searchDirectories = {pictures};
   const Evaluation evaluation = evaluate(program, options);
