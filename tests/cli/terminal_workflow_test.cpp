@@ -3,6 +3,7 @@
 // Ctrl-C, `hillray view`, and `hillray watch` following real edits of the scene's files.
 #include "image/image_io.hpp"
 #include "tests/cli/cli_test_support.hpp"
+#include "tests/support/occurrences.hpp"
 #include "tests/support/pseudo_terminal.hpp"
 
 #include <gtest/gtest.h>
@@ -381,12 +382,7 @@ class WatchProcess {
   }
 
   std::string log() const { return readFile(log_); }
-  size_t count(const std::string& text) const {
-    const std::string all = log();
-    size_t n = 0;
-    for (size_t at = all.find(text); at != std::string::npos; at = all.find(text, at + 1)) ++n;
-    return n;
-  }
+  int count(const std::string& text) const { return testing_support::occurrences(log(), text); }
 
   // Ctrl-C; the exit status.
   int interrupt() {

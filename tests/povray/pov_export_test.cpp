@@ -12,6 +12,7 @@
 #include "render/shapes/torus.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 #include "tests/support/example_shapes.hpp"
+#include "tests/support/occurrences.hpp"
 
 #include <gtest/gtest.h>
 
@@ -68,13 +69,7 @@ double numberAfter(const std::string& text, const std::string& keyword) {
   return std::stod(match[1]);
 }
 
-int occurrences(const std::string& text, const std::string& what) {
-  int count = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
-    ++count;
-  }
-  return count;
-}
+using testing_support::occurrences;
 
 TEST(PovExport, HeaderAndGlobalSettings) {
   Scene scene;
