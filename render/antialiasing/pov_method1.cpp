@@ -2,6 +2,7 @@
 
 #include "render/antialiasing/pov_metric.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -28,6 +29,20 @@ PovMethod1::PovMethod1(double threshold, int depth) : threshold_(threshold), dep
 }
 
 void PovMethod1::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
+  render(tile, trace, nullptr, image);
+}
+
+void PovMethod1::renderTileInBatches(const Tile& tile, const SampleTracer& trace,
+                                     const SampleBatchTracer& traceBatch, Image& image) const {
+  render(tile, trace, &traceBatch, image);
+}
+
+// With traceBatch, every sample one at a time would trace is traced in batches instead, the
+// colours used in the same order: the centres first (those of the reference row and column
+// too, not the corner between them, which is never traced), then each supersampled pixel's
+// grid at once.
+void PovMethod1::render(const Tile& tile, const SampleTracer& trace,
+                        const SampleBatchTracer* traceBatch, Image& image) const {
   const int width = tile.x1 - tile.x0 + 1;  // plus the reference column on the left
   const int height = tile.y1 - tile.y0 + 1;  // plus the reference row above
   std::vector<PovColour> pixels(static_cast<size_t>(width) * height);
@@ -41,28 +56,70 @@ void PovMethod1::renderTile(const Tile& tile, const SampleTracer& trace, Image& 
     return static_cast<size_t>(y - tile.y0 + 1) * width + (x - tile.x0 + 1);
   };
 
+  // Batches: each cell's first colour (its centre), traced up front.
+  std::vector<Color> first;
+  std::vector<SamplePosition> positions;
+  std::vector<Color> colours;
+  if (traceBatch != nullptr) {
+    first.resize(pixels.size());
+    std::vector<size_t> cells;
+    constexpr int side = 4;
+    for (int by = tile.y0 - 1; by < tile.y1; by += side) {
+      for (int bx = tile.x0 - 1; bx < tile.x1; bx += side) {
+        positions.clear();
+        cells.clear();
+        for (int y = by; y < std::min(by + side, tile.y1); ++y) {
+          for (int x = bx; x < std::min(bx + side, tile.x1); ++x) {
+            if (x < tile.x0 && y < tile.y0) continue;  // the corner: never traced
+            // As tracePov(trace, X, Y) looks, with X = x or x - 1.0 exactly.
+            positions.push_back(SamplePosition{double(x) + 0.5, double(y) + 0.5});
+            cells.push_back(index(x, y));
+          }
+        }
+        colours.resize(positions.size());
+        (*traceBatch)(positions, colours);
+        for (size_t i = 0; i < cells.size(); ++i) first[cells[i]] = colours[i];
+      }
+    }
+  }
+  auto centre = [&](int x, int y) {
+    return traceBatch != nullptr ? first[index(x, y)] : trace(x + 0.5, y + 0.5);
+  };
+
   // SupersampleOnePixel, offsets accumulated as POV-Ray does.
   const double step = 1.0 / depth_;
   const double range = 0.5 - step * 0.5;
   auto supersample = [&](int x, int y, PovColour& colour) {
-    for (double yy = -range; yy <= range + povEpsilon; yy += step) {
-      for (double xx = -range; xx <= range + povEpsilon; xx += step) {
-        colour += tracePov(trace, x + xx, y + yy);
+    if (traceBatch != nullptr) {
+      positions.clear();
+      for (double yy = -range; yy <= range + povEpsilon; yy += step) {
+        for (double xx = -range; xx <= range + povEpsilon; xx += step) {
+          positions.push_back(SamplePosition{(x + xx) + 0.5, (y + yy) + 0.5});
+        }
+      }
+      colours.resize(positions.size());
+      (*traceBatch)(positions, colours);
+      for (const Color& c : colours) colour += PovColour(c);
+    } else {
+      for (double yy = -range; yy <= range + povEpsilon; yy += step) {
+        for (double xx = -range; xx <= range + povEpsilon; xx += step) {
+          colour += tracePov(trace, x + xx, y + yy);
+        }
       }
     }
     colour /= float(depth_ * depth_ + 1);
   };
 
   for (int x = tile.x0; x < tile.x1; ++x) {
-    pixels[index(x, tile.y0 - 1)] = tracePov(trace, x, tile.y0 - 1.0);
+    pixels[index(x, tile.y0 - 1)] = PovColour(centre(x, tile.y0 - 1));
     done[index(x, tile.y0 - 1)] = 1;
   }
   for (int y = tile.y0; y < tile.y1; ++y) {
-    pixels[index(tile.x0 - 1, y)] = tracePov(trace, tile.x0 - 1.0, y);
+    pixels[index(tile.x0 - 1, y)] = PovColour(centre(tile.x0 - 1, y));
     done[index(tile.x0 - 1, y)] = 1;
     for (int x = tile.x0; x < tile.x1; ++x) {
       const size_t current = index(x, y), left = index(x - 1, y), top = index(x, y - 1);
-      centres[current] = trace(x + 0.5, y + 0.5);
+      centres[current] = centre(x, y);
       pixels[current] = PovColour(centres[current]);
       const Color encodedLeft = pov_aa::encodeForThreshold(Color(pixels[left]));
       const Color encodedTop = pov_aa::encodeForThreshold(Color(pixels[top]));

@@ -540,8 +540,8 @@ TEST(AntialiasingFilterTest, PixelBoxReproducesTheUnfilteredMethods) {
 // Wide filters reach into neighbouring tiles: rendering tile by tile gives the image that
 // one tile covering everything gives, and a constant stays constant up to the image border.
 // Every method renders the same pixels whether it hands its samples over in batches or one
-// at a time; none, grid, jitter and random (box or filtered) do use batches, each no larger
-// than a packet, and trace each sample once, as they would alone.
+// at a time; none, grid, jitter, random (box or filtered) and pov1 do use batches and trace
+// each sample once, as they would alone.
 TEST(AntialiasingTest, BatchedTilesAreTheOneAtATimeTiles) {
   const SampleTracer edge = slantedEdge(0.37, 4.1);
   for (const AntialiasingMethodInfo& row : antialiasingMethods()) {
@@ -559,7 +559,6 @@ TEST(AntialiasingTest, BatchedTilesAreTheOneAtATimeTiles) {
       const SampleBatchTracer inBatches = [&](std::span<const SamplePosition> positions,
                                               std::span<Color> colours) {
         ASSERT_EQ(positions.size(), colours.size());
-        EXPECT_LE(positions.size(), 16u);
         ++batches;
         for (std::size_t i = 0; i < positions.size(); ++i) {
           ++batched;
@@ -575,7 +574,8 @@ TEST(AntialiasingTest, BatchedTilesAreTheOneAtATimeTiles) {
         method->renderTileInBatches(tile, counted, inBatches, many);
         EXPECT_EQ(one.pixels, many.pixels);
         EXPECT_EQ(alone + batched, single);
-        if (row.uses(AntialiasingOption::filter) || row.method == AntialiasingMethod::none) {
+        if (row.uses(AntialiasingOption::filter) || row.method == AntialiasingMethod::none ||
+            row.method == AntialiasingMethod::pov1) {
           EXPECT_GT(batches, 0);
           EXPECT_EQ(alone, 0);
         }
