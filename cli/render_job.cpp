@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <new>
+#include <optional>
 #include <set>
 #include <span>
 #include <sstream>
@@ -112,9 +113,12 @@ RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& n
   return identity;
 }
 
+bool coversFrame(const Tile& region, const Image& frame) {
+  return region.x0 == 0 && region.y0 == 0 && region.x1 == frame.width && region.y1 == frame.height;
+}
+
 Image outputImage(const Image& frame, const Tile& region, bool crop) {
-  const bool whole = region.x0 == 0 && region.y0 == 0 && region.x1 == frame.width && region.y1 == frame.height;
-  if (whole) return frame;
+  if (coversFrame(region, frame)) return frame;
   const bool alpha = !frame.alpha.empty();
   if (crop) {
     Image part(region.x1 - region.x0, region.y1 - region.y0);
@@ -248,7 +252,11 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
     display.restore();
     return interruptedExitStatus;
   }
-  const Image image = outputImage(state.image, region, options.crop);
+  // The whole frame is written as it is: no copy of it (7 MB at 640x480, a tenth of an empty
+  // scene's CPU time in the copy and its page faults).
+  std::optional<Image> part;
+  if (!coversFrame(region, state.image)) part = outputImage(state.image, region, options.crop);
+  const Image& image = part ? *part : state.image;
   display.finish(&image);
   if (options.statistics) std::cerr << formatStatistics(renderer.statistics());
   if (!complete) {

@@ -37,6 +37,9 @@ RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& n
 // no alpha channel) is a usage error (UsageError), found before any time is spent.
 void checkRenderOutput(const std::filesystem::path& path, const RenderOptions& options);
 
+// Whether `region` is the whole of `frame` (then the frame is written as it is).
+bool coversFrame(const Tile& region, const Image& frame);
+
 // The image as written: the frame with everything outside `region` black (alpha 0), or with
 // `crop` the region alone.
 Image outputImage(const Image& frame, const Tile& region, bool crop);
