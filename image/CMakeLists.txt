@@ -18,7 +18,7 @@ add_library(hillray_image STATIC
   error_map.cpp
 )
 target_include_directories(hillray_image PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_image PUBLIC glm::glm PRIVATE hillray_platform PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(hillray_image PUBLIC glm::glm hillray_platform PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 
 # OpenImageIO binds ~260 shared libraries at load time (0.3 s per process), so hillray_image
 # does not link it: this module holds every OpenImageIO call and image_files_oiio_loader.cpp

@@ -2,6 +2,7 @@
 // A linear-colour image, row 0 at the top (PNG order), and its 8- and 16-bit quantisation.
 
 #include "image/color.hpp"
+#include "platform/large_buffer.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -10,12 +11,17 @@
 namespace hillray {
 
 struct Image {
+  // A frame's buffers are megabytes, filled once: in huge pages where the kernel gives them
+  // (platform/large_buffer.hpp).
+  template <typename T>
+  using Buffer = std::vector<T, platform::LargeBufferAllocator<T>>;
+
   int width = 0;
   int height = 0;
-  std::vector<Color> pixels;  // row-major, width * height
+  Buffer<Color> pixels;  // row-major, width * height
   // Coverage per pixel (1: a primary ray met an object, 0: background), for `--alpha`;
   // empty when the image is opaque.
-  std::vector<double> alpha;
+  Buffer<double> alpha;
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), pixels(static_cast<size_t>(w) * h, Color(0.0)) {}

@@ -1,6 +1,6 @@
 # The few operating-system services the other libraries share, each written once: writing a
 # file atomically, a temporary directory removed with its contents, running a program, the
-# terminal, Ctrl-C as a request to stop, waiting for files to change.
+# terminal, Ctrl-C as a request to stop, waiting for files to change, memory for large buffers.
 # Knows nothing of hillray's data; every other library may use it.
 add_library(hillray_platform STATIC
   atomic_file.cpp
@@ -10,5 +10,6 @@ add_library(hillray_platform STATIC
   terminal.cpp
   interrupt.cpp
   file_watcher.cpp
+  large_buffer.cpp
 )
 target_include_directories(hillray_platform PUBLIC ${HILLRAY_INCLUDE_ROOT})

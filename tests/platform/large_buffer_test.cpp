@@ -1,0 +1,83 @@
+// platform/large_buffer.hpp: buffers of 2 MiB and more are mappings of their own on a 2 MiB
+// boundary, advised for huge pages; smaller ones come from operator new; a vector over the
+// allocator behaves as any vector (an Image's pixels are one).
+#include "platform/large_buffer.hpp"
+
+#include "image/image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hillray::platform {
+namespace {
+
+// The VmFlags line of the mapping of /proc/self/smaps that holds `address`, or "" if none does.
+std::string mappingFlags(const void* address) {
+  const auto at = reinterpret_cast<std::uintptr_t>(address);
+  std::ifstream smaps("/proc/self/smaps");
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    std::uintptr_t start = 0, end = 0;
+    char dash = 0;
+    std::istringstream range(line);
+    if (range >> std::hex >> start >> dash >> end && dash == '-') {
+      inside = start <= at && at < end;
+      continue;
+    }
+    if (inside && line.rfind("VmFlags:", 0) == 0) return line;
+  }
+  return "";
+}
+
+TEST(LargeBufferTest, LargeBuffersAreAlignedMappingsAdvisedForHugePages) {
+  const std::size_t bytes = 7'372'800;  // a 640x480 frame of double colours
+  void* buffer = allocateLargeBuffer(bytes);
+  ASSERT_NE(buffer, nullptr);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(buffer) % largeBufferThreshold, 0u);
+  auto* bytesOf = static_cast<unsigned char*>(buffer);
+  EXPECT_EQ(bytesOf[0], 0);  // a fresh mapping
+  bytesOf[0] = 1;
+  bytesOf[bytes - 1] = 2;  // the whole length is writable
+  EXPECT_EQ(bytesOf[bytes - 1], 2);
+  if (std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled")) {
+    EXPECT_NE(mappingFlags(buffer).find(" hg"), std::string::npos) << mappingFlags(buffer);
+  }
+  releaseLargeBuffer(buffer, bytes);
+  EXPECT_EQ(mappingFlags(buffer), "") << "the mapping is given back whole";
+}
+
+TEST(LargeBufferTest, SmallBuffersComeFromTheHeap) {
+  void* buffer = allocateLargeBuffer(1000);
+  ASSERT_NE(buffer, nullptr);
+  EXPECT_EQ(mappingFlags(buffer).find(" hg"), std::string::npos);
+  releaseLargeBuffer(buffer, 1000);
+}
+
+TEST(LargeBufferTest, VectorsOverTheAllocatorKeepTheirValuesAcrossGrowth) {
+  std::vector<double, LargeBufferAllocator<double>> values;
+  for (int i = 0; i < 1'000'000; ++i) values.push_back(0.5 * i);  // through the threshold
+  ASSERT_EQ(values.size(), 1'000'000u);
+  for (int i = 0; i < 1'000'000; i += 997) ASSERT_EQ(values[i], 0.5 * i);
+  const auto copy = values;
+  EXPECT_EQ(copy, values);
+  values.clear();
+  values.shrink_to_fit();
+  EXPECT_TRUE(values.empty());
+}
+
+TEST(LargeBufferTest, AFrameIsBlackInALargeBuffer) {
+  const Image image(640, 480);
+  ASSERT_EQ(image.pixels.size(), 640u * 480u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(image.pixels.data()) % largeBufferThreshold, 0u);
+  for (const Color& pixel : image.pixels) ASSERT_EQ(pixel, Color(0.0));
+}
+
+}  // namespace
+}  // namespace hillray::platform
