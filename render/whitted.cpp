@@ -20,6 +20,16 @@ constexpr double minLightCosine = 1e-10;
 // index ratio is within EPSILON = 1e-10 of 1 (ComputeRefraction; povray-reference.md 3.3).
 constexpr double sameIndexTolerance = 1e-10;
 
+// Whether a material's highlight term is its specular colour's zeros whatever the highlight:
+// specular black and the exponent in [0, 1e12]. Then pow(h, e) is finite and non-negative for
+// every highlight h in (0, 1 + 1e-15] (h is a dot product of unit vectors, so at most a few
+// roundings above 1, and (1 + 1e-15)^1e12 < e^0.001), and +-0 times it is that same +-0: the
+// term is the specular colour itself, bit for bit, without pow (5-9 % of
+// the examples' CPU time is pow).
+bool highlightFree(const Material& m) {
+  return m.specular == Color(0.0) && m.specularExponent >= 0.0 && m.specularExponent <= 1e12;
+}
+
 Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
   return glm::normalize(d - 2.0 * glm::dot(d, n) * n);
 }
@@ -223,7 +233,9 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
       const Vec3 halfVector = glm::normalize(toLight + toViewer);
       const double highlight = glm::dot(n, halfVector);
       if (highlight > 0.0) {
-        reflected += material.specular * std::pow(highlight, material.specularExponent);
+        reflected += highlightFree(material)
+                         ? material.specular
+                         : material.specular * std::pow(highlight, material.specularExponent);
       }
     }
     colour += shadow * light.color * reflected;
