@@ -53,15 +53,19 @@ struct TraceContext {
   std::optional<Backdrop> backdrop;  // the scene's backgroundImage, if any
 };
 
+// The Whitted tracer for one set of effects over the context's scene.
+template <unsigned EffectBits>
+WhittedTracer<Effects{EffectBits}> whittedTracerFor(const TraceContext& context) {
+  return WhittedTracer<Effects{EffectBits}>(context.scene, context.intersector, context.maxRecursionDepth,
+                                            context.cameraInteriors,
+                                            context.backdrop ? &*context.backdrop : nullptr);
+}
+
 // The camera-ray tracer for one set of effects; the dispatch table below holds one per set,
 // so the effects are chosen once per render, never per ray.
 template <unsigned EffectBits>
 SampleTracer makeSampleTracer(const TraceContext& context) {
-  return [tracer = WhittedTracer<Effects{EffectBits}>(context.scene, context.intersector,
-                                                      context.maxRecursionDepth,
-                                                      context.cameraInteriors,
-                                                      context.backdrop ? &*context.backdrop : nullptr),
-          &camera = context.camera](double x, double y) {
+  return [tracer = whittedTracerFor<EffectBits>(context), &camera = context.camera](double x, double y) {
     return tracer.radiance(camera.generateRay(x, y));
   };
 }
@@ -70,11 +74,8 @@ SampleTracer makeSampleTracer(const TraceContext& context) {
 // of up to SceneIntersector::packetCapacity, then each hit is shaded as radiance(ray) would.
 template <unsigned EffectBits>
 SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
-  return [tracer = WhittedTracer<Effects{EffectBits}>(context.scene, context.intersector,
-                                                      context.maxRecursionDepth,
-                                                      context.cameraInteriors,
-                                                      context.backdrop ? &*context.backdrop : nullptr),
-          &camera = context.camera, &intersector = context.intersector](
+  return [tracer = whittedTracerFor<EffectBits>(context), &camera = context.camera,
+          &intersector = context.intersector](
              std::span<const SamplePosition> positions, std::span<Color> colours) {
     constexpr std::size_t capacity = SceneIntersector::packetCapacity;
     Ray rays[capacity];

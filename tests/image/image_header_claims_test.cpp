@@ -51,6 +51,14 @@ void putU32(std::string& bytes, std::size_t at, std::uint32_t value) {
   for (int i = 0; i < 4; ++i) bytes[at + i] = char(value >> (24 - 8 * i));
 }
 
+// A PNG's IHDR width and height (its data starts at byte 16), then its checksum over its type
+// and data.
+void setPngSize(std::string& png, std::uint32_t width, std::uint32_t height) {
+  putU32(png, 16, width);
+  putU32(png, 20, height);
+  putU32(png, 29, pngCrc(png.substr(12, 17)));
+}
+
 // How much more memory reading `file` took at its peak, in MB (a child process reads it; at
 // most 255).
 int extraMegabytesOfReading(const fs::path& file) {
@@ -70,26 +78,26 @@ int extraMegabytesOfReading(const fs::path& file) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// A black 2 x 2 PNG with one pixel of `colour`, written to `file`; its bytes.
+std::string writeTwoByTwoPng(const fs::path& file, int x, int y, Color colour) {
+  Image image(2, 2);
+  image.at(x, y) = colour;
+  writeImage(file, image);
+  return readFile(file);
+}
+
 TEST(ImageHeaderClaims, APngClaimingMorePixelsThanItsDataCanHoldIsRefusedUpFront) {
   ScratchDirectory dir;
   const fs::path file = dir.path() / "claim.png";
-  Image small(2, 2);
-  small.at(1, 1) = Color(1.0, 0.5, 0.25);
-  writeImage(file, small);
-  std::string bytes = readFile(file);
+  std::string bytes = writeTwoByTwoPng(file, 1, 1, Color(1.0, 0.5, 0.25));
   ASSERT_EQ(bytes.substr(12, 4), "IHDR");
-  // IHDR's width and height (its data starts at byte 16), then its checksum over type and data.
-  putU32(bytes, 16, 16384);
-  putU32(bytes, 20, 16384);
-  putU32(bytes, 29, pngCrc(bytes.substr(12, 17)));
+  setPngSize(bytes, 16384, 16384);
   writeFile(file, bytes);
   const std::string message = messageOfReading(file);
   EXPECT_NE(message.find("too short for a 16384x16384 image"), std::string::npos) << message;
   EXPECT_LT(extraMegabytesOfReading(file), 64);
   // The checksum is right: the same file with its own size back reads as before.
-  putU32(bytes, 16, 2);
-  putU32(bytes, 20, 2);
-  putU32(bytes, 29, pngCrc(bytes.substr(12, 17)));
+  setPngSize(bytes, 2, 2);
   writeFile(file, bytes);
   EXPECT_EQ(readImage(file).at(1, 1).g, 0.5019607843137255);  // 128 / 255
 }
@@ -99,10 +107,7 @@ TEST(ImageHeaderClaims, APngClaimingMorePixelsThanItsDataCanHoldIsRefusedUpFront
 TEST(ImageHeaderClaims, APngTextChunkIsSkippedUnreadWhateverItClaims) {
   ScratchDirectory dir;
   const fs::path file = dir.path() / "chunk.png";
-  Image small(2, 2);
-  small.at(1, 0) = Color(0.0, 1.0, 0.0);
-  writeImage(file, small);
-  const std::string png = readFile(file);
+  const std::string png = writeTwoByTwoPng(file, 1, 0, Color(0.0, 1.0, 0.0));
   const std::size_t afterHeader = 8 + 12 + 13;  // the signature, then IHDR with its 13 bytes
   std::string claim(8, '\0');
   putU32(claim, 0, 0x59000000u);
