@@ -89,6 +89,16 @@ struct EmbreeBvh::Query : RTCIntersectContext {
   bool better(double t, std::uint32_t id) const {
     return !best.found || t < best.t || (t == best.t && id < best.id);
   }
+
+  // Tests one primitive exactly and keeps its hit if it beats the best so far; whether it did.
+  bool offer(std::uint32_t primitive) {
+    double t;
+    std::uint32_t id;
+    const double limit = best.found ? best.t : tMax;
+    if (!test->test(primitive, tMin, limit, best.found, t, id) || !better(t, id)) return false;
+    best = EmbreeBvh::Nearest{true, primitive, id, t};
+    return true;
+  }
 };
 
 namespace {
@@ -98,16 +108,8 @@ using Query = EmbreeBvh::Query;
 void intersectPrimitive(const RTCIntersectFunctionNArguments* args) {
   if (args->valid[0] == 0) return;
   Query& query = *static_cast<Query*>(args->context);
-  const std::uint32_t primitive = ownersPrimitive(*query.inside, args->primID);
-  double t;
-  std::uint32_t id;
-  const double limit = query.best.found ? query.best.t : query.tMax;
-  if (!query.test->test(primitive, query.tMin, limit, query.best.found, t, id) ||
-      !query.better(t, id)) {
-    return;
-  }
-  query.best = EmbreeBvh::Nearest{true, primitive, id, t};
-  query.sFar = std::min(query.sFar, roundUp((t - query.t0) * query.length + 2.0 * query.margin));
+  if (!query.offer(ownersPrimitive(*query.inside, args->primID))) return;
+  query.sFar = std::min(query.sFar, roundUp((query.best.t - query.t0) * query.length + 2.0 * query.margin));
   RTCRayHit& rayHit = *reinterpret_cast<RTCRayHit*>(args->rayhit);
   rayHit.ray.tfar = query.sFar;
   rayHit.hit.geomID = args->geomID;
@@ -266,16 +268,6 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
   return finite ? Copy::made : Copy::notRepresentable;
 }
 
-void EmbreeBvh::testOutside(double tMin, const PrimitiveTest& test, Query& query) const {
-  for (const std::uint32_t p : outside_) {
-    double t;
-    std::uint32_t id;
-    const double limit = query.best.found ? query.best.t : query.tMax;
-    if (test.test(p, tMin, limit, query.best.found, t, id) && query.better(t, id))
-      query.best = Nearest{true, p, id, t};
-  }
-}
-
 EmbreeBvh::Nearest EmbreeBvh::nearest(const Ray& ray, double tMin, double tMax,
                                       const PrimitiveTest& test) const {
   if (count_ == 0 || !(tMin < tMax)) return Nearest{};
@@ -285,20 +277,13 @@ EmbreeBvh::Nearest EmbreeBvh::nearest(const Ray& ray, double tMin, double tMax,
   query.inside = &inside_;
   query.tMin = tMin;
   query.tMax = tMax;
-  testOutside(tMin, test, query);
+  for (const std::uint32_t p : outside_) query.offer(p);
   if (scene_ == nullptr) return query.best;
   FloatRay floatCopy;
   const Copy copy = floatRay(ray, tMin, tMax, floatCopy);
   if (copy == Copy::nothingToMeet) return query.best;
   if (copy == Copy::notRepresentable) {
-    for (std::uint32_t i = 0; i < count_ - outside_.size(); ++i) {
-      const std::uint32_t p = ownersPrimitive(inside_, i);
-      double t;
-      std::uint32_t id;
-      const double limit = query.best.found ? query.best.t : tMax;
-      if (test.test(p, tMin, limit, query.best.found, t, id) && query.better(t, id))
-        query.best = Nearest{true, p, id, t};
-    }
+    for (std::uint32_t i = 0; i < count_ - outside_.size(); ++i) query.offer(ownersPrimitive(inside_, i));
     return query.best;
   }
   query.t0 = floatCopy.t0;

@@ -103,7 +103,6 @@ class EmbreeBvh {
   struct FloatRay;
   enum class Copy { made, nothingToMeet, notRepresentable };
   Copy floatRay(const Ray& ray, double tMin, double tMax, FloatRay& out) const;
-  void testOutside(double tMin, const PrimitiveTest& test, Query& query) const;
 
   RTCScene scene_ = nullptr;
   std::size_t count_ = 0;
