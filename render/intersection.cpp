@@ -5,16 +5,10 @@
 
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 namespace hillray {
-
-// The nearest hit so far while the objects are tested.
-struct SceneIntersector::Nearest {
-  double t = infinity;
-  const Entry* entry = nullptr;
-  CsgHit hit;  // for a plain object: hit.object is the object, never flipped
-};
 
 namespace {
 
@@ -23,6 +17,44 @@ bool sameBits(const Vec3& a, const Vec3& b) {
          std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y) &&
          std::bit_cast<std::uint64_t>(a.z) == std::bit_cast<std::uint64_t>(b.z);
 }
+
+}  // namespace
+
+// The nearest hit so far while the objects are tested. `hit` is left unset until an entry is
+// found (a packet keeps 16 of these, and a camera ray finds about one hit: setting all of
+// them up was 2 % of a render).
+struct SceneIntersector::Nearest {
+  Nearest() {}
+  double t = infinity;
+  const Entry* entry = nullptr;
+  union {
+    CsgHit hit;  // set when entry is; for a plain object: hit.object is the object, never flipped
+  };
+};
+static_assert(std::is_trivially_copyable_v<CsgHit> && std::is_trivially_destructible_v<CsgHit>);
+
+// The last world normal finish() worked out: the unit world direction of a shape's
+// object-space normal under one transform (before a Boolean's flip). The hits of a packet
+// meet one face of a cube or a plane again and again, whose object-space normal is then the
+// same vector; as the result depends on nothing but the transform and the vector's bits,
+// giving the remembered one changes no bit. Lives for one call (a packet), so no scene
+// outlives what it remembers.
+struct SceneIntersector::NormalMemo {
+  const Transform* transform = nullptr;
+  Vec3 objectNormal{0.0};
+  Vec3 worldNormal{0.0};
+
+  const Vec3& worldNormalOf(const Transform& worldFromObject, const Vec3& normal) {
+    if (transform != &worldFromObject || !sameBits(objectNormal, normal)) {
+      transform = &worldFromObject;
+      objectNormal = normal;
+      worldNormal = glm::normalize(worldFromObject.applyToNormal(normal));
+    }
+    return worldNormal;
+  }
+};
+
+namespace {
 
 bool opaque(const SceneObject& object) {
   if (object.material.transparency != 0.0) return false;
@@ -77,7 +109,8 @@ bool SceneIntersector::testEntry(const Entry& entry, const Ray& ray, double tMax
   return true;
 }
 
-bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& interaction) const {
+bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& interaction,
+                              NormalMemo& normals) const {
   if (nearest.entry == nullptr) return false;
   const ShapeHit& hit = nearest.hit.hit;
   const SceneObject& object = *nearest.hit.object;
@@ -89,7 +122,7 @@ bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& intera
   interaction.pointError += objectRoundTripError(worldFromObject.matrix(), worldFromObject.inverse(),
                                                  interaction.point, hit.point);
   const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
-  interaction.normal = orientation * glm::normalize(worldFromObject.applyToNormal(hit.normal));
+  interaction.normal = orientation * normals.worldNormalOf(worldFromObject, hit.normal);
   // Every shape but a smooth mesh gives the same vector twice: transformed once (bit for bit
   // the same, so even a zero's sign is kept).
   interaction.geometricNormal =
@@ -113,7 +146,8 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
     limit = nearest.t;
     return true;
   });
-  return finish(nearest, interaction);
+  NormalMemo normals;
+  return finish(nearest, interaction, normals);
 }
 
 std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
@@ -141,8 +175,9 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
       if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) limits[i] = nearest[i].t;
     }
   });
+  NormalMemo normals;
   for (int i = 0; i < count; ++i)
-    if (finish(nearest[i], interactions[std::size_t(i)])) found |= 1u << i;
+    if (finish(nearest[i], interactions[std::size_t(i)], normals)) found |= 1u << i;
   return found;
 }
 
@@ -168,7 +203,8 @@ bool SceneIntersector::intersectEveryObject(const Ray& ray, double tMax,
   Nearest nearest;
   nearest.t = tMax;
   for (const Entry& entry : entries_) testEntry(entry, ray, nearest.t, nearest);
-  return finish(nearest, interaction);
+  NormalMemo normals;
+  return finish(nearest, interaction, normals);
 }
 
 Ray spawnRay(const SurfaceInteraction& from, const Vec3& direction) {

@@ -68,8 +68,9 @@ class SceneIntersector {
     ShapeKindId statsKind = 0;  // render statistics: the shape's kind, or the Boolean's
   };
   struct Nearest;
+  struct NormalMemo;
   bool testEntry(const Entry& entry, const Ray& ray, double tMax, Nearest& nearest) const;
-  bool finish(const Nearest& nearest, SurfaceInteraction& interaction) const;
+  bool finish(const Nearest& nearest, SurfaceInteraction& interaction, NormalMemo& normals) const;
 
   std::vector<Entry> entries_;
   std::vector<CsgTree> csg_;
