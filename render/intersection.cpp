@@ -155,7 +155,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
   const int count = int(rays.size());
   std::uint32_t found = 0;
   RayBoxTest boxTests[packetCapacity];
-  for (int i = 0; i < count; ++i) boxTests[i] = RayBoxTest(rays[i]);
+  RayBoxTest::forRays(rays.data(), count, boxTests);
   if (count < 2 || !RayPacketBoxTest::sameSigns(boxTests, count)) {
     for (int i = 0; i < count; ++i)
       if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
@@ -181,20 +181,54 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
   return found;
 }
 
-bool SceneIntersector::occluded(const Ray& ray, double tMax) const {
-  const RayBoxTest boxTest(ray);
+bool SceneIntersector::blocks(const Entry& entry, const Ray& ray, const RayBoxTest& boxTest,
+                              double limit, bool boxMet) const {
+  if (!boxMet && !boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
+  if (entry.csg >= 0) {
+    Nearest nearest;
+    return testEntry(entry, ray, limit, nearest);
+  }
+  countIntersectionTest(entry.statsKind);
+  const Ray objectRay = entry.object->worldFromObject.applyInverseToRay(ray);
+  if (!entry.object->shape->occludes(objectRay, 0.0, limit)) return false;
+  countIntersectionHit(entry.statsKind);
+  return true;
+}
+
+bool SceneIntersector::occluded(const Ray& ray, const RayBoxTest& boxTest, double tMax) const {
   return bvh_.any(boxTest, tMax, [&](std::uint32_t index, double limit, bool boxMet) {
+    return blocks(entries_[index], ray, boxTest, limit, boxMet);
+  });
+}
+
+bool SceneIntersector::occluded(const Ray& ray, double tMax) const {
+  return occluded(ray, RayBoxTest(ray), tMax);
+}
+
+std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
+                                               std::span<const double> tMax) const {
+  const int count = int(rays.size());
+  std::uint32_t blocked = 0;
+  RayBoxTest boxTests[packetCapacity];
+  RayBoxTest::forRays(rays.data(), count, boxTests);
+  if (count < 2 || !RayPacketBoxTest::sameSigns(boxTests, count)) {
+    for (int i = 0; i < count; ++i)
+      if (occluded(rays[i], boxTests[i], tMax[i])) blocked |= 1u << i;
+    return blocked;
+  }
+  const RayPacketBoxTest packet(boxTests, count);
+  double limits[packetCapacity];
+  for (int i = 0; i < packetCapacity; ++i) limits[i] = tMax[i < count ? i : 0];
+  const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
+  return bvh_.anyPacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
-    if (!boxMet && !boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
-    if (entry.csg >= 0) {
-      Nearest nearest;
-      return testEntry(entry, ray, limit, nearest);
+    std::uint32_t stopped = 0;
+    for (std::uint32_t left = met; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      // As occluded's test, ray by ray.
+      if (blocks(entry, rays[std::size_t(i)], boxTests[i], limits[i], boxMet)) stopped |= 1u << i;
     }
-    countIntersectionTest(entry.statsKind);
-    const Ray objectRay = entry.object->worldFromObject.applyInverseToRay(ray);
-    if (!entry.object->shape->occludes(objectRay, 0.0, limit)) return false;
-    countIntersectionHit(entry.statsKind);
-    return true;
+    return stopped;
   });
 }
 

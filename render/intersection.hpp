@@ -51,6 +51,13 @@ class SceneIntersector {
   // intersect() is.
   bool occluded(const Ray& ray, double tMax) const;
 
+  // The packet form of occluded (shadow feelers of neighbouring camera hits towards one
+  // light), at most packetCapacity rays: bit i of the answer is occluded(rays[i], tMax[i]),
+  // the statistics counted the same. Rays whose direction signs agree share one walk of the
+  // BVH (ObjectBvh::anyPacket), each leaving it at its first blocker; otherwise each is
+  // traced alone.
+  std::uint32_t occludedPacket(std::span<const Ray> rays, std::span<const double> tMax) const;
+
   // Whether every material in the scene (Boolean operands' included) has transparency 0, so
   // a feeler's first blocker stops it whichever it is.
   bool allOpaque() const { return allOpaque_; }
@@ -70,6 +77,11 @@ class SceneIntersector {
   struct Nearest;
   struct NormalMemo;
   bool testEntry(const Entry& entry, const Ray& ray, double tMax, Nearest& nearest) const;
+  // Whether the entry has a surface at 0 < t < limit along the ray (boxMet: the ray is known
+  // to meet its box).
+  bool blocks(const Entry& entry, const Ray& ray, const RayBoxTest& boxTest, double limit,
+              bool boxMet) const;
+  bool occluded(const Ray& ray, const RayBoxTest& boxTest, double tMax) const;
   bool finish(const Nearest& nearest, SurfaceInteraction& interaction, NormalMemo& normals) const;
 
   std::vector<Entry> entries_;

@@ -71,7 +71,8 @@ SampleTracer makeSampleTracer(const TraceContext& context) {
 }
 
 // The same tracer for a batch of samples: their camera rays go through the scene in packets
-// of up to SceneIntersector::packetCapacity, then each hit is shaded as radiance(ray) would.
+// of up to SceneIntersector::packetCapacity, then the packet's hits are shaded together
+// (WhittedTracer::radiancePacket), each as radiance(ray) would.
 template <unsigned EffectBits>
 SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
   return [tracer = whittedTracerFor<EffectBits>(context), &camera = context.camera,
@@ -86,8 +87,8 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
         rays[i] = camera.generateRay(positions[first + i].x, positions[first + i].y);
       const std::uint32_t met = intersector.intersectPacket(std::span<const Ray>(rays, n),
                                                             std::span<SurfaceInteraction>(hits, n));
-      for (std::size_t i = 0; i < n; ++i)
-        colours[first + i] = tracer.radiance(rays[i], (met >> i) & 1u ? &hits[i] : nullptr);
+      tracer.radiancePacket(std::span<const Ray>(rays, n), std::span<const SurfaceInteraction>(hits, n), met,
+                            colours.subspan(first, n));
     }
   };
 }

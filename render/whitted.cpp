@@ -7,6 +7,7 @@
 #include "render/textures/solid_texture.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <optional>
 
@@ -160,19 +161,126 @@ WhittedTracer<E>::WhittedTracer(const Scene& scene, const SceneIntersector& inte
       cameraInteriors_(cameraInteriors), backdrop_(backdrop) {}
 
 template <Effects E>
-Color WhittedTracer<E>::radiance(const Ray& ray) const {
-  threadCounters().count(RayKind::primary);
+typename WhittedTracer<E>::Path WhittedTracer<E>::cameraPath() const {
   Path path;
   if constexpr (E.has(Effects::refraction)) path.interiors = cameraInteriors_;
-  return trace(ray, path);
+  return path;
+}
+
+template <Effects E>
+Color WhittedTracer<E>::radiance(const Ray& ray) const {
+  threadCounters().count(RayKind::primary);
+  return trace(ray, cameraPath());
 }
 
 template <Effects E>
 Color WhittedTracer<E>::radiance(const Ray& ray, const SurfaceInteraction* hit) const {
   threadCounters().count(RayKind::primary);
-  Path path;
-  if constexpr (E.has(Effects::refraction)) path.interiors = cameraInteriors_;
-  return traced(ray, hit, path);
+  return traced(ray, hit, cameraPath());
+}
+
+template <Effects E>
+struct WhittedTracer<E>::LightsAlone {
+  const WhittedTracer& tracer;
+  const SurfaceInteraction& hit;
+
+  Vec3 toLight(std::size_t j) const { return glm::normalize(tracer.scene_.lights[j].position - hit.point); }
+  double shadow(std::size_t j) const { return tracer.shadowFactor(hit, tracer.scene_.lights[j].position); }
+};
+
+// Room for a packet's worth of T, left unset (their constructors would set up what is about
+// to be overwritten).
+template <typename T, int N>
+struct Unset {
+  Unset() {}
+  union {
+    T items[N];
+  };
+};
+
+// The lights of one hit of a packet: the first `known` lights' directions and answers as
+// radiancePacket worked them out, the others alone.
+template <Effects E>
+struct WhittedTracer<E>::PacketLights {
+  static constexpr std::size_t capacity = 8;  // lights worked out for a whole packet
+  LightsAlone alone;
+  std::size_t known;
+  const Vec3* toLights;     // toLights[j * packetCapacity]: light j
+  const std::uint32_t* lit;  // bit i of lit[j]: light j reaches the hit
+  int i;                     // the hit's index in the packet
+
+  Vec3 toLight(std::size_t j) const {
+    return j < known ? toLights[j * SceneIntersector::packetCapacity] : alone.toLight(j);
+  }
+  double shadow(std::size_t j) const {
+    if (j < known) return ((lit[j] >> i) & 1u) != 0 ? 1.0 : 0.0;
+    return alone.shadow(j);
+  }
+};
+
+template <Effects E>
+void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
+                                      std::span<const SurfaceInteraction> hits, std::uint32_t found,
+                                      std::span<Color> colours) const {
+  const int count = int(rays.size());
+  if (!E.has(Effects::shadows) || !intersector_.allOpaque() || count < 2) {
+    for (int i = 0; i < count; ++i)
+      colours[std::size_t(i)] = radiance(rays[std::size_t(i)], (found >> i) & 1u ? &hits[std::size_t(i)] : nullptr);
+    return;
+  }
+  // Which hits the first lights reach, light by light for the whole packet: bit i of lit[j]
+  // for hit i and light j. Each feeler is the one shadowFactor casts where localColour asks
+  // for it (the light in front of the surface), and in a scene of opaque objects its answer
+  // is 1 or 0 by whether anything blocks it.
+  constexpr int capacity = SceneIntersector::packetCapacity;
+  constexpr std::size_t lightCapacity = PacketLights::capacity;
+  const std::size_t lightCount = std::min(scene_.lights.size(), lightCapacity);
+  Unset<Vec3, capacity> directions, facing;
+  Unset<Vec3, capacity * lightCapacity> toLights;  // light j, hit i: [j * capacity + i]
+  for (std::uint32_t left = found; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    directions.items[i] = glm::normalize(rays[std::size_t(i)].direction);
+    const Vec3& normal = hits[std::size_t(i)].normal;
+    facing.items[i] = glm::dot(normal, directions.items[i]) > 0.0 ? -normal : normal;
+  }
+  ThreadCounters& counters = threadCounters();
+  std::uint32_t lit[lightCapacity] = {};
+  for (std::size_t j = 0; j < lightCount; ++j) {
+    const Point3& position = scene_.lights[j].position;
+    Unset<Ray, capacity> feelers;
+    double limits[capacity];
+    int from[capacity];
+    int feelerCount = 0;
+    for (std::uint32_t left = found; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      const SurfaceInteraction& hit = hits[std::size_t(i)];
+      Vec3& toLight = toLights.items[j * capacity + std::size_t(i)];
+      toLight = glm::normalize(position - hit.point);
+      if (!(glm::dot(facing.items[i], toLight) >= minLightCosine)) continue;
+      feelers.items[feelerCount] = spawnRay(hit, position - hit.point);
+      limits[feelerCount] = 1.0;  // the light, as in shadowFactor
+      from[feelerCount++] = i;
+    }
+    if (feelerCount == 0) continue;
+    counters.rays[static_cast<int>(RayKind::shadow)] += std::uint64_t(feelerCount);
+    const std::uint32_t blocked = intersector_.occludedPacket(
+        std::span<const Ray>(feelers.items, std::size_t(feelerCount)),
+        std::span<const double>(limits, std::size_t(feelerCount)));
+    counters.shadowRaysBlocked += std::uint64_t(std::popcount(blocked));
+    for (int k = 0; k < feelerCount; ++k)
+      if (((blocked >> k) & 1u) == 0) lit[j] |= 1u << from[k];
+  }
+  for (int i = 0; i < count; ++i) {
+    const Ray& ray = rays[std::size_t(i)];
+    if (((found >> i) & 1u) == 0) {
+      colours[std::size_t(i)] = radiance(ray, nullptr);
+      continue;
+    }
+    counters.count(RayKind::primary);
+    const SurfaceInteraction& hit = hits[std::size_t(i)];
+    const PacketLights lights{LightsAlone{*this, hit}, lightCount, &toLights.items[std::size_t(i)], lit, i};
+    colours[std::size_t(i)] = shade(ray, hit, cameraPath(), lights);
+  }
 }
 
 template <Effects E>
@@ -195,6 +303,13 @@ Color WhittedTracer<E>::traced(const Ray& ray, const SurfaceInteraction* hit, co
 
 template <Effects E>
 Color WhittedTracer<E>::shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path) const {
+  return shade(ray, hit, path, LightsAlone{*this, hit});
+}
+
+template <Effects E>
+template <typename Lights>
+Color WhittedTracer<E>::shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path,
+                              const Lights& lights) const {
   const int level = path.continued ? path.depth : path.depth + 1;
   ThreadCounters& counters = threadCounters();
   counters.maxLevel = std::max(counters.maxLevel, level);
@@ -202,7 +317,7 @@ Color WhittedTracer<E>::shade(const Ray& ray, const SurfaceInteraction& hit, con
   const Vec3 direction = glm::normalize(ray.direction);
   // Surfaces are two-sided: shade with the normal turned towards the incoming ray.
   const Vec3 n = glm::dot(hit.normal, direction) > 0.0 ? -hit.normal : hit.normal;
-  Color colour = localColour(direction, hit, n);
+  Color colour = localColour(direction, hit, n, lights);
 
   if constexpr (E.has(Effects::reflection) || E.has(Effects::refraction)) {
     if (level <= maxDepth_) {
@@ -216,8 +331,9 @@ Color WhittedTracer<E>::shade(const Ray& ray, const SurfaceInteraction& hit, con
 }
 
 template <Effects E>
+template <typename Lights>
 Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteraction& hit,
-                                    const Vec3& n) const {
+                                    const Vec3& n, const Lights& lights) const {
   const Material& material = hit.object->material;
   Color ambient = material.ambient;
   Color diffuse = material.diffuse;
@@ -233,13 +349,14 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
   Color colour = material.emissive + ambient * scene_.settings.globalAmbient;
 
   const Vec3 toViewer = -direction;
-  for (const PointLight& light : scene_.lights) {
-    const Vec3 toLight = glm::normalize(light.position - hit.point);
+  for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
+    const PointLight& light = scene_.lights[j];
+    const Vec3 toLight = lights.toLight(j);
     const double lambert = glm::dot(n, toLight);
     if (!(lambert >= minLightCosine)) continue;  // the light is behind the surface
     double shadow = 1.0;
     if constexpr (E.has(Effects::shadows)) {
-      shadow = shadowFactor(hit, light.position);
+      shadow = lights.shadow(j);
       if (shadow == 0.0) continue;
     }
     Color reflected = diffuse * lambert;

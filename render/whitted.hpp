@@ -33,6 +33,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <type_traits>
 
 namespace hillray {
@@ -87,6 +88,14 @@ class WhittedTracer {
   // The same for a camera ray whose nearest hit the caller found already (`hit`, or null for
   // none: SceneIntersector::intersectPacket), bit for bit radiance(ray)'s colour.
   Color radiance(const Ray& ray, const SurfaceInteraction* hit) const;
+  // The same for a packet of camera rays (at most SceneIntersector::packetCapacity) whose
+  // nearest hits the caller found: hits[i] where bit i of `found` is set, none where it is
+  // not (SceneIntersector::intersectPacket). colours[i] is, bit for bit, radiance(rays[i],
+  // hit), the statistics counted the same. In a scene of opaque objects the hits' shadow
+  // feelers towards each light go through the scene together
+  // (SceneIntersector::occludedPacket).
+  void radiancePacket(std::span<const Ray> rays, std::span<const SurfaceInteraction> hits,
+                      std::uint32_t found, std::span<Color> colours) const;
 
  private:
   struct NoInteriors {};
@@ -103,8 +112,22 @@ class WhittedTracer {
   Color trace(const Ray& ray, const Path& path) const;
   Color traced(const Ray& ray, const SurfaceInteraction* hit, const Path& path) const;
   Color shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path) const;
+  // What shading asks about scene light j at a hit: toLight(j), the unit direction to it,
+  // and, where it is in front of the surface, shadow(j), the fraction of it that arrives.
+  // LightsAlone works them out for one hit (shadowFactor); radiancePacket answers from what
+  // it worked out for its packet, the same values.
+  struct LightsAlone;
+  struct PacketLights;
+  // shade() with what `lights` says of each light.
+  template <typename Lights>
+  Color shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path,
+              const Lights& lights) const;
   // Emissive, ambient and the lights' diffuse and specular; n is the normal facing the ray.
-  Color localColour(const Vec3& direction, const SurfaceInteraction& hit, const Vec3& n) const;
+  template <typename Lights>
+  Color localColour(const Vec3& direction, const SurfaceInteraction& hit, const Vec3& n,
+                    const Lights& lights) const;
+  // The path of a camera ray.
+  Path cameraPath() const;
   // Reflected and refracted light at a surface whose level allows secondary rays.
   Color secondary(const Vec3& direction, const SurfaceInteraction& hit, const Vec3& n,
                   const Path& path, int childDepth) const;

@@ -59,6 +59,14 @@ class ObjectBvh {
   void traversePacket(const RayPacketBoxTest& packet, double* tMax, std::uint32_t rays,
                       Test&& test) const;
 
+  // The packet form of any: test(index, rays, boxMet) tests the rays of `rays` against the
+  // primitive and returns those it blocks, which take no further part; returns every ray
+  // some test blocked. Each ray sees exactly the calls, in the same order, that any would make
+  // for it alone, up to and including the one that blocks it (as traversePacket).
+  template <typename Test>
+  std::uint32_t anyPacket(const RayPacketBoxTest& packet, const double* tMax, std::uint32_t rays,
+                          Test&& test) const;
+
   const std::vector<BvhNode>& nodes() const { return bvh_.nodes; }
   const std::vector<std::uint32_t>& order() const { return bvh_.order; }
   const std::vector<std::uint32_t>& unbounded() const { return unbounded_; }
@@ -143,6 +151,52 @@ void ObjectBvh::traversePacket(const RayPacketBoxTest& packet, double* tMax, std
     if (top == 0) break;
     current = stack[--top];
   }
+}
+
+template <typename Test>
+std::uint32_t ObjectBvh::anyPacket(const RayPacketBoxTest& packet, const double* tMax,
+                                   std::uint32_t rays, Test&& test) const {
+  std::uint32_t active = rays;  // not blocked yet
+  for (std::uint32_t index : unbounded_) {
+    if (active == 0) return rays;
+    active &= ~test(index, active, false);
+  }
+  const std::vector<BvhNode>& nodes = bvh_.nodes;
+  if (nodes.empty() || active == 0) return rays & ~active;
+  struct Pending {
+    std::uint32_t node;
+    std::uint32_t rays;  // those that met its parent
+  };
+  Pending stack[maxDepth + 1];
+  int top = 0;
+  Pending current{0, active};
+  for (;;) {
+    const std::uint32_t live = current.rays & active;
+    const BvhNode& node = nodes[current.node];
+    const std::uint32_t met = live != 0 ? packet.meets(node.bounds, tMax, live) : 0;
+    if (met != 0) {
+      if (node.count > 0) {
+        const bool single = node.count == 1;
+        std::uint32_t left = met;
+        for (std::uint32_t i = node.offset; i < node.offset + node.count && left != 0; ++i) {
+          left &= ~test(bvh_.order[i], left, single);
+        }
+        active &= ~(met & ~left);
+        if (active == 0) break;
+      } else if (packet.negative(node.axis)) {
+        stack[top++] = Pending{current.node + 1, met};
+        current = Pending{node.offset, met};
+        continue;
+      } else {
+        stack[top++] = Pending{node.offset, met};
+        current = Pending{current.node + 1, met};
+        continue;
+      }
+    }
+    if (top == 0) break;
+    current = stack[--top];
+  }
+  return rays & ~active;
 }
 
 }  // namespace hillray

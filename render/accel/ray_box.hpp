@@ -51,9 +51,35 @@ class RayBoxTest {
       const double d = ray.direction[a];
       double r = 1.0 / d;
       if (d != 0.0 && !std::isfinite(r)) r = std::numeric_limits<double>::quiet_NaN();
-      reciprocal_[a] = r;
-      negative_[a] = std::signbit(r);
+      setReciprocal(a, r);
     }
+  }
+
+  // RayBoxTest(rays[i]) for each of `count` rays, their divisions two rays at a time (SSE2's
+  // division is IEEE's correctly rounded one, so each reciprocal has the same bits; the
+  // overflow rule below gives the same NaN): the three divisions were a third of a shadow
+  // feeler's walk through a small scene.
+  static void forRays(const Ray* rays, int count, RayBoxTest* tests) {
+    int i = 0;
+    for (; i + 1 < count; i += 2) {
+      for (int a = 0; a < 3; ++a) {
+        const __m128d d = _mm_set_pd(rays[i + 1].direction[a], rays[i].direction[a]);
+        __m128d r = _mm_div_pd(_mm_set1_pd(1.0), d);
+        // d != 0 (true for NaN) and r not below infinity in magnitude (infinite or NaN).
+        const __m128d magnitude = _mm_andnot_pd(_mm_set1_pd(-0.0), r);
+        const __m128d overflow = _mm_and_pd(_mm_cmpneq_pd(d, _mm_setzero_pd()),
+                                            _mm_cmpnlt_pd(magnitude, _mm_set1_pd(infinity)));
+        r = _mm_or_pd(_mm_andnot_pd(overflow, r),
+                      _mm_and_pd(overflow, _mm_set1_pd(std::numeric_limits<double>::quiet_NaN())));
+        alignas(16) double both[2];
+        _mm_store_pd(both, r);
+        tests[i].setReciprocal(a, both[0]);
+        tests[i + 1].setReciprocal(a, both[1]);
+      }
+      tests[i].origin_ = rays[i].origin;
+      tests[i + 1].origin_ = rays[i + 1].origin;
+    }
+    if (i < count) tests[i] = RayBoxTest(rays[i]);
   }
 
   // Does the ray meet the box for some t in [tMin, tMax]? (tMin >= 0)
@@ -83,6 +109,11 @@ class RayBoxTest {
   static constexpr double shrink = 1.0 - 2.0 * gamma(3);
 
  private:
+  void setReciprocal(int axis, double r) {
+    reciprocal_[axis] = r;
+    negative_[axis] = std::signbit(r);
+  }
+
   Point3 origin_{0.0};
   Vec3 reciprocal_{0.0};
   bool negative_[3] = {};
@@ -123,6 +154,7 @@ class RayPacketBoxTest {
   std::uint32_t meets(const Bounds3& box, const double* tMax, std::uint32_t active) const {
     std::uint32_t met = 0;
     for (int i = 0; i < count_; i += 2) {
+      if (((active >> i) & 3u) == 0) continue;  // neither ray asks
       __m128d lo = _mm_setzero_pd();
       __m128d hi = _mm_loadu_pd(tMax + i);
       for (int a = 0; a < 3; ++a) {

@@ -8,7 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
 
 namespace hillray {
 namespace {
@@ -112,6 +116,96 @@ TEST(WhittedTest, SurfacesAreTwoSided) {
   const WhittedTracer<allEffects> tracer(scene, intersector);
   expectNear(tracer.radiance(Ray{{0, 0, 0}, {0, 0, 1}}),
              m.emissive + m.ambient * scene.settings.globalAmbient + m.diffuse);
+}
+
+// Cubes and spheres under ten lights (more than a packet's worth, so some are asked alone),
+// some objects mirrors, some textured, a floor; `glass` makes one transparent (every feeler
+// is then traced alone, the transparent way).
+Scene packetScene(std::mt19937_64& random, bool glass) {
+  std::uniform_real_distribution<double> position(-3.0, 3.0);
+  std::uniform_real_distribution<double> size(0.2, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scene scene;
+  scene.settings.globalAmbient = Color(0.3);
+  Material floor = plainMaterial();
+  floor.texture = -1;
+  scene.objects.push_back(object(std::make_shared<Cube>(),
+                                 Transform::translate({0, -1.5, 0}) * Transform::scale({6, 0.5, 6}), floor));
+  for (int i = 0; i < 12; ++i) {
+    Material m = plainMaterial();
+    m.diffuse = Color(unit(random), unit(random), unit(random));
+    m.specularExponent = 1.0 + 60.0 * unit(random);
+    if (i % 4 == 1) m.reflectivity = 0.5;
+    if (i % 5 == 2) m.specular = Color(0.0);
+    if (glass && i == 3) m.transparency = 0.6;
+    const Transform where = Transform::translate({position(random), position(random), position(random)}) *
+                            Transform::rotate(360.0 * unit(random), {1, 2, 3}) *
+                            Transform::scale({size(random), size(random), size(random)});
+    if (i % 2 == 0) scene.objects.push_back(object(std::make_shared<Sphere>(), where, m));
+    else scene.objects.push_back(object(std::make_shared<Cube>(), where, m));
+  }
+  for (int j = 0; j < 10; ++j)
+    scene.lights.push_back(PointLight{Point3(3.0 * position(random), 4.0 + 2.0 * unit(random), 3.0 * position(random)),
+                                      Color(0.1 + 0.2 * unit(random))});
+  return scene;
+}
+
+template <Effects E>
+void expectPacketShadingAsRayByRay(const Scene& scene, std::mt19937_64& random, int packets) {
+  const SceneIntersector intersector(scene);
+  const WhittedTracer<E> tracer(scene, intersector, 3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> size(1, SceneIntersector::packetCapacity);
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (int p = 0; p < packets; ++p) {
+    // A fan of camera rays from one eye, as a block of pixels gives.
+    const Point3 eye(8.0 * unit(random), 2.0 + 4.0 * unit(random), 8.0 * unit(random));
+    const Vec3 centre = glm::normalize(Point3(2.0 * unit(random), 0.0, 2.0 * unit(random)) - eye);
+    const int n = size(random);
+    std::vector<Ray> rays;
+    for (int i = 0; i < n; ++i)
+      rays.push_back(Ray{eye, centre + 0.05 * Vec3(unit(random), unit(random), unit(random))});
+    std::vector<SurfaceInteraction> hits(rays.size());
+    std::vector<Color> viaPacket(rays.size());
+    // Counted from the packet's search on, against radiance(ray)'s own search and shading.
+    const ThreadCounters before = threadCounters();
+    const std::uint32_t found = intersector.intersectPacket(rays, hits);
+    tracer.radiancePacket(rays, hits, found, viaPacket);
+    const ThreadCounters afterPacket = threadCounters();
+    threadCounters() = before;
+    for (int i = 0; i < n; ++i) {
+      const Color alone = tracer.radiance(rays[std::size_t(i)]);
+      const Color& packed = viaPacket[std::size_t(i)];
+      ASSERT_TRUE(bits(alone.r) == bits(packed.r) && bits(alone.g) == bits(packed.g) &&
+                  bits(alone.b) == bits(packed.b))
+          << "packet " << p << " ray " << i;
+    }
+    const ThreadCounters& alone = threadCounters();
+    ASSERT_EQ(afterPacket.rays, alone.rays) << "packet " << p;
+    ASSERT_EQ(afterPacket.intersectionTests, alone.intersectionTests) << "packet " << p;
+    ASSERT_EQ(afterPacket.intersectionHits, alone.intersectionHits) << "packet " << p;
+    ASSERT_EQ(afterPacket.shadowRaysBlocked, alone.shadowRaysBlocked) << "packet " << p;
+    ASSERT_EQ(afterPacket.weightCutoffs, alone.weightCutoffs) << "packet " << p;
+    ASSERT_EQ(afterPacket.depthCutoffs, alone.depthCutoffs) << "packet " << p;
+    ASSERT_EQ(afterPacket.maxLevel, alone.maxLevel) << "packet " << p;
+  }
+}
+
+TEST(WhittedTest, PacketShadingIsEachRaysOwnBitForBit) {
+  // radiancePacket, whose feelers towards each light go through the scene together, gives
+  // each camera ray the colour and the statistics radiance(ray) gives it: opaque scenes
+  // (the feelers in packets) with every effect and with shadows and highlights only, and a
+  // scene with a transparent object (each feeler alone).
+  std::mt19937_64 random(12);
+  threadCounters() = ThreadCounters{};
+  const Scene opaque = packetScene(random, false);
+  expectPacketShadingAsRayByRay<allEffects>(opaque, random, 400);
+  expectPacketShadingAsRayByRay<Effects{Effects::shadows | Effects::specular}>(opaque, random, 400);
+  const std::uint64_t blocked = threadCounters().shadowRaysBlocked;
+  const std::uint64_t feelers = threadCounters().rays[static_cast<int>(RayKind::shadow)];
+  EXPECT_GT(blocked, 1000u);  // the test tests something: lit and shadowed hits
+  EXPECT_GT(feelers - blocked, 1000u);
+  expectPacketShadingAsRayByRay<allEffects>(packetScene(random, true), random, 200);
 }
 
 TEST(RendererTest, ImageIsTheSameForAnyThreadCount) {

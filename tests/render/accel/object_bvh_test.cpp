@@ -220,6 +220,57 @@ TEST(ObjectBvhTest, PacketsGiveEachRayItsOwnNearestHitBitForBit) {
   }
 }
 
+// Every packet of shadow feelers is answered, ray by ray, as occluded() answers each alone,
+// with the same statistics: feelers from scattered points (or from near one point) to one
+// light, stopping at it (tMax 1), and now and then rays of random length; returns the
+// feelers blocked.
+int expectFeelerPacketsAsSingleFeelers(const Scene& scene, std::mt19937_64& random, int packets) {
+  const SceneIntersector intersector(scene);
+  std::uniform_int_distribution<int> size(1, SceneIntersector::packetCapacity);
+  std::uniform_real_distribution<double> position(-30.0, 30.0);
+  std::uniform_real_distribution<double> near(-0.5, 0.5);
+  std::uniform_real_distribution<double> length(0.0, 2.0);
+  int blocked = 0;
+  for (int p = 0; p < packets; ++p) {
+    const Point3 light(position(random), position(random), position(random));
+    const Point3 around(position(random), position(random), position(random));
+    const int n = size(random);
+    std::vector<Ray> rays;
+    std::vector<double> tMax;
+    for (int i = 0; i < n; ++i) {
+      const Point3 from = p % 2 == 0 ? Point3(position(random), position(random), position(random))
+                                     : around + Vec3(near(random), near(random), near(random));
+      rays.push_back(Ray{from, light - from});
+      tMax.push_back(p % 5 == 4 ? length(random) : 1.0);
+      if (i % 6 == 5) rays.back().direction.x = 0.0;  // parallel to a slab, now and then
+    }
+    const ThreadCounters before = threadCounters();
+    const std::uint32_t viaPacket = intersector.occludedPacket(rays, tMax);
+    const ThreadCounters afterPacket = threadCounters();
+    threadCounters() = before;
+    for (int i = 0; i < n; ++i) {
+      const bool alone = intersector.occluded(rays[std::size_t(i)], tMax[std::size_t(i)]);
+      EXPECT_EQ(((viaPacket >> i) & 1u) != 0, alone) << "packet " << p << " ray " << i;
+      blocked += alone;
+    }
+    EXPECT_EQ(viaPacket >> n, 0u);
+    EXPECT_EQ(afterPacket.intersectionTests, threadCounters().intersectionTests) << "packet " << p;
+    EXPECT_EQ(afterPacket.intersectionHits, threadCounters().intersectionHits) << "packet " << p;
+  }
+  return blocked;
+}
+
+TEST(ObjectBvhTest, FeelerPacketsGiveEachFeelerItsOwnAnswer) {
+  std::mt19937_64 random(6);
+  for (int count : {0, 1, 2, 5, 17, 300, 2000}) {
+    const Scene scene = randomScene(random, count, count == 17 || count == 300);
+    const int blocked = expectFeelerPacketsAsSingleFeelers(scene, random, 800);
+    if (count >= 300) {
+      EXPECT_GT(blocked, 500);  // the test tests something
+    }
+  }
+}
+
 TEST(ObjectBvhTest, TreeIsWellFormed) {
   std::mt19937_64 random(4);
   const Scene scene = randomScene(random, 2000, true);

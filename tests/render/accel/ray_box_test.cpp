@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace hillray {
 namespace {
@@ -124,6 +127,41 @@ TEST(RayBoxTest, NeverRejectsABoxHoldingAPointOfTheRay) {
       ++rejectedFarBoxes;
   }
   EXPECT_GT(rejectedFarBoxes, 10000);
+}
+
+TEST(RayBoxTest, TestsForManyRaysAreEachRaysOwnBitForBit) {
+  // forRays' two-at-a-time divisions give each ray's reciprocals, signs and so its box
+  // answers exactly, the special directions included: +-0, a subnormal whose reciprocal
+  // overflows (NaN), infinite and NaN components, huge and tiny ones.
+  const double special[] = {0.0, -0.0, 5e-324, -4e-320, 1e-300, -1e300,
+                            infinity, -infinity, std::numeric_limits<double>::quiet_NaN(), 1.0, -3.5};
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
+  std::uniform_int_distribution<int> pick(0, int(std::size(special)) + 3);
+  const auto component = [&] {
+    const int k = pick(random);
+    return k < int(std::size(special)) ? special[k] : coordinate(random);
+  };
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (int round = 0; round < 2000; ++round) {
+    const int count = 1 + round % 17;
+    std::vector<Ray> rays;
+    for (int i = 0; i < count; ++i)
+      rays.push_back(Ray{Point3(coordinate(random), coordinate(random), coordinate(random)),
+                         Vec3(component(), component(), component())});
+    RayBoxTest tests[17];
+    RayBoxTest::forRays(rays.data(), count, tests);
+    for (int i = 0; i < count; ++i) {
+      const RayBoxTest alone(rays[std::size_t(i)]);
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_EQ(bits(tests[i].reciprocal()[a]), bits(alone.reciprocal()[a]))
+            << "round " << round << " ray " << i << " axis " << a << " d " << rays[std::size_t(i)].direction[a];
+        ASSERT_EQ(tests[i].negative(a), alone.negative(a));
+        ASSERT_EQ(bits(tests[i].origin()[a]), bits(alone.origin()[a]));
+      }
+      EXPECT_EQ(tests[i].meets(unitBox, 0.0, infinity), alone.meets(unitBox, 0.0, infinity));
+    }
+  }
 }
 
 }  // namespace
