@@ -31,6 +31,23 @@ bool highlightFree(const Material& m) {
   return m.specular == Color(0.0) && m.specularExponent >= 0.0 && m.specularExponent <= 1e12;
 }
 
+// Surfaces are two-sided: a hit is shaded with its normal turned towards the incoming ray
+// (`direction`, unit).
+Vec3 facingNormal(const SurfaceInteraction& hit, const Vec3& direction) {
+  return glm::dot(hit.normal, direction) > 0.0 ? -hit.normal : hit.normal;
+}
+
+// Whether adding a highlight-free material's specular colour (its zeros, highlightFree) to
+// `reflected` leaves every bit of it as it is, so the highlight need not be worked out: x + z
+// is x for a zero z, but for -0 + +0, which is +0.
+bool addsNothing(const Color& zeros, const Color& reflected) {
+  for (int c = 0; c < 3; ++c) {
+    const bool minusZero = reflected[c] == 0.0 && std::signbit(reflected[c]);
+    if (minusZero && !std::signbit(zeros[c])) return false;
+  }
+  return true;
+}
+
 Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
   return glm::normalize(d - 2.0 * glm::dot(d, n) * n);
 }
@@ -240,8 +257,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   for (std::uint32_t left = found; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     directions.items[i] = glm::normalize(rays[std::size_t(i)].direction);
-    const Vec3& normal = hits[std::size_t(i)].normal;
-    facing.items[i] = glm::dot(normal, directions.items[i]) > 0.0 ? -normal : normal;
+    facing.items[i] = facingNormal(hits[std::size_t(i)], directions.items[i]);
   }
   ThreadCounters& counters = threadCounters();
   std::uint32_t lit[lightCapacity] = {};
@@ -279,7 +295,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
     counters.count(RayKind::primary);
     const SurfaceInteraction& hit = hits[std::size_t(i)];
     const PacketLights lights{LightsAlone{*this, hit}, lightCount, &toLights.items[std::size_t(i)], lit, i};
-    colours[std::size_t(i)] = shade(ray, hit, cameraPath(), lights);
+    colours[std::size_t(i)] = shade(directions.items[i], facing.items[i], hit, cameraPath(), lights);
   }
 }
 
@@ -303,20 +319,18 @@ Color WhittedTracer<E>::traced(const Ray& ray, const SurfaceInteraction* hit, co
 
 template <Effects E>
 Color WhittedTracer<E>::shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path) const {
-  return shade(ray, hit, path, LightsAlone{*this, hit});
+  const Vec3 direction = glm::normalize(ray.direction);
+  return shade(direction, facingNormal(hit, direction), hit, path, LightsAlone{*this, hit});
 }
 
 template <Effects E>
 template <typename Lights>
-Color WhittedTracer<E>::shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path,
-                              const Lights& lights) const {
+Color WhittedTracer<E>::shade(const Vec3& direction, const Vec3& n, const SurfaceInteraction& hit,
+                              const Path& path, const Lights& lights) const {
   const int level = path.continued ? path.depth : path.depth + 1;
   ThreadCounters& counters = threadCounters();
   counters.maxLevel = std::max(counters.maxLevel, level);
 
-  const Vec3 direction = glm::normalize(ray.direction);
-  // Surfaces are two-sided: shade with the normal turned towards the incoming ray.
-  const Vec3 n = glm::dot(hit.normal, direction) > 0.0 ? -hit.normal : hit.normal;
   Color colour = localColour(direction, hit, n, lights);
 
   if constexpr (E.has(Effects::reflection) || E.has(Effects::refraction)) {
@@ -361,6 +375,10 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
     }
     Color reflected = diffuse * lambert;
     if constexpr (E.has(Effects::specular)) {
+      if (highlightFree(material) && addsNothing(material.specular, reflected)) {
+        colour += shadow * light.color * reflected;
+        continue;
+      }
       const Vec3 halfVector = glm::normalize(toLight + toViewer);
       const double highlight = glm::dot(n, halfVector);
       if (highlight > 0.0) {

@@ -118,10 +118,11 @@ class WhittedTracer {
   // it worked out for its packet, the same values.
   struct LightsAlone;
   struct PacketLights;
-  // shade() with what `lights` says of each light.
+  // shade() for a ray of unit direction `direction`, n the hit's normal facing it, with what
+  // `lights` says of each light.
   template <typename Lights>
-  Color shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path,
-              const Lights& lights) const;
+  Color shade(const Vec3& direction, const Vec3& n, const SurfaceInteraction& hit,
+              const Path& path, const Lights& lights) const;
   // Emissive, ambient and the lights' diffuse and specular; n is the normal facing the ray.
   template <typename Lights>
   Color localColour(const Vec3& direction, const SurfaceInteraction& hit, const Vec3& n,

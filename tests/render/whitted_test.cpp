@@ -118,6 +118,31 @@ TEST(WhittedTest, SurfacesAreTwoSided) {
              m.emissive + m.ambient * scene.settings.globalAmbient + m.diffuse);
 }
 
+TEST(WhittedTest, AHighlightFreeMaterialsZerosStillTurnMinusZeroToPlusZero) {
+  // Black specular adds its zeros where the highlight is positive; shading skips working out
+  // the highlight only where that changes no bit: not for a red of -0 (-0 + +0 is +0).
+  Scene scene;
+  scene.settings.globalAmbient = Color(0.5);
+  Material m;
+  m.emissive = Color(-0.0, 0.0, 0.0);
+  m.ambient = Color(-0.0, 0.1, 0.1);
+  m.diffuse = Color(-0.0, 0.5, 0.5);
+  m.specular = Color(0.0);
+  m.specularExponent = 10;
+  scene.objects.push_back(object(std::make_shared<Sphere>(), Transform(), m));
+  scene.lights.push_back(PointLight{Point3(0, 5, 0), Color(1.0)});
+  const SceneIntersector intersector(scene);
+  // No secondary rays: their colour, +0 for a material that neither mirrors nor refracts,
+  // would be added last.
+  constexpr Effects local{Effects::shadows | Effects::specular};
+  const Color lit = WhittedTracer<local>(scene, intersector).radiance(Ray{{0, 10, 0}, {0, -1, 0}});
+  EXPECT_EQ(lit.r, 0.0);
+  EXPECT_FALSE(std::signbit(lit.r));  // -0 (emissive) + -0 (ambient) + +0 (diffuse + specular)
+  m.specular = Color(-0.0);           // -0 + -0 is -0 all along
+  scene.objects[0].material = m;
+  EXPECT_TRUE(std::signbit(WhittedTracer<local>(scene, intersector).radiance(Ray{{0, 10, 0}, {0, -1, 0}}).r));
+}
+
 // Cubes and spheres under ten lights (more than a packet's worth, so some are asked alone),
 // some objects mirrors, some textured, a floor; `glass` makes one transparent (every feeler
 // is then traced alone, the transparent way).
