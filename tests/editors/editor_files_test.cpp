@@ -109,7 +109,8 @@ TEST(EditorFiles, VsCodeLanguageConfigurationAndManifest) {
 }
 
 TEST(EditorFiles, VimDetectsAndColoursAScene) {
-  if (!testing_support::programInstalled("vim")) GTEST_SKIP() << "vim is not installed";
+  ASSERT_TRUE(testing_support::programInstalled("vim"))
+      << "vim is not installed (scripts/install-deps installs it)";
   testing_support::ScratchDirectory directory("hillray-vim-test");
   std::ofstream(directory.path() / "scene.sdl")
       << "def leg {\n  cube ! a comment\n}\ntranslate (sqrt(2) != 1) 1 -2\nteapot\n";
