@@ -241,9 +241,4 @@ bool SceneIntersector::intersectEveryObject(const Ray& ray, double tMax,
   return finish(nearest, interaction, normals);
 }
 
-Ray spawnRay(const SurfaceInteraction& from, const Vec3& direction) {
-  return Ray{offsetRayOrigin(from.point, from.pointError, from.geometricNormal, direction),
-             direction};
-}
-
 }  // namespace hillray

@@ -3,6 +3,7 @@
 
 #include "render/accel/object_bvh.hpp"
 #include "render/csg.hpp"
+#include "render/float_error.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
 
@@ -93,7 +94,11 @@ class SceneIntersector {
 // A ray leaving a surface point towards `direction`, its origin moved off the surface along
 // the geometric normal by the point's own error bound (render/float_error.hpp) rather than by
 // a fixed epsilon. (Not the shading normal: it is not the surface's, and may even point to the
-// other side of it.)
-Ray spawnRay(const SurfaceInteraction& from, const Vec3& direction);
+// other side of it.) Inline: a shadow feeler is made and then copied into its packet, and a
+// call's result read back through memory stalled that copy.
+inline Ray spawnRay(const SurfaceInteraction& from, const Vec3& direction) {
+  return Ray{offsetRayOrigin(from.point, from.pointError, from.geometricNormal, direction),
+             direction};
+}
 
 }  // namespace hillray

@@ -6,6 +6,8 @@
 #include "render/textures/image_texture.hpp"
 #include "render/textures/solid_texture.hpp"
 
+#include <emmintrin.h>  // SSE2: part of every x86-64
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -31,6 +33,25 @@ bool highlightFree(const Material& m) {
   return m.specular == Color(0.0) && m.specularExponent >= 0.0 && m.specularExponent <= 1e12;
 }
 
+// glm::normalize of two vectors at once, in SSE2: the same operations in the same order
+// ((x x + y y) + z z, its square root, one over that, the three products), each correctly
+// rounded, so the same bits; the square root and the division were a packet's shading's
+// largest cost.
+void normalizeTwo(const Vec3& a, const Vec3& b, Vec3& unitA, Vec3& unitB) {
+  const __m128d x = _mm_set_pd(b.x, a.x);
+  const __m128d y = _mm_set_pd(b.y, a.y);
+  const __m128d z = _mm_set_pd(b.z, a.z);
+  const __m128d squared =
+      _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)), _mm_mul_pd(z, z));
+  const __m128d scale = _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(squared));
+  alignas(16) double xs[2], ys[2], zs[2];
+  _mm_store_pd(xs, _mm_mul_pd(x, scale));
+  _mm_store_pd(ys, _mm_mul_pd(y, scale));
+  _mm_store_pd(zs, _mm_mul_pd(z, scale));
+  unitA = Vec3(xs[0], ys[0], zs[0]);
+  unitB = Vec3(xs[1], ys[1], zs[1]);
+}
+
 // Surfaces are two-sided: a hit is shaded with its normal turned towards the incoming ray
 // (`direction`, unit).
 Vec3 facingNormal(const SurfaceInteraction& hit, const Vec3& direction) {
@@ -40,12 +61,11 @@ Vec3 facingNormal(const SurfaceInteraction& hit, const Vec3& direction) {
 // Whether adding a highlight-free material's specular colour (its zeros, highlightFree) to
 // `reflected` leaves every bit of it as it is, so the highlight need not be worked out: x + z
 // is x for a zero z, but for -0 + +0, which is +0.
-bool addsNothing(const Color& zeros, const Color& reflected) {
-  for (int c = 0; c < 3; ++c) {
-    const bool minusZero = reflected[c] == 0.0 && std::signbit(reflected[c]);
-    if (minusZero && !std::signbit(zeros[c])) return false;
-  }
-  return true;
+inline bool addsNothing(const Color& zeros, const Color& reflected) {
+  const Color sum = reflected + zeros;
+  return std::bit_cast<std::uint64_t>(sum.r) == std::bit_cast<std::uint64_t>(reflected.r) &&
+         std::bit_cast<std::uint64_t>(sum.g) == std::bit_cast<std::uint64_t>(reflected.g) &&
+         std::bit_cast<std::uint64_t>(sum.b) == std::bit_cast<std::uint64_t>(reflected.b);
 }
 
 Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
@@ -254,9 +274,19 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   const std::size_t lightCount = std::min(scene_.lights.size(), lightCapacity);
   Unset<Vec3, capacity> directions, facing;
   Unset<Vec3, capacity * lightCapacity> toLights;  // light j, hit i: [j * capacity + i]
-  for (std::uint32_t left = found; left != 0; left &= left - 1) {
-    const int i = std::countr_zero(left);
-    directions.items[i] = glm::normalize(rays[std::size_t(i)].direction);
+  int hitList[capacity];  // the hits' indices, in order
+  int hitCount = 0;
+  for (std::uint32_t left = found; left != 0; left &= left - 1) hitList[hitCount++] = std::countr_zero(left);
+  for (int k = 0; k < hitCount; k += 2) {
+    const int i = hitList[k];
+    if (k + 1 < hitCount) {
+      const int next = hitList[k + 1];
+      normalizeTwo(rays[std::size_t(i)].direction, rays[std::size_t(next)].direction, directions.items[i],
+                   directions.items[next]);
+      facing.items[next] = facingNormal(hits[std::size_t(next)], directions.items[next]);
+    } else {
+      directions.items[i] = glm::normalize(rays[std::size_t(i)].direction);
+    }
     facing.items[i] = facingNormal(hits[std::size_t(i)], directions.items[i]);
   }
   ThreadCounters& counters = threadCounters();
@@ -267,12 +297,21 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
     double limits[capacity];
     int from[capacity];
     int feelerCount = 0;
-    for (std::uint32_t left = found; left != 0; left &= left - 1) {
-      const int i = std::countr_zero(left);
+    Vec3* toLight = &toLights.items[j * capacity];
+    for (int k = 0; k < hitCount; k += 2) {
+      const int i = hitList[k];
+      if (k + 1 < hitCount) {
+        const int next = hitList[k + 1];
+        normalizeTwo(position - hits[std::size_t(i)].point, position - hits[std::size_t(next)].point,
+                     toLight[i], toLight[next]);
+      } else {
+        toLight[i] = glm::normalize(position - hits[std::size_t(i)].point);
+      }
+    }
+    for (int k = 0; k < hitCount; ++k) {
+      const int i = hitList[k];
       const SurfaceInteraction& hit = hits[std::size_t(i)];
-      Vec3& toLight = toLights.items[j * capacity + std::size_t(i)];
-      toLight = glm::normalize(position - hit.point);
-      if (!(glm::dot(facing.items[i], toLight) >= minLightCosine)) continue;
+      if (!(glm::dot(facing.items[i], toLight[i]) >= minLightCosine)) continue;
       feelers.items[feelerCount] = spawnRay(hit, position - hit.point);
       limits[feelerCount] = 1.0;  // the light, as in shadowFactor
       from[feelerCount++] = i;
