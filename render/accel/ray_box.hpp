@@ -153,13 +153,18 @@ class RayPacketBoxTest {
   // tMax has `capacity` entries (those past count are ignored).
   std::uint32_t meets(const Bounds3& box, const double* tMax, std::uint32_t active) const {
     std::uint32_t met = 0;
+    __m128d nearPlanes[3], farPlanes[3];
+    for (int a = 0; a < 3; ++a) {
+      nearPlanes[a] = _mm_set1_pd(negative_[a] ? box.upper[a] : box.lower[a]);
+      farPlanes[a] = _mm_set1_pd(negative_[a] ? box.lower[a] : box.upper[a]);
+    }
     for (int i = 0; i < count_; i += 2) {
       if (((active >> i) & 3u) == 0) continue;  // neither ray asks
       __m128d lo = _mm_setzero_pd();
       __m128d hi = _mm_loadu_pd(tMax + i);
       for (int a = 0; a < 3; ++a) {
-        const __m128d nearPlane = _mm_set1_pd(negative_[a] ? box.upper[a] : box.lower[a]);
-        const __m128d farPlane = _mm_set1_pd(negative_[a] ? box.lower[a] : box.upper[a]);
+        const __m128d nearPlane = nearPlanes[a];
+        const __m128d farPlane = farPlanes[a];
         const __m128d o = _mm_load_pd(&origin_[a][i]);
         const __m128d r = _mm_load_pd(&reciprocal_[a][i]);
         const __m128d t0 = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(nearPlane, o), r), _mm_set1_pd(RayBoxTest::shrink));
