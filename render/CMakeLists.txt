@@ -25,6 +25,7 @@ add_library(hillray_render STATIC
   intersection.cpp
   accel/bvh_builder.cpp
   accel/object_bvh.cpp
+  accel/ray_box.cpp
   accel/embree_device.cpp
   accel/embree_bvh.cpp
   accel/embree_triangles.cpp

@@ -119,10 +119,11 @@ class RayBoxTest {
   bool negative_[3] = {};
 };
 
-// The same test for a packet of up to `capacity` rays at once, two rays to an SSE2 register:
-// for each ray, bit for bit the answer of its RayBoxTest::meets(box, 0, tMax) (the same
-// operations in the same order on the same doubles; SSE2's max and min return their second
-// operand when either is NaN, which is the scalar test's "a NaN t keeps the bound"). The
+// The same test for a packet of up to `capacity` rays at once, four rays to an AVX register
+// where the processor has AVX (ray_box.cpp), two to an SSE2 register otherwise: for each ray,
+// bit for bit the answer of its RayBoxTest::meets(box, 0, tMax) (the same operations in the
+// same order on the same doubles; SSE2's and AVX's max and min return their second operand
+// when either is NaN, which is the scalar test's "a NaN t keeps the bound"). The
 // rays must agree on the sign of each reciprocal direction component (sameSigns), so one
 // front-to-back order serves them all.
 class RayPacketBoxTest {
@@ -130,7 +131,7 @@ class RayPacketBoxTest {
   static constexpr int capacity = 16;
 
   // From the rays' own tests (count in 1..capacity); lanes past count copy ray 0.
-  RayPacketBoxTest(const RayBoxTest* rays, int count) : count_(count) {
+  RayPacketBoxTest(const RayBoxTest* rays, int count) : count_(count), fourWide_(fourWide()) {
     for (int i = 0; i < capacity; ++i) {
       const RayBoxTest& ray = rays[i < count ? i : 0];
       for (int a = 0; a < 3; ++a) {
@@ -152,6 +153,7 @@ class RayPacketBoxTest {
   // The rays of `active` (bit i: ray i) that meet the box for some t in [0, tMax[i]];
   // tMax has `capacity` entries (those past count are ignored).
   std::uint32_t meets(const Bounds3& box, const double* tMax, std::uint32_t active) const {
+    if (fourWide_) return meetsFourAtATime(box, tMax, active);
     std::uint32_t met = 0;
     __m128d nearPlanes[3], farPlanes[3];
     for (int a = 0; a < 3; ++a) {
@@ -180,10 +182,27 @@ class RayPacketBoxTest {
   bool negative(int axis) const { return negative_[axis]; }
   int count() const { return count_; }
 
+  // Whether this processor runs AVX, with which meets() tests four rays to a register
+  // (ray_box.cpp: the same operations in the same order, AVX's maximum, minimum and ordered
+  // comparison treating NaN as SSE2's do; no fused multiply-add). Checked once.
+  static bool fourWide() {
+    static const bool avx = __builtin_cpu_supports("avx");
+    return avx;
+  }
+  // meets() as if fourWide() were false: for tests.
+  std::uint32_t meetsTwoAtATime(const Bounds3& box, const double* tMax, std::uint32_t active) const {
+    RayPacketBoxTest narrow = *this;
+    narrow.fourWide_ = false;
+    return narrow.meets(box, tMax, active);
+  }
+
  private:
+  std::uint32_t meetsFourAtATime(const Bounds3& box, const double* tMax, std::uint32_t active) const;
+
   int count_;
-  alignas(16) double origin_[3][capacity];
-  alignas(16) double reciprocal_[3][capacity];
+  bool fourWide_;
+  alignas(32) double origin_[3][capacity];
+  alignas(32) double reciprocal_[3][capacity];
   bool negative_[3];
 };
 

@@ -164,5 +164,57 @@ TEST(RayBoxTest, TestsForManyRaysAreEachRaysOwnBitForBit) {
   }
 }
 
+TEST(RayBoxTest, PacketTestsGiveEachRayItsOwnAnswer) {
+  // RayPacketBoxTest::meets, four rays to a register where the processor has AVX and two
+  // otherwise, answers for each asked ray exactly what its RayBoxTest::meets(box, 0, tMax)
+  // does: boxes around, beside and far from the rays, infinite and flat ones, rays parallel to
+  // slabs, tiny components, tMax of 0, finite and infinite; the packet's rays share their
+  // direction signs, as the packet requires.
+  std::mt19937_64 random(13);
+  std::uniform_real_distribution<double> coordinate(-4.0, 4.0);
+  std::uniform_real_distribution<double> magnitude(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 9);
+  int met = 0, missed = 0;
+  for (int round = 0; round < 10000; ++round) {
+    const int count = 1 + round % RayPacketBoxTest::capacity;
+    const Vec3 sign(pick(random) < 5 ? -1.0 : 1.0, pick(random) < 5 ? -1.0 : 1.0, pick(random) < 5 ? -1.0 : 1.0);
+    const Point3 eye(coordinate(random), coordinate(random), coordinate(random));
+    Ray rays[RayPacketBoxTest::capacity];
+    RayBoxTest tests[RayPacketBoxTest::capacity];
+    double tMax[RayPacketBoxTest::capacity];
+    for (int i = 0; i < RayPacketBoxTest::capacity; ++i) {
+      Vec3 d = sign * Vec3(magnitude(random), magnitude(random), magnitude(random));
+      const int special = pick(random);
+      if (special == 0) d.x = sign.x * 0.0;           // parallel to the x slabs (a signed zero)
+      if (special == 1 && sign.y > 0.0) d.y = 4e-320;  // reciprocal overflows: NaN
+      rays[i] = Ray{eye + 0.3 * Vec3(coordinate(random), coordinate(random), coordinate(random)), d};
+      tests[i] = RayBoxTest(rays[i]);
+      tMax[i] = pick(random) == 0 ? infinity : pick(random) == 0 ? 0.0 : 10.0 * magnitude(random);
+    }
+    if (!RayPacketBoxTest::sameSigns(tests, count)) continue;
+    const RayPacketBoxTest packet(tests, count);
+    // Often around a point of the first ray, so that some rays meet it and some do not.
+    const Point3 corner = pick(random) < 6 ? rays[0].at(3.0 * magnitude(random)) - Vec3(0.5)
+                                          : Point3(coordinate(random), coordinate(random), coordinate(random));
+    Bounds3 box{corner, Point3(0.0)};
+    box.upper = box.lower + Vec3(magnitude(random), magnitude(random), magnitude(random)) * 1.5;
+    if (pick(random) == 0) box.upper.y = box.lower.y;     // flat
+    if (pick(random) == 0) box.lower.z = -infinity;       // a half-space's box
+    if (pick(random) == 0) box.upper.x = infinity;
+    const std::uint32_t active = std::uint32_t(random()) & ((1u << count) - 1u);
+    const std::uint32_t answer = packet.meets(box, tMax, active);
+    ASSERT_EQ(answer, packet.meetsTwoAtATime(box, tMax, active)) << "round " << round;
+    for (int i = 0; i < count; ++i) {
+      const bool asked = ((active >> i) & 1u) != 0;
+      const bool alone = tests[i].meets(box, 0.0, tMax[i]);
+      ASSERT_EQ(((answer >> i) & 1u) != 0, asked && alone) << "round " << round << " ray " << i;
+      if (asked) (alone ? met : missed) += 1;
+    }
+    ASSERT_EQ(answer >> count, 0u);
+  }
+  EXPECT_GT(met, 2000);  // the test tests something
+  EXPECT_GT(missed, 2000);
+}
+
 }  // namespace
 }  // namespace hillray
