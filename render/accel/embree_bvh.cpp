@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -75,12 +76,10 @@ struct EmbreeBvh::FloatRay {
   double length = 1.0;  // |d| of the exact ray
 };
 
-struct EmbreeBvh::Query : RTCIntersectContext {
+struct EmbreeBvh::Query {
   const PrimitiveTest* test = nullptr;
-  const std::vector<std::uint32_t>* inside = nullptr;  // EmbreeBvh::inside_
   double t0 = 0.0, length = 1.0;  // the float copy's start and parameter scale (FloatRay)
   double tMin = 0.0, tMax = infinity;
-  double margin = 0.0;
 
   // The answer so far.
   Nearest best;
@@ -101,27 +100,47 @@ struct EmbreeBvh::Query : RTCIntersectContext {
   }
 };
 
+// A ray's or a packet's queries: the ray in Embree's slot k carries, as its id, the index
+// into `queries` of its own.
+struct EmbreeBvh::Context : RTCIntersectContext {
+  Query* queries = nullptr;
+  const std::vector<std::uint32_t>* inside = nullptr;  // EmbreeBvh::inside_
+  double margin = 0.0;
+};
+
 namespace {
 
 using Query = EmbreeBvh::Query;
+using Context = EmbreeBvh::Context;
 
+// Called with one ray (rtcIntersect1) or several slots of a packet, those of `valid`: each
+// valid slot's own query is offered the primitive (embree_bvh.hpp, "Packets").
 void intersectPrimitive(const RTCIntersectFunctionNArguments* args) {
-  if (args->valid[0] == 0) return;
-  Query& query = *static_cast<Query*>(args->context);
-  if (!query.offer(ownersPrimitive(*query.inside, args->primID))) return;
-  query.sFar = std::min(query.sFar, roundUp((query.best.t - query.t0) * query.length + 2.0 * query.margin));
-  RTCRayHit& rayHit = *reinterpret_cast<RTCRayHit*>(args->rayhit);
-  rayHit.ray.tfar = query.sFar;
-  rayHit.hit.geomID = args->geomID;
-  rayHit.hit.primID = args->primID;
+  const Context& context = *static_cast<const Context*>(args->context);
+  const std::uint32_t primitive = ownersPrimitive(*context.inside, args->primID);
+  RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+  for (unsigned k = 0; k < args->N; ++k) {
+    if (args->valid[k] == 0) continue;
+    Query& query = context.queries[RTCRayN_id(rays, args->N, k)];
+    if (!query.offer(primitive)) continue;
+    query.sFar = std::min(query.sFar, roundUp((query.best.t - query.t0) * query.length + 2.0 * context.margin));
+    RTCRayN_tfar(rays, args->N, k) = query.sFar;
+    RTCHitN_geomID(hits, args->N, k) = args->geomID;
+    RTCHitN_primID(hits, args->N, k) = args->primID;
+  }
 }
 
 void occludedPrimitive(const RTCOccludedFunctionNArguments* args) {
-  if (args->valid[0] == 0) return;
-  Query& query = *static_cast<Query*>(args->context);
-  if (!query.test->any(ownersPrimitive(*query.inside, args->primID), query.tMin, query.tMax)) return;
-  query.best.found = true;
-  reinterpret_cast<RTCRay*>(args->ray)->tfar = -floatInfinity;  // Embree's "occluded"
+  const Context& context = *static_cast<const Context*>(args->context);
+  const std::uint32_t primitive = ownersPrimitive(*context.inside, args->primID);
+  for (unsigned k = 0; k < args->N; ++k) {
+    if (args->valid[k] == 0) continue;
+    Query& query = context.queries[RTCRayN_id(args->ray, args->N, k)];
+    if (!query.test->any(primitive, query.tMin, query.tMax)) continue;
+    query.best.found = true;
+    RTCRayN_tfar(args->ray, args->N, k) = -floatInfinity;  // Embree's "occluded"
+  }
 }
 
 RTCRayHit floatRayHit(const float origin[3], const float direction[3], float sFar) {
@@ -142,6 +161,27 @@ RTCRayHit floatRayHit(const float origin[3], const float direction[3], float sFa
   rayHit.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   return rayHit;
+}
+
+// Slot k of an Embree packet of N rays (RTCRayHit4, 8, 16) from a float copy.
+template <unsigned N, class Packet>
+void setSlot(Packet& packet, unsigned k, const float origin[3], const float direction[3], float sFar,
+             unsigned id) {
+  packet.ray.org_x[k] = origin[0];
+  packet.ray.org_y[k] = origin[1];
+  packet.ray.org_z[k] = origin[2];
+  packet.ray.dir_x[k] = direction[0];
+  packet.ray.dir_y[k] = direction[1];
+  packet.ray.dir_z[k] = direction[2];
+  packet.ray.tnear[k] = 0.0f;
+  packet.ray.tfar[k] = sFar;
+  packet.ray.time[k] = 0.0f;
+  packet.ray.mask[k] = ~0u;
+  packet.ray.id[k] = id;
+  packet.ray.flags[k] = 0;
+  packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+  packet.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+  packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
 }
 
 }  // namespace
@@ -268,31 +308,98 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
   return finite ? Copy::made : Copy::notRepresentable;
 }
 
-EmbreeBvh::Nearest EmbreeBvh::nearest(const Ray& ray, double tMin, double tMax,
-                                      const PrimitiveTest& test) const {
-  if (count_ == 0 || !(tMin < tMax)) return Nearest{};
-  Query query;
-  rtcInitIntersectContext(&query);
+bool EmbreeBvh::begin(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test,
+                      Query& query, FloatRay& copy) const {
   query.test = &test;
-  query.inside = &inside_;
   query.tMin = tMin;
   query.tMax = tMax;
+  if (count_ == 0 || !(tMin < tMax)) return false;
   for (const std::uint32_t p : outside_) query.offer(p);
-  if (scene_ == nullptr) return query.best;
-  FloatRay floatCopy;
-  const Copy copy = floatRay(ray, tMin, tMax, floatCopy);
-  if (copy == Copy::nothingToMeet) return query.best;
-  if (copy == Copy::notRepresentable) {
+  if (scene_ == nullptr) return false;
+  const Copy made = floatRay(ray, tMin, tMax, copy);
+  if (made == Copy::nothingToMeet) return false;
+  if (made == Copy::notRepresentable) {
     for (std::uint32_t i = 0; i < count_ - outside_.size(); ++i) query.offer(ownersPrimitive(inside_, i));
-    return query.best;
+    return false;
   }
-  query.t0 = floatCopy.t0;
-  query.length = floatCopy.length;
-  query.margin = margin_;
-  query.sFar = floatCopy.sFar;
+  query.t0 = copy.t0;
+  query.length = copy.length;
+  query.sFar = copy.sFar;
+  return true;
+}
+
+EmbreeBvh::Nearest EmbreeBvh::nearest(const Ray& ray, double tMin, double tMax,
+                                      const PrimitiveTest& test) const {
+  Query query;
+  FloatRay floatCopy;
+  if (!begin(ray, tMin, tMax, test, query, floatCopy)) return query.best;
+  Context context;
+  rtcInitIntersectContext(&context);
+  context.queries = &query;
+  context.inside = &inside_;
+  context.margin = margin_;
   RTCRayHit rayHit = floatRayHit(floatCopy.origin, floatCopy.direction, floatCopy.sFar);
-  rtcIntersect1(scene_, &query, &rayHit);
+  rtcIntersect1(scene_, &context, &rayHit);
   return query.best;
+}
+
+std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
+                                       std::span<const double> tMax, std::uint32_t lanes,
+                                       std::span<const PrimitiveTest* const> tests,
+                                       std::span<Nearest> out) const {
+  Query queries[32];
+  FloatRay copies[32];
+  unsigned traced[32];  // the lanes that go through Embree
+  unsigned count = 0;
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const unsigned i = unsigned(std::countr_zero(left));
+    if (begin(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i])) traced[count++] = i;
+  }
+  Context context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.queries = queries;
+  context.inside = &inside_;
+  context.margin = margin_;
+  // Packets of 4, 8 or 16 as many as there are; a lone ray as nearest() traces it. Slots past
+  // the rays are invalid, filled with a copy of the first (Embree checks only valid ones, but
+  // a valid-looking ray costs nothing).
+  auto tracePacket = [&]<unsigned N, class Packet>(const unsigned* slots, unsigned n, Packet& packet,
+                                                   void (*intersect)(const int*, RTCScene,
+                                                                     RTCIntersectContext*, Packet*)) {
+    alignas(64) int valid[N];
+    for (unsigned k = 0; k < N; ++k) {
+      const unsigned lane = slots[k < n ? k : 0];
+      setSlot<N>(packet, k, copies[lane].origin, copies[lane].direction, copies[lane].sFar, lane);
+      valid[k] = k < n ? -1 : 0;
+    }
+    intersect(valid, scene_, &context, &packet);
+  };
+  for (unsigned first = 0; first < count; first += packetWidth) {
+    const unsigned n = std::min<unsigned>(count - first, packetWidth);
+    const unsigned* slots = traced + first;
+    if (n == 1) {
+      RTCRayHit rayHit = floatRayHit(copies[slots[0]].origin, copies[slots[0]].direction, copies[slots[0]].sFar);
+      rayHit.ray.id = slots[0];
+      rtcIntersect1(scene_, &context, &rayHit);
+    } else if (n <= 4) {
+      alignas(16) RTCRayHit4 packet;
+      tracePacket.operator()<4>(slots, n, packet, rtcIntersect4);
+    } else if (n <= 8) {
+      alignas(32) RTCRayHit8 packet;
+      tracePacket.operator()<8>(slots, n, packet, rtcIntersect8);
+    } else {
+      alignas(64) RTCRayHit16 packet;
+      tracePacket.operator()<16>(slots, n, packet, rtcIntersect16);
+    }
+  }
+  std::uint32_t found = 0;
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const unsigned i = unsigned(std::countr_zero(left));
+    out[i] = queries[i].best;
+    if (queries[i].best.found) found |= 1u << i;
+  }
+  return found;
 }
 
 bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test) const {
@@ -309,13 +416,16 @@ bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTes
     return false;
   }
   Query query;
-  rtcInitIntersectContext(&query);
   query.test = &test;
-  query.inside = &inside_;
   query.tMin = tMin;
   query.tMax = tMax;
+  Context context;
+  rtcInitIntersectContext(&context);
+  context.queries = &query;
+  context.inside = &inside_;
+  context.margin = margin_;
   RTCRay occlusionRay = floatRayHit(floatCopy.origin, floatCopy.direction, floatCopy.sFar).ray;
-  rtcOccluded1(scene_, &query, &occlusionRay);
+  rtcOccluded1(scene_, &context, &occlusionRay);
   return query.best.found;
 }
 

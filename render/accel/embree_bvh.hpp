@@ -23,6 +23,21 @@
 // least t, and of equal t the lowest id the test reports, so the answer does not depend on
 // that order (nor, so, on the BVH or the thread count).
 //
+// Packets (nearestPacket). Each ray of a packet has its own query (its exact test, its best
+// hit, its float copy's start, scale and far limit), found from its slot in Embree's packet by
+// the ray id it carries; Embree's packet traversal hands the callback several slots at once,
+// and each valid slot is offered the primitive for its own ray alone, its far limit lowered
+// by its own hits alone, exactly as nearest() does for that ray. So every step of the argument
+// above holds lane by lane: the lane's float copy is made by the same code from the same ray,
+// tMin and tMax, so it is the one nearest() would trace; Embree's packet traversal is a float
+// traversal of that copy with box tests of the same accuracy (at most 8 u (S + L), the bound
+// the margin was sized for, is a property of its slab test, single or packet), so it visits
+// every primitive whose widened box the copy runs through within its s interval; a primitive
+// is visited in another order, or with other lanes, but the answer does not depend on the
+// order. Lanes that nearest() answers without Embree (nothing to meet, no float copy, the
+// primitives outside Embree) are answered by the same code and never enter the packet, so
+// no invalid ray reaches Embree either.
+//
 // A ray whose float copy cannot be made within the margin (an origin some 10^9 box sizes
 // away, whose start point's own rounding would exceed it; a non-finite one) is answered by
 // testing every primitive.
@@ -41,6 +56,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 namespace hillray {
@@ -86,6 +102,15 @@ class EmbreeBvh {
   // Whether there is any exact hit with tMin < t < tMax.
   bool any(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test) const;
 
+  // The nearest hits of the rays of `lanes` (bit i: rays[i], i < 32), traced through Embree
+  // as packets of up to packetWidth (the file comment): out[i] is, bit for bit, what
+  // nearest(rays[i], tMin, tMax[i], *tests[i]) gives; the other entries of `out` are left
+  // alone. Returns the lanes found.
+  static constexpr int packetWidth = 16;
+  std::uint32_t nearestPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                              std::uint32_t lanes, std::span<const PrimitiveTest* const> tests,
+                              std::span<Nearest> out) const;
+
   std::size_t size() const { return count_; }
   double margin() const { return margin_; }
   // The box of the primitives Embree holds (all but those past embreeRange).
@@ -97,12 +122,17 @@ class EmbreeBvh {
   // Embree scenes built in this process so far.
   static std::uint64_t buildCount();
 
-  struct Query;  // one query's state, seen by Embree's callbacks (embree_bvh.cpp)
+  struct Query;    // one ray's query state, seen by Embree's callbacks (embree_bvh.cpp)
+  struct Context;  // what Embree's callbacks are given: the queries of a ray or a packet
 
  private:
   struct FloatRay;
   enum class Copy { made, nothingToMeet, notRepresentable };
   Copy floatRay(const Ray& ray, double tMin, double tMax, FloatRay& out) const;
+  // Starts one ray's nearest-hit query: offers the primitives outside Embree, and answers the
+  // rays Embree cannot or need not trace. Whether the ray goes through Embree, as `copy`.
+  bool begin(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test, Query& query,
+             FloatRay& copy) const;
 
   RTCScene scene_ = nullptr;
   std::size_t count_ = 0;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -128,22 +129,23 @@ std::atomic<std::uint64_t> meshBuilds{0};
 // A group's triangles through the owner's exact test.
 class GroupTest final : public PrimitiveTest {
  public:
+  GroupTest() = default;
   GroupTest(const std::vector<std::uint32_t>& starts, const ExactTriangleTest& exact)
-      : starts_(starts), exact_(exact) {}
+      : starts_(&starts), exact_(&exact) {}
 
   bool test(std::uint32_t group, double tMin, double tMax, bool includeTMax, double& t,
             std::uint32_t& id) const override {
     const double limit = includeTMax ? std::nextafter(tMax, infinity) : tMax;
-    return exact_.nearest(starts_[group], starts_[group + 1], tMin, limit, t, id);
+    return exact_->nearest((*starts_)[group], (*starts_)[group + 1], tMin, limit, t, id);
   }
 
   bool any(std::uint32_t group, double tMin, double tMax) const override {
-    return exact_.any(starts_[group], starts_[group + 1], tMin, tMax);
+    return exact_->any((*starts_)[group], (*starts_)[group + 1], tMin, tMax);
   }
 
  private:
-  const std::vector<std::uint32_t>& starts_;
-  const ExactTriangleTest& exact_;
+  const std::vector<std::uint32_t>* starts_ = nullptr;
+  const ExactTriangleTest* exact_ = nullptr;
 };
 
 }  // namespace
@@ -168,6 +170,27 @@ EmbreeTriangles::Nearest EmbreeTriangles::nearest(const Ray& ray, double tMin, d
                                                   const ExactTriangleTest& exact) const {
   const EmbreeBvh::Nearest hit = bvh_.nearest(ray, tMin, tMax, GroupTest(starts_, exact));
   return Nearest{hit.found, hit.id, hit.t};
+}
+
+std::uint32_t EmbreeTriangles::nearestPacket(std::span<const Ray> rays, double tMin,
+                                             std::span<const double> tMax, std::uint32_t lanes,
+                                             std::span<const ExactTriangleTest* const> exact,
+                                             std::span<Nearest> out) const {
+  GroupTest groups[32];
+  const PrimitiveTest* tests[32] = {};
+  EmbreeBvh::Nearest hits[32];
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    groups[i] = GroupTest(starts_, *exact[std::size_t(i)]);
+    tests[i] = &groups[i];
+  }
+  const std::size_t n = rays.size();
+  const std::uint32_t found = bvh_.nearestPacket(rays, tMin, tMax, lanes, std::span(tests, n), std::span(hits, n));
+  for (std::uint32_t left = found; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    out[std::size_t(i)] = Nearest{true, hits[i].id, hits[i].t};
+  }
+  return found;
 }
 
 bool EmbreeTriangles::any(const Ray& ray, double tMin, double tMax,

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace hillray {
@@ -75,6 +76,12 @@ class EmbreeTriangles {
   Nearest nearest(const Ray& ray, double tMin, double tMax, const ExactTriangleTest& exact) const;
   // Whether there is any exact hit with tMin < t < tMax.
   bool any(const Ray& ray, double tMin, double tMax, const ExactTriangleTest& exact) const;
+  // The nearest hits of the rays of `lanes` (bit i: rays[i], exact[i] its test), through
+  // Embree's packets (EmbreeBvh::nearestPacket): out[i] bit for bit nearest(rays[i], tMin,
+  // tMax[i], *exact[i]). Returns the lanes found.
+  std::uint32_t nearestPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                              std::uint32_t lanes, std::span<const ExactTriangleTest* const> exact,
+                              std::span<Nearest> out) const;
 
   std::size_t groupCount() const { return bvh_.size(); }
   double margin() const { return bvh_.margin(); }

@@ -10,7 +10,9 @@
 #include "render/geometry.hpp"
 
 #include <array>
+#include <bit>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 namespace hillray {
@@ -156,6 +158,22 @@ class Shape {
   virtual bool occludes(const Ray& ray, double tMin, double tMax) const {
     ShapeHit hit;
     return intersect(ray, tMin, tMax, hit);
+  }
+
+  // The nearest hits of a packet of object-space rays (neighbouring camera rays), those of
+  // `lanes` (bit i: rays[i], i < 32; tMax[i] its limit): hits[i] and bit i of the answer are,
+  // bit for bit, what intersect(rays[i], tMin, tMax[i], hits[i]) gives and returns; the other
+  // entries of `hits` may be changed. Shapes that trace a packet faster than ray by ray (a
+  // mesh: Embree's packets) override it.
+  virtual std::uint32_t intersectPacket(std::span<const Ray> rays, double tMin,
+                                        std::span<const double> tMax, std::uint32_t lanes,
+                                        std::span<ShapeHit> hits) const {
+    std::uint32_t found = 0;
+    for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      if (intersect(rays[std::size_t(i)], tMin, tMax[std::size_t(i)], hits[std::size_t(i)])) found |= 1u << i;
+    }
+    return found;
   }
 
   virtual Bounds3 objectBounds() const = 0;

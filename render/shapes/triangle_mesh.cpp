@@ -4,6 +4,7 @@
 #include "render/shapes/triangle_edge_filter.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cmath>
 #include <stdexcept>
@@ -298,7 +299,8 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
 // is the least (t, triangle) of all hits found, which is that one.
 class TriangleMesh::RayTest final : public ExactTriangleTest {
  public:
-  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(mesh), ray_(ray) {}
+  RayTest() = default;
+  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(&mesh), ray_(&ray) {}
 
   bool nearest(std::uint32_t first, std::uint32_t end, double tMin, double tMax, double& t,
                std::uint32_t& triangle) const override {
@@ -306,7 +308,7 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
     for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
       const std::uint32_t candidate = first + std::uint32_t(__builtin_ctz(left));
       double hitT, b[3];
-      if (!mesh_.testTriangle(candidate, pre_, tMin, tMax, hitT, b)) continue;
+      if (!mesh_->testTriangle(candidate, pre_, tMin, tMax, hitT, b)) continue;
       if (!found || hitT < t) {  // ascending indices: of equal t the first is the lowest
         found = true;
         t = hitT;
@@ -322,7 +324,7 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   bool any(std::uint32_t first, std::uint32_t end, double tMin, double tMax) const override {
     for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
       double t, b[3];
-      if (mesh_.testTriangle(first + std::uint32_t(__builtin_ctz(left)), pre_, tMin, tMax, t, b))
+      if (mesh_->testTriangle(first + std::uint32_t(__builtin_ctz(left)), pre_, tMin, tMax, t, b))
         return true;
     }
     return false;
@@ -342,15 +344,15 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   unsigned candidates(std::uint32_t first, std::uint32_t end) const {
     static_assert(EmbreeTriangles::groupSize <= TriangleEdgeFilter::width);
     if (!ready_) {
-      pre_ = RayPrecomputation(ray_, mesh_.largestCoordinate_, mesh_.bounds_);
+      pre_ = RayPrecomputation(*ray_, mesh_->largestCoordinate_, mesh_->bounds_);
       ready_ = true;
     }
-    return pre_.filter.mayPass(&mesh_.positions_.data()->x, &mesh_.triangles_[first],
+    return pre_.filter.mayPass(&mesh_->positions_.data()->x, &mesh_->triangles_[first],
                                sizeof(MeshData::Triangle), end - first);
   }
 
-  const TriangleMesh& mesh_;
-  const Ray& ray_;
+  const TriangleMesh* mesh_ = nullptr;
+  const Ray* ray_ = nullptr;
   mutable bool ready_ = false;
   mutable RayPrecomputation pre_;
   mutable Best best_;
@@ -368,6 +370,37 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& 
   }
   fillHit(nearest.triangle, ray, best.t, best.b, hit);
   return true;
+}
+
+std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tMin,
+                                            std::span<const double> tMax, std::uint32_t lanes,
+                                            std::span<ShapeHit> hits) const {
+  RayTest tests[32];
+  const ExactTriangleTest* exact[32] = {};
+  std::uint32_t traced = 0;
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as intersect()
+    tests[i] = RayTest(*this, rays[std::size_t(i)]);
+    exact[i] = &tests[i];
+    traced |= 1u << i;
+  }
+  if (traced == 0) return 0;
+  const std::size_t n = rays.size();
+  EmbreeTriangles::Nearest nearest[32];
+  const std::uint32_t found =
+      embree_.nearestPacket(rays, tMin, tMax, traced, std::span(exact, n), std::span(nearest, n));
+  for (std::uint32_t left = found; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    const RayTest::Best& best = tests[i].best();
+    if (!best.found || best.triangle != nearest[i].triangle || best.t != nearest[i].t) {
+      throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
+    }
+    MeshHit full;
+    fillHit(nearest[i].triangle, rays[std::size_t(i)], best.t, best.b, full);
+    hits[std::size_t(i)] = full.hit;
+  }
+  return found;
 }
 
 bool TriangleMesh::occludes(const Ray& ray, double tMin, double tMax) const {

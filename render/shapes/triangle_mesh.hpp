@@ -56,6 +56,10 @@ class TriangleMesh final : public Shape {
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   bool intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const;
   bool occludes(const Ray& ray, double tMin, double tMax) const override;
+  // Through Embree's packets (EmbreeTriangles::nearestPacket), each ray with its own exact
+  // tests: bit for bit intersect() ray by ray.
+  std::uint32_t intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                std::uint32_t lanes, std::span<ShapeHit> hits) const override;
   Bounds3 objectBounds() const override { return bounds_; }
 
   std::size_t triangleCount() const { return triangles_.size(); }

@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
 #include <random>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -224,9 +226,11 @@ void expectNoLeaks(const MeshData& data, Vec3 centre, double radius) {
   }
 
   long rays = 0, leaks = 0;
+  std::vector<Ray> shot;  // every ray, for packets below
   auto shoot = [&](const Ray& r, const Point3& aim, const char* from) {
     MeshHit hit;
     ++rays;
+    shot.push_back(r);
     // The ray reaches `aim` at t = 1; the hit may differ from it by rounding only. A shadow
     // feeler along it is blocked before t = 1 + 1e-9.
     if (!mesh.intersect(r, 0.0, infinity, hit) || std::abs(hit.hit.t - 1.0) > 1e-9 ||
@@ -251,6 +255,21 @@ void expectNoLeaks(const MeshData& data, Vec3 centre, double radius) {
     shoot(ray(aim - d, d), aim, "outside, axis-parallel");
   }
   EXPECT_EQ(leaks, 0) << "of " << rays << " rays";
+  // The same rays in packets of 16 (Embree's packets: the neighbours of a packet aim at the
+  // same point or the next), each to reach its aim at t = 1.
+  long packetLeaks = 0;
+  constexpr std::size_t width = 16;
+  const std::vector<double> unlimited(width, infinity);
+  std::vector<ShapeHit> hits(width);
+  for (std::size_t first = 0; first < shot.size(); first += width) {
+    const std::size_t n = std::min(width, shot.size() - first);
+    const std::uint32_t lanes = (1u << n) - 1u;
+    const std::uint32_t found = mesh.intersectPacket(std::span(shot).subspan(first, n), 0.0,
+                                                     std::span(unlimited).first(n), lanes, hits);
+    for (std::size_t i = 0; i < n; ++i)
+      if (((found >> i) & 1u) == 0 || std::abs(hits[i].t - 1.0) > 1e-9) ++packetLeaks;
+  }
+  EXPECT_EQ(packetLeaks, 0) << "of " << rays << " rays in packets";
 }
 
 TEST(TriangleMesh, ClosedMeshLeaksNoRayAtEdgesAndVertices) {
@@ -468,6 +487,104 @@ TEST(TriangleMesh, MillionTriangleGridStaysUnder100BytesPerTriangle) {
   MeshHit hit;
   ASSERT_TRUE(mesh.intersect(ray({5.0, 2.5, 1.0}, {0, 0, -1}), 0.0, infinity, hit));
   EXPECT_NEAR(hit.hit.point.z, 0.05 * std::sin(0.1 * 750), 1e-3);
+}
+
+bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool sameBits(const Vec3& a, const Vec3& b) { return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z); }
+bool sameBits(const ShapeHit& a, const ShapeHit& b) {
+  return sameBits(a.t, b.t) && sameBits(a.point, b.point) && sameBits(a.pointError, b.pointError) &&
+         sameBits(a.normal, b.normal) && sameBits(a.geometricNormal, b.geometricNormal);
+}
+
+// Packets of 1 to 32 rays of one kind each: a fan from one eye (camera rays of neighbouring
+// pixels, the fan now and then aimed at one vertex or edge, so that its rays meet the mesh at
+// shared edges and vertices), rays of every kind from testRays, or one of those repeated with
+// ever other tMax. Some lanes are masked off, some have no direction, some start too far out
+// for a float copy; each lane has its own tMax: infinity, or somewhere about its hit (just
+// before, at, or just past it). The eyes are within `reach` of the mesh's box centre (by
+// default 1.5 times its diagonal).
+void expectPacketsAsSingleRays(const TriangleMesh& mesh, std::mt19937_64& rng, int packets,
+                               const char* what, double reach = 0.0) {
+  const Bounds3 box = mesh.objectBounds();
+  const Vec3 centre = reach > 0.0 ? Vec3(0.0) : box.centre();
+  const double size = reach > 0.0 ? reach / 1.5 : glm::length(box.upper - box.lower);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> width(1, 32);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.triangleCount() - 1);
+  const std::vector<TestRay> pool = testRays(mesh, rng, 4000);
+  std::uniform_int_distribution<std::size_t> fromPool(0, pool.size() - 1);
+  long hits = 0, masked = 0, limited = 0;
+  for (int p = 0; p < packets; ++p) {
+    const int n = width(rng);
+    const int kind = p % 3;
+    const double tMin = p % 5 == 4 ? 0.5 : 0.0;
+    std::vector<Ray> rays;
+    const Point3 eye = centre + 1.5 * size * Vec3(u(rng), u(rng), u(rng));
+    const MeshData::Triangle& t = mesh.triangles()[pick(rng)];
+    const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1]]);
+    const Vec3 aim = p % 2 == 0 ? p0 : p0 + 0.5 * (p1 - p0);
+    const TestRay repeated = pool[fromPool(rng)];
+    for (int i = 0; i < n; ++i) {
+      if (kind == 0) {
+        // Every fourth ray exactly at the aim, the others a little beside it.
+        const Vec3 spread = i % 4 == 0 ? Vec3(0.0) : 0.01 * size * Vec3(u(rng), u(rng), u(rng));
+        rays.push_back(Ray{eye, aim + spread - eye});
+      } else if (kind == 1) {
+        rays.push_back(pool[fromPool(rng)].ray);
+      } else {
+        rays.push_back(repeated.ray);
+      }
+      if (i % 11 == 5) rays.back().direction = Vec3(0.0);
+      if (i % 13 == 7) rays.back().origin = centre + Vec3(1e15 * size, 0.0, 0.0);
+    }
+    std::vector<double> tMax(std::size_t(n), infinity);
+    for (int i = 0; i < n; ++i) {
+      ShapeHit alone;
+      if (i % 3 == 0 || !mesh.intersect(rays[std::size_t(i)], tMin, infinity, alone)) continue;
+      const double choices[] = {alone.t, std::nextafter(alone.t, infinity), std::nextafter(alone.t, 0.0),
+                                0.5 * (tMin + alone.t), 2.0 * alone.t};
+      tMax[std::size_t(i)] = choices[std::size_t(i) % 5];
+      ++limited;
+    }
+    std::uint32_t lanes = n == 32 ? ~0u : (1u << n) - 1u;
+    if (p % 4 == 1) {
+      const std::uint32_t keep = std::uint32_t(rng());
+      masked += std::popcount(lanes & ~keep);
+      lanes &= keep;
+    }
+    std::vector<ShapeHit> viaPacket{std::size_t(n)};
+    const std::uint32_t found = mesh.intersectPacket(rays, tMin, tMax, lanes, viaPacket);
+    ASSERT_EQ(found & ~lanes, 0u) << what << " packet " << p;
+    for (int i = 0; i < n; ++i) {
+      if (((lanes >> i) & 1u) == 0) continue;
+      ShapeHit alone;
+      const bool single = mesh.intersect(rays[std::size_t(i)], tMin, tMax[std::size_t(i)], alone);
+      ASSERT_EQ(((found >> i) & 1u) != 0, single) << what << " packet " << p << " ray " << i;
+      if (!single) continue;
+      ++hits;
+      ASSERT_TRUE(sameBits(viaPacket[std::size_t(i)], alone)) << what << " packet " << p << " ray " << i;
+    }
+  }
+  EXPECT_GT(hits, packets) << what;  // the test tests something
+  EXPECT_GT(masked, packets) << what;
+  EXPECT_GT(limited, packets) << what;
+}
+
+TEST(TriangleMesh, PacketsGiveEachRayItsOwnHitBitForBit) {
+  std::mt19937_64 rng(11);
+  expectPacketsAsSingleRays(TriangleMesh(triangleSoup(rng, 2000)), rng, 600, "soup");
+  expectPacketsAsSingleRays(TriangleMesh(sphereMesh(4, Vec3(0.5, -0.25, 2.0), 7.0)), rng, 600, "closed sphere");
+  expectPacketsAsSingleRays(TriangleMesh(sphereMesh(3, Vec3(1234.5, -678.25, 0.125), 0.01)), rng, 400,
+                            "small far sphere");
+  expectPacketsAsSingleRays(TriangleMesh(uvSphere(60, 30)), rng, 600, "UV sphere");
+  // Triangles past Embree's range, tested for every ray beside the packet's.
+  MeshData far = triangleSoup(rng, 300);
+  const auto first = static_cast<std::uint32_t>(far.positions.size());
+  far.positions.insert(far.positions.end(), {{-12, 0.5f, -3}, {12, 0.5f, -3}, {0, 0.5f, 1e21f}});
+  far.triangles.push_back({{first, first + 1, first + 2}, {-1, -1, -1}});
+  const TriangleMesh pastRange(far);
+  ASSERT_EQ(pastRange.accelerator().groupCount() > 0, true);
+  expectPacketsAsSingleRays(pastRange, rng, 300, "past Embree's range", 30.0);
 }
 
 }  // namespace
