@@ -11,7 +11,9 @@
 //   (Embree's memory monitor; hillray's figure includes its vertex and triangle arrays);
 // - hillray's render (renderScene, the time it reports: tiles traced and shaded);
 // - hillray's intersector alone on the render's rays: every camera ray (nearest hit) and every
-//   shadow feeler the render casts (any hit), the same rays Embree is given next;
+//   shadow feeler the render casts (any hit), the same rays Embree is given next; and the
+//   camera rays in packets of 16 (4 x 4 pixels, SceneIntersector::intersectPacket, as the
+//   renderer's `--aa none` batches them);
 // - raw Embree on those rays: rtcIntersect1 for the camera rays, rtcOccluded1 for the feelers,
 //   with Embree's default scene flags and with ROBUST, ROBUST | COMPACT; and the camera rays in
 //   packets of 16 (4 x 4 pixels, rtcIntersect16) for reference;
@@ -29,6 +31,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -280,6 +283,22 @@ Traced traceEmbree(RTCScene scene, const std::vector<FloatRay>& camera,
       });
 }
 
+// hillray's camera rays in 4 x 4 pixel packets (SceneIntersector::intersectPacket); the count
+// is of rays that hit.
+Traced traceHillrayPackets(const SceneIntersector& intersector, const Rays& rays) {
+  const int blocksX = width / 4, blocksY = height / 4;
+  return trace(
+      std::size_t(blocksX) * blocksY, 0,
+      [&](std::size_t block) {
+        const int bx = int(block % blocksX) * 4, by = int(block / blocksX) * 4;
+        Ray packet[16];
+        SurfaceInteraction hits[16];
+        for (int k = 0; k < 16; ++k) packet[k] = rays.camera[std::size_t(by + k / 4) * width + bx + k % 4];
+        return std::size_t(std::popcount(intersector.intersectPacket(packet, hits)));
+      },
+      [](std::size_t) { return false; });
+}
+
 // Camera rays in 4 x 4 pixel packets (rtcIntersect16); the count is of rays that hit.
 Traced traceEmbreePackets(RTCScene scene, const std::vector<FloatRay>& camera) {
   const int blocksX = width / 4, blocksY = height / 4;
@@ -387,12 +406,17 @@ int main(int argc, char** argv) {
 
   const SceneIntersector intersector(scene);
   const Rays rays = renderRays(scene, intersector);
-  std::vector<Traced> hillrayRuns;
-  for (int r = 0; r < runs; ++r) hillrayRuns.push_back(traceHillray(intersector, rays));
+  std::vector<Traced> hillrayRuns, hillrayPacketRuns;
+  for (int r = 0; r < runs; ++r) {
+    hillrayRuns.push_back(traceHillray(intersector, rays));
+    hillrayPacketRuns.push_back(traceHillrayPackets(intersector, rays));
+  }
   const TracedMedian hillray = medianOf(hillrayRuns);
+  const TracedMedian hillrayPackets = medianOf(hillrayPacketRuns);
   if (hillrayOnly) {
-    std::printf("hillray intersector on the render's rays: %.3f s wall, %.3f s CPU (camera rays %.3f s CPU)\n",
-                hillray.total.wall, hillray.total.cpu, hillray.camera.cpu);
+    std::printf("hillray intersector on the render's rays: %.3f s wall, %.3f s CPU (camera rays %.3f s CPU, "
+                "in packets %.3f s CPU)\n",
+                hillray.total.wall, hillray.total.cpu, hillray.camera.cpu, hillrayPackets.camera.cpu);
     return 0;
   }
 
@@ -440,6 +464,8 @@ int main(int argc, char** argv) {
   row("hillray render (renderScene: trace and shade)", render);
   row("hillray intersector, camera rays (nearest hit)", hillray.camera, "",
       format("%.0f", double(hillray.hits)).c_str());
+  row("hillray intersector, camera rays in 4x4 packets (intersectPacket)", hillrayPackets.camera, "",
+      format("%.0f", double(hillrayPackets.hits)).c_str());
   row("hillray intersector, shadow rays (any hit)", hillray.shadow, "",
       format("%.0f", double(hillray.blocked)).c_str());
   for (std::size_t v = 0; v < results.size(); ++v) {
@@ -460,6 +486,17 @@ int main(int argc, char** argv) {
   std::printf("  hillray intersector / Embree, camera rays: %.2f (%.2f)\n",
               hillray.camera.cpu / results[0].single.camera.cpu,
               hillray.camera.wall / results[0].single.camera.wall);
+  std::printf("  hillray intersector / Embree, camera rays, both in packets of 16: %.2f (%.2f)\n",
+              hillrayPackets.camera.cpu / results[0].packets.camera.cpu,
+              hillrayPackets.camera.wall / results[0].packets.camera.wall);
+  std::printf("  hillray intersector, camera rays in packets / Embree single camera rays: %.2f (%.2f)\n",
+              hillrayPackets.camera.cpu / results[0].single.camera.cpu,
+              hillrayPackets.camera.wall / results[0].single.camera.wall);
+  std::printf("  hillray intersector, camera packets + shadow rays / Embree single rays: %.2f (%.2f)\n",
+              (hillrayPackets.camera.cpu + hillray.shadow.cpu) / embree.cpu,
+              (hillrayPackets.camera.wall + hillray.shadow.wall) / embree.wall);
+  std::printf("  hillray camera packets of 16 / single camera rays: %.2f\n",
+              hillrayPackets.camera.cpu / hillray.camera.cpu);
   std::printf("  Embree ROBUST|COMPACT / default, camera + shadow rays: %.2f\n",
               results[2].single.total.cpu / embree.cpu);
   std::printf("  Embree camera packets of 16 / single camera rays: %.2f\n",
