@@ -69,13 +69,28 @@ struct TriangleMesh::RayPrecomputation {
     sy = -d[ky] * sz;
     if (hasError && !box.empty()) {
       double tFar = 0.0, lx = 0.0, ly = 0.0;
-      for (int corner = 0; corner < 8; ++corner) {
-        const Point3 c((corner & 1) ? box.upper.x : box.lower.x, (corner & 2) ? box.upper.y : box.lower.y,
-                       (corner & 4) ? box.upper.z : box.lower.z);
-        const Vec3 q = glm::abs(c - ray.origin);
-        tFar = std::max(tFar, std::abs(sz) * q[kz]);
-        lx = std::max(lx, q[kx] + std::abs(sx) * q[kz]);
-        ly = std::max(ly, q[ky] + std::abs(sy) * q[kz]);
+      // The largest of |sz| q[kz], q[kx] + |sx| q[kz], q[ky] + |sy| q[kz] over the box's
+      // corners c, q = |c - origin|. The corners are every choice of lower or upper per axis
+      // and each term grows with each q[a] (rounding is monotone), so the corner taking the
+      // larger q[a] on every axis gives all three: three axes instead of eight corners, the
+      // same bits. (Unless something is not finite, where a NaN could pick otherwise: then
+      // the eight corners.)
+      Vec3 far;
+      for (int a = 0; a < 3; ++a)
+        far[a] = std::max(std::abs(box.lower[a] - ray.origin[a]), std::abs(box.upper[a] - ray.origin[a]));
+      if (std::isfinite(far.x + far.y + far.z + sx + sy + sz)) {
+        tFar = std::abs(sz) * far[kz];
+        lx = far[kx] + std::abs(sx) * far[kz];
+        ly = far[ky] + std::abs(sy) * far[kz];
+      } else {
+        for (int corner = 0; corner < 8; ++corner) {
+          const Point3 c((corner & 1) ? box.upper.x : box.lower.x, (corner & 2) ? box.upper.y : box.lower.y,
+                         (corner & 4) ? box.upper.z : box.lower.z);
+          const Vec3 q = glm::abs(c - ray.origin);
+          tFar = std::max(tFar, std::abs(sz) * q[kz]);
+          lx = std::max(lx, q[kx] + std::abs(sx) * q[kz]);
+          ly = std::max(ly, q[ky] + std::abs(sy) * q[kz]);
+        }
       }
       const Vec3 e = originError + tFar * directionError;
       const double dx = e[kx] + std::abs(sx) * e[kz];
