@@ -177,7 +177,7 @@ std::uint32_t EmbreeTriangles::nearestPacket(std::span<const Ray> rays, double t
                                              std::span<const ExactTriangleTest* const> exact,
                                              std::span<Nearest> out) const {
   GroupTest groups[32];
-  const PrimitiveTest* tests[32] = {};
+  const PrimitiveTest* tests[32];
   EmbreeBvh::Nearest hits[32];
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);

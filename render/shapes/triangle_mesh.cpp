@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstddef>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -390,14 +391,14 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& 
 std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tMin,
                                             std::span<const double> tMax, std::uint32_t lanes,
                                             std::span<ShapeHit> hits) const {
-  RayTest tests[32];
-  const ExactTriangleTest* exact[32] = {};
+  // Made for the lanes traced only (a test is a few hundred bytes).
+  std::optional<RayTest> tests[32];
+  const ExactTriangleTest* exact[32];
   std::uint32_t traced = 0;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as intersect()
-    tests[i] = RayTest(*this, rays[std::size_t(i)]);
-    exact[i] = &tests[i];
+    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)]);
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
@@ -407,7 +408,7 @@ std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tM
       embree_.nearestPacket(rays, tMin, tMax, traced, std::span(exact, n), std::span(nearest, n));
   for (std::uint32_t left = found; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
-    const RayTest::Best& best = tests[i].best();
+    const RayTest::Best& best = tests[i]->best();
     if (!best.found || best.triangle != nearest[i].triangle || best.t != nearest[i].t) {
       throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
     }
