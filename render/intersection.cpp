@@ -132,13 +132,42 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
+  Ray objectRays[packetCapacity];
+  ShapeHit shapeHits[packetCapacity];
   bvh_.traversePacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
+    if (entry.csg >= 0) {
+      for (std::uint32_t left = met; left != 0; left &= left - 1) {
+        const int i = std::countr_zero(left);
+        // As intersect's test, ray by ray.
+        if (!boxMet && !boxTests[i].meets(entry.worldBounds, 0.0, limits[i])) continue;
+        if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) limits[i] = nearest[i].t;
+      }
+      return;
+    }
+    // A shape: the rays intersect's test would test, into object space as testEntry makes
+    // them, through the shape's packet entry (a mesh's through Embree's packets), each hit
+    // kept as testEntry keeps it.
+    std::uint32_t tested = 0;
     for (std::uint32_t left = met; left != 0; left &= left - 1) {
       const int i = std::countr_zero(left);
-      // As intersect's test, ray by ray.
       if (!boxMet && !boxTests[i].meets(entry.worldBounds, 0.0, limits[i])) continue;
-      if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) limits[i] = nearest[i].t;
+      countIntersectionTest(entry.statsKind);
+      objectRays[i] = entry.object->worldFromObject.applyInverseToRay(rays[std::size_t(i)]);
+      tested |= 1u << i;
+    }
+    if (tested == 0) return;
+    const std::uint32_t hit = entry.object->shape->intersectPacket(
+        std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
+        std::span<const double>(limits, std::size_t(count)), tested,
+        std::span<ShapeHit>(shapeHits, std::size_t(count)));
+    for (std::uint32_t left = hit; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      countIntersectionHit(entry.statsKind);
+      nearest[i].t = shapeHits[i].t;
+      nearest[i].entry = &entry;
+      nearest[i].hit = CsgHit{shapeHits[i], entry.object, false};
+      limits[i] = nearest[i].t;
     }
   });
   for (int i = 0; i < count; ++i)

@@ -1,0 +1,145 @@
+// Camera rays in packets through a scene of meshes: SceneIntersector::intersectPacket hands
+// the rays that meet a mesh object to the mesh's packet entry (TriangleMesh::intersectPacket,
+// Embree's packets), and each ray's hit is still, bit for bit, the one intersect() finds for
+// it alone, with the same statistics.
+#include "render/intersection.hpp"
+#include "render/render_statistics.hpp"
+#include "render/shapes/plane.hpp"
+#include "render/shapes/sphere.hpp"
+#include "render/shapes/triangle_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace hillray {
+namespace {
+
+// A closed UV sphere of radius 1, smooth (a normal per vertex) when `smooth`.
+MeshData uvSphere(int slices, int stacks, bool smooth) {
+  MeshData m;
+  const double pi = 3.14159265358979323846;
+  for (int j = 0; j <= stacks; ++j) {
+    const double theta = pi * j / stacks;
+    for (int i = 0; i < slices; ++i) {
+      const double phi = 2 * pi * i / slices;
+      m.positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+    }
+  }
+  if (smooth) m.normals = m.positions;
+  for (int j = 0; j < stacks; ++j)
+    for (int i = 0; i < slices; ++i) {
+      const std::uint32_t a = j * slices + i, b = j * slices + (i + 1) % slices, c = a + slices, d = b + slices;
+      const auto n = [&](std::uint32_t v) { return smooth ? std::int32_t(v) : -1; };
+      if (j > 0) m.triangles.push_back({{a, b, d}, {n(a), n(b), n(d)}});
+      if (j < stacks - 1) m.triangles.push_back({{a, d, c}, {n(a), n(d), n(c)}});
+    }
+  return m;
+}
+
+SceneObject placed(std::shared_ptr<const Shape> shape, const Transform& worldFromObject) {
+  SceneObject object;
+  object.shape = std::move(shape);
+  object.worldFromObject = worldFromObject;
+  return object;
+}
+
+// Meshes (two shared by many objects, smooth and flat), spheres, a Boolean with a mesh
+// operand and a plane, scattered over [-20, 20]^3.
+Scene meshScene(std::mt19937_64& random, int count) {
+  std::uniform_real_distribution<double> position(-20.0, 20.0);
+  std::uniform_real_distribution<double> size(0.3, 4.0);
+  std::uniform_real_distribution<double> angle(0.0, 360.0);
+  const auto smooth = std::make_shared<TriangleMesh>(uvSphere(40, 20, true));
+  const auto flat = std::make_shared<TriangleMesh>(uvSphere(24, 12, false));
+  const auto sphere = std::make_shared<Sphere>();
+  Scene scene;
+  for (int i = 0; i < count; ++i) {
+    const Transform where =
+        Transform::translate(Vec3(position(random), position(random), position(random))) *
+        Transform::rotate(angle(random), Vec3(position(random), position(random), 1.0)) *
+        Transform::scale(Vec3(size(random), size(random), size(random)));
+    switch (i % 5) {
+      case 0:
+      case 1: scene.objects.push_back(placed(smooth, where)); break;
+      case 2: scene.objects.push_back(placed(flat, where)); break;
+      case 3: scene.objects.push_back(placed(sphere, where)); break;
+      default: {
+        SceneObject difference;
+        difference.operation = BooleanOperation::differenceOf;
+        difference.operands = {placed(flat, where),
+                               placed(sphere, where * Transform::translate(Vec3(0.5, 0.0, 0.0)))};
+        scene.objects.push_back(std::move(difference));
+      }
+    }
+  }
+  scene.objects.push_back(placed(std::make_shared<Plane>(), Transform::translate(Vec3(0, 0, -25))));
+  return scene;
+}
+
+bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool sameBits(const Vec3& a, const Vec3& b) { return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z); }
+
+TEST(MeshPackets, SceneIntersectorGivesEachRayItsOwnHitBitForBit) {
+  std::mt19937_64 random(7);
+  for (int count : {1, 6, 60}) {
+    const Scene scene = meshScene(random, count);
+    const SceneIntersector intersector(scene);
+    std::uniform_real_distribution<double> position(-30.0, 30.0);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_int_distribution<int> width(1, SceneIntersector::packetCapacity);
+    int hits = 0, meshHits = 0;
+    for (int p = 0; p < 500; ++p) {
+      // A fan from one eye towards one object (camera rays of neighbouring pixels), or rays
+      // from anywhere with one sign per axis.
+      const int n = width(random);
+      const Point3 eye(position(random), position(random), position(random));
+      const SceneObject& target = scene.objects[std::size_t(p) % scene.objects.size()];
+      const Point3 towards = target.isBoolean() ? Point3(0.0) : target.worldFromObject.applyToPoint(Point3(0.0));
+      const Vec3 sign(unit(random) < 0 ? -1.0 : 1.0, unit(random) < 0 ? -1.0 : 1.0, unit(random) < 0 ? -1.0 : 1.0);
+      const double spread = p % 4 == 0 ? 0.3 : 0.03;
+      std::vector<Ray> rays;
+      for (int i = 0; i < n; ++i) {
+        if (p % 3 == 2) {
+          rays.push_back(Ray{Point3(position(random), position(random), position(random)),
+                             sign * glm::abs(Vec3(unit(random), unit(random), unit(random)))});
+        } else {
+          rays.push_back(Ray{eye, glm::normalize(towards - eye) + spread * Vec3(unit(random), unit(random), unit(random))});
+        }
+      }
+      std::vector<SurfaceInteraction> viaPacket(rays.size()), single(rays.size());
+      const ThreadCounters before = threadCounters();
+      const std::uint32_t found = intersector.intersectPacket(rays, viaPacket);
+      const ThreadCounters afterPacket = threadCounters();
+      threadCounters() = before;
+      for (int i = 0; i < n; ++i) {
+        const bool alone = intersector.intersect(rays[std::size_t(i)], infinity, single[std::size_t(i)]);
+        ASSERT_EQ(((found >> i) & 1u) != 0, alone) << count << " objects, packet " << p << " ray " << i;
+        if (!alone) continue;
+        ++hits;
+        const SurfaceInteraction& a = viaPacket[std::size_t(i)];
+        const SurfaceInteraction& b = single[std::size_t(i)];
+        ASSERT_TRUE(sameBits(a.t, b.t) && sameBits(a.point, b.point) && sameBits(a.pointError, b.pointError) &&
+                    sameBits(a.normal, b.normal) && sameBits(a.geometricNormal, b.geometricNormal) &&
+                    a.object == b.object)
+            << count << " objects, packet " << p << " ray " << i;
+        meshHits += b.object->shape != nullptr && b.object->shape->kind() == ShapeKind::mesh;
+      }
+      EXPECT_EQ(found >> n, 0u);
+      for (int k = 0; k < shapeKindIdCount; ++k) {
+        ASSERT_EQ(afterPacket.intersectionTests[k], threadCounters().intersectionTests[k]) << "packet " << p;
+        ASSERT_EQ(afterPacket.intersectionHits[k], threadCounters().intersectionHits[k]) << "packet " << p;
+      }
+    }
+    EXPECT_GT(hits, 1000) << count << " objects";     // the test tests something
+    EXPECT_GT(meshHits, 500) << count << " objects";  // most of it on meshes
+  }
+}
+
+}  // namespace
+}  // namespace hillray
