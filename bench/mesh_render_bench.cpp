@@ -15,8 +15,10 @@
 //   camera rays in packets of 16 (4 x 4 pixels, SceneIntersector::intersectPacket, as the
 //   renderer's `--aa none` batches them);
 // - raw Embree on those rays: rtcIntersect1 for the camera rays, rtcOccluded1 for the feelers,
-//   with Embree's default scene flags and with ROBUST, ROBUST | COMPACT; and the camera rays in
-//   packets of 16 (4 x 4 pixels, rtcIntersect16) for reference;
+//   with Embree's default scene flags and with ROBUST, ROBUST | COMPACT; the feelers again with
+//   their start moved off the surface (feelerOffset), as a renderer on raw Embree moves them,
+//   so that they give hillray's answers; and the camera rays in packets of 16 (4 x 4 pixels,
+//   rtcIntersect16) for reference;
 // - the ratios hillray / Embree (default flags, single rays), in CPU time (the process's user
 //   and system time over the step, every thread): on a machine shared with other work it
 //   moves much less than wall time, which is reported too.
@@ -130,7 +132,7 @@ void parallelFor(std::size_t count, const std::function<void(std::size_t, std::s
 }
 
 struct FloatRay {
-  float origin[3], direction[3], tMax;
+  float origin[3], direction[3], tNear = 0.0f, tMax;
 };
 
 FloatRay floatCopy(const Ray& ray, double tMax) {
@@ -143,6 +145,21 @@ FloatRay floatCopy(const Ray& ray, double tMax) {
   return f;
 }
 
+// How far a float feeler's first tNear is moved along it, in scene units, as a renderer built
+// on raw Embree would move it: the feelers' float origins, rounded from points just outside
+// the surface (hillray's, outside the hit point's error bound), fall behind it about half the
+// time, and from there Embree finds the surface they leave. A ten-thousandth of the sphere's
+// radius is far beyond the rounding (about 1e-7 here) and far below any other surface's
+// distance, so such feelers give the answers hillray's give (none blocked: a convex sphere lit
+// from outside).
+constexpr double feelerOffset = 1e-4;
+
+FloatRay offsetFeeler(const Ray& ray) {
+  FloatRay f = floatCopy(ray, 1.0);
+  f.tNear = static_cast<float>(feelerOffset / length(ray.direction));
+  return f;
+}
+
 RTCRay embreeRay(const FloatRay& f) {
   RTCRay r;
   r.org_x = f.origin[0];
@@ -151,7 +168,7 @@ RTCRay embreeRay(const FloatRay& f) {
   r.dir_x = f.direction[0];
   r.dir_y = f.direction[1];
   r.dir_z = f.direction[2];
-  r.tnear = 0.0f;
+  r.tnear = f.tNear;
   r.tfar = f.tMax;
   r.time = 0.0f;
   r.mask = ~0u;
@@ -420,9 +437,10 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  std::vector<FloatRay> cameraRays, shadowRays;
+  std::vector<FloatRay> cameraRays, shadowRays, offsetShadowRays;
   for (const Ray& ray : rays.camera) cameraRays.push_back(floatCopy(ray, infinity));
   for (const Ray& ray : rays.shadow) shadowRays.push_back(floatCopy(ray, 1.0));
+  for (const Ray& ray : rays.shadow) offsetShadowRays.push_back(offsetFeeler(ray));
 
   std::printf("# mesh_render_bench: %zu triangles, %dx%d, %d threads, median of %d runs\n\n",
               triangles, width, height, threads, runs);
@@ -439,7 +457,7 @@ int main(int argc, char** argv) {
                               {"ROBUST", RTC_SCENE_FLAG_ROBUST},
                               {"ROBUST|COMPACT", RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT)}};
   struct EmbreeResult {
-    TracedMedian single, packets;
+    TracedMedian single, packets, offsetFeelers;
   };
   std::vector<EmbreeResult> results;
   for (const Variant& variant : variants) {
@@ -450,12 +468,13 @@ int main(int argc, char** argv) {
       embree = buildEmbree(*mesh, variant.flags);
       embreeBuilds.push_back(embree.build);
     }
-    std::vector<Traced> single, packets;
+    std::vector<Traced> single, packets, offset;
     for (int r = 0; r < runs; ++r) {
       single.push_back(traceEmbree(embree.scene, cameraRays, shadowRays));
       packets.push_back(traceEmbreePackets(embree.scene, cameraRays));
+      offset.push_back(traceEmbree(embree.scene, {}, offsetShadowRays));
     }
-    results.push_back({medianOf(single), medianOf(packets)});
+    results.push_back({medianOf(single), medianOf(packets), medianOf(offset)});
     row((std::string("Embree build, ") + variant.name).c_str(), median(embreeBuilds),
         format("%.1f (Embree's BVH and triangles)", embree.bytesPerTriangle).c_str());
     rtcReleaseScene(embree.scene);
@@ -474,6 +493,8 @@ int main(int argc, char** argv) {
         format("%.0f", double(results[v].single.hits)).c_str());
     row(("Embree rtcOccluded1, shadow rays, " + name).c_str(), results[v].single.shadow, "",
         format("%.0f", double(results[v].single.blocked)).c_str());
+    row(("Embree rtcOccluded1, shadow rays moved off the surface (feelerOffset), " + name).c_str(),
+        results[v].offsetFeelers.shadow, "", format("%.0f", double(results[v].offsetFeelers.blocked)).c_str());
     row(("Embree rtcIntersect16, camera rays in 4x4 packets, " + name).c_str(),
         results[v].packets.camera, "", format("%.0f", double(results[v].packets.hits)).c_str());
   }
@@ -481,6 +502,12 @@ int main(int argc, char** argv) {
   std::printf("\nRatios (CPU time; wall time in brackets), against Embree with default flags, single rays:\n");
   std::printf("  hillray render / Embree camera + shadow rays: %.2f (%.2f)\n", render.cpu / embree.cpu,
               render.wall / embree.wall);
+  // The same with Embree's feelers moved off the surface, so that they answer as hillray's do.
+  const Timing embreeOffset{results[0].single.camera.wall + results[0].offsetFeelers.shadow.wall,
+                            results[0].single.camera.cpu + results[0].offsetFeelers.shadow.cpu};
+  std::printf("  hillray render / Embree camera + shadow rays moved off the surface (the same answers): "
+              "%.2f (%.2f)\n",
+              render.cpu / embreeOffset.cpu, render.wall / embreeOffset.wall);
   std::printf("  hillray intersector / Embree, camera + shadow rays: %.2f (%.2f)\n",
               hillray.total.cpu / embree.cpu, hillray.total.wall / embree.wall);
   std::printf("  hillray intersector / Embree, camera rays: %.2f (%.2f)\n",
