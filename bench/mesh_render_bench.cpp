@@ -11,10 +11,14 @@
 //   (Embree's memory monitor; hillray's figure includes its vertex and triangle arrays);
 // - hillray's render (renderScene, the time it reports: tiles traced and shaded);
 // - hillray's intersector alone on the render's rays: every camera ray (nearest hit) and every
-//   shadow feeler the render casts (any hit), the same rays Embree is given next;
+//   shadow feeler the render casts (any hit), the same rays Embree is given next; and the
+//   camera rays in packets of 16 (4 x 4 pixels, SceneIntersector::intersectPacket, as the
+//   renderer's `--aa none` batches them);
 // - raw Embree on those rays: rtcIntersect1 for the camera rays, rtcOccluded1 for the feelers,
-//   with Embree's default scene flags and with ROBUST, ROBUST | COMPACT; and the camera rays in
-//   packets of 16 (4 x 4 pixels, rtcIntersect16) for reference;
+//   with Embree's default scene flags and with ROBUST, ROBUST | COMPACT; the feelers again with
+//   their start moved off the surface (feelerOffset), as a renderer on raw Embree moves them,
+//   so that they give hillray's answers; and the camera rays in packets of 16 (4 x 4 pixels,
+//   rtcIntersect16) for reference;
 // - the ratios hillray / Embree (default flags, single rays), in CPU time (the process's user
 //   and system time over the step, every thread): on a machine shared with other work it
 //   moves much less than wall time, which is reported too.
@@ -29,6 +33,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -127,7 +132,7 @@ void parallelFor(std::size_t count, const std::function<void(std::size_t, std::s
 }
 
 struct FloatRay {
-  float origin[3], direction[3], tMax;
+  float origin[3], direction[3], tNear = 0.0f, tMax;
 };
 
 FloatRay floatCopy(const Ray& ray, double tMax) {
@@ -140,6 +145,21 @@ FloatRay floatCopy(const Ray& ray, double tMax) {
   return f;
 }
 
+// How far a float feeler's first tNear is moved along it, in scene units, as a renderer built
+// on raw Embree would move it: the feelers' float origins, rounded from points just outside
+// the surface (hillray's, outside the hit point's error bound), fall behind it about half the
+// time, and from there Embree finds the surface they leave. A ten-thousandth of the sphere's
+// radius is far beyond the rounding (about 1e-7 here) and far below any other surface's
+// distance, so such feelers give the answers hillray's give (none blocked: a convex sphere lit
+// from outside).
+constexpr double feelerOffset = 1e-4;
+
+FloatRay offsetFeeler(const Ray& ray) {
+  FloatRay f = floatCopy(ray, 1.0);
+  f.tNear = static_cast<float>(feelerOffset / length(ray.direction));
+  return f;
+}
+
 RTCRay embreeRay(const FloatRay& f) {
   RTCRay r;
   r.org_x = f.origin[0];
@@ -148,7 +168,7 @@ RTCRay embreeRay(const FloatRay& f) {
   r.dir_x = f.direction[0];
   r.dir_y = f.direction[1];
   r.dir_z = f.direction[2];
-  r.tnear = 0.0f;
+  r.tnear = f.tNear;
   r.tfar = f.tMax;
   r.time = 0.0f;
   r.mask = ~0u;
@@ -280,6 +300,22 @@ Traced traceEmbree(RTCScene scene, const std::vector<FloatRay>& camera,
       });
 }
 
+// hillray's camera rays in 4 x 4 pixel packets (SceneIntersector::intersectPacket); the count
+// is of rays that hit.
+Traced traceHillrayPackets(const SceneIntersector& intersector, const Rays& rays) {
+  const int blocksX = width / 4, blocksY = height / 4;
+  return trace(
+      std::size_t(blocksX) * blocksY, 0,
+      [&](std::size_t block) {
+        const int bx = int(block % blocksX) * 4, by = int(block / blocksX) * 4;
+        Ray packet[16];
+        SurfaceInteraction hits[16];
+        for (int k = 0; k < 16; ++k) packet[k] = rays.camera[std::size_t(by + k / 4) * width + bx + k % 4];
+        return std::size_t(std::popcount(intersector.intersectPacket(packet, hits)));
+      },
+      [](std::size_t) { return false; });
+}
+
 // Camera rays in 4 x 4 pixel packets (rtcIntersect16); the count is of rays that hit.
 Traced traceEmbreePackets(RTCScene scene, const std::vector<FloatRay>& camera) {
   const int blocksX = width / 4, blocksY = height / 4;
@@ -387,18 +423,24 @@ int main(int argc, char** argv) {
 
   const SceneIntersector intersector(scene);
   const Rays rays = renderRays(scene, intersector);
-  std::vector<Traced> hillrayRuns;
-  for (int r = 0; r < runs; ++r) hillrayRuns.push_back(traceHillray(intersector, rays));
+  std::vector<Traced> hillrayRuns, hillrayPacketRuns;
+  for (int r = 0; r < runs; ++r) {
+    hillrayRuns.push_back(traceHillray(intersector, rays));
+    hillrayPacketRuns.push_back(traceHillrayPackets(intersector, rays));
+  }
   const TracedMedian hillray = medianOf(hillrayRuns);
+  const TracedMedian hillrayPackets = medianOf(hillrayPacketRuns);
   if (hillrayOnly) {
-    std::printf("hillray intersector on the render's rays: %.3f s wall, %.3f s CPU (camera rays %.3f s CPU)\n",
-                hillray.total.wall, hillray.total.cpu, hillray.camera.cpu);
+    std::printf("hillray intersector on the render's rays: %.3f s wall, %.3f s CPU (camera rays %.3f s CPU, "
+                "in packets %.3f s CPU)\n",
+                hillray.total.wall, hillray.total.cpu, hillray.camera.cpu, hillrayPackets.camera.cpu);
     return 0;
   }
 
-  std::vector<FloatRay> cameraRays, shadowRays;
+  std::vector<FloatRay> cameraRays, shadowRays, offsetShadowRays;
   for (const Ray& ray : rays.camera) cameraRays.push_back(floatCopy(ray, infinity));
   for (const Ray& ray : rays.shadow) shadowRays.push_back(floatCopy(ray, 1.0));
+  for (const Ray& ray : rays.shadow) offsetShadowRays.push_back(offsetFeeler(ray));
 
   std::printf("# mesh_render_bench: %zu triangles, %dx%d, %d threads, median of %d runs\n\n",
               triangles, width, height, threads, runs);
@@ -415,7 +457,7 @@ int main(int argc, char** argv) {
                               {"ROBUST", RTC_SCENE_FLAG_ROBUST},
                               {"ROBUST|COMPACT", RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT)}};
   struct EmbreeResult {
-    TracedMedian single, packets;
+    TracedMedian single, packets, offsetFeelers;
   };
   std::vector<EmbreeResult> results;
   for (const Variant& variant : variants) {
@@ -426,12 +468,13 @@ int main(int argc, char** argv) {
       embree = buildEmbree(*mesh, variant.flags);
       embreeBuilds.push_back(embree.build);
     }
-    std::vector<Traced> single, packets;
+    std::vector<Traced> single, packets, offset;
     for (int r = 0; r < runs; ++r) {
       single.push_back(traceEmbree(embree.scene, cameraRays, shadowRays));
       packets.push_back(traceEmbreePackets(embree.scene, cameraRays));
+      offset.push_back(traceEmbree(embree.scene, {}, offsetShadowRays));
     }
-    results.push_back({medianOf(single), medianOf(packets)});
+    results.push_back({medianOf(single), medianOf(packets), medianOf(offset)});
     row((std::string("Embree build, ") + variant.name).c_str(), median(embreeBuilds),
         format("%.1f (Embree's BVH and triangles)", embree.bytesPerTriangle).c_str());
     rtcReleaseScene(embree.scene);
@@ -440,6 +483,8 @@ int main(int argc, char** argv) {
   row("hillray render (renderScene: trace and shade)", render);
   row("hillray intersector, camera rays (nearest hit)", hillray.camera, "",
       format("%.0f", double(hillray.hits)).c_str());
+  row("hillray intersector, camera rays in 4x4 packets (intersectPacket)", hillrayPackets.camera, "",
+      format("%.0f", double(hillrayPackets.hits)).c_str());
   row("hillray intersector, shadow rays (any hit)", hillray.shadow, "",
       format("%.0f", double(hillray.blocked)).c_str());
   for (std::size_t v = 0; v < results.size(); ++v) {
@@ -448,6 +493,8 @@ int main(int argc, char** argv) {
         format("%.0f", double(results[v].single.hits)).c_str());
     row(("Embree rtcOccluded1, shadow rays, " + name).c_str(), results[v].single.shadow, "",
         format("%.0f", double(results[v].single.blocked)).c_str());
+    row(("Embree rtcOccluded1, shadow rays moved off the surface (feelerOffset), " + name).c_str(),
+        results[v].offsetFeelers.shadow, "", format("%.0f", double(results[v].offsetFeelers.blocked)).c_str());
     row(("Embree rtcIntersect16, camera rays in 4x4 packets, " + name).c_str(),
         results[v].packets.camera, "", format("%.0f", double(results[v].packets.hits)).c_str());
   }
@@ -455,11 +502,28 @@ int main(int argc, char** argv) {
   std::printf("\nRatios (CPU time; wall time in brackets), against Embree with default flags, single rays:\n");
   std::printf("  hillray render / Embree camera + shadow rays: %.2f (%.2f)\n", render.cpu / embree.cpu,
               render.wall / embree.wall);
+  // The same with Embree's feelers moved off the surface, so that they answer as hillray's do.
+  const Timing embreeOffset{results[0].single.camera.wall + results[0].offsetFeelers.shadow.wall,
+                            results[0].single.camera.cpu + results[0].offsetFeelers.shadow.cpu};
+  std::printf("  hillray render / Embree camera + shadow rays moved off the surface (the same answers): "
+              "%.2f (%.2f)\n",
+              render.cpu / embreeOffset.cpu, render.wall / embreeOffset.wall);
   std::printf("  hillray intersector / Embree, camera + shadow rays: %.2f (%.2f)\n",
               hillray.total.cpu / embree.cpu, hillray.total.wall / embree.wall);
   std::printf("  hillray intersector / Embree, camera rays: %.2f (%.2f)\n",
               hillray.camera.cpu / results[0].single.camera.cpu,
               hillray.camera.wall / results[0].single.camera.wall);
+  std::printf("  hillray intersector / Embree, camera rays, both in packets of 16: %.2f (%.2f)\n",
+              hillrayPackets.camera.cpu / results[0].packets.camera.cpu,
+              hillrayPackets.camera.wall / results[0].packets.camera.wall);
+  std::printf("  hillray intersector, camera rays in packets / Embree single camera rays: %.2f (%.2f)\n",
+              hillrayPackets.camera.cpu / results[0].single.camera.cpu,
+              hillrayPackets.camera.wall / results[0].single.camera.wall);
+  std::printf("  hillray intersector, camera packets + shadow rays / Embree single rays: %.2f (%.2f)\n",
+              (hillrayPackets.camera.cpu + hillray.shadow.cpu) / embree.cpu,
+              (hillrayPackets.camera.wall + hillray.shadow.wall) / embree.wall);
+  std::printf("  hillray camera packets of 16 / single camera rays: %.2f\n",
+              hillrayPackets.camera.cpu / hillray.camera.cpu);
   std::printf("  Embree ROBUST|COMPACT / default, camera + shadow rays: %.2f\n",
               results[2].single.total.cpu / embree.cpu);
   std::printf("  Embree camera packets of 16 / single camera rays: %.2f\n",

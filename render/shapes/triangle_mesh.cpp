@@ -4,8 +4,10 @@
 #include "render/shapes/triangle_edge_filter.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -68,13 +70,28 @@ struct TriangleMesh::RayPrecomputation {
     sy = -d[ky] * sz;
     if (hasError && !box.empty()) {
       double tFar = 0.0, lx = 0.0, ly = 0.0;
-      for (int corner = 0; corner < 8; ++corner) {
-        const Point3 c((corner & 1) ? box.upper.x : box.lower.x, (corner & 2) ? box.upper.y : box.lower.y,
-                       (corner & 4) ? box.upper.z : box.lower.z);
-        const Vec3 q = glm::abs(c - ray.origin);
-        tFar = std::max(tFar, std::abs(sz) * q[kz]);
-        lx = std::max(lx, q[kx] + std::abs(sx) * q[kz]);
-        ly = std::max(ly, q[ky] + std::abs(sy) * q[kz]);
+      // The largest of |sz| q[kz], q[kx] + |sx| q[kz], q[ky] + |sy| q[kz] over the box's
+      // corners c, q = |c - origin|. The corners are every choice of lower or upper per axis
+      // and each term grows with each q[a] (rounding is monotone), so the corner taking the
+      // larger q[a] on every axis gives all three: three axes instead of eight corners, the
+      // same bits. (Unless something is not finite, where a NaN could pick otherwise: then
+      // the eight corners.)
+      Vec3 far;
+      for (int a = 0; a < 3; ++a)
+        far[a] = std::max(std::abs(box.lower[a] - ray.origin[a]), std::abs(box.upper[a] - ray.origin[a]));
+      if (std::isfinite(far.x + far.y + far.z + sx + sy + sz)) {
+        tFar = std::abs(sz) * far[kz];
+        lx = far[kx] + std::abs(sx) * far[kz];
+        ly = far[ky] + std::abs(sy) * far[kz];
+      } else {
+        for (int corner = 0; corner < 8; ++corner) {
+          const Point3 c((corner & 1) ? box.upper.x : box.lower.x, (corner & 2) ? box.upper.y : box.lower.y,
+                         (corner & 4) ? box.upper.z : box.lower.z);
+          const Vec3 q = glm::abs(c - ray.origin);
+          tFar = std::max(tFar, std::abs(sz) * q[kz]);
+          lx = std::max(lx, q[kx] + std::abs(sx) * q[kz]);
+          ly = std::max(ly, q[ky] + std::abs(sy) * q[kz]);
+        }
       }
       const Vec3 e = originError + tFar * directionError;
       const double dx = e[kx] + std::abs(sx) * e[kz];
@@ -298,7 +315,8 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
 // is the least (t, triangle) of all hits found, which is that one.
 class TriangleMesh::RayTest final : public ExactTriangleTest {
  public:
-  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(mesh), ray_(ray) {}
+  RayTest() = default;
+  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(&mesh), ray_(&ray) {}
 
   bool nearest(std::uint32_t first, std::uint32_t end, double tMin, double tMax, double& t,
                std::uint32_t& triangle) const override {
@@ -306,7 +324,7 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
     for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
       const std::uint32_t candidate = first + std::uint32_t(__builtin_ctz(left));
       double hitT, b[3];
-      if (!mesh_.testTriangle(candidate, pre_, tMin, tMax, hitT, b)) continue;
+      if (!mesh_->testTriangle(candidate, pre_, tMin, tMax, hitT, b)) continue;
       if (!found || hitT < t) {  // ascending indices: of equal t the first is the lowest
         found = true;
         t = hitT;
@@ -322,7 +340,7 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   bool any(std::uint32_t first, std::uint32_t end, double tMin, double tMax) const override {
     for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
       double t, b[3];
-      if (mesh_.testTriangle(first + std::uint32_t(__builtin_ctz(left)), pre_, tMin, tMax, t, b))
+      if (mesh_->testTriangle(first + std::uint32_t(__builtin_ctz(left)), pre_, tMin, tMax, t, b))
         return true;
     }
     return false;
@@ -342,15 +360,15 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   unsigned candidates(std::uint32_t first, std::uint32_t end) const {
     static_assert(EmbreeTriangles::groupSize <= TriangleEdgeFilter::width);
     if (!ready_) {
-      pre_ = RayPrecomputation(ray_, mesh_.largestCoordinate_, mesh_.bounds_);
+      pre_ = RayPrecomputation(*ray_, mesh_->largestCoordinate_, mesh_->bounds_);
       ready_ = true;
     }
-    return pre_.filter.mayPass(&mesh_.positions_.data()->x, &mesh_.triangles_[first],
+    return pre_.filter.mayPass(&mesh_->positions_.data()->x, &mesh_->triangles_[first],
                                sizeof(MeshData::Triangle), end - first);
   }
 
-  const TriangleMesh& mesh_;
-  const Ray& ray_;
+  const TriangleMesh* mesh_ = nullptr;
+  const Ray* ray_ = nullptr;
   mutable bool ready_ = false;
   mutable RayPrecomputation pre_;
   mutable Best best_;
@@ -368,6 +386,37 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& 
   }
   fillHit(nearest.triangle, ray, best.t, best.b, hit);
   return true;
+}
+
+std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tMin,
+                                            std::span<const double> tMax, std::uint32_t lanes,
+                                            std::span<ShapeHit> hits) const {
+  // Made for the lanes traced only (a test is a few hundred bytes).
+  std::optional<RayTest> tests[32];
+  const ExactTriangleTest* exact[32];
+  std::uint32_t traced = 0;
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as intersect()
+    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)]);
+    traced |= 1u << i;
+  }
+  if (traced == 0) return 0;
+  const std::size_t n = rays.size();
+  EmbreeTriangles::Nearest nearest[32];
+  const std::uint32_t found =
+      embree_.nearestPacket(rays, tMin, tMax, traced, std::span(exact, n), std::span(nearest, n));
+  for (std::uint32_t left = found; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    const RayTest::Best& best = tests[i]->best();
+    if (!best.found || best.triangle != nearest[i].triangle || best.t != nearest[i].t) {
+      throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
+    }
+    MeshHit full;
+    fillHit(nearest[i].triangle, rays[std::size_t(i)], best.t, best.b, full);
+    hits[std::size_t(i)] = full.hit;
+  }
+  return found;
 }
 
 bool TriangleMesh::occludes(const Ray& ray, double tMin, double tMax) const {
