@@ -166,7 +166,12 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
-  Ray objectRays[packetCapacity];
+  // Only the lanes a shape's test is for are set and read: left unset, not built 16 at a time.
+  union ObjectRays {
+    ObjectRays() {}
+    Ray rays[packetCapacity];
+  } unsetRays;
+  Ray* const objectRays = unsetRays.rays;
   ShapeHit shapeHits[packetCapacity];
   bvh_.traversePacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
