@@ -1,6 +1,7 @@
 #include "render/intersection.hpp"
 
 #include "render/float_error.hpp"
+#include "render/float_error_rows.hpp"
 #include "render/render_statistics.hpp"
 
 #include <bit>
@@ -116,11 +117,12 @@ bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& intera
   const SceneObject& object = *nearest.hit.object;
   const Transform& worldFromObject = object.worldFromObject;
   interaction.t = hit.t;
-  interaction.point = transformPointWithError(worldFromObject.matrix(), hit.point, hit.pointError,
-                                              interaction.pointError);
+  // float_error.hpp's bounds, two rows at a time (render/float_error_rows.hpp: the same bits).
+  interaction.point = transformPointWithErrorByRows(worldFromObject.matrix(), hit.point,
+                                                    hit.pointError, interaction.pointError);
   // Spawned rays go back into object space: their offset must clear that rounding too.
-  interaction.pointError += objectRoundTripError(worldFromObject.matrix(), worldFromObject.inverse(),
-                                                 interaction.point, hit.point);
+  interaction.pointError += objectRoundTripErrorByRows(
+      worldFromObject.matrix(), worldFromObject.inverse(), interaction.point, hit.point);
   const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
   interaction.normal = orientation * normals.worldNormalOf(worldFromObject, hit.normal);
   // Every shape but a smooth mesh gives the same vector twice: transformed once (bit for bit
