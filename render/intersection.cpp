@@ -6,6 +6,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <new>
 #include <type_traits>
 #include <utility>
 
@@ -175,6 +176,18 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
   } unsetRays;
   Ray* const objectRays = unsetRays.rays;
   ShapeHit shapeHits[packetCapacity];
+  // The lanes whose nearest hit so far is still in shapeHits (nearest[i].hit.hit not yet
+  // copied from it): copied before the slots are next written, or at the end.
+  // Copying right after the shape's test read the hit back while its stores were in flight,
+  // which stalled (a fifth of a packet's walk).
+  std::uint32_t inSlot = 0;
+  const auto takeFromSlots = [&](std::uint32_t lanes) {
+    for (std::uint32_t left = lanes & inSlot; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      nearest[i].hit.hit = shapeHits[i];
+    }
+    inSlot &= ~lanes;
+  };
   bvh_.traversePacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
     if (entry.csg >= 0) {
@@ -182,7 +195,10 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
         const int i = std::countr_zero(left);
         // As intersect's test, ray by ray.
         if (!boxMet && !boxTests[i].meets(entry.worldBounds, 0.0, limits[i])) continue;
-        if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) limits[i] = nearest[i].t;
+        if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) {
+          limits[i] = nearest[i].t;
+          inSlot &= ~(1u << i);  // the Boolean's hit is the nearest now
+        }
       }
       return;
     }
@@ -194,10 +210,13 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
       const int i = std::countr_zero(left);
       if (!boxMet && !boxTests[i].meets(entry.worldBounds, 0.0, limits[i])) continue;
       countIntersectionTest(entry.statsKind);
-      objectRays[i] = entry.object->worldFromObject.applyInverseToRay(rays[std::size_t(i)]);
+      // Made in place (a copy of the returned ray would read it back while its stores were
+      // in flight, as above).
+      new (&objectRays[i]) Ray(entry.object->worldFromObject.applyInverseToRay(rays[std::size_t(i)]));
       tested |= 1u << i;
     }
     if (tested == 0) return;
+    takeFromSlots(all);  // the shape may write any lane's slot (Shape::intersectPacket)
     const std::uint32_t hit = entry.object->shape->intersectPacket(
         std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
         std::span<const double>(limits, std::size_t(count)), tested,
@@ -207,10 +226,13 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
       countIntersectionHit(entry.statsKind);
       nearest[i].t = shapeHits[i].t;
       nearest[i].entry = &entry;
-      nearest[i].hit = CsgHit{shapeHits[i], entry.object, false};
+      nearest[i].hit.object = entry.object;
+      nearest[i].hit.flipped = false;
       limits[i] = nearest[i].t;
     }
+    inSlot |= hit;
   });
+  takeFromSlots(all);
   NormalMemo normals;
   for (int i = 0; i < count; ++i)
     if (finish(nearest[i], interactions[std::size_t(i)], normals)) found |= 1u << i;
