@@ -242,6 +242,10 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
 bool SceneIntersector::blocks(const Entry& entry, const Ray& ray, const RayBoxTest& boxTest,
                               double limit, bool boxMet) const {
   if (!boxMet && !boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
+  return blocksInside(entry, ray, limit);
+}
+
+bool SceneIntersector::blocksInside(const Entry& entry, const Ray& ray, double limit) const {
   if (entry.csg >= 0) {
     Nearest nearest;
     return testEntry(entry, ray, limit, nearest);
@@ -267,14 +271,13 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
                                                std::span<const double> tMax) const {
   const int count = int(rays.size());
   std::uint32_t blocked = 0;
-  RayBoxTest boxTests[packetCapacity];
-  RayBoxTest::forRays(rays.data(), count, boxTests);
-  if (count < 2 || !RayPacketBoxTest::sameSigns(boxTests, count)) {
+  if (count == 0) return 0;
+  const RayPacketBoxTest packet(rays.data(), count);
+  if (count < 2 || !packet.sameSigns()) {
     for (int i = 0; i < count; ++i)
-      if (occluded(rays[i], boxTests[i], tMax[i])) blocked |= 1u << i;
+      if (occluded(rays[i], packet.lane(i), tMax[i])) blocked |= 1u << i;
     return blocked;
   }
-  const RayPacketBoxTest packet(boxTests, count);
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = tMax[i < count ? i : 0];
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
@@ -283,8 +286,10 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
     std::uint32_t stopped = 0;
     for (std::uint32_t left = met; left != 0; left &= left - 1) {
       const int i = std::countr_zero(left);
-      // As occluded's test, ray by ray.
-      if (blocks(entry, rays[std::size_t(i)], boxTests[i], limits[i], boxMet)) stopped |= 1u << i;
+      // As occluded's test, ray by ray (the ray's own box test only where the leaf's box is
+      // not the object's).
+      if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
+      if (blocksInside(entry, rays[std::size_t(i)], limits[i])) stopped |= 1u << i;
     }
     return stopped;
   });

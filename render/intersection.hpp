@@ -82,6 +82,8 @@ class SceneIntersector {
   // to meet its box).
   bool blocks(const Entry& entry, const Ray& ray, const RayBoxTest& boxTest, double limit,
               bool boxMet) const;
+  // The same once the ray is known to meet the entry's box.
+  bool blocksInside(const Entry& entry, const Ray& ray, double limit) const;
   bool occluded(const Ray& ray, const RayBoxTest& boxTest, double tMax) const;
   bool finish(const Nearest& nearest, SurfaceInteraction& interaction, NormalMemo& normals) const;
 

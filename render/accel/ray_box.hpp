@@ -64,15 +64,8 @@ class RayBoxTest {
     for (; i + 1 < count; i += 2) {
       for (int a = 0; a < 3; ++a) {
         const __m128d d = _mm_set_pd(rays[i + 1].direction[a], rays[i].direction[a]);
-        __m128d r = _mm_div_pd(_mm_set1_pd(1.0), d);
-        // d != 0 (true for NaN) and r not below infinity in magnitude (infinite or NaN).
-        const __m128d magnitude = _mm_andnot_pd(_mm_set1_pd(-0.0), r);
-        const __m128d overflow = _mm_and_pd(_mm_cmpneq_pd(d, _mm_setzero_pd()),
-                                            _mm_cmpnlt_pd(magnitude, _mm_set1_pd(infinity)));
-        r = _mm_or_pd(_mm_andnot_pd(overflow, r),
-                      _mm_and_pd(overflow, _mm_set1_pd(std::numeric_limits<double>::quiet_NaN())));
         alignas(16) double both[2];
-        _mm_store_pd(both, r);
+        _mm_store_pd(both, reciprocals(d));
         tests[i].setReciprocal(a, both[0]);
         tests[i + 1].setReciprocal(a, both[1]);
       }
@@ -80,6 +73,18 @@ class RayBoxTest {
       tests[i + 1].origin_ = rays[i + 1].origin;
     }
     if (i < count) tests[i] = RayBoxTest(rays[i]);
+  }
+
+  // The reciprocals of two direction components as the constructor makes each: 1 / d, and
+  // NaN where d is nonzero and that is not finite.
+  static __m128d reciprocals(__m128d d) {
+    const __m128d r = _mm_div_pd(_mm_set1_pd(1.0), d);
+    // d != 0 (true for NaN) and r not below infinity in magnitude (infinite or NaN).
+    const __m128d magnitude = _mm_andnot_pd(_mm_set1_pd(-0.0), r);
+    const __m128d overflow = _mm_and_pd(_mm_cmpneq_pd(d, _mm_setzero_pd()),
+                                        _mm_cmpnlt_pd(magnitude, _mm_set1_pd(infinity)));
+    return _mm_or_pd(_mm_andnot_pd(overflow, r),
+                     _mm_and_pd(overflow, _mm_set1_pd(std::numeric_limits<double>::quiet_NaN())));
   }
 
   // Does the ray meet the box for some t in [tMin, tMax]? (tMin >= 0)
@@ -109,6 +114,11 @@ class RayBoxTest {
   static constexpr double shrink = 1.0 - 2.0 * gamma(3);
 
  private:
+  friend class RayPacketBoxTest;
+  RayBoxTest(const Point3& origin, const Vec3& reciprocal) : origin_(origin) {
+    for (int a = 0; a < 3; ++a) setReciprocal(a, reciprocal[a]);
+  }
+
   void setReciprocal(int axis, double r) {
     reciprocal_[axis] = r;
     negative_[axis] = std::signbit(r);
@@ -129,6 +139,34 @@ class RayBoxTest {
 class RayPacketBoxTest {
  public:
   static constexpr int capacity = 16;
+
+  // Straight from the rays (count in 1..capacity), their reciprocals worked out as
+  // RayBoxTest's, two rays to a division, into the lanes (those past count copy ray 0): the
+  // same lanes as from the rays' own tests, without making those. Whether the rays share
+  // their signs is then sameSigns().
+  RayPacketBoxTest(const Ray* rays, int count) : count_(count), fourWide_(fourWide()) {
+    const int filled = (count + 3) & ~3;  // what meets() reads
+    for (int i = 0; i < filled; i += 2) {
+      const Ray& a = rays[i < count ? i : 0];
+      const Ray& b = rays[i + 1 < count ? i + 1 : 0];
+      for (int axis = 0; axis < 3; ++axis) {
+        const __m128d d = _mm_set_pd(b.direction[axis], a.direction[axis]);
+        _mm_store_pd(&reciprocal_[axis][i], RayBoxTest::reciprocals(d));
+        origin_[axis][i] = a.origin[axis];
+        origin_[axis][i + 1] = b.origin[axis];
+      }
+    }
+    unsigned agree = 0;  // axes on which every ray's sign is ray 0's
+    const unsigned all = (1u << filled) - 1u;
+    for (int axis = 0; axis < 3; ++axis) {
+      unsigned signs = 0;
+      for (int i = 0; i < filled; i += 2)
+        signs |= unsigned(_mm_movemask_pd(_mm_load_pd(&reciprocal_[axis][i]))) << i;
+      negative_[axis] = (signs & 1u) != 0;
+      agree += (signs == 0 || signs == all) ? 1u : 0u;
+    }
+    sameSigns_ = agree == 3;
+  }
 
   // From the rays' own tests (count in 1..capacity); lanes past count copy ray 0.
   RayPacketBoxTest(const RayBoxTest* rays, int count) : count_(count), fourWide_(fourWide()) {
@@ -181,6 +219,14 @@ class RayPacketBoxTest {
 
   bool negative(int axis) const { return negative_[axis]; }
   int count() const { return count_; }
+  // Made from rays: whether they agree on the sign of each reciprocal component (as the
+  // static sameSigns of their tests).
+  bool sameSigns() const { return sameSigns_; }
+  // Ray i's own test, as RayBoxTest(ray i) makes it.
+  RayBoxTest lane(int i) const {
+    return RayBoxTest(Point3(origin_[0][i], origin_[1][i], origin_[2][i]),
+                      Vec3(reciprocal_[0][i], reciprocal_[1][i], reciprocal_[2][i]));
+  }
 
   // Whether this processor runs AVX, with which meets() tests four rays to a register
   // (ray_box.cpp: the same operations in the same order, AVX's maximum, minimum and ordered
@@ -201,6 +247,7 @@ class RayPacketBoxTest {
 
   int count_;
   bool fourWide_;
+  bool sameSigns_ = true;
   alignas(32) double origin_[3][capacity];
   alignas(32) double reciprocal_[3][capacity];
   bool negative_[3];

@@ -187,9 +187,22 @@ TEST(RayBoxTest, PacketTestsGiveEachRayItsOwnAnswer) {
       const int special = pick(random);
       if (special == 0) d.x = sign.x * 0.0;           // parallel to the x slabs (a signed zero)
       if (special == 1 && sign.y > 0.0) d.y = 4e-320;  // reciprocal overflows: NaN
+      if (special == 2 && round % 5 == 0) d.z = -d.z;   // now and then a packet of mixed signs
       rays[i] = Ray{eye + 0.3 * Vec3(coordinate(random), coordinate(random), coordinate(random)), d};
       tests[i] = RayBoxTest(rays[i]);
       tMax[i] = pick(random) == 0 ? infinity : pick(random) == 0 ? 0.0 : 10.0 * magnitude(random);
+    }
+    // Made straight from the rays, the packet has the same lanes and the same sign check.
+    const RayPacketBoxTest fromRays(rays, count);
+    ASSERT_EQ(fromRays.sameSigns(), RayPacketBoxTest::sameSigns(tests, count)) << "round " << round;
+    for (int i = 0; i < count; ++i) {
+      const RayBoxTest lane = fromRays.lane(i);
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(lane.reciprocal()[a]),
+                  std::bit_cast<std::uint64_t>(tests[i].reciprocal()[a]));
+        ASSERT_EQ(lane.negative(a), tests[i].negative(a));
+        ASSERT_EQ(lane.origin()[a], tests[i].origin()[a]);
+      }
     }
     if (!RayPacketBoxTest::sameSigns(tests, count)) continue;
     const RayPacketBoxTest packet(tests, count);
@@ -204,6 +217,7 @@ TEST(RayBoxTest, PacketTestsGiveEachRayItsOwnAnswer) {
     const std::uint32_t active = std::uint32_t(random()) & ((1u << count) - 1u);
     const std::uint32_t answer = packet.meets(box, tMax, active);
     ASSERT_EQ(answer, packet.meetsTwoAtATime(box, tMax, active)) << "round " << round;
+    ASSERT_EQ(answer, fromRays.meets(box, tMax, active)) << "round " << round;
     for (int i = 0; i < count; ++i) {
       const bool asked = ((active >> i) & 1u) != 0;
       const bool alone = tests[i].meets(box, 0.0, tMax[i]);
