@@ -157,14 +157,13 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
                                                 std::span<SurfaceInteraction> interactions) const {
   const int count = int(rays.size());
   std::uint32_t found = 0;
-  RayBoxTest boxTests[packetCapacity];
-  RayBoxTest::forRays(rays.data(), count, boxTests);
-  if (count < 2 || !RayPacketBoxTest::sameSigns(boxTests, count)) {
+  if (count == 0) return 0;
+  const RayPacketBoxTest packet(rays.data(), count);
+  if (count < 2 || !packet.sameSigns()) {
     for (int i = 0; i < count; ++i)
       if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
     return found;
   }
-  const RayPacketBoxTest packet(boxTests, count);
   Nearest nearest[packetCapacity];
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
@@ -194,7 +193,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
       for (std::uint32_t left = met; left != 0; left &= left - 1) {
         const int i = std::countr_zero(left);
         // As intersect's test, ray by ray.
-        if (!boxMet && !boxTests[i].meets(entry.worldBounds, 0.0, limits[i])) continue;
+        if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
         if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) {
           limits[i] = nearest[i].t;
           inSlot &= ~(1u << i);  // the Boolean's hit is the nearest now
@@ -208,7 +207,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
     std::uint32_t tested = 0;
     for (std::uint32_t left = met; left != 0; left &= left - 1) {
       const int i = std::countr_zero(left);
-      if (!boxMet && !boxTests[i].meets(entry.worldBounds, 0.0, limits[i])) continue;
+      if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
       countIntersectionTest(entry.statsKind);
       // Made in place (a copy of the returned ray would read it back while its stores were
       // in flight, as above).

@@ -55,28 +55,11 @@ class RayBoxTest {
     }
   }
 
-  // RayBoxTest(rays[i]) for each of `count` rays, their divisions two rays at a time (SSE2's
-  // division is IEEE's correctly rounded one, so each reciprocal has the same bits; the
-  // overflow rule below gives the same NaN): the three divisions were a third of a shadow
-  // feeler's walk through a small scene.
-  static void forRays(const Ray* rays, int count, RayBoxTest* tests) {
-    int i = 0;
-    for (; i + 1 < count; i += 2) {
-      for (int a = 0; a < 3; ++a) {
-        const __m128d d = _mm_set_pd(rays[i + 1].direction[a], rays[i].direction[a]);
-        alignas(16) double both[2];
-        _mm_store_pd(both, reciprocals(d));
-        tests[i].setReciprocal(a, both[0]);
-        tests[i + 1].setReciprocal(a, both[1]);
-      }
-      tests[i].origin_ = rays[i].origin;
-      tests[i + 1].origin_ = rays[i + 1].origin;
-    }
-    if (i < count) tests[i] = RayBoxTest(rays[i]);
-  }
-
   // The reciprocals of two direction components as the constructor makes each: 1 / d, and
-  // NaN where d is nonzero and that is not finite.
+  // NaN where d is nonzero and that is not finite. SSE2's division is IEEE's correctly
+  // rounded one, so each has the constructor's bits (RayPacketBoxTest makes its lanes with
+  // it: the three divisions a ray were a third of a shadow feeler's walk through a small
+  // scene).
   static __m128d reciprocals(__m128d d) {
     const __m128d r = _mm_div_pd(_mm_set1_pd(1.0), d);
     // d != 0 (true for NaN) and r not below infinity in magnitude (infinite or NaN).

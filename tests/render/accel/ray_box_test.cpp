@@ -129,10 +129,11 @@ TEST(RayBoxTest, NeverRejectsABoxHoldingAPointOfTheRay) {
   EXPECT_GT(rejectedFarBoxes, 10000);
 }
 
-TEST(RayBoxTest, TestsForManyRaysAreEachRaysOwnBitForBit) {
-  // forRays' two-at-a-time divisions give each ray's reciprocals, signs and so its box
-  // answers exactly, the special directions included: +-0, a subnormal whose reciprocal
-  // overflows (NaN), infinite and NaN components, huge and tiny ones.
+TEST(RayBoxTest, PacketLanesAreEachRaysOwnTestBitForBit) {
+  // A packet made straight from its rays, two divisions at a time, gives each ray the
+  // reciprocals, signs and so the box answers of its own RayBoxTest, the special directions
+  // included: +-0, a subnormal whose reciprocal overflows (NaN), infinite and NaN
+  // components, huge and tiny ones.
   const double special[] = {0.0, -0.0, 5e-324, -4e-320, 1e-300, -1e300,
                             infinity, -infinity, std::numeric_limits<double>::quiet_NaN(), 1.0, -3.5};
   std::mt19937_64 random(11);
@@ -144,22 +145,22 @@ TEST(RayBoxTest, TestsForManyRaysAreEachRaysOwnBitForBit) {
   };
   const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
   for (int round = 0; round < 2000; ++round) {
-    const int count = 1 + round % 17;
+    const int count = 1 + round % RayPacketBoxTest::capacity;
     std::vector<Ray> rays;
     for (int i = 0; i < count; ++i)
       rays.push_back(Ray{Point3(coordinate(random), coordinate(random), coordinate(random)),
                          Vec3(component(), component(), component())});
-    RayBoxTest tests[17];
-    RayBoxTest::forRays(rays.data(), count, tests);
+    const RayPacketBoxTest packet(rays.data(), count);
     for (int i = 0; i < count; ++i) {
       const RayBoxTest alone(rays[std::size_t(i)]);
+      const RayBoxTest lane = packet.lane(i);
       for (int a = 0; a < 3; ++a) {
-        ASSERT_EQ(bits(tests[i].reciprocal()[a]), bits(alone.reciprocal()[a]))
+        ASSERT_EQ(bits(lane.reciprocal()[a]), bits(alone.reciprocal()[a]))
             << "round " << round << " ray " << i << " axis " << a << " d " << rays[std::size_t(i)].direction[a];
-        ASSERT_EQ(tests[i].negative(a), alone.negative(a));
-        ASSERT_EQ(bits(tests[i].origin()[a]), bits(alone.origin()[a]));
+        ASSERT_EQ(lane.negative(a), alone.negative(a));
+        ASSERT_EQ(bits(lane.origin()[a]), bits(alone.origin()[a]));
       }
-      EXPECT_EQ(tests[i].meets(unitBox, 0.0, infinity), alone.meets(unitBox, 0.0, infinity));
+      EXPECT_EQ(lane.meets(unitBox, 0.0, infinity), alone.meets(unitBox, 0.0, infinity));
     }
   }
 }
