@@ -38,10 +38,4 @@ PerspectiveCamera::PerspectiveCamera(const CameraSpec& spec, int width, int heig
   direction_ = d * (rightLength / std::tan(horizontal * (M_PI / 180.0) / 2.0) / 2.0);
 }
 
-Ray PerspectiveCamera::generateRay(double x, double y) const {
-  const double x0 = x / width_ - 0.5;
-  const double y0 = 0.5 - y / height_;
-  return Ray{eye_, glm::normalize(direction_ + x0 * right_ + y0 * up_)};
-}
-
 }  // namespace hillray

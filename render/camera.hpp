@@ -16,8 +16,19 @@ class PerspectiveCamera {
 
   // The primary ray through continuous image position (x, y): pixel (i, j) covers
   // [i, i+1] x [j, j+1] with j counted from the top, so its centre is (i + 0.5, j + 0.5).
-  // The direction is unit length.
-  Ray generateRay(double x, double y) const;
+  // The direction is unit length. Inline, so that a batch of camera rays is made straight
+  // into its array: called through a function, each ray came back in a stack slot written in
+  // 8- and 16-byte pieces and read again in others, a store-forwarding stall per ray.
+  Ray generateRay(double x, double y) const { return rayThrough(screenX(x), screenY(y)); }
+
+  // generateRay in its parts, for a batch whose samples share a row (one division less per
+  // ray, the same bits): the offsets from the view's centre across and up, in units of right
+  // and up, and the ray through them.
+  double screenX(double x) const { return x / width_ - 0.5; }
+  double screenY(double y) const { return 0.5 - y / height_; }
+  Ray rayThrough(double screenX, double screenY) const {
+    return Ray{eye_, glm::normalize(direction_ + screenX * right_ + screenY * up_)};
+  }
 
   // Where every primary ray starts.
   const Point3& eye() const { return eye_; }

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -78,12 +79,24 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
           &intersector = context.intersector](
              std::span<const SamplePosition> positions, std::span<Color> colours) {
     constexpr std::size_t capacity = SceneIntersector::packetCapacity;
-    Ray rays[capacity];
-    SurfaceInteraction hits[capacity];
+    // Each thread's, kept from batch to batch: made afresh, their default values were written
+    // for every batch (2 KB per 16 pixels), and every field is overwritten before it is read.
+    thread_local Ray rays[capacity];
+    thread_local SurfaceInteraction hits[capacity];
+    // Samples of a row share their y: its screen offset is divided out once for them
+    // (generateRay's own arithmetic, so the same bits).
+    double rowY = std::numeric_limits<double>::quiet_NaN();
+    double screenY = 0.0;
     for (std::size_t first = 0; first < positions.size(); first += capacity) {
       const std::size_t n = std::min(capacity, positions.size() - first);
-      for (std::size_t i = 0; i < n; ++i)
-        rays[i] = camera.generateRay(positions[first + i].x, positions[first + i].y);
+      for (std::size_t i = 0; i < n; ++i) {
+        const SamplePosition& position = positions[first + i];
+        if (!(position.y == rowY)) {
+          rowY = position.y;
+          screenY = camera.screenY(rowY);
+        }
+        rays[i] = camera.rayThrough(camera.screenX(position.x), screenY);
+      }
       const std::uint32_t met = intersector.intersectPacket(std::span<const Ray>(rays, n),
                                                             std::span<SurfaceInteraction>(hits, n));
       for (std::size_t i = 0; i < n; ++i)

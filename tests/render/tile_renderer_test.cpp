@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -126,6 +128,33 @@ INSTANTIATE_TEST_SUITE_P(Methods, TileSetsTest,
                          [](const ::testing::TestParamInfo<AntialiasingMethod>& info) {
                            return std::string(antialiasingMethod(info.param).name);
                          });
+
+// `none` traces a tile's camera rays in batches of 4x4 pixels (packets of 16 through the scene,
+// the screen offset of a row's y divided out once); `grid` with one sample per pixel traces the
+// same pixel centres a batch of one each, each ray alone: every pixel bit for bit the same.
+TEST(TileRendererTest, CameraRaysInBatchesGiveTheOneAtATimePixels) {
+  const Scene scene = testScene();
+  for (const int width : {75, 64, 3}) {
+    RenderSettings batched = settingsFor(AntialiasingMethod::none);
+    batched.width = width;
+    batched.height = 41;
+    RenderSettings alone = batched;
+    alone.antialiasing.method = AntialiasingMethod::grid;
+    alone.antialiasing.samplesPerAxis = 1;
+    const Image a = renderScene(scene, batched);
+    const Image b = renderScene(scene, alone);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    int lit = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+      for (int c = 0; c < 3; ++c)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(a.pixels[i][c]), std::bit_cast<std::uint64_t>(b.pixels[i][c]))
+            << "pixel " << i << " of " << width << " wide";
+      lit += a.alpha[i] != 0.0;
+    }
+    EXPECT_GT(lit, 0);
+    EXPECT_EQ(a.alpha, b.alpha);
+  }
+}
 
 TEST(TileRendererTest, WideFilterTilesMatchTheWholeRender) {
   const Scene scene = testScene();
