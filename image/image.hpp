@@ -4,6 +4,7 @@
 #include "image/color.hpp"
 #include "platform/large_buffer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -30,17 +31,21 @@ struct Image {
   const Color& at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
 };
 
+// The value clamped to [0, 1], NaN to 0: std::max(0, NaN) is its first argument, and both
+// compile to a branch-free maxsd/minsd.
+inline double clampedUnit(double v) { return std::min(1.0, std::max(0.0, v)); }
+
 // floor(255 * clamp(v, 0, 1) + 0.5) in double: POV-Ray's rounding with File_Gamma=1.0
-// (povray-reference.md section 2), round half up.
+// (povray-reference.md section 2), round half up. The sum lies in [0.5, 255.5], where
+// truncation towards zero is floor: one conversion instead of an inlined floor's tests.
 inline std::uint8_t quantise8(double v) {
-  const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;  // NaN maps to 0
-  return static_cast<std::uint8_t>(std::floor(255.0 * clamped + 0.5));
+  return static_cast<std::uint8_t>(static_cast<int>(255.0 * clampedUnit(v) + 0.5));
 }
 
-// floor(65535 * clamp(v, 0, 1) + 0.5) in double: POV-Ray's +FN16 rounding, round half up.
+// floor(65535 * clamp(v, 0, 1) + 0.5) in double: POV-Ray's +FN16 rounding, round half up
+// (truncation again, the sum in [0.5, 65535.5]).
 inline std::uint16_t quantise16(double v) {
-  const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;  // NaN maps to 0
-  return static_cast<std::uint16_t>(std::floor(65535.0 * clamped + 0.5));
+  return static_cast<std::uint16_t>(static_cast<int>(65535.0 * clampedUnit(v) + 0.5));
 }
 
 // An image of 8-bit channels, as read from or written to a file.

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -64,6 +65,40 @@ TEST(ImageIoQuantise, RoundsHalfStepsUpAndClamps) {
   EXPECT_EQ(quantise8(1.0), 255);
   EXPECT_EQ(quantise8(0.0), 0);
   EXPECT_EQ(quantise8(std::numeric_limits<double>::quiet_NaN()), 0);
+}
+
+// The quantisers' definition, floor of the scaled, clamped value plus a half, against what
+// they compute (a truncation, branch-free clamps), on the values where they could part: every
+// half step and its neighbours, zeros, NaN, infinities, subnormals, and random values.
+TEST(ImageIoQuantise, AgreesWithFloorOfTheClampedValueEverywhere) {
+  const auto reference = [](double v, double scale) {
+    const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+    return static_cast<int>(std::floor(scale * clamped + 0.5));
+  };
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 2.0, 1e300, -1e300, DBL_MIN, DBL_TRUE_MIN,
+                                -DBL_TRUE_MIN, std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0),
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN(),
+                                -std::numeric_limits<double>::quiet_NaN()};
+  for (const double scale : {255.0, 65535.0}) {
+    for (int k = 0; k <= int(scale); ++k) {
+      const double half = (k + 0.5) / scale;
+      for (double v : {half, std::nextafter(half, 0.0), std::nextafter(half, 1.0), k / scale}) values.push_back(v);
+    }
+  }
+  std::uint64_t state = 12345;
+  for (int i = 0; i < 200000; ++i) {
+    state = state * 6364136223846793005u + 1442695040888963407u;
+    values.push_back(double(state >> 11) * 0x1.0p-53 * 1.2 - 0.1);
+  }
+  int mismatches = 0;
+  for (const double v : values) {
+    mismatches += int(quantise8(v)) != reference(v, 255.0);
+    mismatches += int(quantise16(v)) != reference(v, 65535.0);
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(values.size(), 400000u);
 }
 
 TEST(ImageIoQuantise, QuantisesEveryChannelOfAnImage) {
