@@ -26,8 +26,9 @@ class PerspectiveCamera {
   // and up, and the ray through them.
   double screenX(double x) const { return x / width_ - 0.5; }
   double screenY(double y) const { return 0.5 - y / height_; }
-  Ray rayThrough(double screenX, double screenY) const {
-    return Ray{eye_, glm::normalize(direction_ + screenX * right_ + screenY * up_)};
+  Ray rayThrough(double screenX, double screenY) const { return Ray{eye_, directionThrough(screenX, screenY)}; }
+  Vec3 directionThrough(double screenX, double screenY) const {
+    return glm::normalize(direction_ + screenX * right_ + screenY * up_);
   }
 
   // Where every primary ray starts.

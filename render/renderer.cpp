@@ -95,7 +95,14 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
           rowY = position.y;
           screenY = camera.screenY(rowY);
         }
-        rays[i] = camera.rayThrough(camera.screenX(position.x), screenY);
+        // Field by field: a whole Ray assigned was made on the stack first and copied, its
+        // pieces read back in other widths than they were written (a store-forwarding stall).
+        const Vec3 direction = camera.directionThrough(camera.screenX(position.x), screenY);
+        Ray& ray = rays[i];
+        ray.origin = camera.eye();
+        ray.direction = direction;
+        ray.originError = Vec3(0.0);
+        ray.directionError = Vec3(0.0);
       }
       const std::uint32_t met = intersector.intersectPacket(std::span<const Ray>(rays, n),
                                                             std::span<SurfaceInteraction>(hits, n));

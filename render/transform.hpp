@@ -20,8 +20,10 @@ inline constexpr double maxPlacementCondition = 1099511627776.0;
 
 class Transform {
  public:
-  Transform() = default;  // identity
-  Transform(const Mat4& matrix, const Mat4& inverse) : matrix_(matrix), inverse_(inverse) {}
+  Transform() : Transform(Mat4(1.0), Mat4(1.0)) {}  // identity
+  Transform(const Mat4& matrix, const Mat4& inverse) : matrix_(matrix), inverse_(inverse) {
+    prepareRayInverse();
+  }
 
   static Transform translate(const Vec3& offset);
   static Transform scale(const Vec3& factors);  // every factor non-zero
@@ -44,27 +46,10 @@ class Transform {
   // The inverse transform applied, without forming a new Transform, with the bound on what it
   // rounds (and on the error the ray carried in) as the result's originError and
   // directionError (render/geometry.hpp). Each coordinate is a sum of four terms, the product
-  // and three additions of the first rounded: gamma(4) of the terms' magnitudes.
-  Ray applyInverseToRay(const Ray& ray) const {
-    Ray result{Point3(inverse_ * glm::dvec4(ray.origin, 1.0)),
-               Vec3(inverse_ * glm::dvec4(ray.direction, 0.0))};
-    const Mat4& m = inverse_;
-    // A world ray (a camera ray, a spawned one) carries no error in: the terms for it would
-    // add zeros to non-negative sums, which changes no bit, so they are left out.
-    const bool exactRay = ray.originError == Vec3(0.0) && ray.directionError == Vec3(0.0);
-    const Vec3 absOrigin = glm::abs(ray.origin);
-    const Vec3 absDirection = glm::abs(ray.direction);
-    for (int row = 0; row < 3; ++row) {
-      const Vec3 entries(std::abs(m[0][row]), std::abs(m[1][row]), std::abs(m[2][row]));
-      result.originError[row] = gamma(4) * (glm::dot(entries, absOrigin) + std::abs(m[3][row]));
-      result.directionError[row] = gamma(4) * glm::dot(entries, absDirection);
-      if (!exactRay) {
-        result.originError[row] += (1.0 + gamma(4)) * glm::dot(entries, ray.originError);
-        result.directionError[row] += (1.0 + gamma(4)) * glm::dot(entries, ray.directionError);
-      }
-    }
-    return result;
-  }
+  // and three additions of the first rounded: gamma(4) of the terms' magnitudes. A world ray
+  // (a camera ray, a spawned one) carries no error in: the terms for it would add zeros to
+  // non-negative sums, which changes no bit, so they are left out.
+  Ray applyInverseToRay(const Ray& ray) const;
   Bounds3 applyToBounds(const Bounds3& bounds) const;
 
   // Whether every entry of the matrix and of its inverse is a finite number: not so when scales
@@ -80,8 +65,25 @@ class Transform {
   bool operator==(const Transform&) const = default;
 
  private:
-  Mat4 matrix_{1.0};
-  Mat4 inverse_{1.0};
+  // inverse_'s first three rows laid out for applyInverseToRay's two-lane arithmetic, which
+  // is glm's (matrix times vector, dot, abs) operation for operation, lane by lane.
+  struct RayInverse {
+    alignas(16) double xy[3][2];     // column c's rows x and y
+    alignas(16) double z[3][2];      // column c's row z, twice
+    alignas(16) double absXy[3][2];  // their magnitudes
+    alignas(16) double absZ[3][2];
+    alignas(16) double translationXy[2];      // the translation's x and y (times the point's w = 1)
+    alignas(16) double translationXyZero[2];  // the same times a vector's w = 0 (as glm multiplies)
+    alignas(16) double translationZ[2];       // its z times 1 and times 0
+    alignas(16) double absTranslationXy[2];
+    alignas(16) double absTranslationZ[2];  // |its z|, and -0 (adds nothing to a direction's bound)
+    bool operator==(const RayInverse&) const = default;
+  };
+  void prepareRayInverse();
+
+  Mat4 matrix_;
+  Mat4 inverse_;
+  RayInverse rayInverse_;
 };
 
 }  // namespace hillray
