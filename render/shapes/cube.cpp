@@ -1,6 +1,7 @@
 #include "render/shapes/cube.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shapes/shape_hit_store.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -111,21 +112,18 @@ bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   // The hit lies on the face plane exactly; the other coordinates may round a hair past the
   // face's edge, and are clamped back onto the face.
   Vec3 error(0.0);
+  Vec3 normal(0.0);
   for (int axis = 0; axis < 3; ++axis) {
     if (axis == plane.axis) {
       p[axis] = plane.sign;
+      normal[axis] = plane.sign;
     } else {
       p[axis] = std::clamp(p[axis], -1.0, 1.0);
       // o + t d, with t = numer / denom from two roundings: a few ulps of the coordinate.
       error[axis] = gamma(5) * (std::abs(ray.origin[axis]) + std::abs(t * ray.direction[axis]));
     }
   }
-  hit.t = t;
-  hit.point = p;
-  hit.pointError = error;
-  hit.normal = Vec3(0.0);
-  hit.normal[plane.axis] = plane.sign;
-  hit.geometricNormal = hit.normal;
+  storeShapeHit(hit, t, p, error, normal, normal);
   return true;
 }
 

@@ -1,6 +1,7 @@
 #include "render/shapes/sphere.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shapes/shape_hit_store.hpp"
 
 #include <cmath>
 #include <utility>
@@ -56,11 +57,7 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   // coordinate (pbrt-v4's bound for the sphere).
   Point3 p = ray.at(t);
   p /= glm::length(p);
-  hit.t = t;
-  hit.point = p;
-  hit.pointError = gamma(5) * glm::abs(p);
-  hit.normal = p;
-  hit.geometricNormal = hit.normal;
+  storeShapeHit(hit, t, p, gamma(5) * glm::abs(p), p, p);
   return true;
 }
 
