@@ -22,6 +22,11 @@ bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit) {
   const double a = glm::dot(d, d);
   const double b = glm::dot(o, d);
   const double c = glm::dot(o, o) - 1.0;
+  // From outside (c > 0) and moving away from the centre (b > 0) both roots are negative as
+  // computed, not only as true values: q = -(b + root) < 0, so t1 = q / a < 0 and t0 = c / q
+  // <= 0 (a quotient's sign is exact). With tMin >= 0 neither is taken, so the answer is known
+  // before the square root and the divisions (a shadow feeler leaving a sphere it lies on).
+  if (b > 0.0 && c > 0.0 && tMin >= 0.0) return false;
   const Vec3 nearest = o - (b / a) * d;
   const double discriminant = a * (1.0 - glm::dot(nearest, nearest));
   // A double root is a ray touching the sphere without entering it (a tangent): no crossing,
