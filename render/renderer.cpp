@@ -83,21 +83,29 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
     // for every batch (2 KB per 16 pixels), and every field is overwritten before it is read.
     thread_local Ray rays[capacity];
     thread_local SurfaceInteraction hits[capacity];
-    // Samples of a row share their y: its screen offset is divided out once for them
-    // (generateRay's own arithmetic, so the same bits).
+    // Samples of a row share their y, and a block's rows their xs: each screen offset is
+    // divided out once for them (generateRay's own arithmetic on the same value, so the same
+    // bits). A sample's x is looked for one row back: `rowLength` samples before it, the
+    // length of the packet's first row.
     double rowY = std::numeric_limits<double>::quiet_NaN();
     double screenY = 0.0;
+    double screenXs[capacity];
     for (std::size_t first = 0; first < positions.size(); first += capacity) {
       const std::size_t n = std::min(capacity, positions.size() - first);
+      const SamplePosition* packet = positions.data() + first;
+      std::size_t rowLength = 1;
+      while (rowLength < n && packet[rowLength].y == packet[0].y) ++rowLength;
       for (std::size_t i = 0; i < n; ++i) {
-        const SamplePosition& position = positions[first + i];
+        const SamplePosition& position = packet[i];
         if (!(position.y == rowY)) {
           rowY = position.y;
           screenY = camera.screenY(rowY);
         }
+        screenXs[i] = i >= rowLength && packet[i - rowLength].x == position.x ? screenXs[i - rowLength]
+                                                                               : camera.screenX(position.x);
         // Field by field: a whole Ray assigned was made on the stack first and copied, its
         // pieces read back in other widths than they were written (a store-forwarding stall).
-        const Vec3 direction = camera.directionThrough(camera.screenX(position.x), screenY);
+        const Vec3 direction = camera.directionThrough(screenXs[i], screenY);
         Ray& ray = rays[i];
         ray.origin = camera.eye();
         ray.direction = direction;
