@@ -1,6 +1,7 @@
 #include "render/shapes/sphere.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shapes/shape_hit_store.hpp"
 
 #include <cmath>
 #include <utility>
@@ -21,6 +22,11 @@ bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit) {
   const double a = glm::dot(d, d);
   const double b = glm::dot(o, d);
   const double c = glm::dot(o, o) - 1.0;
+  // From outside (c > 0) and moving away from the centre (b > 0) both roots are negative as
+  // computed, not only as true values: q = -(b + root) < 0, so t1 = q / a < 0 and t0 = c / q
+  // <= 0 (a quotient's sign is exact). With tMin >= 0 neither is taken, so the answer is known
+  // before the square root and the divisions (a shadow feeler leaving a sphere it lies on).
+  if (b > 0.0 && c > 0.0 && tMin >= 0.0) return false;
   const Vec3 nearest = o - (b / a) * d;
   const double discriminant = a * (1.0 - glm::dot(nearest, nearest));
   // A double root is a ray touching the sphere without entering it (a tangent): no crossing,
@@ -56,11 +62,7 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   // coordinate (pbrt-v4's bound for the sphere).
   Point3 p = ray.at(t);
   p /= glm::length(p);
-  hit.t = t;
-  hit.point = p;
-  hit.pointError = gamma(5) * glm::abs(p);
-  hit.normal = p;
-  hit.geometricNormal = hit.normal;
+  storeShapeHit(hit, t, p, gamma(5) * glm::abs(p), p, p);
   return true;
 }
 
