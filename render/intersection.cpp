@@ -140,15 +140,39 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
                                  SurfaceInteraction& interaction) const {
   Nearest nearest;
   nearest.t = tMax;
+  // A shape writes its hit into one of two slots while the other keeps the nearest so far;
+  // the nearest is copied into `nearest` once the walk is done. Copying it right after the
+  // shape's test (as testEntry does) read the hit back while its stores, in other sizes, were
+  // still in flight, which stalled (as intersectPacket's slots, for the same reason).
+  ShapeHit slots[2];
+  int freeSlot = 0;
+  bool inSlot = false;  // nearest's hit is slots[freeSlot ^ 1], not yet in nearest.hit
   const RayBoxTest boxTest(ray);
   bvh_.traverse(boxTest, nearest.t, [&](std::uint32_t index, double& limit, bool boxMet) {
     const Entry& entry = entries_[index];
     // The node's box was met; the object's own box is a cheaper test than most shapes.
     if (!boxMet && !boxTest.meets(entry.worldBounds, 0.0, limit)) return false;
-    if (!testEntry(entry, ray, limit, nearest)) return false;
+    if (entry.csg >= 0) {
+      if (!testEntry(entry, ray, limit, nearest)) return false;
+      inSlot = false;  // the Boolean's hit is the nearest now
+    } else {
+      // testEntry's test, its hit left in the slot.
+      countIntersectionTest(entry.statsKind);
+      const Ray objectRay = entry.object->worldFromObject.applyInverseToRay(ray);
+      ShapeHit& slot = slots[freeSlot];
+      if (!entry.object->shape->intersect(objectRay, 0.0, limit, slot)) return false;
+      countIntersectionHit(entry.statsKind);
+      nearest.t = slot.t;
+      nearest.entry = &entry;
+      nearest.hit.object = entry.object;
+      nearest.hit.flipped = false;
+      freeSlot ^= 1;
+      inSlot = true;
+    }
     limit = nearest.t;
     return true;
   });
+  if (inSlot) nearest.hit.hit = slots[freeSlot ^ 1];
   NormalMemo normals;
   return finish(nearest, interaction, normals);
 }

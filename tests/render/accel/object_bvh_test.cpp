@@ -92,6 +92,12 @@ Ray randomRay(std::mt19937_64& random) {
   return ray;
 }
 
+bool sameBitsOf(const Vec3& a, const Vec3& b) {
+  return std::bit_cast<std::uint64_t>(a.x) == std::bit_cast<std::uint64_t>(b.x) &&
+         std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y) &&
+         std::bit_cast<std::uint64_t>(a.z) == std::bit_cast<std::uint64_t>(b.z);
+}
+
 int expectSameAsEveryObject(const Scene& scene, std::mt19937_64& random, int rays) {
   const SceneIntersector intersector(scene);
   int hits = 0;
@@ -105,6 +111,12 @@ int expectSameAsEveryObject(const Scene& scene, std::mt19937_64& random, int ray
     EXPECT_EQ(viaBvh.t, reference.t) << "ray " << i;
     EXPECT_EQ(viaBvh.object, reference.object) << "ray " << i;
     EXPECT_EQ(viaBvh.normal, reference.normal) << "ray " << i;
+    // Every field, bit for bit: intersect keeps the nearest hit in one of two slots while
+    // the next shape writes the other (a wrong slot would give another shape's point).
+    EXPECT_TRUE(sameBitsOf(viaBvh.point, reference.point)) << "ray " << i;
+    EXPECT_TRUE(sameBitsOf(viaBvh.pointError, reference.pointError)) << "ray " << i;
+    EXPECT_TRUE(sameBitsOf(viaBvh.normal, reference.normal)) << "ray " << i;
+    EXPECT_TRUE(sameBitsOf(viaBvh.geometricNormal, reference.geometricNormal)) << "ray " << i;
   }
   return hits;
 }
