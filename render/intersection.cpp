@@ -144,7 +144,13 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
   // the nearest is copied into `nearest` once the walk is done. Copying it right after the
   // shape's test (as testEntry does) read the hit back while its stores, in other sizes, were
   // still in flight, which stalled (as intersectPacket's slots, for the same reason).
-  ShapeHit slots[2];
+  // Left unset (written by the shape before they are read): setting them up was a sixth of
+  // this function's samples on a mirror scene.
+  union Slots {
+    Slots() {}
+    ShapeHit hits[2];
+  } unsetSlots;
+  ShapeHit* const slots = unsetSlots.hits;
   int freeSlot = 0;
   bool inSlot = false;  // nearest's hit is slots[freeSlot ^ 1], not yet in nearest.hit
   const RayBoxTest boxTest(ray);
