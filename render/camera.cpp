@@ -1,6 +1,7 @@
 #include "render/camera.hpp"
 
 #include <cmath>
+#include <emmintrin.h>
 #include <stdexcept>
 
 namespace hillray {
@@ -36,6 +37,41 @@ PerspectiveCamera::PerspectiveCamera(const CameraSpec& spec, int width, int heig
   up_ = glm::cross(d, r);
   const double horizontal = horizontalFieldOfView(spec.viewAngleDegrees, width, height);
   direction_ = d * (rightLength / std::tan(horizontal * (M_PI / 180.0) / 2.0) / 2.0);
+}
+
+void PerspectiveCamera::raysThrough(const double* screenXs, const double* screenYs, std::size_t n,
+                                    Ray* rays) const {
+  for (std::size_t i = 0; i < n; i += 2) {
+    // Lanes i and i + 1 (i twice for an odd last one). The unnormalised direction as
+    // directionThrough's glm sum, (direction + x right) + y up, coordinate by coordinate.
+    const std::size_t j = i + 1 < n ? i + 1 : i;
+    const __m128d x = _mm_set_pd(screenXs[j], screenXs[i]);
+    const __m128d y = _mm_set_pd(screenYs[j], screenYs[i]);
+    const auto along = [&](double d, double r, double u) {
+      return _mm_add_pd(_mm_add_pd(_mm_set1_pd(d), _mm_mul_pd(x, _mm_set1_pd(r))), _mm_mul_pd(y, _mm_set1_pd(u)));
+    };
+    const __m128d vx = along(direction_.x, right_.x, up_.x);
+    const __m128d vy = along(direction_.y, right_.y, up_.y);
+    const __m128d vz = along(direction_.z, right_.z, up_.z);
+    // glm::normalize: v * (1 / sqrt(dot(v, v))), dot as (x x + y y) + z z.
+    const __m128d lengthSquared =
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vy, vy)), _mm_mul_pd(vz, vz));
+    const __m128d inverseLength = _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(lengthSquared));
+    const __m128d dx = _mm_mul_pd(vx, inverseLength), dy = _mm_mul_pd(vy, inverseLength),
+                  dz = _mm_mul_pd(vz, inverseLength);
+    const __m128d zero = _mm_setzero_pd();
+    const auto store = [&](Ray& ray, __m128d directionXy, __m128d directionZ) {
+      ray.origin = eye_;
+      _mm_storeu_pd(&ray.direction.x, directionXy);
+      _mm_store_sd(&ray.direction.z, directionZ);
+      _mm_storeu_pd(&ray.originError.x, zero);
+      _mm_store_sd(&ray.originError.z, zero);
+      _mm_storeu_pd(&ray.directionError.x, zero);
+      _mm_store_sd(&ray.directionError.z, zero);
+    };
+    store(rays[i], _mm_unpacklo_pd(dx, dy), dz);
+    if (j != i) store(rays[j], _mm_unpackhi_pd(dx, dy), _mm_unpackhi_pd(dz, dz));
+  }
 }
 
 }  // namespace hillray

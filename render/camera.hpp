@@ -7,6 +7,8 @@
 #include "render/camera_spec.hpp"
 #include "render/geometry.hpp"
 
+#include <cstddef>
+
 namespace hillray {
 
 class PerspectiveCamera {
@@ -30,6 +32,11 @@ class PerspectiveCamera {
   Vec3 directionThrough(double screenX, double screenY) const {
     return glm::normalize(direction_ + screenX * right_ + screenY * up_);
   }
+
+  // rayThrough for n offsets at once, into rays[0..n): the same bits, ray by ray (the
+  // directions' normalisation, glm's dot, square root, division and product in glm's order,
+  // two rays at a time). A batch's rays, written field by field straight into its array.
+  void raysThrough(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const;
 
   // Where every primary ray starts.
   const Point3& eye() const { return eye_; }

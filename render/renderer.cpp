@@ -91,6 +91,7 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
     double rowY = std::numeric_limits<double>::quiet_NaN();
     double screenY = 0.0;
     double screenXs[capacity];
+    double screenYs[capacity];
     for (std::size_t first = 0; first < positions.size(); first += capacity) {
       const std::size_t n = std::min(capacity, positions.size() - first);
       const SamplePosition* packet = positions.data() + first;
@@ -104,15 +105,12 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
         }
         screenXs[i] = i >= rowLength && packet[i - rowLength].x == position.x ? screenXs[i - rowLength]
                                                                                : camera.screenX(position.x);
-        // Field by field: a whole Ray assigned was made on the stack first and copied, its
-        // pieces read back in other widths than they were written (a store-forwarding stall).
-        const Vec3 direction = camera.directionThrough(screenXs[i], screenY);
-        Ray& ray = rays[i];
-        ray.origin = camera.eye();
-        ray.direction = direction;
-        ray.originError = Vec3(0.0);
-        ray.directionError = Vec3(0.0);
+        screenYs[i] = screenY;
       }
+      // rayThrough's rays, two at a time, written field by field into the array (a whole Ray
+      // assigned was made on the stack first and copied, its pieces read back in other widths
+      // than they were written: a store-forwarding stall).
+      camera.raysThrough(screenXs, screenYs, n, rays);
       const std::uint32_t met = intersector.intersectPacket(std::span<const Ray>(rays, n),
                                                             std::span<SurfaceInteraction>(hits, n));
       tracer.radiancePacket(std::span<const Ray>(rays, n), std::span<const SurfaceInteraction>(hits, n), met,

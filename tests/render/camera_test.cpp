@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <random>
 
 namespace hillray {
 namespace {
@@ -62,6 +65,49 @@ TEST(CameraTest, DegenerateSpecsAreRejected) {
                std::invalid_argument);
   EXPECT_THROW(PerspectiveCamera(CameraSpec{{0, 0, 0}, {0, 5, 0}, {0, 1, 0}, 40}, 4, 4),
                std::invalid_argument);
+}
+
+bool sameBits(const Vec3& a, const Vec3& b) {
+  return std::bit_cast<std::uint64_t>(a.x) == std::bit_cast<std::uint64_t>(b.x) &&
+         std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y) &&
+         std::bit_cast<std::uint64_t>(a.z) == std::bit_cast<std::uint64_t>(b.z);
+}
+
+TEST(CameraTest, RaysThroughManyOffsetsAreRayThroughEachBitForBit) {
+  std::mt19937_64 random(10);
+  std::uniform_real_distribution<double> coordinate(-50.0, 50.0);
+  std::uniform_real_distribution<double> angle(1.0, 170.0);
+  std::uniform_real_distribution<double> offset(-0.7, 0.7);
+  std::uniform_int_distribution<int> size(1, 4000);
+  std::uniform_int_distribution<int> count(1, 16);
+  int rays = 0;
+  for (int c = 0; c < 300; ++c) {
+    CameraSpec spec;
+    spec.eye = Point3(coordinate(random), coordinate(random), coordinate(random));
+    spec.look = Point3(coordinate(random), coordinate(random), coordinate(random));
+    spec.up = Vec3(coordinate(random), coordinate(random), coordinate(random));
+    spec.viewAngleDegrees = angle(random);
+    const PerspectiveCamera camera(spec, size(random), size(random));
+    for (int packet = 0; packet < 20; ++packet) {
+      const int n = count(random);
+      double xs[16], ys[16];
+      for (int i = 0; i < n; ++i) {
+        xs[i] = offset(random);
+        ys[i] = i > 0 && i % 4 != 0 ? ys[i - 1] : offset(random);  // rows of a block share y
+      }
+      if (packet == 0) xs[0] = -0.0, ys[0] = 0.0;  // the centre, a signed zero
+      Ray out[16];
+      camera.raysThrough(xs, ys, std::size_t(n), out);
+      for (int i = 0; i < n; ++i, ++rays) {
+        const Ray expected = camera.rayThrough(xs[i], ys[i]);
+        ASSERT_TRUE(sameBits(out[i].origin, expected.origin)) << "camera " << c << " ray " << i;
+        ASSERT_TRUE(sameBits(out[i].direction, expected.direction)) << "camera " << c << " ray " << i;
+        ASSERT_TRUE(sameBits(out[i].originError, expected.originError));
+        ASSERT_TRUE(sameBits(out[i].directionError, expected.directionError));
+      }
+    }
+  }
+  EXPECT_GT(rays, 40000);
 }
 
 }  // namespace
