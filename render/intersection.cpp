@@ -58,6 +58,37 @@ struct SceneIntersector::NormalMemo {
 
 namespace {
 
+// Whether a shape's shadow feelers of a packet go through its packet entry
+// (Shape::occludesPacket) rather than one by one: the triangle meshes', whose entry traces
+// them as Embree's packets. Any other shape's entry would only loop over occludes(), after
+// the copies of the object-space rays a packet entry needs.
+constexpr bool feelersInPackets(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::teapot:
+    case ShapeKind::mesh:
+    case ShapeKind::extrude:
+      return true;
+    case ShapeKind::cube:
+    case ShapeKind::sphere:
+    case ShapeKind::taperedCylinder:
+    case ShapeKind::cylinder:
+    case ShapeKind::cone:
+    case ShapeKind::taperedTube:
+    case ShapeKind::square:
+    case ShapeKind::plane:
+    case ShapeKind::torus:
+    case ShapeKind::tetrahedron:
+    case ShapeKind::octahedron:
+    case ShapeKind::dodecahedron:
+    case ShapeKind::icosahedron:
+    case ShapeKind::buckyball:
+    case ShapeKind::diamond:
+    case ShapeKind::polyhedron:
+      return false;
+  }
+  return false;
+}
+
 bool opaque(const SceneObject& object) {
   if (object.material.transparency != 0.0) return false;
   for (const SceneObject& operand : object.operands)
@@ -280,9 +311,32 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = tMax[i < count ? i : 0];
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
+  // A mesh's object-space rays, set for the lanes its test is for only (intersectPacket's).
+  union ObjectRays {
+    ObjectRays() {}
+    Ray rays[packetCapacity];
+  } unsetRays;
+  Ray* const objectRays = unsetRays.rays;
   return bvh_.anyPacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
     std::uint32_t stopped = 0;
+    if (entry.csg < 0 && feelersInPackets(entry.object->shape->kind())) {
+      // The rays blocksInside would test, into object space as it makes them, through the
+      // mesh's packet entry (Embree's occlusion packets), counted as it counts them.
+      std::uint32_t tested = 0;
+      for (std::uint32_t left = met; left != 0; left &= left - 1) {
+        const int i = std::countr_zero(left);
+        if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
+        countIntersectionTest(entry.statsKind);
+        new (&objectRays[i]) Ray(entry.object->worldFromObject.applyInverseToRay(rays[std::size_t(i)]));
+        tested |= 1u << i;
+      }
+      if (tested == 0) return stopped;
+      stopped = entry.object->shape->occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
+                                                    std::span<const double>(limits, std::size_t(count)), tested);
+      for (std::uint32_t left = stopped; left != 0; left &= left - 1) countIntersectionHit(entry.statsKind);
+      return stopped;
+    }
     for (std::uint32_t left = met; left != 0; left &= left - 1) {
       const int i = std::countr_zero(left);
       // As occluded's test, ray by ray (the ray's own box test only where the leaf's box is

@@ -163,22 +163,29 @@ RTCRayHit floatRayHit(const float origin[3], const float direction[3], float sFa
   return rayHit;
 }
 
-// Slot k of an Embree packet of N rays (RTCRayHit4, 8, 16) from a float copy.
+// Slot k of an Embree packet of rays (RTCRay4, 8, 16) from a float copy.
+template <class RayPacket>
+void setRaySlot(RayPacket& ray, unsigned k, const float origin[3], const float direction[3], float sFar,
+                unsigned id) {
+  ray.org_x[k] = origin[0];
+  ray.org_y[k] = origin[1];
+  ray.org_z[k] = origin[2];
+  ray.dir_x[k] = direction[0];
+  ray.dir_y[k] = direction[1];
+  ray.dir_z[k] = direction[2];
+  ray.tnear[k] = 0.0f;
+  ray.tfar[k] = sFar;
+  ray.time[k] = 0.0f;
+  ray.mask[k] = ~0u;
+  ray.id[k] = id;
+  ray.flags[k] = 0;
+}
+
+// Slot k of an Embree packet of N rays and hits (RTCRayHit4, 8, 16) from a float copy.
 template <unsigned N, class Packet>
 void setSlot(Packet& packet, unsigned k, const float origin[3], const float direction[3], float sFar,
              unsigned id) {
-  packet.ray.org_x[k] = origin[0];
-  packet.ray.org_y[k] = origin[1];
-  packet.ray.org_z[k] = origin[2];
-  packet.ray.dir_x[k] = direction[0];
-  packet.ray.dir_y[k] = direction[1];
-  packet.ray.dir_z[k] = direction[2];
-  packet.ray.tnear[k] = 0.0f;
-  packet.ray.tfar[k] = sFar;
-  packet.ray.time[k] = 0.0f;
-  packet.ray.mask[k] = ~0u;
-  packet.ray.id[k] = id;
-  packet.ray.flags[k] = 0;
+  setRaySlot(packet.ray, k, origin, direction, sFar, id);
   packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
   packet.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
   packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
@@ -407,23 +414,31 @@ std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
   return found;
 }
 
-bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test) const {
-  if (count_ == 0 || !(tMin < tMax)) return false;
+EmbreeBvh::AnyStart EmbreeBvh::beginAny(const Ray& ray, double tMin, double tMax,
+                                        const PrimitiveTest& test, Query& query,
+                                        FloatRay& copy) const {
+  if (count_ == 0 || !(tMin < tMax)) return AnyStart::clear;
   for (const std::uint32_t p : outside_)
-    if (test.any(p, tMin, tMax)) return true;
-  if (scene_ == nullptr) return false;
-  FloatRay floatCopy;
-  const Copy copy = floatRay(ray, tMin, tMax, floatCopy);
-  if (copy == Copy::nothingToMeet) return false;
-  if (copy == Copy::notRepresentable) {
+    if (test.any(p, tMin, tMax)) return AnyStart::blocked;
+  if (scene_ == nullptr) return AnyStart::clear;
+  const Copy made = floatRay(ray, tMin, tMax, copy);
+  if (made == Copy::nothingToMeet) return AnyStart::clear;
+  if (made == Copy::notRepresentable) {
     for (std::uint32_t i = 0; i < count_ - outside_.size(); ++i)
-      if (test.any(ownersPrimitive(inside_, i), tMin, tMax)) return true;
-    return false;
+      if (test.any(ownersPrimitive(inside_, i), tMin, tMax)) return AnyStart::blocked;
+    return AnyStart::clear;
   }
-  Query query;
   query.test = &test;
   query.tMin = tMin;
   query.tMax = tMax;
+  return AnyStart::traced;
+}
+
+bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test) const {
+  Query query;
+  FloatRay floatCopy;
+  const AnyStart start = beginAny(ray, tMin, tMax, test, query, floatCopy);
+  if (start != AnyStart::traced) return start == AnyStart::blocked;
   Context context;
   rtcInitIntersectContext(&context);
   context.queries = &query;
@@ -432,6 +447,63 @@ bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTes
   RTCRay occlusionRay = floatRayHit(floatCopy.origin, floatCopy.direction, floatCopy.sFar).ray;
   rtcOccluded1(scene_, &context, &occlusionRay);
   return query.best.found;
+}
+
+std::uint32_t EmbreeBvh::anyPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                   std::uint32_t lanes, std::span<const PrimitiveTest* const> tests) const {
+  Query queries[32];
+  FloatRay copies[32];
+  unsigned traced[32];  // the lanes that go through Embree
+  unsigned count = 0;
+  std::uint32_t blocked = 0;
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const unsigned i = unsigned(std::countr_zero(left));
+    switch (beginAny(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i])) {
+      case AnyStart::blocked: blocked |= 1u << i; break;
+      case AnyStart::clear: break;
+      case AnyStart::traced: traced[count++] = i; break;
+    }
+  }
+  if (count == 0) return blocked;
+  Context context;
+  rtcInitIntersectContext(&context);  // incoherent, as nearestPacket's
+  context.queries = queries;
+  context.inside = &inside_;
+  context.margin = margin_;
+  // Packets of 4, 8 or 16 as many as there are, slots past the rays invalid (nearestPacket);
+  // a lone ray as any() traces it.
+  auto tracePacket = [&]<unsigned N, class Packet>(const unsigned* slots, unsigned n, Packet& packet,
+                                                   void (*occluded)(const int*, RTCScene,
+                                                                    RTCIntersectContext*, Packet*)) {
+    alignas(64) int valid[N];
+    for (unsigned k = 0; k < N; ++k) {
+      const unsigned lane = slots[k < n ? k : 0];
+      setRaySlot(packet, k, copies[lane].origin, copies[lane].direction, copies[lane].sFar, lane);
+      valid[k] = k < n ? -1 : 0;
+    }
+    occluded(valid, scene_, &context, &packet);
+  };
+  for (unsigned first = 0; first < count; first += packetWidth) {
+    const unsigned n = std::min<unsigned>(count - first, packetWidth);
+    const unsigned* slots = traced + first;
+    if (n == 1) {
+      RTCRay occlusionRay = floatRayHit(copies[slots[0]].origin, copies[slots[0]].direction, copies[slots[0]].sFar).ray;
+      occlusionRay.id = slots[0];
+      rtcOccluded1(scene_, &context, &occlusionRay);
+    } else if (n <= 4) {
+      alignas(16) RTCRay4 packet;
+      tracePacket.operator()<4>(slots, n, packet, rtcOccluded4);
+    } else if (n <= 8) {
+      alignas(32) RTCRay8 packet;
+      tracePacket.operator()<8>(slots, n, packet, rtcOccluded8);
+    } else {
+      alignas(64) RTCRay16 packet;
+      tracePacket.operator()<16>(slots, n, packet, rtcOccluded16);
+    }
+  }
+  for (unsigned k = 0; k < count; ++k)
+    if (queries[traced[k]].best.found) blocked |= 1u << traced[k];
+  return blocked;
 }
 
 }  // namespace hillray

@@ -38,6 +38,20 @@
 // primitives outside Embree) are answered by the same code and never enter the packet, so
 // no invalid ray reaches Embree either.
 //
+// Any-hit packets (anyPacket, shadow feelers). The answer is whether some primitive has an
+// exact hit in tMin < t < tMax: a yes/no that depends on no order, so no tie rule is needed.
+// Each lane's float copy is made by the same code as any()'s from the same ray, tMin and
+// tMax (beginAny, shared by both), and its far limit never moves until the lane is answered:
+// Embree's occlusion traversal of the packet visits, for each lane still open, every
+// primitive whose widened box that copy runs through within its s interval (the box tests'
+// accuracy is the same, single or packet), and the lane's exact test is offered each one
+// (its own query, found by the ray id its slot carries, as above). So a lane whose ray has
+// an exact hit is offered the primitive holding it unless an earlier offer already found a
+// hit, and either way it is answered yes; a lane is answered yes only by an exact test
+// saying so. A lane answered yes leaves the packet (its tfar set to -inf, Embree's
+// "occluded"); the other lanes go on. Lanes any() answers without Embree are answered by
+// the same code and never enter the packet.
+//
 // A ray whose float copy cannot be made within the margin (an origin some 10^9 box sizes
 // away, whose start point's own rounding would exceed it; a non-finite one) is answered by
 // testing every primitive.
@@ -110,6 +124,11 @@ class EmbreeBvh {
   std::uint32_t nearestPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                               std::uint32_t lanes, std::span<const PrimitiveTest* const> tests,
                               std::span<Nearest> out) const;
+  // Whether each ray of `lanes` has any exact hit, traced through Embree as occlusion packets
+  // of up to packetWidth (the file comment): bit i of the answer is any(rays[i], tMin,
+  // tMax[i], *tests[i]).
+  std::uint32_t anyPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                          std::uint32_t lanes, std::span<const PrimitiveTest* const> tests) const;
 
   std::size_t size() const { return count_; }
   double margin() const { return margin_; }
@@ -133,6 +152,11 @@ class EmbreeBvh {
   // rays Embree cannot or need not trace. Whether the ray goes through Embree, as `copy`.
   bool begin(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test, Query& query,
              FloatRay& copy) const;
+  // Starts one ray's any-hit query the same way: answered (blocked or clear) without Embree,
+  // or to be traced through it with `copy`.
+  enum class AnyStart { blocked, clear, traced };
+  AnyStart beginAny(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test,
+                    Query& query, FloatRay& copy) const;
 
   RTCScene scene_ = nullptr;
   std::size_t count_ = 0;

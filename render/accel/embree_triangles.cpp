@@ -193,6 +193,19 @@ std::uint32_t EmbreeTriangles::nearestPacket(std::span<const Ray> rays, double t
   return found;
 }
 
+std::uint32_t EmbreeTriangles::anyPacket(std::span<const Ray> rays, double tMin,
+                                         std::span<const double> tMax, std::uint32_t lanes,
+                                         std::span<const ExactTriangleTest* const> exact) const {
+  GroupTest groups[32];
+  const PrimitiveTest* tests[32];
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    groups[i] = GroupTest(starts_, *exact[std::size_t(i)]);
+    tests[i] = &groups[i];
+  }
+  return bvh_.anyPacket(rays, tMin, tMax, lanes, std::span(tests, rays.size()));
+}
+
 bool EmbreeTriangles::any(const Ray& ray, double tMin, double tMax,
                           const ExactTriangleTest& exact) const {
   return bvh_.any(ray, tMin, tMax, GroupTest(starts_, exact));

@@ -82,6 +82,10 @@ class EmbreeTriangles {
   std::uint32_t nearestPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                               std::uint32_t lanes, std::span<const ExactTriangleTest* const> exact,
                               std::span<Nearest> out) const;
+  // Whether each ray of `lanes` has any exact hit, through Embree's occlusion packets
+  // (EmbreeBvh::anyPacket): bit i is any(rays[i], tMin, tMax[i], *exact[i]).
+  std::uint32_t anyPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                          std::uint32_t lanes, std::span<const ExactTriangleTest* const> exact) const;
 
   std::size_t groupCount() const { return bvh_.size(); }
   double margin() const { return bvh_.margin(); }

@@ -176,6 +176,20 @@ class Shape {
     return found;
   }
 
+  // The any-hit form for a packet of object-space rays (shadow feelers of neighbouring hits
+  // towards one light), those of `lanes`: bit i of the answer is occludes(rays[i], tMin,
+  // tMax[i]). Shapes that answer a packet faster than ray by ray (a mesh: Embree's packets)
+  // override it.
+  virtual std::uint32_t occludesPacket(std::span<const Ray> rays, double tMin,
+                                       std::span<const double> tMax, std::uint32_t lanes) const {
+    std::uint32_t blocked = 0;
+    for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      if (occludes(rays[std::size_t(i)], tMin, tMax[std::size_t(i)])) blocked |= 1u << i;
+    }
+    return blocked;
+  }
+
   virtual Bounds3 objectBounds() const = 0;
 
  protected:

@@ -425,6 +425,21 @@ bool TriangleMesh::occludes(const Ray& ray, double tMin, double tMax) const {
   return embree_.any(ray, tMin, tMax, test);
 }
 
+std::uint32_t TriangleMesh::occludesPacket(std::span<const Ray> rays, double tMin,
+                                           std::span<const double> tMax, std::uint32_t lanes) const {
+  std::optional<RayTest> tests[32];  // made for the lanes traced only, as intersectPacket's
+  const ExactTriangleTest* exact[32];
+  std::uint32_t traced = 0;
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as occludes()
+    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)]);
+    traced |= 1u << i;
+  }
+  if (traced == 0) return 0;
+  return embree_.anyPacket(rays, tMin, tMax, traced, std::span(exact, rays.size()));
+}
+
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
   MeshHit full;
   if (!intersect(ray, tMin, tMax, full)) return false;

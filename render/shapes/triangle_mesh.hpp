@@ -60,6 +60,10 @@ class TriangleMesh final : public Shape {
   // tests: bit for bit intersect() ray by ray.
   std::uint32_t intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                 std::uint32_t lanes, std::span<ShapeHit> hits) const override;
+  // Through Embree's occlusion packets (EmbreeTriangles::anyPacket), each ray with its own
+  // exact tests: occludes() ray by ray.
+  std::uint32_t occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                               std::uint32_t lanes) const override;
   Bounds3 objectBounds() const override { return bounds_; }
 
   std::size_t triangleCount() const { return triangles_.size(); }

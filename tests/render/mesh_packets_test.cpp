@@ -141,5 +141,66 @@ TEST(MeshPackets, SceneIntersectorGivesEachRayItsOwnHitBitForBit) {
   }
 }
 
+// Shadow feelers in packets through the same scenes: SceneIntersector::occludedPacket hands
+// the feelers that meet a mesh object to the mesh's packet entry (TriangleMesh::occludesPacket,
+// Embree's occlusion packets), and each feeler's answer is still occluded()'s for it alone,
+// with the same statistics. Feelers leave the hits of a camera fan (spawned off the surface as
+// the tracer spawns them) towards one light and stop at it; now and then they leave scattered
+// points, or stop at a random fraction of the way.
+TEST(MeshPackets, FeelerPacketsGiveEachFeelerItsOwnAnswer) {
+  std::mt19937_64 random(8);
+  for (int count : {1, 6, 60}) {
+    const Scene scene = meshScene(random, count);
+    const SceneIntersector intersector(scene);
+    std::uniform_real_distribution<double> position(-30.0, 30.0);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_real_distribution<double> fraction(0.0, 1.5);
+    std::uniform_int_distribution<int> width(1, SceneIntersector::packetCapacity);
+    int blocked = 0, clear = 0, meshTests = 0;
+    for (int p = 0; p < 500; ++p) {
+      const int n = width(random);
+      const Point3 eye(position(random), position(random), position(random));
+      const Point3 light(position(random), position(random), position(random));
+      const SceneObject& target = scene.objects[std::size_t(p) % scene.objects.size()];
+      const Point3 towards = target.isBoolean() ? Point3(0.0) : target.worldFromObject.applyToPoint(Point3(0.0));
+      std::vector<Ray> feelers;
+      std::vector<double> tMax;
+      for (int i = 0; feelers.size() < std::size_t(n) && i < 4 * n; ++i) {
+        Point3 from(position(random), position(random), position(random));
+        Ray feeler{from, light - from};
+        if (p % 4 != 3) {
+          const Ray camera{eye, glm::normalize(towards - eye) + 0.1 * Vec3(unit(random), unit(random), unit(random))};
+          SurfaceInteraction hit;
+          if (!intersector.intersect(camera, infinity, hit)) continue;
+          feeler = spawnRay(hit, light - hit.point);
+        }
+        feelers.push_back(feeler);
+        tMax.push_back(p % 5 == 4 ? fraction(random) : 1.0);
+      }
+      if (feelers.empty()) continue;
+      const ThreadCounters before = threadCounters();
+      const std::uint32_t viaPacket = intersector.occludedPacket(feelers, tMax);
+      const ThreadCounters afterPacket = threadCounters();
+      threadCounters() = before;
+      for (std::size_t i = 0; i < feelers.size(); ++i) {
+        const bool alone = intersector.occluded(feelers[i], tMax[i]);
+        ASSERT_EQ(((viaPacket >> i) & 1u) != 0, alone) << count << " objects, packet " << p << " feeler " << i;
+        (alone ? blocked : clear) += 1;
+      }
+      EXPECT_EQ(viaPacket >> feelers.size(), 0u);
+      for (int k = 0; k < shapeKindIdCount; ++k) {
+        ASSERT_EQ(afterPacket.intersectionTests[k], threadCounters().intersectionTests[k]) << "packet " << p;
+        ASSERT_EQ(afterPacket.intersectionHits[k], threadCounters().intersectionHits[k]) << "packet " << p;
+      }
+      meshTests += int(threadCounters().intersectionTests[shapeKindId(ShapeKind::mesh)] -
+                       before.intersectionTests[shapeKindId(ShapeKind::mesh)]);
+    }
+    // The test tests something: blocked and clear feelers, most tests on meshes.
+    EXPECT_GT(blocked, 300) << count << " objects";
+    EXPECT_GT(clear, 300) << count << " objects";
+    EXPECT_GT(meshTests, 500) << count << " objects";
+  }
+}
+
 }  // namespace
 }  // namespace hillray

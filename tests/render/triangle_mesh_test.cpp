@@ -270,6 +270,18 @@ void expectNoLeaks(const MeshData& data, Vec3 centre, double radius) {
       if (((found >> i) & 1u) == 0 || std::abs(hits[i].t - 1.0) > 1e-9) ++packetLeaks;
   }
   EXPECT_EQ(packetLeaks, 0) << "of " << rays << " rays in packets";
+  // And as shadow feelers in packets of 16 (Embree's occlusion packets), each blocked before
+  // t = 1 + 1e-9.
+  long feelerLeaks = 0;
+  const std::vector<double> justPast(width, 1.0 + 1e-9);
+  for (std::size_t first = 0; first < shot.size(); first += width) {
+    const std::size_t n = std::min(width, shot.size() - first);
+    const std::uint32_t lanes = (1u << n) - 1u;
+    const std::uint32_t blocked =
+        mesh.occludesPacket(std::span(shot).subspan(first, n), 0.0, std::span(justPast).first(n), lanes);
+    feelerLeaks += std::popcount(lanes & ~blocked);
+  }
+  EXPECT_EQ(feelerLeaks, 0) << "of " << rays << " feelers in packets";
 }
 
 TEST(TriangleMesh, ClosedMeshLeaksNoRayAtEdgesAndVertices) {
@@ -513,7 +525,7 @@ void expectPacketsAsSingleRays(const TriangleMesh& mesh, std::mt19937_64& rng, i
   std::uniform_int_distribution<std::size_t> pick(0, mesh.triangleCount() - 1);
   const std::vector<TestRay> pool = testRays(mesh, rng, 4000);
   std::uniform_int_distribution<std::size_t> fromPool(0, pool.size() - 1);
-  long hits = 0, masked = 0, limited = 0;
+  long hits = 0, masked = 0, limited = 0, feelersBlocked = 0, feelersClear = 0;
   for (int p = 0; p < packets; ++p) {
     const int n = width(rng);
     const int kind = p % 3;
@@ -555,6 +567,15 @@ void expectPacketsAsSingleRays(const TriangleMesh& mesh, std::mt19937_64& rng, i
     std::vector<ShapeHit> viaPacket{std::size_t(n)};
     const std::uint32_t found = mesh.intersectPacket(rays, tMin, tMax, lanes, viaPacket);
     ASSERT_EQ(found & ~lanes, 0u) << what << " packet " << p;
+    // The same lanes as shadow feelers (Embree's occlusion packets): occludes() lane by lane.
+    const std::uint32_t blocked = mesh.occludesPacket(rays, tMin, tMax, lanes);
+    ASSERT_EQ(blocked & ~lanes, 0u) << what << " packet " << p;
+    for (int i = 0; i < n; ++i) {
+      if (((lanes >> i) & 1u) == 0) continue;
+      const bool alone = mesh.occludes(rays[std::size_t(i)], tMin, tMax[std::size_t(i)]);
+      ASSERT_EQ(((blocked >> i) & 1u) != 0, alone) << what << " feeler packet " << p << " ray " << i;
+      (alone ? feelersBlocked : feelersClear) += 1;
+    }
     for (int i = 0; i < n; ++i) {
       if (((lanes >> i) & 1u) == 0) continue;
       ShapeHit alone;
@@ -568,6 +589,8 @@ void expectPacketsAsSingleRays(const TriangleMesh& mesh, std::mt19937_64& rng, i
   EXPECT_GT(hits, packets) << what;  // the test tests something
   EXPECT_GT(masked, packets) << what;
   EXPECT_GT(limited, packets) << what;
+  EXPECT_GT(feelersBlocked, packets) << what;
+  EXPECT_GT(feelersClear, packets / 4) << what;
 }
 
 TEST(TriangleMesh, PacketsGiveEachRayItsOwnHitBitForBit) {
