@@ -430,6 +430,10 @@ TEST(TriangleMesh, TrianglesPastEmbreesRangeAreTestedForEveryRay) {
     const bool found = far.intersect(test.ray, test.tMin, infinity, viaEmbree);
     ASSERT_EQ(found, bruteForce(far, test.ray, test.tMin, brute));
     ASSERT_EQ(far.occludes(test.ray, test.tMin, infinity), found);
+    // As a packet of one feeler: answered by the triangles outside Embree, or brute force,
+    // or Embree's lone ray.
+    const double unlimited = infinity;
+    ASSERT_EQ(far.occludesPacket(std::span(&test.ray, 1), test.tMin, std::span(&unlimited, 1), 1u), found ? 1u : 0u);
     if (!found) continue;
     ++hits;
     ASSERT_EQ(viaEmbree.hit.t, brute.hit.t);
