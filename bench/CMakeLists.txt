@@ -17,6 +17,6 @@ add_executable(antialiasing_bench antialiasing_bench.cpp)
 target_link_libraries(antialiasing_bench PRIVATE hillray_interpreter hillray_render benchmark::benchmark)
 target_compile_definitions(antialiasing_bench PRIVATE HILLRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# hillray against raw Embree on the same rays (docs/performance.md); needs no Google Benchmark.
+# hillray against raw Embree on the same rays (docs/tracing-speed.md); needs no Google Benchmark.
 add_executable(mesh_render_bench mesh_render_bench.cpp)
 target_link_libraries(mesh_render_bench PRIVATE hillray_render)

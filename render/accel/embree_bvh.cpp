@@ -368,7 +368,7 @@ std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
   // offered a camera ray 1.3 runs of triangles on the bench's sphere against 0.77 alone (the
   // packet's order of the nodes is not each ray's own near-first order), and the exact tests
   // of the extra runs cost more than the shared traversal saved; with this one, 0.77, and the
-  // packets took 6 % less time (mesh_render_bench, docs/performance.md).
+  // packets took 6 % less time (mesh_render_bench, docs/tracing-speed.md).
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   context.queries = queries;
   context.inside = &inside_;
