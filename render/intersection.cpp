@@ -89,6 +89,13 @@ constexpr bool feelersInPackets(ShapeKind kind) {
   return false;
 }
 
+// A packet's object-space rays, left unset rather than built 16 at a time: only the lanes a
+// shape's test is for are set, and only they are read.
+union UnsetRays {
+  UnsetRays() {}
+  Ray rays[SceneIntersector::packetCapacity];
+};
+
 bool opaque(const SceneObject& object) {
   if (object.material.transparency != 0.0) return false;
   for (const SceneObject& operand : object.operands)
@@ -229,11 +236,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
-  // Only the lanes a shape's test is for are set and read: left unset, not built 16 at a time.
-  union ObjectRays {
-    ObjectRays() {}
-    Ray rays[packetCapacity];
-  } unsetRays;
+  UnsetRays unsetRays;
   Ray* const objectRays = unsetRays.rays;
   ShapeHit shapeHits[packetCapacity];
   // The lanes whose nearest hit so far is still in shapeHits (nearest[i].hit.hit not yet
@@ -341,11 +344,7 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = tMax[i < count ? i : 0];
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
-  // A mesh's object-space rays, set for the lanes its test is for only (intersectPacket's).
-  union ObjectRays {
-    ObjectRays() {}
-    Ray rays[packetCapacity];
-  } unsetRays;
+  UnsetRays unsetRays;  // a mesh's lanes only
   Ray* const objectRays = unsetRays.rays;
   return bvh_.anyPacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
