@@ -221,6 +221,22 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
   return finish(nearest, interaction, normals);
 }
 
+std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const RayPacketBoxTest& packet,
+                                                   std::span<const Ray> rays, const double* limits,
+                                                   std::uint32_t met, bool boxMet, Ray* objectRays) {
+  std::uint32_t tested = 0;
+  for (std::uint32_t left = met; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
+    countIntersectionTest(entry.statsKind);
+    // Made in place (a copy of the returned ray would read it back while its stores were in
+    // flight).
+    new (&objectRays[i]) Ray(entry.object->worldFromObject.applyInverseToRay(rays[std::size_t(i)]));
+    tested |= 1u << i;
+  }
+  return tested;
+}
+
 std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
                                                 std::span<SurfaceInteraction> interactions) const {
   const int count = int(rays.size());
@@ -268,16 +284,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
     // A shape: the rays intersect's test would test, into object space as testEntry makes
     // them, through the shape's packet entry (a mesh's through Embree's packets), each hit
     // kept as testEntry keeps it.
-    std::uint32_t tested = 0;
-    for (std::uint32_t left = met; left != 0; left &= left - 1) {
-      const int i = std::countr_zero(left);
-      if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
-      countIntersectionTest(entry.statsKind);
-      // Made in place (a copy of the returned ray would read it back while its stores were
-      // in flight, as above).
-      new (&objectRays[i]) Ray(entry.object->worldFromObject.applyInverseToRay(rays[std::size_t(i)]));
-      tested |= 1u << i;
-    }
+    const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, rays, limits, met, boxMet, objectRays);
     if (tested == 0) return;
     takeFromSlots(all);  // the shape may write any lane's slot (Shape::intersectPacket)
     const std::uint32_t hit = entry.object->shape->intersectPacket(
@@ -352,14 +359,7 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
     if (entry.csg < 0 && feelersInPackets(entry.object->shape->kind())) {
       // The rays blocksInside would test, into object space as it makes them, through the
       // mesh's packet entry (Embree's occlusion packets), counted as it counts them.
-      std::uint32_t tested = 0;
-      for (std::uint32_t left = met; left != 0; left &= left - 1) {
-        const int i = std::countr_zero(left);
-        if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
-        countIntersectionTest(entry.statsKind);
-        new (&objectRays[i]) Ray(entry.object->worldFromObject.applyInverseToRay(rays[std::size_t(i)]));
-        tested |= 1u << i;
-      }
+      const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, rays, limits, met, boxMet, objectRays);
       if (tested == 0) return stopped;
       stopped = entry.object->shape->occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
                                                     std::span<const double>(limits, std::size_t(count)), tested);

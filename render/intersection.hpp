@@ -78,6 +78,13 @@ class SceneIntersector {
   struct Nearest;
   struct NormalMemo;
   bool testEntry(const Entry& entry, const Ray& ray, double tMax, Nearest& nearest) const;
+  // The lanes of `met` whose ray meets the entry's world box below its limit (all of them when
+  // the leaf's box is the entry's own, `boxMet`), each counted as a test and taken into the
+  // object's space in objectRays[i] (the other lanes' slots left as they are): the rays a
+  // shape's packet entry is given.
+  static std::uint32_t lanesIntoObjectSpace(const Entry& entry, const RayPacketBoxTest& packet,
+                                            std::span<const Ray> rays, const double* limits,
+                                            std::uint32_t met, bool boxMet, Ray* objectRays);
   // Whether the entry has a surface at 0 < t < limit along the ray (boxMet: the ray is known
   // to meet its box).
   bool blocks(const Entry& entry, const Ray& ray, const RayBoxTest& boxTest, double limit,
