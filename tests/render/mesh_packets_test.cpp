@@ -7,6 +7,7 @@
 #include "render/shapes/plane.hpp"
 #include "render/shapes/sphere.hpp"
 #include "render/shapes/triangle_mesh.hpp"
+#include "tests/support/same_bits.hpp"
 
 #include <gtest/gtest.h>
 
@@ -82,8 +83,7 @@ Scene meshScene(std::mt19937_64& random, int count) {
   return scene;
 }
 
-bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-bool sameBits(const Vec3& a, const Vec3& b) { return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z); }
+using testing_support::packetIsEachRaysOwn;
 
 TEST(MeshPackets, SceneIntersectorGivesEachRayItsOwnHitBitForBit) {
   std::mt19937_64 random(7);
@@ -112,28 +112,13 @@ TEST(MeshPackets, SceneIntersectorGivesEachRayItsOwnHitBitForBit) {
           rays.push_back(Ray{eye, glm::normalize(towards - eye) + spread * Vec3(unit(random), unit(random), unit(random))});
         }
       }
-      std::vector<SurfaceInteraction> viaPacket(rays.size()), single(rays.size());
-      const ThreadCounters before = threadCounters();
-      const std::uint32_t found = intersector.intersectPacket(rays, viaPacket);
-      const ThreadCounters afterPacket = threadCounters();
-      threadCounters() = before;
-      for (int i = 0; i < n; ++i) {
-        const bool alone = intersector.intersect(rays[std::size_t(i)], infinity, single[std::size_t(i)]);
-        ASSERT_EQ(((found >> i) & 1u) != 0, alone) << count << " objects, packet " << p << " ray " << i;
-        if (!alone) continue;
+      std::vector<SurfaceInteraction> single;
+      std::uint32_t hitLanes = 0;
+      ASSERT_TRUE(packetIsEachRaysOwn(intersector, rays, single, hitLanes)) << count << " objects, packet " << p;
+      for (std::uint32_t left = hitLanes; left != 0; left &= left - 1) {
+        const SurfaceInteraction& hit = single[std::size_t(std::countr_zero(left))];
         ++hits;
-        const SurfaceInteraction& a = viaPacket[std::size_t(i)];
-        const SurfaceInteraction& b = single[std::size_t(i)];
-        ASSERT_TRUE(sameBits(a.t, b.t) && sameBits(a.point, b.point) && sameBits(a.pointError, b.pointError) &&
-                    sameBits(a.normal, b.normal) && sameBits(a.geometricNormal, b.geometricNormal) &&
-                    a.object == b.object)
-            << count << " objects, packet " << p << " ray " << i;
-        meshHits += b.object->shape != nullptr && b.object->shape->kind() == ShapeKind::mesh;
-      }
-      EXPECT_EQ(found >> n, 0u);
-      for (int k = 0; k < shapeKindIdCount; ++k) {
-        ASSERT_EQ(afterPacket.intersectionTests[k], threadCounters().intersectionTests[k]) << "packet " << p;
-        ASSERT_EQ(afterPacket.intersectionHits[k], threadCounters().intersectionHits[k]) << "packet " << p;
+        meshHits += hit.object->shape != nullptr && hit.object->shape->kind() == ShapeKind::mesh;
       }
     }
     EXPECT_GT(hits, 1000) << count << " objects";     // the test tests something

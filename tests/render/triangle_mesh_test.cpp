@@ -3,6 +3,8 @@
 
 #include "render/shapes/triangle_mesh.hpp"
 
+#include "tests/support/same_bits.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -505,12 +507,7 @@ TEST(TriangleMesh, MillionTriangleGridStaysUnder100BytesPerTriangle) {
   EXPECT_NEAR(hit.hit.point.z, 0.05 * std::sin(0.1 * 750), 1e-3);
 }
 
-bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-bool sameBits(const Vec3& a, const Vec3& b) { return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z); }
-bool sameBits(const ShapeHit& a, const ShapeHit& b) {
-  return sameBits(a.t, b.t) && sameBits(a.point, b.point) && sameBits(a.pointError, b.pointError) &&
-         sameBits(a.normal, b.normal) && sameBits(a.geometricNormal, b.geometricNormal);
-}
+using testing_support::sameBits;
 
 // Packets of 1 to 32 rays of one kind each: a fan from one eye (camera rays of neighbouring
 // pixels, the fan now and then aimed at one vertex or edge, so that its rays meet the mesh at

@@ -8,6 +8,8 @@
 #include "render/shapes/square.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
 
+#include "tests/support/same_bits.hpp"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -18,6 +20,9 @@
 
 namespace hillray {
 namespace {
+
+using testing_support::packetIsEachRaysOwn;
+using testing_support::sameBits;
 
 SceneObject placed(std::shared_ptr<const Shape> shape, const Transform& worldFromObject) {
   SceneObject object;
@@ -92,11 +97,6 @@ Ray randomRay(std::mt19937_64& random) {
   return ray;
 }
 
-bool sameBitsOf(const Vec3& a, const Vec3& b) {
-  return std::bit_cast<std::uint64_t>(a.x) == std::bit_cast<std::uint64_t>(b.x) &&
-         std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y) &&
-         std::bit_cast<std::uint64_t>(a.z) == std::bit_cast<std::uint64_t>(b.z);
-}
 
 int expectSameAsEveryObject(const Scene& scene, std::mt19937_64& random, int rays) {
   const SceneIntersector intersector(scene);
@@ -113,10 +113,10 @@ int expectSameAsEveryObject(const Scene& scene, std::mt19937_64& random, int ray
     EXPECT_EQ(viaBvh.normal, reference.normal) << "ray " << i;
     // Every field, bit for bit: intersect keeps the nearest hit in one of two slots while
     // the next shape writes the other (a wrong slot would give another shape's point).
-    EXPECT_TRUE(sameBitsOf(viaBvh.point, reference.point)) << "ray " << i;
-    EXPECT_TRUE(sameBitsOf(viaBvh.pointError, reference.pointError)) << "ray " << i;
-    EXPECT_TRUE(sameBitsOf(viaBvh.normal, reference.normal)) << "ray " << i;
-    EXPECT_TRUE(sameBitsOf(viaBvh.geometricNormal, reference.geometricNormal)) << "ray " << i;
+    EXPECT_TRUE(sameBits(viaBvh.point, reference.point)) << "ray " << i;
+    EXPECT_TRUE(sameBits(viaBvh.pointError, reference.pointError)) << "ray " << i;
+    EXPECT_TRUE(sameBits(viaBvh.normal, reference.normal)) << "ray " << i;
+    EXPECT_TRUE(sameBits(viaBvh.geometricNormal, reference.geometricNormal)) << "ray " << i;
   }
   return hits;
 }
@@ -159,11 +159,6 @@ TEST(ObjectBvhTest, ShadowLengthRaysStopAtTMax) {
   }
 }
 
-bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-
-bool sameBits(const Vec3& a, const Vec3& b) {
-  return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z);
-}
 
 // A packet of `count` rays: from one point through a small fan of directions (camera rays
 // of neighbouring pixels; the fan may straddle an axis, so their signs may differ), or, for
@@ -196,27 +191,10 @@ int expectPacketsAsSingleRays(const Scene& scene, std::mt19937_64& random, int p
   int hits = 0;
   for (int p = 0; p < packets; ++p) {
     const std::vector<Ray> rays = packetOfRays(random, size(random), p % 3 == 2);
-    const int n = int(rays.size());
-    std::vector<SurfaceInteraction> viaPacket(rays.size()), single(rays.size());
-    const ThreadCounters before = threadCounters();
-    const std::uint32_t found = intersector.intersectPacket(rays, viaPacket);
-    const ThreadCounters afterPacket = threadCounters();
-    threadCounters() = before;
-    for (int i = 0; i < n; ++i) {
-      const bool alone = intersector.intersect(rays[std::size_t(i)], infinity, single[std::size_t(i)]);
-      EXPECT_EQ(((found >> i) & 1u) != 0, alone) << "packet " << p << " ray " << i;
-      if (!alone || ((found >> i) & 1u) == 0) continue;
-      ++hits;
-      const SurfaceInteraction& a = viaPacket[std::size_t(i)];
-      const SurfaceInteraction& b = single[std::size_t(i)];
-      EXPECT_TRUE(sameBits(a.t, b.t) && sameBits(a.point, b.point) &&
-                  sameBits(a.pointError, b.pointError) && sameBits(a.normal, b.normal) &&
-                  sameBits(a.geometricNormal, b.geometricNormal) && a.object == b.object)
-          << "packet " << p << " ray " << i;
-    }
-    EXPECT_EQ(found >> n, 0u);
-    EXPECT_EQ(afterPacket.intersectionTests, threadCounters().intersectionTests) << "packet " << p;
-    EXPECT_EQ(afterPacket.intersectionHits, threadCounters().intersectionHits) << "packet " << p;
+    std::vector<SurfaceInteraction> single;
+    std::uint32_t hitLanes = 0;
+    EXPECT_TRUE(packetIsEachRaysOwn(intersector, rays, single, hitLanes)) << "packet " << p;
+    hits += std::popcount(hitLanes);
   }
   return hits;
 }

@@ -1,0 +1,76 @@
+#pragma once
+// Bit-for-bit comparisons for the tests that hold a faster path to the general one (packets
+// against single rays, SIMD forms against scalar ones): doubles compared by their bits, so
+// -0 differs from +0 and a NaN equals only itself.
+
+#include "render/geometry.hpp"
+#include "render/intersection.hpp"
+#include "render/render_statistics.hpp"
+#include "render/shapes/shape.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hillray::testing_support {
+
+inline bool sameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+inline bool sameBits(const Vec3& a, const Vec3& b) {
+  return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z);
+}
+
+inline bool sameBits(const ShapeHit& a, const ShapeHit& b) {
+  return sameBits(a.t, b.t) && sameBits(a.point, b.point) && sameBits(a.pointError, b.pointError) &&
+         sameBits(a.normal, b.normal) && sameBits(a.geometricNormal, b.geometricNormal);
+}
+
+inline bool sameBits(const SurfaceInteraction& a, const SurfaceInteraction& b) {
+  return sameBits(a.t, b.t) && sameBits(a.point, b.point) && sameBits(a.pointError, b.pointError) &&
+         sameBits(a.normal, b.normal) && sameBits(a.geometricNormal, b.geometricNormal) &&
+         a.object == b.object;
+}
+
+// Traces `rays` as one packet (SceneIntersector::intersectPacket) and each alone
+// (intersect): success when every ray hits or misses alike, every hit is the single ray's bit
+// for bit, and the render statistics count the same tests and hits. `single` receives the
+// single rays' hits, `hitLanes` the lanes that hit.
+inline ::testing::AssertionResult packetIsEachRaysOwn(const SceneIntersector& intersector,
+                                                      std::span<const Ray> rays,
+                                                      std::vector<SurfaceInteraction>& single,
+                                                      std::uint32_t& hitLanes) {
+  std::vector<SurfaceInteraction> viaPacket(rays.size());
+  single.assign(rays.size(), SurfaceInteraction{});
+  const ThreadCounters before = threadCounters();
+  const std::uint32_t found = intersector.intersectPacket(rays, viaPacket);
+  const ThreadCounters afterPacket = threadCounters();
+  threadCounters() = before;
+  hitLanes = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const bool alone = intersector.intersect(rays[i], infinity, single[i]);
+    if (((found >> i) & 1u) != (alone ? 1u : 0u)) {
+      return ::testing::AssertionFailure() << "ray " << i << (alone ? " hits alone, not in the packet"
+                                                                    : " hits in the packet, not alone");
+    }
+    if (!alone) continue;
+    hitLanes |= 1u << i;
+    if (!sameBits(viaPacket[i], single[i])) {
+      return ::testing::AssertionFailure() << "ray " << i << ": the packet's hit is not the single ray's";
+    }
+  }
+  if (rays.size() < 32 && (found >> rays.size()) != 0u) {
+    return ::testing::AssertionFailure() << "hits reported for lanes past the packet";
+  }
+  if (afterPacket.intersectionTests != threadCounters().intersectionTests ||
+      afterPacket.intersectionHits != threadCounters().intersectionHits) {
+    return ::testing::AssertionFailure() << "the statistics differ";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace hillray::testing_support
