@@ -245,28 +245,41 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
   // With its error bound: the operand's faces are closed under it (csg.hpp).
   const Ray objectRay = object.worldFromObject.applyInverseToRay(ray);
   scratch.crossings.clear();
+  // The shape's hits one after another, each strictly beyond the one before on the same ray
+  // (Shape::hitsInOrder: what asking intersect from each hit's t gives), a batch at a time.
+  constexpr std::size_t batchSize = 8;
+  ShapeHit batch[batchSize];
   double tMin = 0.0;
-  ShapeHit hit;
   for (;;) {
-    countIntersectionTest(node.statsKind);
-    if (!shape.intersect(objectRay, tMin, infinity, hit)) break;
-    countIntersectionHit(node.statsKind);
-    tMin = hit.t;  // strictly beyond this one next time, on the same ray
-    const double facing = glm::dot(hit.geometricNormal, objectRay.direction);
-    if (!(facing != 0.0)) continue;  // running in the surface: no crossing
-    const int winding = facing < 0.0 ? +1 : -1;
-    const double tolerance = crossingTolerance(hit, objectRay);
-    // At the origin, within rounding: a ray spawned off the Boolean's surface where two
-    // operands' surfaces meet (an edge of the Boolean) starts past both of them, not only past
-    // the one it was spawned from, so this crossing is behind it.
-    if (hit.t <= tolerance) continue;
-    if (!scratch.crossings.empty()) {
-      const Crossing& last = scratch.crossings.back();
-      if (last.winding == winding && hit.t - last.t <= last.tolerance + tolerance) continue;
+    const std::size_t found = shape.hitsInOrder(objectRay, tMin, std::span<ShapeHit>(batch));
+    // As many intersection tests as intersect() calls would be: one per hit, and the one that
+    // finds none after a batch that is not full.
+    for (std::size_t i = 0; i < found; ++i) {
+      countIntersectionTest(node.statsKind);
+      countIntersectionHit(node.statsKind);
     }
-    scratch.crossings.push_back(
-        Crossing{hit.t, tolerance, std::int32_t(scratch.hits.size()), winding});
-    scratch.hits.push_back(CsgHit{hit, &object, false});
+    if (found < batchSize) countIntersectionTest(node.statsKind);
+    for (std::size_t i = 0; i < found; ++i) {
+      const ShapeHit& hit = batch[i];
+      const double facing = glm::dot(hit.geometricNormal, objectRay.direction);
+      if (!(facing != 0.0)) continue;  // running in the surface: no crossing
+      const int winding = facing < 0.0 ? +1 : -1;
+      const double tolerance = crossingTolerance(hit, objectRay);
+      // At the origin, within rounding: a ray spawned off the Boolean's surface where two
+      // operands' surfaces meet (an edge of the Boolean) starts past both of them, not only
+      // past the one it was spawned from, so this crossing is behind it.
+      if (hit.t <= tolerance) continue;
+      if (!scratch.crossings.empty()) {
+        const Crossing& last = scratch.crossings.back();
+        if (last.winding == winding && hit.t - last.t <= last.tolerance + tolerance) continue;
+      }
+      scratch.crossings.push_back(
+          Crossing{hit.t, tolerance, std::int32_t(scratch.hits.size()), winding});
+      scratch.hits.push_back(CsgHit{hit, &object, false});
+    }
+    if (found < batchSize) break;
+    tMin = batch[batchSize - 1].t;  // strictly beyond the last one next time, on the same ray
+    batch[0] = batch[batchSize - 1];
   }
 
   // The winding count starts where it never goes negative along the ray.

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -158,6 +159,25 @@ class Shape {
   virtual bool occludes(const Ray& ray, double tMin, double tMax) const {
     ShapeHit hit;
     return intersect(ray, tMin, tMax, hit);
+  }
+
+  // The hits a Boolean gathers along a ray (render/csg.hpp): those that intersect(ray, t,
+  // infinity, ...) gives when asked again and again, t being tMin first and then each hit's t,
+  // until it finds none; at most hits.size() of them, written to hits in that order, bit for
+  // bit what those calls give on one ShapeHit that starts as hits[0], and their number
+  // returned. Fewer than hits.size() means there are no more; a full span may have more
+  // beyond the last one's t. Shapes that find all their crossings in one solve (a tapered
+  // tube: its walls' roots and annuli) override it.
+  virtual std::size_t hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const {
+    std::size_t count = 0;
+    while (count < hits.size()) {
+      // The same ShapeHit the calls would reuse: each starts as the one before.
+      if (count > 0) hits[count] = hits[count - 1];
+      if (!intersect(ray, tMin, infinity, hits[count])) break;
+      tMin = hits[count].t;
+      ++count;
+    }
+    return count;
   }
 
   // The nearest hits of a packet of object-space rays (neighbouring camera rays), those of

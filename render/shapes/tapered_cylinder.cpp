@@ -13,13 +13,6 @@ namespace {
 // (any direction is as right at a point; this one is the way the missing cap would face).
 constexpr Vec3 apexNormal{0.0, 0.0, 1.0};
 
-enum class Part { wall, base, cap };
-
-struct Candidate {
-  double t = infinity;  // parameter along the (possibly shifted) ray
-  Part part = Part::wall;
-};
-
 }  // namespace
 
 TaperedCylinder::TaperedCylinder(double smallRadius, ShapeKind kind)
@@ -42,7 +35,10 @@ Bounds3 TaperedCylinder::objectBounds() const {
   return Bounds3{Point3(-r, -r, 0.0), Point3(r, r, 1.0)};
 }
 
-bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+// Every crossing of the ray with the surface with tMin < shift + t < tMax, in the order the
+// wall and the disks are solved; none of them depends on tMin or tMax, which only choose.
+int TaperedCylinder::findCandidates(const Ray& ray, double tMin, double tMax,
+                                    Candidates& found) const {
   const double s = smallRadius_;
   const double k = s - 1.0;  // the radius is r(z) = 1 + k z
   const Vec3& d = ray.direction;
@@ -51,8 +47,10 @@ bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeH
   const TaperedOrigin near = taperedShapeOrigin(ray, s);
   const Point3& o = near.origin;
   const double shift = near.shift;
+  found.origin = o;
+  found.shift = shift;
 
-  Candidate candidates[4];
+  Candidate* candidates = found.list;
   int count = 0;
   const auto consider = [&](double t, Part part) {
     const double total = shift + t;
@@ -121,11 +119,16 @@ bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeH
     if (s > 0.0) disk(1.0, s, Part::cap);
   }
 
-  if (count == 0) return false;
-  const Candidate* nearest = &candidates[0];
-  for (int i = 1; i < count; ++i) {
-    if (candidates[i].t < nearest->t) nearest = &candidates[i];
-  }
+  return count;
+}
+
+// The hit at one of the candidates (the same whichever others there are).
+void TaperedCylinder::makeHit(const Ray& ray, const Candidates& found, const Candidate* nearest,
+                              ShapeHit& hit) const {
+  const double k = smallRadius_ - 1.0;
+  const Vec3& d = ray.direction;
+  const Point3& o = found.origin;
+  const double shift = found.shift;
   const double t = nearest->t;
   Point3 p = o + t * d;
   if (nearest->part == Part::wall) {
@@ -150,7 +153,49 @@ bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeH
   hit.geometricNormal = hit.normal;
   hit.t = shift + t;
   hit.point = p;
+}
+
+bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  Candidates found;
+  const int count = findCandidates(ray, tMin, tMax, found);
+  if (count == 0) return false;
+  const Candidate* nearest = &found.list[0];
+  for (int i = 1; i < count; ++i) {
+    if (found.list[i].t < nearest->t) nearest = &found.list[i];
+  }
+  makeHit(ray, found, nearest, hit);
   return true;
+}
+
+bool TaperedCylinder::occludes(const Ray& ray, double tMin, double tMax) const {
+  Candidates found;
+  return findCandidates(ray, tMin, tMax, found) > 0;
+}
+
+// As TaperedTube::hitsInOrder (tapered_tube.cpp): the candidates stably sorted by t, each
+// taken when its shift + t is beyond the last taken one's.
+std::size_t TaperedCylinder::hitsInOrder(const Ray& ray, double tMin,
+                                         std::span<ShapeHit> hits) const {
+  Candidates found;
+  const int count = findCandidates(ray, tMin, infinity, found);
+  const Candidate* order[maxCandidates];
+  for (int i = 0; i < count; ++i) {
+    int j = i;
+    while (j > 0 && found.list[i].t < order[j - 1]->t) {
+      order[j] = order[j - 1];
+      --j;
+    }
+    order[j] = &found.list[i];
+  }
+  std::size_t written = 0;
+  double last = tMin;
+  for (int i = 0; i < count && written < hits.size(); ++i) {
+    if (!(found.shift + order[i]->t > last)) continue;
+    makeHit(ray, found, order[i], hits[written]);
+    last = hits[written].t;
+    ++written;
+  }
+  return written;
 }
 
 }  // namespace hillray

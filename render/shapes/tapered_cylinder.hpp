@@ -39,11 +39,30 @@ class TaperedCylinder final : public Shape {
   explicit TaperedCylinder(double smallRadius, ShapeKind kind = ShapeKind::taperedCylinder);
 
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  // Whether any crossing lies in (tMin, tMax): intersect()'s answer, without making the hit.
+  bool occludes(const Ray& ray, double tMin, double tMax) const override;
+  // Every hit from one solve (Shape::hitsInOrder).
+  std::size_t hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const override;
   Bounds3 objectBounds() const override;
 
   double smallRadius() const { return smallRadius_; }
 
  private:
+  enum class Part { wall, base, cap };
+  struct Candidate {
+    double t = infinity;  // parameter along the (possibly shifted) ray
+    Part part = Part::wall;
+  };
+  static constexpr int maxCandidates = 4;  // two wall roots (or rim crossings) and two disks
+  struct Candidates {
+    Candidate list[maxCandidates];
+    Point3 origin;  // the shifted origin the ray was solved from
+    double shift = 0.0;
+  };
+  int findCandidates(const Ray& ray, double tMin, double tMax, Candidates& found) const;
+  void makeHit(const Ray& ray, const Candidates& found, const Candidate* nearest,
+               ShapeHit& hit) const;
+
   double smallRadius_;
 };
 

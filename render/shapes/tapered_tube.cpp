@@ -9,17 +9,6 @@
 #include <string>
 
 namespace hillray {
-namespace {
-
-enum class Part { outerWall, innerWall, base, cap };
-
-struct Candidate {
-  double t = infinity;  // parameter along the (possibly shifted) ray
-  Part part = Part::outerWall;
-};
-
-}  // namespace
-
 TaperedTube::TaperedTube(double smallRadius, double thickness)
     : Shape(ShapeKind::taperedTube), smallRadius_(smallRadius), thickness_(thickness) {
   if (!(std::isfinite(smallRadius) && std::isfinite(thickness) && thickness > 0.0 &&
@@ -35,7 +24,10 @@ Bounds3 TaperedTube::objectBounds() const {
   return Bounds3{Point3(-r, -r, 0.0), Point3(r, r, 1.0)};
 }
 
-bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+// Every crossing of the ray with the tube's surface with tMin < shift + t < tMax, in the order
+// the walls and annuli are solved; none of them depends on tMin or tMax, which only choose.
+int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax,
+                                Candidates& found) const {
   const double k = taper();
   const double innerBase = innerBaseRadius();
   const Vec3& d = ray.direction;
@@ -44,8 +36,10 @@ bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& 
   const TaperedOrigin near = taperedShapeOrigin(ray, smallRadius_);
   const Point3& o = near.origin;
   const double shift = near.shift;
+  found.origin = o;
+  found.shift = shift;
 
-  Candidate candidates[6];
+  Candidate* candidates = found.list;
   int count = 0;
   const auto consider = [&](double t, Part part) {
     const double total = shift + t;
@@ -113,11 +107,17 @@ bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& 
     annulus(1.0, Part::cap);
   }
 
-  if (count == 0) return false;
-  const Candidate* nearest = &candidates[0];
-  for (int i = 1; i < count; ++i) {
-    if (candidates[i].t < nearest->t) nearest = &candidates[i];
-  }
+  return count;
+}
+
+// The hit at one of the candidates (the same whichever others there are).
+void TaperedTube::makeHit(const Ray& ray, const Candidates& found, const Candidate* nearest,
+                          ShapeHit& hit) const {
+  const double k = taper();
+  const double innerBase = innerBaseRadius();
+  const Vec3& d = ray.direction;
+  const Point3& o = found.origin;
+  const double shift = found.shift;
   const double t = nearest->t;
   Point3 p = o + t * d;
   switch (nearest->part) {
@@ -154,7 +154,51 @@ bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& 
   hit.geometricNormal = hit.normal;
   hit.t = shift + t;
   hit.point = p;
+}
+
+bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  Candidates found;
+  const int count = findCandidates(ray, tMin, tMax, found);
+  if (count == 0) return false;
+  const Candidate* nearest = &found.list[0];
+  for (int i = 1; i < count; ++i) {
+    if (found.list[i].t < nearest->t) nearest = &found.list[i];
+  }
+  makeHit(ray, found, nearest, hit);
   return true;
+}
+
+bool TaperedTube::occludes(const Ray& ray, double tMin, double tMax) const {
+  Candidates found;
+  return findCandidates(ray, tMin, tMax, found) > 0;
+}
+
+// intersect() asked again and again from each hit's t picks, among the candidates beyond it,
+// the one of least t (the first solved among equals), and shift + t grows with t (rounding is
+// monotone): so the hits are the candidates in order of t (stably sorted), each taken when its
+// shift + t is beyond the last taken one's. One solve instead of one per hit.
+std::size_t TaperedTube::hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const {
+  Candidates found;
+  const int count = findCandidates(ray, tMin, infinity, found);
+  const Candidate* order[maxCandidates];
+  for (int i = 0; i < count; ++i) {
+    // Insertion sort, stable: candidates of equal t keep their order.
+    int j = i;
+    while (j > 0 && found.list[i].t < order[j - 1]->t) {
+      order[j] = order[j - 1];
+      --j;
+    }
+    order[j] = &found.list[i];
+  }
+  std::size_t written = 0;
+  double last = tMin;
+  for (int i = 0; i < count && written < hits.size(); ++i) {
+    if (!(found.shift + order[i]->t > last)) continue;
+    makeHit(ray, found, order[i], hits[written]);
+    last = hits[written].t;
+    ++written;
+  }
+  return written;
 }
 
 }  // namespace hillray

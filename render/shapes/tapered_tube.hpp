@@ -23,6 +23,9 @@ class TaperedTube final : public Shape {
   TaperedTube(double smallRadius, double thickness);
 
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  // Whether any crossing lies in (tMin, tMax): intersect()'s answer, without making the hit.
+  bool occludes(const Ray& ray, double tMin, double tMax) const override;
+  std::size_t hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const override;
   Bounds3 objectBounds() const override;
 
   double smallRadius() const { return smallRadius_; }
@@ -34,6 +37,22 @@ class TaperedTube final : public Shape {
   double innerRadius(double z) const { return innerBaseRadius() + taper() * z; }
 
  private:
+  enum class Part { outerWall, innerWall, base, cap };
+  struct Candidate {
+    double t = infinity;  // parameter along the (possibly shifted) ray
+    Part part = Part::outerWall;
+  };
+  // Two roots per wall and one per annulus.
+  static constexpr int maxCandidates = 6;
+  struct Candidates {
+    Candidate list[maxCandidates];
+    Point3 origin;  // the shifted origin the ray was solved from
+    double shift = 0.0;
+  };
+  int findCandidates(const Ray& ray, double tMin, double tMax, Candidates& found) const;
+  void makeHit(const Ray& ray, const Candidates& found, const Candidate* nearest,
+               ShapeHit& hit) const;
+
   double taper() const { return smallRadius_ - 1.0; }
   double innerBaseRadius() const { return 1.0 - thickness_; }
 

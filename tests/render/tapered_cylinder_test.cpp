@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/same_bits.hpp"
+
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 namespace hillray {
 namespace {
@@ -197,6 +200,58 @@ TEST(TaperedCylinderTest, ScaledRaysScaleTheHitParameter) {
       EXPECT_NEAR(hit.point.x, reference.point.x, 1e-15);
     }
   }
+}
+
+// The hits a Boolean gathers in one solve (TaperedCylinder::hitsInOrder) against asking
+// intersect again from each hit (Shape::hitsInOrder, the base class's loop, kept as the
+// reference), and the shadow feeler's answer (occludes) against intersect's: bit for bit, for
+// random rays of every kind at cylinders, cones and tapered cylinders.
+TEST(TaperedCylinderTest, HitsInOrderAndOccludesAreThoseOfIntersectBitForBit) {
+  using testing_support::sameBits;
+  std::mt19937_64 random(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 6);
+  int compared = 0, multiple = 0;
+  for (const auto& [s, kind] : {std::pair{1.0, ShapeKind::cylinder}, std::pair{0.0, ShapeKind::cone},
+                                std::pair{0.5, ShapeKind::taperedCylinder},
+                                std::pair{2.5, ShapeKind::taperedCylinder}}) {
+    const TaperedCylinder shape(s, kind);
+    const double k = s - 1.0;
+    for (int i = 0; i < 20000; ++i) {
+      Ray ray;
+      const Vec3 towards(unit(random) * 1.2, unit(random) * 1.2, 0.5 + unit(random) * 0.7);
+      const Vec3 from = glm::normalize(Vec3(unit(random), unit(random), unit(random)));
+      switch (pick(random)) {
+        case 0: ray = Ray{towards + 1e3 * from, -from}; break;
+        case 1: ray = Ray{towards, from}; break;
+        case 2: ray = Ray{Point3(unit(random), unit(random), 3.0), Vec3(0, 0, -1)}; break;
+        case 3: {
+          const double angle = unit(random) * 3.2;  // along a generator: a = 0
+          ray = Ray{towards + 4.0 * from, Vec3(k * std::cos(angle), k * std::sin(angle), 1.0)};
+          break;
+        }
+        case 4: ray = Ray{Point3(towards.x, towards.y, (i % 2) ? 0.0 : 1.0),
+                          Vec3(from.x, from.y, 0.0)}; break;
+        case 5: ray = Ray{Point3(0.0, 0.0, 1.0) + 2.0 * from, -from}; break;  // through the apex
+        default: ray = Ray{towards + 3.0 * from, -from * 1e-3}; break;
+      }
+      const double tMin = (i % 3 == 0) ? unit(random) * 2.0 : 0.0;
+      const double tMax = (i % 2) ? infinity : std::abs(unit(random)) * 8.0;
+      ShapeHit ignored;
+      ASSERT_EQ(shape.occludes(ray, tMin, tMax), shape.intersect(ray, tMin, tMax, ignored)) << i;
+      const std::size_t size = std::size_t(1 + i % 5);
+      std::vector<ShapeHit> fast(size), slow(size);
+      const std::size_t nFast = shape.hitsInOrder(ray, tMin, fast);
+      ASSERT_EQ(nFast, shape.Shape::hitsInOrder(ray, tMin, slow)) << "s " << s << " ray " << i;
+      for (std::size_t j = 0; j < nFast; ++j) {
+        ASSERT_TRUE(sameBits(fast[j], slow[j])) << "s " << s << " ray " << i << " hit " << j;
+      }
+      ++compared;
+      if (nFast > 1) ++multiple;
+    }
+  }
+  EXPECT_EQ(compared, 80000);
+  EXPECT_GT(multiple, 10000);
 }
 
 }  // namespace

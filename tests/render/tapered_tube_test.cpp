@@ -3,11 +3,14 @@
 // bounds that hold the exact surface.
 #include "render/shapes/tapered_tube.hpp"
 
+#include "tests/support/same_bits.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 namespace hillray {
 namespace {
@@ -118,6 +121,80 @@ TEST(TaperedTubeTest, ErrorBoundsHoldTheExactSurface) {
     }
     EXPECT_GT(hits, 1000);
   }
+}
+
+// The hits a Boolean gathers in one solve (TaperedTube::hitsInOrder) against asking intersect
+// again from each hit (Shape::hitsInOrder, the reference kept as the base class's loop): the
+// same hits, bit for bit, in the same order, for random rays from afar, from near and inside
+// the wall, along the axis and parallel to a generator (the a = 0 case), in the annuli's
+// planes, from random tMin, in spans of every size (a full span continues from its last hit).
+TEST(TaperedTubeTest, HitsInOrderAreThoseOfRepeatedIntersectBitForBit) {
+  using testing_support::sameBits;
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 8);
+  int compared = 0, multiple = 0;
+  for (const auto& [s, w] : {std::pair{0.6, 0.15}, std::pair{1.0, 0.05}, std::pair{1.5, 0.3},
+                             std::pair{0.3, 0.29}, std::pair{2.0, 0.9}}) {
+    const TaperedTube tube(s, w);
+    const double k = s - 1.0;
+    for (int i = 0; i < 20000; ++i) {
+      Ray ray;
+      const Vec3 towards(unit(random) * 1.2, unit(random) * 1.2, 0.5 + unit(random) * 0.7);
+      const Vec3 from = glm::normalize(Vec3(unit(random), unit(random), unit(random)));
+      switch (pick(random)) {
+        case 0: ray = Ray{towards + 1e3 * from, -from}; break;
+        case 1: ray = Ray{towards, from}; break;  // from near or inside the wall
+        case 2: ray = Ray{Point3(unit(random), unit(random), 3.0), Vec3(0, 0, -1)}; break;
+        case 3: {
+          // Parallel to a generator of the outer wall: direction (cos, sin) * k, 1 has a = 0.
+          const double angle = unit(random) * 3.2;
+          ray = Ray{towards + 4.0 * from, Vec3(k * std::cos(angle), k * std::sin(angle), 1.0)};
+          if (unit(random) < 0.0) ray.direction = -ray.direction;
+          break;
+        }
+        case 4: ray = Ray{Point3(towards.x, towards.y, (i % 2) ? 0.0 : 1.0),
+                          Vec3(from.x, from.y, 0.0)}; break;  // in an annulus's plane
+        case 5: ray = Ray{towards + 3.0 * from, -from * 1e-3}; break;  // short direction
+        case 6: ray = Ray{Point3(1.0, 0.0, 0.5), Vec3(0.0, 1.0, 0.0)}; break;  // tangent
+        case 7: {
+          // In the outer wall itself, along its generator through (1 + k z0, 0, z0): a = b =
+          // c = 0 exactly, so it meets the rim where the annulus is met at the same t, and
+          // the two candidates of equal t must keep their order (the wall's first).
+          const double z0 = 0.1 + 0.4 * (unit(random) + 1.0);
+          ray = Ray{Point3(1.0 + k * z0, 0.0, z0), Vec3(k, 0.0, 1.0)};
+          if (i % 2) ray.direction = -ray.direction;
+          break;
+        }
+        default: ray = Ray{towards + 2.0 * from, -from + Vec3(0, 0, unit(random) * 1e-9)}; break;
+      }
+      const double tMin = (i % 3 == 0) ? unit(random) * 2.0 : 0.0;
+      // The shadow feeler's answer without the hit is intersect's.
+      const double tMax = (i % 2) ? infinity : std::abs(unit(random)) * 8.0;
+      ShapeHit ignored;
+      ASSERT_EQ(tube.occludes(ray, tMin, tMax), tube.intersect(ray, tMin, tMax, ignored)) << i;
+      const std::size_t size = std::size_t(1 + i % 8);
+      std::vector<ShapeHit> fast(size), slow(size);
+      const std::size_t nFast = tube.hitsInOrder(ray, tMin, fast);
+      const std::size_t nSlow = tube.Shape::hitsInOrder(ray, tMin, slow);
+      ASSERT_EQ(nFast, nSlow) << "s " << s << " ray " << i;
+      for (std::size_t j = 0; j < nFast; ++j) {
+        ASSERT_TRUE(sameBits(fast[j], slow[j])) << "s " << s << " ray " << i << " hit " << j;
+      }
+      // The next span, from the last hit of a full one.
+      if (nFast == size && nFast > 0) {
+        const double next = fast[nFast - 1].t;
+        std::vector<ShapeHit> fast2(8), slow2(8);
+        const std::size_t more = tube.hitsInOrder(ray, next, fast2);
+        ASSERT_EQ(more, tube.Shape::hitsInOrder(ray, next, slow2)) << i;
+        for (std::size_t j = 0; j < more; ++j) ASSERT_TRUE(sameBits(fast2[j], slow2[j])) << i;
+      }
+      ++compared;
+      if (nFast > 1) ++multiple;
+    }
+  }
+  EXPECT_EQ(compared, 100000);
+  EXPECT_GT(multiple, 10000);  // most of the comparisons have several hits in order
 }
 
 }  // namespace
