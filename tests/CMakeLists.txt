@@ -28,3 +28,7 @@ if(HELP2MAN)
   add_dependencies(hillray_tests hillray_man_page)
 endif()
 gtest_discover_tests(hillray_tests DISCOVERY_TIMEOUT 60)
+# The noise's reference (the one-corner-at-a-time form the SSE2 code is compared with bit for
+# bit) rounds as render/textures/noise.cpp does: no fused multiply-adds.
+set_source_files_properties(render/textures/noise_reference.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

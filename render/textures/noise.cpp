@@ -1,7 +1,8 @@
 #include "render/textures/noise.hpp"
 
+#include <emmintrin.h>
+
 #include <algorithm>
-#include <limits>
 
 #include "render/textures/noise_lattice.hpp"
 
@@ -21,18 +22,11 @@ constexpr double negativeCellTolerance = 1e-10;
 constexpr double rawNoiseLowest = 1.05242;
 constexpr double rawNoiseToUnit = 0.48985582;
 
-// C's (int) conversion as x86-64 performs it (cvttsd2si): truncation toward zero, and INT_MIN
-// for values outside int's range or NaN, which is what POV-Ray computes for coordinates past
-// +-2^31 (written out here instead of relying on undefined behaviour).
-int truncateToInt(double x) {
-  if (x > -2147483649.0 && x < 2147483648.0) return static_cast<int>(x);
-  return std::numeric_limits<int>::min();
-}
-
-// p's place along one axis: its cell's lower lattice coordinate (wrapped), its offsets from
-// the cell's two sides, and the smooth weight of the upper side and its complement.
+// p's place along one axis: its cell's lower lattice coordinate (wrapped into the hash's
+// period), its offsets from the cell's two sides, and the smooth weight of the upper side and
+// its complement.
 struct LatticeAxis {
-  int index;
+  unsigned index;
   double below;  // p - lower side, in [0, 1)
   double above;  // p - upper side = below - 1
   double upperWeight;
@@ -40,11 +34,14 @@ struct LatticeAxis {
 };
 
 LatticeAxis latticeAxis(double x) {
-  const int cell = x >= 0.0 ? truncateToInt(x) : truncateToInt(x - (1.0 - negativeCellTolerance));
+  // C's (int) conversion as x86-64 performs it (cvttsd2si, written as its intrinsic):
+  // truncation toward zero, and INT_MIN for values outside int's range or NaN, which is what
+  // POV-Ray computes for coordinates past +-2^31.
+  const double shifted = x >= 0.0 ? x : x - (1.0 - negativeCellTolerance);
+  const int cell = _mm_cvttsd_si32(_mm_set_sd(shifted));
   LatticeAxis axis;
   // Unsigned: the offset wraps as POV-Ray's int arithmetic does on this machine.
-  axis.index = static_cast<int>((static_cast<unsigned>(cell) + latticeCoordinateOffset) &
-                                (noiseHashPeriod - 1));
+  axis.index = (static_cast<unsigned>(cell) + latticeCoordinateOffset) & (noiseHashPeriod - 1);
   axis.below = x - cell;
   axis.above = axis.below - 1;
   axis.upperWeight = axis.below * axis.below * (3.0 - 2.0 * axis.below);
@@ -53,80 +50,106 @@ LatticeAxis latticeAxis(double x) {
 }
 
 // The hash of a lattice column (x, y), then the table slot of the point (x, y, z) on it.
-int columnHash(int x, int y) { return noiseHash[noiseHash[x] ^ y]; }
-int latticeSlot(int columnHash, int z) { return noiseHash[columnHash ^ z] & 0xFF; }
+// Indices reach up to 2 * noiseHashPeriod - 1, which the table's second copy holds.
+unsigned hashAt(unsigned i) { return noiseHash[i]; }
+unsigned columnHash(unsigned x, unsigned y) { return hashAt(hashAt(x) ^ y); }
+unsigned latticeSlot(unsigned columnHash, unsigned z) { return hashAt(columnHash ^ z) & 0xFF; }
 
-// One lattice point's linear function at offsets (dx, dy, dz) from it, weighted: table entries
-// from `slot` on are its offset (halved) and gradient.
-double cornerTerm(int slot, double weight, double dx, double dy, double dz) {
-  const auto& v = noiseLatticeValues;
-  return weight * (v[slot] * 0.5 + v[slot + 1] * dx + v[slot + 2] * dy + v[slot + 3] * dz);
+// One lattice point's linear function at offsets (dx, dy, dz) from it: table entries from
+// `slot` on are its offset (halved) and gradient, summed in this order,
+//   ((v0 * 0.5 + v1 * dx) + v2 * dy) + v3 * dz,
+// then weighted (weight[i][j] = wx[i] * wy[j], times wz[k]). Both noises compute it for two
+// corners at once, one in each lane of an SSE2 register: the same multiplications and
+// additions of the same doubles, lane by lane, so the same bits as one at a time (SSE2's
+// double arithmetic rounds as scalar double arithmetic does; no fused operations).
+struct CornerPair {
+  __m128d v0, v1, v2, v3;  // the two corners' table entries, one corner per lane
+};
+
+// The table entries of slots a (low lane) and b (high lane), from `offset` on.
+CornerPair cornerPair(unsigned a, unsigned b, unsigned offset) {
+  const double* v = noiseLatticeValues.data();
+  const __m128d a01 = _mm_loadu_pd(v + a + offset), a23 = _mm_loadu_pd(v + a + offset + 2);
+  const __m128d b01 = _mm_loadu_pd(v + b + offset), b23 = _mm_loadu_pd(v + b + offset + 2);
+  return {_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a23, b23),
+          _mm_unpackhi_pd(a23, b23)};
 }
 
-// The cell's corners: the four columns (x, y) around p, each with its blend weight in x and y
-// and p's offsets from it.
-struct CellColumns {
-  LatticeAxis x, y, z;
-  int hash[2][2];       // [x side][y side]
-  double weight[2][2];  // the columns' weights in x and y
-  double dx[2], dy[2], dz[2];
-  double zWeight[2];
+__m128d linearTerm(const CornerPair& c, __m128d dx, __m128d dy, __m128d dz) {
+  __m128d sum = _mm_add_pd(_mm_mul_pd(c.v0, _mm_set1_pd(0.5)), _mm_mul_pd(c.v1, dx));
+  sum = _mm_add_pd(sum, _mm_mul_pd(c.v2, dy));
+  return _mm_add_pd(sum, _mm_mul_pd(c.v3, dz));
+}
 
-  explicit CellColumns(const Point3& p)
-      : x(latticeAxis(p.x)), y(latticeAxis(p.y)), z(latticeAxis(p.z)) {
-    for (int i = 0; i < 2; ++i) {
-      for (int j = 0; j < 2; ++j) hash[i][j] = columnHash(x.index + i, y.index + j);
-    }
-    weight[0][0] = x.lowerWeight * y.lowerWeight;
-    weight[1][0] = x.upperWeight * y.lowerWeight;
-    weight[0][1] = x.lowerWeight * y.upperWeight;
-    weight[1][1] = x.upperWeight * y.upperWeight;
-    dx[0] = x.below, dx[1] = x.above;
-    dy[0] = y.below, dy[1] = y.above;
-    dz[0] = z.below, dz[1] = z.above;
-    zWeight[0] = z.lowerWeight, zWeight[1] = z.upperWeight;
-  }
+double lowLane(__m128d v) { return _mm_cvtsd_f64(v); }
+double highLane(__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
 
-  int slot(int i, int j, int k) const { return latticeSlot(hash[i][j], z.index + k); }
-  double cornerWeight(int i, int j, int k) const { return weight[i][j] * zWeight[k]; }
-};
-
-struct Corner {
-  int i, j, k;  // x, y, z side: 0 lower, 1 upper
-};
-
-// The orders in which POV-Ray sums the corners (floating-point addition does not commute
-// with rounding across eight terms, so the order is part of the function).
-constexpr Corner scalarNoiseOrder[8] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
-                                        {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
-constexpr Corner vectorNoiseOrder[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                        {0, 1, 1}, {1, 1, 1}, {1, 0, 1}, {0, 0, 1}};
 // The vector noise's y and z components read the table four and eight entries on.
-constexpr int vectorComponentStride = 4;
+constexpr unsigned vectorComponentStride = 4;
 
 }  // namespace
 
+// The corners are summed in POV-Ray's order (floating-point addition does not commute with
+// rounding across eight terms, so the order is part of the function): (x, y, z) sides 000,
+// 100, 010, 110, 001, 101, 011, 111, a pair (x side 0 and 1) at a time.
 double latticeNoise(const Point3& p) {
-  const CellColumns cell(p);
+  const LatticeAxis x = latticeAxis(p.x), y = latticeAxis(p.y), z = latticeAxis(p.z);
+  const __m128d dx = _mm_set_pd(x.above, x.below);              // lanes: x side 0, 1
+  const __m128d wx = _mm_set_pd(x.upperWeight, x.lowerWeight);
+  const double dy[2] = {y.below, y.above}, dz[2] = {z.below, z.above};
+  const double wy[2] = {y.lowerWeight, y.upperWeight}, wz[2] = {z.lowerWeight, z.upperWeight};
+  unsigned column[2][2];  // [y side][x side]
+  for (unsigned j = 0; j < 2; ++j) {
+    for (unsigned i = 0; i < 2; ++i) column[j][i] = columnHash(x.index + i, y.index + j);
+  }
   double sum = 0.0;
-  for (const Corner& c : scalarNoiseOrder) {
-    sum += cornerTerm(cell.slot(c.i, c.j, c.k), cell.cornerWeight(c.i, c.j, c.k), cell.dx[c.i],
-                      cell.dy[c.j], cell.dz[c.k]);
+  for (unsigned k = 0; k < 2; ++k) {
+    for (unsigned j = 0; j < 2; ++j) {
+      const CornerPair corners = cornerPair(latticeSlot(column[j][0], z.index + k),
+                                            latticeSlot(column[j][1], z.index + k), 0);
+      const __m128d weight = _mm_mul_pd(_mm_mul_pd(wx, _mm_set1_pd(wy[j])), _mm_set1_pd(wz[k]));
+      const __m128d term = _mm_mul_pd(
+          weight, linearTerm(corners, dx, _mm_set1_pd(dy[j]), _mm_set1_pd(dz[k])));
+      sum += lowLane(term);
+      sum += highLane(term);
+    }
   }
   sum += rawNoiseLowest;
   sum *= rawNoiseToUnit;
   return std::clamp(sum, 0.0, 1.0);
 }
 
+// POV-Ray's vector noise sums its corners in another order: 000, 100, 110, 010, 011, 111,
+// 101, 001; the pairs here are its neighbours in that order (x side 0 and 1, or 1 and 0),
+// each component's sum taking the pair's low lane, then its high lane.
 Vec3 latticeNoiseVector(const Point3& p) {
-  const CellColumns cell(p);
+  const LatticeAxis x = latticeAxis(p.x), y = latticeAxis(p.y), z = latticeAxis(p.z);
+  const double dy[2] = {y.below, y.above}, dz[2] = {z.below, z.above};
+  const double wy[2] = {y.lowerWeight, y.upperWeight}, wz[2] = {z.lowerWeight, z.upperWeight};
+  struct Pair {
+    unsigned firstX, j, k;  // the x side of the low lane (the high lane's is the other)
+  };
+  constexpr Pair pairs[4] = {{0, 0, 0}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
+  const __m128d dxFirst0 = _mm_set_pd(x.above, x.below);
+  const __m128d dxFirst1 = _mm_set_pd(x.below, x.above);
+  const __m128d wxFirst0 = _mm_set_pd(x.upperWeight, x.lowerWeight);
+  const __m128d wxFirst1 = _mm_set_pd(x.lowerWeight, x.upperWeight);
   Vec3 sum(0.0);
-  for (const Corner& c : vectorNoiseOrder) {
-    const int slot = cell.slot(c.i, c.j, c.k);
-    const double weight = cell.cornerWeight(c.i, c.j, c.k);
-    for (int axis = 0; axis < 3; ++axis) {
-      sum[axis] += cornerTerm(slot + axis * vectorComponentStride, weight, cell.dx[c.i],
-                              cell.dy[c.j], cell.dz[c.k]);
+  for (const Pair& pair : pairs) {
+    const unsigned first = pair.firstX, second = 1 - pair.firstX;
+    const unsigned slotA = latticeSlot(columnHash(x.index + first, y.index + pair.j), z.index + pair.k);
+    const unsigned slotB = latticeSlot(columnHash(x.index + second, y.index + pair.j), z.index + pair.k);
+    const __m128d dx = first == 0 ? dxFirst0 : dxFirst1;
+    const __m128d wx = first == 0 ? wxFirst0 : wxFirst1;
+    const __m128d weight =
+        _mm_mul_pd(_mm_mul_pd(wx, _mm_set1_pd(wy[pair.j])), _mm_set1_pd(wz[pair.k]));
+    const __m128d dyLanes = _mm_set1_pd(dy[pair.j]), dzLanes = _mm_set1_pd(dz[pair.k]);
+    for (unsigned axis = 0; axis < 3; ++axis) {
+      const __m128d term = _mm_mul_pd(
+          weight, linearTerm(cornerPair(slotA, slotB, axis * vectorComponentStride), dx,
+                             dyLanes, dzLanes));
+      sum[axis] += lowLane(term);
+      sum[axis] += highLane(term);
     }
   }
   return sum;

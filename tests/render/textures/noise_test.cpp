@@ -17,13 +17,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
 
 #include "render/textures/marble.hpp"
 #include "render/textures/noise_lattice.hpp"
 #include "render/textures/turbulence.hpp"
 #include "render/textures/waves.hpp"
 #include "render/textures/wood.hpp"
+#include "tests/render/textures/noise_reference.hpp"
 
 namespace hillray {
 namespace {
@@ -140,6 +145,52 @@ const PovRayReference povRayValues[] = {
      0x1.81fd9268a5fc6p+20,
      0x1.5cb63c287d1f8p-1},
 };
+
+// The same double, bit for bit, or both NaN: where a coordinate is infinite or NaN the noise
+// is NaN, and which NaN (its sign) depends on the operand order the compiler picks for a
+// commutative operation, not on the arithmetic; every NaN colour is quantised to 0 alike.
+bool sameBitsOrBothNan(double a, double b) {
+  if (std::isnan(a) && std::isnan(b)) return true;
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+// The noises two corners at a time in SSE2 lanes (noise.cpp) against one corner at a time
+// (noise_reference.cpp, the code they replaced): the same doubles, bit for bit, on 1.2 million
+// random points of every kind: near the origin, far out (past the lattice's period, past
+// int's range), within 1e-16 to 1e-9 of integers on either side (where the cell choice and
+// its tolerance decide), signed zeros, subnormals, infinities and NaN.
+TEST(NoiseTest, PairsOfCornersInSse2AreTheOneAtATimeNoiseBitForBit) {
+  std::mt19937_64 random(2026);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> kind(0, 7);
+  const double specials[] = {0.0, -0.0, 1e-310, -1e-310, std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(), std::nan(""), 4096.0,
+                             -4096.0, 2147483647.5, -2147483649.5, 1e-10, -1e-10};
+  const auto coordinate = [&]() -> double {
+    switch (kind(random)) {
+      case 0: return unit(random) * 3.0;
+      case 1: return unit(random) * 5000.0;
+      case 2: return unit(random) * 1e6;
+      case 3: return unit(random) * 1e12;
+      case 4: return std::round(unit(random) * 50.0) + unit(random) * std::pow(10.0, -9.0 - 7.0 * std::abs(unit(random)));
+      case 5: return std::round(unit(random) * 50.0) - 1e-10 + unit(random) * 1e-12;
+      case 6: return specials[std::size_t(std::abs(unit(random)) * 12.999)];
+      default: return unit(random) * 0.5 + 0.5;
+    }
+  };
+  int scalarDiffer = 0, vectorDiffer = 0;
+  for (int i = 0; i < 1200000; ++i) {
+    const Point3 p(coordinate(), coordinate(), coordinate());
+    if (!sameBitsOrBothNan(latticeNoise(p), noise_reference::latticeNoise(p))) ++scalarDiffer;
+    const Vec3 v = latticeNoiseVector(p), w = noise_reference::latticeNoiseVector(p);
+    if (!sameBitsOrBothNan(v.x, w.x) || !sameBitsOrBothNan(v.y, w.y) ||
+        !sameBitsOrBothNan(v.z, w.z)) {
+      ++vectorDiffer;
+    }
+  }
+  EXPECT_EQ(scalarDiffer, 0);
+  EXPECT_EQ(vectorDiffer, 0);
+}
 
 TEST(NoiseTest, LatticeNoiseIsPovRaysToTheLastBit) {
   for (const PovRayReference& r : povRayValues) {
