@@ -1,6 +1,8 @@
 #include "render/textures/image_texture.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 
@@ -248,12 +250,63 @@ Color imageMapTexel(const Image& picture, ImageMapType type, const Point3& p) {
   return Color(static_cast<float>(texel.r), static_cast<float>(texel.g), static_cast<float>(texel.b));
 }
 
+Mat4 patternFromObject(ImageProjection projection, const std::vector<double>& parameters,
+                       ImagePart part) {
+  const ImageWindow window = ImageWindow::fromParameters(projection, parameters);
+  return glm::inverse(patternToObject(projection, window, part));
+}
+
+namespace {
+
+// The last patternFromObject of each part on this thread, with what it was made from: hits
+// next to one another are mostly on the same picture and part, so each hit need not read its
+// parameters, build the matrix and invert it again (2-3 % of examples/pictures.sdl's time).
+// The key is the parameters' bits (a -0 makes another matrix than a +0), so a hit takes the
+// matrix it would have made.
+struct PatternMatrixCache {
+  struct Entry {
+    bool valid = false;
+    ImageProjection projection = ImageProjection::square;
+    std::size_t count = 0;
+    std::array<std::uint64_t, 4> bits{};
+    Mat4 matrix{1.0};
+  };
+  static constexpr int parts = 6;  // the cube's faces; every other projection has one
+  Entry entries[parts];
+
+  const Mat4& lookUp(ImageProjection projection, const std::vector<double>& parameters,
+                     ImagePart part) {
+    if (parameters.size() > 4 || part < 0 || part >= parts) {
+      scratch = patternFromObject(projection, parameters, part);
+      return scratch;
+    }
+    Entry& entry = entries[part];
+    bool same = entry.valid && entry.projection == projection && entry.count == parameters.size();
+    for (std::size_t i = 0; same && i < parameters.size(); ++i) {
+      same = entry.bits[i] == std::bit_cast<std::uint64_t>(parameters[i]);
+    }
+    if (!same) {
+      entry.valid = true;
+      entry.projection = projection;
+      entry.count = parameters.size();
+      for (std::size_t i = 0; i < parameters.size(); ++i) {
+        entry.bits[i] = std::bit_cast<std::uint64_t>(parameters[i]);
+      }
+      entry.matrix = patternFromObject(projection, parameters, part);
+    }
+    return entry.matrix;
+  }
+  Mat4 scratch{1.0};
+};
+
+}  // namespace
+
 Color imageTextureColour(const Image& picture, ImageProjection projection,
                          const std::vector<double>& parameters, ImagePart part,
                          const Point3& objectPoint) {
-  const ImageWindow window = ImageWindow::fromParameters(projection, parameters);
-  const Mat4 objectFromPattern = patternToObject(projection, window, part);
-  const Point3 patternPoint = Point3(glm::inverse(objectFromPattern) * glm::dvec4(objectPoint, 1.0));
+  thread_local PatternMatrixCache cache;
+  const Mat4& inverse = cache.lookUp(projection, parameters, part);
+  const Point3 patternPoint = Point3(inverse * glm::dvec4(objectPoint, 1.0));
   return imageMapTexel(picture, imageMapTypeOf(projection), patternPoint);
 }
 

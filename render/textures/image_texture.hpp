@@ -96,10 +96,17 @@ std::optional<ImagePart> imagePartAt(ImageProjection projection, const Point3& o
 // height y.
 Mat4 patternToObject(ImageProjection projection, const ImageWindow& window, ImagePart part);
 
+// Its inverse, which takes an object-space point into the pattern space: the window read from
+// `parameters` (the defaults where they do not fit).
+Mat4 patternFromObject(ImageProjection projection, const std::vector<double>& parameters,
+                       ImagePart part);
+
 // The texel POV-Ray's image_map (no `interpolate`, no `once`) shows at the pattern-space point.
 Color imageMapTexel(const Image& picture, ImageMapType type, const Point3& patternPoint);
 
-// The picture's colour at the object-space point of the part, with the `parameters`.
+// The picture's colour at the object-space point of the part, with the `parameters`: the texel
+// at patternFromObject times the point (the matrix kept per thread and part from one hit to
+// the next while the parameters are the same).
 Color imageTextureColour(const Image& picture, ImageProjection projection,
                          const std::vector<double>& parameters, ImagePart part,
                          const Point3& objectPoint);
