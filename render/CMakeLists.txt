@@ -31,6 +31,7 @@ add_library(hillray_render STATIC
   accel/embree_triangles.cpp
   csg.cpp
   whitted.cpp
+  shading_lanes.cpp
   ray_tree_budget.cpp
   textures/solid_texture.cpp
   textures/checkerboard.cpp

@@ -3,10 +3,9 @@
 #include "render/csg.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shading_lanes.hpp"
 #include "render/textures/image_texture.hpp"
 #include "render/textures/solid_texture.hpp"
-
-#include <emmintrin.h>  // SSE2: part of every x86-64
 
 #include <algorithm>
 #include <bit>
@@ -31,25 +30,6 @@ constexpr double sameIndexTolerance = 1e-10;
 // the examples' CPU time is pow).
 bool highlightFree(const Material& m) {
   return m.specular == Color(0.0) && m.specularExponent >= 0.0 && m.specularExponent <= 1e12;
-}
-
-// glm::normalize of two vectors at once, in SSE2: the same operations in the same order
-// ((x x + y y) + z z, its square root, one over that, the three products), each correctly
-// rounded, so the same bits; the square root and the division were a packet's shading's
-// largest cost.
-void normalizeTwo(const Vec3& a, const Vec3& b, Vec3& unitA, Vec3& unitB) {
-  const __m128d x = _mm_set_pd(b.x, a.x);
-  const __m128d y = _mm_set_pd(b.y, a.y);
-  const __m128d z = _mm_set_pd(b.z, a.z);
-  const __m128d squared =
-      _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)), _mm_mul_pd(z, z));
-  const __m128d scale = _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(squared));
-  alignas(16) double xs[2], ys[2], zs[2];
-  _mm_store_pd(xs, _mm_mul_pd(x, scale));
-  _mm_store_pd(ys, _mm_mul_pd(y, scale));
-  _mm_store_pd(zs, _mm_mul_pd(z, scale));
-  unitA = Vec3(xs[0], ys[0], zs[0]);
-  unitB = Vec3(xs[1], ys[1], zs[1]);
 }
 
 // Surfaces are two-sided: a hit is shaded with its normal turned towards the incoming ray
@@ -220,10 +200,19 @@ template <Effects E>
 struct WhittedTracer<E>::LightsAlone {
   const WhittedTracer& tracer;
   const SurfaceInteraction& hit;
+  mutable Vec3 toLight{};  // the unit direction to the light lambert() was last asked about
 
-  Vec3 toLight(std::size_t j) const { return glm::normalize(tracer.scene_.lights[j].position - hit.point); }
+  double lambert(std::size_t j, const Vec3& n) const {
+    toLight = glm::normalize(tracer.scene_.lights[j].position - hit.point);
+    return glm::dot(n, toLight);
+  }
+  double highlight(std::size_t, const Vec3& n, const Vec3& toViewer) const {
+    return glm::dot(n, glm::normalize(toLight + toViewer));
+  }
   double shadow(std::size_t j) const { return tracer.shadowFactor(hit, tracer.scene_.lights[j].position); }
 };
+
+namespace {
 
 // Room for a packet's worth of T, left unset (their constructors would set up what is about
 // to be overwritten).
@@ -235,22 +224,70 @@ struct Unset {
   };
 };
 
-// The lights of one hit of a packet: the first `known` lights' directions and answers as
-// radiancePacket worked them out, the others alone.
+// The hits k of a packet that the light at `position` reaches, as bits, in a scene of opaque
+// objects (hit k is hits[list[k]], lambert[k] the cosine of the light there): each feeler the
+// one shadowFactor casts where localColour asks for it (the light in front of the surface),
+// all of them through the scene together, counted as shadowFactor counts them. Flattened, so
+// that spawnRay and its offsetRayOrigin are inlined: called, the origin came back through
+// memory and was read in other widths than it was written (a store-forwarding stall that was
+// half this function's time).
+[[gnu::flatten]] std::uint32_t reachingFeelers(const SceneIntersector& intersector, const Point3& position,
+                              std::span<const SurfaceInteraction> hits, const int* list, int hitCount,
+                              const double* lambert) {
+  constexpr int capacity = SceneIntersector::packetCapacity;
+  Unset<Ray, capacity> feelers;
+  double limits[capacity];
+  int from[capacity];
+  int feelerCount = 0;
+  for (int k = 0; k < hitCount; ++k) {
+    if (!(lambert[k] >= minLightCosine)) continue;
+    const SurfaceInteraction& hit = hits[std::size_t(list[k])];
+    feelers.items[feelerCount] = spawnRay(hit, position - hit.point);
+    limits[feelerCount] = 1.0;  // the light, as in shadowFactor
+    from[feelerCount++] = k;
+  }
+  if (feelerCount == 0) return 0;
+  ThreadCounters& counters = threadCounters();
+  counters.rays[static_cast<int>(RayKind::shadow)] += std::uint64_t(feelerCount);
+  const std::uint32_t blocked =
+      intersector.occludedPacket(std::span<const Ray>(feelers.items, std::size_t(feelerCount)),
+                                 std::span<const double>(limits, std::size_t(feelerCount)));
+  counters.shadowRaysBlocked += std::uint64_t(std::popcount(blocked));
+  std::uint32_t reached = 0;
+  for (int f = 0; f < feelerCount; ++f)
+    if (((blocked >> f) & 1u) == 0) reached |= 1u << from[f];
+  return reached;
+}
+
+}  // namespace
+
+// The lights of hit k of a packet: the first `known` lights' cosines as radiancePacket worked
+// them out across the hits (lightCosines), the others alone; where the feelers went through
+// the scene together, whether each of the first lights reaches the hit.
 template <Effects E>
 struct WhittedTracer<E>::PacketLights {
   static constexpr std::size_t capacity = 8;  // lights worked out for a whole packet
+  static constexpr std::size_t stride = LaneVectors::capacity;
   LightsAlone alone;
   std::size_t known;
-  const Vec3* toLights;     // toLights[j * packetCapacity]: light j
-  const std::uint32_t* lit;  // bit i of lit[j]: light j reaches the hit
-  int i;                     // the hit's index in the packet
+  const double* lamberts;    // lamberts[j * stride]: light j's
+  const double* highlights;  // the same, where highlightKnown
+  bool highlightKnown;
+  const std::uint32_t* lit;  // bit k of lit[j]: light j reaches the hit; null: asked alone
+  int k;                     // the hit's lane
 
-  Vec3 toLight(std::size_t j) const {
-    return j < known ? toLights[j * SceneIntersector::packetCapacity] : alone.toLight(j);
+  double lambert(std::size_t j, const Vec3& n) const {
+    return j < known ? lamberts[j * stride] : alone.lambert(j, n);
+  }
+  double highlight(std::size_t j, const Vec3& n, const Vec3& toViewer) const {
+    if (j < known) {
+      if (highlightKnown) return highlights[j * stride];
+      alone.lambert(j, n);  // the direction to the light, for the half vector
+    }
+    return alone.highlight(j, n, toViewer);
   }
   double shadow(std::size_t j) const {
-    if (j < known) return ((lit[j] >> i) & 1u) != 0 ? 1.0 : 0.0;
+    if (j < known && lit != nullptr) return ((lit[j] >> k) & 1u) != 0 ? 1.0 : 0.0;
     return alone.shadow(j);
   }
 };
@@ -260,81 +297,56 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
                                       std::span<const SurfaceInteraction> hits, std::uint32_t found,
                                       std::span<Color> colours) const {
   const int count = int(rays.size());
-  if (!E.has(Effects::shadows) || !intersector_.allOpaque() || count < 2) {
-    for (int i = 0; i < count; ++i)
-      colours[std::size_t(i)] = radiance(rays[std::size_t(i)], (found >> i) & 1u ? &hits[std::size_t(i)] : nullptr);
-    return;
-  }
-  // Which hits the first lights reach, light by light for the whole packet: bit i of lit[j]
-  // for hit i and light j. Each feeler is the one shadowFactor casts where localColour asks
-  // for it (the light in front of the surface), and in a scene of opaque objects its answer
-  // is 1 or 0 by whether anything blocks it.
   constexpr int capacity = SceneIntersector::packetCapacity;
+  static_assert(capacity <= LaneVectors::capacity);
   constexpr std::size_t lightCapacity = PacketLights::capacity;
   const std::size_t lightCount = std::min(scene_.lights.size(), lightCapacity);
-  Unset<Vec3, capacity> directions, facing;
-  Unset<Vec3, capacity * lightCapacity> toLights;  // light j, hit i: [j * capacity + i]
-  int hitList[capacity];  // the hits' indices, in order
+  // In a scene of opaque objects the hits' feelers towards each of the first lights go
+  // through the scene together: bit k of lit[j] for hit k and light j. Each feeler is the one
+  // shadowFactor casts where localColour asks for it (the light in front of the surface), and
+  // its answer is 1 or 0 by whether anything blocks it.
+  const bool feelersTogether = E.has(Effects::shadows) && intersector_.allOpaque();
+
+  // The hits as lanes: hit k is ray list[k]'s, in order; the lanes past them copy hit 0.
+  int list[capacity];
   int hitCount = 0;
-  for (std::uint32_t left = found; left != 0; left &= left - 1) hitList[hitCount++] = std::countr_zero(left);
-  for (int k = 0; k < hitCount; k += 2) {
-    const int i = hitList[k];
-    if (k + 1 < hitCount) {
-      const int next = hitList[k + 1];
-      normalizeTwo(rays[std::size_t(i)].direction, rays[std::size_t(next)].direction, directions.items[i],
-                   directions.items[next]);
-      facing.items[next] = facingNormal(hits[std::size_t(next)], directions.items[next]);
-    } else {
-      directions.items[i] = glm::normalize(rays[std::size_t(i)].direction);
-    }
-    facing.items[i] = facingNormal(hits[std::size_t(i)], directions.items[i]);
-  }
-  ThreadCounters& counters = threadCounters();
+  for (std::uint32_t left = found; left != 0; left &= left - 1) list[hitCount++] = std::countr_zero(left);
+  LaneVectors directions, normals, points, unit, facing;
+  const LaneWidth width = widestLanes();
+  alignas(32) double lamberts[lightCapacity][LaneVectors::capacity];
+  alignas(32) double highlights[lightCapacity][LaneVectors::capacity];
+  std::uint32_t highlightsWanted = 0;  // bit k: hit k's material has a highlight to work out
   std::uint32_t lit[lightCapacity] = {};
-  for (std::size_t j = 0; j < lightCount; ++j) {
-    const Point3& position = scene_.lights[j].position;
-    Unset<Ray, capacity> feelers;
-    double limits[capacity];
-    int from[capacity];
-    int feelerCount = 0;
-    Vec3* toLight = &toLights.items[j * capacity];
-    for (int k = 0; k < hitCount; k += 2) {
-      const int i = hitList[k];
-      if (k + 1 < hitCount) {
-        const int next = hitList[k + 1];
-        normalizeTwo(position - hits[std::size_t(i)].point, position - hits[std::size_t(next)].point,
-                     toLight[i], toLight[next]);
-      } else {
-        toLight[i] = glm::normalize(position - hits[std::size_t(i)].point);
-      }
+  if (hitCount > 0) {
+    for (int k = 0; k < filledLanes(hitCount); ++k) {
+      const std::size_t i = std::size_t(list[k < hitCount ? k : 0]);
+      directions.set(k, rays[i].direction);
+      normals.set(k, hits[i].normal);
+      points.set(k, hits[i].point);
     }
-    for (int k = 0; k < hitCount; ++k) {
-      const int i = hitList[k];
-      const SurfaceInteraction& hit = hits[std::size_t(i)];
-      if (!(glm::dot(facing.items[i], toLight[i]) >= minLightCosine)) continue;
-      feelers.items[feelerCount] = spawnRay(hit, position - hit.point);
-      limits[feelerCount] = 1.0;  // the light, as in shadowFactor
-      from[feelerCount++] = i;
+    unitDirectionsAndFacingNormals(directions, normals, hitCount, unit, facing, width);
+    if constexpr (E.has(Effects::specular)) {
+      for (int k = 0; k < hitCount; ++k)
+        if (!highlightFree(hits[std::size_t(list[k])].object->material)) highlightsWanted |= 1u << k;
     }
-    if (feelerCount == 0) continue;
-    counters.rays[static_cast<int>(RayKind::shadow)] += std::uint64_t(feelerCount);
-    const std::uint32_t blocked = intersector_.occludedPacket(
-        std::span<const Ray>(feelers.items, std::size_t(feelerCount)),
-        std::span<const double>(limits, std::size_t(feelerCount)));
-    counters.shadowRaysBlocked += std::uint64_t(std::popcount(blocked));
-    for (int k = 0; k < feelerCount; ++k)
-      if (((blocked >> k) & 1u) == 0) lit[j] |= 1u << from[k];
   }
-  for (int i = 0; i < count; ++i) {
+  for (std::size_t j = 0; j < lightCount && hitCount > 0; ++j) {
+    const Point3& position = scene_.lights[j].position;
+    lightCosines(position, points, unit, facing, hitCount, highlightsWanted, lamberts[j], highlights[j], width);
+    if (feelersTogether) lit[j] = reachingFeelers(intersector_, position, hits, list, hitCount, lamberts[j]);
+  }
+  for (int i = 0, k = 0; i < count; ++i) {
     const Ray& ray = rays[std::size_t(i)];
     if (((found >> i) & 1u) == 0) {
       colours[std::size_t(i)] = radiance(ray, nullptr);
       continue;
     }
-    counters.count(RayKind::primary);
+    threadCounters().count(RayKind::primary);
     const SurfaceInteraction& hit = hits[std::size_t(i)];
-    const PacketLights lights{LightsAlone{*this, hit}, lightCount, &toLights.items[std::size_t(i)], lit, i};
-    colours[std::size_t(i)] = shade(directions.items[i], facing.items[i], hit, cameraPath(), lights);
+    const PacketLights lights{LightsAlone{*this, hit}, lightCount, &lamberts[0][k], &highlights[0][k],
+                              ((highlightsWanted >> k) & 1u) != 0, feelersTogether ? lit : nullptr, k};
+    colours[std::size_t(i)] = shade(unit[k], facing[k], hit, cameraPath(), lights);
+    ++k;
   }
 }
 
@@ -404,8 +416,7 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
   const Vec3 toViewer = -direction;
   for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
     const PointLight& light = scene_.lights[j];
-    const Vec3 toLight = lights.toLight(j);
-    const double lambert = glm::dot(n, toLight);
+    const double lambert = lights.lambert(j, n);
     if (!(lambert >= minLightCosine)) continue;  // the light is behind the surface
     double shadow = 1.0;
     if constexpr (E.has(Effects::shadows)) {
@@ -418,8 +429,7 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
         colour += shadow * light.color * reflected;
         continue;
       }
-      const Vec3 halfVector = glm::normalize(toLight + toViewer);
-      const double highlight = glm::dot(n, halfVector);
+      const double highlight = lights.highlight(j, n, toViewer);
       if (highlight > 0.0) {
         reflected += highlightFree(material)
                          ? material.specular

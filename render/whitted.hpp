@@ -112,10 +112,13 @@ class WhittedTracer {
   Color trace(const Ray& ray, const Path& path) const;
   Color traced(const Ray& ray, const SurfaceInteraction* hit, const Path& path) const;
   Color shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path) const;
-  // What shading asks about scene light j at a hit: toLight(j), the unit direction to it,
-  // and, where it is in front of the surface, shadow(j), the fraction of it that arrives.
-  // LightsAlone works them out for one hit (shadowFactor); radiancePacket answers from what
-  // it worked out for its packet, the same values.
+  // What shading asks about scene light j at a hit whose normal facing the ray is n:
+  // lambert(j, n), n . the unit direction to the light; where that is at least
+  // minLightCosine, shadow(j), the fraction of the light that arrives, and highlight(j, n,
+  // toViewer), n . Blinn's half vector between the light and the viewer. LightsAlone works
+  // them out for one hit (highlight from the direction lambert found, so asked after it, for
+  // the same light); radiancePacket answers from what it worked out for its packet across the
+  // hits (render/shading_lanes.hpp), the same values.
   struct LightsAlone;
   struct PacketLights;
   // shade() for a ray of unit direction `direction`, n the hit's normal facing it, with what

@@ -233,6 +233,42 @@ TEST(WhittedTest, PacketShadingIsEachRaysOwnBitForBit) {
   expectPacketShadingAsRayByRay<allEffects>(packetScene(random, true), random, 200);
 }
 
+// Materials at the edges of the highlight's arithmetic: exponents 0 and 1, beyond the range
+// in which black specular is skipped, negative; black specular with -0 components, -0
+// diffuse; a light below the floor (behind most surfaces) and one at a sphere's centre.
+Scene edgeCaseScene(std::mt19937_64& random) {
+  Scene scene = packetScene(random, false);
+  const double exponents[] = {0.0, 1.0, 1e13, -2.0, 1e12, 0.5};
+  for (std::size_t i = 1; i < scene.objects.size(); ++i) {
+    Material& m = scene.objects[i].material;
+    m.specularExponent = exponents[i % std::size(exponents)];
+    if (i % 3 == 0) m.specular = Color(-0.0, 0.0, -0.0);
+    if (i % 4 == 0) m.diffuse = Color(-0.0, 0.5, 0.0);
+    if (i == 5) m.specular = Color(0.0);
+  }
+  scene.lights.resize(4);
+  scene.lights.push_back(PointLight{Point3(0.5, -6.0, 0.25), Color(0.7)});
+  scene.objects.push_back(object(std::make_shared<Sphere>(), Transform::translate({1.0, 0.5, -1.0}), plainMaterial()));
+  scene.lights.push_back(PointLight{Point3(1.0, 0.5, -1.0), Color(0.4)});
+  return scene;
+}
+
+TEST(WhittedTest, PacketShadingIsEachRaysOwnForEveryEffectSetAndEdgeMaterial) {
+  // The packet's cosines across lanes (render/shading_lanes.hpp) serve every effect set: with
+  // and without feelers, highlights and secondary rays; and hits of different materials in one
+  // packet, highlight exponents at their edges, lights behind the surfaces.
+  std::mt19937_64 random(34);
+  threadCounters() = ThreadCounters{};
+  const Scene scene = edgeCaseScene(random);
+  expectPacketShadingAsRayByRay<allEffects>(scene, random, 300);
+  expectPacketShadingAsRayByRay<Effects{Effects::specular}>(scene, random, 200);
+  expectPacketShadingAsRayByRay<Effects{Effects::shadows}>(scene, random, 200);
+  expectPacketShadingAsRayByRay<Effects{Effects::shadows | Effects::specular | Effects::texture}>(scene, random, 200);
+  expectPacketShadingAsRayByRay<Effects{}>(scene, random, 100);
+  expectPacketShadingAsRayByRay<Effects{Effects::specular | Effects::refraction}>(packetScene(random, true), random, 200);
+  EXPECT_GT(threadCounters().shadowRaysBlocked, 1000u);
+}
+
 TEST(RendererTest, ImageIsTheSameForAnyThreadCount) {
   Scene scene;
   scene.objects.push_back(object(std::make_shared<Sphere>(), Transform(), plainMaterial()));

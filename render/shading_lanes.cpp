@@ -1,0 +1,151 @@
+#include "render/shading_lanes.hpp"
+
+#include <immintrin.h>
+
+namespace hillray {
+namespace {
+
+// Two lanes at a time (SSE2, part of every x86-64).
+struct Two {
+  __m128d x, y, z;
+};
+
+inline Two loadTwo(const LaneVectors& v, int k) {
+  return {_mm_load_pd(v.x + k), _mm_load_pd(v.y + k), _mm_load_pd(v.z + k)};
+}
+
+inline void storeTwo(const Two& v, LaneVectors& to, int k) {
+  _mm_store_pd(to.x + k, v.x);
+  _mm_store_pd(to.y + k, v.y);
+  _mm_store_pd(to.z + k, v.z);
+}
+
+// glm::dot: (a.x b.x + a.y b.y) + a.z b.z.
+inline __m128d dotTwo(const Two& a, const Two& b) {
+  return _mm_add_pd(_mm_add_pd(_mm_mul_pd(a.x, b.x), _mm_mul_pd(a.y, b.y)), _mm_mul_pd(a.z, b.z));
+}
+
+// glm::normalize: v times one over the square root of dot(v, v).
+inline Two normalizeTwo(const Two& v) {
+  const __m128d scale = _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(dotTwo(v, v)));
+  return {_mm_mul_pd(v.x, scale), _mm_mul_pd(v.y, scale), _mm_mul_pd(v.z, scale)};
+}
+
+void unitDirectionsAndFacingNormalsTwo(const LaneVectors& directions, const LaneVectors& normals,
+                                       int count, LaneVectors& unit, LaneVectors& facing) {
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d zero = _mm_setzero_pd();
+  for (int k = 0; k < count; k += 2) {
+    const Two u = normalizeTwo(loadTwo(directions, k));
+    storeTwo(u, unit, k);
+    const Two n = loadTwo(normals, k);
+    // Negation flips the sign bit alone, as the scalar unary minus does.
+    const __m128d flip = _mm_and_pd(_mm_cmpgt_pd(dotTwo(n, u), zero), sign);
+    storeTwo({_mm_xor_pd(n.x, flip), _mm_xor_pd(n.y, flip), _mm_xor_pd(n.z, flip)}, facing, k);
+  }
+}
+
+void lightCosinesTwo(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
+                     const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
+                     double* highlight) {
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const Two position{_mm_set1_pd(light.x), _mm_set1_pd(light.y), _mm_set1_pd(light.z)};
+  for (int k = 0; k < count; k += 2) {
+    const Two p = loadTwo(points, k);
+    const Two toLight = normalizeTwo(
+        {_mm_sub_pd(position.x, p.x), _mm_sub_pd(position.y, p.y), _mm_sub_pd(position.z, p.z)});
+    const Two n = loadTwo(facing, k);
+    _mm_store_pd(lambert + k, dotTwo(n, toLight));
+    if (((highlightsWanted >> k) & 3u) == 0) continue;
+    const Two u = loadTwo(unit, k);
+    const Two half = normalizeTwo({_mm_add_pd(toLight.x, _mm_xor_pd(u.x, sign)),
+                                   _mm_add_pd(toLight.y, _mm_xor_pd(u.y, sign)),
+                                   _mm_add_pd(toLight.z, _mm_xor_pd(u.z, sign))});
+    _mm_store_pd(highlight + k, dotTwo(n, half));
+  }
+}
+
+// The same four lanes at a time (AVX). The target attribute enables AVX for these functions
+// alone, not FMA, so nothing is contracted; _CMP_GT_OQ is _mm_cmpgt_pd's ordered comparison
+// (false for NaN). Called only where widestLanes() found AVX.
+struct Four {
+  __m256d x, y, z;
+};
+
+__attribute__((target("avx"))) inline Four loadFour(const LaneVectors& v, int k) {
+  return {_mm256_load_pd(v.x + k), _mm256_load_pd(v.y + k), _mm256_load_pd(v.z + k)};
+}
+
+__attribute__((target("avx"))) inline void storeFour(const Four& v, LaneVectors& to, int k) {
+  _mm256_store_pd(to.x + k, v.x);
+  _mm256_store_pd(to.y + k, v.y);
+  _mm256_store_pd(to.z + k, v.z);
+}
+
+__attribute__((target("avx"))) inline __m256d dotFour(const Four& a, const Four& b) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a.x, b.x), _mm256_mul_pd(a.y, b.y)),
+                       _mm256_mul_pd(a.z, b.z));
+}
+
+__attribute__((target("avx"))) inline Four normalizeFour(const Four& v) {
+  const __m256d scale = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(dotFour(v, v)));
+  return {_mm256_mul_pd(v.x, scale), _mm256_mul_pd(v.y, scale), _mm256_mul_pd(v.z, scale)};
+}
+
+__attribute__((target("avx"))) void unitDirectionsAndFacingNormalsFour(const LaneVectors& directions,
+                                                                       const LaneVectors& normals, int count,
+                                                                       LaneVectors& unit, LaneVectors& facing) {
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d zero = _mm256_setzero_pd();
+  for (int k = 0; k < count; k += 4) {
+    const Four u = normalizeFour(loadFour(directions, k));
+    storeFour(u, unit, k);
+    const Four n = loadFour(normals, k);
+    const __m256d flip = _mm256_and_pd(_mm256_cmp_pd(dotFour(n, u), zero, _CMP_GT_OQ), sign);
+    storeFour({_mm256_xor_pd(n.x, flip), _mm256_xor_pd(n.y, flip), _mm256_xor_pd(n.z, flip)}, facing, k);
+  }
+}
+
+__attribute__((target("avx"))) void lightCosinesFour(const Point3& light, const LaneVectors& points,
+                                                     const LaneVectors& unit, const LaneVectors& facing,
+                                                     int count, std::uint32_t highlightsWanted,
+                                                     double* lambert, double* highlight) {
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const Four position{_mm256_set1_pd(light.x), _mm256_set1_pd(light.y), _mm256_set1_pd(light.z)};
+  for (int k = 0; k < count; k += 4) {
+    const Four p = loadFour(points, k);
+    const Four toLight = normalizeFour(
+        {_mm256_sub_pd(position.x, p.x), _mm256_sub_pd(position.y, p.y), _mm256_sub_pd(position.z, p.z)});
+    const Four n = loadFour(facing, k);
+    _mm256_store_pd(lambert + k, dotFour(n, toLight));
+    if (((highlightsWanted >> k) & 15u) == 0) continue;
+    const Four u = loadFour(unit, k);
+    const Four half = normalizeFour({_mm256_add_pd(toLight.x, _mm256_xor_pd(u.x, sign)),
+                                     _mm256_add_pd(toLight.y, _mm256_xor_pd(u.y, sign)),
+                                     _mm256_add_pd(toLight.z, _mm256_xor_pd(u.z, sign))});
+    _mm256_store_pd(highlight + k, dotFour(n, half));
+  }
+}
+
+}  // namespace
+
+LaneWidth widestLanes() {
+  static const LaneWidth width = __builtin_cpu_supports("avx") ? LaneWidth::four : LaneWidth::two;
+  return width;
+}
+
+void unitDirectionsAndFacingNormals(const LaneVectors& directions, const LaneVectors& normals, int count,
+                                    LaneVectors& unit, LaneVectors& facing, LaneWidth width) {
+  if (width == LaneWidth::four) unitDirectionsAndFacingNormalsFour(directions, normals, count, unit, facing);
+  else unitDirectionsAndFacingNormalsTwo(directions, normals, count, unit, facing);
+}
+
+void lightCosines(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
+                  const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
+                  double* highlight, LaneWidth width) {
+  if (width == LaneWidth::four)
+    lightCosinesFour(light, points, unit, facing, count, highlightsWanted, lambert, highlight);
+  else lightCosinesTwo(light, points, unit, facing, count, highlightsWanted, lambert, highlight);
+}
+
+}  // namespace hillray

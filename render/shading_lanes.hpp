@@ -1,0 +1,61 @@
+#pragma once
+// The vectors of a camera packet's shading worked out across its hits at once
+// (WhittedTracer::radiancePacket): the rays' unit directions and the normals facing them, and,
+// for each light, the cosine of the light at each hit (Lambert's) and the cosine of Blinn's
+// half vector. Four hits to an AVX register where the processor has AVX (chosen at run time),
+// two to an SSE2 register otherwise; each lane does glm's operations in glm's order
+// (glm::normalize: (x x + y y) + z z, its square root, one over that, the three products;
+// glm::dot: (x x' + y y') + z z'), all IEEE operations correctly rounded and none fused, so
+// each lane's result is the scalar code's bit for bit. Square roots and divisions were the
+// most of a packet's shading.
+
+#include "render/geometry.hpp"
+
+#include <cstdint>
+
+namespace hillray {
+
+// Up to `capacity` vectors as three rows, the layout the lanes read: vector k is
+// (x[k], y[k], z[k]).
+struct LaneVectors {
+  static constexpr int capacity = 16;
+  alignas(32) double x[capacity];
+  alignas(32) double y[capacity];
+  alignas(32) double z[capacity];
+
+  void set(int k, const Vec3& v) {
+    x[k] = v.x;
+    y[k] = v.y;
+    z[k] = v.z;
+  }
+  Vec3 operator[](int k) const { return Vec3(x[k], y[k], z[k]); }
+};
+
+// The lanes the functions below read and write for `count` vectors: count rounded up to a
+// whole AVX register. The rows' entries from count up to that must be set (to any values;
+// copies of a vector are the usual filling).
+constexpr int filledLanes(int count) { return (count + 3) & ~3; }
+
+enum class LaneWidth { two, four };  // SSE2, AVX
+// Four where this processor runs AVX. Checked once.
+LaneWidth widestLanes();
+
+// For each vector k: unit[k] = glm::normalize(directions[k]), and facing[k] the surface
+// normal normals[k] turned towards the ray: -normals[k] where glm::dot(normals[k], unit[k])
+// > 0, else normals[k].
+void unitDirectionsAndFacingNormals(const LaneVectors& directions, const LaneVectors& normals, int count,
+                                    LaneVectors& unit, LaneVectors& facing, LaneWidth width = widestLanes());
+
+// For a point light at `light` and each hit k (at points[k], seen along unit direction
+// unit[k], facing[k] the normal facing the ray), with toLight = glm::normalize(light -
+// points[k]):
+//   lambert[k] = glm::dot(facing[k], toLight),
+//   highlight[k] = glm::dot(facing[k], glm::normalize(toLight + -unit[k])) (Blinn's half
+//   vector between the light and the viewer), for the hits of bit k of `highlightsWanted` at
+//   least (the others' entries may be written too, or left).
+// lambert and highlight have filledLanes(count) entries.
+void lightCosines(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
+                  const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
+                  double* highlight, LaneWidth width = widestLanes());
+
+}  // namespace hillray

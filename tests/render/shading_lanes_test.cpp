@@ -1,0 +1,123 @@
+// A packet's shading vectors across its lanes (render/shading_lanes.hpp): each lane, two to a
+// register and (where the processor has AVX) four, is glm's scalar arithmetic bit for bit,
+// on random vectors and on special ones (zeros of either sign, subnormals, huge and tiny
+// lengths, infinities, NaN, a normal at right angles to the ray, a light at the hit).
+#include "render/shading_lanes.hpp"
+
+#include "tests/support/same_bits.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace hillray {
+namespace {
+
+// Bit for bit, but for a NaN's sign and payload, which depend on the order in which a
+// compiler puts an operation's operands (x86 returns the first operand's NaN), not on the
+// arithmetic.
+bool same(double a, double b) { return testing_support::sameBits(a, b) || (std::isnan(a) && std::isnan(b)); }
+bool same(const Vec3& a, const Vec3& b) { return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z); }
+
+std::vector<LaneWidth> widths() {
+  std::vector<LaneWidth> result{LaneWidth::two};
+  if (widestLanes() == LaneWidth::four) result.push_back(LaneWidth::four);
+  return result;
+}
+
+const char* nameOf(LaneWidth width) { return width == LaneWidth::four ? "AVX" : "SSE2"; }
+
+// Random vectors, and now and then a special one.
+Vec3 anyVector(std::mt19937_64& random) {
+  static const double specials[] = {0.0,
+                                    -0.0,
+                                    1.0,
+                                    -1.0,
+                                    std::numeric_limits<double>::denorm_min(),
+                                    -std::numeric_limits<double>::min(),
+                                    1e-160,
+                                    1e160,
+                                    1e300,
+                                    std::numeric_limits<double>::infinity(),
+                                    -std::numeric_limits<double>::infinity(),
+                                    std::numeric_limits<double>::quiet_NaN()};
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 40);
+  Vec3 v(unit(random), unit(random), unit(random));
+  for (int axis = 0; axis < 3; ++axis) {
+    const int p = pick(random);
+    if (p < int(std::size(specials))) v[axis] = specials[p];
+  }
+  return v;
+}
+
+TEST(ShadingLanesTest, UnitDirectionsAndFacingNormalsAreGlmsBitForBit) {
+  std::mt19937_64 random(5);
+  std::uniform_int_distribution<int> size(1, LaneVectors::capacity);
+  int flipped = 0;
+  for (const LaneWidth width : widths()) {
+    for (int trial = 0; trial < 20000; ++trial) {
+      const int count = size(random);
+      LaneVectors directions, normals, unit, facing;
+      for (int k = 0; k < filledLanes(count); ++k) {
+        directions.set(k, anyVector(random));
+        Vec3 n = anyVector(random);
+        if (trial % 7 == 0) n = glm::cross(directions[k], Vec3(0, 0, 1));  // at right angles
+        normals.set(k, n);
+      }
+      unitDirectionsAndFacingNormals(directions, normals, count, unit, facing, width);
+      for (int k = 0; k < count; ++k) {
+        const Vec3 u = glm::normalize(directions[k]);
+        const Vec3 f = glm::dot(normals[k], u) > 0.0 ? -normals[k] : normals[k];
+        ASSERT_TRUE(same(unit[k], u)) << nameOf(width) << " trial " << trial << " lane " << k;
+        ASSERT_TRUE(same(facing[k], f)) << nameOf(width) << " trial " << trial << " lane " << k;
+        flipped += glm::dot(normals[k], u) > 0.0;
+      }
+    }
+  }
+  EXPECT_GT(flipped, 10000);  // both sides are tested
+}
+
+TEST(ShadingLanesTest, LightCosinesAreGlmsBitForBit) {
+  std::mt19937_64 random(6);
+  std::uniform_int_distribution<int> size(1, LaneVectors::capacity);
+  std::uniform_int_distribution<std::uint32_t> lanes(0, 0xffffu);
+  int behind = 0, highlights = 0;
+  for (const LaneWidth width : widths()) {
+    for (int trial = 0; trial < 20000; ++trial) {
+      const int count = size(random);
+      const Point3 light = trial % 11 == 0 ? Point3(0.0) : 5.0 * anyVector(random);
+      LaneVectors points, unit, facing;
+      for (int k = 0; k < filledLanes(count); ++k) {
+        // A light at the hit now and then: a zero vector to normalise.
+        points.set(k, trial % 13 == 0 && k == 0 ? light : 3.0 * anyVector(random));
+        unit.set(k, glm::normalize(anyVector(random)));
+        facing.set(k, glm::normalize(anyVector(random)));
+      }
+      const std::uint32_t wanted = trial % 5 == 0 ? 0xffffu : lanes(random);
+      alignas(32) double lambert[LaneVectors::capacity];
+      alignas(32) double highlight[LaneVectors::capacity];
+      lightCosines(light, points, unit, facing, count, wanted, lambert, highlight, width);
+      for (int k = 0; k < count; ++k) {
+        const Vec3 toLight = glm::normalize(light - points[k]);
+        const Vec3 toViewer = -unit[k];
+        ASSERT_TRUE(same(lambert[k], glm::dot(facing[k], toLight)))
+            << nameOf(width) << " trial " << trial << " lane " << k;
+        behind += !(lambert[k] >= 0.0);
+        if (((wanted >> k) & 1u) == 0) continue;
+        ASSERT_TRUE(same(highlight[k], glm::dot(facing[k], glm::normalize(toLight + toViewer))))
+            << nameOf(width) << " trial " << trial << " lane " << k;
+        ++highlights;
+      }
+    }
+  }
+  EXPECT_GT(behind, 10000);
+  EXPECT_GT(highlights, 50000);
+}
+
+}  // namespace
+}  // namespace hillray
