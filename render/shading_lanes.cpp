@@ -1,6 +1,10 @@
 #include "render/shading_lanes.hpp"
 
+#include "render/float_error.hpp"
+
 #include <immintrin.h>
+
+#include <limits>
 
 namespace hillray {
 namespace {
@@ -128,6 +132,51 @@ __attribute__((target("avx"))) void lightCosinesFour(const Point3& light, const 
 }
 
 }  // namespace
+
+void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVectors& pointErrors,
+                    const LaneVectors& geometricNormals, int count, LaneVectors& origins,
+                    LaneVectors& directions) {
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d zero = _mm_setzero_pd();
+  const Two position{_mm_set1_pd(light.x), _mm_set1_pd(light.y), _mm_set1_pd(light.z)};
+  for (int k = 0; k < count; k += 2) {
+    const Two p = loadTwo(points, k);
+    const Two n = loadTwo(geometricNormals, k);
+    const Two w{_mm_sub_pd(position.x, p.x), _mm_sub_pd(position.y, p.y), _mm_sub_pd(position.z, p.z)};
+    storeTwo(w, directions, k);
+    // offsetRayOrigin: the distance dot(abs(n), pError) along n, to the side w points into;
+    // glm::abs is x >= 0 ? x : -x (so -0 stays -0).
+    const auto abs = [&](__m128d x) { return _mm_xor_pd(x, _mm_andnot_pd(_mm_cmpge_pd(x, zero), sign)); };
+    const Two absN{abs(n.x), abs(n.y), abs(n.z)};
+    const __m128d distance = dotTwo(absN, loadTwo(pointErrors, k));
+    const __m128d flip = _mm_and_pd(_mm_cmplt_pd(dotTwo(w, n), zero), sign);
+    const Two offset{_mm_xor_pd(_mm_mul_pd(distance, n.x), flip), _mm_xor_pd(_mm_mul_pd(distance, n.y), flip),
+                     _mm_xor_pd(_mm_mul_pd(distance, n.z), flip)};
+    // Where the offset is not zero the origin's bits step by one: up where the origin's sign
+    // is the offset's, down where not (a finite non-zero origin; the lanes with any other
+    // are made as spawnRay makes them, below).
+    const __m128i one = _mm_set1_epi64x(1);
+    __m128d unusual = _mm_setzero_pd();
+    const auto axis = [&](__m128d pAxis, __m128d offsetAxis) {
+      const __m128d o = _mm_add_pd(pAxis, offsetAxis);
+      const __m128d moves = _mm_cmpneq_pd(offsetAxis, zero);  // NaN too
+      const __m128d ordinary = _mm_and_pd(_mm_cmpneq_pd(o, zero),
+                                          _mm_cmplt_pd(_mm_andnot_pd(sign, o), _mm_set1_pd(infinity)));
+      unusual = _mm_or_pd(unusual, _mm_andnot_pd(ordinary, moves));
+      const __m128i differ = _mm_shuffle_epi32(
+          _mm_srai_epi32(_mm_castpd_si128(_mm_xor_pd(o, offsetAxis)), 31), _MM_SHUFFLE(3, 3, 1, 1));
+      const __m128i delta = _mm_and_si128(_mm_castpd_si128(moves), _mm_or_si128(differ, one));
+      return _mm_castsi128_pd(_mm_add_epi64(_mm_castpd_si128(o), delta));
+    };
+    storeTwo({axis(p.x, offset.x), axis(p.y, offset.y), axis(p.z, offset.z)}, origins, k);
+    const int odd = _mm_movemask_pd(unusual);
+    for (int lane = 0; lane < 2; ++lane) {
+      if (((odd >> lane) & 1) == 0) continue;
+      const int i = k + lane;
+      origins.set(i, offsetRayOrigin(points[i], pointErrors[i], geometricNormals[i], directions[i]));
+    }
+  }
+}
 
 LaneWidth widestLanes() {
   static const LaneWidth width = __builtin_cpu_supports("avx") ? LaneWidth::four : LaneWidth::two;

@@ -58,4 +58,19 @@ void lightCosines(const Point3& light, const LaneVectors& points, const LaneVect
                   const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
                   double* highlight, LaneWidth width = widestLanes());
 
+// The shadow feelers from each hit k (at points[k], rounding error bound pointErrors[k],
+// unit geometric normal geometricNormals[k]) towards a point light at `light`, as spawnRay
+// makes them (render/intersection.hpp): directions[k] = light - points[k], and origins[k]
+// the point pushed off the surface past its error bound to the side the light is on, then
+// one ulp further (offsetRayOrigin, render/float_error.hpp): the same arithmetic in the same
+// order, the ulp steps (nextUp, nextDown) done on a finite non-zero origin's bits with
+// masks instead of a branch per axis (mispredicted, those branches were most of a feeler's
+// making); a lane with a zero, infinite or NaN coordinate to step is made by offsetRayOrigin
+// itself. Two lanes to an SSE2 register (the steps are 64-bit integer additions, which AVX
+// without AVX2 has not; there is no division to share). A change to offsetRayOrigin must be
+// made here too: ShadingLanesTest.FeelersAreSpawnRaysBitForBit holds the two together.
+void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVectors& pointErrors,
+                    const LaneVectors& geometricNormals, int count, LaneVectors& origins,
+                    LaneVectors& directions);
+
 }  // namespace hillray

@@ -7,6 +7,8 @@
 #include "render/textures/image_texture.hpp"
 #include "render/textures/solid_texture.hpp"
 
+#include <emmintrin.h>  // SSE2: part of every x86-64
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -224,16 +226,27 @@ struct Unset {
   };
 };
 
-// The hits k of a packet that the light at `position` reaches, as bits, in a scene of opaque
-// objects (hit k is hits[list[k]], lambert[k] the cosine of the light there): each feeler the
-// one shadowFactor casts where localColour asks for it (the light in front of the surface),
-// all of them through the scene together, counted as shadowFactor counts them. Flattened, so
-// that spawnRay and its offsetRayOrigin are inlined: called, the origin came back through
-// memory and was read in other widths than it was written (a store-forwarding stall that was
-// half this function's time).
-[[gnu::flatten]] std::uint32_t reachingFeelers(const SceneIntersector& intersector, const Point3& position,
-                              std::span<const SurfaceInteraction> hits, const int* list, int hitCount,
-                              const double* lambert) {
+// Writes a ray field by field, x and y as one 16-byte piece and z as another, the widths
+// in which the packet's walk reads them (read back in other widths than it was written, a
+// value just stored stalls the load).
+inline void storeRay(Ray& ray, const Point3& origin, const Vec3& direction) {
+  const auto store = [](Vec3& to, double x, double y, double z) {
+    _mm_storeu_pd(&to.x, _mm_set_pd(y, x));
+    _mm_store_sd(&to.z, _mm_set_sd(z));
+  };
+  store(ray.origin, origin.x, origin.y, origin.z);
+  store(ray.direction, direction.x, direction.y, direction.z);
+  store(ray.originError, 0.0, 0.0, 0.0);
+  store(ray.directionError, 0.0, 0.0, 0.0);
+}
+
+// The hits k of a packet that a light reaches, as bits, in a scene of opaque objects:
+// lambert[k] is the cosine of the light at hit k, origins[k] and directions[k] its feeler
+// (feelersTowards, as spawnRay makes it). A feeler is cast where localColour asks for it (the
+// light in front of the surface), all of them through the scene together, counted as
+// shadowFactor counts them.
+std::uint32_t reachingFeelers(const SceneIntersector& intersector, const double* lambert,
+                              const LaneVectors& origins, const LaneVectors& directions, int hitCount) {
   constexpr int capacity = SceneIntersector::packetCapacity;
   Unset<Ray, capacity> feelers;
   double limits[capacity];
@@ -241,8 +254,7 @@ struct Unset {
   int feelerCount = 0;
   for (int k = 0; k < hitCount; ++k) {
     if (!(lambert[k] >= minLightCosine)) continue;
-    const SurfaceInteraction& hit = hits[std::size_t(list[k])];
-    feelers.items[feelerCount] = spawnRay(hit, position - hit.point);
+    storeRay(feelers.items[feelerCount], origins[k], directions[k]);
     limits[feelerCount] = 1.0;  // the light, as in shadowFactor
     from[feelerCount++] = k;
   }
@@ -312,6 +324,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   int hitCount = 0;
   for (std::uint32_t left = found; left != 0; left &= left - 1) list[hitCount++] = std::countr_zero(left);
   LaneVectors directions, normals, points, unit, facing;
+  LaneVectors pointErrors, geometricNormals, feelerOrigins, feelerDirections;  // for the feelers
   const LaneWidth width = widestLanes();
   alignas(32) double lamberts[lightCapacity][LaneVectors::capacity];
   alignas(32) double highlights[lightCapacity][LaneVectors::capacity];
@@ -323,6 +336,10 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
       directions.set(k, rays[i].direction);
       normals.set(k, hits[i].normal);
       points.set(k, hits[i].point);
+      if (feelersTogether) {
+        pointErrors.set(k, hits[i].pointError);
+        geometricNormals.set(k, hits[i].geometricNormal);
+      }
     }
     unitDirectionsAndFacingNormals(directions, normals, hitCount, unit, facing, width);
     if constexpr (E.has(Effects::specular)) {
@@ -333,7 +350,9 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   for (std::size_t j = 0; j < lightCount && hitCount > 0; ++j) {
     const Point3& position = scene_.lights[j].position;
     lightCosines(position, points, unit, facing, hitCount, highlightsWanted, lamberts[j], highlights[j], width);
-    if (feelersTogether) lit[j] = reachingFeelers(intersector_, position, hits, list, hitCount, lamberts[j]);
+    if (!feelersTogether) continue;
+    feelersTowards(position, points, pointErrors, geometricNormals, hitCount, feelerOrigins, feelerDirections);
+    lit[j] = reachingFeelers(intersector_, lamberts[j], feelerOrigins, feelerDirections, hitCount);
   }
   for (int i = 0, k = 0; i < count; ++i) {
     const Ray& ray = rays[std::size_t(i)];

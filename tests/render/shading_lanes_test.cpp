@@ -4,6 +4,8 @@
 // lengths, infinities, NaN, a normal at right angles to the ray, a light at the hit).
 #include "render/shading_lanes.hpp"
 
+#include "render/intersection.hpp"
+
 #include "tests/support/same_bits.hpp"
 
 #include <gtest/gtest.h>
@@ -117,6 +119,52 @@ TEST(ShadingLanesTest, LightCosinesAreGlmsBitForBit) {
   }
   EXPECT_GT(behind, 10000);
   EXPECT_GT(highlights, 50000);
+}
+
+TEST(ShadingLanesTest, FeelersAreSpawnRaysBitForBit) {
+  // Every branch of offsetRayOrigin's ulp steps: offsets of either sign and zero (a normal
+  // along an axis, -0 components, a light in the tangent plane), points at zero, at the
+  // smallest subnormal, huge, infinite and NaN; errors of zero and subnormal size.
+  std::mt19937_64 random(7);
+  std::uniform_int_distribution<int> size(1, LaneVectors::capacity);
+  std::uniform_int_distribution<int> pick(0, 9);
+  int stepped = 0, zeroOffsets = 0;
+  for (int trial = 0; trial < 40000; ++trial) {
+    const int count = size(random);
+    const Point3 light = 4.0 * anyVector(random);
+    LaneVectors points, errors, normals, origins, directions;
+    std::vector<SurfaceInteraction> hits(std::size_t(filledLanes(count)));
+    for (int k = 0; k < filledLanes(count); ++k) {
+      SurfaceInteraction& hit = hits[std::size_t(k)];
+      hit.point = anyVector(random);
+      if (pick(random) == 0) hit.point = Vec3(0.0, -0.0, std::numeric_limits<double>::denorm_min());
+      hit.pointError = glm::abs(anyVector(random)) * 1e-12;
+      if (pick(random) == 0) hit.pointError = Vec3(0.0, std::numeric_limits<double>::denorm_min(), 1e-300);
+      switch (pick(random)) {
+        case 0: hit.geometricNormal = Vec3(0.0, 1.0, 0.0); break;
+        case 1: hit.geometricNormal = Vec3(-0.0, -1.0, 0.0); break;
+        case 2: hit.geometricNormal = glm::normalize(glm::cross(light - hit.point, Vec3(1, 2, 3))); break;
+        default: hit.geometricNormal = glm::normalize(anyVector(random));
+      }
+      points.set(k, hit.point);
+      errors.set(k, hit.pointError);
+      normals.set(k, hit.geometricNormal);
+    }
+    feelersTowards(light, points, errors, normals, count, origins, directions);
+    for (int k = 0; k < count; ++k) {
+      const SurfaceInteraction& hit = hits[std::size_t(k)];
+      const Ray feeler = spawnRay(hit, light - hit.point);
+      ASSERT_TRUE(same(origins[k], feeler.origin)) << "trial " << trial << " lane " << k;
+      ASSERT_TRUE(same(directions[k], feeler.direction)) << "trial " << trial << " lane " << k;
+      const Vec3 moved = feeler.origin - hit.point;
+      for (int axis = 0; axis < 3; ++axis) {
+        stepped += moved[axis] != 0.0;
+        zeroOffsets += moved[axis] == 0.0 && !std::isnan(moved[axis]);
+      }
+    }
+  }
+  EXPECT_GT(stepped, 100000);
+  EXPECT_GT(zeroOffsets, 10000);
 }
 
 }  // namespace
