@@ -29,8 +29,14 @@ double cycloidal(double value) {
   return 0.0 - std::sin(fraction * cycloidalResolution / cycloidalResolution * povTwoPi);
 }
 
+double foldedPatternValue(double patternValue) {
+  // fmod is exact, and x itself when |x| is below the modulus (most pattern values: marble's
+  // and wood's before their rings repeat): that case without the library call.
+  return std::fabs(patternValue) < foldModulus ? patternValue : std::fmod(patternValue, foldModulus);
+}
+
 double colourMapIndex(double patternValue) {
-  double value = std::fmod(patternValue, foldModulus);
+  double value = foldedPatternValue(patternValue);
   if (value < 0.0) value -= std::floor(value);
   return triangleWave(value);
 }

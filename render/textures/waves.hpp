@@ -19,5 +19,7 @@ namespace hillray {
 double triangleWave(double value);
 double cycloidal(double value);
 double colourMapIndex(double patternValue);
+// The fold's first step: fmod(patternValue, 1.00001), bit for bit.
+double foldedPatternValue(double patternValue);
 
 }  // namespace hillray

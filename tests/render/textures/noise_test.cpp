@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "render/textures/marble.hpp"
 #include "render/textures/noise_lattice.hpp"
@@ -276,6 +277,28 @@ TEST(WavesTest, TriangleWaveAndCycloidal) {
   EXPECT_NEAR(cycloidal(-0.25), -1.0, 1e-15);
   EXPECT_NEAR(cycloidal(3.125), std::sin(0.25 * M_PI), 1e-15);
   EXPECT_EQ(cycloidal(0.0), 0.0);
+}
+
+// The fold without the library call below the modulus is fmod's own value, bit for bit: on
+// random values of every size, either side of the modulus, signed zeros, subnormals,
+// infinities and NaN.
+TEST(WavesTest, FoldIsFmodBitForBit) {
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double modulus = 1.00001;
+  std::vector<double> values = {0.0, -0.0, 1e-310, -1e-310, modulus, -modulus,
+                                std::nextafter(modulus, 0.0), -std::nextafter(modulus, 0.0),
+                                std::nextafter(modulus, 2.0), std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(), std::nan("")};
+  for (int i = 0; i < 300000; ++i) {
+    values.push_back(unit(random) * std::pow(10.0, 6.0 * unit(random)));
+    values.push_back(modulus * (1.0 + unit(random) * 1e-12));
+  }
+  int differ = 0;
+  for (double v : values) {
+    if (!sameBitsOrBothNan(foldedPatternValue(v), std::fmod(v, modulus))) ++differ;
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(WavesTest, ColourMapIndexRisesAndFallsOverEachUnit) {
