@@ -6,7 +6,8 @@
 // span's ends carrying the surface hit that bounds it. A leaf's crossings are gathered by
 // asking its shape again and again for the nearest hit beyond the last one (tMin = the last
 // t, strictly greater, on the same object ray, so the values stay comparable along the ray and
-// nothing accumulates). Each crossing is entering or leaving by the sign of its geometric
+// nothing accumulates; Shape::hitsInOrder gives those hits, from one solve where the shape can).
+// Each crossing is entering or leaving by the sign of its geometric
 // normal against the ray (the sign survives any affine transform, so it is taken in object
 // space), and a winding count over the crossings (entering +1, leaving -1, inside where > 0)
 // makes the spans; this also makes a self-overlapping closed mesh (the teapot's spout and
