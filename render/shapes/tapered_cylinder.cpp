@@ -38,7 +38,7 @@ Bounds3 TaperedCylinder::objectBounds() const {
 // Every crossing of the ray with the surface with tMin < shift + t < tMax, in the order the
 // wall and the disks are solved; none of them depends on tMin or tMax, which only choose.
 int TaperedCylinder::findCandidates(const Ray& ray, double tMin, double tMax,
-                                    Candidates& found) const {
+                                    Candidates& found, bool anyWillDo) const {
   const double s = smallRadius_;
   const double k = s - 1.0;  // the radius is r(z) = 1 + k z
   const Vec3& d = ray.direction;
@@ -106,6 +106,8 @@ int TaperedCylinder::findCandidates(const Ray& ray, double tMin, double tMax,
     }
   }
 
+  if (anyWillDo && count > 0) return count;  // a shadow feeler's question
+
   // The disks. A ray parallel to them does not cross them; one running in a disk's plane
   // meets the closed solid where it meets the wall, at the rim.
   if (d.z != 0.0) {
@@ -157,7 +159,7 @@ void TaperedCylinder::makeHit(const Ray& ray, const Candidates& found, const Can
 
 bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
   Candidates found;
-  const int count = findCandidates(ray, tMin, tMax, found);
+  const int count = findCandidates(ray, tMin, tMax, found, false);
   if (count == 0) return false;
   const Candidate* nearest = &found.list[0];
   for (int i = 1; i < count; ++i) {
@@ -169,7 +171,7 @@ bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeH
 
 bool TaperedCylinder::occludes(const Ray& ray, double tMin, double tMax) const {
   Candidates found;
-  return findCandidates(ray, tMin, tMax, found) > 0;
+  return findCandidates(ray, tMin, tMax, found, true) > 0;
 }
 
 // As TaperedTube::hitsInOrder (tapered_tube.cpp): the candidates stably sorted by t, each
@@ -177,7 +179,7 @@ bool TaperedCylinder::occludes(const Ray& ray, double tMin, double tMax) const {
 std::size_t TaperedCylinder::hitsInOrder(const Ray& ray, double tMin,
                                          std::span<ShapeHit> hits) const {
   Candidates found;
-  const int count = findCandidates(ray, tMin, infinity, found);
+  const int count = findCandidates(ray, tMin, infinity, found, false);
   const Candidate* order[maxCandidates];
   for (int i = 0; i < count; ++i) {
     int j = i;

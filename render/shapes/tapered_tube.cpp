@@ -27,7 +27,7 @@ Bounds3 TaperedTube::objectBounds() const {
 // Every crossing of the ray with the tube's surface with tMin < shift + t < tMax, in the order
 // the walls and annuli are solved; none of them depends on tMin or tMax, which only choose.
 int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax,
-                                Candidates& found) const {
+                                Candidates& found, bool anyWillDo) const {
   const double k = taper();
   const double innerBase = innerBaseRadius();
   const Vec3& d = ray.direction;
@@ -89,7 +89,9 @@ int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax,
     if (t1 != t0 && inSlab(t1)) consider(t1, part);
   };
   wall(1.0, Part::outerWall);
+  if (anyWillDo && count > 0) return count;  // a shadow feeler's question
   wall(innerBase, Part::innerWall);
+  if (anyWillDo && count > 0) return count;  // a shadow feeler's question
 
   // The annuli, with the walls' own radii at their heights (so that a rim is where both the
   // wall and the annulus put it). A ray parallel to them does not cross them; one in their
@@ -158,7 +160,7 @@ void TaperedTube::makeHit(const Ray& ray, const Candidates& found, const Candida
 
 bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
   Candidates found;
-  const int count = findCandidates(ray, tMin, tMax, found);
+  const int count = findCandidates(ray, tMin, tMax, found, false);
   if (count == 0) return false;
   const Candidate* nearest = &found.list[0];
   for (int i = 1; i < count; ++i) {
@@ -170,7 +172,7 @@ bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& 
 
 bool TaperedTube::occludes(const Ray& ray, double tMin, double tMax) const {
   Candidates found;
-  return findCandidates(ray, tMin, tMax, found) > 0;
+  return findCandidates(ray, tMin, tMax, found, true) > 0;
 }
 
 // intersect() asked again and again from each hit's t picks, among the candidates beyond it,
@@ -179,7 +181,7 @@ bool TaperedTube::occludes(const Ray& ray, double tMin, double tMax) const {
 // shift + t is beyond the last taken one's. One solve instead of one per hit.
 std::size_t TaperedTube::hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const {
   Candidates found;
-  const int count = findCandidates(ray, tMin, infinity, found);
+  const int count = findCandidates(ray, tMin, infinity, found, false);
   const Candidate* order[maxCandidates];
   for (int i = 0; i < count; ++i) {
     // Insertion sort, stable: candidates of equal t keep their order.

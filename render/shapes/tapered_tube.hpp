@@ -49,7 +49,9 @@ class TaperedTube final : public Shape {
     Point3 origin;  // the shifted origin the ray was solved from
     double shift = 0.0;
   };
-  int findCandidates(const Ray& ray, double tMin, double tMax, Candidates& found) const;
+  // With anyWillDo, it may stop at the first part that gives one (enough for occludes).
+  int findCandidates(const Ray& ray, double tMin, double tMax, Candidates& found,
+                     bool anyWillDo) const;
   void makeHit(const Ray& ray, const Candidates& found, const Candidate* nearest,
                ShapeHit& hit) const;
 
