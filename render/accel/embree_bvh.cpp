@@ -41,6 +41,23 @@ float roundDown(double x) { return -stepUp(static_cast<float>(-x)); }
 
 double maxNorm(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
+// 2^k with 2^k <= x < 2^(k+1), and 2^-k, for a finite x > 0 (both normal: otherwise x itself
+// and 1 / x, still a scale that keeps x's vector from overflowing).
+struct PowerOfTwo {
+  double value, inverse;
+};
+PowerOfTwo powerOfTwoBelow(double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const std::uint64_t biased = (bits >> 52) & 0x7ff;
+  if (biased <= 1 || biased >= 2046) return {x, 1.0 / x};
+  const std::uint64_t valueBits = biased << 52, inverseBits = (2046 - biased) << 52;
+  PowerOfTwo p;
+  std::memcpy(&p.value, &valueBits, sizeof valueBits);
+  std::memcpy(&p.inverse, &inverseBits, sizeof inverseBits);
+  return p;
+}
+
 // What the bounds callback reads, during the build only.
 struct BuildSource {
   const std::function<Bounds3(std::uint32_t)>* boxOf;
@@ -290,18 +307,21 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
       !RayBoxTest(ray).clip(widened, nearT, farT)) {
     return Copy::nothingToMeet;
   }
-  // Scaled by 1 / largest first, so the length cannot overflow; by reciprocals rather than
-  // divisions (a few 2^-53 more in the direction and the length: nothing beside the margin).
-  const Vec3 scaled = ray.direction * (1.0 / largest);
+  // Scaled by a power of two near 1 / largest first (exact: no rounding, no division), so the
+  // length cannot overflow; then one division for the unit direction and 1 / length (a few
+  // 2^-53 more in the direction and the length: nothing beside the margin).
+  const PowerOfTwo scale = powerOfTwoBelow(largest);
+  const Vec3 scaled = ray.direction * scale.inverse;
   const double scaledLength = glm::length(scaled);
-  out.length = largest * scaledLength;
-  const Vec3 unit = scaled * (1.0 / scaledLength);
-  out.t0 = nearT - 2.0 * margin_ / out.length;
+  const double inverseScaledLength = 1.0 / scaledLength;
+  out.length = scaledLength * scale.value;
+  const Vec3 unit = scaled * inverseScaledLength;
+  out.t0 = nearT - 2.0 * margin_ * (inverseScaledLength * scale.inverse);
   const Point3 start = ray.origin + out.t0 * ray.direction;
   // The start's own rounding (a distant origin cancels against a long t0) must stay well
   // inside the margin.
   const double startError =
-      gamma(3) * (maxNorm(ray.origin) + std::abs(out.t0) * maxNorm(ray.direction));
+      gamma(3) * (maxNorm(ray.origin) + std::abs(out.t0) * largest);
   bool finite = startError <= 0.125 * margin_;
   for (int a = 0; a < 3; ++a) {
     out.origin[a] = static_cast<float>(start[a]);

@@ -406,6 +406,35 @@ TEST(TriangleMesh, EmbreeWithExactReTestsAgreesWithBruteForce) {
   }
 }
 
+// The float copy scales the direction by a power of two near its largest component's inverse
+// before normalising it (or by that inverse itself outside double's normal range at either
+// end): rays of any direction magnitude agree with testing every triangle.
+TEST(TriangleMesh, DirectionsOfAnyMagnitudeAgreeWithBruteForce) {
+  std::mt19937_64 rng(5);
+  const TriangleMesh mesh(uvSphere(40, 20));
+  // (Far below 1 the exact test's own bound on t's error, pbrt-v4's, which takes the
+  // direction to be about unit length, rejects every hit: there only agreement is asked.)
+  for (const double scale : {1e-300, 0x1p-1021, 1e-20, 3.0, 1e20, 1e300, 0x1.8p1023}) {
+    int hits = 0;
+    for (const TestRay& test : testRays(mesh, rng, 400)) {
+      Ray r = test.ray;
+      const double largest = std::max({std::abs(r.direction.x), std::abs(r.direction.y), std::abs(r.direction.z)});
+      if (!(largest > 0.0)) continue;
+      r.direction *= scale / largest;  // the largest component about `scale`
+      const double tMin = test.tMin * largest / scale;
+      MeshHit viaEmbree, brute;
+      const bool found = mesh.intersect(r, tMin, infinity, viaEmbree);
+      ASSERT_EQ(found, bruteForce(mesh, r, tMin, brute)) << "scale " << scale;
+      ASSERT_EQ(mesh.occludes(r, tMin, infinity), found) << "scale " << scale;
+      if (!found) continue;
+      ++hits;
+      ASSERT_EQ(viaEmbree.hit.t, brute.hit.t) << "scale " << scale;
+      ASSERT_EQ(viaEmbree.triangle, brute.triangle) << "scale " << scale;
+    }
+    if (scale >= 1.0) EXPECT_GT(hits, 100) << "scale " << scale;
+  }
+}
+
 // Embree stops on an assertion for a ray whose origin lies past its FLT_LARGE (1.8e18) and
 // leaves out of its BVH a box that reaches past it: triangles past EmbreeBvh::embreeRange are
 // tested for every ray instead, with the answer testing every triangle gives (found by the
