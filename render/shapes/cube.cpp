@@ -98,23 +98,23 @@ bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit, int
 // nearestCrossing for four rays at once (ray_lanes.hpp): its operations in its order, each
 // lane's branch taken as a choice between both sides. A lane the scalar loop leaves early
 // (a parallel ray outside a face plane, or tOut < tIn) is marked out and goes on being
-// computed, its answer dropped. The mask of the lanes with a crossing; for those, tHit and
-// the face's axis (0, 1, 2) and sign (+1, -1).
+// computed, its answer dropped. A face is kept as one number, sign * (axis + 1) (0: none),
+// so that choosing it is one select. The mask of the lanes with a crossing; for those, tHit
+// and the face's number.
 HILLRAY_AVX_LANES __m256d nearestCrossings(const avxLanes::RayLanes& ray, double tMin, __m256d tMax,
-                                           __m256d& tHit, __m256d& axisHit, __m256d& signHit) {
+                                           __m256d& tHit, __m256d& faceHit) {
   using namespace avxLanes;
   const __m256d zero = _mm256_setzero_pd();
   const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d noFace = _mm256_set1_pd(-1.0);
   __m256d tIn = _mm256_set1_pd(-infinity);
   __m256d tOut = _mm256_set1_pd(infinity);
-  __m256d axisIn = noFace, signIn = zero, axisOut = noFace, signOut = zero;
+  __m256d faceIn = zero, faceOut = zero;
   __m256d out = zero;  // lanes nearestCrossing has returned false for
   for (int face = 0; face < 6; ++face) {
     const FacePlane& plane = facePlanes[face];
     const int a = plane.axis;
     const __m256d sign = _mm256_set1_pd(plane.sign);
-    const __m256d axis = _mm256_set1_pd(double(a));
+    const __m256d number = _mm256_set1_pd(plane.sign * (a + 1));
     const __m256d numer =
         _mm256_add_pd(_mm256_sub_pd(one, _mm256_mul_pd(sign, ray.origin[a])), ray.originError[a]);
     const __m256d denom = _mm256_sub_pd(_mm256_mul_pd(sign, ray.direction[a]), ray.directionError[a]);
@@ -122,29 +122,28 @@ HILLRAY_AVX_LANES __m256d nearestCrossings(const avxLanes::RayLanes& ray, double
     out = _mm256_or_pd(out, _mm256_and_pd(parallel, less(numer, zero)));
     const __m256d t = _mm256_div_pd(numer, denom);
     const __m256d leaving = greater(denom, zero);
-    // The scalar else branch: neither parallel nor leaving (a NaN denominator included).
-    const __m256d entering = _mm256_andnot_pd(_mm256_or_pd(parallel, leaving), _mm256_castsi256_pd(_mm256_set1_epi64x(-1)));
+    // The scalar else branch: neither parallel nor leaving (a NaN denominator included), and
+    // t > tIn (false for a NaN t).
+    const __m256d furtherIn = _mm256_andnot_pd(_mm256_or_pd(parallel, leaving), greater(t, tIn));
     const __m256d nearerOut = _mm256_and_pd(leaving, less(t, tOut));
     tOut = select(nearerOut, t, tOut);
-    axisOut = select(nearerOut, axis, axisOut);
-    signOut = select(nearerOut, sign, signOut);
-    const __m256d furtherIn = _mm256_and_pd(entering, greater(t, tIn));
+    faceOut = select(nearerOut, number, faceOut);
     tIn = select(furtherIn, t, tIn);
-    axisIn = select(furtherIn, axis, axisIn);
-    signIn = select(furtherIn, sign, signIn);
+    faceIn = select(furtherIn, number, faceIn);
     out = _mm256_or_pd(out, less(tOut, tIn));  // unchanged for a parallel plane: as skipping it
   }
   const __m256d lowest = _mm256_set1_pd(tMin);
-  const __m256d takeIn = _mm256_and_pd(greater(tIn, lowest), greaterOrEqual(axisIn, zero));
-  const __m256d takeOut =
-      _mm256_andnot_pd(takeIn, _mm256_and_pd(greater(tOut, lowest), greaterOrEqual(axisOut, zero)));
+  const __m256d takeIn = _mm256_and_pd(greater(tIn, lowest), _mm256_cmp_pd(faceIn, zero, _CMP_NEQ_OQ));
+  const __m256d takeOut = _mm256_andnot_pd(
+      takeIn, _mm256_and_pd(greater(tOut, lowest), _mm256_cmp_pd(faceOut, zero, _CMP_NEQ_OQ)));
   __m256d found = _mm256_andnot_pd(out, _mm256_or_pd(takeIn, takeOut));
   const __m256d closed = select(takeIn, tIn, tOut);
-  const __m256d axis = select(takeIn, axisIn, axisOut);
-  const __m256d sign = select(takeIn, signIn, signOut);
-  // plainCrossing, with the face's coordinates chosen lane by lane.
-  const __m256d isX = equal(axis, zero);
-  const __m256d isY = equal(axis, one);
+  const __m256d face = select(takeIn, faceIn, faceOut);
+  // plainCrossing, with the face's coordinates chosen lane by lane; its sign is +-1 exactly.
+  const __m256d axisPlusOne = absolute(face);
+  const __m256d sign = _mm256_or_pd(_mm256_and_pd(face, _mm256_set1_pd(-0.0)), one);
+  const __m256d isX = equal(axisPlusOne, one);
+  const __m256d isY = equal(axisPlusOne, _mm256_set1_pd(2.0));
   const __m256d origin = select(isX, ray.origin[0], select(isY, ray.origin[1], ray.origin[2]));
   const __m256d direction = select(isX, ray.direction[0], select(isY, ray.direction[1], ray.direction[2]));
   const __m256d plainDenom = _mm256_mul_pd(sign, direction);
@@ -154,35 +153,35 @@ HILLRAY_AVX_LANES __m256d nearestCrossings(const avxLanes::RayLanes& ray, double
   const __m256d t = select(usePlain, plain, closed);
   found = _mm256_and_pd(found, less(t, tMax));
   tHit = t;
-  axisHit = axis;
-  signHit = sign;
+  faceHit = face;
   return found;
 }
 
 // Cube::intersect's hits for the lanes of `found` (each its scalar hit, bit for bit).
 HILLRAY_AVX_LANES void storeFaceHits(const avxLanes::RayLanes& ray, const avxLanes::FourLanes& group, unsigned found,
-                                 __m256d t, __m256d axisHit, __m256d signHit, ShapeHit* hits) {
+                                     __m256d t, __m256d face, ShapeHit* hits) {
   using namespace avxLanes;
-  const __m256d zero = _mm256_setzero_pd();
   const __m256d lowest = _mm256_set1_pd(-1.0);
   const __m256d highest = _mm256_set1_pd(1.0);
   const __m256d errorScale = _mm256_set1_pd(gamma(5));
+  const __m256d axisPlusOne = absolute(face);
+  const __m256d sign = _mm256_or_pd(_mm256_and_pd(face, _mm256_set1_pd(-0.0)), highest);
   __m256d point[3], error[3], normal[3];
   for (int axis = 0; axis < 3; ++axis) {
-    const __m256d onFace = equal(axisHit, _mm256_set1_pd(double(axis)));
+    const __m256d onFace = equal(axisPlusOne, _mm256_set1_pd(double(axis + 1)));
     const __m256d along = _mm256_mul_pd(t, ray.direction[axis]);
     const __m256d p = _mm256_add_pd(ray.origin[axis], along);  // ray.at(t)
-    point[axis] = select(onFace, signHit, clamp(p, lowest, highest));
-    normal[axis] = select(onFace, signHit, zero);
+    point[axis] = select(onFace, sign, clamp(p, lowest, highest));
+    normal[axis] = _mm256_and_pd(onFace, sign);  // sign or +0
     const __m256d bound =
         _mm256_mul_pd(errorScale, _mm256_add_pd(absolute(ray.origin[axis]), absolute(along)));
-    error[axis] = select(onFace, zero, bound);
+    error[axis] = _mm256_andnot_pd(onFace, bound);  // +0 or the bound
   }
   avxLanes::storeHits(group, found, t, point, error, normal, normal, hits);
 }
 
 // The packet entries four rays at a time; a group of one goes through the scalar test.
-__attribute__((target("avx"))) std::uint32_t intersectFourAtATime(const Cube& cube, std::span<const Ray> rays,
+__attribute__((target("avx"))) std::uint32_t intersectCubeFourAtATime(const Cube& cube, std::span<const Ray> rays,
                                                                  double tMin, std::span<const double> tMax,
                                                                  std::uint32_t tested, std::span<ShapeHit> hits) {
   std::uint32_t hit = 0;
@@ -195,17 +194,17 @@ __attribute__((target("avx"))) std::uint32_t intersectFourAtATime(const Cube& cu
     }
     avxLanes::RayLanes ray;
     avxLanes::gather(rays.data(), group, ray, true);
-    __m256d t, axis, sign;
+    __m256d t, face;
     const unsigned found = avxLanes::maskBits(
-        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, axis, sign), group);
+        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, face), group);
     if (found == 0) continue;
-    storeFaceHits(ray, group, found, t, axis, sign, hits.data());
+    storeFaceHits(ray, group, found, t, face, hits.data());
     hit |= group.toPacket(found);
   }
   return hit;
 }
 
-__attribute__((target("avx"))) std::uint32_t occludesFourAtATime(const Cube& cube, std::span<const Ray> rays,
+__attribute__((target("avx"))) std::uint32_t occludesCubeFourAtATime(const Cube& cube, std::span<const Ray> rays,
                                                                 double tMin, std::span<const double> tMax,
                                                                 std::uint32_t tested) {
   std::uint32_t blocked = 0;
@@ -218,9 +217,9 @@ __attribute__((target("avx"))) std::uint32_t occludesFourAtATime(const Cube& cub
     }
     avxLanes::RayLanes ray;
     avxLanes::gather(rays.data(), group, ray, true);
-    __m256d t, axis, sign;
+    __m256d t, face;
     blocked |= group.toPacket(avxLanes::maskBits(
-        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, axis, sign), group));
+        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, face), group));
   }
   return blocked;
 }
@@ -230,13 +229,13 @@ __attribute__((target("avx"))) std::uint32_t occludesFourAtATime(const Cube& cub
 std::uint32_t Cube::intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                     std::uint32_t lanes, std::span<ShapeHit> hits) const {
   if (!avxLanes::fourWide()) return Shape::intersectPacket(rays, tMin, tMax, lanes, hits);
-  return intersectFourAtATime(*this, rays, tMin, tMax, lanes, hits);
+  return intersectCubeFourAtATime(*this, rays, tMin, tMax, lanes, hits);
 }
 
 std::uint32_t Cube::occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                    std::uint32_t lanes) const {
   if (!avxLanes::fourWide()) return Shape::occludesPacket(rays, tMin, tMax, lanes);
-  return occludesFourAtATime(*this, rays, tMin, tMax, lanes);
+  return occludesCubeFourAtATime(*this, rays, tMin, tMax, lanes);
 }
 
 bool Cube::occludes(const Ray& ray, double tMin, double tMax) const {

@@ -71,6 +71,11 @@ HILLRAY_AVX_LANES __m256d nearestCrossings(const avxLanes::RayLanes& ray, double
                               _mm256_sub_pd(o[2], _mm256_mul_pd(along, d[2]))};
   const __m256d discriminant = _mm256_mul_pd(a, _mm256_sub_pd(one, dot(nearest, nearest)));
   found = _mm256_and_pd(found, greater(discriminant, zero));
+  // No lane crosses (four rays past the sphere, or leaving it): the rest is not needed.
+  if (_mm256_movemask_pd(found) == 0) {
+    tHit = zero;
+    return found;
+  }
   const __m256d root = _mm256_sqrt_pd(discriminant);
   // q = -(b + std::copysign(root, b)): root's magnitude with b's sign bit, then negated.
   const __m256d signedRoot = _mm256_or_pd(_mm256_andnot_pd(signBit, root), _mm256_and_pd(signBit, b));
@@ -109,7 +114,7 @@ HILLRAY_AVX_LANES void storeSphereHits(const avxLanes::RayLanes& ray, const avxL
 }
 
 // The packet entries four rays at a time; a group of one goes through the scalar test.
-__attribute__((target("avx"))) std::uint32_t intersectFourAtATime(const Sphere& sphere, std::span<const Ray> rays,
+__attribute__((target("avx"))) std::uint32_t intersectSphereFourAtATime(const Sphere& sphere, std::span<const Ray> rays,
                                                                  double tMin, std::span<const double> tMax,
                                                                  std::uint32_t tested, std::span<ShapeHit> hits) {
   std::uint32_t hit = 0;
@@ -132,7 +137,7 @@ __attribute__((target("avx"))) std::uint32_t intersectFourAtATime(const Sphere& 
   return hit;
 }
 
-__attribute__((target("avx"))) std::uint32_t occludesFourAtATime(const Sphere& sphere, std::span<const Ray> rays,
+__attribute__((target("avx"))) std::uint32_t occludesSphereFourAtATime(const Sphere& sphere, std::span<const Ray> rays,
                                                                 double tMin, std::span<const double> tMax,
                                                                 std::uint32_t tested) {
   std::uint32_t blocked = 0;
@@ -157,13 +162,13 @@ __attribute__((target("avx"))) std::uint32_t occludesFourAtATime(const Sphere& s
 std::uint32_t Sphere::intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                       std::uint32_t lanes, std::span<ShapeHit> hits) const {
   if (!avxLanes::fourWide()) return Shape::intersectPacket(rays, tMin, tMax, lanes, hits);
-  return intersectFourAtATime(*this, rays, tMin, tMax, lanes, hits);
+  return intersectSphereFourAtATime(*this, rays, tMin, tMax, lanes, hits);
 }
 
 std::uint32_t Sphere::occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                      std::uint32_t lanes) const {
   if (!avxLanes::fourWide()) return Shape::occludesPacket(rays, tMin, tMax, lanes);
-  return occludesFourAtATime(*this, rays, tMin, tMax, lanes);
+  return occludesSphereFourAtATime(*this, rays, tMin, tMax, lanes);
 }
 
 bool Sphere::occludes(const Ray& ray, double tMin, double tMax) const {
