@@ -180,7 +180,7 @@ HILLRAY_AVX_LANES void storeFaceHits(const avxLanes::RayLanes& ray, const avxLan
   avxLanes::storeHits(group, found, t, point, error, normal, normal, hits);
 }
 
-// The packet entries four rays at a time; a group of one goes through the scalar test.
+// The packet entry four rays at a time; a group of one goes through the scalar test.
 __attribute__((target("avx"))) std::uint32_t intersectCubeFourAtATime(const Cube& cube, std::span<const Ray> rays,
                                                                  double tMin, std::span<const double> tMax,
                                                                  std::uint32_t tested, std::span<ShapeHit> hits) {
@@ -193,7 +193,7 @@ __attribute__((target("avx"))) std::uint32_t intersectCubeFourAtATime(const Cube
       continue;
     }
     avxLanes::RayLanes ray;
-    avxLanes::gather(rays.data(), group, ray, true);
+    avxLanes::gather(rays.data(), group, ray);
     __m256d t, face;
     const unsigned found = avxLanes::maskBits(
         nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, face), group);
@@ -204,38 +204,12 @@ __attribute__((target("avx"))) std::uint32_t intersectCubeFourAtATime(const Cube
   return hit;
 }
 
-__attribute__((target("avx"))) std::uint32_t occludesCubeFourAtATime(const Cube& cube, std::span<const Ray> rays,
-                                                                double tMin, std::span<const double> tMax,
-                                                                std::uint32_t tested) {
-  std::uint32_t blocked = 0;
-  avxLanes::FourLaneGroups groups(tested);
-  for (avxLanes::FourLanes group; groups.next(group);) {
-    if (group.count == 1) {
-      const std::size_t i = std::size_t(group.index[0]);
-      if (cube.occludes(rays[i], tMin, tMax[i])) blocked |= 1u << i;
-      continue;
-    }
-    avxLanes::RayLanes ray;
-    avxLanes::gather(rays.data(), group, ray, true);
-    __m256d t, face;
-    blocked |= group.toPacket(avxLanes::maskBits(
-        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, face), group));
-  }
-  return blocked;
-}
-
 }  // namespace
 
 std::uint32_t Cube::intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                     std::uint32_t lanes, std::span<ShapeHit> hits) const {
   if (!avxLanes::fourWide()) return Shape::intersectPacket(rays, tMin, tMax, lanes, hits);
   return intersectCubeFourAtATime(*this, rays, tMin, tMax, lanes, hits);
-}
-
-std::uint32_t Cube::occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                                   std::uint32_t lanes) const {
-  if (!avxLanes::fourWide()) return Shape::occludesPacket(rays, tMin, tMax, lanes);
-  return occludesCubeFourAtATime(*this, rays, tMin, tMax, lanes);
 }
 
 bool Cube::occludes(const Ray& ray, double tMin, double tMax) const {

@@ -1,6 +1,6 @@
 #pragma once
 // Four object-space rays of a packet side by side, one AVX register per coordinate, for the
-// shapes whose packet entries test four rays at once (the cube and the sphere). A packet's
+// shapes whose packet entries test four rays at once (the cube). A packet's
 // rays come as an array of Rays (AoS) with a mask of the lanes to test; the lanes asked for
 // are taken four at a time in order (FourLaneGroups), and each four's coordinates are read
 // and paired into registers (gather).
@@ -93,12 +93,6 @@ HILLRAY_AVX_LANES __m256d greater(__m256d a, __m256d b) { return _mm256_cmp_pd(a
 HILLRAY_AVX_LANES __m256d greaterOrEqual(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
 HILLRAY_AVX_LANES __m256d equal(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
 
-// glm::dot(u, v) of three-vectors, four lanes at a time: (u.x v.x + u.y v.y) + u.z v.z.
-HILLRAY_AVX_LANES __m256d dot(const __m256d u[3], const __m256d v[3]) {
-  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(u[0], v[0]), _mm256_mul_pd(u[1], v[1])),
-                       _mm256_mul_pd(u[2], v[2]));
-}
-
 // Four rays' coordinates, lane k holding rays[index[k]]'s.
 struct RayLanes {
   __m256d origin[3];
@@ -131,14 +125,14 @@ HILLRAY_AVX_LANES __m256d gatherZ(const double* const rays[4], int offset) {
 }
 }  // namespace detail
 
-// The origins and directions of the four rays (withErrors: their error bounds too).
+// The four rays' origins, directions and their error bounds.
 //
 // Read as Transform::applyInverseToRay writes a ray, which the scene intersector has just
 // made: each vector's x and y as one 16-byte store and its z as an 8-byte one. A load that
 // straddles stores waits for them to reach the cache (store-to-load forwarding fails): the
 // ray's three 32-byte blocks, loaded whole and transposed, made the packet entries slower than
 // the scalar tests. Each load here lies within one store.
-HILLRAY_AVX_LANES void gather(const Ray* rays, const FourLanes& group, RayLanes& out, bool withErrors) {
+HILLRAY_AVX_LANES void gather(const Ray* rays, const FourLanes& group, RayLanes& out) {
   const double* const rows[4] = {
       reinterpret_cast<const double*>(&rays[std::size_t(group.index[0])]),
       reinterpret_cast<const double*>(&rays[std::size_t(group.index[1])]),
@@ -149,7 +143,6 @@ HILLRAY_AVX_LANES void gather(const Ray* rays, const FourLanes& group, RayLanes&
   out.origin[2] = detail::gatherZ(rows, 2);
   detail::gatherXy(rows, 3, out.direction[0], out.direction[1]);
   out.direction[2] = detail::gatherZ(rows, 5);
-  if (!withErrors) return;
   detail::gatherXy(rows, 6, out.originError[0], out.originError[1]);
   out.originError[2] = detail::gatherZ(rows, 8);
   detail::gatherXy(rows, 9, out.directionError[0], out.directionError[1]);

@@ -1,7 +1,6 @@
 #include "render/shapes/sphere.hpp"
 
 #include "render/float_error.hpp"
-#include "render/shapes/ray_lanes.hpp"
 #include "render/shapes/shape_hit_store.hpp"
 
 #include <cmath>
@@ -48,128 +47,7 @@ bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit) {
   return true;
 }
 
-// nearestCrossing for four rays at once (ray_lanes.hpp): its operations in its order, each
-// lane's branch taken as a choice between both sides; a lane it answers early is marked out
-// and goes on being computed, its answer dropped. The mask of the lanes with a crossing, and
-// their t.
-HILLRAY_AVX_LANES __m256d nearestCrossings(const avxLanes::RayLanes& ray, double tMin, __m256d tMax,
-                                           __m256d& tHit) {
-  using namespace avxLanes;
-  const __m256d zero = _mm256_setzero_pd();
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d signBit = _mm256_set1_pd(-0.0);
-  const __m256d* const o = ray.origin;  // glm::dot as avxLanes::dot
-  const __m256d* const d = ray.direction;
-  const __m256d a = dot(d, d);
-  const __m256d b = dot(o, d);
-  const __m256d c = _mm256_sub_pd(dot(o, o), one);
-  __m256d found = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  if (tMin >= 0.0) found = _mm256_andnot_pd(_mm256_and_pd(greater(b, zero), greater(c, zero)), found);
-  const __m256d along = _mm256_div_pd(b, a);
-  const __m256d nearest[3] = {_mm256_sub_pd(o[0], _mm256_mul_pd(along, d[0])),
-                              _mm256_sub_pd(o[1], _mm256_mul_pd(along, d[1])),
-                              _mm256_sub_pd(o[2], _mm256_mul_pd(along, d[2]))};
-  const __m256d discriminant = _mm256_mul_pd(a, _mm256_sub_pd(one, dot(nearest, nearest)));
-  found = _mm256_and_pd(found, greater(discriminant, zero));
-  // No lane crosses (four rays past the sphere, or leaving it): the rest is not needed.
-  if (_mm256_movemask_pd(found) == 0) {
-    tHit = zero;
-    return found;
-  }
-  const __m256d root = _mm256_sqrt_pd(discriminant);
-  // q = -(b + std::copysign(root, b)): root's magnitude with b's sign bit, then negated.
-  const __m256d signedRoot = _mm256_or_pd(_mm256_andnot_pd(signBit, root), _mm256_and_pd(signBit, b));
-  const __m256d q = _mm256_xor_pd(_mm256_add_pd(b, signedRoot), signBit);
-  __m256d t0 = select(equal(q, zero), zero, _mm256_div_pd(c, q));
-  __m256d t1 = _mm256_div_pd(q, a);
-  const __m256d swap = greater(t0, t1);
-  const __m256d first = select(swap, t1, t0);
-  const __m256d second = select(swap, t0, t1);
-  const __m256d lowest = _mm256_set1_pd(tMin);
-  const __m256d takeFirst = greater(first, lowest);
-  found = _mm256_and_pd(found, _mm256_or_pd(takeFirst, greater(second, lowest)));
-  const __m256d t = select(takeFirst, first, second);
-  found = _mm256_and_pd(found, less(t, tMax));
-  tHit = t;
-  return found;
-}
-
-// Sphere::intersect's hits for the lanes of `found` (each its scalar hit, bit for bit).
-HILLRAY_AVX_LANES void storeSphereHits(const avxLanes::RayLanes& ray, const avxLanes::FourLanes& group,
-                                 unsigned found, __m256d t, ShapeHit* hits) {
-  using namespace avxLanes;
-  const __m256d errorScale = _mm256_set1_pd(gamma(5));
-  __m256d p[3];
-  for (int axis = 0; axis < 3; ++axis)
-    p[axis] = _mm256_add_pd(ray.origin[axis], _mm256_mul_pd(t, ray.direction[axis]));  // ray.at(t)
-  // p /= glm::length(p): sqrt((x x + y y) + z z), each coordinate divided by it.
-  const __m256d length = _mm256_sqrt_pd(_mm256_add_pd(
-      _mm256_add_pd(_mm256_mul_pd(p[0], p[0]), _mm256_mul_pd(p[1], p[1])), _mm256_mul_pd(p[2], p[2])));
-  __m256d point[3], error[3];
-  for (int axis = 0; axis < 3; ++axis) {
-    point[axis] = _mm256_div_pd(p[axis], length);
-    error[axis] = _mm256_mul_pd(errorScale, absolute(point[axis]));
-  }
-  avxLanes::storeHits(group, found, t, point, error, point, point, hits);
-}
-
-// The packet entries four rays at a time; a group of one goes through the scalar test.
-__attribute__((target("avx"))) std::uint32_t intersectSphereFourAtATime(const Sphere& sphere, std::span<const Ray> rays,
-                                                                 double tMin, std::span<const double> tMax,
-                                                                 std::uint32_t tested, std::span<ShapeHit> hits) {
-  std::uint32_t hit = 0;
-  avxLanes::FourLaneGroups groups(tested);
-  for (avxLanes::FourLanes group; groups.next(group);) {
-    if (group.count == 1) {
-      const std::size_t i = std::size_t(group.index[0]);
-      if (sphere.intersect(rays[i], tMin, tMax[i], hits[i])) hit |= 1u << i;
-      continue;
-    }
-    avxLanes::RayLanes ray;
-    avxLanes::gather(rays.data(), group, ray, false);
-    __m256d t;
-    const unsigned found = avxLanes::maskBits(
-        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t), group);
-    if (found == 0) continue;
-    storeSphereHits(ray, group, found, t, hits.data());
-    hit |= group.toPacket(found);
-  }
-  return hit;
-}
-
-__attribute__((target("avx"))) std::uint32_t occludesSphereFourAtATime(const Sphere& sphere, std::span<const Ray> rays,
-                                                                double tMin, std::span<const double> tMax,
-                                                                std::uint32_t tested) {
-  std::uint32_t blocked = 0;
-  avxLanes::FourLaneGroups groups(tested);
-  for (avxLanes::FourLanes group; groups.next(group);) {
-    if (group.count == 1) {
-      const std::size_t i = std::size_t(group.index[0]);
-      if (sphere.occludes(rays[i], tMin, tMax[i])) blocked |= 1u << i;
-      continue;
-    }
-    avxLanes::RayLanes ray;
-    avxLanes::gather(rays.data(), group, ray, false);
-    __m256d t;
-    blocked |= group.toPacket(avxLanes::maskBits(
-        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t), group));
-  }
-  return blocked;
-}
-
 }  // namespace
-
-std::uint32_t Sphere::intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                                      std::uint32_t lanes, std::span<ShapeHit> hits) const {
-  if (!avxLanes::fourWide()) return Shape::intersectPacket(rays, tMin, tMax, lanes, hits);
-  return intersectSphereFourAtATime(*this, rays, tMin, tMax, lanes, hits);
-}
-
-std::uint32_t Sphere::occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                                     std::uint32_t lanes) const {
-  if (!avxLanes::fourWide()) return Shape::occludesPacket(rays, tMin, tMax, lanes);
-  return occludesSphereFourAtATime(*this, rays, tMin, tMax, lanes);
-}
 
 bool Sphere::occludes(const Ray& ray, double tMin, double tMax) const {
   double t;

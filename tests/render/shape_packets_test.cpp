@@ -1,13 +1,12 @@
-// The cube's and the sphere's packet entries (four rays to an AVX register, ray_lanes.hpp)
-// against their scalar tests, lane by lane, bit for bit: packets of 1..16 rays with lanes
-// masked off, random rays and edge ones (grazing faces, edges and corners, tangents, origins
-// inside and on the surface, directions parallel to faces with +0 and -0 components, tiny,
-// huge and non-finite coordinates), error bounds as a transform leaves them, and each lane's
-// tMax at its hit, just before and just after it.
+// The cube's packet entry (four rays to an AVX register, ray_lanes.hpp) against its scalar
+// test, lane by lane, bit for bit: packets of 1..16 rays with lanes masked off, random rays
+// and edge ones (grazing faces, edges and corners, origins inside and on the surface,
+// directions parallel to faces with +0 and -0 components, tiny, huge and non-finite
+// coordinates), error bounds as a transform leaves them, and each lane's tMax at its hit,
+// just before and just after it.
 #include "render/float_error.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/ray_lanes.hpp"
-#include "render/shapes/sphere.hpp"
 #include "tests/support/same_bits.hpp"
 
 #include <gtest/gtest.h>
@@ -38,34 +37,28 @@ struct Tally {
   int hits = 0;
 };
 
-// Both packet entries of `shape` against intersect() and occludes() lane by lane.
+// The packet entry of `shape` against intersect() lane by lane.
 ::testing::AssertionResult packetIsScalar(const Shape& shape, const Packet& packet, Tally& tally) {
   const std::size_t count = packet.rays.size();
   ShapeHit unset;
   unset.t = -7.0;
   std::vector<ShapeHit> hits(count, unset);
   const std::uint32_t found = shape.intersectPacket(packet.rays, packet.tMin, packet.tMax, packet.lanes, hits);
-  const std::uint32_t blocked = shape.occludesPacket(packet.rays, packet.tMin, packet.tMax, packet.lanes);
-  if (count < 32 && ((found | blocked) >> count) != 0u)
+  if (count < 32 && (found >> count) != 0u)
     return ::testing::AssertionFailure() << "answers for lanes past the packet";
   for (std::size_t i = 0; i < count; ++i) {
     const bool asked = ((packet.lanes >> i) & 1u) != 0;
     const bool inFound = ((found >> i) & 1u) != 0;
-    const bool inBlocked = ((blocked >> i) & 1u) != 0;
     if (!asked) {
-      if (inFound || inBlocked) return ::testing::AssertionFailure() << "lane " << i << " answered, not asked";
+      if (inFound) return ::testing::AssertionFailure() << "lane " << i << " answered, not asked";
       continue;
     }
     ++tally.lanes;
     ShapeHit alone;
     const bool hit = shape.intersect(packet.rays[i], packet.tMin, packet.tMax[i], alone);
-    const bool occludes = shape.occludes(packet.rays[i], packet.tMin, packet.tMax[i]);
     if (inFound != hit)
       return ::testing::AssertionFailure() << "lane " << i << (hit ? " hits alone, not in the packet"
                                                                    : " hits in the packet, not alone");
-    if (inBlocked != occludes)
-      return ::testing::AssertionFailure() << "lane " << i << (occludes ? " occluded alone, not in the packet"
-                                                                        : " occluded in the packet, not alone");
     if (!hit) continue;
     ++tally.hits;
     if (!sameBits(hits[i], alone)) {
@@ -85,13 +78,6 @@ class RayMaker {
   double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random_); }
   int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(random_); }
   Vec3 inBox(double r) { return Vec3(uniform(-r, r), uniform(-r, r), uniform(-r, r)); }
-  Vec3 onSphere() {
-    for (;;) {
-      const Vec3 v = inBox(1.0);
-      const double length = glm::length(v);
-      if (length > 0.1 && length <= 1.0) return v / length;
-    }
-  }
   // A point on the cube's surface: on a face, an edge or a corner.
   Vec3 onCube() {
     Vec3 p = inBox(1.0);
@@ -108,10 +94,10 @@ class RayMaker {
     }
   }
 
-  // One ray of a mix of kinds, for `cube` or the sphere.
-  Ray ray(bool cube) {
+  // One ray of a mix of kinds.
+  Ray ray() {
     Ray ray;
-    const Vec3 surface = cube ? onCube() : onSphere();
+    const Vec3 surface = onCube();
     switch (pick(9)) {
       case 0:  // anywhere
         ray.origin = inBox(4.0);
@@ -129,18 +115,13 @@ class RayMaker {
         ray.origin = surface;
         ray.direction = inBox(1.0);
         break;
-      case 4: {  // grazing: along a face plane, or a tangent of the sphere
+      case 4:  // grazing: along a face plane, through a face, an edge or a corner
         ray.origin = surface;
         ray.direction = inBox(1.0);
-        if (cube) {
-          for (int axis = 0; axis < 3; ++axis)
-            if (std::abs(surface[axis]) == 1.0 && pick(2) == 0) ray.direction[axis] = pick(2) == 0 ? 0.0 : -0.0;
-        } else {
-          ray.direction -= glm::dot(ray.direction, surface) * surface;
-        }
+        for (int axis = 0; axis < 3; ++axis)
+          if (std::abs(surface[axis]) == 1.0 && pick(2) == 0) ray.direction[axis] = pick(2) == 0 ? 0.0 : -0.0;
         ray.origin -= uniform(0.0, 3.0) * ray.direction;
         break;
-      }
       case 5:  // parallel to faces, now inside a slab, now outside, now in its plane
         ray.origin = inBox(2.0);
         for (int axis = 0; axis < 3; ++axis)
@@ -177,7 +158,7 @@ class RayMaker {
 
   // A packet of 1..16 rays, some lanes masked off (their rays NaN, never to be read), each
   // lane's tMax unlimited, random, or at its own hit (on it, just before, just after).
-  Packet packet(const Shape& shape, bool cube) {
+  Packet packet(const Shape& shape) {
     Packet p;
     const int count = 1 + pick(16);
     p.tMin = pick(4) == 0 ? (pick(2) == 0 ? uniform(0.0, 1.0) : -uniform(0.0, 1.0)) : 0.0;
@@ -190,7 +171,7 @@ class RayMaker {
         continue;
       }
       p.lanes |= 1u << i;
-      p.rays.push_back(ray(cube));
+      p.rays.push_back(ray());
       double tMax = infinity;
       ShapeHit hit;
       switch (pick(5)) {
@@ -213,12 +194,13 @@ class RayMaker {
   std::mt19937_64 random_;
 };
 
-void expectPacketsAsScalar(const Shape& shape, bool cube, std::uint64_t seed) {
-  RayMaker maker(seed);
+TEST(ShapePacketsTest, TheCubesPacketsAreEachRaysOwnAnswers) {
+  const Cube shape;
+  RayMaker maker(0x5eed0001u);
   Tally tally;
   int failures = 0;
   for (int p = 0; p < 40000 && failures < 5; ++p) {
-    const Packet packet = maker.packet(shape, cube);
+    const Packet packet = maker.packet(shape);
     const ::testing::AssertionResult same = packetIsScalar(shape, packet, tally);
     if (!same) {
       ++failures;
@@ -228,12 +210,6 @@ void expectPacketsAsScalar(const Shape& shape, bool cube, std::uint64_t seed) {
   // Enough of both answers to mean something.
   EXPECT_GT(tally.hits, tally.lanes / 5);
   EXPECT_LT(tally.hits, tally.lanes * 4 / 5);
-}
-
-TEST(ShapePacketsTest, TheCubesPacketsAreEachRaysOwnAnswers) { expectPacketsAsScalar(Cube(), true, 0x5eed0001u); }
-
-TEST(ShapePacketsTest, TheSpheresPacketsAreEachRaysOwnAnswers) {
-  expectPacketsAsScalar(Sphere(), false, 0x5eed0002u);
 }
 
 // Hand-made edge rays, one to a lane, in packets of every size from one to sixteen: each
@@ -251,7 +227,7 @@ std::vector<Ray> edgeRays() {
   add({0, 0, -5}, {0, 0, -1});                // moving away
   add({1, 0, 0}, {1, 0, 0});                  // on the surface, leaving
   add({1, 0, 0}, {-1, 0, 0});                 // on the surface, entering
-  add({-5, 1, 0}, {1, 0, 0});                 // the sphere's tangent, the cube's face plane
+  add({-5, 1, 0}, {1, 0, 0});                 // along a face plane
   add({0, 0, 0}, {0, 0, 0});                  // no direction
   add({0, 0, 1e300}, {0, 0, -1e-300});        // extreme
   add({0.5, 0.5, 5}, {0, 0, -infinity});      // a non-finite direction
@@ -262,7 +238,6 @@ std::vector<Ray> edgeRays() {
 
 TEST(ShapePacketsTest, EdgeRaysInPacketsOfEverySize) {
   const Cube cube;
-  const Sphere sphere;
   const std::vector<Ray> all = edgeRays();
   Tally tally;
   for (int count = 1; count <= 16; ++count) {
@@ -276,7 +251,6 @@ TEST(ShapePacketsTest, EdgeRaysInPacketsOfEverySize) {
         for (double tMin : {0.0, -1.0, 1.0}) {
           packet.tMin = tMin;
           EXPECT_TRUE(packetIsScalar(cube, packet, tally)) << count << " rays from " << start;
-          EXPECT_TRUE(packetIsScalar(sphere, packet, tally)) << count << " rays from " << start;
         }
       }
     }
