@@ -34,10 +34,30 @@ constexpr double povNormalsEqualTolerance = 1e-10;
 
 }  // namespace
 
+// The test's bound on t's error (pbrt-v4's, testTriangle) takes the direction to be about unit
+// length. A direction whose largest component has a magnitude inside this range is used as it
+// is, so what the test gave before stays the same bits by construction (not only as measured);
+// there the bound's shear term (testTriangle) is off by the factor 1 / |d[kz]|, at most 2^16
+// either way: larger for a short direction (lost hits would need a triangle of fair shape some
+// 10^9 times smaller than its distance), smaller for a long one. Outside it the direction is
+// rescaled by a power of two first (RayPrecomputation), so the factor is in (1, 2].
+constexpr double shortestUnscaledDirection = 0x1p-16;
+constexpr double longestUnscaledDirection = 0x1p16;
+
 struct TriangleMesh::RayPrecomputation {
   double origin[3];
   int axes[3];  // kx, ky, kz
+  // The shear of the direction d' = 2^-exponent d: exponent 0 inside the range above, else the
+  // one that puts |d'[kz]| in [1/2, 1). The test computes t' of d', and t = 2^-exponent t'
+  // (o + t' d' = o + t d). Both scalings only change an exponent, so they are exact, and every
+  // value computed from sx, sy, sz is the same bits (sx, sy, the sheared x, y, the edge
+  // functions) or scaled by that power of two (sz, z, t'): t is the bits d itself gives, unless
+  // a value for d would have overflowed or lost bits below double's normal range (d' does
+  // better there). Only the bound on t's error, computed in t' units, changes: it becomes the
+  // bound for a direction of about unit length. directionError is d''s too (exactly scaled),
+  // so closedEdges' E = originError + t' directionError is the same bits.
   double sx, sy, sz;
+  int exponent = 0;
   TriangleEdgeFilter filter;  // the float pre-test of the edge stage (triangle_edge_filter.hpp)
   // The ray's own error bound (Ray::originError, directionError): a triangle within it counts
   // as met (closedEdges). None for a world ray.
@@ -61,7 +81,14 @@ struct TriangleMesh::RayPrecomputation {
     axes[0] = kx;
     axes[1] = ky;
     axes[2] = kz;
-    const double d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+    double d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+    if (std::isfinite(a[kz]) && (a[kz] < shortestUnscaledDirection || a[kz] > longestUnscaledDirection)) {
+      std::frexp(a[kz], &exponent);  // a[kz] = m 2^exponent, 1/2 <= m < 1
+      for (int i = 0; i < 3; ++i) {
+        d[i] = std::ldexp(d[i], -exponent);
+        directionError[i] = std::ldexp(directionError[i], -exponent);
+      }
+    }
     origin[0] = ray.origin.x;
     origin[1] = ray.origin.y;
     origin[2] = ray.origin.z;
@@ -258,12 +285,19 @@ bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation&
 
   const double z0 = r.sz * p[0].z, z1 = r.sz * p[1].z, z2 = r.sz * p[2].z;
   const double invDet = 1.0 / det;
-  const double t = (e0 * z0 + e1 * z1 + e2 * z2) * invDet;
+  // t' of the rescaled direction (RayPrecomputation), and t of the ray's own.
+  const double tScaled = (e0 * z0 + e1 * z1 + e2 * z2) * invDet;
+  const double t = r.exponent == 0 ? tScaled : std::ldexp(tScaled, -r.exponent);
   if (!(t > tMin && t < tMax)) return false;
 
   if (tMin >= 0.0) {
     // pbrt-v4's bound on the error of t: reject hits that are not certainly in front of the
-    // origin (a ray leaving this very triangle).
+    // origin (a ray leaving this very triangle). Its shear term bounds the error of the
+    // sheared x and y, lengths, by gamma(5) (maxXt + maxZt); but maxZt = |sz| max |q_z| is a
+    // distance over |d[kz]|, in units of t: it stands for the length max |q_z| the derivation
+    // needs only while |sz| is about 1. For a direction of length 1e-20 (a mesh scaled by
+    // 1e20) it was 1e20 times too large and rejected every hit; with d' (RayPrecomputation),
+    // |sz| is in (1, 2]. All of it in t' and its units.
     const double maxZt = std::max({std::abs(z0), std::abs(z1), std::abs(z2)});
     const double maxXt = std::max({std::abs(p[0].x), std::abs(p[1].x), std::abs(p[2].x)});
     const double maxYt = std::max({std::abs(p[0].y), std::abs(p[1].y), std::abs(p[2].y)});
@@ -274,7 +308,7 @@ bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation&
     const double maxE = std::max({std::abs(e0), std::abs(e1), std::abs(e2)});
     const double deltaT =
         3.0 * (gamma(3) * maxE * maxZt + deltaE * maxZt + deltaZ * maxE) * std::abs(invDet);
-    if (t <= deltaT) return false;
+    if (tScaled <= deltaT) return false;
   }
   tOut = t;
   b[0] = e0 * invDet;

@@ -1,15 +1,20 @@
-// A scene scaled by 1e-4 or 1e4, camera and lights too, renders the same image: no tolerance
-// in the tracer is an absolute distance (hit points carry their own error bounds).
+// A scene scaled by 1e-20 to 1e20, camera and lights too, renders the same image: no
+// tolerance in the tracer is an absolute distance (hit points carry their own error bounds),
+// and no bound takes a direction to be about unit length (a mesh scaled by 1e20, whose
+// object-space directions are some 1e-20 long, once vanished).
 #include "image/image.hpp"
 #include "render/renderer.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/sphere.hpp"
+#include "render/shapes/teapot.hpp"
 #include "render/shapes/torus.hpp"
 #include "tests/render/render_test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
+#include <string>
 
 namespace hillray {
 namespace {
@@ -38,6 +43,9 @@ Scene sceneAtScale(double s) {
       std::make_shared<Sphere>(), world * Transform::translate({1.6, 0.6, 1}) * Transform::scale(Vec3(0.6)), glass));
   scene.objects.push_back(testing_support::object(
       std::make_shared<Torus>(), world * Transform::translate({-1.6, 0.2, 1}) * Transform::rotate(90, {1, 0, 0}), red));
+  // A triangle mesh, in front of the glass sphere and seen through it.
+  scene.objects.push_back(testing_support::object(
+      makeTeapot(), world * Transform::translate({0.4, 0.45, 2.0}) * Transform::scale(Vec3(0.6)), red));
   scene.lights.push_back({s * Point3(5, 8, 4), Color(0.8)});
   scene.lights.push_back({s * Point3(-6, 4, 2), Color(0.3)});
   scene.camera = CameraSpec{s * Point3(4, 3, 6), s * Point3(0, 0.5, 0), Vec3(0, 1, 0), 45};
@@ -63,11 +71,11 @@ TEST_P(ScaleInvarianceTest, RendersTheSameImageAsAtUnitScale) {
   EXPECT_GE(equalPercent(unit, scaled), 99.9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scales, ScaleInvarianceTest, ::testing::Values(1e-4, 1e4, 1e6),
+INSTANTIATE_TEST_SUITE_P(Scales, ScaleInvarianceTest,
+                         ::testing::Values(1e-20, 1e-10, 1e-4, 1e4, 1e6, 1e10, 1e20),
                          [](const auto& info) {
-                           return info.param == 1e-4 ? std::string("tenThousandth")
-                                  : info.param == 1e4 ? std::string("tenThousand")
-                                                      : std::string("million");
+                           const int exponent = int(std::lround(std::log10(info.param)));
+                           return (exponent < 0 ? "tenToMinus" : "tenTo") + std::to_string(std::abs(exponent));
                          });
 
 }  // namespace

@@ -412,8 +412,7 @@ TEST(TriangleMesh, EmbreeWithExactReTestsAgreesWithBruteForce) {
 TEST(TriangleMesh, DirectionsOfAnyMagnitudeAgreeWithBruteForce) {
   std::mt19937_64 rng(5);
   const TriangleMesh mesh(uvSphere(40, 20));
-  // (Far below 1 the exact test's own bound on t's error, pbrt-v4's, which takes the
-  // direction to be about unit length, rejects every hit: there only agreement is asked.)
+  // (At 2^-1021 t itself, some 2^1021 or more, overflows: there only agreement is asked.)
   for (const double scale : {1e-300, 0x1p-1021, 1e-20, 3.0, 1e20, 1e300, 0x1.8p1023}) {
     int hits = 0;
     for (const TestRay& test : testRays(mesh, rng, 400)) {
@@ -431,7 +430,46 @@ TEST(TriangleMesh, DirectionsOfAnyMagnitudeAgreeWithBruteForce) {
       ASSERT_EQ(viaEmbree.hit.t, brute.hit.t) << "scale " << scale;
       ASSERT_EQ(viaEmbree.triangle, brute.triangle) << "scale " << scale;
     }
-    if (scale >= 1.0) EXPECT_GT(hits, 100) << "scale " << scale;
+    if (scale != 0x1p-1021) {
+      EXPECT_GT(hits, 100) << "scale " << scale;
+    }
+  }
+}
+
+// The exact test's bound on t's error (pbrt-v4's) takes the direction to be about unit
+// length; a direction of any other length is rescaled by a power of two first and t scaled
+// back, both exactly. So a direction 2^k times as long gives t exactly 2^-k times the unit
+// direction's, and any other length the same hit to within rounding. (Before, every hit of a
+// direction of length 1e-20 was rejected: a mesh scaled by 1e20 vanished.)
+TEST(TriangleMesh, DirectionLengthScalesTheHitExactly) {
+  const TriangleMesh mesh(oneTriangle({0.1f, -0.2f, 5.0f}, {2.3f, 0.1f, 5.5f}, {-0.4f, 1.9f, 4.7f}));
+  const Point3 origin(0.3, 0.4, -1.0);
+  const Vec3 direction(0.1, 0.05, 1.0);
+  MeshHit unit;
+  ASSERT_TRUE(mesh.intersect(ray(origin, direction), 0.0, infinity, unit));
+  for (const int k : {-1000, -200, -100, -66, -33, -17, -16, -15, -1, 1, 15, 16, 17, 33, 66, 100, 200, 1000}) {
+    const Ray r = ray(origin, std::ldexp(1.0, k) * direction);
+    MeshHit hit;
+    ASSERT_TRUE(mesh.intersect(r, 0.0, infinity, hit)) << "2^" << k;
+    EXPECT_EQ(hit.hit.t, std::ldexp(unit.hit.t, -k)) << "2^" << k;
+    EXPECT_EQ(hit.hit.point, unit.hit.point) << "2^" << k;
+    EXPECT_EQ(hit.barycentric[0], unit.barycentric[0]) << "2^" << k;
+    EXPECT_TRUE(mesh.intersectTriangle(0, r, 0.0, infinity, hit)) << "2^" << k;  // brute force
+    EXPECT_TRUE(mesh.occludes(r, 0.0, infinity)) << "2^" << k;
+    EXPECT_FALSE(mesh.occludes(r, 0.0, hit.hit.t)) << "2^" << k;
+  }
+  for (const double length : {1e-300, 1e-30, 1e-20, 3e-7, 7e6, 1e20, 1e30, 1e300}) {
+    const Ray r = ray(origin, length * direction);
+    MeshHit hit;
+    ASSERT_TRUE(mesh.intersect(r, 0.0, infinity, hit)) << length;
+    EXPECT_NEAR(hit.hit.t * length / unit.hit.t, 1.0, 1e-14) << length;
+    EXPECT_NEAR(glm::length(hit.hit.point - unit.hit.point), 0.0, 1e-14) << length;
+  }
+  // A ray leaving the triangle does not meet it again, however long its direction.
+  for (const double length : {1e-300, 1e-30, 1e-20, 1.0, 1e20, 1e30, 1e300}) {
+    MeshHit again;
+    EXPECT_FALSE(mesh.intersect(ray(unit.hit.point, length * Vec3(0.3, 0.2, -1.0)), 0.0, infinity, again))
+        << length;
   }
 }
 
