@@ -1,5 +1,5 @@
 // Hard cases, family "scales and offsets": every shape, on a mirror floor with a light and the
-// camera, the whole scene scaled by 1e-6 ... 1e8 or moved 1e3 ... 1e9 away, renders the image it
+// camera, the whole scene scaled by 1e-30 ... 1e30 or moved 1e3 ... 1e9 away, renders the image it
 // renders at scale 1 at the origin. No tolerance in the tracer is an absolute distance (hit
 // points carry their own error bounds), so nothing but rounding may change. Small images (48x36)
 // keep the family fast; the shape fills most of the frame.
@@ -72,8 +72,10 @@ TEST_P(ScalesAndOffsets, RenderTheImageOfScaleOne) {
   settings.threads = 1;
   const Image8 unit = quantise(renderScene(shapeScene(GetParam(), Transform()), settings));
   const Placement placements[] = {
-      {"scale 1e-6", 1e-6, 0}, {"scale 1e-3", 1e-3, 0}, {"scale 1e3", 1e3, 0}, {"scale 1e8", 1e8, 0},
-      {"offset 1e3", 1, 1e3},  {"offset 1e6", 1, 1e6},  {"offset 1e9", 1, 1e9}};
+      {"scale 1e-30", 1e-30, 0}, {"scale 1e-20", 1e-20, 0}, {"scale 1e-6", 1e-6, 0},
+      {"scale 1e-3", 1e-3, 0},   {"scale 1e3", 1e3, 0},     {"scale 1e8", 1e8, 0},
+      {"scale 1e20", 1e20, 0},   {"scale 1e30", 1e30, 0},   {"offset 1e3", 1, 1e3},
+      {"offset 1e6", 1, 1e6},    {"offset 1e9", 1, 1e9}};
   for (const Placement& placement : placements) {
     const Transform world = Transform::translate(Vec3(placement.offset, -0.5 * placement.offset, 0.25 * placement.offset)) *
                             Transform::scale(Vec3(placement.scale));
