@@ -11,6 +11,7 @@
 #include "render/geometry.hpp"
 
 #include <emmintrin.h>  // SSE2: part of every x86-64
+#include <immintrin.h>  // AVX, in worldPointWithErrorFourRows only (chosen at run time)
 
 namespace hillray {
 namespace float_error_rows {
@@ -86,6 +87,67 @@ inline Vec3 objectRoundTripErrorByRows(const Mat4& worldFromObject, const Mat4& 
         _mm_set1_pd(1.0 + gamma(4)));
   }
   return vec3Of(world[0], world[1]);
+}
+
+// SceneIntersector::finish's world point and its whole bound with the four rows of a glm column
+// to one AVX register (row 3, the w row, worked out and dropped): p' =
+// transformPointWithErrorByRows(M, p, pError, e), and e + objectRoundTripErrorByRows(M, M^-1,
+// p', p) in `error`, bit for bit (each row's operations theirs, in their order; the target
+// attribute enables AVX for this function alone, not FMA, so nothing is contracted). Only
+// for processors with AVX (Transform::fourWide()).
+__attribute__((target("avx"))) inline Point3 worldPointWithErrorFourRows(const Mat4& worldFromObject,
+                                                                         const Mat4& objectFromWorld,
+                                                                         const Point3& p, const Vec3& pError,
+                                                                         Vec3& error) {
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const auto* m = &worldFromObject[0][0];
+  const auto* inverse = &objectFromWorld[0][0];
+  const __m256d c0 = _mm256_loadu_pd(m), c1 = _mm256_loadu_pd(m + 4), c2 = _mm256_loadu_pd(m + 8),
+                c3 = _mm256_loadu_pd(m + 12);
+  const __m256d a0 = _mm256_andnot_pd(sign, c0), a1 = _mm256_andnot_pd(sign, c1), a2 = _mm256_andnot_pd(sign, c2);
+  // transformPointWithError.
+  const __m256d t0 = _mm256_mul_pd(c0, _mm256_set1_pd(p.x)), t1 = _mm256_mul_pd(c1, _mm256_set1_pd(p.y)),
+                t2 = _mm256_mul_pd(c2, _mm256_set1_pd(p.z));
+  const __m256d world = _mm256_add_pd(_mm256_add_pd(t0, t1), _mm256_add_pd(t2, c3));
+  const __m256d fromRounding =
+      _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(sign, t0), _mm256_andnot_pd(sign, t1)),
+                                  _mm256_andnot_pd(sign, t2)),
+                    _mm256_andnot_pd(sign, c3));
+  const __m256d fromInput =
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a0, _mm256_set1_pd(pError.x)), _mm256_mul_pd(a1, _mm256_set1_pd(pError.y))),
+                    _mm256_mul_pd(a2, _mm256_set1_pd(pError.z)));
+  const __m256d transformedError = _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(gamma(3)), fromRounding),
+                                                 _mm256_mul_pd(_mm256_set1_pd(gamma(3) + 1.0), fromInput));
+  // Coordinates 0, 1 and 2 of a register, each in all four lanes.
+  const __m256d low = _mm256_permute2f128_pd(world, world, 0x00), high = _mm256_permute2f128_pd(world, world, 0x11);
+  const __m256d x = _mm256_permute_pd(low, 0x0), y = _mm256_permute_pd(low, 0xf), z = _mm256_permute_pd(high, 0x0);
+  // objectRoundTripError(M, M^-1, p', p).
+  const __m256d i0 = _mm256_loadu_pd(inverse), i1 = _mm256_loadu_pd(inverse + 4), i2 = _mm256_loadu_pd(inverse + 8),
+                i3 = _mm256_loadu_pd(inverse + 12);
+  const __m256d u0 = _mm256_mul_pd(i0, x), u1 = _mm256_mul_pd(i1, y), u2 = _mm256_mul_pd(i2, z);
+  const __m256d back = _mm256_add_pd(_mm256_add_pd(u0, u1), _mm256_add_pd(u2, i3));
+  const __m256d rounding = _mm256_mul_pd(
+      _mm256_set1_pd(gamma(4)),
+      _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(sign, u0), _mm256_andnot_pd(sign, u1)),
+                                  _mm256_andnot_pd(sign, u2)),
+                    _mm256_andnot_pd(sign, i3)));
+  const __m256d objectBound =
+      _mm256_add_pd(_mm256_andnot_pd(sign, _mm256_sub_pd(back, _mm256_set_pd(0.0, p.z, p.y, p.x))),
+                    _mm256_mul_pd(_mm256_set1_pd(3.0), rounding));
+  const __m256d boundLow = _mm256_permute2f128_pd(objectBound, objectBound, 0x00);
+  const __m256d boundHigh = _mm256_permute2f128_pd(objectBound, objectBound, 0x11);
+  const __m256d bx = _mm256_permute_pd(boundLow, 0x0), by = _mm256_permute_pd(boundLow, 0xf),
+                bz = _mm256_permute_pd(boundHigh, 0x0);
+  const __m256d roundTrip = _mm256_mul_pd(
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a0, bx), _mm256_mul_pd(a1, by)), _mm256_mul_pd(a2, bz)),
+      _mm256_set1_pd(1.0 + gamma(4)));
+  const __m256d total = _mm256_add_pd(transformedError, roundTrip);
+  Point3 result;
+  _mm_storeu_pd(&result.x, _mm256_castpd256_pd128(world));
+  _mm_store_sd(&result.z, _mm256_extractf128_pd(world, 1));
+  _mm_storeu_pd(&error.x, _mm256_castpd256_pd128(total));
+  _mm_store_sd(&error.z, _mm256_extractf128_pd(total, 1));
+  return result;
 }
 
 }  // namespace hillray

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstdint>
 #include <new>
+#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -156,12 +157,18 @@ bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& intera
   const SceneObject& object = *nearest.hit.object;
   const Transform& worldFromObject = object.worldFromObject;
   interaction.t = hit.t;
-  // float_error.hpp's bounds, two rows at a time (render/float_error_rows.hpp: the same bits).
-  interaction.point = transformPointWithErrorByRows(worldFromObject.matrix(), hit.point,
-                                                    hit.pointError, interaction.pointError);
-  // Spawned rays go back into object space: their offset must clear that rounding too.
-  interaction.pointError += objectRoundTripErrorByRows(
-      worldFromObject.matrix(), worldFromObject.inverse(), interaction.point, hit.point);
+  // float_error.hpp's bounds, four rows at a time with AVX, two without
+  // (render/float_error_rows.hpp: the same bits). Spawned rays go back into object space:
+  // their offset must clear that rounding too (objectRoundTripError).
+  if (Transform::fourWide()) {
+    interaction.point = worldPointWithErrorFourRows(worldFromObject.matrix(), worldFromObject.inverse(),
+                                                    hit.point, hit.pointError, interaction.pointError);
+  } else {
+    interaction.point = transformPointWithErrorByRows(worldFromObject.matrix(), hit.point,
+                                                      hit.pointError, interaction.pointError);
+    interaction.pointError += objectRoundTripErrorByRows(
+        worldFromObject.matrix(), worldFromObject.inverse(), interaction.point, hit.point);
+  }
   const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
   interaction.normal = orientation * normals.worldNormalOf(worldFromObject, hit.normal);
   // Every shape but a smooth mesh gives the same vector twice: transformed once (bit for bit
@@ -222,18 +229,12 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
 }
 
 std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const RayPacketBoxTest& packet,
-                                                   std::span<const Ray> rays, const double* limits,
+                                                   const RayLanes& lanes, const double* limits,
                                                    std::uint32_t met, bool boxMet, Ray* objectRays) {
-  std::uint32_t tested = 0;
-  for (std::uint32_t left = met; left != 0; left &= left - 1) {
-    const int i = std::countr_zero(left);
-    if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
-    countIntersectionTest(entry.statsKind);
-    // Made in place (a copy of the returned ray would read it back while its stores were in
-    // flight).
-    new (&objectRays[i]) Ray(entry.object->worldFromObject.applyInverseToRay(rays[std::size_t(i)]));
-    tested |= 1u << i;
-  }
+  // The packet's box test gives each lane its own test's answer (RayPacketBoxTest::meets).
+  const std::uint32_t tested = boxMet ? met : packet.meets(entry.worldBounds, limits, met);
+  for (std::uint32_t left = tested; left != 0; left &= left - 1) countIntersectionTest(entry.statsKind);
+  entry.object->worldFromObject.applyInverseToLanes(lanes, tested, objectRays);
   return tested;
 }
 
@@ -248,6 +249,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
       if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
     return found;
   }
+  const RayLanes lanes(rays.data(), count);
   Nearest nearest[packetCapacity];
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
@@ -284,7 +286,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
     // A shape: the rays intersect's test would test, into object space as testEntry makes
     // them, through the shape's packet entry (a mesh's through Embree's packets), each hit
     // kept as testEntry keeps it.
-    const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, rays, limits, met, boxMet, objectRays);
+    const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, lanes, limits, met, boxMet, objectRays);
     if (tested == 0) return;
     takeFromSlots(all);  // the shape may write any lane's slot (Shape::intersectPacket)
     const std::uint32_t hit = entry.object->shape->intersectPacket(
@@ -351,27 +353,42 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = tMax[i < count ? i : 0];
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
-  UnsetRays unsetRays;  // a mesh's lanes only
+  UnsetRays unsetRays;
   Ray* const objectRays = unsetRays.rays;
+  // The feelers by coordinate, made when a first shape is met (a packet blocked by a Boolean
+  // alone needs none).
+  std::optional<RayLanes> lanes;
   return bvh_.anyPacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
     std::uint32_t stopped = 0;
-    if (entry.csg < 0 && feelersInPackets(entry.object->shape->kind())) {
-      // The rays blocksInside would test, into object space as it makes them, through the
-      // mesh's packet entry (Embree's occlusion packets), counted as it counts them.
-      const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, rays, limits, met, boxMet, objectRays);
-      if (tested == 0) return stopped;
-      stopped = entry.object->shape->occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
-                                                    std::span<const double>(limits, std::size_t(count)), tested);
+    if (entry.csg >= 0) {
+      for (std::uint32_t left = met; left != 0; left &= left - 1) {
+        const int i = std::countr_zero(left);
+        // As occluded's test, ray by ray (the ray's own box test only where the leaf's box is
+        // not the object's).
+        if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
+        if (blocksInside(entry, rays[std::size_t(i)], limits[i])) stopped |= 1u << i;
+      }
+      return stopped;
+    }
+    // The rays blocksInside would test, into object space as it makes them, counted as it
+    // counts them.
+    if (!lanes) lanes.emplace(rays.data(), count);
+    const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, *lanes, limits, met, boxMet, objectRays);
+    if (tested == 0) return stopped;
+    const Shape& shape = *entry.object->shape;
+    if (feelersInPackets(shape.kind())) {
+      // Through the mesh's packet entry (Embree's occlusion packets).
+      stopped = shape.occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
+                                     std::span<const double>(limits, std::size_t(count)), tested);
       for (std::uint32_t left = stopped; left != 0; left &= left - 1) countIntersectionHit(entry.statsKind);
       return stopped;
     }
-    for (std::uint32_t left = met; left != 0; left &= left - 1) {
+    for (std::uint32_t left = tested; left != 0; left &= left - 1) {
       const int i = std::countr_zero(left);
-      // As occluded's test, ray by ray (the ray's own box test only where the leaf's box is
-      // not the object's).
-      if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
-      if (blocksInside(entry, rays[std::size_t(i)], limits[i])) stopped |= 1u << i;
+      if (!shape.occludes(objectRays[i], 0.0, limits[i])) continue;
+      countIntersectionHit(entry.statsKind);
+      stopped |= 1u << i;
     }
     return stopped;
   });

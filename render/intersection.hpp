@@ -44,6 +44,7 @@ class SceneIntersector {
   // counted the same. Rays whose direction signs agree (RayPacketBoxTest) share one walk of
   // the BVH, its box tests two rays at a time; otherwise each is traced alone.
   static constexpr int packetCapacity = RayPacketBoxTest::capacity;
+  static_assert(RayLanes::capacity == packetCapacity);
   std::uint32_t intersectPacket(std::span<const Ray> rays,
                                 std::span<SurfaceInteraction> interactions) const;
 
@@ -80,10 +81,10 @@ class SceneIntersector {
   bool testEntry(const Entry& entry, const Ray& ray, double tMax, Nearest& nearest) const;
   // The lanes of `met` whose ray meets the entry's world box below its limit (all of them when
   // the leaf's box is the entry's own, `boxMet`), each counted as a test and taken into the
-  // object's space in objectRays[i] (the other lanes' slots left as they are): the rays a
-  // shape's packet entry is given.
+  // object's space in objectRays[i] (the other lanes' slots left as they are), several lanes
+  // at a time (Transform::applyInverseToLanes): the rays a shape's packet entry is given.
   static std::uint32_t lanesIntoObjectSpace(const Entry& entry, const RayPacketBoxTest& packet,
-                                            std::span<const Ray> rays, const double* limits,
+                                            const RayLanes& lanes, const double* limits,
                                             std::uint32_t met, bool boxMet, Ray* objectRays);
   // Whether the entry has a surface at 0 < t < limit along the ray (boxMet: the ray is known
   // to meet its box).

@@ -3,9 +3,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <emmintrin.h>  // SSE2: part of every x86-64
+#include <immintrin.h>  // AVX, in applyInverseToLanesFourAtATime only (chosen at run time)
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstddef>
+#include <new>
 #include <utility>
 
 namespace hillray {
@@ -119,6 +123,179 @@ Ray Transform::applyInverseToRay(const Ray& ray) const {
   _mm_storeu_pd(&result.directionError.x, directionErrorXy);
   _mm_storeh_pd(&result.directionError.z, errorZs);
   return result;
+}
+
+// Two lanes at a time, without a branch on the values (their signs are the rays', which no
+// branch predictor foresees), and only the lanes applyInverseToLanesFourAtATime reads (the
+// count rounded up to four): the directions by coordinate; whether every origin has ray 0's
+// bits and every error coordinate is a zero (of either sign), as the bits' OR over the rays; the
+// origins by coordinate only where they are not shared.
+RayLanes::RayLanes(const Ray* rays, int count) : rays_(rays), count_(count) {
+  const int filled = (count + 3) & ~3;
+  const Ray& first = rays[0];
+  const __m128i firstXy = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&first.origin.x));
+  const __m128i firstZ = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&first.origin.z));
+  __m128i originDiffers = _mm_setzero_si128(), errorBits = _mm_setzero_si128();
+  for (int i = 0; i < count; ++i) {
+    const Ray& ray = rays[i];
+    const auto* origin = reinterpret_cast<const __m128i*>(&ray.origin.x);
+    originDiffers = _mm_or_si128(originDiffers, _mm_xor_si128(_mm_loadu_si128(origin), firstXy));
+    originDiffers = _mm_or_si128(
+        originDiffers, _mm_xor_si128(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&ray.origin.z)), firstZ));
+    const auto* errors = reinterpret_cast<const __m128i*>(&ray.originError.x);  // six doubles
+    errorBits = _mm_or_si128(errorBits, _mm_or_si128(_mm_loadu_si128(errors),
+                                                     _mm_or_si128(_mm_loadu_si128(errors + 1), _mm_loadu_si128(errors + 2))));
+  }
+  const __m128i magnitudes = _mm_set1_epi64x(0x7fffffffffffffff);
+  const auto allZero = [](__m128i v) { return _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) == 0xffff; };
+  sharedOrigin_ = allZero(originDiffers);
+  exact_ = allZero(_mm_and_si128(errorBits, magnitudes));
+  for (int i = 0; i < filled; i += 2) {
+    const Ray& a = rays[i < count ? i : 0];
+    const Ray& b = rays[i + 1 < count ? i + 1 : 0];
+    for (int c = 0; c < 3; ++c) {
+      const __m128d d = _mm_set_pd(b.direction[c], a.direction[c]);
+      _mm_store_pd(&direction_[c][i], d);
+      _mm_store_pd(&absDirection_[c][i], glmAbs(d));
+    }
+  }
+  if (sharedOrigin_) return;
+  for (int i = 0; i < filled; i += 2) {
+    const Ray& a = rays[i < count ? i : 0];
+    const Ray& b = rays[i + 1 < count ? i + 1 : 0];
+    for (int c = 0; c < 3; ++c) {
+      const __m128d o = _mm_set_pd(b.origin[c], a.origin[c]);
+      _mm_store_pd(&origin_[c][i], o);
+      _mm_store_pd(&absOrigin_[c][i], glmAbs(o));
+    }
+  }
+}
+
+void Transform::applyInverseToLanes(const RayLanes& lanes, std::uint32_t which, Ray* out) const {
+  if (lanes.exact() && fourWide()) {
+    applyInverseToLanesFourAtATime(lanes, which, out);
+    return;
+  }
+  applyInverseToLanesOneAtATime(lanes, which, out);
+}
+
+void Transform::applyInverseToLanesOneAtATime(const RayLanes& lanes, std::uint32_t which, Ray* out) const {
+  for (std::uint32_t left = which; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    // Made in place (a copy of the returned ray would read it back while its stores were in
+    // flight).
+    new (&out[i]) Ray(applyInverseToRay(lanes.rays()[i]));
+  }
+}
+
+// A ray's twelve doubles in order (origin, direction, originError, directionError): each lane's
+// ray is stored as three groups of four, one 4x4 transpose of the lanes' coordinates each.
+static_assert(sizeof(Ray) == 12 * sizeof(double) && offsetof(Ray, direction) == 3 * sizeof(double) &&
+              offsetof(Ray, originError) == 6 * sizeof(double) &&
+              offsetof(Ray, directionError) == 9 * sizeof(double));
+
+namespace {
+
+// applyInverseToLanesFourAtATime's pieces, for AVX alone too (and always inlined into it).
+#define HILLRAY_AVX __attribute__((target("avx"), always_inline)) inline
+
+// (a0 v0 + a1 v1) + (a2 v2 + t): glm's product.
+HILLRAY_AVX __m256d product4(const __m256d (&row)[3], __m256d v0, __m256d v1, __m256d v2, __m256d t) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(row[0], v0), _mm256_mul_pd(row[1], v1)),
+                       _mm256_add_pd(_mm256_mul_pd(row[2], v2), t));
+}
+
+// ((a0 v0 + a1 v1) + a2 v2): glm::dot.
+HILLRAY_AVX __m256d dot4(const __m256d (&row)[3], __m256d v0, __m256d v1, __m256d v2) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(row[0], v0), _mm256_mul_pd(row[1], v1)),
+                       _mm256_mul_pd(row[2], v2));
+}
+
+#undef HILLRAY_AVX
+
+}  // namespace
+
+// applyInverseToRay's arithmetic with the lanes four to a register instead of the rows two to
+// one: every lane's each coordinate the same operations in the same order on the same doubles
+// (the prepared layout's entries broadcast), so the same bits. For exact rays only (no error
+// carried in). The target attribute enables AVX for this function alone, not FMA, so nothing
+// is contracted. Called only where fourWide() found AVX.
+__attribute__((target("avx"))) void Transform::applyInverseToLanesFourAtATime(const RayLanes& lanes,
+                                                                              std::uint32_t which,
+                                                                              Ray* out) const {
+  const RayInverse& m = rayInverse_;
+  // Row r's entry of column c, its magnitude, and the translation's terms, as the two-lane
+  // form holds them: rows 0 and 1 from the xy pairs, row 2 from the z pairs' first lane.
+  if (which == 0) return;
+  __m256d a[3][3], absA[3][3], translation[3], translationZero[3], absTranslation[3];
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      a[r][c] = _mm256_broadcast_sd(r < 2 ? &m.xy[c][r] : &m.z[c][0]);
+      absA[r][c] = _mm256_broadcast_sd(r < 2 ? &m.absXy[c][r] : &m.absZ[c][0]);
+    }
+    translation[r] = _mm256_broadcast_sd(r < 2 ? &m.translationXy[r] : &m.translationZ[0]);
+    translationZero[r] = _mm256_broadcast_sd(r < 2 ? &m.translationXyZero[r] : &m.translationZ[1]);
+    absTranslation[r] = _mm256_broadcast_sd(r < 2 ? &m.absTranslationXy[r] : &m.absTranslationZ[0]);
+  }
+  // Row z of a direction's bound adds -0 (the two-lane form's pair), rows x and y add nothing.
+  const __m256d directionZTerm = _mm256_broadcast_sd(&m.absTranslationZ[1]);
+  const __m256d g = _mm256_set1_pd(gamma(4));
+  // A shared origin's image once, from the ray itself: the origin's coordinates and bounds
+  // depend on the origin alone.
+  __m256d sharedOrigin[3], sharedOriginError[3];
+  const bool shared = lanes.sharedOrigin();
+  if (shared) {
+    const Ray first = applyInverseToRay(lanes.rays()[std::countr_zero(which)]);
+    for (int r = 0; r < 3; ++r) {
+      sharedOrigin[r] = _mm256_set1_pd(first.origin[r]);
+      sharedOriginError[r] = _mm256_set1_pd(first.originError[r]);
+    }
+  }
+  for (int i = 0; i < lanes.count(); i += 4) {
+    const std::uint32_t four = (which >> i) & 15u;
+    if (four == 0) continue;
+    const __m256d d0 = _mm256_load_pd(&lanes.direction_[0][i]), d1 = _mm256_load_pd(&lanes.direction_[1][i]),
+                  d2 = _mm256_load_pd(&lanes.direction_[2][i]);
+    const __m256d ad0 = _mm256_load_pd(&lanes.absDirection_[0][i]), ad1 = _mm256_load_pd(&lanes.absDirection_[1][i]),
+                  ad2 = _mm256_load_pd(&lanes.absDirection_[2][i]);
+    __m256d v[12];  // the twelve coordinates, each over the four lanes
+    for (int r = 0; r < 3; ++r) {
+      v[3 + r] = product4(a[r], d0, d1, d2, translationZero[r]);
+      const __m256d bound = dot4(absA[r], ad0, ad1, ad2);
+      v[9 + r] = _mm256_mul_pd(g, r == 2 ? _mm256_add_pd(bound, directionZTerm) : bound);
+    }
+    if (shared) {
+      for (int r = 0; r < 3; ++r) {
+        v[r] = sharedOrigin[r];
+        v[6 + r] = sharedOriginError[r];
+      }
+    } else {
+      const __m256d o0 = _mm256_load_pd(&lanes.origin_[0][i]), o1 = _mm256_load_pd(&lanes.origin_[1][i]), o2 = _mm256_load_pd(&lanes.origin_[2][i]);
+      const __m256d ao0 = _mm256_load_pd(&lanes.absOrigin_[0][i]), ao1 = _mm256_load_pd(&lanes.absOrigin_[1][i]),
+                    ao2 = _mm256_load_pd(&lanes.absOrigin_[2][i]);
+      for (int r = 0; r < 3; ++r) {
+        v[r] = product4(a[r], o0, o1, o2, translation[r]);
+        v[6 + r] = _mm256_mul_pd(g, _mm256_add_pd(dot4(absA[r], ao0, ao1, ao2), absTranslation[r]));
+      }
+    }
+    // Lane k's doubles 4 q .. 4 q + 3 are coordinates 4 q .. 4 q + 3 of the lanes' vectors.
+    __m256d rows[3][4];
+    for (int q = 0; q < 3; ++q) {
+      const __m256d t0 = _mm256_unpacklo_pd(v[4 * q], v[4 * q + 1]);
+      const __m256d t1 = _mm256_unpackhi_pd(v[4 * q], v[4 * q + 1]);
+      const __m256d t2 = _mm256_unpacklo_pd(v[4 * q + 2], v[4 * q + 3]);
+      const __m256d t3 = _mm256_unpackhi_pd(v[4 * q + 2], v[4 * q + 3]);
+      rows[q][0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+      rows[q][1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+      rows[q][2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+      rows[q][3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+    }
+    for (int k = 0; k < 4; ++k) {
+      if (((four >> k) & 1u) == 0) continue;
+      double* const ray = reinterpret_cast<double*>(&out[i + k]);
+      for (int q = 0; q < 3; ++q) _mm256_storeu_pd(ray + 4 * q, rows[q][k]);
+    }
+  }
 }
 
 Transform Transform::translate(const Vec3& offset) {

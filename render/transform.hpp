@@ -6,8 +6,41 @@
 #include "render/geometry.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace hillray {
+
+// A packet's world rays (at most `capacity`) laid out by coordinate for
+// Transform::applyInverseToLanes, made once per packet and used for every object its rays
+// meet: each coordinate of the origins and directions and their magnitudes (glm::abs: x >= 0 ?
+// x : -x, so -0 stays -0), lanes past the count copying ray 0's. Camera rays of a perspective
+// camera share their origin bit for bit: its image in an object's space is then worked out
+// once for the packet (the same operations on the same doubles as for each ray, so the same
+// bits). Refers to the rays, which must outlive it.
+class RayLanes {
+ public:
+  static constexpr int capacity = 16;
+  RayLanes(const Ray* rays, int count);
+
+  const Ray* rays() const { return rays_; }
+  int count() const { return count_; }
+  // Whether no ray carries error in (world rays: camera and spawned rays), the case the
+  // lanes' arithmetic is written for; otherwise each ray goes through applyInverseToRay.
+  bool exact() const { return exact_; }
+  // Whether every ray's origin has ray 0's bits.
+  bool sharedOrigin() const { return sharedOrigin_; }
+
+ private:
+  friend class Transform;
+  const Ray* rays_;
+  int count_;
+  bool exact_ = true;
+  bool sharedOrigin_ = true;
+  alignas(32) double origin_[3][capacity];
+  alignas(32) double absOrigin_[3][capacity];
+  alignas(32) double direction_[3][capacity];
+  alignas(32) double absDirection_[3][capacity];
+};
 
 // The largest condition number (Transform::conditionBound) of a transform that places an object:
 // 2^40, about 1.1e12 (a scale of 1e-12 on one axis). The bound on a spawned ray's offset
@@ -50,6 +83,18 @@ class Transform {
   // (a camera ray, a spawned one) carries no error in: the terms for it would add zeros to
   // non-negative sums, which changes no bit, so they are left out.
   Ray applyInverseToRay(const Ray& ray) const;
+  // out[i] = applyInverseToRay(lanes.rays()[i]) for each lane i of `which` (bit i: lane i),
+  // bit for bit; out's other slots are left as they are. Four lanes to an AVX register where
+  // the processor has AVX (the same operations in the same order, no fused multiply-add),
+  // each lane through applyInverseToRay otherwise or where a ray carries error.
+  void applyInverseToLanes(const RayLanes& lanes, std::uint32_t which, Ray* out) const;
+  // applyInverseToLanes as if the processor had no AVX: for tests.
+  void applyInverseToLanesOneAtATime(const RayLanes& lanes, std::uint32_t which, Ray* out) const;
+  // Whether this processor runs AVX (checked once).
+  static bool fourWide() {
+    static const bool avx = __builtin_cpu_supports("avx");
+    return avx;
+  }
   Bounds3 applyToBounds(const Bounds3& bounds) const;
 
   // Whether every entry of the matrix and of its inverse is a finite number: not so when scales
@@ -80,6 +125,7 @@ class Transform {
     bool operator==(const RayInverse&) const = default;
   };
   void prepareRayInverse();
+  void applyInverseToLanesFourAtATime(const RayLanes& lanes, std::uint32_t which, Ray* out) const;
 
   Mat4 matrix_;
   Mat4 inverse_;

@@ -155,5 +155,67 @@ TEST(TransformTest, ProductsAndInversesApplyTheirOwnInverse) {
   EXPECT_FALSE(assigned == b);
 }
 
+// Transform::applyInverseToLanes, four lanes to an AVX register (and its one-at-a-time form),
+// gives each lane of a packet exactly what applyInverseToRay gives its ray, and leaves the
+// lanes it is not asked for alone: packets of 1 to 16 rays with a shared origin (camera rays)
+// or scattered ones (shadow feelers), some carrying error in, with zeros of both signs, NaN,
+// infinities, tiny and huge coordinates, under random rotations, scales and translations.
+TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
+  Random random;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<Transform> transforms = {Transform(), Transform::translate({-0.0, 0.0, -0.0}),
+                                       Transform::scale({-1, 2, 1e-9}), Transform::rotate(90, {0, 0, 1}),
+                                       Transform::scale({1e150, 1e-150, 3}) * Transform::rotate(33, {1, 2, 3})};
+  while (transforms.size() < 200) {
+    const Transform t = randomTransform(random);
+    if (t.isFinite()) transforms.push_back(t);
+  }
+  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0;
+  for (const Transform& t : transforms) {
+    for (int p = 0; p < 40; ++p) {
+      const int count = 1 + int(random.next() % RayLanes::capacity);
+      const bool commonOrigin = p % 2 == 0;
+      const Point3 origin = random.vector();
+      std::vector<Ray> rays(static_cast<std::size_t>(count));
+      for (Ray& ray : rays) {
+        ray.origin = commonOrigin ? origin : random.vector();
+        ray.direction = random.vector();
+      }
+      if (p % 7 == 3) rays[std::size_t(count - 1)].directionError = glm::abs(random.vector());
+      if (p % 11 == 5) rays[0].direction = Vec3(-0.0, -0.0, -0.0);
+      if (p % 13 == 6) rays[std::size_t(count / 2)].direction.y = nan;
+      if (p % 17 == 8) rays[std::size_t(count / 2)].direction.x = -inf;
+      if (p % 19 == 9) rays[0].origin.z = -inf;
+      if (p % 23 == 10) rays[std::size_t(count - 1)].origin.x = nan;
+      const RayLanes lanes(rays.data(), count);
+      shared += lanes.sharedOrigin() ? 1 : 0;
+      const std::uint32_t all = (1u << count) - 1u;
+      const std::uint32_t which = p % 3 == 0 ? all : std::uint32_t(random.next()) & all;
+      for (int form = 0; form < 2; ++form) {
+        Ray out[RayLanes::capacity];
+        const Vec3 untouched(12345.0, -6789.0, 0.5);
+        for (Ray& ray : out) ray = Ray{untouched, untouched, untouched, untouched};
+        if (form == 0) t.applyInverseToLanes(lanes, which, out);
+        else t.applyInverseToLanesOneAtATime(lanes, which, out);
+        for (int i = 0; i < RayLanes::capacity; ++i) {
+          if (((which >> i) & 1u) == 0) {
+            if (!sameBits(out[i], Ray{untouched, untouched, untouched, untouched})) ++untouchedWrong;
+            continue;
+          }
+          ++compared;
+          if (!sameBits(out[i], t.applyInverseToRay(rays[std::size_t(i)])) && ++mismatches <= 5) {
+            ADD_FAILURE() << "lane " << i << " of " << count << ", packet " << p << ", form " << form;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << compared;
+  EXPECT_EQ(untouchedWrong, 0);
+  EXPECT_GT(shared, 3000);  // the camera's case, worked out once per packet, was exercised
+  EXPECT_GT(compared, 50000);
+}
+
 }  // namespace
 }  // namespace hillray
