@@ -106,22 +106,25 @@ __attribute__((target("avx"))) inline Point3 worldPointWithErrorFourRows(const M
                 c3 = _mm256_loadu_pd(m + 12);
   const __m256d a0 = _mm256_andnot_pd(sign, c0), a1 = _mm256_andnot_pd(sign, c1), a2 = _mm256_andnot_pd(sign, c2);
   // transformPointWithError.
-  const __m256d t0 = _mm256_mul_pd(c0, _mm256_set1_pd(p.x)), t1 = _mm256_mul_pd(c1, _mm256_set1_pd(p.y)),
-                t2 = _mm256_mul_pd(c2, _mm256_set1_pd(p.z));
+  // Broadcast from memory (AVX broadcasts a register's double only with AVX2).
+  const __m256d t0 = _mm256_mul_pd(c0, _mm256_broadcast_sd(&p.x)), t1 = _mm256_mul_pd(c1, _mm256_broadcast_sd(&p.y)),
+                t2 = _mm256_mul_pd(c2, _mm256_broadcast_sd(&p.z));
   const __m256d world = _mm256_add_pd(_mm256_add_pd(t0, t1), _mm256_add_pd(t2, c3));
   const __m256d fromRounding =
       _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(_mm256_andnot_pd(sign, t0), _mm256_andnot_pd(sign, t1)),
                                   _mm256_andnot_pd(sign, t2)),
                     _mm256_andnot_pd(sign, c3));
   const __m256d fromInput =
-      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a0, _mm256_set1_pd(pError.x)), _mm256_mul_pd(a1, _mm256_set1_pd(pError.y))),
-                    _mm256_mul_pd(a2, _mm256_set1_pd(pError.z)));
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a0, _mm256_broadcast_sd(&pError.x)),
+                                  _mm256_mul_pd(a1, _mm256_broadcast_sd(&pError.y))),
+                    _mm256_mul_pd(a2, _mm256_broadcast_sd(&pError.z)));
   const __m256d transformedError = _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(gamma(3)), fromRounding),
                                                  _mm256_mul_pd(_mm256_set1_pd(gamma(3) + 1.0), fromInput));
   // Coordinates 0, 1 and 2 of a register, each in all four lanes.
   const __m256d low = _mm256_permute2f128_pd(world, world, 0x00), high = _mm256_permute2f128_pd(world, world, 0x11);
   const __m256d x = _mm256_permute_pd(low, 0x0), y = _mm256_permute_pd(low, 0xf), z = _mm256_permute_pd(high, 0x0);
   // objectRoundTripError(M, M^-1, p', p).
+  const __m256d pObject = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&p.x)), _mm_load_sd(&p.z), 1);
   const __m256d i0 = _mm256_loadu_pd(inverse), i1 = _mm256_loadu_pd(inverse + 4), i2 = _mm256_loadu_pd(inverse + 8),
                 i3 = _mm256_loadu_pd(inverse + 12);
   const __m256d u0 = _mm256_mul_pd(i0, x), u1 = _mm256_mul_pd(i1, y), u2 = _mm256_mul_pd(i2, z);
@@ -132,7 +135,7 @@ __attribute__((target("avx"))) inline Point3 worldPointWithErrorFourRows(const M
                                   _mm256_andnot_pd(sign, u2)),
                     _mm256_andnot_pd(sign, i3)));
   const __m256d objectBound =
-      _mm256_add_pd(_mm256_andnot_pd(sign, _mm256_sub_pd(back, _mm256_set_pd(0.0, p.z, p.y, p.x))),
+      _mm256_add_pd(_mm256_andnot_pd(sign, _mm256_sub_pd(back, pObject)),
                     _mm256_mul_pd(_mm256_set1_pd(3.0), rounding));
   const __m256d boundLow = _mm256_permute2f128_pd(objectBound, objectBound, 0x00);
   const __m256d boundHigh = _mm256_permute2f128_pd(objectBound, objectBound, 0x11);
