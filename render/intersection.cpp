@@ -229,7 +229,7 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
 }
 
 std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const RayPacketBoxTest& packet,
-                                                   const RayLanes& lanes, const double* limits,
+                                                   const WorldRayLanes& lanes, const double* limits,
                                                    std::uint32_t met, bool boxMet, Ray* objectRays) {
   // The packet's box test gives each lane its own test's answer (RayPacketBoxTest::meets).
   const std::uint32_t tested = boxMet ? met : packet.meets(entry.worldBounds, limits, met);
@@ -249,7 +249,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
       if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
     return found;
   }
-  const RayLanes lanes(rays.data(), count);
+  const WorldRayLanes lanes(rays.data(), count);
   Nearest nearest[packetCapacity];
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
@@ -357,7 +357,7 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
   Ray* const objectRays = unsetRays.rays;
   // The feelers by coordinate, made when a first shape is met (a packet blocked by a Boolean
   // alone needs none).
-  std::optional<RayLanes> lanes;
+  std::optional<WorldRayLanes> lanes;
   return bvh_.anyPacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
     std::uint32_t stopped = 0;

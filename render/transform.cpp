@@ -130,7 +130,7 @@ Ray Transform::applyInverseToRay(const Ray& ray) const {
 // count rounded up to four): the directions by coordinate; whether every origin has ray 0's
 // bits and every error coordinate is a zero (of either sign), as the bits' OR over the rays; the
 // origins by coordinate only where they are not shared.
-RayLanes::RayLanes(const Ray* rays, int count) : rays_(rays), count_(count) {
+WorldRayLanes::WorldRayLanes(const Ray* rays, int count) : rays_(rays), count_(count) {
   const int filled = (count + 3) & ~3;
   const Ray& first = rays[0];
   const __m128i firstXy = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&first.origin.x));
@@ -171,7 +171,7 @@ RayLanes::RayLanes(const Ray* rays, int count) : rays_(rays), count_(count) {
   }
 }
 
-void Transform::applyInverseToLanes(const RayLanes& lanes, std::uint32_t which, Ray* out) const {
+void Transform::applyInverseToLanes(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const {
   if (lanes.exact() && fourWide()) {
     applyInverseToLanesFourAtATime(lanes, which, out);
     return;
@@ -179,7 +179,7 @@ void Transform::applyInverseToLanes(const RayLanes& lanes, std::uint32_t which, 
   applyInverseToLanesOneAtATime(lanes, which, out);
 }
 
-void Transform::applyInverseToLanesOneAtATime(const RayLanes& lanes, std::uint32_t which, Ray* out) const {
+void Transform::applyInverseToLanesOneAtATime(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const {
   for (std::uint32_t left = which; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     // Made in place (a copy of the returned ray would read it back while its stores were in
@@ -220,7 +220,7 @@ HILLRAY_AVX __m256d dot4(const __m256d (&row)[3], __m256d v0, __m256d v1, __m256
 // (the prepared layout's entries broadcast), so the same bits. For exact rays only (no error
 // carried in). The target attribute enables AVX for this function alone, not FMA, so nothing
 // is contracted. Called only where fourWide() found AVX.
-__attribute__((target("avx"))) void Transform::applyInverseToLanesFourAtATime(const RayLanes& lanes,
+__attribute__((target("avx"))) void Transform::applyInverseToLanesFourAtATime(const WorldRayLanes& lanes,
                                                                               std::uint32_t which,
                                                                               Ray* out) const {
   const RayInverse& m = rayInverse_;

@@ -17,10 +17,10 @@ namespace hillray {
 // camera share their origin bit for bit: its image in an object's space is then worked out
 // once for the packet (the same operations on the same doubles as for each ray, so the same
 // bits). Refers to the rays, which must outlive it.
-class RayLanes {
+class WorldRayLanes {
  public:
   static constexpr int capacity = 16;
-  RayLanes(const Ray* rays, int count);
+  WorldRayLanes(const Ray* rays, int count);
 
   const Ray* rays() const { return rays_; }
   int count() const { return count_; }
@@ -87,9 +87,9 @@ class Transform {
   // bit for bit; out's other slots are left as they are. Four lanes to an AVX register where
   // the processor has AVX (the same operations in the same order, no fused multiply-add),
   // each lane through applyInverseToRay otherwise or where a ray carries error.
-  void applyInverseToLanes(const RayLanes& lanes, std::uint32_t which, Ray* out) const;
+  void applyInverseToLanes(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const;
   // applyInverseToLanes as if the processor had no AVX: for tests.
-  void applyInverseToLanesOneAtATime(const RayLanes& lanes, std::uint32_t which, Ray* out) const;
+  void applyInverseToLanesOneAtATime(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const;
   // Whether this processor runs AVX (checked once).
   static bool fourWide() {
     static const bool avx = __builtin_cpu_supports("avx");
@@ -125,7 +125,7 @@ class Transform {
     bool operator==(const RayInverse&) const = default;
   };
   void prepareRayInverse();
-  void applyInverseToLanesFourAtATime(const RayLanes& lanes, std::uint32_t which, Ray* out) const;
+  void applyInverseToLanesFourAtATime(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const;
 
   Mat4 matrix_;
   Mat4 inverse_;

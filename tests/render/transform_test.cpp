@@ -174,7 +174,7 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
   int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0;
   for (const Transform& t : transforms) {
     for (int p = 0; p < 40; ++p) {
-      const int count = 1 + int(random.next() % RayLanes::capacity);
+      const int count = 1 + int(random.next() % WorldRayLanes::capacity);
       const bool commonOrigin = p % 2 == 0;
       const Point3 origin = random.vector();
       std::vector<Ray> rays(static_cast<std::size_t>(count));
@@ -188,17 +188,17 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
       if (p % 17 == 8) rays[std::size_t(count / 2)].direction.x = -inf;
       if (p % 19 == 9) rays[0].origin.z = -inf;
       if (p % 23 == 10) rays[std::size_t(count - 1)].origin.x = nan;
-      const RayLanes lanes(rays.data(), count);
+      const WorldRayLanes lanes(rays.data(), count);
       shared += lanes.sharedOrigin() ? 1 : 0;
       const std::uint32_t all = (1u << count) - 1u;
       const std::uint32_t which = p % 3 == 0 ? all : std::uint32_t(random.next()) & all;
       for (int form = 0; form < 2; ++form) {
-        Ray out[RayLanes::capacity];
+        Ray out[WorldRayLanes::capacity];
         const Vec3 untouched(12345.0, -6789.0, 0.5);
         for (Ray& ray : out) ray = Ray{untouched, untouched, untouched, untouched};
         if (form == 0) t.applyInverseToLanes(lanes, which, out);
         else t.applyInverseToLanesOneAtATime(lanes, which, out);
-        for (int i = 0; i < RayLanes::capacity; ++i) {
+        for (int i = 0; i < WorldRayLanes::capacity; ++i) {
           if (((which >> i) & 1u) == 0) {
             if (!sameBits(out[i], Ray{untouched, untouched, untouched, untouched})) ++untouchedWrong;
             continue;
