@@ -1,5 +1,6 @@
 #include "render/shading_lanes.hpp"
 
+#include "render/cpu_features.hpp"
 #include "render/float_error.hpp"
 
 #include <immintrin.h>
@@ -179,7 +180,7 @@ void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVe
 }
 
 LaneWidth widestLanes() {
-  static const LaneWidth width = __builtin_cpu_supports("avx") ? LaneWidth::four : LaneWidth::two;
+  static const LaneWidth width = processorHasAvx() ? LaneWidth::four : LaneWidth::two;
   return width;
 }
 

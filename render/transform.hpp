@@ -2,6 +2,7 @@
 // An affine transform kept together with its inverse, so that rays can be taken into object
 // space and normals out of it (inverse transpose) without inverting per ray.
 
+#include "render/cpu_features.hpp"
 #include "render/float_error.hpp"
 #include "render/geometry.hpp"
 
@@ -90,11 +91,8 @@ class Transform {
   void applyInverseToLanes(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const;
   // applyInverseToLanes as if the processor had no AVX: for tests.
   void applyInverseToLanesOneAtATime(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const;
-  // Whether this processor runs AVX (checked once).
-  static bool fourWide() {
-    static const bool avx = __builtin_cpu_supports("avx");
-    return avx;
-  }
+  // Whether this processor runs AVX (render/cpu_features.hpp).
+  static bool fourWide() { return processorHasAvx(); }
   Bounds3 applyToBounds(const Bounds3& bounds) const;
 
   // Whether every entry of the matrix and of its inverse is a finite number: not so when scales

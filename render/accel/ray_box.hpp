@@ -31,6 +31,7 @@
 // rounding away from the current best (two triangles at one edge, tMax lowered to the first)
 // is not cut off.
 
+#include "render/cpu_features.hpp"
 #include "render/float_error.hpp"
 #include "render/geometry.hpp"
 
@@ -214,10 +215,7 @@ class RayPacketBoxTest {
   // Whether this processor runs AVX, with which meets() tests four rays to a register
   // (ray_box.cpp: the same operations in the same order, AVX's maximum, minimum and ordered
   // comparison treating NaN as SSE2's do; no fused multiply-add). Checked once.
-  static bool fourWide() {
-    static const bool avx = __builtin_cpu_supports("avx");
-    return avx;
-  }
+  static bool fourWide() { return processorHasAvx(); }
   // meets() as if fourWide() were false: for tests.
   std::uint32_t meetsTwoAtATime(const Bounds3& box, const double* tMax, std::uint32_t active) const {
     RayPacketBoxTest narrow = *this;

@@ -12,6 +12,7 @@
 // out the ternaries they stand for. These functions are only called where fourWide() found
 // AVX (elsewhere a shape's packet entry is its ray-by-ray loop).
 
+#include "render/cpu_features.hpp"
 #include "render/geometry.hpp"
 #include "render/shapes/shape_hit_store.hpp"
 
@@ -26,11 +27,8 @@
 
 namespace hillray::avxLanes {
 
-// Whether this processor runs AVX. Checked once.
-inline bool fourWide() {
-  static const bool avx = __builtin_cpu_supports("avx");
-  return avx;
-}
+// Whether this processor runs AVX (render/cpu_features.hpp).
+inline bool fourWide() { return processorHasAvx(); }
 
 // Up to four lanes of a packet: index[k] is the packet lane of register lane k, for k < count;
 // the lanes past count repeat index[0] (a real ray, so nothing unset is read) and their
