@@ -511,13 +511,23 @@ class Interpreter {
         }
       }
     }
+    // The camera normalises look - eye through its squared length, so that square must be a
+    // finite nonzero double: eye and look at most about 1.3e154 apart (the square root of the
+    // largest double) and at least about 1.6e-162 (of the smallest subnormal).
     const Vec3 view = spec.look - spec.eye;
-    if (!std::isfinite(view.x) || !std::isfinite(view.y) || !std::isfinite(view.z) ||
-        !std::isfinite(glm::dot(view, view))) {
+    if (!std::isfinite(view.x) || !std::isfinite(view.y) || !std::isfinite(view.z)) {
       fail(camera.location, "camera eye and look are too far apart: look - eye overflows a double "
                             "(every camera ray would be NaN)");
     }
-    if (glm::dot(view, view) == 0.0) fail(camera.location, "camera eye and look are the same point");
+    if (!std::isfinite(glm::dot(view, view))) {
+      fail(camera.location, "camera eye and look are too far apart: the square of their distance "
+                            "overflows a double (they may be at most about 1e154 apart)");
+    }
+    if (view == Vec3(0.0)) fail(camera.location, "camera eye and look are the same point");
+    if (glm::dot(view, view) == 0.0) {
+      fail(camera.location, "camera eye and look are too close together: the square of their "
+                            "distance underflows a double (they must be at least about 1e-162 apart)");
+    }
     const Vec3 side = glm::cross(spec.up, view);
     if (!std::isfinite(side.x) || !std::isfinite(side.y) || !std::isfinite(side.z) ||
         !std::isfinite(glm::dot(side, side))) {

@@ -159,5 +159,19 @@ TEST(InterpreterErrorTest, SingularTransformsAndDegenerateCameras) {
   EXPECT_EQ(errorOf("camera { viewAngle 180 }").column, 20u);
 }
 
+// At extreme scales the camera is refused for what actually fails, the square of eye to look
+// (which the camera's normalisation takes), not for a coincidence or an overflow that is not there.
+TEST(InterpreterErrorTest, CamerasAtExtremeScalesSayWhatOverflowsOrUnderflows) {
+  const auto message = [](const std::string& text) { return errorOf(text).message; };
+  EXPECT_NE(message("camera { eye 3e-200 2e-200 5e-200 look 0 0 0 }").find("too close together"), std::string::npos);
+  EXPECT_NE(message("camera { eye 3e200 2e200 5e200 look 0 0 0 }").find("the square of their distance overflows"),
+            std::string::npos);
+  EXPECT_NE(message("camera { eye 1e308 0 0 look -1e308 0 0 }").find("look - eye overflows"), std::string::npos);
+  EXPECT_NE(message("camera { eye 1 2 3 look 1 2 3 }").find("the same point"), std::string::npos);
+  // Within the range both ends are accepted.
+  EXPECT_NO_THROW(run("camera { eye 3e-150 2e-150 5e-150 look 0 0 0 }"));
+  EXPECT_NO_THROW(run("camera { eye 3e150 2e150 5e150 look 0 0 0 }"));
+}
+
 }  // namespace
 }  // namespace hillray
