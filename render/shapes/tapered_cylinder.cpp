@@ -1,6 +1,7 @@
 #include "render/shapes/tapered_cylinder.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shapes/hits_in_order.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -174,30 +175,14 @@ bool TaperedCylinder::occludes(const Ray& ray, double tMin, double tMax) const {
   return findCandidates(ray, tMin, tMax, found, true) > 0;
 }
 
-// As TaperedTube::hitsInOrder (tapered_tube.cpp): the candidates stably sorted by t, each
-// taken when its shift + t is beyond the last taken one's.
-std::size_t TaperedCylinder::hitsInOrder(const Ray& ray, double tMin,
-                                         std::span<ShapeHit> hits) const {
+// Every crossing from one solve, in order (render/shapes/hits_in_order.hpp).
+std::size_t TaperedCylinder::hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const {
   Candidates found;
   const int count = findCandidates(ray, tMin, infinity, found, false);
-  const Candidate* order[maxCandidates];
-  for (int i = 0; i < count; ++i) {
-    int j = i;
-    while (j > 0 && found.list[i].t < order[j - 1]->t) {
-      order[j] = order[j - 1];
-      --j;
-    }
-    order[j] = &found.list[i];
-  }
-  std::size_t written = 0;
-  double last = tMin;
-  for (int i = 0; i < count && written < hits.size(); ++i) {
-    if (!(found.shift + order[i]->t > last)) continue;
-    makeHit(ray, found, order[i], hits[written]);
-    last = hits[written].t;
-    ++written;
-  }
-  return written;
+  return candidatesInOrder<maxCandidates>(found.list, count, found.shift, tMin, hits,
+                                          [&](const Candidate* candidate, ShapeHit& hit) {
+                                            makeHit(ray, found, candidate, hit);
+                                          });
 }
 
 }  // namespace hillray

@@ -1,6 +1,7 @@
 #include "render/shapes/tapered_tube.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shapes/hits_in_order.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
 
 #include <algorithm>
@@ -175,32 +176,14 @@ bool TaperedTube::occludes(const Ray& ray, double tMin, double tMax) const {
   return findCandidates(ray, tMin, tMax, found, true) > 0;
 }
 
-// intersect() asked again and again from each hit's t picks, among the candidates beyond it,
-// the one of least t (the first solved among equals), and shift + t grows with t (rounding is
-// monotone): so the hits are the candidates in order of t (stably sorted), each taken when its
-// shift + t is beyond the last taken one's. One solve instead of one per hit.
+// Every crossing from one solve, in order (render/shapes/hits_in_order.hpp).
 std::size_t TaperedTube::hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const {
   Candidates found;
   const int count = findCandidates(ray, tMin, infinity, found, false);
-  const Candidate* order[maxCandidates];
-  for (int i = 0; i < count; ++i) {
-    // Insertion sort, stable: candidates of equal t keep their order.
-    int j = i;
-    while (j > 0 && found.list[i].t < order[j - 1]->t) {
-      order[j] = order[j - 1];
-      --j;
-    }
-    order[j] = &found.list[i];
-  }
-  std::size_t written = 0;
-  double last = tMin;
-  for (int i = 0; i < count && written < hits.size(); ++i) {
-    if (!(found.shift + order[i]->t > last)) continue;
-    makeHit(ray, found, order[i], hits[written]);
-    last = hits[written].t;
-    ++written;
-  }
-  return written;
+  return candidatesInOrder<maxCandidates>(found.list, count, found.shift, tMin, hits,
+                                          [&](const Candidate* candidate, ShapeHit& hit) {
+                                            makeHit(ray, found, candidate, hit);
+                                          });
 }
 
 }  // namespace hillray
