@@ -7,6 +7,7 @@
 // is finished (SceneIntersector::finish), where the scalar forms were the largest cost after
 // the hit's normal.
 
+#include "render/cpu_features.hpp"
 #include "render/float_error.hpp"
 #include "render/geometry.hpp"
 
@@ -94,7 +95,7 @@ inline Vec3 objectRoundTripErrorByRows(const Mat4& worldFromObject, const Mat4& 
 // transformPointWithErrorByRows(M, p, pError, e), and e + objectRoundTripErrorByRows(M, M^-1,
 // p', p) in `error`, bit for bit (each row's operations theirs, in their order; the target
 // attribute enables AVX for this function alone, not FMA, so nothing is contracted). Only
-// for processors with AVX (Transform::fourWide()).
+// for processors with AVX (worldPointWithError below chooses).
 __attribute__((target("avx"))) inline Point3 worldPointWithErrorFourRows(const Mat4& worldFromObject,
                                                                          const Mat4& objectFromWorld,
                                                                          const Point3& p, const Vec3& pError,
@@ -151,6 +152,16 @@ __attribute__((target("avx"))) inline Point3 worldPointWithErrorFourRows(const M
   _mm_storeu_pd(&error.x, _mm256_castpd256_pd128(total));
   _mm_store_sd(&error.z, _mm256_extractf128_pd(total, 1));
   return result;
+}
+
+// SceneIntersector::finish's world point and its whole bound: four rows at a time where the
+// processor has AVX (render/cpu_features.hpp), two otherwise; the same bits either way.
+inline Point3 worldPointWithError(const Mat4& worldFromObject, const Mat4& objectFromWorld, const Point3& p,
+                                  const Vec3& pError, Vec3& error) {
+  if (processorHasAvx()) return worldPointWithErrorFourRows(worldFromObject, objectFromWorld, p, pError, error);
+  const Point3 world = transformPointWithErrorByRows(worldFromObject, p, pError, error);
+  error += objectRoundTripErrorByRows(worldFromObject, objectFromWorld, world, p);
+  return world;
 }
 
 }  // namespace hillray

@@ -160,15 +160,8 @@ bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& intera
   // float_error.hpp's bounds, four rows at a time with AVX, two without
   // (render/float_error_rows.hpp: the same bits). Spawned rays go back into object space:
   // their offset must clear that rounding too (objectRoundTripError).
-  if (Transform::fourWide()) {
-    interaction.point = worldPointWithErrorFourRows(worldFromObject.matrix(), worldFromObject.inverse(),
-                                                    hit.point, hit.pointError, interaction.pointError);
-  } else {
-    interaction.point = transformPointWithErrorByRows(worldFromObject.matrix(), hit.point,
-                                                      hit.pointError, interaction.pointError);
-    interaction.pointError += objectRoundTripErrorByRows(
-        worldFromObject.matrix(), worldFromObject.inverse(), interaction.point, hit.point);
-  }
+  interaction.point = worldPointWithError(worldFromObject.matrix(), worldFromObject.inverse(), hit.point,
+                                          hit.pointError, interaction.pointError);
   const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
   interaction.normal = orientation * normals.worldNormalOf(worldFromObject, hit.normal);
   // Every shape but a smooth mesh gives the same vector twice: transformed once (bit for bit

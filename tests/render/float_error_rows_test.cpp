@@ -48,8 +48,8 @@ TEST(FloatErrorRowsTest, TwoRowsAtATimeAreTheScalarBoundsBitForBit) {
 // SceneIntersector::finish's four-rows form (AVX): the world point and its whole bound (the
 // transformed error plus the round trip's) are the scalar functions', bit for bit, on the
 // same placements and points, and on special values (zeros of both signs, infinities, NaN).
+// finish's choice, four rows at a time where the processor has AVX (as here), two otherwise.
 TEST(FloatErrorRowsTest, FourRowsAtATimeAreTheScalarPointAndBoundBitForBit) {
-  if (!Transform::fourWide()) GTEST_SKIP() << "no AVX on this processor (the two-row form is used)";
   std::mt19937_64 random(15);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::uniform_real_distribution<double> exponent(-12.0, 12.0);
@@ -73,7 +73,7 @@ TEST(FloatErrorRowsTest, FourRowsAtATimeAreTheScalarPointAndBoundBitForBit) {
     scalarError += roundTrip;
     nonzeroRoundTrips += roundTrip != Vec3(0.0) ? 1 : 0;
     Vec3 fourRowsError;
-    const Point3 fourRows = worldPointWithErrorFourRows(where.matrix(), where.inverse(), p, pError, fourRowsError);
+    const Point3 fourRows = worldPointWithError(where.matrix(), where.inverse(), p, pError, fourRowsError);
     const auto same = [](const Vec3& a, const Vec3& b) {  // as sameBits, or NaN in both
       for (int c = 0; c < 3; ++c)
         if (!(std::isnan(a[c]) && std::isnan(b[c])) && std::bit_cast<std::uint64_t>(a[c]) != std::bit_cast<std::uint64_t>(b[c]))
