@@ -94,30 +94,7 @@ std::string meshOpening(const TriangleMesh& mesh, const MeshNames& meshes) {
 }  // namespace
 
 const TriangleMesh* meshOf(const Shape& shape) {
-  switch (shape.kind()) {
-    case ShapeKind::teapot:
-    case ShapeKind::mesh:
-    case ShapeKind::extrude:
-      return &static_cast<const TriangleMesh&>(shape);
-    case ShapeKind::cube:
-    case ShapeKind::sphere:
-    case ShapeKind::taperedCylinder:
-    case ShapeKind::cylinder:
-    case ShapeKind::cone:
-    case ShapeKind::taperedTube:
-    case ShapeKind::square:
-    case ShapeKind::plane:
-    case ShapeKind::torus:
-    case ShapeKind::tetrahedron:
-    case ShapeKind::octahedron:
-    case ShapeKind::dodecahedron:
-    case ShapeKind::icosahedron:
-    case ShapeKind::buckyball:
-    case ShapeKind::diamond:
-    case ShapeKind::polyhedron:
-      break;
-  }
-  return nullptr;
+  return isTriangleMesh(shape.kind()) ? &static_cast<const TriangleMesh&>(shape) : nullptr;
 }
 
 ShapeText shapeText(const Shape& shape, const MeshNames& meshes, const std::string& indent) {

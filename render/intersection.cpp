@@ -59,36 +59,6 @@ struct SceneIntersector::NormalMemo {
 
 namespace {
 
-// Whether a shape's shadow feelers of a packet go through its packet entry
-// (Shape::occludesPacket) rather than one by one: the triangle meshes', whose entry traces
-// them as Embree's packets. Any other shape's entry would only loop over occludes(), after
-// the copies of the object-space rays a packet entry needs.
-constexpr bool feelersInPackets(ShapeKind kind) {
-  switch (kind) {
-    case ShapeKind::teapot:
-    case ShapeKind::mesh:
-    case ShapeKind::extrude:
-      return true;
-    case ShapeKind::cube:
-    case ShapeKind::sphere:
-    case ShapeKind::taperedCylinder:
-    case ShapeKind::cylinder:
-    case ShapeKind::cone:
-    case ShapeKind::taperedTube:
-    case ShapeKind::square:
-    case ShapeKind::plane:
-    case ShapeKind::torus:
-    case ShapeKind::tetrahedron:
-    case ShapeKind::octahedron:
-    case ShapeKind::dodecahedron:
-    case ShapeKind::icosahedron:
-    case ShapeKind::buckyball:
-    case ShapeKind::diamond:
-    case ShapeKind::polyhedron:
-      return false;
-  }
-  return false;
-}
 
 // A packet's object-space rays, left unset rather than built 16 at a time: only the lanes a
 // shape's test is for are set, and only they are read.
@@ -370,8 +340,10 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
     const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, *lanes, limits, met, boxMet, objectRays);
     if (tested == 0) return stopped;
     const Shape& shape = *entry.object->shape;
-    if (feelersInPackets(shape.kind())) {
-      // Through the mesh's packet entry (Embree's occlusion packets).
+    // A packet's feelers go through the shape's packet entry (Shape::occludesPacket) only for
+    // triangle meshes, whose entry traces them as Embree's packets; any other shape's entry
+    // would only loop over occludes(), after the copies of the object-space rays it needs.
+    if (isTriangleMesh(shape.kind())) {
       stopped = shape.occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
                                      std::span<const double>(limits, std::size_t(count)), tested);
       for (std::uint32_t left = stopped; left != 0; left &= left - 1) countIntersectionHit(entry.statsKind);

@@ -131,6 +131,35 @@ constexpr SolidKind solidKindOf(ShapeKind kind) {
   return SolidKind::solid;
 }
 
+// Whether a shape of this kind is a TriangleMesh (render/shapes/triangle_mesh.hpp): the kinds
+// whose surface is a list of triangles traced through Embree, whatever made them.
+constexpr bool isTriangleMesh(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::teapot:
+    case ShapeKind::mesh:
+    case ShapeKind::extrude:
+      return true;
+    case ShapeKind::cube:
+    case ShapeKind::sphere:
+    case ShapeKind::taperedCylinder:
+    case ShapeKind::cylinder:
+    case ShapeKind::cone:
+    case ShapeKind::taperedTube:
+    case ShapeKind::square:
+    case ShapeKind::plane:
+    case ShapeKind::torus:
+    case ShapeKind::tetrahedron:
+    case ShapeKind::octahedron:
+    case ShapeKind::dodecahedron:
+    case ShapeKind::icosahedron:
+    case ShapeKind::buckyball:
+    case ShapeKind::diamond:
+    case ShapeKind::polyhedron:
+      return false;
+  }
+  return false;
+}
+
 // The nearest intersection of an object-space ray with a shape.
 struct ShapeHit {
   double t = infinity;  // ray parameter (shared with the world ray)

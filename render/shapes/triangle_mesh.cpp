@@ -132,7 +132,7 @@ struct TriangleMesh::RayPrecomputation {
 
 TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
     : Shape(kind), positions_(std::move(data.positions)), normals_(std::move(data.normals)) {
-  if (kind != ShapeKind::mesh && kind != ShapeKind::teapot && kind != ShapeKind::extrude) {
+  if (!isTriangleMesh(kind)) {
     throw std::invalid_argument("a triangle mesh cannot be a " + std::string(shapeKindName(kind)));
   }
   const std::size_t vertexCount = positions_.size();
