@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -46,6 +47,20 @@ inline std::uint8_t quantise8(double v) {
 // (truncation again, the sum in [0.5, 65535.5]).
 inline std::uint16_t quantise16(double v) {
   return static_cast<std::uint16_t>(static_cast<int>(65535.0 * clampedUnit(v) + 0.5));
+}
+
+// quantise8 and quantise16 of values[0..count) into out[0..count), the same values: sixteen
+// samples at a time in SSE2 lanes (part of every x86-64): the clamps as maxpd/minpd (the
+// comparisons std::max and std::min make, so NaN and -0 give +0 as they do), the product
+// then the sum (none fused), the conversion by truncation, and packs of exact small
+// integers. A frame's samples are its pixels' channels in order (quantiseChannels).
+void quantise8(const double* values, std::size_t count, std::uint8_t* out);
+void quantise16(const double* values, std::size_t count, std::uint16_t* out);
+
+// The r, g, b channels of `pixels` in order, as one run of doubles (a Color is three doubles).
+inline const double* channelsOf(const Color* pixels) {
+  static_assert(sizeof(Color) == 3 * sizeof(double));
+  return &pixels->r;
 }
 
 // An image of 8-bit channels, as read from or written to a file.

@@ -114,15 +114,12 @@ Raster rasterOf(const Image& image, const OutputFormat& format, const ImageWrite
                 : options.bitsPerChannel == 16 ? SampleType::uint16
                                                : SampleType::uint8;
   raster.allocate();
-  if (raster.type == SampleType::uint8 && raster.channels == 3) {
-    // The common case (every PNG render) without the per-sample switch below: the same values.
-    std::uint8_t* out = raster.u8.data();
-    for (const Color& colour : image.pixels) {
-      out[0] = quantise8(colour.r);
-      out[1] = quantise8(colour.g);
-      out[2] = quantise8(colour.b);
-      out += 3;
-    }
+  if (raster.channels == 3 && raster.type != SampleType::float32) {
+    // The common cases (every PNG or PPM render without alpha) in lanes, without the
+    // per-sample switch below: the same values.
+    const double* samples = channelsOf(image.pixels.data());
+    if (raster.type == SampleType::uint8) quantise8(samples, raster.u8.size(), raster.u8.data());
+    else quantise16(samples, raster.u16.size(), raster.u16.data());
     return raster;
   }
   const int channels = raster.channels;

@@ -101,6 +101,57 @@ TEST(ImageIoQuantise, AgreesWithFloorOfTheClampedValueEverywhere) {
   EXPECT_GT(values.size(), 400000u);
 }
 
+// The quantisers of many samples at once (SSE2 lanes, sixteen at a time, the rest one by one)
+// against the one-sample quantisers, sample for sample, on the values where they could part
+// (every half step and its neighbours, the clamps' edges, signed zeros, NaN of both signs,
+// infinities, subnormals) and random ones, from every start and for every length up to 40
+// (the lanes' tail).
+TEST(ImageIoQuantise, ManySamplesAtOnceAreEachSamplesOwn) {
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 2.0, 1e300, -1e300, DBL_MIN, DBL_TRUE_MIN,
+                                -DBL_TRUE_MIN, std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0),
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN(),
+                                -std::numeric_limits<double>::quiet_NaN(), 3e9, -3e9};
+  for (const double scale : {255.0, 65535.0}) {
+    for (int k = 0; k <= int(scale); ++k) {
+      const double half = (k + 0.5) / scale;
+      for (double v : {half, std::nextafter(half, 0.0), std::nextafter(half, 1.0), k / scale}) values.push_back(v);
+    }
+  }
+  std::uint64_t state = 987;
+  for (int i = 0; i < 100000; ++i) {
+    state = state * 6364136223846793005u + 1442695040888963407u;
+    values.push_back(double(state >> 11) * 0x1.0p-53 * 1.4 - 0.2);
+  }
+  std::vector<std::uint8_t> out8(values.size());
+  std::vector<std::uint16_t> out16(values.size());
+  quantise8(values.data(), values.size(), out8.data());
+  quantise16(values.data(), values.size(), out16.data());
+  int mismatches = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    mismatches += out8[i] != quantise8(values[i]);
+    mismatches += out16[i] != quantise16(values[i]);
+  }
+  EXPECT_EQ(mismatches, 0);
+  // Every start and length up to 40: the samples past the count are left alone.
+  for (std::size_t start = 0; start < 20; ++start) {
+    for (std::size_t count = 0; count <= 40; ++count) {
+      std::vector<std::uint8_t> some8(count + 1, 77);
+      std::vector<std::uint16_t> some16(count + 1, 7777);
+      quantise8(values.data() + start, count, some8.data());
+      quantise16(values.data() + start, count, some16.data());
+      for (std::size_t i = 0; i < count; ++i) {
+        mismatches += some8[i] != quantise8(values[start + i]);
+        mismatches += some16[i] != quantise16(values[start + i]);
+      }
+      mismatches += some8[count] != 77;
+      mismatches += some16[count] != 7777;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
 TEST(ImageIoQuantise, QuantisesEveryChannelOfAnImage) {
   Image image(2, 1);
   image.at(0, 0) = Color(0.0, 0.5, 1.0);
