@@ -11,6 +11,8 @@
 
 #include "render/geometry.hpp"
 
+#include <emmintrin.h>  // SSE2: part of every x86-64
+
 #include <cstdint>
 
 namespace hillray {
@@ -27,6 +29,14 @@ struct LaneVectors {
     x[k] = v.x;
     y[k] = v.y;
     z[k] = v.z;
+  }
+  // Vectors k and k + 1 (k even), a and b: each read as x and y together and z alone, and
+  // written as pairs (SSE2).
+  void setTwo(int k, const Vec3& a, const Vec3& b) {
+    const __m128d aXy = _mm_loadu_pd(&a.x), bXy = _mm_loadu_pd(&b.x);
+    _mm_store_pd(x + k, _mm_unpacklo_pd(aXy, bXy));
+    _mm_store_pd(y + k, _mm_unpackhi_pd(aXy, bXy));
+    _mm_store_pd(z + k, _mm_loadh_pd(_mm_load_sd(&a.z), &b.z));
   }
   Vec3 operator[](int k) const { return Vec3(x[k], y[k], z[k]); }
 };

@@ -323,6 +323,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   int list[capacity];
   int hitCount = 0;
   for (std::uint32_t left = found; left != 0; left &= left - 1) list[hitCount++] = std::countr_zero(left);
+  for (int k = hitCount; k < filledLanes(hitCount); ++k) list[k] = list[0];
   LaneVectors directions, normals, points, unit, facing;
   LaneVectors pointErrors, geometricNormals, feelerOrigins, feelerDirections;  // for the feelers
   const LaneWidth width = widestLanes();
@@ -331,14 +332,15 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   std::uint32_t highlightsWanted = 0;  // bit k: hit k's material has a highlight to work out
   std::uint32_t lit[lightCapacity] = {};
   if (hitCount > 0) {
-    for (int k = 0; k < filledLanes(hitCount); ++k) {
-      const std::size_t i = std::size_t(list[k < hitCount ? k : 0]);
-      directions.set(k, rays[i].direction);
-      normals.set(k, hits[i].normal);
-      points.set(k, hits[i].point);
+    // Two hits at a time, each vector read as one 16-byte and one 8-byte piece.
+    for (int k = 0; k < filledLanes(hitCount); k += 2) {
+      const std::size_t i = std::size_t(list[k]), i1 = std::size_t(list[k + 1]);
+      directions.setTwo(k, rays[i].direction, rays[i1].direction);
+      normals.setTwo(k, hits[i].normal, hits[i1].normal);
+      points.setTwo(k, hits[i].point, hits[i1].point);
       if (feelersTogether) {
-        pointErrors.set(k, hits[i].pointError);
-        geometricNormals.set(k, hits[i].geometricNormal);
+        pointErrors.setTwo(k, hits[i].pointError, hits[i1].pointError);
+        geometricNormals.setTwo(k, hits[i].geometricNormal, hits[i1].geometricNormal);
       }
     }
     unitDirectionsAndFacingNormals(directions, normals, hitCount, unit, facing, width);
@@ -432,6 +434,14 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
   }
   Color colour = material.emissive + ambient * scene_.settings.globalAmbient;
 
+  // Asked once for the hit, not once per light: whether the material's highlight term is its
+  // specular colour's zeros, and whether a light's diffuse term, diffuse * lambert, can have a
+  // -0 component, which adding a +0 would change (addsNothing). It cannot where no component
+  // of diffuse has its sign bit set: lambert is positive, so each product is +0, positive,
+  // +infinity or a quiet NaN, and adding a zero of either sign to those leaves their bits.
+  [[maybe_unused]] const bool free = E.has(Effects::specular) && highlightFree(material);
+  [[maybe_unused]] const bool minusZeroPossible =
+      std::signbit(diffuse.r) || std::signbit(diffuse.g) || std::signbit(diffuse.b);
   const Vec3 toViewer = -direction;
   for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
     const PointLight& light = scene_.lights[j];
@@ -444,13 +454,13 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
     }
     Color reflected = diffuse * lambert;
     if constexpr (E.has(Effects::specular)) {
-      if (highlightFree(material) && addsNothing(material.specular, reflected)) {
+      if (free && (!minusZeroPossible || addsNothing(material.specular, reflected))) {
         colour += shadow * light.color * reflected;
         continue;
       }
       const double highlight = lights.highlight(j, n, toViewer);
       if (highlight > 0.0) {
-        reflected += highlightFree(material)
+        reflected += free
                          ? material.specular
                          : material.specular * std::pow(highlight, material.specularExponent);
       }

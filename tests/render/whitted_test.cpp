@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -141,6 +142,17 @@ TEST(WhittedTest, AHighlightFreeMaterialsZerosStillTurnMinusZeroToPlusZero) {
   m.specular = Color(-0.0);           // -0 + -0 is -0 all along
   scene.objects[0].material = m;
   EXPECT_TRUE(std::signbit(WhittedTracer<local>(scene, intersector).radiance(Ray{{0, 10, 0}, {0, -1, 0}}).r));
+  // A negative diffuse red whose product with a small cosine (about 0.1: the light low on the
+  // horizon) underflows to -0: the +0 specular red still makes it +0, as a sign bit in
+  // diffuse tells shading to look.
+  m.specular = Color(0.0);
+  m.diffuse = Color(-DBL_TRUE_MIN, 0.5, 0.5);
+  scene.objects[0].material = m;
+  scene.lights[0].position = Point3(5, 1.5, 0);
+  const Color low = WhittedTracer<local>(scene, intersector).radiance(Ray{{0, 10, 0}, {0, -1, 0}});
+  EXPECT_EQ(low.r, 0.0);
+  EXPECT_FALSE(std::signbit(low.r));
+  EXPECT_GT(low.g, 0.1 * 0.5);  // the light is seen
 }
 
 // Cubes and spheres under ten lights (more than a packet's worth, so some are asked alone),
