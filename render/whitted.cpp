@@ -212,6 +212,7 @@ struct WhittedTracer<E>::LightsAlone {
     return glm::dot(n, glm::normalize(toLight + toViewer));
   }
   double shadow(std::size_t j) const { return tracer.shadowFactor(hit, tracer.scene_.lights[j].position); }
+  bool materialHighlightFree() const { return highlightFree(hit.object->material); }
 };
 
 namespace {
@@ -284,7 +285,7 @@ struct WhittedTracer<E>::PacketLights {
   std::size_t known;
   const double* lamberts;    // lamberts[j * stride]: light j's
   const double* highlights;  // the same, where highlightKnown
-  bool highlightKnown;
+  bool highlightKnown;       // the hit's material has a highlight (not highlightFree)
   const std::uint32_t* lit;  // bit k of lit[j]: light j reaches the hit; null: asked alone
   int k;                     // the hit's lane
 
@@ -302,6 +303,9 @@ struct WhittedTracer<E>::PacketLights {
     if (j < known && lit != nullptr) return ((lit[j] >> k) & 1u) != 0 ? 1.0 : 0.0;
     return alone.shadow(j);
   }
+  // radiancePacket asked it for the hit's material already (highlightsWanted), where the
+  // tracer has highlights; where it has none, the answer is not asked for.
+  bool materialHighlightFree() const { return !highlightKnown; }
 };
 
 template <Effects E>
@@ -356,13 +360,15 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
     feelersTowards(position, points, pointErrors, geometricNormals, hitCount, feelerOrigins, feelerDirections);
     lit[j] = reachingFeelers(intersector_, lamberts[j], feelerOrigins, feelerDirections, hitCount);
   }
+  // Every ray of the packet is a primary ray, counted once for all; a miss is the background
+  // (or the backdrop's picture), as radiance(ray, nullptr) gives it.
+  threadCounters().rays[static_cast<int>(RayKind::primary)] += std::uint64_t(count);
   for (int i = 0, k = 0; i < count; ++i) {
-    const Ray& ray = rays[std::size_t(i)];
     if (((found >> i) & 1u) == 0) {
-      colours[std::size_t(i)] = radiance(ray, nullptr);
+      colours[std::size_t(i)] =
+          backdrop_ == nullptr ? scene_.settings.background : traced(rays[std::size_t(i)], nullptr, cameraPath());
       continue;
     }
-    threadCounters().count(RayKind::primary);
     const SurfaceInteraction& hit = hits[std::size_t(i)];
     const PacketLights lights{LightsAlone{*this, hit}, lightCount, &lamberts[0][k], &highlights[0][k],
                               ((highlightsWanted >> k) & 1u) != 0, feelersTogether ? lit : nullptr, k};
@@ -439,7 +445,7 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
   // -0 component, which adding a +0 would change (addsNothing). It cannot where no component
   // of diffuse has its sign bit set: lambert is positive, so each product is +0, positive,
   // +infinity or a quiet NaN, and adding a zero of either sign to those leaves their bits.
-  [[maybe_unused]] const bool free = E.has(Effects::specular) && highlightFree(material);
+  [[maybe_unused]] const bool free = E.has(Effects::specular) && lights.materialHighlightFree();
   [[maybe_unused]] const bool minusZeroPossible =
       std::signbit(diffuse.r) || std::signbit(diffuse.g) || std::signbit(diffuse.b);
   const Vec3 toViewer = -direction;
