@@ -10,6 +10,7 @@
 #include <emmintrin.h>  // SSE2: part of every x86-64
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <optional>
@@ -217,29 +218,31 @@ struct WhittedTracer<E>::LightsAlone {
 
 namespace {
 
-// Room for a packet's worth of T, left unset (their constructors would set up what is about
-// to be overwritten).
-template <typename T, int N>
-struct Unset {
-  Unset() {}
-  union {
-    T items[N];
-  };
-};
-
-// Writes a ray field by field, x and y as one 16-byte piece and z as another, the widths
-// in which the packet's walk reads them (read back in other widths than it was written, a
-// value just stored stalls the load).
-inline void storeRay(Ray& ray, const Point3& origin, const Vec3& direction) {
+// Writes a ray's origin and direction field by field, x and y as one 16-byte piece and z as
+// another, the widths in which the packet's walk reads them (read back in other widths than
+// it was written, a value just stored stalls the load). Its error bounds are left as they
+// are.
+inline void storeOriginAndDirection(Ray& ray, const LaneVectors& origins, const LaneVectors& directions, int k) {
   const auto store = [](Vec3& to, double x, double y, double z) {
     _mm_storeu_pd(&to.x, _mm_set_pd(y, x));
     _mm_store_sd(&to.z, _mm_set_sd(z));
   };
-  store(ray.origin, origin.x, origin.y, origin.z);
-  store(ray.direction, direction.x, direction.y, direction.z);
-  store(ray.originError, 0.0, 0.0, 0.0);
-  store(ray.directionError, 0.0, 0.0, 0.0);
+  store(ray.origin, origins.x[k], origins.y[k], origins.z[k]);
+  store(ray.direction, directions.x[k], directions.y[k], directions.z[k]);
 }
+
+// A packet of shadow feelers: each thread's, kept from packet to packet, so that the error
+// bounds, zero for every feeler (spawnRay's), are written once, when the thread first makes
+// feelers, and never again (occludedPacket reads the rays and writes none of them).
+struct FeelerPacket {
+  static constexpr int capacity = SceneIntersector::packetCapacity;
+  Ray rays[capacity];  // the bounds zero, as Ray{} has them
+  static constexpr auto ones = [] {
+    std::array<double, capacity> limits{};
+    limits.fill(1.0);  // the light, as in shadowFactor: the direction spans origin to light
+    return limits;
+  }();
+};
 
 // The hits k of a packet that a light reaches, as bits, in a scene of opaque objects:
 // lambert[k] is the cosine of the light at hit k, origins[k] and directions[k] its feeler
@@ -249,22 +252,20 @@ inline void storeRay(Ray& ray, const Point3& origin, const Vec3& direction) {
 std::uint32_t reachingFeelers(const SceneIntersector& intersector, const double* lambert,
                               const LaneVectors& origins, const LaneVectors& directions, int hitCount) {
   constexpr int capacity = SceneIntersector::packetCapacity;
-  Unset<Ray, capacity> feelers;
-  double limits[capacity];
+  thread_local FeelerPacket feelers;
   int from[capacity];
   int feelerCount = 0;
   for (int k = 0; k < hitCount; ++k) {
     if (!(lambert[k] >= minLightCosine)) continue;
-    storeRay(feelers.items[feelerCount], origins[k], directions[k]);
-    limits[feelerCount] = 1.0;  // the light, as in shadowFactor
+    storeOriginAndDirection(feelers.rays[feelerCount], origins, directions, k);
     from[feelerCount++] = k;
   }
   if (feelerCount == 0) return 0;
   ThreadCounters& counters = threadCounters();
   counters.rays[static_cast<int>(RayKind::shadow)] += std::uint64_t(feelerCount);
   const std::uint32_t blocked =
-      intersector.occludedPacket(std::span<const Ray>(feelers.items, std::size_t(feelerCount)),
-                                 std::span<const double>(limits, std::size_t(feelerCount)));
+      intersector.occludedPacket(std::span<const Ray>(feelers.rays, std::size_t(feelerCount)),
+                                 std::span<const double>(FeelerPacket::ones.data(), std::size_t(feelerCount)));
   counters.shadowRaysBlocked += std::uint64_t(std::popcount(blocked));
   std::uint32_t reached = 0;
   for (int f = 0; f < feelerCount; ++f)
