@@ -183,25 +183,18 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
     bottom[i] = found->second;
   }
   const auto top = [&](std::size_t i) { return bottom[i] + 1; };
-  // A triangle whose 2-D corners a b c are wound as the outline: outward on the top face, and
-  // on the bottom one when reversed.
-  const auto addTriangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    mesh.triangles.push_back(MeshData::Triangle{{a, b, c}, {-1, -1, -1}});
-  };
+  // Each segment's triangles, their 2-D corners a b c wound as the outline (outward on the top
+  // face, and on the bottom one when reversed).
+  std::vector<std::vector<std::array<std::size_t, 3>>> segmentTriangles;
   const auto addFaces = [&](std::size_t a, std::size_t b, std::size_t c) {
     if (orientation(p[a], p[b], p[c]) != winding) {
       throw ExtrusionError("internal: a segment's triangle is not wound as the strip",
                            {std::max({a, b, c})});
     }
-    if (winding > 0) {
-      addTriangle(top(a), top(b), top(c));
-      addTriangle(bottom[a], bottom[c], bottom[b]);
-    } else {
-      addTriangle(top(a), top(c), top(b));
-      addTriangle(bottom[a], bottom[b], bottom[c]);
-    }
+    segmentTriangles.back().push_back({a, b, c});
   };
   for (const std::vector<std::size_t>& s : segments) {
+    segmentTriangles.emplace_back();
     if (s.size() == 3) {
       addFaces(s[0], s[1], s[2]);
     } else if (orientation(p[s[0]], p[s[1]], p[s[2]]) == winding &&
@@ -213,6 +206,34 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
     } else {
       addFaces(s[1], s[2], s[3]);
       addFaces(s[1], s[3], s[0]);
+    }
+  }
+  const auto addTriangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    mesh.triangles.push_back(MeshData::Triangle{{a, b, c}, {-1, -1, -1}});
+  };
+  // The order makes the mesh's runs of consecutive triangles (its groups for Embree, four at
+  // a time: triangle_mesh.hpp) compact: the top face segment by segment, then the bottom face
+  // from the last segment back, so that a run holds two neighbouring segments of one face (or
+  // the last segment's top and bottom, where a face has an odd number of triangles), then the
+  // walls along the outline, two neighbouring rectangles a run. (Each segment's top and bottom
+  // in turn gave runs that spanned the depth, and the mesh then sorted them along a Morton
+  // curve, whose runs jumped across the strip: a ray met three times as many.)
+  for (const auto& triangles : segmentTriangles) {
+    for (const auto& [a, b, c] : triangles) {
+      if (winding > 0) {
+        addTriangle(top(a), top(b), top(c));
+      } else {
+        addTriangle(top(a), top(c), top(b));
+      }
+    }
+  }
+  for (auto triangles = segmentTriangles.rbegin(); triangles != segmentTriangles.rend(); ++triangles) {
+    for (const auto& [a, b, c] : *triangles) {
+      if (winding > 0) {
+        addTriangle(bottom[a], bottom[c], bottom[b]);
+      } else {
+        addTriangle(bottom[a], bottom[b], bottom[c]);
+      }
     }
   }
   // The walls, one rectangle per outline edge u v: (u, 0) (v, 0) (v, depth) and (u, depth)

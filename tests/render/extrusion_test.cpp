@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <bit>
 #include <map>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -113,6 +115,143 @@ TEST(Extrusion, TheShapeIsAMeshOfKindExtrude) {
   EXPECT_EQ(glm::normalize(hit.geometricNormal), Vec3(0, 0, 1));
   // Down through the U's gap: nothing.
   EXPECT_FALSE(shape->intersect(Ray{{0, 0.5, 10}, {0, 0, -1}}, 0.0, infinity, hit));
+}
+
+// The gate of examples/course_shapes.sdl (gate_arch.pts): a half ring on two legs, 11 waists.
+const Points gateArch{{1, -1},          {1.4f, -1},         {1, 0},           {1.4f, 0},
+                      {0.9239f, 0.3827f}, {1.2934f, 0.5358f}, {0.7071f, 0.7071f}, {0.9899f, 0.9899f},
+                      {0.3827f, 0.9239f}, {0.5358f, 1.2934f}, {0, 1},           {0, 1.4f},
+                      {-0.3827f, 0.9239f}, {-0.5358f, 1.2934f}, {-0.7071f, 0.7071f}, {-0.9899f, 0.9899f},
+                      {-0.9239f, 0.3827f}, {-1.2934f, 0.5358f}, {-1, 0},          {-1.4f, 0},
+                      {-1, -1},         {-1.4f, -1}};
+
+// Which face of the prism a triangle lies on: 0 the bottom (z = 0), 1 the top (z = depth),
+// 2 a wall.
+int faceOf(const MeshData& mesh, const MeshData::Triangle& t) {
+  const float z0 = mesh.positions[t.vertex[0]].z, z1 = mesh.positions[t.vertex[1]].z,
+              z2 = mesh.positions[t.vertex[2]].z;
+  if (z0 == z1 && z1 == z2) return z0 == 0.0f ? 0 : 1;
+  return 2;
+}
+
+// The order the faces were made in before they came face by face: each segment's top triangle
+// and the bottom one below it in turn, then the walls (the triangles are the same; only their
+// order). Vertices come in pairs (z = 0, z = depth), and a bottom triangle is its top one with
+// the winding reversed.
+MeshData interleavedFaces(const MeshData& mesh) {
+  std::vector<MeshData::Triangle> top, walls;
+  std::map<std::array<std::uint32_t, 3>, int> bottoms;
+  for (const MeshData::Triangle& t : mesh.triangles) {
+    const int face = faceOf(mesh, t);
+    if (face == 0) ++bottoms[{t.vertex[0], t.vertex[1], t.vertex[2]}];
+    (face == 1 ? top : walls).push_back(t);
+  }
+  walls.erase(std::remove_if(walls.begin(), walls.end(),
+                             [&](const MeshData::Triangle& t) { return faceOf(mesh, t) == 0; }),
+              walls.end());
+  MeshData interleaved = mesh;
+  interleaved.triangles.clear();
+  for (const MeshData::Triangle& t : top) {
+    const MeshData::Triangle below{{t.vertex[0] - 1, t.vertex[2] - 1, t.vertex[1] - 1}, {-1, -1, -1}};
+    const std::array<std::uint32_t, 3> corners{below.vertex[0], below.vertex[1], below.vertex[2]};
+    EXPECT_EQ(--bottoms[corners], 0);
+    interleaved.triangles.push_back(t);
+    interleaved.triangles.push_back(below);
+  }
+  interleaved.triangles.insert(interleaved.triangles.end(), walls.begin(), walls.end());
+  EXPECT_EQ(interleaved.triangles.size(), mesh.triangles.size());
+  return interleaved;
+}
+
+// The mesh's groups of triangles for Embree (runs of consecutive triangles, in the order the
+// mesh keeps them): how many, and their boxes' total surface area (a box is met by random
+// rays in proportion to its surface, the measure a surface-area heuristic minimises).
+struct Runs {
+  std::size_t count = 0;
+  double totalArea = 0.0;
+};
+Runs runsOf(const TriangleMesh& mesh) {
+  const auto& triangles = mesh.triangles();
+  const auto& positions = mesh.positions();
+  const TriangleGrouping grouping = EmbreeTriangles::group(TriangleArrays{
+      &positions.front().x, triangles.data(), sizeof(MeshData::Triangle), triangles.size()});
+  EXPECT_TRUE(grouping.order.empty()) << "the mesh keeps its triangles in an order it would keep";
+  Runs runs;
+  runs.count = grouping.starts.size() - 1;
+  for (std::size_t r = 0; r + 1 < grouping.starts.size(); ++r) {
+    glm::dvec3 lower(infinity), upper(-infinity);
+    for (std::uint32_t t = grouping.starts[r]; t < grouping.starts[r + 1]; ++t) {
+      for (const std::uint32_t v : triangles[t].vertex) {
+        lower = glm::min(lower, glm::dvec3(positions[v]));
+        upper = glm::max(upper, glm::dvec3(positions[v]));
+      }
+    }
+    const glm::dvec3 e = upper - lower;
+    runs.totalArea += 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x);
+  }
+  return runs;
+}
+
+// The faces come face by face, each face's triangles along the strip, so the mesh's runs of
+// four (its groups for Embree) are compact: two neighbouring segments of one end face, or two
+// neighbouring wall rectangles. Made as before (each segment's top and bottom in turn), the
+// mesh sorted the gate's triangles along a Morton curve, and four of its 22 runs spanned both
+// legs: their boxes' surfaces added up to twice as much.
+TEST(Extrusion, FacesComeFaceByFaceInCompactRuns) {
+  // The U's segments are large beside the depth, so its runs gain less: 164 against 222.
+  // The gate's: 107 against 216.
+  for (const auto& [strip, areaRatio] : {std::pair{gateArch, 0.55}, std::pair{uShape, 0.8}}) {
+    const MeshData data = extrudedStripMesh(strip);
+    const TriangleMesh mesh(data, ShapeKind::extrude);
+    // Kept in the order made (not sorted along a Morton curve).
+    ASSERT_EQ(mesh.triangles().size(), data.triangles.size());
+    for (std::size_t i = 0; i < data.triangles.size(); ++i) {
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(mesh.triangles()[i].vertex[c], data.triangles[i].vertex[c]);
+    }
+    // Top face, bottom face, walls.
+    for (std::size_t i = 1; i < data.triangles.size(); ++i) {
+      const int before = faceOf(data, data.triangles[i - 1]), face = faceOf(data, data.triangles[i]);
+      EXPECT_TRUE(face == before || (before == 1 && face == 0) || (before == 0 && face == 2)) << i;
+    }
+    const Runs runs = runsOf(mesh);
+    const Runs before = runsOf(TriangleMesh(interleavedFaces(data), ShapeKind::extrude));
+    EXPECT_LE(runs.count, (data.triangles.size() + 3) / 4 + 1);
+    EXPECT_LT(runs.totalArea, areaRatio * before.totalArea);
+  }
+}
+
+// The faces in their new order are the same triangles: every ray meets the prism at the same
+// t, and (away from a tie between two triangles at their common edge, where the lowest index
+// wins) at the same point with the same normal, bit for bit, as in the order they had before.
+TEST(Extrusion, TheFacesOrderChangesNoHit) {
+  const MeshData data = extrudedStripMesh(gateArch);
+  const TriangleMesh mesh(data, ShapeKind::extrude);
+  const TriangleMesh before(interleavedFaces(data), ShapeKind::extrude);
+  std::mt19937_64 random(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto randomPoint = [&](double spread) {
+    return Point3(1.6 * spread * unit(random), 0.2 + 1.4 * spread * unit(random),
+                  1.5 + 2.0 * spread * unit(random));
+  };
+  int hits = 0;
+  for (int i = 0; i < 40000; ++i) {
+    // From outside towards a point in or about the prism, or from a point inside it.
+    const Point3 origin = i % 4 == 3 ? randomPoint(0.5) : randomPoint(4.0);
+    const Ray ray{origin, randomPoint(1.0) - origin};
+    MeshHit a, b;
+    const bool foundA = mesh.intersect(ray, 0.0, infinity, a);
+    const bool foundB = before.intersect(ray, 0.0, infinity, b);
+    ASSERT_EQ(foundA, foundB) << i;
+    EXPECT_EQ(mesh.occludes(ray, 0.0, infinity), foundA) << i;
+    if (!foundA) continue;
+    ++hits;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.hit.t), std::bit_cast<std::uint64_t>(b.hit.t)) << i;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.hit.point[k]), std::bit_cast<std::uint64_t>(b.hit.point[k])) << i;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.hit.normal[k]), std::bit_cast<std::uint64_t>(b.hit.normal[k])) << i;
+    }
+  }
+  EXPECT_GT(hits, 10000);
 }
 
 std::vector<std::size_t> refusedAt(const Points& points, const std::string& piece) {
