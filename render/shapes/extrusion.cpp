@@ -208,46 +208,75 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
       addFaces(s[1], s[3], s[0]);
     }
   }
-  const auto addTriangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    mesh.triangles.push_back(MeshData::Triangle{{a, b, c}, {-1, -1, -1}});
+  // The faces in pieces: each segment's triangles on the top face and on the bottom face
+  // (outward: the bottom's reversed), and each wall rectangle's two: the rectangle over the
+  // outline edge u v, (u, 0) (v, 0) (v, depth) and (u, depth), faces to the right of u -> v,
+  // which is out of a counter-clockwise outline.
+  using Piece = std::vector<MeshData::Triangle>;
+  const auto triangle = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    return MeshData::Triangle{{a, b, c}, {-1, -1, -1}};
   };
-  // The order makes the mesh's runs of consecutive triangles (its groups for Embree, four at
-  // a time: triangle_mesh.hpp) compact: the top face segment by segment, then the bottom face
-  // from the last segment back, so that a run holds two neighbouring segments of one face (or
-  // the last segment's top and bottom, where a face has an odd number of triangles), then the
-  // walls along the outline, two neighbouring rectangles a run. (Each segment's top and bottom
-  // in turn gave runs that spanned the depth, and the mesh then sorted them along a Morton
-  // curve, whose runs jumped across the strip: a ray met three times as many.)
+  std::vector<Piece> topPieces, bottomPieces, wallPieces;
   for (const auto& triangles : segmentTriangles) {
+    Piece& onTop = topPieces.emplace_back();
+    Piece& onBottom = bottomPieces.emplace_back();
     for (const auto& [a, b, c] : triangles) {
-      if (winding > 0) {
-        addTriangle(top(a), top(b), top(c));
-      } else {
-        addTriangle(top(a), top(c), top(b));
-      }
+      onTop.push_back(winding > 0 ? triangle(top(a), top(b), top(c)) : triangle(top(a), top(c), top(b)));
+      onBottom.push_back(winding > 0 ? triangle(bottom[a], bottom[c], bottom[b])
+                                     : triangle(bottom[a], bottom[b], bottom[c]));
     }
   }
-  for (auto triangles = segmentTriangles.rbegin(); triangles != segmentTriangles.rend(); ++triangles) {
-    for (const auto& [a, b, c] : *triangles) {
-      if (winding > 0) {
-        addTriangle(bottom[a], bottom[c], bottom[b]);
-      } else {
-        addTriangle(bottom[a], bottom[b], bottom[c]);
-      }
-    }
-  }
-  // The walls, one rectangle per outline edge u v: (u, 0) (v, 0) (v, depth) and (u, depth)
-  // face to the right of u -> v, which is out of a counter-clockwise outline.
-  for (std::size_t j = 0; j < outline.size(); ++j) {
+  // Along the outline from the second side's first corner (P(n-1), or the one after the point
+  // of a pointed end), so that the last wall, whose chunk may not be full, is at the strip's
+  // end, beside the end faces' chunks that may not be full (the last segments').
+  const std::size_t first =
+      std::size_t(std::find_if(outline.begin(), outline.end(), [](std::size_t i) { return i % 2 == 1; }) -
+                  outline.begin()) % outline.size();
+  for (std::size_t k = 0; k < outline.size(); ++k) {
+    const std::size_t j = (first + k) % outline.size();
     const std::size_t u = outline[j], v = outline[(j + 1) % outline.size()];
     if (winding > 0) {
-      addTriangle(bottom[u], bottom[v], top(v));
-      addTriangle(bottom[u], top(v), top(u));
+      wallPieces.push_back({triangle(bottom[u], bottom[v], top(v)), triangle(bottom[u], top(v), top(u))});
     } else {
-      addTriangle(bottom[u], top(v), bottom[v]);
-      addTriangle(bottom[u], top(u), top(v));
+      wallPieces.push_back({triangle(bottom[u], top(v), bottom[v]), triangle(bottom[u], top(u), top(v))});
     }
   }
+  // The order makes the mesh's runs of consecutive triangles (its groups for Embree, four at a
+  // time: render/accel/embree_triangles.hpp) compact. Each face's pieces along the strip (or
+  // the outline) are packed into chunks of up to four triangles, a piece never split: two
+  // neighbouring segments of one end face, or two neighbouring wall rectangles. The full
+  // chunks come first, so each is one run whatever the mesh's cutting of runs decides, then
+  // the few that are not full (where a segment is a triangle, or a face's count is odd), the
+  // top's and the bottom's of the same segments side by side. (Each segment's top and bottom
+  // in turn gave runs that spanned the depth; the mesh then sorted them along a Morton curve,
+  // whose runs jumped across the strip: a ray of examples/course_shapes.sdl met 2.5 times as
+  // many.)
+  using Chunk = std::vector<MeshData::Triangle>;
+  const auto chunksOf = [](const std::vector<Piece>& pieces) {
+    std::vector<Chunk> chunks(1);
+    for (const Piece& piece : pieces) {
+      if (chunks.back().size() + piece.size() > EmbreeTriangles::groupSize) chunks.emplace_back();
+      chunks.back().insert(chunks.back().end(), piece.begin(), piece.end());
+    }
+    return chunks;
+  };
+  std::vector<Chunk> partial;
+  const auto addChunks = [&](const std::vector<Chunk>& chunks, bool backwards) {
+    std::vector<const Chunk*> notFull;
+    for (const Chunk& chunk : chunks) {
+      if (chunk.size() == EmbreeTriangles::groupSize) {
+        mesh.triangles.insert(mesh.triangles.end(), chunk.begin(), chunk.end());
+      } else if (!chunk.empty()) {
+        notFull.push_back(&chunk);
+      }
+    }
+    if (backwards) std::reverse(notFull.begin(), notFull.end());
+    for (const Chunk* chunk : notFull) partial.push_back(*chunk);
+  };
+  addChunks(chunksOf(topPieces), false);
+  addChunks(chunksOf(bottomPieces), true);
+  addChunks(chunksOf(wallPieces), false);
+  for (const Chunk& chunk : partial) mesh.triangles.insert(mesh.triangles.end(), chunk.begin(), chunk.end());
   return mesh;
 }
 

@@ -22,9 +22,9 @@
 // It is a TriangleMesh of kind `extrude` (float32 vertices, as meshes are stored; the mesh's
 // watertight test, so no ray slips between two faces that share an edge). Every face is
 // planar; each quadrilateral is split along a diagonal inside it (the segments need not be
-// convex, nor the solid). The triangles come face by face, each face's along the strip (the
-// top face, the bottom face from the last segment back, the walls along the outline), so the
-// mesh's runs of four consecutive triangles are compact (extrusion.cpp).
+// convex, nor the solid). The triangles come in chunks of four along the strip, each of one
+// face (two neighbouring segments of an end face, two neighbouring walls), those that are not
+// full last, so that the mesh's runs of four consecutive triangles are compact (extrusion.cpp).
 
 #include "render/shapes/triangle_mesh.hpp"
 

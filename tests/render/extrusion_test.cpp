@@ -12,6 +12,7 @@
 #include <bit>
 #include <map>
 #include <random>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -168,6 +169,7 @@ MeshData interleavedFaces(const MeshData& mesh) {
 // rays in proportion to its surface, the measure a surface-area heuristic minimises).
 struct Runs {
   std::size_t count = 0;
+  std::size_t mixed = 0;  // runs holding triangles of two faces (top, bottom, walls)
   double totalArea = 0.0;
 };
 Runs runsOf(const TriangleMesh& mesh) {
@@ -180,27 +182,40 @@ Runs runsOf(const TriangleMesh& mesh) {
   runs.count = grouping.starts.size() - 1;
   for (std::size_t r = 0; r + 1 < grouping.starts.size(); ++r) {
     glm::dvec3 lower(infinity), upper(-infinity);
+    MeshData corners;
+    corners.positions = positions;
+    bool mixed = false;
     for (std::uint32_t t = grouping.starts[r]; t < grouping.starts[r + 1]; ++t) {
+      mixed = mixed || faceOf(corners, triangles[t]) != faceOf(corners, triangles[grouping.starts[r]]);
       for (const std::uint32_t v : triangles[t].vertex) {
         lower = glm::min(lower, glm::dvec3(positions[v]));
         upper = glm::max(upper, glm::dvec3(positions[v]));
       }
     }
+    runs.mixed += mixed ? 1 : 0;
     const glm::dvec3 e = upper - lower;
     runs.totalArea += 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x);
   }
   return runs;
 }
 
-// The faces come face by face, each face's triangles along the strip, so the mesh's runs of
-// four (its groups for Embree) are compact: two neighbouring segments of one end face, or two
-// neighbouring wall rectangles. Made as before (each segment's top and bottom in turn), the
-// mesh sorted the gate's triangles along a Morton curve, and four of its 22 runs spanned both
-// legs: their boxes' surfaces added up to twice as much.
-TEST(Extrusion, FacesComeFaceByFaceInCompactRuns) {
-  // The U's segments are large beside the depth, so its runs gain less: 164 against 222.
-  // The gate's: 107 against 216.
-  for (const auto& [strip, areaRatio] : {std::pair{gateArch, 0.55}, std::pair{uShape, 0.8}}) {
+// The faces come in chunks of four triangles along the strip, each of one face, so the mesh's
+// runs of four (its groups for Embree) are compact: two neighbouring segments of one end face,
+// or two neighbouring wall rectangles; what does not fill a chunk comes last (at most one run
+// then mixes faces). Made as before (each segment's top and bottom in turn), the mesh sorted
+// the triangles along a Morton curve, and four of the gate's 22 runs spanned both legs.
+TEST(Extrusion, FacesComeInCompactRuns) {
+  // tests/golden/shapes/extrude_arch.pts: an arch of 6 segments ending in a point.
+  const Points pointedArch{{0.6f, 0}, {1, 0}, {0.6f, 0.4f}, {1, 0.6f}, {0.3f, 0.7f}, {0.5f, 1},
+                           {0, 0.75f}, {0, 1.1f}, {-0.2f, 0.95f}, {-0.5f, 1}, {-0.6f, 0.4f},
+                           {-1, 0.6f}, {-0.8f, 0}, {-0.8f, 0}};
+  // The sum of the runs' boxes' surfaces against the order before: the gate's 107 against
+  // 216, the pointed arch's 72 against 116; the U's segments are large beside the depth, and
+  // its runs gain least (164 against 194 here, 222 with the walls in the order made before:
+  // the Morton curve's ties depend on the order it is given).
+  const std::tuple<const Points&, double, std::size_t> cases[] = {
+      {gateArch, 0.55, 0}, {pointedArch, 0.7, 1}, {uShape, 0.9, 1}};
+  for (const auto& [strip, areaRatio, mixedRuns] : cases) {
     const MeshData data = extrudedStripMesh(strip);
     const TriangleMesh mesh(data, ShapeKind::extrude);
     // Kept in the order made (not sorted along a Morton curve).
@@ -208,15 +223,11 @@ TEST(Extrusion, FacesComeFaceByFaceInCompactRuns) {
     for (std::size_t i = 0; i < data.triangles.size(); ++i) {
       for (int c = 0; c < 3; ++c) EXPECT_EQ(mesh.triangles()[i].vertex[c], data.triangles[i].vertex[c]);
     }
-    // Top face, bottom face, walls.
-    for (std::size_t i = 1; i < data.triangles.size(); ++i) {
-      const int before = faceOf(data, data.triangles[i - 1]), face = faceOf(data, data.triangles[i]);
-      EXPECT_TRUE(face == before || (before == 1 && face == 0) || (before == 0 && face == 2)) << i;
-    }
     const Runs runs = runsOf(mesh);
     const Runs before = runsOf(TriangleMesh(interleavedFaces(data), ShapeKind::extrude));
-    EXPECT_LE(runs.count, (data.triangles.size() + 3) / 4 + 1);
-    EXPECT_LT(runs.totalArea, areaRatio * before.totalArea);
+    EXPECT_LE(runs.count, (data.triangles.size() + 3) / 4 + 2);
+    EXPECT_LE(runs.mixed, mixedRuns);
+    EXPECT_LT(runs.totalArea, areaRatio * before.totalArea) << runs.totalArea << " " << before.totalArea;
   }
 }
 
