@@ -67,9 +67,14 @@ if(HILLRAY_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 # Where `cmake --install build --prefix PREFIX` (or scripts/install PREFIX) puts things:
-# PREFIX/bin/hillray, PREFIX/lib/hillray/ (the OpenImageIO module), PREFIX/share/man/man1,
-# PREFIX/share/doc/hillray, PREFIX/share/hillray/editors.
+# PREFIX/bin/hillray, PREFIX/lib/hillray/ (the modules: OpenImageIO, MPI, libchafa),
+# PREFIX/share/man/man1, PREFIX/share/doc/hillray, PREFIX/share/hillray/editors.
 include(GNUInstallDirs)
+# hillray's modules (platform/module_loader.hpp), libraries opened with dlopen when first
+# needed, are looked for in this directory relative to the executable's, so an installed tree
+# can be moved.
+set(HILLRAY_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/hillray)
+file(RELATIVE_PATH HILLRAY_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/hillray)
 
 # The source tree root is the include root: #include "render/scene.hpp".
 set(HILLRAY_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})

@@ -35,8 +35,20 @@ add_library(hillray_cli STATIC
 )
 target_include_directories(hillray_cli PUBLIC ${HILLRAY_INCLUDE_ROOT})
 target_link_libraries(hillray_cli PUBLIC hillray_interpreter hillray_povray hillray_platform hillray_cluster)
-# Pictures in the terminal (cli/terminal_pictures.cpp): libchafa, found through pkg-config.
-target_link_libraries(hillray_cli PRIVATE PkgConfig::CHAFA)
+# Pictures in the terminal (cli/terminal_pictures.cpp) are drawn by libchafa (found through
+# pkg-config), which binds glib and pcre2 too at start-up: so hillray_cli does not link it. The
+# module hillray_chafa holds every libchafa call (chafa_module.cpp), and terminal_pictures.cpp
+# opens it the first time a picture is fitted or drawn (platform/module_loader.hpp), at the
+# build location compiled in or, installed, in PREFIX/lib/hillray.
+add_library(hillray_chafa MODULE chafa_module.cpp)
+target_include_directories(hillray_chafa PRIVATE ${HILLRAY_INCLUDE_ROOT})
+target_link_libraries(hillray_chafa PRIVATE PkgConfig::CHAFA)
+set_target_properties(hillray_chafa PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+install(TARGETS hillray_chafa LIBRARY DESTINATION ${HILLRAY_MODULE_INSTALL_DIR})
+set_source_files_properties(terminal_pictures.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HILLRAY_CHAFA_MODULE_PATH=\"$<TARGET_FILE:hillray_chafa>\";HILLRAY_MODULE_INSTALL_DIRECTORY=\"${HILLRAY_MODULE_FROM_BINDIR}\"")
+# Whatever links hillray_cli can load the module, so building it builds the module.
+add_dependencies(hillray_cli hillray_chafa)
 
 # main.cpp, terminal_options.cpp and man_page.cpp are the only files that know CLI11.
 add_executable(hillray main.cpp terminal_options.cpp man_page.cpp)

@@ -1,19 +1,32 @@
 #include "cli/terminal_pictures.hpp"
 
-#include <chafa.h>
+#include "cli/chafa_module.hpp"
+#include "platform/module_loader.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdlib>
-#include <memory>
 #include <stdexcept>
 #include <vector>
 
-extern char** environ;
+#ifndef HILLRAY_CHAFA_MODULE_PATH
+#error "HILLRAY_CHAFA_MODULE_PATH (the module's build location) must be defined"
+#endif
+#ifndef HILLRAY_MODULE_INSTALL_DIRECTORY
+#error "HILLRAY_MODULE_INSTALL_DIRECTORY (the installed modules' directory, relative to the executable's) must be defined"
+#endif
 
 namespace hillray::cli {
 namespace {
+
+// libchafa, glib and pcre2 are loaded with the module, the first time a picture is fitted or
+// drawn (chafa_module.hpp).
+constinit platform::LazyModule<HillrayChafa> chafaModule(
+    {"libchafa", "hillray uses to draw pictures in the terminal", "HILLRAY_CHAFA_MODULE",
+     HILLRAY_CHAFA_MODULE_PATH, HILLRAY_MODULE_INSTALL_DIRECTORY, HILLRAY_CHAFA_MODULE_ENTRY},
+    HILLRAY_CHAFA_MODULE_ABI);
 
 using Format = PreviewChoice::Format;
 
@@ -45,33 +58,24 @@ std::string_view variableOr(const std::function<const char*(const char*)>& varia
   return value == nullptr ? std::string_view() : std::string_view(value);
 }
 
-ChafaPixelMode pixelMode(PictureProtocol protocol) {
+int protocolCode(PictureProtocol protocol) {
   switch (protocol) {
-    case PictureProtocol::kitty: return CHAFA_PIXEL_MODE_KITTY;
-    case PictureProtocol::sixel: return CHAFA_PIXEL_MODE_SIXELS;
-    case PictureProtocol::iterm: return CHAFA_PIXEL_MODE_ITERM2;
-    case PictureProtocol::symbols: return CHAFA_PIXEL_MODE_SYMBOLS;
+    case PictureProtocol::kitty: return HILLRAY_CHAFA_KITTY;
+    case PictureProtocol::sixel: return HILLRAY_CHAFA_SIXEL;
+    case PictureProtocol::iterm: return HILLRAY_CHAFA_ITERM;
+    case PictureProtocol::symbols: return HILLRAY_CHAFA_SYMBOLS;
   }
-  return CHAFA_PIXEL_MODE_SYMBOLS;
+  return HILLRAY_CHAFA_SYMBOLS;
 }
 
-// libchafa's reference-counted objects, released on every path out.
-template <typename T, void (*Release)(T*)>
-struct Released {
-  void operator()(T* object) const { Release(object); }
-};
-using TermInfo = std::unique_ptr<ChafaTermInfo, Released<ChafaTermInfo, chafa_term_info_unref>>;
-using CanvasConfig = std::unique_ptr<ChafaCanvasConfig, Released<ChafaCanvasConfig, chafa_canvas_config_unref>>;
-using Canvas = std::unique_ptr<ChafaCanvas, Released<ChafaCanvas, chafa_canvas_unref>>;
-
-// The terminal's control sequences as libchafa knows them from the environment, with its
-// fallbacks for every graphics protocol (so a protocol asked for explicitly is always written).
-TermInfo termInfo() {
-  ChafaTermDb* database = chafa_term_db_get_default();
-  TermInfo info(chafa_term_db_detect(database, environ));
-  const TermInfo fallback(chafa_term_db_get_fallback_info(database));
-  chafa_term_info_supplement(info.get(), fallback.get());
-  return info;
+// HillrayChafaAppend into a std::string; never throws into the module.
+int appendText(void* context, const char* text, size_t length) {
+  try {
+    static_cast<std::string*>(context)->append(text, length);
+    return 0;
+  } catch (...) {
+    return 1;
+  }
 }
 
 }  // namespace
@@ -192,8 +196,7 @@ PictureGeometry fitPicture(int imageWidth, int imageHeight, const platform::Term
   int columns = std::max(1, terminal.columns);
   int rows = std::max(1, terminal.rows - reservedRows);
   const float fontRatio = static_cast<float>(geometry.cellWidth) / static_cast<float>(geometry.cellHeight);
-  chafa_calc_canvas_geometry(std::max(1, imageWidth), std::max(1, imageHeight), &columns, &rows, fontRatio,
-                             TRUE, FALSE);
+  chafaModule.table().fitCanvas(std::max(1, imageWidth), std::max(1, imageHeight), &columns, &rows, fontRatio);
   geometry.columns = std::max(1, columns);
   geometry.rows = std::max(1, rows);
   return geometry;
@@ -203,27 +206,20 @@ std::string encodePicture(const Image8& image, PictureProtocol protocol, const P
                           bool trueColour) {
   if (image.width <= 0 || image.height <= 0) return {};
   // RGB, whatever the image holds (grey is repeated, alpha left out).
-  std::vector<guint8> rgb(static_cast<size_t>(image.width) * image.height * 3);
+  std::vector<unsigned char> rgb(static_cast<size_t>(image.width) * image.height * 3);
   const int channels = image.channels;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      guint8* out = &rgb[(static_cast<size_t>(y) * image.width + x) * 3];
+      unsigned char* out = &rgb[(static_cast<size_t>(y) * image.width + x) * 3];
       for (int c = 0; c < 3; ++c) out[c] = image.value(x, y, channels >= 3 ? c : 0);
     }
   }
-  const CanvasConfig config(chafa_canvas_config_new());
-  chafa_canvas_config_set_geometry(config.get(), geometry.columns, geometry.rows);
-  chafa_canvas_config_set_cell_geometry(config.get(), geometry.cellWidth, geometry.cellHeight);
-  chafa_canvas_config_set_pixel_mode(config.get(), pixelMode(protocol));
-  chafa_canvas_config_set_canvas_mode(config.get(),
-                                      trueColour ? CHAFA_CANVAS_MODE_TRUECOLOR : CHAFA_CANVAS_MODE_INDEXED_256);
-  const Canvas canvas(chafa_canvas_new(config.get()));
-  chafa_canvas_draw_all_pixels(canvas.get(), CHAFA_PIXEL_RGB8, rgb.data(), image.width, image.height,
-                               image.width * 3);
-  const TermInfo info = termInfo();
-  GString* printed = chafa_canvas_print(canvas.get(), info.get());
-  std::string text(printed->str, printed->len);
-  g_string_free(printed, TRUE);
+  const HillrayChafa& chafa = chafaModule.table();
+  std::string text;
+  if (chafa.print(rgb.data(), image.width, image.height, geometry.columns, geometry.rows, geometry.cellWidth,
+                  geometry.cellHeight, protocolCode(protocol), trueColour ? 1 : 0, appendText, &text) != 0) {
+    throw std::runtime_error(std::string("cannot draw the picture: ") + chafa.lastError());
+  }
   return text;
 }
 

@@ -31,13 +31,20 @@ int viewCommand(const ViewOptions& options) {
         path.string() + " (" + std::to_string(image.width) + "x" + std::to_string(image.height) + ")\n";
     platform::writeAll(STDOUT_FILENO, title);
     if (!protocol) continue;
-    if (terminal) {
-      TerminalPicture picture(STDOUT_FILENO, *protocol, /*reservedRows=*/2);
-      picture.draw(image);
-    } else {
-      const PictureGeometry geometry =
-          fitPicture(image.width, image.height, platform::terminalSizeOrDefault(STDOUT_FILENO), 2);
-      platform::writeAll(STDOUT_FILENO, encodePicture(image, *protocol, geometry, terminalHasTrueColour()) + "\n");
+    // A picture that cannot be drawn (libchafa's module missing, stdout closed) ends the
+    // command: the next would fail the same way.
+    try {
+      if (terminal) {
+        TerminalPicture picture(STDOUT_FILENO, *protocol, /*reservedRows=*/2);
+        picture.draw(image);
+      } else {
+        const PictureGeometry geometry =
+            fitPicture(image.width, image.height, platform::terminalSizeOrDefault(STDOUT_FILENO), 2);
+        platform::writeAll(STDOUT_FILENO, encodePicture(image, *protocol, geometry, terminalHasTrueColour()) + "\n");
+      }
+    } catch (const std::exception& error) {
+      std::cerr << "hillray: error: " << error.what() << "\n";
+      return 1;
     }
   }
   return interrupt.requested() ? 130 : status;

@@ -7,6 +7,10 @@
 // at Ctrl-C and other messages, and does not spin a core as Open MPI's blocking receive does.
 // Messages are the sender's bytes as they are: every rank runs the same hillray binary on
 // machines of the same architecture (docs/cluster.md).
+//
+// hillray does not link Open MPI: the first MpiWorld opens the MPI module (mpi_module.hpp,
+// platform/module_loader.hpp), and if that fails, throws std::runtime_error naming each path
+// tried ("MPI, which hillray uses to share a render between processes, is not available: ...").
 
 #include <chrono>
 #include <cstddef>
@@ -27,7 +31,8 @@ struct Message {
 
 class MpiWorld {
  public:
-  // MPI_Init_thread. Throws std::runtime_error when built without MPI, or MPI cannot start.
+  // MPI_Init_thread. Throws std::runtime_error when built without MPI, when the MPI module
+  // cannot be loaded, or when MPI cannot start.
   MpiWorld();
   // MPI_Finalize, unless abandon() was called.
   ~MpiWorld();

@@ -18,7 +18,7 @@ add_library(hillray_image STATIC
   error_map.cpp
 )
 target_include_directories(hillray_image PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_image PUBLIC glm::glm hillray_platform PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(hillray_image PUBLIC glm::glm hillray_platform PRIVATE PNG::PNG)
 
 # OpenImageIO binds ~260 shared libraries at load time (0.3 s per process), so hillray_image
 # does not link it: this module holds every OpenImageIO call and image_files_oiio_loader.cpp
@@ -29,14 +29,12 @@ target_include_directories(hillray_oiio_images PRIVATE ${HILLRAY_INCLUDE_ROOT})
 target_link_libraries(hillray_oiio_images PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(hillray_oiio_images PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-# Installed, the module goes to PREFIX/lib/hillray (GNUInstallDirs' LIBDIR), the executable to
-# PREFIX/bin: the loader looks for it there relative to the executable, so the tree can be moved.
-set(HILLRAY_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/hillray)
-file(RELATIVE_PATH HILLRAY_OIIO_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
-     ${CMAKE_INSTALL_FULL_LIBDIR}/hillray)
+# Installed, the module goes to PREFIX/lib/hillray (HILLRAY_MODULE_INSTALL_DIR, top-level
+# CMakeLists.txt), the executable to PREFIX/bin: the loader looks for it there relative to the
+# executable, so the tree can be moved.
 target_compile_definitions(hillray_image PRIVATE
   HILLRAY_OIIO_MODULE_PATH="$<TARGET_FILE:hillray_oiio_images>"
-  HILLRAY_OIIO_MODULE_INSTALL_DIRECTORY="${HILLRAY_OIIO_MODULE_FROM_BINDIR}")
+  HILLRAY_OIIO_MODULE_INSTALL_DIRECTORY="${HILLRAY_MODULE_FROM_BINDIR}")
 install(TARGETS hillray_oiio_images LIBRARY DESTINATION ${HILLRAY_MODULE_INSTALL_DIR})
 # Whatever links hillray_image can load the module, so building it builds the module.
 add_dependencies(hillray_image hillray_oiio_images)

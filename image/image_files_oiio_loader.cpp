@@ -2,16 +2,10 @@
 
 #include "image/image_files_oiio.hpp"
 
-#include <dlfcn.h>
+#include "platform/module_loader.hpp"
 
-#include <algorithm>
-#include <atomic>
-#include <cstdlib>
-#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <vector>
 
 #ifndef HILLRAY_OIIO_MODULE_PATH
 #error "HILLRAY_OIIO_MODULE_PATH (the module's build location) must be defined"
@@ -25,60 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::mutex loadMutex;
-std::atomic<const HillrayOiioImages*> module{nullptr};
+// Looked for as platform/module_loader.hpp says, $HILLRAY_OIIO_MODULE first.
+constinit platform::LazyModule<HillrayOiioImages> oiioModule(
+    {"OpenImageIO", "hillray uses for formats other than PNG and PPM", "HILLRAY_OIIO_MODULE",
+     HILLRAY_OIIO_MODULE_PATH, HILLRAY_OIIO_MODULE_INSTALL_DIRECTORY, HILLRAY_OIIO_IMAGES_ENTRY},
+    HILLRAY_OIIO_IMAGES_ABI);
 
-std::vector<fs::path> candidatePaths() {
-  if (const char* chosen = std::getenv("HILLRAY_OIIO_MODULE"); chosen && *chosen) {
-    return {fs::path(chosen)};
-  }
-  const fs::path built(HILLRAY_OIIO_MODULE_PATH);
-  std::vector<fs::path> paths;
-  std::error_code error;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const fs::path directory = executable.parent_path();
-    paths.push_back((directory / HILLRAY_OIIO_MODULE_INSTALL_DIRECTORY / built.filename()).lexically_normal());
-    paths.push_back(directory / built.filename());
-  }
-  if (std::find(paths.begin(), paths.end(), built) == paths.end()) paths.push_back(built);
-  return paths;
-}
-
-// Loads the module, or throws naming each path tried and why it failed.
-const HillrayOiioImages& loadedModule() {
-  if (const HillrayOiioImages* table = module.load(std::memory_order_acquire)) return *table;
-  const std::lock_guard lock(loadMutex);
-  if (const HillrayOiioImages* table = module.load(std::memory_order_acquire)) return *table;
-
-  std::string failures;
-  for (const fs::path& path : candidatePaths()) {
-    if (!failures.empty()) failures += "; ";
-    // Never closed: OpenImageIO registers exit handlers and keeps global state.
-    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle) {
-      const char* why = ::dlerror();
-      failures += why ? why : path.string() + ": cannot be loaded";
-      continue;
-    }
-    auto entry = reinterpret_cast<HillrayOiioImagesEntry>(::dlsym(handle, HILLRAY_OIIO_IMAGES_ENTRY));
-    const HillrayOiioImages* table = entry ? entry() : nullptr;
-    if (!table) {
-      failures += path.string() + ": no " HILLRAY_OIIO_IMAGES_ENTRY " table";
-      continue;
-    }
-    if (table->abi != HILLRAY_OIIO_IMAGES_ABI) {
-      failures += path.string() + ": interface version " + std::to_string(table->abi) +
-                  ", expected " + std::to_string(HILLRAY_OIIO_IMAGES_ABI);
-      continue;
-    }
-    module.store(table, std::memory_order_release);
-    return *table;
-  }
-  throw std::runtime_error(
-      "OpenImageIO, which hillray uses for formats other than PNG and PPM, is not available: "
-      "cannot load its module (" + failures + ")");
-}
+const HillrayOiioImages& loadedModule() { return oiioModule.table(); }
 
 int typeCode(SampleType type) {
   switch (type) {
@@ -135,6 +82,6 @@ Raster read(const fs::path& path, std::optional<SampleType> type) {
   return raster;
 }
 
-bool loaded() { return module.load(std::memory_order_acquire) != nullptr; }
+bool loaded() { return oiioModule.loaded(); }
 
 }  // namespace hillray::image_files::oiio

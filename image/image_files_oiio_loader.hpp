@@ -2,11 +2,11 @@
 // OpenImageIO for the formats hillray does not handle itself (all but PNG and binary PPM/PGM):
 // the module hillray_oiio_images (image_files_oiio.hpp), dlopened on first use.
 //
-// The module is looked for, in order: at $HILLRAY_OIIO_MODULE if that is set (and nowhere
-// else); where `cmake --install` puts it relative to the running executable (/proc/self/exe),
-// PREFIX/lib/hillray/ for PREFIX/bin/hillray; beside the executable; where the build put it.
-// An installed hillray so takes its own module before any build tree's. It stays loaded until
-// the process ends.
+// The module is looked for as platform/module_loader.hpp says, at $HILLRAY_OIIO_MODULE if that
+// is set (and nowhere else): where `cmake --install` puts it relative to the running
+// executable (/proc/self/exe), PREFIX/lib/hillray/ for PREFIX/bin/hillray; beside the
+// executable; where the build put it. An installed hillray so takes its own module before any
+// build tree's. It stays loaded until the process ends.
 
 #include "image/image_files.hpp"
 

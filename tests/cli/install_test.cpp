@@ -1,5 +1,6 @@
 // `cmake --install` (scripts/install): the command, its man page, the docs and editor files
-// land under the prefix, and the installed hillray loads its own OpenImageIO module.
+// land under the prefix, and the installed hillray loads its own modules (OpenImageIO, libchafa).
+#include "cluster/mpi_world.hpp"
 #include "tests/cli/cli_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -41,6 +42,18 @@ TEST_F(Install, PutsHillrayItsManPageAndItsModuleUnderThePrefix) {
   EXPECT_NE(debug.find("file=" + (prefix / "lib").string()), std::string::npos) << debug.substr(0, 2000);
   EXPECT_EQ(debug.find("file=" HILLRAY_BUILD_DIR "/image/"), std::string::npos);
   EXPECT_TRUE(fs::exists(directory_ / "out.tif"));
+
+  // The other modules are installed beside it, and `view` (symbols into a pipe) takes the
+  // installed libchafa module.
+  EXPECT_TRUE(fs::exists(prefix / "lib" / "hillray" / "libhillray_chafa.so"));
+  if (cluster::builtWithMpi()) EXPECT_TRUE(fs::exists(prefix / "lib" / "hillray" / "libhillray_mpi.so"));
+  ASSERT_EQ(testing_support::runCommand("'" + hillray.string() + "' render scene.sdl --width 8 --height 6 -o out.png",
+                                        options).status, 0);
+  const CommandResult view = testing_support::runCommand("'" + hillray.string() + "' view out.png", options);
+  ASSERT_EQ(view.status, 0) << view.err;
+  EXPECT_NE(view.err.find("file=" + (prefix / "lib" / "hillray" / "libhillray_chafa.so").string()), std::string::npos)
+      << view.err.substr(0, 2000);
+  EXPECT_EQ(view.err.find("file=" HILLRAY_BUILD_DIR "/cli/"), std::string::npos);
 }
 
 }  // namespace
