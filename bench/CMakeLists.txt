@@ -19,4 +19,6 @@ target_compile_definitions(antialiasing_bench PRIVATE HILLRAY_SOURCE_DIR="${PROJ
 
 # hillray against raw Embree on the same rays (docs/tracing-speed.md); needs no Google Benchmark.
 add_executable(mesh_render_bench mesh_render_bench.cpp)
-target_link_libraries(mesh_render_bench PRIVATE hillray_render)
+# Raw Embree from the library itself, linked first: not through hillray's forwarding functions
+# (render/accel/embree_library.cpp), which the linker then leaves out.
+target_link_libraries(mesh_render_bench PRIVATE embree hillray_render)

@@ -26,6 +26,7 @@ add_library(hillray_render STATIC
   accel/bvh_builder.cpp
   accel/object_bvh.cpp
   accel/ray_box.cpp
+  accel/embree_library.cpp
   accel/embree_device.cpp
   accel/embree_bvh.cpp
   accel/embree_triangles.cpp
@@ -73,4 +74,12 @@ set_source_files_properties(
   textures/noise.cpp textures/turbulence.cpp textures/waves.cpp
   textures/noise_pattern_parameters.cpp textures/wood.cpp textures/marble.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads embree)
+target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
+# Embree and TBB cost about 1 ms of CPU at every process's start-up, and only scenes with a
+# triangle mesh use them: hillray_render takes Embree's headers but does not link it.
+# accel/embree_library.cpp defines the Embree functions hillray calls, each forwarding to
+# libembree3 opened by its soname the first time one is called. (A program that links `embree`
+# before hillray_render, as the mesh benchmark does, takes the library's own definitions.)
+target_include_directories(hillray_render SYSTEM PUBLIC $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
+set_source_files_properties(accel/embree_library.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HILLRAY_EMBREE_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:embree>\"")

@@ -1,8 +1,9 @@
-// What a hillray process loads: the binary names no Open MPI, libchafa, glib or OpenImageIO
-// library among those the dynamic loader binds at start-up (its DT_NEEDED entries), a plain
-// render loads none of them, and each comes in with its module when a job needs it: libchafa
-// when a picture is drawn, Open MPI when a render is distributed. A module that cannot be
-// loaded is an error naming the path tried, exit status 1 (docs/performance.md, "Start-up").
+// What a hillray process loads: the binary names no Open MPI, libchafa, glib, Embree, TBB or
+// OpenImageIO library among those the dynamic loader binds at start-up (its DT_NEEDED
+// entries), a plain render loads none of them, and each comes in when a job needs it: libchafa
+// (its module) when a picture is drawn, Open MPI (its module) when a render is distributed,
+// Embree and TBB when a scene has a triangle mesh. A module that cannot be loaded is an error
+// naming the path tried, exit status 1 (docs/performance.md, "Start-up").
 #include "cluster/mpi_world.hpp"
 #include "tests/cli/cli_test_support.hpp"
 #include "tests/support/elf_needed.hpp"
@@ -20,7 +21,8 @@ using testing_support::neededLibraries;
 
 // The libraries that must never be bound at start-up, as the dynamic loader names them.
 const std::vector<std::string> lazyLibraries = {"libmpi", "libopen-rte", "libopen-pal", "libhwloc", "libevent",
-                                                "libchafa", "libglib", "libpcre2", "libOpenImageIO"};
+                                                "libchafa", "libglib", "libpcre2", "libembree",
+                                                "libtbb", "libOpenImageIO"};
 
 bool names(const std::vector<std::string>& libraries, const std::string& prefix) {
   for (const std::string& library : libraries) {
@@ -29,7 +31,7 @@ bool names(const std::vector<std::string>& libraries, const std::string& prefix)
   return false;
 }
 
-TEST(StartUpLibraries, TheBinaryNeedsNoLibraryAModuleHolds) {
+TEST(StartUpLibraries, TheBinaryNeedsNoneOfTheLibrariesLoadedOnDemand) {
   const std::optional<std::vector<std::string>> needed = neededLibraries(readFile(HILLRAY_BINARY));
   ASSERT_TRUE(needed.has_value()) << HILLRAY_BINARY " is not a 64-bit ELF file with a dynamic section";
   EXPECT_TRUE(names(*needed, "libc.so")) << "the reader found no libc";
@@ -65,7 +67,7 @@ class StartUp : public CliTest {
   }
 };
 
-TEST_F(StartUp, APlainRenderLoadsNeitherModule) {
+TEST_F(StartUp, APlainRenderLoadsNoneOfThem) {
   write("scene.sdl", tinyScene);
   const CommandResult render = traced("render scene.sdl -o out.png --width 8 --height 6");
   ASSERT_EQ(render.status, 0) << render.err;
@@ -73,6 +75,17 @@ TEST_F(StartUp, APlainRenderLoadsNeitherModule) {
   for (const std::string& library : lazyLibraries) EXPECT_EQ(render.err.find(library), std::string::npos) << library;
   EXPECT_EQ(render.err.find("hillray_mpi"), std::string::npos);
   EXPECT_EQ(render.err.find("hillray_chafa"), std::string::npos);
+  EXPECT_TRUE(fs::exists(directory_ / "out.png"));
+}
+
+// Embree (and TBB, which it needs) is opened by the first triangle mesh: the teapot's patches
+// are triangulated into one.
+TEST_F(StartUp, ATriangleMeshLoadsEmbree) {
+  write("scene.sdl", "camera { eye 0 2 6 look 0 0 0 }\nlight 4 5 6 1 1 1\nteapot\n");
+  const CommandResult render = traced("render scene.sdl -o out.png --width 8 --height 6");
+  ASSERT_EQ(render.status, 0) << render.err;
+  EXPECT_NE(render.err.find("libembree3"), std::string::npos) << render.err.substr(0, 2000);
+  EXPECT_NE(render.err.find("libtbb"), std::string::npos);
   EXPECT_TRUE(fs::exists(directory_ / "out.png"));
 }
 
