@@ -54,6 +54,15 @@ add_dependencies(hillray_cli hillray_chafa)
 add_executable(hillray main.cpp terminal_options.cpp man_page.cpp)
 target_link_libraries(hillray PRIVATE hillray_cli CLI11::CLI11)
 install(TARGETS hillray RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# libstdc++ and libgcc linked into the binary: binding libstdc++.so (its 4000-odd symbol
+# relocations) was about 1 ms of every process's start-up, and once Embree, TBB, OpenImageIO,
+# Open MPI and libchafa are opened only when needed, nothing else at start-up needs it
+# (docs/performance.md, "Start-up"). The modules and Embree keep the shared libstdc++, loaded
+# with them: only C types cross to them (module_loader.hpp), so the two copies never meet.
+# Not in sanitizer or fuzz builds, whose runtimes expect the shared one.
+if(NOT HILLRAY_SANITIZE AND NOT HILLRAY_FUZZ)
+  target_link_options(hillray PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 # The man page, by help2man from `hillray --help`, with two include files: hillray.h2m (the
 # prose: DESCRIPTION, ENVIRONMENT, FILES, EXAMPLES, SEE ALSO) and the sections `hillray
