@@ -124,7 +124,11 @@ TEST_F(StartUp, AMissingMpiModuleIsAClearError) {
   EXPECT_FALSE(fs::exists(directory_ / "out.png"));
 }
 
-TEST_F(StartUp, ARenderUnderMpirunLoadsOpenMpiThroughItsModule) {
+// Named Distributed* as the MPI tests are: scripts/test-sanitizers runs those without leak
+// detection (Open MPI keeps allocations past MPI_Finalize in components it has unloaded).
+using DistributedStartUp = StartUp;
+
+TEST_F(DistributedStartUp, ARenderUnderMpirunLoadsOpenMpiThroughItsModule) {
   if (!cluster::builtWithMpi()) GTEST_SKIP() << "this build has no MPI (HILLRAY_MPI, docs/cluster.md)";
   write("scene.sdl", tinyScene);
   testing_support::CommandOptions options(directory_);
