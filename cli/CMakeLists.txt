@@ -35,13 +35,34 @@ add_library(hillray_cli STATIC
 )
 target_include_directories(hillray_cli PUBLIC ${HILLRAY_INCLUDE_ROOT})
 target_link_libraries(hillray_cli PUBLIC hillray_interpreter hillray_povray hillray_platform hillray_cluster)
-# Pictures in the terminal (cli/terminal_pictures.cpp): libchafa, found through pkg-config.
-target_link_libraries(hillray_cli PRIVATE PkgConfig::CHAFA)
+# Pictures in the terminal (cli/terminal_pictures.cpp) are drawn by libchafa (found through
+# pkg-config), which binds glib and pcre2 too at start-up: so hillray_cli does not link it. The
+# module hillray_chafa holds every libchafa call (chafa_module.cpp), and terminal_pictures.cpp
+# opens it the first time a picture is fitted or drawn (platform/module_loader.hpp), at the
+# build location compiled in or, installed, in PREFIX/lib/hillray.
+add_library(hillray_chafa MODULE chafa_module.cpp)
+target_include_directories(hillray_chafa PRIVATE ${HILLRAY_INCLUDE_ROOT})
+target_link_libraries(hillray_chafa PRIVATE PkgConfig::CHAFA)
+set_target_properties(hillray_chafa PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+install(TARGETS hillray_chafa LIBRARY DESTINATION ${HILLRAY_MODULE_INSTALL_DIR})
+set_source_files_properties(terminal_pictures.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HILLRAY_CHAFA_MODULE_PATH=\"$<TARGET_FILE:hillray_chafa>\";HILLRAY_MODULE_INSTALL_DIRECTORY=\"${HILLRAY_MODULE_FROM_BINDIR}\"")
+# Whatever links hillray_cli can load the module, so building it builds the module.
+add_dependencies(hillray_cli hillray_chafa)
 
 # main.cpp, terminal_options.cpp and man_page.cpp are the only files that know CLI11.
 add_executable(hillray main.cpp terminal_options.cpp man_page.cpp)
 target_link_libraries(hillray PRIVATE hillray_cli CLI11::CLI11)
 install(TARGETS hillray RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# libstdc++ and libgcc linked into the binary: binding libstdc++.so (its 4000-odd symbol
+# relocations) was about 1 ms of every process's start-up, and once Embree, TBB, OpenImageIO,
+# Open MPI and libchafa are opened only when needed, nothing else at start-up needs it
+# (docs/performance.md, "Start-up"). The modules and Embree keep the shared libstdc++, loaded
+# with them: only C types cross to them (module_loader.hpp), so the two copies never meet.
+# Not in sanitizer or fuzz builds, whose runtimes expect the shared one.
+if(NOT HILLRAY_SANITIZE AND NOT HILLRAY_FUZZ)
+  target_link_options(hillray PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 # The man page, by help2man from `hillray --help`, with two include files: hillray.h2m (the
 # prose: DESCRIPTION, ENVIRONMENT, FILES, EXAMPLES, SEE ALSO) and the sections `hillray
