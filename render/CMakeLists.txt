@@ -37,6 +37,7 @@ add_library(hillray_render STATIC
   textures/checkerboard.cpp
   textures/noise_lattice.cpp
   textures/noise.cpp
+  textures/noise_lanes.cpp
   textures/turbulence.cpp
   textures/waves.cpp
   textures/noise_pattern_parameters.cpp
@@ -70,7 +71,7 @@ endif()
 # no fused multiply-adds there, whatever the target (Debian's POV-Ray is built for plain x86-64,
 # which has none).
 set_source_files_properties(
-  textures/noise.cpp textures/turbulence.cpp textures/waves.cpp
+  textures/noise.cpp textures/noise_lanes.cpp textures/turbulence.cpp textures/waves.cpp
   textures/noise_pattern_parameters.cpp textures/wood.cpp textures/marble.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads embree)

@@ -2,25 +2,10 @@
 
 #include <emmintrin.h>
 
-#include <algorithm>
-
 #include "render/textures/noise_lattice.hpp"
 
 namespace hillray {
 namespace {
-
-// POV-Ray offsets lattice coordinates by 10000 before wrapping them into the hash's period,
-// so that small negative coordinates need no special case.
-constexpr unsigned latticeCoordinateOffset = 10000;
-// POV-Ray's floor for negative coordinates, (int)(x - (1 - 1e-10)): a coordinate less than
-// 1e-10 below an integer counts to the cell above it, its offset in the cell then a hair
-// below 0. Kept, as it decides which cell's corners are blended there (the blend is continuous
-// across cells, so this moves values by rounding errors only, but it moves them).
-constexpr double negativeCellTolerance = 1e-10;
-// The raw blend's range as POV-Ray's authors measured it, and the scale they map it to [0, 1]
-// with (their numbers; 0.48985582 is about 1 / (1.05242 + 0.988997)).
-constexpr double rawNoiseLowest = 1.05242;
-constexpr double rawNoiseToUnit = 0.48985582;
 
 // p's place along one axis: its cell's lower lattice coordinate (wrapped into the hash's
 // period), its offsets from the cell's two sides, and the smooth weight of the upper side and
@@ -48,12 +33,6 @@ LatticeAxis latticeAxis(double x) {
   axis.lowerWeight = 1 - axis.upperWeight;
   return axis;
 }
-
-// The hash of a lattice column (x, y), then the table slot of the point (x, y, z) on it.
-// Indices reach up to 2 * noiseHashPeriod - 1, which the table's second copy holds.
-unsigned hashAt(unsigned i) { return noiseHash[i]; }
-unsigned columnHash(unsigned x, unsigned y) { return hashAt(hashAt(x) ^ y); }
-unsigned latticeSlot(unsigned columnHash, unsigned z) { return hashAt(columnHash ^ z) & 0xFF; }
 
 // One lattice point's linear function at offsets (dx, dy, dz) from it: table entries from
 // `slot` on are its offset (halved) and gradient, summed in this order,
@@ -84,9 +63,6 @@ __m128d linearTerm(const CornerPair& c, __m128d dx, __m128d dy, __m128d dz) {
 double lowLane(__m128d v) { return _mm_cvtsd_f64(v); }
 double highLane(__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
 
-// The vector noise's y and z components read the table four and eight entries on.
-constexpr unsigned vectorComponentStride = 4;
-
 }  // namespace
 
 // The corners are summed in POV-Ray's order (floating-point addition does not commute with
@@ -100,13 +76,13 @@ double latticeNoise(const Point3& p) {
   const double wy[2] = {y.lowerWeight, y.upperWeight}, wz[2] = {z.lowerWeight, z.upperWeight};
   unsigned column[2][2];  // [y side][x side]
   for (unsigned j = 0; j < 2; ++j) {
-    for (unsigned i = 0; i < 2; ++i) column[j][i] = columnHash(x.index + i, y.index + j);
+    for (unsigned i = 0; i < 2; ++i) column[j][i] = noiseColumnHash(x.index + i, y.index + j);
   }
   double sum = 0.0;
   for (unsigned k = 0; k < 2; ++k) {
     for (unsigned j = 0; j < 2; ++j) {
-      const CornerPair corners = cornerPair(latticeSlot(column[j][0], z.index + k),
-                                            latticeSlot(column[j][1], z.index + k), 0);
+      const CornerPair corners = cornerPair(noiseLatticeSlot(column[j][0], z.index + k),
+                                            noiseLatticeSlot(column[j][1], z.index + k), 0);
       const __m128d weight = _mm_mul_pd(_mm_mul_pd(wx, _mm_set1_pd(wy[j])), _mm_set1_pd(wz[k]));
       const __m128d term = _mm_mul_pd(
           weight, linearTerm(corners, dx, _mm_set1_pd(dy[j]), _mm_set1_pd(dz[k])));
@@ -114,9 +90,7 @@ double latticeNoise(const Point3& p) {
       sum += highLane(term);
     }
   }
-  sum += rawNoiseLowest;
-  sum *= rawNoiseToUnit;
-  return std::clamp(sum, 0.0, 1.0);
+  return rangeCorrectedNoise(sum);
 }
 
 // POV-Ray's vector noise sums its corners in another order: 000, 100, 110, 010, 011, 111,
@@ -137,8 +111,9 @@ Vec3 latticeNoiseVector(const Point3& p) {
   Vec3 sum(0.0);
   for (const Pair& pair : pairs) {
     const unsigned first = pair.firstX, second = 1 - pair.firstX;
-    const unsigned slotA = latticeSlot(columnHash(x.index + first, y.index + pair.j), z.index + pair.k);
-    const unsigned slotB = latticeSlot(columnHash(x.index + second, y.index + pair.j), z.index + pair.k);
+    const unsigned y0 = y.index + pair.j, z0 = z.index + pair.k;
+    const unsigned slotA = noiseLatticeSlot(noiseColumnHash(x.index + first, y0), z0);
+    const unsigned slotB = noiseLatticeSlot(noiseColumnHash(x.index + second, y0), z0);
     const __m128d dx = first == 0 ? dxFirst0 : dxFirst1;
     const __m128d wx = first == 0 ? wxFirst0 : wxFirst1;
     const __m128d weight =

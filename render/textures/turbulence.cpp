@@ -1,36 +1,54 @@
 #include "render/textures/turbulence.hpp"
 
 #include <algorithm>
+#include <array>
 
-#include "render/textures/noise.hpp"
+#include "render/textures/noise_lanes.hpp"
 
 namespace hillray {
 namespace {
 
+// The octaves' points, lambda^i p (i = 0 ... octaves - 1), the frequency made as POV-Ray makes
+// it (a product of lambdas, exact powers of two here).
+std::array<Point3, turbulenceOctaves> octavePoints(const Point3& p) {
+  std::array<Point3, turbulenceOctaves> points;
+  points[0] = p;
+  double frequency = turbulenceLambda;
+  for (int octave = 1; octave < turbulenceOctaves; ++octave) {
+    points[octave] = p * frequency;
+    frequency *= turbulenceLambda;
+  }
+  return points;
+}
+
 // noise_generator 2 centres its noise for turbulence as 2 n - 0.5 (POV-Ray's constants).
-double centredNoise(const Point3& p) { return 2.0 * latticeNoise(p) - 0.5; }
+double centred(double noise) { return 2.0 * noise - 0.5; }
 
 }  // namespace
 
+// The octaves' noises are independent of one another: they are taken at once, a point to a
+// lane (render/textures/noise_lanes.hpp), then summed in POV-Ray's order.
 double turbulence(const Point3& p) {
-  double value = std::clamp(centredNoise(p), 0.0, 1.0);
-  double frequency = turbulenceLambda;
+  const std::array<Point3, turbulenceOctaves> points = octavePoints(p);
+  std::array<double, turbulenceOctaves> noise;
+  latticeNoiseAtPoints(points, noise);
+  double value = std::clamp(centred(noise[0]), 0.0, 1.0);
   double weight = turbulenceOmega;
-  for (int octave = 2; octave <= turbulenceOctaves; ++octave) {
-    value += weight * centredNoise(p * frequency);
-    frequency *= turbulenceLambda;
+  for (int octave = 1; octave < turbulenceOctaves; ++octave) {
+    value += weight * centred(noise[octave]);
     weight *= turbulenceOmega;
   }
   return value;
 }
 
 Vec3 turbulenceVector(const Point3& p) {
-  Vec3 value = latticeNoiseVector(p);
-  double frequency = turbulenceLambda;
+  const std::array<Point3, turbulenceOctaves> points = octavePoints(p);
+  std::array<Vec3, turbulenceOctaves> noise;
+  latticeNoiseVectorAtPoints(points, noise);
+  Vec3 value = noise[0];
   double weight = turbulenceOmega;
-  for (int octave = 2; octave <= turbulenceOctaves; ++octave) {
-    value += weight * latticeNoiseVector(p * frequency);
-    frequency *= turbulenceLambda;
+  for (int octave = 1; octave < turbulenceOctaves; ++octave) {
+    value += weight * noise[octave];
     weight *= turbulenceOmega;
   }
   return value;

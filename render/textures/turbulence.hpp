@@ -10,6 +10,9 @@
 //   in [0, 2]. `marble` adds turbulence times its amount to x.
 // * turbulenceVector(p): the same sum of the vector noise, sum of omega^i N(lambda^i p)
 //   (N = latticeNoiseVector). `wood` displaces its point by it.
+//
+// The octaves' noises are taken at once, a point to a lane (render/textures/noise_lanes.hpp),
+// the same values as one call after another, then summed in POV-Ray's order.
 
 #include "render/geometry.hpp"
 

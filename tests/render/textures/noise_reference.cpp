@@ -1,12 +1,15 @@
 // The lattice noise as render/textures/noise.cpp computed it before its pairs of corners were
 // taken two at a time in SSE2 registers (one corner at a time, in plain double arithmetic):
-// kept as the reference the faster code is compared with bit for bit (noise_test.cpp).
+// kept as the reference the faster code is compared with bit for bit (noise_test.cpp). And
+// turbulence as render/textures/turbulence.cpp computed it before it took its octaves' noises
+// at once (noise_lanes.hpp): one octave after another, each its own noise call.
 #include "tests/render/textures/noise_reference.hpp"
 
 #include <algorithm>
 #include <limits>
 
 #include "render/textures/noise_lattice.hpp"
+#include "render/textures/turbulence.hpp"
 
 namespace hillray::noise_reference {
 namespace {
@@ -133,6 +136,30 @@ Vec3 latticeNoiseVector(const Point3& p) {
     }
   }
   return sum;
+}
+
+double turbulence(const Point3& p) {
+  double value = std::clamp(2.0 * latticeNoise(p) - 0.5, 0.0, 1.0);
+  double frequency = turbulenceLambda;
+  double weight = turbulenceOmega;
+  for (int octave = 2; octave <= turbulenceOctaves; ++octave) {
+    value += weight * (2.0 * latticeNoise(p * frequency) - 0.5);
+    frequency *= turbulenceLambda;
+    weight *= turbulenceOmega;
+  }
+  return value;
+}
+
+Vec3 turbulenceVector(const Point3& p) {
+  Vec3 value = latticeNoiseVector(p);
+  double frequency = turbulenceLambda;
+  double weight = turbulenceOmega;
+  for (int octave = 2; octave <= turbulenceOctaves; ++octave) {
+    value += weight * latticeNoiseVector(p * frequency);
+    frequency *= turbulenceLambda;
+    weight *= turbulenceOmega;
+  }
+  return value;
 }
 
 }  // namespace hillray::noise_reference

@@ -19,12 +19,15 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
 
+#include "render/cpu_features.hpp"
 #include "render/textures/marble.hpp"
+#include "render/textures/noise_lanes.hpp"
 #include "render/textures/noise_lattice.hpp"
 #include "render/textures/turbulence.hpp"
 #include "render/textures/waves.hpp"
@@ -157,39 +160,111 @@ bool sameBitsOrBothNan(double a, double b) {
 
 // The noises two corners at a time in SSE2 lanes (noise.cpp) against one corner at a time
 // (noise_reference.cpp, the code they replaced): the same doubles, bit for bit, on 1.2 million
-// random points of every kind: near the origin, far out (past the lattice's period, past
-// int's range), within 1e-16 to 1e-9 of integers on either side (where the cell choice and
-// its tolerance decide), signed zeros, subnormals, infinities and NaN.
-TEST(NoiseTest, PairsOfCornersInSse2AreTheOneAtATimeNoiseBitForBit) {
-  std::mt19937_64 random(2026);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::uniform_int_distribution<int> kind(0, 7);
-  const double specials[] = {0.0, -0.0, 1e-310, -1e-310, std::numeric_limits<double>::infinity(),
-                             -std::numeric_limits<double>::infinity(), std::nan(""), 4096.0,
-                             -4096.0, 2147483647.5, -2147483649.5, 1e-10, -1e-10};
-  const auto coordinate = [&]() -> double {
-    switch (kind(random)) {
-      case 0: return unit(random) * 3.0;
-      case 1: return unit(random) * 5000.0;
-      case 2: return unit(random) * 1e6;
-      case 3: return unit(random) * 1e12;
-      case 4: return std::round(unit(random) * 50.0) + unit(random) * std::pow(10.0, -9.0 - 7.0 * std::abs(unit(random)));
-      case 5: return std::round(unit(random) * 50.0) - 1e-10 + unit(random) * 1e-12;
-      case 6: return specials[std::size_t(std::abs(unit(random)) * 12.999)];
-      default: return unit(random) * 0.5 + 0.5;
+// random points of every kind.
+// Random coordinates of every kind: near the origin, far out (past the lattice's period, past
+// int's range), within 1e-16 to 1e-9 of integers on either side (where the cell choice and its
+// tolerance decide), signed zeros, subnormals, infinities and NaN.
+class NoiseCoordinates {
+ public:
+  explicit NoiseCoordinates(std::uint64_t seed) : random_(seed) {}
+
+  double operator()() {
+    switch (kind_(random_)) {
+      case 0: return unit() * 3.0;
+      case 1: return unit() * 5000.0;
+      case 2: return unit() * 1e6;
+      case 3: return unit() * 1e12;
+      case 4: return std::round(unit() * 50.0) + unit() * std::pow(10.0, -9.0 - 7.0 * std::abs(unit()));
+      case 5: return std::round(unit() * 50.0) - 1e-10 + unit() * 1e-12;
+      case 6: return specials_[std::size_t(std::abs(unit()) * 12.999)];
+      default: return unit() * 0.5 + 0.5;
     }
-  };
+  }
+  Point3 point() {
+    const double x = (*this)(), y = (*this)();
+    return Point3(x, y, (*this)());
+  }
+
+ private:
+  double unit() { return unit_(random_); }
+
+  std::mt19937_64 random_;
+  std::uniform_real_distribution<double> unit_{-1.0, 1.0};
+  std::uniform_int_distribution<int> kind_{0, 7};
+  const double specials_[13] = {0.0, -0.0, 1e-310, -1e-310, std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(), std::nan(""), 4096.0,
+                                -4096.0, 2147483647.5, -2147483649.5, 1e-10, -1e-10};
+};
+
+bool sameBitsOrBothNan(const Vec3& a, const Vec3& b) {
+  return sameBitsOrBothNan(a.x, b.x) && sameBitsOrBothNan(a.y, b.y) && sameBitsOrBothNan(a.z, b.z);
+}
+
+TEST(NoiseTest, PairsOfCornersInSse2AreTheOneAtATimeNoiseBitForBit) {
+  NoiseCoordinates coordinate(2026);
   int scalarDiffer = 0, vectorDiffer = 0;
   for (int i = 0; i < 1200000; ++i) {
-    const Point3 p(coordinate(), coordinate(), coordinate());
+    const Point3 p = coordinate.point();
     if (!sameBitsOrBothNan(latticeNoise(p), noise_reference::latticeNoise(p))) ++scalarDiffer;
-    const Vec3 v = latticeNoiseVector(p), w = noise_reference::latticeNoiseVector(p);
-    if (!sameBitsOrBothNan(v.x, w.x) || !sameBitsOrBothNan(v.y, w.y) ||
-        !sameBitsOrBothNan(v.z, w.z)) {
+    if (!sameBitsOrBothNan(latticeNoiseVector(p), noise_reference::latticeNoiseVector(p))) {
       ++vectorDiffer;
     }
   }
   EXPECT_EQ(scalarDiffer, 0);
+  EXPECT_EQ(vectorDiffer, 0);
+}
+
+// The noises a point to a lane (noise_lanes.hpp), two to an SSE2 register and four to an AVX
+// register, against one corner at a time (noise_reference.cpp): bit for bit on 600 000 random
+// points of every kind, in runs of 1 to 9 points (each width's remainders).
+TEST(NoiseLanesTest, PointsInLanesAreTheOneAtATimeNoiseBitForBit) {
+  NoiseCoordinates coordinate(2027);
+  const bool avx = processorHasAvx();
+  if (!avx) std::printf("note: no AVX here; only the two-lane forms are checked\n");
+  int differ[4] = {};  // noise two, four; vector two, four
+  int points = 0;
+  for (int run = 0; points < 600000; ++run) {
+    const std::size_t n = 1 + run % 9;
+    std::vector<Point3> p(n);
+    for (Point3& q : p) q = coordinate.point();
+    points += static_cast<int>(n);
+    std::vector<double> noise(n);
+    std::vector<Vec3> vectors(n);
+    noise_lanes::noiseTwoAtATime(p, noise);
+    noise_lanes::vectorTwoAtATime(p, vectors);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!sameBitsOrBothNan(noise[i], noise_reference::latticeNoise(p[i]))) ++differ[0];
+      if (!sameBitsOrBothNan(vectors[i], noise_reference::latticeNoiseVector(p[i]))) ++differ[2];
+    }
+    if (!avx) continue;
+    noise_lanes::noiseFourAtATime(p, noise);
+    noise_lanes::vectorFourAtATime(p, vectors);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!sameBitsOrBothNan(noise[i], noise_reference::latticeNoise(p[i]))) ++differ[1];
+      if (!sameBitsOrBothNan(vectors[i], noise_reference::latticeNoiseVector(p[i]))) ++differ[3];
+    }
+  }
+  EXPECT_EQ(differ[0], 0) << "noise, two at a time";
+  EXPECT_EQ(differ[1], 0) << "noise, four at a time";
+  EXPECT_EQ(differ[2], 0) << "vector noise, two at a time";
+  EXPECT_EQ(differ[3], 0) << "vector noise, four at a time";
+}
+
+// Turbulence with its octaves' noises in lanes against the octaves' loop of one-corner noises:
+// bit for bit on 200 000 random points of every kind (the octaves' points past int's range and
+// overflowing to infinity among them).
+TEST(NoiseLanesTest, TurbulenceIsTheOctaveLoopBitForBit) {
+  NoiseCoordinates coordinate(2028);
+  int differ = 0, vectorDiffer = 0;
+  for (int i = 0; i < 200000; ++i) {
+    Point3 p = coordinate.point();
+    if (i % 97 == 0) p *= 1e307;  // octaves past the largest double
+    if (!sameBitsOrBothNan(turbulence(p), noise_reference::turbulence(p))) ++differ;
+    if (!sameBitsOrBothNan(turbulenceVector(p), noise_reference::turbulenceVector(p))) {
+      ++vectorDiffer;
+    }
+  }
+  EXPECT_EQ(differ, 0);
   EXPECT_EQ(vectorDiffer, 0);
 }
 

@@ -1,0 +1,270 @@
+#include "render/textures/noise_lanes.hpp"
+
+#include <immintrin.h>
+
+#include <cassert>
+
+#include "render/cpu_features.hpp"
+#include "render/textures/noise.hpp"
+#include "render/textures/noise_lattice.hpp"
+
+namespace hillray {
+namespace {
+
+// The corners (x, y, z sides i, j, k) are numbered c = i + 2 j + 4 k. The orders in which the
+// two noises sum them (POV-Ray's; noise.cpp):
+constexpr unsigned noiseOrder[8] = {0, 1, 2, 3, 4, 5, 6, 7};  // 000 100 010 110 001 101 011 111
+constexpr unsigned vectorOrder[8] = {0, 1, 3, 2, 6, 7, 5, 4};  // 000 100 110 010 011 111 101 001
+
+// The table slots of one point's eight corners, by corner number.
+void cornerSlots(unsigned x, unsigned y, unsigned z, unsigned slots[8]) {
+  for (unsigned j = 0; j < 2; ++j) {
+    for (unsigned i = 0; i < 2; ++i) {
+      const unsigned column = noiseColumnHash(x + i, y + j);
+      slots[i + 2 * j] = noiseLatticeSlot(column, z);
+      slots[i + 2 * j + 4] = noiseLatticeSlot(column, z + 1);
+    }
+  }
+}
+
+// ---- two points at a time (SSE2) ----
+
+// The points' place along one axis, a point to a lane: offsets from the cell's lower and upper
+// sides (d[0] = below, d[1] = above) and the sides' smooth weights (w[0] lower, w[1] upper),
+// as latticeAxis (noise.cpp) computes them; the wrapped lattice coordinate of each lane.
+struct AxisTwo {
+  __m128d d[2], w[2];
+  unsigned index[2];
+};
+
+AxisTwo axisTwo(__m128d x) {
+  // x >= 0 ? x : x - (1 - tolerance), as a mask (NaN takes the second form, as it does there).
+  const __m128d nonNegative = _mm_cmpge_pd(x, _mm_setzero_pd());
+  const __m128d lowered = _mm_sub_pd(x, _mm_set1_pd(1.0 - negativeCellTolerance));
+  const __m128d shifted = _mm_or_pd(_mm_and_pd(nonNegative, x), _mm_andnot_pd(nonNegative, lowered));
+  // cvttpd2dq: cvttsd2si's truncation and its INT_MIN for NaN and values outside int's range.
+  const __m128i cell = _mm_cvttpd_epi32(shifted);
+  AxisTwo axis;
+  const __m128d below = _mm_sub_pd(x, _mm_cvtepi32_pd(cell));
+  axis.d[0] = below;
+  axis.d[1] = _mm_sub_pd(below, _mm_set1_pd(1.0));
+  const __m128d upper = _mm_mul_pd(_mm_mul_pd(below, below),
+                                   _mm_sub_pd(_mm_set1_pd(3.0), _mm_mul_pd(_mm_set1_pd(2.0), below)));
+  axis.w[0] = _mm_sub_pd(_mm_set1_pd(1.0), upper);
+  axis.w[1] = upper;
+  const __m128i index =
+      _mm_and_si128(_mm_add_epi32(cell, _mm_set1_epi32(static_cast<int>(latticeCoordinateOffset))),
+                    _mm_set1_epi32(noiseHashPeriod - 1));
+  axis.index[0] = static_cast<unsigned>(_mm_cvtsi128_si32(index));
+  axis.index[1] = static_cast<unsigned>(_mm_cvtsi128_si32(_mm_srli_si128(index, 4)));
+  return axis;
+}
+
+struct CellTwo {
+  AxisTwo x, y, z;
+  unsigned slots[8][2];  // [corner][lane]
+
+  CellTwo(const Point3& a, const Point3& b)
+      : x(axisTwo(_mm_set_pd(b.x, a.x))), y(axisTwo(_mm_set_pd(b.y, a.y))),
+        z(axisTwo(_mm_set_pd(b.z, a.z))) {
+    for (unsigned lane = 0; lane < 2; ++lane) {
+      unsigned s[8];
+      cornerSlots(x.index[lane], y.index[lane], z.index[lane], s);
+      for (unsigned c = 0; c < 8; ++c) slots[c][lane] = s[c];
+    }
+  }
+
+  // Corner c's weight, (wx wy) wz.
+  __m128d weight(unsigned c) const {
+    return _mm_mul_pd(_mm_mul_pd(x.w[c & 1], y.w[(c >> 1) & 1]), z.w[c >> 2]);
+  }
+
+  // Corner c's linear function, ((v0 * 0.5 + v1 dx) + v2 dy) + v3 dz, with the table entries
+  // from its slot plus `offset` on.
+  __m128d linear(unsigned c, unsigned offset) const {
+    const double* v = noiseLatticeValues.data() + offset;
+    const __m128d a01 = _mm_loadu_pd(v + slots[c][0]), a23 = _mm_loadu_pd(v + slots[c][0] + 2);
+    const __m128d b01 = _mm_loadu_pd(v + slots[c][1]), b23 = _mm_loadu_pd(v + slots[c][1] + 2);
+    __m128d sum = _mm_add_pd(_mm_mul_pd(_mm_unpacklo_pd(a01, b01), _mm_set1_pd(0.5)),
+                             _mm_mul_pd(_mm_unpackhi_pd(a01, b01), x.d[c & 1]));
+    sum = _mm_add_pd(sum, _mm_mul_pd(_mm_unpacklo_pd(a23, b23), y.d[(c >> 1) & 1]));
+    return _mm_add_pd(sum, _mm_mul_pd(_mm_unpackhi_pd(a23, b23), z.d[c >> 2]));
+  }
+};
+
+void noiseTwo(const Point3& a, const Point3& b, double* out) {
+  const CellTwo cell(a, b);
+  __m128d sum = _mm_setzero_pd();
+  for (unsigned c : noiseOrder) sum = _mm_add_pd(sum, _mm_mul_pd(cell.weight(c), cell.linear(c, 0)));
+  double lanes[2];
+  _mm_storeu_pd(lanes, sum);
+  out[0] = rangeCorrectedNoise(lanes[0]);
+  out[1] = rangeCorrectedNoise(lanes[1]);
+}
+
+void vectorTwo(const Point3& a, const Point3& b, Vec3* out) {
+  const CellTwo cell(a, b);
+  __m128d sum[3] = {_mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd()};
+  for (unsigned c : vectorOrder) {
+    const __m128d weight = cell.weight(c);
+    for (unsigned axis = 0; axis < 3; ++axis) {
+      sum[axis] = _mm_add_pd(sum[axis],
+                             _mm_mul_pd(weight, cell.linear(c, axis * vectorComponentStride)));
+    }
+  }
+  double lanes[3][2];
+  for (unsigned axis = 0; axis < 3; ++axis) _mm_storeu_pd(lanes[axis], sum[axis]);
+  out[0] = Vec3(lanes[0][0], lanes[1][0], lanes[2][0]);
+  out[1] = Vec3(lanes[0][1], lanes[1][1], lanes[2][1]);
+}
+
+// ---- four points at a time (AVX) ----
+
+struct AxisFour {
+  __m256d d[2], w[2];
+  unsigned index[4];
+};
+
+__attribute__((target("avx"))) AxisFour axisFour(__m256d x) {
+  const __m256d nonNegative = _mm256_cmp_pd(x, _mm256_setzero_pd(), _CMP_GE_OQ);
+  const __m256d lowered = _mm256_sub_pd(x, _mm256_set1_pd(1.0 - negativeCellTolerance));
+  const __m256d shifted = _mm256_blendv_pd(lowered, x, nonNegative);
+  const __m128i cell = _mm256_cvttpd_epi32(shifted);
+  AxisFour axis;
+  const __m256d below = _mm256_sub_pd(x, _mm256_cvtepi32_pd(cell));
+  axis.d[0] = below;
+  axis.d[1] = _mm256_sub_pd(below, _mm256_set1_pd(1.0));
+  const __m256d upper = _mm256_mul_pd(
+      _mm256_mul_pd(below, below),
+      _mm256_sub_pd(_mm256_set1_pd(3.0), _mm256_mul_pd(_mm256_set1_pd(2.0), below)));
+  axis.w[0] = _mm256_sub_pd(_mm256_set1_pd(1.0), upper);
+  axis.w[1] = upper;
+  const __m128i index =
+      _mm_and_si128(_mm_add_epi32(cell, _mm_set1_epi32(static_cast<int>(latticeCoordinateOffset))),
+                    _mm_set1_epi32(noiseHashPeriod - 1));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(axis.index), index);
+  return axis;
+}
+
+__attribute__((target("avx"))) __m256d axisLanesFour(const Point3* p, unsigned axis) {
+  return _mm256_set_pd(p[3][axis], p[2][axis], p[1][axis], p[0][axis]);
+}
+
+// Two doubles from `low` in the low half, two from `high` in the high half.
+__attribute__((target("avx"))) __m256d loadHalves(const double* low, const double* high) {
+  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(low)), _mm_loadu_pd(high), 1);
+}
+
+struct CellFour {
+  AxisFour x, y, z;
+  unsigned slots[8][4];  // [corner][lane]
+
+  __attribute__((target("avx"))) explicit CellFour(const Point3* p)
+      : x(axisFour(axisLanesFour(p, 0))), y(axisFour(axisLanesFour(p, 1))),
+        z(axisFour(axisLanesFour(p, 2))) {
+    for (unsigned lane = 0; lane < 4; ++lane) {
+      unsigned s[8];
+      cornerSlots(x.index[lane], y.index[lane], z.index[lane], s);
+      for (unsigned c = 0; c < 8; ++c) slots[c][lane] = s[c];
+    }
+  }
+
+  __attribute__((target("avx"))) __m256d weight(unsigned c) const {
+    return _mm256_mul_pd(_mm256_mul_pd(x.w[c & 1], y.w[(c >> 1) & 1]), z.w[c >> 2]);
+  }
+
+  // The four lanes' table rows transposed: rows r0..r3 (four entries each) loaded as halves
+  // t0 = (r0[0..1], r2[0..1]), t1 = (r1[0..1], r3[0..1]) and t2, t3 the same of entries 2..3,
+  // whose unpacks are the columns (r0[e], r1[e], r2[e], r3[e]).
+  __attribute__((target("avx"))) __m256d linear(unsigned c, unsigned offset) const {
+    const double* v = noiseLatticeValues.data() + offset;
+    const unsigned* s = slots[c];
+    const __m256d t0 = loadHalves(v + s[0], v + s[2]), t1 = loadHalves(v + s[1], v + s[3]);
+    const __m256d t2 = loadHalves(v + s[0] + 2, v + s[2] + 2);
+    const __m256d t3 = loadHalves(v + s[1] + 2, v + s[3] + 2);
+    __m256d sum = _mm256_add_pd(_mm256_mul_pd(_mm256_unpacklo_pd(t0, t1), _mm256_set1_pd(0.5)),
+                                _mm256_mul_pd(_mm256_unpackhi_pd(t0, t1), x.d[c & 1]));
+    sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_unpacklo_pd(t2, t3), y.d[(c >> 1) & 1]));
+    return _mm256_add_pd(sum, _mm256_mul_pd(_mm256_unpackhi_pd(t2, t3), z.d[c >> 2]));
+  }
+};
+
+__attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
+  const CellFour cell(p);
+  __m256d sum = _mm256_setzero_pd();
+  for (unsigned c : noiseOrder) {
+    sum = _mm256_add_pd(sum, _mm256_mul_pd(cell.weight(c), cell.linear(c, 0)));
+  }
+  double lanes[4];
+  _mm256_storeu_pd(lanes, sum);
+  for (unsigned lane = 0; lane < 4; ++lane) out[lane] = rangeCorrectedNoise(lanes[lane]);
+}
+
+__attribute__((target("avx"))) void vectorFour(const Point3* p, Vec3* out) {
+  const CellFour cell(p);
+  __m256d sum[3] = {_mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd()};
+  for (unsigned c : vectorOrder) {
+    const __m256d weight = cell.weight(c);
+    for (unsigned axis = 0; axis < 3; ++axis) {
+      sum[axis] = _mm256_add_pd(
+          sum[axis], _mm256_mul_pd(weight, cell.linear(c, axis * vectorComponentStride)));
+    }
+  }
+  double lanes[3][4];
+  for (unsigned axis = 0; axis < 3; ++axis) _mm256_storeu_pd(lanes[axis], sum[axis]);
+  for (unsigned lane = 0; lane < 4; ++lane) {
+    out[lane] = Vec3(lanes[0][lane], lanes[1][lane], lanes[2][lane]);
+  }
+}
+
+}  // namespace
+
+namespace noise_lanes {
+
+void noiseTwoAtATime(std::span<const Point3> points, std::span<double> noise) {
+  assert(points.size() == noise.size());
+  std::size_t i = 0;
+  for (; i + 2 <= points.size(); i += 2) noiseTwo(points[i], points[i + 1], &noise[i]);
+  if (i < points.size()) noise[i] = latticeNoise(points[i]);
+}
+
+void noiseFourAtATime(std::span<const Point3> points, std::span<double> noise) {
+  assert(points.size() == noise.size());
+  std::size_t i = 0;
+  for (; i + 4 <= points.size(); i += 4) noiseFour(&points[i], &noise[i]);
+  noiseTwoAtATime(points.subspan(i), noise.subspan(i));
+}
+
+void vectorTwoAtATime(std::span<const Point3> points, std::span<Vec3> vectors) {
+  assert(points.size() == vectors.size());
+  std::size_t i = 0;
+  for (; i + 2 <= points.size(); i += 2) vectorTwo(points[i], points[i + 1], &vectors[i]);
+  if (i < points.size()) vectors[i] = latticeNoiseVector(points[i]);
+}
+
+void vectorFourAtATime(std::span<const Point3> points, std::span<Vec3> vectors) {
+  assert(points.size() == vectors.size());
+  std::size_t i = 0;
+  for (; i + 4 <= points.size(); i += 4) vectorFour(&points[i], &vectors[i]);
+  vectorTwoAtATime(points.subspan(i), vectors.subspan(i));
+}
+
+}  // namespace noise_lanes
+
+void latticeNoiseAtPoints(std::span<const Point3> points, std::span<double> noise) {
+  if (processorHasAvx()) {
+    noise_lanes::noiseFourAtATime(points, noise);
+  } else {
+    noise_lanes::noiseTwoAtATime(points, noise);
+  }
+}
+
+void latticeNoiseVectorAtPoints(std::span<const Point3> points, std::span<Vec3> vectors) {
+  if (processorHasAvx()) {
+    noise_lanes::vectorFourAtATime(points, vectors);
+  } else {
+    noise_lanes::vectorTwoAtATime(points, vectors);
+  }
+}
+
+}  // namespace hillray

@@ -1,0 +1,34 @@
+#pragma once
+// The lattice noises of render/textures/noise.hpp at several points at once: each point in a
+// lane of its own, four to an AVX register where the processor has AVX (chosen at run time,
+// render/cpu_features.hpp), two to an SSE2 register otherwise. Turbulence
+// (render/textures/turbulence.hpp) takes its six octaves' noises this way.
+//
+// Each lane does the single point's arithmetic (latticeNoise, latticeNoiseVector), the same
+// multiplications and additions of the same doubles in the same order, its eight corners
+// summed in POV-Ray's order; SIMD arithmetic on doubles rounds as scalar arithmetic does and
+// no operation is fused (render/CMakeLists.txt builds the noise without contraction), so every
+// value is the single point's to the last bit. What the lanes save is the per-point work that
+// did not vectorise across a point's corners: the cell and the smooth weights along each axis,
+// and the sums' lane-by-lane extraction.
+
+#include <span>
+
+#include "render/geometry.hpp"
+
+namespace hillray {
+
+// noise[i] = latticeNoise(points[i]) and vectors[i] = latticeNoiseVector(points[i]), bit for
+// bit; the spans have the same length (any).
+void latticeNoiseAtPoints(std::span<const Point3> points, std::span<double> noise);
+void latticeNoiseVectorAtPoints(std::span<const Point3> points, std::span<Vec3> vectors);
+
+// The two widths on their own, for the tests (the four-lane forms need a processor with AVX).
+namespace noise_lanes {
+void noiseTwoAtATime(std::span<const Point3> points, std::span<double> noise);
+void noiseFourAtATime(std::span<const Point3> points, std::span<double> noise);
+void vectorTwoAtATime(std::span<const Point3> points, std::span<Vec3> vectors);
+void vectorFourAtATime(std::span<const Point3> points, std::span<Vec3> vectors);
+}  // namespace noise_lanes
+
+}  // namespace hillray
