@@ -38,10 +38,12 @@ struct AxisTwo {
 };
 
 AxisTwo axisTwo(__m128d x) {
-  // x >= 0 ? x : x - (1 - tolerance), as a mask (NaN takes the second form, as it does there).
+  // x >= 0 ? x : x - (1 - tolerance), as x minus a masked amount: x - (+0) is x itself, for
+  // -0, infinities and NaN too (NaN takes the second form, as it does there; NaN either way).
+  // Without a select, which GCC may turn into a branch per lane.
   const __m128d nonNegative = _mm_cmpge_pd(x, _mm_setzero_pd());
-  const __m128d lowered = _mm_sub_pd(x, _mm_set1_pd(1.0 - negativeCellTolerance));
-  const __m128d shifted = _mm_or_pd(_mm_and_pd(nonNegative, x), _mm_andnot_pd(nonNegative, lowered));
+  const __m128d shifted =
+      _mm_sub_pd(x, _mm_andnot_pd(nonNegative, _mm_set1_pd(1.0 - negativeCellTolerance)));
   // cvttpd2dq: cvttsd2si's truncation and its INT_MIN for NaN and values outside int's range.
   const __m128i cell = _mm_cvttpd_epi32(shifted);
   AxisTwo axis;
@@ -95,6 +97,7 @@ struct CellTwo {
 void noiseTwo(const Point3& a, const Point3& b, double* out) {
   const CellTwo cell(a, b);
   __m128d sum = _mm_setzero_pd();
+#pragma GCC unroll 8
   for (unsigned c : noiseOrder) sum = _mm_add_pd(sum, _mm_mul_pd(cell.weight(c), cell.linear(c, 0)));
   double lanes[2];
   _mm_storeu_pd(lanes, sum);
@@ -105,6 +108,7 @@ void noiseTwo(const Point3& a, const Point3& b, double* out) {
 void vectorTwo(const Point3& a, const Point3& b, Vec3* out) {
   const CellTwo cell(a, b);
   __m128d sum[3] = {_mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd()};
+#pragma GCC unroll 8
   for (unsigned c : vectorOrder) {
     const __m128d weight = cell.weight(c);
     for (unsigned axis = 0; axis < 3; ++axis) {
@@ -127,8 +131,8 @@ struct AxisFour {
 
 __attribute__((target("avx"))) AxisFour axisFour(__m256d x) {
   const __m256d nonNegative = _mm256_cmp_pd(x, _mm256_setzero_pd(), _CMP_GE_OQ);
-  const __m256d lowered = _mm256_sub_pd(x, _mm256_set1_pd(1.0 - negativeCellTolerance));
-  const __m256d shifted = _mm256_blendv_pd(lowered, x, nonNegative);
+  const __m256d shifted =
+      _mm256_sub_pd(x, _mm256_andnot_pd(nonNegative, _mm256_set1_pd(1.0 - negativeCellTolerance)));
   const __m128i cell = _mm256_cvttpd_epi32(shifted);
   AxisFour axis;
   const __m256d below = _mm256_sub_pd(x, _mm256_cvtepi32_pd(cell));
@@ -146,12 +150,12 @@ __attribute__((target("avx"))) AxisFour axisFour(__m256d x) {
   return axis;
 }
 
-__attribute__((target("avx"))) __m256d axisLanesFour(const Point3* p, unsigned axis) {
+__attribute__((target("avx"), always_inline)) inline __m256d axisLanesFour(const Point3* p, unsigned axis) {
   return _mm256_set_pd(p[3][axis], p[2][axis], p[1][axis], p[0][axis]);
 }
 
 // Two doubles from `low` in the low half, two from `high` in the high half.
-__attribute__((target("avx"))) __m256d loadHalves(const double* low, const double* high) {
+__attribute__((target("avx"), always_inline)) inline __m256d loadHalves(const double* low, const double* high) {
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(low)), _mm_loadu_pd(high), 1);
 }
 
@@ -192,6 +196,7 @@ struct CellFour {
 __attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
   const CellFour cell(p);
   __m256d sum = _mm256_setzero_pd();
+#pragma GCC unroll 8
   for (unsigned c : noiseOrder) {
     sum = _mm256_add_pd(sum, _mm256_mul_pd(cell.weight(c), cell.linear(c, 0)));
   }
@@ -203,6 +208,7 @@ __attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
 __attribute__((target("avx"))) void vectorFour(const Point3* p, Vec3* out) {
   const CellFour cell(p);
   __m256d sum[3] = {_mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd()};
+#pragma GCC unroll 8
   for (unsigned c : vectorOrder) {
     const __m256d weight = cell.weight(c);
     for (unsigned axis = 0; axis < 3; ++axis) {
@@ -213,6 +219,50 @@ __attribute__((target("avx"))) void vectorFour(const Point3* p, Vec3* out) {
   double lanes[3][4];
   for (unsigned axis = 0; axis < 3; ++axis) _mm256_storeu_pd(lanes[axis], sum[axis]);
   for (unsigned lane = 0; lane < 4; ++lane) {
+    out[lane] = Vec3(lanes[0][lane], lanes[1][lane], lanes[2][lane]);
+  }
+}
+
+// Six points (turbulence's octaves): four in an AVX register and two in an SSE2 one, their
+// corners interleaved, so that the two sums' chains of additions overlap.
+__attribute__((target("avx"))) void noiseSix(const Point3* p, double* out) {
+  const CellFour four(p);
+  const CellTwo two(p[4], p[5]);
+  __m256d sum4 = _mm256_setzero_pd();
+  __m128d sum2 = _mm_setzero_pd();
+#pragma GCC unroll 8
+  for (unsigned c : noiseOrder) {
+    sum4 = _mm256_add_pd(sum4, _mm256_mul_pd(four.weight(c), four.linear(c, 0)));
+    sum2 = _mm_add_pd(sum2, _mm_mul_pd(two.weight(c), two.linear(c, 0)));
+  }
+  double lanes[6];
+  _mm256_storeu_pd(lanes, sum4);
+  _mm_storeu_pd(lanes + 4, sum2);
+  for (unsigned lane = 0; lane < 6; ++lane) out[lane] = rangeCorrectedNoise(lanes[lane]);
+}
+
+__attribute__((target("avx"))) void vectorSix(const Point3* p, Vec3* out) {
+  const CellFour four(p);
+  const CellTwo two(p[4], p[5]);
+  __m256d sum4[3] = {_mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd()};
+  __m128d sum2[3] = {_mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd()};
+#pragma GCC unroll 8
+  for (unsigned c : vectorOrder) {
+    const __m256d weight4 = four.weight(c);
+    const __m128d weight2 = two.weight(c);
+    for (unsigned axis = 0; axis < 3; ++axis) {
+      sum4[axis] = _mm256_add_pd(
+          sum4[axis], _mm256_mul_pd(weight4, four.linear(c, axis * vectorComponentStride)));
+      sum2[axis] = _mm_add_pd(sum2[axis],
+                              _mm_mul_pd(weight2, two.linear(c, axis * vectorComponentStride)));
+    }
+  }
+  double lanes[3][6];
+  for (unsigned axis = 0; axis < 3; ++axis) {
+    _mm256_storeu_pd(lanes[axis], sum4[axis]);
+    _mm_storeu_pd(lanes[axis] + 4, sum2[axis]);
+  }
+  for (unsigned lane = 0; lane < 6; ++lane) {
     out[lane] = Vec3(lanes[0][lane], lanes[1][lane], lanes[2][lane]);
   }
 }
@@ -228,10 +278,19 @@ void noiseTwoAtATime(std::span<const Point3> points, std::span<double> noise) {
   if (i < points.size()) noise[i] = latticeNoise(points[i]);
 }
 
+// Fours, and two left over taken with the last four as six.
 void noiseFourAtATime(std::span<const Point3> points, std::span<double> noise) {
   assert(points.size() == noise.size());
   std::size_t i = 0;
-  for (; i + 4 <= points.size(); i += 4) noiseFour(&points[i], &noise[i]);
+  while (points.size() - i >= 4) {
+    if (points.size() - i == 6) {
+      noiseSix(&points[i], &noise[i]);
+      i += 6;
+    } else {
+      noiseFour(&points[i], &noise[i]);
+      i += 4;
+    }
+  }
   noiseTwoAtATime(points.subspan(i), noise.subspan(i));
 }
 
@@ -245,7 +304,15 @@ void vectorTwoAtATime(std::span<const Point3> points, std::span<Vec3> vectors) {
 void vectorFourAtATime(std::span<const Point3> points, std::span<Vec3> vectors) {
   assert(points.size() == vectors.size());
   std::size_t i = 0;
-  for (; i + 4 <= points.size(); i += 4) vectorFour(&points[i], &vectors[i]);
+  while (points.size() - i >= 4) {
+    if (points.size() - i == 6) {
+      vectorSix(&points[i], &vectors[i]);
+      i += 6;
+    } else {
+      vectorFour(&points[i], &vectors[i]);
+      i += 4;
+    }
+  }
   vectorTwoAtATime(points.subspan(i), vectors.subspan(i));
 }
 
