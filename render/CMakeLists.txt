@@ -73,5 +73,6 @@ endif()
 set_source_files_properties(
   textures/noise.cpp textures/noise_lanes.cpp textures/turbulence.cpp textures/waves.cpp
   textures/noise_pattern_parameters.cpp textures/wood.cpp textures/marble.cpp
+  textures/solid_texture.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads embree)

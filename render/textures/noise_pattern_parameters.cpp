@@ -59,8 +59,10 @@ NoisePatternParameters NoisePatternParameters::fromParameters(
 }
 
 Point3 NoisePatternParameters::patternPoint(const Point3& objectPoint) const {
-  // Times the reciprocal, as POV-Ray's `scale` transform applies its inverse.
-  return objectPoint * (1.0 / scale);
+  return objectPoint * inverseScale();
 }
+
+// The reciprocal, as POV-Ray's `scale` transform applies its inverse.
+Vec3 NoisePatternParameters::inverseScale() const { return 1.0 / scale; }
 
 }  // namespace hillray

@@ -30,8 +30,10 @@ struct NoisePatternParameters {
                                                const NoisePatternParameters& defaults);
   static std::optional<std::string> parametersProblem(const std::vector<double>& parameters);
 
-  // The point in the pattern's own space: the object-space point divided by the scale.
+  // The point in the pattern's own space: the object-space point divided by the scale (times
+  // its reciprocal, inverseScale()).
   Point3 patternPoint(const Point3& objectPoint) const;
+  Vec3 inverseScale() const;
 };
 
 }  // namespace hillray

@@ -4,6 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
 #include "render/textures/checkerboard.hpp"
 #include "render/textures/marble.hpp"
 #include "render/textures/wood.hpp"
@@ -16,6 +22,39 @@ Material withTexture(int texture, std::vector<double> parameters = {}) {
   m.texture = texture;
   m.textureParameters = std::move(parameters);
   return m;
+}
+
+// Wood's and marble's parameters are read once for a run of hits on a thread
+// (solid_texture.cpp): the value is still Wood::value's or Marble::value's with the material's
+// own parameters read afresh, bit for bit, when hits alternate between materials (wood and
+// marble with the same numbers, lists that differ in one number's last bit or in their length,
+// lists of another form that give the defaults) or keep to one.
+TEST(SolidTextureTest, ParametersReadOnceGiveTheValueOfParametersReadAfresh) {
+  const std::vector<std::vector<double>> lists = {
+      {}, {0.3}, {0.3, 0.2}, {std::nextafter(0.3, 1.0), 0.2}, {0.3, 0.2, 0.5},
+      {0.3, 0.2, 0.5, 0.9}, {0.3, 0.2, 0.5, 0.9, 1.0}, {-1.0, 0.5}, {0.45, 0.0}};
+  std::vector<Material> materials;
+  for (int texture : {-2, -3}) {
+    for (const std::vector<double>& list : lists) materials.push_back(withTexture(texture, list));
+  }
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(-2.0, 2.0);
+  std::uniform_int_distribution<std::size_t> pick(0, materials.size() - 1);
+  int differ = 0;
+  std::size_t m = 0;
+  for (int i = 0; i < 200000; ++i) {
+    if (i % 7 == 0) m = pick(random);  // runs of hits on one material, then another
+    const Material& material = materials[m];
+    const Point3 p(unit(random), unit(random), unit(random));
+    const double expected = material.texture == -2
+                                ? Wood::fromParameters(material.textureParameters).value(p)
+                                : Marble::fromParameters(material.textureParameters).value(p);
+    if (std::bit_cast<std::uint64_t>(solidTextureValue(material, p)) !=
+        std::bit_cast<std::uint64_t>(expected)) {
+      ++differ;
+    }
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(SolidTextureTest, TheNumbersHillrayKnows) {
