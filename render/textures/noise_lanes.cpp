@@ -16,6 +16,20 @@ namespace {
 constexpr unsigned noiseOrder[8] = {0, 1, 2, 3, 4, 5, 6, 7};  // 000 100 010 110 001 101 011 111
 constexpr unsigned vectorOrder[8] = {0, 1, 3, 2, 6, 7, 5, 4};  // 000 100 110 010 011 111 101 001
 
+// The vector noise with all three components (C = 3) or its x and y alone (C = 2), whose sums
+// are the first two of the three (each component's its own, from its own table entries).
+template <unsigned C>
+using NoiseVector = glm::vec<C, double, glm::defaultp>;
+
+template <unsigned C, std::size_t N>
+NoiseVector<C> laneVector(const double (&lanes)[C][N], unsigned lane) {
+  if constexpr (C == 3) {
+    return NoiseVector<C>(lanes[0][lane], lanes[1][lane], lanes[2][lane]);
+  } else {
+    return NoiseVector<C>(lanes[0][lane], lanes[1][lane]);
+  }
+}
+
 // The table slots of one point's eight corners, by corner number.
 void cornerSlots(unsigned x, unsigned y, unsigned z, unsigned slots[8]) {
   for (unsigned j = 0; j < 2; ++j) {
@@ -105,21 +119,23 @@ void noiseTwo(const Point3& a, const Point3& b, double* out) {
   out[1] = rangeCorrectedNoise(lanes[1]);
 }
 
-void vectorTwo(const Point3& a, const Point3& b, Vec3* out) {
+template <unsigned C>
+void vectorTwo(const Point3& a, const Point3& b, NoiseVector<C>* out) {
   const CellTwo cell(a, b);
-  __m128d sum[3] = {_mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd()};
+  __m128d sum[C];
+  for (__m128d& s : sum) s = _mm_setzero_pd();
 #pragma GCC unroll 8
   for (unsigned c : vectorOrder) {
     const __m128d weight = cell.weight(c);
-    for (unsigned axis = 0; axis < 3; ++axis) {
+    for (unsigned axis = 0; axis < C; ++axis) {
       sum[axis] = _mm_add_pd(sum[axis],
                              _mm_mul_pd(weight, cell.linear(c, axis * vectorComponentStride)));
     }
   }
-  double lanes[3][2];
-  for (unsigned axis = 0; axis < 3; ++axis) _mm_storeu_pd(lanes[axis], sum[axis]);
-  out[0] = Vec3(lanes[0][0], lanes[1][0], lanes[2][0]);
-  out[1] = Vec3(lanes[0][1], lanes[1][1], lanes[2][1]);
+  double lanes[C][2];
+  for (unsigned axis = 0; axis < C; ++axis) _mm_storeu_pd(lanes[axis], sum[axis]);
+  out[0] = laneVector(lanes, 0);
+  out[1] = laneVector(lanes, 1);
 }
 
 // ---- four points at a time (AVX) ----
@@ -205,22 +221,22 @@ __attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
   for (unsigned lane = 0; lane < 4; ++lane) out[lane] = rangeCorrectedNoise(lanes[lane]);
 }
 
-__attribute__((target("avx"))) void vectorFour(const Point3* p, Vec3* out) {
+template <unsigned C>
+__attribute__((target("avx"))) void vectorFour(const Point3* p, NoiseVector<C>* out) {
   const CellFour cell(p);
-  __m256d sum[3] = {_mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd()};
+  __m256d sum[C];
+  for (__m256d& s : sum) s = _mm256_setzero_pd();
 #pragma GCC unroll 8
   for (unsigned c : vectorOrder) {
     const __m256d weight = cell.weight(c);
-    for (unsigned axis = 0; axis < 3; ++axis) {
+    for (unsigned axis = 0; axis < C; ++axis) {
       sum[axis] = _mm256_add_pd(
           sum[axis], _mm256_mul_pd(weight, cell.linear(c, axis * vectorComponentStride)));
     }
   }
-  double lanes[3][4];
-  for (unsigned axis = 0; axis < 3; ++axis) _mm256_storeu_pd(lanes[axis], sum[axis]);
-  for (unsigned lane = 0; lane < 4; ++lane) {
-    out[lane] = Vec3(lanes[0][lane], lanes[1][lane], lanes[2][lane]);
-  }
+  double lanes[C][4];
+  for (unsigned axis = 0; axis < C; ++axis) _mm256_storeu_pd(lanes[axis], sum[axis]);
+  for (unsigned lane = 0; lane < 4; ++lane) out[lane] = laneVector(lanes, lane);
 }
 
 // Six points (turbulence's octaves): four in an AVX register and two in an SSE2 one, their
@@ -241,30 +257,56 @@ __attribute__((target("avx"))) void noiseSix(const Point3* p, double* out) {
   for (unsigned lane = 0; lane < 6; ++lane) out[lane] = rangeCorrectedNoise(lanes[lane]);
 }
 
-__attribute__((target("avx"))) void vectorSix(const Point3* p, Vec3* out) {
+template <unsigned C>
+__attribute__((target("avx"))) void vectorSix(const Point3* p, NoiseVector<C>* out) {
   const CellFour four(p);
   const CellTwo two(p[4], p[5]);
-  __m256d sum4[3] = {_mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd()};
-  __m128d sum2[3] = {_mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd()};
+  __m256d sum4[C];
+  __m128d sum2[C];
+  for (__m256d& s : sum4) s = _mm256_setzero_pd();
+  for (__m128d& s : sum2) s = _mm_setzero_pd();
 #pragma GCC unroll 8
   for (unsigned c : vectorOrder) {
     const __m256d weight4 = four.weight(c);
     const __m128d weight2 = two.weight(c);
-    for (unsigned axis = 0; axis < 3; ++axis) {
+    for (unsigned axis = 0; axis < C; ++axis) {
       sum4[axis] = _mm256_add_pd(
           sum4[axis], _mm256_mul_pd(weight4, four.linear(c, axis * vectorComponentStride)));
       sum2[axis] = _mm_add_pd(sum2[axis],
                               _mm_mul_pd(weight2, two.linear(c, axis * vectorComponentStride)));
     }
   }
-  double lanes[3][6];
-  for (unsigned axis = 0; axis < 3; ++axis) {
+  double lanes[C][6];
+  for (unsigned axis = 0; axis < C; ++axis) {
     _mm256_storeu_pd(lanes[axis], sum4[axis]);
     _mm_storeu_pd(lanes[axis] + 4, sum2[axis]);
   }
-  for (unsigned lane = 0; lane < 6; ++lane) {
-    out[lane] = Vec3(lanes[0][lane], lanes[1][lane], lanes[2][lane]);
+  for (unsigned lane = 0; lane < 6; ++lane) out[lane] = laneVector(lanes, lane);
+}
+
+template <unsigned C>
+void vectorsTwoAtATime(std::span<const Point3> points, std::span<NoiseVector<C>> vectors) {
+  assert(points.size() == vectors.size());
+  std::size_t i = 0;
+  for (; i + 2 <= points.size(); i += 2) vectorTwo<C>(points[i], points[i + 1], &vectors[i]);
+  if (i < points.size()) vectors[i] = NoiseVector<C>(latticeNoiseVector(points[i]));
+}
+
+// Fours, and two left over taken with the last four as six.
+template <unsigned C>
+void vectorsFourAtATime(std::span<const Point3> points, std::span<NoiseVector<C>> vectors) {
+  assert(points.size() == vectors.size());
+  std::size_t i = 0;
+  while (points.size() - i >= 4) {
+    if (points.size() - i == 6) {
+      vectorSix<C>(&points[i], &vectors[i]);
+      i += 6;
+    } else {
+      vectorFour<C>(&points[i], &vectors[i]);
+      i += 4;
+    }
   }
+  vectorsTwoAtATime<C>(points.subspan(i), vectors.subspan(i));
 }
 
 }  // namespace
@@ -295,25 +337,16 @@ void noiseFourAtATime(std::span<const Point3> points, std::span<double> noise) {
 }
 
 void vectorTwoAtATime(std::span<const Point3> points, std::span<Vec3> vectors) {
-  assert(points.size() == vectors.size());
-  std::size_t i = 0;
-  for (; i + 2 <= points.size(); i += 2) vectorTwo(points[i], points[i + 1], &vectors[i]);
-  if (i < points.size()) vectors[i] = latticeNoiseVector(points[i]);
+  vectorsTwoAtATime<3>(points, vectors);
 }
-
 void vectorFourAtATime(std::span<const Point3> points, std::span<Vec3> vectors) {
-  assert(points.size() == vectors.size());
-  std::size_t i = 0;
-  while (points.size() - i >= 4) {
-    if (points.size() - i == 6) {
-      vectorSix(&points[i], &vectors[i]);
-      i += 6;
-    } else {
-      vectorFour(&points[i], &vectors[i]);
-      i += 4;
-    }
-  }
-  vectorTwoAtATime(points.subspan(i), vectors.subspan(i));
+  vectorsFourAtATime<3>(points, vectors);
+}
+void vectorXYTwoAtATime(std::span<const Point3> points, std::span<glm::dvec2> vectors) {
+  vectorsTwoAtATime<2>(points, vectors);
+}
+void vectorXYFourAtATime(std::span<const Point3> points, std::span<glm::dvec2> vectors) {
+  vectorsFourAtATime<2>(points, vectors);
 }
 
 }  // namespace noise_lanes
@@ -331,6 +364,14 @@ void latticeNoiseVectorAtPoints(std::span<const Point3> points, std::span<Vec3> 
     noise_lanes::vectorFourAtATime(points, vectors);
   } else {
     noise_lanes::vectorTwoAtATime(points, vectors);
+  }
+}
+
+void latticeNoiseVectorXYAtPoints(std::span<const Point3> points, std::span<glm::dvec2> vectors) {
+  if (processorHasAvx()) {
+    noise_lanes::vectorXYFourAtATime(points, vectors);
+  } else {
+    noise_lanes::vectorXYTwoAtATime(points, vectors);
   }
 }
 

@@ -22,6 +22,9 @@ namespace hillray {
 // bit; the spans have the same length (any).
 void latticeNoiseAtPoints(std::span<const Point3> points, std::span<double> noise);
 void latticeNoiseVectorAtPoints(std::span<const Point3> points, std::span<Vec3> vectors);
+// The vector noise's x and y components alone, bit for bit latticeNoiseVector's (each
+// component is a sum of its own), without the work of z: wood's displacement uses no other.
+void latticeNoiseVectorXYAtPoints(std::span<const Point3> points, std::span<glm::dvec2> vectors);
 
 // The two widths on their own, for the tests (the four-lane forms need a processor with AVX).
 namespace noise_lanes {
@@ -29,6 +32,8 @@ void noiseTwoAtATime(std::span<const Point3> points, std::span<double> noise);
 void noiseFourAtATime(std::span<const Point3> points, std::span<double> noise);
 void vectorTwoAtATime(std::span<const Point3> points, std::span<Vec3> vectors);
 void vectorFourAtATime(std::span<const Point3> points, std::span<Vec3> vectors);
+void vectorXYTwoAtATime(std::span<const Point3> points, std::span<glm::dvec2> vectors);
+void vectorXYFourAtATime(std::span<const Point3> points, std::span<glm::dvec2> vectors);
 }  // namespace noise_lanes
 
 }  // namespace hillray

@@ -54,4 +54,17 @@ Vec3 turbulenceVector(const Point3& p) {
   return value;
 }
 
+glm::dvec2 turbulenceVectorXY(const Point3& p) {
+  const std::array<Point3, turbulenceOctaves> points = octavePoints(p);
+  std::array<glm::dvec2, turbulenceOctaves> noise;
+  latticeNoiseVectorXYAtPoints(points, noise);
+  glm::dvec2 value = noise[0];
+  double weight = turbulenceOmega;
+  for (int octave = 1; octave < turbulenceOctaves; ++octave) {
+    value += weight * noise[octave];
+    weight *= turbulenceOmega;
+  }
+  return value;
+}
+
 }  // namespace hillray

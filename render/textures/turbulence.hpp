@@ -24,5 +24,7 @@ inline constexpr double turbulenceLambda = 2.0;
 
 double turbulence(const Point3& p);
 Vec3 turbulenceVector(const Point3& p);
+// turbulenceVector(p)'s x and y, bit for bit, without the work of its z (wood's displacement).
+glm::dvec2 turbulenceVectorXY(const Point3& p);
 
 }  // namespace hillray

@@ -17,7 +17,7 @@ double Wood::rings(const Point3& q, double turbulence) {
   double x = q.x;
   double y = q.y;
   if (turbulence != 0.0) {
-    const Vec3 displacement = turbulenceVector(q);
+    const glm::dvec2 displacement = turbulenceVectorXY(q);  // its z is not used
     x = cycloidal((q.x + displacement.x) * turbulence) + q.x;
     y = cycloidal((q.y + displacement.y) * turbulence) + q.y;
   }

@@ -216,12 +216,13 @@ TEST(NoiseTest, PairsOfCornersInSse2AreTheOneAtATimeNoiseBitForBit) {
 
 // The noises a point to a lane (noise_lanes.hpp), two to an SSE2 register and four to an AVX
 // register, against one corner at a time (noise_reference.cpp): bit for bit on 600 000 random
-// points of every kind, in runs of 1 to 9 points (each width's remainders).
+// points of every kind, in runs of 1 to 9 points (each width's remainders); the vector noise
+// also with its x and y alone.
 TEST(NoiseLanesTest, PointsInLanesAreTheOneAtATimeNoiseBitForBit) {
   NoiseCoordinates coordinate(2027);
   const bool avx = processorHasAvx();
   if (!avx) std::printf("note: no AVX here; only the two-lane forms are checked\n");
-  int differ[4] = {};  // noise two, four; vector two, four
+  int differ[6] = {};  // noise two, four; vector two, four; its x and y two, four
   int points = 0;
   for (int run = 0; points < 600000; ++run) {
     const std::size_t n = 1 + run % 9;
@@ -230,27 +231,37 @@ TEST(NoiseLanesTest, PointsInLanesAreTheOneAtATimeNoiseBitForBit) {
     points += static_cast<int>(n);
     std::vector<double> noise(n);
     std::vector<Vec3> vectors(n);
+    std::vector<glm::dvec2> xy(n);
+    const auto count = [&](int two) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 reference = noise_reference::latticeNoiseVector(p[i]);
+        if (!sameBitsOrBothNan(noise[i], noise_reference::latticeNoise(p[i]))) ++differ[two];
+        if (!sameBitsOrBothNan(vectors[i], reference)) ++differ[2 + two];
+        if (!sameBitsOrBothNan(xy[i].x, reference.x) || !sameBitsOrBothNan(xy[i].y, reference.y)) {
+          ++differ[4 + two];
+        }
+      }
+    };
     noise_lanes::noiseTwoAtATime(p, noise);
     noise_lanes::vectorTwoAtATime(p, vectors);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!sameBitsOrBothNan(noise[i], noise_reference::latticeNoise(p[i]))) ++differ[0];
-      if (!sameBitsOrBothNan(vectors[i], noise_reference::latticeNoiseVector(p[i]))) ++differ[2];
-    }
+    noise_lanes::vectorXYTwoAtATime(p, xy);
+    count(0);
     if (!avx) continue;
     noise_lanes::noiseFourAtATime(p, noise);
     noise_lanes::vectorFourAtATime(p, vectors);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!sameBitsOrBothNan(noise[i], noise_reference::latticeNoise(p[i]))) ++differ[1];
-      if (!sameBitsOrBothNan(vectors[i], noise_reference::latticeNoiseVector(p[i]))) ++differ[3];
-    }
+    noise_lanes::vectorXYFourAtATime(p, xy);
+    count(1);
   }
   EXPECT_EQ(differ[0], 0) << "noise, two at a time";
   EXPECT_EQ(differ[1], 0) << "noise, four at a time";
   EXPECT_EQ(differ[2], 0) << "vector noise, two at a time";
   EXPECT_EQ(differ[3], 0) << "vector noise, four at a time";
+  EXPECT_EQ(differ[4], 0) << "vector noise's x and y, two at a time";
+  EXPECT_EQ(differ[5], 0) << "vector noise's x and y, four at a time";
 }
 
-// Turbulence with its octaves' noises in lanes against the octaves' loop of one-corner noises:
+// Turbulence with its octaves' noises in lanes (and the vector form's x and y alone) against
+// the octaves' loop of one-corner noises:
 // bit for bit on 200 000 random points of every kind (the octaves' points past int's range and
 // overflowing to infinity among them).
 TEST(NoiseLanesTest, TurbulenceIsTheOctaveLoopBitForBit) {
@@ -260,7 +271,10 @@ TEST(NoiseLanesTest, TurbulenceIsTheOctaveLoopBitForBit) {
     Point3 p = coordinate.point();
     if (i % 97 == 0) p *= 1e307;  // octaves past the largest double
     if (!sameBitsOrBothNan(turbulence(p), noise_reference::turbulence(p))) ++differ;
-    if (!sameBitsOrBothNan(turbulenceVector(p), noise_reference::turbulenceVector(p))) {
+    const Vec3 reference = noise_reference::turbulenceVector(p);
+    const glm::dvec2 xy = turbulenceVectorXY(p);
+    if (!sameBitsOrBothNan(turbulenceVector(p), reference) ||
+        !sameBitsOrBothNan(xy.x, reference.x) || !sameBitsOrBothNan(xy.y, reference.y)) {
       ++vectorDiffer;
     }
   }
