@@ -239,8 +239,9 @@ __attribute__((target("avx"))) void vectorFour(const Point3* p, NoiseVector<C>* 
   for (unsigned lane = 0; lane < 4; ++lane) out[lane] = laneVector(lanes, lane);
 }
 
-// Six points (turbulence's octaves): four in an AVX register and two in an SSE2 one, their
-// corners interleaved, so that the two sums' chains of additions overlap.
+// Six points (turbulence's octaves): four in an AVX register and two in an SSE2 one, in one
+// function (the four's sums and the two's one after the other: interleaved, their registers
+// did not fit in the processor's sixteen).
 __attribute__((target("avx"))) void noiseSix(const Point3* p, double* out) {
   const CellFour four(p);
   const CellTwo two(p[4], p[5]);
@@ -249,6 +250,9 @@ __attribute__((target("avx"))) void noiseSix(const Point3* p, double* out) {
 #pragma GCC unroll 8
   for (unsigned c : noiseOrder) {
     sum4 = _mm256_add_pd(sum4, _mm256_mul_pd(four.weight(c), four.linear(c, 0)));
+  }
+#pragma GCC unroll 8
+  for (unsigned c : noiseOrder) {
     sum2 = _mm_add_pd(sum2, _mm_mul_pd(two.weight(c), two.linear(c, 0)));
   }
   double lanes[6];
@@ -267,13 +271,18 @@ __attribute__((target("avx"))) void vectorSix(const Point3* p, NoiseVector<C>* o
   for (__m128d& s : sum2) s = _mm_setzero_pd();
 #pragma GCC unroll 8
   for (unsigned c : vectorOrder) {
-    const __m256d weight4 = four.weight(c);
-    const __m128d weight2 = two.weight(c);
+    const __m256d weight = four.weight(c);
     for (unsigned axis = 0; axis < C; ++axis) {
       sum4[axis] = _mm256_add_pd(
-          sum4[axis], _mm256_mul_pd(weight4, four.linear(c, axis * vectorComponentStride)));
+          sum4[axis], _mm256_mul_pd(weight, four.linear(c, axis * vectorComponentStride)));
+    }
+  }
+#pragma GCC unroll 8
+  for (unsigned c : vectorOrder) {
+    const __m128d weight = two.weight(c);
+    for (unsigned axis = 0; axis < C; ++axis) {
       sum2[axis] = _mm_add_pd(sum2[axis],
-                              _mm_mul_pd(weight2, two.linear(c, axis * vectorComponentStride)));
+                              _mm_mul_pd(weight, two.linear(c, axis * vectorComponentStride)));
     }
   }
   double lanes[C][6];
