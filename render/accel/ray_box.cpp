@@ -4,13 +4,126 @@
 
 namespace hillray {
 
+namespace {
+
+// The lowest and highest t = (plane - o) * r * scale for any o in [oLow, oHigh] and r in
+// [rLow, rHigh] (r of one sign, nothing NaN): the corners', each rounded operation being
+// monotone in each operand.
+__attribute__((target("avx"))) inline void tRange(__m256d plane, __m256d oLow, __m256d oHigh, __m256d rLow,
+                                                 __m256d rHigh, __m256d scale, __m256d& lowest,
+                                                 __m256d& highest) {
+  const __m256d xLow = _mm256_sub_pd(plane, oHigh);
+  const __m256d xHigh = _mm256_sub_pd(plane, oLow);
+  const __m256d ll = _mm256_mul_pd(xLow, rLow), lh = _mm256_mul_pd(xLow, rHigh);
+  const __m256d hl = _mm256_mul_pd(xHigh, rLow), hh = _mm256_mul_pd(xHigh, rHigh);
+  lowest = _mm256_mul_pd(_mm256_min_pd(_mm256_min_pd(ll, lh), _mm256_min_pd(hl, hh)), scale);
+  highest = _mm256_mul_pd(_mm256_max_pd(_mm256_max_pd(ll, lh), _mm256_max_pd(hl, hh)), scale);
+}
+
+}  // namespace
+
+// The ranges of the rays' origins and directions by axis, four doubles to a load (x, y, z and
+// the next field, which takes part harmlessly: only lanes x, y, z are kept); the reciprocals'
+// range is 1 / the directions' ends, the lanes' own values (IEEE division is monotone and
+// correctly rounded). Bounded when nothing is NaN, every origin is finite and both ends'
+// reciprocals are finite and nonzero (the rays share their signs, so every lane's then is).
+__attribute__((target("avx"))) void RayPacketBoxTest::boundTheRays(const Ray* rays, int count) {
+  __m256d oLow = _mm256_loadu_pd(&rays[0].origin.x), oHigh = oLow;
+  __m256d dLow = _mm256_loadu_pd(&rays[0].direction.x), dHigh = dLow;
+  __m256d unordered = _mm256_cmp_pd(oLow, dLow, _CMP_UNORD_Q);
+  for (int i = 1; i < count; ++i) {
+    const __m256d o = _mm256_loadu_pd(&rays[i].origin.x);
+    const __m256d d = _mm256_loadu_pd(&rays[i].direction.x);
+    oLow = _mm256_min_pd(oLow, o);
+    oHigh = _mm256_max_pd(oHigh, o);
+    dLow = _mm256_min_pd(dLow, d);
+    dHigh = _mm256_max_pd(dHigh, d);
+    unordered = _mm256_or_pd(unordered, _mm256_cmp_pd(o, d, _CMP_UNORD_Q));
+  }
+  // Lane 3 (the next field) dropped: x, y, z, z.
+  oLow = _mm256_permute_pd(oLow, 0b0010);
+  oHigh = _mm256_permute_pd(oHigh, 0b0010);
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d rA = _mm256_div_pd(one, _mm256_permute_pd(dLow, 0b0010));
+  const __m256d rB = _mm256_div_pd(one, _mm256_permute_pd(dHigh, 0b0010));
+  const __m256d rLow = _mm256_min_pd(rA, rB), rHigh = _mm256_max_pd(rA, rB);
+  const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+  const __m256d inf = _mm256_set1_pd(infinity);
+  const __m256d rMost = _mm256_max_pd(_mm256_and_pd(rLow, magnitude), _mm256_and_pd(rHigh, magnitude));
+  const __m256d rLeast = _mm256_min_pd(_mm256_and_pd(rLow, magnitude), _mm256_and_pd(rHigh, magnitude));
+  const __m256d oMost = _mm256_max_pd(_mm256_and_pd(oLow, magnitude), _mm256_and_pd(oHigh, magnitude));
+  const __m256d finite = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(oMost, inf, _CMP_LT_OQ),
+                                                     _mm256_cmp_pd(rMost, inf, _CMP_LT_OQ)),
+                                       _mm256_cmp_pd(rLeast, _mm256_setzero_pd(), _CMP_GT_OQ));
+  _mm256_store_pd(originLow_, oLow);
+  _mm256_store_pd(originHigh_, oHigh);
+  _mm256_store_pd(reciprocalLow_, rLow);
+  _mm256_store_pd(reciprocalHigh_, rHigh);
+  for (int a = 0; a < 3; ++a) nearIsUpper_[a] = negative_[a] ? ~std::uint64_t(0) : 0;
+  nearIsUpper_[3] = nearIsUpper_[2];
+  bounded_ = (_mm256_movemask_pd(unordered) & 7) == 0 && _mm256_movemask_pd(finite) == 15;
+}
+
+// The whole packet's answer from its lanes' ranges (ray_box.hpp, meets): C > D, no lane
+// meets the box; B <= A, every lane with tMax[i] >= B does; a lane with tMax[i] < C (or NaN)
+// does not; the rest are left to their own tests.
+__attribute__((target("avx"))) RayPacketBoxTest::WholePacketVerdict RayPacketBoxTest::wholePacketVerdict(
+    const Bounds3& box, const double* tMax, std::uint32_t active) const {
+  if (!bounded_) return {0, active};
+  // The box's planes in lanes x, y, z, z, the near ones picked by the packet's signs.
+  const __m256d lower = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&box.lower.x)),
+                                             _mm_loaddup_pd(&box.lower.z), 1);
+  const __m256d upper = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&box.upper.x)),
+                                             _mm_loaddup_pd(&box.upper.z), 1);
+  const __m256d pickUpper = _mm256_load_pd(reinterpret_cast<const double*>(nearIsUpper_));
+  const __m256d nearPlane = _mm256_or_pd(_mm256_and_pd(pickUpper, upper), _mm256_andnot_pd(pickUpper, lower));
+  const __m256d farPlane = _mm256_or_pd(_mm256_and_pd(pickUpper, lower), _mm256_andnot_pd(pickUpper, upper));
+  // A NaN plane (no box the scene makes) would make the ranges' ends NaN: lane by lane.
+  if (_mm256_movemask_pd(_mm256_cmp_pd(lower, upper, _CMP_UNORD_Q)) != 0) return {0, active};
+  const __m256d oLow = _mm256_load_pd(originLow_);
+  const __m256d oHigh = _mm256_load_pd(originHigh_);
+  const __m256d rLow = _mm256_load_pd(reciprocalLow_);
+  const __m256d rHigh = _mm256_load_pd(reciprocalHigh_);
+  __m256d nearLowest, nearHighest, farLowest, farHighest;
+  tRange(nearPlane, oLow, oHigh, rLow, rHigh, _mm256_set1_pd(RayBoxTest::shrink), nearLowest, nearHighest);
+  tRange(farPlane, oLow, oHigh, rLow, rHigh, _mm256_set1_pd(RayBoxTest::grow), farLowest, farHighest);
+  // Over the axes (lanes x, y, z, z): C and B from the near planes, D and A from the far.
+  const __m256d nearPairs = _mm256_max_pd(_mm256_unpacklo_pd(nearLowest, nearHighest),
+                                          _mm256_unpackhi_pd(nearLowest, nearHighest));
+  const __m128d cb = _mm_max_pd(_mm_max_pd(_mm256_castpd256_pd128(nearPairs), _mm256_extractf128_pd(nearPairs, 1)),
+                                _mm_setzero_pd());
+  const __m256d farPairs = _mm256_min_pd(_mm256_unpacklo_pd(farHighest, farLowest),
+                                         _mm256_unpackhi_pd(farHighest, farLowest));
+  const __m128d da = _mm_min_pd(_mm256_castpd256_pd128(farPairs), _mm256_extractf128_pd(farPairs, 1));
+  const double lowestEntry = _mm_cvtsd_f64(cb), highestEntry = _mm_cvtsd_f64(_mm_unpackhi_pd(cb, cb));
+  const double highestExit = _mm_cvtsd_f64(da), lowestExit = _mm_cvtsd_f64(_mm_unpackhi_pd(da, da));
+  if (lowestEntry > highestExit) return {0, 0};  // C > D
+  const __m256d lowerEnd = _mm256_set1_pd(lowestEntry);
+  const __m256d upperEnd = _mm256_set1_pd(highestEntry);
+  // Over all `capacity` entries of tMax (those past count are dropped by the masks).
+  std::uint32_t reach = 0;   // lanes whose tMax is not below C (nor NaN)
+  std::uint32_t beyond = 0;  // lanes whose tMax is not below B
+  for (int i = 0; i < capacity; i += 4) {
+    const __m256d limit = _mm256_loadu_pd(tMax + i);
+    reach |= std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(limit, lowerEnd, _CMP_GE_OQ))) << i;
+    beyond |= std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(limit, upperEnd, _CMP_GE_OQ))) << i;
+  }
+  const std::uint32_t lanes = (1u << count_) - 1u;
+  const std::uint32_t met = highestEntry <= lowestExit ? active & beyond & lanes : 0;  // B <= A
+  return {met, active & lanes & reach & ~met};
+}
+
 // RayPacketBoxTest::meets four rays to an AVX register: the SSE2 form's operations, in its
 // order, on the same doubles (the target attribute enables AVX for this function only, not
 // FMA, so nothing is contracted); _mm256_max_pd and _mm256_min_pd return their second operand
 // when either is NaN, as _mm_max_pd and _mm_min_pd do, and _CMP_LE_OS is _mm_cmple_pd's
-// ordered comparison. Called only where RayPacketBoxTest::fourWide() found AVX.
+// ordered comparison. Called only where RayPacketBoxTest::fourWide() found AVX. A bounded
+// packet is first tested whole (wholePacketVerdict), and only its undecided lanes ray by ray.
 __attribute__((target("avx"))) std::uint32_t RayPacketBoxTest::meetsFourAtATime(
     const Bounds3& box, const double* tMax, std::uint32_t active) const {
+  const WholePacketVerdict whole = wholePacketVerdict(box, tMax, active);
+  const std::uint32_t ask = whole.undecided;
+  if (ask == 0) return whole.met;
   __m256d nearPlanes[3], farPlanes[3];
   for (int a = 0; a < 3; ++a) {
     nearPlanes[a] = _mm256_set1_pd(negative_[a] ? box.upper[a] : box.lower[a]);
@@ -20,7 +133,7 @@ __attribute__((target("avx"))) std::uint32_t RayPacketBoxTest::meetsFourAtATime(
   const __m256d grow = _mm256_set1_pd(RayBoxTest::grow);
   std::uint32_t met = 0;
   for (int i = 0; i < count_; i += 4) {
-    if (((active >> i) & 15u) == 0) continue;  // no ray of the four asks
+    if (((ask >> i) & 15u) == 0) continue;  // no ray of the four asks
     __m256d lo = _mm256_setzero_pd();
     __m256d hi = _mm256_loadu_pd(tMax + i);
     for (int a = 0; a < 3; ++a) {
@@ -33,7 +146,7 @@ __attribute__((target("avx"))) std::uint32_t RayPacketBoxTest::meetsFourAtATime(
     }
     met |= std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OS))) << i;
   }
-  return met & active;
+  return (met & ask) | whole.met;
 }
 
 }  // namespace hillray

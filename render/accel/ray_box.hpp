@@ -150,6 +150,7 @@ class RayPacketBoxTest {
       agree += (signs == 0 || signs == all) ? 1u : 0u;
     }
     sameSigns_ = agree == 3;
+    if (sameSigns_ && fourWide_) boundTheRays(rays, count);
   }
 
   // From the rays' own tests (count in 1..capacity); lanes past count copy ray 0.
@@ -174,6 +175,20 @@ class RayPacketBoxTest {
 
   // The rays of `active` (bit i: ray i) that meet the box for some t in [0, tMax[i]];
   // tMax has `capacity` entries (those past count are ignored).
+  //
+  // With AVX, a packet made from rays whose origins and reciprocals are all finite (and the
+  // reciprocals nonzero: no ray parallel to a slab or nearly so) is first tested as a whole,
+  // from the ranges of its lanes' origins and reciprocals (boundTheRays, in the constructor):
+  // every lane's t for a plane, (plane - o) * r * scale, lies between the values the ranges'
+  // corners give, since
+  // each rounded operation is monotone in each operand (the reciprocals of one sign, no NaN
+  // anywhere). So C <= each lane's lower end <= B and each lane's upper end lies in
+  // [min(tMax[i], A), D], with C, B the largest of 0 and the near planes' lowest and highest
+  // t, A, D the smallest of the far planes' lowest and highest t. C > D: no lane meets the
+  // box; B <= A: every lane with tMax[i] >= B meets it; tMax[i] < C (or NaN): that lane
+  // misses it. Only the lanes left undecided are tested one by one, so each lane's answer is
+  // still its own test's bit (a packet of camera rays from one eye or of feelers towards one
+  // light mostly meets a node's box whole or misses it whole).
   std::uint32_t meets(const Bounds3& box, const double* tMax, std::uint32_t active) const {
     if (fourWide_) return meetsFourAtATime(box, tMax, active);
     std::uint32_t met = 0;
@@ -212,6 +227,16 @@ class RayPacketBoxTest {
                       Vec3(reciprocal_[0][i], reciprocal_[1][i], reciprocal_[2][i]));
   }
 
+  // What the test of the whole packet decides (meets): the lanes of `active` known to meet
+  // the box, and those left to their own tests; the other lanes of `active` miss it. Without
+  // bounds (no AVX, or a lane not finite) nothing is decided: {0, active}. For tests, and
+  // meetsFourAtATime's first step.
+  struct WholePacketVerdict {
+    std::uint32_t met;
+    std::uint32_t undecided;
+  };
+  WholePacketVerdict wholePacketVerdict(const Bounds3& box, const double* tMax, std::uint32_t active) const;
+
   // Whether this processor runs AVX, with which meets() tests four rays to a register
   // (ray_box.cpp: the same operations in the same order, AVX's maximum, minimum and ordered
   // comparison treating NaN as SSE2's do; no fused multiply-add). Checked once.
@@ -225,10 +250,23 @@ class RayPacketBoxTest {
 
  private:
   std::uint32_t meetsFourAtATime(const Bounds3& box, const double* tMax, std::uint32_t active) const;
-
+  // Sets the ranges below and bounded_ from the rays (AVX, straight from their origins and
+  // directions: a lane's reciprocal is the correctly rounded 1 / d, monotone in d on either
+  // side of 0, so the reciprocals' range is that of the directions' ends). The rays agree on
+  // their signs.
+  void boundTheRays(const Ray* rays, int count);
   int count_;
   bool fourWide_;
   bool sameSigns_ = true;
+  // The ranges of the lanes' origins and reciprocals per axis, lanes x, y, z, z (one AVX
+  // register), and which plane is the near one (all ones: the upper), set where bounded_: no
+  // lane NaN, every origin finite, every reciprocal finite and nonzero (meets).
+  bool bounded_ = false;
+  alignas(32) std::uint64_t nearIsUpper_[4];
+  alignas(32) double originLow_[4];
+  alignas(32) double originHigh_[4];
+  alignas(32) double reciprocalLow_[4];
+  alignas(32) double reciprocalHigh_[4];
   alignas(32) double origin_[3][capacity];
   alignas(32) double reciprocal_[3][capacity];
   bool negative_[3];

@@ -231,5 +231,136 @@ TEST(RayBoxTest, PacketTestsGiveEachRayItsOwnAnswer) {
   EXPECT_GT(missed, 2000);
 }
 
+TEST(RayBoxTest, PacketsTestedWholeGiveEachRayItsOwnAnswer) {
+  // With AVX, a packet of finite rays is first tested as a whole from its lanes' ranges
+  // (RayPacketBoxTest::wholePacketVerdict) and only the lanes that decides nothing about are
+  // tested one by one. Every lane's answer must still be its own RayBoxTest's: camera fans
+  // from one eye (narrow and wide), feelers from scattered points towards one light (tMax the
+  // light's distance, or 1 with the unnormalised direction), nearly parallel rays; boxes with
+  // a corner or a face on a lane's own computed point (grazed within rounding), boxes around
+  // the packet's path, huge, flat and half-infinite boxes; tMax infinite, random, NaN, and a
+  // lane's own entry t and its neighbours.
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> magnitude(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 9);
+  const bool fourWide = RayPacketBoxTest::fourWide();
+  int lanesMet = 0, lanesMissed = 0, wholeMisses = 0, wholeMeets = 0, undecidedLanes = 0, boxes = 0;
+  for (int round = 0; round < 6000; ++round) {
+    const int count = 1 + round % RayPacketBoxTest::capacity;
+    const int kind = round % 3;
+    Ray rays[RayPacketBoxTest::capacity];
+    double lightDistance[RayPacketBoxTest::capacity];
+    const Point3 centre(4.0 * unit(random), 4.0 * unit(random), 4.0 * unit(random));
+    const Vec3 heading = glm::normalize(Vec3(unit(random), unit(random), unit(random)) + Vec3(0.0, 0.0, 1e-3));
+    const double spread = std::exp2(-2.0 - 14.0 * magnitude(random));
+    const Point3 light = centre + 6.0 * heading + Vec3(unit(random), unit(random), unit(random));
+    const bool normalised = pick(random) < 5;
+    for (int i = 0; i < count; ++i) {
+      if (kind == 0) {  // a camera fan
+        rays[i] = Ray{centre, glm::normalize(heading + spread * Vec3(unit(random), unit(random), unit(random)))};
+      } else if (kind == 1) {  // feelers towards one light
+        const Point3 from = centre + spread * 4.0 * Vec3(unit(random), unit(random), unit(random));
+        const Vec3 towards = light - from;
+        lightDistance[i] = normalised ? glm::length(towards) : 1.0;
+        rays[i] = Ray{from, normalised ? glm::normalize(towards) : towards};
+      } else {  // nearly parallel to a slab, its component's sign kept
+        Vec3 d = heading + spread * Vec3(unit(random), unit(random), unit(random));
+        const int axis = pick(random) % 3;
+        d[axis] = std::copysign(std::exp2(-20.0 - 900.0 * magnitude(random)), heading[axis]);
+        rays[i] = Ray{centre + spread * Vec3(unit(random), unit(random), unit(random)), d};
+      }
+    }
+    const RayPacketBoxTest packet(rays, count);
+    if (!packet.sameSigns()) continue;
+    RayBoxTest tests[RayPacketBoxTest::capacity];
+    for (int i = 0; i < count; ++i) tests[i] = RayBoxTest(rays[i]);
+    for (int b = 0; b < 8; ++b) {
+      const int j = int(random() % std::uint64_t(count));  // the lane a box is placed by
+      const Point3 onLane = rays[j].at(8.0 * magnitude(random));
+      Bounds3 box;
+      Vec3 size(std::exp2(-12.0 * magnitude(random)), std::exp2(-12.0 * magnitude(random)),
+                std::exp2(-12.0 * magnitude(random)));
+      switch (b) {
+        case 0:  // a corner on the lane's computed point
+        case 1:
+          for (int a = 0; a < 3; ++a) {
+            const bool below = pick(random) < 5;
+            box.lower[a] = below ? onLane[a] - size[a] : onLane[a];
+            box.upper[a] = below ? onLane[a] : onLane[a] + size[a];
+          }
+          break;
+        case 2: {  // a face on it, the box beside the lane
+          const int a = pick(random) % 3;
+          box = Bounds3{onLane - size, onLane + size};
+          if (pick(random) < 5) box.lower[a] = onLane[a]; else box.upper[a] = onLane[a];
+          break;
+        }
+        case 3:  // around the packet's path
+          box = Bounds3{onLane - 2.0 * size * magnitude(random), onLane + 2.0 * size * magnitude(random)};
+          break;
+        case 4:  // huge
+          box = Bounds3{Point3(-1e3), Point3(1e3 * magnitude(random))};
+          break;
+        case 5:  // flat
+          box = Bounds3{onLane - size, onLane + size};
+          box.upper[b % 3] = box.lower[b % 3];
+          break;
+        case 6:  // half infinite
+          box = Bounds3{onLane - size, onLane + size};
+          box.lower[pick(random) % 3] = -infinity;
+          if (pick(random) < 3) box.upper[pick(random) % 3] = infinity;
+          break;
+        default:  // anywhere near
+          box.lower = centre + 6.0 * Vec3(unit(random), unit(random), unit(random));
+          box.upper = box.lower + 3.0 * size;
+      }
+      ++boxes;
+      double tMax[RayPacketBoxTest::capacity];
+      for (int i = 0; i < RayPacketBoxTest::capacity; ++i) {
+        const int choice = pick(random);
+        double entry = 0.0, exit = infinity;
+        const bool clipped = i < count && tests[i].clip(box, entry, exit);
+        tMax[i] = choice < 3 ? infinity
+                  : choice == 3 ? std::numeric_limits<double>::quiet_NaN()
+                  : choice < 6 && clipped ? std::nextafter(entry, choice == 4 ? -infinity : infinity)
+                  : choice == 6 && clipped ? entry
+                  : kind == 1 && i < count ? lightDistance[i]
+                  : 10.0 * magnitude(random);
+      }
+      const std::uint32_t lanes = (1u << count) - 1u;
+      const std::uint32_t active = pick(random) < 5 ? lanes : std::uint32_t(random()) & lanes;
+      const std::uint32_t answer = packet.meets(box, tMax, active);
+      ASSERT_EQ(answer, packet.meetsTwoAtATime(box, tMax, active)) << "round " << round << " box " << b;
+      for (int i = 0; i < count; ++i) {
+        const bool asked = ((active >> i) & 1u) != 0;
+        const bool alone = tests[i].meets(box, 0.0, tMax[i]);
+        ASSERT_EQ(((answer >> i) & 1u) != 0, asked && alone) << "round " << round << " box " << b << " ray " << i;
+        if (asked) (alone ? lanesMet : lanesMissed) += 1;
+      }
+      ASSERT_EQ(answer >> count, 0u);
+      if (!fourWide) continue;
+      // The whole test's verdict alone is right wherever it decides.
+      const RayPacketBoxTest::WholePacketVerdict verdict = packet.wholePacketVerdict(box, tMax, active);
+      ASSERT_EQ(verdict.met & ~active, 0u);
+      ASSERT_EQ(verdict.undecided & ~active, 0u);
+      ASSERT_EQ(verdict.met & verdict.undecided, 0u);
+      ASSERT_EQ(verdict.met & ~answer, 0u) << "round " << round << " box " << b;
+      ASSERT_EQ(answer & ~(verdict.met | verdict.undecided), 0u) << "round " << round << " box " << b;
+      if (verdict.undecided == 0) (verdict.met != 0 ? wholeMeets : wholeMisses) += 1;
+      undecidedLanes += std::popcount(verdict.undecided);
+    }
+  }
+  EXPECT_GT(boxes, 20000);
+  EXPECT_GT(lanesMet, 20000);  // the test tests something
+  EXPECT_GT(lanesMissed, 20000);
+  if (fourWide) {
+    // The whole test decides many packets both ways, and leaves lanes to their own tests.
+    EXPECT_GT(wholeMeets, 2000);
+    EXPECT_GT(wholeMisses, 2000);
+    EXPECT_GT(undecidedLanes, 10000);
+  }
+}
+
 }  // namespace
 }  // namespace hillray
