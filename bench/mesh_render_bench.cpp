@@ -4,6 +4,7 @@
 //
 //   build/bench/mesh_render_bench [RUNS]      (default 3; each figure is the median)
 //   build/bench/mesh_render_bench RUNS hillray (hillray's intersector only: for profiling)
+//   build/bench/mesh_render_bench RUNS render  (hillray's render only: for profiling)
 //
 // Reported:
 // - builds: hillray's TriangleMesh (its checks, grouping and Embree user-primitive BVH) and
@@ -385,12 +386,13 @@ std::string format(const char* pattern, double a, double b = 0.0) {
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const bool hillrayOnly = argc > 2 && std::string(argv[2]) == "hillray";
+  const bool renderOnly = argc > 2 && std::string(argv[2]) == "render";
   const MeshData data = uvSphere();
 
   // hillray's mesh build, `runs` times; the last mesh is kept.
   std::vector<Timing> builds;
   std::shared_ptr<const TriangleMesh> mesh;
-  for (int r = 0; r < (hillrayOnly ? 1 : runs); ++r) {
+  for (int r = 0; r < (hillrayOnly || renderOnly ? 1 : runs); ++r) {
     mesh.reset();
     MeshData copy = data;
     const Stopwatch watch;
@@ -419,6 +421,11 @@ int main(int argc, char** argv) {
     const Stopwatch watch;
     renderScene(scene, settings);
     renders.push_back(watch.elapsed());
+  }
+  if (renderOnly) {
+    const Timing render = median(renders);
+    std::printf("hillray render: %.3f s wall, %.3f s CPU\n", render.wall, render.cpu);
+    return 0;
   }
 
   const SceneIntersector intersector(scene);

@@ -36,12 +36,10 @@ TriangleEdgeFilter::TriangleEdgeFilter(const double origin[3], const int axes[3]
   threshold_ = roundUp(0x1p-44 * r * r + 0x1p-100 + closingSlack);
 }
 
-unsigned TriangleEdgeFilter::mayPass(const float* positions, const void* corners, unsigned stride,
-                                     unsigned count) const {
-  const unsigned all = (1u << count) - 1u;
-  if (!active_) return all;
-  // Gather the corners: lane k's corner c as (x, y, z, 0), transposed into one register per
-  // axis, then permuted into the sheared frame's axes. Unused lanes repeat lane 0.
+void TriangleEdgeFilter::gather(const float* positions, const void* corners, unsigned stride,
+                                unsigned count, Corners& out) {
+  // Lane k's corner c as (x, y, z, 0), transposed into one register per axis. Unused lanes
+  // repeat lane 0.
   const unsigned char* bytes = static_cast<const unsigned char*>(corners);
   __m128 corner[3][width];  // [corner][lane]
   for (unsigned lane = 0; lane < unsigned(width); ++lane) {
@@ -54,14 +52,32 @@ unsigned TriangleEdgeFilter::mayPass(const float* positions, const void* corners
       corner[c][lane] = _mm_movelh_ps(xy, _mm_load_ss(p + 2));
     }
   }
-  const __m128 sx = _mm_set1_ps(sx_), sy = _mm_set1_ps(sy_);
-  __m128 px[3], py[3];
   for (int c = 0; c < 3; ++c) {
     __m128 axis[4] = {corner[c][0], corner[c][1], corner[c][2], corner[c][3]};
     _MM_TRANSPOSE4_PS(axis[0], axis[1], axis[2], axis[3]);
-    const __m128 qx = _mm_sub_ps(axis[axes_[0]], _mm_set1_ps(origin_[0]));
-    const __m128 qy = _mm_sub_ps(axis[axes_[1]], _mm_set1_ps(origin_[1]));
-    const __m128 qz = _mm_sub_ps(axis[axes_[2]], _mm_set1_ps(origin_[2]));
+    for (int a = 0; a < 3; ++a) _mm_store_ps(out.coordinate[c][a], axis[a]);
+  }
+}
+
+unsigned TriangleEdgeFilter::mayPass(const float* positions, const void* corners, unsigned stride,
+                                     unsigned count) const {
+  if (!active_) return (1u << count) - 1u;
+  Corners gathered;
+  gather(positions, corners, stride, count, gathered);
+  return mayPass(gathered, count);
+}
+
+unsigned TriangleEdgeFilter::mayPass(const Corners& corners, unsigned count) const {
+  const unsigned all = (1u << count) - 1u;
+  if (!active_) return all;
+  // The corners permuted into the sheared frame's axes.
+  const __m128 sx = _mm_set1_ps(sx_), sy = _mm_set1_ps(sy_);
+  __m128 px[3], py[3];
+  for (int c = 0; c < 3; ++c) {
+    const float(&axis)[3][width] = corners.coordinate[c];
+    const __m128 qx = _mm_sub_ps(_mm_load_ps(axis[axes_[0]]), _mm_set1_ps(origin_[0]));
+    const __m128 qy = _mm_sub_ps(_mm_load_ps(axis[axes_[1]]), _mm_set1_ps(origin_[1]));
+    const __m128 qz = _mm_sub_ps(_mm_load_ps(axis[axes_[2]]), _mm_set1_ps(origin_[2]));
     px[c] = _mm_add_ps(qx, _mm_mul_ps(sx, qz));
     py[c] = _mm_add_ps(qy, _mm_mul_ps(sy, qz));
   }

@@ -45,9 +45,24 @@ class TriangleEdgeFilter {
   TriangleEdgeFilter(const double origin[3], const int axes[3], double sx, double sy,
                      double largestVertexCoordinate, double closingSlack = 0.0);
 
+  // The corners of up to `width` consecutive triangles, gathered once for every ray that
+  // tests them (Embree offers a run to several rays of a packet at a time): corner c's
+  // coordinate a of triangle k at coordinate[c][a][k], lanes past the count repeating
+  // triangle 0. The gather through the index and vertex arrays is most of the pre-test's
+  // work; what follows it depends on the ray.
+  struct Corners {
+    alignas(16) float coordinate[3][3][width];
+  };
   // For `count` (1 to width) consecutive triangles, the first's three uint32 corner indices
-  // at `corners` and each next one `stride` bytes on, vertex i at positions[3i..3i+2]: bit k
-  // set when triangle k may pass the exact test's edge stage, clear when it certainly fails.
+  // at `corners` and each next one `stride` bytes on, vertex i at positions[3i..3i+2].
+  static void gather(const float* positions, const void* corners, unsigned stride, unsigned count,
+                     Corners& out);
+
+  // Bit k set when triangle k of those `count` may pass the exact test's edge stage, clear
+  // when it certainly fails. The same bits whether the corners were gathered for this ray or
+  // for another (the same floats, the same operations after them).
+  unsigned mayPass(const Corners& corners, unsigned count) const;
+  // gather, then mayPass (nothing gathered when the filter keeps everything anyway).
   unsigned mayPass(const float* positions, const void* corners, unsigned stride,
                    unsigned count) const;
 

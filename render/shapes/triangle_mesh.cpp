@@ -343,6 +343,17 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
   out.triangle = triangle;
 }
 
+// The corners of the run of triangles Embree offered last to a packet's rays, gathered for
+// the first of them and read by the others: Embree's packet traversal offers a run to several
+// rays at once (on the bench's sphere 4 of a camera packet, 8 of a feeler packet, on
+// average), and the gather through the index and vertex arrays was most of the pre-test.
+// Keyed by the run's first triangle (a run's triangles follow from it); one packet's rays,
+// one thread.
+struct TriangleMesh::SharedRun {
+  std::uint32_t first = ~std::uint32_t(0);
+  TriangleEdgeFilter::Corners corners;
+};
+
 // The exact test of Embree's candidates for one ray: a group's triangles through the float
 // pre-test, the ones it keeps through the exact test.
 // The best hit it found is kept with its barycentric coordinates: the nearest Embree reports
@@ -350,7 +361,9 @@ void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const d
 class TriangleMesh::RayTest final : public ExactTriangleTest {
  public:
   RayTest() = default;
-  RayTest(const TriangleMesh& mesh, const Ray& ray) : mesh_(&mesh), ray_(&ray) {}
+  // `shared`: the corners gathered for a packet's rays (SharedRun); none for a lone ray.
+  RayTest(const TriangleMesh& mesh, const Ray& ray, SharedRun* shared = nullptr)
+      : mesh_(&mesh), ray_(&ray), shared_(shared) {}
 
   bool nearest(std::uint32_t first, std::uint32_t end, double tMin, double tMax, double& t,
                std::uint32_t& triangle) const override {
@@ -397,12 +410,20 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
       pre_ = RayPrecomputation(*ray_, mesh_->largestCoordinate_, mesh_->bounds_);
       ready_ = true;
     }
-    return pre_.filter.mayPass(&mesh_->positions_.data()->x, &mesh_->triangles_[first],
-                               sizeof(MeshData::Triangle), end - first);
+    const float* positions = &mesh_->positions_.data()->x;
+    if (shared_ == nullptr || !pre_.filter.active())
+      return pre_.filter.mayPass(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle), end - first);
+    if (shared_->first != first) {
+      TriangleEdgeFilter::gather(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle),
+                                 end - first, shared_->corners);
+      shared_->first = first;
+    }
+    return pre_.filter.mayPass(shared_->corners, end - first);
   }
 
   const TriangleMesh* mesh_ = nullptr;
   const Ray* ray_ = nullptr;
+  SharedRun* shared_ = nullptr;
   mutable bool ready_ = false;
   mutable RayPrecomputation pre_;
   mutable Best best_;
@@ -428,11 +449,12 @@ std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tM
   // Made for the lanes traced only (a test is a few hundred bytes).
   std::optional<RayTest> tests[32];
   const ExactTriangleTest* exact[32];
+  SharedRun shared;
   std::uint32_t traced = 0;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as intersect()
-    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)]);
+    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)], &shared);
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
@@ -463,11 +485,12 @@ std::uint32_t TriangleMesh::occludesPacket(std::span<const Ray> rays, double tMi
                                            std::span<const double> tMax, std::uint32_t lanes) const {
   std::optional<RayTest> tests[32];  // made for the lanes traced only, as intersectPacket's
   const ExactTriangleTest* exact[32];
+  SharedRun shared;  // as intersectPacket's
   std::uint32_t traced = 0;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as occludes()
-    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)]);
+    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)], &shared);
     traced |= 1u << i;
   }
   if (traced == 0) return 0;

@@ -87,6 +87,7 @@ class TriangleMesh final : public Shape {
 
  private:
   struct RayPrecomputation;
+  struct SharedRun;
   class RayTest;
   bool testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin, double tMax,
                     double& t, double b[3]) const;
