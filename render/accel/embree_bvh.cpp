@@ -2,6 +2,7 @@
 
 #include "render/accel/embree_device.hpp"
 #include "render/accel/ray_box.hpp"
+#include "render/cpu_features.hpp"
 #include "render/float_error.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <immintrin.h>
 #include <limits>
 #include <mutex>
 #include <utility>
@@ -25,7 +27,7 @@ std::mutex buildMutex;
 constexpr float floatInfinity = std::numeric_limits<float>::infinity();
 
 // std::nextafter(f, +infinity), inline (the library call cost a per-ray function call).
-float stepUp(float f) {
+[[gnu::always_inline]] inline float stepUp(float f) {
   if (f == floatInfinity) return f;
   if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
   std::uint32_t bits;
@@ -36,7 +38,7 @@ float stepUp(float f) {
 }
 
 // The float nearest x, then one step up (or down): no less (no more) than x.
-float roundUp(double x) { return stepUp(static_cast<float>(x)); }
+[[gnu::always_inline]] inline float roundUp(double x) { return stepUp(static_cast<float>(x)); }
 float roundDown(double x) { return -stepUp(static_cast<float>(-x)); }
 
 double maxNorm(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
@@ -56,6 +58,29 @@ PowerOfTwo powerOfTwoBelow(double x) {
   std::memcpy(&p.value, &valueBits, sizeof valueBits);
   std::memcpy(&p.inverse, &inverseBits, sizeof inverseBits);
   return p;
+}
+
+// What floatRay computes after the direction's scaling, from the start, the unit direction,
+// t0, the length, the far t and the start's rounding bound; inlined into the four-wide form
+// too (compiled there as AVX).
+[[gnu::always_inline]] inline EmbreeBvh::Copy finishCopy(const double start[3], const double unit[3],
+                                                         double t0, double length, double farT,
+                                                         double startError, double margin,
+                                                         EmbreeBvh::FloatRay& out) {
+  using Copy = EmbreeBvh::Copy;
+  out.t0 = t0;
+  out.length = length;
+  bool finite = startError <= 0.125 * margin;
+  for (int a = 0; a < 3; ++a) {
+    out.origin[a] = static_cast<float>(start[a]);
+    out.direction[a] = static_cast<float>(unit[a]);
+    // Every start made from a finite ray lies within 8 embreeRange = 2^60, inside Embree's
+    // FLT_LARGE (header comment): a check for non-finite rays, not a bound that ever cuts.
+    finite = finite && std::abs(out.origin[a]) <= float(8 * EmbreeBvh::embreeRange) && std::isfinite(out.direction[a]);
+  }
+  out.sFar = farT == infinity ? floatInfinity : roundUp((farT - t0) * length + 2.0 * margin);
+  finite = finite && !std::isnan(out.sFar);
+  return finite ? Copy::made : Copy::notRepresentable;
 }
 
 // What the bounds callback reads, during the build only.
@@ -82,16 +107,6 @@ void primitiveBounds(const RTCBoundsFunctionArguments* args) {
 }
 
 }  // namespace
-
-// The float copy of a ray, starting at t0 of the exact ray and parameterised by distance s:
-// exact t = t0 + s / length.
-struct EmbreeBvh::FloatRay {
-  float origin[3];
-  float direction[3];
-  float sFar = 0.0f;
-  double t0 = 0.0;
-  double length = 1.0;  // |d| of the exact ray
-};
 
 struct EmbreeBvh::Query {
   const PrimitiveTest* test = nullptr;
@@ -322,28 +337,135 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
   // inside the margin.
   const double startError =
       gamma(3) * (maxNorm(ray.origin) + std::abs(out.t0) * largest);
-  bool finite = startError <= 0.125 * margin_;
-  for (int a = 0; a < 3; ++a) {
-    out.origin[a] = static_cast<float>(start[a]);
-    out.direction[a] = static_cast<float>(unit[a]);
-    // Every start made from a finite ray lies within 8 embreeRange = 2^60, inside Embree's
-    // FLT_LARGE (header comment): a check for non-finite rays, not a bound that ever cuts.
-    finite = finite && std::abs(out.origin[a]) <= float(8 * embreeRange) && std::isfinite(out.direction[a]);
+  const double startCoordinates[3] = {start.x, start.y, start.z};
+  const double unitCoordinates[3] = {unit.x, unit.y, unit.z};
+  return finishCopy(startCoordinates, unitCoordinates, out.t0, out.length, farT, startError, margin_, out);
+}
+
+void EmbreeBvh::floatRays(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                          const unsigned* lanes, unsigned count, bool fourAtATime, FloatRay* copies,
+                          Copy* made) const {
+  unsigned left[32];
+  unsigned leftCount = count;
+  const unsigned* rest = lanes;
+  if (fourAtATime) {
+    leftCount = floatRaysFourAtATime(rays, tMin, tMax, lanes, count, copies, made, left);
+    rest = left;
   }
-  out.sFar = farT == infinity ? floatInfinity : roundUp((farT - out.t0) * out.length + 2.0 * margin_);
-  finite = finite && !std::isnan(out.sFar);
-  return finite ? Copy::made : Copy::notRepresentable;
+  for (unsigned k = 0; k < leftCount; ++k) {
+    const unsigned i = rest[k];
+    made[i] = floatRay(rays[i], tMin, tMax[i], copies[i]);
+  }
+}
+
+// floatRay's arithmetic for four rays to an AVX register, in its order (the target attribute
+// enables AVX for this function only, not FMA: nothing is contracted). Lanes it does not
+// cover go through floatRay after it returns; the tail of the copy (roundings to float and
+// checks) is floatRay's own code, inlined. _mm256_max_pd of the magnitudes is std::max's value for numbers (a NaN lane is not
+// covered); the powers of two are floatRay's, from the exponent bits.
+__attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
+    std::span<const Ray> rays, double tMin, std::span<const double> tMax, const unsigned* lanes,
+    unsigned count, FloatRay* copies, Copy* made, unsigned* left) const {
+  unsigned leftCount = 0;
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d exponentMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7ff0000000000000));
+  const __m128i inverseBase = _mm_set1_epi64x(std::int64_t(2046) << 52);
+  // Covered: 2^-1021 <= largest < 2^1023 (biased exponent 2 to 2045, floatRay's powerOfTwoBelow
+  // from the bits), and a start at tMin within S + L (no box entry).
+  const __m256d smallest = _mm256_set1_pd(0x1p-1021), beyond = _mm256_set1_pd(0x1p1023);
+  const __m256d reach = _mm256_set1_pd(reach_);
+  const __m256d nearT = _mm256_set1_pd(tMin);
+  const __m256d twoMargin = _mm256_set1_pd(2.0 * margin_);
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d gamma3 = _mm256_set1_pd(gamma(3));
+  for (unsigned first = 0; first < count; first += 4) {
+    const unsigned n = std::min(count - first, 4u);
+    alignas(32) double o[3][4], d[3][4];
+    for (unsigned k = 0; k < 4; ++k) {
+      const Ray& ray = rays[lanes[first + (k < n ? k : 0)]];
+      for (int a = 0; a < 3; ++a) {
+        o[a][k] = ray.origin[a];
+        d[a][k] = ray.direction[a];
+      }
+    }
+    __m256d origin[3], direction[3], magnitude[3];
+    for (int a = 0; a < 3; ++a) {
+      origin[a] = _mm256_load_pd(o[a]);
+      direction[a] = _mm256_load_pd(d[a]);
+      magnitude[a] = _mm256_andnot_pd(sign, direction[a]);
+    }
+    const __m256d largest = _mm256_max_pd(_mm256_max_pd(magnitude[0], magnitude[1]), magnitude[2]);
+    __m256d covered = _mm256_and_pd(_mm256_cmp_pd(largest, smallest, _CMP_GE_OQ),
+                                    _mm256_cmp_pd(largest, beyond, _CMP_LT_OQ));
+    __m256d startNorm = _mm256_setzero_pd(), originNorm = _mm256_setzero_pd();
+    for (int a = 0; a < 3; ++a) {
+      const __m256d p = _mm256_add_pd(origin[a], _mm256_mul_pd(nearT, direction[a]));
+      startNorm = _mm256_max_pd(startNorm, _mm256_andnot_pd(sign, p));
+      covered = _mm256_and_pd(covered, _mm256_cmp_pd(p, p, _CMP_ORD_Q));  // (max drops a NaN)
+      originNorm = _mm256_max_pd(originNorm, _mm256_andnot_pd(sign, origin[a]));
+    }
+    covered = _mm256_and_pd(covered, _mm256_cmp_pd(startNorm, reach, _CMP_LE_OQ));
+    const int coveredLanes = _mm256_movemask_pd(covered);
+    // The powers of two: 2^k from the exponent bits, 2^-k as (2046 - biased) << 52.
+    const __m256d value = _mm256_and_pd(largest, exponentMask);
+    const __m256i valueBits = _mm256_castpd_si256(value);
+    const __m128i low = _mm_sub_epi64(inverseBase, _mm256_castsi256_si128(valueBits));
+    const __m128i high = _mm_sub_epi64(inverseBase, _mm256_extractf128_si256(valueBits, 1));
+    const __m256d inverse = _mm256_castsi256_pd(_mm256_insertf128_si256(_mm256_castsi128_si256(low), high, 1));
+    __m256d scaled[3];
+    for (int a = 0; a < 3; ++a) scaled[a] = _mm256_mul_pd(direction[a], inverse);
+    const __m256d dot = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(scaled[0], scaled[0]),
+                                                    _mm256_mul_pd(scaled[1], scaled[1])),
+                                      _mm256_mul_pd(scaled[2], scaled[2]));
+    const __m256d scaledLength = _mm256_sqrt_pd(dot);
+    const __m256d inverseScaledLength = _mm256_div_pd(one, scaledLength);
+    alignas(32) double length[4], t0[4], startError[4], unit[3][4], start[3][4];
+    _mm256_store_pd(length, _mm256_mul_pd(scaledLength, value));
+    const __m256d t0s = _mm256_sub_pd(nearT, _mm256_mul_pd(twoMargin, _mm256_mul_pd(inverseScaledLength, inverse)));
+    _mm256_store_pd(t0, t0s);
+    for (int a = 0; a < 3; ++a) {
+      _mm256_store_pd(unit[a], _mm256_mul_pd(scaled[a], inverseScaledLength));
+      _mm256_store_pd(start[a], _mm256_add_pd(origin[a], _mm256_mul_pd(t0s, direction[a])));
+    }
+    _mm256_store_pd(startError, _mm256_mul_pd(gamma3, _mm256_add_pd(originNorm,
+                                                                  _mm256_mul_pd(_mm256_andnot_pd(sign, t0s), largest))));
+    for (unsigned k = 0; k < n; ++k) {
+      const unsigned i = lanes[first + k];
+      if ((coveredLanes >> k & 1) == 0) {
+        left[leftCount++] = i;
+        continue;
+      }
+      const double s[3] = {start[0][k], start[1][k], start[2][k]};
+      const double u[3] = {unit[0][k], unit[1][k], unit[2][k]};
+      made[i] = finishCopy(s, u, t0[k], length[k], tMax[i], startError[k], margin_, copies[i]);
+    }
+  }
+  return leftCount;
+}
+
+void EmbreeBvh::premakeCopies(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                              std::uint32_t lanes, FloatRay* copies, Copy* made) const {
+  if (scene_ == nullptr || count_ == 0) return;
+  unsigned asked[32];
+  unsigned count = 0;
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const unsigned i = unsigned(std::countr_zero(left));
+    if (tMin < tMax[i]) asked[count++] = i;
+  }
+  floatRays(rays, tMin, tMax, asked, count, processorHasAvx(), copies, made);
 }
 
 bool EmbreeBvh::begin(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test,
-                      Query& query, FloatRay& copy) const {
+                      Query& query, FloatRay& copy, const Copy* premade) const {
   query.test = &test;
   query.tMin = tMin;
   query.tMax = tMax;
+  query.best = Nearest{};
+  query.sFar = floatInfinity;
   if (count_ == 0 || !(tMin < tMax)) return false;
   for (const std::uint32_t p : outside_) query.offer(p);
   if (scene_ == nullptr) return false;
-  const Copy made = floatRay(ray, tMin, tMax, copy);
+  const Copy made = premade != nullptr ? *premade : floatRay(ray, tMin, tMax, copy);
   if (made == Copy::nothingToMeet) return false;
   if (made == Copy::notRepresentable) {
     for (std::uint32_t i = 0; i < count_ - outside_.size(); ++i) query.offer(ownersPrimitive(inside_, i));
@@ -374,13 +496,15 @@ std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
                                        std::span<const double> tMax, std::uint32_t lanes,
                                        std::span<const PrimitiveTest* const> tests,
                                        std::span<Nearest> out) const {
-  Query queries[32];
-  FloatRay copies[32];
+  UnsetLanes<Query, 32> queries;  // set by begin (beginAny) for the lanes asked
+  UnsetLanes<FloatRay, 32> copies;
   unsigned traced[32];  // the lanes that go through Embree
   unsigned count = 0;
+  Copy made[32];
+  premakeCopies(rays, tMin, tMax, lanes, copies.lanes, made);
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const unsigned i = unsigned(std::countr_zero(left));
-    if (begin(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i])) traced[count++] = i;
+    if (begin(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i], &made[i])) traced[count++] = i;
   }
   Context context;
   rtcInitIntersectContext(&context);
@@ -390,7 +514,7 @@ std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
   // of the extra runs cost more than the shared traversal saved; with this one, 0.77, and the
   // packets took 6 % less time (mesh_render_bench, docs/tracing-speed.md).
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-  context.queries = queries;
+  context.queries = queries.lanes;
   context.inside = &inside_;
   context.margin = margin_;
   // Packets of 4, 8 or 16 as many as there are; a lone ray as nearest() traces it. Slots past
@@ -436,12 +560,12 @@ std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
 
 EmbreeBvh::AnyStart EmbreeBvh::beginAny(const Ray& ray, double tMin, double tMax,
                                         const PrimitiveTest& test, Query& query,
-                                        FloatRay& copy) const {
+                                        FloatRay& copy, const Copy* premade) const {
   if (count_ == 0 || !(tMin < tMax)) return AnyStart::clear;
   for (const std::uint32_t p : outside_)
     if (test.any(p, tMin, tMax)) return AnyStart::blocked;
   if (scene_ == nullptr) return AnyStart::clear;
-  const Copy made = floatRay(ray, tMin, tMax, copy);
+  const Copy made = premade != nullptr ? *premade : floatRay(ray, tMin, tMax, copy);
   if (made == Copy::nothingToMeet) return AnyStart::clear;
   if (made == Copy::notRepresentable) {
     for (std::uint32_t i = 0; i < count_ - outside_.size(); ++i)
@@ -451,6 +575,7 @@ EmbreeBvh::AnyStart EmbreeBvh::beginAny(const Ray& ray, double tMin, double tMax
   query.test = &test;
   query.tMin = tMin;
   query.tMax = tMax;
+  query.best = Nearest{};
   return AnyStart::traced;
 }
 
@@ -471,14 +596,16 @@ bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTes
 
 std::uint32_t EmbreeBvh::anyPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                    std::uint32_t lanes, std::span<const PrimitiveTest* const> tests) const {
-  Query queries[32];
-  FloatRay copies[32];
+  UnsetLanes<Query, 32> queries;  // set by begin (beginAny) for the lanes asked
+  UnsetLanes<FloatRay, 32> copies;
   unsigned traced[32];  // the lanes that go through Embree
   unsigned count = 0;
   std::uint32_t blocked = 0;
+  Copy made[32];
+  premakeCopies(rays, tMin, tMax, lanes, copies.lanes, made);
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const unsigned i = unsigned(std::countr_zero(left));
-    switch (beginAny(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i])) {
+    switch (beginAny(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i], &made[i])) {
       case AnyStart::blocked: blocked |= 1u << i; break;
       case AnyStart::clear: break;
       case AnyStart::traced: traced[count++] = i; break;
@@ -487,7 +614,7 @@ std::uint32_t EmbreeBvh::anyPacket(std::span<const Ray> rays, double tMin, std::
   if (count == 0) return blocked;
   Context context;
   rtcInitIntersectContext(&context);  // incoherent, as nearestPacket's
-  context.queries = queries;
+  context.queries = queries.lanes;
   context.inside = &inside_;
   context.margin = margin_;
   // Packets of 4, 8 or 16 as many as there are, slots past the rays invalid (nearestPacket);

@@ -75,6 +75,17 @@
 
 namespace hillray {
 
+// A packet's per-lane values left unset rather than built 32 at a time: only the lanes a call
+// is for are written, and only they are read (zeroing whole arrays of them took 2-3 % of a
+// mesh render). For types with a trivial destructor.
+template <class T, std::size_t N>
+union UnsetLanes {
+  UnsetLanes() {}
+  T& operator[](std::size_t i) { return lanes[i]; }
+  const T& operator[](std::size_t i) const { return lanes[i]; }
+  T lanes[N];
+};
+
 class PrimitiveTest {
  public:
   // The exact nearest hit in `primitive` with tMin < t < tMax (tMax included when
@@ -144,19 +155,48 @@ class EmbreeBvh {
   struct Query;    // one ray's query state, seen by Embree's callbacks (embree_bvh.cpp)
   struct Context;  // what Embree's callbacks are given: the queries of a ray or a packet
 
- private:
-  struct FloatRay;
+  // The float copy of a ray Embree traces (the file comment), starting at t0 of the exact ray
+  // and parameterised by distance s: exact t = t0 + s / length.
+  struct FloatRay {
+    float origin[3];
+    float direction[3];
+    float sFar;
+    double t0;
+    double length;  // |d| of the exact ray
+  };
   enum class Copy { made, nothingToMeet, notRepresentable };
+  // A lone ray's float copy (tMin < tMax, something inside Embree).
   Copy floatRay(const Ray& ray, double tMin, double tMax, FloatRay& out) const;
+  // floatRay for rays[lanes[k]], k < count, into copies[lanes[k]] and made[lanes[k]]: four at
+  // a time to an AVX register when `fourAtATime` (the packet entries pass processorHasAvx()),
+  // else one by one. The same operations in the same order on the same doubles as floatRay
+  // (no fused ones), so the same bits (tests compare them); a lane the four-wide form does not
+  // cover (a start past S + L, a direction beside double's normal range) goes through floatRay.
+  void floatRays(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                 const unsigned* lanes, unsigned count, bool fourAtATime, FloatRay* copies,
+                 Copy* made) const;
+
+ private:
+  // The four-wide form for the lanes it covers; the others' indices into `lanes` go to
+  // `left`, for floatRay after it returns (no SSE code between its AVX instructions: with
+  // the registers' upper halves in use, each switch cost a state transition).
+  unsigned floatRaysFourAtATime(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                const unsigned* lanes, unsigned count, FloatRay* copies, Copy* made,
+                                unsigned* left) const;
   // Starts one ray's nearest-hit query: offers the primitives outside Embree, and answers the
   // rays Embree cannot or need not trace. Whether the ray goes through Embree, as `copy`.
+  // `premade`: the ray's copy already made (floatRays) into `copy`, or null.
   bool begin(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test, Query& query,
-             FloatRay& copy) const;
+             FloatRay& copy, const Copy* premade = nullptr) const;
   // Starts one ray's any-hit query the same way: answered (blocked or clear) without Embree,
   // or to be traced through it with `copy`.
   enum class AnyStart { blocked, clear, traced };
   AnyStart beginAny(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test,
-                    Query& query, FloatRay& copy) const;
+                    Query& query, FloatRay& copy, const Copy* premade = nullptr) const;
+  // The float copies of a packet's lanes that begin and beginAny would make (those with
+  // tMin < tMax[i], something inside Embree), through floatRays; made[i] for them only.
+  void premakeCopies(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                     std::uint32_t lanes, FloatRay* copies, Copy* made) const;
 
   RTCScene scene_ = nullptr;
   std::size_t count_ = 0;

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 
 namespace hillray {
@@ -176,16 +177,16 @@ std::uint32_t EmbreeTriangles::nearestPacket(std::span<const Ray> rays, double t
                                              std::span<const double> tMax, std::uint32_t lanes,
                                              std::span<const ExactTriangleTest* const> exact,
                                              std::span<Nearest> out) const {
-  GroupTest groups[32];
+  UnsetLanes<GroupTest, 32> groups;  // the lanes asked only
   const PrimitiveTest* tests[32];
-  EmbreeBvh::Nearest hits[32];
+  UnsetLanes<EmbreeBvh::Nearest, 32> hits;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
-    groups[i] = GroupTest(starts_, *exact[std::size_t(i)]);
+    std::construct_at(&groups[std::size_t(i)], starts_, *exact[std::size_t(i)]);  // (it has a vtable)
     tests[i] = &groups[i];
   }
   const std::size_t n = rays.size();
-  const std::uint32_t found = bvh_.nearestPacket(rays, tMin, tMax, lanes, std::span(tests, n), std::span(hits, n));
+  const std::uint32_t found = bvh_.nearestPacket(rays, tMin, tMax, lanes, std::span(tests, n), std::span(hits.lanes, n));
   for (std::uint32_t left = found; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     out[std::size_t(i)] = Nearest{true, hits[i].id, hits[i].t};
@@ -196,11 +197,11 @@ std::uint32_t EmbreeTriangles::nearestPacket(std::span<const Ray> rays, double t
 std::uint32_t EmbreeTriangles::anyPacket(std::span<const Ray> rays, double tMin,
                                          std::span<const double> tMax, std::uint32_t lanes,
                                          std::span<const ExactTriangleTest* const> exact) const {
-  GroupTest groups[32];
+  UnsetLanes<GroupTest, 32> groups;  // the lanes asked only
   const PrimitiveTest* tests[32];
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
-    groups[i] = GroupTest(starts_, *exact[std::size_t(i)]);
+    std::construct_at(&groups[std::size_t(i)], starts_, *exact[std::size_t(i)]);  // (it has a vtable)
     tests[i] = &groups[i];
   }
   return bvh_.anyPacket(rays, tMin, tMax, lanes, std::span(tests, rays.size()));

@@ -19,11 +19,11 @@ __m128 absolute(__m128 x) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), x); }
 
 }  // namespace
 
-TriangleEdgeFilter::TriangleEdgeFilter(const double origin[3], const int axes[3], double sx,
-                                       double sy, double largestVertexCoordinate,
-                                       double closingSlack) {
+void TriangleEdgeFilter::set(const double origin[3], const int axes[3], double sx, double sy,
+                             double largestVertexCoordinate, double closingSlack) {
   const double r = std::max({std::abs(origin[0]), std::abs(origin[1]), std::abs(origin[2])}) +
                    largestVertexCoordinate;
+  active_ = false;
   if (!(r >= 0x1p-30 && r <= 0x1p40) || !std::isfinite(sx) || !std::isfinite(sy)) return;
   active_ = true;
   for (int a = 0; a < 3; ++a) {

@@ -43,7 +43,13 @@ class TriangleEdgeFilter {
   // are within its slack of one sign (a ray with an error bound, triangle_mesh.cpp's
   // closedEdges, never more than this), so the filter keeps those too.
   TriangleEdgeFilter(const double origin[3], const int axes[3], double sx, double sy,
-                     double largestVertexCoordinate, double closingSlack = 0.0);
+                     double largestVertexCoordinate, double closingSlack = 0.0) {
+    set(origin, axes, sx, sy, largestVertexCoordinate, closingSlack);
+  }
+  // The same, made in place (a filter built elsewhere and copied in was a store-forwarding
+  // stall on every ray's set-up).
+  void set(const double origin[3], const int axes[3], double sx, double sy,
+           double largestVertexCoordinate, double closingSlack = 0.0);
 
   // The corners of up to `width` consecutive triangles, gathered once for every ray that
   // tests them (Embree offers a run to several rays of a packet at a time): corner c's

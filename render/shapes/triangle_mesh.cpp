@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstddef>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -126,7 +127,7 @@ struct TriangleMesh::RayPrecomputation {
       const double rounding = (1.0 + gamma(4)) * (1.0 + gamma(4)) * (1.0 + gamma(4));
       slackBound = 2.0 * (dx * ly + dy * lx) * rounding;
     }
-    filter = TriangleEdgeFilter(origin, axes, sx, sy, largestVertexCoordinate, slackBound);
+    filter.set(origin, axes, sx, sy, largestVertexCoordinate, slackBound);
   }
 };
 
@@ -371,7 +372,7 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
     for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
       const std::uint32_t candidate = first + std::uint32_t(__builtin_ctz(left));
       double hitT, b[3];
-      if (!mesh_->testTriangle(candidate, pre_, tMin, tMax, hitT, b)) continue;
+      if (!mesh_->testTriangle(candidate, *pre_, tMin, tMax, hitT, b)) continue;
       if (!found || hitT < t) {  // ascending indices: of equal t the first is the lowest
         found = true;
         t = hitT;
@@ -387,7 +388,7 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   bool any(std::uint32_t first, std::uint32_t end, double tMin, double tMax) const override {
     for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
       double t, b[3];
-      if (mesh_->testTriangle(first + std::uint32_t(__builtin_ctz(left)), pre_, tMin, tMax, t, b))
+      if (mesh_->testTriangle(first + std::uint32_t(__builtin_ctz(left)), *pre_, tMin, tMax, t, b))
         return true;
     }
     return false;
@@ -406,26 +407,22 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   // group Embree offers (many rays meet none).
   unsigned candidates(std::uint32_t first, std::uint32_t end) const {
     static_assert(EmbreeTriangles::groupSize <= TriangleEdgeFilter::width);
-    if (!ready_) {
-      pre_ = RayPrecomputation(*ray_, mesh_->largestCoordinate_, mesh_->bounds_);
-      ready_ = true;
-    }
+    if (!pre_) pre_.emplace(*ray_, mesh_->largestCoordinate_, mesh_->bounds_);
     const float* positions = &mesh_->positions_.data()->x;
-    if (shared_ == nullptr || !pre_.filter.active())
-      return pre_.filter.mayPass(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle), end - first);
+    if (shared_ == nullptr || !pre_->filter.active())
+      return pre_->filter.mayPass(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle), end - first);
     if (shared_->first != first) {
       TriangleEdgeFilter::gather(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle),
                                  end - first, shared_->corners);
       shared_->first = first;
     }
-    return pre_.filter.mayPass(shared_->corners, end - first);
+    return pre_->filter.mayPass(shared_->corners, end - first);
   }
 
   const TriangleMesh* mesh_ = nullptr;
   const Ray* ray_ = nullptr;
   SharedRun* shared_ = nullptr;
-  mutable bool ready_ = false;
-  mutable RayPrecomputation pre_;
+  mutable std::optional<RayPrecomputation> pre_;  // made in place, on the first group
   mutable Best best_;
 };
 
@@ -446,25 +443,26 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& 
 std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tMin,
                                             std::span<const double> tMax, std::uint32_t lanes,
                                             std::span<ShapeHit> hits) const {
-  // Made for the lanes traced only (a test is a few hundred bytes).
-  std::optional<RayTest> tests[32];
+  // Made for the lanes traced only (a test is a few hundred bytes: an array of optionals was
+  // zeroed whole, 8 kB a packet).
+  UnsetLanes<RayTest, 32> tests;
   const ExactTriangleTest* exact[32];
   SharedRun shared;
   std::uint32_t traced = 0;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as intersect()
-    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)], &shared);
+    exact[i] = std::construct_at(&tests[std::size_t(i)], *this, rays[std::size_t(i)], &shared);
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
   const std::size_t n = rays.size();
-  EmbreeTriangles::Nearest nearest[32];
+  UnsetLanes<EmbreeTriangles::Nearest, 32> nearest;  // the lanes found only
   const std::uint32_t found =
-      embree_.nearestPacket(rays, tMin, tMax, traced, std::span(exact, n), std::span(nearest, n));
+      embree_.nearestPacket(rays, tMin, tMax, traced, std::span(exact, n), std::span(nearest.lanes, n));
   for (std::uint32_t left = found; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
-    const RayTest::Best& best = tests[i]->best();
+    const RayTest::Best& best = tests[std::size_t(i)].best();
     if (!best.found || best.triangle != nearest[i].triangle || best.t != nearest[i].t) {
       throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
     }
@@ -483,14 +481,14 @@ bool TriangleMesh::occludes(const Ray& ray, double tMin, double tMax) const {
 
 std::uint32_t TriangleMesh::occludesPacket(std::span<const Ray> rays, double tMin,
                                            std::span<const double> tMax, std::uint32_t lanes) const {
-  std::optional<RayTest> tests[32];  // made for the lanes traced only, as intersectPacket's
+  UnsetLanes<RayTest, 32> tests;  // made for the lanes traced only, as intersectPacket's
   const ExactTriangleTest* exact[32];
   SharedRun shared;  // as intersectPacket's
   std::uint32_t traced = 0;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as occludes()
-    exact[i] = &tests[i].emplace(*this, rays[std::size_t(i)], &shared);
+    exact[i] = std::construct_at(&tests[std::size_t(i)], *this, rays[std::size_t(i)], &shared);
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
