@@ -10,6 +10,7 @@
 #include <emmintrin.h>  // SSE2: part of every x86-64
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <optional>
@@ -212,33 +213,36 @@ struct WhittedTracer<E>::LightsAlone {
     return glm::dot(n, glm::normalize(toLight + toViewer));
   }
   double shadow(std::size_t j) const { return tracer.shadowFactor(hit, tracer.scene_.lights[j].position); }
+  bool materialHighlightFree() const { return highlightFree(hit.object->material); }
 };
 
 namespace {
 
-// Room for a packet's worth of T, left unset (their constructors would set up what is about
-// to be overwritten).
-template <typename T, int N>
-struct Unset {
-  Unset() {}
-  union {
-    T items[N];
-  };
-};
-
-// Writes a ray field by field, x and y as one 16-byte piece and z as another, the widths
-// in which the packet's walk reads them (read back in other widths than it was written, a
-// value just stored stalls the load).
-inline void storeRay(Ray& ray, const Point3& origin, const Vec3& direction) {
+// Writes a ray's origin and direction field by field, x and y as one 16-byte piece and z as
+// another, the widths in which the packet's walk reads them (read back in other widths than
+// it was written, a value just stored stalls the load). Its error bounds are left as they
+// are.
+inline void storeOriginAndDirection(Ray& ray, const LaneVectors& origins, const LaneVectors& directions, int k) {
   const auto store = [](Vec3& to, double x, double y, double z) {
     _mm_storeu_pd(&to.x, _mm_set_pd(y, x));
     _mm_store_sd(&to.z, _mm_set_sd(z));
   };
-  store(ray.origin, origin.x, origin.y, origin.z);
-  store(ray.direction, direction.x, direction.y, direction.z);
-  store(ray.originError, 0.0, 0.0, 0.0);
-  store(ray.directionError, 0.0, 0.0, 0.0);
+  store(ray.origin, origins.x[k], origins.y[k], origins.z[k]);
+  store(ray.direction, directions.x[k], directions.y[k], directions.z[k]);
 }
+
+// A packet of shadow feelers: each thread's, kept from packet to packet, so that the error
+// bounds, zero for every feeler (spawnRay's), are written once, when the thread first makes
+// feelers, and never again (occludedPacket reads the rays and writes none of them).
+struct FeelerPacket {
+  static constexpr int capacity = SceneIntersector::packetCapacity;
+  Ray rays[capacity];  // the bounds zero, as Ray{} has them
+  static constexpr auto ones = [] {
+    std::array<double, capacity> limits{};
+    limits.fill(1.0);  // the light, as in shadowFactor: the direction spans origin to light
+    return limits;
+  }();
+};
 
 // The hits k of a packet that a light reaches, as bits, in a scene of opaque objects:
 // lambert[k] is the cosine of the light at hit k, origins[k] and directions[k] its feeler
@@ -248,22 +252,20 @@ inline void storeRay(Ray& ray, const Point3& origin, const Vec3& direction) {
 std::uint32_t reachingFeelers(const SceneIntersector& intersector, const double* lambert,
                               const LaneVectors& origins, const LaneVectors& directions, int hitCount) {
   constexpr int capacity = SceneIntersector::packetCapacity;
-  Unset<Ray, capacity> feelers;
-  double limits[capacity];
+  thread_local FeelerPacket feelers;
   int from[capacity];
   int feelerCount = 0;
   for (int k = 0; k < hitCount; ++k) {
     if (!(lambert[k] >= minLightCosine)) continue;
-    storeRay(feelers.items[feelerCount], origins[k], directions[k]);
-    limits[feelerCount] = 1.0;  // the light, as in shadowFactor
+    storeOriginAndDirection(feelers.rays[feelerCount], origins, directions, k);
     from[feelerCount++] = k;
   }
   if (feelerCount == 0) return 0;
   ThreadCounters& counters = threadCounters();
   counters.rays[static_cast<int>(RayKind::shadow)] += std::uint64_t(feelerCount);
   const std::uint32_t blocked =
-      intersector.occludedPacket(std::span<const Ray>(feelers.items, std::size_t(feelerCount)),
-                                 std::span<const double>(limits, std::size_t(feelerCount)));
+      intersector.occludedPacket(std::span<const Ray>(feelers.rays, std::size_t(feelerCount)),
+                                 std::span<const double>(FeelerPacket::ones.data(), std::size_t(feelerCount)));
   counters.shadowRaysBlocked += std::uint64_t(std::popcount(blocked));
   std::uint32_t reached = 0;
   for (int f = 0; f < feelerCount; ++f)
@@ -284,7 +286,7 @@ struct WhittedTracer<E>::PacketLights {
   std::size_t known;
   const double* lamberts;    // lamberts[j * stride]: light j's
   const double* highlights;  // the same, where highlightKnown
-  bool highlightKnown;
+  bool highlightKnown;       // the hit's material has a highlight (not highlightFree)
   const std::uint32_t* lit;  // bit k of lit[j]: light j reaches the hit; null: asked alone
   int k;                     // the hit's lane
 
@@ -302,6 +304,9 @@ struct WhittedTracer<E>::PacketLights {
     if (j < known && lit != nullptr) return ((lit[j] >> k) & 1u) != 0 ? 1.0 : 0.0;
     return alone.shadow(j);
   }
+  // radiancePacket asked it for the hit's material already (highlightsWanted), where the
+  // tracer has highlights; where it has none, the answer is not asked for.
+  bool materialHighlightFree() const { return !highlightKnown; }
 };
 
 template <Effects E>
@@ -323,6 +328,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   int list[capacity];
   int hitCount = 0;
   for (std::uint32_t left = found; left != 0; left &= left - 1) list[hitCount++] = std::countr_zero(left);
+  for (int k = hitCount; k < filledLanes(hitCount); ++k) list[k] = list[0];
   LaneVectors directions, normals, points, unit, facing;
   LaneVectors pointErrors, geometricNormals, feelerOrigins, feelerDirections;  // for the feelers
   const LaneWidth width = widestLanes();
@@ -331,14 +337,15 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   std::uint32_t highlightsWanted = 0;  // bit k: hit k's material has a highlight to work out
   std::uint32_t lit[lightCapacity] = {};
   if (hitCount > 0) {
-    for (int k = 0; k < filledLanes(hitCount); ++k) {
-      const std::size_t i = std::size_t(list[k < hitCount ? k : 0]);
-      directions.set(k, rays[i].direction);
-      normals.set(k, hits[i].normal);
-      points.set(k, hits[i].point);
+    // Two hits at a time, each vector read as one 16-byte and one 8-byte piece.
+    for (int k = 0; k < filledLanes(hitCount); k += 2) {
+      const std::size_t i = std::size_t(list[k]), i1 = std::size_t(list[k + 1]);
+      directions.setTwo(k, rays[i].direction, rays[i1].direction);
+      normals.setTwo(k, hits[i].normal, hits[i1].normal);
+      points.setTwo(k, hits[i].point, hits[i1].point);
       if (feelersTogether) {
-        pointErrors.set(k, hits[i].pointError);
-        geometricNormals.set(k, hits[i].geometricNormal);
+        pointErrors.setTwo(k, hits[i].pointError, hits[i1].pointError);
+        geometricNormals.setTwo(k, hits[i].geometricNormal, hits[i1].geometricNormal);
       }
     }
     unitDirectionsAndFacingNormals(directions, normals, hitCount, unit, facing, width);
@@ -354,13 +361,15 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
     feelersTowards(position, points, pointErrors, geometricNormals, hitCount, feelerOrigins, feelerDirections);
     lit[j] = reachingFeelers(intersector_, lamberts[j], feelerOrigins, feelerDirections, hitCount);
   }
+  // Every ray of the packet is a primary ray, counted once for all; a miss is the background
+  // (or the backdrop's picture), as radiance(ray, nullptr) gives it.
+  threadCounters().rays[static_cast<int>(RayKind::primary)] += std::uint64_t(count);
   for (int i = 0, k = 0; i < count; ++i) {
-    const Ray& ray = rays[std::size_t(i)];
     if (((found >> i) & 1u) == 0) {
-      colours[std::size_t(i)] = radiance(ray, nullptr);
+      colours[std::size_t(i)] =
+          backdrop_ == nullptr ? scene_.settings.background : traced(rays[std::size_t(i)], nullptr, cameraPath());
       continue;
     }
-    threadCounters().count(RayKind::primary);
     const SurfaceInteraction& hit = hits[std::size_t(i)];
     const PacketLights lights{LightsAlone{*this, hit}, lightCount, &lamberts[0][k], &highlights[0][k],
                               ((highlightsWanted >> k) & 1u) != 0, feelersTogether ? lit : nullptr, k};
@@ -432,6 +441,14 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
   }
   Color colour = material.emissive + ambient * scene_.settings.globalAmbient;
 
+  // Asked once for the hit, not once per light: whether the material's highlight term is its
+  // specular colour's zeros, and whether a light's diffuse term, diffuse * lambert, can have a
+  // -0 component, which adding a +0 would change (addsNothing). It cannot where no component
+  // of diffuse has its sign bit set: lambert is positive, so each product is +0, positive,
+  // +infinity or a quiet NaN, and adding a zero of either sign to those leaves their bits.
+  [[maybe_unused]] const bool free = E.has(Effects::specular) && lights.materialHighlightFree();
+  [[maybe_unused]] const bool minusZeroPossible =
+      std::signbit(diffuse.r) || std::signbit(diffuse.g) || std::signbit(diffuse.b);
   const Vec3 toViewer = -direction;
   for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
     const PointLight& light = scene_.lights[j];
@@ -444,13 +461,13 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
     }
     Color reflected = diffuse * lambert;
     if constexpr (E.has(Effects::specular)) {
-      if (highlightFree(material) && addsNothing(material.specular, reflected)) {
+      if (free && (!minusZeroPossible || addsNothing(material.specular, reflected))) {
         colour += shadow * light.color * reflected;
         continue;
       }
       const double highlight = lights.highlight(j, n, toViewer);
       if (highlight > 0.0) {
-        reflected += highlightFree(material)
+        reflected += free
                          ? material.specular
                          : material.specular * std::pow(highlight, material.specularExponent);
       }
