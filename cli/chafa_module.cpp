@@ -46,12 +46,12 @@ TermInfo termInfo() {
   return info;
 }
 
-void fitCanvas(int imageWidth, int imageHeight, int* columns, int* rows, float fontRatio) {
+void fitCanvas(int imageWidth, int imageHeight, int* columns, int* rows, float fontRatio) noexcept {
   chafa_calc_canvas_geometry(imageWidth, imageHeight, columns, rows, fontRatio, TRUE, FALSE);
 }
 
 int print(const unsigned char* rgb, int width, int height, int columns, int rows, int cellWidth, int cellHeight,
-          int protocol, int trueColour, HillrayChafaAppend append, void* context) {
+          int protocol, int trueColour, HillrayChafaAppend append, void* context) noexcept {
   try {
     const CanvasConfig config(chafa_canvas_config_new());
     chafa_canvas_config_set_geometry(config.get(), columns, rows);
@@ -80,7 +80,7 @@ int print(const unsigned char* rgb, int width, int height, int columns, int rows
   return 1;
 }
 
-const char* lastError() { return lastErrorText.c_str(); }
+const char* lastError() noexcept { return lastErrorText.c_str(); }
 
 constexpr HillrayChafa table{HILLRAY_CHAFA_MODULE_ABI, fitCanvas, print, lastError};
 

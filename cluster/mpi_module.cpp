@@ -67,20 +67,27 @@ int host(char* name, int capacity) {
 }
 
 int send(int destination, int tag, const void* bytes, int count) {
-  return checked(MPI_Send(bytes, count, MPI_BYTE, destination, tag, MPI_COMM_WORLD), "MPI_Send");
+  return guarded([&] {
+    return checked(MPI_Send(bytes, count, MPI_BYTE, destination, tag, MPI_COMM_WORLD), "MPI_Send");
+  });
 }
 
 int probe(int* arrived, int* source, int* tag, int* count) {
-  MPI_Status status;
-  if (checked(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, arrived, &status), "MPI_Iprobe") != 0) return 1;
-  if (!*arrived) return 0;
-  *source = status.MPI_SOURCE;
-  *tag = status.MPI_TAG;
-  return checked(MPI_Get_count(&status, MPI_BYTE, count), "MPI_Get_count");
+  return guarded([&] {
+    MPI_Status status;
+    if (checked(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, arrived, &status), "MPI_Iprobe") != 0)
+      return 1;
+    if (!*arrived) return 0;
+    *source = status.MPI_SOURCE;
+    *tag = status.MPI_TAG;
+    return checked(MPI_Get_count(&status, MPI_BYTE, count), "MPI_Get_count");
+  });
 }
 
 int receive(void* bytes, int count, int source, int tag) {
-  return checked(MPI_Recv(bytes, count, MPI_BYTE, source, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+  return guarded([&] {
+    return checked(MPI_Recv(bytes, count, MPI_BYTE, source, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+  });
 }
 
 int broadcast(void* buffer, int count, int words, int root) {

@@ -94,7 +94,7 @@ std::uint32_t ownersPrimitive(const std::vector<std::uint32_t>& inside, std::uin
   return inside.empty() ? embreePrimitive : inside[embreePrimitive];
 }
 
-void primitiveBounds(const RTCBoundsFunctionArguments* args) {
+void primitiveBounds(const RTCBoundsFunctionArguments* args) noexcept {
   const BuildSource& source = *static_cast<const BuildSource*>(args->geometryUserPtr);
   const Bounds3 box = (*source.boxOf)(ownersPrimitive(*source.inside, args->primID));
   RTCBounds& out = *args->bounds_o;
@@ -147,7 +147,7 @@ using Context = EmbreeBvh::Context;
 
 // Called with one ray (rtcIntersect1) or several slots of a packet, those of `valid`: each
 // valid slot's own query is offered the primitive (embree_bvh.hpp, "Packets").
-void intersectPrimitive(const RTCIntersectFunctionNArguments* args) {
+void intersectPrimitive(const RTCIntersectFunctionNArguments* args) noexcept {
   const Context& context = *static_cast<const Context*>(args->context);
   const std::uint32_t primitive = ownersPrimitive(*context.inside, args->primID);
   RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
@@ -163,7 +163,7 @@ void intersectPrimitive(const RTCIntersectFunctionNArguments* args) {
   }
 }
 
-void occludedPrimitive(const RTCOccludedFunctionNArguments* args) {
+void occludedPrimitive(const RTCOccludedFunctionNArguments* args) noexcept {
   const Context& context = *static_cast<const Context*>(args->context);
   const std::uint32_t primitive = ownersPrimitive(*context.inside, args->primID);
   for (unsigned k = 0; k < args->N; ++k) {

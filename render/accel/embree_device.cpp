@@ -7,7 +7,7 @@ namespace {
 
 std::atomic<std::int64_t> bytesInUse{0};
 
-bool countBytes(void*, std::ptrdiff_t bytes, bool) {
+bool countBytes(void*, std::ptrdiff_t bytes, bool) noexcept {
   bytesInUse.fetch_add(bytes, std::memory_order_relaxed);
   return true;  // never refuse: running out of memory is reported as Embree's error
 }
