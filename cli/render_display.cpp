@@ -32,6 +32,7 @@ RenderDisplay::RenderDisplay(std::string label, const DisplayOptions& options)
       protocol_(terminal_ && !platform::dumbTerminal() ? options.protocol : std::nullopt),
       bar_(std::move(label), ProgressBar::Options{options.fd, std::chrono::milliseconds(5000), options.doneAtStart}),
       picture_(options.picture) {
+  if (protocol_) openTerminalPictures();  // before the terminal is touched: it may throw
   if (terminal_ && !platform::dumbTerminal()) {
     platform::writeAll(fd_, hideCursor);
     cursorHidden_ = true;

@@ -257,20 +257,23 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
   std::optional<Image> part;
   if (!coversFrame(region, state.image)) part = outputImage(state.image, region, options.crop);
   const Image& image = part ? *part : state.image;
+  // The files before the terminal's picture: a picture that cannot be drawn (its module
+  // missing, docs/terminal.md) must not cost the render.
+  if (!complete) writeRenderState(statePath, state);
+  writeImage(options.output, image, writeOptions);
+  if (complete) {
+    std::error_code ignored;
+    fs::remove(statePath, ignored);  // it described an image that is now finished
+  }
   display.finish(&image);
   if (options.statistics) std::cerr << formatStatistics(renderer.statistics());
   if (!complete) {
-    writeRenderState(statePath, state);
-    writeImage(options.output, image, writeOptions);
     std::cerr << "hillray: interrupted: " << state.tiles.size() << " of " << total << " tiles kept in "
               << options.output.string() << " and " << statePath.string()
               << "; the same command with --continue finishes the image\n";
     display.restore();
     return interruptedExitStatus;
   }
-  writeImage(options.output, image, writeOptions);
-  std::error_code ignored;
-  fs::remove(statePath, ignored);  // it described an image that is now finished
   if (!quiet) {
     std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x" << image.height << ", "
               << seconds << " s)\n";

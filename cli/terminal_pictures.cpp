@@ -177,6 +177,8 @@ std::optional<PictureProtocol> choosePictureProtocol(Format format, int fd, bool
   return deviceAttributesSaySixel(reply) ? PictureProtocol::sixel : PictureProtocol::symbols;
 }
 
+void openTerminalPictures() { static_cast<void>(chafaModule.table()); }
+
 bool terminalHasTrueColour() {
   const char* colourTerm = std::getenv("COLORTERM");
   if (colourTerm != nullptr && (std::string_view(colourTerm) == "truecolor" || std::string_view(colourTerm) == "24bit")) {

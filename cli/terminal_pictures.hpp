@@ -56,6 +56,11 @@ inline constexpr std::chrono::milliseconds deviceAttributesTimeout{150};
 std::optional<PictureProtocol> choosePictureProtocol(PreviewChoice::Format format, int fd,
                                                      bool symbolsWhenNotTerminal = false);
 
+// Opens libchafa (its module) now rather than at the first picture; throws the module's clear
+// error if it cannot be opened. A render that will draw a picture asks first, so that a missing
+// module stops it before it starts, not after its work.
+void openTerminalPictures();
+
 // Whether to send 24-bit colour: COLORTERM truecolor or 24bit, or a terminal known for it.
 bool terminalHasTrueColour();
 

@@ -234,6 +234,28 @@ TEST_F(TerminalWorkflowTest, OnATerminalTheFinishedImageIsShownAndTheTerminalRes
   expectTerminalRestored(run.output);
 }
 
+// A render that is to draw a picture opens libchafa before it starts: without the module it
+// stops at once with the module's error, and leaves the terminal as it found it.
+TEST_F(TerminalWorkflowTest, AMissingPictureModuleStopsTheRenderBeforeItStarts) {
+  for (const char* preview : {"symbols", "live,symbols"}) {
+    TerminalRunOptions options;
+    const std::string missing = (directory_ / "no-such-module.so").string();
+    options.environment.push_back("HILLRAY_CHAFA_MODULE=" + missing);
+    const TerminalRun run = onTerminal({"render", "scene.sdl", "-o", "out.png", "--width", "64", "--height", "48",
+                                        "--preview", preview},
+                                       options);
+    ASSERT_FALSE(run.timedOut) << preview;
+    EXPECT_EQ(run.status, 1) << preview << run.output;
+    EXPECT_NE(run.output.find("libchafa, which hillray uses to draw pictures in the terminal, is not available"),
+              std::string::npos)
+        << preview << run.output;
+    EXPECT_NE(run.output.find(missing), std::string::npos) << preview << run.output;
+    EXPECT_EQ(run.output.find("\033[?25l"), std::string::npos) << preview;  // the cursor never hidden
+    EXPECT_EQ(run.output.find("hillray: wrote"), std::string::npos) << preview;
+    EXPECT_FALSE(fs::exists(directory_ / "out.png")) << preview;
+  }
+}
+
 TEST_F(TerminalWorkflowTest, AutoSpeaksWhatTheEnvironmentNamesAndNothingOffATerminal) {
   TerminalRunOptions options;
   options.environment.push_back("KITTY_WINDOW_ID=3");
