@@ -259,8 +259,13 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
   const Image& image = part ? *part : state.image;
   // The files before the terminal's picture: a picture that cannot be drawn (its module
   // missing, docs/terminal.md) must not cost the render.
-  if (!complete) writeRenderState(statePath, state);
-  writeImage(options.output, image, writeOptions);
+  try {
+    if (!complete) writeRenderState(statePath, state);
+    writeImage(options.output, image, writeOptions);
+  } catch (...) {
+    display.finish(nullptr);  // the bar's line ended before the error is said
+    throw;
+  }
   if (complete) {
     std::error_code ignored;
     fs::remove(statePath, ignored);  // it described an image that is now finished
