@@ -16,8 +16,12 @@ double Marble::bands(const Point3& q, double turbulence) {
   return q.x + turbulence * hillray::turbulence(q);
 }
 
+double Marble::valueInPatternSpace(const Point3& patternPoint, double turbulence) {
+  return colourMapIndex(bands(patternPoint, turbulence));
+}
+
 double Marble::value(const Point3& objectPoint) const {
-  return colourMapIndex(bands(parameters.patternPoint(objectPoint), parameters.turbulence));
+  return valueInPatternSpace(parameters.patternPoint(objectPoint), parameters.turbulence);
 }
 
 }  // namespace hillray

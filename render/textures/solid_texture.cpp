@@ -84,8 +84,8 @@ struct NoisePatternCache {
   }
 };
 
-// Wood::value or Marble::value (the same operations), with the parameters read once for a run
-// of hits. Lists of more than four numbers (which give the defaults) are read every time.
+// Wood::value or Marble::value (their valueInPatternSpace), with the parameters read once for a
+// run of hits. Lists of more than four numbers (which give the defaults) are read every time.
 double noisePatternValue(SolidTexture texture, const std::vector<double>& parameters,
                          const Point3& objectPoint) {
   if (parameters.size() > 4) {
@@ -94,9 +94,9 @@ double noisePatternValue(SolidTexture texture, const std::vector<double>& parame
   }
   thread_local NoisePatternCache cache;
   cache.lookUp(texture, parameters);
-  const Point3 q = objectPoint * cache.inverseScale;
-  return colourMapIndex(texture == SolidTexture::wood ? Wood::rings(q, cache.turbulence)
-                                                      : Marble::bands(q, cache.turbulence));
+  const Point3 q = objectPoint * cache.inverseScale;  // patternPoint, with the scale's reciprocal kept
+  return texture == SolidTexture::wood ? Wood::valueInPatternSpace(q, cache.turbulence)
+                                       : Marble::valueInPatternSpace(q, cache.turbulence);
 }
 
 }  // namespace

@@ -24,8 +24,12 @@ double Wood::rings(const Point3& q, double turbulence) {
   return std::sqrt(x * x + y * y);
 }
 
+double Wood::valueInPatternSpace(const Point3& patternPoint, double turbulence) {
+  return colourMapIndex(rings(patternPoint, turbulence));
+}
+
 double Wood::value(const Point3& objectPoint) const {
-  return colourMapIndex(rings(parameters.patternPoint(objectPoint), parameters.turbulence));
+  return valueInPatternSpace(parameters.patternPoint(objectPoint), parameters.turbulence);
 }
 
 }  // namespace hillray
