@@ -275,7 +275,12 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
       }
       scratch.crossings.push_back(
           Crossing{hit.t, tolerance, std::int32_t(scratch.hits.size()), winding});
-      scratch.hits.push_back(CsgHit{hit, &object, false});
+      // Written in place, field by field: a CsgHit made whole on the stack and copied had its
+      // copy's 16-byte loads straddle the 8-byte and 1-byte stores just made (a failed
+      // store-to-load forward, a third of this function's time).
+      CsgHit& stored = scratch.hits.emplace_back();
+      stored.hit = hit;
+      stored.object = &object;
     }
     if (found < batchSize) break;
     tMin = batch[batchSize - 1].t;  // strictly beyond the last one next time, on the same ray
