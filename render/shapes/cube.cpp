@@ -30,8 +30,17 @@ double plainCrossing(const Ray& ray, int face, double closed, double tIn, double
   return t > tMin ? t : closed;
 }
 
-// The nearest crossing with tMin < t < tMax, if any: its t and its face.
-bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit, int& faceHit) {
+// The interval of the ray's line inside the six closed half-spaces, and the faces bounding it
+// (-1: none), as the faces chop it; none of it depends on tMin or tMax.
+struct ChoppedLine {
+  double tIn = -infinity;
+  double tOut = infinity;
+  int faceIn = -1;
+  int faceOut = -1;
+};
+
+// The chopping: false where the line misses the closed cube (then there is no crossing).
+inline bool chopLine(const Ray& ray, ChoppedLine& line) {
   // Candidate interval (tIn, tOut) of the ray inside all six half-spaces, chopped plane by
   // plane. For plane m.p = 1 the lecture's numer = m.(B - S) = 1 - sign*S[axis] and
   // denom = m.c = sign*c[axis]; the ray crosses the plane at t = numer / denom.
@@ -76,6 +85,15 @@ bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit, int
     }
     if (tOut < tIn) return false;
   }
+  line = ChoppedLine{tIn, tOut, faceIn, faceOut};
+  return true;
+}
+
+// The nearest crossing of the chopped line with tMin < t < tMax, if any: its t and its face.
+inline bool chosenCrossing(const Ray& ray, const ChoppedLine& line, double tMin, double tMax,
+                           double& tHit, int& faceHit) {
+  const double tIn = line.tIn, tOut = line.tOut;
+  const int faceIn = line.faceIn, faceOut = line.faceOut;
   // The nearest crossing inside (tMin, tMax): the entry if it is ahead, else the exit.
   double t;
   int face;
@@ -93,6 +111,33 @@ bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit, int
   tHit = t;
   faceHit = face;
   return true;
+}
+
+// The nearest crossing with tMin < t < tMax, if any: its t and its face.
+inline bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit, int& faceHit) {
+  ChoppedLine line;
+  return chopLine(ray, line) && chosenCrossing(ray, line, tMin, tMax, tHit, faceHit);
+}
+
+// The hit at the crossing of face `face` at t.
+void storeFaceHit(const Ray& ray, double t, int face, ShapeHit& hit) {
+  const FacePlane& plane = facePlanes[face];
+  Point3 p = ray.at(t);
+  // The hit lies on the face plane exactly; the other coordinates may round a hair past the
+  // face's edge, and are clamped back onto the face.
+  Vec3 error(0.0);
+  Vec3 normal(0.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (axis == plane.axis) {
+      p[axis] = plane.sign;
+      normal[axis] = plane.sign;
+    } else {
+      p[axis] = std::clamp(p[axis], -1.0, 1.0);
+      // o + t d, with t = numer / denom from two roundings: a few ulps of the coordinate.
+      error[axis] = gamma(5) * (std::abs(ray.origin[axis]) + std::abs(t * ray.direction[axis]));
+    }
+  }
+  storeShapeHit(hit, t, p, error, normal, normal);
 }
 
 // nearestCrossing for four rays at once (ray_lanes.hpp): its operations in its order, each
@@ -222,25 +267,26 @@ bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   double t;
   int face;
   if (!nearestCrossing(ray, tMin, tMax, t, face)) return false;
-
-  const FacePlane& plane = facePlanes[face];
-  Point3 p = ray.at(t);
-  // The hit lies on the face plane exactly; the other coordinates may round a hair past the
-  // face's edge, and are clamped back onto the face.
-  Vec3 error(0.0);
-  Vec3 normal(0.0);
-  for (int axis = 0; axis < 3; ++axis) {
-    if (axis == plane.axis) {
-      p[axis] = plane.sign;
-      normal[axis] = plane.sign;
-    } else {
-      p[axis] = std::clamp(p[axis], -1.0, 1.0);
-      // o + t d, with t = numer / denom from two roundings: a few ulps of the coordinate.
-      error[axis] = gamma(5) * (std::abs(ray.origin[axis]) + std::abs(t * ray.direction[axis]));
-    }
-  }
-  storeShapeHit(hit, t, p, error, normal, normal);
+  storeFaceHit(ray, t, face, hit);
   return true;
+}
+
+// The faces chop the line once; each crossing is then chosen from tMin as intersect() chooses
+// it (the chopping does not depend on tMin), so the hits are those of intersect() asked again
+// from each hit's t: bit for bit, at most two of them.
+std::size_t Cube::hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const {
+  ChoppedLine line;
+  if (hits.empty() || !chopLine(ray, line)) return 0;
+  std::size_t count = 0;
+  while (count < hits.size()) {
+    double t;
+    int face;
+    if (!chosenCrossing(ray, line, tMin, infinity, t, face)) break;
+    storeFaceHit(ray, t, face, hits[count]);
+    tMin = t;
+    ++count;
+  }
+  return count;
 }
 
 }  // namespace hillray

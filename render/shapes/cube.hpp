@@ -13,6 +13,8 @@ class Cube final : public Shape {
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   // intersect()'s verdict without the hit point and its normal.
   bool occludes(const Ray& ray, double tMin, double tMax) const override;
+  // The hits a Boolean gathers, from one chopping of the ray's line by the faces.
+  std::size_t hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const override;
   // Four rays at a time where the processor has AVX (ray_lanes.hpp), each lane's answer and
   // hit bit for bit intersect()'s; ray by ray elsewhere. (The feelers keep the interface's
   // loop over occludes(): the scene's packets send a cube's feelers ray by ray.)
