@@ -6,6 +6,8 @@
 #include <array>
 #include <map>
 #include <numeric>
+#include <span>
+#include <stdexcept>
 #include <utility>
 
 namespace hillray {
@@ -47,6 +49,43 @@ bool segmentsMeet(const Point2& a, const Point2& b, const Point2& c, const Point
 }
 
 std::string pointName(std::size_t index) { return "point " + std::to_string(index + 1); }
+
+// A face's piece, never split between the mesh's runs: a segment's one or two triangles on an
+// end face, or a wall rectangle's two.
+class Piece {
+ public:
+  static constexpr std::size_t capacity = 2;
+  void add(const MeshData::Triangle& triangle) {
+    if (count_ == capacity) throw std::logic_error("internal: an extrusion's piece holds at most two triangles");
+    triangles_[count_++] = triangle;
+  }
+  std::span<const MeshData::Triangle> triangles() const { return {triangles_.data(), count_}; }
+
+ private:
+  std::array<MeshData::Triangle, capacity> triangles_{};
+  std::size_t count_ = 0;
+};
+
+// Neighbouring pieces of one face, consecutive in the mesh: one of its runs of triangles
+// (render/accel/embree_triangles.hpp) when full, at most groupSize triangles.
+class Chunk {
+ public:
+  static constexpr std::size_t capacity = EmbreeTriangles::groupSize;
+  static_assert(Piece::capacity <= capacity, "a piece fits in an empty chunk");
+  bool fits(const Piece& piece) const { return count_ + piece.triangles().size() <= capacity; }
+  void add(const Piece& piece) {
+    if (!fits(piece)) throw std::logic_error("internal: an extrusion's chunk overflows");
+    for (const MeshData::Triangle& triangle : piece.triangles()) triangles_[count_++] = triangle;
+  }
+  bool full() const { return count_ == capacity; }
+  void appendTo(std::vector<MeshData::Triangle>& triangles) const {
+    triangles.insert(triangles.end(), triangles_.begin(), triangles_.begin() + std::ptrdiff_t(count_));
+  }
+
+ private:
+  std::array<MeshData::Triangle, capacity> triangles_{};
+  std::size_t count_ = 0;
+};
 
 // A closed polygon through some of the strip's points, each corner named by its index, with
 // corners that repeat their predecessor's position dropped.
@@ -212,7 +251,6 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
   // (outward: the bottom's reversed), and each wall rectangle's two: the rectangle over the
   // outline edge u v, (u, 0) (v, 0) (v, depth) and (u, depth), faces to the right of u -> v,
   // which is out of a counter-clockwise outline.
-  using Piece = std::vector<MeshData::Triangle>;
   const auto triangle = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     return MeshData::Triangle{{a, b, c}, {-1, -1, -1}};
   };
@@ -221,9 +259,9 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
     Piece& onTop = topPieces.emplace_back();
     Piece& onBottom = bottomPieces.emplace_back();
     for (const auto& [a, b, c] : triangles) {
-      onTop.push_back(winding > 0 ? triangle(top(a), top(b), top(c)) : triangle(top(a), top(c), top(b)));
-      onBottom.push_back(winding > 0 ? triangle(bottom[a], bottom[c], bottom[b])
-                                     : triangle(bottom[a], bottom[b], bottom[c]));
+      onTop.add(winding > 0 ? triangle(top(a), top(b), top(c)) : triangle(top(a), top(c), top(b)));
+      onBottom.add(winding > 0 ? triangle(bottom[a], bottom[c], bottom[b])
+                               : triangle(bottom[a], bottom[b], bottom[c]));
     }
   }
   // Along the outline from the second side's first corner (P(n-1), or the one after the point
@@ -235,10 +273,13 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
   for (std::size_t k = 0; k < outline.size(); ++k) {
     const std::size_t j = (first + k) % outline.size();
     const std::size_t u = outline[j], v = outline[(j + 1) % outline.size()];
+    Piece& wall = wallPieces.emplace_back();
     if (winding > 0) {
-      wallPieces.push_back({triangle(bottom[u], bottom[v], top(v)), triangle(bottom[u], top(v), top(u))});
+      wall.add(triangle(bottom[u], bottom[v], top(v)));
+      wall.add(triangle(bottom[u], top(v), top(u)));
     } else {
-      wallPieces.push_back({triangle(bottom[u], top(v), bottom[v]), triangle(bottom[u], top(u), top(v))});
+      wall.add(triangle(bottom[u], top(v), bottom[v]));
+      wall.add(triangle(bottom[u], top(u), top(v)));
     }
   }
   // The order makes the mesh's runs of consecutive triangles (its groups for Embree, four at a
@@ -251,12 +292,12 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
   // in turn gave runs that spanned the depth; the mesh then sorted them along a Morton curve,
   // whose runs jumped across the strip: a ray of examples/course_shapes.sdl met 2.5 times as
   // many.)
-  using Chunk = std::vector<MeshData::Triangle>;
+  // Each chunk holds at least one piece: a new one is opened only for a piece that does not fit.
   const auto chunksOf = [](const std::vector<Piece>& pieces) {
-    std::vector<Chunk> chunks(1);
+    std::vector<Chunk> chunks;
     for (const Piece& piece : pieces) {
-      if (chunks.back().size() + piece.size() > EmbreeTriangles::groupSize) chunks.emplace_back();
-      chunks.back().insert(chunks.back().end(), piece.begin(), piece.end());
+      if (chunks.empty() || !chunks.back().fits(piece)) chunks.emplace_back();
+      chunks.back().add(piece);
     }
     return chunks;
   };
@@ -264,9 +305,9 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
   const auto addChunks = [&](const std::vector<Chunk>& chunks, bool backwards) {
     std::vector<const Chunk*> notFull;
     for (const Chunk& chunk : chunks) {
-      if (chunk.size() == EmbreeTriangles::groupSize) {
-        mesh.triangles.insert(mesh.triangles.end(), chunk.begin(), chunk.end());
-      } else if (!chunk.empty()) {
+      if (chunk.full()) {
+        chunk.appendTo(mesh.triangles);
+      } else {
         notFull.push_back(&chunk);
       }
     }
@@ -276,7 +317,7 @@ MeshData extrudedStripMesh(std::span<const glm::vec2> points) {
   addChunks(chunksOf(topPieces), false);
   addChunks(chunksOf(bottomPieces), true);
   addChunks(chunksOf(wallPieces), false);
-  for (const Chunk& chunk : partial) mesh.triangles.insert(mesh.triangles.end(), chunk.begin(), chunk.end());
+  for (const Chunk& chunk : partial) chunk.appendTo(mesh.triangles);
   return mesh;
 }
 
