@@ -319,8 +319,15 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
   UnsetRays unsetRays;
   Ray* const objectRays = unsetRays.rays;
   // The feelers by coordinate, made when a first shape is met (a packet blocked by a Boolean
-  // alone needs none).
-  std::optional<WorldRayLanes> lanes;
+  // alone needs none). Left unset until then in a union of its own: a std::optional of it was
+  // zeroed whole by GCC on every call (a 1600-byte memset, 1 % of the held-out scene's
+  // samples).
+  union UnsetLanes {
+    UnsetLanes() {}
+    WorldRayLanes lanes;
+  } unsetLanes;
+  static_assert(std::is_trivially_destructible_v<WorldRayLanes>);
+  const WorldRayLanes* lanes = nullptr;
   return bvh_.anyPacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
     std::uint32_t stopped = 0;
@@ -336,25 +343,15 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
     }
     // The rays blocksInside would test, into object space as it makes them, counted as it
     // counts them.
-    if (!lanes) lanes.emplace(rays.data(), count);
+    if (lanes == nullptr) lanes = new (&unsetLanes.lanes) WorldRayLanes(rays.data(), count);
     const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, *lanes, limits, met, boxMet, objectRays);
     if (tested == 0) return stopped;
-    const Shape& shape = *entry.object->shape;
-    // A packet's feelers go through the shape's packet entry (Shape::occludesPacket) only for
-    // triangle meshes, whose entry traces them as Embree's packets; any other shape's entry
-    // would only loop over occludes(), after the copies of the object-space rays it needs.
-    if (isTriangleMesh(shape.kind())) {
-      stopped = shape.occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
-                                     std::span<const double>(limits, std::size_t(count)), tested);
-      for (std::uint32_t left = stopped; left != 0; left &= left - 1) countIntersectionHit(entry.statsKind);
-      return stopped;
-    }
-    for (std::uint32_t left = tested; left != 0; left &= left - 1) {
-      const int i = std::countr_zero(left);
-      if (!shape.occludes(objectRays[i], 0.0, limits[i])) continue;
-      countIntersectionHit(entry.statsKind);
-      stopped |= 1u << i;
-    }
+    // Through the shape's packet entry (Shape::occludesPacket): a mesh's traces them as
+    // Embree's packets, the cube's and the sphere's four to an AVX register, any other's loops
+    // over occludes(); bit i is occludes(objectRays[i], 0, limits[i]) in each.
+    stopped = entry.object->shape->occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
+                                                  std::span<const double>(limits, std::size_t(count)), tested);
+    for (std::uint32_t left = stopped; left != 0; left &= left - 1) countIntersectionHit(entry.statsKind);
     return stopped;
   });
 }

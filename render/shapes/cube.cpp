@@ -218,6 +218,39 @@ bool Cube::occludes(const Ray& ray, double tMin, double tMax) const {
   return nearestCrossing(ray, tMin, tMax, t, face);
 }
 
+namespace {
+
+// Cube::occludes for the lanes asked, four rays at a time: nearestCrossings's verdicts (each
+// lane's is nearestCrossing's, as for the packet entry's hits); a group of one goes through
+// the scalar test.
+__attribute__((target("avx"))) std::uint32_t occludedByCubeFourAtATime(const Cube& cube, std::span<const Ray> rays,
+                                                                      double tMin, std::span<const double> tMax,
+                                                                      std::uint32_t tested) {
+  std::uint32_t blocked = 0;
+  avxLanes::FourLaneGroups groups(tested);
+  for (avxLanes::FourLanes group; groups.next(group);) {
+    if (group.count == 1) {
+      const std::size_t i = std::size_t(group.index[0]);
+      if (cube.occludes(rays[i], tMin, tMax[i])) blocked |= 1u << i;
+      continue;
+    }
+    avxLanes::RayLanes ray;
+    avxLanes::gather(rays.data(), group, ray);
+    __m256d t, face;
+    blocked |= group.toPacket(avxLanes::maskBits(
+        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, face), group));
+  }
+  return blocked;
+}
+
+}  // namespace
+
+std::uint32_t Cube::occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                   std::uint32_t lanes) const {
+  if (!avxLanes::fourWide()) return Shape::occludesPacket(rays, tMin, tMax, lanes);
+  return occludedByCubeFourAtATime(*this, rays, tMin, tMax, lanes);
+}
+
 bool Cube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
   double t;
   int face;

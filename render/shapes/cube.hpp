@@ -14,10 +14,12 @@ class Cube final : public Shape {
   // intersect()'s verdict without the hit point and its normal.
   bool occludes(const Ray& ray, double tMin, double tMax) const override;
   // Four rays at a time where the processor has AVX (ray_lanes.hpp), each lane's answer and
-  // hit bit for bit intersect()'s; ray by ray elsewhere. (The feelers keep the interface's
-  // loop over occludes(): the scene's packets send a cube's feelers ray by ray.)
+  // hit bit for bit intersect()'s; ray by ray elsewhere.
   std::uint32_t intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                 std::uint32_t lanes, std::span<ShapeHit> hits) const override;
+  // The same for shadow feelers: each lane's answer occludes()'s.
+  std::uint32_t occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                               std::uint32_t lanes) const override;
   Bounds3 objectBounds() const override { return Bounds3{Point3(-1.0), Point3(1.0)}; }
 };
 

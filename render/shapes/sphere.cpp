@@ -1,6 +1,7 @@
 #include "render/shapes/sphere.hpp"
 
 #include "render/float_error.hpp"
+#include "render/shapes/ray_lanes.hpp"
 #include "render/shapes/shape_hit_store.hpp"
 
 #include <cmath>
@@ -52,6 +53,84 @@ bool nearestCrossing(const Ray& ray, double tMin, double tMax, double& tHit) {
 bool Sphere::occludes(const Ray& ray, double tMin, double tMax) const {
   double t;
   return nearestCrossing(ray, tMin, tMax, t);
+}
+
+namespace {
+
+// glm::dot, four lanes: (u.x v.x + u.y v.y) + u.z v.z.
+HILLRAY_AVX_LANES __m256d dotLanes(const __m256d u[3], const __m256d v[3]) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(u[0], v[0]), _mm256_mul_pd(u[1], v[1])),
+                       _mm256_mul_pd(u[2], v[2]));
+}
+
+// nearestCrossing's verdict for four rays at once (ray_lanes.hpp): its operations in its
+// order (glm::dot's (x x' + y y') + z z'), each branch a choice between both sides. A group
+// whose lanes all leave at the first test (a feeler leaving the sphere it lies on) stops
+// there, before the square root and the divisions; otherwise every lane goes on, the answer
+// of one that left dropped.
+HILLRAY_AVX_LANES unsigned crossingsBelow(const avxLanes::RayLanes& ray, double tMin, __m256d tMax,
+                                          const avxLanes::FourLanes& group) {
+  using namespace avxLanes;
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d signBit = _mm256_set1_pd(-0.0);
+  const __m256d* o = ray.origin;
+  const __m256d* d = ray.direction;
+  const __m256d a = dotLanes(d, d);
+  const __m256d b = dotLanes(o, d);
+  const __m256d c = _mm256_sub_pd(dotLanes(o, o), one);
+  // b > 0 && c > 0 && tMin >= 0: no crossing (nearestCrossing's early answer).
+  __m256d out = tMin >= 0.0 ? _mm256_and_pd(greater(b, zero), greater(c, zero)) : zero;
+  if (maskBits(out, group) == (1u << group.count) - 1u) return 0;
+  const __m256d along = _mm256_div_pd(b, a);
+  const __m256d nearest[3] = {_mm256_sub_pd(o[0], _mm256_mul_pd(along, d[0])),
+                              _mm256_sub_pd(o[1], _mm256_mul_pd(along, d[1])),
+                              _mm256_sub_pd(o[2], _mm256_mul_pd(along, d[2]))};
+  const __m256d discriminant = _mm256_mul_pd(a, _mm256_sub_pd(one, dotLanes(nearest, nearest)));
+  out = _mm256_or_pd(out, _mm256_cmp_pd(discriminant, zero, _CMP_NGT_UQ));  // !(discriminant > 0)
+  const __m256d root = _mm256_sqrt_pd(discriminant);
+  // -(b + std::copysign(root, b)): root's magnitude with b's sign, the sum's sign flipped.
+  const __m256d signedRoot = _mm256_or_pd(_mm256_andnot_pd(signBit, root), _mm256_and_pd(signBit, b));
+  const __m256d q = _mm256_xor_pd(_mm256_add_pd(b, signedRoot), signBit);
+  __m256d t0 = select(equal(q, zero), zero, _mm256_div_pd(c, q));
+  __m256d t1 = _mm256_div_pd(q, a);
+  const __m256d swap = greater(t0, t1);
+  const __m256d first = select(swap, t1, t0);
+  const __m256d second = select(swap, t0, t1);
+  const __m256d lowest = _mm256_set1_pd(tMin);
+  const __m256d firstAhead = greater(first, lowest);
+  const __m256d t = select(firstAhead, first, second);
+  const __m256d ahead = _mm256_or_pd(firstAhead, greater(second, lowest));
+  return maskBits(_mm256_andnot_pd(out, _mm256_and_pd(ahead, less(t, tMax))), group);
+}
+
+// Sphere::occludes for the lanes asked, four rays at a time; a group of one goes through the
+// scalar test.
+__attribute__((target("avx"))) std::uint32_t occludedBySphereFourAtATime(const Sphere& sphere,
+                                                                        std::span<const Ray> rays, double tMin,
+                                                                        std::span<const double> tMax,
+                                                                        std::uint32_t tested) {
+  std::uint32_t blocked = 0;
+  avxLanes::FourLaneGroups groups(tested);
+  for (avxLanes::FourLanes group; groups.next(group);) {
+    if (group.count == 1) {
+      const std::size_t i = std::size_t(group.index[0]);
+      if (sphere.occludes(rays[i], tMin, tMax[i])) blocked |= 1u << i;
+      continue;
+    }
+    avxLanes::RayLanes ray;
+    avxLanes::gather(rays.data(), group, ray);
+    blocked |= group.toPacket(crossingsBelow(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), group));
+  }
+  return blocked;
+}
+
+}  // namespace
+
+std::uint32_t Sphere::occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                     std::uint32_t lanes) const {
+  if (!avxLanes::fourWide()) return Shape::occludesPacket(rays, tMin, tMax, lanes);
+  return occludedBySphereFourAtATime(*this, rays, tMin, tMax, lanes);
 }
 
 bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {

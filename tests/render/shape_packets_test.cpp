@@ -1,11 +1,12 @@
-// The cube's packet entry (four rays to an AVX register, ray_lanes.hpp) against its scalar
-// test, lane by lane, bit for bit: packets of 1..16 rays with lanes masked off, random rays
-// and edge ones (grazing faces, edges and corners, origins inside and on the surface,
-// directions parallel to faces with +0 and -0 components, tiny, huge and non-finite
-// coordinates), error bounds as a transform leaves them, and each lane's tMax at its hit,
-// just before and just after it.
+// The cube's packet entries and the sphere's feeler entry (four rays to an AVX register,
+// ray_lanes.hpp) against their scalar tests, lane by lane, bit for bit: packets of 1..16 rays
+// with lanes masked off, random rays and edge ones (grazing faces, edges and corners, tangent
+// to the sphere, origins inside and on the surface, directions parallel to faces with +0 and
+// -0 components, tiny, huge and non-finite coordinates), error bounds as a transform leaves
+// them, and each lane's tMax at its hit, just before and just after it.
 #include "render/float_error.hpp"
 #include "render/shapes/cube.hpp"
+#include "render/shapes/sphere.hpp"
 #include "render/shapes/ray_lanes.hpp"
 #include "tests/support/same_bits.hpp"
 
@@ -71,9 +72,32 @@ struct Tally {
   return ::testing::AssertionSuccess();
 }
 
+// The feeler entry (occludesPacket) of `shape` against occludes() lane by lane, and occludes()
+// against intersect()'s verdict.
+::testing::AssertionResult occlusionIsScalar(const Shape& shape, const Packet& packet, Tally& tally) {
+  const std::size_t count = packet.rays.size();
+  const std::uint32_t blocked = shape.occludesPacket(packet.rays, packet.tMin, packet.tMax, packet.lanes);
+  if ((blocked & ~packet.lanes) != 0u) return ::testing::AssertionFailure() << "answers for lanes not asked";
+  for (std::size_t i = 0; i < count; ++i) {
+    if (((packet.lanes >> i) & 1u) == 0) continue;
+    ++tally.lanes;
+    const bool alone = shape.occludes(packet.rays[i], packet.tMin, packet.tMax[i]);
+    ShapeHit hit;
+    if (alone != shape.intersect(packet.rays[i], packet.tMin, packet.tMax[i], hit))
+      return ::testing::AssertionFailure() << "lane " << i << ": occludes is not intersect's verdict";
+    if (((blocked >> i) & 1u) != (alone ? 1u : 0u))
+      return ::testing::AssertionFailure() << "lane " << i << (alone ? " blocked alone, not in the packet"
+                                                                     : " blocked in the packet, not alone");
+    if (alone) ++tally.hits;
+  }
+  return ::testing::AssertionSuccess();
+}
+
 class RayMaker {
  public:
-  explicit RayMaker(std::uint64_t seed) : random_(seed) {}
+  // Rays about the cube, or about the unit sphere (`sphere`): its surface points, and rays
+  // tangent to it.
+  explicit RayMaker(std::uint64_t seed, bool sphere = false) : random_(seed), sphere_(sphere) {}
 
   double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random_); }
   int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(random_); }
@@ -94,10 +118,25 @@ class RayMaker {
     }
   }
 
+  // A point on the unit sphere, to within rounding (a feeler's origin off a hit).
+  Vec3 onSphere() {
+    Vec3 p = inBox(1.0);
+    if (glm::dot(p, p) < 1e-6) p = Vec3(0.0, 1.0, 0.0);
+    return glm::normalize(p);
+  }
+
   // One ray of a mix of kinds.
   Ray ray() {
     Ray ray;
-    const Vec3 surface = onCube();
+    const Vec3 surface = sphere_ ? onSphere() : onCube();
+    if (sphere_ && pick(4) == 0) {  // tangent to the sphere, or off it by a hair either way
+      Vec3 across = glm::cross(surface, inBox(1.0));
+      if (glm::dot(across, across) == 0.0) across = Vec3(1.0, 0.0, 0.0);
+      ray.direction = across * uniform(0.1, 3.0);
+      const double off = pick(3) == 0 ? 0.0 : uniform(-1e-9, 1e-9) * (pick(2) == 0 ? 1.0 : 1e-6);
+      ray.origin = surface * (1.0 + off) - uniform(-3.0, 3.0) * ray.direction;
+      return ray;
+    }
     switch (pick(9)) {
       case 0:  // anywhere
         ray.origin = inBox(4.0);
@@ -192,6 +231,7 @@ class RayMaker {
 
  private:
   std::mt19937_64 random_;
+  bool sphere_;
 };
 
 TEST(ShapePacketsTest, TheCubesPacketsAreEachRaysOwnAnswers) {
@@ -210,6 +250,28 @@ TEST(ShapePacketsTest, TheCubesPacketsAreEachRaysOwnAnswers) {
   // Enough of both answers to mean something.
   EXPECT_GT(tally.hits, tally.lanes / 5);
   EXPECT_LT(tally.hits, tally.lanes * 4 / 5);
+}
+
+TEST(ShapePacketsTest, FeelerPacketsAreEachRaysOwnAnswers) {
+  const Cube cube;
+  const Sphere sphere;
+  for (const bool isSphere : {false, true}) {
+    const Shape& shape = isSphere ? static_cast<const Shape&>(sphere) : cube;
+    RayMaker maker(isSphere ? 0x5eed0003u : 0x5eed0002u, isSphere);
+    Tally tally;
+    int failures = 0;
+    for (int p = 0; p < 40000 && failures < 5; ++p) {
+      const Packet packet = maker.packet(shape);
+      const ::testing::AssertionResult same = occlusionIsScalar(shape, packet, tally);
+      if (!same) {
+        ++failures;
+        ADD_FAILURE() << (isSphere ? "sphere" : "cube") << " packet " << p << " of " << packet.rays.size()
+                      << " rays: " << same.message();
+      }
+    }
+    EXPECT_GT(tally.hits, tally.lanes / 5) << (isSphere ? "sphere" : "cube");
+    EXPECT_LT(tally.hits, tally.lanes * 4 / 5) << (isSphere ? "sphere" : "cube");
+  }
 }
 
 // Hand-made edge rays, one to a lane, in packets of every size from one to sixteen: each
@@ -233,13 +295,15 @@ std::vector<Ray> edgeRays() {
   add({0.5, 0.5, 5}, {0, 0, -infinity});      // a non-finite direction
   add({nan, 0, 5}, {0, 0, -1});               // a NaN origin
   add({4, -3, 2}, {-4, 3.0000001, -2});       // past the centre, nearly through it
+  add({0, 1, 5}, {0, 0, -1});                 // tangent to the sphere, in the cube's top face
   return rays;
 }
 
 TEST(ShapePacketsTest, EdgeRaysInPacketsOfEverySize) {
   const Cube cube;
+  const Sphere sphere;
   const std::vector<Ray> all = edgeRays();
-  Tally tally;
+  Tally tally, feelers;
   for (int count = 1; count <= 16; ++count) {
     for (int start = 0; start + count <= int(all.size()); ++start) {
       Packet packet;
@@ -251,6 +315,8 @@ TEST(ShapePacketsTest, EdgeRaysInPacketsOfEverySize) {
         for (double tMin : {0.0, -1.0, 1.0}) {
           packet.tMin = tMin;
           EXPECT_TRUE(packetIsScalar(cube, packet, tally)) << count << " rays from " << start;
+          EXPECT_TRUE(occlusionIsScalar(cube, packet, feelers)) << count << " rays from " << start;
+          EXPECT_TRUE(occlusionIsScalar(sphere, packet, feelers)) << count << " rays from " << start;
         }
       }
     }
