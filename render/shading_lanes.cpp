@@ -5,6 +5,7 @@
 
 #include <immintrin.h>
 
+#include <bit>
 #include <limits>
 
 namespace hillray {
@@ -132,44 +133,106 @@ __attribute__((target("avx"))) void lightCosinesFour(const Point3& light, const 
   }
 }
 
+// sharedFeelersTwo four lanes at a time.
+__attribute__((target("avx"))) std::uint32_t sharedFeelersFour(const Point3& light, const LaneVectors& points,
+                                                              const LaneVectors& geometricNormals,
+                                                              const FeelerOrigins& shared, int count,
+                                                              LaneVectors& origins, LaneVectors& directions) {
+  const Four position{_mm256_set1_pd(light.x), _mm256_set1_pd(light.y), _mm256_set1_pd(light.z)};
+  const __m256d zero = _mm256_setzero_pd();
+  std::uint32_t behind = 0;
+  for (int k = 0; k < count; k += 4) {
+    const Four p = loadFour(points, k);
+    const Four w{_mm256_sub_pd(position.x, p.x), _mm256_sub_pd(position.y, p.y), _mm256_sub_pd(position.z, p.z)};
+    storeFour(w, directions, k);
+    const __m256d against = _mm256_cmp_pd(dotFour(w, loadFour(geometricNormals, k)), zero, _CMP_LT_OQ);
+    behind |= std::uint32_t(_mm256_movemask_pd(against)) << k;
+    storeFour(loadFour(shared.origins, k), origins, k);
+  }
+  return behind;
+}
+
+}  // namespace
+
+namespace {
+
+// offsetRayOrigin for lanes k and k + 1 (p the points, n their unit geometric normals, e their
+// error bounds), the offset turned against n in the lanes where `flip` is -0 (those whose
+// direction w has dot(w, n) < 0) and kept in those where it is +0: the same arithmetic in the
+// same order. The lanes whose origin has a zero, infinite or NaN coordinate to step are added
+// to `unusual`, their origins left to offsetRayOrigin itself.
+inline Two pushedOffTwo(const Two& p, const Two& n, const Two& e, __m128d flip, __m128d& unusual) {
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d zero = _mm_setzero_pd();
+  // The distance dot(abs(n), pError) along n; glm::abs is x >= 0 ? x : -x (so -0 stays -0).
+  const auto abs = [&](__m128d x) { return _mm_xor_pd(x, _mm_andnot_pd(_mm_cmpge_pd(x, zero), sign)); };
+  const Two absN{abs(n.x), abs(n.y), abs(n.z)};
+  const __m128d distance = dotTwo(absN, e);
+  const Two offset{_mm_xor_pd(_mm_mul_pd(distance, n.x), flip), _mm_xor_pd(_mm_mul_pd(distance, n.y), flip),
+                   _mm_xor_pd(_mm_mul_pd(distance, n.z), flip)};
+  // Where the offset is not zero the origin's bits step by one: up where the origin's sign
+  // is the offset's, down where not (a finite non-zero origin; the lanes with any other are
+  // marked unusual).
+  const __m128i one = _mm_set1_epi64x(1);
+  const auto axis = [&](__m128d pAxis, __m128d offsetAxis) {
+    const __m128d o = _mm_add_pd(pAxis, offsetAxis);
+    const __m128d moves = _mm_cmpneq_pd(offsetAxis, zero);  // NaN too
+    const __m128d ordinary = _mm_and_pd(_mm_cmpneq_pd(o, zero),
+                                        _mm_cmplt_pd(_mm_andnot_pd(sign, o), _mm_set1_pd(infinity)));
+    unusual = _mm_or_pd(unusual, _mm_andnot_pd(ordinary, moves));
+    const __m128i differ = _mm_shuffle_epi32(
+        _mm_srai_epi32(_mm_castpd_si128(_mm_xor_pd(o, offsetAxis)), 31), _MM_SHUFFLE(3, 3, 1, 1));
+    const __m128i delta = _mm_and_si128(_mm_castpd_si128(moves), _mm_or_si128(differ, one));
+    return _mm_castsi128_pd(_mm_add_epi64(_mm_castpd_si128(o), delta));
+  };
+  return {axis(p.x, offset.x), axis(p.y, offset.y), axis(p.z, offset.z)};
+}
+
+// The lanes where a direction w (lanes of `towards`) has dot(w, n) < 0, as the sign bit.
+inline __m128d againstTwo(const Two& towards, const Two& n) {
+  return _mm_and_pd(_mm_cmplt_pd(dotTwo(towards, n), _mm_setzero_pd()), _mm_set1_pd(-0.0));
+}
+
+// The lanes of a light's feelers whose origin is not the shared one: those of `wanted` on the
+// other side of the surface (bit k of `lightBehind`: dot(w, n) < 0 for the light's w), and
+// the unusual ones, made by offsetRayOrigin itself.
+void originsOfTheOthers(const LaneVectors& points, const LaneVectors& pointErrors,
+                        const LaneVectors& geometricNormals, const FeelerOrigins& shared, std::uint32_t wanted,
+                        std::uint32_t lightBehind, LaneVectors& origins, const LaneVectors& directions) {
+  for (std::uint32_t left = wanted & ((lightBehind ^ shared.behind) | shared.unusual); left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    origins.set(i, offsetRayOrigin(points[i], pointErrors[i], geometricNormals[i], directions[i]));
+  }
+}
+
+std::uint32_t sharedFeelersTwo(const Point3& light, const LaneVectors& points, const LaneVectors& geometricNormals,
+                               const FeelerOrigins& shared, int count, LaneVectors& origins,
+                               LaneVectors& directions) {
+  const Two position{_mm_set1_pd(light.x), _mm_set1_pd(light.y), _mm_set1_pd(light.z)};
+  std::uint32_t behind = 0;
+  for (int k = 0; k < count; k += 2) {
+    const Two p = loadTwo(points, k);
+    const Two w{_mm_sub_pd(position.x, p.x), _mm_sub_pd(position.y, p.y), _mm_sub_pd(position.z, p.z)};
+    storeTwo(w, directions, k);
+    behind |= std::uint32_t(_mm_movemask_pd(againstTwo(w, loadTwo(geometricNormals, k)))) << k;
+    storeTwo(loadTwo(shared.origins, k), origins, k);
+  }
+  return behind;
+}
+
 }  // namespace
 
 void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVectors& pointErrors,
                     const LaneVectors& geometricNormals, int count, LaneVectors& origins,
                     LaneVectors& directions) {
-  const __m128d sign = _mm_set1_pd(-0.0);
-  const __m128d zero = _mm_setzero_pd();
   const Two position{_mm_set1_pd(light.x), _mm_set1_pd(light.y), _mm_set1_pd(light.z)};
   for (int k = 0; k < count; k += 2) {
     const Two p = loadTwo(points, k);
     const Two n = loadTwo(geometricNormals, k);
     const Two w{_mm_sub_pd(position.x, p.x), _mm_sub_pd(position.y, p.y), _mm_sub_pd(position.z, p.z)};
     storeTwo(w, directions, k);
-    // offsetRayOrigin: the distance dot(abs(n), pError) along n, to the side w points into;
-    // glm::abs is x >= 0 ? x : -x (so -0 stays -0).
-    const auto abs = [&](__m128d x) { return _mm_xor_pd(x, _mm_andnot_pd(_mm_cmpge_pd(x, zero), sign)); };
-    const Two absN{abs(n.x), abs(n.y), abs(n.z)};
-    const __m128d distance = dotTwo(absN, loadTwo(pointErrors, k));
-    const __m128d flip = _mm_and_pd(_mm_cmplt_pd(dotTwo(w, n), zero), sign);
-    const Two offset{_mm_xor_pd(_mm_mul_pd(distance, n.x), flip), _mm_xor_pd(_mm_mul_pd(distance, n.y), flip),
-                     _mm_xor_pd(_mm_mul_pd(distance, n.z), flip)};
-    // Where the offset is not zero the origin's bits step by one: up where the origin's sign
-    // is the offset's, down where not (a finite non-zero origin; the lanes with any other
-    // are made as spawnRay makes them, below).
-    const __m128i one = _mm_set1_epi64x(1);
     __m128d unusual = _mm_setzero_pd();
-    const auto axis = [&](__m128d pAxis, __m128d offsetAxis) {
-      const __m128d o = _mm_add_pd(pAxis, offsetAxis);
-      const __m128d moves = _mm_cmpneq_pd(offsetAxis, zero);  // NaN too
-      const __m128d ordinary = _mm_and_pd(_mm_cmpneq_pd(o, zero),
-                                          _mm_cmplt_pd(_mm_andnot_pd(sign, o), _mm_set1_pd(infinity)));
-      unusual = _mm_or_pd(unusual, _mm_andnot_pd(ordinary, moves));
-      const __m128i differ = _mm_shuffle_epi32(
-          _mm_srai_epi32(_mm_castpd_si128(_mm_xor_pd(o, offsetAxis)), 31), _MM_SHUFFLE(3, 3, 1, 1));
-      const __m128i delta = _mm_and_si128(_mm_castpd_si128(moves), _mm_or_si128(differ, one));
-      return _mm_castsi128_pd(_mm_add_epi64(_mm_castpd_si128(o), delta));
-    };
-    storeTwo({axis(p.x, offset.x), axis(p.y, offset.y), axis(p.z, offset.z)}, origins, k);
+    storeTwo(pushedOffTwo(p, n, loadTwo(pointErrors, k), againstTwo(w, n), unusual), origins, k);
     const int odd = _mm_movemask_pd(unusual);
     for (int lane = 0; lane < 2; ++lane) {
       if (((odd >> lane) & 1) == 0) continue;
@@ -177,6 +240,23 @@ void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVe
       origins.set(i, offsetRayOrigin(points[i], pointErrors[i], geometricNormals[i], directions[i]));
     }
   }
+}
+
+void feelerOriginsFacing(const LaneVectors& points, const LaneVectors& pointErrors,
+                         const LaneVectors& geometricNormals, const LaneVectors& facing, int count,
+                         FeelerOrigins& shared, LaneWidth width) {
+  const int lanes = width == LaneWidth::four ? filledLanes(count) : count;
+  std::uint32_t behind = 0, unusualLanes = 0;
+  for (int k = 0; k < lanes; k += 2) {
+    const Two n = loadTwo(geometricNormals, k);
+    const __m128d flip = againstTwo(loadTwo(facing, k), n);
+    __m128d unusual = _mm_setzero_pd();
+    storeTwo(pushedOffTwo(loadTwo(points, k), n, loadTwo(pointErrors, k), flip, unusual), shared.origins, k);
+    behind |= std::uint32_t(_mm_movemask_pd(flip)) << k;
+    unusualLanes |= std::uint32_t(_mm_movemask_pd(unusual)) << k;
+  }
+  shared.behind = behind;
+  shared.unusual = unusualLanes;
 }
 
 LaneWidth widestLanes() {
@@ -188,6 +268,15 @@ void unitDirectionsAndFacingNormals(const LaneVectors& directions, const LaneVec
                                     LaneVectors& unit, LaneVectors& facing, LaneWidth width) {
   if (width == LaneWidth::four) unitDirectionsAndFacingNormalsFour(directions, normals, count, unit, facing);
   else unitDirectionsAndFacingNormalsTwo(directions, normals, count, unit, facing);
+}
+
+void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVectors& pointErrors,
+                    const LaneVectors& geometricNormals, const FeelerOrigins& shared, std::uint32_t wanted,
+                    int count, LaneVectors& origins, LaneVectors& directions, LaneWidth width) {
+  const std::uint32_t behind =
+      width == LaneWidth::four ? sharedFeelersFour(light, points, geometricNormals, shared, count, origins, directions)
+                               : sharedFeelersTwo(light, points, geometricNormals, shared, count, origins, directions);
+  originsOfTheOthers(points, pointErrors, geometricNormals, shared, wanted, behind, origins, directions);
 }
 
 void lightCosines(const Point3& light, const LaneVectors& points, const LaneVectors& unit,

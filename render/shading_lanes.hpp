@@ -83,4 +83,29 @@ void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVe
                     const LaneVectors& geometricNormals, int count, LaneVectors& origins,
                     LaneVectors& directions);
 
+// What of the hits' feelers no light changes. offsetRayOrigin depends on the feeler's
+// direction w only through the side it pushes the point to (whether dot(w, n) < 0): so each
+// hit's origin is made once, for the side its facing normal points to (where the lights it
+// is lit by are, bar rounding at grazing light and a smooth mesh's normals), and each light's
+// feelers take it where their side is that one.
+struct FeelerOrigins {
+  LaneVectors origins;         // offsetRayOrigin's for a w on the side of the facing normal
+  std::uint32_t behind = 0;    // bit k: that side is against geometricNormals[k] (dot < 0)
+  std::uint32_t unusual = 0;   // bit k: origins[k] not made (a zero, infinite or NaN coordinate to step)
+};
+// Once per packet: hit k's feeler origin for a w with dot(w, n) < 0 exactly where
+// dot(facing[k], n) < 0 (n = geometricNormals[k]), as feelersTowards makes it (the ulp steps
+// with masks). `width`: the one unitDirectionsAndFacingNormals filled `facing` with.
+void feelerOriginsFacing(const LaneVectors& points, const LaneVectors& pointErrors,
+                         const LaneVectors& geometricNormals, const LaneVectors& facing, int count,
+                         FeelerOrigins& shared, LaneWidth width = widestLanes());
+// The feelers towards `light` from the shared origins: directions[k] = light - points[k] for
+// every lane, and origins[k], for the lanes of `wanted` (bits below count), spawnRay's bit for
+// bit: the shared origin where the light is on its side (dot(w, n) < 0 as for it) and it was
+// made, offsetRayOrigin's own otherwise. The light's part four lanes to an AVX register where
+// `width` is four (no integer steps left in it), two otherwise.
+void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVectors& pointErrors,
+                    const LaneVectors& geometricNormals, const FeelerOrigins& shared, std::uint32_t wanted,
+                    int count, LaneVectors& origins, LaneVectors& directions, LaneWidth width = widestLanes());
+
 }  // namespace hillray

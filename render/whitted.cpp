@@ -244,19 +244,26 @@ struct FeelerPacket {
   }();
 };
 
-// The hits k of a packet that a light reaches, as bits, in a scene of opaque objects:
-// lambert[k] is the cosine of the light at hit k, origins[k] and directions[k] its feeler
-// (feelersTowards, as spawnRay makes it). A feeler is cast where localColour asks for it (the
-// light in front of the surface), all of them through the scene together, counted as
-// shadowFactor counts them.
-std::uint32_t reachingFeelers(const SceneIntersector& intersector, const double* lambert,
-                              const LaneVectors& origins, const LaneVectors& directions, int hitCount) {
+// The hits of a packet that localColour asks a light's feeler for (the light in front of the
+// surface), as bits: lambert[k] is the cosine of the light at hit k.
+std::uint32_t feelersWanted(const double* lambert, int hitCount) {
+  std::uint32_t wanted = 0;
+  for (int k = 0; k < hitCount; ++k)
+    if (lambert[k] >= minLightCosine) wanted |= 1u << k;
+  return wanted;
+}
+
+// The hits k of `wanted` (feelersWanted) that a light reaches, as bits, in a scene of opaque
+// objects: origins[k] and directions[k] are hit k's feeler (feelersTowards, as spawnRay makes
+// it). The feelers go through the scene together, counted as shadowFactor counts them.
+std::uint32_t reachingFeelers(const SceneIntersector& intersector, std::uint32_t wanted,
+                              const LaneVectors& origins, const LaneVectors& directions) {
   constexpr int capacity = SceneIntersector::packetCapacity;
   thread_local FeelerPacket feelers;
   int from[capacity];
   int feelerCount = 0;
-  for (int k = 0; k < hitCount; ++k) {
-    if (!(lambert[k] >= minLightCosine)) continue;
+  for (std::uint32_t left = wanted; left != 0; left &= left - 1) {
+    const int k = std::countr_zero(left);
     storeOriginAndDirection(feelers.rays[feelerCount], origins, directions, k);
     from[feelerCount++] = k;
   }
@@ -331,6 +338,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   for (int k = hitCount; k < filledLanes(hitCount); ++k) list[k] = list[0];
   LaneVectors directions, normals, points, unit, facing;
   LaneVectors pointErrors, geometricNormals, feelerOrigins, feelerDirections;  // for the feelers
+  FeelerOrigins sharedOrigins;  // the hits' feeler origins no light changes
   const LaneWidth width = widestLanes();
   alignas(32) double lamberts[lightCapacity][LaneVectors::capacity];
   alignas(32) double highlights[lightCapacity][LaneVectors::capacity];
@@ -349,6 +357,8 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
       }
     }
     unitDirectionsAndFacingNormals(directions, normals, hitCount, unit, facing, width);
+    if (feelersTogether)
+      feelerOriginsFacing(points, pointErrors, geometricNormals, facing, hitCount, sharedOrigins, width);
     if constexpr (E.has(Effects::specular)) {
       for (int k = 0; k < hitCount; ++k)
         if (!highlightFree(hits[std::size_t(list[k])].object->material)) highlightsWanted |= 1u << k;
@@ -358,8 +368,11 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
     const Point3& position = scene_.lights[j].position;
     lightCosines(position, points, unit, facing, hitCount, highlightsWanted, lamberts[j], highlights[j], width);
     if (!feelersTogether) continue;
-    feelersTowards(position, points, pointErrors, geometricNormals, hitCount, feelerOrigins, feelerDirections);
-    lit[j] = reachingFeelers(intersector_, lamberts[j], feelerOrigins, feelerDirections, hitCount);
+    const std::uint32_t wanted = feelersWanted(lamberts[j], hitCount);
+    if (wanted == 0) continue;
+    feelersTowards(position, points, pointErrors, geometricNormals, sharedOrigins, wanted, hitCount, feelerOrigins,
+                   feelerDirections, width);
+    lit[j] = reachingFeelers(intersector_, wanted, feelerOrigins, feelerDirections);
   }
   // Every ray of the packet is a primary ray, counted once for all; a miss is the background
   // (or the backdrop's picture), as radiance(ray, nullptr) gives it.

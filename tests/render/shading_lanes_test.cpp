@@ -122,17 +122,19 @@ TEST(ShadingLanesTest, LightCosinesAreGlmsBitForBit) {
 }
 
 TEST(ShadingLanesTest, FeelersAreSpawnRaysBitForBit) {
+  // Made for one light (feelersTowards), and from the origins the lights share
+  // (feelerOriginsFacing, then feelersTowards for the lanes wanted), both widths.
   // Every branch of offsetRayOrigin's ulp steps: offsets of either sign and zero (a normal
   // along an axis, -0 components, a light in the tangent plane), points at zero, at the
   // smallest subnormal, huge, infinite and NaN; errors of zero and subnormal size.
   std::mt19937_64 random(7);
   std::uniform_int_distribution<int> size(1, LaneVectors::capacity);
   std::uniform_int_distribution<int> pick(0, 9);
-  int stepped = 0, zeroOffsets = 0;
+  int stepped = 0, zeroOffsets = 0, onFacingSide = 0, onOtherSide = 0;
   for (int trial = 0; trial < 40000; ++trial) {
     const int count = size(random);
     const Point3 light = 4.0 * anyVector(random);
-    LaneVectors points, errors, normals, origins, directions;
+    LaneVectors points, errors, normals, origins, directions, facing;
     std::vector<SurfaceInteraction> hits(std::size_t(filledLanes(count)));
     for (int k = 0; k < filledLanes(count); ++k) {
       SurfaceInteraction& hit = hits[std::size_t(k)];
@@ -149,13 +151,40 @@ TEST(ShadingLanesTest, FeelersAreSpawnRaysBitForBit) {
       points.set(k, hit.point);
       errors.set(k, hit.pointError);
       normals.set(k, hit.geometricNormal);
+      // The normal facing the ray: the geometric one either way round (a flat shape), or
+      // another (a smooth mesh's), so the light is now on its side, now not.
+      const int facingKind = pick(random);
+      facing.set(k, facingKind < 4 ? hit.geometricNormal : facingKind < 8 ? -hit.geometricNormal
+                                                                           : anyVector(random));
     }
     feelersTowards(light, points, errors, normals, count, origins, directions);
+    // The same feelers from the origins the lights share, for some of the lanes.
+    std::uint32_t wanted = 0;
+    for (int k = 0; k < count; ++k)
+      if (pick(random) < 8) wanted |= 1u << k;
+    std::vector<LaneVectors> sharedOrigins, sharedDirections;
+    for (const LaneWidth width : widths()) {
+      FeelerOrigins shared;
+      feelerOriginsFacing(points, errors, normals, facing, count, shared, width);
+      sharedOrigins.emplace_back();
+      sharedDirections.emplace_back();
+      feelersTowards(light, points, errors, normals, shared, wanted, count, sharedOrigins.back(),
+                     sharedDirections.back(), width);
+    }
     for (int k = 0; k < count; ++k) {
       const SurfaceInteraction& hit = hits[std::size_t(k)];
       const Ray feeler = spawnRay(hit, light - hit.point);
       ASSERT_TRUE(same(origins[k], feeler.origin)) << "trial " << trial << " lane " << k;
       ASSERT_TRUE(same(directions[k], feeler.direction)) << "trial " << trial << " lane " << k;
+      for (std::size_t w = 0; w < widths().size(); ++w) {
+        const char* name = nameOf(widths()[w]);
+        ASSERT_TRUE(same(sharedDirections[w][k], feeler.direction)) << name << " trial " << trial << " lane " << k;
+        if (((wanted >> k) & 1u) == 0) continue;
+        ASSERT_TRUE(same(sharedOrigins[w][k], feeler.origin)) << name << " trial " << trial << " lane " << k;
+        const bool facingSide = (glm::dot(facing[k], hit.geometricNormal) < 0.0) ==
+                                (glm::dot(feeler.direction, hit.geometricNormal) < 0.0);
+        (facingSide ? onFacingSide : onOtherSide) += 1;
+      }
       const Vec3 moved = feeler.origin - hit.point;
       for (int axis = 0; axis < 3; ++axis) {
         stepped += moved[axis] != 0.0;
@@ -165,6 +194,9 @@ TEST(ShadingLanesTest, FeelersAreSpawnRaysBitForBit) {
   }
   EXPECT_GT(stepped, 100000);
   EXPECT_GT(zeroOffsets, 10000);
+  // Both ways of the shared origins: taken, and made again for a light on the other side.
+  EXPECT_GT(onFacingSide, 50000);
+  EXPECT_GT(onOtherSide, 50000);
 }
 
 }  // namespace
