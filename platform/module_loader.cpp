@@ -33,7 +33,6 @@ const void* openModule(const ModuleLocation& location, unsigned abi, ModuleTable
   std::string failures;
   for (const fs::path& path : moduleCandidates(location)) {
     if (!failures.empty()) failures += "; ";
-    // Never closed: the libraries behind a module register exit handlers and keep global state.
     void* handle = ::dlopen(path.c_str(), RTLD_NOW | (location.global ? RTLD_GLOBAL : RTLD_LOCAL));
     if (!handle) {
       const char* why = ::dlerror();
@@ -42,15 +41,23 @@ const void* openModule(const ModuleLocation& location, unsigned abi, ModuleTable
     }
     void* entry = ::dlsym(handle, location.entry);
     const void* table = entry ? type.callEntry(entry) : nullptr;
+    std::string rejected;
     if (!table) {
-      failures += path.string() + ": no " + location.entry + " table";
+      rejected = path.string() + ": no " + location.entry + " table";
+    } else if (const unsigned found = type.abiOf(table); found != abi) {
+      rejected = path.string() + ": interface version " + std::to_string(found) + ", expected " +
+                 std::to_string(abi);
+    }
+    if (!rejected.empty()) {
+      // Closed again: a module's entry only returns its static table, so nothing of the
+      // rejected module has run, and its libraries (opened RTLD_GLOBAL for MPI) must not stay
+      // in the global scope, where the next candidate's symbols would bind to them.
+      ::dlclose(handle);
+      failures += rejected;
       continue;
     }
-    if (const unsigned found = type.abiOf(table); found != abi) {
-      failures += path.string() + ": interface version " + std::to_string(found) + ", expected " +
-                  std::to_string(abi);
-      continue;
-    }
+    // The module taken is never closed: the libraries behind it register exit handlers and
+    // keep global state.
     return table;
   }
   throw std::runtime_error(std::string(location.library) + ", which " + location.purpose +

@@ -5,11 +5,13 @@
 //
 // A module exports one function, `entry`, returning a table of plain C function pointers
 // whose first member is `unsigned abi`: nothing but C types crosses the boundary (no
-// exceptions, no C++ objects). A module is looked for, in order: at $`environmentVariable` if
+// exceptions, no C++ objects). The entry does nothing but return its static table, so a
+// module refused can be closed again. A module is looked for, in order: at $`environmentVariable` if
 // that is set and not empty (and nowhere else); where `cmake --install` puts it relative to the
 // running executable (/proc/self/exe), PREFIX/lib/hillray/ for PREFIX/bin/hillray; beside the
 // executable; where the build put it. An installed hillray so takes its own module before any
-// build tree's. A module is never closed: it stays loaded until the process ends.
+// build tree's. The module taken is never closed: it stays loaded until the process ends; a
+// candidate refused (no table, another interface version) is closed again at once.
 
 #include <atomic>
 #include <filesystem>

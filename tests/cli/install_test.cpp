@@ -46,7 +46,9 @@ TEST_F(Install, PutsHillrayItsManPageAndItsModuleUnderThePrefix) {
   // The other modules are installed beside it, and `view` (symbols into a pipe) takes the
   // installed libchafa module.
   EXPECT_TRUE(fs::exists(prefix / "lib" / "hillray" / "libhillray_chafa.so"));
-  if (cluster::builtWithMpi()) EXPECT_TRUE(fs::exists(prefix / "lib" / "hillray" / "libhillray_mpi.so"));
+  if (cluster::builtWithMpi()) {
+    EXPECT_TRUE(fs::exists(prefix / "lib" / "hillray" / "libhillray_mpi.so"));
+  }
   ASSERT_EQ(testing_support::runCommand("'" + hillray.string() + "' render scene.sdl --width 8 --height 6 -o out.png",
                                         options).status, 0);
   const CommandResult view = testing_support::runCommand("'" + hillray.string() + "' view out.png", options);
