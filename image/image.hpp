@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace hillray {
@@ -53,15 +54,13 @@ inline std::uint16_t quantise16(double v) {
 // samples at a time in SSE2 lanes (part of every x86-64): the clamps as maxpd/minpd (the
 // comparisons std::max and std::min make, so NaN and -0 give +0 as they do), the product
 // then the sum (none fused), the conversion by truncation, and packs of exact small
-// integers. A frame's samples are its pixels' channels in order (quantiseChannels).
+// integers.
 void quantise8(const double* values, std::size_t count, std::uint8_t* out);
 void quantise16(const double* values, std::size_t count, std::uint16_t* out);
 
-// The r, g, b channels of `pixels` in order, as one run of doubles (a Color is three doubles).
-inline const double* channelsOf(const Color* pixels) {
-  static_assert(sizeof(Color) == 3 * sizeof(double));
-  return &pixels->r;
-}
+// The same of the pixels' channels, r, g, b of each pixel in order, into out[0..3 * size).
+void quantise8(std::span<const Color> pixels, std::uint8_t* out);
+void quantise16(std::span<const Color> pixels, std::uint16_t* out);
 
 // An image of 8-bit channels, as read from or written to a file.
 struct Image8 {

@@ -117,9 +117,8 @@ Raster rasterOf(const Image& image, const OutputFormat& format, const ImageWrite
   if (raster.channels == 3 && raster.type != SampleType::float32) {
     // The common cases (every PNG or PPM render without alpha) in lanes, without the
     // per-sample switch below: the same values.
-    const double* samples = channelsOf(image.pixels.data());
-    if (raster.type == SampleType::uint8) quantise8(samples, raster.u8.size(), raster.u8.data());
-    else quantise16(samples, raster.u16.size(), raster.u16.data());
+    if (raster.type == SampleType::uint8) quantise8(image.pixels, raster.u8.data());
+    else quantise16(image.pixels, raster.u16.data());
     return raster;
   }
   const int channels = raster.channels;

@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <span>
 #include <vector>
 
 namespace hillray {
@@ -147,6 +148,42 @@ TEST(ImageIoQuantise, ManySamplesAtOnceAreEachSamplesOwn) {
       }
       mismatches += some8[count] != 77;
       mismatches += some16[count] != 7777;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+// The pixels' form reads their channels in order: each sample is its one-sample
+// quantisation, for every run of 0 to 24 pixels from every start up to 8 (the SSE2 loop and
+// the tail meet at every place within a pixel), and past the run nothing is written.
+TEST(ImageIoQuantise, APixelRunsChannelsAreEachSamplesOwn) {
+  std::vector<Color> pixels;
+  std::uint64_t state = 4242;
+  for (int i = 0; i < 40; ++i) {
+    Color c;
+    for (int k = 0; k < 3; ++k) {
+      state = state * 6364136223846793005u + 1442695040888963407u;
+      c[k] = double(state >> 11) * 0x1.0p-53 * 1.4 - 0.2;
+    }
+    pixels.push_back(c);
+  }
+  pixels[3] = Color(-0.0, std::numeric_limits<double>::quiet_NaN(), 127.5 / 255.0);
+  int mismatches = 0;
+  for (std::size_t start = 0; start < 8; ++start) {
+    for (std::size_t count = 0; count <= 24; ++count) {
+      const std::span<const Color> run(pixels.data() + start, count);
+      std::vector<std::uint8_t> out8(3 * count + 1, 77);
+      std::vector<std::uint16_t> out16(3 * count + 1, 7777);
+      quantise8(run, out8.data());
+      quantise16(run, out16.data());
+      for (std::size_t p = 0; p < count; ++p) {
+        for (int c = 0; c < 3; ++c) {
+          mismatches += out8[3 * p + c] != quantise8(run[p][c]);
+          mismatches += out16[3 * p + c] != quantise16(run[p][c]);
+        }
+      }
+      mismatches += out8[3 * count] != 77;
+      mismatches += out16[3 * count] != 7777;
     }
   }
   EXPECT_EQ(mismatches, 0);
