@@ -1,5 +1,7 @@
 #include "render/textures/image_texture.hpp"
 
+#include "render/textures/kept_parameters.hpp"
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -258,43 +260,22 @@ Mat4 patternFromObject(ImageProjection projection, const std::vector<double>& pa
 
 namespace {
 
-// The last patternFromObject of each part on this thread, with what it was made from: hits
-// next to one another are mostly on the same picture and part, so each hit need not read its
+// The last patternFromObject of each part on this thread (kept_parameters.hpp): hits next to
+// one another are mostly on the same picture and part, so each hit need not read its
 // parameters, build the matrix and invert it again (2-3 % of examples/pictures.sdl's time).
-// The key is the parameters' bits (a -0 makes another matrix than a +0), so a hit takes the
-// matrix it would have made.
 struct PatternMatrixCache {
-  struct Entry {
-    bool valid = false;
-    ImageProjection projection = ImageProjection::square;
-    std::size_t count = 0;
-    std::array<std::uint64_t, 4> bits{};
-    Mat4 matrix{1.0};
-  };
   static constexpr int parts = 6;  // the cube's faces; every other projection has one
-  Entry entries[parts];
+  KeptFromParameters<ImageProjection, Mat4> entries[parts];
 
   const Mat4& lookUp(ImageProjection projection, const std::vector<double>& parameters,
                      ImagePart part) {
-    if (parameters.size() > 4 || part < 0 || part >= parts) {
-      scratch = patternFromObject(projection, parameters, part);
+    const auto make = [&] { return patternFromObject(projection, parameters, part); };
+    if (parameters.size() > KeptFromParameters<ImageProjection, Mat4>::maxCount || part < 0 ||
+        part >= parts) {
+      scratch = make();
       return scratch;
     }
-    Entry& entry = entries[part];
-    bool same = entry.valid && entry.projection == projection && entry.count == parameters.size();
-    for (std::size_t i = 0; same && i < parameters.size(); ++i) {
-      same = entry.bits[i] == std::bit_cast<std::uint64_t>(parameters[i]);
-    }
-    if (!same) {
-      entry.valid = true;
-      entry.projection = projection;
-      entry.count = parameters.size();
-      for (std::size_t i = 0; i < parameters.size(); ++i) {
-        entry.bits[i] = std::bit_cast<std::uint64_t>(parameters[i]);
-      }
-      entry.matrix = patternFromObject(projection, parameters, part);
-    }
-    return entry.matrix;
+    return entries[part].lookUp(projection, parameters, make);
   }
   Mat4 scratch{1.0};
 };
