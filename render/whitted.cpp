@@ -70,6 +70,31 @@ Point3 solidTexturePoint(const SurfaceInteraction& hit) {
   return offsetRayOrigin(p, objectError, outward, -outward);
 }
 
+// The solid textures' values at hits[list[k]] (k < count), in values[k], as localColour's
+// solidTextureValue(material, solidTexturePoint(hit)) makes each, bit for bit: the hits' noises
+// taken together (solidTextureValues). Hits without a solid texture are left out (their
+// values are not written).
+void solidTexturesOfHits(std::span<const SurfaceInteraction> hits, const int* list, int count, double* values) {
+  constexpr int capacity = SceneIntersector::packetCapacity;
+  const Material* materials[capacity];
+  Point3 points[capacity];
+  int at[capacity];
+  int textured = 0;
+  for (int k = 0; k < count; ++k) {
+    const SurfaceInteraction& hit = hits[std::size_t(list[k])];
+    if (hit.object->material.texture >= 0) continue;
+    materials[textured] = &hit.object->material;
+    points[textured] = solidTexturePoint(hit);
+    at[textured++] = k;
+  }
+  if (textured == 0) return;
+  double found[capacity];
+  solidTextureValues(std::span<const Material* const>(materials, std::size_t(textured)),
+                     std::span<const Point3>(points, std::size_t(textured)),
+                     std::span<double>(found, std::size_t(textured)));
+  for (int j = 0; j < textured; ++j) values[at[j]] = found[j];
+}
+
 // The picture's colour at the hit, if the material's texture is a pixmap that was made and
 // the shape takes pictures there (render/textures/image_texture.hpp).
 std::optional<Color> imageTexel(const Scene& scene, const SurfaceInteraction& hit) {
@@ -289,6 +314,7 @@ struct WhittedTracer<E>::PacketLights {
   bool highlightKnown;       // the hit's material has a highlight (not highlightFree)
   const std::uint32_t* lit;  // bit k of lit[j]: light j reaches the hit; null: asked alone
   int k;                     // the hit's lane
+  double solidTexture;       // where the hit's material has a solid texture: its value there
 
   double lambert(std::size_t j, const Vec3& n) const {
     return j < known ? lamberts[j * stride] : alone.lambert(j, n);
@@ -361,6 +387,8 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
     feelersTowards(position, points, pointErrors, geometricNormals, hitCount, feelerOrigins, feelerDirections);
     lit[j] = reachingFeelers(intersector_, lamberts[j], feelerOrigins, feelerDirections, hitCount);
   }
+  alignas(32) double solidTextures[capacity] = {};  // solidTexturesOfHits: hit k's, where it has one
+  if constexpr (E.has(Effects::texture)) solidTexturesOfHits(hits, list, hitCount, solidTextures);
   // Every ray of the packet is a primary ray, counted once for all; a miss is the background
   // (or the backdrop's picture), as radiance(ray, nullptr) gives it.
   threadCounters().rays[static_cast<int>(RayKind::primary)] += std::uint64_t(count);
@@ -372,7 +400,8 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
     }
     const SurfaceInteraction& hit = hits[std::size_t(i)];
     const PacketLights lights{LightsAlone{*this, hit}, lightCount, &lamberts[0][k], &highlights[0][k],
-                              ((highlightsWanted >> k) & 1u) != 0, feelersTogether ? lit : nullptr, k};
+                              ((highlightsWanted >> k) & 1u) != 0, feelersTogether ? lit : nullptr, k,
+                              solidTextures[k]};
     colours[std::size_t(i)] = shade(unit[k], facing[k], hit, cameraPath(), lights);
     ++k;
   }
@@ -432,7 +461,13 @@ Color WhittedTracer<E>::localColour(const Vec3& direction, const SurfaceInteract
   Color diffuse = material.diffuse;
   if constexpr (E.has(Effects::texture)) {
     if (material.texture < 0) {
-      const double value = solidTextureValue(material, solidTexturePoint(hit));
+      // Worked out for the hit alone, or with its packet's hits (PacketLights::solidTexture).
+      double value;
+      if constexpr (requires { lights.solidTexture; }) {
+        value = lights.solidTexture;
+      } else {
+        value = solidTextureValue(material, solidTexturePoint(hit));
+      }
       ambient *= value;
       diffuse *= value;
     } else if (material.texture > 0) {

@@ -13,7 +13,7 @@ Marble Marble::fromParameters(const std::vector<double>& parameters) {
 
 double Marble::bands(const Point3& q, double turbulence) {
   if (turbulence == 0.0) return q.x;
-  return q.x + turbulence * hillray::turbulence(q);
+  return bandsOfTurbulence(q, turbulence, hillray::turbulence(q));
 }
 
 double Marble::valueInPatternSpace(const Point3& patternPoint, double turbulence) {

@@ -25,6 +25,11 @@ struct Marble {
   static Marble fromParameters(const std::vector<double>& parameters);
   // The raw pattern at a point of the pattern's own space (before the wave).
   static double bands(const Point3& patternPoint, double turbulence);
+  // bands(patternPoint, turbulence) given turbulence(patternPoint) (render/textures/
+  // turbulence.hpp), for a turbulence amount other than 0 (then bands takes no noise).
+  static double bandsOfTurbulence(const Point3& patternPoint, double turbulence, double noise) {
+    return patternPoint.x + turbulence * noise;
+  }
   // The texture's value in [0, 1] at a point of the pattern's space: colourMapIndex of bands.
   static double valueInPatternSpace(const Point3& patternPoint, double turbulence);
   // The texture's value in [0, 1] at an object-space point.

@@ -175,23 +175,44 @@ __attribute__((target("avx"), always_inline)) inline __m256d loadHalves(const do
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(low)), _mm_loadu_pd(high), 1);
 }
 
-struct CellFour {
+// The four points' places along the three axes.
+struct AxesFour {
   AxisFour x, y, z;
+
+  __attribute__((target("avx"))) explicit AxesFour(const Point3* p)
+      : x(axisFour(axisLanesFour(p, 0))), y(axisFour(axisLanesFour(p, 1))),
+        z(axisFour(axisLanesFour(p, 2))) {}
+
+  // Whether the four lie in one cell of the lattice's period (their wrapped coordinates
+  // agree): then their corners have one set of table slots. Neighbouring hits' points often
+  // do at the low octaves.
+  __attribute__((target("avx"))) bool oneCell() const {
+    const __m128i sameX = sameAsFirst(x.index), sameY = sameAsFirst(y.index), sameZ = sameAsFirst(z.index);
+    return _mm_movemask_epi8(_mm_and_si128(_mm_and_si128(sameX, sameY), sameZ)) == 0xFFFF;
+  }
+
+  __attribute__((target("avx"))) __m256d weight(unsigned c) const {
+    return _mm256_mul_pd(_mm256_mul_pd(x.w[c & 1], y.w[(c >> 1) & 1]), z.w[c >> 2]);
+  }
+
+ private:
+  __attribute__((target("avx"))) static __m128i sameAsFirst(const unsigned* index) {
+    const __m128i lanes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(index));
+    return _mm_cmpeq_epi32(lanes, _mm_shuffle_epi32(lanes, 0));
+  }
+};
+
+struct CellFour : AxesFour {
   unsigned slots[8][4];  // [corner][lane]
 
-  __attribute__((target("avx"))) explicit CellFour(const Point3* p)
-      : x(axisFour(axisLanesFour(p, 0))), y(axisFour(axisLanesFour(p, 1))),
-        z(axisFour(axisLanesFour(p, 2))) {
+  __attribute__((target("avx"))) explicit CellFour(const AxesFour& axes) : AxesFour(axes) {
     for (unsigned lane = 0; lane < 4; ++lane) {
       unsigned s[8];
       cornerSlots(x.index[lane], y.index[lane], z.index[lane], s);
       for (unsigned c = 0; c < 8; ++c) slots[c][lane] = s[c];
     }
   }
-
-  __attribute__((target("avx"))) __m256d weight(unsigned c) const {
-    return _mm256_mul_pd(_mm256_mul_pd(x.w[c & 1], y.w[(c >> 1) & 1]), z.w[c >> 2]);
-  }
+  __attribute__((target("avx"))) explicit CellFour(const Point3* p) : CellFour(AxesFour(p)) {}
 
   // The four lanes' table rows transposed: rows r0..r3 (four entries each) loaded as halves
   // t0 = (r0[0..1], r2[0..1]), t1 = (r1[0..1], r3[0..1]) and t2, t3 the same of entries 2..3,
@@ -209,8 +230,26 @@ struct CellFour {
   }
 };
 
-__attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
-  const CellFour cell(p);
+// Four points in one cell (AxesFour::oneCell): one set of slots, each table entry broadcast to
+// the four lanes; each lane's arithmetic is CellFour's on the same entries.
+struct OneCellFour : AxesFour {
+  unsigned slots[8];
+
+  __attribute__((target("avx"))) explicit OneCellFour(const AxesFour& axes) : AxesFour(axes) {
+    cornerSlots(x.index[0], y.index[0], z.index[0], slots);
+  }
+
+  __attribute__((target("avx"))) __m256d linear(unsigned c, unsigned offset) const {
+    const double* v = noiseLatticeValues.data() + offset + slots[c];
+    __m256d sum = _mm256_add_pd(_mm256_mul_pd(_mm256_broadcast_sd(v), _mm256_set1_pd(0.5)),
+                                _mm256_mul_pd(_mm256_broadcast_sd(v + 1), x.d[c & 1]));
+    sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_broadcast_sd(v + 2), y.d[(c >> 1) & 1]));
+    return _mm256_add_pd(sum, _mm256_mul_pd(_mm256_broadcast_sd(v + 3), z.d[c >> 2]));
+  }
+};
+
+template <typename Cell>
+__attribute__((target("avx"), always_inline)) inline void noiseFourIn(const Cell& cell, double* out) {
   __m256d sum = _mm256_setzero_pd();
 #pragma GCC unroll 8
   for (unsigned c : noiseOrder) {
@@ -221,9 +260,17 @@ __attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
   for (unsigned lane = 0; lane < 4; ++lane) out[lane] = rangeCorrectedNoise(lanes[lane]);
 }
 
-template <unsigned C>
-__attribute__((target("avx"))) void vectorFour(const Point3* p, NoiseVector<C>* out) {
-  const CellFour cell(p);
+__attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
+  const AxesFour axes(p);
+  if (axes.oneCell()) {
+    noiseFourIn(OneCellFour(axes), out);
+  } else {
+    noiseFourIn(CellFour(axes), out);
+  }
+}
+
+template <unsigned C, typename Cell>
+__attribute__((target("avx"), always_inline)) inline void vectorFourIn(const Cell& cell, NoiseVector<C>* out) {
   __m256d sum[C];
   for (__m256d& s : sum) s = _mm256_setzero_pd();
 #pragma GCC unroll 8
@@ -237,6 +284,16 @@ __attribute__((target("avx"))) void vectorFour(const Point3* p, NoiseVector<C>* 
   double lanes[C][4];
   for (unsigned axis = 0; axis < C; ++axis) _mm256_storeu_pd(lanes[axis], sum[axis]);
   for (unsigned lane = 0; lane < 4; ++lane) out[lane] = laneVector(lanes, lane);
+}
+
+template <unsigned C>
+__attribute__((target("avx"))) void vectorFour(const Point3* p, NoiseVector<C>* out) {
+  const AxesFour axes(p);
+  if (axes.oneCell()) {
+    vectorFourIn<C>(OneCellFour(axes), out);
+  } else {
+    vectorFourIn<C>(CellFour(axes), out);
+  }
 }
 
 // Six points (turbulence's octaves): four in an AVX register and two in an SSE2 one, in one

@@ -22,6 +22,7 @@
 // names a missing one), and its POV-Ray form in povray/pov_material.cpp.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,12 @@ std::optional<std::string> solidTextureParametersProblem(SolidTexture texture,
 // The factor the material's texture applies to its ambient and diffuse colours at the
 // object-space point: 1 for no texture, or for one that is not a solid texture.
 double solidTextureValue(const Material& material, const Point3& objectPoint);
+
+// values[i] = solidTextureValue(*materials[i], objectPoints[i]) for each i (the spans of one
+// length, any), bit for bit, with wood's and marble's turbulence taken for the points together
+// (render/textures/turbulence.hpp: a packet's hits lie close together, and share the noise
+// lattice's cells at the low octaves).
+void solidTextureValues(std::span<const Material* const> materials,
+                        std::span<const Point3> objectPoints, std::span<double> values);
 
 }  // namespace hillray

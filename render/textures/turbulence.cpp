@@ -67,4 +67,65 @@ glm::dvec2 turbulenceVectorXY(const Point3& p) {
   return value;
 }
 
+namespace {
+
+// The points taken at once: a packet's hits.
+constexpr std::size_t pointsAtOnce = 16;
+
+// The octaves' points of points[0, n), octave by octave: octaves[o][i] = octavePoints(points[i])[o].
+void octavesOfPoints(const Point3* points, std::size_t n,
+                     std::array<std::array<Point3, pointsAtOnce>, turbulenceOctaves>& octaves) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::array<Point3, turbulenceOctaves> each = octavePoints(points[i]);
+    for (int octave = 0; octave < turbulenceOctaves; ++octave) octaves[octave][i] = each[octave];
+  }
+}
+
+}  // namespace
+
+void turbulenceAtPoints(std::span<const Point3> points, std::span<double> values) {
+  for (std::size_t first = 0; first < points.size(); first += pointsAtOnce) {
+    const std::size_t n = std::min(pointsAtOnce, points.size() - first);
+    std::array<std::array<Point3, pointsAtOnce>, turbulenceOctaves> octaves;
+    octavesOfPoints(points.data() + first, n, octaves);
+    std::array<std::array<double, pointsAtOnce>, turbulenceOctaves> noise;
+    for (int octave = 0; octave < turbulenceOctaves; ++octave) {
+      latticeNoiseAtPoints(std::span<const Point3>(octaves[octave].data(), n),
+                           std::span<double>(noise[octave].data(), n));
+    }
+    // turbulence's sum, point by point.
+    for (std::size_t i = 0; i < n; ++i) {
+      double value = std::clamp(centred(noise[0][i]), 0.0, 1.0);
+      double weight = turbulenceOmega;
+      for (int octave = 1; octave < turbulenceOctaves; ++octave) {
+        value += weight * centred(noise[octave][i]);
+        weight *= turbulenceOmega;
+      }
+      values[first + i] = value;
+    }
+  }
+}
+
+void turbulenceVectorXYAtPoints(std::span<const Point3> points, std::span<glm::dvec2> values) {
+  for (std::size_t first = 0; first < points.size(); first += pointsAtOnce) {
+    const std::size_t n = std::min(pointsAtOnce, points.size() - first);
+    std::array<std::array<Point3, pointsAtOnce>, turbulenceOctaves> octaves;
+    octavesOfPoints(points.data() + first, n, octaves);
+    std::array<std::array<glm::dvec2, pointsAtOnce>, turbulenceOctaves> noise;
+    for (int octave = 0; octave < turbulenceOctaves; ++octave) {
+      latticeNoiseVectorXYAtPoints(std::span<const Point3>(octaves[octave].data(), n),
+                                   std::span<glm::dvec2>(noise[octave].data(), n));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      glm::dvec2 value = noise[0][i];
+      double weight = turbulenceOmega;
+      for (int octave = 1; octave < turbulenceOctaves; ++octave) {
+        value += weight * noise[octave][i];
+        weight *= turbulenceOmega;
+      }
+      values[first + i] = value;
+    }
+  }
+}
+
 }  // namespace hillray

@@ -14,6 +14,8 @@
 // The octaves' noises are taken at once, a point to a lane (render/textures/noise_lanes.hpp),
 // the same values as one call after another, then summed in POV-Ray's order.
 
+#include <span>
+
 #include "render/geometry.hpp"
 
 namespace hillray {
@@ -26,5 +28,12 @@ double turbulence(const Point3& p);
 Vec3 turbulenceVector(const Point3& p);
 // turbulenceVector(p)'s x and y, bit for bit, without the work of its z (wood's displacement).
 glm::dvec2 turbulenceVectorXY(const Point3& p);
+
+// turbulence(points[i]) and turbulenceVectorXY(points[i]) for several points at once (the
+// spans of one length, any), bit for bit: each octave's noises taken a point to a lane across
+// the points, where neighbouring hits' points often share a lattice cell at the low octaves,
+// whose corners' table entries then serve four lanes at once (render/textures/noise_lanes.hpp).
+void turbulenceAtPoints(std::span<const Point3> points, std::span<double> values);
+void turbulenceVectorXYAtPoints(std::span<const Point3> points, std::span<glm::dvec2> values);
 
 }  // namespace hillray

@@ -14,13 +14,13 @@ Wood Wood::fromParameters(const std::vector<double>& parameters) {
 }
 
 double Wood::rings(const Point3& q, double turbulence) {
-  double x = q.x;
-  double y = q.y;
-  if (turbulence != 0.0) {
-    const glm::dvec2 displacement = turbulenceVectorXY(q);  // its z is not used
-    x = cycloidal((q.x + displacement.x) * turbulence) + q.x;
-    y = cycloidal((q.y + displacement.y) * turbulence) + q.y;
-  }
+  if (turbulence != 0.0) return ringsOfDisplacement(q, turbulence, turbulenceVectorXY(q));  // its z is not used
+  return std::sqrt(q.x * q.x + q.y * q.y);
+}
+
+double Wood::ringsOfDisplacement(const Point3& q, double turbulence, const glm::dvec2& displacement) {
+  const double x = cycloidal((q.x + displacement.x) * turbulence) + q.x;
+  const double y = cycloidal((q.y + displacement.y) * turbulence) + q.y;
   return std::sqrt(x * x + y * y);
 }
 

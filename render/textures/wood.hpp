@@ -26,6 +26,10 @@ struct Wood {
   static Wood fromParameters(const std::vector<double>& parameters);
   // The raw pattern at a point of the pattern's own space (before the wave).
   static double rings(const Point3& patternPoint, double turbulence);
+  // rings(patternPoint, turbulence) given turbulenceVectorXY(patternPoint) (render/textures/
+  // turbulence.hpp), for a turbulence amount other than 0 (then rings takes no noise).
+  static double ringsOfDisplacement(const Point3& patternPoint, double turbulence,
+                                    const glm::dvec2& displacement);
   // The texture's value in [0, 1] at a point of the pattern's space: colourMapIndex of rings.
   static double valueInPatternSpace(const Point3& patternPoint, double turbulence);
   // The texture's value in [0, 1] at an object-space point.

@@ -281,6 +281,27 @@ TEST(WhittedTest, PacketShadingIsEachRaysOwnForEveryEffectSetAndEdgeMaterial) {
   EXPECT_GT(threadCounters().shadowRaysBlocked, 1000u);
 }
 
+// Wood and marble on the floor and the objects (their parameters of every form, turbulence 0
+// and more than four numbers among them): radiancePacket values a packet's solid textures
+// together (solidTextureValues, the hits' noises a hit to a lane), radiance each hit alone;
+// the same colours bit for bit.
+TEST(WhittedTest, PacketSolidTexturesAreEachHitsOwnBitForBit) {
+  std::mt19937_64 random(56);
+  threadCounters() = ThreadCounters{};
+  Scene scene = packetScene(random, false);
+  const std::vector<std::vector<double>> parameters = {
+      {}, {0.3}, {0.4, 0.0}, {0.45, 0.6}, {0.2, 0.3, 0.5}, {0.3, 0.25, 0.5, 0.8}, {0.3, 0.2, 0.5, 0.9, 1.0}};
+  scene.objects[0].material.texture = -3;
+  scene.objects[0].material.textureParameters = {0.5, 0.5};
+  for (std::size_t i = 1; i < scene.objects.size(); ++i) {
+    Material& m = scene.objects[i].material;
+    m.texture = i % 3 == 0 ? -1 : (i % 2 == 0 ? -2 : -3);
+    m.textureParameters = parameters[i % parameters.size()];
+  }
+  expectPacketShadingAsRayByRay<allEffects>(scene, random, 600);
+  expectPacketShadingAsRayByRay<Effects{Effects::texture}>(scene, random, 300);
+}
+
 TEST(RendererTest, ImageIsTheSameForAnyThreadCount) {
   Scene scene;
   scene.objects.push_back(object(std::make_shared<Sphere>(), Transform(), plainMaterial()));

@@ -282,6 +282,80 @@ TEST(NoiseLanesTest, TurbulenceIsTheOctaveLoopBitForBit) {
   EXPECT_EQ(vectorDiffer, 0);
 }
 
+// Fours of points in one cell of the lattice's period (the form whose corners' table entries
+// are broadcast to the four lanes): random cells, each lane a random offset in it or a whole
+// period (4096 cells) away, the cell's sides themselves, coordinates a hair below an integer
+// (POV-Ray's tolerance moves them to the cell above) and negative ones; and fours three of
+// whose points share a cell. Against the one-corner reference, bit for bit.
+TEST(NoiseLanesTest, FourPointsInOneCellAreTheOneAtATimeNoiseBitForBit) {
+  if (!processorHasAvx()) GTEST_SKIP() << "the four-lane forms need AVX";
+  std::mt19937_64 random(2029);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> cell(-3000, 3000);
+  int differ[3] = {};
+  int fours = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const Point3 corner(cell(random), cell(random), cell(random));
+    std::vector<Point3> p(4);
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      Point3 offset(unit(random), unit(random), unit(random));
+      if (i % 5 == 1) offset = Point3(unit(random) < 0.5 ? 0.0 : 1e-11, 0.0, unit(random) * 1e-12);
+      if (i % 5 == 2) offset = Point3(unit(random), -1e-11 * unit(random), unit(random));
+      p[lane] = corner + offset;
+      if (i % 7 == 3 && lane == 2) p[lane].x += noiseHashPeriod;
+      if (i % 11 == 4 && lane == 1) p[lane].z -= noiseHashPeriod;
+    }
+    if (i % 13 == 5) p[3][std::size_t(i % 3)] += 1.0;  // three share a cell
+    ++fours;
+    std::vector<double> noise(4);
+    std::vector<Vec3> vectors(4);
+    std::vector<glm::dvec2> xy(4);
+    noise_lanes::noiseFourAtATime(p, noise);
+    noise_lanes::vectorFourAtATime(p, vectors);
+    noise_lanes::vectorXYFourAtATime(p, xy);
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      const Vec3 reference = noise_reference::latticeNoiseVector(p[lane]);
+      if (!sameBitsOrBothNan(noise[lane], noise_reference::latticeNoise(p[lane]))) ++differ[0];
+      if (!sameBitsOrBothNan(vectors[lane], reference)) ++differ[1];
+      if (!sameBitsOrBothNan(xy[lane].x, reference.x) || !sameBitsOrBothNan(xy[lane].y, reference.y)) ++differ[2];
+    }
+  }
+  EXPECT_EQ(differ[0], 0) << "noise";
+  EXPECT_EQ(differ[1], 0) << "vector noise";
+  EXPECT_EQ(differ[2], 0) << "vector noise's x and y";
+}
+
+// Turbulence for several points at once (a packet's hits: runs of 1 to 20 points close
+// together, and scattered ones of every kind) against turbulence(p) and turbulenceVectorXY(p)
+// one point at a time, bit for bit.
+TEST(NoiseLanesTest, TurbulenceOfPointsTogetherIsEachPointsOwnBitForBit) {
+  NoiseCoordinates coordinate(2030);
+  std::mt19937_64 random(2031);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int differ = 0, vectorDiffer = 0, points = 0;
+  for (int run = 0; points < 200000; ++run) {
+    const std::size_t n = 1 + std::size_t(run) % 20;
+    std::vector<Point3> p(n);
+    const Point3 centre = run % 3 == 0 ? coordinate.point() : Point3(5.0 * unit(random), 5.0 * unit(random), 5.0 * unit(random));
+    const double spread = run % 4 == 0 ? 0.5 : 0.02;
+    for (Point3& q : p) q = run % 3 == 0 ? coordinate.point() : centre + spread * Vec3(unit(random), unit(random), unit(random));
+    points += int(n);
+    std::vector<double> values(n);
+    std::vector<glm::dvec2> displacements(n);
+    turbulenceAtPoints(p, values);
+    turbulenceVectorXYAtPoints(p, displacements);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!sameBitsOrBothNan(values[i], turbulence(p[i]))) ++differ;
+      const glm::dvec2 alone = turbulenceVectorXY(p[i]);
+      if (!sameBitsOrBothNan(displacements[i].x, alone.x) || !sameBitsOrBothNan(displacements[i].y, alone.y)) {
+        ++vectorDiffer;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(vectorDiffer, 0);
+}
+
 TEST(NoiseTest, LatticeNoiseIsPovRaysToTheLastBit) {
   for (const PovRayReference& r : povRayValues) {
     SCOPED_TRACE(testing::Message()

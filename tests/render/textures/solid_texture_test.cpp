@@ -57,6 +57,44 @@ TEST(SolidTextureTest, ParametersReadOnceGiveTheValueOfParametersReadAfresh) {
   EXPECT_EQ(differ, 0);
 }
 
+// solidTextureValues (a packet's hits together) against solidTextureValue hit by hit: runs of
+// 1 to 20 points close together or scattered, on materials of every solid texture and none,
+// wood's and marble's parameters of every form (turbulence 0, more than four numbers), mixed
+// within a run. Bit for bit.
+TEST(SolidTextureTest, ValuesTogetherAreEachPointsValueBitForBit) {
+  const std::vector<std::vector<double>> lists = {
+      {}, {0.3}, {0.3, 0.2}, {0.4, 0.0}, {0.3, 0.2, 0.5}, {0.3, 0.2, 0.5, 0.9}, {0.3, 0.2, 0.5, 0.9, 1.0}};
+  std::vector<Material> materials;
+  for (int texture : {-3, -2, -1, 0, 2, -7}) {
+    for (const std::vector<double>& list : lists) materials.push_back(withTexture(texture, list));
+  }
+  std::mt19937_64 random(6);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, materials.size() - 1);
+  int differ = 0, points = 0;
+  for (int run = 0; points < 200000; ++run) {
+    const std::size_t n = 1 + std::size_t(run) % 20;
+    const Point3 centre(2.0 * unit(random), 2.0 * unit(random), 2.0 * unit(random));
+    const double spread = run % 3 == 0 ? 1.0 : 0.01;
+    const std::size_t first = pick(random);
+    std::vector<const Material*> on(n);
+    std::vector<Point3> p(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      on[i] = &materials[run % 2 == 0 ? first : pick(random)];
+      p[i] = centre + spread * Vec3(unit(random), unit(random), unit(random));
+    }
+    points += int(n);
+    std::vector<double> values(n);
+    solidTextureValues(on, p, values);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::bit_cast<std::uint64_t>(values[i]) != std::bit_cast<std::uint64_t>(solidTextureValue(*on[i], p[i]))) {
+        ++differ;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(SolidTextureTest, TheNumbersHillrayKnows) {
   EXPECT_EQ(solidTextureOf(-1), SolidTexture::checkerboard);
   EXPECT_EQ(solidTextureOf(-2), SolidTexture::wood);
