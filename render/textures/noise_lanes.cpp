@@ -182,6 +182,8 @@ struct AxesFour {
   __attribute__((target("avx"))) explicit AxesFour(const Point3* p)
       : x(axisFour(axisLanesFour(p, 0))), y(axisFour(axisLanesFour(p, 1))),
         z(axisFour(axisLanesFour(p, 2))) {}
+  __attribute__((target("avx"))) AxesFour(const AxisFour& x, const AxisFour& y, const AxisFour& z)
+      : x(x), y(y), z(z) {}
 
   // Whether the four lie in one cell of the lattice's period (their wrapped coordinates
   // agree): then their corners have one set of table slots. Neighbouring hits' points often
@@ -417,6 +419,107 @@ void vectorXYFourAtATime(std::span<const Point3> points, std::span<glm::dvec2> v
 
 }  // namespace noise_lanes
 
+void PointLanes::set(std::span<const Point3> points) {
+  assert(points.size() <= capacity && !points.empty());
+  count = points.size();
+  for (std::size_t i = 0; i < capacity; ++i) {
+    const Point3& p = points[i < count ? i : 0];
+    x[i] = p.x;
+    y[i] = p.y;
+    z[i] = p.z;
+  }
+}
+
+namespace {
+
+// Lanes i..i+3 of the points, times the frequency where scaled (the multiplication of
+// Point3 * double, lane by lane).
+struct ScaledFour {
+  __m256d x, y, z;
+  __attribute__((target("avx"), always_inline)) ScaledFour(const PointLanes& p, std::size_t i, bool scaled,
+                                                           double frequency)
+      : x(_mm256_load_pd(p.x + i)), y(_mm256_load_pd(p.y + i)), z(_mm256_load_pd(p.z + i)) {
+    if (scaled) {
+      const __m256d f = _mm256_set1_pd(frequency);
+      x = _mm256_mul_pd(x, f);
+      y = _mm256_mul_pd(y, f);
+      z = _mm256_mul_pd(z, f);
+    }
+  }
+  __attribute__((target("avx"))) AxesFour axes() const { return AxesFour(axisFour(x), axisFour(y), axisFour(z)); }
+};
+
+__attribute__((target("avx"))) void noiseOfLanesFour(const PointLanes& points, bool scaled, double frequency,
+                                                    double* noise) {
+  for (std::size_t i = 0; i < points.count; i += 4) {
+    const AxesFour axes = ScaledFour(points, i, scaled, frequency).axes();
+    if (axes.oneCell()) {
+      noiseFourIn(OneCellFour(axes), noise + i);
+    } else {
+      noiseFourIn(CellFour(axes), noise + i);
+    }
+  }
+}
+
+__attribute__((target("avx"))) void vectorXYOfLanesFour(const PointLanes& points, bool scaled, double frequency,
+                                                       glm::dvec2* vectors) {
+  for (std::size_t i = 0; i < points.count; i += 4) {
+    const AxesFour axes = ScaledFour(points, i, scaled, frequency).axes();
+    if (axes.oneCell()) {
+      vectorFourIn<2>(OneCellFour(axes), vectors + i);
+    } else {
+      vectorFourIn<2>(CellFour(axes), vectors + i);
+    }
+  }
+}
+
+// Without AVX: the points made and taken two at a time.
+void pointsOfLanes(const PointLanes& points, bool scaled, double frequency, Point3* out) {
+  for (std::size_t i = 0; i < points.count; ++i) {
+    const Point3 p(points.x[i], points.y[i], points.z[i]);
+    out[i] = scaled ? p * frequency : p;
+  }
+}
+
+}  // namespace
+
+namespace noise_lanes {
+
+void noiseOfLanesTwoAtATime(const PointLanes& points, bool scaled, double frequency, double* noise) {
+  Point3 p[PointLanes::capacity];
+  pointsOfLanes(points, scaled, frequency, p);
+  noiseTwoAtATime(std::span<const Point3>(p, points.count), std::span<double>(noise, points.count));
+}
+void noiseOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, double* noise) {
+  noiseOfLanesFour(points, scaled, frequency, noise);
+}
+void vectorXYOfLanesTwoAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
+  Point3 p[PointLanes::capacity];
+  pointsOfLanes(points, scaled, frequency, p);
+  vectorXYTwoAtATime(std::span<const Point3>(p, points.count), std::span<glm::dvec2>(vectors, points.count));
+}
+void vectorXYOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
+  vectorXYOfLanesFour(points, scaled, frequency, vectors);
+}
+
+}  // namespace noise_lanes
+
+void latticeNoiseOfLanes(const PointLanes& points, bool scaled, double frequency, double* noise) {
+  if (processorHasAvx()) {
+    noise_lanes::noiseOfLanesFourAtATime(points, scaled, frequency, noise);
+  } else {
+    noise_lanes::noiseOfLanesTwoAtATime(points, scaled, frequency, noise);
+  }
+}
+
+void latticeNoiseVectorXYOfLanes(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
+  if (processorHasAvx()) {
+    noise_lanes::vectorXYOfLanesFourAtATime(points, scaled, frequency, vectors);
+  } else {
+    noise_lanes::vectorXYOfLanesTwoAtATime(points, scaled, frequency, vectors);
+  }
+}
+
 void latticeNoiseAtPoints(std::span<const Point3> points, std::span<double> noise) {
   if (processorHasAvx()) {
     noise_lanes::noiseFourAtATime(points, noise);
@@ -440,5 +543,6 @@ void latticeNoiseVectorXYAtPoints(std::span<const Point3> points, std::span<glm:
     noise_lanes::vectorXYTwoAtATime(points, vectors);
   }
 }
+
 
 }  // namespace hillray

@@ -26,6 +26,26 @@ void latticeNoiseVectorAtPoints(std::span<const Point3> points, std::span<Vec3> 
 // component is a sum of its own), without the work of z: wood's displacement uses no other.
 void latticeNoiseVectorXYAtPoints(std::span<const Point3> points, std::span<glm::dvec2> vectors);
 
+// Up to `capacity` points a point to a lane, by axis (the octave forms below read them four at
+// a time: the lanes past count, to the next multiple of four, are set to copy lane 0).
+struct PointLanes {
+  static constexpr std::size_t capacity = 16;
+  alignas(32) double x[capacity];
+  alignas(32) double y[capacity];
+  alignas(32) double z[capacity];
+  std::size_t count = 0;
+
+  void set(std::span<const Point3> points);  // count = points.size() <= capacity
+};
+
+// noise[i] = latticeNoise(q_i) and vectors[i] = latticeNoiseVector(q_i)'s x and y, bit for bit,
+// for i < points.count, where q_i is point i times `frequency` (Point3 * double), or point i
+// itself when `scaled` is false: turbulence's octaves. The outputs have room for
+// points.count rounded up to a multiple of four.
+void latticeNoiseOfLanes(const PointLanes& points, bool scaled, double frequency, double* noise);
+void latticeNoiseVectorXYOfLanes(const PointLanes& points, bool scaled, double frequency,
+                                 glm::dvec2* vectors);
+
 // The two widths on their own, for the tests (the four-lane forms need a processor with AVX).
 namespace noise_lanes {
 void noiseTwoAtATime(std::span<const Point3> points, std::span<double> noise);
@@ -34,6 +54,10 @@ void vectorTwoAtATime(std::span<const Point3> points, std::span<Vec3> vectors);
 void vectorFourAtATime(std::span<const Point3> points, std::span<Vec3> vectors);
 void vectorXYTwoAtATime(std::span<const Point3> points, std::span<glm::dvec2> vectors);
 void vectorXYFourAtATime(std::span<const Point3> points, std::span<glm::dvec2> vectors);
+void noiseOfLanesTwoAtATime(const PointLanes& points, bool scaled, double frequency, double* noise);
+void noiseOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, double* noise);
+void vectorXYOfLanesTwoAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors);
+void vectorXYOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors);
 }  // namespace noise_lanes
 
 }  // namespace hillray

@@ -67,31 +67,19 @@ glm::dvec2 turbulenceVectorXY(const Point3& p) {
   return value;
 }
 
-namespace {
-
-// The points taken at once: a packet's hits.
-constexpr std::size_t pointsAtOnce = 16;
-
-// The octaves' points of points[0, n), octave by octave: octaves[o][i] = octavePoints(points[i])[o].
-void octavesOfPoints(const Point3* points, std::size_t n,
-                     std::array<std::array<Point3, pointsAtOnce>, turbulenceOctaves>& octaves) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::array<Point3, turbulenceOctaves> each = octavePoints(points[i]);
-    for (int octave = 0; octave < turbulenceOctaves; ++octave) octaves[octave][i] = each[octave];
-  }
-}
-
-}  // namespace
-
+// The octaves' points lambda^i p as octavePoints makes them: p itself, then p times each
+// frequency (PointLanes scales the lanes as Point3 * double does).
 void turbulenceAtPoints(std::span<const Point3> points, std::span<double> values) {
-  for (std::size_t first = 0; first < points.size(); first += pointsAtOnce) {
-    const std::size_t n = std::min(pointsAtOnce, points.size() - first);
-    std::array<std::array<Point3, pointsAtOnce>, turbulenceOctaves> octaves;
-    octavesOfPoints(points.data() + first, n, octaves);
-    std::array<std::array<double, pointsAtOnce>, turbulenceOctaves> noise;
-    for (int octave = 0; octave < turbulenceOctaves; ++octave) {
-      latticeNoiseAtPoints(std::span<const Point3>(octaves[octave].data(), n),
-                           std::span<double>(noise[octave].data(), n));
+  for (std::size_t first = 0; first < points.size(); first += PointLanes::capacity) {
+    const std::size_t n = std::min(PointLanes::capacity, points.size() - first);
+    PointLanes lanes;
+    lanes.set(points.subspan(first, n));
+    alignas(32) double noise[turbulenceOctaves][PointLanes::capacity];
+    double frequency = turbulenceLambda;
+    latticeNoiseOfLanes(lanes, false, 1.0, noise[0]);
+    for (int octave = 1; octave < turbulenceOctaves; ++octave) {
+      latticeNoiseOfLanes(lanes, true, frequency, noise[octave]);
+      frequency *= turbulenceLambda;
     }
     // turbulence's sum, point by point.
     for (std::size_t i = 0; i < n; ++i) {
@@ -107,14 +95,16 @@ void turbulenceAtPoints(std::span<const Point3> points, std::span<double> values
 }
 
 void turbulenceVectorXYAtPoints(std::span<const Point3> points, std::span<glm::dvec2> values) {
-  for (std::size_t first = 0; first < points.size(); first += pointsAtOnce) {
-    const std::size_t n = std::min(pointsAtOnce, points.size() - first);
-    std::array<std::array<Point3, pointsAtOnce>, turbulenceOctaves> octaves;
-    octavesOfPoints(points.data() + first, n, octaves);
-    std::array<std::array<glm::dvec2, pointsAtOnce>, turbulenceOctaves> noise;
-    for (int octave = 0; octave < turbulenceOctaves; ++octave) {
-      latticeNoiseVectorXYAtPoints(std::span<const Point3>(octaves[octave].data(), n),
-                                   std::span<glm::dvec2>(noise[octave].data(), n));
+  for (std::size_t first = 0; first < points.size(); first += PointLanes::capacity) {
+    const std::size_t n = std::min(PointLanes::capacity, points.size() - first);
+    PointLanes lanes;
+    lanes.set(points.subspan(first, n));
+    glm::dvec2 noise[turbulenceOctaves][PointLanes::capacity];
+    double frequency = turbulenceLambda;
+    latticeNoiseVectorXYOfLanes(lanes, false, 1.0, noise[0]);
+    for (int octave = 1; octave < turbulenceOctaves; ++octave) {
+      latticeNoiseVectorXYOfLanes(lanes, true, frequency, noise[octave]);
+      frequency *= turbulenceLambda;
     }
     for (std::size_t i = 0; i < n; ++i) {
       glm::dvec2 value = noise[0][i];

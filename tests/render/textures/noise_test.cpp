@@ -356,6 +356,50 @@ TEST(NoiseLanesTest, TurbulenceOfPointsTogetherIsEachPointsOwnBitForBit) {
   EXPECT_EQ(vectorDiffer, 0);
 }
 
+// The octave forms (points as lanes by axis, scaled by the octave's frequency or not), both
+// widths, against the one-corner reference at each scaled point: runs of 1 to 16 points close
+// together or of every kind, frequencies 1 to 2^40 (and past the largest double's reach).
+TEST(NoiseLanesTest, OctavesOfPointLanesAreTheOneAtATimeNoiseBitForBit) {
+  NoiseCoordinates coordinate(2032);
+  std::mt19937_64 random(2033);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const bool avx = processorHasAvx();
+  int differ[4] = {};
+  for (int run = 0; run < 20000; ++run) {
+    const std::size_t n = 1 + std::size_t(run) % 16;
+    std::vector<Point3> p(n);
+    const Point3 centre(4.0 * unit(random), 4.0 * unit(random), 4.0 * unit(random));
+    for (Point3& q : p) q = run % 3 == 0 ? coordinate.point() : centre + 0.01 * Vec3(unit(random), unit(random), unit(random));
+    PointLanes lanes;
+    lanes.set(p);
+    const bool scaled = run % 5 != 0;
+    const double frequency = std::ldexp(1.0, run % 7 == 6 ? 1020 : (run % 41));
+    alignas(32) double noise[2][PointLanes::capacity];
+    glm::dvec2 xy[2][PointLanes::capacity];
+    noise_lanes::noiseOfLanesTwoAtATime(lanes, scaled, frequency, noise[0]);
+    noise_lanes::vectorXYOfLanesTwoAtATime(lanes, scaled, frequency, xy[0]);
+    if (avx) {
+      noise_lanes::noiseOfLanesFourAtATime(lanes, scaled, frequency, noise[1]);
+      noise_lanes::vectorXYOfLanesFourAtATime(lanes, scaled, frequency, xy[1]);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point3 q = scaled ? p[i] * frequency : p[i];
+      const double reference = noise_reference::latticeNoise(q);
+      const Vec3 vector = noise_reference::latticeNoiseVector(q);
+      for (int width = 0; width < (avx ? 2 : 1); ++width) {
+        if (!sameBitsOrBothNan(noise[width][i], reference)) ++differ[width];
+        if (!sameBitsOrBothNan(xy[width][i].x, vector.x) || !sameBitsOrBothNan(xy[width][i].y, vector.y)) {
+          ++differ[2 + width];
+        }
+      }
+    }
+  }
+  EXPECT_EQ(differ[0], 0) << "noise, two at a time";
+  EXPECT_EQ(differ[1], 0) << "noise, four at a time";
+  EXPECT_EQ(differ[2], 0) << "vector's x and y, two at a time";
+  EXPECT_EQ(differ[3], 0) << "vector's x and y, four at a time";
+}
+
 TEST(NoiseTest, LatticeNoiseIsPovRaysToTheLastBit) {
   for (const PovRayReference& r : povRayValues) {
     SCOPED_TRACE(testing::Message()
