@@ -35,6 +35,7 @@ add_library(hillray_render STATIC
   shading_lanes.cpp
   ray_tree_budget.cpp
   textures/solid_texture.cpp
+  textures/texture_points.cpp
   textures/checkerboard.cpp
   textures/noise_lattice.cpp
   textures/noise.cpp
@@ -74,7 +75,7 @@ endif()
 set_source_files_properties(
   textures/noise.cpp textures/noise_lanes.cpp textures/turbulence.cpp textures/waves.cpp
   textures/noise_pattern_parameters.cpp textures/wood.cpp textures/marble.cpp
-  textures/solid_texture.cpp
+  textures/solid_texture.cpp textures/texture_points.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 # Embree and TBB cost about 1 ms of CPU at every process's start-up, and only scenes with a

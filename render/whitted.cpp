@@ -6,6 +6,7 @@
 #include "render/shading_lanes.hpp"
 #include "render/textures/image_texture.hpp"
 #include "render/textures/solid_texture.hpp"
+#include "render/textures/texture_points.hpp"
 
 #include <emmintrin.h>  // SSE2: part of every x86-64
 
@@ -55,21 +56,6 @@ Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
   return glm::normalize(d - 2.0 * glm::dot(d, n) * n);
 }
 
-// The object-space point at which a solid texture is evaluated: the hit point taken back into
-// the object's space, then pushed into the solid past its rounding-error bound
-// (render/textures/solid_texture.hpp).
-Point3 solidTexturePoint(const SurfaceInteraction& hit) {
-  const Transform& worldFromObject = hit.object->worldFromObject;
-  Vec3 objectError;
-  const Point3 p =
-      transformPointWithError(worldFromObject.inverse(), hit.point, hit.pointError, objectError);
-  // The world normal is the inverse transpose of M applied to the object normal, so the object
-  // normal is M^T applied to the world normal (up to length).
-  const Vec3 outward =
-      glm::normalize(glm::transpose(glm::dmat3(worldFromObject.matrix())) * hit.normal);
-  return offsetRayOrigin(p, objectError, outward, -outward);
-}
-
 // The solid textures' values at hits[list[k]] (k < count), in values[k], as localColour's
 // solidTextureValue(material, solidTexturePoint(hit)) makes each, bit for bit: the hits' noises
 // taken together (solidTextureValues). Hits without a solid texture are left out (their
@@ -77,17 +63,20 @@ Point3 solidTexturePoint(const SurfaceInteraction& hit) {
 void solidTexturesOfHits(std::span<const SurfaceInteraction> hits, const int* list, int count, double* values) {
   constexpr int capacity = SceneIntersector::packetCapacity;
   const Material* materials[capacity];
-  Point3 points[capacity];
+  const SurfaceInteraction* textureHits[capacity];
   int at[capacity];
   int textured = 0;
   for (int k = 0; k < count; ++k) {
     const SurfaceInteraction& hit = hits[std::size_t(list[k])];
     if (hit.object->material.texture >= 0) continue;
     materials[textured] = &hit.object->material;
-    points[textured] = solidTexturePoint(hit);
+    textureHits[textured] = &hit;
     at[textured++] = k;
   }
   if (textured == 0) return;
+  Point3 points[capacity];  // solidTexturePoint of each, four at a time (texture_points.hpp)
+  solidTexturePoints(std::span<const SurfaceInteraction* const>(textureHits, std::size_t(textured)),
+                     std::span<Point3>(points, std::size_t(textured)));
   double found[capacity];
   solidTextureValues(std::span<const Material* const>(materials, std::size_t(textured)),
                      std::span<const Point3>(points, std::size_t(textured)),
