@@ -250,6 +250,15 @@ struct OneCellFour : AxesFour {
   }
 };
 
+// rangeCorrectedNoise (noise_lattice.hpp) lane by lane: the same addition and multiplication,
+// and std::clamp(v, 0, 1) as max(0, v) then min(1, v), which give v itself for a NaN v and for
+// -0, as clamp does.
+__attribute__((target("avx"), always_inline)) inline __m256d rangeCorrectedFour(__m256d rawSum) {
+  const __m256d mapped = _mm256_mul_pd(_mm256_add_pd(rawSum, _mm256_set1_pd(rawNoiseLowest)),
+                                       _mm256_set1_pd(rawNoiseToUnit));
+  return _mm256_min_pd(_mm256_set1_pd(1.0), _mm256_max_pd(_mm256_setzero_pd(), mapped));
+}
+
 template <typename Cell>
 __attribute__((target("avx"), always_inline)) inline void noiseFourIn(const Cell& cell, double* out) {
   __m256d sum = _mm256_setzero_pd();
@@ -257,9 +266,7 @@ __attribute__((target("avx"), always_inline)) inline void noiseFourIn(const Cell
   for (unsigned c : noiseOrder) {
     sum = _mm256_add_pd(sum, _mm256_mul_pd(cell.weight(c), cell.linear(c, 0)));
   }
-  double lanes[4];
-  _mm256_storeu_pd(lanes, sum);
-  for (unsigned lane = 0; lane < 4; ++lane) out[lane] = rangeCorrectedNoise(lanes[lane]);
+  _mm256_storeu_pd(out, rangeCorrectedFour(sum));
 }
 
 __attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {

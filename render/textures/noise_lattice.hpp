@@ -49,9 +49,9 @@ inline unsigned noiseLatticeSlot(unsigned columnHash, unsigned z) {
 // The sum of the eight corners' terms mapped from the raw blend's range, as POV-Ray's authors
 // measured it ([-1.05242, 0.988997]), onto [0, 1] with their scale (0.48985582 is about
 // 1 / (1.05242 + 0.988997)), and clamped: noise_generator 2, "range-corrected".
+inline constexpr double rawNoiseLowest = 1.05242;
+inline constexpr double rawNoiseToUnit = 0.48985582;
 inline double rangeCorrectedNoise(double rawSum) {
-  constexpr double rawNoiseLowest = 1.05242;
-  constexpr double rawNoiseToUnit = 0.48985582;
   rawSum += rawNoiseLowest;
   rawSum *= rawNoiseToUnit;
   return std::clamp(rawSum, 0.0, 1.0);

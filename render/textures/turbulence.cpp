@@ -5,6 +5,8 @@
 
 #include "render/textures/noise_lanes.hpp"
 
+#include <emmintrin.h>
+
 namespace hillray {
 namespace {
 
@@ -81,15 +83,23 @@ void turbulenceAtPoints(std::span<const Point3> points, std::span<double> values
       latticeNoiseOfLanes(lanes, true, frequency, noise[octave]);
       frequency *= turbulenceLambda;
     }
-    // turbulence's sum, point by point.
-    for (std::size_t i = 0; i < n; ++i) {
-      double value = std::clamp(centred(noise[0][i]), 0.0, 1.0);
+    // turbulence's sum, two points at a time in SSE2 lanes: the same operations in the same
+    // order (centred's 2 n - 0.5; std::clamp(v, 0, 1) as max(0, v) then min(1, v), which
+    // return v for a NaN v and for v = -0, as clamp does).
+    for (std::size_t i = 0; i < n; i += 2) {
+      const auto centredPair = [&](int octave) {
+        return _mm_sub_pd(_mm_mul_pd(_mm_set1_pd(2.0), _mm_load_pd(&noise[octave][i])), _mm_set1_pd(0.5));
+      };
+      __m128d value = _mm_min_pd(_mm_set1_pd(1.0), _mm_max_pd(_mm_setzero_pd(), centredPair(0)));
       double weight = turbulenceOmega;
       for (int octave = 1; octave < turbulenceOctaves; ++octave) {
-        value += weight * centred(noise[octave][i]);
+        value = _mm_add_pd(value, _mm_mul_pd(_mm_set1_pd(weight), centredPair(octave)));
         weight *= turbulenceOmega;
       }
-      values[first + i] = value;
+      alignas(16) double pair[2];
+      _mm_store_pd(pair, value);
+      values[first + i] = pair[0];
+      if (i + 1 < n) values[first + i + 1] = pair[1];
     }
   }
 }
@@ -106,14 +116,15 @@ void turbulenceVectorXYAtPoints(std::span<const Point3> points, std::span<glm::d
       latticeNoiseVectorXYOfLanes(lanes, true, frequency, noise[octave]);
       frequency *= turbulenceLambda;
     }
+    // The sum, x and y of a point in the two lanes of an SSE2 register (glm's operations).
     for (std::size_t i = 0; i < n; ++i) {
-      glm::dvec2 value = noise[0][i];
+      __m128d value = _mm_loadu_pd(&noise[0][i].x);
       double weight = turbulenceOmega;
       for (int octave = 1; octave < turbulenceOctaves; ++octave) {
-        value += weight * noise[octave][i];
+        value = _mm_add_pd(value, _mm_mul_pd(_mm_set1_pd(weight), _mm_loadu_pd(&noise[octave][i].x)));
         weight *= turbulenceOmega;
       }
-      values[first + i] = value;
+      _mm_storeu_pd(&values[first + i].x, value);
     }
   }
 }
