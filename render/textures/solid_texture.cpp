@@ -145,19 +145,23 @@ void solidTextureValues(std::span<const Material* const> materials,
     if (marbles > 0) {
       double noise[atOnce];
       turbulenceAtPoints(std::span<const Point3>(marblePoints, marbles), std::span<double>(noise, marbles));
+      double bands[atOnce], indices[atOnce];
       for (std::size_t j = 0; j < marbles; ++j) {
-        values[marbleAt[j]] =
-            colourMapIndex(Marble::bandsOfTurbulence(marblePoints[j], marbleAmounts[j], noise[j]));
+        bands[j] = Marble::bandsOfTurbulence(marblePoints[j], marbleAmounts[j], noise[j]);
       }
+      colourMapIndices(std::span<const double>(bands, marbles), std::span<double>(indices, marbles));
+      for (std::size_t j = 0; j < marbles; ++j) values[marbleAt[j]] = indices[j];
     }
     if (woods > 0) {
       glm::dvec2 displacement[atOnce];
       turbulenceVectorXYAtPoints(std::span<const Point3>(woodPoints, woods),
                                  std::span<glm::dvec2>(displacement, woods));
+      double rings[atOnce], indices[atOnce];
       for (std::size_t j = 0; j < woods; ++j) {
-        values[woodAt[j]] =
-            colourMapIndex(Wood::ringsOfDisplacement(woodPoints[j], woodAmounts[j], displacement[j]));
+        rings[j] = Wood::ringsOfDisplacement(woodPoints[j], woodAmounts[j], displacement[j]);
       }
+      colourMapIndices(std::span<const double>(rings, woods), std::span<double>(indices, woods));
+      for (std::size_t j = 0; j < woods; ++j) values[woodAt[j]] = indices[j];
     }
   }
 }

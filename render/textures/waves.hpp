@@ -14,6 +14,8 @@
 // * cycloidal(v): sin(2 pi v) as POV-Ray forms it, from v's fractional part; wood's turbulence
 //   is made with it.
 
+#include <span>
+
 namespace hillray {
 
 double triangleWave(double value);
@@ -21,5 +23,15 @@ double cycloidal(double value);
 double colourMapIndex(double patternValue);
 // The fold's first step: fmod(patternValue, 1.00001), bit for bit.
 double foldedPatternValue(double patternValue);
+
+// indices[i] = colourMapIndex(values[i]) for each i (the spans of one length), bit for bit:
+// four values to an AVX register where the processor has AVX (floor is exact in SIMD lanes;
+// the fold's and the waves' choices are masks), a four with a value the fold must take fmod
+// of (or NaN) value by value.
+void colourMapIndices(std::span<const double> values, std::span<double> indices);
+namespace waves {
+void colourMapIndicesOneAtATime(std::span<const double> values, std::span<double> indices);
+void colourMapIndicesFourAtATime(std::span<const double> values, std::span<double> indices);
+}  // namespace waves
 
 }  // namespace hillray

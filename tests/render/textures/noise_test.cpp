@@ -508,6 +508,39 @@ TEST(WavesTest, FoldIsFmodBitForBit) {
   EXPECT_EQ(differ, 0);
 }
 
+// The colour map's index four values to an AVX register against colourMapIndex value by
+// value, bit for bit: runs of 1 to 9 values of every kind (within the fold's modulus and past
+// it, negative, +-0, NaN, infinite, on and a rounding off 0.5, integers and the modulus).
+TEST(WavesTest, ColourMapIndicesInLanesAreEachValuesOwnBitForBit) {
+  if (!processorHasAvx()) GTEST_SKIP() << "the four-lane form needs AVX";
+  std::mt19937_64 random(91);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double specials[] = {0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1.00001, -1.00001, std::nextafter(0.5, 0.0),
+                             std::nextafter(-0.5, 0.0), std::nextafter(1.00001, 0.0), std::nextafter(-1.00001, 0.0),
+                             1e-300, -1e-300, std::numeric_limits<double>::infinity(), std::nan(""), 0.999999999};
+  int differ = 0;
+  for (int run = 0; run < 200000; ++run) {
+    const std::size_t n = 1 + std::size_t(run) % 9;
+    std::vector<double> values(n), indices(n);
+    for (double& v : values) {
+      switch (random() % 5) {
+        case 0: v = specials[random() % std::size(specials)]; break;
+        case 1: v = 30.0 * unit(random); break;
+        default: v = unit(random); break;
+      }
+    }
+    waves::colourMapIndicesFourAtATime(values, indices);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double alone = colourMapIndex(values[i]);
+      if (std::bit_cast<std::uint64_t>(alone) != std::bit_cast<std::uint64_t>(indices[i]) &&
+          !(std::isnan(alone) && std::isnan(indices[i]))) {
+        ++differ;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(WavesTest, ColourMapIndexRisesAndFallsOverEachUnit) {
   EXPECT_EQ(colourMapIndex(0.0), 0.0);
   EXPECT_EQ(colourMapIndex(0.25), 0.5);
