@@ -9,6 +9,7 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <immintrin.h>
 #include <limits>
@@ -363,6 +364,10 @@ void EmbreeBvh::floatRays(std::span<const Ray> rays, double tMin, std::span<cons
 // cover go through floatRay after it returns; the tail of the copy (roundings to float and
 // checks) is floatRay's own code, inlined. _mm256_max_pd of the magnitudes is std::max's value for numbers (a NaN lane is not
 // covered); the powers of two are floatRay's, from the exponent bits.
+// (The loads below read a ray's origin and direction as six doubles in a row.)
+static_assert(offsetof(Ray, origin) == 0 && offsetof(Ray, direction) == 3 * sizeof(double) &&
+              sizeof(Point3) == 3 * sizeof(double));
+
 __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
     std::span<const Ray> rays, double tMin, std::span<const double> tMax, const unsigned* lanes,
     unsigned count, FloatRay* copies, Copy* made, unsigned* left) const {
@@ -380,20 +385,28 @@ __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
   const __m256d gamma3 = _mm256_set1_pd(gamma(3));
   for (unsigned first = 0; first < count; first += 4) {
     const unsigned n = std::min(count - first, 4u);
-    alignas(32) double o[3][4], d[3][4];
+    // The four rays' origins and directions, two 4-double loads a ray transposed into one
+    // register per coordinate (lanes past n repeat the first). Written to a stack array as
+    // scalars and loaded back four at a time, each load waited for its four stores (no store
+    // forwarding across them): a quarter of this function's time.
+    __m256d front[4], back[4];  // ray k's (ox, oy, oz, dx) and (oz, dx, dy, dz)
     for (unsigned k = 0; k < 4; ++k) {
       const Ray& ray = rays[lanes[first + (k < n ? k : 0)]];
-      for (int a = 0; a < 3; ++a) {
-        o[a][k] = ray.origin[a];
-        d[a][k] = ray.direction[a];
-      }
+      front[k] = _mm256_loadu_pd(&ray.origin.x);
+      back[k] = _mm256_loadu_pd(&ray.origin.z);
     }
+    const __m256d f01l = _mm256_unpacklo_pd(front[0], front[1]), f01h = _mm256_unpackhi_pd(front[0], front[1]);
+    const __m256d f23l = _mm256_unpacklo_pd(front[2], front[3]), f23h = _mm256_unpackhi_pd(front[2], front[3]);
+    const __m256d b01l = _mm256_unpacklo_pd(back[0], back[1]), b01h = _mm256_unpackhi_pd(back[0], back[1]);
+    const __m256d b23l = _mm256_unpacklo_pd(back[2], back[3]), b23h = _mm256_unpackhi_pd(back[2], back[3]);
     __m256d origin[3], direction[3], magnitude[3];
-    for (int a = 0; a < 3; ++a) {
-      origin[a] = _mm256_load_pd(o[a]);
-      direction[a] = _mm256_load_pd(d[a]);
-      magnitude[a] = _mm256_andnot_pd(sign, direction[a]);
-    }
+    origin[0] = _mm256_permute2f128_pd(f01l, f23l, 0x20);
+    origin[1] = _mm256_permute2f128_pd(f01h, f23h, 0x20);
+    origin[2] = _mm256_permute2f128_pd(f01l, f23l, 0x31);
+    direction[0] = _mm256_permute2f128_pd(f01h, f23h, 0x31);
+    direction[1] = _mm256_permute2f128_pd(b01l, b23l, 0x31);
+    direction[2] = _mm256_permute2f128_pd(b01h, b23h, 0x31);
+    for (int a = 0; a < 3; ++a) magnitude[a] = _mm256_andnot_pd(sign, direction[a]);
     const __m256d largest = _mm256_max_pd(_mm256_max_pd(magnitude[0], magnitude[1]), magnitude[2]);
     __m256d covered = _mm256_and_pd(_mm256_cmp_pd(largest, smallest, _CMP_GE_OQ),
                                     _mm256_cmp_pd(largest, beyond, _CMP_LT_OQ));
@@ -443,16 +456,20 @@ __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
   return leftCount;
 }
 
-void EmbreeBvh::premakeCopies(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                              std::uint32_t lanes, FloatRay* copies, Copy* made) const {
-  if (scene_ == nullptr || count_ == 0) return;
+std::uint32_t EmbreeBvh::premakeCopies(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                       std::uint32_t lanes, FloatRay* copies, Copy* made) const {
+  if (scene_ == nullptr || count_ == 0) return 0;
   unsigned asked[32];
   unsigned count = 0;
+  std::uint32_t premade = 0;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const unsigned i = unsigned(std::countr_zero(left));
-    if (tMin < tMax[i]) asked[count++] = i;
+    if (!(tMin < tMax[i])) continue;
+    asked[count++] = i;
+    premade |= 1u << i;
   }
   floatRays(rays, tMin, tMax, asked, count, processorHasAvx(), copies, made);
+  return premade;
 }
 
 bool EmbreeBvh::begin(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test,
@@ -500,11 +517,12 @@ std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
   UnsetLanes<FloatRay, 32> copies;
   unsigned traced[32];  // the lanes that go through Embree
   unsigned count = 0;
-  Copy made[32];
-  premakeCopies(rays, tMin, tMax, lanes, copies.lanes, made);
+  UnsetLanes<Copy, 32> made;  // for the lanes of `premade` only
+  const std::uint32_t premade = premakeCopies(rays, tMin, tMax, lanes, copies.lanes, made.lanes);
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const unsigned i = unsigned(std::countr_zero(left));
-    if (begin(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i], &made[i])) traced[count++] = i;
+    const Copy* copy = (premade >> i & 1) != 0 ? &made[i] : nullptr;  // else begin makes it
+    if (begin(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i], copy)) traced[count++] = i;
   }
   Context context;
   rtcInitIntersectContext(&context);
@@ -601,11 +619,12 @@ std::uint32_t EmbreeBvh::anyPacket(std::span<const Ray> rays, double tMin, std::
   unsigned traced[32];  // the lanes that go through Embree
   unsigned count = 0;
   std::uint32_t blocked = 0;
-  Copy made[32];
-  premakeCopies(rays, tMin, tMax, lanes, copies.lanes, made);
+  UnsetLanes<Copy, 32> made;  // for the lanes of `premade` only
+  const std::uint32_t premade = premakeCopies(rays, tMin, tMax, lanes, copies.lanes, made.lanes);
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const unsigned i = unsigned(std::countr_zero(left));
-    switch (beginAny(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i], &made[i])) {
+    const Copy* copy = (premade >> i & 1) != 0 ? &made[i] : nullptr;  // else beginAny makes it
+    switch (beginAny(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i], copy)) {
       case AnyStart::blocked: blocked |= 1u << i; break;
       case AnyStart::clear: break;
       case AnyStart::traced: traced[count++] = i; break;

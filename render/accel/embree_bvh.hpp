@@ -193,10 +193,14 @@ class EmbreeBvh {
   enum class AnyStart { blocked, clear, traced };
   AnyStart beginAny(const Ray& ray, double tMin, double tMax, const PrimitiveTest& test,
                     Query& query, FloatRay& copy, const Copy* premade = nullptr) const;
-  // The float copies of a packet's lanes that begin and beginAny would make (those with
-  // tMin < tMax[i], something inside Embree), through floatRays; made[i] for them only.
-  void premakeCopies(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                     std::uint32_t lanes, FloatRay* copies, Copy* made) const;
+  // The float copies of a packet's lanes that begin and beginAny will need (those with
+  // tMin < tMax[i], something inside Embree), through floatRays. Returns the lanes made:
+  // copies[i] and made[i] are set for those only, and only those are handed to begin
+  // (beginAny) as premade; any other lane that reaches its float copy makes it there, so which
+  // lanes are made here is this function's choice alone (a lane it leaves out costs time,
+  // never a wrong copy).
+  std::uint32_t premakeCopies(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                              std::uint32_t lanes, FloatRay* copies, Copy* made) const;
 
   RTCScene scene_ = nullptr;
   std::size_t count_ = 0;
