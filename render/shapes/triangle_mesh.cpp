@@ -318,28 +318,31 @@ bool TriangleMesh::testTriangle(std::uint32_t triangle, const RayPrecomputation&
   return true;
 }
 
-void TriangleMesh::fillHit(std::uint32_t triangle, const Ray&, double t, const double b[3],
-                           MeshHit& out) const {
+void TriangleMesh::fillHit(std::uint32_t triangle, double t, const double b[3], ShapeHit& out) const {
   const MeshData::Triangle& tri = triangles_[triangle];
   const Vec3 p0 = toDouble(positions_[tri.vertex[0]]);
   const Vec3 p1 = toDouble(positions_[tri.vertex[1]]);
   const Vec3 p2 = toDouble(positions_[tri.vertex[2]]);
   // The point from the barycentric coordinates, with pbrt-v4's bound (6.8.5).
-  out.hit.t = t;
-  out.hit.point = b[0] * p0 + b[1] * p1 + b[2] * p2;
-  out.hit.pointError = gamma(7) * (glm::abs(b[0] * p0) + glm::abs(b[1] * p1) + glm::abs(b[2] * p2));
+  out.t = t;
+  out.point = b[0] * p0 + b[1] * p1 + b[2] * p2;
+  out.pointError = gamma(7) * (glm::abs(b[0] * p0) + glm::abs(b[1] * p1) + glm::abs(b[2] * p2));
   // The exact point lies in the triangle's box: clamped into it, a coordinate only comes
   // nearer (within the same bound), and a face in a coordinate plane (an extrusion's walls
   // and ends) gets its plane's coordinate exactly, inside the mesh's bounds.
-  out.hit.point = glm::clamp(out.hit.point, glm::min(p0, glm::min(p1, p2)), glm::max(p0, glm::max(p1, p2)));
-  out.geometricNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
-  out.hit.normal = out.hit.geometricNormal = out.geometricNormal;
+  out.point = glm::clamp(out.point, glm::min(p0, glm::min(p1, p2)), glm::max(p0, glm::max(p1, p2)));
+  out.normal = out.geometricNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
   if (tri.normal[0] >= 0) {
     const Vec3 n = b[0] * toDouble(normals_[tri.normal[0]]) + b[1] * toDouble(normals_[tri.normal[1]]) +
                    b[2] * toDouble(normals_[tri.normal[2]]);
     const double length = glm::length(n);
-    if (length > 0.0) out.hit.normal = n / length;
+    if (length > 0.0) out.normal = n / length;
   }
+}
+
+void TriangleMesh::fillHit(std::uint32_t triangle, double t, const double b[3], MeshHit& out) const {
+  fillHit(triangle, t, b, out.hit);
+  out.geometricNormal = out.hit.geometricNormal;
   for (int c = 0; c < 3; ++c) out.barycentric[c] = b[c];
   out.triangle = triangle;
 }
@@ -436,7 +439,7 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& 
   if (!best.found || best.triangle != nearest.triangle || best.t != nearest.t) {
     throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
   }
-  fillHit(nearest.triangle, ray, best.t, best.b, hit);
+  fillHit(nearest.triangle, best.t, best.b, hit);
   return true;
 }
 
@@ -466,9 +469,9 @@ std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tM
     if (!best.found || best.triangle != nearest[i].triangle || best.t != nearest[i].t) {
       throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
     }
-    MeshHit full;
-    fillHit(nearest[i].triangle, rays[std::size_t(i)], best.t, best.b, full);
-    hits[std::size_t(i)] = full.hit;
+    // Straight into the caller's hit: a MeshHit filled and copied out was read back while its
+    // stores were in flight (no store forwarding to the copy's wider loads).
+    fillHit(nearest[i].triangle, best.t, best.b, hits[std::size_t(i)]);
   }
   return found;
 }
@@ -508,7 +511,7 @@ bool TriangleMesh::intersectTriangle(std::uint32_t triangle, const Ray& ray, dou
   const RayPrecomputation pre(ray, largestCoordinate_, bounds_);
   double t, b[3];
   if (!testTriangle(triangle, pre, tMin, tMax, t, b)) return false;
-  fillHit(triangle, ray, t, b, hit);
+  fillHit(triangle, t, b, hit);
   return true;
 }
 

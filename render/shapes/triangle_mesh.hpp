@@ -92,8 +92,9 @@ class TriangleMesh final : public Shape {
   bool testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin, double tMax,
                     double& t, double b[3]) const;
   static bool closedEdges(const RayPrecomputation& r, const Vec3 p[3], double e0, double e1, double e2);
-  void fillHit(std::uint32_t triangle, const Ray& ray, double t, const double b[3],
-               MeshHit& hit) const;
+  // The hit at t with barycentric coordinates b: the shape's part, or all of it.
+  void fillHit(std::uint32_t triangle, double t, const double b[3], ShapeHit& hit) const;
+  void fillHit(std::uint32_t triangle, double t, const double b[3], MeshHit& hit) const;
 
   std::vector<glm::vec3> positions_;
   std::vector<glm::vec3> normals_;
