@@ -678,5 +678,67 @@ TEST(TriangleMesh, PacketsGiveEachRayItsOwnHitBitForBit) {
   expectPacketsAsSingleRays(pastRange, rng, 300, "past Embree's range", 30.0);
 }
 
+// Packets whose rays share one origin, each ray with an error bound (an object-space ray: the
+// set-ups share the origin's terms and the closing slack's far corner, triangle_mesh.cpp), aimed
+// just outside a soup triangle's edge or corner, within the bound: such a ray meets the triangle
+// only because the test closes it under that bound. Each lane's hit and answer as the ray's own.
+TEST(TriangleMesh, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
+  std::mt19937_64 rng(23);
+  const TriangleMesh mesh(triangleSoup(rng, 500));
+  const Bounds3 box = mesh.objectBounds();
+  const double size = glm::length(box.upper - box.lower);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.triangleCount() - 1);
+  long hits = 0, closedOnly = 0, clear = 0;
+  for (int p = 0; p < 400; ++p) {
+    const int n = 2 + p % 15;
+    const Point3 eye = box.centre() + 1.5 * size * Vec3(u(rng), u(rng), u(rng));
+    // 1e-14 to 1e-8 sizes: far more than a transform's rounding, far less than Embree's margin
+    // (2^-18 of the scene's size, embree_bvh.hpp: a ray's own bound must stay well inside it).
+    const double error = size * std::pow(10.0, -14.0 + 3.0 * (u(rng) + 1.0));
+    std::vector<Ray> rays;
+    for (int i = 0; i < n; ++i) {
+      const MeshData::Triangle& t = mesh.triangles()[pick(rng)];
+      const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1]]),
+          p2(mesh.positions()[t.vertex[2]]);
+      // Outside the triangle, across an edge midpoint or beyond a corner, by a fraction of the bound.
+      const Vec3 centroid = (p0 + p1 + p2) / 3.0;
+      const Vec3 edge = i % 2 == 0 ? 0.5 * (p0 + p1) : p0;
+      const Vec3 outward = glm::normalize(edge - centroid);
+      // (Every fourth ray beyond the bound: it meets the triangle only if its error bound is
+      // wrongly large.)
+      const double beside = i % 4 == 3 ? 4.0 + u(rng) : 0.05 + 0.5 * (u(rng) + 1.0);
+      const Vec3 aim = edge + outward * (error * beside);
+      Ray ray{eye, aim - eye};
+      ray.originError = Vec3(error);
+      ray.directionError = Vec3(error / size);
+      rays.push_back(ray);
+    }
+    std::vector<double> tMax(std::size_t(n), infinity);
+    const std::uint32_t lanes = (1u << n) - 1u;
+    std::vector<ShapeHit> viaPacket{std::size_t(n)};
+    const std::uint32_t found = mesh.intersectPacket(rays, 0.0, tMax, lanes, viaPacket);
+    const std::uint32_t blocked = mesh.occludesPacket(rays, 0.0, tMax, lanes);
+    for (int i = 0; i < n; ++i) {
+      const Ray& ray = rays[std::size_t(i)];
+      ShapeHit alone;
+      const bool single = mesh.intersect(ray, 0.0, infinity, alone);
+      ASSERT_EQ(((found >> i) & 1u) != 0, single) << "packet " << p << " ray " << i;
+      ASSERT_EQ(((blocked >> i) & 1u) != 0, mesh.occludes(ray, 0.0, infinity)) << "packet " << p << " ray " << i;
+      if (!single) {
+        ++clear;
+        continue;
+      }
+      ++hits;
+      ASSERT_TRUE(sameBits(viaPacket[std::size_t(i)], alone)) << "packet " << p << " ray " << i;
+      ShapeHit withoutBound;
+      closedOnly += !mesh.intersect(Ray{ray.origin, ray.direction}, 0.0, infinity, withoutBound);
+    }
+  }
+  EXPECT_GT(closedOnly, 1000) << hits << " " << clear;  // rays that meet a triangle only through its closing
+  EXPECT_GT(clear, 100) << hits << " " << closedOnly;
+  EXPECT_GT(hits, closedOnly);
+}
+
 }  // namespace
 }  // namespace hillray
