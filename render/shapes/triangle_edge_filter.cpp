@@ -19,27 +19,12 @@ __m128 absolute(__m128 x) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), x); }
 
 }  // namespace
 
-TriangleEdgeFilter::OriginTerms TriangleEdgeFilter::originTerms(const double origin[3],
-                                                                double largestVertexCoordinate) {
-  const double r = std::max({std::abs(origin[0]), std::abs(origin[1]), std::abs(origin[2])}) +
-                   largestVertexCoordinate;
-  OriginTerms terms;
-  terms.inRange = r >= 0x1p-30 && r <= 0x1p40;
-  if (!terms.inRange) return terms;
-  terms.errorOfQ = roundUp(7.0 * floatRoundoff * r);
-  terms.thresholdBase = 0x1p-44 * r * r + 0x1p-100;
-  return terms;
-}
-
 void TriangleEdgeFilter::set(const double origin[3], const int axes[3], double sx, double sy,
                              double largestVertexCoordinate, double closingSlack) {
-  set(origin, axes, sx, sy, originTerms(origin, largestVertexCoordinate), closingSlack);
-}
-
-void TriangleEdgeFilter::set(const double origin[3], const int axes[3], double sx, double sy,
-                             const OriginTerms& terms, double closingSlack) {
+  const double r = std::max({std::abs(origin[0]), std::abs(origin[1]), std::abs(origin[2])}) +
+                   largestVertexCoordinate;
   active_ = false;
-  if (!terms.inRange || !std::isfinite(sx) || !std::isfinite(sy)) return;
+  if (!(r >= 0x1p-30 && r <= 0x1p40) || !std::isfinite(sx) || !std::isfinite(sy)) return;
   active_ = true;
   for (int a = 0; a < 3; ++a) {
     axes_[a] = axes[a];
@@ -47,17 +32,12 @@ void TriangleEdgeFilter::set(const double origin[3], const int axes[3], double s
   }
   sx_ = static_cast<float>(sx);
   sy_ = static_cast<float>(sy);
-  errorOfQ_ = terms.errorOfQ;
-  threshold_ = roundUp(terms.thresholdBase + closingSlack);
+  errorOfQ_ = roundUp(7.0 * floatRoundoff * r);
+  threshold_ = roundUp(0x1p-44 * r * r + 0x1p-100 + closingSlack);
 }
 
-namespace {
-
-// gather's work; with `relative`, each coordinate a less origin[a] (mayPass's subtraction).
-template <bool relative>
-void gatherCorners(const float* positions, const void* corners, unsigned stride, unsigned count,
-                   const float* origin, TriangleEdgeFilter::Corners& out) {
-  constexpr unsigned width = TriangleEdgeFilter::width;
+void TriangleEdgeFilter::gather(const float* positions, const void* corners, unsigned stride,
+                                unsigned count, Corners& out) {
   // Lane k's corner c as (x, y, z, 0), transposed into one register per axis. Unused lanes
   // repeat lane 0.
   const unsigned char* bytes = static_cast<const unsigned char*>(corners);
@@ -75,26 +55,8 @@ void gatherCorners(const float* positions, const void* corners, unsigned stride,
   for (int c = 0; c < 3; ++c) {
     __m128 axis[4] = {corner[c][0], corner[c][1], corner[c][2], corner[c][3]};
     _MM_TRANSPOSE4_PS(axis[0], axis[1], axis[2], axis[3]);
-    for (int a = 0; a < 3; ++a) {
-      if constexpr (relative) axis[a] = _mm_sub_ps(axis[a], _mm_set1_ps(origin[a]));
-      _mm_store_ps(out.coordinate[c][a], axis[a]);
-    }
+    for (int a = 0; a < 3; ++a) _mm_store_ps(out.coordinate[c][a], axis[a]);
   }
-}
-
-}  // namespace
-
-void TriangleEdgeFilter::gather(const float* positions, const void* corners, unsigned stride,
-                                unsigned count, Corners& out) {
-  gatherCorners<false>(positions, corners, stride, count, nullptr, out);
-}
-
-void TriangleEdgeFilter::gatherRelative(const float* positions, const void* corners, unsigned stride,
-                                        unsigned count, const double origin[3], Corners& out) {
-  // float(o), as set() rounds it (there permuted into the ray's axes).
-  const float o[3] = {static_cast<float>(origin[0]), static_cast<float>(origin[1]),
-                      static_cast<float>(origin[2])};
-  gatherCorners<true>(positions, corners, stride, count, o, out);
 }
 
 unsigned TriangleEdgeFilter::mayPass(const float* positions, const void* corners, unsigned stride,
@@ -106,29 +68,16 @@ unsigned TriangleEdgeFilter::mayPass(const float* positions, const void* corners
 }
 
 unsigned TriangleEdgeFilter::mayPass(const Corners& corners, unsigned count) const {
-  return edgeStage<false>(corners, count);
-}
-
-unsigned TriangleEdgeFilter::mayPassRelative(const Corners& relative, unsigned count) const {
-  return edgeStage<true>(relative, count);
-}
-
-template <bool relative>
-unsigned TriangleEdgeFilter::edgeStage(const Corners& corners, unsigned count) const {
   const unsigned all = (1u << count) - 1u;
   if (!active_) return all;
-  // The corners less the origin (unless made so already), permuted into the sheared frame's
-  // axes.
-  auto q = [&](const float(&axis)[3][width], int a) {
-    const __m128 v = _mm_load_ps(axis[axes_[a]]);
-    if constexpr (relative) return v;
-    else return _mm_sub_ps(v, _mm_set1_ps(origin_[a]));
-  };
+  // The corners permuted into the sheared frame's axes.
   const __m128 sx = _mm_set1_ps(sx_), sy = _mm_set1_ps(sy_);
   __m128 px[3], py[3];
   for (int c = 0; c < 3; ++c) {
     const float(&axis)[3][width] = corners.coordinate[c];
-    const __m128 qx = q(axis, 0), qy = q(axis, 1), qz = q(axis, 2);
+    const __m128 qx = _mm_sub_ps(_mm_load_ps(axis[axes_[0]]), _mm_set1_ps(origin_[0]));
+    const __m128 qy = _mm_sub_ps(_mm_load_ps(axis[axes_[1]]), _mm_set1_ps(origin_[1]));
+    const __m128 qz = _mm_sub_ps(_mm_load_ps(axis[axes_[2]]), _mm_set1_ps(origin_[2]));
     px[c] = _mm_add_ps(qx, _mm_mul_ps(sx, qz));
     py[c] = _mm_add_ps(qy, _mm_mul_ps(sy, qz));
   }

@@ -51,19 +51,6 @@ class TriangleEdgeFilter {
   void set(const double origin[3], const int axes[3], double sx, double sy,
            double largestVertexCoordinate, double closingSlack = 0.0);
 
-  // The part of the set-up that depends on the origin and the mesh alone (R, whether the
-  // filter's bound holds there, the error of q and the threshold's R term), made once for the
-  // rays of a packet that share an origin: set() from them gives, bit for bit, the filter
-  // set() from the origin gives.
-  struct OriginTerms {
-    bool inRange = false;    // 2^-30 <= R <= 2^40 (a NaN: not)
-    float errorOfQ = 0.0f;   // 7 u R, rounded up
-    double thresholdBase = 0.0;  // 2^-44 R^2 + 2^-100, before the closing slack is added
-  };
-  static OriginTerms originTerms(const double origin[3], double largestVertexCoordinate);
-  void set(const double origin[3], const int axes[3], double sx, double sy, const OriginTerms& terms,
-           double closingSlack = 0.0);
-
   // The corners of up to `width` consecutive triangles, gathered once for every ray that
   // tests them (Embree offers a run to several rays of a packet at a time): corner c's
   // coordinate a of triangle k at coordinate[c][a][k], lanes past the count repeating
@@ -76,19 +63,11 @@ class TriangleEdgeFilter {
   // at `corners` and each next one `stride` bytes on, vertex i at positions[3i..3i+2].
   static void gather(const float* positions, const void* corners, unsigned stride, unsigned count,
                      Corners& out);
-  // gather, then each coordinate less that of `origin`, rounded to float, as mayPass subtracts
-  // it: the corners relative to the origin that the rays of a packet share (camera rays from
-  // the eye), for mayPassRelative.
-  static void gatherRelative(const float* positions, const void* corners, unsigned stride,
-                             unsigned count, const double origin[3], Corners& out);
 
   // Bit k set when triangle k of those `count` may pass the exact test's edge stage, clear
   // when it certainly fails. The same bits whether the corners were gathered for this ray or
   // for another (the same floats, the same operations after them).
   unsigned mayPass(const Corners& corners, unsigned count) const;
-  // mayPass of corners gatherRelative made for this ray's own origin (bit for bit: the same
-  // subtractions, made once for every ray of that origin).
-  unsigned mayPassRelative(const Corners& relative, unsigned count) const;
   // gather, then mayPass (nothing gathered when the filter keeps everything anyway).
   unsigned mayPass(const float* positions, const void* corners, unsigned stride,
                    unsigned count) const;
@@ -96,9 +75,6 @@ class TriangleEdgeFilter {
   bool active() const { return active_; }
 
  private:
-  template <bool relative>
-  unsigned edgeStage(const Corners& corners, unsigned count) const;
-
   bool active_ = false;
   int axes_[3] = {0, 1, 2};
   float origin_[3] = {};  // float(o), permuted: x, y, z of the sheared frame

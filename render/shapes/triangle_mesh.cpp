@@ -7,7 +7,6 @@
 #include <bit>
 #include <cstddef>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -46,27 +45,6 @@ constexpr double povNormalsEqualTolerance = 1e-10;
 constexpr double shortestUnscaledDirection = 0x1p-16;
 constexpr double longestUnscaledDirection = 0x1p16;
 
-namespace {
-
-// What the rays of a packet that share one origin, bit for bit, share (camera rays from the
-// eye, in object space too: each lane is taken there by the same operations on the same
-// doubles): the filter's origin terms, the closing slack's far corner, and float(origin),
-// which the run's corners are gathered relative to (TriangleEdgeFilter::gatherRelative).
-// A lone ray's set-up makes its own from its origin, a packet's rays of one origin share one:
-// the same code either way.
-struct SharedOrigin {
-  SharedOrigin() = default;
-  SharedOrigin(const Point3& o, double largestVertexCoordinate)
-      : origin{o.x, o.y, o.z}, filter(TriangleEdgeFilter::originTerms(origin, largestVertexCoordinate)) {}
-
-  double origin[3] = {};
-  TriangleEdgeFilter::OriginTerms filter;
-  bool farMade = false;
-  Vec3 far{0.0};  // RayPrecomputation's `far`, made by the first ray with an error bound
-};
-
-}  // namespace
-
 struct TriangleMesh::RayPrecomputation {
   double origin[3];
   int axes[3];  // kx, ky, kz
@@ -93,9 +71,7 @@ struct TriangleMesh::RayPrecomputation {
   double slackBound = 0.0;
 
   RayPrecomputation() = default;
-  // `shared`: the terms of the ray's origin (SharedOrigin of its origin bit for bit, and of the
-  // mesh's largest vertex coordinate).
-  RayPrecomputation(const Ray& ray, const Bounds3& box, SharedOrigin& shared)
+  RayPrecomputation(const Ray& ray, double largestVertexCoordinate, const Bounds3& box)
       : originError(ray.originError), directionError(ray.directionError),
         hasError(ray.originError != Vec3(0.0) || ray.directionError != Vec3(0.0)) {
     // z is the axis of the largest direction component; shear the ray onto +z.
@@ -128,17 +104,9 @@ struct TriangleMesh::RayPrecomputation {
       // larger q[a] on every axis gives all three: three axes instead of eight corners, the
       // same bits. (Unless something is not finite, where a NaN could pick otherwise: then
       // the eight corners.)
-      auto farOf = [&] {
-        Vec3 far;
-        for (int a = 0; a < 3; ++a)
-          far[a] = std::max(std::abs(box.lower[a] - ray.origin[a]), std::abs(box.upper[a] - ray.origin[a]));
-        return far;
-      };
-      if (!shared.farMade) {
-        shared.far = farOf();
-        shared.farMade = true;
-      }
-      const Vec3& far = shared.far;
+      Vec3 far;
+      for (int a = 0; a < 3; ++a)
+        far[a] = std::max(std::abs(box.lower[a] - ray.origin[a]), std::abs(box.upper[a] - ray.origin[a]));
       if (std::isfinite(far.x + far.y + far.z + sx + sy + sz)) {
         tFar = std::abs(sz) * far[kz];
         lx = far[kx] + std::abs(sx) * far[kz];
@@ -159,7 +127,7 @@ struct TriangleMesh::RayPrecomputation {
       const double rounding = (1.0 + gamma(4)) * (1.0 + gamma(4)) * (1.0 + gamma(4));
       slackBound = 2.0 * (dx * ly + dy * lx) * rounding;
     }
-    filter.set(origin, axes, sx, sy, shared.filter, slackBound);
+    filter.set(origin, axes, sx, sy, largestVertexCoordinate, slackBound);
   }
 };
 
@@ -387,21 +355,7 @@ void TriangleMesh::fillHit(std::uint32_t triangle, double t, const double b[3], 
 // one thread.
 struct TriangleMesh::SharedRun {
   std::uint32_t first = ~std::uint32_t(0);
-  TriangleEdgeFilter::Corners corners;  // relative to float(origin) when oneOrigin
-  // Whether every ray of the packet has origin.origin (bit for bit): then their set-ups share
-  // `origin`, and the corners are gathered relative to it once for them all.
-  bool oneOrigin = false;
-  SharedOrigin origin;
-
-  // Sets oneOrigin (and `origin`) when the rays of `lanes` share one origin.
-  void checkOrigins(std::span<const Ray> rays, std::uint32_t lanes, double largestVertexCoordinate) {
-    if (std::popcount(lanes) < 2) return;
-    const Point3& o = rays[std::size_t(std::countr_zero(lanes))].origin;
-    for (std::uint32_t left = lanes & (lanes - 1); left != 0; left &= left - 1)
-      if (std::memcmp(&rays[std::size_t(std::countr_zero(left))].origin, &o, sizeof o) != 0) return;
-    oneOrigin = true;
-    origin = SharedOrigin(o, largestVertexCoordinate);
-  }
+  TriangleEdgeFilter::Corners corners;
 };
 
 // The exact test of Embree's candidates for one ray: a group's triangles through the float
@@ -420,23 +374,15 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
     bool found = false;
     for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
       const std::uint32_t candidate = first + std::uint32_t(__builtin_ctz(left));
-      // The test writes its barycentric coordinates into the spare slot, which becomes the
-      // best if the hit is (copied from the test's stores into the best, they were read back
-      // while in flight).
-      Best& spare = slots_[bestSlot_ ^ 1];
-      double hitT;
-      if (!mesh_->testTriangle(candidate, *pre_, tMin, tMax, hitT, spare.b)) continue;
+      double hitT, b[3];
+      if (!mesh_->testTriangle(candidate, *pre_, tMin, tMax, hitT, b)) continue;
       if (!found || hitT < t) {  // ascending indices: of equal t the first is the lowest
         found = true;
         t = hitT;
         triangle = candidate;
       }
-      const Best& best = slots_[bestSlot_];
-      if (!best.found || hitT < best.t || (hitT == best.t && candidate < best.triangle)) {
-        spare.found = true;
-        spare.triangle = candidate;
-        spare.t = hitT;
-        bestSlot_ ^= 1;
+      if (!best_.found || hitT < best_.t || (hitT == best_.t && candidate < best_.triangle)) {
+        best_ = Best{true, candidate, hitT, {b[0], b[1], b[2]}};
       }
     }
     return found;
@@ -457,45 +403,30 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
     double t = 0.0;
     double b[3] = {};
   };
-  const Best& best() const { return slots_[bestSlot_]; }
+  const Best& best() const { return best_; }
 
  private:
   // Bit k: triangle first + k is worth the exact test. The ray's set-up is made on the first
   // group Embree offers (many rays meet none).
   unsigned candidates(std::uint32_t first, std::uint32_t end) const {
     static_assert(EmbreeTriangles::groupSize <= TriangleEdgeFilter::width);
-    const bool oneOrigin = shared_ != nullptr && shared_->oneOrigin;
-    if (!pre_) {
-      if (oneOrigin) {
-        pre_.emplace(*ray_, mesh_->bounds_, shared_->origin);
-      } else {
-        SharedOrigin own(ray_->origin, mesh_->largestCoordinate_);
-        pre_.emplace(*ray_, mesh_->bounds_, own);
-      }
-    }
+    if (!pre_) pre_.emplace(*ray_, mesh_->largestCoordinate_, mesh_->bounds_);
     const float* positions = &mesh_->positions_.data()->x;
     if (shared_ == nullptr || !pre_->filter.active())
       return pre_->filter.mayPass(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle), end - first);
     if (shared_->first != first) {
-      if (oneOrigin) {
-        TriangleEdgeFilter::gatherRelative(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle),
-                                           end - first, shared_->origin.origin, shared_->corners);
-      } else {
-        TriangleEdgeFilter::gather(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle),
-                                   end - first, shared_->corners);
-      }
+      TriangleEdgeFilter::gather(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle),
+                                 end - first, shared_->corners);
       shared_->first = first;
     }
-    return oneOrigin ? pre_->filter.mayPassRelative(shared_->corners, end - first)
-                     : pre_->filter.mayPass(shared_->corners, end - first);
+    return pre_->filter.mayPass(shared_->corners, end - first);
   }
 
   const TriangleMesh* mesh_ = nullptr;
   const Ray* ray_ = nullptr;
   SharedRun* shared_ = nullptr;
   mutable std::optional<RayPrecomputation> pre_;  // made in place, on the first group
-  mutable Best slots_[2];  // the best hit so far, slots_[bestSlot_], and a spare
-  mutable unsigned bestSlot_ = 0;
+  mutable Best best_;
 };
 
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const {
@@ -528,7 +459,6 @@ std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tM
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
-  shared.checkOrigins(rays, traced, largestCoordinate_);
   const std::size_t n = rays.size();
   UnsetLanes<EmbreeTriangles::Nearest, 32> nearest;  // the lanes found only
   const std::uint32_t found =
@@ -565,7 +495,6 @@ std::uint32_t TriangleMesh::occludesPacket(std::span<const Ray> rays, double tMi
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
-  shared.checkOrigins(rays, traced, largestCoordinate_);
   return embree_.anyPacket(rays, tMin, tMax, traced, std::span(exact, rays.size()));
 }
 
@@ -579,8 +508,7 @@ bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit&
 bool TriangleMesh::intersectTriangle(std::uint32_t triangle, const Ray& ray, double tMin, double tMax,
                                      MeshHit& hit) const {
   if (ray.direction == Vec3(0.0)) return false;
-  SharedOrigin own(ray.origin, largestCoordinate_);
-  const RayPrecomputation pre(ray, bounds_, own);
+  const RayPrecomputation pre(ray, largestCoordinate_, bounds_);
   double t, b[3];
   if (!testTriangle(triangle, pre, tMin, tMax, t, b)) return false;
   fillHit(triangle, t, b, hit);

@@ -5,11 +5,8 @@
 #include "render/shapes/triangle_edge_filter.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 
-#include "tests/support/same_bits.hpp"
-
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -97,83 +94,6 @@ TEST(TriangleEdgeFilter, NeverRejectsATriangleTheExactTestAccepts) {
     }
   }
   EXPECT_GT(accepted, rays / 2);  // the rays do meet the fan
-}
-
-// The shared-origin path (a camera packet's rays from the eye): the corners gathered relative
-// to float(origin) once are, bit for bit, each corner's float less float(origin), and a filter
-// set from the origin's shared terms, given them, keeps exactly the triangles the plain filter
-// keeps from the plain corners, for many rays from each origin (aimed at vertices, edges, a few
-// ulps beside them, anywhere), with and without a closing slack, near and far from the origin,
-// at a negative zero and beyond the filter's range.
-TEST(TriangleEdgeFilter, CornersRelativeToASharedOriginGiveEachRayItsOwnMask) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int rays = 0, kept = 0, rejected = 0;
-  for (const double scale : {1e-3, 1.0, 3e4}) {
-    for (const Vec3 offset : {Vec3(0.0), Vec3(1234.5, -678.25, 0.125), Vec3(3e12, 0.0, 0.0)}) {
-      for (int m = 0; m < 12; ++m) {
-        const Vec3 centre = offset + scale * Vec3(u(rng), u(rng), u(rng));
-        const TriangleMesh mesh(fan(centre, scale, rng));
-        ASSERT_EQ(mesh.triangleCount(), 4u);
-        const Bounds3 box = mesh.objectBounds();
-        double largest = 0.0;
-        for (int a = 0; a < 3; ++a)
-          largest = std::max({largest, std::abs(box.lower[a]), std::abs(box.upper[a])});
-        const float* positions = &mesh.positions().data()->x;
-        const void* corners = mesh.triangles().data();
-        const unsigned stride = sizeof(MeshData::Triangle);
-        for (int e = 0; e < 6; ++e) {
-          Point3 eye = centre + 3.0 * scale * Vec3(u(rng), u(rng), u(rng));
-          if (e == 0) eye = Point3(-0.0, 0.0, -0.0);  // signed zeros
-          const double origin[3] = {eye.x, eye.y, eye.z};
-          const unsigned count = 1 + unsigned(e) % 4;
-          TriangleEdgeFilter::Corners plain, relative;
-          TriangleEdgeFilter::gather(positions, corners, stride, count, plain);
-          TriangleEdgeFilter::gatherRelative(positions, corners, stride, count, origin, relative);
-          for (int c = 0; c < 3; ++c)
-            for (int a = 0; a < 3; ++a)
-              for (int k = 0; k < TriangleEdgeFilter::width; ++k) {
-                const float expected = plain.coordinate[c][a][k] - static_cast<float>(origin[a]);
-                ASSERT_TRUE(testing_support::sameBits(relative.coordinate[c][a][k], expected)) << c << " " << a << " " << k;
-              }
-          const TriangleEdgeFilter::OriginTerms terms = TriangleEdgeFilter::originTerms(origin, largest);
-          for (int i = 0; i < 60; ++i) {
-            const MeshData::Triangle& t = mesh.triangles()[std::size_t(i) % 4];
-            const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1 + i % 2]]);
-            Point3 aim = centre + scale * Vec3(u(rng), u(rng), u(rng));
-            if (i % 4 == 1) aim = p0;
-            if (i % 4 >= 2) aim = p0 + (p1 - p0) * (0.5 + 0.4 * u(rng));
-            if (i % 4 == 3)
-              for (int a = 0; a < 3; ++a) aim[a] = std::nextafter(aim[a], u(rng) > 0 ? infinity : -infinity);
-            const Vec3 d = aim - eye;
-            if (d == Vec3(0.0)) continue;
-            const Vec3 a = glm::abs(d);
-            const int kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
-            const int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-            const int axes[3] = {kx, ky, kz};
-            const double sz = 1.0 / d[kz], sx = -d[kx] * sz, sy = -d[ky] * sz;
-            const double slack = i % 3 == 0 ? 0.0 : 1e-9 * scale * scale * u(rng) * u(rng);
-            TriangleEdgeFilter single, shared;
-            single.set(origin, axes, sx, sy, largest, slack);
-            shared.set(origin, axes, sx, sy, terms, slack);
-            ASSERT_EQ(single.active(), shared.active());
-            const unsigned expected = single.mayPass(plain, count);
-            ASSERT_EQ(shared.mayPass(plain, count), expected) << "ray " << i;
-            ASSERT_EQ(shared.mayPassRelative(relative, count), expected) << "ray " << i;
-            ASSERT_EQ(single.mayPass(positions, corners, stride, count), expected);
-            ++rays;
-            if (single.active()) {
-              kept += std::popcount(expected);
-              rejected += int(count) - std::popcount(expected);
-            }
-          }
-        }
-      }
-    }
-  }
-  // Not vacuous: both kinds of answer, and far origins (inactive filters) too.
-  EXPECT_GT(kept, rays / 8);
-  EXPECT_GT(rejected, rays / 8);
 }
 
 TEST(TriangleEdgeFilter, KeepsEverythingOutsideItsRange) {
