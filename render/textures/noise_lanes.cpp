@@ -175,23 +175,46 @@ __attribute__((target("avx"), always_inline)) inline __m256d loadHalves(const do
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(low)), _mm_loadu_pd(high), 1);
 }
 
-struct CellFour {
+// The four points' places along the three axes.
+struct AxesFour {
   AxisFour x, y, z;
+
+  __attribute__((target("avx"))) explicit AxesFour(const Point3* p)
+      : x(axisFour(axisLanesFour(p, 0))), y(axisFour(axisLanesFour(p, 1))),
+        z(axisFour(axisLanesFour(p, 2))) {}
+  __attribute__((target("avx"))) AxesFour(const AxisFour& x, const AxisFour& y, const AxisFour& z)
+      : x(x), y(y), z(z) {}
+
+  // Whether the four lie in one cell of the lattice's period (their wrapped coordinates
+  // agree): then their corners have one set of table slots. Neighbouring hits' points often
+  // do at the low octaves.
+  __attribute__((target("avx"))) bool oneCell() const {
+    const __m128i sameX = sameAsFirst(x.index), sameY = sameAsFirst(y.index), sameZ = sameAsFirst(z.index);
+    return _mm_movemask_epi8(_mm_and_si128(_mm_and_si128(sameX, sameY), sameZ)) == 0xFFFF;
+  }
+
+  __attribute__((target("avx"))) __m256d weight(unsigned c) const {
+    return _mm256_mul_pd(_mm256_mul_pd(x.w[c & 1], y.w[(c >> 1) & 1]), z.w[c >> 2]);
+  }
+
+ private:
+  __attribute__((target("avx"))) static __m128i sameAsFirst(const unsigned* index) {
+    const __m128i lanes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(index));
+    return _mm_cmpeq_epi32(lanes, _mm_shuffle_epi32(lanes, 0));
+  }
+};
+
+struct CellFour : AxesFour {
   unsigned slots[8][4];  // [corner][lane]
 
-  __attribute__((target("avx"))) explicit CellFour(const Point3* p)
-      : x(axisFour(axisLanesFour(p, 0))), y(axisFour(axisLanesFour(p, 1))),
-        z(axisFour(axisLanesFour(p, 2))) {
+  __attribute__((target("avx"))) explicit CellFour(const AxesFour& axes) : AxesFour(axes) {
     for (unsigned lane = 0; lane < 4; ++lane) {
       unsigned s[8];
       cornerSlots(x.index[lane], y.index[lane], z.index[lane], s);
       for (unsigned c = 0; c < 8; ++c) slots[c][lane] = s[c];
     }
   }
-
-  __attribute__((target("avx"))) __m256d weight(unsigned c) const {
-    return _mm256_mul_pd(_mm256_mul_pd(x.w[c & 1], y.w[(c >> 1) & 1]), z.w[c >> 2]);
-  }
+  __attribute__((target("avx"))) explicit CellFour(const Point3* p) : CellFour(AxesFour(p)) {}
 
   // The four lanes' table rows transposed: rows r0..r3 (four entries each) loaded as halves
   // t0 = (r0[0..1], r2[0..1]), t1 = (r1[0..1], r3[0..1]) and t2, t3 the same of entries 2..3,
@@ -209,21 +232,54 @@ struct CellFour {
   }
 };
 
-__attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
-  const CellFour cell(p);
+// Four points in one cell (AxesFour::oneCell): one set of slots, each table entry broadcast to
+// the four lanes; each lane's arithmetic is CellFour's on the same entries.
+struct OneCellFour : AxesFour {
+  unsigned slots[8];
+
+  __attribute__((target("avx"))) explicit OneCellFour(const AxesFour& axes) : AxesFour(axes) {
+    cornerSlots(x.index[0], y.index[0], z.index[0], slots);
+  }
+
+  __attribute__((target("avx"))) __m256d linear(unsigned c, unsigned offset) const {
+    const double* v = noiseLatticeValues.data() + offset + slots[c];
+    __m256d sum = _mm256_add_pd(_mm256_mul_pd(_mm256_broadcast_sd(v), _mm256_set1_pd(0.5)),
+                                _mm256_mul_pd(_mm256_broadcast_sd(v + 1), x.d[c & 1]));
+    sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_broadcast_sd(v + 2), y.d[(c >> 1) & 1]));
+    return _mm256_add_pd(sum, _mm256_mul_pd(_mm256_broadcast_sd(v + 3), z.d[c >> 2]));
+  }
+};
+
+// rangeCorrectedNoise (noise_lattice.hpp) lane by lane: the same addition and multiplication,
+// and std::clamp(v, 0, 1) as max(0, v) then min(1, v), which give v itself for a NaN v and for
+// -0, as clamp does.
+__attribute__((target("avx"), always_inline)) inline __m256d rangeCorrectedFour(__m256d rawSum) {
+  const __m256d mapped = _mm256_mul_pd(_mm256_add_pd(rawSum, _mm256_set1_pd(rawNoiseLowest)),
+                                       _mm256_set1_pd(rawNoiseToUnit));
+  return _mm256_min_pd(_mm256_set1_pd(1.0), _mm256_max_pd(_mm256_setzero_pd(), mapped));
+}
+
+template <typename Cell>
+__attribute__((target("avx"), always_inline)) inline void noiseFourIn(const Cell& cell, double* out) {
   __m256d sum = _mm256_setzero_pd();
 #pragma GCC unroll 8
   for (unsigned c : noiseOrder) {
     sum = _mm256_add_pd(sum, _mm256_mul_pd(cell.weight(c), cell.linear(c, 0)));
   }
-  double lanes[4];
-  _mm256_storeu_pd(lanes, sum);
-  for (unsigned lane = 0; lane < 4; ++lane) out[lane] = rangeCorrectedNoise(lanes[lane]);
+  _mm256_storeu_pd(out, rangeCorrectedFour(sum));
 }
 
-template <unsigned C>
-__attribute__((target("avx"))) void vectorFour(const Point3* p, NoiseVector<C>* out) {
-  const CellFour cell(p);
+__attribute__((target("avx"))) void noiseFour(const Point3* p, double* out) {
+  const AxesFour axes(p);
+  if (axes.oneCell()) {
+    noiseFourIn(OneCellFour(axes), out);
+  } else {
+    noiseFourIn(CellFour(axes), out);
+  }
+}
+
+template <unsigned C, typename Cell>
+__attribute__((target("avx"), always_inline)) inline void vectorFourIn(const Cell& cell, NoiseVector<C>* out) {
   __m256d sum[C];
   for (__m256d& s : sum) s = _mm256_setzero_pd();
 #pragma GCC unroll 8
@@ -237,6 +293,16 @@ __attribute__((target("avx"))) void vectorFour(const Point3* p, NoiseVector<C>* 
   double lanes[C][4];
   for (unsigned axis = 0; axis < C; ++axis) _mm256_storeu_pd(lanes[axis], sum[axis]);
   for (unsigned lane = 0; lane < 4; ++lane) out[lane] = laneVector(lanes, lane);
+}
+
+template <unsigned C>
+__attribute__((target("avx"))) void vectorFour(const Point3* p, NoiseVector<C>* out) {
+  const AxesFour axes(p);
+  if (axes.oneCell()) {
+    vectorFourIn<C>(OneCellFour(axes), out);
+  } else {
+    vectorFourIn<C>(CellFour(axes), out);
+  }
 }
 
 // Six points (turbulence's octaves): four in an AVX register and two in an SSE2 one, in one
@@ -360,6 +426,107 @@ void vectorXYFourAtATime(std::span<const Point3> points, std::span<glm::dvec2> v
 
 }  // namespace noise_lanes
 
+void PointLanes::set(std::span<const Point3> points) {
+  assert(points.size() <= capacity && !points.empty());
+  count = points.size();
+  for (std::size_t i = 0; i < capacity; ++i) {
+    const Point3& p = points[i < count ? i : 0];
+    x[i] = p.x;
+    y[i] = p.y;
+    z[i] = p.z;
+  }
+}
+
+namespace {
+
+// Lanes i..i+3 of the points, times the frequency where scaled (the multiplication of
+// Point3 * double, lane by lane).
+struct ScaledFour {
+  __m256d x, y, z;
+  __attribute__((target("avx"), always_inline)) ScaledFour(const PointLanes& p, std::size_t i, bool scaled,
+                                                           double frequency)
+      : x(_mm256_load_pd(p.x + i)), y(_mm256_load_pd(p.y + i)), z(_mm256_load_pd(p.z + i)) {
+    if (scaled) {
+      const __m256d f = _mm256_set1_pd(frequency);
+      x = _mm256_mul_pd(x, f);
+      y = _mm256_mul_pd(y, f);
+      z = _mm256_mul_pd(z, f);
+    }
+  }
+  __attribute__((target("avx"))) AxesFour axes() const { return AxesFour(axisFour(x), axisFour(y), axisFour(z)); }
+};
+
+__attribute__((target("avx"))) void noiseOfLanesFour(const PointLanes& points, bool scaled, double frequency,
+                                                    double* noise) {
+  for (std::size_t i = 0; i < points.count; i += 4) {
+    const AxesFour axes = ScaledFour(points, i, scaled, frequency).axes();
+    if (axes.oneCell()) {
+      noiseFourIn(OneCellFour(axes), noise + i);
+    } else {
+      noiseFourIn(CellFour(axes), noise + i);
+    }
+  }
+}
+
+__attribute__((target("avx"))) void vectorXYOfLanesFour(const PointLanes& points, bool scaled, double frequency,
+                                                       glm::dvec2* vectors) {
+  for (std::size_t i = 0; i < points.count; i += 4) {
+    const AxesFour axes = ScaledFour(points, i, scaled, frequency).axes();
+    if (axes.oneCell()) {
+      vectorFourIn<2>(OneCellFour(axes), vectors + i);
+    } else {
+      vectorFourIn<2>(CellFour(axes), vectors + i);
+    }
+  }
+}
+
+// Without AVX: the points made and taken two at a time.
+void pointsOfLanes(const PointLanes& points, bool scaled, double frequency, Point3* out) {
+  for (std::size_t i = 0; i < points.count; ++i) {
+    const Point3 p(points.x[i], points.y[i], points.z[i]);
+    out[i] = scaled ? p * frequency : p;
+  }
+}
+
+}  // namespace
+
+namespace noise_lanes {
+
+void noiseOfLanesTwoAtATime(const PointLanes& points, bool scaled, double frequency, double* noise) {
+  Point3 p[PointLanes::capacity];
+  pointsOfLanes(points, scaled, frequency, p);
+  noiseTwoAtATime(std::span<const Point3>(p, points.count), std::span<double>(noise, points.count));
+}
+void noiseOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, double* noise) {
+  noiseOfLanesFour(points, scaled, frequency, noise);
+}
+void vectorXYOfLanesTwoAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
+  Point3 p[PointLanes::capacity];
+  pointsOfLanes(points, scaled, frequency, p);
+  vectorXYTwoAtATime(std::span<const Point3>(p, points.count), std::span<glm::dvec2>(vectors, points.count));
+}
+void vectorXYOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
+  vectorXYOfLanesFour(points, scaled, frequency, vectors);
+}
+
+}  // namespace noise_lanes
+
+void latticeNoiseOfLanes(const PointLanes& points, bool scaled, double frequency, double* noise) {
+  if (processorHasAvx()) {
+    noise_lanes::noiseOfLanesFourAtATime(points, scaled, frequency, noise);
+  } else {
+    noise_lanes::noiseOfLanesTwoAtATime(points, scaled, frequency, noise);
+  }
+}
+
+void latticeNoiseVectorXYOfLanes(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
+  if (processorHasAvx()) {
+    noise_lanes::vectorXYOfLanesFourAtATime(points, scaled, frequency, vectors);
+  } else {
+    noise_lanes::vectorXYOfLanesTwoAtATime(points, scaled, frequency, vectors);
+  }
+}
+
 void latticeNoiseAtPoints(std::span<const Point3> points, std::span<double> noise) {
   if (processorHasAvx()) {
     noise_lanes::noiseFourAtATime(points, noise);
@@ -383,5 +550,6 @@ void latticeNoiseVectorXYAtPoints(std::span<const Point3> points, std::span<glm:
     noise_lanes::vectorXYTwoAtATime(points, vectors);
   }
 }
+
 
 }  // namespace hillray

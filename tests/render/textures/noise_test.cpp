@@ -282,6 +282,124 @@ TEST(NoiseLanesTest, TurbulenceIsTheOctaveLoopBitForBit) {
   EXPECT_EQ(vectorDiffer, 0);
 }
 
+// Fours of points in one cell of the lattice's period (the form whose corners' table entries
+// are broadcast to the four lanes): random cells, each lane a random offset in it or a whole
+// period (4096 cells) away, the cell's sides themselves, coordinates a hair below an integer
+// (POV-Ray's tolerance moves them to the cell above) and negative ones; and fours three of
+// whose points share a cell. Against the one-corner reference, bit for bit.
+TEST(NoiseLanesTest, FourPointsInOneCellAreTheOneAtATimeNoiseBitForBit) {
+  if (!processorHasAvx()) GTEST_SKIP() << "the four-lane forms need AVX";
+  std::mt19937_64 random(2029);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> cell(-3000, 3000);
+  int differ[3] = {};
+  int fours = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const Point3 corner(cell(random), cell(random), cell(random));
+    std::vector<Point3> p(4);
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      Point3 offset(unit(random), unit(random), unit(random));
+      if (i % 5 == 1) offset = Point3(unit(random) < 0.5 ? 0.0 : 1e-11, 0.0, unit(random) * 1e-12);
+      if (i % 5 == 2) offset = Point3(unit(random), -1e-11 * unit(random), unit(random));
+      p[lane] = corner + offset;
+      if (i % 7 == 3 && lane == 2) p[lane].x += noiseHashPeriod;
+      if (i % 11 == 4 && lane == 1) p[lane].z -= noiseHashPeriod;
+    }
+    if (i % 13 == 5) p[3][std::size_t(i % 3)] += 1.0;  // three share a cell
+    ++fours;
+    std::vector<double> noise(4);
+    std::vector<Vec3> vectors(4);
+    std::vector<glm::dvec2> xy(4);
+    noise_lanes::noiseFourAtATime(p, noise);
+    noise_lanes::vectorFourAtATime(p, vectors);
+    noise_lanes::vectorXYFourAtATime(p, xy);
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      const Vec3 reference = noise_reference::latticeNoiseVector(p[lane]);
+      if (!sameBitsOrBothNan(noise[lane], noise_reference::latticeNoise(p[lane]))) ++differ[0];
+      if (!sameBitsOrBothNan(vectors[lane], reference)) ++differ[1];
+      if (!sameBitsOrBothNan(xy[lane].x, reference.x) || !sameBitsOrBothNan(xy[lane].y, reference.y)) ++differ[2];
+    }
+  }
+  EXPECT_EQ(differ[0], 0) << "noise";
+  EXPECT_EQ(differ[1], 0) << "vector noise";
+  EXPECT_EQ(differ[2], 0) << "vector noise's x and y";
+}
+
+// Turbulence for several points at once (a packet's hits: runs of 1 to 20 points close
+// together, and scattered ones of every kind) against turbulence(p) and turbulenceVectorXY(p)
+// one point at a time, bit for bit.
+TEST(NoiseLanesTest, TurbulenceOfPointsTogetherIsEachPointsOwnBitForBit) {
+  NoiseCoordinates coordinate(2030);
+  std::mt19937_64 random(2031);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int differ = 0, vectorDiffer = 0, points = 0;
+  for (int run = 0; points < 200000; ++run) {
+    const std::size_t n = 1 + std::size_t(run) % 20;
+    std::vector<Point3> p(n);
+    const Point3 centre = run % 3 == 0 ? coordinate.point() : Point3(5.0 * unit(random), 5.0 * unit(random), 5.0 * unit(random));
+    const double spread = run % 4 == 0 ? 0.5 : 0.02;
+    for (Point3& q : p) q = run % 3 == 0 ? coordinate.point() : centre + spread * Vec3(unit(random), unit(random), unit(random));
+    points += int(n);
+    std::vector<double> values(n);
+    std::vector<glm::dvec2> displacements(n);
+    turbulenceAtPoints(p, values);
+    turbulenceVectorXYAtPoints(p, displacements);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!sameBitsOrBothNan(values[i], turbulence(p[i]))) ++differ;
+      const glm::dvec2 alone = turbulenceVectorXY(p[i]);
+      if (!sameBitsOrBothNan(displacements[i].x, alone.x) || !sameBitsOrBothNan(displacements[i].y, alone.y)) {
+        ++vectorDiffer;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(vectorDiffer, 0);
+}
+
+// The octave forms (points as lanes by axis, scaled by the octave's frequency or not), both
+// widths, against the one-corner reference at each scaled point: runs of 1 to 16 points close
+// together or of every kind, frequencies 1 to 2^40 (and past the largest double's reach).
+TEST(NoiseLanesTest, OctavesOfPointLanesAreTheOneAtATimeNoiseBitForBit) {
+  NoiseCoordinates coordinate(2032);
+  std::mt19937_64 random(2033);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const bool avx = processorHasAvx();
+  int differ[4] = {};
+  for (int run = 0; run < 20000; ++run) {
+    const std::size_t n = 1 + std::size_t(run) % 16;
+    std::vector<Point3> p(n);
+    const Point3 centre(4.0 * unit(random), 4.0 * unit(random), 4.0 * unit(random));
+    for (Point3& q : p) q = run % 3 == 0 ? coordinate.point() : centre + 0.01 * Vec3(unit(random), unit(random), unit(random));
+    PointLanes lanes;
+    lanes.set(p);
+    const bool scaled = run % 5 != 0;
+    const double frequency = std::ldexp(1.0, run % 7 == 6 ? 1020 : (run % 41));
+    alignas(32) double noise[2][PointLanes::capacity];
+    glm::dvec2 xy[2][PointLanes::capacity];
+    noise_lanes::noiseOfLanesTwoAtATime(lanes, scaled, frequency, noise[0]);
+    noise_lanes::vectorXYOfLanesTwoAtATime(lanes, scaled, frequency, xy[0]);
+    if (avx) {
+      noise_lanes::noiseOfLanesFourAtATime(lanes, scaled, frequency, noise[1]);
+      noise_lanes::vectorXYOfLanesFourAtATime(lanes, scaled, frequency, xy[1]);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point3 q = scaled ? p[i] * frequency : p[i];
+      const double reference = noise_reference::latticeNoise(q);
+      const Vec3 vector = noise_reference::latticeNoiseVector(q);
+      for (int width = 0; width < (avx ? 2 : 1); ++width) {
+        if (!sameBitsOrBothNan(noise[width][i], reference)) ++differ[width];
+        if (!sameBitsOrBothNan(xy[width][i].x, vector.x) || !sameBitsOrBothNan(xy[width][i].y, vector.y)) {
+          ++differ[2 + width];
+        }
+      }
+    }
+  }
+  EXPECT_EQ(differ[0], 0) << "noise, two at a time";
+  EXPECT_EQ(differ[1], 0) << "noise, four at a time";
+  EXPECT_EQ(differ[2], 0) << "vector's x and y, two at a time";
+  EXPECT_EQ(differ[3], 0) << "vector's x and y, four at a time";
+}
+
 TEST(NoiseTest, LatticeNoiseIsPovRaysToTheLastBit) {
   for (const PovRayReference& r : povRayValues) {
     SCOPED_TRACE(testing::Message()
@@ -386,6 +504,39 @@ TEST(WavesTest, FoldIsFmodBitForBit) {
   int differ = 0;
   for (double v : values) {
     if (!sameBitsOrBothNan(foldedPatternValue(v), std::fmod(v, modulus))) ++differ;
+  }
+  EXPECT_EQ(differ, 0);
+}
+
+// The colour map's index four values to an AVX register against colourMapIndex value by
+// value, bit for bit: runs of 1 to 9 values of every kind (within the fold's modulus and past
+// it, negative, +-0, NaN, infinite, on and a rounding off 0.5, integers and the modulus).
+TEST(WavesTest, ColourMapIndicesInLanesAreEachValuesOwnBitForBit) {
+  if (!processorHasAvx()) GTEST_SKIP() << "the four-lane form needs AVX";
+  std::mt19937_64 random(91);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double specials[] = {0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1.00001, -1.00001, std::nextafter(0.5, 0.0),
+                             std::nextafter(-0.5, 0.0), std::nextafter(1.00001, 0.0), std::nextafter(-1.00001, 0.0),
+                             1e-300, -1e-300, std::numeric_limits<double>::infinity(), std::nan(""), 0.999999999};
+  int differ = 0;
+  for (int run = 0; run < 200000; ++run) {
+    const std::size_t n = 1 + std::size_t(run) % 9;
+    std::vector<double> values(n), indices(n);
+    for (double& v : values) {
+      switch (random() % 5) {
+        case 0: v = specials[random() % std::size(specials)]; break;
+        case 1: v = 30.0 * unit(random); break;
+        default: v = unit(random); break;
+      }
+    }
+    waves::colourMapIndicesFourAtATime(values, indices);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double alone = colourMapIndex(values[i]);
+      if (std::bit_cast<std::uint64_t>(alone) != std::bit_cast<std::uint64_t>(indices[i]) &&
+          !(std::isnan(alone) && std::isnan(indices[i]))) {
+        ++differ;
+      }
+    }
   }
   EXPECT_EQ(differ, 0);
 }
