@@ -67,6 +67,12 @@ union UnsetRays {
   Ray rays[SceneIntersector::packetCapacity];
 };
 
+// A packet's shape hits, left unset as the rays are.
+union UnsetShapeHits {
+  UnsetShapeHits() {}
+  ShapeHit hits[SceneIntersector::packetCapacity];
+};
+
 bool opaque(const SceneObject& object) {
   if (object.material.transparency != 0.0) return false;
   for (const SceneObject& operand : object.operands)
@@ -219,7 +225,10 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
   UnsetRays unsetRays;
   Ray* const objectRays = unsetRays.rays;
-  ShapeHit shapeHits[packetCapacity];
+  // Left unset too: a lane's slot is written by the shape before it is read (setting up the
+  // 16 slots was a memset of 1.6 KB a packet, 0.6 % of the held-out trace).
+  UnsetShapeHits unsetHits;
+  ShapeHit* const shapeHits = unsetHits.hits;
   // The lanes whose nearest hit so far is still in shapeHits (nearest[i].hit.hit not yet
   // copied from it): copied before the slots are next written, or at the end.
   // Copying right after the shape's test read the hit back while its stores were in flight,
