@@ -1,6 +1,8 @@
 #include "render/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <emmintrin.h>
 #include <stdexcept>
 
@@ -37,6 +39,49 @@ PerspectiveCamera::PerspectiveCamera(const CameraSpec& spec, int width, int heig
   up_ = glm::cross(d, r);
   const double horizontal = horizontalFieldOfView(spec.viewAngleDegrees, width, height);
   direction_ = d * (rightLength / std::tan(horizontal * (M_PI / 180.0) / 2.0) / 2.0);
+}
+
+PerspectiveCamera::DirectionRanges PerspectiveCamera::directionRangesThrough(double xLow, double xHigh,
+                                                                           double yLow, double yHigh) const {
+  // The unnormalised direction's coordinates, (direction + x right) + y up as
+  // directionThrough's glm sum: monotone in x and in y, so extreme at the corners.
+  Vec3 sumLow(infinity), sumHigh(-infinity);
+  bool nan = false;
+  for (const double x : {xLow, xHigh}) {
+    for (const double y : {yLow, yHigh}) {
+      const Vec3 v = (direction_ + x * right_) + y * up_;
+      for (int a = 0; a < 3; ++a) {
+        nan = nan || std::isnan(v[a]);
+        sumLow[a] = std::min(sumLow[a], v[a]);
+        sumHigh[a] = std::max(sumHigh[a], v[a]);
+      }
+    }
+  }
+  // glm::normalize: v * (1 / sqrt(dot(v, v))), dot as (x x + y y) + z z, monotone in each
+  // coordinate's magnitude.
+  Vec3 least, most;
+  for (int a = 0; a < 3; ++a) {
+    const double l = std::abs(sumLow[a]), h = std::abs(sumHigh[a]);
+    least[a] = sumLow[a] <= 0.0 && sumHigh[a] >= 0.0 ? 0.0 : std::min(l, h);
+    most[a] = std::max(l, h);
+  }
+  const auto lengthSquared = [](const Vec3& v) { return (v.x * v.x + v.y * v.y) + v.z * v.z; };
+  const double inverseLow = 1.0 / std::sqrt(lengthSquared(most));
+  const double inverseHigh = 1.0 / std::sqrt(lengthSquared(least));
+  DirectionRanges ranges;
+  for (int a = 0; a < 3; ++a) {
+    const double corners[4] = {sumLow[a] * inverseLow, sumLow[a] * inverseHigh, sumHigh[a] * inverseLow,
+                               sumHigh[a] * inverseHigh};
+    double low = corners[0], high = corners[0];
+    for (const double c : corners) {
+      nan = nan || std::isnan(c);
+      low = std::min(low, c);
+      high = std::max(high, c);
+    }
+    ranges.low[a] = nan ? std::numeric_limits<double>::quiet_NaN() : low;
+    ranges.high[a] = nan ? std::numeric_limits<double>::quiet_NaN() : high;
+  }
+  return ranges;
 }
 
 void PerspectiveCamera::raysThrough(const double* screenXs, const double* screenYs, std::size_t n,

@@ -38,6 +38,20 @@ class PerspectiveCamera {
   // two rays at a time). A batch's rays, written field by field straight into its array.
   void raysThrough(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const;
 
+  // The range of each coordinate of the unit direction directionThrough gives for any screen
+  // offsets x in [xLow, xHigh] and y in [yLow, yHigh]: every such direction's coordinate a lies
+  // in [low[a], high[a]] (NaN ends where the range holds a direction of zero length). Exact,
+  // not padded: each of directionThrough's rounded operations is monotone in each operand, so
+  // the sum's coordinates take their extremes at the rectangle's corners, the squared length
+  // at the coordinates' least and greatest magnitudes, and the product with the reciprocal
+  // length at its ranges' ends; worked out with the same operations. For the camera rays of a
+  // tile (RayRegionBoxTest, render/accel/ray_region.hpp).
+  struct DirectionRanges {
+    Vec3 low{0.0};
+    Vec3 high{0.0};
+  };
+  DirectionRanges directionRangesThrough(double xLow, double xHigh, double yLow, double yHigh) const;
+
   // Where every primary ray starts.
   const Point3& eye() const { return eye_; }
   // The ray through (x, y) goes along direction + (x/W - 1/2) right + (1/2 - y/H) up.

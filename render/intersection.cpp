@@ -209,6 +209,70 @@ std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const R
 
 std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
                                                 std::span<SurfaceInteraction> interactions) const {
+  return intersectPacketBy(rays, interactions,
+                           [&](const RayPacketBoxTest& packet, double* limits, std::uint32_t all, auto&& test) {
+                             bvh_.traversePacket(packet, limits, all, test);
+                           });
+}
+
+std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
+                                                std::span<SurfaceInteraction> interactions,
+                                                const CameraCandidates& candidates) const {
+  if (!candidates.usable) return intersectPacket(rays, interactions);
+  if (candidates.count == 0) return 0;
+  return intersectPacketBy(rays, interactions,
+                           [&](const RayPacketBoxTest&, double*, std::uint32_t all, auto&& test) {
+                             // Each object's own box is tested for every lane (boxMet false).
+                             for (int k = 0; k < candidates.count; ++k) test(candidates.entries[k], all, false);
+                           });
+}
+
+void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCandidates& candidates) const {
+  candidates.usable = false;
+  candidates.count = 0;
+  if (!region.bounded()) return;
+  const auto add = [&](std::uint32_t index) {
+    if (candidates.count == CameraCandidates::capacity) return false;
+    candidates.entries[candidates.count++] = index;
+    return true;
+  };
+  // ObjectBvh::traversePacket's order: the unbounded objects, then depth first, the near
+  // child first by the rays' signs along the node's axis.
+  for (const std::uint32_t index : bvh_.unbounded())
+    if (region.mayMeet(entries_[index].worldBounds) && !add(index)) return;
+  const std::vector<BvhNode>& nodes = bvh_.nodes();
+  if (!nodes.empty()) {
+    std::uint32_t stack[ObjectBvh::maxDepth + 1];
+    int top = 0;
+    std::uint32_t current = 0;
+    for (;;) {
+      const BvhNode& node = nodes[current];
+      if (region.mayMeet(node.bounds)) {
+        if (node.count > 0) {
+          for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
+            const std::uint32_t index = bvh_.order()[i];
+            if ((node.count == 1 || region.mayMeet(entries_[index].worldBounds)) && !add(index)) return;
+          }
+        } else if (region.negative(node.axis)) {
+          stack[top++] = current + 1;
+          current = node.offset;
+          continue;
+        } else {
+          stack[top++] = node.offset;
+          current = current + 1;
+          continue;
+        }
+      }
+      if (top == 0) break;
+      current = stack[--top];
+    }
+  }
+  candidates.usable = true;
+}
+
+template <typename Walk>
+std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
+                                                  std::span<SurfaceInteraction> interactions, Walk&& walk) const {
   const int count = int(rays.size());
   std::uint32_t found = 0;
   if (count == 0) return 0;
@@ -241,7 +305,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
     }
     inSlot &= ~lanes;
   };
-  bvh_.traversePacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
+  walk(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
     if (entry.csg >= 0) {
       for (std::uint32_t left = met; left != 0; left &= left - 1) {

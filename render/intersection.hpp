@@ -2,6 +2,7 @@
 // Finding the nearest surface a world-space ray meets among the scene's objects.
 
 #include "render/accel/object_bvh.hpp"
+#include "render/accel/ray_region.hpp"
 #include "render/csg.hpp"
 #include "render/float_error.hpp"
 #include "render/render_statistics.hpp"
@@ -47,6 +48,33 @@ class SceneIntersector {
   static_assert(WorldRayLanes::capacity == packetCapacity);
   std::uint32_t intersectPacket(std::span<const Ray> rays,
                                 std::span<SurfaceInteraction> interactions) const;
+
+  // The objects a region of camera rays may meet (the rays of a tile, from one eye:
+  // render/accel/ray_region.hpp), in the order the BVH's walk meets them for the region's
+  // direction signs, decided once for the region: the unbounded ones, then the tree's leaves
+  // front to back, those whose box (or a box above it) no ray of the region can meet left out.
+  // `usable` is false where the region is not bounded or more than `capacity` objects remain;
+  // the packets then walk the BVH.
+  struct CameraCandidates {
+    static constexpr int capacity = 32;
+    bool usable = false;
+    int count = 0;
+    std::uint32_t entries[capacity];
+  };
+  void cameraCandidates(const RayRegionBoxTest& region, CameraCandidates& candidates) const;
+
+  // intersectPacket for rays of the region `candidates` was made for (each ray's origin the
+  // region's, its direction within its ranges): the same answers bit for bit, the statistics
+  // counted the same, its objects tested from the list instead of the BVH's walk. Each ray is
+  // tested against exactly the objects, in the same order and with the same limits, that the
+  // walk would test it against: the list keeps the walk's order, and a ray that meets an
+  // object's box below its limit meets every box above it in the tree below the (no lower)
+  // limit it had when the walk reached that box (the box test is monotone in the planes and
+  // in tMax), so the interior nodes decide nothing the object's own box does not. An empty
+  // list answers at once: no ray of the region meets anything. Without a usable list, as
+  // intersectPacket.
+  std::uint32_t intersectPacket(std::span<const Ray> rays, std::span<SurfaceInteraction> interactions,
+                                const CameraCandidates& candidates) const;
 
   // Whether any surface lies at 0 < t < tMax (a shadow feeler in a scene of opaque objects:
   // any blocker will do, the nearest is not needed). Counted in the render statistics as
@@ -94,6 +122,11 @@ class SceneIntersector {
   bool blocksInside(const Entry& entry, const Ray& ray, double limit) const;
   bool occluded(const Ray& ray, const RayBoxTest& boxTest, double tMax) const;
   bool finish(const Nearest& nearest, SurfaceInteraction& interaction, NormalMemo& normals) const;
+  // intersectPacket's body, the objects met through walk(packet, limits, all, test): the BVH's
+  // traversePacket, or a candidate list.
+  template <typename Walk>
+  std::uint32_t intersectPacketBy(std::span<const Ray> rays, std::span<SurfaceInteraction> interactions,
+                                  Walk&& walk) const;
 
   std::vector<Entry> entries_;
   std::vector<CsgTree> csg_;

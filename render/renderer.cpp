@@ -11,6 +11,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <limits>
@@ -71,15 +72,62 @@ SampleTracer makeSampleTracer(const TraceContext& context) {
   };
 }
 
+// Each batch tracer's number, so that a thread's remembered candidate list (below) is never
+// taken for another render's, whatever addresses that render's objects reuse.
+std::atomic<std::uint64_t> batchTracersMade{0};
+
+// The objects a cell of the image's camera rays may meet: the cells are tileSize pixels square,
+// at multiples of tileSize (the renderer's tiles), and the list is made when a thread's packet
+// first falls in a cell (SceneIntersector::cameraCandidates, from the cell's direction ranges:
+// PerspectiveCamera::directionRangesThrough). A thread renders a tile's batches one after
+// another, so each list serves the tile's packets.
+struct CameraCell {
+  std::uint64_t tracer = 0;  // batchTracersMade's number of the tracer it was made for; 0: none
+  double x0 = 0.0, y0 = 0.0;
+  SceneIntersector::CameraCandidates candidates;
+};
+
+// The cell list for a packet of samples, or null where they do not lie in one cell.
+const SceneIntersector::CameraCandidates* candidatesFor(CameraCell& cell, std::uint64_t tracer,
+                                                        const PerspectiveCamera& camera,
+                                                        const SceneIntersector& intersector,
+                                                        const SamplePosition* packet, std::size_t n) {
+  double xLow = packet[0].x, xHigh = packet[0].x, yLow = packet[0].y, yHigh = packet[0].y;
+  for (std::size_t i = 1; i < n; ++i) {
+    xLow = std::min(xLow, packet[i].x);
+    xHigh = std::max(xHigh, packet[i].x);
+    yLow = std::min(yLow, packet[i].y);
+    yHigh = std::max(yHigh, packet[i].y);
+  }
+  constexpr double side = tileSize;
+  const double x0 = std::floor(xLow / side) * side, y0 = std::floor(yLow / side) * side;
+  // In one cell: [x0, x0 + side] x [y0, y0 + side] (no NaN, nothing infinite).
+  if (!(xLow >= x0 && xHigh <= x0 + side && yLow >= y0 && yHigh <= y0 + side)) return nullptr;
+  if (cell.tracer != tracer || cell.x0 != x0 || cell.y0 != y0) {
+    // Screen offsets: screenX grows with x, screenY falls as y grows (each rounded step
+    // monotone, so every sample's offsets lie between the cell's edges').
+    const PerspectiveCamera::DirectionRanges ranges = camera.directionRangesThrough(
+        camera.screenX(x0), camera.screenX(x0 + side), camera.screenY(y0 + side), camera.screenY(y0));
+    intersector.cameraCandidates(RayRegionBoxTest(camera.eye(), ranges.low, ranges.high), cell.candidates);
+    cell.tracer = tracer;
+    cell.x0 = x0;
+    cell.y0 = y0;
+  }
+  return &cell.candidates;
+}
+
 // The same tracer for a batch of samples: their camera rays go through the scene in packets
 // of up to SceneIntersector::packetCapacity, then the packet's hits are shaded together
-// (WhittedTracer::radiancePacket), each as radiance(ray) would.
+// (WhittedTracer::radiancePacket), each as radiance(ray) would. A packet whose samples lie in
+// one cell tests the cell's candidate objects instead of walking the object BVH (the same
+// hits, bit for bit).
 template <unsigned EffectBits>
 SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
   return [tracer = whittedTracerFor<EffectBits>(context), &camera = context.camera,
-          &intersector = context.intersector](
+          &intersector = context.intersector, number = ++batchTracersMade](
              std::span<const SamplePosition> positions, std::span<Color> colours) {
     constexpr std::size_t capacity = SceneIntersector::packetCapacity;
+    thread_local CameraCell cell;
     // Each thread's, kept from batch to batch: made afresh, their default values were written
     // for every batch (2 KB per 16 pixels), and every field is overwritten before it is read.
     thread_local Ray rays[capacity];
@@ -111,8 +159,13 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
       // assigned was made on the stack first and copied, its pieces read back in other widths
       // than they were written: a store-forwarding stall).
       camera.raysThrough(screenXs, screenYs, n, rays);
-      const std::uint32_t met = intersector.intersectPacket(std::span<const Ray>(rays, n),
-                                                            std::span<SurfaceInteraction>(hits, n));
+      const SceneIntersector::CameraCandidates* candidates =
+          candidatesFor(cell, number, camera, intersector, packet, n);
+      const std::uint32_t met =
+          candidates != nullptr
+              ? intersector.intersectPacket(std::span<const Ray>(rays, n), std::span<SurfaceInteraction>(hits, n),
+                                            *candidates)
+              : intersector.intersectPacket(std::span<const Ray>(rays, n), std::span<SurfaceInteraction>(hits, n));
       tracer.radiancePacket(std::span<const Ray>(rays, n), std::span<const SurfaceInteraction>(hits, n), met,
                             colours.subspan(first, n));
     }

@@ -110,5 +110,51 @@ TEST(CameraTest, RaysThroughManyOffsetsAreRayThroughEachBitForBit) {
   EXPECT_GT(rays, 40000);
 }
 
+
+// Every direction through a rectangle of screen offsets lies in the rectangle's direction
+// ranges (RayRegionBoxTest's premise): random cameras and rectangles, from a pixel's width to
+// the whole view, rays at the corners, on the edges and inside.
+TEST(CameraTest, DirectionRangesHoldEveryDirectionThroughTheRectangle) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(-50.0, 50.0);
+  std::uniform_real_distribution<double> angle(1.0, 170.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> size(1, 4000);
+  int directions = 0, tight = 0;
+  for (int c = 0; c < 400; ++c) {
+    CameraSpec spec;
+    spec.eye = Point3(coordinate(random), coordinate(random), coordinate(random));
+    spec.look = Point3(coordinate(random), coordinate(random), coordinate(random));
+    spec.up = Vec3(coordinate(random), coordinate(random), coordinate(random));
+    spec.viewAngleDegrees = angle(random);
+    const int width = size(random), height = size(random);
+    const PerspectiveCamera camera(spec, width, height);
+    for (int r = 0; r < 10; ++r) {
+      // A cell of the image in pixels, as the renderer bounds one.
+      const double side = r < 5 ? 32.0 : (r < 8 ? 1.0 : 4000.0);
+      const double x0 = std::floor(unit(random) * width / side) * side;
+      const double y0 = std::floor(unit(random) * height / side) * side;
+      const auto ranges = camera.directionRangesThrough(camera.screenX(x0), camera.screenX(x0 + side),
+                                                        camera.screenY(y0 + side), camera.screenY(y0));
+      bool narrow = true;
+      for (int a = 0; a < 3; ++a) narrow = narrow && ranges.high[a] - ranges.low[a] < 0.5;
+      if (narrow && side == 32.0) ++tight;
+      for (int k = 0; k < 40; ++k) {
+        double x = x0 + unit(random) * side, y = y0 + unit(random) * side;
+        if (k < 4) x = k & 1 ? x0 + side : x0, y = k & 2 ? y0 + side : y0;  // the corners
+        if (k == 4) x = x0 + 0.5 * side;                                        // an edge
+        const Ray ray = camera.generateRay(x, y);
+        for (int a = 0; a < 3; ++a) {
+          ASSERT_LE(ranges.low[a], ray.direction[a]) << "camera " << c << " cell " << r << " sample " << k;
+          ASSERT_GE(ranges.high[a], ray.direction[a]) << "camera " << c << " cell " << r << " sample " << k;
+        }
+        ++directions;
+      }
+    }
+  }
+  EXPECT_GT(directions, 100000);
+  EXPECT_GT(tight, 1000);  // the ranges are a cell's, not the whole sphere's
+}
+
 }  // namespace
 }  // namespace hillray

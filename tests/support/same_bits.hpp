@@ -40,14 +40,18 @@ inline bool sameBits(const SurfaceInteraction& a, const SurfaceInteraction& b) {
 // (intersect): success when every ray hits or misses alike, every hit is the single ray's bit
 // for bit, and the render statistics count the same tests and hits. `single` receives the
 // single rays' hits, `hitLanes` the lanes that hit.
+// With `candidates`, the packet goes through the candidate list's form of intersectPacket (the
+// rays must be rays of the region the list was made for).
 inline ::testing::AssertionResult packetIsEachRaysOwn(const SceneIntersector& intersector,
                                                       std::span<const Ray> rays,
                                                       std::vector<SurfaceInteraction>& single,
-                                                      std::uint32_t& hitLanes) {
+                                                      std::uint32_t& hitLanes,
+                                                      const SceneIntersector::CameraCandidates* candidates = nullptr) {
   std::vector<SurfaceInteraction> viaPacket(rays.size());
   single.assign(rays.size(), SurfaceInteraction{});
   const ThreadCounters before = threadCounters();
-  const std::uint32_t found = intersector.intersectPacket(rays, viaPacket);
+  const std::uint32_t found = candidates != nullptr ? intersector.intersectPacket(rays, viaPacket, *candidates)
+                                                    : intersector.intersectPacket(rays, viaPacket);
   const ThreadCounters afterPacket = threadCounters();
   threadCounters() = before;
   hitLanes = 0;

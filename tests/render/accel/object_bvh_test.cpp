@@ -1,6 +1,7 @@
 // The object BVH: the nearest hit through it is the one testing every object finds, exactly.
 #include "render/intersection.hpp"
 #include "render/accel/object_bvh.hpp"
+#include "render/camera.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
 #include "render/shapes/platonic_solids.hpp"
@@ -12,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -208,6 +211,76 @@ TEST(ObjectBvhTest, PacketsGiveEachRayItsOwnNearestHitBitForBit) {
       EXPECT_GT(hits, 500);  // the test tests something
     }
   }
+}
+
+// Camera packets through a cell's candidate list (SceneIntersector::cameraCandidates, as the
+// renderer makes one per tile) are, bit for bit and count for count, each ray's own walk of
+// the BVH: random cameras among random scenes (Booleans, planes, up to 2000 objects, where
+// the list overflows and the packets walk the tree), cells of 32 pixels, of one pixel and of
+// the whole image, packets of pixel centres and of samples anywhere in the cell, on its edges
+// and corners.
+TEST(ObjectBvhTest, CameraCellCandidatesGiveEachRayItsOwnNearestHitBitForBit) {
+  std::mt19937_64 random(9);
+  std::uniform_real_distribution<double> position(-40.0, 40.0);
+  std::uniform_real_distribution<double> target(-15.0, 15.0);
+  std::uniform_real_distribution<double> angle(10.0, 120.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> size(8, 640);
+  std::uniform_int_distribution<int> packetSize(1, SceneIntersector::packetCapacity);
+  int culled = 0, empty = 0, overflowed = 0, hits = 0, packets = 0;
+  for (int count : {1, 3, 6, 17, 60, 300, 2000}) {
+    for (int s = 0; s < 4; ++s) {
+      const Scene scene = randomScene(random, count, s == 3);
+      const SceneIntersector intersector(scene);
+      for (int c = 0; c < 6; ++c) {
+        CameraSpec spec;
+        spec.eye = Point3(position(random), position(random), position(random));
+        spec.look = Point3(target(random), target(random), target(random));
+        spec.up = Vec3(0, 1, 0);
+        spec.viewAngleDegrees = angle(random);
+        if (spec.eye == spec.look) continue;
+        const int width = size(random), height = size(random);
+        const PerspectiveCamera camera(spec, width, height);
+        for (int cell = 0; cell < 12; ++cell) {
+          const double side = cell < 9 ? 32.0 : (cell < 11 ? 1.0 : 1024.0);
+          const double x0 = std::floor(unit(random) * width / side) * side;
+          const double y0 = std::floor(unit(random) * height / side) * side;
+          const auto ranges = camera.directionRangesThrough(camera.screenX(x0), camera.screenX(x0 + side),
+                                                            camera.screenY(y0 + side), camera.screenY(y0));
+          SceneIntersector::CameraCandidates candidates;
+          intersector.cameraCandidates(RayRegionBoxTest(camera.eye(), ranges.low, ranges.high), candidates);
+          if (candidates.usable && candidates.count < int(scene.objects.size())) ++culled;
+          if (candidates.usable && candidates.count == 0) ++empty;
+          if (!candidates.usable && count >= 300) ++overflowed;
+          for (int p = 0; p < 6; ++p, ++packets) {
+            const int n = packetSize(random);
+            std::vector<Ray> rays(static_cast<std::size_t>(n));
+            double xs[SceneIntersector::packetCapacity], ys[SceneIntersector::packetCapacity];
+            for (int i = 0; i < n; ++i) {
+              double x = p < 3 ? x0 + std::min(side, 4.0) * ((i % 4 + 0.5) / 4.0) : x0 + unit(random) * side;
+              double y = p < 3 ? y0 + std::min(side, 4.0) * ((i / 4 + 0.5) / 4.0) : y0 + unit(random) * side;
+              if (p == 5 && i < 4) x = i & 1 ? x0 + side : x0, y = i & 2 ? y0 + side : y0;  // the corners
+              xs[i] = camera.screenX(x);
+              ys[i] = camera.screenY(y);
+            }
+            camera.raysThrough(xs, ys, std::size_t(n), rays.data());
+            std::vector<SurfaceInteraction> single;
+            std::uint32_t hitLanes = 0;
+            ASSERT_TRUE(packetIsEachRaysOwn(intersector, rays, single, hitLanes, &candidates))
+                << count << " objects, scene " << s << ", camera " << c << ", cell " << cell << ", packet " << p;
+            if (candidates.usable) hits += std::popcount(hitLanes);
+          }
+        }
+      }
+    }
+  }
+  // The test tests something: lists that leave objects out, empty ones, overflowing ones,
+  // and hits through the lists.
+  EXPECT_GT(culled, 200);
+  EXPECT_GT(empty, 50);
+  EXPECT_GT(overflowed, 10);
+  EXPECT_GT(hits, 5000);
+  EXPECT_GT(packets, 8000);
 }
 
 // Every packet of shadow feelers is answered, ray by ray, as occluded() answers each alone,
