@@ -86,6 +86,16 @@ PerspectiveCamera::DirectionRanges PerspectiveCamera::directionRangesThrough(dou
 
 void PerspectiveCamera::raysThrough(const double* screenXs, const double* screenYs, std::size_t n,
                                     Ray* rays) const {
+  through<true>(screenXs, screenYs, n, rays);
+}
+
+void PerspectiveCamera::directionsThrough(const double* screenXs, const double* screenYs, std::size_t n,
+                                          Ray* rays) const {
+  through<false>(screenXs, screenYs, n, rays);
+}
+
+template <bool WholeRays>
+void PerspectiveCamera::through(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const {
   for (std::size_t i = 0; i < n; i += 2) {
     // Lanes i and i + 1 (i twice for an odd last one). The unnormalised direction as
     // directionThrough's glm sum, (direction + x right) + y up, coordinate by coordinate.
@@ -106,9 +116,10 @@ void PerspectiveCamera::raysThrough(const double* screenXs, const double* screen
                   dz = _mm_mul_pd(vz, inverseLength);
     const __m128d zero = _mm_setzero_pd();
     const auto store = [&](Ray& ray, __m128d directionXy, __m128d directionZ) {
-      ray.origin = eye_;
       _mm_storeu_pd(&ray.direction.x, directionXy);
       _mm_store_sd(&ray.direction.z, directionZ);
+      if constexpr (!WholeRays) return;
+      ray.origin = eye_;
       _mm_storeu_pd(&ray.originError.x, zero);
       _mm_store_sd(&ray.originError.z, zero);
       _mm_storeu_pd(&ray.directionError.x, zero);

@@ -37,6 +37,9 @@ class PerspectiveCamera {
   // directions' normalisation, glm's dot, square root, division and product in glm's order,
   // two rays at a time). A batch's rays, written field by field straight into its array.
   void raysThrough(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const;
+  // raysThrough's directions alone: rays[i].direction written, the origins and error bounds
+  // left as they are (a batch's array, whose rays start at the eye with zero bounds already).
+  void directionsThrough(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const;
 
   // The range of each coordinate of the unit direction directionThrough gives for any screen
   // offsets x in [xLow, xHigh] and y in [yLow, yHigh]: every such direction's coordinate a lies
@@ -66,6 +69,9 @@ class PerspectiveCamera {
   Vec3 up_;         // POV's Up: unit length, towards screen-top
   double width_;
   double height_;
+
+  template <bool WholeRays>
+  void through(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const;
 };
 
 // The horizontal field of view, in degrees, that POV-Ray's `angle` needs to give the vertical

@@ -209,7 +209,7 @@ std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const R
 
 std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
                                                 std::span<SurfaceInteraction> interactions) const {
-  return intersectPacketBy(rays, interactions,
+  return intersectPacketBy(rays, interactions, false,
                            [&](const RayPacketBoxTest& packet, double* limits, std::uint32_t all, auto&& test) {
                              bvh_.traversePacket(packet, limits, all, test);
                            });
@@ -220,7 +220,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
                                                 const CameraCandidates& candidates) const {
   if (!candidates.usable) return intersectPacket(rays, interactions);
   if (candidates.count == 0) return 0;
-  return intersectPacketBy(rays, interactions,
+  return intersectPacketBy(rays, interactions, true,
                            [&](const RayPacketBoxTest&, double*, std::uint32_t all, auto&& test) {
                              // Each object's own box is tested for every lane (boxMet false).
                              for (int k = 0; k < candidates.count; ++k) test(candidates.entries[k], all, false);
@@ -272,7 +272,8 @@ void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCa
 
 template <typename Walk>
 std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
-                                                  std::span<SurfaceInteraction> interactions, Walk&& walk) const {
+                                                  std::span<SurfaceInteraction> interactions, bool cameraRays,
+                                                  Walk&& walk) const {
   const int count = int(rays.size());
   std::uint32_t found = 0;
   if (count == 0) return 0;
@@ -282,7 +283,8 @@ std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
       if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
     return found;
   }
-  const WorldRayLanes lanes(rays.data(), count);
+  const WorldRayLanes lanes = cameraRays ? WorldRayLanes(rays.data(), count, WorldRayLanes::SharedExactOrigin{})
+                                         : WorldRayLanes(rays.data(), count);
   Nearest nearest[packetCapacity];
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;

@@ -63,8 +63,8 @@ class SceneIntersector {
   };
   void cameraCandidates(const RayRegionBoxTest& region, CameraCandidates& candidates) const;
 
-  // intersectPacket for rays of the region `candidates` was made for (each ray's origin the
-  // region's, its direction within its ranges): the same answers bit for bit, the statistics
+  // intersectPacket for camera rays of the region `candidates` was made for (each ray's origin
+  // the region's, its direction within its ranges, no error carried): the same answers bit for bit, the statistics
   // counted the same, its objects tested from the list instead of the BVH's walk. Each ray is
   // tested against exactly the objects, in the same order and with the same limits, that the
   // walk would test it against: the list keeps the walk's order, and a ray that meets an
@@ -124,9 +124,10 @@ class SceneIntersector {
   bool finish(const Nearest& nearest, SurfaceInteraction& interaction, NormalMemo& normals) const;
   // intersectPacket's body, the objects met through walk(packet, limits, all, test): the BVH's
   // traversePacket, or a candidate list.
+  // cameraRays: the rays share their origin bit for bit and carry no error.
   template <typename Walk>
   std::uint32_t intersectPacketBy(std::span<const Ray> rays, std::span<SurfaceInteraction> interactions,
-                                  Walk&& walk) const;
+                                  bool cameraRays, Walk&& walk) const;
 
   std::vector<Entry> entries_;
   std::vector<CsgTree> csg_;

@@ -5,6 +5,7 @@
 #include "render/intersection.hpp"
 #include "render/whitted.hpp"
 
+#include <emmintrin.h>
 #include <time.h>
 
 #include <algorithm>
@@ -87,22 +88,40 @@ struct CameraCell {
   SceneIntersector::CameraCandidates candidates;
 };
 
-// The cell list for a packet of samples, or null where they do not lie in one cell.
+// The cell list for a packet of samples, or null where they do not lie in one cell (or lie
+// left of or above the image, or a coordinate is NaN or huge).
 const SceneIntersector::CameraCandidates* candidatesFor(CameraCell& cell, std::uint64_t tracer,
                                                         const PerspectiveCamera& camera,
                                                         const SceneIntersector& intersector,
                                                         const SamplePosition* packet, std::size_t n) {
-  double xLow = packet[0].x, xHigh = packet[0].x, yLow = packet[0].y, yHigh = packet[0].y;
-  for (std::size_t i = 1; i < n; ++i) {
-    xLow = std::min(xLow, packet[i].x);
-    xHigh = std::max(xHigh, packet[i].x);
-    yLow = std::min(yLow, packet[i].y);
-    yHigh = std::max(yHigh, packet[i].y);
+  // The samples' least and greatest (x, y), four running pairs (a single running minimum was a
+  // chain of dependent steps, 1.4 % of the held-out trace), and whether any is NaN.
+  static_assert(sizeof(SamplePosition) == 2 * sizeof(double));
+  const auto at = [&](std::size_t i) { return _mm_loadu_pd(&packet[i < n ? i : 0].x); };
+  __m128d low[4], high[4], unordered = _mm_setzero_pd();
+  for (std::size_t k = 0; k < 4; ++k) low[k] = high[k] = at(k);
+  for (std::size_t i = 4; i < n; i += 4) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      const __m128d v = at(i + k);
+      low[k] = _mm_min_pd(low[k], v);
+      high[k] = _mm_max_pd(high[k], v);
+      unordered = _mm_or_pd(unordered, _mm_cmpunord_pd(v, v));
+    }
   }
+  for (std::size_t k = 0; k < 4; ++k) unordered = _mm_or_pd(unordered, _mm_cmpunord_pd(low[k], high[k]));
+  if (_mm_movemask_pd(unordered) != 0) return nullptr;
+  alignas(16) double least[2], most[2];
+  _mm_store_pd(least, _mm_min_pd(_mm_min_pd(low[0], low[1]), _mm_min_pd(low[2], low[3])));
+  _mm_store_pd(most, _mm_max_pd(_mm_max_pd(high[0], high[1]), _mm_max_pd(high[2], high[3])));
+  static_assert((tileSize & (tileSize - 1)) == 0, "the cells' quotient below is exact for a power of two");
   constexpr double side = tileSize;
-  const double x0 = std::floor(xLow / side) * side, y0 = std::floor(yLow / side) * side;
-  // In one cell: [x0, x0 + side] x [y0, y0 + side] (no NaN, nothing infinite).
-  if (!(xLow >= x0 && xHigh <= x0 + side && yLow >= y0 && yHigh <= y0 + side)) return nullptr;
+  constexpr double limit = 1e9;  // far beyond any image, well inside an int's range in cells
+  if (!(least[0] >= 0.0 && least[1] >= 0.0 && most[0] < limit && most[1] < limit)) return nullptr;
+  // Truncation is the floor of a non-negative number; side is a power of two, so the product
+  // by its reciprocal is the exact quotient.
+  const double x0 = double(int(least[0] * (1.0 / side))) * side;
+  const double y0 = double(int(least[1] * (1.0 / side))) * side;
+  if (!(most[0] <= x0 + side && most[1] <= y0 + side)) return nullptr;
   if (cell.tracer != tracer || cell.x0 != x0 || cell.y0 != y0) {
     // Screen offsets: screenX grows with x, screenY falls as y grows (each rounded step
     // monotone, so every sample's offsets lie between the cell's edges').
@@ -132,6 +151,14 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
     // for every batch (2 KB per 16 pixels), and every field is overwritten before it is read.
     thread_local Ray rays[capacity];
     thread_local SurfaceInteraction hits[capacity];
+    // Every camera ray starts at the eye with zero error bounds: written once per thread and
+    // tracer (`number`), then only the directions (writing the rest for each ray of each batch
+    // was most of the rays' stores).
+    thread_local std::uint64_t raysStartFor = 0;
+    if (raysStartFor != number) {
+      for (Ray& ray : rays) ray = Ray{camera.eye(), Vec3(0.0, 0.0, 1.0), Vec3(0.0), Vec3(0.0)};
+      raysStartFor = number;
+    }
     // Samples of a row share their y, and a block's rows their xs: each screen offset is
     // divided out once for them (generateRay's own arithmetic on the same value, so the same
     // bits). A sample's x is looked for one row back: `rowLength` samples before it, the
@@ -155,10 +182,10 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
                                                                                : camera.screenX(position.x);
         screenYs[i] = screenY;
       }
-      // rayThrough's rays, two at a time, written field by field into the array (a whole Ray
+      // rayThrough's rays' directions, two at a time, written field by field into the array (a whole Ray
       // assigned was made on the stack first and copied, its pieces read back in other widths
       // than they were written: a store-forwarding stall).
-      camera.raysThrough(screenXs, screenYs, n, rays);
+      camera.directionsThrough(screenXs, screenYs, n, rays);
       const SceneIntersector::CameraCandidates* candidates =
           candidatesFor(cell, number, camera, intersector, packet, n);
       const std::uint32_t met =

@@ -150,15 +150,7 @@ WorldRayLanes::WorldRayLanes(const Ray* rays, int count) : rays_(rays), count_(c
   const auto allZero = [](__m128i v) { return _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) == 0xffff; };
   sharedOrigin_ = allZero(originDiffers);
   exact_ = allZero(_mm_and_si128(errorBits, magnitudes));
-  for (int i = 0; i < filled; i += 2) {
-    const Ray& a = rays[i < count ? i : 0];
-    const Ray& b = rays[i + 1 < count ? i + 1 : 0];
-    for (int c = 0; c < 3; ++c) {
-      const __m128d d = _mm_set_pd(b.direction[c], a.direction[c]);
-      _mm_store_pd(&direction_[c][i], d);
-      _mm_store_pd(&absDirection_[c][i], glmAbs(d));
-    }
-  }
+  layDirections();
   if (sharedOrigin_) return;
   for (int i = 0; i < filled; i += 2) {
     const Ray& a = rays[i < count ? i : 0];
@@ -167,6 +159,23 @@ WorldRayLanes::WorldRayLanes(const Ray* rays, int count) : rays_(rays), count_(c
       const __m128d o = _mm_set_pd(b.origin[c], a.origin[c]);
       _mm_store_pd(&origin_[c][i], o);
       _mm_store_pd(&absOrigin_[c][i], glmAbs(o));
+    }
+  }
+}
+
+WorldRayLanes::WorldRayLanes(const Ray* rays, int count, SharedExactOrigin) : rays_(rays), count_(count) {
+  layDirections();
+}
+
+void WorldRayLanes::layDirections() {
+  const int filled = (count_ + 3) & ~3;
+  for (int i = 0; i < filled; i += 2) {
+    const Ray& a = rays_[i < count_ ? i : 0];
+    const Ray& b = rays_[i + 1 < count_ ? i + 1 : 0];
+    for (int c = 0; c < 3; ++c) {
+      const __m128d d = _mm_set_pd(b.direction[c], a.direction[c]);
+      _mm_store_pd(&direction_[c][i], d);
+      _mm_store_pd(&absDirection_[c][i], glmAbs(d));
     }
   }
 }

@@ -22,6 +22,10 @@ class WorldRayLanes {
  public:
   static constexpr int capacity = 16;
   WorldRayLanes(const Ray* rays, int count);
+  // For rays known to share their origin bit for bit and to carry no error (camera rays from
+  // one eye): the same lanes without looking at the origins and error bounds.
+  struct SharedExactOrigin {};
+  WorldRayLanes(const Ray* rays, int count, SharedExactOrigin);
 
   const Ray* rays() const { return rays_; }
   int count() const { return count_; }
@@ -33,6 +37,7 @@ class WorldRayLanes {
 
  private:
   friend class Transform;
+  void layDirections();
   const Ray* rays_;
   int count_;
   bool exact_ = true;

@@ -96,8 +96,21 @@ TEST(CameraTest, RaysThroughManyOffsetsAreRayThroughEachBitForBit) {
         ys[i] = i > 0 && i % 4 != 0 ? ys[i - 1] : offset(random);  // rows of a block share y
       }
       if (packet == 0) xs[0] = -0.0, ys[0] = 0.0;  // the centre, a signed zero
-      Ray out[16];
+      Ray out[16], directionsOnly[16];
+      const Ray untouched{Point3(1.5, -2.5, 3.5), Vec3(7.0), Vec3(-0.0, 1.0, 2.0), Vec3(4.0)};
+      for (Ray& ray : directionsOnly) ray = untouched;
       camera.raysThrough(xs, ys, std::size_t(n), out);
+      camera.directionsThrough(xs, ys, std::size_t(n), directionsOnly);
+      for (int i = 0; i < 16; ++i) {
+        // The directions alone: raysThrough's, the rest of each ray (and the rays past n) as it was.
+        const Ray expected = i < n ? Ray{untouched.origin, out[i].direction, untouched.originError,
+                                         untouched.directionError}
+                                   : untouched;
+        ASSERT_TRUE(sameBits(directionsOnly[i].origin, expected.origin)) << "camera " << c << " ray " << i;
+        ASSERT_TRUE(sameBits(directionsOnly[i].direction, expected.direction)) << "camera " << c << " ray " << i;
+        ASSERT_TRUE(sameBits(directionsOnly[i].originError, expected.originError));
+        ASSERT_TRUE(sameBits(directionsOnly[i].directionError, expected.directionError));
+      }
       for (int i = 0; i < n; ++i, ++rays) {
         const Ray expected = camera.rayThrough(xs[i], ys[i]);
         ASSERT_TRUE(sameBits(out[i].origin, expected.origin)) << "camera " << c << " ray " << i;

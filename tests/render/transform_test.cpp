@@ -171,7 +171,7 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
     const Transform t = randomTransform(random);
     if (t.isFinite()) transforms.push_back(t);
   }
-  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0;
+  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0, cameraPackets = 0;
   for (const Transform& t : transforms) {
     for (int p = 0; p < 40; ++p) {
       const int count = 1 + int(random.next() % WorldRayLanes::capacity);
@@ -190,14 +190,20 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
       if (p % 23 == 10) rays[std::size_t(count - 1)].origin.x = nan;
       const WorldRayLanes lanes(rays.data(), count);
       shared += lanes.sharedOrigin() ? 1 : 0;
+      // Camera rays: the lanes made without looking at the origins and bounds, where the rays
+      // do share their origin and carry no error.
+      const bool cameraLike = lanes.sharedOrigin() && lanes.exact();
+      const WorldRayLanes cameraLanes(rays.data(), count, WorldRayLanes::SharedExactOrigin{});
       const std::uint32_t all = (1u << count) - 1u;
       const std::uint32_t which = p % 3 == 0 ? all : std::uint32_t(random.next()) & all;
-      for (int form = 0; form < 2; ++form) {
+      for (int form = 0; form < 3; ++form) {
+        if (form == 2 && !cameraLike) continue;
         Ray out[WorldRayLanes::capacity];
         const Vec3 untouched(12345.0, -6789.0, 0.5);
         for (Ray& ray : out) ray = Ray{untouched, untouched, untouched, untouched};
         if (form == 0) t.applyInverseToLanes(lanes, which, out);
-        else t.applyInverseToLanesOneAtATime(lanes, which, out);
+        else if (form == 1) t.applyInverseToLanesOneAtATime(lanes, which, out);
+        else t.applyInverseToLanes(cameraLanes, which, out), ++cameraPackets;
         for (int i = 0; i < WorldRayLanes::capacity; ++i) {
           if (((which >> i) & 1u) == 0) {
             if (!sameBits(out[i], Ray{untouched, untouched, untouched, untouched})) ++untouchedWrong;
@@ -214,6 +220,7 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
   EXPECT_EQ(mismatches, 0) << "of " << compared;
   EXPECT_EQ(untouchedWrong, 0);
   EXPECT_GT(shared, 3000);  // the camera's case, worked out once per packet, was exercised
+  EXPECT_GT(cameraPackets, 2000);
   EXPECT_GT(compared, 50000);
 }
 
