@@ -236,37 +236,16 @@ void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCa
     candidates.entries[candidates.count++] = index;
     return true;
   };
-  // ObjectBvh::traversePacket's order: the unbounded objects, then depth first, the near
-  // child first by the rays' signs along the node's axis.
-  for (const std::uint32_t index : bvh_.unbounded())
-    if (region.mayMeet(entries_[index].worldBounds) && !add(index)) return;
-  const std::vector<BvhNode>& nodes = bvh_.nodes();
-  if (!nodes.empty()) {
-    std::uint32_t stack[ObjectBvh::maxDepth + 1];
-    int top = 0;
-    std::uint32_t current = 0;
-    for (;;) {
-      const BvhNode& node = nodes[current];
-      if (region.mayMeet(node.bounds)) {
-        if (node.count > 0) {
-          for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
-            const std::uint32_t index = bvh_.order()[i];
-            if ((node.count == 1 || region.mayMeet(entries_[index].worldBounds)) && !add(index)) return;
-          }
-        } else if (region.negative(node.axis)) {
-          stack[top++] = current + 1;
-          current = node.offset;
-          continue;
-        } else {
-          stack[top++] = node.offset;
-          current = current + 1;
-          continue;
-        }
-      }
-      if (top == 0) break;
-      current = stack[--top];
-    }
-  }
+  // In the object BVH's own order (traverseRegion: the unbounded objects, then depth first,
+  // the near child first by the rays' signs along the node's axis); an object alone in its
+  // leaf has had its box tested with the leaf's.
+  bool complete = true;
+  bvh_.traverseRegion(region, [&](std::uint32_t index, bool boxMet) {
+    if (!boxMet && !region.mayMeet(entries_[index].worldBounds)) return true;
+    complete = add(index);
+    return complete;
+  });
+  if (!complete) return;
   candidates.usable = true;
 }
 

@@ -67,6 +67,17 @@ class ObjectBvh {
   std::uint32_t anyPacket(const RayPacketBoxTest& packet, const double* tMax, std::uint32_t rays,
                           Test&& test) const;
 
+  // The region form (a region of rays, as RayRegionBoxTest: region.mayMeet(box), whether some
+  // ray of it may meet the box; region.negative(axis), the sign its rays share on the axis):
+  // calls visit(index, boxMet) for each primitive whose leaf the region may meet, in the order
+  // traverse would for each of its rays (the unbounded ones first, then depth first, the near
+  // child first by those signs); boxMet as for traverse. visit returns false to end the walk.
+  template <typename Region, typename Visit>
+  void traverseRegion(const Region& region, Visit&& visit) const {
+    walkNodes([&](const Bounds3& box) { return region.mayMeet(box); },
+              [&](int axis) { return region.negative(axis); }, visit);
+  }
+
   const std::vector<BvhNode>& nodes() const { return bvh_.nodes; }
   const std::vector<std::uint32_t>& order() const { return bvh_.order; }
   const std::vector<std::uint32_t>& unbounded() const { return unbounded_; }
@@ -77,16 +88,26 @@ class ObjectBvh {
  private:
   // visit(index, tMax, boxMet) for each candidate in order; it returns false to end the walk.
   template <typename Visit>
-  void walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const;
+  void walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const {
+    walkNodes([&](const Bounds3& box) { return ray.meets(box, 0.0, tMax); },
+              [&](int axis) { return ray.negative(axis); },
+              [&](std::uint32_t index, bool boxMet) { return visit(index, tMax, boxMet); });
+  }
+
+  // The one depth-first walk of walk and traverseRegion: visit(index, boxMet) for the
+  // unbounded primitives, then for those of each leaf `meets` accepts, children visited
+  // near first by `negative(axis)`; visit returns false to end the walk.
+  template <typename Meets, typename Negative, typename Visit>
+  void walkNodes(Meets&& meets, Negative&& negative, Visit&& visit) const;
 
   Bvh bvh_;
   std::vector<std::uint32_t> unbounded_;  // primitive indices tested always
 };
 
-template <typename Visit>
-void ObjectBvh::walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const {
+template <typename Meets, typename Negative, typename Visit>
+void ObjectBvh::walkNodes(Meets&& meets, Negative&& negative, Visit&& visit) const {
   for (std::uint32_t index : unbounded_) {
-    if (!visit(index, tMax, false)) return;
+    if (!visit(index, false)) return;
   }
   const std::vector<BvhNode>& nodes = bvh_.nodes;
   if (nodes.empty()) return;
@@ -95,13 +116,13 @@ void ObjectBvh::walk(const RayBoxTest& ray, double& tMax, Visit&& visit) const {
   std::uint32_t current = 0;
   for (;;) {
     const BvhNode& node = nodes[current];
-    if (ray.meets(node.bounds, 0.0, tMax)) {
+    if (meets(node.bounds)) {
       if (node.count > 0) {
         const bool single = node.count == 1;
         for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
-          if (!visit(bvh_.order[i], tMax, single)) return;
+          if (!visit(bvh_.order[i], single)) return;
         }
-      } else if (ray.negative(node.axis)) {
+      } else if (negative(node.axis)) {
         stack[top++] = current + 1;
         current = node.offset;
         continue;
