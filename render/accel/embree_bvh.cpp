@@ -61,17 +61,37 @@ PowerOfTwo powerOfTwoBelow(double x) {
   return p;
 }
 
+// Whether the ray's own error bound (Ray::originError + t directionError per coordinate, the
+// bound the exact test closes its triangles under) stays within margin / 8 wherever that test
+// reads it (header comment). The test reads it at t of a triangle's corner on the axis of the
+// direction's largest component: at most (|origin| + S) / |direction| in max norm, the corner
+// being inside the box of all primitives, so the bound there is at most originError +
+// that t * directionError (a few 2^-53 of it in this arithmetic: nothing beside margin / 8).
+// `originNorm` and `largest` are the max norms of the ray's origin and direction. A ray
+// without error (a world ray) pays two compares.
+[[gnu::always_inline]] inline bool ownErrorFits(const Ray& ray, double originNorm, double largest,
+                                                double extent, double margin) {
+  const Vec3& o = ray.originError;
+  const Vec3& d = ray.directionError;
+  double bound = std::max(std::max(o.x, o.y), o.z);  // (bounds: no sign to drop)
+  const double directionErrorNorm = std::max(std::max(d.x, d.y), d.z);
+  if (directionErrorNorm != 0.0) bound += (originNorm + extent) / largest * directionErrorNorm;
+  return bound <= 0.125 * margin;
+}
+
 // What floatRay computes after the direction's scaling, from the start, the unit direction,
-// t0, the length, the far t and the start's rounding bound; inlined into the four-wide form
-// too (compiled there as AVX).
+// t0, the length, the far t, the start's rounding bound and whether the ray's own error fits
+// (ownErrorFits); inlined into the four-wide form too (compiled there as AVX). A ray whose start
+// or own error does not fit within the margin is notRepresentable: answered by testing every
+// primitive.
 [[gnu::always_inline]] inline EmbreeBvh::Copy finishCopy(const double start[3], const double unit[3],
                                                          double t0, double length, double farT,
-                                                         double startError, double margin,
-                                                         EmbreeBvh::FloatRay& out) {
+                                                         double startError, bool errorFits,
+                                                         double margin, EmbreeBvh::FloatRay& out) {
   using Copy = EmbreeBvh::Copy;
   out.t0 = t0;
   out.length = length;
-  bool finite = startError <= 0.125 * margin;
+  bool finite = startError <= 0.125 * margin && errorFits;
   for (int a = 0; a < 3; ++a) {
     out.origin[a] = static_cast<float>(start[a]);
     out.direction[a] = static_cast<float>(unit[a]);
@@ -256,6 +276,7 @@ EmbreeBvh::EmbreeBvh(std::size_t count, const std::function<Bounds3(std::uint32_
   const double l = glm::length(bounds_.upper - bounds_.lower);
   margin_ = marginScale * (s + l);
   reach_ = s + l;
+  extent_ = s;
   BuildSource source{&boxOf, &inside_, margin_};
 
   const std::lock_guard lock(buildMutex);
@@ -302,6 +323,7 @@ EmbreeBvh& EmbreeBvh::operator=(EmbreeBvh&& other) noexcept {
   bounds_ = other.bounds_;
   margin_ = other.margin_;
   reach_ = other.reach_;
+  extent_ = other.extent_;
   embreeBytes_ = std::exchange(other.embreeBytes_, 0);
   return *this;
 }
@@ -312,14 +334,17 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
   const double largest = maxNorm(ray.direction);
   if (!(largest > 0.0)) return Copy::nothingToMeet;
   double nearT = tMin, farT = tMax;
+  const double originNorm = maxNorm(ray.origin);
+  const bool errorFits = ownErrorFits(ray, originNorm, largest, extent_, margin_);
   // From tMin, unless that is farther out than S + L: then from the box entry (file comment).
   // The box of all primitives widened by the margin, as each primitive's is: a triangle test
   // closed under the ray's own error bound (triangle_mesh.cpp) meets a ray that skims the box
-  // just outside it, by far less than the margin.
+  // just outside it, by far less than the margin when that bound fits (errorFits; else the
+  // ray is tested against every primitive, finishCopy, and not clipped here).
   Bounds3 widened = bounds_;
   widened.lower -= Vec3(margin_);
   widened.upper += Vec3(margin_);
-  if (maxNorm(ray.origin + tMin * ray.direction) > reach_ &&
+  if (errorFits && maxNorm(ray.origin + tMin * ray.direction) > reach_ &&
       !RayBoxTest(ray).clip(widened, nearT, farT)) {
     return Copy::nothingToMeet;
   }
@@ -337,10 +362,11 @@ EmbreeBvh::Copy EmbreeBvh::floatRay(const Ray& ray, double tMin, double tMax, Fl
   // The start's own rounding (a distant origin cancels against a long t0) must stay well
   // inside the margin.
   const double startError =
-      gamma(3) * (maxNorm(ray.origin) + std::abs(out.t0) * largest);
+      gamma(3) * (originNorm + std::abs(out.t0) * largest);
   const double startCoordinates[3] = {start.x, start.y, start.z};
   const double unitCoordinates[3] = {unit.x, unit.y, unit.z};
-  return finishCopy(startCoordinates, unitCoordinates, out.t0, out.length, farT, startError, margin_, out);
+  return finishCopy(startCoordinates, unitCoordinates, out.t0, out.length, farT, startError, errorFits, margin_,
+                    out);
 }
 
 void EmbreeBvh::floatRays(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
@@ -432,7 +458,9 @@ __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
                                       _mm256_mul_pd(scaled[2], scaled[2]));
     const __m256d scaledLength = _mm256_sqrt_pd(dot);
     const __m256d inverseScaledLength = _mm256_div_pd(one, scaledLength);
-    alignas(32) double length[4], t0[4], startError[4], unit[3][4], start[3][4];
+    alignas(32) double length[4], t0[4], startError[4], unit[3][4], start[3][4], originNorms[4], largests[4];
+    _mm256_store_pd(originNorms, originNorm);
+    _mm256_store_pd(largests, largest);
     _mm256_store_pd(length, _mm256_mul_pd(scaledLength, value));
     const __m256d t0s = _mm256_sub_pd(nearT, _mm256_mul_pd(twoMargin, _mm256_mul_pd(inverseScaledLength, inverse)));
     _mm256_store_pd(t0, t0s);
@@ -450,7 +478,9 @@ __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
       }
       const double s[3] = {start[0][k], start[1][k], start[2][k]};
       const double u[3] = {unit[0][k], unit[1][k], unit[2][k]};
-      made[i] = finishCopy(s, u, t0[k], length[k], tMax[i], startError[k], margin_, copies[i]);
+      // (Scalar, VEX-encoded here: floatRay's operations on the same values.)
+      const bool errorFits = ownErrorFits(rays[i], originNorms[k], largests[k], extent_, margin_);
+      made[i] = finishCopy(s, u, t0[k], length[k], tMax[i], startError[k], errorFits, margin_, copies[i]);
     }
   }
   return leftCount;

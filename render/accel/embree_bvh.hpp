@@ -56,6 +56,25 @@
 // away, whose start point's own rounding would exceed it; a non-finite one) is answered by
 // testing every primitive.
 //
+// The ray's own error bound. The exact test may also accept a primitive the ray only passes
+// near: a triangle test closes its edges under the ray's own bound E(t) = originError +
+// t directionError per coordinate (Ray; triangle_mesh.cpp, closedEdges), taken at t of a
+// corner on the axis of the direction's largest component, so it meets a triangle holding a
+// point Y with X = Y - w on the exact ray, w across the ray of length at most 2 sqrt 2 (1 +
+// a few 2^-53) max E < 3 max E. Such a corner lies in the box of all primitives, so its t is
+// at most (|origin| + S) / |direction| in max norm, and E there at most the ray's error
+// reach e = |originError| + that t |directionError|. When e <= margin / 8 (ownErrorFits,
+// embree_bvh.cpp), the widened box of that triangle holds the ball of radius margin - 3 e >=
+// 5/8 margin = 40 u (S + L) round X, still over twice what the float copy's distance (rho,
+// with a start rounding of at most margin / 8) and Embree's box tests take, 21 u (S + L): the
+// argument above holds with X for the point of the exact ray. A ray with e > margin / 8 (an
+// object-space ray of a mesh translated some 10^10 of its sizes from the world's origin,
+// whose inverse transform rounded its origin by that much) is answered as one whose copy
+// cannot be made: notRepresentable, by testing every primitive (and is not clipped to the
+// box of all primitives first: that box is widened by the margin alone). The decision is made
+// from the same values by the same scalar code for a lone ray and for a packet's lane, so a
+// lane is answered as its lone ray. A world ray (no error) pays two compares.
+//
 // Embree's own range. Embree leaves out of its BVH a primitive whose box reaches past its
 // FLT_LARGE (1.844e18) and stops on an assertion for a ray whose origin does. So a primitive
 // whose exact box reaches past embreeRange = 2^57 stays outside Embree and is tested for
@@ -209,6 +228,7 @@ class EmbreeBvh {
   Bounds3 bounds_;
   double margin_ = 0.0;
   double reach_ = 0.0;  // S + L: float copies start no farther out (max norm)
+  double extent_ = 0.0;  // S
   std::size_t embreeBytes_ = 0;
 };
 

@@ -2,14 +2,18 @@
 // or one by one) are, bit for bit, the copies a lone ray gets (floatRay): over rays of every
 // kind, at several scales, directions from 1e-310 to 1e308 (the four-wide form hands the ones
 // beside double's normal range to floatRay), starts beyond the box of all primitives (box
-// entry), non-finite rays, and lane subsets of a packet.
+// entry), non-finite rays, lane subsets of a packet, and own error bounds (object-space rays)
+// on both sides of the one that still fits within the margin (beyond it: tested against every
+// primitive, notRepresentable).
 
 #include "render/accel/embree_bvh.hpp"
 #include "render/cpu_features.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -55,7 +59,7 @@ Ray randomRay(std::mt19937_64& rng, double size) {
 TEST(EmbreeBvh, PacketFloatCopiesAreEachRaysOwnBitForBit) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int compared = 0, madeCount = 0, fourWide = 0;
+  int compared = 0, madeCount = 0, fourWide = 0, errorFits = 0, errorTooLarge = 0;
   for (const double size : {1e-20, 1.0, 3e5, 1e15}) {
     std::vector<Bounds3> boxes;
     for (int i = 0; i < 20; ++i) {
@@ -74,6 +78,22 @@ TEST(EmbreeBvh, PacketFloatCopiesAreEachRaysOwnBitForBit) {
         rays[i] = randomRay(rng, size);
         if (shared) rays[i].origin = first.origin;
         tMax[i] = i % 4 == 0 ? infinity : std::abs(u(rng)) * 10.0;
+        if (i % 4 == 1 || i % 4 == 2) {
+          // An own error bound from 1/16 to 16 times margin / 8 (at the far t the bound is
+          // taken at, (|origin| + S) / |direction| in max norm, for a direction error).
+          const double bound = 0.125 * bvh.margin() * std::exp2(4.0 * u(rng));
+          const Vec3 d = glm::abs(rays[i].direction);
+          const double largest = std::max({d.x, d.y, d.z});
+          const Vec3 o = glm::abs(rays[i].origin);
+          const Vec3 b = glm::max(glm::abs(bvh.bounds().lower), glm::abs(bvh.bounds().upper));
+          const double tFar = (std::max({o.x, o.y, o.z}) + std::max({b.x, b.y, b.z})) / largest;
+          if (i % 4 == 1) {
+            rays[i].originError = Vec3(bound, 0.5 * bound, 0.0);
+          } else {
+            rays[i].originError = Vec3(0.25 * bound);
+            rays[i].directionError = Vec3(0.0, 0.75 * bound / tFar, 0.1 * bound / tFar);
+          }
+        }
       }
       // Lanes asked: all, or a random subset (as premakeCopies asks those with tMin < tMax).
       std::vector<unsigned> lanes;
@@ -93,6 +113,13 @@ TEST(EmbreeBvh, PacketFloatCopiesAreEachRaysOwnBitForBit) {
           ASSERT_EQ(int(made[i]), int(aloneMade)) << "size " << size << " packet " << packet << " lane " << i;
           ++compared;
           fourWide += fourAtATime;
+          if (rays[i].originError != Vec3(0.0)) {
+            EmbreeBvh::FloatRay without;
+            if (bvh.floatRay(Ray{rays[i].origin, rays[i].direction}, tMin, tMax[i], without) ==
+                EmbreeBvh::Copy::made) {
+              (aloneMade == EmbreeBvh::Copy::made ? errorFits : errorTooLarge) += 1;
+            }
+          }
           if (aloneMade != EmbreeBvh::Copy::made) continue;  // nothing else is read
           ++madeCount;
           ASSERT_TRUE(sameCopy(copies[i], alone))
@@ -102,7 +129,9 @@ TEST(EmbreeBvh, PacketFloatCopiesAreEachRaysOwnBitForBit) {
     }
   }
   // Not vacuous: most lanes are made and compared field by field.
-  EXPECT_GT(madeCount, compared / 3);
+  EXPECT_GT(madeCount, compared / 4);
+  EXPECT_GT(errorFits, compared / 20);  // rays with error on both sides of the threshold
+  EXPECT_GT(errorTooLarge, compared / 20);
   if (processorHasAvx()) {
     EXPECT_GT(fourWide, compared / 3);
   }

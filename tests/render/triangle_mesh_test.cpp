@@ -740,5 +740,72 @@ TEST(TriangleMesh, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
   EXPECT_GT(hits, closedOnly);
 }
 
+// As above, but with error bounds of 1e-6 to 1e-3 of the mesh's size (an object-space ray of a
+// mesh some 1e10 of its sizes from the world's origin): up to far past Embree's margin (2^-18
+// of the scene's size), where the runs Embree offers need not include a triangle the closed
+// test meets. Such rays are answered by testing every run (embree_bvh.hpp): the nearest hit
+// and the any-hit answer as testing every triangle gives, and each lane of a packet as its
+// lone ray.
+TEST(TriangleMesh, RaysWithErrorBoundsBeyondTheMarginLoseNoClosedHit) {
+  std::mt19937_64 rng(29);
+  const TriangleMesh mesh(triangleSoup(rng, 500));
+  const Bounds3 box = mesh.objectBounds();
+  const double size = glm::length(box.upper - box.lower);
+  const double margin = mesh.accelerator().margin();
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.triangleCount() - 1);
+  long hits = 0, closedOnly = 0, clear = 0, beyondMargin = 0;
+  for (int p = 0; p < 300; ++p) {
+    const int n = 2 + p % 15;
+    const Point3 eye = box.centre() + 1.5 * size * Vec3(u(rng), u(rng), u(rng));
+    const double error = size * std::pow(10.0, -6.0 + 1.5 * (u(rng) + 1.0));
+    beyondMargin += error > 0.125 * margin;
+    std::vector<Ray> rays;
+    for (int i = 0; i < n; ++i) {
+      const MeshData::Triangle& t = mesh.triangles()[pick(rng)];
+      const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1]]),
+          p2(mesh.positions()[t.vertex[2]]);
+      const Vec3 centroid = (p0 + p1 + p2) / 3.0;
+      const Vec3 edge = i % 2 == 0 ? 0.5 * (p0 + p1) : p0;
+      const Vec3 outward = glm::normalize(edge - centroid);
+      const double beside = i % 4 == 3 ? 4.0 + u(rng) : 0.05 + 0.5 * (u(rng) + 1.0);
+      const Vec3 aim = edge + outward * (error * beside);
+      Ray ray{eye, aim - eye};
+      ray.originError = Vec3(error);
+      ray.directionError = Vec3(error / size);
+      rays.push_back(ray);
+    }
+    std::vector<double> tMax(std::size_t(n), infinity);
+    const std::uint32_t lanes = (1u << n) - 1u;
+    std::vector<ShapeHit> viaPacket{std::size_t(n)};
+    const std::uint32_t found = mesh.intersectPacket(rays, 0.0, tMax, lanes, viaPacket);
+    const std::uint32_t blocked = mesh.occludesPacket(rays, 0.0, tMax, lanes);
+    for (int i = 0; i < n; ++i) {
+      const Ray& ray = rays[std::size_t(i)];
+      MeshHit alone, brute;
+      const bool single = mesh.intersect(ray, 0.0, infinity, alone);
+      const bool bruteFound = bruteForce(mesh, ray, 0.0, brute);
+      ASSERT_EQ(single, bruteFound) << "packet " << p << " ray " << i << " error " << error / size;
+      ASSERT_EQ(mesh.occludes(ray, 0.0, infinity), bruteFound) << "packet " << p << " ray " << i;
+      ASSERT_EQ(((found >> i) & 1u) != 0, single) << "packet " << p << " ray " << i;
+      ASSERT_EQ(((blocked >> i) & 1u) != 0, single) << "packet " << p << " ray " << i;
+      if (!single) {
+        ++clear;
+        continue;
+      }
+      ++hits;
+      ASSERT_EQ(alone.hit.t, brute.hit.t) << "packet " << p << " ray " << i;
+      ASSERT_EQ(alone.triangle, brute.triangle) << "packet " << p << " ray " << i;
+      ASSERT_TRUE(sameBits(viaPacket[std::size_t(i)], alone.hit)) << "packet " << p << " ray " << i;
+      ShapeHit withoutBound;
+      closedOnly += !mesh.intersect(Ray{ray.origin, ray.direction}, 0.0, infinity, withoutBound);
+    }
+  }
+  EXPECT_GT(beyondMargin, 100);
+  EXPECT_GT(closedOnly, 500) << hits << " " << clear;
+  EXPECT_GT(clear, 100) << hits << " " << closedOnly;
+  EXPECT_GT(hits, closedOnly);
+}
+
 }  // namespace
 }  // namespace hillray
