@@ -11,14 +11,18 @@
 #include "tests/hard_cases/hard_case_support.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/triangle_mesh.hpp"
+#include "tests/support/same_bits.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <ostream>
 #include <random>
 #include <utility>
 #include <string>
+#include <vector>
 
 namespace hillray::hard_cases {
 namespace {
@@ -148,6 +152,118 @@ TEST_P(SharedFaces, LetNoRayThroughTheSeam) {
 
 INSTANTIATE_TEST_SUITE_P(BoxesPolyhedraMeshes, SharedFaces, ::testing::ValuesIn(seamPairs()),
                          [](const auto& info) { return info.param.name; });
+
+// Two meshes' seam again, the pair moved 1e10 to 1e12 from the world's origin and turned there
+// (the rays near it, as a camera's near the meshes): the inverse transforms round the
+// object-space rays by 1e-6 to 1e-4, and their own error bounds (which the triangles are closed
+// under) reach past what the margin of the meshes' Embree boxes covers (embree_bvh.hpp): such
+// rays are tested against every triangle. No ray slips through the seam or meets nothing,
+// alone, and traced 16 to a packet each lane is its lone ray, bit for bit. (These rays run
+// through the middle of the meshes' boxes, so this held before too: the next test is the one
+// that failed.)
+TEST(SharedFacesFarOut, MeshesLetNoRayThroughTheSeamAloneOrInPackets) {
+  const auto mesh = boxMesh();
+  std::mt19937_64 random(43);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const Vec3 seamNormal(1, 0, 0);
+  const Vec3 a = glm::normalize(glm::cross(seamNormal, Vec3(0.1, 1, 0.2)));
+  const Vec3 b = glm::cross(seamNormal, a);
+  int rays = 0, slipped = 0, missed = 0, packets = 0;
+  for (const double distance : {1e10, 1e11, 1e12}) {
+    for (int k = 0; k < 4; ++k) {
+      Vec3 axis(0.0);
+      while (glm::dot(axis, axis) < 0.01) axis = Vec3(uniform(random), uniform(random), uniform(random));
+      const Transform turn = Transform::translate(distance * Vec3(1.0, 0.3, -0.2)) *
+                             Transform::rotate(180.0 * uniform(random), axis);
+      const Scene scene = sceneOf({placed(mesh, turn * Transform::translate({-1, 0, 0})),
+                                   placed(mesh, turn * Transform::translate({1, 0, 0}))});
+      const SceneIntersector intersector(scene);
+      std::vector<Ray> packet;
+      for (int i = 0; i < 320; ++i) {
+        const double angle = M_PI * uniform(random);
+        const Vec3 along = std::cos(angle) * a + std::sin(angle) * b;
+        const Point3 through = 0.6 * uniform(random) * (std::cos(angle) * b - std::sin(angle) * a);
+        const Point3 from = turn.applyToPoint(through - 5.0 * along);
+        const Point3 to = turn.applyToPoint(through + 5.0 * along);
+        const Ray ray{from, to - from};
+        ++rays;
+        if (!intersector.occluded(ray, 1.0)) ++slipped;
+        SurfaceInteraction hit;
+        if (!intersector.intersect(ray, infinity, hit)) ++missed;
+        packet.push_back(ray);
+        if (packet.size() == 16) {
+          std::vector<SurfaceInteraction> single;
+          std::uint32_t hitLanes = 0;
+          ASSERT_TRUE(testing_support::packetIsEachRaysOwn(intersector, packet, single, hitLanes))
+              << "distance " << distance << " turn " << k << " packet " << packets;
+          packet.clear();
+          ++packets;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(slipped, 0) << "shadow rays through the seam, of " << rays;
+  EXPECT_EQ(missed, 0) << "rays along the seam meeting nothing, of " << rays;
+  EXPECT_EQ(packets, rays / 16);
+}
+
+// A soup of triangles moved 1e12 from the world's origin, rays from an eye near it aimed just
+// outside a triangle's edge or corner (within what the object-space ray's own bound closes):
+// the scene's hit is what testing every triangle with the object-space ray gives, and in
+// packets of 16 each lane is its lone ray, bit for bit. (Before the rays past the margin were
+// tested against every triangle, Embree's runs missed such triangles.)
+TEST(SharedFacesFarOut, FarMeshMeetsWhatTestingEveryTriangleMeetsAloneOrInPackets) {
+  std::mt19937_64 random(47);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  MeshData soup;
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    const Vec3 c = 10.0 * Vec3(uniform(random), uniform(random), uniform(random));
+    for (int k = 0; k < 3; ++k)
+      soup.positions.emplace_back(c + Vec3(uniform(random), uniform(random), uniform(random)));
+    soup.triangles.push_back({{3 * i, 3 * i + 1, 3 * i + 2}, {-1, -1, -1}});
+  }
+  const auto mesh = std::make_shared<const TriangleMesh>(std::move(soup), ShapeKind::mesh);
+  int hits = 0, packets = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Transform where = Transform::translate(1e12 * Vec3(1.0, 0.3, -0.2)) *
+                            Transform::rotate(180.0 * uniform(random), Vec3(0.3, 1.0, uniform(random)));
+    const Scene scene = sceneOf({placed(mesh, where)});
+    const SceneObject& object = scene.objects.front();
+    const SceneIntersector intersector(scene);
+    for (int p = 0; p < 40; ++p) {
+      const Point3 eye = 30.0 * Vec3(uniform(random), uniform(random), uniform(random));
+      std::vector<Ray> packet;
+      for (int i = 0; i < 16; ++i) {
+        const MeshData::Triangle& t = mesh->triangles()[std::size_t(random() % mesh->triangleCount())];
+        const Vec3 p0(mesh->positions()[t.vertex[0]]), p1(mesh->positions()[t.vertex[1]]),
+            p2(mesh->positions()[t.vertex[2]]);
+        const Vec3 corner = i % 2 == 0 ? 0.5 * (p0 + p1) : p0;
+        const Vec3 outward = glm::normalize(corner - (p0 + p1 + p2) / 3.0);
+        const Point3 aim = corner + outward * (1e-4 * (0.05 + std::abs(uniform(random))));
+        packet.push_back(Ray{where.applyToPoint(eye), where.applyToPoint(aim) - where.applyToPoint(eye)});
+      }
+      std::vector<SurfaceInteraction> single;
+      std::uint32_t hitLanes = 0;
+      ASSERT_TRUE(testing_support::packetIsEachRaysOwn(intersector, packet, single, hitLanes))
+          << "placement " << k << " packet " << p;
+      for (std::size_t i = 0; i < packet.size(); ++i) {
+        const Ray objectRay = object.worldFromObject.applyInverseToRay(packet[i]);
+        double best = infinity;
+        for (std::uint32_t t = 0; t < mesh->triangleCount(); ++t) {
+          MeshHit h;
+          if (mesh->intersectTriangle(t, objectRay, 0.0, best, h)) best = h.hit.t;
+        }
+        const bool alone = (hitLanes >> i & 1u) != 0;
+        ASSERT_EQ(alone, best < infinity) << "placement " << k << " packet " << p << " ray " << i;
+        if (!alone) continue;
+        ++hits;
+        ASSERT_EQ(single[i].t, best) << "placement " << k << " packet " << p << " ray " << i;
+      }
+      ++packets;
+    }
+  }
+  EXPECT_GT(hits, packets * 4);
+}
 
 }  // namespace
 }  // namespace hillray::hard_cases
