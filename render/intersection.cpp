@@ -67,6 +67,12 @@ union UnsetRays {
   Ray rays[SceneIntersector::packetCapacity];
 };
 
+// A packet's shape hits, left unset as the rays are.
+union UnsetShapeHits {
+  UnsetShapeHits() {}
+  ShapeHit hits[SceneIntersector::packetCapacity];
+};
+
 bool opaque(const SceneObject& object) {
   if (object.material.transparency != 0.0) return false;
   for (const SceneObject& operand : object.operands)
@@ -203,6 +209,71 @@ std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const R
 
 std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
                                                 std::span<SurfaceInteraction> interactions) const {
+  return intersectPacketBy(rays, interactions, false,
+                           [&](const RayPacketBoxTest& packet, double* limits, std::uint32_t all, auto&& test) {
+                             bvh_.traversePacket(packet, limits, all, test);
+                           });
+}
+
+std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
+                                                std::span<SurfaceInteraction> interactions,
+                                                const CameraCandidates& candidates) const {
+  if (!candidates.usable) return intersectPacket(rays, interactions);
+  if (candidates.count == 0) return 0;
+  return intersectPacketBy(rays, interactions, true,
+                           [&](const RayPacketBoxTest&, double*, std::uint32_t all, auto&& test) {
+                             // Each object's own box is tested for every lane (boxMet false).
+                             for (int k = 0; k < candidates.count; ++k) test(candidates.entries[k], all, false);
+                           });
+}
+
+void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCandidates& candidates) const {
+  candidates.usable = false;
+  candidates.count = 0;
+  if (!region.bounded()) return;
+  const auto add = [&](std::uint32_t index) {
+    if (candidates.count == CameraCandidates::capacity) return false;
+    candidates.entries[candidates.count++] = index;
+    return true;
+  };
+  // ObjectBvh::traversePacket's order: the unbounded objects, then depth first, the near
+  // child first by the rays' signs along the node's axis.
+  for (const std::uint32_t index : bvh_.unbounded())
+    if (region.mayMeet(entries_[index].worldBounds) && !add(index)) return;
+  const std::vector<BvhNode>& nodes = bvh_.nodes();
+  if (!nodes.empty()) {
+    std::uint32_t stack[ObjectBvh::maxDepth + 1];
+    int top = 0;
+    std::uint32_t current = 0;
+    for (;;) {
+      const BvhNode& node = nodes[current];
+      if (region.mayMeet(node.bounds)) {
+        if (node.count > 0) {
+          for (std::uint32_t i = node.offset; i < node.offset + node.count; ++i) {
+            const std::uint32_t index = bvh_.order()[i];
+            if ((node.count == 1 || region.mayMeet(entries_[index].worldBounds)) && !add(index)) return;
+          }
+        } else if (region.negative(node.axis)) {
+          stack[top++] = current + 1;
+          current = node.offset;
+          continue;
+        } else {
+          stack[top++] = node.offset;
+          current = current + 1;
+          continue;
+        }
+      }
+      if (top == 0) break;
+      current = stack[--top];
+    }
+  }
+  candidates.usable = true;
+}
+
+template <typename Walk>
+std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
+                                                  std::span<SurfaceInteraction> interactions, bool cameraRays,
+                                                  Walk&& walk) const {
   const int count = int(rays.size());
   std::uint32_t found = 0;
   if (count == 0) return 0;
@@ -212,14 +283,18 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
       if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
     return found;
   }
-  const WorldRayLanes lanes(rays.data(), count);
+  const WorldRayLanes lanes = cameraRays ? WorldRayLanes(rays.data(), count, WorldRayLanes::SharedExactOrigin{})
+                                         : WorldRayLanes(rays.data(), count);
   Nearest nearest[packetCapacity];
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
   UnsetRays unsetRays;
   Ray* const objectRays = unsetRays.rays;
-  ShapeHit shapeHits[packetCapacity];
+  // Left unset too: a lane's slot is written by the shape before it is read (setting up the
+  // 16 slots was a memset of 1.6 KB a packet, 0.6 % of the held-out trace).
+  UnsetShapeHits unsetHits;
+  ShapeHit* const shapeHits = unsetHits.hits;
   // The lanes whose nearest hit so far is still in shapeHits (nearest[i].hit.hit not yet
   // copied from it): copied before the slots are next written, or at the end.
   // Copying right after the shape's test read the hit back while its stores were in flight,
@@ -232,7 +307,7 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
     }
     inSlot &= ~lanes;
   };
-  bvh_.traversePacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
+  walk(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
     const Entry& entry = entries_[index];
     if (entry.csg >= 0) {
       for (std::uint32_t left = met; left != 0; left &= left - 1) {
