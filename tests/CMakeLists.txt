@@ -30,6 +30,7 @@ add_dependencies(hillray_tests hillray fuzz_dictionaries hillray_editor_files_ge
 foreach(abi 1 2)
   add_library(hillray_test_module_v${abi} MODULE platform/modules/test_module.cpp)
   target_compile_definitions(hillray_test_module_v${abi} PRIVATE TEST_MODULE_ABI=${abi})
+  target_include_directories(hillray_test_module_v${abi} PRIVATE ${HILLRAY_INCLUDE_ROOT})
   set_target_properties(hillray_test_module_v${abi} PROPERTIES CXX_VISIBILITY_PRESET hidden)
   add_dependencies(hillray_tests hillray_test_module_v${abi})
 endforeach()

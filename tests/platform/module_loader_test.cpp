@@ -3,6 +3,8 @@
 // version) is closed again and named in the error; the module taken stays open.
 #include "platform/module_loader.hpp"
 
+#include "tests/platform/modules/test_module.hpp"
+
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
@@ -12,11 +14,6 @@
 
 namespace hillray::platform {
 namespace {
-
-struct HillrayTestModule {
-  unsigned abi;
-  int (*answer)();
-};
 
 constexpr const char* kVariable = "HILLRAY_TEST_MODULE_PATH";
 

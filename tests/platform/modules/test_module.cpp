@@ -1,10 +1,7 @@
 // A module for the module loader's tests (tests/platform/module_loader_test.cpp), built twice:
 // with interface version 1 and with 2 (TEST_MODULE_ABI), each exporting `hillray_test_module`.
 
-struct HillrayTestModule {
-  unsigned abi;
-  int (*answer)();
-};
+#include "tests/platform/modules/test_module.hpp"
 
 namespace {
 int answer() { return 42; }
