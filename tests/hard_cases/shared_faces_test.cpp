@@ -114,6 +114,19 @@ void turnObject(SceneObject& object, const Transform& turn) {
 
 class SharedFaces : public ::testing::TestWithParam<SeamPair> {};
 
+// A ray along a line in the seam's plane (spanned by the unit vectors a and b, through the
+// origin) through a point within 0.6 of the origin, at any angle, from 5 before that point to 5
+// past it; taken through `turn`.
+Ray rayAlongTheSeam(const Vec3& a, const Vec3& b, const Transform& turn, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const double angle = M_PI * uniform(random);
+  const Vec3 along = std::cos(angle) * a + std::sin(angle) * b;
+  const Point3 through = 0.6 * uniform(random) * (std::cos(angle) * b - std::sin(angle) * a);
+  const Point3 from = turn.applyToPoint(through - 5.0 * along);
+  const Point3 to = turn.applyToPoint(through + 5.0 * along);
+  return Ray{from, to - from};
+}
+
 TEST_P(SharedFaces, LetNoRayThroughTheSeam) {
   const SeamPair& pair = GetParam();
   std::mt19937_64 random(41);
@@ -133,13 +146,7 @@ TEST_P(SharedFaces, LetNoRayThroughTheSeam) {
     const Scene scene = sceneOf(solids);
     const SceneIntersector intersector(scene);
     for (int i = 0; i < 400; ++i) {
-      // A line in the seam's plane through a point within 0.6 of its centre, at any angle.
-      const double angle = M_PI * uniform(random);
-      const Vec3 along = std::cos(angle) * a + std::sin(angle) * b;
-      const Point3 through = 0.6 * uniform(random) * (std::cos(angle) * b - std::sin(angle) * a);
-      const Point3 from = turn.applyToPoint(through - 5.0 * along);
-      const Point3 to = turn.applyToPoint(through + 5.0 * along);
-      const Ray ray{from, to - from};
+      const Ray ray = rayAlongTheSeam(a, b, turn, random);
       ++rays;
       if (!intersector.occluded(ray, 1.0)) ++slipped;
       SurfaceInteraction hit;
@@ -180,12 +187,7 @@ TEST(SharedFacesFarOut, MeshesLetNoRayThroughTheSeamAloneOrInPackets) {
       const SceneIntersector intersector(scene);
       std::vector<Ray> packet;
       for (int i = 0; i < 320; ++i) {
-        const double angle = M_PI * uniform(random);
-        const Vec3 along = std::cos(angle) * a + std::sin(angle) * b;
-        const Point3 through = 0.6 * uniform(random) * (std::cos(angle) * b - std::sin(angle) * a);
-        const Point3 from = turn.applyToPoint(through - 5.0 * along);
-        const Point3 to = turn.applyToPoint(through + 5.0 * along);
-        const Ray ray{from, to - from};
+        const Ray ray = rayAlongTheSeam(a, b, turn, random);
         ++rays;
         if (!intersector.occluded(ray, 1.0)) ++slipped;
         SurfaceInteraction hit;

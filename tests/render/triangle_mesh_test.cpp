@@ -678,6 +678,32 @@ TEST(TriangleMesh, PacketsGiveEachRayItsOwnHitBitForBit) {
   expectPacketsAsSingleRays(pastRange, rng, 300, "past Embree's range", 30.0);
 }
 
+// n rays from `eye`, each with error bound `error` (per coordinate; its direction's error
+// error / size), aimed just outside a random triangle of the mesh: across an edge midpoint or
+// beyond a corner, by a fraction of the bound, so that it meets the triangle only because the
+// test closes it under that bound; every fourth ray beyond the bound (it meets the triangle
+// only if its error bound is wrongly large).
+std::vector<Ray> raysJustOutsideTriangles(const TriangleMesh& mesh, std::mt19937_64& rng, int n,
+                                          const Point3& eye, double error, double size) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.triangleCount() - 1);
+  std::vector<Ray> rays;
+  for (int i = 0; i < n; ++i) {
+    const MeshData::Triangle& t = mesh.triangles()[pick(rng)];
+    const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1]]),
+        p2(mesh.positions()[t.vertex[2]]);
+    const Vec3 centroid = (p0 + p1 + p2) / 3.0;
+    const Vec3 edge = i % 2 == 0 ? 0.5 * (p0 + p1) : p0;
+    const Vec3 outward = glm::normalize(edge - centroid);
+    const double beside = i % 4 == 3 ? 4.0 + u(rng) : 0.05 + 0.5 * (u(rng) + 1.0);
+    Ray ray{eye, edge + outward * (error * beside) - eye};
+    ray.originError = Vec3(error);
+    ray.directionError = Vec3(error / size);
+    rays.push_back(ray);
+  }
+  return rays;
+}
+
 // Packets whose rays share one origin, each ray with an error bound (an object-space ray: the
 // set-ups share the origin's terms and the closing slack's far corner, triangle_mesh.cpp), aimed
 // just outside a soup triangle's edge or corner, within the bound: such a ray meets the triangle
@@ -688,7 +714,6 @@ TEST(TriangleMesh, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
   const Bounds3 box = mesh.objectBounds();
   const double size = glm::length(box.upper - box.lower);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_int_distribution<std::size_t> pick(0, mesh.triangleCount() - 1);
   long hits = 0, closedOnly = 0, clear = 0;
   for (int p = 0; p < 400; ++p) {
     const int n = 2 + p % 15;
@@ -696,24 +721,7 @@ TEST(TriangleMesh, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
     // 1e-14 to 1e-8 sizes: far more than a transform's rounding, far less than Embree's margin
     // (2^-18 of the scene's size, embree_bvh.hpp: a ray's own bound must stay well inside it).
     const double error = size * std::pow(10.0, -14.0 + 3.0 * (u(rng) + 1.0));
-    std::vector<Ray> rays;
-    for (int i = 0; i < n; ++i) {
-      const MeshData::Triangle& t = mesh.triangles()[pick(rng)];
-      const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1]]),
-          p2(mesh.positions()[t.vertex[2]]);
-      // Outside the triangle, across an edge midpoint or beyond a corner, by a fraction of the bound.
-      const Vec3 centroid = (p0 + p1 + p2) / 3.0;
-      const Vec3 edge = i % 2 == 0 ? 0.5 * (p0 + p1) : p0;
-      const Vec3 outward = glm::normalize(edge - centroid);
-      // (Every fourth ray beyond the bound: it meets the triangle only if its error bound is
-      // wrongly large.)
-      const double beside = i % 4 == 3 ? 4.0 + u(rng) : 0.05 + 0.5 * (u(rng) + 1.0);
-      const Vec3 aim = edge + outward * (error * beside);
-      Ray ray{eye, aim - eye};
-      ray.originError = Vec3(error);
-      ray.directionError = Vec3(error / size);
-      rays.push_back(ray);
-    }
+    const std::vector<Ray> rays = raysJustOutsideTriangles(mesh, rng, n, eye, error, size);
     std::vector<double> tMax(std::size_t(n), infinity);
     const std::uint32_t lanes = (1u << n) - 1u;
     std::vector<ShapeHit> viaPacket{std::size_t(n)};
@@ -753,28 +761,13 @@ TEST(TriangleMesh, RaysWithErrorBoundsBeyondTheMarginLoseNoClosedHit) {
   const double size = glm::length(box.upper - box.lower);
   const double margin = mesh.accelerator().margin();
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_int_distribution<std::size_t> pick(0, mesh.triangleCount() - 1);
   long hits = 0, closedOnly = 0, clear = 0, beyondMargin = 0;
   for (int p = 0; p < 300; ++p) {
     const int n = 2 + p % 15;
     const Point3 eye = box.centre() + 1.5 * size * Vec3(u(rng), u(rng), u(rng));
     const double error = size * std::pow(10.0, -6.0 + 1.5 * (u(rng) + 1.0));
     beyondMargin += error > 0.125 * margin;
-    std::vector<Ray> rays;
-    for (int i = 0; i < n; ++i) {
-      const MeshData::Triangle& t = mesh.triangles()[pick(rng)];
-      const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1]]),
-          p2(mesh.positions()[t.vertex[2]]);
-      const Vec3 centroid = (p0 + p1 + p2) / 3.0;
-      const Vec3 edge = i % 2 == 0 ? 0.5 * (p0 + p1) : p0;
-      const Vec3 outward = glm::normalize(edge - centroid);
-      const double beside = i % 4 == 3 ? 4.0 + u(rng) : 0.05 + 0.5 * (u(rng) + 1.0);
-      const Vec3 aim = edge + outward * (error * beside);
-      Ray ray{eye, aim - eye};
-      ray.originError = Vec3(error);
-      ray.directionError = Vec3(error / size);
-      rays.push_back(ray);
-    }
+    const std::vector<Ray> rays = raysJustOutsideTriangles(mesh, rng, n, eye, error, size);
     std::vector<double> tMax(std::size_t(n), infinity);
     const std::uint32_t lanes = (1u << n) - 1u;
     std::vector<ShapeHit> viaPacket{std::size_t(n)};
