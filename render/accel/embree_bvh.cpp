@@ -13,6 +13,7 @@
 #include <cstring>
 #include <immintrin.h>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <utility>
 
@@ -157,6 +158,10 @@ struct EmbreeBvh::Query {
 // into `queries` of its own.
 struct EmbreeBvh::Context : RTCIntersectContext {
   Query* queries = nullptr;
+  // A packet's exact tests, all of a callback's valid slots in one call (tMin: the packet's);
+  // null for a lone ray, whose query's own test is asked.
+  const PrimitivePacketTest* packet = nullptr;
+  double tMin = 0.0;
   const std::vector<std::uint32_t>* inside = nullptr;  // EmbreeBvh::inside_
   double margin = 0.0;
 };
@@ -168,9 +173,61 @@ using Context = EmbreeBvh::Context;
 
 // Called with one ray (rtcIntersect1) or several slots of a packet, those of `valid`: each
 // valid slot's own query is offered the primitive (embree_bvh.hpp, "Packets").
+// A packet's valid slots, from `first` on, up to PrimitivePacketTest::maxLanes of them: their
+// lanes (the queries' indices) and slots. Returns how many; `next` is the slot after them.
+unsigned validSlots(RTCRayN* rays, const int* valid, unsigned n, unsigned first, unsigned& next,
+                    unsigned* lanes, unsigned* slots) {
+  unsigned count = 0;
+  unsigned k = first;
+  for (; k < n && count < PrimitivePacketTest::maxLanes; ++k) {
+    if (valid[k] == 0) continue;
+    lanes[count] = RTCRayN_id(rays, n, k);
+    slots[count++] = k;
+  }
+  next = k;
+  return count;
+}
+
+// A packet's callback: its valid slots' queries through the packet's exact tests in one call
+// each run of up to maxLanes, each lane with its own limit, and each lane's hit kept as
+// Query::offer keeps it (the same comparisons on the same values).
+void intersectPrimitiveLanes(const Context& context, const RTCIntersectFunctionNArguments* args,
+                             std::uint32_t primitive) {
+  RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+  unsigned lanes[PrimitivePacketTest::maxLanes], slots[PrimitivePacketTest::maxLanes];
+  double limit[PrimitivePacketTest::maxLanes], t[PrimitivePacketTest::maxLanes];
+  std::uint32_t id[PrimitivePacketTest::maxLanes];
+  for (unsigned next = 0; next < args->N;) {
+    const unsigned count = validSlots(rays, args->valid, args->N, next, next, lanes, slots);
+    if (count == 0) continue;
+    std::uint32_t include = 0;
+    for (unsigned k = 0; k < count; ++k) {
+      const Query& query = context.queries[lanes[k]];
+      limit[k] = query.best.found ? query.best.t : query.tMax;
+      include |= std::uint32_t(query.best.found) << k;
+    }
+    const std::uint32_t found = context.packet->test(primitive, lanes, count, context.tMin, limit, include, t, id);
+    for (std::uint32_t left = found; left != 0; left &= left - 1) {
+      const unsigned k = unsigned(std::countr_zero(left));
+      Query& query = context.queries[lanes[k]];
+      if (!query.better(t[k], id[k])) continue;
+      query.best = EmbreeBvh::Nearest{true, primitive, id[k], t[k]};
+      query.sFar = std::min(query.sFar, roundUp((query.best.t - query.t0) * query.length + 2.0 * context.margin));
+      RTCRayN_tfar(rays, args->N, slots[k]) = query.sFar;
+      RTCHitN_geomID(hits, args->N, slots[k]) = args->geomID;
+      RTCHitN_primID(hits, args->N, slots[k]) = args->primID;
+    }
+  }
+}
+
 void intersectPrimitive(const RTCIntersectFunctionNArguments* args) noexcept {
   const Context& context = *static_cast<const Context*>(args->context);
   const std::uint32_t primitive = ownersPrimitive(*context.inside, args->primID);
+  if (context.packet != nullptr) {
+    intersectPrimitiveLanes(context, args, primitive);
+    return;
+  }
   RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
   for (unsigned k = 0; k < args->N; ++k) {
@@ -187,6 +244,23 @@ void intersectPrimitive(const RTCIntersectFunctionNArguments* args) noexcept {
 void occludedPrimitive(const RTCOccludedFunctionNArguments* args) noexcept {
   const Context& context = *static_cast<const Context*>(args->context);
   const std::uint32_t primitive = ownersPrimitive(*context.inside, args->primID);
+  if (context.packet != nullptr) {
+    // A packet's valid slots through its exact tests in one call (intersectPrimitiveLanes).
+    unsigned lanes[PrimitivePacketTest::maxLanes], slots[PrimitivePacketTest::maxLanes];
+    double tMax[PrimitivePacketTest::maxLanes];
+    for (unsigned next = 0; next < args->N;) {
+      const unsigned count = validSlots(args->ray, args->valid, args->N, next, next, lanes, slots);
+      if (count == 0) continue;
+      for (unsigned k = 0; k < count; ++k) tMax[k] = context.queries[lanes[k]].tMax;
+      const std::uint32_t blocked = context.packet->any(primitive, lanes, count, context.tMin, tMax);
+      for (std::uint32_t left = blocked; left != 0; left &= left - 1) {
+        const unsigned k = unsigned(std::countr_zero(left));
+        context.queries[lanes[k]].best.found = true;
+        RTCRayN_tfar(args->ray, args->N, slots[k]) = -floatInfinity;  // Embree's "occluded"
+      }
+    }
+    return;
+  }
   for (unsigned k = 0; k < args->N; ++k) {
     if (args->valid[k] == 0) continue;
     Query& query = context.queries[RTCRayN_id(args->ray, args->N, k)];
@@ -243,6 +317,25 @@ void setSlot(Packet& packet, unsigned k, const float origin[3], const float dire
   packet.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
   packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
 }
+
+// One lane of a packet's exact tests as a PrimitiveTest, for begin's and beginAny's offers
+// outside Embree (the primitives past embreeRange, a ray tested against every primitive).
+class LaneTest final : public PrimitiveTest {
+ public:
+  LaneTest(const PrimitivePacketTest& packet, unsigned lane) : packet_(&packet), lane_(lane) {}
+
+  bool test(std::uint32_t primitive, double tMin, double tMax, bool includeTMax, double& t,
+            std::uint32_t& id) const override {
+    return packet_->test(primitive, &lane_, 1, tMin, &tMax, includeTMax ? 1u : 0u, &t, &id) != 0;
+  }
+  bool any(std::uint32_t primitive, double tMin, double tMax) const override {
+    return packet_->any(primitive, &lane_, 1, tMin, &tMax) != 0;
+  }
+
+ private:
+  const PrimitivePacketTest* packet_;
+  unsigned lane_;
+};
 
 }  // namespace
 
@@ -541,9 +634,10 @@ EmbreeBvh::Nearest EmbreeBvh::nearest(const Ray& ray, double tMin, double tMax,
 
 std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
                                        std::span<const double> tMax, std::uint32_t lanes,
-                                       std::span<const PrimitiveTest* const> tests,
+                                       const PrimitivePacketTest& test,
                                        std::span<Nearest> out) const {
   UnsetLanes<Query, 32> queries;  // set by begin (beginAny) for the lanes asked
+  UnsetLanes<LaneTest, 32> tests;  // the lanes asked only
   UnsetLanes<FloatRay, 32> copies;
   unsigned traced[32];  // the lanes that go through Embree
   unsigned count = 0;
@@ -552,7 +646,8 @@ std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const unsigned i = unsigned(std::countr_zero(left));
     const Copy* copy = (premade >> i & 1) != 0 ? &made[i] : nullptr;  // else begin makes it
-    if (begin(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i], copy)) traced[count++] = i;
+    const LaneTest& laneTest = *std::construct_at(&tests[i], test, i);  // (it has a vtable)
+    if (begin(rays[i], tMin, tMax[i], laneTest, queries[i], copies[i], copy)) traced[count++] = i;
   }
   Context context;
   rtcInitIntersectContext(&context);
@@ -563,6 +658,8 @@ std::uint32_t EmbreeBvh::nearestPacket(std::span<const Ray> rays, double tMin,
   // packets took 6 % less time (mesh_render_bench, docs/tracing-speed.md).
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   context.queries = queries.lanes;
+  context.packet = &test;
+  context.tMin = tMin;
   context.inside = &inside_;
   context.margin = margin_;
   // Packets of 4, 8 or 16 as many as there are; a lone ray as nearest() traces it. Slots past
@@ -643,8 +740,9 @@ bool EmbreeBvh::any(const Ray& ray, double tMin, double tMax, const PrimitiveTes
 }
 
 std::uint32_t EmbreeBvh::anyPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                                   std::uint32_t lanes, std::span<const PrimitiveTest* const> tests) const {
+                                   std::uint32_t lanes, const PrimitivePacketTest& test) const {
   UnsetLanes<Query, 32> queries;  // set by begin (beginAny) for the lanes asked
+  UnsetLanes<LaneTest, 32> tests;  // the lanes asked only
   UnsetLanes<FloatRay, 32> copies;
   unsigned traced[32];  // the lanes that go through Embree
   unsigned count = 0;
@@ -654,7 +752,8 @@ std::uint32_t EmbreeBvh::anyPacket(std::span<const Ray> rays, double tMin, std::
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const unsigned i = unsigned(std::countr_zero(left));
     const Copy* copy = (premade >> i & 1) != 0 ? &made[i] : nullptr;  // else beginAny makes it
-    switch (beginAny(rays[i], tMin, tMax[i], *tests[i], queries[i], copies[i], copy)) {
+    const LaneTest& laneTest = *std::construct_at(&tests[i], test, i);  // (it has a vtable)
+    switch (beginAny(rays[i], tMin, tMax[i], laneTest, queries[i], copies[i], copy)) {
       case AnyStart::blocked: blocked |= 1u << i; break;
       case AnyStart::clear: break;
       case AnyStart::traced: traced[count++] = i; break;
@@ -664,6 +763,8 @@ std::uint32_t EmbreeBvh::anyPacket(std::span<const Ray> rays, double tMin, std::
   Context context;
   rtcInitIntersectContext(&context);  // incoherent, as nearestPacket's
   context.queries = queries.lanes;
+  context.packet = &test;
+  context.tMin = tMin;
   context.inside = &inside_;
   context.margin = margin_;
   // Packets of 4, 8 or 16 as many as there are, slots past the rays invalid (nearestPacket);

@@ -27,7 +27,9 @@
 // hit, its float copy's start, scale and far limit), found from its slot in Embree's packet by
 // the ray id it carries; Embree's packet traversal hands the callback several slots at once,
 // and each valid slot is offered the primitive for its own ray alone, its far limit lowered
-// by its own hits alone, exactly as nearest() does for that ray. So every step of the argument
+// by its own hits alone, exactly as nearest() does for that ray (the valid slots of one
+// callback go to the exact tests in one call, PrimitivePacketTest, each lane with its own
+// limit and answered by its own test: the same offers, only not one call each). So every step of the argument
 // above holds lane by lane: the lane's float copy is made by the same code from the same ray,
 // tMin and tMax, so it is the one nearest() would trace; Embree's packet traversal is a float
 // traversal of that copy with box tests of the same accuracy (at most 8 u (S + L), the bound
@@ -119,6 +121,31 @@ class PrimitiveTest {
   ~PrimitiveTest() = default;
 };
 
+// The exact tests of a packet's rays taken together (nearestPacket, anyPacket): Embree's
+// packet traversal offers a primitive to several lanes in one callback, and all of them are
+// handed over in one call here, where each lane through its own PrimitiveTest cost three
+// virtual calls a lane (about 5 % of a mesh render with the loops round them). Lane by lane,
+// the answers are those of the lane's own exact test: no lane's answer depends on the others.
+class PrimitivePacketTest {
+ public:
+  static constexpr unsigned maxLanes = 16;  // count <= maxLanes
+
+  // For k < count, lane lanes[k]: its exact nearest hit in `primitive` with tMin < t <
+  // limit[k] (limit[k] included when bit k of `includeLimit` is set: a hit at the best t so
+  // far may still win on its id), its t into t[k] and its id into id[k], and bit k of the
+  // answer set; t[k] and id[k] of lanes without a hit are left alone.
+  virtual std::uint32_t test(std::uint32_t primitive, const unsigned* lanes, unsigned count, double tMin,
+                             const double* limit, std::uint32_t includeLimit, double* t,
+                             std::uint32_t* id) const = 0;
+  // For k < count: bit k when lane lanes[k] has any exact hit in `primitive` with tMin < t <
+  // tMax[k].
+  virtual std::uint32_t any(std::uint32_t primitive, const unsigned* lanes, unsigned count, double tMin,
+                            const double* tMax) const = 0;
+
+ protected:
+  ~PrimitivePacketTest() = default;
+};
+
 class EmbreeBvh {
  public:
   static constexpr double marginScale = 0x1p-18;  // margin = marginScale (S + L)
@@ -148,17 +175,17 @@ class EmbreeBvh {
 
   // The nearest hits of the rays of `lanes` (bit i: rays[i], i < 32), traced through Embree
   // as packets of up to packetWidth (the file comment): out[i] is, bit for bit, what
-  // nearest(rays[i], tMin, tMax[i], *tests[i]) gives; the other entries of `out` are left
-  // alone. Returns the lanes found.
+  // nearest(rays[i], tMin, tMax[i], lane i of `test`) gives; the other entries of `out` are
+  // left alone. Returns the lanes found.
   static constexpr int packetWidth = 16;
   std::uint32_t nearestPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                              std::uint32_t lanes, std::span<const PrimitiveTest* const> tests,
+                              std::uint32_t lanes, const PrimitivePacketTest& test,
                               std::span<Nearest> out) const;
   // Whether each ray of `lanes` has any exact hit, traced through Embree as occlusion packets
   // of up to packetWidth (the file comment): bit i of the answer is any(rays[i], tMin,
-  // tMax[i], *tests[i]).
+  // tMax[i], lane i of `test`).
   std::uint32_t anyPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                          std::uint32_t lanes, std::span<const PrimitiveTest* const> tests) const;
+                          std::uint32_t lanes, const PrimitivePacketTest& test) const;
 
   std::size_t size() const { return count_; }
   double margin() const { return margin_; }

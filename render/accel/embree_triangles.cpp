@@ -149,6 +149,32 @@ class GroupTest final : public PrimitiveTest {
   const ExactTriangleTest* exact_ = nullptr;
 };
 
+// A packet's groups through the owner's exact tests of all the lanes of a callback at once;
+// each lane's limit as GroupTest makes it.
+class GroupPacketTest final : public PrimitivePacketTest {
+ public:
+  GroupPacketTest(const std::vector<std::uint32_t>& starts, const ExactTrianglePacketTest& exact)
+      : starts_(&starts), exact_(&exact) {}
+
+  std::uint32_t test(std::uint32_t group, const unsigned* lanes, unsigned count, double tMin,
+                     const double* limit, std::uint32_t includeLimit, double* t,
+                     std::uint32_t* id) const override {
+    double tMax[maxLanes];
+    for (unsigned k = 0; k < count; ++k)
+      tMax[k] = (includeLimit >> k & 1) != 0 ? std::nextafter(limit[k], infinity) : limit[k];
+    return exact_->nearest((*starts_)[group], (*starts_)[group + 1], lanes, count, tMin, tMax, t, id);
+  }
+
+  std::uint32_t any(std::uint32_t group, const unsigned* lanes, unsigned count, double tMin,
+                    const double* tMax) const override {
+    return exact_->any((*starts_)[group], (*starts_)[group + 1], lanes, count, tMin, tMax);
+  }
+
+ private:
+  const std::vector<std::uint32_t>* starts_;
+  const ExactTrianglePacketTest* exact_;
+};
+
 }  // namespace
 
 EmbreeTriangles::EmbreeTriangles(const TriangleArrays& triangles, std::vector<std::uint32_t> starts)
@@ -175,18 +201,11 @@ EmbreeTriangles::Nearest EmbreeTriangles::nearest(const Ray& ray, double tMin, d
 
 std::uint32_t EmbreeTriangles::nearestPacket(std::span<const Ray> rays, double tMin,
                                              std::span<const double> tMax, std::uint32_t lanes,
-                                             std::span<const ExactTriangleTest* const> exact,
+                                             const ExactTrianglePacketTest& exact,
                                              std::span<Nearest> out) const {
-  UnsetLanes<GroupTest, 32> groups;  // the lanes asked only
-  const PrimitiveTest* tests[32];
-  UnsetLanes<EmbreeBvh::Nearest, 32> hits;
-  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
-    const int i = std::countr_zero(left);
-    std::construct_at(&groups[std::size_t(i)], starts_, *exact[std::size_t(i)]);  // (it has a vtable)
-    tests[i] = &groups[i];
-  }
-  const std::size_t n = rays.size();
-  const std::uint32_t found = bvh_.nearestPacket(rays, tMin, tMax, lanes, std::span(tests, n), std::span(hits.lanes, n));
+  UnsetLanes<EmbreeBvh::Nearest, 32> hits;  // the lanes found only
+  const std::uint32_t found =
+      bvh_.nearestPacket(rays, tMin, tMax, lanes, GroupPacketTest(starts_, exact), std::span(hits.lanes, rays.size()));
   for (std::uint32_t left = found; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     out[std::size_t(i)] = Nearest{true, hits[i].id, hits[i].t};
@@ -196,15 +215,8 @@ std::uint32_t EmbreeTriangles::nearestPacket(std::span<const Ray> rays, double t
 
 std::uint32_t EmbreeTriangles::anyPacket(std::span<const Ray> rays, double tMin,
                                          std::span<const double> tMax, std::uint32_t lanes,
-                                         std::span<const ExactTriangleTest* const> exact) const {
-  UnsetLanes<GroupTest, 32> groups;  // the lanes asked only
-  const PrimitiveTest* tests[32];
-  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
-    const int i = std::countr_zero(left);
-    std::construct_at(&groups[std::size_t(i)], starts_, *exact[std::size_t(i)]);  // (it has a vtable)
-    tests[i] = &groups[i];
-  }
-  return bvh_.anyPacket(rays, tMin, tMax, lanes, std::span(tests, rays.size()));
+                                         const ExactTrianglePacketTest& exact) const {
+  return bvh_.anyPacket(rays, tMin, tMax, lanes, GroupPacketTest(starts_, exact));
 }
 
 bool EmbreeTriangles::any(const Ray& ray, double tMin, double tMax,

@@ -35,6 +35,26 @@ class ExactTriangleTest {
   ~ExactTriangleTest() = default;
 };
 
+// The exact tests of a packet's rays taken together (EmbreeTriangles::nearestPacket,
+// anyPacket): one call for all the lanes Embree offers a group to at once. Lane by lane the
+// answers of that lane's own ExactTriangleTest.
+class ExactTrianglePacketTest {
+ public:
+  // For k < count (at most PrimitivePacketTest::maxLanes), lane lanes[k]: its exact test of
+  // the triangles [first, end): the nearest hit with tMin < t < tMax[k], its t into t[k] and
+  // triangle into triangle[k] (of equal t the lowest index), and bit k of the answer set;
+  // the entries of lanes without a hit are left alone.
+  virtual std::uint32_t nearest(std::uint32_t first, std::uint32_t end, const unsigned* lanes, unsigned count,
+                                double tMin, const double* tMax, double* t,
+                                std::uint32_t* triangle) const = 0;
+  // For k < count: bit k when lane lanes[k] has a hit in them with tMin < t < tMax[k].
+  virtual std::uint32_t any(std::uint32_t first, std::uint32_t end, const unsigned* lanes, unsigned count,
+                            double tMin, const double* tMax) const = 0;
+
+ protected:
+  ~ExactTrianglePacketTest() = default;
+};
+
 // The shared arrays Embree's groups refer to: vertex i at positions[3i..3i+2]; triangle j's
 // corner indices the first 3 uint32 at indices + j * indexStride bytes.
 struct TriangleArrays {
@@ -76,16 +96,16 @@ class EmbreeTriangles {
   Nearest nearest(const Ray& ray, double tMin, double tMax, const ExactTriangleTest& exact) const;
   // Whether there is any exact hit with tMin < t < tMax.
   bool any(const Ray& ray, double tMin, double tMax, const ExactTriangleTest& exact) const;
-  // The nearest hits of the rays of `lanes` (bit i: rays[i], exact[i] its test), through
-  // Embree's packets (EmbreeBvh::nearestPacket): out[i] bit for bit nearest(rays[i], tMin,
-  // tMax[i], *exact[i]). Returns the lanes found.
+  // The nearest hits of the rays of `lanes` (bit i: rays[i], lane i of `exact` its test),
+  // through Embree's packets (EmbreeBvh::nearestPacket): out[i] bit for bit nearest(rays[i],
+  // tMin, tMax[i], that lane's own test). Returns the lanes found.
   std::uint32_t nearestPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                              std::uint32_t lanes, std::span<const ExactTriangleTest* const> exact,
+                              std::uint32_t lanes, const ExactTrianglePacketTest& exact,
                               std::span<Nearest> out) const;
   // Whether each ray of `lanes` has any exact hit, through Embree's occlusion packets
-  // (EmbreeBvh::anyPacket): bit i is any(rays[i], tMin, tMax[i], *exact[i]).
+  // (EmbreeBvh::anyPacket): bit i is any(rays[i], tMin, tMax[i], that lane's own test).
   std::uint32_t anyPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
-                          std::uint32_t lanes, std::span<const ExactTriangleTest* const> exact) const;
+                          std::uint32_t lanes, const ExactTrianglePacketTest& exact) const;
 
   std::size_t groupCount() const { return bvh_.size(); }
   double margin() const { return bvh_.margin(); }

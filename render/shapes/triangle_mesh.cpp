@@ -429,6 +429,33 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   mutable Best best_;
 };
 
+// A packet's RayTests taken together: all the lanes Embree offers a group to in one callback
+// in one call (EmbreeTriangles' ExactTrianglePacketTest), each lane through its own RayTest
+// (called directly: RayTest is final), so each lane's answer is the one it gives alone.
+class TriangleMesh::PacketTest final : public ExactTrianglePacketTest {
+ public:
+  explicit PacketTest(const RayTest* tests) : tests_(tests) {}
+
+  std::uint32_t nearest(std::uint32_t first, std::uint32_t end, const unsigned* lanes, unsigned count,
+                        double tMin, const double* tMax, double* t, std::uint32_t* triangle) const override {
+    std::uint32_t found = 0;
+    for (unsigned k = 0; k < count; ++k)
+      if (tests_[lanes[k]].nearest(first, end, tMin, tMax[k], t[k], triangle[k])) found |= 1u << k;
+    return found;
+  }
+
+  std::uint32_t any(std::uint32_t first, std::uint32_t end, const unsigned* lanes, unsigned count,
+                    double tMin, const double* tMax) const override {
+    std::uint32_t blocked = 0;
+    for (unsigned k = 0; k < count; ++k)
+      if (tests_[lanes[k]].any(first, end, tMin, tMax[k])) blocked |= 1u << k;
+    return blocked;
+  }
+
+ private:
+  const RayTest* tests_;  // lane i's test at tests_[i] (made for the lanes traced)
+};
+
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const {
   if (ray.direction == Vec3(0.0)) return false;
   const RayTest test(*this, ray);
@@ -449,20 +476,18 @@ std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tM
   // Made for the lanes traced only (a test is a few hundred bytes: an array of optionals was
   // zeroed whole, 8 kB a packet).
   UnsetLanes<RayTest, 32> tests;
-  const ExactTriangleTest* exact[32];
   SharedRun shared;
   std::uint32_t traced = 0;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as intersect()
-    exact[i] = std::construct_at(&tests[std::size_t(i)], *this, rays[std::size_t(i)], &shared);
+    std::construct_at(&tests[std::size_t(i)], *this, rays[std::size_t(i)], &shared);
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
-  const std::size_t n = rays.size();
   UnsetLanes<EmbreeTriangles::Nearest, 32> nearest;  // the lanes found only
-  const std::uint32_t found =
-      embree_.nearestPacket(rays, tMin, tMax, traced, std::span(exact, n), std::span(nearest.lanes, n));
+  const std::uint32_t found = embree_.nearestPacket(rays, tMin, tMax, traced, PacketTest(tests.lanes),
+                                                    std::span(nearest.lanes, rays.size()));
   for (std::uint32_t left = found; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     const RayTest::Best& best = tests[std::size_t(i)].best();
@@ -485,17 +510,16 @@ bool TriangleMesh::occludes(const Ray& ray, double tMin, double tMax) const {
 std::uint32_t TriangleMesh::occludesPacket(std::span<const Ray> rays, double tMin,
                                            std::span<const double> tMax, std::uint32_t lanes) const {
   UnsetLanes<RayTest, 32> tests;  // made for the lanes traced only, as intersectPacket's
-  const ExactTriangleTest* exact[32];
   SharedRun shared;  // as intersectPacket's
   std::uint32_t traced = 0;
   for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     if (rays[std::size_t(i)].direction == Vec3(0.0)) continue;  // as occludes()
-    exact[i] = std::construct_at(&tests[std::size_t(i)], *this, rays[std::size_t(i)], &shared);
+    std::construct_at(&tests[std::size_t(i)], *this, rays[std::size_t(i)], &shared);
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
-  return embree_.anyPacket(rays, tMin, tMax, traced, std::span(exact, rays.size()));
+  return embree_.anyPacket(rays, tMin, tMax, traced, PacketTest(tests.lanes));
 }
 
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {

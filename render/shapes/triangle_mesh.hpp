@@ -89,6 +89,7 @@ class TriangleMesh final : public Shape {
   struct RayPrecomputation;
   struct SharedRun;
   class RayTest;
+  class PacketTest;
   bool testTriangle(std::uint32_t triangle, const RayPrecomputation& r, double tMin, double tMax,
                     double& t, double b[3]) const;
   static bool closedEdges(const RayPrecomputation& r, const Vec3 p[3], double e0, double e1, double e2);
