@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include <emmintrin.h>  // SSE2: part of every x86-64
+#include <immintrin.h>  // AVX, for mayPassTwo (chosen at run time)
 
 namespace hillray {
 namespace {
@@ -106,6 +107,73 @@ unsigned TriangleEdgeFilter::mayPass(const Corners& corners, unsigned count) con
                                     _mm_cmpgt_ps(e2, c));
   const unsigned rejected = unsigned(_mm_movemask_ps(_mm_and_ps(negative, positive)));
   return all & ~rejected;
+}
+
+namespace {
+
+// x's for ray a in the low half, y's for ray b in the high half.
+__attribute__((target("avx"))) inline __m256 both(float low, float high) {
+  return _mm256_setr_m128(_mm_set1_ps(low), _mm_set1_ps(high));
+}
+__attribute__((target("avx"))) inline __m256 both(const float* low, const float* high) {
+  return _mm256_setr_m128(_mm_load_ps(low), _mm_load_ps(high));
+}
+__attribute__((target("avx"))) inline __m256 magnitude(__m256 v) {
+  return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), v);
+}
+__attribute__((target("avx"))) inline __m256 edge(__m256 pxi, __m256 pyi, __m256 pxj, __m256 pyj) {
+  return _mm256_sub_ps(_mm256_mul_ps(pxi, pyj), _mm256_mul_ps(pyi, pxj));
+}
+
+}  // namespace
+
+// mayPass's operations, in its order, on eight lanes: triangle k for ray a in lane k, for ray
+// b in lane 4 + k. (The target attribute enables AVX for this function only, not FMA: nothing
+// is contracted. _CMP_LT_OQ and _CMP_GT_OQ give what _mm_cmplt_ps and _mm_cmpgt_ps give, a
+// NaN comparing false; _mm256_max_ps is _mm_max_ps lane by lane.)
+__attribute__((target("avx"))) void TriangleEdgeFilter::mayPassTwo(const Corners& corners, unsigned count,
+                                                                   const TriangleEdgeFilter& a,
+                                                                   const TriangleEdgeFilter& b,
+                                                                   unsigned& passA, unsigned& passB) {
+  const __m256 sx = both(a.sx_, b.sx_), sy = both(a.sy_, b.sy_);
+  const __m256 ox = both(a.origin_[0], b.origin_[0]), oy = both(a.origin_[1], b.origin_[1]),
+               oz = both(a.origin_[2], b.origin_[2]);
+  __m256 px[3], py[3];
+  for (int c = 0; c < 3; ++c) {
+    const float(&axis)[3][width] = corners.coordinate[c];
+    // Each ray's own permutation of the corners' axes.
+    const __m256 qx = _mm256_sub_ps(both(axis[a.axes_[0]], axis[b.axes_[0]]), ox);
+    const __m256 qy = _mm256_sub_ps(both(axis[a.axes_[1]], axis[b.axes_[1]]), oy);
+    const __m256 qz = _mm256_sub_ps(both(axis[a.axes_[2]], axis[b.axes_[2]]), oz);
+    px[c] = _mm256_add_ps(qx, _mm256_mul_ps(sx, qz));
+    py[c] = _mm256_add_ps(qy, _mm256_mul_ps(sy, qz));
+  }
+  const __m256 e0 = edge(px[1], py[1], px[2], py[2]), e1 = edge(px[2], py[2], px[0], py[0]),
+               e2 = edge(px[0], py[0], px[1], py[1]);
+
+  const __m256 x = _mm256_max_ps(_mm256_max_ps(magnitude(px[0]), magnitude(px[1])), magnitude(px[2]));
+  const __m256 y = _mm256_max_ps(_mm256_max_ps(magnitude(py[0]), magnitude(py[1])), magnitude(py[2]));
+  const __m256 twoU = _mm256_set1_ps(float(2.0 * floatRoundoff));
+  const __m256 errorOfQ = both(a.errorOfQ_, b.errorOfQ_);
+  const __m256 epsX = _mm256_add_ps(errorOfQ, _mm256_mul_ps(twoU, x));
+  const __m256 epsY = _mm256_add_ps(errorOfQ, _mm256_mul_ps(twoU, y));
+  const __m256 cross = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(x, epsY), _mm256_mul_ps(y, epsX)),
+                                     _mm256_mul_ps(epsX, epsY));
+  const __m256 bound = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(twoU, x), y), _mm256_add_ps(cross, cross));
+  const __m256 c = _mm256_mul_ps(_mm256_add_ps(bound, both(a.threshold_, b.threshold_)),
+                                 _mm256_set1_ps(float(1.0 + 0x1p-16)));
+  const __m256 minusC = _mm256_sub_ps(_mm256_setzero_ps(), c);
+
+  const __m256 negative = _mm256_or_ps(_mm256_or_ps(_mm256_cmp_ps(e0, minusC, _CMP_LT_OQ),
+                                                    _mm256_cmp_ps(e1, minusC, _CMP_LT_OQ)),
+                                       _mm256_cmp_ps(e2, minusC, _CMP_LT_OQ));
+  const __m256 positive = _mm256_or_ps(_mm256_or_ps(_mm256_cmp_ps(e0, c, _CMP_GT_OQ),
+                                                    _mm256_cmp_ps(e1, c, _CMP_GT_OQ)),
+                                       _mm256_cmp_ps(e2, c, _CMP_GT_OQ));
+  const unsigned rejected = unsigned(_mm256_movemask_ps(_mm256_and_ps(negative, positive)));
+  const unsigned all = (1u << count) - 1u;
+  passA = all & ~(rejected & 0xfu);
+  passB = all & ~(rejected >> 4);
 }
 
 }  // namespace hillray

@@ -72,6 +72,14 @@ class TriangleEdgeFilter {
   unsigned mayPass(const float* positions, const void* corners, unsigned stride,
                    unsigned count) const;
 
+  // mayPass of two rays over the same corners at once, ray a's in the low half of an AVX
+  // register and b's in the high half (two rays of a packet offered the same run: Embree's
+  // packet traversal offers a run to several at a time): lane by lane the same float
+  // operations as mayPass, none fused, so passA and passB are the bits mayPass gives each.
+  // Both filters active; the processor runs AVX (processorHasAvx).
+  static void mayPassTwo(const Corners& corners, unsigned count, const TriangleEdgeFilter& a,
+                         const TriangleEdgeFilter& b, unsigned& passA, unsigned& passB);
+
   bool active() const { return active_; }
 
  private:

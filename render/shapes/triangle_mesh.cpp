@@ -1,5 +1,6 @@
 #include "render/shapes/triangle_mesh.hpp"
 
+#include "render/cpu_features.hpp"
 #include "render/float_error.hpp"
 #include "render/shapes/triangle_edge_filter.hpp"
 
@@ -371,8 +372,19 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
 
   bool nearest(std::uint32_t first, std::uint32_t end, double tMin, double tMax, double& t,
                std::uint32_t& triangle) const override {
+    return nearestAmong(candidates(first, end), first, tMin, tMax, t, triangle);
+  }
+
+  bool any(std::uint32_t first, std::uint32_t end, double tMin, double tMax) const override {
+    return anyAmong(candidates(first, end), first, tMin, tMax);
+  }
+
+  // nearest and any for the triangles first + k of the bits k of `candidates` (what
+  // candidates() gives, or the two-ray pre-test: PacketTest).
+  bool nearestAmong(unsigned candidates, std::uint32_t first, double tMin, double tMax, double& t,
+                    std::uint32_t& triangle) const {
     bool found = false;
-    for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
+    for (unsigned left = candidates; left != 0; left &= left - 1) {
       const std::uint32_t candidate = first + std::uint32_t(__builtin_ctz(left));
       double hitT, b[3];
       if (!mesh_->testTriangle(candidate, *pre_, tMin, tMax, hitT, b)) continue;
@@ -388,8 +400,8 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
     return found;
   }
 
-  bool any(std::uint32_t first, std::uint32_t end, double tMin, double tMax) const override {
-    for (unsigned left = candidates(first, end); left != 0; left &= left - 1) {
+  bool anyAmong(unsigned candidates, std::uint32_t first, double tMin, double tMax) const {
+    for (unsigned left = candidates; left != 0; left &= left - 1) {
       double t, b[3];
       if (mesh_->testTriangle(first + std::uint32_t(__builtin_ctz(left)), *pre_, tMin, tMax, t, b))
         return true;
@@ -405,23 +417,35 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
   };
   const Best& best() const { return best_; }
 
- private:
   // Bit k: triangle first + k is worth the exact test. The ray's set-up is made on the first
   // group Embree offers (many rays meet none).
   unsigned candidates(std::uint32_t first, std::uint32_t end) const {
     static_assert(EmbreeTriangles::groupSize <= TriangleEdgeFilter::width);
-    if (!pre_) pre_.emplace(*ray_, mesh_->largestCoordinate_, mesh_->bounds_);
-    const float* positions = &mesh_->positions_.data()->x;
-    if (shared_ == nullptr || !pre_->filter.active())
+    if (!readsSharedCorners()) {
+      const float* positions = &mesh_->positions_.data()->x;
       return pre_->filter.mayPass(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle), end - first);
+    }
+    return pre_->filter.mayPass(sharedCorners(first, end), end - first);
+  }
+  // Whether the pre-test reads the packet's shared corners (a packet's ray whose filter is
+  // active); makes the ray's set-up.
+  bool readsSharedCorners() const {
+    if (!pre_) pre_.emplace(*ray_, mesh_->largestCoordinate_, mesh_->bounds_);
+    return shared_ != nullptr && pre_->filter.active();
+  }
+  // The packet's shared corners of the run [first, end), gathered unless they are there.
+  const TriangleEdgeFilter::Corners& sharedCorners(std::uint32_t first, std::uint32_t end) const {
     if (shared_->first != first) {
-      TriangleEdgeFilter::gather(positions, &mesh_->triangles_[first], sizeof(MeshData::Triangle),
-                                 end - first, shared_->corners);
+      TriangleEdgeFilter::gather(&mesh_->positions_.data()->x, &mesh_->triangles_[first],
+                                 sizeof(MeshData::Triangle), end - first, shared_->corners);
       shared_->first = first;
     }
-    return pre_->filter.mayPass(shared_->corners, end - first);
+    return shared_->corners;
   }
+  // The ray's filter (after readsSharedCorners).
+  const TriangleEdgeFilter& filter() const { return pre_->filter; }
 
+ private:
   const TriangleMesh* mesh_ = nullptr;
   const Ray* ray_ = nullptr;
   SharedRun* shared_ = nullptr;
@@ -432,28 +456,56 @@ class TriangleMesh::RayTest final : public ExactTriangleTest {
 // A packet's RayTests taken together: all the lanes Embree offers a group to in one callback
 // in one call (EmbreeTriangles' ExactTrianglePacketTest), each lane through its own RayTest
 // (called directly: RayTest is final), so each lane's answer is the one it gives alone.
+// The pre-test goes two lanes at a time where both read the packet's shared corners
+// (TriangleEdgeFilter::mayPassTwo: the bits each lane's own pre-test gives).
 class TriangleMesh::PacketTest final : public ExactTrianglePacketTest {
  public:
-  explicit PacketTest(const RayTest* tests) : tests_(tests) {}
+  explicit PacketTest(const RayTest* tests) : tests_(tests), twoAtATime_(processorHasAvx()) {}
 
   std::uint32_t nearest(std::uint32_t first, std::uint32_t end, const unsigned* lanes, unsigned count,
                         double tMin, const double* tMax, double* t, std::uint32_t* triangle) const override {
+    unsigned candidates[PrimitivePacketTest::maxLanes];
+    candidatesOfLanes(first, end, lanes, count, candidates);
     std::uint32_t found = 0;
     for (unsigned k = 0; k < count; ++k)
-      if (tests_[lanes[k]].nearest(first, end, tMin, tMax[k], t[k], triangle[k])) found |= 1u << k;
+      if (tests_[lanes[k]].nearestAmong(candidates[k], first, tMin, tMax[k], t[k], triangle[k])) found |= 1u << k;
     return found;
   }
 
   std::uint32_t any(std::uint32_t first, std::uint32_t end, const unsigned* lanes, unsigned count,
                     double tMin, const double* tMax) const override {
+    unsigned candidates[PrimitivePacketTest::maxLanes];
+    candidatesOfLanes(first, end, lanes, count, candidates);
     std::uint32_t blocked = 0;
     for (unsigned k = 0; k < count; ++k)
-      if (tests_[lanes[k]].any(first, end, tMin, tMax[k])) blocked |= 1u << k;
+      if (tests_[lanes[k]].anyAmong(candidates[k], first, tMin, tMax[k])) blocked |= 1u << k;
     return blocked;
   }
 
  private:
+  // RayTest::candidates of each lane: pairs of lanes that read the shared corners through
+  // the two-ray pre-test, any other lane alone.
+  void candidatesOfLanes(std::uint32_t first, std::uint32_t end, const unsigned* lanes, unsigned count,
+                         unsigned* out) const {
+    const unsigned none = ~0u;
+    unsigned waiting = none;  // a lane for the two-ray pre-test, without its pair yet
+    for (unsigned k = 0; k < count; ++k) {
+      const RayTest& test = tests_[lanes[k]];
+      if (!twoAtATime_ || !test.readsSharedCorners()) {
+        out[k] = test.candidates(first, end);
+      } else if (waiting == none) {
+        waiting = k;
+      } else {
+        TriangleEdgeFilter::mayPassTwo(test.sharedCorners(first, end), end - first, tests_[lanes[waiting]].filter(),
+                                       test.filter(), out[waiting], out[k]);
+        waiting = none;
+      }
+    }
+    if (waiting != none) out[waiting] = tests_[lanes[waiting]].candidates(first, end);
+  }
+
   const RayTest* tests_;  // lane i's test at tests_[i] (made for the lanes traced)
+  bool twoAtATime_;
 };
 
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const {

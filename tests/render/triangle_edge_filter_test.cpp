@@ -1,12 +1,15 @@
 // TriangleEdgeFilter: the float pre-test of the mesh's exact triangle test never rejects a
 // triangle the exact test accepts (rays at vertices, along edges and a few ulps beside them,
-// at several scales and far from the origin), and it does reject clear misses.
+// at several scales and far from the origin), and it does reject clear misses; two rays at
+// once (mayPassTwo) give each ray its own bits.
 
 #include "render/shapes/triangle_edge_filter.hpp"
+#include "render/cpu_features.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -94,6 +97,82 @@ TEST(TriangleEdgeFilter, NeverRejectsATriangleTheExactTestAccepts) {
     }
   }
   EXPECT_GT(accepted, rays / 2);  // the rays do meet the fan
+}
+
+// The exact test's filter for a ray as above, with a closing slack (a ray with an error
+// bound widens its threshold by that much).
+TriangleEdgeFilter filterFor(const Ray& ray, double largest, double closingSlack) {
+  const Vec3 a = glm::abs(ray.direction);
+  const int kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+  const int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  const int axes[3] = {kx, ky, kz};
+  const double sz = 1.0 / ray.direction[kz];
+  const double origin[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
+  return TriangleEdgeFilter(origin, axes, -ray.direction[kx] * sz, -ray.direction[ky] * sz, largest, closingSlack);
+}
+
+// mayPassTwo, the pre-test of two rays of a packet at once over the same gathered corners,
+// gives each ray mayPass's own bits: rays of every direction (so the pairs' axis
+// permutations differ), from near and far, aimed at vertices, along edges, a few ulps beside
+// them or anywhere, with and without a closing slack, over runs of 1 to 4 triangles.
+TEST(TriangleEdgeFilter, TwoRaysAtOnceGiveEachRayItsOwnBits) {
+  if (!processorHasAvx()) GTEST_SKIP() << "mayPassTwo needs AVX, which this processor lacks";
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int pairs = 0, otherAxes = 0, kept = 0, rejected = 0;
+  for (const double scale : {1e-3, 1.0, 3e4}) {
+    for (const Vec3 offset : {Vec3(0.0), Vec3(1234.5, -678.25, 0.125)}) {
+      for (int m = 0; m < 20; ++m) {
+        const Vec3 centre = offset + scale * Vec3(u(rng), u(rng), u(rng));
+        const TriangleMesh mesh(fan(centre, scale, rng));
+        ASSERT_EQ(mesh.triangleCount(), 4u);
+        const Bounds3 box = mesh.objectBounds();
+        double largest = 0.0;
+        for (int a = 0; a < 3; ++a)
+          largest = std::max({largest, std::abs(box.lower[a]), std::abs(box.upper[a])});
+        const float* positions = &mesh.positions().data()->x;
+        auto ray = [&](int i) {
+          const MeshData::Triangle& t = mesh.triangles()[std::size_t(i) % 4];
+          const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1 + i % 2]]);
+          Point3 aim = centre + scale * Vec3(u(rng), u(rng), u(rng));
+          if (i % 4 == 1) aim = p0;
+          if (i % 4 >= 2) aim = p0 + (p1 - p0) * (0.5 + 0.4 * u(rng));
+          if (i % 4 == 3)
+            for (int a = 0; a < 3; ++a) aim[a] = std::nextafter(aim[a], u(rng) > 0 ? infinity : -infinity);
+          const Point3 origin = aim + 3.0 * scale * Vec3(u(rng), u(rng), u(rng));
+          return Ray{origin, aim - origin};
+        };
+        for (int i = 0; i < 200; ++i) {
+          const Ray ra = ray(i), rb = ray(i / 3 + 7 * i);
+          if (ra.direction == Vec3(0.0) || rb.direction == Vec3(0.0)) continue;
+          const double slackA = i % 5 == 0 ? 1e-3 * scale * scale : 0.0, slackB = i % 7 == 0 ? 1e-4 * scale * scale : 0.0;
+          const TriangleEdgeFilter a = filterFor(ra, largest, slackA), b = filterFor(rb, largest, slackB);
+          ASSERT_TRUE(a.active() && b.active());
+          const unsigned count = 1 + unsigned(i) % 4;
+          TriangleEdgeFilter::Corners corners;
+          TriangleEdgeFilter::gather(positions, mesh.triangles().data(), sizeof(MeshData::Triangle), count, corners);
+          unsigned passA = ~0u, passB = ~0u;
+          TriangleEdgeFilter::mayPassTwo(corners, count, a, b, passA, passB);
+          ASSERT_EQ(passA, a.mayPass(corners, count)) << "ray pair " << i << " scale " << scale;
+          ASSERT_EQ(passB, b.mayPass(corners, count)) << "ray pair " << i << " scale " << scale;
+          ++pairs;
+          const Vec3 da = glm::abs(ra.direction), db = glm::abs(rb.direction);
+          const int kza = da.x > da.y ? (da.x > da.z ? 0 : 2) : (da.y > da.z ? 1 : 2);
+          const int kzb = db.x > db.y ? (db.x > db.z ? 0 : 2) : (db.y > db.z ? 1 : 2);
+          otherAxes += kza != kzb;
+          for (const unsigned pass : {passA, passB}) {
+            kept += std::popcount(pass);
+            rejected += int(count) - std::popcount(pass);
+          }
+        }
+      }
+    }
+  }
+  // Not vacuous: pairs with different permutations, and both verdicts, in numbers.
+  EXPECT_GT(pairs, 20000);
+  EXPECT_GT(otherAxes, pairs / 4);
+  EXPECT_GT(kept, 5000);
+  EXPECT_GT(rejected, 5000);
 }
 
 TEST(TriangleEdgeFilter, KeepsEverythingOutsideItsRange) {
