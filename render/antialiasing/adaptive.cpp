@@ -423,7 +423,7 @@ AdaptiveSampling::AdaptiveSampling(double threshold) : threshold_(threshold) {
   }
 }
 
-void AdaptiveSampling::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
+void AdaptiveSampling::renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const {
   const PooledTileStorage storage;
   TileCells cells(tile, trace, threshold_, cellErrorShareOfThreshold * threshold_, *storage);
   cells.refine();

@@ -41,7 +41,7 @@ class AdaptiveSampling final : public Antialiaser {
   // 0 < threshold <= 1: the colour difference (linear, 1 = full scale) that makes a pixel an
   // edge; std::invalid_argument otherwise.
   explicit AdaptiveSampling(double threshold);
-  void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+  void renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const override;
 
  private:
   double threshold_;

@@ -5,7 +5,7 @@
 // pixels. The list of methods is antialiasing.hpp's.
 
 #include "image/color.hpp"
-#include "image/image.hpp"
+#include "image/image_window.hpp"
 
 #include <functional>
 #include <span>
@@ -35,14 +35,16 @@ using SampleBatchTracer =
 class Antialiaser {
  public:
   virtual ~Antialiaser() = default;
-  // Writes the colour of every pixel of `tile` into `image`. Called concurrently for
-  // different tiles: implementations keep no mutable state, and a pixel's colour depends only
-  // on the scene and the settings, never on the tile order or the thread.
-  virtual void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const = 0;
+  // Writes the colour of every pixel of `tile` into `image`, a window of the frame that holds
+  // at least the tile (the whole frame, or the tile alone: image/image_window.hpp), and writes
+  // no other pixel. Called concurrently for different tiles: implementations keep no mutable
+  // state, and a pixel's colour depends only on the scene and the settings, never on the tile
+  // order, the thread or the window's extent.
+  virtual void renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const = 0;
   // The same pixels, the method handing batches of samples to `traceBatch` where it can; by
   // default it traces one sample at a time.
   virtual void renderTileInBatches(const Tile& tile, const SampleTracer& trace,
-                                   const SampleBatchTracer& traceBatch, Image& image) const {
+                                   const SampleBatchTracer& traceBatch, ImageWindow image) const {
     (void)traceBatch;
     renderTile(tile, trace, image);
   }

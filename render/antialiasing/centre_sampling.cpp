@@ -5,14 +5,14 @@
 
 namespace hillray {
 
-void CentreSampling::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
+void CentreSampling::renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const {
   for (int y = tile.y0; y < tile.y1; ++y) {
     for (int x = tile.x0; x < tile.x1; ++x) image.at(x, y) = trace(x + 0.5, y + 0.5);
   }
 }
 
 void CentreSampling::renderTileInBatches(const Tile& tile, const SampleTracer&,
-                                         const SampleBatchTracer& traceBatch, Image& image) const {
+                                         const SampleBatchTracer& traceBatch, ImageWindow image) const {
   SamplePosition positions[batchSide * batchSide];
   Color colours[batchSide * batchSide];
   for (int by = tile.y0; by < tile.y1; by += batchSide) {

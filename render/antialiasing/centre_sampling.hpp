@@ -8,10 +8,10 @@ namespace hillray {
 
 class CentreSampling final : public Antialiaser {
  public:
-  void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+  void renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const override;
   // The tile's pixels in blocks of batchSide x batchSide, one batch each.
   void renderTileInBatches(const Tile& tile, const SampleTracer& trace,
-                           const SampleBatchTracer& traceBatch, Image& image) const override;
+                           const SampleBatchTracer& traceBatch, ImageWindow image) const override;
 
   static constexpr int batchSide = 4;
 };

@@ -28,12 +28,12 @@ PovMethod1::PovMethod1(double threshold, int depth) : threshold_(threshold), dep
   if (depth < 1 || depth > 9) throw std::invalid_argument("pov1 antialiasing depth must be 1..9");
 }
 
-void PovMethod1::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
+void PovMethod1::renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const {
   render(tile, trace, nullptr, image);
 }
 
 void PovMethod1::renderTileInBatches(const Tile& tile, const SampleTracer& trace,
-                                     const SampleBatchTracer& traceBatch, Image& image) const {
+                                     const SampleBatchTracer& traceBatch, ImageWindow image) const {
   render(tile, trace, &traceBatch, image);
 }
 
@@ -42,7 +42,7 @@ void PovMethod1::renderTileInBatches(const Tile& tile, const SampleTracer& trace
 // too, not the corner between them, which is never traced), then each supersampled pixel's
 // grid at once.
 void PovMethod1::render(const Tile& tile, const SampleTracer& trace,
-                        const SampleBatchTracer* traceBatch, Image& image) const {
+                        const SampleBatchTracer* traceBatch, ImageWindow image) const {
   const int width = tile.x1 - tile.x0 + 1;  // plus the reference column on the left
   const int height = tile.y1 - tile.y0 + 1;  // plus the reference row above
   std::vector<PovColour> pixels(static_cast<size_t>(width) * height);

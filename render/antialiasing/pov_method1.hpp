@@ -13,15 +13,15 @@ namespace hillray {
 class PovMethod1 final : public Antialiaser {
  public:
   PovMethod1(double threshold, int depth);
-  void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+  void renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const override;
   // The same pixels: the centres (and references) traced first in batches of 4 x 4 pixels,
   // each supersampled pixel's R x R grid a batch.
   void renderTileInBatches(const Tile& tile, const SampleTracer& trace,
-                           const SampleBatchTracer& traceBatch, Image& image) const override;
+                           const SampleBatchTracer& traceBatch, ImageWindow image) const override;
 
  private:
   void render(const Tile& tile, const SampleTracer& trace, const SampleBatchTracer* traceBatch,
-              Image& image) const;
+              ImageWindow image) const;
 
   double threshold_;
   int depth_;

@@ -84,7 +84,7 @@ PovMethod2::PovMethod2(double threshold, int depth) : threshold_(threshold), dep
   if (depth < 1 || depth > 9) throw std::invalid_argument("pov2 antialiasing depth must be 1..9");
 }
 
-void PovMethod2::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
+void PovMethod2::renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const {
   const int width = tile.x1 - tile.x0 + 1;
   const int height = tile.y1 - tile.y0 + 1;
   std::vector<PovColour> corners(static_cast<size_t>(width) * height);

@@ -12,7 +12,7 @@ namespace hillray {
 class PovMethod2 final : public Antialiaser {
  public:
   PovMethod2(double threshold, int depth);
-  void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+  void renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const override;
 
  private:
   double threshold_;

@@ -31,7 +31,7 @@ bool FilteredReconstruction::weighed(const Tile& tile, double sx, double sy) con
 
 BoxAveraging::BoxAveraging(SamplePattern pattern) : pattern_(pattern) { requireSamples(pattern_); }
 
-void BoxAveraging::renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const {
+void BoxAveraging::renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const {
   std::vector<SamplePoint> points;
   for (int y = tile.y0; y < tile.y1; ++y) {
     for (int x = tile.x0; x < tile.x1; ++x) {
@@ -44,7 +44,7 @@ void BoxAveraging::renderTile(const Tile& tile, const SampleTracer& trace, Image
 }
 
 void BoxAveraging::renderTileInBatches(const Tile& tile, const SampleTracer&,
-                                       const SampleBatchTracer& traceBatch, Image& image) const {
+                                       const SampleBatchTracer& traceBatch, ImageWindow image) const {
   std::vector<SamplePoint> points;
   std::vector<SamplePosition> positions;
   std::vector<Color> colours;
@@ -68,13 +68,13 @@ FilteredReconstruction::FilteredReconstruction(SamplePattern pattern, Reconstruc
 }
 
 void FilteredReconstruction::renderTile(const Tile& tile, const SampleTracer& trace,
-                                        Image& image) const {
+                                        ImageWindow image) const {
   render(tile, &trace, nullptr, image);
 }
 
 void FilteredReconstruction::renderTileInBatches(const Tile& tile, const SampleTracer&,
                                                  const SampleBatchTracer& traceBatch,
-                                                 Image& image) const {
+                                                 ImageWindow image) const {
   render(tile, nullptr, &traceBatch, image);
 }
 
@@ -82,11 +82,11 @@ void FilteredReconstruction::renderTileInBatches(const Tile& tile, const SampleT
 // through `traceBatch`: the samples a pixel of the tile weighs are traced first, then weighed
 // in the same order, so both give the same sums.
 void FilteredReconstruction::render(const Tile& tile, const SampleTracer* trace,
-                                    const SampleBatchTracer* traceBatch, Image& image) const {
+                                    const SampleBatchTracer* traceBatch, ImageWindow image) const {
   // A sample of pixel p lies in [p, p + 1): it can reach pixels up to this many away.
   const int margin = std::max(0, static_cast<int>(std::ceil(filter_.radius - 0.5)));
-  const int x0 = std::max(0, tile.x0 - margin), x1 = std::min(image.width, tile.x1 + margin);
-  const int y0 = std::max(0, tile.y0 - margin), y1 = std::min(image.height, tile.y1 + margin);
+  const int x0 = std::max(0, tile.x0 - margin), x1 = std::min(image.frameWidth(), tile.x1 + margin);
+  const int y0 = std::max(0, tile.y0 - margin), y1 = std::min(image.frameHeight(), tile.y1 + margin);
   const int tileWidth = tile.x1 - tile.x0;
   std::vector<Color> sums(static_cast<size_t>(tileWidth) * (tile.y1 - tile.y0), Color(0.0));
   std::vector<double> weights(sums.size(), 0.0);

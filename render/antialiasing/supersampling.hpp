@@ -19,10 +19,10 @@ namespace hillray {
 class BoxAveraging final : public Antialiaser {
  public:
   explicit BoxAveraging(SamplePattern pattern);
-  void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+  void renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const override;
   // A pixel's samples a batch (camera rays in a packet), summed in the same order.
   void renderTileInBatches(const Tile& tile, const SampleTracer& trace,
-                           const SampleBatchTracer& traceBatch, Image& image) const override;
+                           const SampleBatchTracer& traceBatch, ImageWindow image) const override;
 
  private:
   SamplePattern pattern_;
@@ -32,14 +32,14 @@ class BoxAveraging final : public Antialiaser {
 class FilteredReconstruction final : public Antialiaser {
  public:
   FilteredReconstruction(SamplePattern pattern, ReconstructionFilter filter);
-  void renderTile(const Tile& tile, const SampleTracer& trace, Image& image) const override;
+  void renderTile(const Tile& tile, const SampleTracer& trace, ImageWindow image) const override;
   // A pixel's samples that reach the tile a batch, weighted and summed in the same order.
   void renderTileInBatches(const Tile& tile, const SampleTracer& trace,
-                           const SampleBatchTracer& traceBatch, Image& image) const override;
+                           const SampleBatchTracer& traceBatch, ImageWindow image) const override;
 
  private:
   void render(const Tile& tile, const SampleTracer* trace, const SampleBatchTracer* traceBatch,
-              Image& image) const;
+              ImageWindow image) const;
   bool weighed(const Tile& tile, double sx, double sy) const;
 
   SamplePattern pattern_;
