@@ -7,6 +7,7 @@ find_package(PNG REQUIRED)
 add_library(hillray_image STATIC
   image.cpp
   image_io.cpp
+  quantised_frame.cpp
   image_file_formats.cpp
   image_files_png.cpp
   image_files_pnm.cpp

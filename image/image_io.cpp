@@ -203,6 +203,18 @@ void writeImage(const fs::path& path, const Image& image, const ImageWriteOption
   writeRaster(path, format, rasterOf(image, format, options));
 }
 
+void writeImage(const fs::path& path, const QuantisedFrame& frame, const ImageWriteOptions& options) {
+  if (options.bitsPerChannel != frame.bits() || options.alpha != frame.hasAlpha()) {
+    throw std::invalid_argument("writeImage: the options are not the quantised frame's bits and channels");
+  }
+  const OutputFormat format = checkedOutputFormat(path, options);
+  if (format.support.floatSamples) {
+    throw writeError(path, "the '" + path.extension().string() +
+                               "' format holds floating-point samples, not a quantised frame's");
+  }
+  writeRaster(path, format, frame.raster());
+}
+
 void writeImage8(const fs::path& path, const Image8& image) {
   if (image.width <= 0 || image.height <= 0 || image.channels <= 0) {
     throw writeError(path, "empty image (" + describeSize(image.width, image.height) + ")");

@@ -13,6 +13,7 @@
 // OpenEXR's own convention is premultiplied colour.
 
 #include "image/image.hpp"
+#include "image/quantised_frame.hpp"
 
 #include <filesystem>
 
@@ -33,6 +34,12 @@ struct ImageWriteOptions {
 // leaves a broken or half-written image at `path`, nor the temporary file. Throws std::runtime_error on failure.
 void writeImage(const std::filesystem::path& path, const Image& image,
                 const ImageWriteOptions& options = {});
+// Writes the frame's samples as they are, for a format of integer samples: the file writeImage
+// makes of an Image holding the colours and alpha the frame was quantised from.
+// options.bitsPerChannel and options.alpha must be the frame's (std::invalid_argument if not);
+// a format of floating-point samples is refused (it needs the linear colours).
+void writeImage(const std::filesystem::path& path, const QuantisedFrame& frame,
+                const ImageWriteOptions& options);
 // Writes 8-bit samples as they are: 1 to 4 channels (grey, grey + alpha, RGB, RGB + alpha).
 // Formats of floating-point samples get value / 255.
 void writeImage8(const std::filesystem::path& path, const Image8& image);
