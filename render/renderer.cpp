@@ -258,6 +258,29 @@ std::vector<int> tilesMeeting(const std::vector<Tile>& tiles, const Tile& region
   return indices;
 }
 
+namespace {
+
+// A worker's buffers for one tile at a time, reused from tile to tile (a tile is at most
+// tileSize square): its colours when no frame holds them, its coverage and its alpha.
+struct TileScratch {
+  std::vector<Color> colours, coverage;
+  std::vector<double> alpha;
+
+  static ImageWindow windowOver(std::vector<Color>& pixels, const Tile& tile, int frameWidth, int frameHeight) {
+    const int width = tile.x1 - tile.x0;
+    pixels.resize(static_cast<size_t>(width) * static_cast<size_t>(tile.y1 - tile.y0));
+    return ImageWindow(pixels.data(), width, tile.x0, tile.y0, tile.x1, tile.y1, frameWidth, frameHeight);
+  }
+  ImageWindow colourWindow(const Tile& tile, int frameWidth, int frameHeight) {
+    return windowOver(colours, tile, frameWidth, frameHeight);
+  }
+  ImageWindow coverageWindow(const Tile& tile, int frameWidth, int frameHeight) {
+    return windowOver(coverage, tile, frameWidth, frameHeight);
+  }
+};
+
+}  // namespace
+
 struct TileRenderer::Context {
   Context(const Scene& scene, const RenderSettings& settings)
       : settings(checkedSize(settings)),
@@ -273,31 +296,58 @@ struct TileRenderer::Context {
         colourBatchTracer(sampleTracers[traced.bits].batch(trace)),
         coverageTracer(makeCoverageTracer(trace)),
         antialiaser(makeAntialiaser(settings.antialiasing)),
-        tiles(frameTiles(settings.width, settings.height)) {
-    if (settings.alpha) coverage = Image(settings.width, settings.height);
-  }
+        tiles(frameTiles(settings.width, settings.height)) {}
 
-  // Colour, and coverage into image.alpha; counts into the calling thread's counters.
-  void render(int index, Image& image) {
+  // Tile `index`'s colours into `colours` (a window holding the tile) and, when
+  // settings.alpha, its coverage into `scratch`'s alpha; counts into the calling thread's
+  // counters (the coverage pass is not counted).
+  void render(int index, ImageWindow colours, TileScratch& scratch) const {
     const Tile& tile = tiles[static_cast<size_t>(index)];
-    antialiaser->renderTileInBatches(tile, colourTracer, colourBatchTracer, image);
+    antialiaser->renderTileInBatches(tile, colourTracer, colourBatchTracer, colours);
     if (!settings.alpha) return;
-    const ThreadCounters counted = threadCounters();  // the coverage pass is not counted
+    const ThreadCounters counted = threadCounters();
+    const ImageWindow coverage = scratch.coverageWindow(tile, settings.width, settings.height);
     antialiaser->renderTile(tile, coverageTracer, coverage);
     threadCounters() = counted;
+    scratch.alpha.clear();
     for (int y = tile.y0; y < tile.y1; ++y) {
-      for (int x = tile.x0; x < tile.x1; ++x) {
-        image.alpha[static_cast<size_t>(y) * image.width + x] = coverage.at(x, y).r;
-      }
+      for (int x = tile.x0; x < tile.x1; ++x) scratch.alpha.push_back(coverage.at(x, y).r);
     }
   }
 
-  void check(std::span<const int> indices, const Image& image) const {
+  // Tile `index` into the frame `image`: its colours in place, its alpha copied in.
+  void renderInto(int index, Image& image, TileScratch& scratch) const {
+    const Tile& tile = tiles[static_cast<size_t>(index)];
+    render(index, ImageWindow(image).part(tile.x0, tile.y0, tile.x1, tile.y1), scratch);
+    if (!settings.alpha) return;
+    std::size_t next = 0;
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      for (int x = tile.x0; x < tile.x1; ++x) image.alpha[static_cast<size_t>(y) * image.width + x] = scratch.alpha[next++];
+    }
+  }
+
+  // Tile `index` into the worker's buffers, then handed to `sink`.
+  void renderInto(int index, TileSink& sink, TileScratch& scratch) const {
+    const Tile& tile = tiles[static_cast<size_t>(index)];
+    const ImageWindow colours = scratch.colourWindow(tile, settings.width, settings.height);
+    render(index, colours, scratch);
+    sink.take(index, colours, settings.alpha ? std::span<const double>(scratch.alpha) : std::span<const double>());
+  }
+
+  // Renders the tiles `indices` on settings.threads workers, each with scratch of its own,
+  // `renderOne(tile, scratch)` rendering one: TileRenderer::renderTiles.
+  template <typename RenderOne>
+  std::vector<int> renderSet(std::span<const int> indices, const TileSetControl& control, const RenderOne& renderOne);
+
+  void check(const Image& image) const {
     if (image.width != settings.width || image.height != settings.height ||
         image.pixels.size() != static_cast<size_t>(image.width) * image.height ||
         (settings.alpha && image.alpha.size() != image.pixels.size())) {
       throw std::invalid_argument("the image to render into is not the frame's size (TileRenderer::blankImage)");
     }
+  }
+
+  void check(std::span<const int> indices) const {
     for (int index : indices) {
       if (index < 0 || static_cast<size_t>(index) >= tiles.size()) {
         throw std::invalid_argument("tile " + std::to_string(index) + " is not a tile of the frame");
@@ -328,7 +378,6 @@ struct TileRenderer::Context {
   const SampleTracer coverageTracer;
   const std::unique_ptr<Antialiaser> antialiaser;
   const std::vector<Tile> tiles;
-  Image coverage;  // scratch for the coverage pass; each tile writes only its own pixels
 
   std::atomic<std::uint64_t> rays{0};
   mutable std::mutex totalsMutex;
@@ -356,11 +405,13 @@ Image TileRenderer::blankImage() const {
 void TileRenderer::renderTile(int index, Image& image) {
   Context& context = *context_;
   const int indices[] = {index};
-  context.check(indices, image);
+  context.check(indices);
+  context.check(image);
   const auto start = std::chrono::steady_clock::now();
   const double cpuStart = threadCpuSeconds();
   const ThreadCounters saved = std::exchange(threadCounters(), ThreadCounters{});
-  context.render(index, image);
+  TileScratch scratch;
+  context.renderInto(index, image, scratch);
   context.addCpuTime(threadCpuSeconds() - cpuStart, 1);
   const ThreadCounters counted = std::exchange(threadCounters(), saved);
   context.rays += raysCounted(counted);
@@ -373,8 +424,24 @@ void TileRenderer::renderTile(int index, Image& image) {
 
 std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& image,
                                            const TileSetControl& control) {
-  Context& context = *context_;
-  context.check(indices, image);
+  context_->check(image);
+  return context_->renderSet(indices, control, [&](int index, TileScratch& scratch) {
+    context_->renderInto(index, image, scratch);
+  });
+}
+
+std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, TileSink& sink,
+                                           const TileSetControl& control) {
+  return context_->renderSet(indices, control, [&](int index, TileScratch& scratch) {
+    context_->renderInto(index, sink, scratch);
+  });
+}
+
+template <typename RenderOne>
+std::vector<int> TileRenderer::Context::renderSet(std::span<const int> indices, const TileSetControl& control,
+                                                  const RenderOne& renderOne) {
+  Context& context = *this;
+  context.check(indices);
   if (control.shouldStop && control.shouldStop()) return {};  // a stop asked for already
   const auto start = std::chrono::steady_clock::now();
   const int total = static_cast<int>(indices.size());
@@ -392,13 +459,14 @@ std::vector<int> TileRenderer::renderTiles(std::span<const int> indices, Image& 
     const double cpuStart = threadCpuSeconds();
     threadCounters() = ThreadCounters{};
     std::uint64_t raysReported = 0;
+    TileScratch scratch;
     int tile = -1;
     try {
       while (!stop.load()) {
         const int k = next++;
         if (k >= total) break;
         tile = indices[k];
-        context.render(tile, image);
+        renderOne(tile, scratch);
         const std::uint64_t rays = raysCounted(threadCounters());
         context.rays += rays - raysReported;
         raysReported = rays;

@@ -10,6 +10,7 @@
 
 #include "render/antialiasing/antialiasing.hpp"
 #include "image/image.hpp"
+#include "image/image_window.hpp"
 #include "render/render_statistics.hpp"
 #include "render/scene.hpp"
 
@@ -78,6 +79,19 @@ class TileFailure : public std::runtime_error {
   int tile_;
 };
 
+// Where TileRenderer::renderTiles puts each finished tile when no frame of linear colour is
+// kept (an 8- or 16-bit file's samples: image/quantised_frame.hpp). take is called on the
+// worker thread that rendered the tile, concurrently for different tiles, and returns before
+// the worker starts its next one: the pixels are the worker's own and are overwritten then.
+class TileSink {
+ public:
+  virtual ~TileSink() = default;
+  // Tile `index`'s colours (a window holding exactly the tile) and, when settings.alpha, its
+  // alpha row by row (the tile's pixel count of values; empty otherwise). An exception thrown
+  // here fails the tile as a rendering error does (TileFailure).
+  virtual void take(int index, const ImageWindow& colours, std::span<const double> alpha) = 0;
+};
+
 class TileRenderer {
  public:
   // Prepares the camera, the intersector and the tracer once for every tile. Throws
@@ -104,6 +118,11 @@ class TileRenderer {
   // have stopped; a tile that fails to render is thrown as a TileFailure naming it.
   std::vector<int> renderTiles(std::span<const int> indices, Image& image,
                                const TileSetControl& control = {});
+
+  // The same tiles, each rendered into a tile-sized buffer of its worker's (reused from tile to
+  // tile) and handed to `sink` there: no frame-sized buffer is made. The pixels are, bit for bit,
+  // those renderTiles writes into an Image.
+  std::vector<int> renderTiles(std::span<const int> indices, TileSink& sink, const TileSetControl& control = {});
 
   // Rays traced so far (every kind), counted as tiles finish; safe to read during
   // renderTiles, from its callbacks.

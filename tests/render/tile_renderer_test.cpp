@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <mutex>
 #include <bit>
 #include <cstdint>
 #include <numeric>
@@ -121,6 +122,74 @@ TEST_P(TileSetsTest, AnySplitOrderAndThreadCountGivesTheWholeRendersPixels) {
   EXPECT_EQ(single.at(0, 0), Color(0.0));  // tiles not asked for are left black
 }
 
+// What a sink hears, put back into a frame: each tile's window and alpha copied to where the
+// window says the pixels are, and how often each tile came.
+class FrameFromTiles final : public TileSink {
+ public:
+  FrameFromTiles(const TileRenderer& renderer, bool alpha)
+      : renderer_(renderer), frame_(renderer.width(), renderer.height()), counts_(renderer.tiles().size(), 0) {
+    if (alpha) frame_.alpha.assign(frame_.pixels.size(), -1.0);
+    for (Color& pixel : frame_.pixels) pixel = Color(-1.0);  // never a rendered colour
+  }
+
+  void take(int index, const ImageWindow& colours, std::span<const double> alpha) override {
+    const Tile& tile = renderer_.tiles()[static_cast<size_t>(index)];
+    // The window is exactly the tile, in a frame of the render's size.
+    EXPECT_EQ(colours.x0(), tile.x0);
+    EXPECT_EQ(colours.y0(), tile.y0);
+    EXPECT_EQ(colours.x1(), tile.x1);
+    EXPECT_EQ(colours.y1(), tile.y1);
+    EXPECT_EQ(colours.frameWidth(), renderer_.width());
+    EXPECT_EQ(colours.frameHeight(), renderer_.height());
+    const size_t pixels = static_cast<size_t>(tile.x1 - tile.x0) * (tile.y1 - tile.y0);
+    EXPECT_EQ(alpha.size(), frame_.alpha.empty() ? 0u : pixels);
+    const std::lock_guard lock(mutex_);
+    ++counts_[static_cast<size_t>(index)];
+    size_t next = 0;
+    for (int y = colours.y0(); y < colours.y1(); ++y) {
+      for (int x = colours.x0(); x < colours.x1(); ++x, ++next) {
+        frame_.at(x, y) = colours.at(x, y);
+        if (!alpha.empty() && next < alpha.size()) frame_.alpha[static_cast<size_t>(y) * frame_.width + x] = alpha[next];
+      }
+    }
+  }
+
+  const Image& frame() const { return frame_; }
+  const std::vector<int>& counts() const { return counts_; }
+
+ private:
+  const TileRenderer& renderer_;
+  Image frame_;
+  std::vector<int> counts_;
+  std::mutex mutex_;
+};
+
+// Tiles handed to a sink from the workers' own tile-sized buffers are, bit for bit, the tiles
+// rendered into the frame, alpha included; every tile comes once, the partial ones of the last
+// column and row too; on 1 and 3 threads, in two sets.
+TEST_P(TileSetsTest, TilesHandedToASinkAreTheFramesTiles) {
+  const Scene scene = testScene();
+  for (const int threads : {1, 3}) {
+    for (const bool alpha : {true, false}) {
+      RenderSettings settings = settingsFor(GetParam());
+      settings.width = 71;  // 3 x 3 tiles, the last column 7 wide, the last row 1 high
+      settings.height = 65;
+      settings.threads = threads;
+      settings.alpha = alpha;
+      const Image whole = renderScene(scene, settings);
+      TileRenderer renderer(scene, settings);
+      FrameFromTiles sink(renderer, alpha);
+      const std::vector<int> firstSet{8, 0, 4, 2};
+      const std::vector<int> secondSet{1, 3, 5, 6, 7};
+      EXPECT_EQ(renderer.renderTiles(firstSet, sink).size(), firstSet.size());
+      EXPECT_EQ(renderer.renderTiles(secondSet, sink).size(), secondSet.size());
+      EXPECT_EQ(sink.counts(), std::vector<int>(renderer.tiles().size(), 1));
+      EXPECT_TRUE(sink.frame().pixels == whole.pixels) << threads << " threads, alpha " << alpha;
+      EXPECT_EQ(sink.frame().alpha, whole.alpha);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, TileSetsTest,
                          ::testing::Values(AntialiasingMethod::none, AntialiasingMethod::grid,
                                            AntialiasingMethod::jitter, AntialiasingMethod::pov1,
@@ -166,6 +235,11 @@ TEST(TileRendererTest, WideFilterTilesMatchTheWholeRender) {
   const std::vector<int> reversed{5, 4, 3, 2, 1, 0};
   renderer.renderTiles(reversed, image);
   EXPECT_EQ(image.pixels, whole.pixels);
+  // A filter reaches across the tile's borders into the frame (the window's frame size), not
+  // the tile-sized buffer's.
+  FrameFromTiles sink(renderer, true);
+  renderer.renderTiles(reversed, sink);
+  EXPECT_EQ(sink.frame().pixels, whole.pixels);
 }
 
 TEST(TileRendererTest, EachFinishedTileIsReportedOnceOnTheCallingThread) {
