@@ -4,6 +4,7 @@
 #include "cli/exit_status.hpp"
 #include "cli/render_display.hpp"
 #include "image/image_io.hpp"
+#include "image/quantised_frame.hpp"
 #include "platform/interrupt.hpp"
 
 #include <algorithm>
@@ -161,11 +162,17 @@ void checkRenderOutput(const fs::path& path, const RenderOptions& options) {
 
 RenderState startingState(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options,
                           const Tile& region, const TileRenderer& renderer, int wantedTiles) {
+  RenderState state = continuedState(evaluation, names, options, region, wantedTiles);
+  if (state.image.pixels.empty()) state.image = renderer.blankImage();
+  return state;
+}
+
+RenderState continuedState(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options,
+                           const Tile& region, int wantedTiles) {
   const bool quiet = options.input.messages.quiet;
   const fs::path statePath = stateFileFor(options.output);
   RenderState state;
   state.identity = renderIdentity(evaluation, names, options, region);
-  state.image = renderer.blankImage();
   if (!options.continueRender) return state;
   std::error_code error;
   if (fs::exists(statePath, error)) {
@@ -196,6 +203,62 @@ std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int
 
 namespace {
 
+// The render's file as 8- or 16-bit samples, each tile quantised on its worker as it finishes
+// (no frame of doubles is kept): the pixels of `region`, in a frame of the region's size with
+// --crop, else of the whole frame's with the rest black (alpha 0), as outputImage makes them.
+class QuantisingSink final : public TileSink {
+ public:
+  QuantisingSink(const RenderOptions& options, const Tile& region)
+      : frame_(options.crop ? region.x1 - region.x0 : options.size.width,
+               options.crop ? region.y1 - region.y0 : options.size.height, options.crop ? region.x0 : 0,
+               options.crop ? region.y0 : 0, options.bitDepth, options.alpha),
+        region_(region) {}
+
+  void take(int, const ImageWindow& colours, std::span<const double> alpha) override {
+    const int x0 = std::max(colours.x0(), region_.x0), x1 = std::min(colours.x1(), region_.x1);
+    const int y0 = std::max(colours.y0(), region_.y0), y1 = std::min(colours.y1(), region_.y1);
+    if (x0 >= x1 || y0 >= y1) return;
+    if (x0 == colours.x0() && x1 == colours.x1() && y0 == colours.y0() && y1 == colours.y1()) {
+      frame_.store(colours, alpha);
+      return;
+    }
+    // A tile the region's edge cuts: its part in the region, and that part's alpha.
+    std::vector<double> partAlpha;
+    const int width = colours.x1() - colours.x0();
+    for (int y = y0; !alpha.empty() && y < y1; ++y) {
+      const auto row = alpha.subspan(static_cast<size_t>(y - colours.y0()) * width + (x0 - colours.x0()),
+                                     static_cast<size_t>(x1 - x0));
+      partAlpha.insert(partAlpha.end(), row.begin(), row.end());
+    }
+    frame_.store(colours.part(x0, y0, x1, y1), partAlpha);
+  }
+
+  const QuantisedFrame& frame() const { return frame_; }
+
+ private:
+  QuantisedFrame frame_;
+  Tile region_;
+};
+
+// The finished tiles' pixels as a state file keeps them, from the quantised frame: in the
+// region, values that quantise back to the frame's samples (QuantisedFrame::linearColour), so
+// that `--continue` writes the bytes an uninterrupted render writes; outside it (pixels the
+// file never holds) black.
+Image stateImage(const QuantisedFrame& frame, const Tile& region, const TileRenderer& renderer,
+                 const std::vector<int>& finished, bool alpha) {
+  Image image = renderer.blankImage();
+  for (const int index : finished) {
+    const Tile& tile = renderer.tiles()[static_cast<size_t>(index)];
+    for (int y = std::max(tile.y0, region.y0); y < std::min(tile.y1, region.y1); ++y) {
+      for (int x = std::max(tile.x0, region.x0); x < std::min(tile.x1, region.x1); ++x) {
+        image.at(x, y) = frame.linearColour(x, y);
+        if (alpha) image.alpha[static_cast<size_t>(y) * image.width + x] = frame.linearAlpha(x, y);
+      }
+    }
+  }
+  return image;
+}
+
 int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options) {
   const ImageWriteOptions writeOptions{options.bitDepth, options.alpha};
   const bool quiet = options.input.messages.quiet;
@@ -204,7 +267,7 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
   TileRenderer renderer(evaluation.scene, renderSettingsFor(options));
   const std::vector<int> wanted = tilesMeeting(renderer.tiles(), region);
 
-  RenderState state = startingState(evaluation, names, options, region, renderer, static_cast<int>(wanted.size()));
+  RenderState state = continuedState(evaluation, names, options, region, static_cast<int>(wanted.size()));
   const std::vector<int> remaining = tilesLeft(wanted, state.tiles);
   const int total = static_cast<int>(wanted.size());
   const int doneAtStart = total - static_cast<int>(remaining.size());
@@ -215,11 +278,22 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
   displayOptions.live = options.preview.live;
   displayOptions.doneAtStart = doneAtStart;
   displayOptions.quiet = quiet;
+  // The frame of doubles (24 bytes a pixel, first touched at a few ms of CPU per MB) is kept
+  // only where something reads it: a continued render's stored tiles, a picture drawn in the
+  // terminal, a file of floating-point samples. Otherwise each tile is quantised into the
+  // file's samples as it finishes.
+  std::optional<QuantisingSink> quantising;
+  if (state.image.pixels.empty() && !displayOptions.protocol && !writesFloatSamples(options.output)) {
+    quantising.emplace(options, region);
+  } else if (state.image.pixels.empty()) {
+    state.image = renderer.blankImage();
+  }
   RenderDisplay display("rendering", displayOptions);
   const int hookTiles = interruptHookTiles();
   int doneThisRun = 0;
   bool stopping = false;
   TileSetControl control;
+  // Without a frame state.image is empty: the display draws no picture then, and reads no pixel.
   control.onTileDone = [&](int index) {
     state.tiles.push_back(index);
     ++doneThisRun;
@@ -233,15 +307,19 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
     }
     return stopping;
   };
+  const auto renderSome = [&](std::span<const int> tiles) {
+    if (quantising) renderer.renderTiles(tiles, *quantising, control);
+    else renderer.renderTiles(tiles, state.image, control);
+  };
   const auto start = std::chrono::steady_clock::now();
   display.begin(state.image);
   if (hookTiles >= 0 && hookTiles < static_cast<int>(remaining.size())) {
     const std::span<const int> tiles(remaining);
-    renderer.renderTiles(tiles.first(static_cast<size_t>(hookTiles)), state.image, control);
+    renderSome(tiles.first(static_cast<size_t>(hookTiles)));
     std::raise(SIGINT);
-    renderer.renderTiles(tiles.subspan(static_cast<size_t>(hookTiles)), state.image, control);
+    renderSome(tiles.subspan(static_cast<size_t>(hookTiles)));
   } else {
-    renderer.renderTiles(remaining, state.image, control);
+    renderSome(remaining);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool complete = static_cast<int>(state.tiles.size()) >= total;
@@ -255,13 +333,19 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
   // The whole frame is written as it is: no copy of it (7 MB at 640x480, a tenth of an empty
   // scene's CPU time in the copy and its page faults).
   std::optional<Image> part;
-  if (!coversFrame(region, state.image)) part = outputImage(state.image, region, options.crop);
+  if (!quantising && !coversFrame(region, state.image)) part = outputImage(state.image, region, options.crop);
   const Image& image = part ? *part : state.image;
+  const int writtenWidth = quantising ? quantising->frame().width() : image.width;
+  const int writtenHeight = quantising ? quantising->frame().height() : image.height;
   // The files before the terminal's picture: a picture that cannot be drawn (its module
   // missing, docs/terminal.md) must not cost the render.
   try {
+    if (!complete && quantising) {
+      state.image = stateImage(quantising->frame(), region, renderer, state.tiles, options.alpha);
+    }
     if (!complete) writeRenderState(statePath, state);
-    writeImage(options.output, image, writeOptions);
+    if (quantising) writeImage(options.output, quantising->frame(), writeOptions);
+    else writeImage(options.output, image, writeOptions);
   } catch (...) {
     display.finish(nullptr);  // the bar's line ended before the error is said
     throw;
@@ -270,7 +354,8 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
     std::error_code ignored;
     fs::remove(statePath, ignored);  // it described an image that is now finished
   }
-  display.finish(&image);
+  // Without a frame no picture is drawn: the display is given none.
+  display.finish(quantising ? nullptr : &image);
   if (options.statistics) std::cerr << formatStatistics(renderer.statistics());
   if (!complete) {
     std::cerr << "hillray: interrupted: " << state.tiles.size() << " of " << total << " tiles kept in "
@@ -280,7 +365,7 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
     return interruptedExitStatus;
   }
   if (!quiet) {
-    std::cerr << "hillray: wrote " << options.output.string() << " (" << image.width << "x" << image.height << ", "
+    std::cerr << "hillray: wrote " << options.output.string() << " (" << writtenWidth << "x" << writtenHeight << ", "
               << seconds << " s)\n";
   }
   display.restore();

@@ -51,6 +51,11 @@ Image outputImage(const Image& frame, const Tile& region, bool crop);
 RenderState startingState(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options,
                           const Tile& region, const TileRenderer& renderer, int wantedTiles);
 
+// The same, but with no frame made when no state is continued from: the state's image is
+// then empty (0x0), and tiles empty.
+RenderState continuedState(const Evaluation& evaluation, const NamedValues& names, const RenderOptions& options,
+                           const Tile& region, int wantedTiles);
+
 // The tiles of `wanted` not in `finished`, in `wanted`'s order.
 std::vector<int> tilesLeft(const std::vector<int>& wanted, const std::vector<int>& finished);
 

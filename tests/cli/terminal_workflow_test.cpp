@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -232,6 +233,43 @@ TEST_F(TerminalWorkflowTest, OnATerminalTheFinishedImageIsShownAndTheTerminalRes
   EXPECT_NE(run.output.find("\033[38;2;"), std::string::npos);  // coloured symbols
   EXPECT_NE(run.output.find("hillray: wrote out.png"), std::string::npos);
   expectTerminalRestored(run.output);
+}
+
+// A render that draws a picture keeps its frame of linear colour (the picture is made from
+// it); off a terminal each tile is quantised into the file's samples as it finishes: the files
+// are the same bytes (odd sizes whose last tiles are partial, alpha, 16 bits, PPM, a cropped
+// region, several antialiasing methods, 1 and 3 threads).
+TEST_F(TerminalWorkflowTest, TheFileOfQuantisedTilesHasTheBytesOfTheWholeFrames) {
+  const std::vector<std::vector<std::string>> cases{
+      {"--width", "67", "--height", "45", "--aa", "pov2", "--threads", "1"},
+      {"--width", "67", "--height", "45", "--aa", "adaptive", "--alpha", "--threads", "3"},
+      {"--width", "50", "--height", "33", "--aa", "jitter", "--samples", "2", "--filter", "gaussian:1.5",
+       "--alpha", "--bit-depth", "16"},
+      {"--width", "70", "--height", "41", "--aa", "pov1", "--region", "5:3:61:40", "--crop", "--alpha"},
+      {"--width", "70", "--height", "41", "--aa", "none", "--region", "5:3:61:40", "--threads", "3"},
+  };
+  for (const char* extension : {".png", ".ppm"}) {
+    for (const std::vector<std::string>& options : cases) {
+      const bool alpha = std::find(options.begin(), options.end(), "--alpha") != options.end();
+      if (alpha && std::string(extension) == ".ppm") continue;  // PPM holds no alpha
+      std::vector<std::string> drawn{"render", "scene.sdl", "-o", std::string("drawn") + extension, "--preview",
+                                     "symbols"};
+      drawn.insert(drawn.end(), options.begin(), options.end());
+      TerminalRunOptions terminal;
+      terminal.columns = 40;
+      terminal.rows = 20;
+      const TerminalRun run = onTerminal(drawn, terminal);
+      ASSERT_FALSE(run.timedOut);
+      ASSERT_EQ(run.status, 0) << run.output;
+      std::string command = std::string("render scene.sdl -o tiles") + extension;
+      for (const std::string& option : options) command += " " + option;
+      const CommandResult tiles = hillray(command);
+      ASSERT_EQ(tiles.status, 0) << tiles.err;
+      EXPECT_EQ(readFile(directory_ / (std::string("tiles") + extension)),
+                readFile(directory_ / (std::string("drawn") + extension)))
+          << command;
+    }
+  }
 }
 
 // A render that is to draw a picture opens libchafa before it starts: without the module it
