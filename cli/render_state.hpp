@@ -2,8 +2,11 @@
 // The state file an interrupted render leaves beside its image (OUT.hillray-state), from which
 // `render --continue` finishes the same image: what the render depends on (to refuse a state
 // that belongs to another scene or other options), which tiles are finished, and their pixels
-// as the renderer made them, linear colour in IEEE-754 binary64 (and alpha), so the finished
-// image is quantised once, at the end, from exactly the numbers an uninterrupted render has.
+// as linear colour in IEEE-754 binary64 (and alpha): as the renderer made them when the render
+// kept its frame of doubles, so the finished image is quantised once, at the end, from exactly
+// the numbers an uninterrupted render has; or, when it kept only its file's 8- or 16-bit
+// samples (cli/render_job.cpp), each sample / 255 or / 65535, which quantises back to the
+// same sample (the bit depth is one of the options a state must match).
 //
 // Layout (version 1): text lines, then the pixels, then a last line:
 //   hillray-render-state 1
