@@ -2,6 +2,7 @@
 
 #include "render/float_error.hpp"
 #include "render/float_error_rows.hpp"
+#include "render/lane_vectors.hpp"
 #include "render/render_statistics.hpp"
 
 #include <bit>
@@ -356,6 +357,50 @@ bool SceneIntersector::occluded(const Ray& ray, double tMax) const {
   return occluded(ray, RayBoxTest(ray), tMax);
 }
 
+template <typename RayOf, typename WorldLanes>
+std::uint32_t SceneIntersector::occludedTogether(const RayPacketBoxTest& packet, const double* limits,
+                                                 std::uint32_t rays, RayOf&& rayOf, WorldLanes&& worldLanes) const {
+  const int count = packet.count();
+  UnsetRays unsetRays;
+  Ray* const objectRays = unsetRays.rays;
+  // The world rays by coordinate, made when a first shape is met (a packet blocked by a
+  // Boolean alone needs none). Left unset until then in a union of its own: a std::optional of
+  // it was zeroed whole by GCC on every call (a 1600-byte memset, 1 % of the held-out scene's
+  // samples).
+  union UnsetLanes {
+    UnsetLanes() {}
+    WorldRayLanes lanes;
+  } unsetLanes;
+  static_assert(std::is_trivially_destructible_v<WorldRayLanes>);
+  const WorldRayLanes* lanes = nullptr;
+  return bvh_.anyPacket(packet, limits, rays, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
+    const Entry& entry = entries_[index];
+    std::uint32_t stopped = 0;
+    if (entry.csg >= 0) {
+      for (std::uint32_t left = met; left != 0; left &= left - 1) {
+        const int i = std::countr_zero(left);
+        // As occluded's test, ray by ray (the ray's own box test only where the leaf's box is
+        // not the object's).
+        if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
+        if (blocksInside(entry, rayOf(i), limits[i])) stopped |= 1u << i;
+      }
+      return stopped;
+    }
+    // The rays blocksInside would test, into object space as it makes them, counted as it
+    // counts them.
+    if (lanes == nullptr) lanes = worldLanes(&unsetLanes.lanes);
+    const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, *lanes, limits, met, boxMet, objectRays);
+    if (tested == 0) return stopped;
+    // Through the shape's packet entry (Shape::occludesPacket): a mesh's traces them as
+    // Embree's packets, the cube's and the sphere's four to an AVX register, any other's loops
+    // over occludes(); bit i is occludes(objectRays[i], 0, limits[i]) in each.
+    stopped = entry.object->shape->occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
+                                                  std::span<const double>(limits, std::size_t(count)), tested);
+    for (std::uint32_t left = stopped; left != 0; left &= left - 1) countIntersectionHit(entry.statsKind);
+    return stopped;
+  });
+}
+
 std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
                                                std::span<const double> tMax) const {
   const int count = int(rays.size());
@@ -370,43 +415,48 @@ std::uint32_t SceneIntersector::occludedPacket(std::span<const Ray> rays,
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = tMax[i < count ? i : 0];
   const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
-  UnsetRays unsetRays;
-  Ray* const objectRays = unsetRays.rays;
-  // The feelers by coordinate, made when a first shape is met (a packet blocked by a Boolean
-  // alone needs none). Left unset until then in a union of its own: a std::optional of it was
-  // zeroed whole by GCC on every call (a 1600-byte memset, 1 % of the held-out scene's
-  // samples).
-  union UnsetLanes {
-    UnsetLanes() {}
-    WorldRayLanes lanes;
-  } unsetLanes;
-  static_assert(std::is_trivially_destructible_v<WorldRayLanes>);
-  const WorldRayLanes* lanes = nullptr;
-  return bvh_.anyPacket(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
-    const Entry& entry = entries_[index];
-    std::uint32_t stopped = 0;
-    if (entry.csg >= 0) {
-      for (std::uint32_t left = met; left != 0; left &= left - 1) {
-        const int i = std::countr_zero(left);
-        // As occluded's test, ray by ray (the ray's own box test only where the leaf's box is
-        // not the object's).
-        if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
-        if (blocksInside(entry, rays[std::size_t(i)], limits[i])) stopped |= 1u << i;
-      }
-      return stopped;
+  return occludedTogether(
+      packet, limits, all, [&](int i) -> const Ray& { return rays[std::size_t(i)]; },
+      [&](WorldRayLanes* at) { return new (at) WorldRayLanes(rays.data(), count); });
+}
+
+std::uint32_t SceneIntersector::occludedLanes(const LaneVectors& origins, const LaneVectors& directions, int count,
+                                              std::uint32_t rays, double tMax) const {
+  if (rays == 0) return 0;
+  const auto rayOf = [&](int i) { return Ray{origins[i], directions[i]}; };
+  if (!Transform::fourWide()) {
+    // WorldRayLanes from lanes needs AVX's arithmetic (transform.hpp): the rays packed.
+    Ray packed[packetCapacity];
+    double limits[packetCapacity];
+    int from[packetCapacity];
+    int packedCount = 0;
+    for (std::uint32_t left = rays; left != 0; left &= left - 1) {
+      from[packedCount] = std::countr_zero(left);
+      limits[packedCount] = tMax;
+      packed[packedCount] = rayOf(from[packedCount]);
+      ++packedCount;
     }
-    // The rays blocksInside would test, into object space as it makes them, counted as it
-    // counts them.
-    if (lanes == nullptr) lanes = new (&unsetLanes.lanes) WorldRayLanes(rays.data(), count);
-    const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, *lanes, limits, met, boxMet, objectRays);
-    if (tested == 0) return stopped;
-    // Through the shape's packet entry (Shape::occludesPacket): a mesh's traces them as
-    // Embree's packets, the cube's and the sphere's four to an AVX register, any other's loops
-    // over occludes(); bit i is occludes(objectRays[i], 0, limits[i]) in each.
-    stopped = entry.object->shape->occludesPacket(std::span<const Ray>(objectRays, std::size_t(count)), 0.0,
-                                                  std::span<const double>(limits, std::size_t(count)), tested);
-    for (std::uint32_t left = stopped; left != 0; left &= left - 1) countIntersectionHit(entry.statsKind);
-    return stopped;
+    const std::uint32_t blocked =
+        occludedPacket(std::span<const Ray>(packed, std::size_t(packedCount)),
+                       std::span<const double>(limits, std::size_t(packedCount)));
+    std::uint32_t answer = 0;
+    for (int f = 0; f < packedCount; ++f)
+      if (((blocked >> f) & 1u) != 0) answer |= 1u << from[f];
+    return answer;
+  }
+  const RayPacketBoxTest packet(origins, directions, count, rays);
+  if (std::popcount(rays) < 2 || !packet.sameSigns()) {
+    std::uint32_t blocked = 0;
+    for (std::uint32_t left = rays; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      if (occluded(rayOf(i), packet.lane(i), tMax)) blocked |= 1u << i;
+    }
+    return blocked;
+  }
+  double limits[packetCapacity];
+  for (double& limit : limits) limit = tMax;
+  return occludedTogether(packet, limits, rays, rayOf, [&](WorldRayLanes* at) {
+    return new (at) WorldRayLanes(origins, directions, count);
   });
 }
 

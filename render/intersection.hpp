@@ -14,6 +14,8 @@
 
 namespace hillray {
 
+struct LaneVectors;  // render/lane_vectors.hpp
+
 // A world-space hit, ready for shading.
 struct SurfaceInteraction {
   double t = infinity;
@@ -88,6 +90,19 @@ class SceneIntersector {
   // traced alone.
   std::uint32_t occludedPacket(std::span<const Ray> rays, std::span<const double> tMax) const;
 
+  // occludedPacket for rays laid out by coordinate that carry no error (a packet's shadow
+  // feelers towards one light as its shading makes them, render/shading_lanes.hpp): lane i is
+  // the ray from origins[i] along directions[i], for i below count (at most packetCapacity);
+  // the lanes of `rays` must be set, and where the processor has AVX all those below
+  // filledLanes(count) (to any values: they are read, not asked about). Bit i of the answer,
+  // for the lanes of `rays` alone, is occluded(Ray{origins[i], directions[i]}, tMax), the
+  // statistics counted the same. Where the processor has AVX the lanes go straight into the
+  // packet's box tests and its rays' trip into object space (a Ray is made only for a lane a
+  // Boolean or a lone walk is given); otherwise the rays of `rays` are packed into an array
+  // for occludedPacket.
+  std::uint32_t occludedLanes(const LaneVectors& origins, const LaneVectors& directions, int count,
+                              std::uint32_t rays, double tMax) const;
+
   // Whether every material in the scene (Boolean operands' included) has transparency 0, so
   // a feeler's first blocker stops it whichever it is.
   bool allOpaque() const { return allOpaque_; }
@@ -121,6 +136,12 @@ class SceneIntersector {
   // The same once the ray is known to meet the entry's box.
   bool blocksInside(const Entry& entry, const Ray& ray, double limit) const;
   bool occluded(const Ray& ray, const RayBoxTest& boxTest, double tMax) const;
+  // occludedPacket's walk for the lanes of `rays`, whose signs agree (packet.sameSigns()):
+  // rayOf(i) is lane i's ray, worldLanes(at) makes the lanes' WorldRayLanes at `at` (when a
+  // first shape is met).
+  template <typename RayOf, typename WorldLanes>
+  std::uint32_t occludedTogether(const RayPacketBoxTest& packet, const double* limits, std::uint32_t rays,
+                                 RayOf&& rayOf, WorldLanes&& worldLanes) const;
   bool finish(const Nearest& nearest, SurfaceInteraction& interaction, NormalMemo& normals) const;
   // intersectPacket's body, the objects met through walk(packet, limits, all, test): the BVH's
   // traversePacket, or a candidate list.

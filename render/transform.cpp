@@ -1,5 +1,7 @@
 #include "render/transform.hpp"
 
+#include "render/lane_vectors.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <emmintrin.h>  // SSE2: part of every x86-64
@@ -165,6 +167,21 @@ WorldRayLanes::WorldRayLanes(const Ray* rays, int count) : rays_(rays), count_(c
 
 WorldRayLanes::WorldRayLanes(const Ray* rays, int count, SharedExactOrigin) : rays_(rays), count_(count) {
   layDirections();
+}
+
+WorldRayLanes::WorldRayLanes(const LaneVectors& origins, const LaneVectors& directions, int count)
+    : rays_(nullptr), count_(count), exact_(true), sharedOrigin_(false) {
+  const double* const from[3] = {origins.x, origins.y, origins.z};
+  const double* const along[3] = {directions.x, directions.y, directions.z};
+  for (int c = 0; c < 3; ++c) {
+    for (int i = 0; i < filledLanes(count); i += 2) {
+      const __m128d o = _mm_load_pd(from[c] + i), d = _mm_load_pd(along[c] + i);
+      _mm_store_pd(&origin_[c][i], o);
+      _mm_store_pd(&absOrigin_[c][i], glmAbs(o));
+      _mm_store_pd(&direction_[c][i], d);
+      _mm_store_pd(&absDirection_[c][i], glmAbs(d));
+    }
+  }
 }
 
 void WorldRayLanes::layDirections() {

@@ -11,6 +11,8 @@
 
 namespace hillray {
 
+struct LaneVectors;  // render/lane_vectors.hpp
+
 // A packet's world rays (at most `capacity`) laid out by coordinate for
 // Transform::applyInverseToLanes, made once per packet and used for every object its rays
 // meet: each coordinate of the origins and directions and their magnitudes (glm::abs: x >= 0 ?
@@ -26,6 +28,15 @@ class WorldRayLanes {
   // one eye): the same lanes without looking at the origins and error bounds.
   struct SharedExactOrigin {};
   WorldRayLanes(const Ray* rays, int count, SharedExactOrigin);
+  // Straight from rays laid out by coordinate (render/lane_vectors.hpp), each carrying no
+  // error (shadow feelers as spawnRay makes them, from a packet's shading): lane i is the
+  // ray from origins[i] along directions[i], for i below count; the lanes below
+  // filledLanes(count) must be set. No Rays lie behind these lanes (rays() is null), so they
+  // are for Transform::applyInverseToLanes where Transform::fourWide() alone: its four-lane
+  // arithmetic for exact rays whose origins are not marked shared reads nothing but the
+  // lanes. (Shared origins are not looked for: a shared origin's image made once has the
+  // bits each lane's makes.)
+  WorldRayLanes(const LaneVectors& origins, const LaneVectors& directions, int count);
 
   const Ray* rays() const { return rays_; }
   int count() const { return count_; }

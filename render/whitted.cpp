@@ -232,32 +232,6 @@ struct WhittedTracer<E>::LightsAlone {
 
 namespace {
 
-// Writes a ray's origin and direction field by field, x and y as one 16-byte piece and z as
-// another, the widths in which the packet's walk reads them (read back in other widths than
-// it was written, a value just stored stalls the load). Its error bounds are left as they
-// are.
-inline void storeOriginAndDirection(Ray& ray, const LaneVectors& origins, const LaneVectors& directions, int k) {
-  const auto store = [](Vec3& to, double x, double y, double z) {
-    _mm_storeu_pd(&to.x, _mm_set_pd(y, x));
-    _mm_store_sd(&to.z, _mm_set_sd(z));
-  };
-  store(ray.origin, origins.x[k], origins.y[k], origins.z[k]);
-  store(ray.direction, directions.x[k], directions.y[k], directions.z[k]);
-}
-
-// A packet of shadow feelers: each thread's, kept from packet to packet, so that the error
-// bounds, zero for every feeler (spawnRay's), are written once, when the thread first makes
-// feelers, and never again (occludedPacket reads the rays and writes none of them).
-struct FeelerPacket {
-  static constexpr int capacity = SceneIntersector::packetCapacity;
-  Ray rays[capacity];  // the bounds zero, as Ray{} has them
-  static constexpr auto ones = [] {
-    std::array<double, capacity> limits{};
-    limits.fill(1.0);  // the light, as in shadowFactor: the direction spans origin to light
-    return limits;
-  }();
-};
-
 // The hits of a packet that localColour asks a light's feeler for (the light in front of the
 // surface), as bits: lambert[k] is the cosine of the light at hit k.
 std::uint32_t feelersWanted(const double* lambert, int hitCount) {
@@ -269,29 +243,16 @@ std::uint32_t feelersWanted(const double* lambert, int hitCount) {
 
 // The hits k of `wanted` (feelersWanted) that a light reaches, as bits, in a scene of opaque
 // objects: origins[k] and directions[k] are hit k's feeler (feelersTowards, as spawnRay makes
-// it). The feelers go through the scene together, counted as shadowFactor counts them.
-std::uint32_t reachingFeelers(const SceneIntersector& intersector, std::uint32_t wanted,
+// it; the lanes below filledLanes(hitCount) set). The feelers go through the scene together,
+// straight from these lanes, counted as shadowFactor counts them; each stops at the light
+// (limit 1: the direction spans origin to light).
+std::uint32_t reachingFeelers(const SceneIntersector& intersector, std::uint32_t wanted, int hitCount,
                               const LaneVectors& origins, const LaneVectors& directions) {
-  constexpr int capacity = SceneIntersector::packetCapacity;
-  thread_local FeelerPacket feelers;
-  int from[capacity];
-  int feelerCount = 0;
-  for (std::uint32_t left = wanted; left != 0; left &= left - 1) {
-    const int k = std::countr_zero(left);
-    storeOriginAndDirection(feelers.rays[feelerCount], origins, directions, k);
-    from[feelerCount++] = k;
-  }
-  if (feelerCount == 0) return 0;
   ThreadCounters& counters = threadCounters();
-  counters.rays[static_cast<int>(RayKind::shadow)] += std::uint64_t(feelerCount);
-  const std::uint32_t blocked =
-      intersector.occludedPacket(std::span<const Ray>(feelers.rays, std::size_t(feelerCount)),
-                                 std::span<const double>(FeelerPacket::ones.data(), std::size_t(feelerCount)));
+  counters.rays[static_cast<int>(RayKind::shadow)] += std::uint64_t(std::popcount(wanted));
+  const std::uint32_t blocked = intersector.occludedLanes(origins, directions, hitCount, wanted, 1.0);
   counters.shadowRaysBlocked += std::uint64_t(std::popcount(blocked));
-  std::uint32_t reached = 0;
-  for (int f = 0; f < feelerCount; ++f)
-    if (((blocked >> f) & 1u) == 0) reached |= 1u << from[f];
-  return reached;
+  return wanted & ~blocked;
 }
 
 }  // namespace
@@ -387,7 +348,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
     if (wanted == 0) continue;
     feelersTowards(position, points, pointErrors, geometricNormals, sharedOrigins, wanted, hitCount, feelerOrigins,
                    feelerDirections, width);
-    lit[j] = reachingFeelers(intersector_, wanted, feelerOrigins, feelerDirections);
+    lit[j] = reachingFeelers(intersector_, wanted, hitCount, feelerOrigins, feelerDirections);
   }
   alignas(32) double solidTextures[capacity] = {};  // solidTexturesOfHits: hit k's, where it has one
   if constexpr (E.has(Effects::texture)) solidTexturesOfHits(hits, list, hitCount, solidTextures);

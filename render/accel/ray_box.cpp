@@ -1,6 +1,10 @@
 #include "render/accel/ray_box.hpp"
 
+#include "render/lane_vectors.hpp"
+
 #include <immintrin.h>
+
+#include <bit>
 
 namespace hillray {
 
@@ -20,13 +24,82 @@ __attribute__((target("avx"))) inline void tRange(__m256d plane, __m256d oLow, _
   highest = _mm256_mul_pd(_mm256_max_pd(_mm256_max_pd(ll, lh), _mm256_max_pd(hl, hh)), scale);
 }
 
+// The ranges kept for the whole packet's test from the lanes' origins' and directions' ranges
+// (lanes x, y, z, z): the reciprocals' range is 1 / the directions' ends, the lanes' own values
+// (IEEE division is monotone and correctly rounded). Bounded when nothing is NaN, every origin
+// is finite and both ends' reciprocals are finite and nonzero (the rays share their signs, so
+// every lane's then is).
+struct RangeStores {
+  double* originLow;
+  double* originHigh;
+  double* reciprocalLow;
+  double* reciprocalHigh;
+};
+__attribute__((target("avx"))) inline void keepRanges(__m256d oLow, __m256d oHigh, __m256d dLow, __m256d dHigh,
+                                                     bool someNaN, const RangeStores& to, bool& bounded) {
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d rA = _mm256_div_pd(one, dLow);
+  const __m256d rB = _mm256_div_pd(one, dHigh);
+  const __m256d rLow = _mm256_min_pd(rA, rB), rHigh = _mm256_max_pd(rA, rB);
+  const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+  const __m256d inf = _mm256_set1_pd(infinity);
+  const __m256d rMost = _mm256_max_pd(_mm256_and_pd(rLow, magnitude), _mm256_and_pd(rHigh, magnitude));
+  const __m256d rLeast = _mm256_min_pd(_mm256_and_pd(rLow, magnitude), _mm256_and_pd(rHigh, magnitude));
+  const __m256d oMost = _mm256_max_pd(_mm256_and_pd(oLow, magnitude), _mm256_and_pd(oHigh, magnitude));
+  const __m256d finite = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(oMost, inf, _CMP_LT_OQ),
+                                                     _mm256_cmp_pd(rMost, inf, _CMP_LT_OQ)),
+                                       _mm256_cmp_pd(rLeast, _mm256_setzero_pd(), _CMP_GT_OQ));
+  _mm256_store_pd(to.originLow, oLow);
+  _mm256_store_pd(to.originHigh, oHigh);
+  _mm256_store_pd(to.reciprocalLow, rLow);
+  _mm256_store_pd(to.reciprocalHigh, rHigh);
+  bounded = !someNaN && _mm256_movemask_pd(finite) == 15;
+}
+
+// RayBoxTest::reciprocals four lanes at a time: 1 / d, NaN where d is nonzero (or NaN) and
+// that is not below infinity in magnitude; _CMP_NEQ_UQ and _CMP_NLT_UQ are SSE2's cmpneq and
+// cmpnlt, so each lane has RayBoxTest's bits.
+__attribute__((target("avx"))) inline __m256d reciprocalsFour(__m256d d) {
+  const __m256d r = _mm256_div_pd(_mm256_set1_pd(1.0), d);
+  const __m256d magnitude = _mm256_andnot_pd(_mm256_set1_pd(-0.0), r);
+  const __m256d overflow = _mm256_and_pd(_mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_NEQ_UQ),
+                                         _mm256_cmp_pd(magnitude, _mm256_set1_pd(infinity), _CMP_NLT_UQ));
+  return _mm256_or_pd(_mm256_andnot_pd(overflow, r),
+                      _mm256_and_pd(overflow, _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN())));
+}
+
+// The four lanes' masks (all ones where the lane is in), by the four bits.
+alignas(32) constexpr std::uint64_t laneMasks[16][4] = {
+    {0, 0, 0, 0}, {~0ull, 0, 0, 0}, {0, ~0ull, 0, 0}, {~0ull, ~0ull, 0, 0},
+    {0, 0, ~0ull, 0}, {~0ull, 0, ~0ull, 0}, {0, ~0ull, ~0ull, 0}, {~0ull, ~0ull, ~0ull, 0},
+    {0, 0, 0, ~0ull}, {~0ull, 0, 0, ~0ull}, {0, ~0ull, 0, ~0ull}, {~0ull, ~0ull, 0, ~0ull},
+    {0, 0, ~0ull, ~0ull}, {~0ull, 0, ~0ull, ~0ull}, {0, ~0ull, ~0ull, ~0ull}, {~0ull, ~0ull, ~0ull, ~0ull}};
+
+// The smallest and the largest of four lanes, in every lane.
+__attribute__((target("avx"))) inline __m256d lowestOfFour(__m256d v) {
+  const __m256d halves = _mm256_min_pd(v, _mm256_permute2f128_pd(v, v, 1));
+  return _mm256_min_pd(halves, _mm256_permute_pd(halves, 0b0101));
+}
+__attribute__((target("avx"))) inline __m256d highestOfFour(__m256d v) {
+  const __m256d halves = _mm256_max_pd(v, _mm256_permute2f128_pd(v, v, 1));
+  return _mm256_max_pd(halves, _mm256_permute_pd(halves, 0b0101));
+}
+
+// in ? yes : no, lane by lane (in: all ones or all zeros).
+__attribute__((target("avx"))) inline __m256d select(__m256d in, __m256d yes, __m256d no) {
+  return _mm256_or_pd(_mm256_and_pd(in, yes), _mm256_andnot_pd(in, no));
+}
+
+// Lane 0 of v[0], lane 1 of v[1], lanes 2 and 3 of v[2]: an axis's values as x, y, z, z.
+__attribute__((target("avx"))) inline __m256d xyzz(const __m256d (&v)[3]) {
+  return _mm256_blend_pd(_mm256_blend_pd(v[0], v[1], 0b0010), v[2], 0b1100);
+}
+
 }  // namespace
 
 // The ranges of the rays' origins and directions by axis, four doubles to a load (x, y, z and
-// the next field, which takes part harmlessly: only lanes x, y, z are kept); the reciprocals'
-// range is 1 / the directions' ends, the lanes' own values (IEEE division is monotone and
-// correctly rounded). Bounded when nothing is NaN, every origin is finite and both ends'
-// reciprocals are finite and nonzero (the rays share their signs, so every lane's then is).
+// the next field, which takes part harmlessly: only lanes x, y, z are kept), and from them
+// the ranges kept (keepRanges).
 __attribute__((target("avx"))) void RayPacketBoxTest::boundTheRays(const Ray* rays, int count) {
   __m256d oLow = _mm256_loadu_pd(&rays[0].origin.x), oHigh = oLow;
   __m256d dLow = _mm256_loadu_pd(&rays[0].direction.x), dHigh = dLow;
@@ -41,27 +114,11 @@ __attribute__((target("avx"))) void RayPacketBoxTest::boundTheRays(const Ray* ra
     unordered = _mm256_or_pd(unordered, _mm256_cmp_pd(o, d, _CMP_UNORD_Q));
   }
   // Lane 3 (the next field) dropped: x, y, z, z.
-  oLow = _mm256_permute_pd(oLow, 0b0010);
-  oHigh = _mm256_permute_pd(oHigh, 0b0010);
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d rA = _mm256_div_pd(one, _mm256_permute_pd(dLow, 0b0010));
-  const __m256d rB = _mm256_div_pd(one, _mm256_permute_pd(dHigh, 0b0010));
-  const __m256d rLow = _mm256_min_pd(rA, rB), rHigh = _mm256_max_pd(rA, rB);
-  const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
-  const __m256d inf = _mm256_set1_pd(infinity);
-  const __m256d rMost = _mm256_max_pd(_mm256_and_pd(rLow, magnitude), _mm256_and_pd(rHigh, magnitude));
-  const __m256d rLeast = _mm256_min_pd(_mm256_and_pd(rLow, magnitude), _mm256_and_pd(rHigh, magnitude));
-  const __m256d oMost = _mm256_max_pd(_mm256_and_pd(oLow, magnitude), _mm256_and_pd(oHigh, magnitude));
-  const __m256d finite = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(oMost, inf, _CMP_LT_OQ),
-                                                     _mm256_cmp_pd(rMost, inf, _CMP_LT_OQ)),
-                                       _mm256_cmp_pd(rLeast, _mm256_setzero_pd(), _CMP_GT_OQ));
-  _mm256_store_pd(originLow_, oLow);
-  _mm256_store_pd(originHigh_, oHigh);
-  _mm256_store_pd(reciprocalLow_, rLow);
-  _mm256_store_pd(reciprocalHigh_, rHigh);
+  keepRanges(_mm256_permute_pd(oLow, 0b0010), _mm256_permute_pd(oHigh, 0b0010), _mm256_permute_pd(dLow, 0b0010),
+             _mm256_permute_pd(dHigh, 0b0010), (_mm256_movemask_pd(unordered) & 7) != 0,
+             {originLow_, originHigh_, reciprocalLow_, reciprocalHigh_}, bounded_);
   for (int a = 0; a < 3; ++a) nearIsUpper_[a] = negative_[a] ? ~std::uint64_t(0) : 0;
   nearIsUpper_[3] = nearIsUpper_[2];
-  bounded_ = (_mm256_movemask_pd(unordered) & 7) == 0 && _mm256_movemask_pd(finite) == 15;
 }
 
 // The whole packet's answer from its lanes' ranges (ray_box.hpp, meets): C > D, no lane
@@ -147,6 +204,92 @@ __attribute__((target("avx"))) std::uint32_t RayPacketBoxTest::meetsFourAtATime(
     met |= std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OS))) << i;
   }
   return (met & ask) | whole.met;
+}
+
+void RayPacketBoxTest::agreeOnSigns(const unsigned (&signs)[3], std::uint32_t rays) {
+  const int first = std::countr_zero(rays);
+  unsigned agree = 0;  // axes on which every lane of `rays` has the first one's sign
+  for (int axis = 0; axis < 3; ++axis) {
+    const unsigned asked = signs[axis] & rays;
+    negative_[axis] = ((asked >> first) & 1u) != 0;
+    agree += (asked == 0 || asked == rays) ? 1u : 0u;
+  }
+  sameSigns_ = agree == 3;
+}
+
+RayPacketBoxTest::RayPacketBoxTest(const LaneVectors& origins, const LaneVectors& directions, int count,
+                                   std::uint32_t rays)
+    : count_(count), fourWide_(fourWide()) {
+  if (fourWide_) {
+    layLanesFourAtATime(origins, directions, rays);
+    return;
+  }
+  const int filled = filledLanes(count);
+  const double* const from[3] = {origins.x, origins.y, origins.z};
+  const double* const along[3] = {directions.x, directions.y, directions.z};
+  unsigned signs[3] = {};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i < filled; i += 2) {
+      _mm_store_pd(&origin_[axis][i], _mm_load_pd(from[axis] + i));
+      const __m128d r = RayBoxTest::reciprocals(_mm_load_pd(along[axis] + i));
+      _mm_store_pd(&reciprocal_[axis][i], r);
+      signs[axis] |= unsigned(_mm_movemask_pd(r)) << i;
+    }
+  }
+  agreeOnSigns(signs, rays);
+}
+
+// The lanes by axis, four to a register: the origins copied, the reciprocals divided, their
+// signs; then, where the lanes of `rays` agree on their signs, the ranges of those lanes'
+// origins and directions (the others' entries replaced by infinities of the side that leaves
+// a range as it is; a NaN among the lanes of `rays` leaves the packet unbounded, as
+// boundTheRays does).
+__attribute__((target("avx"))) void RayPacketBoxTest::layLanesFourAtATime(const LaneVectors& origins,
+                                                                          const LaneVectors& directions,
+                                                                          std::uint32_t rays) {
+  const int filled = filledLanes(count_);
+  const double* const from[3] = {origins.x, origins.y, origins.z};
+  const double* const along[3] = {directions.x, directions.y, directions.z};
+  unsigned signs[3] = {};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i < filled; i += 4) {
+      _mm256_store_pd(&origin_[axis][i], _mm256_load_pd(from[axis] + i));
+      const __m256d r = reciprocalsFour(_mm256_load_pd(along[axis] + i));
+      _mm256_store_pd(&reciprocal_[axis][i], r);
+      signs[axis] |= unsigned(_mm256_movemask_pd(r)) << i;
+    }
+  }
+  agreeOnSigns(signs, rays);
+  if (!sameSigns_) return;
+  const __m256d inf = _mm256_set1_pd(infinity), minusInf = _mm256_set1_pd(-infinity);
+  __m256d oLow[3], oHigh[3], dLow[3], dHigh[3];
+  __m256d unordered = _mm256_setzero_pd();
+  for (int axis = 0; axis < 3; ++axis) {
+    oLow[axis] = inf, oHigh[axis] = minusInf, dLow[axis] = inf, dHigh[axis] = minusInf;
+    for (int i = 0; i < filled; i += 4) {
+      const unsigned four = (rays >> i) & 15u;
+      if (four == 0) continue;
+      const __m256d in = _mm256_load_pd(reinterpret_cast<const double*>(laneMasks[four]));
+      const __m256d o = _mm256_load_pd(from[axis] + i);
+      const __m256d d = _mm256_load_pd(along[axis] + i);
+      oLow[axis] = _mm256_min_pd(oLow[axis], select(in, o, inf));
+      oHigh[axis] = _mm256_max_pd(oHigh[axis], select(in, o, minusInf));
+      dLow[axis] = _mm256_min_pd(dLow[axis], select(in, d, inf));
+      dHigh[axis] = _mm256_max_pd(dHigh[axis], select(in, d, minusInf));
+      unordered = _mm256_or_pd(unordered, _mm256_and_pd(in, _mm256_cmp_pd(o, d, _CMP_UNORD_Q)));
+    }
+  }
+  // Each axis's end in every lane, then as lanes x, y, z, z (xyzz).
+  for (int axis = 0; axis < 3; ++axis) {
+    oLow[axis] = lowestOfFour(oLow[axis]);
+    dLow[axis] = lowestOfFour(dLow[axis]);
+    oHigh[axis] = highestOfFour(oHigh[axis]);
+    dHigh[axis] = highestOfFour(dHigh[axis]);
+  }
+  keepRanges(xyzz(oLow), xyzz(oHigh), xyzz(dLow), xyzz(dHigh), _mm256_movemask_pd(unordered) != 0,
+             {originLow_, originHigh_, reciprocalLow_, reciprocalHigh_}, bounded_);
+  for (int a = 0; a < 3; ++a) nearIsUpper_[a] = negative_[a] ? ~std::uint64_t(0) : 0;
+  nearIsUpper_[3] = nearIsUpper_[2];
 }
 
 }  // namespace hillray

@@ -43,6 +43,8 @@
 
 namespace hillray {
 
+struct LaneVectors;  // render/lane_vectors.hpp
+
 // A ray's reciprocal direction, computed once per ray.
 class RayBoxTest {
  public:
@@ -153,6 +155,17 @@ class RayPacketBoxTest {
     if (sameSigns_ && fourWide_) boundTheRays(rays, count);
   }
 
+  // Straight from rays laid out by coordinate (render/lane_vectors.hpp, a packet's shadow
+  // feelers as its shading makes them): lane i is the ray from origins[i] along
+  // directions[i], for i below count (in 1..capacity); the lanes below filledLanes(count)
+  // must be set (to any values). The packet is asked about the lanes of `rays` alone (at
+  // least one, bits below count): their reciprocals and origins are the ones the
+  // constructor from Rays makes for them (the other lanes' are made too, and never asked
+  // about), and sameSigns(), negative() and the whole packet's ranges are those of the lanes
+  // of `rays` (negative(): the lowest one's), as from an array of just those rays. Four
+  // lanes to an AVX register where the processor has AVX, two otherwise (ray_box.cpp).
+  RayPacketBoxTest(const LaneVectors& origins, const LaneVectors& directions, int count, std::uint32_t rays);
+
   // From the rays' own tests (count in 1..capacity); lanes past count copy ray 0.
   RayPacketBoxTest(const RayBoxTest* rays, int count) : count_(count), fourWide_(fourWide()) {
     for (int i = 0; i < capacity; ++i) {
@@ -255,6 +268,12 @@ class RayPacketBoxTest {
   // side of 0, so the reciprocals' range is that of the directions' ends). The rays agree on
   // their signs.
   void boundTheRays(const Ray* rays, int count);
+  // The lanes constructor's work where fourWide_: the reciprocals four to a division, the
+  // signs, and (where the lanes of `rays` agree on them) the ranges of those lanes by axis.
+  void layLanesFourAtATime(const LaneVectors& origins, const LaneVectors& directions, std::uint32_t rays);
+  // Sets sameSigns_ and negative_ from the sign bits of the reciprocals (bit i of signs[axis]:
+  // lane i's), as seen by the lanes of `rays`.
+  void agreeOnSigns(const unsigned (&signs)[3], std::uint32_t rays);
   int count_;
   bool fourWide_;
   bool sameSigns_ = true;

@@ -2,6 +2,7 @@
 // transform; it must give, bit for bit, what glm's matrix-times-vector, dot and abs give, which
 // is what it computed before (and what POV-Ray parity was established with).
 #include "render/transform.hpp"
+#include "render/lane_vectors.hpp"
 
 #include <gtest/gtest.h>
 
@@ -159,7 +160,9 @@ TEST(TransformTest, ProductsAndInversesApplyTheirOwnInverse) {
 // gives each lane of a packet exactly what applyInverseToRay gives its ray, and leaves the
 // lanes it is not asked for alone: packets of 1 to 16 rays with a shared origin (camera rays)
 // or scattered ones (shadow feelers), some carrying error in, with zeros of both signs, NaN,
-// infinities, tiny and huge coordinates, under random rotations, scales and translations.
+// infinities, tiny and huge coordinates, under random rotations, scales and translations; and,
+// with AVX, the same packets' rays that carry no error laid out by coordinate (WorldRayLanes
+// from LaneVectors, the shadow feelers' form).
 TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
   Random random;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -171,7 +174,7 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
     const Transform t = randomTransform(random);
     if (t.isFinite()) transforms.push_back(t);
   }
-  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0, cameraPackets = 0;
+  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0, cameraPackets = 0, laidOutPackets = 0;
   for (const Transform& t : transforms) {
     for (int p = 0; p < 40; ++p) {
       const int count = 1 + int(random.next() % WorldRayLanes::capacity);
@@ -196,14 +199,25 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
       const WorldRayLanes cameraLanes(rays.data(), count, WorldRayLanes::SharedExactOrigin{});
       const std::uint32_t all = (1u << count) - 1u;
       const std::uint32_t which = p % 3 == 0 ? all : std::uint32_t(random.next()) & all;
-      for (int form = 0; form < 3; ++form) {
+      // Rays carrying no error laid out by coordinate (a packet's shadow feelers), for AVX's
+      // lanes alone; the lanes past count hold other rays, never asked about.
+      LaneVectors origins, directions;
+      for (int i = 0; i < filledLanes(count); ++i) {
+        origins.set(i, i < count ? rays[std::size_t(i)].origin : random.vector());
+        directions.set(i, i < count ? rays[std::size_t(i)].direction : random.vector());
+      }
+      const bool laidOut = lanes.exact() && Transform::fourWide();
+      const WorldRayLanes laneLanes(origins, directions, count);
+      for (int form = 0; form < 4; ++form) {
         if (form == 2 && !cameraLike) continue;
+        if (form == 3 && !laidOut) continue;
         Ray out[WorldRayLanes::capacity];
         const Vec3 untouched(12345.0, -6789.0, 0.5);
         for (Ray& ray : out) ray = Ray{untouched, untouched, untouched, untouched};
         if (form == 0) t.applyInverseToLanes(lanes, which, out);
         else if (form == 1) t.applyInverseToLanesOneAtATime(lanes, which, out);
-        else t.applyInverseToLanes(cameraLanes, which, out), ++cameraPackets;
+        else if (form == 2) t.applyInverseToLanes(cameraLanes, which, out), ++cameraPackets;
+        else t.applyInverseToLanes(laneLanes, which, out), ++laidOutPackets;
         for (int i = 0; i < WorldRayLanes::capacity; ++i) {
           if (((which >> i) & 1u) == 0) {
             if (!sameBits(out[i], Ray{untouched, untouched, untouched, untouched})) ++untouchedWrong;
@@ -221,6 +235,9 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
   EXPECT_EQ(untouchedWrong, 0);
   EXPECT_GT(shared, 3000);  // the camera's case, worked out once per packet, was exercised
   EXPECT_GT(cameraPackets, 2000);
+  if (Transform::fourWide()) {
+    EXPECT_GT(laidOutPackets, 5000);
+  }
   EXPECT_GT(compared, 50000);
 }
 

@@ -2,6 +2,7 @@
 #include "render/intersection.hpp"
 #include "render/accel/object_bvh.hpp"
 #include "render/camera.hpp"
+#include "render/lane_vectors.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
 #include "render/shapes/platonic_solids.hpp"
@@ -330,6 +331,64 @@ TEST(ObjectBvhTest, FeelerPacketsGiveEachFeelerItsOwnAnswer) {
     const int blocked = expectFeelerPacketsAsSingleFeelers(scene, random, 800);
     if (count >= 300) {
       EXPECT_GT(blocked, 500);  // the test tests something
+    }
+  }
+}
+
+// Every packet of shadow feelers laid out by coordinate (SceneIntersector::occludedLanes, as
+// a packet's shading makes them: not every lane wanted, the others holding rays of their own)
+// is answered, for the lanes wanted, as occluded() answers each alone, with the same
+// statistics, and says nothing of the others; returns the feelers blocked.
+int expectFeelerLanesAsSingleFeelers(const Scene& scene, std::mt19937_64& random, int packets) {
+  const SceneIntersector intersector(scene);
+  constexpr int capacity = SceneIntersector::packetCapacity;
+  std::uniform_int_distribution<int> size(1, capacity);
+  std::uniform_real_distribution<double> position(-30.0, 30.0);
+  std::uniform_real_distribution<double> near(-0.5, 0.5);
+  std::uniform_real_distribution<double> length(0.0, 2.0);
+  int blocked = 0;
+  for (int p = 0; p < packets; ++p) {
+    const Point3 light(position(random), position(random), position(random));
+    const Point3 around(position(random), position(random), position(random));
+    const int count = size(random);
+    const double tMax = p % 5 == 4 ? length(random) : 1.0;
+    LaneVectors origins, directions;
+    for (int i = 0; i < filledLanes(count); ++i) {
+      const Point3 from = p % 2 == 0 ? Point3(position(random), position(random), position(random))
+                                     : around + Vec3(near(random), near(random), near(random));
+      origins.set(i, from);
+      directions.set(i, light - from);
+      if (i % 6 == 5) directions.x[i] = 0.0;  // parallel to a slab, now and then
+    }
+    const std::uint32_t lanes = (1u << count) - 1u;
+    const std::uint32_t wanted = p % 3 == 0 ? lanes : std::uint32_t(random()) & lanes;
+    // Some lanes not wanted run another way (which would part the packet's signs).
+    for (int i = 0; i < filledLanes(count); ++i)
+      if (((wanted >> i) & 1u) == 0 && p % 4 == 1) directions.set(i, -directions[i]);
+    const ThreadCounters before = threadCounters();
+    const std::uint32_t viaLanes = intersector.occludedLanes(origins, directions, count, wanted, tMax);
+    const ThreadCounters afterLanes = threadCounters();
+    threadCounters() = before;
+    for (int i = 0; i < count; ++i) {
+      if (((wanted >> i) & 1u) == 0) continue;
+      const bool alone = intersector.occluded(Ray{origins[i], directions[i]}, tMax);
+      EXPECT_EQ(((viaLanes >> i) & 1u) != 0, alone) << "packet " << p << " lane " << i;
+      blocked += alone;
+    }
+    EXPECT_EQ(viaLanes & ~wanted, 0u) << "packet " << p;
+    EXPECT_EQ(afterLanes.intersectionTests, threadCounters().intersectionTests) << "packet " << p;
+    EXPECT_EQ(afterLanes.intersectionHits, threadCounters().intersectionHits) << "packet " << p;
+  }
+  return blocked;
+}
+
+TEST(ObjectBvhTest, FeelerLanesGiveEachFeelerItsOwnAnswer) {
+  std::mt19937_64 random(7);
+  for (int count : {0, 1, 2, 5, 17, 300, 2000}) {
+    const Scene scene = randomScene(random, count, count == 17 || count == 300);
+    const int blocked = expectFeelerLanesAsSingleFeelers(scene, random, 800);
+    if (count >= 300) {
+      EXPECT_GT(blocked, 300);  // the test tests something
     }
   }
 }

@@ -2,6 +2,7 @@
 // slab's plane (the 0 * infinity case), tiny direction components, infinite boxes, and that it
 // never rejects a box holding a point of the ray.
 #include "render/accel/ray_box.hpp"
+#include "render/lane_vectors.hpp"
 
 #include <gtest/gtest.h>
 
@@ -359,6 +360,117 @@ TEST(RayBoxTest, PacketsTestedWholeGiveEachRayItsOwnAnswer) {
     EXPECT_GT(wholeMeets, 2000);
     EXPECT_GT(wholeMisses, 2000);
     EXPECT_GT(undecidedLanes, 10000);
+  }
+}
+
+TEST(RayBoxTest, PacketsFromLanesAreThoseOfTheirAskedRays) {
+  // A packet made from rays laid out by coordinate (a packet's shadow feelers, some lanes not
+  // wanted) is, for the lanes asked about, the packet made from an array of just those rays:
+  // each lane's reciprocals, signs and origin bit for bit (the special components too: +-0,
+  // subnormals whose reciprocal overflows, infinities, NaN of both signs), the sign check,
+  // and, with AVX, the whole packet's verdict from its ranges and every box answer. The
+  // lanes not asked about hold rays of other signs, huge or NaN components, which must change
+  // nothing.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double special[] = {0.0, -0.0, 5e-324, -4e-320, 1e-300, -1e300, infinity, -infinity, nan, -nan};
+  std::mt19937_64 random(19);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> magnitude(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 9);
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  constexpr int capacity = RayPacketBoxTest::capacity;
+  int agreeing = 0, wholeVerdicts = 0, lanesMet = 0, lanesMissed = 0;
+  for (int round = 0; round < 6000; ++round) {
+    const int count = 1 + round % capacity;
+    const Point3 light(4.0 * unit(random), 4.0 * unit(random), 4.0 + 4.0 * unit(random));
+    const Point3 around(4.0 * unit(random), 4.0 * unit(random), 4.0 * unit(random));
+    const double spread = std::exp2(-1.0 - 12.0 * magnitude(random));
+    LaneVectors origins, directions;
+    for (int i = 0; i < filledLanes(count); ++i) {
+      Point3 from = around + spread * Vec3(unit(random), unit(random), unit(random));
+      Vec3 towards = light - from;
+      if (pick(random) == 0) towards[pick(random) % 3] = special[std::size_t(random() % std::size(special))];
+      if (round % 7 == 0 && pick(random) == 0) from[pick(random) % 3] = special[std::size_t(random() % std::size(special))];
+      origins.set(i, from);
+      directions.set(i, towards);
+    }
+    const std::uint32_t lanes = (1u << count) - 1u;
+    std::uint32_t rays = pick(random) < 4 ? lanes : std::uint32_t(random()) & lanes;
+    if (rays == 0) rays = 1u << (random() % std::uint64_t(count));
+    // The lanes not asked about: now and then other signs, huge and NaN values.
+    for (int i = 0; i < filledLanes(count); ++i) {
+      if (((rays >> i) & 1u) != 0 || pick(random) < 5) continue;
+      directions.set(i, Vec3(unit(random), unit(random), unit(random)) * (pick(random) == 0 ? 1e300 : 1.0));
+      if (pick(random) == 0) origins.set(i, Point3(nan, -infinity, 1e300));
+    }
+    Ray asked[capacity];
+    int lane[capacity];
+    int askedCount = 0;
+    for (std::uint32_t left = rays; left != 0; left &= left - 1) {
+      const int i = std::countr_zero(left);
+      lane[askedCount] = i;
+      asked[askedCount++] = Ray{origins[i], directions[i]};
+    }
+    const RayPacketBoxTest fromLanes(origins, directions, count, rays);
+    const RayPacketBoxTest fromRays(asked, askedCount);
+    ASSERT_EQ(fromLanes.sameSigns(), fromRays.sameSigns()) << "round " << round;
+    ASSERT_EQ(fromLanes.count(), count);
+    for (int f = 0; f < askedCount; ++f) {
+      const RayBoxTest mine = fromLanes.lane(lane[f]), theirs = fromRays.lane(f);
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_EQ(bits(mine.reciprocal()[a]), bits(theirs.reciprocal()[a]))
+            << "round " << round << " lane " << lane[f] << " axis " << a << " d " << directions[lane[f]][a];
+        ASSERT_EQ(mine.negative(a), theirs.negative(a));
+        ASSERT_EQ(bits(mine.origin()[a]), bits(theirs.origin()[a]));
+      }
+    }
+    if (!fromRays.sameSigns()) continue;
+    ++agreeing;
+    for (int a = 0; a < 3; ++a) ASSERT_EQ(fromLanes.negative(a), fromRays.negative(a));
+    for (int b = 0; b < 6; ++b) {
+      const Point3 onLane = asked[random() % std::uint64_t(askedCount)].at(magnitude(random));
+      const Vec3 size(std::exp2(-8.0 * magnitude(random)), std::exp2(-8.0 * magnitude(random)),
+                      std::exp2(-8.0 * magnitude(random)));
+      Bounds3 box = b < 4 ? Bounds3{onLane - size * magnitude(random), onLane + size * magnitude(random)}
+                          : Bounds3{around + 4.0 * Vec3(unit(random), unit(random), unit(random)), Point3(0.0)};
+      if (b >= 4) box.upper = box.lower + 2.0 * size;
+      if (b == 3) box.lower[pick(random) % 3] = -infinity;
+      double laneLimits[capacity], rayLimits[capacity];
+      for (int i = 0; i < capacity; ++i) laneLimits[i] = pick(random) < 7 ? 1.0 : 2.0 * magnitude(random);
+      for (int f = 0; f < capacity; ++f) rayLimits[f] = f < askedCount ? laneLimits[lane[f]] : laneLimits[lane[0]];
+      const std::uint32_t active = pick(random) < 5 ? rays : std::uint32_t(random()) & rays;
+      std::uint32_t activeRays = 0;
+      for (int f = 0; f < askedCount; ++f)
+        if (((active >> lane[f]) & 1u) != 0) activeRays |= 1u << f;
+      const auto toLanes = [&](std::uint32_t rayBits) {
+        std::uint32_t laneBits = 0;
+        for (int f = 0; f < askedCount; ++f)
+          if (((rayBits >> f) & 1u) != 0) laneBits |= 1u << lane[f];
+        return laneBits;
+      };
+      const std::uint32_t answer = fromLanes.meets(box, laneLimits, active);
+      ASSERT_EQ(answer, toLanes(fromRays.meets(box, rayLimits, activeRays))) << "round " << round << " box " << b;
+      ASSERT_EQ(answer, fromLanes.meetsTwoAtATime(box, laneLimits, active)) << "round " << round << " box " << b;
+      for (int f = 0; f < askedCount; ++f) {
+        if (((active >> lane[f]) & 1u) == 0) continue;
+        const bool alone = RayBoxTest(asked[f]).meets(box, 0.0, laneLimits[lane[f]]);
+        ASSERT_EQ(((answer >> lane[f]) & 1u) != 0, alone) << "round " << round << " box " << b << " lane " << lane[f];
+        (alone ? lanesMet : lanesMissed) += 1;
+      }
+      if (!RayPacketBoxTest::fourWide()) continue;
+      // The ranges are those of the asked lanes: the same verdict as the rays' packet.
+      const RayPacketBoxTest::WholePacketVerdict mine = fromLanes.wholePacketVerdict(box, laneLimits, active);
+      const RayPacketBoxTest::WholePacketVerdict theirs = fromRays.wholePacketVerdict(box, rayLimits, activeRays);
+      ASSERT_EQ(mine.met, toLanes(theirs.met)) << "round " << round << " box " << b;
+      ASSERT_EQ(mine.undecided, toLanes(theirs.undecided)) << "round " << round << " box " << b;
+      if (theirs.undecided != activeRays) ++wholeVerdicts;
+    }
+  }
+  EXPECT_GT(agreeing, 3000);  // the test tests something
+  EXPECT_GT(lanesMet, 10000);
+  EXPECT_GT(lanesMissed, 10000);
+  if (RayPacketBoxTest::fourWide()) {
+    EXPECT_GT(wholeVerdicts, 5000);
   }
 }
 
