@@ -445,7 +445,7 @@ std::uint32_t SceneIntersector::occludedLanes(const LaneVectors& origins, const 
     return answer;
   }
   const RayPacketBoxTest packet(origins, directions, count, rays);
-  if (std::popcount(rays) < 2 || !packet.sameSigns()) {
+  if ((rays & (rays - 1)) == 0 || !packet.sameSigns()) {  // one ray, or signs that part
     std::uint32_t blocked = 0;
     for (std::uint32_t left = rays; left != 0; left &= left - 1) {
       const int i = std::countr_zero(left);

@@ -24,22 +24,18 @@ __attribute__((target("avx"))) inline void tRange(__m256d plane, __m256d oLow, _
   highest = _mm256_mul_pd(_mm256_max_pd(_mm256_max_pd(ll, lh), _mm256_max_pd(hl, hh)), scale);
 }
 
-// The ranges kept for the whole packet's test from the lanes' origins' and directions' ranges
-// (lanes x, y, z, z): the reciprocals' range is 1 / the directions' ends, the lanes' own values
-// (IEEE division is monotone and correctly rounded). Bounded when nothing is NaN, every origin
-// is finite and both ends' reciprocals are finite and nonzero (the rays share their signs, so
-// every lane's then is).
+// The ranges kept for the whole packet's test from the lanes' origins' range and the
+// reciprocals of their directions' two ends, rA and rB in either order (lanes x, y, z, z).
+// Bounded when nothing is NaN, every origin is finite and both ends' reciprocals are finite
+// and nonzero (the rays share their signs, so every lane's then is).
 struct RangeStores {
   double* originLow;
   double* originHigh;
   double* reciprocalLow;
   double* reciprocalHigh;
 };
-__attribute__((target("avx"))) inline void keepRanges(__m256d oLow, __m256d oHigh, __m256d dLow, __m256d dHigh,
+__attribute__((target("avx"))) inline void keepRanges(__m256d oLow, __m256d oHigh, __m256d rA, __m256d rB,
                                                      bool someNaN, const RangeStores& to, bool& bounded) {
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d rA = _mm256_div_pd(one, dLow);
-  const __m256d rB = _mm256_div_pd(one, dHigh);
   const __m256d rLow = _mm256_min_pd(rA, rB), rHigh = _mm256_max_pd(rA, rB);
   const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
   const __m256d inf = _mm256_set1_pd(infinity);
@@ -99,7 +95,8 @@ __attribute__((target("avx"))) inline __m256d xyzz(const __m256d (&v)[3]) {
 
 // The ranges of the rays' origins and directions by axis, four doubles to a load (x, y, z and
 // the next field, which takes part harmlessly: only lanes x, y, z are kept), and from them
-// the ranges kept (keepRanges).
+// the ranges kept (keepRanges): the reciprocals' range is 1 / the directions' ends, the
+// lanes' own values (IEEE division is monotone and correctly rounded).
 __attribute__((target("avx"))) void RayPacketBoxTest::boundTheRays(const Ray* rays, int count) {
   __m256d oLow = _mm256_loadu_pd(&rays[0].origin.x), oHigh = oLow;
   __m256d dLow = _mm256_loadu_pd(&rays[0].direction.x), dHigh = dLow;
@@ -114,8 +111,10 @@ __attribute__((target("avx"))) void RayPacketBoxTest::boundTheRays(const Ray* ra
     unordered = _mm256_or_pd(unordered, _mm256_cmp_pd(o, d, _CMP_UNORD_Q));
   }
   // Lane 3 (the next field) dropped: x, y, z, z.
-  keepRanges(_mm256_permute_pd(oLow, 0b0010), _mm256_permute_pd(oHigh, 0b0010), _mm256_permute_pd(dLow, 0b0010),
-             _mm256_permute_pd(dHigh, 0b0010), (_mm256_movemask_pd(unordered) & 7) != 0,
+  const __m256d one = _mm256_set1_pd(1.0);
+  keepRanges(_mm256_permute_pd(oLow, 0b0010), _mm256_permute_pd(oHigh, 0b0010),
+             _mm256_div_pd(one, _mm256_permute_pd(dLow, 0b0010)), _mm256_div_pd(one, _mm256_permute_pd(dHigh, 0b0010)),
+             (_mm256_movemask_pd(unordered) & 7) != 0,
              {originLow_, originHigh_, reciprocalLow_, reciprocalHigh_}, bounded_);
   for (int a = 0; a < 3; ++a) nearIsUpper_[a] = negative_[a] ? ~std::uint64_t(0) : 0;
   nearIsUpper_[3] = nearIsUpper_[2];
@@ -239,54 +238,48 @@ RayPacketBoxTest::RayPacketBoxTest(const LaneVectors& origins, const LaneVectors
   agreeOnSigns(signs, rays);
 }
 
-// The lanes by axis, four to a register: the origins copied, the reciprocals divided, their
-// signs; then, where the lanes of `rays` agree on their signs, the ranges of those lanes'
-// origins and directions (the others' entries replaced by infinities of the side that leaves
-// a range as it is; a NaN among the lanes of `rays` leaves the packet unbounded, as
-// boundTheRays does).
+// The lanes by axis, four to a register, in one pass: the origins copied, the reciprocals
+// divided, their signs, and the ranges of the origins and reciprocals of the lanes of `rays`
+// (the others' entries replaced by infinities of the side that leaves a range as it is). A
+// lane's reciprocal is the correctly rounded 1 / d, monotone in d on either side of 0, so the
+// reciprocals' range is that of the directions' ends, boundTheRays' (a reciprocal made NaN
+// for an overflow, or a NaN anywhere, leaves the packet unbounded, as a direction's end whose
+// reciprocal is infinite does there). The ranges are kept where the lanes of `rays` agree on
+// their signs.
 __attribute__((target("avx"))) void RayPacketBoxTest::layLanesFourAtATime(const LaneVectors& origins,
                                                                           const LaneVectors& directions,
                                                                           std::uint32_t rays) {
   const int filled = filledLanes(count_);
   const double* const from[3] = {origins.x, origins.y, origins.z};
   const double* const along[3] = {directions.x, directions.y, directions.z};
+  const __m256d inf = _mm256_set1_pd(infinity), minusInf = _mm256_set1_pd(-infinity);
   unsigned signs[3] = {};
+  __m256d oLow[3], oHigh[3], rLow[3], rHigh[3];
+  __m256d unordered = _mm256_setzero_pd();
   for (int axis = 0; axis < 3; ++axis) {
+    __m256d lowestO = inf, highestO = minusInf, lowestR = inf, highestR = minusInf;
     for (int i = 0; i < filled; i += 4) {
-      _mm256_store_pd(&origin_[axis][i], _mm256_load_pd(from[axis] + i));
+      const __m256d o = _mm256_load_pd(from[axis] + i);
       const __m256d r = reciprocalsFour(_mm256_load_pd(along[axis] + i));
+      _mm256_store_pd(&origin_[axis][i], o);
       _mm256_store_pd(&reciprocal_[axis][i], r);
       signs[axis] |= unsigned(_mm256_movemask_pd(r)) << i;
+      const __m256d in = _mm256_load_pd(reinterpret_cast<const double*>(laneMasks[(rays >> i) & 15u]));
+      lowestO = _mm256_min_pd(lowestO, select(in, o, inf));
+      highestO = _mm256_max_pd(highestO, select(in, o, minusInf));
+      lowestR = _mm256_min_pd(lowestR, select(in, r, inf));
+      highestR = _mm256_max_pd(highestR, select(in, r, minusInf));
+      unordered = _mm256_or_pd(unordered, _mm256_and_pd(in, _mm256_cmp_pd(o, r, _CMP_UNORD_Q)));
     }
+    // The axis's ends in every lane.
+    oLow[axis] = lowestOfFour(lowestO);
+    oHigh[axis] = highestOfFour(highestO);
+    rLow[axis] = lowestOfFour(lowestR);
+    rHigh[axis] = highestOfFour(highestR);
   }
   agreeOnSigns(signs, rays);
   if (!sameSigns_) return;
-  const __m256d inf = _mm256_set1_pd(infinity), minusInf = _mm256_set1_pd(-infinity);
-  __m256d oLow[3], oHigh[3], dLow[3], dHigh[3];
-  __m256d unordered = _mm256_setzero_pd();
-  for (int axis = 0; axis < 3; ++axis) {
-    oLow[axis] = inf, oHigh[axis] = minusInf, dLow[axis] = inf, dHigh[axis] = minusInf;
-    for (int i = 0; i < filled; i += 4) {
-      const unsigned four = (rays >> i) & 15u;
-      if (four == 0) continue;
-      const __m256d in = _mm256_load_pd(reinterpret_cast<const double*>(laneMasks[four]));
-      const __m256d o = _mm256_load_pd(from[axis] + i);
-      const __m256d d = _mm256_load_pd(along[axis] + i);
-      oLow[axis] = _mm256_min_pd(oLow[axis], select(in, o, inf));
-      oHigh[axis] = _mm256_max_pd(oHigh[axis], select(in, o, minusInf));
-      dLow[axis] = _mm256_min_pd(dLow[axis], select(in, d, inf));
-      dHigh[axis] = _mm256_max_pd(dHigh[axis], select(in, d, minusInf));
-      unordered = _mm256_or_pd(unordered, _mm256_and_pd(in, _mm256_cmp_pd(o, d, _CMP_UNORD_Q)));
-    }
-  }
-  // Each axis's end in every lane, then as lanes x, y, z, z (xyzz).
-  for (int axis = 0; axis < 3; ++axis) {
-    oLow[axis] = lowestOfFour(oLow[axis]);
-    dLow[axis] = lowestOfFour(dLow[axis]);
-    oHigh[axis] = highestOfFour(oHigh[axis]);
-    dHigh[axis] = highestOfFour(dHigh[axis]);
-  }
-  keepRanges(xyzz(oLow), xyzz(oHigh), xyzz(dLow), xyzz(dHigh), _mm256_movemask_pd(unordered) != 0,
+  keepRanges(xyzz(oLow), xyzz(oHigh), xyzz(rLow), xyzz(rHigh), _mm256_movemask_pd(unordered) != 0,
              {originLow_, originHigh_, reciprocalLow_, reciprocalHigh_}, bounded_);
   for (int a = 0; a < 3; ++a) nearIsUpper_[a] = negative_[a] ? ~std::uint64_t(0) : 0;
   nearIsUpper_[3] = nearIsUpper_[2];
