@@ -87,10 +87,12 @@ double crossingTolerance(const ShapeHit& hit, const Ray& objectRay) {
   // the normal, which moves the crossing by that over the cosine of the incidence (a ray
   // grazing a surface has an ill-determined crossing, and gets the tolerance it needs).
   const double along = glm::dot(coordinateError, glm::abs(d)) / glm::dot(d, d);
-  const double normalLength = glm::length(hit.geometricNormal);
+  // Whether the normal has a length: its square's sign decides it as well as the length itself
+  // (the square root is monotonic and 0 only at 0; NaN fails both tests), without the root.
+  const bool hasNormal = glm::dot(hit.geometricNormal, hit.geometricNormal) > 0.0;
   const double across = glm::dot(coordinateError, glm::abs(hit.geometricNormal)) /
                         std::abs(glm::dot(hit.geometricNormal, d));
-  return std::max(along, normalLength > 0.0 ? across : 0.0);
+  return std::max(along, hasNormal ? across : 0.0);
 }
 
 bool sameSpot(const End& a, const End& b) { return b.t - a.t <= a.tolerance + b.tolerance; }
@@ -313,11 +315,12 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
   if (depth > 0 && node.kind == NodeKind::halfSpace) scratch.spans.push_back(Span{open, endOfRay});
 }
 
-void CsgTree::evaluate(std::uint32_t index, const Ray& ray, Scratch& scratch) const {
+void CsgTree::evaluate(std::uint32_t index, const Ray& ray, const RayBoxTest& boxTest,
+                       Scratch& scratch) const {
   const Node& node = nodes_[index];
   const std::size_t first = scratch.spans.size();
   if (node.kind == NodeKind::patch || node.bounds.empty() ||
-      !RayBoxTest(ray).meets(node.bounds, 0.0, infinity)) {
+      !boxTest.meets(node.bounds, 0.0, infinity)) {
     return;
   }
   if (node.kind != NodeKind::boolean) {
@@ -327,13 +330,13 @@ void CsgTree::evaluate(std::uint32_t index, const Ray& ray, Scratch& scratch) co
   for (std::uint32_t c = 0; c < node.childCount; ++c) {
     const std::uint32_t child = children_[node.firstChild + c];
     if (c == 0) {
-      evaluate(child, ray, scratch);
+      evaluate(child, ray, boxTest, scratch);
       continue;
     }
     const std::size_t accumulated = scratch.spans.size();
     // Nothing left to intersect or subtract from: the rest cannot change it.
     if (accumulated == first && node.operation != BooleanOperation::unionOf) return;
-    evaluate(child, ray, scratch);
+    evaluate(child, ray, boxTest, scratch);
     const std::size_t operandEnd = scratch.spans.size();
     if (operandEnd == accumulated && node.operation != BooleanOperation::intersectionOf) {
       continue;  // an empty operand leaves a union or a difference as it was
@@ -356,7 +359,9 @@ bool CsgTree::intersect(const Ray& worldRay, double tMax, CsgHit& hit) const {
   Scratch& scratch = threadScratch();
   scratch.spans.clear();
   scratch.hits.clear();
-  evaluate(0, worldRay, scratch);
+  // One reciprocal direction for every node's box: each node made its own before, the same
+  // three divisions of the same ray.
+  evaluate(0, worldRay, RayBoxTest(worldRay), scratch);
   if (scratch.spans.empty()) return false;
   const Span& span = scratch.spans.front();
   const End& end = span.in.hit >= 0 ? span.in : span.out;
@@ -370,7 +375,9 @@ std::vector<CsgSpanEnds> CsgTree::spans(const Ray& worldRay) const {
   Scratch& scratch = threadScratch();
   scratch.spans.clear();
   scratch.hits.clear();
-  evaluate(0, worldRay, scratch);
+  // One reciprocal direction for every node's box: each node made its own before, the same
+  // three divisions of the same ray.
+  evaluate(0, worldRay, RayBoxTest(worldRay), scratch);
   std::vector<CsgSpanEnds> result;
   for (const Span& span : scratch.spans) {
     CsgSpanEnds ends;

@@ -66,6 +66,8 @@
 
 namespace hillray {
 
+class RayBoxTest;  // render/accel/ray_box.hpp
+
 // How a shape takes part in a Boolean is its kind's SolidKind, and the box of it as a solid
 // solidObjectBounds (both render/shapes/shape.hpp).
 
@@ -122,7 +124,8 @@ class CsgTree {
     ShapeKindId statsKind = 0;          // a leaf's shape kind in the render statistics
   };
   std::uint32_t compile(const SceneObject& object);
-  void evaluate(std::uint32_t node, const Ray& ray, Scratch& scratch) const;
+  void evaluate(std::uint32_t node, const Ray& ray, const RayBoxTest& boxTest,
+                Scratch& scratch) const;
   void gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) const;
 
   std::vector<Node> nodes_;  // nodes_[0] is the root
