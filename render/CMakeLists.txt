@@ -13,6 +13,7 @@ add_library(hillray_render STATIC
   shapes/platonic_solids.cpp
   shapes/tapered_cylinder.cpp
   shapes/tapered_tube.cpp
+  shapes/tapered_tube_walls.cpp
   shapes/square.cpp
   shapes/plane.cpp
   shapes/quartic.cpp

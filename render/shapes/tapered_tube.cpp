@@ -1,8 +1,10 @@
 #include "render/shapes/tapered_tube.hpp"
 
+#include "render/cpu_features.hpp"
 #include "render/float_error.hpp"
 #include "render/shapes/hits_in_order.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
+#include "render/shapes/tapered_tube_walls.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -55,14 +57,19 @@ int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax,
   // 0 <= z <= 1 both walls' radii are positive, so every root there is on the wall itself
   // (not on the mirror nappe of its cone beyond the apex).
   const double a = d.x * d.x + d.y * d.y - k * k * d.z * d.z;
-  const auto wall = [&](double r0, Part part) {
-    const double rOrigin = r0 + k * o.z;
-    const double b = o.x * d.x + o.y * d.y - k * rOrigin * d.z;
-    const double c = o.x * o.x + o.y * o.y - rOrigin * rOrigin;
-    if (a == 0.0) {
-      // Parallel to the axis (s = 1) or to a generator: one crossing unless b = 0 too; then
-      // the ray runs inside or outside this wall without crossing it, or (c = 0) in it, and
-      // meets the closed solid where it enters the slab, at a rim.
+  // A wall's roots (tapered_tube_walls.hpp), outer before inner, the second when it differs.
+  const auto considerRoots = [&](const double* t, Part part) {
+    if (inSlab(t[0])) consider(t[0], part);
+    if (t[1] != t[0] && inSlab(t[1])) consider(t[1], part);
+  };
+  if (a == 0.0) {
+    // Parallel to the axis (s = 1) or to a generator: one crossing unless b = 0 too; then
+    // the ray runs inside or outside this wall without crossing it, or (c = 0) in it, and
+    // meets the closed solid where it enters the slab, at a rim.
+    const auto wall = [&](double r0, Part part) {
+      const double rOrigin = r0 + k * o.z;
+      const double b = o.x * d.x + o.y * d.y - k * rOrigin * d.z;
+      const double c = o.x * o.x + o.y * o.y - rOrigin * rOrigin;
       if (b != 0.0) {
         const double t = -c / (2.0 * b);
         if (inSlab(t)) consider(t, part);
@@ -70,28 +77,24 @@ int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax,
         consider(-o.z / d.z, part);
         consider((1.0 - o.z) / d.z, part);
       }
-      return;
-    }
-    const double discriminant = b * b - a * c;
-    if (discriminant < 0.0) return;
-    // The stable pair c/q and q/a, each polished by one Newton step on the wall's function
-    // along the ray (where the ray crosses the thin wall obliquely b^2 - a c cancels).
-    const auto polish = [&](double t) {
-      const Point3 p = o + t * d;
-      const double r = r0 + k * p.z;
-      const double f = p.x * p.x + p.y * p.y - r * r;
-      const double slope = 2.0 * (p.x * d.x + p.y * d.y - k * r * d.z);
-      return slope != 0.0 ? t - f / slope : t;
     };
-    const double q = -(b + std::copysign(std::sqrt(discriminant), b));
-    const double t0 = polish(q == 0.0 ? 0.0 : c / q);
-    const double t1 = polish(q / a);
-    if (inSlab(t0)) consider(t0, part);
-    if (t1 != t0 && inSlab(t1)) consider(t1, part);
-  };
-  wall(1.0, Part::outerWall);
-  if (anyWillDo && count > 0) return count;  // a shadow feeler's question
-  wall(innerBase, Part::innerWall);
+    wall(1.0, Part::outerWall);
+    if (anyWillDo && count > 0) return count;  // a shadow feeler's question
+    wall(innerBase, Part::innerWall);
+  } else if (processorHasAvx()) {
+    // Both walls at once, with the roots of each alone (the inner wall's solved even where a
+    // feeler's question is answered by the outer: in the same registers, it costs nothing).
+    double t[4];
+    const unsigned real = taperedWallRootsTogether(o, d, k, a, innerBase, t);
+    if (real & 1u) considerRoots(t, Part::outerWall);
+    if (anyWillDo && count > 0) return count;  // a shadow feeler's question
+    if (real & 2u) considerRoots(t + 2, Part::innerWall);
+  } else {
+    double t[2];
+    if (taperedWallRoots(o, d, k, a, 1.0, t)) considerRoots(t, Part::outerWall);
+    if (anyWillDo && count > 0) return count;  // a shadow feeler's question
+    if (taperedWallRoots(o, d, k, a, innerBase, t)) considerRoots(t, Part::innerWall);
+  }
   if (anyWillDo && count > 0) return count;  // a shadow feeler's question
 
   // The annuli, with the walls' own radii at their heights (so that a rim is where both the

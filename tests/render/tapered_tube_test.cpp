@@ -3,6 +3,9 @@
 // bounds that hold the exact surface.
 #include "render/shapes/tapered_tube.hpp"
 
+#include "render/cpu_features.hpp"
+#include "render/shapes/tapered_tube_walls.hpp"
+
 #include "tests/support/same_bits.hpp"
 
 #include <gtest/gtest.h>
@@ -198,4 +201,76 @@ TEST(TaperedTubeTest, HitsInOrderAreThoseOfRepeatedIntersectBitForBit) {
 }
 
 }  // namespace
+// Both walls' roots at once in AVX's lanes are each wall's alone, bit for bit: rays from afar,
+// from near and inside the walls, short and long directions, nearly along the axis and nearly
+// along a generator (a small but nonzero a: the cancelling quadratic), tangent to a wall (a
+// zero discriminant, q = 0 and a zero slope at the root), and rays meeting one wall's cone
+// but not the other's.
+TEST(TaperedTubeTest, BothWallsInLanesAreEachWallAloneBitForBit) {
+  if (!processorHasAvx()) GTEST_SKIP() << "the four-lane form needs AVX";
+  using testing_support::sameBits;
+  std::mt19937_64 random(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 6);
+  int compared = 0, oneWallOnly = 0, tangent = 0;
+  for (const auto& [s, w] : {std::pair{0.6, 0.15}, std::pair{1.0, 0.05}, std::pair{1.5, 0.3},
+                             std::pair{0.3, 0.29}, std::pair{2.0, 0.9}}) {
+    const double k = s - 1.0;
+    const double innerBase = 1.0 - w;
+    for (int i = 0; i < 20000; ++i) {
+      Point3 o;
+      Vec3 d;
+      const Vec3 towards(unit(random) * 1.2, unit(random) * 1.2, 0.5 + unit(random) * 0.7);
+      const Vec3 from = glm::normalize(Vec3(unit(random), unit(random), unit(random)));
+      switch (pick(random)) {
+        case 0: o = towards + 30.0 * from; d = -from; break;
+        case 1: o = towards; d = from; break;
+        case 2: o = towards + 3.0 * from; d = -from * 1e-3; break;
+        case 3: o = towards + 2.0 * from; d = Vec3(unit(random) * 1e-7, unit(random) * 1e-7, 1); break;
+        case 4: {
+          const double angle = unit(random) * 3.2;
+          o = towards + 4.0 * from;
+          d = Vec3(k * std::cos(angle), k * std::sin(angle), 1.0) + 1e-9 * from;
+          break;
+        }
+        case 5: {
+          // Tangent to one wall at height 0, along y: b = c = 0, a zero discriminant.
+          const double r0 = (i % 2) ? 1.0 : innerBase;
+          o = Point3(r0, 0.0, 0.0);
+          d = Vec3(0.0, (i % 4 < 2) ? 1.0 : -2.5, 0.0);
+          break;
+        }
+        default: o = towards + 2.0 * from; d = -from + Vec3(0, 0, unit(random) * 1e-9); break;
+      }
+      const double a = d.x * d.x + d.y * d.y - k * k * d.z * d.z;
+      if (a == 0.0) continue;  // solved apart (tapered_tube.cpp)
+      double together[4];
+      const unsigned real = taperedWallRootsTogether(o, d, k, a, innerBase, together);
+      double outer[2], inner[2];
+      const bool outerReal = taperedWallRoots(o, d, k, a, 1.0, outer);
+      const bool innerReal = taperedWallRoots(o, d, k, a, innerBase, inner);
+      ASSERT_EQ(real, (outerReal ? 1u : 0u) | (innerReal ? 2u : 0u)) << "s " << s << " ray " << i;
+      if (outerReal) {
+        ASSERT_TRUE(sameBits(together[0], outer[0]) && sameBits(together[1], outer[1]))
+            << "s " << s << " ray " << i << ": " << together[0] << " " << outer[0] << ", "
+            << together[1] << " " << outer[1];
+      }
+      if (innerReal) {
+        ASSERT_TRUE(sameBits(together[2], inner[0]) && sameBits(together[3], inner[1]))
+            << "s " << s << " ray " << i << ": " << together[2] << " " << inner[0] << ", "
+            << together[3] << " " << inner[1];
+      }
+      if (outerReal != innerReal) ++oneWallOnly;
+      if ((outerReal && outer[0] == 0.0 && outer[1] == 0.0) ||
+          (innerReal && inner[0] == 0.0 && inner[1] == 0.0)) {
+        ++tangent;  // q = 0, and the slope at the root is 0
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 99000);
+  EXPECT_GT(oneWallOnly, 3000);
+  EXPECT_GT(tangent, 1000);
+}
+
 }  // namespace hillray
