@@ -4,6 +4,7 @@
 #include "render/float_error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -99,11 +100,19 @@ bool sameSpot(const End& a, const End& b) { return b.t - a.t <= a.tolerance + b.
 
 }  // namespace
 
+// How many hits a leaf's Shape::hitsInOrder gives at a time.
+constexpr std::size_t leafBatchSize = 8;
+
 // Per-thread buffers; one ray at a time per thread (the tracer never nests intersections).
 struct CsgTree::Scratch {
   std::vector<Span> spans;  // a stack of span lists: each evaluation leaves its list on top
   std::vector<CsgHit> hits;
   std::vector<Crossing> crossings;
+  // A leaf's batch of hits. Only the first entry's contents reach what hitsInOrder writes
+  // (its hits are what intersect calls give on one ShapeHit that starts as hits[0]), so each
+  // leaf resets that one: a batch made afresh for each leaf was 832 bytes cleared, a library
+  // memset call per leaf.
+  std::array<ShapeHit, leafBatchSize> batch;
 };
 
 namespace {
@@ -249,8 +258,9 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
   scratch.crossings.clear();
   // The shape's hits one after another, each strictly beyond the one before on the same ray
   // (Shape::hitsInOrder: what asking intersect from each hit's t gives), a batch at a time.
-  constexpr std::size_t batchSize = 8;
-  ShapeHit batch[batchSize];
+  constexpr std::size_t batchSize = leafBatchSize;
+  std::array<ShapeHit, batchSize>& batch = scratch.batch;
+  batch[0] = ShapeHit{};  // as a batch made afresh starts
   double tMin = 0.0;
   for (;;) {
     const std::size_t found = shape.hitsInOrder(objectRay, tMin, std::span<ShapeHit>(batch));

@@ -43,6 +43,8 @@
 #include "render/shapes/triangle_mesh.hpp"
 #include "tests/support/example_shapes.hpp"
 
+#include "tests/support/same_bits.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -1077,6 +1079,30 @@ TEST_P(ShapeContractTest, OccludesAgreesWithIntersect) {
       ASSERT_EQ(shape_->occludes(ray, tMin, tMax), shape_->intersect(ray, tMin, tMax, hit))
           << describe(ray) << " on (" << tMin << ", " << tMax << ")";
     }
+  }
+  EXPECT_GT(met, raysPerShape / 2) << "too few rays hit the shape";
+}
+
+// A Boolean keeps one batch of hits per thread and resets only its first entry for each leaf
+// (render/csg.cpp): hitsInOrder's hits must not depend on what the entries past hits[0] held.
+TEST_P(ShapeContractTest, HitsInOrderDoNotDependOnTheEntriesPastTheFirst) {
+  RayMaker rays(*shape_, seed());
+  int met = 0;
+  for (int i = 0; i < raysPerShape; ++i) {
+    const Ray ray = rays.next();
+    std::vector<ShapeHit> fresh(8), stale(8);
+    for (std::size_t j = 1; j < stale.size(); ++j) {
+      const double junk = (j % 2) ? std::nan("") : -1e300 * double(j);
+      stale[j].t = junk;
+      stale[j].point = stale[j].pointError = Point3(junk);
+      stale[j].normal = stale[j].geometricNormal = Vec3(-junk);
+    }
+    const std::size_t count = shape_->hitsInOrder(ray, 0.0, fresh);
+    ASSERT_EQ(shape_->hitsInOrder(ray, 0.0, stale), count) << describe(ray);
+    for (std::size_t j = 0; j < count; ++j) {
+      ASSERT_TRUE(testing_support::sameBits(fresh[j], stale[j])) << describe(ray) << " hit " << j;
+    }
+    met += count > 0;
   }
   EXPECT_GT(met, raysPerShape / 2) << "too few rays hit the shape";
 }
