@@ -184,6 +184,12 @@ WorldRayLanes::WorldRayLanes(const LaneVectors& origins, const LaneVectors& dire
   }
 }
 
+Ray WorldRayLanes::ray(int i) const {
+  if (rays_ != nullptr) return rays_[i];
+  return Ray{Point3(origin_[0][i], origin_[1][i], origin_[2][i]),
+             Vec3(direction_[0][i], direction_[1][i], direction_[2][i])};
+}
+
 void WorldRayLanes::layDirections() {
   const int filled = (count_ + 3) & ~3;
   for (int i = 0; i < filled; i += 2) {
@@ -206,11 +212,13 @@ void Transform::applyInverseToLanes(const WorldRayLanes& lanes, std::uint32_t wh
 }
 
 void Transform::applyInverseToLanesOneAtATime(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const {
+  const Ray* const rays = lanes.rays();
   for (std::uint32_t left = which; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     // Made in place (a copy of the returned ray would read it back while its stores were in
     // flight).
-    new (&out[i]) Ray(applyInverseToRay(lanes.rays()[i]));
+    if (rays != nullptr) new (&out[i]) Ray(applyInverseToRay(rays[i]));
+    else new (&out[i]) Ray(applyInverseToRay(lanes.ray(i)));
   }
 }
 
@@ -271,7 +279,7 @@ __attribute__((target("avx"))) void Transform::applyInverseToLanesFourAtATime(co
   __m256d sharedOrigin[3], sharedOriginError[3];
   const bool shared = lanes.sharedOrigin();
   if (shared) {
-    const Ray first = applyInverseToRay(lanes.rays()[std::countr_zero(which)]);
+    const Ray first = applyInverseToRay(lanes.ray(std::countr_zero(which)));
     for (int r = 0; r < 3; ++r) {
       sharedOrigin[r] = _mm256_set1_pd(first.origin[r]);
       sharedOriginError[r] = _mm256_set1_pd(first.originError[r]);

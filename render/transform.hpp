@@ -31,14 +31,17 @@ class WorldRayLanes {
   // Straight from rays laid out by coordinate (render/lane_vectors.hpp), each carrying no
   // error (shadow feelers as spawnRay makes them, from a packet's shading): lane i is the
   // ray from origins[i] along directions[i], for i below count; the lanes below
-  // filledLanes(count) must be set. No Rays lie behind these lanes (rays() is null), so they
-  // are for Transform::applyInverseToLanes where Transform::fourWide() alone: its four-lane
-  // arithmetic for exact rays whose origins are not marked shared reads nothing but the
-  // lanes. (Shared origins are not looked for: a shared origin's image made once has the
+  // filledLanes(count) must be set. No Rays lie behind these lanes (rays() is null): where
+  // a lane goes through applyInverseToRay (no AVX), its ray is made from its coordinates
+  // (ray(i)). (Shared origins are not looked for: a shared origin's image made once has the
   // bits each lane's makes.)
   WorldRayLanes(const LaneVectors& origins, const LaneVectors& directions, int count);
 
+  // The rays behind the lanes, or null for lanes made from coordinates.
   const Ray* rays() const { return rays_; }
+  // Lane i's ray: rays()[i], or for lanes made from coordinates the ray of lane i's origin
+  // and direction, carrying no error.
+  Ray ray(int i) const;
   int count() const { return count_; }
   // Whether no ray carries error in (world rays: camera and spawned rays), the case the
   // lanes' arithmetic is written for; otherwise each ray goes through applyInverseToRay.
@@ -100,7 +103,7 @@ class Transform {
   // (a camera ray, a spawned one) carries no error in: the terms for it would add zeros to
   // non-negative sums, which changes no bit, so they are left out.
   Ray applyInverseToRay(const Ray& ray) const;
-  // out[i] = applyInverseToRay(lanes.rays()[i]) for each lane i of `which` (bit i: lane i),
+  // out[i] = applyInverseToRay(lanes.ray(i)) for each lane i of `which` (bit i: lane i),
   // bit for bit; out's other slots are left as they are. Four lanes to an AVX register where
   // the processor has AVX (the same operations in the same order, no fused multiply-add),
   // each lane through applyInverseToRay otherwise or where a ray carries error.

@@ -174,7 +174,8 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
     const Transform t = randomTransform(random);
     if (t.isFinite()) transforms.push_back(t);
   }
-  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0, cameraPackets = 0, laidOutPackets = 0;
+  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0, cameraPackets = 0, laidOutPackets = 0,
+      laidOutOneAtATime = 0;
   for (const Transform& t : transforms) {
     for (int p = 0; p < 40; ++p) {
       const int count = 1 + int(random.next() % WorldRayLanes::capacity);
@@ -199,8 +200,9 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
       const WorldRayLanes cameraLanes(rays.data(), count, WorldRayLanes::SharedExactOrigin{});
       const std::uint32_t all = (1u << count) - 1u;
       const std::uint32_t which = p % 3 == 0 ? all : std::uint32_t(random.next()) & all;
-      // Rays carrying no error laid out by coordinate (a packet's shadow feelers), for AVX's
-      // lanes alone; the lanes past count hold other rays, never asked about.
+      // Rays carrying no error laid out by coordinate (a packet's shadow feelers); the lanes
+      // past count hold other rays, never asked about. Through AVX's lanes, and one at a time
+      // (each lane's ray made from its coordinates, as without AVX).
       LaneVectors origins, directions;
       for (int i = 0; i < filledLanes(count); ++i) {
         origins.set(i, i < count ? rays[std::size_t(i)].origin : random.vector());
@@ -208,16 +210,18 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
       }
       const bool laidOut = lanes.exact() && Transform::fourWide();
       const WorldRayLanes laneLanes(origins, directions, count);
-      for (int form = 0; form < 4; ++form) {
+      for (int form = 0; form < 5; ++form) {
         if (form == 2 && !cameraLike) continue;
         if (form == 3 && !laidOut) continue;
+        if (form == 4 && !lanes.exact()) continue;
         Ray out[WorldRayLanes::capacity];
         const Vec3 untouched(12345.0, -6789.0, 0.5);
         for (Ray& ray : out) ray = Ray{untouched, untouched, untouched, untouched};
         if (form == 0) t.applyInverseToLanes(lanes, which, out);
         else if (form == 1) t.applyInverseToLanesOneAtATime(lanes, which, out);
         else if (form == 2) t.applyInverseToLanes(cameraLanes, which, out), ++cameraPackets;
-        else t.applyInverseToLanes(laneLanes, which, out), ++laidOutPackets;
+        else if (form == 3) t.applyInverseToLanes(laneLanes, which, out), ++laidOutPackets;
+        else t.applyInverseToLanesOneAtATime(laneLanes, which, out), ++laidOutOneAtATime;
         for (int i = 0; i < WorldRayLanes::capacity; ++i) {
           if (((which >> i) & 1u) == 0) {
             if (!sameBits(out[i], Ray{untouched, untouched, untouched, untouched})) ++untouchedWrong;
@@ -238,6 +242,7 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
   if (Transform::fourWide()) {
     EXPECT_GT(laidOutPackets, 5000);
   }
+  EXPECT_GT(laidOutOneAtATime, 5000);
   EXPECT_GT(compared, 50000);
 }
 
