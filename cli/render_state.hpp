@@ -6,7 +6,8 @@
 // kept its frame of doubles, so the finished image is quantised once, at the end, from exactly
 // the numbers an uninterrupted render has; or, when it kept only its file's 8- or 16-bit
 // samples (cli/render_job.cpp), each sample / 255 or / 65535, which quantises back to the
-// same sample (the bit depth is one of the options a state must match).
+// same sample (the bit depth is one of the options a state must match); a finished tile's
+// pixels outside --region are black then (the file never holds them).
 //
 // Layout (version 1): text lines, then the pixels, then a last line:
 //   hillray-render-state 1

@@ -114,25 +114,18 @@ Raster rasterOf(const Image& image, const OutputFormat& format, const ImageWrite
                 : options.bitsPerChannel == 16 ? SampleType::uint16
                                                : SampleType::uint8;
   raster.allocate();
-  if (raster.channels == 3 && raster.type != SampleType::float32) {
-    // The common cases (every PNG or PPM render without alpha) in lanes, without the
-    // per-sample switch below: the same values.
-    if (raster.type == SampleType::uint8) quantise8(image.pixels, raster.u8.data());
-    else quantise16(image.pixels, raster.u16.data());
-    return raster;
-  }
-  const int channels = raster.channels;
-  const auto alphaOf = [&](size_t p) { return image.alpha.empty() ? 1.0 : image.alpha[p]; };
-  for (size_t p = 0; p < image.pixels.size(); ++p) {
-    const Color& colour = image.pixels[p];
-    const double values[4] = {colour.r, colour.g, colour.b, options.alpha ? alphaOf(p) : 0.0};
-    for (int c = 0; c < channels; ++c) {
-      const size_t i = p * channels + c;
-      switch (raster.type) {
-        case SampleType::uint8: raster.u8[i] = quantise8(values[c]); break;
-        case SampleType::uint16: raster.u16[i] = quantise16(values[c]); break;
-        case SampleType::float32: raster.f32[i] = finiteFloatSample(values[c], format.support.largestFloat); break;
-      }
+  if (raster.type == SampleType::uint8) {
+    quantiseSamples(image.pixels, image.alpha, options.alpha, raster.u8.data());
+  } else if (raster.type == SampleType::uint16) {
+    quantiseSamples(image.pixels, image.alpha, options.alpha, raster.u16.data());
+  } else {
+    const int channels = raster.channels;
+    const auto alphaOf = [&](size_t p) { return image.alpha.empty() ? 1.0 : image.alpha[p]; };
+    for (size_t p = 0; p < image.pixels.size(); ++p) {
+      const Color& colour = image.pixels[p];
+      const double values[4] = {colour.r, colour.g, colour.b, options.alpha ? alphaOf(p) : 0.0};
+      for (int c = 0; c < channels; ++c)
+        raster.f32[p * channels + c] = finiteFloatSample(values[c], format.support.largestFloat);
     }
   }
   return raster;

@@ -5,6 +5,43 @@
 
 namespace hillray {
 
+namespace {
+
+template <typename Sample>
+void quantiseSamplesInto(std::span<const Color> pixels, std::span<const double> alpha, bool withAlpha,
+                         Sample* out) {
+  if (!withAlpha) {
+    // The common case (every PNG or PPM render without alpha) in lanes: the same values.
+    if constexpr (sizeof(Sample) == 1) quantise8(pixels, out);
+    else quantise16(pixels, out);
+    return;
+  }
+  const auto quantise = [](double v) {
+    if constexpr (sizeof(Sample) == 1) return quantise8(v);
+    else return quantise16(v);
+  };
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const Color& colour = pixels[i];
+    Sample* const samples = out + 4 * i;
+    samples[0] = quantise(colour.r);
+    samples[1] = quantise(colour.g);
+    samples[2] = quantise(colour.b);
+    samples[3] = quantise(alpha.empty() ? 1.0 : alpha[i]);
+  }
+}
+
+}  // namespace
+
+void quantiseSamples(std::span<const Color> pixels, std::span<const double> alpha, bool withAlpha,
+                     std::uint8_t* out) {
+  quantiseSamplesInto(pixels, alpha, withAlpha, out);
+}
+
+void quantiseSamples(std::span<const Color> pixels, std::span<const double> alpha, bool withAlpha,
+                     std::uint16_t* out) {
+  quantiseSamplesInto(pixels, alpha, withAlpha, out);
+}
+
 QuantisedFrame::QuantisedFrame(int width, int height, int originX, int originY, int bits, bool alpha)
     : originX_(originX), originY_(originY) {
   if (bits != 8 && bits != 16) throw std::invalid_argument("a quantised frame holds 8 or 16 bits a channel");
@@ -25,21 +62,10 @@ void QuantisedFrame::store(const ImageWindow& colours, std::span<const double> a
     const std::size_t first =
         (static_cast<std::size_t>(y - originY_) * static_cast<std::size_t>(raster_.width) +
          static_cast<std::size_t>(colours.x0() - originX_)) * channels;
-    if (channels == 3) {
-      // As writeImage quantises an opaque Image: the pixels' channels in lanes.
-      if (sixteen) quantise16(row, raster_.u16.data() + first);
-      else quantise8(row, raster_.u8.data() + first);
-      continue;
-    }
-    const std::size_t alphaRow = static_cast<std::size_t>(y - colours.y0()) * windowWidth;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      const double values[4] = {row[i].r, row[i].g, row[i].b, alpha.empty() ? 1.0 : alpha[alphaRow + i]};
-      for (std::size_t c = 0; c < 4; ++c) {
-        const std::size_t at = first + i * 4 + c;
-        if (sixteen) raster_.u16[at] = quantise16(values[c]);
-        else raster_.u8[at] = quantise8(values[c]);
-      }
-    }
+    const std::span<const double> rowAlpha =
+        alpha.empty() ? alpha : alpha.subspan(static_cast<std::size_t>(y - colours.y0()) * windowWidth, row.size());
+    if (sixteen) quantiseSamples(row, rowAlpha, channels == 4, raster_.u16.data() + first);
+    else quantiseSamples(row, rowAlpha, channels == 4, raster_.u8.data() + first);
   }
 }
 

@@ -13,6 +13,15 @@
 
 namespace hillray {
 
+// The samples an 8- or 16-bit file holds for `pixels`: r, g, b of each pixel in order and,
+// with `withAlpha`, its alpha after them (alpha[i], or 1 where `alpha` is empty). The one
+// quantisation of both writeImage (an Image) and QuantisedFrame::store (a tile's rows), so
+// the two write the same bytes by construction. out holds 3 or 4 samples a pixel.
+void quantiseSamples(std::span<const Color> pixels, std::span<const double> alpha, bool withAlpha,
+                     std::uint8_t* out);
+void quantiseSamples(std::span<const Color> pixels, std::span<const double> alpha, bool withAlpha,
+                     std::uint16_t* out);
+
 class QuantisedFrame {
  public:
   // The samples of the pixels [originX, originX + width) x [originY, originY + height) of a

@@ -111,7 +111,10 @@ struct CsgTree::Scratch {
   // A leaf's batch of hits. Only the first entry's contents reach what hitsInOrder writes
   // (its hits are what intersect calls give on one ShapeHit that starts as hits[0]), so each
   // leaf resets that one: a batch made afresh for each leaf was 832 bytes cleared, a library
-  // memset call per leaf.
+  // memset call per leaf. The shapes that override hitsInOrder (cube, tapered cylinder,
+  // tapered tube) write every field of each hit they report (storeShapeHit); an override
+  // that wrote part of a ShapeHit would leave another leaf's fields in the rest.
+  // (ShapeContractTest.HitsInOrderDoNotDependOnTheEntriesPastTheFirst holds them to it.)
   std::array<ShapeHit, leafBatchSize> batch;
 };
 

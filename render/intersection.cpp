@@ -367,8 +367,8 @@ std::uint32_t SceneIntersector::occludedTogether(const RayPacketBoxTest& packet,
   // Boolean alone needs none). Left unset until then in a union of its own: a std::optional of
   // it was zeroed whole by GCC on every call (a 1600-byte memset, 1 % of the held-out scene's
   // samples).
-  union UnsetLanes {
-    UnsetLanes() {}
+  union UnsetWorldLanes {
+    UnsetWorldLanes() {}
     WorldRayLanes lanes;
   } unsetLanes;
   static_assert(std::is_trivially_destructible_v<WorldRayLanes>);

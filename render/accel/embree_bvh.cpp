@@ -171,8 +171,6 @@ namespace {
 using Query = EmbreeBvh::Query;
 using Context = EmbreeBvh::Context;
 
-// Called with one ray (rtcIntersect1) or several slots of a packet, those of `valid`: each
-// valid slot's own query is offered the primitive (embree_bvh.hpp, "Packets").
 // A packet's valid slots, from `first` on, up to PrimitivePacketTest::maxLanes of them: their
 // lanes (the queries' indices) and slots. Returns how many; `next` is the slot after them.
 unsigned validSlots(RTCRayN* rays, const int* valid, unsigned n, unsigned first, unsigned& next,
@@ -221,6 +219,9 @@ void intersectPrimitiveLanes(const Context& context, const RTCIntersectFunctionN
   }
 }
 
+// Called with one ray (rtcIntersect1) or several slots of a packet, those of `valid`: each
+// valid slot's own query is offered the primitive (embree_bvh.hpp, "Packets"), a packet's
+// lanes in one call (intersectPrimitiveLanes).
 void intersectPrimitive(const RTCIntersectFunctionNArguments* args) noexcept {
   const Context& context = *static_cast<const Context*>(args->context);
   const std::uint32_t primitive = ownersPrimitive(*context.inside, args->primID);
