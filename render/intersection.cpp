@@ -200,11 +200,16 @@ bool SceneIntersector::intersect(const Ray& ray, double tMax,
 
 std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const RayPacketBoxTest& packet,
                                                    const WorldRayLanes& lanes, const double* limits,
-                                                   std::uint32_t met, bool boxMet, Ray* objectRays) {
+                                                   std::uint32_t met, bool boxMet, Ray* objectRays,
+                                                   const Transform::OriginImage* eyeImage) {
   // The packet's box test gives each lane its own test's answer (RayPacketBoxTest::meets).
   const std::uint32_t tested = boxMet ? met : packet.meets(entry.worldBounds, limits, met);
   for (std::uint32_t left = tested; left != 0; left &= left - 1) countIntersectionTest(entry.statsKind);
-  entry.object->worldFromObject.applyInverseToLanes(lanes, tested, objectRays);
+  const Transform& worldFromObject = entry.object->worldFromObject;
+  if (eyeImage != nullptr)
+    worldFromObject.applyInverseToLanes(lanes, tested, *eyeImage, objectRays);
+  else
+    worldFromObject.applyInverseToLanes(lanes, tested, objectRays);
   return tested;
 }
 
@@ -224,7 +229,8 @@ std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
   return intersectPacketBy(rays, interactions, true,
                            [&](const RayPacketBoxTest&, double*, std::uint32_t all, auto&& test) {
                              // Each object's own box is tested for every lane (boxMet false).
-                             for (int k = 0; k < candidates.count; ++k) test(candidates.entries[k], all, false);
+                             for (int k = 0; k < candidates.count; ++k)
+                               test(candidates.entries[k], all, false, &candidates.eyeImages[k]);
                            });
 }
 
@@ -234,6 +240,11 @@ void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCa
   if (!region.bounded()) return;
   const auto add = [&](std::uint32_t index) {
     if (candidates.count == CameraCandidates::capacity) return false;
+    const Entry& entry = entries_[index];
+    // The eye's image in the object's space, once for the cell (a Boolean's operands take
+    // the rays one by one: none needed).
+    if (entry.csg < 0)
+      candidates.eyeImages[candidates.count] = entry.object->worldFromObject.imageOfExactOrigin(region.origin());
     candidates.entries[candidates.count++] = index;
     return true;
   };
@@ -287,7 +298,9 @@ std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
     }
     inSlot &= ~lanes;
   };
-  walk(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet) {
+  // eyeImage: from a candidate list, the shared origin's image in the object's space.
+  walk(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet,
+                                const Transform::OriginImage* eyeImage = nullptr) {
     const Entry& entry = entries_[index];
     if (entry.csg >= 0) {
       for (std::uint32_t left = met; left != 0; left &= left - 1) {
@@ -304,7 +317,8 @@ std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
     // A shape: the rays intersect's test would test, into object space as testEntry makes
     // them, through the shape's packet entry (a mesh's through Embree's packets), each hit
     // kept as testEntry keeps it.
-    const std::uint32_t tested = lanesIntoObjectSpace(entry, packet, lanes, limits, met, boxMet, objectRays);
+    const std::uint32_t tested =
+        lanesIntoObjectSpace(entry, packet, lanes, limits, met, boxMet, objectRays, eyeImage);
     if (tested == 0) return;
     takeFromSlots(all);  // the shape may write any lane's slot (Shape::intersectPacket)
     const std::uint32_t hit = entry.object->shape->intersectPacket(

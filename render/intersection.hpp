@@ -56,12 +56,15 @@ class SceneIntersector {
   // direction signs, decided once for the region: the unbounded ones, then the tree's leaves
   // front to back, those whose box (or a box above it) no ray of the region can meet left out.
   // `usable` is false where the region is not bounded or more than `capacity` objects remain;
-  // the packets then walk the BVH.
+  // the packets then walk the BVH. With each object (but a Boolean), the image of the
+  // region's origin (the eye) in its space (Transform::imageOfExactOrigin), which every camera
+  // packet of the region would otherwise work out again for each object it meets.
   struct CameraCandidates {
     static constexpr int capacity = 32;
     bool usable = false;
     int count = 0;
     std::uint32_t entries[capacity];
+    Transform::OriginImage eyeImages[capacity];
   };
   void cameraCandidates(const RayRegionBoxTest& region, CameraCandidates& candidates) const;
 
@@ -126,9 +129,12 @@ class SceneIntersector {
   // the leaf's box is the entry's own, `boxMet`), each counted as a test and taken into the
   // object's space in objectRays[i] (the other lanes' slots left as they are), several lanes
   // at a time (Transform::applyInverseToLanes): the rays a shape's packet entry is given.
+  // eyeImage: the lanes' shared origin's image in the object's space (camera packets tested from
+  // a candidate list), or null.
   static std::uint32_t lanesIntoObjectSpace(const Entry& entry, const RayPacketBoxTest& packet,
                                             const WorldRayLanes& lanes, const double* limits,
-                                            std::uint32_t met, bool boxMet, Ray* objectRays);
+                                            std::uint32_t met, bool boxMet, Ray* objectRays,
+                                            const Transform::OriginImage* eyeImage = nullptr);
   // Whether the entry has a surface at 0 < t < limit along the ray (boxMet: the ray is known
   // to meet its box).
   bool blocks(const Entry& entry, const Ray& ray, const RayBoxTest& boxTest, double limit,

@@ -199,7 +199,22 @@ void WorldRayLanes::layDirections() {
 
 void Transform::applyInverseToLanes(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const {
   if (lanes.exact() && fourWide()) {
-    applyInverseToLanesFourAtATime(lanes, which, out);
+    applyInverseToLanesFourAtATime(lanes, which, nullptr, out);
+    return;
+  }
+  applyInverseToLanesOneAtATime(lanes, which, out);
+}
+
+Transform::OriginImage Transform::imageOfExactOrigin(const Point3& origin) const {
+  // Any direction: the origin's coordinates and bounds are worked out from the origin alone.
+  const Ray image = applyInverseToRay(Ray{origin, Vec3(0.0, 0.0, 1.0), Vec3(0.0), Vec3(0.0)});
+  return OriginImage{image.origin, image.originError};
+}
+
+void Transform::applyInverseToLanes(const WorldRayLanes& lanes, std::uint32_t which,
+                                    const OriginImage& sharedOrigin, Ray* out) const {
+  if (lanes.exact() && fourWide()) {
+    applyInverseToLanesFourAtATime(lanes, which, lanes.sharedOrigin() ? &sharedOrigin : nullptr, out);
     return;
   }
   applyInverseToLanesOneAtATime(lanes, which, out);
@@ -248,6 +263,7 @@ HILLRAY_AVX __m256d dot4(const __m256d (&row)[3], __m256d v0, __m256d v1, __m256
 // is contracted. Called only where fourWide() found AVX.
 __attribute__((target("avx"))) void Transform::applyInverseToLanesFourAtATime(const WorldRayLanes& lanes,
                                                                               std::uint32_t which,
+                                                                              const OriginImage* given,
                                                                               Ray* out) const {
   const RayInverse& m = rayInverse_;
   // Row r's entry of column c, its magnitude, and the translation's terms, as the two-lane
@@ -266,11 +282,16 @@ __attribute__((target("avx"))) void Transform::applyInverseToLanesFourAtATime(co
   // Row z of a direction's bound adds -0 (the two-lane form's pair), rows x and y add nothing.
   const __m256d directionZTerm = _mm256_broadcast_sd(&m.absTranslationZ[1]);
   const __m256d g = _mm256_set1_pd(gamma(4));
-  // A shared origin's image once, from the ray itself: the origin's coordinates and bounds
-  // depend on the origin alone.
+  // A shared origin's image once: given, or from a lane's ray itself (the origin's
+  // coordinates and bounds depend on the origin alone).
   __m256d sharedOrigin[3], sharedOriginError[3];
   const bool shared = lanes.sharedOrigin();
-  if (shared) {
+  if (given != nullptr) {
+    for (int r = 0; r < 3; ++r) {
+      sharedOrigin[r] = _mm256_broadcast_sd(&given->origin[r]);
+      sharedOriginError[r] = _mm256_broadcast_sd(&given->originError[r]);
+    }
+  } else if (shared) {
     const Ray first = applyInverseToRay(lanes.rays()[std::countr_zero(which)]);
     for (int r = 0; r < 3; ++r) {
       sharedOrigin[r] = _mm256_set1_pd(first.origin[r]);

@@ -105,6 +105,19 @@ class Transform {
   // the processor has AVX (the same operations in the same order, no fused multiply-add),
   // each lane through applyInverseToRay otherwise or where a ray carries error.
   void applyInverseToLanes(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const;
+  // What applyInverseToRay makes of a ray's origin when the ray carries no error: its origin
+  // and originError, which depend on the origin alone (not on the direction).
+  struct OriginImage {
+    Point3 origin{0.0};
+    Vec3 originError{0.0};
+  };
+  OriginImage imageOfExactOrigin(const Point3& origin) const;
+  // applyInverseToLanes for lanes whose rays share one origin and carry no error
+  // (lanes.sharedOrigin() and lanes.exact(): a camera packet), that origin's image given
+  // (imageOfExactOrigin, made once for many packets: the eye's, once per tile cell) instead of
+  // worked out for each call: the same bits. For other lanes, as applyInverseToLanes.
+  void applyInverseToLanes(const WorldRayLanes& lanes, std::uint32_t which, const OriginImage& sharedOrigin,
+                           Ray* out) const;
   // applyInverseToLanes as if the processor had no AVX: for tests.
   void applyInverseToLanesOneAtATime(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const;
   // Whether this processor runs AVX (render/cpu_features.hpp).
@@ -139,7 +152,9 @@ class Transform {
     bool operator==(const RayInverse&) const = default;
   };
   void prepareRayInverse();
-  void applyInverseToLanesFourAtATime(const WorldRayLanes& lanes, std::uint32_t which, Ray* out) const;
+  // sharedOrigin: the lanes' shared origin's image, or null to work it out from a lane's ray.
+  void applyInverseToLanesFourAtATime(const WorldRayLanes& lanes, std::uint32_t which,
+                                      const OriginImage* sharedOrigin, Ray* out) const;
 
   Mat4 matrix_;
   Mat4 inverse_;

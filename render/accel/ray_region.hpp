@@ -50,6 +50,8 @@ class RayRegionBoxTest {
   // sameSigns), those of negative().
   bool bounded() const { return bounded_; }
   bool negative(int axis) const { return negative_[axis]; }
+  // Where every ray of the region starts.
+  const Point3& origin() const { return origin_; }
 
   // False only where no ray of the region meets the box for any tMax (RayBoxTest::meets of each
   // is false); true otherwise, and always where not bounded() or a plane is NaN.

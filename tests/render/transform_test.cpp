@@ -174,7 +174,8 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
     const Transform t = randomTransform(random);
     if (t.isFinite()) transforms.push_back(t);
   }
-  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0, cameraPackets = 0, laidOutPackets = 0;
+  int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0, cameraPackets = 0, laidOutPackets = 0,
+      givenImages = 0, unusedImages = 0;
   for (const Transform& t : transforms) {
     for (int p = 0; p < 40; ++p) {
       const int count = 1 + int(random.next() % WorldRayLanes::capacity);
@@ -208,16 +209,24 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
       }
       const bool laidOut = lanes.exact() && Transform::fourWide();
       const WorldRayLanes laneLanes(origins, directions, count);
-      for (int form = 0; form < 4; ++form) {
-        if (form == 2 && !cameraLike) continue;
+      // Forms: 0 the lanes, 1 one at a time, 2 the camera's lanes, 3 those laid out by
+      // coordinate, 4 the camera's lanes with the shared origin's image given (made once for
+      // many packets), 5 lanes that are not a camera's (no shared origin, or carrying error)
+      // given another point's image, which must go unused.
+      for (int form = 0; form < 6; ++form) {
+        if ((form == 2 || form == 4) && !cameraLike) continue;
         if (form == 3 && !laidOut) continue;
+        if (form == 5 && cameraLike) continue;
         Ray out[WorldRayLanes::capacity];
         const Vec3 untouched(12345.0, -6789.0, 0.5);
         for (Ray& ray : out) ray = Ray{untouched, untouched, untouched, untouched};
         if (form == 0) t.applyInverseToLanes(lanes, which, out);
         else if (form == 1) t.applyInverseToLanesOneAtATime(lanes, which, out);
         else if (form == 2) t.applyInverseToLanes(cameraLanes, which, out), ++cameraPackets;
-        else t.applyInverseToLanes(laneLanes, which, out), ++laidOutPackets;
+        else if (form == 3) t.applyInverseToLanes(laneLanes, which, out), ++laidOutPackets;
+        else if (form == 4)
+          t.applyInverseToLanes(cameraLanes, which, t.imageOfExactOrigin(rays[0].origin), out), ++givenImages;
+        else t.applyInverseToLanes(lanes, which, t.imageOfExactOrigin(random.vector()), out), ++unusedImages;
         for (int i = 0; i < WorldRayLanes::capacity; ++i) {
           if (((which >> i) & 1u) == 0) {
             if (!sameBits(out[i], Ray{untouched, untouched, untouched, untouched})) ++untouchedWrong;
@@ -238,6 +247,8 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
   if (Transform::fourWide()) {
     EXPECT_GT(laidOutPackets, 5000);
   }
+  EXPECT_GT(givenImages, 2000);
+  EXPECT_GT(unusedImages, 2000);
   EXPECT_GT(compared, 50000);
 }
 
