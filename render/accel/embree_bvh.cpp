@@ -186,6 +186,16 @@ unsigned validSlots(RTCRayN* rays, const int* valid, unsigned n, unsigned first,
   return count;
 }
 
+// Slot `slot`'s query has a new best hit: the float copy's far limit is lowered to it (with
+// twice the margin, rounded up) and Embree is told of the hit in that slot.
+inline void keepBest(Query& query, const Context& context, const RTCIntersectFunctionNArguments* args,
+                     RTCRayN* rays, RTCHitN* hits, unsigned slot) {
+  query.sFar = std::min(query.sFar, roundUp((query.best.t - query.t0) * query.length + 2.0 * context.margin));
+  RTCRayN_tfar(rays, args->N, slot) = query.sFar;
+  RTCHitN_geomID(hits, args->N, slot) = args->geomID;
+  RTCHitN_primID(hits, args->N, slot) = args->primID;
+}
+
 // A packet's callback: its valid slots' queries through the packet's exact tests in one call
 // each run of up to maxLanes, each lane with its own limit, and each lane's hit kept as
 // Query::offer keeps it (the same comparisons on the same values).
@@ -211,10 +221,7 @@ void intersectPrimitiveLanes(const Context& context, const RTCIntersectFunctionN
       Query& query = context.queries[lanes[k]];
       if (!query.better(t[k], id[k])) continue;
       query.best = EmbreeBvh::Nearest{true, primitive, id[k], t[k]};
-      query.sFar = std::min(query.sFar, roundUp((query.best.t - query.t0) * query.length + 2.0 * context.margin));
-      RTCRayN_tfar(rays, args->N, slots[k]) = query.sFar;
-      RTCHitN_geomID(hits, args->N, slots[k]) = args->geomID;
-      RTCHitN_primID(hits, args->N, slots[k]) = args->primID;
+      keepBest(query, context, args, rays, hits, slots[k]);
     }
   }
 }
@@ -235,10 +242,7 @@ void intersectPrimitive(const RTCIntersectFunctionNArguments* args) noexcept {
     if (args->valid[k] == 0) continue;
     Query& query = context.queries[RTCRayN_id(rays, args->N, k)];
     if (!query.offer(primitive)) continue;
-    query.sFar = std::min(query.sFar, roundUp((query.best.t - query.t0) * query.length + 2.0 * context.margin));
-    RTCRayN_tfar(rays, args->N, k) = query.sFar;
-    RTCHitN_geomID(hits, args->N, k) = args->geomID;
-    RTCHitN_primID(hits, args->N, k) = args->primID;
+    keepBest(query, context, args, rays, hits, k);
   }
 }
 

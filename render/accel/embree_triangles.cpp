@@ -127,6 +127,12 @@ namespace {
 
 std::atomic<std::uint64_t> meshBuilds{0};
 
+// The exact test's open limit for a query's limit: past it by an ulp where a hit at the
+// limit itself may still win (on its id), the limit otherwise.
+inline double exactLimit(double limit, bool included) {
+  return included ? std::nextafter(limit, infinity) : limit;
+}
+
 // A group's triangles through the owner's exact test.
 class GroupTest final : public PrimitiveTest {
  public:
@@ -136,7 +142,7 @@ class GroupTest final : public PrimitiveTest {
 
   bool test(std::uint32_t group, double tMin, double tMax, bool includeTMax, double& t,
             std::uint32_t& id) const override {
-    const double limit = includeTMax ? std::nextafter(tMax, infinity) : tMax;
+    const double limit = exactLimit(tMax, includeTMax);
     return exact_->nearest((*starts_)[group], (*starts_)[group + 1], tMin, limit, t, id);
   }
 
@@ -161,7 +167,7 @@ class GroupPacketTest final : public PrimitivePacketTest {
                      std::uint32_t* id) const override {
     double tMax[maxLanes];
     for (unsigned k = 0; k < count; ++k)
-      tMax[k] = (includeLimit >> k & 1) != 0 ? std::nextafter(limit[k], infinity) : limit[k];
+      tMax[k] = exactLimit(limit[k], (includeLimit >> k & 1) != 0);
     return exact_->nearest((*starts_)[group], (*starts_)[group + 1], lanes, count, tMin, tMax, t, id);
   }
 
