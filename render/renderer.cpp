@@ -88,6 +88,28 @@ struct CameraCell {
   SceneIntersector::CameraCandidates candidates;
 };
 
+// A thread's camera packet and cell, kept from batch to batch and shared by every tracer's
+// instantiation (each keys what it keeps by its tracer's number). One per thread, not one per
+// set of effects: a thread-local inside the template was a copy per instantiation, about 160 KB
+// of thread-local storage that every new thread had to copy and zero page by page (on this
+// project's VM a first touch of a page costs about 10 microseconds: 120 faults a render).
+struct BatchScratch {
+  CameraCell cell;
+  // Made afresh, their default values were written for every batch (2 KB per 16 pixels), and
+  // every field is overwritten before it is read.
+  Ray rays[SceneIntersector::packetCapacity];
+  SurfaceInteraction hits[SceneIntersector::packetCapacity];
+  // Every camera ray starts at the eye with zero error bounds: written once per thread and
+  // tracer (raysStartFor, the tracer's number), then only the directions (writing the rest
+  // for each ray of each batch was most of the rays' stores).
+  std::uint64_t raysStartFor = 0;
+};
+
+BatchScratch& threadBatchScratch() {
+  thread_local BatchScratch scratch;
+  return scratch;
+}
+
 // The cell list for a packet of samples, or null where they do not lie in one cell (or lie
 // left of or above the image, or a coordinate is NaN or huge).
 const SceneIntersector::CameraCandidates* candidatesFor(CameraCell& cell, std::uint64_t tracer,
@@ -146,18 +168,13 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
           &intersector = context.intersector, number = ++batchTracersMade](
              std::span<const SamplePosition> positions, std::span<Color> colours) {
     constexpr std::size_t capacity = SceneIntersector::packetCapacity;
-    thread_local CameraCell cell;
-    // Each thread's, kept from batch to batch: made afresh, their default values were written
-    // for every batch (2 KB per 16 pixels), and every field is overwritten before it is read.
-    thread_local Ray rays[capacity];
-    thread_local SurfaceInteraction hits[capacity];
-    // Every camera ray starts at the eye with zero error bounds: written once per thread and
-    // tracer (`number`), then only the directions (writing the rest for each ray of each batch
-    // was most of the rays' stores).
-    thread_local std::uint64_t raysStartFor = 0;
-    if (raysStartFor != number) {
-      for (Ray& ray : rays) ray = Ray{camera.eye(), Vec3(0.0, 0.0, 1.0), Vec3(0.0), Vec3(0.0)};
-      raysStartFor = number;
+    BatchScratch& scratch = threadBatchScratch();
+    CameraCell& cell = scratch.cell;
+    Ray* const rays = scratch.rays;
+    SurfaceInteraction* const hits = scratch.hits;
+    if (scratch.raysStartFor != number) {
+      for (Ray& ray : scratch.rays) ray = Ray{camera.eye(), Vec3(0.0, 0.0, 1.0), Vec3(0.0), Vec3(0.0)};
+      scratch.raysStartFor = number;
     }
     // Samples of a row share their y, and a block's rows their xs: each screen offset is
     // divided out once for them (generateRay's own arithmetic on the same value, so the same
