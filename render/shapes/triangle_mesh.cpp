@@ -151,9 +151,14 @@ TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
     }
   }
 
-  std::vector<MeshData::Triangle> kept;
-  kept.reserve(data.triangles.size());
-  for (MeshData::Triangle tri : data.triangles) {
+  // The triangles kept are compacted in place, into the array the data came in: a second
+  // array of them was 24 bytes a triangle of fresh memory, and on this project's machine the
+  // first touch of a fresh page costs about 10 us (a million-triangle mesh: about 6000 pages).
+  // Triangle i is read before any triangle at or after it is written (kept <= i).
+  triangles_ = std::move(data.triangles);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < triangles_.size(); ++i) {
+    MeshData::Triangle tri = triangles_[i];
     for (int c = 0; c < 3; ++c) {
       if (tri.vertex[c] >= vertexCount)
         throw std::invalid_argument("TriangleMesh: vertex index out of range");
@@ -190,10 +195,9 @@ TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
       std::swap(tri.normal[1], tri.normal[2]);
     }
     if (!smooth) tri.normal[0] = tri.normal[1] = tri.normal[2] = -1;
-    kept.push_back(tri);
+    triangles_[kept++] = tri;
   }
-
-  triangles_ = std::move(kept);
+  triangles_.resize(kept);
   for (const MeshData::Triangle& t : triangles_)
     for (int c = 0; c < 3; ++c) bounds_.include(Point3(toDouble(positions_[t.vertex[c]])));
   if (!triangles_.empty()) {

@@ -89,9 +89,18 @@ TEST(TriangleMesh, DegenerateTrianglesAreDropped) {
   m.triangles.push_back({{0, 1, 2}, {-1, -1, -1}});  // collinear
   m.triangles.push_back({{0, 0, 3}, {-1, -1, -1}});  // a repeated corner
   m.triangles.push_back({{0, 4, 3}, {-1, -1, -1}});  // fine
+  m.triangles.push_back({{3, 4, 1}, {-1, -1, -1}});  // fine
+  m.triangles.push_back({{2, 1, 0}, {-1, -1, -1}});  // collinear
+  m.triangles.push_back({{4, 3, 0}, {-1, -1, -1}});  // fine
   const TriangleMesh mesh(std::move(m));
-  EXPECT_EQ(mesh.triangleCount(), 1u);
-  EXPECT_EQ(mesh.droppedTriangleCount(), 2u);
+  EXPECT_EQ(mesh.triangleCount(), 3u);
+  EXPECT_EQ(mesh.droppedTriangleCount(), 3u);
+  // The ones kept, each once (compacted in the array they came in: in whatever order the
+  // grouping chose).
+  std::vector<std::vector<std::uint32_t>> kept;
+  for (const MeshData::Triangle& t : mesh.triangles()) kept.push_back({t.vertex[0], t.vertex[1], t.vertex[2]});
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(kept, (std::vector<std::vector<std::uint32_t>>{{0, 4, 3}, {3, 4, 1}, {4, 3, 0}}));
 
   const TriangleMesh empty(MeshData{});
   MeshHit hit;
