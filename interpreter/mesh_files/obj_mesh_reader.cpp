@@ -11,6 +11,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace hillray {
 
@@ -34,13 +36,51 @@ struct Failure {
   std::string message;
 };
 
+// A chunk's elements in file order, appended in blocks of blockSize that never move once
+// written: the first block grows as a vector does (a small file's chunk is one vector, moved
+// into the mesh as it is), every later one is reserved whole. A chunk held in one vector that
+// doubled as it grew touched about twice its final size of fresh memory (each array before
+// the last, and the copies into the next), and on this project's machine the first touch of a
+// fresh page costs about 10 us: a million-triangle OBJ's chunks took some 6000 such pages more
+// than they hold. Reserved but unwritten pages of the last block are never touched.
+template <class T>
+class BlockList {
+ public:
+  static constexpr unsigned shift = 16;
+  static constexpr std::size_t blockSize = std::size_t{1} << shift;
+
+  template <class... Args>
+  void emplace_back(Args&&... args) {
+    if (blocks_.empty() || blocks_.back().size() == blockSize) {
+      blocks_.emplace_back();
+      if (blocks_.size() > 1) blocks_.back().reserve(blockSize);
+    }
+    blocks_.back().emplace_back(std::forward<Args>(args)...);
+    ++size_;
+  }
+  void push_back(const T& value) { emplace_back(value); }
+  std::size_t size() const { return size_; }
+  const T& operator[](std::size_t i) const { return blocks_[i >> shift][i & (blockSize - 1)]; }
+  // At most one block: the elements are that one vector (take()).
+  bool oneVector() const { return blocks_.size() <= 1; }
+  std::vector<T> take() { return blocks_.empty() ? std::vector<T>{} : std::move(blocks_.front()); }
+  template <class Out>
+  void copyTo(Out out) const {
+    for (const std::vector<T>& block : blocks_) out = std::copy(block.begin(), block.end(), out);
+  }
+
+ private:
+  std::vector<std::vector<T>> blocks_;
+  std::size_t size_ = 0;
+};
+
 // What one chunk read, in file order. Its triangles hold references (as above, the vertex
 // ones as the bits of an int32) until the merge makes them indices; a face is a fan from its
 // first corner, and `quads` lists the first of the two triangles of each quad, which the merge
 // splits again along the shorter diagonal.
 struct ObjChunk {
-  std::vector<glm::vec3> positions, normals;
-  std::vector<MeshData::Triangle> triangles;
+  BlockList<glm::vec3> positions, normals;
+  BlockList<MeshData::Triangle> triangles;
   std::vector<std::uint32_t> quads;
   Failure failure;  // the first error; the chunk stopped there (empty message: none)
   bool outOfSharedBudget = false;  // it stopped there, with no error
@@ -407,19 +447,21 @@ class Reader {
       triangles += parsed[c].triangles.size();
     }
 
-    // The chunks in order: one is moved, several are copied into place (each by its thread).
+    // The chunks in order: one held in single vectors is moved, anything else is copied into
+    // place (each chunk by its thread).
     MeshData mesh;
-    const bool single = chunks_.size() == 1;
+    const bool single = chunks_.size() == 1 && parsed[0].positions.oneVector() && parsed[0].normals.oneVector() &&
+                        parsed[0].triangles.oneVector();
     if (single) {
-      mesh.positions = std::move(parsed[0].positions);
-      mesh.normals = std::move(parsed[0].normals);
-      mesh.triangles = std::move(parsed[0].triangles);
+      mesh.positions = parsed[0].positions.take();
+      mesh.normals = parsed[0].normals.take();
+      mesh.triangles = parsed[0].triangles.take();
     } else {
       mesh.positions.resize(vertices);
       mesh.normals.resize(normals);
       forEachChunk(chunks_.size(), threads_, [&](std::size_t c) {
-        std::copy(parsed[c].positions.begin(), parsed[c].positions.end(), mesh.positions.begin() + verticesBefore[c]);
-        std::copy(parsed[c].normals.begin(), parsed[c].normals.end(), mesh.normals.begin() + normalsBefore[c]);
+        parsed[c].positions.copyTo(mesh.positions.begin() + std::ptrdiff_t(verticesBefore[c]));
+        parsed[c].normals.copyTo(mesh.normals.begin() + std::ptrdiff_t(normalsBefore[c]));
         parsed[c].positions = {};
         parsed[c].normals = {};
       });
@@ -430,10 +472,16 @@ class Reader {
     // counts, and stops at the first.
     std::vector<char> bad(chunks_.size(), 0);
     forEachChunk(chunks_.size(), threads_, [&](std::size_t c) {
-      const MeshData::Triangle* in = single ? mesh.triangles.data() : parsed[c].triangles.data();
-      const std::size_t count = single ? mesh.triangles.size() : parsed[c].triangles.size();
-      bad[c] = !resolveTriangles(in, count, parsed[c].quads, verticesBefore[c], normalsBefore[c], mesh,
-                                 mesh.triangles.data() + trianglesBefore[c]);
+      MeshData::Triangle* out = mesh.triangles.data() + trianglesBefore[c];
+      if (single) {
+        bad[c] = !resolveTriangles([out](std::size_t i) -> const MeshData::Triangle& { return out[i]; },
+                                   mesh.triangles.size(), parsed[c].quads, verticesBefore[c], normalsBefore[c],
+                                   mesh, out);
+      } else {
+        const BlockList<MeshData::Triangle>& in = parsed[c].triangles;
+        bad[c] = !resolveTriangles([&in](std::size_t i) -> const MeshData::Triangle& { return in[i]; }, in.size(),
+                                   parsed[c].quads, verticesBefore[c], normalsBefore[c], mesh, out);
+      }
       parsed[c] = {};
     });
     for (std::size_t c = 0; c < chunks_.size(); ++c)
@@ -472,12 +520,14 @@ class Reader {
     return index >= 0 && std::uint64_t(index) < total;
   }
 
-  // A chunk's triangles (`count` from `in`) with indices for references, into `out` (which
-  // may be `in`). A quad (two triangles of the fan 0 1 2, 0 2 3) is split along its shorter
+  // A chunk's triangles (`count` of them, in(i) the i-th) with indices for references, into
+  // `out` (which may be where in(i) reads: triangles i and i + 1 of a quad are both read before
+  // either is written). A quad (two triangles of the fan 0 1 2, 0 2 3) is split along its shorter
   // diagonal, as tinyobjloader (the reader before this one) did: the two squared lengths in
   // float, and the diagonal from corner 1 to 3 when they are equal. A triangle is smooth when
   // all three corners have normals, else flat.
-  bool resolveTriangles(const MeshData::Triangle* in, std::size_t count, const std::vector<std::uint32_t>& quads,
+  template <class In>
+  bool resolveTriangles(const In& in, std::size_t count, const std::vector<std::uint32_t>& quads,
                         std::uint64_t verticesBefore, std::uint64_t normalsBefore, const MeshData& mesh,
                         MeshData::Triangle* out) const {
     const std::uint64_t vertexTotal = mesh.positions.size(), normalTotal = mesh.normals.size();
@@ -509,12 +559,12 @@ class Reader {
     for (std::size_t i = 0; i < count; ++i) {
       std::uint32_t vertex[3];
       std::int32_t normal[3];
-      if (!indices(in[i], vertex, normal)) return false;
+      if (!indices(in(i), vertex, normal)) return false;
       if (nextQuad < quads.size() && quads[nextQuad] == i) {
         ++nextQuad;
         std::uint32_t second[3];
         std::int32_t secondNormal[3];
-        if (!indices(in[i + 1], second, secondNormal)) return false;
+        if (!indices(in(i + 1), second, secondNormal)) return false;
         const std::uint32_t v[4] = {vertex[0], vertex[1], vertex[2], second[2]};
         const std::int32_t n[4] = {normal[0], normal[1], normal[2], secondNormal[2]};
         const glm::vec3 &p0 = mesh.positions[v[0]], &p1 = mesh.positions[v[1]], &p2 = mesh.positions[v[2]],

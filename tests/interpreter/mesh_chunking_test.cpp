@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <iterator>
 #include <random>
@@ -213,6 +214,73 @@ TEST(ChunkedObj, TheSameMeshWhereverTheCutsFall) {
   EXPECT_EQ(whole.mesh.positions.size(), 6u);
   EXPECT_EQ(whole.mesh.triangles.size(), 1u + 1 + 2 + 1 + 3 + 1 + 1);
   expectTheSameWhereverTheCutsFall(Format::obj, objEverything);
+}
+
+// A chunk keeps what it reads in blocks of 65536 elements (obj_mesh_reader.cpp, BlockList);
+// a file of several blocks of vertices and triangles, read as one chunk and as several, gives
+// the mesh it was written from, with a quad whose two triangles fall on either side of a
+// block's end (triangles 65535 and 65536), smooth and flat faces and negative indices.
+TEST(ChunkedObj, ChunksOfSeveralBlocksAreMergedInOrder) {
+  constexpr std::uint32_t columns = 400, rows = 400;  // 160 000 vertices, 318 401 triangles
+  constexpr std::uint32_t vertexCount = columns * rows;
+  std::string text;
+  MeshData expected;
+  const auto vertex = [](std::uint32_t i, std::uint32_t j) { return j * columns + i; };
+  for (std::uint32_t j = 0; j < rows; ++j)
+    for (std::uint32_t i = 0; i < columns; ++i) {
+      // Sheared by half a step a row, and z up and down: of each quad's diagonals (whose ends
+      // have the same z), 1-3 is the shorter.
+      const glm::vec3 p(float(i) + 0.5f * float(j), float(j), 0.5f * float((i + j) % 2));
+      expected.positions.push_back(p);
+      char line[64];  // (every coordinate a multiple of 0.5 below 600: exact in one decimal)
+      std::snprintf(line, sizeof line, "v %.1f %.1f %.1f\n", double(p.x), double(p.y), double(p.z));
+      text += line;
+    }
+  text += "vn 0 0 1\nvn 0 0.6 0.8\n";
+  expected.normals = {glm::vec3(0, 0, 1), glm::vec3(0, 0.6f, 0.8f)};
+  const auto triangle = [](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::int32_t normal) {
+    MeshData::Triangle t;
+    t.vertex[0] = a;
+    t.vertex[1] = b;
+    t.vertex[2] = c;
+    t.normal[0] = t.normal[1] = t.normal[2] = normal;
+    return t;
+  };
+  // One triangle first, so that quads start at odd triangles and one spans 65535 and 65536.
+  text += "f 1 2 " + std::to_string(columns + 1) + "\n";
+  expected.triangles.push_back(triangle(0, 1, columns, -1));
+  for (std::uint32_t j = 0; j + 1 < rows; ++j)
+    for (std::uint32_t i = 0; i + 1 < columns; ++i) {
+      const std::uint32_t v0 = vertex(i, j), v1 = vertex(i + 1, j), v2 = vertex(i + 1, j + 1), v3 = vertex(i, j + 1);
+      const std::string n0 = std::to_string(v0 + 1), n1 = std::to_string(v1 + 1), n2 = std::to_string(v2 + 1),
+                        n3 = std::to_string(v3 + 1);
+      if ((i + j) % 2 == 1) {  // a quad, split along 1-3
+        text += "f " + n0 + " " + n1 + " " + n2 + " " + n3 + "\n";
+        expected.triangles.push_back(triangle(v0, v1, v3, -1));
+        expected.triangles.push_back(triangle(v1, v2, v3, -1));
+      } else {  // two smooth triangles, the second by negative indices
+        text += "f " + n0 + "//1 " + n1 + "//1 " + n2 + "//1\n";
+        text += "f -" + std::to_string(vertexCount - v0) + "//-1 -" + std::to_string(vertexCount - v2) + "//-1 -" +
+                std::to_string(vertexCount - v3) + "//-1\n";
+        expected.triangles.push_back(triangle(v0, v1, v2, 0));
+        expected.triangles.push_back(triangle(v0, v2, v3, 1));
+      }
+    }
+  ASSERT_GT(expected.triangles.size(), 4u * 65536u);
+  // The quad that straddles the first block's end.
+  ASSERT_EQ(expected.triangles[65535].vertex[2], expected.triangles[65536].vertex[2]);
+
+  MeshChunking one;
+  one.threads = 1;
+  const MeshOutcome whole = readMeshText(Format::obj, text, one);
+  ASSERT_TRUE(whole.ok) << whole.error;
+  EXPECT_TRUE(sameMesh(expected, whole.mesh));
+  for (const std::vector<std::size_t>& cuts :
+       {std::vector<std::size_t>{text.size() / 2}, std::vector<std::size_t>{text.size() / 5, text.size() / 3, 2 * text.size() / 3}}) {
+    const MeshOutcome got = readMeshText(Format::obj, text, cutsAt(cuts, 2));
+    ASSERT_TRUE(got.ok) << got.error;
+    EXPECT_TRUE(sameMesh(expected, got.mesh)) << cuts.size() << " cuts";
+  }
 }
 
 TEST(ChunkedObj, AFaceMayUseAVertexOfALaterChunk) {
