@@ -1,6 +1,7 @@
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
 
 #include "interpreter/mesh_files/mesh_numbers.hpp"
+#include "platform/large_buffer.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -11,6 +12,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string_view>
+#include <sys/mman.h>
 #include <utility>
 #include <vector>
 
@@ -36,43 +38,70 @@ struct Failure {
   std::string message;
 };
 
-// A chunk's elements in file order, appended in blocks of blockSize that never move once
-// written: the first block grows as a vector does (a small file's chunk is one vector, moved
-// into the mesh as it is), every later one is reserved whole. A chunk held in one vector that
-// doubled as it grew touched about twice its final size of fresh memory (each array before
-// the last, and the copies into the next), and on this project's machine the first touch of a
-// fresh page costs about 10 us: a million-triangle OBJ's chunks took some 6000 such pages more
-// than they hold. Reserved but unwritten pages of the last block are never touched.
+// A chunk's elements in file order, appended in blocks that never move once written: the
+// first block grows as a vector does up to firstSize (a small file's chunk is one vector,
+// moved into the mesh as it is); every later one holds laterSize, reserved whole in a mapping
+// of its own offered for huge pages (platform/large_buffer.hpp; laterSize elements of 12 or
+// 24 bytes are 6 or 12 MiB, whole huge pages). A chunk held in one vector that doubled as it
+// grew touched about twice its final size of fresh memory (each array before the last, and
+// the copies into the next), and on this project's machine the first touch of a fresh 4 KiB
+// page costs about 10 us: a million-triangle OBJ's chunks took some 6000 such pages more than
+// they hold. Reserved but unwritten pages of the last block are never touched.
 template <class T>
 class BlockList {
  public:
-  static constexpr unsigned shift = 16;
-  static constexpr std::size_t blockSize = std::size_t{1} << shift;
+  static constexpr std::size_t firstSize = std::size_t{1} << 16;
+  static constexpr unsigned laterShift = 19;
+  static constexpr std::size_t laterSize = std::size_t{1} << laterShift;
 
   template <class... Args>
   void emplace_back(Args&&... args) {
-    if (blocks_.empty() || blocks_.back().size() == blockSize) {
-      blocks_.emplace_back();
-      if (blocks_.size() > 1) blocks_.back().reserve(blockSize);
+    if (first_.size() < firstSize) {
+      first_.emplace_back(std::forward<Args>(args)...);
+    } else {
+      if (later_.empty() || later_.back().size() == laterSize) later_.emplace_back().reserve(laterSize);
+      later_.back().emplace_back(std::forward<Args>(args)...);
     }
-    blocks_.back().emplace_back(std::forward<Args>(args)...);
     ++size_;
   }
   void push_back(const T& value) { emplace_back(value); }
   std::size_t size() const { return size_; }
-  const T& operator[](std::size_t i) const { return blocks_[i >> shift][i & (blockSize - 1)]; }
-  // At most one block: the elements are that one vector (take()).
-  bool oneVector() const { return blocks_.size() <= 1; }
-  std::vector<T> take() { return blocks_.empty() ? std::vector<T>{} : std::move(blocks_.front()); }
+  const T& operator[](std::size_t i) const {
+    if (i < firstSize) return first_[i];
+    const std::size_t j = i - firstSize;
+    return later_[j >> laterShift][j & (laterSize - 1)];
+  }
+  // No later block: the elements are one vector (take()).
+  bool oneVector() const { return later_.empty(); }
+  std::vector<T> take() { return std::move(first_); }
   template <class Out>
   void copyTo(Out out) const {
-    for (const std::vector<T>& block : blocks_) out = std::copy(block.begin(), block.end(), out);
+    out = std::copy(first_.begin(), first_.end(), out);
+    for (const Later& block : later_) out = std::copy(block.begin(), block.end(), out);
   }
 
  private:
-  std::vector<std::vector<T>> blocks_;
+  using Later = std::vector<T, platform::LargeBufferAllocator<T>>;
+  std::vector<T> first_;
+  std::vector<Later> later_;
   std::size_t size_ = 0;
 };
+
+// Storage for n elements reserved in `v`, its whole 2 MiB pages offered for huge pages (an
+// advice, as platform/large_buffer.hpp's: the merged mesh's arrays, written once by the merge,
+// take one page fault per 2 MiB instead of one per 4 KiB where the kernel has huge pages).
+template <class T>
+void reserveInHugePages(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+  if (n == 0) return;
+  constexpr std::uintptr_t hugePage = platform::largeBufferThreshold;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t first = (begin + hugePage - 1) / hugePage * hugePage;
+  const std::uintptr_t last = (begin + n * sizeof(T)) / hugePage * hugePage;
+#ifdef MADV_HUGEPAGE
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+}
 
 // What one chunk read, in file order. Its triangles hold references (as above, the vertex
 // ones as the bits of an int32) until the merge makes them indices; a face is a fan from its
@@ -457,6 +486,8 @@ class Reader {
       mesh.normals = parsed[0].normals.take();
       mesh.triangles = parsed[0].triangles.take();
     } else {
+      reserveInHugePages(mesh.positions, vertices);
+      reserveInHugePages(mesh.normals, normals);
       mesh.positions.resize(vertices);
       mesh.normals.resize(normals);
       forEachChunk(chunks_.size(), threads_, [&](std::size_t c) {
@@ -465,6 +496,7 @@ class Reader {
         parsed[c].positions = {};
         parsed[c].normals = {};
       });
+      reserveInHugePages(mesh.triangles, triangles);
       mesh.triangles.resize(triangles);
     }
 

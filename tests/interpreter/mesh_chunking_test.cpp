@@ -216,12 +216,13 @@ TEST(ChunkedObj, TheSameMeshWhereverTheCutsFall) {
   expectTheSameWhereverTheCutsFall(Format::obj, objEverything);
 }
 
-// A chunk keeps what it reads in blocks of 65536 elements (obj_mesh_reader.cpp, BlockList);
-// a file of several blocks of vertices and triangles, read as one chunk and as several, gives
-// the mesh it was written from, with a quad whose two triangles fall on either side of a
-// block's end (triangles 65535 and 65536), smooth and flat faces and negative indices.
+// A chunk keeps what it reads in blocks (obj_mesh_reader.cpp, BlockList: the first of 65536
+// elements, then 2^19 each); a file of several blocks of vertices and triangles, read as one
+// chunk and as several, gives the mesh it was written from, with a quad whose two triangles
+// fall on either side of the first block's end (triangles 65535 and 65536), smooth and flat
+// faces, negative indices, and fans past the second block's end.
 TEST(ChunkedObj, ChunksOfSeveralBlocksAreMergedInOrder) {
-  constexpr std::uint32_t columns = 400, rows = 400;  // 160 000 vertices, 318 401 triangles
+  constexpr std::uint32_t columns = 400, rows = 400;  // 160 000 vertices, 318 401 triangles from the grid
   constexpr std::uint32_t vertexCount = columns * rows;
   std::string text;
   MeshData expected;
@@ -266,9 +267,19 @@ TEST(ChunkedObj, ChunksOfSeveralBlocksAreMergedInOrder) {
         expected.triangles.push_back(triangle(v0, v2, v3, 1));
       }
     }
-  ASSERT_GT(expected.triangles.size(), 4u * 65536u);
   // The quad that straddles the first block's end.
   ASSERT_EQ(expected.triangles[65535].vertex[2], expected.triangles[65536].vertex[2]);
+  // Then fans of 200 corners (198 triangles a line, little text) past the end of the second
+  // block (65536 + 2^19 triangles), and some way into the third.
+  for (std::uint32_t fan = 0; expected.triangles.size() < 65536u + 524288u + 10000u; ++fan) {
+    std::vector<std::uint32_t> corners(200);
+    for (std::uint32_t k = 0; k < corners.size(); ++k) corners[k] = (fan * 37 + k * 101) % vertexCount;
+    text += "f";
+    for (const std::uint32_t c : corners) text += " " + std::to_string(c + 1);
+    text += "\n";
+    for (std::size_t k = 2; k < corners.size(); ++k)
+      expected.triangles.push_back(triangle(corners[0], corners[k - 1], corners[k], -1));
+  }
 
   MeshChunking one;
   one.threads = 1;
