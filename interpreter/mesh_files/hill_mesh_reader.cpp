@@ -1,5 +1,6 @@
 #include "interpreter/mesh_files/hill_mesh_reader.hpp"
 
+#include "interpreter/mesh_files/huge_page_reserve.hpp"
 #include "interpreter/mesh_files/mesh_numbers.hpp"
 
 #include <algorithm>
@@ -267,11 +268,14 @@ class Reader {
     const auto present = [&](std::uint64_t start, std::uint64_t end) {
       return tokenCount_ <= start ? 0 : std::min(tokenCount_, end) - start;
     };
+    reserveInHugePages(mesh.positions, (present(3, normalsStart) + 2) / 3);
+    reserveInHugePages(mesh.normals, (present(normalsStart, facesStart) + 2) / 3);
     mesh.positions.resize((present(3, normalsStart) + 2) / 3);
     mesh.normals.resize((present(normalsStart, facesStart) + 2) / 3);
     // The faces consume at most 5 tokens per face and 2 per triangle beyond the first of each
     // face, and the triangles are limited: no more face tokens than that are stored.
     const std::uint64_t reachable = 5 * faceCount + 2 * limits_.triangles + 1;
+    reserveInHugePages(faceTokens_, present(facesStart, facesStart + reachable));
     faceTokens_.resize(present(facesStart, facesStart + reachable));
     const std::uint64_t faceTokensEnd = facesStart + faceTokens_.size();
 
@@ -339,7 +343,7 @@ class Reader {
     };
     // Most of Hill's faces are quads: two triangles each.
     const std::uint64_t possible = (std::uint64_t(text_.size()) + 1) / 2;
-    mesh.triangles.reserve(std::min(faceCount, possible / 7) * 2);
+    reserveInHugePages(mesh.triangles, std::min(faceCount, possible / 7) * 2);
     for (std::uint64_t face = 0; face < faceCount; ++face) {
       if (next >= tokenCount_)
         failAtEnd("expected " + plural(faceCount, "face", "faces") + ", the file ends after " + std::to_string(face));

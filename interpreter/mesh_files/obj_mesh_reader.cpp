@@ -1,5 +1,6 @@
 #include "interpreter/mesh_files/obj_mesh_reader.hpp"
 
+#include "interpreter/mesh_files/huge_page_reserve.hpp"
 #include "interpreter/mesh_files/mesh_numbers.hpp"
 #include "platform/large_buffer.hpp"
 
@@ -12,7 +13,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string_view>
-#include <sys/mman.h>
 #include <utility>
 #include <vector>
 
@@ -86,22 +86,6 @@ class BlockList {
   std::vector<Later> later_;
   std::size_t size_ = 0;
 };
-
-// Storage for n elements reserved in `v`, its whole 2 MiB pages offered for huge pages (an
-// advice, as platform/large_buffer.hpp's: the merged mesh's arrays, written once by the merge,
-// take one page fault per 2 MiB instead of one per 4 KiB where the kernel has huge pages).
-template <class T>
-void reserveInHugePages(std::vector<T>& v, std::size_t n) {
-  v.reserve(n);
-  if (n == 0) return;
-  constexpr std::uintptr_t hugePage = platform::largeBufferThreshold;
-  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t first = (begin + hugePage - 1) / hugePage * hugePage;
-  const std::uintptr_t last = (begin + n * sizeof(T)) / hugePage * hugePage;
-#ifdef MADV_HUGEPAGE
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#endif
-}
 
 // What one chunk read, in file order. Its triangles hold references (as above, the vertex
 // ones as the bits of an int32) until the merge makes them indices; a face is a fan from its
