@@ -103,6 +103,13 @@ TEST_P(InterruptAndContinueTest, TheContinuedImageHasTheUninterruptedBytes) {
   const std::string partial = readFile(directory_ / ("part" + extension));
   EXPECT_NE(partial, readFile(directory_ / ("whole" + extension)));  // most tiles are still black
 
+  // A continued render stopped again keeps the tiles of both runs (its state is written from
+  // its frame of doubles, the first from the file's quantised samples).
+  const CommandResult stoppedAgain = hillray("render scene.sdl -o part" + extension + options + " --threads 1 --continue",
+                                             "HILLRAY_TEST_INTERRUPT_AFTER_TILES=3");
+  ASSERT_EQ(stoppedAgain.status, 130) << stoppedAgain.err;
+  EXPECT_NE(stoppedAgain.err.find("interrupted: 6 of "), std::string::npos) << stoppedAgain.err;
+
   // Another thread count changes nothing.
   const CommandResult continued =
       hillray("render scene.sdl -o part" + extension + options + " --threads 2 --continue");
@@ -116,7 +123,13 @@ INSTANTIATE_TEST_SUITE_P(Options, InterruptAndContinueTest,
                          ::testing::Values("--aa grid --samples 4", "--aa pov1 --threshold 0.05",
                                            "--aa adaptive",
                                            "--aa jitter --samples 2 --filter gaussian:1.5 --alpha --bit-depth 16",
-                                           "--aa grid --samples 4 --region 40:30:200:150 --crop"));
+                                           "--aa grid --samples 4 --region 40:30:200:150 --crop",
+                                           // A region's edges cut the first tiles finished (those
+                                           // of row 1) through the cube's and the sphere's edges.
+                                           "--aa grid --samples 4 --region 100:50:230:140",
+                                           "--aa grid --samples 4 --region 100:50:230:140 --alpha",
+                                           "--aa pov1 --threshold 0.05 --region 100:50:230:140 --alpha --bit-depth 16",
+                                           "--aa grid --samples 4 --region 100:50:230:140 --crop --alpha"));
 
 TEST_F(TerminalWorkflowTest, ContinueRefusesAChangedOptionOrFile) {
   const std::string options = size + " --aa grid";
