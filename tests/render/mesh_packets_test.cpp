@@ -84,6 +84,7 @@ Scene meshScene(std::mt19937_64& random, int count) {
 }
 
 using testing_support::packetIsEachRaysOwn;
+using testing_support::PacketCounters;
 
 TEST(MeshPackets, SceneIntersectorGivesEachRayItsOwnHitBitForBit) {
   std::mt19937_64 random(7);
@@ -163,22 +164,17 @@ TEST(MeshPackets, FeelerPacketsGiveEachFeelerItsOwnAnswer) {
         tMax.push_back(p % 5 == 4 ? fraction(random) : 1.0);
       }
       if (feelers.empty()) continue;
-      const ThreadCounters before = threadCounters();
-      const std::uint32_t viaPacket = intersector.occludedPacket(feelers, tMax);
-      const ThreadCounters afterPacket = threadCounters();
-      threadCounters() = before;
+      PacketCounters counters;
+      const std::uint32_t viaPacket = counters.run([&] { return intersector.occludedPacket(feelers, tMax); });
       for (std::size_t i = 0; i < feelers.size(); ++i) {
         const bool alone = intersector.occluded(feelers[i], tMax[i]);
         ASSERT_EQ(((viaPacket >> i) & 1u) != 0, alone) << count << " objects, packet " << p << " feeler " << i;
         (alone ? blocked : clear) += 1;
       }
       EXPECT_EQ(viaPacket >> feelers.size(), 0u);
-      for (int k = 0; k < shapeKindIdCount; ++k) {
-        ASSERT_EQ(afterPacket.intersectionTests[k], threadCounters().intersectionTests[k]) << "packet " << p;
-        ASSERT_EQ(afterPacket.intersectionHits[k], threadCounters().intersectionHits[k]) << "packet " << p;
-      }
+      ASSERT_TRUE(counters.sameTestsAndHits()) << "packet " << p;
       meshTests += int(threadCounters().intersectionTests[shapeKindId(ShapeKind::mesh)] -
-                       before.intersectionTests[shapeKindId(ShapeKind::mesh)]);
+                       counters.before().intersectionTests[shapeKindId(ShapeKind::mesh)]);
     }
     // The test tests something: blocked and clear feelers, most tests on meshes.
     EXPECT_GT(blocked, 300) << count << " objects";

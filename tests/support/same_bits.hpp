@@ -36,6 +36,43 @@ inline bool sameBits(const SurfaceInteraction& a, const SurfaceInteraction& b) {
          a.object == b.object;
 }
 
+// The counters (threadCounters) a packet's query adds, set aside: run() makes the query and
+// puts the counters back as they were before it, so that the same queries made next ray by ray
+// can be held to the packet's count of intersection tests and hits, kind by kind.
+class PacketCounters {
+ public:
+  template <class Query>
+  auto run(const Query& query) {
+    before_ = threadCounters();
+    const auto answer = query();
+    afterPacket_ = threadCounters();
+    threadCounters() = before_;
+    return answer;
+  }
+  // The counters as they were before the packet's query (and after it, once run() is done).
+  const ThreadCounters& before() const { return before_; }
+  // Whether the queries since run() counted the tests and hits of each kind the packet did.
+  ::testing::AssertionResult sameTestsAndHits() const {
+    const ThreadCounters& now = threadCounters();
+    for (int k = 0; k < shapeKindIdCount; ++k) {
+      if (afterPacket_.intersectionTests[k] != now.intersectionTests[k] ||
+          afterPacket_.intersectionHits[k] != now.intersectionHits[k]) {
+        return ::testing::AssertionFailure()
+               << shapeKindIdName(ShapeKindId(k)) << ": the packet counted "
+               << afterPacket_.intersectionTests[k] - before_.intersectionTests[k] << " tests and "
+               << afterPacket_.intersectionHits[k] - before_.intersectionHits[k] << " hits, the rays one by one "
+               << now.intersectionTests[k] - before_.intersectionTests[k] << " and "
+               << now.intersectionHits[k] - before_.intersectionHits[k];
+      }
+    }
+    return ::testing::AssertionSuccess();
+  }
+
+ private:
+  ThreadCounters before_;
+  ThreadCounters afterPacket_;
+};
+
 // Traces `rays` as one packet (SceneIntersector::intersectPacket) and each alone
 // (intersect): success when every ray hits or misses alike, every hit is the single ray's bit
 // for bit, and the render statistics count the same tests and hits. `single` receives the
@@ -49,11 +86,11 @@ inline ::testing::AssertionResult packetIsEachRaysOwn(const SceneIntersector& in
                                                       const SceneIntersector::CameraCandidates* candidates = nullptr) {
   std::vector<SurfaceInteraction> viaPacket(rays.size());
   single.assign(rays.size(), SurfaceInteraction{});
-  const ThreadCounters before = threadCounters();
-  const std::uint32_t found = candidates != nullptr ? intersector.intersectPacket(rays, viaPacket, *candidates)
-                                                    : intersector.intersectPacket(rays, viaPacket);
-  const ThreadCounters afterPacket = threadCounters();
-  threadCounters() = before;
+  PacketCounters counters;
+  const std::uint32_t found = counters.run([&] {
+    return candidates != nullptr ? intersector.intersectPacket(rays, viaPacket, *candidates)
+                                 : intersector.intersectPacket(rays, viaPacket);
+  });
   hitLanes = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const bool alone = intersector.intersect(rays[i], infinity, single[i]);
@@ -70,11 +107,7 @@ inline ::testing::AssertionResult packetIsEachRaysOwn(const SceneIntersector& in
   if (rays.size() < 32 && (found >> rays.size()) != 0u) {
     return ::testing::AssertionFailure() << "hits reported for lanes past the packet";
   }
-  if (afterPacket.intersectionTests != threadCounters().intersectionTests ||
-      afterPacket.intersectionHits != threadCounters().intersectionHits) {
-    return ::testing::AssertionFailure() << "the statistics differ";
-  }
-  return ::testing::AssertionSuccess();
+  return counters.sameTestsAndHits();
 }
 
 }  // namespace hillray::testing_support

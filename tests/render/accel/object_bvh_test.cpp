@@ -26,6 +26,7 @@ namespace hillray {
 namespace {
 
 using testing_support::packetIsEachRaysOwn;
+using testing_support::PacketCounters;
 using testing_support::sameBits;
 
 SceneObject placed(std::shared_ptr<const Shape> shape, const Transform& worldFromObject) {
@@ -284,6 +285,31 @@ TEST(ObjectBvhTest, CameraCellCandidatesGiveEachRayItsOwnNearestHitBitForBit) {
   EXPECT_GT(packets, 8000);
 }
 
+// Where a packet's shadow feelers run: to one light at random, from scattered points (even
+// packets) or from near one point (odd ones), stopping at the light (tMax 1) but for every
+// fifth packet, whose feelers have a random length. The light and the point are drawn first.
+class FeelerDraws {
+ public:
+  FeelerDraws(std::mt19937_64& random, int packet) : random_(random), packet_(packet) {}
+  Point3 origin() {
+    return packet_ % 2 == 0 ? point() : around_ + Vec3(near_(random_), near_(random_), near_(random_));
+  }
+  double tMax() { return packet_ % 5 == 4 ? length_(random_) : 1.0; }
+  const Point3& light() const { return light_; }
+
+ private:
+  Point3 point() { return Point3(position_(random_), position_(random_), position_(random_)); }
+
+  std::mt19937_64& random_;
+  int packet_;
+  std::uniform_real_distribution<double> position_{-30.0, 30.0};
+  std::uniform_real_distribution<double> near_{-0.5, 0.5};
+  std::uniform_real_distribution<double> length_{0.0, 2.0};
+  // Drawn in this order, once the distributions above are made.
+  Point3 light_ = point();
+  Point3 around_ = point();
+};
+
 // Every packet of shadow feelers is answered, ray by ray, as occluded() answers each alone,
 // with the same statistics: feelers from scattered points (or from near one point) to one
 // light, stopping at it (tMax 1), and now and then rays of random length; returns the
@@ -291,35 +317,27 @@ TEST(ObjectBvhTest, CameraCellCandidatesGiveEachRayItsOwnNearestHitBitForBit) {
 int expectFeelerPacketsAsSingleFeelers(const Scene& scene, std::mt19937_64& random, int packets) {
   const SceneIntersector intersector(scene);
   std::uniform_int_distribution<int> size(1, SceneIntersector::packetCapacity);
-  std::uniform_real_distribution<double> position(-30.0, 30.0);
-  std::uniform_real_distribution<double> near(-0.5, 0.5);
-  std::uniform_real_distribution<double> length(0.0, 2.0);
   int blocked = 0;
   for (int p = 0; p < packets; ++p) {
-    const Point3 light(position(random), position(random), position(random));
-    const Point3 around(position(random), position(random), position(random));
+    FeelerDraws draws(random, p);
     const int n = size(random);
     std::vector<Ray> rays;
     std::vector<double> tMax;
     for (int i = 0; i < n; ++i) {
-      const Point3 from = p % 2 == 0 ? Point3(position(random), position(random), position(random))
-                                     : around + Vec3(near(random), near(random), near(random));
-      rays.push_back(Ray{from, light - from});
-      tMax.push_back(p % 5 == 4 ? length(random) : 1.0);
+      const Point3 from = draws.origin();
+      rays.push_back(Ray{from, draws.light() - from});
+      tMax.push_back(draws.tMax());
       if (i % 6 == 5) rays.back().direction.x = 0.0;  // parallel to a slab, now and then
     }
-    const ThreadCounters before = threadCounters();
-    const std::uint32_t viaPacket = intersector.occludedPacket(rays, tMax);
-    const ThreadCounters afterPacket = threadCounters();
-    threadCounters() = before;
+    PacketCounters counters;
+    const std::uint32_t viaPacket = counters.run([&] { return intersector.occludedPacket(rays, tMax); });
     for (int i = 0; i < n; ++i) {
       const bool alone = intersector.occluded(rays[std::size_t(i)], tMax[std::size_t(i)]);
       EXPECT_EQ(((viaPacket >> i) & 1u) != 0, alone) << "packet " << p << " ray " << i;
       blocked += alone;
     }
     EXPECT_EQ(viaPacket >> n, 0u);
-    EXPECT_EQ(afterPacket.intersectionTests, threadCounters().intersectionTests) << "packet " << p;
-    EXPECT_EQ(afterPacket.intersectionHits, threadCounters().intersectionHits) << "packet " << p;
+    EXPECT_TRUE(counters.sameTestsAndHits()) << "packet " << p;
   }
   return blocked;
 }
@@ -343,21 +361,16 @@ int expectFeelerLanesAsSingleFeelers(const Scene& scene, std::mt19937_64& random
   const SceneIntersector intersector(scene);
   constexpr int capacity = SceneIntersector::packetCapacity;
   std::uniform_int_distribution<int> size(1, capacity);
-  std::uniform_real_distribution<double> position(-30.0, 30.0);
-  std::uniform_real_distribution<double> near(-0.5, 0.5);
-  std::uniform_real_distribution<double> length(0.0, 2.0);
   int blocked = 0;
   for (int p = 0; p < packets; ++p) {
-    const Point3 light(position(random), position(random), position(random));
-    const Point3 around(position(random), position(random), position(random));
+    FeelerDraws draws(random, p);
     const int count = size(random);
-    const double tMax = p % 5 == 4 ? length(random) : 1.0;
+    const double tMax = draws.tMax();
     LaneVectors origins, directions;
     for (int i = 0; i < filledLanes(count); ++i) {
-      const Point3 from = p % 2 == 0 ? Point3(position(random), position(random), position(random))
-                                     : around + Vec3(near(random), near(random), near(random));
+      const Point3 from = draws.origin();
       origins.set(i, from);
-      directions.set(i, light - from);
+      directions.set(i, draws.light() - from);
       if (i % 6 == 5) directions.x[i] = 0.0;  // parallel to a slab, now and then
     }
     const std::uint32_t lanes = (1u << count) - 1u;
@@ -365,10 +378,9 @@ int expectFeelerLanesAsSingleFeelers(const Scene& scene, std::mt19937_64& random
     // Some lanes not wanted run another way (which would part the packet's signs).
     for (int i = 0; i < filledLanes(count); ++i)
       if (((wanted >> i) & 1u) == 0 && p % 4 == 1) directions.set(i, -directions[i]);
-    const ThreadCounters before = threadCounters();
-    const std::uint32_t viaLanes = intersector.occludedLanes(origins, directions, count, wanted, tMax);
-    const ThreadCounters afterLanes = threadCounters();
-    threadCounters() = before;
+    PacketCounters counters;
+    const std::uint32_t viaLanes =
+        counters.run([&] { return intersector.occludedLanes(origins, directions, count, wanted, tMax); });
     for (int i = 0; i < count; ++i) {
       if (((wanted >> i) & 1u) == 0) continue;
       const bool alone = intersector.occluded(Ray{origins[i], directions[i]}, tMax);
@@ -376,8 +388,7 @@ int expectFeelerLanesAsSingleFeelers(const Scene& scene, std::mt19937_64& random
       blocked += alone;
     }
     EXPECT_EQ(viaLanes & ~wanted, 0u) << "packet " << p;
-    EXPECT_EQ(afterLanes.intersectionTests, threadCounters().intersectionTests) << "packet " << p;
-    EXPECT_EQ(afterLanes.intersectionHits, threadCounters().intersectionHits) << "packet " << p;
+    EXPECT_TRUE(counters.sameTestsAndHits()) << "packet " << p;
   }
   return blocked;
 }
