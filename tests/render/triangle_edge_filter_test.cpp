@@ -18,7 +18,7 @@ namespace hillray {
 namespace {
 
 // A fan of four triangles round one vertex, listed together as a mesh's run would be.
-MeshData fan(const Vec3& centre, double size, std::mt19937_64& rng) {
+MeshData fanData(const Vec3& centre, double size, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   MeshData m;
   m.positions.emplace_back(centre + 0.2 * size * Vec3(u(rng), u(rng), u(rng)));
@@ -30,48 +30,71 @@ MeshData fan(const Vec3& centre, double size, std::mt19937_64& rng) {
   return m;
 }
 
-// The exact test's set-up for a ray (triangle_mesh.cpp), and its filter.
-TriangleEdgeFilter filterFor(const Ray& ray, double largest) {
-  const Vec3 a = glm::abs(ray.direction);
-  const int kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+// The exact test's axis along which the ray runs fastest (its kz, triangle_mesh.cpp).
+int dominantAxis(const Vec3& direction) {
+  const Vec3 a = glm::abs(direction);
+  return a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+}
+
+// The exact test's set-up for a ray (triangle_mesh.cpp), and its filter, with a closing slack
+// (a ray with an error bound widens its threshold by that much).
+TriangleEdgeFilter filterFor(const Ray& ray, double largest, double closingSlack = 0.0) {
+  const int kz = dominantAxis(ray.direction);
   const int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
   const int axes[3] = {kx, ky, kz};
   const double sz = 1.0 / ray.direction[kz];
   const double origin[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
-  return TriangleEdgeFilter(origin, axes, -ray.direction[kx] * sz, -ray.direction[ky] * sz, largest);
+  return TriangleEdgeFilter(origin, axes, -ray.direction[kx] * sz, -ray.direction[ky] * sz, largest, closingSlack);
 }
+
+// A fan of size `scale` round a random point within `scale` of `offset`, and the largest
+// magnitude of its vertices' coordinates (the filter's scale).
+struct Fan {
+  Fan(const Vec3& offset, double scale, std::mt19937_64& rng)
+      : scale(scale), centre(offset + scale * Vec3(u(rng), u(rng), u(rng))), mesh(fanData(centre, scale, rng)) {
+    const Bounds3 box = mesh.objectBounds();
+    for (int a = 0; a < 3; ++a) largest = std::max({largest, std::abs(box.lower[a]), std::abs(box.upper[a])});
+  }
+
+  // Ray `i` from up to 3 sizes away, aimed (by i % 4) anywhere near the fan, at a vertex of its
+  // triangle i % 4, at a point of one of that triangle's edges, or at such a point moved
+  // `ulps` ulps to one side or the other on each axis.
+  Ray ray(int i, int ulps, std::mt19937_64& rng) {
+    const MeshData::Triangle& t = mesh.triangles()[std::size_t(i) % 4];
+    const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1 + i % 2]]);
+    Point3 aim = centre + scale * Vec3(u(rng), u(rng), u(rng));  // anywhere near
+    if (i % 4 == 1) aim = p0;                                   // a vertex
+    if (i % 4 >= 2) aim = p0 + (p1 - p0) * (0.5 + 0.4 * u(rng)); // an edge
+    if (i % 4 == 3) {                                           // a few ulps beside it
+      for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < ulps; ++k) aim[a] = std::nextafter(aim[a], u(rng) > 0 ? infinity : -infinity);
+    }
+    const Point3 origin = aim + 3.0 * scale * Vec3(u(rng), u(rng), u(rng));
+    return Ray{origin, aim - origin};
+  }
+
+  std::uniform_real_distribution<double> u{-1.0, 1.0};
+  double scale;
+  Vec3 centre;
+  TriangleMesh mesh;
+  double largest = 0.0;
+};
 
 TEST(TriangleEdgeFilter, NeverRejectsATriangleTheExactTestAccepts) {
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   int accepted = 0, rejected = 0, exactRejected = 0, rays = 0;
   for (const double scale : {1e-3, 1.0, 3e4}) {
     for (const Vec3 offset : {Vec3(0.0), Vec3(1234.5, -678.25, 0.125)}) {
       const int rejectedBefore = rejected, exactRejectedBefore = exactRejected;
       for (int m = 0; m < 40; ++m) {
-        const Vec3 centre = offset + scale * Vec3(u(rng), u(rng), u(rng));
-        const TriangleMesh mesh(fan(centre, scale, rng));
+        Fan fan(offset, scale, rng);
+        const TriangleMesh& mesh = fan.mesh;
         ASSERT_EQ(mesh.triangleCount(), 4u);
-        const Bounds3 box = mesh.objectBounds();
-        double largest = 0.0;
-        for (int a = 0; a < 3; ++a)
-          largest = std::max({largest, std::abs(box.lower[a]), std::abs(box.upper[a])});
         for (int i = 0; i < 400; ++i) {
-          const MeshData::Triangle& t = mesh.triangles()[std::size_t(i) % 4];
-          const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1 + i % 2]]);
-          Point3 aim = centre + scale * Vec3(u(rng), u(rng), u(rng));  // anywhere near
-          if (i % 4 == 1) aim = p0;                                   // a vertex
-          if (i % 4 >= 2) aim = p0 + (p1 - p0) * (0.5 + 0.4 * u(rng)); // an edge
-          if (i % 4 == 3) {                                           // a few ulps beside it
-            for (int a = 0; a < 3; ++a)
-              for (int k = 0; k < 1 + i % 3; ++k)
-                aim[a] = std::nextafter(aim[a], u(rng) > 0 ? infinity : -infinity);
-          }
-          const Point3 origin = aim + 3.0 * scale * Vec3(u(rng), u(rng), u(rng));
-          const Ray r{origin, aim - origin};
+          const Ray r = fan.ray(i, 1 + i % 3, rng);
           if (r.direction == Vec3(0.0)) continue;
           ++rays;
-          const unsigned mask = filterFor(r, largest).mayPass(
+          const unsigned mask = filterFor(r, fan.largest).mayPass(
               &mesh.positions().data()->x, mesh.triangles().data(), sizeof(MeshData::Triangle), 4);
           for (std::uint32_t k = 0; k < 4; ++k) {
             MeshHit hit;
@@ -99,18 +122,6 @@ TEST(TriangleEdgeFilter, NeverRejectsATriangleTheExactTestAccepts) {
   EXPECT_GT(accepted, rays / 2);  // the rays do meet the fan
 }
 
-// The exact test's filter for a ray as above, with a closing slack (a ray with an error
-// bound widens its threshold by that much).
-TriangleEdgeFilter filterFor(const Ray& ray, double largest, double closingSlack) {
-  const Vec3 a = glm::abs(ray.direction);
-  const int kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
-  const int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-  const int axes[3] = {kx, ky, kz};
-  const double sz = 1.0 / ray.direction[kz];
-  const double origin[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
-  return TriangleEdgeFilter(origin, axes, -ray.direction[kx] * sz, -ray.direction[ky] * sz, largest, closingSlack);
-}
-
 // mayPassTwo, the pre-test of two rays of a packet at once over the same gathered corners,
 // gives each ray mayPass's own bits: rays of every direction (so the pairs' axis
 // permutations differ), from near and far, aimed at vertices, along edges, a few ulps beside
@@ -118,32 +129,17 @@ TriangleEdgeFilter filterFor(const Ray& ray, double largest, double closingSlack
 TEST(TriangleEdgeFilter, TwoRaysAtOnceGiveEachRayItsOwnBits) {
   if (!processorHasAvx()) GTEST_SKIP() << "mayPassTwo needs AVX, which this processor lacks";
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   int pairs = 0, otherAxes = 0, kept = 0, rejected = 0;
   for (const double scale : {1e-3, 1.0, 3e4}) {
     for (const Vec3 offset : {Vec3(0.0), Vec3(1234.5, -678.25, 0.125)}) {
       for (int m = 0; m < 20; ++m) {
-        const Vec3 centre = offset + scale * Vec3(u(rng), u(rng), u(rng));
-        const TriangleMesh mesh(fan(centre, scale, rng));
+        Fan fan(offset, scale, rng);
+        const TriangleMesh& mesh = fan.mesh;
         ASSERT_EQ(mesh.triangleCount(), 4u);
-        const Bounds3 box = mesh.objectBounds();
-        double largest = 0.0;
-        for (int a = 0; a < 3; ++a)
-          largest = std::max({largest, std::abs(box.lower[a]), std::abs(box.upper[a])});
+        const double largest = fan.largest;
         const float* positions = &mesh.positions().data()->x;
-        auto ray = [&](int i) {
-          const MeshData::Triangle& t = mesh.triangles()[std::size_t(i) % 4];
-          const Vec3 p0(mesh.positions()[t.vertex[0]]), p1(mesh.positions()[t.vertex[1 + i % 2]]);
-          Point3 aim = centre + scale * Vec3(u(rng), u(rng), u(rng));
-          if (i % 4 == 1) aim = p0;
-          if (i % 4 >= 2) aim = p0 + (p1 - p0) * (0.5 + 0.4 * u(rng));
-          if (i % 4 == 3)
-            for (int a = 0; a < 3; ++a) aim[a] = std::nextafter(aim[a], u(rng) > 0 ? infinity : -infinity);
-          const Point3 origin = aim + 3.0 * scale * Vec3(u(rng), u(rng), u(rng));
-          return Ray{origin, aim - origin};
-        };
         for (int i = 0; i < 200; ++i) {
-          const Ray ra = ray(i), rb = ray(i / 3 + 7 * i);
+          const Ray ra = fan.ray(i, 1, rng), rb = fan.ray(i / 3 + 7 * i, 1, rng);
           if (ra.direction == Vec3(0.0) || rb.direction == Vec3(0.0)) continue;
           const double slackA = i % 5 == 0 ? 1e-3 * scale * scale : 0.0, slackB = i % 7 == 0 ? 1e-4 * scale * scale : 0.0;
           const TriangleEdgeFilter a = filterFor(ra, largest, slackA), b = filterFor(rb, largest, slackB);
@@ -156,10 +152,7 @@ TEST(TriangleEdgeFilter, TwoRaysAtOnceGiveEachRayItsOwnBits) {
           ASSERT_EQ(passA, a.mayPass(corners, count)) << "ray pair " << i << " scale " << scale;
           ASSERT_EQ(passB, b.mayPass(corners, count)) << "ray pair " << i << " scale " << scale;
           ++pairs;
-          const Vec3 da = glm::abs(ra.direction), db = glm::abs(rb.direction);
-          const int kza = da.x > da.y ? (da.x > da.z ? 0 : 2) : (da.y > da.z ? 1 : 2);
-          const int kzb = db.x > db.y ? (db.x > db.z ? 0 : 2) : (db.y > db.z ? 1 : 2);
-          otherAxes += kza != kzb;
+          otherAxes += dominantAxis(ra.direction) != dominantAxis(rb.direction);
           for (const unsigned pass : {passA, passB}) {
             kept += std::popcount(pass);
             rejected += int(count) - std::popcount(pass);
