@@ -4,6 +4,7 @@
 #include "render/shapes/triangle_mesh.hpp"
 
 #include "tests/support/same_bits.hpp"
+#include "tests/support/uv_sphere.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,8 @@
 
 namespace hillray {
 namespace {
+
+using testing_support::uvSphere;
 
 MeshData oneTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   MeshData m;
@@ -294,26 +297,6 @@ TEST(TriangleMesh, ClosedMeshFarFromTheOriginLeaksNoRay) {
   const Vec3 centre(1234.5, -678.25, 0.125);
   expectNoLeaks(sphereMesh(3, centre, 0.01), centre, 0.01);
   expectNoLeaks(sphereMesh(3, Vec3(0.0), 3e4), Vec3(0.0), 3e4);
-}
-
-// A UV sphere: `slices` x `stacks`, the poles fans of slivers round one vertex each.
-MeshData uvSphere(int slices, int stacks) {
-  MeshData m;
-  const double pi = 3.14159265358979323846;
-  for (int j = 0; j <= stacks; ++j) {
-    const double theta = pi * j / stacks;
-    for (int i = 0; i < slices; ++i) {
-      const double phi = 2 * pi * i / slices;
-      m.positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-    }
-  }
-  for (int j = 0; j < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
-      const std::uint32_t a = j * slices + i, b = j * slices + (i + 1) % slices, c = a + slices, d = b + slices;
-      if (j > 0) m.triangles.push_back({{a, b, d}, {-1, -1, -1}});
-      if (j < stacks - 1) m.triangles.push_back({{a, d, c}, {-1, -1, -1}});
-    }
-  return m;
 }
 
 MeshData triangleSoup(std::mt19937_64& rng, std::uint32_t count) {
@@ -704,6 +687,26 @@ std::vector<Ray> raysJustOutsideTriangles(const TriangleMesh& mesh, std::mt19937
   return rays;
 }
 
+// A packet of n such rays from `eye` (raysJustOutsideTriangles) through the mesh's packet
+// entries, every lane wanted and unlimited: the rays, their nearest hits, and the lanes found
+// and blocked.
+struct PacketJustOutsideTriangles {
+  std::vector<Ray> rays;
+  std::vector<ShapeHit> viaPacket;
+  std::uint32_t found = 0;
+  std::uint32_t blocked = 0;
+};
+PacketJustOutsideTriangles packetJustOutsideTriangles(const TriangleMesh& mesh, std::mt19937_64& rng, int n,
+                                                      const Point3& eye, double error, double size) {
+  PacketJustOutsideTriangles packet{raysJustOutsideTriangles(mesh, rng, n, eye, error, size),
+                                    std::vector<ShapeHit>(std::size_t(n))};
+  const std::vector<double> tMax(std::size_t(n), infinity);
+  const std::uint32_t lanes = (1u << n) - 1u;
+  packet.found = mesh.intersectPacket(packet.rays, 0.0, tMax, lanes, packet.viaPacket);
+  packet.blocked = mesh.occludesPacket(packet.rays, 0.0, tMax, lanes);
+  return packet;
+}
+
 // Packets whose rays share one origin, each ray with an error bound (an object-space ray: the
 // set-ups share the origin's terms and the closing slack's far corner, triangle_mesh.cpp), aimed
 // just outside a soup triangle's edge or corner, within the bound: such a ray meets the triangle
@@ -721,12 +724,7 @@ TEST(TriangleMesh, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
     // 1e-14 to 1e-8 sizes: far more than a transform's rounding, far less than Embree's margin
     // (2^-18 of the scene's size, embree_bvh.hpp: a ray's own bound must stay well inside it).
     const double error = size * std::pow(10.0, -14.0 + 3.0 * (u(rng) + 1.0));
-    const std::vector<Ray> rays = raysJustOutsideTriangles(mesh, rng, n, eye, error, size);
-    std::vector<double> tMax(std::size_t(n), infinity);
-    const std::uint32_t lanes = (1u << n) - 1u;
-    std::vector<ShapeHit> viaPacket{std::size_t(n)};
-    const std::uint32_t found = mesh.intersectPacket(rays, 0.0, tMax, lanes, viaPacket);
-    const std::uint32_t blocked = mesh.occludesPacket(rays, 0.0, tMax, lanes);
+    const auto [rays, viaPacket, found, blocked] = packetJustOutsideTriangles(mesh, rng, n, eye, error, size);
     for (int i = 0; i < n; ++i) {
       const Ray& ray = rays[std::size_t(i)];
       ShapeHit alone;
@@ -767,12 +765,7 @@ TEST(TriangleMesh, RaysWithErrorBoundsBeyondTheMarginLoseNoClosedHit) {
     const Point3 eye = box.centre() + 1.5 * size * Vec3(u(rng), u(rng), u(rng));
     const double error = size * std::pow(10.0, -6.0 + 1.5 * (u(rng) + 1.0));
     beyondMargin += error > 0.125 * margin;
-    const std::vector<Ray> rays = raysJustOutsideTriangles(mesh, rng, n, eye, error, size);
-    std::vector<double> tMax(std::size_t(n), infinity);
-    const std::uint32_t lanes = (1u << n) - 1u;
-    std::vector<ShapeHit> viaPacket{std::size_t(n)};
-    const std::uint32_t found = mesh.intersectPacket(rays, 0.0, tMax, lanes, viaPacket);
-    const std::uint32_t blocked = mesh.occludesPacket(rays, 0.0, tMax, lanes);
+    const auto [rays, viaPacket, found, blocked] = packetJustOutsideTriangles(mesh, rng, n, eye, error, size);
     for (int i = 0; i < n; ++i) {
       const Ray& ray = rays[std::size_t(i)];
       MeshHit alone, brute;
