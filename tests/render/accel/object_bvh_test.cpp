@@ -342,17 +342,6 @@ int expectFeelerPacketsAsSingleFeelers(const Scene& scene, std::mt19937_64& rand
   return blocked;
 }
 
-TEST(ObjectBvhTest, FeelerPacketsGiveEachFeelerItsOwnAnswer) {
-  std::mt19937_64 random(6);
-  for (int count : {0, 1, 2, 5, 17, 300, 2000}) {
-    const Scene scene = randomScene(random, count, count == 17 || count == 300);
-    const int blocked = expectFeelerPacketsAsSingleFeelers(scene, random, 800);
-    if (count >= 300) {
-      EXPECT_GT(blocked, 500);  // the test tests something
-    }
-  }
-}
-
 // Every packet of shadow feelers laid out by coordinate (SceneIntersector::occludedLanes, as
 // a packet's shading makes them: not every lane wanted, the others holding rays of their own)
 // is answered, for the lanes wanted, as occluded() answers each alone, with the same
@@ -393,15 +382,26 @@ int expectFeelerLanesAsSingleFeelers(const Scene& scene, std::mt19937_64& random
   return blocked;
 }
 
-TEST(ObjectBvhTest, FeelerLanesGiveEachFeelerItsOwnAnswer) {
-  std::mt19937_64 random(7);
+// A test of feeler packets (expectFeelerPacketsAsSingleFeelers or its lanes' form, 800
+// packets a scene) over random scenes of 0 to 2000 objects, with planes in those of 17 and
+// 300; in the scenes of 300 objects and more it must find more than `fewestBlocked` feelers
+// blocked (the test tests something).
+void expectOverRandomScenes(int (*test)(const Scene&, std::mt19937_64&, int), std::uint64_t seed,
+                            int fewestBlocked) {
+  std::mt19937_64 random(seed);
   for (int count : {0, 1, 2, 5, 17, 300, 2000}) {
     const Scene scene = randomScene(random, count, count == 17 || count == 300);
-    const int blocked = expectFeelerLanesAsSingleFeelers(scene, random, 800);
-    if (count >= 300) {
-      EXPECT_GT(blocked, 300);  // the test tests something
-    }
+    const int blocked = test(scene, random, 800);
+    if (count >= 300) EXPECT_GT(blocked, fewestBlocked) << count << " objects";
   }
+}
+
+TEST(ObjectBvhTest, FeelerPacketsGiveEachFeelerItsOwnAnswer) {
+  expectOverRandomScenes(expectFeelerPacketsAsSingleFeelers, 6, 500);
+}
+
+TEST(ObjectBvhTest, FeelerLanesGiveEachFeelerItsOwnAnswer) {
+  expectOverRandomScenes(expectFeelerLanesAsSingleFeelers, 7, 300);
 }
 
 TEST(ObjectBvhTest, TreeIsWellFormed) {
