@@ -127,6 +127,56 @@ class ExactConvexPolyhedron final : public ExactShape {
   std::vector<Face> faces_;
 };
 
+// The walls of Hill's tapered shapes, x^2 + y^2 = (r0 + k z)^2: the implicit function's
+// gradient at p, and p's foot on the wall by Newton steps along it (p near the wall).
+RVec taperedWallGradient(Real r0, Real k, const RVec& p) { return RVec(2 * p.x, 2 * p.y, -2 * k * (r0 + k * p.z)); }
+
+RVec footOnTaperedWall(Real r0, Real k, const RVec& p) {
+  RVec q = p;
+  for (int step = 0; step < 3; ++step) {
+    const RVec g = taperedWallGradient(r0, k, q);
+    const Real r = r0 + k * q.z;
+    q -= (q.x * q.x + q.y * q.y - r * r) / glm::dot(g, g) * g;
+  }
+  return q;
+}
+
+// Where the whole line crosses the tapered wall's double cone, polished: the roots of its
+// quadratic from the point of the line nearest the middle of the axis (so far origins lose
+// nothing), then Newton steps on the implicit function. Returns how many (0 to 2).
+int taperedWallRoots(const ExactRay& ray, Real r0, Real k, Real roots[2]) {
+  const RVec& d = ray.direction;
+  const auto f = [&](const RVec& p) {
+    const Real r = r0 + k * p.z;
+    return p.x * p.x + p.y * p.y - r * r;
+  };
+  const auto gradient = [&](const RVec& p) { return taperedWallGradient(r0, k, p); };
+  const RVec centre(0, 0, 0.5L);
+  const Real shift = glm::dot(centre - ray.origin, d) / glm::dot(d, d);
+  const RVec o = ray.at(shift);
+  const Real rOrigin = r0 + k * o.z;
+  const int count = quadraticRoots(d.x * d.x + d.y * d.y - k * k * d.z * d.z, o.x * d.x + o.y * d.y - k * rOrigin * d.z,
+                                   o.x * o.x + o.y * o.y - rOrigin * rOrigin, roots);
+  for (int i = 0; i < count; ++i) roots[i] = polish(ray, shift + roots[i], f, gradient);
+  return count;
+}
+
+// The point of the circle of `radius` round the z axis at height z nearest p (on the axis,
+// any point of it: the one towards +x).
+RVec onCircle(const RVec& p, Real radius, Real z) {
+  const Real rho = std::hypot(p.x, p.y);
+  return rho > 0 ? RVec(p.x * radius / rho, p.y * radius / rho, z) : RVec(radius, 0, z);
+}
+
+// The first of the candidates nearest p.
+RVec nearestTo(const RVec& p, const std::vector<RVec>& candidates) {
+  RVec best = candidates[0];
+  for (const RVec& c : candidates) {
+    if (glm::length(c - p) < glm::length(best - p)) best = c;
+  }
+  return best;
+}
+
 // Hill's tapered cylinder: the wall x^2 + y^2 = (1 + k z)^2 for 0 <= z <= 1, k = s - 1
 // (exact in long double), the base disk z = 0 of radius 1 and the cap z = 1 of radius s.
 class ExactTaperedCylinder final : public ExactShape {
@@ -136,22 +186,10 @@ class ExactTaperedCylinder final : public ExactShape {
   std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
     std::vector<ExactCrossing> result;
     const RVec& d = ray.direction;
-    const auto f = [this](const RVec& p) {
-      const Real r = 1 + k_ * p.z;
-      return p.x * p.x + p.y * p.y - r * r;
-    };
-    const auto gradient = [this](const RVec& p) { return wallGradient(p); };
-    // The wall, from the point of the line nearest the middle of the axis.
-    const RVec centre(0, 0, 0.5L);
-    const Real shift = glm::dot(centre - ray.origin, d) / glm::dot(d, d);
-    const RVec o = ray.at(shift);
-    const Real rOrigin = 1 + k_ * o.z;
     Real roots[2];
-    const int count = quadraticRoots(d.x * d.x + d.y * d.y - k_ * k_ * d.z * d.z,
-                                     o.x * d.x + o.y * d.y - k_ * rOrigin * d.z,
-                                     o.x * o.x + o.y * o.y - rOrigin * rOrigin, roots);
+    const int count = taperedWallRoots(ray, 1, k_, roots);
     for (int i = 0; i < count; ++i) {
-      const Real t = polish(ray, shift + roots[i], f, gradient);
+      const Real t = roots[i];
       const RVec p = ray.at(t);
       if (p.z >= 0 && p.z <= 1 && 1 + k_ * p.z >= 0) result.push_back({t, wallGradient(p)});
     }
@@ -170,24 +208,11 @@ class ExactTaperedCylinder final : public ExactShape {
   RVec nearestSurfacePoint(const RVec& p) const override {
     std::vector<RVec> candidates;
     const Real rho = std::hypot(p.x, p.y);
-    const auto onCircle = [&](Real radius, Real z) {
-      return rho > 0 ? RVec(p.x * radius / rho, p.y * radius / rho, z) : RVec(radius, 0, z);
-    };
-    // The foot on the wall: Newton steps of the implicit function along its gradient.
-    RVec q = p;
-    for (int step = 0; step < 3; ++step) {
-      const RVec g = wallGradient(q);
-      const Real r = 1 + k_ * q.z;
-      q -= (q.x * q.x + q.y * q.y - r * r) / glm::dot(g, g) * g;
-    }
+    const RVec q = footOnTaperedWall(1, k_, p);
     if (q.z >= 0 && q.z <= 1) candidates.push_back(q);
-    candidates.push_back(rho <= 1 ? RVec(p.x, p.y, 0) : onCircle(1, 0));
-    candidates.push_back(rho <= s_ ? RVec(p.x, p.y, 1) : onCircle(s_, 1));
-    RVec best = candidates[0];
-    for (const RVec& c : candidates) {
-      if (glm::length(c - p) < glm::length(best - p)) best = c;
-    }
-    return best;
+    candidates.push_back(rho <= 1 ? RVec(p.x, p.y, 0) : onCircle(p, 1, 0));
+    candidates.push_back(rho <= s_ ? RVec(p.x, p.y, 1) : onCircle(p, s_, 1));
+    return nearestTo(p, candidates);
   }
   bool inside(const RVec& q) const override {
     const Real r = 1 + k_ * q.z;
@@ -195,9 +220,7 @@ class ExactTaperedCylinder final : public ExactShape {
   }
 
  private:
-  RVec wallGradient(const RVec& p) const {
-    return RVec(2 * p.x, 2 * p.y, -2 * k_ * (1 + k_ * p.z));
-  }
+  RVec wallGradient(const RVec& p) const { return taperedWallGradient(1, k_, p); }
   Real s_;
   Real k_;
 };
@@ -215,24 +238,12 @@ class ExactTaperedTube final : public ExactShape {
   std::vector<ExactCrossing> crossings(const ExactRay& ray) const override {
     std::vector<ExactCrossing> result;
     const RVec& d = ray.direction;
-    // Each wall from the point of the line nearest the middle of the axis.
-    const RVec centre(0, 0, 0.5L);
-    const Real shift = glm::dot(centre - ray.origin, d) / glm::dot(d, d);
-    const RVec o = ray.at(shift);
     for (const Real r0 : {Real(1), innerBase_}) {
       const Real sign = r0 == 1 ? 1 : -1;  // the inner wall's outward normal faces the axis
-      const auto f = [&](const RVec& p) {
-        const Real r = r0 + k_ * p.z;
-        return p.x * p.x + p.y * p.y - r * r;
-      };
-      const auto gradient = [&](const RVec& p) { return wallGradient(r0, p); };
-      const Real rOrigin = r0 + k_ * o.z;
       Real roots[2];
-      const int count = quadraticRoots(d.x * d.x + d.y * d.y - k_ * k_ * d.z * d.z,
-                                       o.x * d.x + o.y * d.y - k_ * rOrigin * d.z,
-                                       o.x * o.x + o.y * o.y - rOrigin * rOrigin, roots);
+      const int count = taperedWallRoots(ray, r0, k_, roots);
       for (int i = 0; i < count; ++i) {
-        const Real t = polish(ray, shift + roots[i], f, gradient);
+        const Real t = roots[i];
         const RVec p = ray.at(t);
         if (p.z >= 0 && p.z <= 1) result.push_back({t, sign * wallGradient(r0, p)});
       }
@@ -254,30 +265,17 @@ class ExactTaperedTube final : public ExactShape {
   RVec nearestSurfacePoint(const RVec& p) const override {
     std::vector<RVec> candidates;
     const Real rho = std::hypot(p.x, p.y);
-    const auto onCircle = [&](Real radius, Real z) {
-      return rho > 0 ? RVec(p.x * radius / rho, p.y * radius / rho, z) : RVec(radius, 0, z);
-    };
     for (const Real r0 : {Real(1), innerBase_}) {
-      // The foot on the wall: Newton steps of the implicit function along its gradient.
-      RVec q = p;
-      for (int step = 0; step < 3; ++step) {
-        const RVec g = wallGradient(r0, q);
-        const Real r = r0 + k_ * q.z;
-        q -= (q.x * q.x + q.y * q.y - r * r) / glm::dot(g, g) * g;
-      }
+      const RVec q = footOnTaperedWall(r0, k_, p);
       if (q.z >= 0 && q.z <= 1) candidates.push_back(q);
     }
     for (const Real z : {Real(0), Real(1)}) {
       const Real outer = 1 + k_ * z, inner = innerBase_ + k_ * z;
       // Over the annulus: straight down onto it (exactly); else onto its nearer rim.
       candidates.push_back(rho >= inner && rho <= outer ? RVec(p.x, p.y, z)
-                                                        : onCircle(std::clamp(rho, inner, outer), z));
+                                                        : onCircle(p, std::clamp(rho, inner, outer), z));
     }
-    RVec best = candidates[0];
-    for (const RVec& c : candidates) {
-      if (glm::length(c - p) < glm::length(best - p)) best = c;
-    }
-    return best;
+    return nearestTo(p, candidates);
   }
   bool inside(const RVec& q) const override {
     const Real rho2 = q.x * q.x + q.y * q.y;
@@ -286,9 +284,7 @@ class ExactTaperedTube final : public ExactShape {
   }
 
  private:
-  RVec wallGradient(Real r0, const RVec& p) const {
-    return RVec(2 * p.x, 2 * p.y, -2 * k_ * (r0 + k_ * p.z));
-  }
+  RVec wallGradient(Real r0, const RVec& p) const { return taperedWallGradient(r0, k_, p); }
   Real k_;
   Real innerBase_;
 };
