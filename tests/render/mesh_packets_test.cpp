@@ -8,6 +8,7 @@
 #include "render/shapes/sphere.hpp"
 #include "render/shapes/triangle_mesh.hpp"
 #include "tests/support/same_bits.hpp"
+#include "tests/support/uv_sphere.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,27 +22,7 @@
 namespace hillray {
 namespace {
 
-// A closed UV sphere of radius 1, smooth (a normal per vertex) when `smooth`.
-MeshData uvSphere(int slices, int stacks, bool smooth) {
-  MeshData m;
-  const double pi = 3.14159265358979323846;
-  for (int j = 0; j <= stacks; ++j) {
-    const double theta = pi * j / stacks;
-    for (int i = 0; i < slices; ++i) {
-      const double phi = 2 * pi * i / slices;
-      m.positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-    }
-  }
-  if (smooth) m.normals = m.positions;
-  for (int j = 0; j < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
-      const std::uint32_t a = j * slices + i, b = j * slices + (i + 1) % slices, c = a + slices, d = b + slices;
-      const auto n = [&](std::uint32_t v) { return smooth ? std::int32_t(v) : -1; };
-      if (j > 0) m.triangles.push_back({{a, b, d}, {n(a), n(b), n(d)}});
-      if (j < stacks - 1) m.triangles.push_back({{a, d, c}, {n(a), n(d), n(c)}});
-    }
-  return m;
-}
+using testing_support::uvSphere;
 
 SceneObject placed(std::shared_ptr<const Shape> shape, const Transform& worldFromObject) {
   SceneObject object;
@@ -84,6 +65,7 @@ Scene meshScene(std::mt19937_64& random, int count) {
 }
 
 using testing_support::packetIsEachRaysOwn;
+using testing_support::PacketCounters;
 
 TEST(MeshPackets, SceneIntersectorGivesEachRayItsOwnHitBitForBit) {
   std::mt19937_64 random(7);
@@ -163,22 +145,17 @@ TEST(MeshPackets, FeelerPacketsGiveEachFeelerItsOwnAnswer) {
         tMax.push_back(p % 5 == 4 ? fraction(random) : 1.0);
       }
       if (feelers.empty()) continue;
-      const ThreadCounters before = threadCounters();
-      const std::uint32_t viaPacket = intersector.occludedPacket(feelers, tMax);
-      const ThreadCounters afterPacket = threadCounters();
-      threadCounters() = before;
+      PacketCounters counters;
+      const std::uint32_t viaPacket = counters.run([&] { return intersector.occludedPacket(feelers, tMax); });
       for (std::size_t i = 0; i < feelers.size(); ++i) {
         const bool alone = intersector.occluded(feelers[i], tMax[i]);
         ASSERT_EQ(((viaPacket >> i) & 1u) != 0, alone) << count << " objects, packet " << p << " feeler " << i;
         (alone ? blocked : clear) += 1;
       }
       EXPECT_EQ(viaPacket >> feelers.size(), 0u);
-      for (int k = 0; k < shapeKindIdCount; ++k) {
-        ASSERT_EQ(afterPacket.intersectionTests[k], threadCounters().intersectionTests[k]) << "packet " << p;
-        ASSERT_EQ(afterPacket.intersectionHits[k], threadCounters().intersectionHits[k]) << "packet " << p;
-      }
+      ASSERT_TRUE(counters.sameTestsAndHits()) << "packet " << p;
       meshTests += int(threadCounters().intersectionTests[shapeKindId(ShapeKind::mesh)] -
-                       before.intersectionTests[shapeKindId(ShapeKind::mesh)]);
+                       counters.before().intersectionTests[shapeKindId(ShapeKind::mesh)]);
     }
     // The test tests something: blocked and clear feelers, most tests on meshes.
     EXPECT_GT(blocked, 300) << count << " objects";
