@@ -2,6 +2,7 @@
 
 #include "render/float_error.hpp"
 #include "render/shapes/hits_in_order.hpp"
+#include "render/shapes/shape_hit_store.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -134,6 +135,7 @@ void TaperedCylinder::makeHit(const Ray& ray, const Candidates& found, const Can
   const double shift = found.shift;
   const double t = nearest->t;
   Point3 p = o + t * d;
+  Vec3 pointError, normal;
   if (nearest->part == Part::wall) {
     // Onto the wall: scale (x, y) radially to r(z). What remains is the rounding of
     // x^2 + y^2 = r(z)^2 per unit gradient: a few ulps of its terms.
@@ -144,18 +146,18 @@ void TaperedCylinder::makeHit(const Ray& ray, const Candidates& found, const Can
       p.x *= r / rho;
       p.y *= r / rho;
     }
-    hit.pointError = Vec3(gamma(7) * (std::abs(p.x) + std::abs(p.y) + std::abs(k * p.z) + 1.0));
-    hit.normal = r > 0.0 ? Vec3(p.x, p.y, -k * r) : apexNormal;
+    pointError = Vec3(gamma(7) * (std::abs(p.x) + std::abs(p.y) + std::abs(k * p.z) + 1.0));
+    normal = r > 0.0 ? Vec3(p.x, p.y, -k * r) : apexNormal;
   } else {
     // On the disk's plane exactly; x and y carry the rounding of o + t d.
     p.z = nearest->part == Part::base ? 0.0 : 1.0;
-    hit.pointError = Vec3(gamma(5) * (std::abs(o.x) + std::abs(t * d.x)),
-                          gamma(5) * (std::abs(o.y) + std::abs(t * d.y)), 0.0);
-    hit.normal = Vec3(0.0, 0.0, nearest->part == Part::base ? -1.0 : 1.0);
+    pointError = Vec3(gamma(5) * (std::abs(o.x) + std::abs(t * d.x)),
+                      gamma(5) * (std::abs(o.y) + std::abs(t * d.y)), 0.0);
+    normal = Vec3(0.0, 0.0, nearest->part == Part::base ? -1.0 : 1.0);
   }
-  hit.geometricNormal = hit.normal;
-  hit.t = shift + t;
-  hit.point = p;
+  // In the shape its readers copy it in (render/shapes/shape_hit_store.hpp), as the tapered
+  // tube's.
+  storeShapeHit(hit, shift + t, p, pointError, normal, normal);
 }
 
 bool TaperedCylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {

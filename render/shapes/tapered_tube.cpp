@@ -3,6 +3,7 @@
 #include "render/cpu_features.hpp"
 #include "render/float_error.hpp"
 #include "render/shapes/hits_in_order.hpp"
+#include "render/shapes/shape_hit_store.hpp"
 #include "render/shapes/tapered_cylinder.hpp"
 #include "render/shapes/tapered_tube_walls.hpp"
 
@@ -126,40 +127,36 @@ void TaperedTube::makeHit(const Ray& ray, const Candidates& found, const Candida
   const double shift = found.shift;
   const double t = nearest->t;
   Point3 p = o + t * d;
-  switch (nearest->part) {
-    case Part::outerWall:
-    case Part::innerWall: {
-      // Onto the wall: (x, y) scaled radially to r(z). What remains is the rounding of r(z)
-      // (of 1 - w and s - 1 too) and of the scaling: a few ulps of the terms.
-      const bool outer = nearest->part == Part::outerWall;
-      p.z = std::clamp(p.z, 0.0, 1.0);
-      const double r0 = outer ? 1.0 : innerBase;
-      const double r = r0 + k * p.z;
-      const double rho = std::hypot(p.x, p.y);
-      if (rho > 0.0) {
-        p.x *= r / rho;
-        p.y *= r / rho;
-      }
-      hit.pointError =
-          Vec3(gamma(7) * (std::abs(p.x) + std::abs(p.y) + std::abs(k * p.z) + 1.0));
-      // The gradient of x^2 + y^2 - r(z)^2, turned towards the axis for the inner wall (the
-      // solid lies outside it).
-      const Vec3 gradient(p.x, p.y, -k * r);
-      hit.normal = outer ? gradient : -gradient;
-      break;
+  Vec3 pointError, normal;
+  if (nearest->part == Part::outerWall || nearest->part == Part::innerWall) {
+    // Onto the wall: (x, y) scaled radially to r(z). What remains is the rounding of r(z)
+    // (of 1 - w and s - 1 too) and of the scaling: a few ulps of the terms.
+    const bool outer = nearest->part == Part::outerWall;
+    p.z = std::clamp(p.z, 0.0, 1.0);
+    const double r0 = outer ? 1.0 : innerBase;
+    const double r = r0 + k * p.z;
+    const double rho = std::hypot(p.x, p.y);
+    if (rho > 0.0) {
+      p.x *= r / rho;
+      p.y *= r / rho;
     }
-    case Part::base:
-    case Part::cap:
-      // On the annulus's plane exactly; x and y carry the rounding of o + t d.
-      p.z = nearest->part == Part::base ? 0.0 : 1.0;
-      hit.pointError = Vec3(gamma(5) * (std::abs(o.x) + std::abs(t * d.x)),
-                            gamma(5) * (std::abs(o.y) + std::abs(t * d.y)), 0.0);
-      hit.normal = Vec3(0.0, 0.0, nearest->part == Part::base ? -1.0 : 1.0);
-      break;
+    pointError = Vec3(gamma(7) * (std::abs(p.x) + std::abs(p.y) + std::abs(k * p.z) + 1.0));
+    // The gradient of x^2 + y^2 - r(z)^2, turned towards the axis for the inner wall (the
+    // solid lies outside it).
+    const Vec3 gradient(p.x, p.y, -k * r);
+    normal = outer ? gradient : -gradient;
+  } else {
+    // The base or the cap: on the annulus's plane exactly; x and y carry the rounding of
+    // o + t d.
+    p.z = nearest->part == Part::base ? 0.0 : 1.0;
+    pointError = Vec3(gamma(5) * (std::abs(o.x) + std::abs(t * d.x)),
+                      gamma(5) * (std::abs(o.y) + std::abs(t * d.y)), 0.0);
+    normal = Vec3(0.0, 0.0, nearest->part == Part::base ? -1.0 : 1.0);
   }
-  hit.geometricNormal = hit.normal;
-  hit.t = shift + t;
-  hit.point = p;
+  // In the shape its readers copy it in (render/shapes/shape_hit_store.hpp): written field by
+  // field, the geometric normal was copied from the normal just stored by loads straddling
+  // those stores, and so was every 16-byte move of the Boolean's and the intersector's copies.
+  storeShapeHit(hit, shift + t, p, pointError, normal, normal);
 }
 
 bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
