@@ -250,6 +250,12 @@ std::uint32_t CsgTree::compile(const SceneObject& object) {
   }
   if (bounds.empty()) bounds = Bounds3{};
   node.bounds = bounds;
+  for (const std::uint32_t child : children) {
+    const Bounds3& box = nodes_[child].bounds;
+    nodes_[child].boxHoldsParents = !bounds.empty() && !box.empty() &&
+                                    glm::all(glm::lessThanEqual(box.lower, bounds.lower)) &&
+                                    glm::all(glm::greaterThanEqual(box.upper, bounds.upper));
+  }
   return index;
 }
 
@@ -290,12 +296,11 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
       }
       scratch.crossings.push_back(
           Crossing{hit.t, tolerance, std::int32_t(scratch.hits.size()), winding});
-      // Written in place, field by field: a CsgHit made whole on the stack and copied had its
+      // Made in place from its parts: a CsgHit made whole on the stack and copied had its
       // copy's 16-byte loads straddle the 8-byte and 1-byte stores just made (a failed
-      // store-to-load forward, a third of this function's time).
-      CsgHit& stored = scratch.hits.emplace_back();
-      stored.hit = hit;
-      stored.object = &object;
+      // store-to-load forward, a third of this function's time), and one made empty in place
+      // and then assigned was cleared (120 bytes) only to be overwritten.
+      scratch.hits.emplace_back(hit, &object, false);
     }
     if (found < batchSize) break;
     tMin = batch[batchSize - 1].t;  // strictly beyond the last one next time, on the same ray
@@ -332,8 +337,14 @@ void CsgTree::evaluate(std::uint32_t index, const Ray& ray, const RayBoxTest& bo
                        Scratch& scratch) const {
   const Node& node = nodes_[index];
   const std::size_t first = scratch.spans.size();
+  // A box holding its parent's is met, as the parent's was (Node::boxHoldsParents): per
+  // axis, RayBoxTest's near t is (plane - origin) * r * shrink, the near plane being the lower
+  // one where r >= +0 and the upper one where r < 0, so a plane further out gives a near t no
+  // greater (each rounding is monotone; where r is infinite, a plane through the origin gives
+  // NaN, which keeps the bound, and one further out -infinity, which keeps it too), and alike
+  // a far t no less: the interval left is never narrower than the parent's.
   if (node.kind == NodeKind::patch || node.bounds.empty() ||
-      !boxTest.meets(node.bounds, 0.0, infinity)) {
+      (!node.boxHoldsParents && !boxTest.meets(node.bounds, 0.0, infinity))) {
     return;
   }
   if (node.kind != NodeKind::boolean) {

@@ -119,6 +119,11 @@ class CsgTree {
     const SceneObject* object = nullptr;
     NodeKind kind = NodeKind::solid;
     BooleanOperation operation = BooleanOperation::unionOf;
+    // The parent's box lies within this one's, so a ray the parent's box test lets through
+    // passes this one's too (RayBoxTest's verdict is monotone in the box: csg.cpp), and it is
+    // not asked again: an intersection's operands (its box is their boxes' common part) and a
+    // difference's first operand (its box is that operand's).
+    bool boxHoldsParents = false;
     std::uint32_t firstChild = 0;       // into children_
     std::uint32_t childCount = 0;
     ShapeKindId statsKind = 0;          // a leaf's shape kind in the render statistics

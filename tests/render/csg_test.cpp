@@ -1,7 +1,9 @@
 // Booleans: union, intersection and difference of solids, nested, seen through the
 // SceneIntersector as the tracer sees them (nearest boundary, its outward normal, its material).
 #include "render/csg.hpp"
+#include "render/accel/ray_box.hpp"
 #include "render/intersection.hpp"
+#include "render/render_statistics.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/plane.hpp"
 #include "render/shapes/sphere.hpp"
@@ -12,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -329,6 +332,84 @@ TEST(CsgTest, TangentRayAndEdgeRayMeetNothingInside) {
   const auto spans = pair.spans(Ray{Point3(-5, 1, 0), Vec3(1, 0, 0)});  // tangent to both
   for (const CsgSpanEnds& span : spans) EXPECT_GT(span.tOut - span.tIn, 0.0);
   EXPECT_TRUE(pair.spans(Ray{Point3(-5, 0, 0), Vec3(1, 0, 0)}).size() == 2);
+}
+
+// A Boolean does not ask an operand's box when it holds its parent's (an intersection's
+// operands, a difference's first one): RayBoxTest's verdict is monotone in the box, so a ray
+// the parent's box lets through passes a box holding it. Random boxes and rays, with the
+// test's special cases: direction components of 0 and -0 (infinite reciprocals), origins in
+// a box's planes (0 * infinity), components whose reciprocal overflows, infinite planes.
+TEST(CsgTest, ABoxHoldingAnotherIsMetByEveryRayThatMeetsTheOther) {
+  std::mt19937_64 random(20261218);
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0), unit(0.0, 1.0);
+  const auto component = [&](double value) {
+    const double choice = unit(random);
+    if (choice < 0.08) return 0.0;
+    if (choice < 0.16) return -0.0;
+    if (choice < 0.20) return std::copysign(1e-310, value);
+    return value;
+  };
+  int met = 0, widerOnly = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    Bounds3 box;
+    box.lower = Point3(coordinate(random), coordinate(random), coordinate(random));
+    box.upper = box.lower + Vec3(unit(random), unit(random), unit(random)) * 2.0;
+    Bounds3 wider = box;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double lowerChoice = unit(random), upperChoice = unit(random);
+      if (lowerChoice < 0.1) wider.lower[axis] = -infinity;
+      else if (lowerChoice < 0.6) wider.lower[axis] -= unit(random);
+      if (upperChoice < 0.1) wider.upper[axis] = infinity;
+      else if (upperChoice < 0.6) wider.upper[axis] += unit(random);
+    }
+    Ray ray{Point3(coordinate(random), coordinate(random), coordinate(random)),
+            Vec3(component(coordinate(random)), component(coordinate(random)), component(coordinate(random)))};
+    // Now and then the origin in one of the box's planes, or the wider box's.
+    const int axis = int(unit(random) * 3.0);
+    const double onPlane = unit(random);
+    if (onPlane < 0.1) ray.origin[axis] = box.lower[axis];
+    else if (onPlane < 0.2) ray.origin[axis] = box.upper[axis];
+    else if (onPlane < 0.25 && std::isfinite(wider.lower[axis])) ray.origin[axis] = wider.lower[axis];
+    const RayBoxTest test(ray);
+    const bool meetsBox = test.meets(box, 0.0, infinity);
+    const bool meetsWider = test.meets(wider, 0.0, infinity);
+    if (meetsBox) {
+      ++met;
+      EXPECT_TRUE(meetsWider) << "trial " << trial;
+    } else if (meetsWider) {
+      ++widerOnly;
+    }
+  }
+  EXPECT_GT(met, 5000);
+  EXPECT_GT(widerOnly, 10000);
+}
+
+// Where an operand's box does not hold its parent's (a union's operands, a difference's
+// subtracted ones), a ray missing it does not test the operand's shape: the statistics count
+// only the operands whose boxes the ray meets (and would count the other too if its box were
+// taken for met).
+TEST(CsgTest, AnOperandWhoseBoxDoesNotHoldItsParentsIsTestedOnlyWhereItsBoxIsMet) {
+  const Ray down{Point3(0, 0, 5), Vec3(0, 0, -1)};  // through the unit sphere and cube at 0 only
+  const auto testsOf = [&](const SceneObject& object) {
+    threadCounters() = ThreadCounters{};
+    CsgHit hit;
+    EXPECT_TRUE(CsgTree(object).intersect(down, infinity, hit));
+    return threadCounters().intersectionTests;
+  };
+  const SceneObject pair = boolean(Op::unionOf, {placed(sphere), placed(cube, at(5, 0, 0))});
+  auto tests = testsOf(pair);
+  EXPECT_GT(tests[shapeKindId(ShapeKind::sphere)], 0u);
+  EXPECT_EQ(tests[shapeKindId(ShapeKind::cube)], 0u);  // its box is not met
+  const SceneObject bitten = boolean(Op::differenceOf, {placed(cube), placed(sphere, at(5, 0, 0))});
+  tests = testsOf(bitten);
+  EXPECT_GT(tests[shapeKindId(ShapeKind::cube)], 0u);
+  EXPECT_EQ(tests[shapeKindId(ShapeKind::sphere)], 0u);
+  // An intersection's operands hold its box: both are tested.
+  const SceneObject lens = boolean(Op::intersectionOf, {placed(sphere), placed(cube, scaled(0.9))});
+  tests = testsOf(lens);
+  EXPECT_GT(tests[shapeKindId(ShapeKind::sphere)], 0u);
+  EXPECT_GT(tests[shapeKindId(ShapeKind::cube)], 0u);
+  threadCounters() = ThreadCounters{};
 }
 
 TEST(CsgTest, BoundsOfBooleans) {
