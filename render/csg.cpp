@@ -87,11 +87,16 @@ double crossingTolerance(const ShapeHit& hit, const Ray& objectRay) {
   // Along the ray: the error box's extent in t. Across the surface: the box's extent along
   // the normal, which moves the crossing by that over the cosine of the incidence (a ray
   // grazing a surface has an ill-determined crossing, and gets the tolerance it needs).
-  const double along = glm::dot(coordinateError, glm::abs(d)) / glm::dot(d, d);
+  // Magnitudes by clearing the sign bit (std::abs: no branch; glm::abs is x >= 0 ? x : -x,
+  // which GCC made a branch on each component's sign, and which differs from it only in
+  // the sign it leaves on a zero or a NaN: a zero's sign cannot change a sum that is not zero,
+  // nor any comparison made with the tolerance, and a NaN compares false either way).
+  const auto magnitudes = [](const Vec3& v) { return Vec3(std::abs(v.x), std::abs(v.y), std::abs(v.z)); };
+  const double along = glm::dot(coordinateError, magnitudes(d)) / glm::dot(d, d);
   // Whether the normal has a length: its square's sign decides it as well as the length itself
   // (the square root is monotonic and 0 only at 0; NaN fails both tests), without the root.
   const bool hasNormal = glm::dot(hit.geometricNormal, hit.geometricNormal) > 0.0;
-  const double across = glm::dot(coordinateError, glm::abs(hit.geometricNormal)) /
+  const double across = glm::dot(coordinateError, magnitudes(hit.geometricNormal)) /
                         std::abs(glm::dot(hit.geometricNormal, d));
   return std::max(along, hasNormal ? across : 0.0);
 }
