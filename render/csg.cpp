@@ -87,11 +87,16 @@ double crossingTolerance(const ShapeHit& hit, const Ray& objectRay) {
   // Along the ray: the error box's extent in t. Across the surface: the box's extent along
   // the normal, which moves the crossing by that over the cosine of the incidence (a ray
   // grazing a surface has an ill-determined crossing, and gets the tolerance it needs).
-  const double along = glm::dot(coordinateError, glm::abs(d)) / glm::dot(d, d);
+  // Magnitudes by clearing the sign bit (std::abs: no branch; glm::abs is x >= 0 ? x : -x,
+  // which GCC made a branch on each component's sign, and which differs from it only in
+  // the sign it leaves on a zero or a NaN: a zero's sign cannot change a sum that is not zero,
+  // nor any comparison made with the tolerance, and a NaN compares false either way).
+  const auto magnitudes = [](const Vec3& v) { return Vec3(std::abs(v.x), std::abs(v.y), std::abs(v.z)); };
+  const double along = glm::dot(coordinateError, magnitudes(d)) / glm::dot(d, d);
   // Whether the normal has a length: its square's sign decides it as well as the length itself
   // (the square root is monotonic and 0 only at 0; NaN fails both tests), without the root.
   const bool hasNormal = glm::dot(hit.geometricNormal, hit.geometricNormal) > 0.0;
-  const double across = glm::dot(coordinateError, glm::abs(hit.geometricNormal)) /
+  const double across = glm::dot(coordinateError, magnitudes(hit.geometricNormal)) /
                         std::abs(glm::dot(hit.geometricNormal, d));
   return std::max(along, hasNormal ? across : 0.0);
 }
@@ -250,6 +255,12 @@ std::uint32_t CsgTree::compile(const SceneObject& object) {
   }
   if (bounds.empty()) bounds = Bounds3{};
   node.bounds = bounds;
+  for (const std::uint32_t child : children) {
+    const Bounds3& box = nodes_[child].bounds;
+    nodes_[child].boxHoldsParents = !bounds.empty() && !box.empty() &&
+                                    glm::all(glm::lessThanEqual(box.lower, bounds.lower)) &&
+                                    glm::all(glm::greaterThanEqual(box.upper, bounds.upper));
+  }
   return index;
 }
 
@@ -290,12 +301,11 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
       }
       scratch.crossings.push_back(
           Crossing{hit.t, tolerance, std::int32_t(scratch.hits.size()), winding});
-      // Written in place, field by field: a CsgHit made whole on the stack and copied had its
+      // Made in place from its parts: a CsgHit made whole on the stack and copied had its
       // copy's 16-byte loads straddle the 8-byte and 1-byte stores just made (a failed
-      // store-to-load forward, a third of this function's time).
-      CsgHit& stored = scratch.hits.emplace_back();
-      stored.hit = hit;
-      stored.object = &object;
+      // store-to-load forward, a third of this function's time), and one made empty in place
+      // and then assigned was cleared (120 bytes) only to be overwritten.
+      scratch.hits.emplace_back(hit, &object, false);
     }
     if (found < batchSize) break;
     tMin = batch[batchSize - 1].t;  // strictly beyond the last one next time, on the same ray
@@ -332,8 +342,14 @@ void CsgTree::evaluate(std::uint32_t index, const Ray& ray, const RayBoxTest& bo
                        Scratch& scratch) const {
   const Node& node = nodes_[index];
   const std::size_t first = scratch.spans.size();
+  // A box holding its parent's is met, as the parent's was (Node::boxHoldsParents): per
+  // axis, RayBoxTest's near t is (plane - origin) * r * shrink, the near plane being the lower
+  // one where r >= +0 and the upper one where r < 0, so a plane further out gives a near t no
+  // greater (each rounding is monotone; where r is infinite, a plane through the origin gives
+  // NaN, which keeps the bound, and one further out -infinity, which keeps it too), and alike
+  // a far t no less: the interval left is never narrower than the parent's.
   if (node.kind == NodeKind::patch || node.bounds.empty() ||
-      !boxTest.meets(node.bounds, 0.0, infinity)) {
+      (!node.boxHoldsParents && !boxTest.meets(node.bounds, 0.0, infinity))) {
     return;
   }
   if (node.kind != NodeKind::boolean) {
