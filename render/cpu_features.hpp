@@ -12,4 +12,11 @@ inline bool processorHasAvx() {
   return avx;
 }
 
+// Whether this processor runs AVX-512 Foundation (eight doubles to a register, mask
+// registers); it implies AVX2. Checked once per process.
+inline bool processorHasAvx512() {
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  return avx512;
+}
+
 }  // namespace hillray

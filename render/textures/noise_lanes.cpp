@@ -480,6 +480,213 @@ __attribute__((target("avx"))) void vectorXYOfLanesFour(const PointLanes& points
   }
 }
 
+
+// ---- eight points at a time (AVX-512), the octave forms ----
+//
+// GCC 12's AVX-512 intrinsics pass an undefined register as the unused pass-through operand
+// of their masked built-ins and then warn that it may be used uninitialized, a false report:
+// silenced for this section.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+//
+// A packet's sixteen hits are rows of four; an octave's eight lanes are two rows, each of
+// which often lies in one lattice cell at the low octaves (HalvesEight), the other eights
+// lane by lane (CellEight). Each lane's arithmetic is CellFour's.
+
+struct AxisEight {
+  __m512d d[2], w[2];
+  __m256i index;  // the wrapped lattice coordinate of each lane
+};
+
+// axisFour in eight lanes. The cell's shift, x - (1 - tolerance), is made in the lanes where
+// x >= 0 fails (x < 0 or NaN, as axisFour's mask takes them); the others keep x, which is
+// axisFour's x - (+0) to the bit (-0 included).
+__attribute__((target("avx512f"))) inline AxisEight axisEight(__m512d x) {
+  const __mmask8 shift = _mm512_cmp_pd_mask(x, _mm512_setzero_pd(), _CMP_NGE_UQ);
+  const __m512d shifted = _mm512_mask_sub_pd(x, shift, x, _mm512_set1_pd(1.0 - negativeCellTolerance));
+  const __m256i cell = _mm512_cvttpd_epi32(shifted);  // cvttpd2dq, as in the other widths
+  AxisEight axis;
+  const __m512d below = _mm512_sub_pd(x, _mm512_cvtepi32_pd(cell));
+  axis.d[0] = below;
+  axis.d[1] = _mm512_sub_pd(below, _mm512_set1_pd(1.0));
+  const __m512d upper = _mm512_mul_pd(
+      _mm512_mul_pd(below, below),
+      _mm512_sub_pd(_mm512_set1_pd(3.0), _mm512_mul_pd(_mm512_set1_pd(2.0), below)));
+  axis.w[0] = _mm512_sub_pd(_mm512_set1_pd(1.0), upper);
+  axis.w[1] = upper;
+  axis.index = _mm256_and_si256(
+      _mm256_add_epi32(cell, _mm256_set1_epi32(static_cast<int>(latticeCoordinateOffset))),
+      _mm256_set1_epi32(noiseHashPeriod - 1));
+  return axis;
+}
+
+struct AxesEight {
+  AxisEight x, y, z;
+
+  // Lanes i..i+7 of the points, times the frequency where scaled (Point3 * double).
+  __attribute__((target("avx512f"))) AxesEight(const PointLanes& p, std::size_t i, bool scaled, double frequency) {
+    __m512d px = _mm512_loadu_pd(p.x + i), py = _mm512_loadu_pd(p.y + i), pz = _mm512_loadu_pd(p.z + i);
+    if (scaled) {
+      const __m512d f = _mm512_set1_pd(frequency);
+      px = _mm512_mul_pd(px, f);
+      py = _mm512_mul_pd(py, f);
+      pz = _mm512_mul_pd(pz, f);
+    }
+    x = axisEight(px);
+    y = axisEight(py);
+    z = axisEight(pz);
+  }
+
+  // Whether lanes 0-3 lie in one cell of the lattice's period, and lanes 4-7 in one (their
+  // wrapped coordinates agree with lane 0's, lane 4's).
+  __attribute__((target("avx512f"))) bool halvesInOneCell() const {
+    const __m256i same = _mm256_and_si256(_mm256_and_si256(sameAsHalfFirst(x.index), sameAsHalfFirst(y.index)),
+                                          sameAsHalfFirst(z.index));
+    return _mm256_movemask_epi8(same) == -1;
+  }
+
+  __attribute__((target("avx512f"))) __m512d weight(unsigned c) const {
+    return _mm512_mul_pd(_mm512_mul_pd(x.w[c & 1], y.w[(c >> 1) & 1]), z.w[c >> 2]);
+  }
+
+  // ((v0 * 0.5 + v1 dx) + v2 dy) + v3 dz of corner c, with the table entries v0..v3 as lanes.
+  __attribute__((target("avx512f"))) __m512d linearOf(unsigned c, __m512d v0, __m512d v1, __m512d v2,
+                                                      __m512d v3) const {
+    __m512d sum = _mm512_add_pd(_mm512_mul_pd(v0, _mm512_set1_pd(0.5)), _mm512_mul_pd(v1, x.d[c & 1]));
+    sum = _mm512_add_pd(sum, _mm512_mul_pd(v2, y.d[(c >> 1) & 1]));
+    return _mm512_add_pd(sum, _mm512_mul_pd(v3, z.d[c >> 2]));
+  }
+
+ private:
+  __attribute__((target("avx512f"))) static __m256i sameAsHalfFirst(__m256i index) {
+    return _mm256_cmpeq_epi32(index, _mm256_permutevar8x32_epi32(index, _mm256_setr_epi32(0, 0, 0, 0, 4, 4, 4, 4)));
+  }
+};
+
+// Four table entries from `low` in lanes 0-3 and four from `high` in lanes 4-7.
+__attribute__((target("avx512f"), always_inline)) inline __m512d rowHalves(const double* low, const double* high) {
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(low)), _mm256_loadu_pd(high), 1);
+}
+
+// Each lane its own corners' table slots.
+struct CellEight : AxesEight {
+  unsigned slots[8][8];  // [corner][lane]
+
+  __attribute__((target("avx512f"))) explicit CellEight(const AxesEight& axes) : AxesEight(axes) {
+    alignas(32) unsigned xi[8], yi[8], zi[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(xi), x.index);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(yi), y.index);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(zi), z.index);
+    for (unsigned lane = 0; lane < 8; ++lane) {
+      unsigned s[8];
+      cornerSlots(xi[lane], yi[lane], zi[lane], s);
+      for (unsigned c = 0; c < 8; ++c) slots[c][lane] = s[c];
+    }
+  }
+
+  // The eight lanes' table rows transposed: rows r0..r7 loaded as t0 = (r0, r2), t1 = (r1, r3),
+  // t2 = (r4, r6), t3 = (r5, r7); the unpacks of t0, t1 hold (r0[e], r1[e]) and (r2[e], r3[e])
+  // in their 128-bit blocks (e = 0, 2 in blocks 0, 2 and 1, 3), those of t2, t3 the same of
+  // r4..r7, and a shuffle of blocks puts each entry's eight in lane order.
+  __attribute__((target("avx512f"))) __m512d linear(unsigned c, unsigned offset) const {
+    const double* v = noiseLatticeValues.data() + offset;
+    const unsigned* s = slots[c];
+    const __m512d t0 = rowHalves(v + s[0], v + s[2]), t1 = rowHalves(v + s[1], v + s[3]);
+    const __m512d t2 = rowHalves(v + s[4], v + s[6]), t3 = rowHalves(v + s[5], v + s[7]);
+    const __m512d even01 = _mm512_unpacklo_pd(t0, t1), odd01 = _mm512_unpackhi_pd(t0, t1);
+    const __m512d even45 = _mm512_unpacklo_pd(t2, t3), odd45 = _mm512_unpackhi_pd(t2, t3);
+    constexpr int first = _MM_SHUFFLE(2, 0, 2, 0), second = _MM_SHUFFLE(3, 1, 3, 1);
+    return linearOf(c, _mm512_shuffle_f64x2(even01, even45, first), _mm512_shuffle_f64x2(odd01, odd45, first),
+                    _mm512_shuffle_f64x2(even01, even45, second), _mm512_shuffle_f64x2(odd01, odd45, second));
+  }
+};
+
+// Entry e of lanes 0-3 in each of lanes 0-3, and of lanes 4-7 in each of those.
+__attribute__((target("avx512f"), always_inline)) inline __m512d spread(__m512d rows, long long e) {
+  return _mm512_permutexvar_pd(_mm512_setr_epi64(e, e, e, e, e + 4, e + 4, e + 4, e + 4), rows);
+}
+
+// Lanes 0-3 in one cell and lanes 4-7 in one (AxesEight::halvesInOneCell): the two cells'
+// rows, each entry spread over its half's lanes.
+struct HalvesEight : AxesEight {
+  unsigned slots[2][8];  // [half][corner]
+
+  __attribute__((target("avx512f"))) explicit HalvesEight(const AxesEight& axes) : AxesEight(axes) {
+    alignas(32) unsigned xi[8], yi[8], zi[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(xi), x.index);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(yi), y.index);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(zi), z.index);
+    cornerSlots(xi[0], yi[0], zi[0], slots[0]);
+    cornerSlots(xi[4], yi[4], zi[4], slots[1]);
+  }
+
+  __attribute__((target("avx512f"))) __m512d linear(unsigned c, unsigned offset) const {
+    const double* v = noiseLatticeValues.data() + offset;
+    const __m512d rows = rowHalves(v + slots[0][c], v + slots[1][c]);
+    return linearOf(c, spread(rows, 0), spread(rows, 1), spread(rows, 2), spread(rows, 3));
+  }
+};
+
+// Whether all eight lanes from lane i on are written, or lanes i..i+3 alone: the outputs have
+// room to points.count rounded up to four (noise_lanes.hpp), and i is a multiple of eight.
+inline bool eightToWrite(const PointLanes& points, std::size_t i) { return points.count - i > 4; }
+
+template <typename Cell>
+__attribute__((target("avx512f"), always_inline)) inline void noiseEightIn(const Cell& cell, bool eight,
+                                                                           double* out) {
+  __m512d sum = _mm512_setzero_pd();
+#pragma GCC unroll 8
+  for (unsigned c : noiseOrder) sum = _mm512_add_pd(sum, _mm512_mul_pd(cell.weight(c), cell.linear(c, 0)));
+  // rangeCorrectedFour's operations.
+  const __m512d mapped =
+      _mm512_mul_pd(_mm512_add_pd(sum, _mm512_set1_pd(rawNoiseLowest)), _mm512_set1_pd(rawNoiseToUnit));
+  _mm512_mask_storeu_pd(out, eight ? 0xFF : 0x0F, _mm512_min_pd(_mm512_set1_pd(1.0), _mm512_max_pd(_mm512_setzero_pd(), mapped)));
+}
+
+template <typename Cell>
+__attribute__((target("avx512f"), always_inline)) inline void vectorXYEightIn(const Cell& cell, bool eight,
+                                                                              glm::dvec2* out) {
+  __m512d sumX = _mm512_setzero_pd(), sumY = _mm512_setzero_pd();
+#pragma GCC unroll 8
+  for (unsigned c : vectorOrder) {
+    const __m512d weight = cell.weight(c);
+    sumX = _mm512_add_pd(sumX, _mm512_mul_pd(weight, cell.linear(c, 0)));
+    sumY = _mm512_add_pd(sumY, _mm512_mul_pd(weight, cell.linear(c, vectorComponentStride)));
+  }
+  // Lane by lane as (x, y) pairs: the unpacks hold lanes (0, 2, 4, 6) and (1, 3, 5, 7).
+  const __m512d even = _mm512_unpacklo_pd(sumX, sumY), odd = _mm512_unpackhi_pd(sumX, sumY);
+  const __m512d first = _mm512_permutex2var_pd(even, _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), odd);
+  const __m512d second = _mm512_permutex2var_pd(even, _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15), odd);
+  _mm512_storeu_pd(&out[0].x, first);
+  if (eight) _mm512_storeu_pd(&out[4].x, second);
+}
+
+__attribute__((target("avx512f"))) void noiseOfLanesEight(const PointLanes& points, bool scaled, double frequency,
+                                                          double* noise) {
+  for (std::size_t i = 0; i < points.count; i += 8) {
+    const AxesEight axes(points, i, scaled, frequency);
+    if (axes.halvesInOneCell()) {
+      noiseEightIn(HalvesEight(axes), eightToWrite(points, i), noise + i);
+    } else {
+      noiseEightIn(CellEight(axes), eightToWrite(points, i), noise + i);
+    }
+  }
+}
+
+__attribute__((target("avx512f"))) void vectorXYOfLanesEight(const PointLanes& points, bool scaled, double frequency,
+                                                             glm::dvec2* vectors) {
+  for (std::size_t i = 0; i < points.count; i += 8) {
+    const AxesEight axes(points, i, scaled, frequency);
+    if (axes.halvesInOneCell()) {
+      vectorXYEightIn(HalvesEight(axes), eightToWrite(points, i), vectors + i);
+    } else {
+      vectorXYEightIn(CellEight(axes), eightToWrite(points, i), vectors + i);
+    }
+  }
+}
+
+#pragma GCC diagnostic pop
+
 // Without AVX: the points made and taken two at a time.
 void pointsOfLanes(const PointLanes& points, bool scaled, double frequency, Point3* out) {
   for (std::size_t i = 0; i < points.count; ++i) {
@@ -508,11 +715,19 @@ void vectorXYOfLanesTwoAtATime(const PointLanes& points, bool scaled, double fre
 void vectorXYOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
   vectorXYOfLanesFour(points, scaled, frequency, vectors);
 }
+void noiseOfLanesEightAtATime(const PointLanes& points, bool scaled, double frequency, double* noise) {
+  noiseOfLanesEight(points, scaled, frequency, noise);
+}
+void vectorXYOfLanesEightAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
+  vectorXYOfLanesEight(points, scaled, frequency, vectors);
+}
 
 }  // namespace noise_lanes
 
 void latticeNoiseOfLanes(const PointLanes& points, bool scaled, double frequency, double* noise) {
-  if (processorHasAvx()) {
+  if (processorHasAvx512()) {
+    noise_lanes::noiseOfLanesEightAtATime(points, scaled, frequency, noise);
+  } else if (processorHasAvx()) {
     noise_lanes::noiseOfLanesFourAtATime(points, scaled, frequency, noise);
   } else {
     noise_lanes::noiseOfLanesTwoAtATime(points, scaled, frequency, noise);
@@ -520,7 +735,9 @@ void latticeNoiseOfLanes(const PointLanes& points, bool scaled, double frequency
 }
 
 void latticeNoiseVectorXYOfLanes(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors) {
-  if (processorHasAvx()) {
+  if (processorHasAvx512()) {
+    noise_lanes::vectorXYOfLanesEightAtATime(points, scaled, frequency, vectors);
+  } else if (processorHasAvx()) {
     noise_lanes::vectorXYOfLanesFourAtATime(points, scaled, frequency, vectors);
   } else {
     noise_lanes::vectorXYOfLanesTwoAtATime(points, scaled, frequency, vectors);

@@ -46,7 +46,8 @@ void latticeNoiseOfLanes(const PointLanes& points, bool scaled, double frequency
 void latticeNoiseVectorXYOfLanes(const PointLanes& points, bool scaled, double frequency,
                                  glm::dvec2* vectors);
 
-// The two widths on their own, for the tests (the four-lane forms need a processor with AVX).
+// The widths on their own, for the tests (the four-lane forms need a processor with AVX, the
+// eight-lane ones AVX-512).
 namespace noise_lanes {
 void noiseTwoAtATime(std::span<const Point3> points, std::span<double> noise);
 void noiseFourAtATime(std::span<const Point3> points, std::span<double> noise);
@@ -58,6 +59,9 @@ void noiseOfLanesTwoAtATime(const PointLanes& points, bool scaled, double freque
 void noiseOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, double* noise);
 void vectorXYOfLanesTwoAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors);
 void vectorXYOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors);
+// Eight to an AVX-512 register (the octave forms alone: a packet's sixteen hits are two eights).
+void noiseOfLanesEightAtATime(const PointLanes& points, bool scaled, double frequency, double* noise);
+void vectorXYOfLanesEightAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors);
 }  // namespace noise_lanes
 
 }  // namespace hillray

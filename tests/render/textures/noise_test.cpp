@@ -356,15 +356,17 @@ TEST(NoiseLanesTest, TurbulenceOfPointsTogetherIsEachPointsOwnBitForBit) {
   EXPECT_EQ(vectorDiffer, 0);
 }
 
-// The octave forms (points as lanes by axis, scaled by the octave's frequency or not), both
-// widths, against the one-corner reference at each scaled point: runs of 1 to 16 points close
-// together or of every kind, frequencies 1 to 2^40 (and past the largest double's reach).
+// The octave forms (points as lanes by axis, scaled by the octave's frequency or not), every
+// width the processor has, against the one-corner reference at each scaled point: runs of 1 to
+// 16 points close together or of every kind, frequencies 1 to 2^40 (and past the largest
+// double's reach).
 TEST(NoiseLanesTest, OctavesOfPointLanesAreTheOneAtATimeNoiseBitForBit) {
   NoiseCoordinates coordinate(2032);
   std::mt19937_64 random(2033);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const bool avx = processorHasAvx();
-  int differ[4] = {};
+  const int widths = processorHasAvx512() ? 3 : processorHasAvx() ? 2 : 1;
+  if (widths < 3) std::printf("note: no AVX-512 here; the eight-lane forms are not checked\n");
+  int differ[2][3] = {};  // [noise, vector's x and y][two, four, eight]
   for (int run = 0; run < 20000; ++run) {
     const std::size_t n = 1 + std::size_t(run) % 16;
     std::vector<Point3> p(n);
@@ -374,30 +376,81 @@ TEST(NoiseLanesTest, OctavesOfPointLanesAreTheOneAtATimeNoiseBitForBit) {
     lanes.set(p);
     const bool scaled = run % 5 != 0;
     const double frequency = std::ldexp(1.0, run % 7 == 6 ? 1020 : (run % 41));
-    alignas(32) double noise[2][PointLanes::capacity];
-    glm::dvec2 xy[2][PointLanes::capacity];
+    alignas(32) double noise[3][PointLanes::capacity];
+    glm::dvec2 xy[3][PointLanes::capacity];
     noise_lanes::noiseOfLanesTwoAtATime(lanes, scaled, frequency, noise[0]);
     noise_lanes::vectorXYOfLanesTwoAtATime(lanes, scaled, frequency, xy[0]);
-    if (avx) {
+    if (widths > 1) {
       noise_lanes::noiseOfLanesFourAtATime(lanes, scaled, frequency, noise[1]);
       noise_lanes::vectorXYOfLanesFourAtATime(lanes, scaled, frequency, xy[1]);
+    }
+    if (widths > 2) {
+      noise_lanes::noiseOfLanesEightAtATime(lanes, scaled, frequency, noise[2]);
+      noise_lanes::vectorXYOfLanesEightAtATime(lanes, scaled, frequency, xy[2]);
     }
     for (std::size_t i = 0; i < n; ++i) {
       const Point3 q = scaled ? p[i] * frequency : p[i];
       const double reference = noise_reference::latticeNoise(q);
       const Vec3 vector = noise_reference::latticeNoiseVector(q);
-      for (int width = 0; width < (avx ? 2 : 1); ++width) {
-        if (!sameBitsOrBothNan(noise[width][i], reference)) ++differ[width];
+      for (int width = 0; width < widths; ++width) {
+        if (!sameBitsOrBothNan(noise[width][i], reference)) ++differ[0][width];
         if (!sameBitsOrBothNan(xy[width][i].x, vector.x) || !sameBitsOrBothNan(xy[width][i].y, vector.y)) {
-          ++differ[2 + width];
+          ++differ[1][width];
         }
       }
     }
   }
-  EXPECT_EQ(differ[0], 0) << "noise, two at a time";
-  EXPECT_EQ(differ[1], 0) << "noise, four at a time";
-  EXPECT_EQ(differ[2], 0) << "vector's x and y, two at a time";
-  EXPECT_EQ(differ[3], 0) << "vector's x and y, four at a time";
+  const char* names[3] = {"two", "four", "eight"};
+  for (int width = 0; width < 3; ++width) {
+    EXPECT_EQ(differ[0][width], 0) << "noise, " << names[width] << " at a time";
+    EXPECT_EQ(differ[1][width], 0) << "vector's x and y, " << names[width] << " at a time";
+  }
+}
+
+// Eights of points whose two fours (lanes 0-3, 4-7) each lie in one cell of the lattice's
+// period, the form whose corners' table entries are spread over each half's lanes: random
+// cells for each half (the same one for both, or neighbours, at times), each lane a random
+// offset in it or a whole period away, the cell's sides themselves, coordinates a hair below
+// an integer and negative ones; and eights one of whose lanes leaves its half's cell (taken
+// lane by lane). In runs of 5 to 8 points (the lanes past them copy lane 0, so a short run's
+// second half is not in one cell). Against the one-corner reference, bit for bit.
+TEST(NoiseLanesTest, EightPointsInTwoCellsAreTheOneAtATimeNoiseBitForBit) {
+  if (!processorHasAvx512()) GTEST_SKIP() << "the eight-lane forms need AVX-512";
+  std::mt19937_64 random(2034);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> cell(-3000, 3000);
+  int differ[2] = {};
+  for (int i = 0; i < 100000; ++i) {
+    const std::size_t n = i % 4 == 0 ? 5 + std::size_t(i / 4) % 4 : 8;
+    Point3 corners[2] = {Point3(cell(random), cell(random), cell(random)), Point3(0.0)};
+    corners[1] = i % 6 == 0 ? corners[0] : i % 6 == 1 ? corners[0] + Vec3(0.0, 1.0, 0.0)
+                                                      : Point3(cell(random), cell(random), cell(random));
+    std::vector<Point3> p(n);
+    for (std::size_t lane = 0; lane < n; ++lane) {
+      Point3 offset(unit(random), unit(random), unit(random));
+      if (i % 5 == 1) offset = Point3(unit(random) < 0.5 ? 0.0 : 1e-11, 0.0, unit(random) * 1e-12);
+      if (i % 5 == 2) offset = Point3(unit(random), -1e-11 * unit(random), unit(random));
+      p[lane] = corners[lane / 4] + offset;
+      if (i % 7 == 3 && lane == 6) p[lane].x += noiseHashPeriod;
+      if (i % 11 == 4 && lane == 1) p[lane].z -= noiseHashPeriod;
+    }
+    if (i % 13 == 5) p[std::size_t(i) % n][std::size_t(i % 3)] += 1.0;  // one lane leaves its cell
+    PointLanes lanes;
+    lanes.set(p);
+    const bool scaled = i % 3 == 0;  // an octave's doubling keeps the halves' cells apart or not
+    alignas(32) double noise[PointLanes::capacity];
+    glm::dvec2 xy[PointLanes::capacity];
+    noise_lanes::noiseOfLanesEightAtATime(lanes, scaled, 2.0, noise);
+    noise_lanes::vectorXYOfLanesEightAtATime(lanes, scaled, 2.0, xy);
+    for (std::size_t lane = 0; lane < n; ++lane) {
+      const Point3 q = scaled ? p[lane] * 2.0 : p[lane];
+      const Vec3 reference = noise_reference::latticeNoiseVector(q);
+      if (!sameBitsOrBothNan(noise[lane], noise_reference::latticeNoise(q))) ++differ[0];
+      if (!sameBitsOrBothNan(xy[lane].x, reference.x) || !sameBitsOrBothNan(xy[lane].y, reference.y)) ++differ[1];
+    }
+  }
+  EXPECT_EQ(differ[0], 0) << "noise";
+  EXPECT_EQ(differ[1], 0) << "vector noise's x and y";
 }
 
 TEST(NoiseTest, LatticeNoiseIsPovRaysToTheLastBit) {
