@@ -27,11 +27,13 @@ double foldedPatternValue(double patternValue);
 // indices[i] = colourMapIndex(values[i]) for each i (the spans of one length), bit for bit:
 // four values to an AVX register where the processor has AVX (floor is exact in SIMD lanes;
 // the fold's and the waves' choices are masks), a four with a value the fold must take fmod
-// of (or NaN) value by value.
+// of (or NaN) value by value; eight to an AVX-512 register where the processor has that, the
+// fold's fmod made exactly in the lanes (waves.cpp) for values below 2^52 in size.
 void colourMapIndices(std::span<const double> values, std::span<double> indices);
 namespace waves {
 void colourMapIndicesOneAtATime(std::span<const double> values, std::span<double> indices);
 void colourMapIndicesFourAtATime(std::span<const double> values, std::span<double> indices);
+void colourMapIndicesEightAtATime(std::span<const double> values, std::span<double> indices);  // AVX-512
 }  // namespace waves
 
 }  // namespace hillray

@@ -594,6 +594,49 @@ TEST(WavesTest, ColourMapIndicesInLanesAreEachValuesOwnBitForBit) {
   EXPECT_EQ(differ, 0);
 }
 
+// The colour map's index eight values to an AVX-512 register, its fold's fmod made in the
+// lanes, against colourMapIndex value by value (which calls fmod past the modulus), bit for
+// bit: runs of 1 to 17 values of every kind, above all next to multiples of the modulus (where
+// the rounded quotient truncates one too high), from small ones to 2^52 (the lanes' bound) and
+// past it, of either sign, and the specials of the four-lane test.
+TEST(WavesTest, ColourMapIndicesEightInLanesAreEachValuesOwnBitForBit) {
+  if (!processorHasAvx512()) GTEST_SKIP() << "the eight-lane form needs AVX-512";
+  std::mt19937_64 random(92);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double modulus = 1.00001;
+  const double specials[] = {0.0, -0.0, 0.5, -0.5, 1.0, -1.0, modulus, -modulus, 2 * modulus, -3 * modulus,
+                             std::nextafter(modulus, 0.0), std::nextafter(-modulus, 0.0), 1e-300, -1e-310,
+                             0x1p52, -0x1p52, std::nextafter(0x1p52, 0.0), 1e300,
+                             std::numeric_limits<double>::infinity(), std::nan(""), 0.999999999};
+  int differ = 0, nearMultiples = 0;
+  for (int run = 0; run < 200000; ++run) {
+    const std::size_t n = 1 + std::size_t(run) % 17;
+    std::vector<double> values(n), indices(n);
+    for (double& v : values) {
+      switch (random() % 6) {
+        case 0: v = specials[random() % std::size(specials)]; break;
+        case 1: v = 30.0 * unit(random); break;
+        case 2: v = unit(random); break;
+        default: {  // within a few ulps of k times the modulus, k up to 2^(0..52)
+          const double k = std::floor(std::ldexp(std::abs(unit(random)), int(random() % 53)));
+          v = k * modulus;
+          for (int step = int(random() % 7) - 3; step != 0; step += step > 0 ? -1 : 1) {
+            v = std::nextafter(v, step > 0 ? 1e308 : -1e308);
+          }
+          if (random() % 2 == 0) v = -v;
+          ++nearMultiples;
+        }
+      }
+    }
+    waves::colourMapIndicesEightAtATime(values, indices);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!sameBitsOrBothNan(indices[i], colourMapIndex(values[i]))) ++differ;
+    }
+  }
+  EXPECT_GT(nearMultiples, 500000);
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(WavesTest, ColourMapIndexRisesAndFallsOverEachUnit) {
   EXPECT_EQ(colourMapIndex(0.0), 0.0);
   EXPECT_EQ(colourMapIndex(0.25), 0.5);
