@@ -1,7 +1,8 @@
 #pragma once
 // The lattice noises of render/textures/noise.hpp at several points at once: each point in a
 // lane of its own, four to an AVX register where the processor has AVX (chosen at run time,
-// render/cpu_features.hpp), two to an SSE2 register otherwise. Turbulence
+// render/cpu_features.hpp), two to an SSE2 register otherwise; the octave forms below eight
+// to an AVX-512 register where the processor has that. Turbulence
 // (render/textures/turbulence.hpp) takes its six octaves' noises this way.
 //
 // Each lane does the single point's arithmetic (latticeNoise, latticeNoiseVector), the same
