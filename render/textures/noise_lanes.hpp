@@ -1,7 +1,8 @@
 #pragma once
 // The lattice noises of render/textures/noise.hpp at several points at once: each point in a
 // lane of its own, four to an AVX register where the processor has AVX (chosen at run time,
-// render/cpu_features.hpp), two to an SSE2 register otherwise. Turbulence
+// render/cpu_features.hpp), two to an SSE2 register otherwise; the octave forms below eight
+// to an AVX-512 register where the processor has that. Turbulence
 // (render/textures/turbulence.hpp) takes its six octaves' noises this way.
 //
 // Each lane does the single point's arithmetic (latticeNoise, latticeNoiseVector), the same
@@ -46,7 +47,8 @@ void latticeNoiseOfLanes(const PointLanes& points, bool scaled, double frequency
 void latticeNoiseVectorXYOfLanes(const PointLanes& points, bool scaled, double frequency,
                                  glm::dvec2* vectors);
 
-// The two widths on their own, for the tests (the four-lane forms need a processor with AVX).
+// The widths on their own, for the tests (the four-lane forms need a processor with AVX, the
+// eight-lane ones AVX-512).
 namespace noise_lanes {
 void noiseTwoAtATime(std::span<const Point3> points, std::span<double> noise);
 void noiseFourAtATime(std::span<const Point3> points, std::span<double> noise);
@@ -58,6 +60,9 @@ void noiseOfLanesTwoAtATime(const PointLanes& points, bool scaled, double freque
 void noiseOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, double* noise);
 void vectorXYOfLanesTwoAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors);
 void vectorXYOfLanesFourAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors);
+// Eight to an AVX-512 register (the octave forms alone: a packet's sixteen hits are two eights).
+void noiseOfLanesEightAtATime(const PointLanes& points, bool scaled, double frequency, double* noise);
+void vectorXYOfLanesEightAtATime(const PointLanes& points, bool scaled, double frequency, glm::dvec2* vectors);
 }  // namespace noise_lanes
 
 }  // namespace hillray
