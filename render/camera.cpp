@@ -1,9 +1,12 @@
 #include "render/camera.hpp"
 
+#include "render/cpu_features.hpp"
+#include "render/lane_vectors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <emmintrin.h>
+#include <immintrin.h>  // AVX, in directionsFourAtATime only (chosen at run time)
 #include <stdexcept>
 
 namespace hillray {
@@ -86,22 +89,93 @@ PerspectiveCamera::DirectionRanges PerspectiveCamera::directionRangesThrough(dou
 
 void PerspectiveCamera::raysThrough(const double* screenXs, const double* screenYs, std::size_t n,
                                     Ray* rays) const {
-  through<true>(screenXs, screenYs, n, rays);
+  const __m128d zero = _mm_setzero_pd();
+  const auto store = [&](Ray& ray, __m128d directionXy, __m128d directionZ) {
+    _mm_storeu_pd(&ray.direction.x, directionXy);
+    _mm_store_sd(&ray.direction.z, directionZ);
+    ray.origin = eye_;
+    _mm_storeu_pd(&ray.originError.x, zero);
+    _mm_store_sd(&ray.originError.z, zero);
+    _mm_storeu_pd(&ray.directionError.x, zero);
+    _mm_store_sd(&ray.directionError.z, zero);
+  };
+  through(screenXs, screenYs, n, n, [&](std::size_t i, std::size_t j, __m128d dx, __m128d dy, __m128d dz) {
+    store(rays[i], _mm_unpacklo_pd(dx, dy), dz);
+    if (j != i) store(rays[j], _mm_unpackhi_pd(dx, dy), _mm_unpackhi_pd(dz, dz));
+  });
+}
+
+namespace {
+
+// (d + x r) + y u for four lanes of x and y: directionThrough's glm sum, one coordinate.
+// (A lambda in an AVX function is not compiled for AVX.)
+__attribute__((target("avx"), always_inline)) inline __m256d alongFour(__m256d x, __m256d y, double d, double r,
+                                                                       double u) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(d), _mm256_mul_pd(x, _mm256_set1_pd(r))),
+                       _mm256_mul_pd(y, _mm256_set1_pd(u)));
+}
+
+}  // namespace
+
+// directionsThrough four lanes to an AVX register: directionThrough's glm operations in glm's
+// order on each lane (IEEE operations, so the same bits as two lanes or one at a time; the
+// target attribute enables AVX for this function alone, not FMA, so nothing is contracted),
+// each row's four lanes stored whole. The scene's packet test reads the rows right after as
+// 32-byte loads (RayPacketBoxTest's lanes), which two 16-byte stores would stall: a load that
+// straddles stores still in flight waits for them.
+__attribute__((target("avx"))) void PerspectiveCamera::directionsFourAtATime(const double* screenXs,
+                                                                           const double* screenYs, std::size_t n,
+                                                                           LaneVectors& directions) const {
+  const std::size_t lanes = std::size_t(filledLanes(int(n)));
+  const __m256d one = _mm256_set1_pd(1.0);
+  for (std::size_t i = 0; i < lanes; i += 4) {
+    // Lanes i .. i + 3, those from n on given offset 0.
+    const auto at = [&](const double* offsets, std::size_t k) { return offsets[i + k < n ? i + k : 0]; };
+    const __m256d x = _mm256_set_pd(at(screenXs, 3), at(screenXs, 2), at(screenXs, 1), at(screenXs, 0));
+    const __m256d y = _mm256_set_pd(at(screenYs, 3), at(screenYs, 2), at(screenYs, 1), at(screenYs, 0));
+    const __m256d vx = alongFour(x, y, direction_.x, right_.x, up_.x);
+    const __m256d vy = alongFour(x, y, direction_.y, right_.y, up_.y);
+    const __m256d vz = alongFour(x, y, direction_.z, right_.z, up_.z);
+    const __m256d lengthSquared =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)), _mm256_mul_pd(vz, vz));
+    const __m256d inverseLength = _mm256_div_pd(one, _mm256_sqrt_pd(lengthSquared));
+    _mm256_store_pd(directions.x + i, _mm256_mul_pd(vx, inverseLength));
+    _mm256_store_pd(directions.y + i, _mm256_mul_pd(vy, inverseLength));
+    _mm256_store_pd(directions.z + i, _mm256_mul_pd(vz, inverseLength));
+  }
 }
 
 void PerspectiveCamera::directionsThrough(const double* screenXs, const double* screenYs, std::size_t n,
-                                          Ray* rays) const {
-  through<false>(screenXs, screenYs, n, rays);
+                                          LaneVectors& directions) const {
+  if (processorHasAvx()) {
+    directionsFourAtATime(screenXs, screenYs, n, directions);
+    return;
+  }
+  directionsTwoAtATime(screenXs, screenYs, n, directions);
 }
 
-template <bool WholeRays>
-void PerspectiveCamera::through(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const {
-  for (std::size_t i = 0; i < n; i += 2) {
-    // Lanes i and i + 1 (i twice for an odd last one). The unnormalised direction as
-    // directionThrough's glm sum, (direction + x right) + y up, coordinate by coordinate.
-    const std::size_t j = i + 1 < n ? i + 1 : i;
-    const __m128d x = _mm_set_pd(screenXs[j], screenXs[i]);
-    const __m128d y = _mm_set_pd(screenYs[j], screenYs[i]);
+void PerspectiveCamera::directionsTwoAtATime(const double* screenXs, const double* screenYs, std::size_t n,
+                                             LaneVectors& directions) const {
+  // Lanes i and i + 1 as one pair per row (those from n on through offset 0).
+  through(screenXs, screenYs, n, std::size_t(filledLanes(int(n))),
+          [&](std::size_t i, std::size_t, __m128d dx, __m128d dy, __m128d dz) {
+            _mm_store_pd(directions.x + i, dx);
+            _mm_store_pd(directions.y + i, dy);
+            _mm_store_pd(directions.z + i, dz);
+          });
+}
+
+template <typename Store>
+void PerspectiveCamera::through(const double* screenXs, const double* screenYs, std::size_t n, std::size_t lanes,
+                                Store&& store) const {
+  for (std::size_t i = 0; i < lanes; i += 2) {
+    // Lanes i and j = i + 1 (i twice for an odd last one; offset 0 for lanes from n on). The
+    // unnormalised direction as directionThrough's glm sum, (direction + x right) + y up,
+    // coordinate by coordinate.
+    const std::size_t j = i + 1 < lanes ? i + 1 : i;
+    const std::size_t from = i < n ? i : 0, fromJ = j < n ? j : 0;
+    const __m128d x = _mm_set_pd(screenXs[fromJ], screenXs[from]);
+    const __m128d y = _mm_set_pd(screenYs[fromJ], screenYs[from]);
     const auto along = [&](double d, double r, double u) {
       return _mm_add_pd(_mm_add_pd(_mm_set1_pd(d), _mm_mul_pd(x, _mm_set1_pd(r))), _mm_mul_pd(y, _mm_set1_pd(u)));
     };
@@ -112,21 +186,7 @@ void PerspectiveCamera::through(const double* screenXs, const double* screenYs, 
     const __m128d lengthSquared =
         _mm_add_pd(_mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vy, vy)), _mm_mul_pd(vz, vz));
     const __m128d inverseLength = _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(lengthSquared));
-    const __m128d dx = _mm_mul_pd(vx, inverseLength), dy = _mm_mul_pd(vy, inverseLength),
-                  dz = _mm_mul_pd(vz, inverseLength);
-    const __m128d zero = _mm_setzero_pd();
-    const auto store = [&](Ray& ray, __m128d directionXy, __m128d directionZ) {
-      _mm_storeu_pd(&ray.direction.x, directionXy);
-      _mm_store_sd(&ray.direction.z, directionZ);
-      if constexpr (!WholeRays) return;
-      ray.origin = eye_;
-      _mm_storeu_pd(&ray.originError.x, zero);
-      _mm_store_sd(&ray.originError.z, zero);
-      _mm_storeu_pd(&ray.directionError.x, zero);
-      _mm_store_sd(&ray.directionError.z, zero);
-    };
-    store(rays[i], _mm_unpacklo_pd(dx, dy), dz);
-    if (j != i) store(rays[j], _mm_unpackhi_pd(dx, dy), _mm_unpackhi_pd(dz, dz));
+    store(i, j, _mm_mul_pd(vx, inverseLength), _mm_mul_pd(vy, inverseLength), _mm_mul_pd(vz, inverseLength));
   }
 }
 

@@ -11,6 +11,8 @@
 
 namespace hillray {
 
+struct LaneVectors;  // render/lane_vectors.hpp
+
 class PerspectiveCamera {
  public:
   // Throws std::invalid_argument for a degenerate spec (eye at look, up along the view).
@@ -37,9 +39,17 @@ class PerspectiveCamera {
   // directions' normalisation, glm's dot, square root, division and product in glm's order,
   // two rays at a time). A batch's rays, written field by field straight into its array.
   void raysThrough(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const;
-  // raysThrough's directions alone: rays[i].direction written, the origins and error bounds
-  // left as they are (a batch's array, whose rays start at the eye with zero bounds already).
-  void directionsThrough(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const;
+  // raysThrough's directions alone, laid out by coordinate (render/lane_vectors.hpp): lane i
+  // is rays[i].direction's bits for i below n (at most LaneVectors::capacity), and the lanes
+  // from n up to filledLanes(n) copy lane 0. A camera packet in the layout the scene's packet
+  // tests read (SceneIntersector::intersectCameraPacket), each row written in whole pairs.
+  // Four lanes to an AVX register where the processor has AVX (each row's four stored whole,
+  // as the packet's box test loads them), two to an SSE2 register otherwise.
+  void directionsThrough(const double* screenXs, const double* screenYs, std::size_t n,
+                         LaneVectors& directions) const;
+  // directionsThrough as if the processor had no AVX: for tests.
+  void directionsTwoAtATime(const double* screenXs, const double* screenYs, std::size_t n,
+                            LaneVectors& directions) const;
 
   // The range of each coordinate of the unit direction directionThrough gives for any screen
   // offsets x in [xLow, xHigh] and y in [yLow, yHigh]: every such direction's coordinate a lies
@@ -70,8 +80,15 @@ class PerspectiveCamera {
   double width_;
   double height_;
 
-  template <bool WholeRays>
-  void through(const double* screenXs, const double* screenYs, std::size_t n, Ray* rays) const;
+  // directionsThrough where the processor has AVX.
+  void directionsFourAtATime(const double* screenXs, const double* screenYs, std::size_t n,
+                             LaneVectors& directions) const;
+  // Writes lanes i and j (the directions through offsets i and j) by store(i, j, x, y, z), the
+  // three coordinates' pairs, for i = 0, 2, 4, ... below `lanes` (j = i + 1, or i where that is
+  // n; an index from n on reads offset 0).
+  template <typename Store>
+  void through(const double* screenXs, const double* screenYs, std::size_t n, std::size_t lanes,
+               Store&& store) const;
 };
 
 // The horizontal field of view, in degrees, that POV-Ray's `angle` needs to give the vertical

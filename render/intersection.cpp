@@ -215,23 +215,45 @@ std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const R
 
 std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
                                                 std::span<SurfaceInteraction> interactions) const {
-  return intersectPacketBy(rays, interactions, false,
-                           [&](const RayPacketBoxTest& packet, double* limits, std::uint32_t all, auto&& test) {
-                             bvh_.traversePacket(packet, limits, all, test);
-                           });
+  const int count = int(rays.size());
+  std::uint32_t found = 0;
+  if (count == 0) return 0;
+  const RayPacketBoxTest packet(rays.data(), count);
+  if (count < 2 || !packet.sameSigns()) {
+    for (int i = 0; i < count; ++i)
+      if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
+    return found;
+  }
+  return intersectTogether(
+      packet, WorldRayLanes(rays.data(), count), interactions, [&](int i) -> const Ray& { return rays[std::size_t(i)]; },
+      [&](double* limits, std::uint32_t all, auto&& test) { bvh_.traversePacket(packet, limits, all, test); });
 }
 
-std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
-                                                std::span<SurfaceInteraction> interactions,
-                                                const CameraCandidates& candidates) const {
-  if (!candidates.usable) return intersectPacket(rays, interactions);
-  if (candidates.count == 0) return 0;
-  return intersectPacketBy(rays, interactions, true,
-                           [&](const RayPacketBoxTest&, double*, std::uint32_t all, auto&& test) {
-                             // Each object's own box is tested for every lane (boxMet false).
-                             for (int k = 0; k < candidates.count; ++k)
-                               test(candidates.entries[k], all, false, &candidates.eyeImages[k]);
-                           });
+std::uint32_t SceneIntersector::intersectCameraPacket(const LaneVectors& eye, const LaneVectors& directions,
+                                                      int count, std::span<SurfaceInteraction> interactions,
+                                                      const CameraCandidates* candidates) const {
+  if (count == 0) return 0;
+  const bool listed = candidates != nullptr && candidates->usable;
+  if (listed && candidates->count == 0) return 0;
+  const auto rayOf = [&](int i) { return Ray{eye[i], directions[i]}; };
+  const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
+  const RayPacketBoxTest packet(eye, directions, count, all);
+  std::uint32_t found = 0;
+  if (count < 2 || !packet.sameSigns()) {
+    for (int i = 0; i < count; ++i)
+      if (intersect(rayOf(i), infinity, interactions[std::size_t(i)])) found |= 1u << i;
+    return found;
+  }
+  const WorldRayLanes lanes(eye[0], directions, count);
+  if (!listed) {
+    return intersectTogether(packet, lanes, interactions, rayOf, [&](double* limits, std::uint32_t rays, auto&& test) {
+      bvh_.traversePacket(packet, limits, rays, test);
+    });
+  }
+  return intersectTogether(packet, lanes, interactions, rayOf, [&](double*, std::uint32_t rays, auto&& test) {
+    // Each object's own box is tested for every lane (boxMet false).
+    for (int k = 0; k < candidates->count; ++k) test(candidates->entries[k], rays, false, &candidates->eyeImages[k]);
+  });
 }
 
 void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCandidates& candidates) const {
@@ -261,21 +283,12 @@ void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCa
   candidates.usable = true;
 }
 
-template <typename Walk>
-std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
-                                                  std::span<SurfaceInteraction> interactions, bool cameraRays,
+template <typename RayOf, typename Walk>
+std::uint32_t SceneIntersector::intersectTogether(const RayPacketBoxTest& packet, const WorldRayLanes& lanes,
+                                                  std::span<SurfaceInteraction> interactions, RayOf&& rayOf,
                                                   Walk&& walk) const {
-  const int count = int(rays.size());
+  const int count = packet.count();
   std::uint32_t found = 0;
-  if (count == 0) return 0;
-  const RayPacketBoxTest packet(rays.data(), count);
-  if (count < 2 || !packet.sameSigns()) {
-    for (int i = 0; i < count; ++i)
-      if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
-    return found;
-  }
-  const WorldRayLanes lanes = cameraRays ? WorldRayLanes(rays.data(), count, WorldRayLanes::SharedExactOrigin{})
-                                         : WorldRayLanes(rays.data(), count);
   Nearest nearest[packetCapacity];
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
@@ -291,23 +304,23 @@ std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
   // Copying right after the shape's test read the hit back while its stores were in flight,
   // which stalled (a fifth of a packet's walk).
   std::uint32_t inSlot = 0;
-  const auto takeFromSlots = [&](std::uint32_t lanes) {
-    for (std::uint32_t left = lanes & inSlot; left != 0; left &= left - 1) {
+  const auto takeFromSlots = [&](std::uint32_t which) {
+    for (std::uint32_t left = which & inSlot; left != 0; left &= left - 1) {
       const int i = std::countr_zero(left);
       nearest[i].hit.hit = shapeHits[i];
     }
-    inSlot &= ~lanes;
+    inSlot &= ~which;
   };
   // eyeImage: from a candidate list, the shared origin's image in the object's space.
-  walk(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet,
-                                const Transform::OriginImage* eyeImage = nullptr) {
+  walk(limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet,
+                        const Transform::OriginImage* eyeImage = nullptr) {
     const Entry& entry = entries_[index];
     if (entry.csg >= 0) {
       for (std::uint32_t left = met; left != 0; left &= left - 1) {
         const int i = std::countr_zero(left);
         // As intersect's test, ray by ray.
         if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
-        if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) {
+        if (testEntry(entry, rayOf(i), limits[i], nearest[i])) {
           limits[i] = nearest[i].t;
           inSlot &= ~(1u << i);  // the Boolean's hit is the nearest now
         }

@@ -68,18 +68,27 @@ class SceneIntersector {
   };
   void cameraCandidates(const RayRegionBoxTest& region, CameraCandidates& candidates) const;
 
-  // intersectPacket for camera rays of the region `candidates` was made for (each ray's origin
-  // the region's, its direction within its ranges, no error carried): the same answers bit for bit, the statistics
-  // counted the same, its objects tested from the list instead of the BVH's walk. Each ray is
-  // tested against exactly the objects, in the same order and with the same limits, that the
-  // walk would test it against: the list keeps the walk's order, and a ray that meets an
-  // object's box below its limit meets every box above it in the tree below the (no lower)
-  // limit it had when the walk reached that box (the box test is monotone in the planes and
-  // in tMax), so the interior nodes decide nothing the object's own box does not. An empty
-  // list answers at once: no ray of the region meets anything. Without a usable list, as
-  // intersectPacket.
-  std::uint32_t intersectPacket(std::span<const Ray> rays, std::span<SurfaceInteraction> interactions,
-                                const CameraCandidates& candidates) const;
+  // intersectPacket for a packet of camera rays laid out by coordinate, as the camera writes
+  // them (PerspectiveCamera::directionsThrough): ray i runs from the eye along directions[i]
+  // and carries no error, for i below count (at most packetCapacity, interactions.size());
+  // `eye` holds the eye in every lane and the lanes of both below filledLanes(count) must be
+  // set. interactions[i] and bit i of the answer are what intersect(Ray{eye[i],
+  // directions[i]}, infinity, interactions[i]) gives, bit for bit, the statistics counted the
+  // same. The lanes go straight into the packet's box tests and its trip into object space; a
+  // Ray is made only for a lane that a Boolean or a lone walk is given.
+  //
+  // With `candidates` (non-null), made for a region that holds every ray (its origin the eye,
+  // each direction within its ranges), the objects are tested from the list instead of the
+  // BVH's walk: each ray against exactly the objects, in the same order and with the same
+  // limits, that the walk would test it against. The list keeps the walk's order, and a ray
+  // that meets an object's box below its limit meets every box above it in the tree below the
+  // (no lower) limit it had when the walk reached that box (the box test is monotone in the
+  // planes and in tMax), so the interior nodes decide nothing the object's own box does not.
+  // An empty list answers at once: no ray of the region meets anything. A list that is not
+  // usable: the BVH's walk, as without one.
+  std::uint32_t intersectCameraPacket(const LaneVectors& eye, const LaneVectors& directions, int count,
+                                      std::span<SurfaceInteraction> interactions,
+                                      const CameraCandidates* candidates) const;
 
   // Whether any surface lies at 0 < t < tMax (a shadow feeler in a scene of opaque objects:
   // any blocker will do, the nearest is not needed). Counted in the render statistics as
@@ -149,12 +158,13 @@ class SceneIntersector {
   std::uint32_t occludedTogether(const RayPacketBoxTest& packet, const double* limits, std::uint32_t rays,
                                  RayOf&& rayOf, WorldLanes&& worldLanes) const;
   bool finish(const Nearest& nearest, SurfaceInteraction& interaction, NormalMemo& normals) const;
-  // intersectPacket's body, the objects met through walk(packet, limits, all, test): the BVH's
-  // traversePacket, or a candidate list.
-  // cameraRays: the rays share their origin bit for bit and carry no error.
-  template <typename Walk>
-  std::uint32_t intersectPacketBy(std::span<const Ray> rays, std::span<SurfaceInteraction> interactions,
-                                  bool cameraRays, Walk&& walk) const;
+  // The walk of intersectPacket and intersectCameraPacket for a packet of at least two rays
+  // whose signs agree (packet.sameSigns()), its lanes `lanes`: the objects met through
+  // walk(limits, all, test) (the BVH's traversePacket, or a candidate list); rayOf(i) is lane
+  // i's ray, for a Boolean.
+  template <typename RayOf, typename Walk>
+  std::uint32_t intersectTogether(const RayPacketBoxTest& packet, const WorldRayLanes& lanes,
+                                  std::span<SurfaceInteraction> interactions, RayOf&& rayOf, Walk&& walk) const;
 
   std::vector<Entry> entries_;
   std::vector<CsgTree> csg_;

@@ -3,6 +3,7 @@
 #include "render/camera.hpp"
 #include "render/default_camera.hpp"
 #include "render/intersection.hpp"
+#include "render/lane_vectors.hpp"
 #include "render/whitted.hpp"
 
 #include <emmintrin.h>
@@ -95,14 +96,16 @@ struct CameraCell {
 // project's VM a first touch of a page costs about 10 microseconds: 120 faults a render).
 struct BatchScratch {
   CameraCell cell;
+  // The packet's camera rays by coordinate, as the scene's packet tests and the shading read
+  // them (SceneIntersector::intersectCameraPacket, WhittedTracer::radiancePacket): the eye in
+  // every lane, written once per thread and tracer (eyeFor, the tracer's number), and each
+  // packet's directions. No array of Rays lies between the camera and the colour.
+  LaneVectors eye;
+  LaneVectors directions;
+  std::uint64_t eyeFor = 0;
   // Made afresh, their default values were written for every batch (2 KB per 16 pixels), and
   // every field is overwritten before it is read.
-  Ray rays[SceneIntersector::packetCapacity];
   SurfaceInteraction hits[SceneIntersector::packetCapacity];
-  // Every camera ray starts at the eye with zero error bounds: written once per thread and
-  // tracer (raysStartFor, the tracer's number), then only the directions (writing the rest
-  // for each ray of each batch was most of the rays' stores).
-  std::uint64_t raysStartFor = 0;
 };
 
 BatchScratch& threadBatchScratch() {
@@ -170,11 +173,10 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
     constexpr std::size_t capacity = SceneIntersector::packetCapacity;
     BatchScratch& scratch = threadBatchScratch();
     CameraCell& cell = scratch.cell;
-    Ray* const rays = scratch.rays;
     SurfaceInteraction* const hits = scratch.hits;
-    if (scratch.raysStartFor != number) {
-      for (Ray& ray : scratch.rays) ray = Ray{camera.eye(), Vec3(0.0, 0.0, 1.0), Vec3(0.0), Vec3(0.0)};
-      scratch.raysStartFor = number;
+    if (scratch.eyeFor != number) {
+      for (int i = 0; i < LaneVectors::capacity; ++i) scratch.eye.set(i, camera.eye());
+      scratch.eyeFor = number;
     }
     // Samples of a row share their y, and a block's rows their xs: each screen offset is
     // divided out once for them (generateRay's own arithmetic on the same value, so the same
@@ -199,19 +201,14 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
                                                                                : camera.screenX(position.x);
         screenYs[i] = screenY;
       }
-      // rayThrough's rays' directions, two at a time, written field by field into the array (a whole Ray
-      // assigned was made on the stack first and copied, its pieces read back in other widths
-      // than they were written: a store-forwarding stall).
-      camera.directionsThrough(screenXs, screenYs, n, rays);
+      // rayThrough's rays' directions, two at a time, each row's pair stored whole.
+      camera.directionsThrough(screenXs, screenYs, n, scratch.directions);
       const SceneIntersector::CameraCandidates* candidates =
           candidatesFor(cell, number, camera, intersector, packet, n);
-      const std::uint32_t met =
-          candidates != nullptr
-              ? intersector.intersectPacket(std::span<const Ray>(rays, n), std::span<SurfaceInteraction>(hits, n),
-                                            *candidates)
-              : intersector.intersectPacket(std::span<const Ray>(rays, n), std::span<SurfaceInteraction>(hits, n));
-      tracer.radiancePacket(std::span<const Ray>(rays, n), std::span<const SurfaceInteraction>(hits, n), met,
-                            colours.subspan(first, n));
+      const std::uint32_t met = intersector.intersectCameraPacket(scratch.eye, scratch.directions, int(n),
+                                                                  std::span<SurfaceInteraction>(hits, n), candidates);
+      tracer.radiancePacket(camera.eye(), scratch.directions, int(n), std::span<const SurfaceInteraction>(hits, n),
+                            met, colours.subspan(first, n));
     }
   };
 }

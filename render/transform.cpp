@@ -165,29 +165,40 @@ WorldRayLanes::WorldRayLanes(const Ray* rays, int count) : rays_(rays), count_(c
   }
 }
 
-WorldRayLanes::WorldRayLanes(const Ray* rays, int count, SharedExactOrigin) : rays_(rays), count_(count) {
-  layDirections();
+WorldRayLanes::WorldRayLanes(const Point3& origin, const LaneVectors& directions, int count)
+    : rays_(nullptr), count_(count), exact_(true), sharedOrigin_(true), cameraOrigin_(origin) {
+  layDirections(directions);
 }
 
 WorldRayLanes::WorldRayLanes(const LaneVectors& origins, const LaneVectors& directions, int count)
     : rays_(nullptr), count_(count), exact_(true), sharedOrigin_(false) {
   const double* const from[3] = {origins.x, origins.y, origins.z};
-  const double* const along[3] = {directions.x, directions.y, directions.z};
   for (int c = 0; c < 3; ++c) {
     for (int i = 0; i < filledLanes(count); i += 2) {
-      const __m128d o = _mm_load_pd(from[c] + i), d = _mm_load_pd(along[c] + i);
+      const __m128d o = _mm_load_pd(from[c] + i);
       _mm_store_pd(&origin_[c][i], o);
       _mm_store_pd(&absOrigin_[c][i], glmAbs(o));
-      _mm_store_pd(&direction_[c][i], d);
-      _mm_store_pd(&absDirection_[c][i], glmAbs(d));
     }
   }
+  layDirections(directions);
 }
 
 Ray WorldRayLanes::ray(int i) const {
   if (rays_ != nullptr) return rays_[i];
-  return Ray{Point3(origin_[0][i], origin_[1][i], origin_[2][i]),
-             Vec3(direction_[0][i], direction_[1][i], direction_[2][i])};
+  const Vec3 direction(direction_[0][i], direction_[1][i], direction_[2][i]);
+  if (sharedOrigin_) return Ray{cameraOrigin_, direction};
+  return Ray{Point3(origin_[0][i], origin_[1][i], origin_[2][i]), direction};
+}
+
+void WorldRayLanes::layDirections(const LaneVectors& directions) {
+  const double* const along[3] = {directions.x, directions.y, directions.z};
+  for (int c = 0; c < 3; ++c) {
+    for (int i = 0; i < filledLanes(count_); i += 2) {
+      const __m128d d = _mm_load_pd(along[c] + i);
+      _mm_store_pd(&direction_[c][i], d);
+      _mm_store_pd(&absDirection_[c][i], glmAbs(d));
+    }
+  }
 }
 
 void WorldRayLanes::layDirections() {

@@ -24,10 +24,13 @@ class WorldRayLanes {
  public:
   static constexpr int capacity = 16;
   WorldRayLanes(const Ray* rays, int count);
-  // For rays known to share their origin bit for bit and to carry no error (camera rays from
-  // one eye): the same lanes without looking at the origins and error bounds.
-  struct SharedExactOrigin {};
-  WorldRayLanes(const Ray* rays, int count, SharedExactOrigin);
+  // Camera rays from one eye, as the camera writes their directions (render/lane_vectors.hpp,
+  // PerspectiveCamera::directionsThrough): lane i is the ray from `origin` along
+  // directions[i], for i below count, carrying no error; the lanes below filledLanes(count)
+  // must be set. The origin is shared: its image in an object's space is worked out once per
+  // call of applyInverseToLanes, or given. No Rays lie behind these lanes (rays() is null),
+  // as for the lanes below.
+  WorldRayLanes(const Point3& origin, const LaneVectors& directions, int count);
   // Straight from rays laid out by coordinate (render/lane_vectors.hpp), each carrying no
   // error (shadow feelers as spawnRay makes them, from a packet's shading): lane i is the
   // ray from origins[i] along directions[i], for i below count; the lanes below
@@ -52,10 +55,12 @@ class WorldRayLanes {
  private:
   friend class Transform;
   void layDirections();
+  void layDirections(const LaneVectors& directions);
   const Ray* rays_;
   int count_;
   bool exact_ = true;
   bool sharedOrigin_ = true;
+  Point3 cameraOrigin_{0.0};  // the shared origin of lanes made from a camera's directions
   alignas(32) double origin_[3][capacity];
   alignas(32) double absOrigin_[3][capacity];
   alignas(32) double direction_[3][capacity];

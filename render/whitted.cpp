@@ -297,6 +297,27 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
                                       std::span<const SurfaceInteraction> hits, std::uint32_t found,
                                       std::span<Color> colours) const {
   const int count = int(rays.size());
+  if (count == 0) return;
+  // The rays' directions by coordinate, two at a time (each vector read as one 16-byte and
+  // one 8-byte piece), the lanes past them copying ray 0's.
+  LaneVectors directions;
+  for (int k = 0; k < filledLanes(count); k += 2)
+    directions.setTwo(k, rays[std::size_t(k < count ? k : 0)].direction,
+                      rays[std::size_t(k + 1 < count ? k + 1 : 0)].direction);
+  radiancePacketOf(directions, rays.data(), rays[0].origin, count, hits, found, colours);
+}
+
+template <Effects E>
+void WhittedTracer<E>::radiancePacket(const Point3& eye, const LaneVectors& directions, int count,
+                                      std::span<const SurfaceInteraction> hits, std::uint32_t found,
+                                      std::span<Color> colours) const {
+  radiancePacketOf(directions, nullptr, eye, count, hits, found, colours);
+}
+
+template <Effects E>
+void WhittedTracer<E>::radiancePacketOf(const LaneVectors& rayDirections, const Ray* rays, const Point3& eye,
+                                        int count, std::span<const SurfaceInteraction> hits, std::uint32_t found,
+                                        std::span<Color> colours) const {
   constexpr int capacity = SceneIntersector::packetCapacity;
   static_assert(capacity <= LaneVectors::capacity);
   constexpr std::size_t lightCapacity = PacketLights::capacity;
@@ -312,7 +333,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   int hitCount = 0;
   for (std::uint32_t left = found; left != 0; left &= left - 1) list[hitCount++] = std::countr_zero(left);
   for (int k = hitCount; k < filledLanes(hitCount); ++k) list[k] = list[0];
-  LaneVectors directions, normals, points, unit, facing;
+  LaneVectors gathered, normals, points, unit, facing;
   LaneVectors pointErrors, geometricNormals, feelerOrigins, feelerDirections;  // for the feelers
   FeelerOrigins sharedOrigins;  // the hits' feeler origins no light changes
   const LaneWidth width = widestLanes();
@@ -321,10 +342,19 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   std::uint32_t highlightsWanted = 0;  // bit k: hit k's material has a highlight to work out
   std::uint32_t lit[lightCapacity] = {};
   if (hitCount > 0) {
+    // The hits' directions: where every ray hits, hit k is ray k (the lanes past count are
+    // read, never asked about), and the rays' lanes serve as they are.
+    const LaneVectors& directions = found == (1u << count) - 1u ? rayDirections : gathered;
+    if (&directions == &gathered) {
+      for (int k = 0; k < filledLanes(hitCount); ++k) {
+        gathered.x[k] = rayDirections.x[list[k]];
+        gathered.y[k] = rayDirections.y[list[k]];
+        gathered.z[k] = rayDirections.z[list[k]];
+      }
+    }
     // Two hits at a time, each vector read as one 16-byte and one 8-byte piece.
     for (int k = 0; k < filledLanes(hitCount); k += 2) {
       const std::size_t i = std::size_t(list[k]), i1 = std::size_t(list[k + 1]);
-      directions.setTwo(k, rays[i].direction, rays[i1].direction);
       normals.setTwo(k, hits[i].normal, hits[i1].normal);
       points.setTwo(k, hits[i].point, hits[i1].point);
       if (feelersTogether) {
@@ -358,7 +388,7 @@ void WhittedTracer<E>::radiancePacket(std::span<const Ray> rays,
   for (int i = 0, k = 0; i < count; ++i) {
     if (((found >> i) & 1u) == 0) {
       colours[std::size_t(i)] =
-          backdrop_ == nullptr ? scene_.settings.background : traced(rays[std::size_t(i)], nullptr, cameraPath());
+          backdrop_ == nullptr ? scene_.settings.background : traced(rays != nullptr ? rays[i] : Ray{eye, rayDirections[i]}, nullptr, cameraPath());
       continue;
     }
     const SurfaceInteraction& hit = hits[std::size_t(i)];

@@ -96,6 +96,15 @@ class WhittedTracer {
   // (SceneIntersector::occludedPacket).
   void radiancePacket(std::span<const Ray> rays, std::span<const SurfaceInteraction> hits,
                       std::uint32_t found, std::span<Color> colours) const;
+  // The same for camera rays laid out by coordinate as the camera writes them
+  // (PerspectiveCamera::directionsThrough, SceneIntersector::intersectCameraPacket): ray i
+  // runs from `eye` along directions[i], for i below count (hits.size(), colours.size()), the
+  // lanes below filledLanes(count) set. colours[i] is, bit for bit, radiance(Ray{eye,
+  // directions[i]}, hit). Where every ray hits, the shading reads the directions where they
+  // are (the lanes past count are read but never asked about, so any values serve).
+  void radiancePacket(const Point3& eye, const LaneVectors& directions, int count,
+                      std::span<const SurfaceInteraction> hits, std::uint32_t found,
+                      std::span<Color> colours) const;
 
  private:
   struct NoInteriors {};
@@ -109,6 +118,13 @@ class WhittedTracer {
         interiors;
   };
 
+  // radiancePacket's body, for both forms: ray i's direction is directions[i]; a miss's ray
+  // (for the backdrop) is rays[i], or where rays is null the ray from `eye` along it. One
+  // function, not a template over the forms: with two copies GCC no longer inlined the light
+  // loop (localColour) into either.
+  void radiancePacketOf(const LaneVectors& directions, const Ray* rays, const Point3& eye, int count,
+                        std::span<const SurfaceInteraction> hits, std::uint32_t found,
+                        std::span<Color> colours) const;
   Color trace(const Ray& ray, const Path& path) const;
   Color traced(const Ray& ray, const SurfaceInteraction* hit, const Path& path) const;
   Color shade(const Ray& ray, const SurfaceInteraction& hit, const Path& path) const;

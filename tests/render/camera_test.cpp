@@ -1,5 +1,6 @@
 // Camera rays through known pixels (povray-reference.md section 1.2).
 #include "render/camera.hpp"
+#include "render/lane_vectors.hpp"
 
 #include <gtest/gtest.h>
 
@@ -96,20 +97,21 @@ TEST(CameraTest, RaysThroughManyOffsetsAreRayThroughEachBitForBit) {
         ys[i] = i > 0 && i % 4 != 0 ? ys[i - 1] : offset(random);  // rows of a block share y
       }
       if (packet == 0) xs[0] = -0.0, ys[0] = 0.0;  // the centre, a signed zero
-      Ray out[16], directionsOnly[16];
-      const Ray untouched{Point3(1.5, -2.5, 3.5), Vec3(7.0), Vec3(-0.0, 1.0, 2.0), Vec3(4.0)};
-      for (Ray& ray : directionsOnly) ray = untouched;
+      Ray out[16];
       camera.raysThrough(xs, ys, std::size_t(n), out);
-      camera.directionsThrough(xs, ys, std::size_t(n), directionsOnly);
-      for (int i = 0; i < 16; ++i) {
-        // The directions alone: raysThrough's, the rest of each ray (and the rays past n) as it was.
-        const Ray expected = i < n ? Ray{untouched.origin, out[i].direction, untouched.originError,
-                                         untouched.directionError}
-                                   : untouched;
-        ASSERT_TRUE(sameBits(directionsOnly[i].origin, expected.origin)) << "camera " << c << " ray " << i;
-        ASSERT_TRUE(sameBits(directionsOnly[i].direction, expected.direction)) << "camera " << c << " ray " << i;
-        ASSERT_TRUE(sameBits(directionsOnly[i].originError, expected.originError));
-        ASSERT_TRUE(sameBits(directionsOnly[i].directionError, expected.directionError));
+      // The directions alone, by coordinate: lane i raysThrough's ray i's, the lanes from n up
+      // to a whole AVX register lane 0's, and the lanes past that as they were.
+      // Both widths: four lanes to an AVX register (where the processor has AVX) and two.
+      for (int width = 0; width < 2; ++width) {
+        LaneVectors lanes;
+        const Vec3 untouched(1.5, -2.5, -0.0);
+        for (int i = 0; i < LaneVectors::capacity; ++i) lanes.set(i, untouched);
+        if (width == 0) camera.directionsThrough(xs, ys, std::size_t(n), lanes);
+        else camera.directionsTwoAtATime(xs, ys, std::size_t(n), lanes);
+        for (int i = 0; i < LaneVectors::capacity; ++i) {
+          const Vec3 expected = i < n ? out[i].direction : i < filledLanes(n) ? out[0].direction : untouched;
+          ASSERT_TRUE(sameBits(lanes[i], expected)) << "camera " << c << " lane " << i << " of " << n << " width " << width;
+        }
       }
       for (int i = 0; i < n; ++i, ++rays) {
         const Ray expected = camera.rayThrough(xs[i], ys[i]);

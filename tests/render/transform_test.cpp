@@ -175,7 +175,7 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
     if (t.isFinite()) transforms.push_back(t);
   }
   int compared = 0, mismatches = 0, shared = 0, untouchedWrong = 0, cameraPackets = 0, laidOutPackets = 0,
-      givenImages = 0, unusedImages = 0, laidOutOneAtATime = 0;
+      givenImages = 0, unusedImages = 0, laidOutOneAtATime = 0, cameraOneAtATime = 0;
   for (const Transform& t : transforms) {
     for (int p = 0; p < 40; ++p) {
       const int count = 1 + int(random.next() % WorldRayLanes::capacity);
@@ -197,26 +197,28 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
       // Camera rays: the lanes made without looking at the origins and bounds, where the rays
       // do share their origin and carry no error.
       const bool cameraLike = lanes.sharedOrigin() && lanes.exact();
-      const WorldRayLanes cameraLanes(rays.data(), count, WorldRayLanes::SharedExactOrigin{});
+      // (directions is made below, its lanes past count other rays' directions.)
+      LaneVectors directions;
+      for (int i = 0; i < filledLanes(count); ++i)
+        directions.set(i, i < count ? rays[std::size_t(i)].direction : random.vector());
+      const WorldRayLanes cameraLanes(rays[0].origin, directions, count);
       const std::uint32_t all = (1u << count) - 1u;
       const std::uint32_t which = p % 3 == 0 ? all : std::uint32_t(random.next()) & all;
       // Rays carrying no error laid out by coordinate (a packet's shadow feelers); the lanes
       // past count hold other rays, never asked about. Through AVX's lanes, and one at a time
       // (each lane's ray made from its coordinates, as without AVX).
-      LaneVectors origins, directions;
-      for (int i = 0; i < filledLanes(count); ++i) {
-        origins.set(i, i < count ? rays[std::size_t(i)].origin : random.vector());
-        directions.set(i, i < count ? rays[std::size_t(i)].direction : random.vector());
-      }
+      LaneVectors origins;
+      for (int i = 0; i < filledLanes(count); ++i) origins.set(i, i < count ? rays[std::size_t(i)].origin : random.vector());
       const bool laidOut = lanes.exact() && Transform::fourWide();
       const WorldRayLanes laneLanes(origins, directions, count);
       // Forms: 0 the lanes, 1 one at a time, 2 the camera's lanes, 3 those laid out by
       // coordinate, 4 the camera's lanes with the shared origin's image given (made once for
       // many packets), 5 lanes that are not a camera's (no shared origin, or carrying error)
       // given another point's image, which must go unused, 6 those laid out by coordinate one
-      // at a time (each lane's ray made from its coordinates, as without AVX).
-      for (int form = 0; form < 7; ++form) {
-        if ((form == 2 || form == 4) && !cameraLike) continue;
+      // at a time (each lane's ray made from its coordinates, as without AVX), 7 the camera's
+      // lanes one at a time (each lane's ray the shared origin and its direction).
+      for (int form = 0; form < 8; ++form) {
+        if ((form == 2 || form == 4 || form == 7) && !cameraLike) continue;
         if (form == 3 && !laidOut) continue;
         if (form == 5 && cameraLike) continue;
         if (form == 6 && !lanes.exact()) continue;
@@ -231,7 +233,8 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
           t.applyInverseToLanes(cameraLanes, which, t.imageOfExactOrigin(rays[0].origin), out), ++givenImages;
         else if (form == 5)
           t.applyInverseToLanes(lanes, which, t.imageOfExactOrigin(random.vector()), out), ++unusedImages;
-        else t.applyInverseToLanesOneAtATime(laneLanes, which, out), ++laidOutOneAtATime;
+        else if (form == 6) t.applyInverseToLanesOneAtATime(laneLanes, which, out), ++laidOutOneAtATime;
+        else t.applyInverseToLanesOneAtATime(cameraLanes, which, out), ++cameraOneAtATime;
         for (int i = 0; i < WorldRayLanes::capacity; ++i) {
           if (((which >> i) & 1u) == 0) {
             if (!sameBits(out[i], Ray{untouched, untouched, untouched, untouched})) ++untouchedWrong;
@@ -255,6 +258,7 @@ TEST(TransformTest, LanesIntoObjectSpaceAreEachRaysOwnBitForBit) {
   EXPECT_GT(givenImages, 2000);
   EXPECT_GT(unusedImages, 2000);
   EXPECT_GT(laidOutOneAtATime, 5000);
+  EXPECT_GT(cameraOneAtATime, 2000);
   EXPECT_GT(compared, 50000);
 }
 

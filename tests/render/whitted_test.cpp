@@ -1,5 +1,6 @@
 // Hill's local shading: emissive + ambient + diffuse + Blinn specular, shadows.
 #include "render/renderer.hpp"
+#include "render/lane_vectors.hpp"
 #include "render/shapes/cube.hpp"
 #include "render/shapes/sphere.hpp"
 #include "render/whitted.hpp"
@@ -202,29 +203,44 @@ void expectPacketShadingAsRayByRay(const Scene& scene, std::mt19937_64& random, 
     std::vector<Ray> rays;
     for (int i = 0; i < n; ++i)
       rays.push_back(Ray{eye, centre + 0.05 * Vec3(unit(random), unit(random), unit(random))});
-    std::vector<SurfaceInteraction> hits(rays.size());
-    std::vector<Color> viaPacket(rays.size());
-    // Counted from the packet's search on, against radiance(ray)'s own search and shading.
-    const ThreadCounters before = threadCounters();
-    const std::uint32_t found = intersector.intersectPacket(rays, hits);
-    tracer.radiancePacket(rays, hits, found, viaPacket);
-    const ThreadCounters afterPacket = threadCounters();
-    threadCounters() = before;
-    for (int i = 0; i < n; ++i) {
-      const Color alone = tracer.radiance(rays[std::size_t(i)]);
-      const Color& packed = viaPacket[std::size_t(i)];
-      ASSERT_TRUE(bits(alone.r) == bits(packed.r) && bits(alone.g) == bits(packed.g) &&
-                  bits(alone.b) == bits(packed.b))
-          << "packet " << p << " ray " << i;
+    // Form 0: an array of Rays; 1: the camera's lanes (intersectCameraPacket and the lanes'
+    // radiancePacket).
+    for (int form = 0; form < 2; ++form) {
+      std::vector<SurfaceInteraction> hits(rays.size());
+      std::vector<Color> viaPacket(rays.size());
+      // Counted from the packet's search on, against radiance(ray)'s own search and shading.
+      const ThreadCounters before = threadCounters();
+      if (form == 0) {
+        const std::uint32_t found = intersector.intersectPacket(rays, hits);
+        tracer.radiancePacket(rays, hits, found, viaPacket);
+      } else {
+        // As the camera lays them out (the lanes past n other values, never asked about).
+        LaneVectors eyes, directions;
+        for (int i = 0; i < filledLanes(n); ++i) {
+          eyes.set(i, eye);
+          directions.set(i, i < n ? rays[std::size_t(i)].direction : -centre);
+        }
+        const std::uint32_t found = intersector.intersectCameraPacket(eyes, directions, n, hits, nullptr);
+        tracer.radiancePacket(eye, directions, n, hits, found, viaPacket);
+      }
+      const ThreadCounters afterPacket = threadCounters();
+      threadCounters() = before;
+      for (int i = 0; i < n; ++i) {
+        const Color alone = tracer.radiance(rays[std::size_t(i)]);
+        const Color& packed = viaPacket[std::size_t(i)];
+        ASSERT_TRUE(bits(alone.r) == bits(packed.r) && bits(alone.g) == bits(packed.g) &&
+                    bits(alone.b) == bits(packed.b))
+            << "packet " << p << " form " << form << " ray " << i;
+      }
+      const ThreadCounters& alone = threadCounters();
+      ASSERT_EQ(afterPacket.rays, alone.rays) << "packet " << p << " form " << form;
+      ASSERT_EQ(afterPacket.intersectionTests, alone.intersectionTests) << "packet " << p << " form " << form;
+      ASSERT_EQ(afterPacket.intersectionHits, alone.intersectionHits) << "packet " << p << " form " << form;
+      ASSERT_EQ(afterPacket.shadowRaysBlocked, alone.shadowRaysBlocked) << "packet " << p << " form " << form;
+      ASSERT_EQ(afterPacket.weightCutoffs, alone.weightCutoffs) << "packet " << p << " form " << form;
+      ASSERT_EQ(afterPacket.depthCutoffs, alone.depthCutoffs) << "packet " << p << " form " << form;
+      ASSERT_EQ(afterPacket.maxLevel, alone.maxLevel) << "packet " << p << " form " << form;
     }
-    const ThreadCounters& alone = threadCounters();
-    ASSERT_EQ(afterPacket.rays, alone.rays) << "packet " << p;
-    ASSERT_EQ(afterPacket.intersectionTests, alone.intersectionTests) << "packet " << p;
-    ASSERT_EQ(afterPacket.intersectionHits, alone.intersectionHits) << "packet " << p;
-    ASSERT_EQ(afterPacket.shadowRaysBlocked, alone.shadowRaysBlocked) << "packet " << p;
-    ASSERT_EQ(afterPacket.weightCutoffs, alone.weightCutoffs) << "packet " << p;
-    ASSERT_EQ(afterPacket.depthCutoffs, alone.depthCutoffs) << "packet " << p;
-    ASSERT_EQ(afterPacket.maxLevel, alone.maxLevel) << "packet " << p;
   }
 }
 

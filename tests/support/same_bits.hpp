@@ -5,6 +5,7 @@
 
 #include "render/geometry.hpp"
 #include "render/intersection.hpp"
+#include "render/lane_vectors.hpp"
 #include "render/render_statistics.hpp"
 #include "render/shapes/shape.hpp"
 
@@ -36,23 +37,19 @@ inline bool sameBits(const SurfaceInteraction& a, const SurfaceInteraction& b) {
          a.object == b.object;
 }
 
-// Traces `rays` as one packet (SceneIntersector::intersectPacket) and each alone
-// (intersect): success when every ray hits or misses alike, every hit is the single ray's bit
-// for bit, and the render statistics count the same tests and hits. `single` receives the
-// single rays' hits, `hitLanes` the lanes that hit.
-// With `candidates`, the packet goes through the candidate list's form of intersectPacket (the
-// rays must be rays of the region the list was made for).
-inline ::testing::AssertionResult packetIsEachRaysOwn(const SceneIntersector& intersector,
-                                                      std::span<const Ray> rays,
-                                                      std::vector<SurfaceInteraction>& single,
-                                                      std::uint32_t& hitLanes,
-                                                      const SceneIntersector::CameraCandidates* candidates = nullptr) {
-  std::vector<SurfaceInteraction> viaPacket(rays.size());
+// Whether the packet's answer `found` and hits `viaPacket`, with the statistics `afterPacket`
+// counted from `before` on, are each ray's own as intersect finds it alone (statistics reset
+// to `before` first): success when every ray hits or misses alike, every hit is the single
+// ray's bit for bit, and the render statistics count the same tests and hits. `single`
+// receives the single rays' hits, `hitLanes` the lanes that hit.
+inline ::testing::AssertionResult packetHitsAreEachRaysOwn(const SceneIntersector& intersector,
+                                                           std::span<const Ray> rays, std::uint32_t found,
+                                                           const std::vector<SurfaceInteraction>& viaPacket,
+                                                           const ThreadCounters& before,
+                                                           const ThreadCounters& afterPacket,
+                                                           std::vector<SurfaceInteraction>& single,
+                                                           std::uint32_t& hitLanes) {
   single.assign(rays.size(), SurfaceInteraction{});
-  const ThreadCounters before = threadCounters();
-  const std::uint32_t found = candidates != nullptr ? intersector.intersectPacket(rays, viaPacket, *candidates)
-                                                    : intersector.intersectPacket(rays, viaPacket);
-  const ThreadCounters afterPacket = threadCounters();
   threadCounters() = before;
   hitLanes = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -75,6 +72,41 @@ inline ::testing::AssertionResult packetIsEachRaysOwn(const SceneIntersector& in
     return ::testing::AssertionFailure() << "the statistics differ";
   }
   return ::testing::AssertionSuccess();
+}
+
+// Traces `rays` as one packet (SceneIntersector::intersectPacket) and each alone
+// (intersect): packetHitsAreEachRaysOwn.
+inline ::testing::AssertionResult packetIsEachRaysOwn(const SceneIntersector& intersector,
+                                                      std::span<const Ray> rays,
+                                                      std::vector<SurfaceInteraction>& single,
+                                                      std::uint32_t& hitLanes) {
+  std::vector<SurfaceInteraction> viaPacket(rays.size());
+  const ThreadCounters before = threadCounters();
+  const std::uint32_t found = intersector.intersectPacket(rays, viaPacket);
+  const ThreadCounters afterPacket = threadCounters();
+  return packetHitsAreEachRaysOwn(intersector, rays, found, viaPacket, before, afterPacket, single, hitLanes);
+}
+
+// The same for camera rays (each from rays[0]'s origin, carrying no error) through the camera's
+// entry, laid out by coordinate (SceneIntersector::intersectCameraPacket), with `candidates`
+// (made for a region holding the rays) or without (the BVH's walk). The lanes past the rays
+// hold the first ray reversed, which no answer may take in.
+inline ::testing::AssertionResult cameraPacketIsEachRaysOwn(const SceneIntersector& intersector,
+                                                            std::span<const Ray> rays,
+                                                            std::vector<SurfaceInteraction>& single,
+                                                            std::uint32_t& hitLanes,
+                                                            const SceneIntersector::CameraCandidates* candidates) {
+  const int count = int(rays.size());
+  LaneVectors eye, directions;
+  for (int i = 0; i < filledLanes(count); ++i) {
+    eye.set(i, rays[0].origin);
+    directions.set(i, i < count ? rays[std::size_t(i)].direction : -rays[0].direction);
+  }
+  std::vector<SurfaceInteraction> viaPacket(rays.size());
+  const ThreadCounters before = threadCounters();
+  const std::uint32_t found = intersector.intersectCameraPacket(eye, directions, count, viaPacket, candidates);
+  const ThreadCounters afterPacket = threadCounters();
+  return packetHitsAreEachRaysOwn(intersector, rays, found, viaPacket, before, afterPacket, single, hitLanes);
 }
 
 }  // namespace hillray::testing_support

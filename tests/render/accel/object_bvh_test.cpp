@@ -25,6 +25,7 @@
 namespace hillray {
 namespace {
 
+using testing_support::cameraPacketIsEachRaysOwn;
 using testing_support::packetIsEachRaysOwn;
 using testing_support::sameBits;
 
@@ -267,7 +268,11 @@ TEST(ObjectBvhTest, CameraCellCandidatesGiveEachRayItsOwnNearestHitBitForBit) {
             camera.raysThrough(xs, ys, std::size_t(n), rays.data());
             std::vector<SurfaceInteraction> single;
             std::uint32_t hitLanes = 0;
-            ASSERT_TRUE(packetIsEachRaysOwn(intersector, rays, single, hitLanes, &candidates))
+            ASSERT_TRUE(cameraPacketIsEachRaysOwn(intersector, rays, single, hitLanes, &candidates))
+                << count << " objects, scene " << s << ", camera " << c << ", cell " << cell << ", packet " << p;
+            // The camera's entry without a list: the BVH's walk, from the same lanes.
+            std::uint32_t walkedLanes = 0;
+            ASSERT_TRUE(cameraPacketIsEachRaysOwn(intersector, rays, single, walkedLanes, nullptr))
                 << count << " objects, scene " << s << ", camera " << c << ", cell " << cell << ", packet " << p;
             if (candidates.usable) hits += std::popcount(hitLanes);
           }
