@@ -95,11 +95,10 @@ inline Vec3 objectRoundTripErrorByRows(const Mat4& worldFromObject, const Mat4& 
 // transformPointWithErrorByRows(M, p, pError, e), and e + objectRoundTripErrorByRows(M, M^-1,
 // p', p) in `error`, bit for bit (each row's operations theirs, in their order; the target
 // attribute enables AVX for this function alone, not FMA, so nothing is contracted). Only
-// for processors with AVX (worldPointWithError below chooses).
-__attribute__((target("avx"))) inline Point3 worldPointWithErrorFourRows(const Mat4& worldFromObject,
-                                                                         const Mat4& objectFromWorld,
-                                                                         const Point3& p, const Vec3& pError,
-                                                                         Vec3& error) {
+// for processors with AVX (worldPointWithError below chooses). Always inlined: callable only
+// from functions compiled for AVX (worldPointWithErrorFourRows, or a packet's loop over its hits).
+__attribute__((target("avx"), always_inline)) inline Point3 worldPointWithErrorFourRowsInline(
+    const Mat4& worldFromObject, const Mat4& objectFromWorld, const Point3& p, const Vec3& pError, Vec3& error) {
   const __m256d sign = _mm256_set1_pd(-0.0);
   const auto* m = &worldFromObject[0][0];
   const auto* inverse = &objectFromWorld[0][0];
@@ -152,6 +151,14 @@ __attribute__((target("avx"))) inline Point3 worldPointWithErrorFourRows(const M
   _mm_storeu_pd(&error.x, _mm256_castpd256_pd128(total));
   _mm_store_sd(&error.z, _mm256_extractf128_pd(total, 1));
   return result;
+}
+
+// worldPointWithErrorFourRowsInline as a function of its own, for callers not compiled for AVX.
+__attribute__((target("avx"))) inline Point3 worldPointWithErrorFourRows(const Mat4& worldFromObject,
+                                                                         const Mat4& objectFromWorld,
+                                                                         const Point3& p, const Vec3& pError,
+                                                                         Vec3& error) {
+  return worldPointWithErrorFourRowsInline(worldFromObject, objectFromWorld, p, pError, error);
 }
 
 // SceneIntersector::finish's world point and its whole bound: four rows at a time where the

@@ -60,7 +60,6 @@ struct SceneIntersector::NormalMemo {
 
 namespace {
 
-
 // A packet's object-space rays, left unset rather than built 16 at a time: only the lanes a
 // shape's test is for are set, and only they are read.
 union UnsetRays {
@@ -127,18 +126,14 @@ bool SceneIntersector::testEntry(const Entry& entry, const Ray& ray, double tMax
   return true;
 }
 
-bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& interaction,
-                              NormalMemo& normals) const {
-  if (nearest.entry == nullptr) return false;
+// finish's work after the world point (interaction.point and pointError): the rest of the hit.
+template <typename Nearest, typename Memo>
+__attribute__((always_inline)) inline void finishNormals(const Nearest& nearest, SurfaceInteraction& interaction,
+                                                         Memo& normals) {
   const ShapeHit& hit = nearest.hit.hit;
   const SceneObject& object = *nearest.hit.object;
   const Transform& worldFromObject = object.worldFromObject;
   interaction.t = hit.t;
-  // float_error.hpp's bounds, four rows at a time with AVX, two without
-  // (render/float_error_rows.hpp: the same bits). Spawned rays go back into object space:
-  // their offset must clear that rounding too (objectRoundTripError).
-  interaction.point = worldPointWithError(worldFromObject.matrix(), worldFromObject.inverse(), hit.point,
-                                          hit.pointError, interaction.pointError);
   const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
   interaction.normal = orientation * normals.worldNormalOf(worldFromObject, hit.normal);
   // Every shape but a smooth mesh gives the same vector twice: transformed once (bit for bit
@@ -148,6 +143,46 @@ bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& intera
           ? interaction.normal
           : orientation * glm::normalize(worldFromObject.applyToNormal(hit.geometricNormal));
   interaction.object = &object;
+}
+
+// finish, for a function compiled for AVX: the world point's four-row arithmetic inlined
+// (worldPointWithErrorFourRowsInline) instead of called once per hit, with its stack realigned
+// for AVX. The same operations, so the same bits.
+template <typename Nearest, typename Memo>
+__attribute__((target("avx"), always_inline)) inline bool finishFourWide(const Nearest& nearest,
+                                                                        SurfaceInteraction& interaction,
+                                                                        Memo& normals) {
+  if (nearest.entry == nullptr) return false;
+  const Transform& worldFromObject = nearest.hit.object->worldFromObject;
+  interaction.point = worldPointWithErrorFourRowsInline(worldFromObject.matrix(), worldFromObject.inverse(),
+                                                        nearest.hit.hit.point, nearest.hit.hit.pointError,
+                                                        interaction.pointError);
+  finishNormals(nearest, interaction, normals);
+  return true;
+}
+
+// finishFourWide for each of a packet's lanes below count, the lanes with a hit as bits:
+// compiled for AVX (the target attribute enables AVX for this function alone, not FMA, so
+// nothing is contracted: the same operations, the same bits). Only where the processor has AVX.
+template <typename Nearest, typename Memo>
+__attribute__((target("avx"))) std::uint32_t finishedFourWide(const Nearest* nearest, SurfaceInteraction* interactions,
+                                                              int count, Memo& normals) {
+  std::uint32_t found = 0;
+  for (int i = 0; i < count; ++i)
+    if (finishFourWide(nearest[i], interactions[i], normals)) found |= 1u << i;
+  return found;
+}
+
+bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& interaction,
+                              NormalMemo& normals) const {
+  if (nearest.entry == nullptr) return false;
+  const Transform& worldFromObject = nearest.hit.object->worldFromObject;
+  // float_error.hpp's bounds, four rows at a time with AVX, two without
+  // (render/float_error_rows.hpp: the same bits). Spawned rays go back into object space:
+  // their offset must clear that rounding too (objectRoundTripError).
+  interaction.point = worldPointWithError(worldFromObject.matrix(), worldFromObject.inverse(), nearest.hit.hit.point,
+                                          nearest.hit.hit.pointError, interaction.pointError);
+  finishNormals(nearest, interaction, normals);
   return true;
 }
 
@@ -351,6 +386,7 @@ std::uint32_t SceneIntersector::intersectTogether(const RayPacketBoxTest& packet
   });
   takeFromSlots(all);
   NormalMemo normals;
+  if (processorHasAvx()) return finishedFourWide(nearest, interactions.data(), count, normals);
   for (int i = 0; i < count; ++i)
     if (finish(nearest[i], interactions[std::size_t(i)], normals)) found |= 1u << i;
   return found;
