@@ -60,7 +60,6 @@ struct SceneIntersector::NormalMemo {
 
 namespace {
 
-
 // A packet's object-space rays, left unset rather than built 16 at a time: only the lanes a
 // shape's test is for are set, and only they are read.
 union UnsetRays {
@@ -127,18 +126,14 @@ bool SceneIntersector::testEntry(const Entry& entry, const Ray& ray, double tMax
   return true;
 }
 
-bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& interaction,
-                              NormalMemo& normals) const {
-  if (nearest.entry == nullptr) return false;
+// finish's work after the world point (interaction.point and pointError): the rest of the hit.
+template <typename Nearest, typename Memo>
+__attribute__((always_inline)) inline void finishNormals(const Nearest& nearest, SurfaceInteraction& interaction,
+                                                         Memo& normals) {
   const ShapeHit& hit = nearest.hit.hit;
   const SceneObject& object = *nearest.hit.object;
   const Transform& worldFromObject = object.worldFromObject;
   interaction.t = hit.t;
-  // float_error.hpp's bounds, four rows at a time with AVX, two without
-  // (render/float_error_rows.hpp: the same bits). Spawned rays go back into object space:
-  // their offset must clear that rounding too (objectRoundTripError).
-  interaction.point = worldPointWithError(worldFromObject.matrix(), worldFromObject.inverse(), hit.point,
-                                          hit.pointError, interaction.pointError);
   const double orientation = nearest.hit.flipped ? -1.0 : 1.0;
   interaction.normal = orientation * normals.worldNormalOf(worldFromObject, hit.normal);
   // Every shape but a smooth mesh gives the same vector twice: transformed once (bit for bit
@@ -148,6 +143,46 @@ bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& intera
           ? interaction.normal
           : orientation * glm::normalize(worldFromObject.applyToNormal(hit.geometricNormal));
   interaction.object = &object;
+}
+
+// finish, for a function compiled for AVX: the world point's four-row arithmetic inlined
+// (worldPointWithErrorFourRowsInline) instead of called once per hit, with its stack realigned
+// for AVX. The same operations, so the same bits.
+template <typename Nearest, typename Memo>
+__attribute__((target("avx"), always_inline)) inline bool finishFourWide(const Nearest& nearest,
+                                                                        SurfaceInteraction& interaction,
+                                                                        Memo& normals) {
+  if (nearest.entry == nullptr) return false;
+  const Transform& worldFromObject = nearest.hit.object->worldFromObject;
+  interaction.point = worldPointWithErrorFourRowsInline(worldFromObject.matrix(), worldFromObject.inverse(),
+                                                        nearest.hit.hit.point, nearest.hit.hit.pointError,
+                                                        interaction.pointError);
+  finishNormals(nearest, interaction, normals);
+  return true;
+}
+
+// finishFourWide for each of a packet's lanes below count, the lanes with a hit as bits:
+// compiled for AVX (the target attribute enables AVX for this function alone, not FMA, so
+// nothing is contracted: the same operations, the same bits). Only where the processor has AVX.
+template <typename Nearest, typename Memo>
+__attribute__((target("avx"))) std::uint32_t finishedFourWide(const Nearest* nearest, SurfaceInteraction* interactions,
+                                                              int count, Memo& normals) {
+  std::uint32_t found = 0;
+  for (int i = 0; i < count; ++i)
+    if (finishFourWide(nearest[i], interactions[i], normals)) found |= 1u << i;
+  return found;
+}
+
+bool SceneIntersector::finish(const Nearest& nearest, SurfaceInteraction& interaction,
+                              NormalMemo& normals) const {
+  if (nearest.entry == nullptr) return false;
+  const Transform& worldFromObject = nearest.hit.object->worldFromObject;
+  // float_error.hpp's bounds, four rows at a time with AVX, two without
+  // (render/float_error_rows.hpp: the same bits). Spawned rays go back into object space:
+  // their offset must clear that rounding too (objectRoundTripError).
+  interaction.point = worldPointWithError(worldFromObject.matrix(), worldFromObject.inverse(), nearest.hit.hit.point,
+                                          nearest.hit.hit.pointError, interaction.pointError);
+  finishNormals(nearest, interaction, normals);
   return true;
 }
 
@@ -215,23 +250,45 @@ std::uint32_t SceneIntersector::lanesIntoObjectSpace(const Entry& entry, const R
 
 std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
                                                 std::span<SurfaceInteraction> interactions) const {
-  return intersectPacketBy(rays, interactions, false,
-                           [&](const RayPacketBoxTest& packet, double* limits, std::uint32_t all, auto&& test) {
-                             bvh_.traversePacket(packet, limits, all, test);
-                           });
+  const int count = int(rays.size());
+  std::uint32_t found = 0;
+  if (count == 0) return 0;
+  const RayPacketBoxTest packet(rays.data(), count);
+  if (count < 2 || !packet.sameSigns()) {
+    for (int i = 0; i < count; ++i)
+      if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
+    return found;
+  }
+  return intersectTogether(
+      packet, WorldRayLanes(rays.data(), count), interactions, [&](int i) -> const Ray& { return rays[std::size_t(i)]; },
+      [&](double* limits, std::uint32_t all, auto&& test) { bvh_.traversePacket(packet, limits, all, test); });
 }
 
-std::uint32_t SceneIntersector::intersectPacket(std::span<const Ray> rays,
-                                                std::span<SurfaceInteraction> interactions,
-                                                const CameraCandidates& candidates) const {
-  if (!candidates.usable) return intersectPacket(rays, interactions);
-  if (candidates.count == 0) return 0;
-  return intersectPacketBy(rays, interactions, true,
-                           [&](const RayPacketBoxTest&, double*, std::uint32_t all, auto&& test) {
-                             // Each object's own box is tested for every lane (boxMet false).
-                             for (int k = 0; k < candidates.count; ++k)
-                               test(candidates.entries[k], all, false, &candidates.eyeImages[k]);
-                           });
+std::uint32_t SceneIntersector::intersectCameraPacket(const LaneVectors& eye, const LaneVectors& directions,
+                                                      int count, std::span<SurfaceInteraction> interactions,
+                                                      const CameraCandidates* candidates) const {
+  if (count == 0) return 0;
+  const bool listed = candidates != nullptr && candidates->usable;
+  if (listed && candidates->count == 0) return 0;
+  const auto rayOf = [&](int i) { return Ray{eye[i], directions[i]}; };
+  const std::uint32_t all = count == 32 ? ~0u : (1u << count) - 1u;
+  const RayPacketBoxTest packet(eye, directions, count, all);
+  std::uint32_t found = 0;
+  if (count < 2 || !packet.sameSigns()) {
+    for (int i = 0; i < count; ++i)
+      if (intersect(rayOf(i), infinity, interactions[std::size_t(i)])) found |= 1u << i;
+    return found;
+  }
+  const WorldRayLanes lanes(eye[0], directions, count);
+  if (!listed) {
+    return intersectTogether(packet, lanes, interactions, rayOf, [&](double* limits, std::uint32_t rays, auto&& test) {
+      bvh_.traversePacket(packet, limits, rays, test);
+    });
+  }
+  return intersectTogether(packet, lanes, interactions, rayOf, [&](double*, std::uint32_t rays, auto&& test) {
+    // Each object's own box is tested for every lane (boxMet false).
+    for (int k = 0; k < candidates->count; ++k) test(candidates->entries[k], rays, false, &candidates->eyeImages[k]);
+  });
 }
 
 void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCandidates& candidates) const {
@@ -261,21 +318,12 @@ void SceneIntersector::cameraCandidates(const RayRegionBoxTest& region, CameraCa
   candidates.usable = true;
 }
 
-template <typename Walk>
-std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
-                                                  std::span<SurfaceInteraction> interactions, bool cameraRays,
+template <typename RayOf, typename Walk>
+std::uint32_t SceneIntersector::intersectTogether(const RayPacketBoxTest& packet, const WorldRayLanes& lanes,
+                                                  std::span<SurfaceInteraction> interactions, RayOf&& rayOf,
                                                   Walk&& walk) const {
-  const int count = int(rays.size());
+  const int count = packet.count();
   std::uint32_t found = 0;
-  if (count == 0) return 0;
-  const RayPacketBoxTest packet(rays.data(), count);
-  if (count < 2 || !packet.sameSigns()) {
-    for (int i = 0; i < count; ++i)
-      if (intersect(rays[i], infinity, interactions[i])) found |= 1u << i;
-    return found;
-  }
-  const WorldRayLanes lanes = cameraRays ? WorldRayLanes(rays.data(), count, WorldRayLanes::SharedExactOrigin{})
-                                         : WorldRayLanes(rays.data(), count);
   Nearest nearest[packetCapacity];
   double limits[packetCapacity];
   for (int i = 0; i < packetCapacity; ++i) limits[i] = infinity;
@@ -291,23 +339,23 @@ std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
   // Copying right after the shape's test read the hit back while its stores were in flight,
   // which stalled (a fifth of a packet's walk).
   std::uint32_t inSlot = 0;
-  const auto takeFromSlots = [&](std::uint32_t lanes) {
-    for (std::uint32_t left = lanes & inSlot; left != 0; left &= left - 1) {
+  const auto takeFromSlots = [&](std::uint32_t which) {
+    for (std::uint32_t left = which & inSlot; left != 0; left &= left - 1) {
       const int i = std::countr_zero(left);
       nearest[i].hit.hit = shapeHits[i];
     }
-    inSlot &= ~lanes;
+    inSlot &= ~which;
   };
   // eyeImage: from a candidate list, the shared origin's image in the object's space.
-  walk(packet, limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet,
-                                const Transform::OriginImage* eyeImage = nullptr) {
+  walk(limits, all, [&](std::uint32_t index, std::uint32_t met, bool boxMet,
+                        const Transform::OriginImage* eyeImage = nullptr) {
     const Entry& entry = entries_[index];
     if (entry.csg >= 0) {
       for (std::uint32_t left = met; left != 0; left &= left - 1) {
         const int i = std::countr_zero(left);
         // As intersect's test, ray by ray.
         if (!boxMet && !packet.lane(i).meets(entry.worldBounds, 0.0, limits[i])) continue;
-        if (testEntry(entry, rays[std::size_t(i)], limits[i], nearest[i])) {
+        if (testEntry(entry, rayOf(i), limits[i], nearest[i])) {
           limits[i] = nearest[i].t;
           inSlot &= ~(1u << i);  // the Boolean's hit is the nearest now
         }
@@ -338,6 +386,7 @@ std::uint32_t SceneIntersector::intersectPacketBy(std::span<const Ray> rays,
   });
   takeFromSlots(all);
   NormalMemo normals;
+  if (processorHasAvx()) return finishedFourWide(nearest, interactions.data(), count, normals);
   for (int i = 0; i < count; ++i)
     if (finish(nearest[i], interactions[std::size_t(i)], normals)) found |= 1u << i;
   return found;
