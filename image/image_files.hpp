@@ -4,6 +4,8 @@
 // image_files_oiio_loader.cpp; the list is image_file_formats.hpp). image_io.cpp converts
 // between these and Image / Image8.
 
+#include "platform/large_buffer.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -15,13 +17,18 @@ enum class SampleType { uint8, uint16, float32 };
 // Interleaved channels (grey; grey + alpha; RGB; RGB + alpha), row 0 at the top. Exactly one
 // of the vectors holds width * height * channels samples, the one `type` names.
 struct Raster {
+  // A file's samples are filled once, often a frame's worth at a time: in huge pages where
+  // they are large enough (platform/large_buffer.hpp).
+  template <typename T>
+  using Samples = std::vector<T, platform::LargeBufferAllocator<T>>;
+
   int width = 0;
   int height = 0;
   int channels = 0;
   SampleType type = SampleType::uint8;
-  std::vector<std::uint8_t> u8;
-  std::vector<std::uint16_t> u16;
-  std::vector<float> f32;
+  Samples<std::uint8_t> u8;
+  Samples<std::uint16_t> u16;
+  Samples<float> f32;
 
   std::size_t sampleCount() const {
     return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *

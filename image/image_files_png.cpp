@@ -241,7 +241,7 @@ Raster read(const fs::path& path) {
     throw std::runtime_error("unexpected PNG row size");
   }
 
-  std::vector<png_byte> bytes(expectedRowBytes * header.height);
+  Raster::Samples<png_byte> bytes(expectedRowBytes * header.height);
   std::vector<png_bytep> rows(header.height);
   for (size_t y = 0; y < rows.size(); ++y) rows[y] = bytes.data() + y * expectedRowBytes;
   if (!readRows(&reader, rows.data())) throw std::runtime_error(reader.state.message);

@@ -236,7 +236,7 @@ void writeImage8(const fs::path& path, const Image8& image) {
     for (std::uint8_t v : image.values) raster.f32.push_back(static_cast<float>(v / 255.0));
   } else {
     raster.type = SampleType::uint8;
-    raster.u8 = image.values;
+    raster.u8.assign(image.values.begin(), image.values.end());
   }
   writeRaster(path, format, raster);
 }

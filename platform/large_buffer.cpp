@@ -7,7 +7,7 @@
 namespace hillray::platform {
 namespace {
 
-constexpr std::size_t hugePage = largeBufferThreshold;
+constexpr std::size_t hugePage = hugePageBytes;
 
 std::size_t mappedLength(std::size_t bytes) { return (bytes + hugePage - 1) / hugePage * hugePage; }
 

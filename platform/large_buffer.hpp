@@ -1,18 +1,26 @@
 #pragma once
-// Memory for buffers of megabytes that are filled once and dropped whole: a frame's pixels
-// (image/image.hpp). From 2 MiB on, the buffer is a mapping of its own, aligned to 2 MiB and
-// offered to the kernel for transparent huge pages (madvise MADV_HUGEPAGE), so that filling it
-// takes one page fault per 2 MiB instead of one per 4 KiB. A 640x480 frame of double colours
-// (7.4 MB) took 1800 faults and about 7 ms of CPU time to fill that way, against about 1 ms in
-// huge pages. Where the kernel gives none (THP off, memory fragmented) the mapping is ordinary
-// pages: the same memory, only slower to fill. Smaller buffers come from operator new.
+// Memory for buffers that are filled once and dropped whole: a frame's pixels
+// (image/image.hpp), an image file's samples (image/image_files.hpp). From half a megabyte on,
+// the buffer is a mapping of its own, aligned to 2 MiB and offered to the kernel for
+// transparent huge pages (madvise MADV_HUGEPAGE), so that filling it takes one page fault per
+// 2 MiB instead of one per 4 KiB. On the project's machine (a virtual machine) the first touch
+// of a small page costs about 10 us; a huge page, the kernel's clearing of 2 MiB included,
+// about 0.2-0.3 ms, as much as 20-30 small pages. A 640x480 frame of double colours (7.4 MB)
+// took 1800 faults and about 7 ms of CPU time to fill in small pages, against about 1 ms in
+// huge pages; the 8-bit samples of the same frame (0.9 MB, 225 small pages) 2.2-3.4 ms against
+// 0.15-0.3 ms. The threshold is a quarter of a huge page: a buffer there holds at most four
+// times its size in memory (a mapping is whole huge pages), and is well past the 20-30 small
+// pages where a huge page costs less. Where the kernel gives none (THP off, memory
+// fragmented) the mapping is ordinary pages: the same memory, only slower to fill. Smaller
+// buffers come from operator new.
 
 #include <cstddef>
 #include <new>
 
 namespace hillray::platform {
 
-inline constexpr std::size_t largeBufferThreshold = std::size_t(2) << 20;  // one huge page
+inline constexpr std::size_t hugePageBytes = std::size_t(2) << 20;  // x86-64's transparent huge page
+inline constexpr std::size_t largeBufferThreshold = hugePageBytes / 4;
 
 // `bytes` of memory, aligned for any type; throws std::bad_alloc.
 void* allocateLargeBuffer(std::size_t bytes);
