@@ -100,8 +100,10 @@ Tile renderRegion(const RenderOptions& options) {
   return resolveRegion(*options.region, options.size.width, options.size.height);
 }
 
-RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& names,
-                              const RenderOptions& options, const Tile& region) {
+namespace {
+
+// renderIdentity without the files' fingerprints.
+RenderIdentity identityBesidesFiles(const NamedValues& names, const RenderOptions& options, const Tile& region) {
   RenderIdentity identity;
   identity.scene = absoluteText(options.input.scene);
   identity.options = optionsText(options, region);
@@ -110,6 +112,14 @@ RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& n
   identity.width = options.size.width;
   identity.height = options.size.height;
   identity.alpha = options.alpha;
+  return identity;
+}
+
+}  // namespace
+
+RenderIdentity renderIdentity(const Evaluation& evaluation, const NamedValues& names,
+                              const RenderOptions& options, const Tile& region) {
+  RenderIdentity identity = identityBesidesFiles(names, options, region);
   for (const fs::path& file : evaluation.filesRead) identity.files.push_back(fingerprint(file));
   return identity;
 }
@@ -267,7 +277,18 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
   TileRenderer renderer(evaluation.scene, renderSettingsFor(options));
   const std::vector<int> wanted = tilesMeeting(renderer.tiles(), region);
 
-  RenderState state = continuedState(evaluation, names, options, region, static_cast<int>(wanted.size()));
+  // The files' fingerprints read every byte of every file the scene read (a twentieth of the
+  // CPU time of a scene of a 37 MB mesh): made now only with --continue, to compare with the
+  // stored state's. Otherwise only a state file needs them, and they are made when one is
+  // written, of files whose stamps show them unchanged since now.
+  RenderState state;
+  std::vector<FileStamp> stamps;
+  if (options.continueRender) {
+    state = continuedState(evaluation, names, options, region, static_cast<int>(wanted.size()));
+  } else {
+    state.identity = identityBesidesFiles(names, options, region);
+    for (const fs::path& file : evaluation.filesRead) stamps.push_back(fileStamp(file));
+  }
   const std::vector<int> remaining = tilesLeft(wanted, state.tiles);
   const int total = static_cast<int>(wanted.size());
   const int doneAtStart = total - static_cast<int>(remaining.size());
@@ -343,7 +364,10 @@ int renderInTiles(const Evaluation& evaluation, const NamedValues& names, const 
     if (!complete && quantising) {
       state.image = stateImage(quantising->frame(), region, renderer, state.tiles, options.alpha);
     }
-    if (!complete) writeRenderState(statePath, state);
+    if (!complete) {
+      if (!options.continueRender) state.identity.files = fingerprintsIfUnchanged(stamps);
+      writeRenderState(statePath, state);
+    }
     if (quantising) writeImage(options.output, quantising->frame(), writeOptions);
     else writeImage(options.output, image, writeOptions);
   } catch (...) {

@@ -3,9 +3,13 @@
 #include "platform/atomic_file.hpp"
 #include "render/renderer.hpp"
 
+#include <sys/stat.h>
+
 #include <bit>
+#include <cerrno>
 #include <cinttypes>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -167,6 +171,37 @@ FileFingerprint fingerprint(const fs::path& file) {
   std::error_code error;
   const fs::path absolute = fs::absolute(file, error);
   return FileFingerprint{(error ? file : absolute).lexically_normal().string(), size, hash};
+}
+
+FileStamp fileStamp(const fs::path& file) {
+  struct stat status {};
+  if (::stat(file.c_str(), &status) != 0) {
+    throw std::runtime_error("cannot look at '" + file.string() + "': " + std::strerror(errno));
+  }
+  FileStamp stamp;
+  stamp.path = file;
+  stamp.device = static_cast<std::uint64_t>(status.st_dev);
+  stamp.inode = static_cast<std::uint64_t>(status.st_ino);
+  stamp.size = static_cast<std::uint64_t>(status.st_size);
+  stamp.modifiedSeconds = status.st_mtim.tv_sec;
+  stamp.modifiedNanoseconds = status.st_mtim.tv_nsec;
+  stamp.changedSeconds = status.st_ctim.tv_sec;
+  stamp.changedNanoseconds = status.st_ctim.tv_nsec;
+  return stamp;
+}
+
+std::vector<FileFingerprint> fingerprintsIfUnchanged(const std::vector<FileStamp>& stamps) {
+  std::vector<FileFingerprint> fingerprints;
+  for (const FileStamp& stamp : stamps) {
+    const auto changed = [&] {
+      return std::runtime_error("'" + stamp.path.string() +
+                                "' changed while the image was rendered: its state cannot be kept");
+    };
+    if (fileStamp(stamp.path) != stamp) throw changed();
+    fingerprints.push_back(fingerprint(stamp.path));
+    if (fileStamp(stamp.path) != stamp) throw changed();
+  }
+  return fingerprints;
 }
 
 void writeRenderState(const fs::path& path, const RenderState& state) {

@@ -66,6 +66,27 @@ std::uint64_t contentHash(std::string_view bytes);
 // The file's size and hash; throws std::runtime_error if it cannot be read.
 FileFingerprint fingerprint(const std::filesystem::path& file);
 
+// What a file looks like from outside, from its inode (stat): which file it is, its size, and
+// the times of its last change of contents and of inode (the second cannot be set back by
+// hand). A render without --continue takes its files' stamps when it starts and makes their
+// fingerprints (a pass over every byte) only if it writes a state file.
+struct FileStamp {
+  std::filesystem::path path;
+  std::uint64_t device = 0, inode = 0, size = 0;
+  std::int64_t modifiedSeconds = 0, modifiedNanoseconds = 0;
+  std::int64_t changedSeconds = 0, changedNanoseconds = 0;
+
+  bool operator==(const FileStamp&) const = default;
+};
+
+// Throws std::runtime_error if the file cannot be looked at.
+FileStamp fileStamp(const std::filesystem::path& file);
+
+// The fingerprints of the stamped files, in order, as `fingerprint` makes them. Throws
+// std::runtime_error naming the first file whose stamp is no longer what it was (before or
+// after its bytes are read): its fingerprint would not be that of what the render read.
+std::vector<FileFingerprint> fingerprintsIfUnchanged(const std::vector<FileStamp>& stamps);
+
 // Writes `state` atomically (platform/atomic_file.hpp); the tiles are those of frameTiles for
 // the identity's size. Throws std::runtime_error if it cannot.
 void writeRenderState(const std::filesystem::path& path, const RenderState& state);
