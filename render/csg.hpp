@@ -78,6 +78,12 @@ Bounds3 conservativeWorldBounds(const Transform& worldFromObject, const Bounds3&
 
 // The boundary point of a Boolean a ray meets.
 struct CsgHit {
+  CsgHit() = default;
+  // Spelled out for emplace_back (clang 14, the sanitizer build's compiler, has no
+  // parenthesised initialisation of aggregates).
+  CsgHit(const ShapeHit& hit_, const SceneObject* object_, bool flipped_)
+      : hit(hit_), object(object_), flipped(flipped_) {}
+
   ShapeHit hit;                        // in the object space of `object`
   const SceneObject* object = nullptr;  // the leaf operand whose surface it is
   bool flipped = false;                // the Boolean's outward normal is -hit.normal
