@@ -486,8 +486,10 @@ __attribute__((target("avx"))) void vectorXYOfLanesFour(const PointLanes& points
 // GCC 12's AVX-512 intrinsics pass an undefined register as the unused pass-through operand
 // of their masked built-ins and then warn that it may be used uninitialized, a false report:
 // silenced for this section.
+#if defined(__GNUC__) && !defined(__clang__)  // a GCC warning; clang has no such group
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 //
 // A packet's sixteen hits are rows of four; an octave's eight lanes are two rows, each of
 // which often lies in one lattice cell at the low octaves (HalvesEight), the other eights
@@ -685,7 +687,9 @@ __attribute__((target("avx512f"))) void vectorXYOfLanesEight(const PointLanes& p
   }
 }
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 // Without AVX: the points made and taken two at a time.
 void pointsOfLanes(const PointLanes& points, bool scaled, double frequency, Point3* out) {

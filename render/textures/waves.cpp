@@ -98,8 +98,10 @@ __attribute__((target("avx"))) void colourMapIndicesFour(const double* values, s
 // GCC 12's AVX-512 intrinsics pass an undefined register as the unused pass-through operand
 // of their masked built-ins and then warn that it may be used uninitialized, a false report:
 // silenced for this section.
+#if defined(__GNUC__) && !defined(__clang__)  // a GCC warning; clang has no such group
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 constexpr double exactFoldBound = 0x1p52;  // |value| below it: the fold in the lanes
 
@@ -151,7 +153,9 @@ __attribute__((target("avx512f"))) void colourMapIndicesEight(const double* valu
   }
 }
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 }  // namespace
 
