@@ -20,7 +20,7 @@ template <class T>
 void reserveInHugePages(std::vector<T>& v, std::size_t n) {
   v.reserve(n);
   if (n == 0) return;
-  constexpr std::uintptr_t hugePage = platform::largeBufferThreshold;
+  constexpr std::uintptr_t hugePage = platform::hugePageBytes;
   const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
   const std::uintptr_t first = (begin + hugePage - 1) / hugePage * hugePage;
   const std::uintptr_t last = (begin + n * sizeof(T)) / hugePage * hugePage;
