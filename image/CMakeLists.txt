@@ -3,6 +3,12 @@
 # the renderer writes into an Image, so render/ depends on image/, never the other way.
 # PNG files go through libpng directly (image_files_png.cpp), not OpenImageIO: see below.
 find_package(PNG REQUIRED)
+# PNG files are compressed with libdeflate (Debian's libdeflate-dev), linked in from its static
+# archive: its memory allocator is a setting of the whole library, which image_files_png.cpp
+# sets for its own copy (a shared copy would be OpenImageIO's libtiff's too), and the binary
+# has one shared object less to load.
+find_library(HILLRAY_LIBDEFLATE NAMES libdeflate.a REQUIRED)
+find_path(HILLRAY_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
 
 add_library(hillray_image STATIC
   image.cpp
@@ -19,7 +25,8 @@ add_library(hillray_image STATIC
   error_map.cpp
 )
 target_include_directories(hillray_image PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_link_libraries(hillray_image PUBLIC glm::glm hillray_platform PRIVATE PNG::PNG)
+target_include_directories(hillray_image PRIVATE ${HILLRAY_LIBDEFLATE_INCLUDE})
+target_link_libraries(hillray_image PUBLIC glm::glm hillray_platform PRIVATE PNG::PNG ${HILLRAY_LIBDEFLATE})
 
 # OpenImageIO binds ~260 shared libraries at load time (0.3 s per process), so hillray_image
 # does not link it: this module holds every OpenImageIO call and image_files_oiio_loader.cpp

@@ -1,9 +1,13 @@
 #include "image/image_files_png.hpp"
 
+#include <libdeflate.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstddef>
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -39,6 +43,143 @@ constexpr unsigned long long kMaxPixels = 1ull << 28;
 // is at most this many times the file's size.
 constexpr unsigned long long kDeflateMaxRatio = 1032;
 
+// The PNG signature, the first eight bytes of every PNG file.
+constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+// A chunk's data is at most 2^31 - 1 bytes.
+constexpr std::size_t kMaxChunkBytes = 0x7fffffff;
+constexpr std::uint8_t kFilterSub = 1;
+// libdeflate's level 2 (its fastest hash-chain matching): on the examples' images at
+// 640x480, as fast as zlib's level 1 or faster and its files 5-25 % smaller
+// (docs/performance.md, "What every render pays besides its trace, a second round").
+constexpr int kCompressionLevel = 2;
+
+void putBigEndian32(std::uint8_t* to, std::uint32_t value) {
+  to[0] = static_cast<std::uint8_t>(value >> 24);
+  to[1] = static_cast<std::uint8_t>(value >> 16);
+  to[2] = static_cast<std::uint8_t>(value >> 8);
+  to[3] = static_cast<std::uint8_t>(value);
+}
+
+// length, type, data, then the CRC-32 of type and data. A short write shows in ferror.
+void writeChunk(std::FILE* out, const char (&type)[5], const std::uint8_t* data, std::size_t bytes) {
+  std::uint8_t head[8];
+  putBigEndian32(head, static_cast<std::uint32_t>(bytes));
+  std::memcpy(head + 4, type, 4);
+  std::uint32_t crc = libdeflate_crc32(0, head + 4, 4);
+  if (bytes > 0) crc = libdeflate_crc32(crc, data, bytes);
+  std::uint8_t tail[4];
+  putBigEndian32(tail, crc);
+  std::fwrite(head, 1, sizeof head, out);
+  if (bytes > 0) std::fwrite(data, 1, bytes, out);
+  std::fwrite(tail, 1, sizeof tail, out);
+}
+
+// The image data before compression and the compressed stream after it, in one buffer filled
+// once and dropped whole: in huge pages where it is large enough (platform/large_buffer.hpp),
+// so a 640x480 frame's data and stream take one page fault, not the 225 small pages of its
+// data and one for every 4 KiB its stream reaches. Not zeroed first: every byte of the data
+// is written, and the stream's part is only written.
+struct ImageData {
+  struct Release {
+    std::size_t bytes;
+    void operator()(std::uint8_t* p) const noexcept { platform::releaseLargeBuffer(p, bytes); }
+  };
+  ImageData(std::size_t dataBytes, std::size_t streamBytes)
+      : size(dataBytes),
+        streamCapacity(streamBytes),
+        bytes(static_cast<std::uint8_t*>(platform::allocateLargeBuffer(dataBytes + streamBytes)),
+              Release{dataBytes + streamBytes}) {}
+  std::uint8_t* stream() const { return bytes.get() + size; }
+  std::size_t size;
+  std::size_t streamCapacity;
+  std::unique_ptr<std::uint8_t[], Release> bytes;
+};
+
+// The image data's size before compression: each row its filter byte and its samples.
+std::size_t imageDataBytes(const Raster& raster) {
+  const std::size_t sampleBytes = raster.type == SampleType::uint16 ? 2 : 1;
+  return static_cast<std::size_t>(raster.height) *
+         (1 + static_cast<std::size_t>(raster.width) * raster.channels * sampleBytes);
+}
+
+// The image data before compression: each row its filter byte, then its bytes with the Sub
+// filter (each byte less the same byte of the pixel to its left, modulo 256; the first
+// pixel's as they are), 16-bit samples big-endian. Sub suits rendered images, whose
+// neighbours along a row are alike, and costs one pass (libpng's default, every filter tried
+// on every row, cost more than the compression saved: docs/performance.md, issue 4).
+void filterRows(const Raster& raster, std::uint8_t* to) {
+  const std::size_t channels = static_cast<std::size_t>(raster.channels);
+  const std::size_t rowSamples = static_cast<std::size_t>(raster.width) * channels;
+  for (std::size_t y = 0; y < static_cast<std::size_t>(raster.height); ++y) {
+    *to++ = kFilterSub;
+    if (raster.type == SampleType::uint16) {
+      const std::uint16_t* from = raster.u16.data() + y * rowSamples;
+      for (std::size_t i = 0; i < rowSamples; ++i) {
+        const unsigned left = i < channels ? 0u : from[i - channels];
+        // The high bytes' difference, then the low bytes': modulo 256 that is the samples'
+        // difference, whatever the borrow.
+        *to++ = static_cast<std::uint8_t>((from[i] >> 8) - (left >> 8));
+        *to++ = static_cast<std::uint8_t>(from[i] - left);
+      }
+    } else {
+      const std::uint8_t* from = raster.u8.data() + y * rowSamples;
+      for (std::size_t i = 0; i < channels; ++i) to[i] = from[i];
+      for (std::size_t i = channels; i < rowSamples; ++i) {
+        to[i] = static_cast<std::uint8_t>(from[i] - from[i - channels]);
+      }
+      to += rowSamples;
+    }
+  }
+}
+
+// libdeflate's memory: its compressor at level 2 is 0.65 MiB, most of it hash tables reached
+// all over as the data is matched, so from malloc it took a fault for nearly every 4 KiB page
+// (about 110 on a noisy 640x480 image); a mapping in huge pages takes one. Each block carries
+// its size in front of it, for the free.
+constexpr std::size_t kBlockHeader = alignof(std::max_align_t);
+void* deflateMemory(std::size_t bytes) {
+  try {
+    auto* block = static_cast<std::uint8_t*>(platform::allocateLargeBuffer(kBlockHeader + bytes));
+    std::memcpy(block, &bytes, sizeof bytes);
+    return block + kBlockHeader;
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void freeDeflateMemory(void* memory) {
+  if (memory == nullptr) return;
+  auto* block = static_cast<std::uint8_t*>(memory) - kBlockHeader;
+  std::size_t bytes;
+  std::memcpy(&bytes, block, sizeof bytes);
+  platform::releaseLargeBuffer(block, kBlockHeader + bytes);
+}
+
+struct CompressorFree {
+  void operator()(libdeflate_compressor* c) const noexcept { libdeflate_free_compressor(c); }
+};
+using Compressor = std::unique_ptr<libdeflate_compressor, CompressorFree>;
+
+Compressor newCompressor() {
+  // The allocator is libdeflate's own setting for the whole process; this binary's copy of
+  // libdeflate is linked in (image/CMakeLists.txt), so no other library shares it.
+  static const bool allocatorSet = [] {
+    libdeflate_set_memory_allocator(deflateMemory, freeDeflateMemory);
+    return true;
+  }();
+  (void)allocatorSet;
+  Compressor compressor(libdeflate_alloc_compressor(kCompressionLevel));
+  if (!compressor) throw std::bad_alloc();
+  return compressor;
+}
+
+// Compresses the data into its stream, one zlib stream (PNG's compression method 0), and
+// returns the stream's length.
+std::size_t compress(libdeflate_compressor* compressor, const ImageData& data) {
+  const std::size_t length = libdeflate_zlib_compress(compressor, data.bytes.get(), data.size,
+                                                      data.stream(), data.streamCapacity);
+  if (length == 0) throw std::runtime_error("the image data did not fit its compression bound");
+  return length;
+}
 
 struct FileCloser {
   void operator()(std::FILE* file) const { std::fclose(file); }
@@ -47,45 +188,6 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 
 std::string systemError(const std::string& what, const fs::path& path, int error) {
   return what + " '" + path.string() + "': " + std::strerror(error);
-}
-
-// C frame.
-bool writeRows(std::FILE* file, int width, int height, int bitDepth, int colorType,
-               png_bytepp rows, ErrorState* state) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state, onError, onWarning);
-  if (!png) {
-    std::snprintf(state->message, sizeof state->message, "libpng cannot start a write");
-    return false;
-  }
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    std::snprintf(state->message, sizeof state->message, "libpng cannot start a write");
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
-               bitDepth, colorType, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_set_gAMA_fixed(png, info, PNG_GAMMA_LINEAR);  // 100000: gamma 1.0, as POV-Ray writes
-  // libpng's default (zlib level 6, every filter tried on every row) spent about a quarter of
-  // a 640x480 textured render's CPU time (examples/wood_and_marble.sdl, perf); the Sub filter
-  // with level 3 took the whole process's CPU time down by 18 % there, its files 7 % smaller
-  // on noise textures and 19 % larger on flat shading (examples/showcase.sdl), where they are
-  // small anyway. Level 1 (zlib's fastest matching) then takes 13 ms instead of 23 ms on
-  // that render's image for files 4 % larger (9 % on examples/showcase.sdl, 14 % on the
-  // held-out Whitted scene at 1280x960). The pixels are the same either way.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_compression_level(png, 1);
-  png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
 }
 
 int colorTypeFor(int channels) {
@@ -171,31 +273,35 @@ void write(const fs::path& path, const Raster& raster) {
   }
   if (raster.width <= 0 || raster.height <= 0) throw std::runtime_error("empty image");
   const bool sixteen = raster.type == SampleType::uint16;
-  const size_t rowSamples = static_cast<size_t>(raster.width) * raster.channels;
-  const size_t rowBytes = rowSamples * (sixteen ? 2 : 1);
-
-  // 16-bit samples are big-endian in the file.
-  std::vector<png_byte> bytes;
-  if (sixteen) {
-    bytes.resize(raster.sampleCount() * 2);
-    for (size_t i = 0; i < raster.u16.size(); ++i) {
-      bytes[2 * i] = static_cast<png_byte>(raster.u16[i] >> 8);
-      bytes[2 * i + 1] = static_cast<png_byte>(raster.u16[i] & 0xff);
-    }
-  }
-  // png_write_image only reads the rows.
-  png_bytep first = sixteen ? bytes.data() : const_cast<png_bytep>(raster.u8.data());
-  std::vector<png_bytep> rows(static_cast<size_t>(raster.height));
-  for (size_t y = 0; y < rows.size(); ++y) rows[y] = first + y * rowBytes;
+  const Compressor compressor = newCompressor();
+  const std::size_t dataBytes = imageDataBytes(raster);
+  const ImageData data(dataBytes, libdeflate_zlib_compress_bound(compressor.get(), dataBytes));
+  filterRows(raster, data.bytes.get());
+  const std::size_t streamBytes = compress(compressor.get(), data);
 
   File file(std::fopen(path.c_str(), "wb"));
   if (!file) throw std::runtime_error(systemError("cannot create", path, errno));
-  ErrorState state;
-  if (!writeRows(file.get(), raster.width, raster.height, sixteen ? 16 : 8, colorType,
-                 rows.data(), &state)) {
-    throw std::runtime_error(state.message);
+  std::FILE* out = file.get();
+  std::fwrite(kSignature, 1, sizeof kSignature, out);
+  std::uint8_t header[13];
+  putBigEndian32(header, static_cast<std::uint32_t>(raster.width));
+  putBigEndian32(header + 4, static_cast<std::uint32_t>(raster.height));
+  header[8] = sixteen ? 16 : 8;
+  header[9] = static_cast<std::uint8_t>(colorType);
+  header[10] = 0;  // compression method: deflate
+  header[11] = 0;  // filter method: the five adaptive filters
+  header[12] = 0;  // no interlace
+  writeChunk(out, "IHDR", header, sizeof header);
+  // gAMA 1.0 (100000 in units of 1/100000): linear samples, as POV-Ray writes with
+  // File_Gamma=1.0.
+  std::uint8_t gamma[4];
+  putBigEndian32(gamma, 100000);
+  writeChunk(out, "gAMA", gamma, sizeof gamma);
+  for (std::size_t at = 0; at < streamBytes; at += kMaxChunkBytes) {
+    writeChunk(out, "IDAT", data.stream() + at, std::min(kMaxChunkBytes, streamBytes - at));
   }
-  if (std::fflush(file.get()) != 0 || std::ferror(file.get())) {
+  writeChunk(out, "IEND", nullptr, 0);
+  if (std::fflush(out) != 0 || std::ferror(out)) {
     throw std::runtime_error(systemError("cannot write", path, errno));
   }
   if (std::fclose(file.release()) != 0) {

@@ -1,6 +1,7 @@
 #pragma once
-// PNG through libpng, without OpenImageIO: every render writes a PNG and every golden test
-// reads two, and OpenImageIO costs 0.3 s of start-up per process (docs/performance.md).
+// PNG without OpenImageIO: every render writes a PNG and every golden test reads two, and
+// OpenImageIO costs 0.3 s of start-up per process (docs/performance.md). Files are read
+// through libpng and written by hand, their image data compressed by libdeflate.
 
 #include "image/image_files.hpp"
 
@@ -10,8 +11,9 @@ namespace hillray::image_files::png {
 
 // Writes 8- or 16-bit samples, 1 to 4 channels (grey, grey + alpha, RGB, RGB + alpha; alpha
 // straight, as PNG defines it), with gAMA 1.0 (linear, as POV-Ray writes with
-// File_Gamma=1.0) and no sRGB chunk. Throws std::runtime_error with libpng's or the system's
-// message, not prefixed with the file name; `path` may then be partly written.
+// File_Gamma=1.0) and no sRGB chunk; the rows with the Sub filter, in one IDAT chunk (more past 2 GiB). Throws
+// std::runtime_error with the system's message, not prefixed with the file name; `path` may
+// then be partly written.
 void write(const std::filesystem::path& path, const Raster& raster);
 
 // Whether the file starts with the PNG signature (false if it cannot be read).
