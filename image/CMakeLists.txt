@@ -5,10 +5,16 @@
 find_package(PNG REQUIRED)
 # PNG files are compressed with libdeflate (Debian's libdeflate-dev), linked in from its static
 # archive: its memory allocator is a setting of the whole library, which image_files_png.cpp
-# sets for its own copy (a shared copy would be OpenImageIO's libtiff's too), and the binary
-# has one shared object less to load.
+# sets for its own copy (a shared copy would be OpenImageIO's libtiff's too).
 find_library(HILLRAY_LIBDEFLATE NAMES libdeflate.a REQUIRED)
 find_path(HILLRAY_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
+# libpng and zlib (reading PNG files) are linked in from their static archives too: two shared
+# objects fewer for every process to map and relocate (13 page faults of an empty scene's
+# process; docs/performance.md, "What every render pays besides its trace, a second round").
+# The binary exports none of their symbols, so OpenImageIO's module, where it is loaded, binds
+# to the shared libraries as before.
+find_library(HILLRAY_LIBPNG_STATIC NAMES libpng16.a REQUIRED)
+find_library(HILLRAY_LIBZ_STATIC NAMES libz.a REQUIRED)
 
 add_library(hillray_image STATIC
   image.cpp
@@ -25,8 +31,9 @@ add_library(hillray_image STATIC
   error_map.cpp
 )
 target_include_directories(hillray_image PUBLIC ${HILLRAY_INCLUDE_ROOT})
-target_include_directories(hillray_image PRIVATE ${HILLRAY_LIBDEFLATE_INCLUDE})
-target_link_libraries(hillray_image PUBLIC glm::glm hillray_platform PRIVATE PNG::PNG ${HILLRAY_LIBDEFLATE})
+target_include_directories(hillray_image PRIVATE ${PNG_INCLUDE_DIRS} ${HILLRAY_LIBDEFLATE_INCLUDE})
+target_compile_definitions(hillray_image PRIVATE ${PNG_DEFINITIONS})
+target_link_libraries(hillray_image PUBLIC glm::glm hillray_platform PRIVATE ${HILLRAY_LIBPNG_STATIC} ${HILLRAY_LIBZ_STATIC} m ${HILLRAY_LIBDEFLATE})
 
 # OpenImageIO binds ~260 shared libraries at load time (0.3 s per process), so hillray_image
 # does not link it: this module holds every OpenImageIO call and image_files_oiio_loader.cpp

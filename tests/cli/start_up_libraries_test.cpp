@@ -35,7 +35,12 @@ TEST(StartUpLibraries, TheBinaryNeedsNoneOfTheLibrariesLoadedOnDemand) {
   const std::optional<std::vector<std::string>> needed = neededLibraries(readFile(HILLRAY_BINARY));
   ASSERT_TRUE(needed.has_value()) << HILLRAY_BINARY " is not a 64-bit ELF file with a dynamic section";
   EXPECT_TRUE(names(*needed, "libc.so")) << "the reader found no libc";
-  EXPECT_TRUE(names(*needed, "libpng16")) << "the reader found no libpng";
+  EXPECT_TRUE(names(*needed, "libm.so")) << "the reader found no libm";
+  // libpng, zlib and libdeflate are linked in from their static archives (image/CMakeLists.txt):
+  // two shared objects fewer to map and relocate at every start.
+  EXPECT_FALSE(names(*needed, "libpng16"));
+  EXPECT_FALSE(names(*needed, "libz.so"));
+  EXPECT_FALSE(names(*needed, "libdeflate"));
   for (const std::string& library : lazyLibraries) EXPECT_FALSE(names(*needed, library)) << library;
 }
 
@@ -71,7 +76,7 @@ TEST_F(StartUp, APlainRenderLoadsNoneOfThem) {
   write("scene.sdl", tinyScene);
   const CommandResult render = traced("render scene.sdl -o out.png --width 8 --height 6");
   ASSERT_EQ(render.status, 0) << render.err;
-  ASSERT_NE(render.err.find("libpng16"), std::string::npos) << "LD_DEBUG=files said nothing";
+  ASSERT_NE(render.err.find("libm.so"), std::string::npos) << "LD_DEBUG=files said nothing";
   for (const std::string& library : lazyLibraries) EXPECT_EQ(render.err.find(library), std::string::npos) << library;
   EXPECT_EQ(render.err.find("hillray_mpi"), std::string::npos);
   EXPECT_EQ(render.err.find("hillray_chafa"), std::string::npos);

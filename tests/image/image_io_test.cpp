@@ -843,7 +843,7 @@ TEST(ImageIoStartUp, HillrayRenderLoadsOpenImageIoOnlyForOtherFormats) {
   };
   const CommandResult png = render("out.png");
   ASSERT_EQ(png.status, 0) << png.err;
-  ASSERT_NE(png.err.find("libpng16"), std::string::npos) << "LD_DEBUG=files said nothing";
+  ASSERT_NE(png.err.find("libm.so"), std::string::npos) << "LD_DEBUG=files said nothing";
   EXPECT_EQ(png.err.find("libOpenImageIO"), std::string::npos) << png.err;
   EXPECT_EQ(png.err.find("hillray_oiio_images"), std::string::npos) << png.err;
   EXPECT_TRUE(fs::exists(dir.path() / "out.png"));
