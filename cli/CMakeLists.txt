@@ -12,6 +12,7 @@ add_library(hillray_cli STATIC
   view_command.cpp
   watch_command.cpp
   commands.cpp
+  command_choice.cpp
   error_reporting.cpp
   diagnostics_json.cpp
   frames.cpp

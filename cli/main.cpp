@@ -2,6 +2,7 @@
 
 #include "cli/accuracy/accuracy_command.hpp"
 #include "cli/antialiasing_options.hpp"
+#include "cli/command_choice.hpp"
 #include "cli/commands.hpp"
 #include "cli/error_reporting.hpp"
 #include "cli/exit_status.hpp"
@@ -12,11 +13,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -189,18 +192,23 @@ void addSizeOptions(CLI::App& command, hillray::cli::ImageSize& size) {
   });
 }
 
-// Parses the command line (options files expanded); nothing when the command is to run, else
-// the exit status: 0 for --help and --version, 2 for a usage error (CLI11's own codes, 105 for
-// a missing file, 106 for a missing option, 109 for an unknown one..., are all usage errors).
-std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
-  std::vector<std::string> arguments(argv + 1, argv + argc);
+// The arguments after the program's name, options files expanded; nothing after a usage error,
+// which is printed.
+std::optional<std::vector<std::string>> expandedArguments(int argc, char** argv) {
   try {
-    arguments = hillray::cli::expandOptionsFiles(arguments);
+    return hillray::cli::expandOptionsFiles(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const hillray::cli::UsageError& error) {
     hillray::cli::printError(error.what(), {});
-    return hillray::cli::exitUsageError;
+    return std::nullopt;
   }
-  std::vector<char*> pointers{argv[0]};
+}
+
+// Parses the (expanded) command line; nothing when the command is to run, else the exit
+// status: 0 for --help and --version, 2 for a usage error (CLI11's own codes, 105 for a missing
+// file, 106 for a missing option, 109 for an unknown one..., are all usage errors).
+std::optional<int> parseCommandLine(CLI::App& app, char* programName,
+                                    std::vector<std::string>& arguments) {
+  std::vector<char*> pointers{programName};
   for (std::string& argument : arguments) pointers.push_back(argument.data());
   try {
     app.parse(static_cast<int>(pointers.size()), pointers.data());
@@ -276,143 +284,183 @@ int main(int argc, char** argv) {
       "it).\n"
       "Each command's options: hillray COMMAND --help.");
 
-  RenderOptions render;
-  CLI::App* renderApp = app.add_subcommand("render", "render a scene to an image file");
-  addSceneInput(*renderApp, render.input);
-  renderApp->add_option("-o,--output", render.output,
-                        "image file (format from its name: .png, .ppm, .tif, ...; default: the "
-                        "scene's name with .png, in the current directory); with --frames, a %d "
-                        "or %04d in it is the frame number");
-  renderApp->add_option("--frames", render.frames,
-                        "A:B: render frames A to B, with `clock` from 0 at A to 1 at B (the frame "
-                        "number goes before -o's extension, or at its %d)");
-  addSizeOptions(*renderApp, render.size);
-  const AntialiasingOptionFlags renderAntialiasing =
-      addAntialiasingOptions(*renderApp, render.antialiasing);
-  renderApp->add_option("--threads", render.threads, "worker threads (0: one per core)")
-      ->check(CLI::Range(0, 1024))
-      ->capture_default_str();
-  renderApp->add_flag("--stats", render.statistics,
-                      "print render statistics (rays, intersection tests, live effects) to stderr");
-  renderApp->add_flag("--no-shadows", render.noShadows, "do not cast shadow feelers (preview)");
-  // POV-Ray's max_trace_level (maxRecursionDepth + 1) goes up to 256.
-  renderApp->add_option("--max-depth", render.maxDepth,
-                        "override the scene's maxRecursionDepth (0: no reflected or refracted rays)")
-      ->check(CLI::Range(0, 255));
-  CLI::Option* bitDepth =
-      renderApp->add_option("--bit-depth", render.bitDepth, "bits per channel of PNG, TIFF, PPM output")
-          ->check(CLI::IsMember({8, 16}))
-          ->capture_default_str();
-  renderApp->add_flag("--alpha", render.alpha,
-                      "alpha channel: 1 where a camera ray meets an object, 0 on the background");
-  addGoalOptions(*renderApp, render);
+  // For the build: the man page's generated sections (man_page.hpp), of every command.
+  const bool manSections = argc == 2 && std::string(argv[1]) == manSectionsFlag;
+  std::optional<std::vector<std::string>> arguments;
+  if (!manSections) {
+    arguments = expandedArguments(argc, argv);
+    if (!arguments) return exitUsageError;
+  }
+  // Only the command the line names is built, or every command (cli/command_choice.hpp); the
+  // man page's sections list every command.
+  const std::vector<std::string_view> built =
+      commandsToBuild(arguments ? *arguments : std::vector<std::string>());
+  const auto wanted = [&built](std::string_view command) {
+    return std::find(built.begin(), built.end(), command) != built.end();
+  };
 
-  renderApp->add_flag("--distributed", render.distributed,
-                      "share the render between the ranks of an MPI job (automatic under mpirun or srun; "
-                      "docs/cluster.md)");
-  // The terminal workflow: render's --preview, --continue, --region, --crop; watch; view
-  // (cli/terminal_options.hpp).
-  addRenderTerminalOptions(*renderApp, render);
+  RenderOptions render;
+  CLI::App* renderApp = nullptr;
+  AntialiasingOptionFlags renderAntialiasing;
+  CLI::Option* bitDepth = nullptr;
+  if (wanted("render")) {
+    renderApp = app.add_subcommand("render", "render a scene to an image file");
+    addSceneInput(*renderApp, render.input);
+    renderApp->add_option("-o,--output", render.output,
+                          "image file (format from its name: .png, .ppm, .tif, ...; default: the "
+                          "scene's name with .png, in the current directory); with --frames, a %d "
+                          "or %04d in it is the frame number");
+    renderApp->add_option("--frames", render.frames,
+                          "A:B: render frames A to B, with `clock` from 0 at A to 1 at B (the frame "
+                          "number goes before -o's extension, or at its %d)");
+    addSizeOptions(*renderApp, render.size);
+    renderAntialiasing = addAntialiasingOptions(*renderApp, render.antialiasing);
+    renderApp->add_option("--threads", render.threads, "worker threads (0: one per core)")
+        ->check(CLI::Range(0, 1024))
+        ->capture_default_str();
+    renderApp->add_flag("--stats", render.statistics,
+                        "print render statistics (rays, intersection tests, live effects) to stderr");
+    renderApp->add_flag("--no-shadows", render.noShadows, "do not cast shadow feelers (preview)");
+    // POV-Ray's max_trace_level (maxRecursionDepth + 1) goes up to 256.
+    renderApp->add_option("--max-depth", render.maxDepth,
+                          "override the scene's maxRecursionDepth (0: no reflected or refracted rays)")
+        ->check(CLI::Range(0, 255));
+    bitDepth =
+        renderApp->add_option("--bit-depth", render.bitDepth, "bits per channel of PNG, TIFF, PPM output")
+            ->check(CLI::IsMember({8, 16}))
+            ->capture_default_str();
+    renderApp->add_flag("--alpha", render.alpha,
+                        "alpha channel: 1 where a camera ray meets an object, 0 on the background");
+    addGoalOptions(*renderApp, render);
+
+    renderApp->add_flag("--distributed", render.distributed,
+                        "share the render between the ranks of an MPI job (automatic under mpirun or srun; "
+                        "docs/cluster.md)");
+    // The terminal workflow: render's --preview, --continue, --region, --crop; watch; view
+    // (cli/terminal_options.hpp).
+    addRenderTerminalOptions(*renderApp, render);
+  }
   RenderOptions watch;
-  CLI::App* watchApp = app.add_subcommand("watch", watchSummary);
-  addSceneInput(*watchApp, watch.input);
-  addSizeOptions(*watchApp, watch.size);
-  const AntialiasingOptionFlags watchAntialiasing = addAntialiasingOptions(*watchApp, watch.antialiasing);
-  addWatchOptions(*watchApp, watch);
+  CLI::App* watchApp = nullptr;
+  AntialiasingOptionFlags watchAntialiasing;
+  if (wanted("watch")) {
+    watchApp = app.add_subcommand("watch", watchSummary);
+    addSceneInput(*watchApp, watch.input);
+    addSizeOptions(*watchApp, watch.size);
+    watchAntialiasing = addAntialiasingOptions(*watchApp, watch.antialiasing);
+    addWatchOptions(*watchApp, watch);
+  }
   ViewOptions view;
-  CLI::App* viewApp = addViewCommand(app, view);
+  CLI::App* viewApp = wanted("view") ? addViewCommand(app, view) : nullptr;
 
   CheckOptions check;
-  CLI::App* checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");
-  addSceneInput(*checkApp, check.input);
-  CLI::Option* checkJson = checkApp->add_flag(
-      "--json", check.json, "print the evaluated scene graph as JSON (docs/scene-json.md)");
-  checkApp
-      ->add_option_function<std::string>(
-          "--diagnostics", [&check](const std::string& format) { check.diagnosticsJson = format == "json"; },
-          "text: errors and warnings on stderr (the default); json: as JSON on stdout "
-          "(docs/diagnostics-json.md)")
-      ->check(CLI::IsMember({"text", "json"}))
-      ->excludes(checkJson);
+  CLI::App* checkApp = nullptr;
+  if (wanted("check")) {
+    checkApp = app.add_subcommand("check", "parse and evaluate a scene, print a summary");
+    addSceneInput(*checkApp, check.input);
+    CLI::Option* checkJson = checkApp->add_flag(
+        "--json", check.json, "print the evaluated scene graph as JSON (docs/scene-json.md)");
+    checkApp
+        ->add_option_function<std::string>(
+            "--diagnostics", [&check](const std::string& format) { check.diagnosticsJson = format == "json"; },
+            "text: errors and warnings on stderr (the default); json: as JSON on stdout "
+            "(docs/diagnostics-json.md)")
+        ->check(CLI::IsMember({"text", "json"}))
+        ->excludes(checkJson);
+  }
 
   ExportOptions exportPov;
-  CLI::App* exportApp = app.add_subcommand("export-pov", "write the scene as POV-Ray 3.7 SDL");
-  addSceneInput(*exportApp, exportPov.input);
-  exportApp->add_option("-o,--output", exportPov.output, ".pov file")->required();
-  addSizeOptions(*exportApp, exportPov.size);
+  CLI::App* exportApp = nullptr;
+  if (wanted("export-pov")) {
+    exportApp = app.add_subcommand("export-pov", "write the scene as POV-Ray 3.7 SDL");
+    addSceneInput(*exportApp, exportPov.input);
+    exportApp->add_option("-o,--output", exportPov.output, ".pov file")->required();
+    addSizeOptions(*exportApp, exportPov.size);
+  }
 
   CompareOptions compare;
-  CLI::App* compareApp =
-      app.add_subcommand("compare", "render with hillray and POV-Ray, and measure the difference");
-  addSceneInput(*compareApp, compare.input);
-  addSizeOptions(*compareApp, compare.size);
-  const AntialiasingOptionFlags compareAntialiasing =
-      addAntialiasingOptions(*compareApp, compare.antialiasing);
-  compareApp->add_option("--threads", compare.threads, "worker threads (0: one per core)")
-      ->check(CLI::Range(0, 1024));
-  compareApp->add_option("--diff", compare.differenceImage,
-                         "difference image, |a - b| x 16 (default: SCENE-STEM-diff.png)");
-  compareApp->add_option("--heat-map", compare.heatMap,
-                         "false-colour image of the differences, scaled to the largest");
-  compareApp->add_option("--side-by-side", compare.sideBySide,
-                         "hillray's render, POV-Ray's and the heat map in one image");
-  compareApp->add_option("--worst", compare.worstPixels, "print the N pixels that differ most")
-      ->check(CLI::Range(0, 1000000))
-      ->capture_default_str();
-  compareApp->add_option("--min-match", compare.minMatch,
-                         "exit status 3 if fewer than P % of the channel values are equal")
-      ->check(CLI::Range(0.0, 100.0));
-  compareApp->add_option("--povray-image", compare.povrayImage, "also keep POV-Ray's render here");
-  compareApp->add_option("--hillray-image", compare.hillrayImage, "also keep hillray's render here");
+  CLI::App* compareApp = nullptr;
+  AntialiasingOptionFlags compareAntialiasing;
+  if (wanted("compare")) {
+    compareApp =
+        app.add_subcommand("compare", "render with hillray and POV-Ray, and measure the difference");
+    addSceneInput(*compareApp, compare.input);
+    addSizeOptions(*compareApp, compare.size);
+    compareAntialiasing = addAntialiasingOptions(*compareApp, compare.antialiasing);
+    compareApp->add_option("--threads", compare.threads, "worker threads (0: one per core)")
+        ->check(CLI::Range(0, 1024));
+    compareApp->add_option("--diff", compare.differenceImage,
+                           "difference image, |a - b| x 16 (default: SCENE-STEM-diff.png)");
+    compareApp->add_option("--heat-map", compare.heatMap,
+                           "false-colour image of the differences, scaled to the largest");
+    compareApp->add_option("--side-by-side", compare.sideBySide,
+                           "hillray's render, POV-Ray's and the heat map in one image");
+    compareApp->add_option("--worst", compare.worstPixels, "print the N pixels that differ most")
+        ->check(CLI::Range(0, 1000000))
+        ->capture_default_str();
+    compareApp->add_option("--min-match", compare.minMatch,
+                           "exit status 3 if fewer than P % of the channel values are equal")
+        ->check(CLI::Range(0.0, 100.0));
+    compareApp->add_option("--povray-image", compare.povrayImage, "also keep POV-Ray's render here");
+    compareApp->add_option("--hillray-image", compare.hillrayImage, "also keep hillray's render here");
+  }
 
   AccuracyOptions accuracy;
-  CLI::App* accuracyApp = app.add_subcommand(
-      "accuracy", "time each antialiasing method and setting, and measure its error");
-  addSceneInput(*accuracyApp, accuracy.input);
-  accuracyApp->add_option("-o,--output", accuracy.outputDirectory,
-                          "directory for accuracy.md, accuracy.csv and accuracy.png")
-      ->required();
-  addSizeOptions(*accuracyApp, accuracy.size);
-  accuracyApp->add_option("--runs", accuracy.runs, "timing runs per setting (the median counts)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  accuracyApp->add_option("--reference-samples", accuracy.referenceSamples,
-                          "reference: samples per axis (n x n per pixel)")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  accuracyApp->add_option("--threads", accuracy.threads, "worker threads (0: one per core)")
-      ->check(CLI::Range(0, 1024));
-  accuracyApp->add_option("--target-rmse", accuracy.targetRmse,
-                          "print the fastest setting with at most this RMSE (8-bit steps)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  accuracyApp->add_option("--time-budget", accuracy.timeBudget,
-                          "print the most accurate setting within this many seconds")
-      ->check(CLI::PositiveNumber);
-  accuracyApp->add_flag("--no-povray", accuracy.noPovray, "leave out POV-Ray's +AM1/+AM2 rows");
-  accuracyApp->add_flag("--distributed", accuracy.distributed,
-                        "share the renders between the ranks of an MPI job (automatic under mpirun or srun; "
-                        "docs/cluster.md)");
-  addDialOptions(*accuracyApp, accuracy);
+  CLI::App* accuracyApp = nullptr;
+  if (wanted("accuracy")) {
+    accuracyApp = app.add_subcommand(
+        "accuracy", "time each antialiasing method and setting, and measure its error");
+    addSceneInput(*accuracyApp, accuracy.input);
+    accuracyApp->add_option("-o,--output", accuracy.outputDirectory,
+                            "directory for accuracy.md, accuracy.csv and accuracy.png")
+        ->required();
+    addSizeOptions(*accuracyApp, accuracy.size);
+    accuracyApp->add_option("--runs", accuracy.runs, "timing runs per setting (the median counts)")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    accuracyApp->add_option("--reference-samples", accuracy.referenceSamples,
+                            "reference: samples per axis (n x n per pixel)")
+        ->check(CLI::Range(1, 64))
+        ->capture_default_str();
+    accuracyApp->add_option("--threads", accuracy.threads, "worker threads (0: one per core)")
+        ->check(CLI::Range(0, 1024));
+    accuracyApp->add_option("--target-rmse", accuracy.targetRmse,
+                            "print the fastest setting with at most this RMSE (8-bit steps)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    accuracyApp->add_option("--time-budget", accuracy.timeBudget,
+                            "print the most accurate setting within this many seconds")
+        ->check(CLI::PositiveNumber);
+    accuracyApp->add_flag("--no-povray", accuracy.noPovray, "leave out POV-Ray's +AM1/+AM2 rows");
+    accuracyApp->add_flag("--distributed", accuracy.distributed,
+                          "share the renders between the ranks of an MPI job (automatic under mpirun or srun; "
+                          "docs/cluster.md)");
+    addDialOptions(*accuracyApp, accuracy);
+  }
 
-  // For the build: the man page's generated sections (man_page.hpp).
-  if (argc == 2 && std::string(argv[1]) == manSectionsFlag) {
+  if (manSections) {
     std::cout << manPageSections(app);
     return exitSuccess;
   }
-  if (const std::optional<int> status = parseCommandLine(app, argc, argv)) return *status;
-  render.antialiasingGiven = renderAntialiasing.given();
-  render.bitDepthGiven = bitDepth->count() > 0;
-  compare.antialiasingGiven = compareAntialiasing.given();
-  watch.antialiasingGiven = watchAntialiasing.given();
-  watch.bitDepthGiven = watchApp->get_option("--bit-depth")->count() > 0;
-
-  if (renderApp->parsed()) return renderCommand(render);
-  if (watchApp->parsed()) return watchCommand(watch);
-  if (viewApp->parsed()) return viewCommand(view);
-  if (checkApp->parsed()) return checkCommand(check);
-  if (exportApp->parsed()) return exportPovCommand(exportPov);
-  if (compareApp->parsed()) return compareCommand(compare);
-  if (accuracyApp->parsed()) return accuracyCommand(accuracy);
+  if (const std::optional<int> status = parseCommandLine(app, argv[0], *arguments)) return *status;
+  const auto parsed = [](const CLI::App* command) { return command != nullptr && command->parsed(); };
+  if (parsed(renderApp)) {
+    render.antialiasingGiven = renderAntialiasing.given();
+    render.bitDepthGiven = bitDepth->count() > 0;
+    return renderCommand(render);
+  }
+  if (parsed(watchApp)) {
+    watch.antialiasingGiven = watchAntialiasing.given();
+    watch.bitDepthGiven = watchApp->get_option("--bit-depth")->count() > 0;
+    return watchCommand(watch);
+  }
+  if (parsed(viewApp)) return viewCommand(view);
+  if (parsed(checkApp)) return checkCommand(check);
+  if (parsed(exportApp)) return exportPovCommand(exportPov);
+  if (parsed(compareApp)) {
+    compare.antialiasingGiven = compareAntialiasing.given();
+    return compareCommand(compare);
+  }
+  if (parsed(accuracyApp)) return accuracyCommand(accuracy);
   return exitUsageError;
 }
