@@ -48,9 +48,9 @@ constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '
 // A chunk's data is at most 2^31 - 1 bytes.
 constexpr std::size_t kMaxChunkBytes = 0x7fffffff;
 constexpr std::uint8_t kFilterSub = 1;
-// libdeflate's level 2 (its fastest hash-chain matching): on the examples' images at
-// 640x480, as fast as zlib's level 1 or faster and its files 5-25 % smaller
-// (docs/performance.md, "What every render pays besides its trace, a second round").
+// libdeflate's level 2 (its fastest hash-chain matching): on the examples' images at 640x480
+// 0.35-1.1 ms faster than zlib's level 1 was (as fast on an empty frame), its files 4-26 %
+// smaller (docs/performance.md, "What every render pays besides its trace, a second round").
 constexpr int kCompressionLevel = 2;
 
 void putBigEndian32(std::uint8_t* to, std::uint32_t value) {
