@@ -1,8 +1,8 @@
 #pragma once
 // Which of hillray's commands main.cpp builds for a command line. Building a command is
 // adding its options to CLI11, their checks and help included; a render that built all seven
-// spent about 0.3 ms and 30 page faults on the six it did not run (docs/performance.md, "What
-// every render pays besides its trace, a second round").
+// spent 0.3-0.8 ms and about 30 page faults on the six it did not run (docs/performance.md,
+// "What every render pays besides its trace, a second round").
 
 #include <array>
 #include <string>

@@ -61,7 +61,8 @@ void putBigEndian32(std::uint8_t* to, std::uint32_t value) {
 }
 
 // length, type, data, then the CRC-32 of type and data. A short write shows in ferror.
-void writeChunk(std::FILE* out, const char (&type)[5], const std::uint8_t* data, std::size_t bytes) {
+void writeChunk(std::FILE* out, const char (&type)[5], const std::uint8_t* data,
+                std::size_t bytes) {
   std::uint8_t head[8];
   putBigEndian32(head, static_cast<std::uint32_t>(bytes));
   std::memcpy(head + 4, type, 4);
