@@ -6,6 +6,8 @@
 #include <immintrin.h>
 
 #include <bit>
+#include <cassert>
+#include <cmath>
 #include <limits>
 
 namespace hillray {
@@ -51,17 +53,21 @@ void unitDirectionsAndFacingNormalsTwo(const LaneVectors& directions, const Lane
   }
 }
 
-void lightCosinesTwo(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
-                     const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
-                     double* highlight) {
+std::uint32_t lightCosinesTwo(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
+                              const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
+                              double* highlight) {
   const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d least = _mm_set1_pd(minLightCosine);
   const Two position{_mm_set1_pd(light.x), _mm_set1_pd(light.y), _mm_set1_pd(light.z)};
+  std::uint32_t lit = 0;
   for (int k = 0; k < count; k += 2) {
     const Two p = loadTwo(points, k);
     const Two toLight = normalizeTwo(
         {_mm_sub_pd(position.x, p.x), _mm_sub_pd(position.y, p.y), _mm_sub_pd(position.z, p.z)});
     const Two n = loadTwo(facing, k);
-    _mm_store_pd(lambert + k, dotTwo(n, toLight));
+    const __m128d cosine = dotTwo(n, toLight);
+    _mm_store_pd(lambert + k, cosine);
+    lit |= std::uint32_t(_mm_movemask_pd(_mm_cmpge_pd(cosine, least))) << k;
     if (((highlightsWanted >> k) & 3u) == 0) continue;
     const Two u = loadTwo(unit, k);
     const Two half = normalizeTwo({_mm_add_pd(toLight.x, _mm_xor_pd(u.x, sign)),
@@ -69,6 +75,7 @@ void lightCosinesTwo(const Point3& light, const LaneVectors& points, const LaneV
                                    _mm_add_pd(toLight.z, _mm_xor_pd(u.z, sign))});
     _mm_store_pd(highlight + k, dotTwo(n, half));
   }
+  return lit & ((1u << count) - 1u);
 }
 
 // The same four lanes at a time (AVX). The target attribute enables AVX for these functions
@@ -112,18 +119,22 @@ __attribute__((target("avx"))) void unitDirectionsAndFacingNormalsFour(const Lan
   }
 }
 
-__attribute__((target("avx"))) void lightCosinesFour(const Point3& light, const LaneVectors& points,
-                                                     const LaneVectors& unit, const LaneVectors& facing,
-                                                     int count, std::uint32_t highlightsWanted,
-                                                     double* lambert, double* highlight) {
+__attribute__((target("avx"))) std::uint32_t lightCosinesFour(const Point3& light, const LaneVectors& points,
+                                                              const LaneVectors& unit, const LaneVectors& facing,
+                                                              int count, std::uint32_t highlightsWanted,
+                                                              double* lambert, double* highlight) {
   const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d least = _mm256_set1_pd(minLightCosine);
   const Four position{_mm256_set1_pd(light.x), _mm256_set1_pd(light.y), _mm256_set1_pd(light.z)};
+  std::uint32_t lit = 0;
   for (int k = 0; k < count; k += 4) {
     const Four p = loadFour(points, k);
     const Four toLight = normalizeFour(
         {_mm256_sub_pd(position.x, p.x), _mm256_sub_pd(position.y, p.y), _mm256_sub_pd(position.z, p.z)});
     const Four n = loadFour(facing, k);
-    _mm256_store_pd(lambert + k, dotFour(n, toLight));
+    const __m256d cosine = dotFour(n, toLight);
+    _mm256_store_pd(lambert + k, cosine);
+    lit |= std::uint32_t(_mm256_movemask_pd(_mm256_cmp_pd(cosine, least, _CMP_GE_OQ))) << k;
     if (((highlightsWanted >> k) & 15u) == 0) continue;
     const Four u = loadFour(unit, k);
     const Four half = normalizeFour({_mm256_add_pd(toLight.x, _mm256_xor_pd(u.x, sign)),
@@ -131,6 +142,7 @@ __attribute__((target("avx"))) void lightCosinesFour(const Point3& light, const 
                                      _mm256_add_pd(toLight.z, _mm256_xor_pd(u.z, sign))});
     _mm256_store_pd(highlight + k, dotFour(n, half));
   }
+  return lit & ((1u << count) - 1u);
 }
 
 // sharedFeelersTwo four lanes at a time.
@@ -259,6 +271,161 @@ void feelerOriginsFacing(const LaneVectors& points, const LaneVectors& pointErro
   shared.unusual = unusualLanes;
 }
 
+// ---- a packet's local colours, eight hits to an AVX-512 register ----
+//
+// GCC 12's AVX-512 intrinsics pass an undefined register as the unused pass-through operand
+// of their masked built-ins and then warn that it may be used uninitialized, a false report:
+// silenced for this section. The target attribute enables AVX-512 Foundation (and the AVX2 it
+// implies), not FMA, so no product and sum is fused: each lane's operations are the scalar
+// code's, correctly rounded.
+#if defined(__GNUC__) && !defined(__clang__)  // a GCC warning; clang has no such group
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+namespace {
+
+struct RowsEight {
+  __m512d x, y, z;
+};
+
+__attribute__((target("avx512f"), always_inline)) inline RowsEight broadcastEight(const Color& c) {
+  return {_mm512_set1_pd(c.r), _mm512_set1_pd(c.g), _mm512_set1_pd(c.b)};
+}
+
+// c in the lanes of `lanes`, `rows` elsewhere.
+__attribute__((target("avx512f"), always_inline)) inline RowsEight blendEight(__mmask8 lanes, const RowsEight& rows,
+                                                                            const Color& c) {
+  return {_mm512_mask_blend_pd(lanes, rows.x, _mm512_set1_pd(c.r)),
+          _mm512_mask_blend_pd(lanes, rows.y, _mm512_set1_pd(c.g)),
+          _mm512_mask_blend_pd(lanes, rows.z, _mm512_set1_pd(c.b))};
+}
+
+// to + a * b in the lanes of `lanes`, `to` elsewhere (a the per-lane rows, b one lane's row).
+__attribute__((target("avx512f"), always_inline)) inline RowsEight addProductEight(__mmask8 lanes,
+                                                                                 const RowsEight& to,
+                                                                                 const RowsEight& a, __m512d b) {
+  return {_mm512_mask_add_pd(to.x, lanes, to.x, _mm512_mul_pd(a.x, b)),
+          _mm512_mask_add_pd(to.y, lanes, to.y, _mm512_mul_pd(a.y, b)),
+          _mm512_mask_add_pd(to.z, lanes, to.z, _mm512_mul_pd(a.z, b))};
+}
+
+// Hits g .. g + 7 of localColours (those below count set in `inPacket`).
+__attribute__((target("avx512f"))) void localColoursEight(const Material* const* materials, int g, __mmask8 inPacket,
+                                                          const Material* const* distinct, const Color* bases,
+                                                          const std::uint32_t* lanesOf, int distinctCount,
+                                                          std::span<const PointLight> lights, const double* lamberts,
+                                                          const double* highlights, std::size_t stride,
+                                                          const std::uint32_t* lit, std::uint32_t highlightsWanted,
+                                                          LaneVectors& colours) {
+  // The materials' rows: the first material's in every lane, the others' in their lanes.
+  RowsEight colour = broadcastEight(bases[0]);
+  RowsEight diffuse = broadcastEight(distinct[0]->diffuse);
+  RowsEight specular = broadcastEight(distinct[0]->specular);
+  for (int d = 1; d < distinctCount; ++d) {
+    const __mmask8 lanes = __mmask8(lanesOf[d] >> g);
+    if (lanes == 0) continue;
+    colour = blendEight(lanes, colour, bases[d]);
+    diffuse = blendEight(lanes, diffuse, distinct[d]->diffuse);
+    specular = blendEight(lanes, specular, distinct[d]->specular);
+  }
+  const __mmask8 wanted = __mmask8(highlightsWanted >> g) & inPacket;
+  const __m512d least = _mm512_set1_pd(minLightCosine);
+  const __m512d zero = _mm512_setzero_pd();
+  for (std::size_t j = 0; j < lights.size(); ++j) {
+    const double* lambertRow = lamberts + j * stride + g;
+    const __m512d lambert = _mm512_maskz_loadu_pd(inPacket, lambertRow);
+    // !(lambert >= minLightCosine) skips the light (NaN too: an ordered comparison).
+    __mmask8 active = _mm512_mask_cmp_pd_mask(inPacket, lambert, least, _CMP_GE_OQ);
+    if (lit != nullptr) active &= __mmask8(lit[j] >> g);
+    if (active == 0) continue;
+    RowsEight reflected{_mm512_mul_pd(diffuse.x, lambert), _mm512_mul_pd(diffuse.y, lambert),
+                        _mm512_mul_pd(diffuse.z, lambert)};
+    const __mmask8 asked = active & wanted;
+    if (asked != 0) {
+      const double* highlightRow = highlights + j * stride + g;
+      const __m512d highlight = _mm512_maskz_loadu_pd(asked, highlightRow);
+      const __mmask8 positive = _mm512_mask_cmp_pd_mask(asked, highlight, zero, _CMP_GT_OQ);
+      if (positive != 0) {
+        alignas(64) double powers[8];
+        for (unsigned left = positive; left != 0; left &= left - 1) {
+          const int i = std::countr_zero(left);
+          powers[i] = std::pow(highlightRow[i], materials[g + i]->specularExponent);
+        }
+        reflected = addProductEight(positive, reflected, specular, _mm512_maskz_load_pd(positive, powers));
+      }
+    }
+    // (shadow * light colour) * reflected, the shadow factor 1.
+    const Color lightColour = 1.0 * lights[j].color;
+    colour = {_mm512_mask_add_pd(colour.x, active, colour.x, _mm512_mul_pd(_mm512_set1_pd(lightColour.r), reflected.x)),
+              _mm512_mask_add_pd(colour.y, active, colour.y, _mm512_mul_pd(_mm512_set1_pd(lightColour.g), reflected.y)),
+              _mm512_mask_add_pd(colour.z, active, colour.z, _mm512_mul_pd(_mm512_set1_pd(lightColour.b), reflected.z))};
+  }
+  _mm512_storeu_pd(colours.x + g, colour.x);
+  _mm512_storeu_pd(colours.y + g, colour.y);
+  _mm512_storeu_pd(colours.z + g, colour.z);
+}
+
+}  // namespace
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+bool localColoursInLanes() {
+  static const bool lanes = processorHasAvx512();
+  return lanes;
+}
+
+void localColours(const Material* const* materials, int count, const Color& globalAmbient,
+                  std::span<const PointLight> lights, const double* lamberts, const double* highlights,
+                  std::size_t stride, const std::uint32_t* lit, std::uint32_t highlightsWanted,
+                  LaneVectors& colours) {
+  if (count <= 0) return;
+  assert(count <= LaneVectors::capacity);
+  // The packet's materials, each with the lanes it covers and its colour before the lights.
+  constexpr int capacity = LaneVectors::capacity;
+  const Material* distinct[capacity];
+  Color bases[capacity];
+  std::uint32_t lanesOf[capacity];
+  int distinctCount = 0;
+  for (int k = 0, d = -1; k < count; ++k) {
+    const Material* m = materials[k];
+    if (d < 0 || distinct[d] != m) {  // most often the previous hit's
+      d = 0;
+      while (d < distinctCount && distinct[d] != m) ++d;
+      if (d == distinctCount) {
+        distinct[d] = m;
+        bases[d] = m->emissive + m->ambient * globalAmbient;
+        lanesOf[d] = 0;
+        ++distinctCount;
+      }
+    }
+    lanesOf[d] |= 1u << k;
+  }
+  const std::uint32_t inPacket = (1u << count) - 1u;
+  if (!localColoursInLanes()) {  // the same, hit by hit
+    for (int k = 0; k < count; ++k) {
+      const Material& m = *materials[k];
+      Color colour = m.emissive + m.ambient * globalAmbient;
+      for (std::size_t j = 0; j < lights.size(); ++j) {
+        const double lambert = lamberts[j * stride + std::size_t(k)];
+        if (!(lambert >= minLightCosine) || (lit != nullptr && ((lit[j] >> k) & 1u) == 0)) continue;
+        Color reflected = m.diffuse * lambert;
+        const double highlight = highlights[j * stride + std::size_t(k)];
+        if (((highlightsWanted >> k) & 1u) != 0 && highlight > 0.0)
+          reflected += m.specular * std::pow(highlight, m.specularExponent);
+        colour += (1.0 * lights[j].color) * reflected;
+      }
+      colours.set(k, colour);
+    }
+    return;
+  }
+  for (int g = 0; g < count; g += 8)
+    localColoursEight(materials, g, __mmask8(inPacket >> g), distinct, bases, lanesOf, distinctCount, lights,
+                      lamberts, highlights, stride, lit, highlightsWanted, colours);
+}
+
 LaneWidth widestLanes() {
   static const LaneWidth width = processorHasAvx() ? LaneWidth::four : LaneWidth::two;
   return width;
@@ -279,12 +446,12 @@ void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVe
   originsOfTheOthers(points, pointErrors, geometricNormals, shared, wanted, behind, origins, directions);
 }
 
-void lightCosines(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
-                  const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
-                  double* highlight, LaneWidth width) {
-  if (width == LaneWidth::four)
-    lightCosinesFour(light, points, unit, facing, count, highlightsWanted, lambert, highlight);
-  else lightCosinesTwo(light, points, unit, facing, count, highlightsWanted, lambert, highlight);
+std::uint32_t lightCosines(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
+                           const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
+                           double* highlight, LaneWidth width) {
+  return width == LaneWidth::four
+             ? lightCosinesFour(light, points, unit, facing, count, highlightsWanted, lambert, highlight)
+             : lightCosinesTwo(light, points, unit, facing, count, highlightsWanted, lambert, highlight);
 }
 
 }  // namespace hillray

@@ -11,10 +11,18 @@
 
 #include "render/geometry.hpp"
 #include "render/lane_vectors.hpp"
+#include "render/light.hpp"
+#include "render/material.hpp"
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 
 namespace hillray {
+
+// POV-Ray skips a light, diffuse and highlight alike, when N.L < EPSILON = 1e-10
+// (povray-reference.md 3.3, 6.6); reproduced for parity at grazing incidence.
+constexpr double minLightCosine = 1e-10;
 
 enum class LaneWidth { two, four };  // SSE2, AVX
 // Four where this processor runs AVX. Checked once.
@@ -33,10 +41,12 @@ void unitDirectionsAndFacingNormals(const LaneVectors& directions, const LaneVec
 //   highlight[k] = glm::dot(facing[k], glm::normalize(toLight + -unit[k])) (Blinn's half
 //   vector between the light and the viewer), for the hits of bit k of `highlightsWanted` at
 //   least (the others' entries may be written too, or left).
-// lambert and highlight have filledLanes(count) entries.
-void lightCosines(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
-                  const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
-                  double* highlight, LaneWidth width = widestLanes());
+// lambert and highlight have filledLanes(count) entries. Returns the hits k below count that
+// the light is in front of, lambert[k] >= minLightCosine (those the light loop adds the light
+// to, where its feeler reaches them), as bits.
+std::uint32_t lightCosines(const Point3& light, const LaneVectors& points, const LaneVectors& unit,
+                           const LaneVectors& facing, int count, std::uint32_t highlightsWanted, double* lambert,
+                           double* highlight, LaneWidth width = widestLanes());
 
 // The shadow feelers from each hit k (at points[k], rounding error bound pointErrors[k],
 // unit geometric normal geometricNormals[k]) towards a point light at `light`, as spawnRay
@@ -77,5 +87,28 @@ void feelerOriginsFacing(const LaneVectors& points, const LaneVectors& pointErro
 void feelersTowards(const Point3& light, const LaneVectors& points, const LaneVectors& pointErrors,
                     const LaneVectors& geometricNormals, const FeelerOrigins& shared, std::uint32_t wanted,
                     int count, LaneVectors& origins, LaneVectors& directions, LaneWidth width = widestLanes());
+
+// Whether this processor takes localColours below in lanes (AVX-512: eight hits to a
+// register, the lanes' choices in mask registers). Checked once.
+bool localColoursInLanes();
+
+// Hill's local colour at each hit k below count (at most LaneVectors::capacity) of a packet,
+// from the cosines lightCosines worked out (lamberts[j * stride + k], highlights[j * stride +
+// k] for light j), as WhittedTracer's light loop adds it up for an untextured material
+// m = *materials[k], lane by lane in the same order with the same operations:
+//   colour = m.emissive + m.ambient * globalAmbient;
+//   for each light j, where lamberts[.] >= minLightCosine and (lit null, or bit k of lit[j]):
+//     reflected = m.diffuse * lambert;
+//     where bit k of highlightsWanted and highlight > 0:
+//       reflected += m.specular * std::pow(highlight, m.specularExponent);
+//     colour += (1.0 * lights[j].color) * reflected;   (the shadow factor of a lit hit is 1)
+// into colours (lane k; the lanes from count on may be written too, with any values). The hits of a
+// material are taken together: its colours are broadcast once into the lanes it covers (a
+// packet's hits have few materials), and pow is libm's, asked lane by lane for the lanes that
+// add it. Where the processor has no AVX-512 (localColoursInLanes() false), hit by hit.
+void localColours(const Material* const* materials, int count, const Color& globalAmbient,
+                  std::span<const PointLight> lights, const double* lamberts, const double* highlights,
+                  std::size_t stride, const std::uint32_t* lit, std::uint32_t highlightsWanted,
+                  LaneVectors& colours);
 
 }  // namespace hillray

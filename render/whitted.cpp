@@ -19,9 +19,7 @@
 namespace hillray {
 namespace {
 
-// POV-Ray skips a light, diffuse and highlight alike, when N.L < EPSILON = 1e-10
-// (povray-reference.md 3.3, 6.6); reproduced for parity at grazing incidence.
-constexpr double minLightCosine = 1e-10;
+// minLightCosine, POV-Ray's least N.L for a light to count: render/shading_lanes.hpp.
 // POV-Ray continues a ray straight on, without refracting it or counting a level, when the
 // index ratio is within EPSILON = 1e-10 of 1 (ComputeRefraction; povray-reference.md 3.3).
 constexpr double sameIndexTolerance = 1e-10;
@@ -62,7 +60,7 @@ Vec3 mirrorDirection(const Vec3& d, const Vec3& n) {
 // values are not written).
 void solidTexturesOfHits(std::span<const SurfaceInteraction> hits, const int* list, int count, double* values) {
   constexpr int capacity = SceneIntersector::packetCapacity;
-  const Material* materials[capacity];
+  [[maybe_unused]] const Material* materials[capacity];
   const SurfaceInteraction* textureHits[capacity];
   int at[capacity];
   int textured = 0;
@@ -232,16 +230,8 @@ struct WhittedTracer<E>::LightsAlone {
 
 namespace {
 
-// The hits of a packet that localColour asks a light's feeler for (the light in front of the
-// surface), as bits: lambert[k] is the cosine of the light at hit k.
-std::uint32_t feelersWanted(const double* lambert, int hitCount) {
-  std::uint32_t wanted = 0;
-  for (int k = 0; k < hitCount; ++k)
-    if (lambert[k] >= minLightCosine) wanted |= 1u << k;
-  return wanted;
-}
-
-// The hits k of `wanted` (feelersWanted) that a light reaches, as bits, in a scene of opaque
+// The hits k of `wanted` (those lightCosines finds the light in front of, which localColour
+// asks the light's feeler for) that a light reaches, as bits, in a scene of opaque
 // objects: origins[k] and directions[k] are hit k's feeler (feelersTowards, as spawnRay makes
 // it; the lanes below filledLanes(hitCount) set). The feelers go through the scene together,
 // straight from these lanes, counted as shadowFactor counts them; each stops at the light
@@ -365,17 +355,37 @@ void WhittedTracer<E>::radiancePacketOf(const LaneVectors& rayDirections, const 
     unitDirectionsAndFacingNormals(directions, normals, hitCount, unit, facing, width);
     if (feelersTogether)
       feelerOriginsFacing(points, pointErrors, geometricNormals, facing, hitCount, sharedOrigins, width);
-    if constexpr (E.has(Effects::specular)) {
-      for (int k = 0; k < hitCount; ++k)
-        if (!highlightFree(hits[std::size_t(list[k])].object->material)) highlightsWanted |= 1u << k;
+  }
+  // The hits' materials, asked once per run of hits of one material: whether each has a
+  // highlight to work out (not highlightFree), and, where a hit's colour is its local colour
+  // alone (no secondary rays, no texture), whether localColours below can add it up. That adds
+  // no highlight to a highlight-free material, as localColour does where adding its zeros
+  // changes no bit: where no component of the diffuse colour has its sign bit set
+  // (localColour's minusZeroPossible).
+  constexpr bool localAlone = !E.has(Effects::reflection) && !E.has(Effects::refraction) && !E.has(Effects::texture);
+  [[maybe_unused]] const Material* materials[capacity];
+  [[maybe_unused]] bool materialsInLanes = true;
+  if constexpr (E.has(Effects::specular) || localAlone) {
+    const Material* last = nullptr;
+    bool wantsHighlight = false, inLanes = true;
+    for (int k = 0; k < hitCount; ++k) {
+      const Material* m = &hits[std::size_t(list[k])].object->material;
+      materials[k] = m;
+      if (m != last) {
+        last = m;
+        wantsHighlight = E.has(Effects::specular) && !highlightFree(*m);
+        inLanes = !E.has(Effects::specular) || wantsHighlight ||
+                  !(std::signbit(m->diffuse.r) || std::signbit(m->diffuse.g) || std::signbit(m->diffuse.b));
+      }
+      highlightsWanted |= std::uint32_t(wantsHighlight) << k;
+      materialsInLanes = materialsInLanes && inLanes;
     }
   }
   for (std::size_t j = 0; j < lightCount && hitCount > 0; ++j) {
     const Point3& position = scene_.lights[j].position;
-    lightCosines(position, points, unit, facing, hitCount, highlightsWanted, lamberts[j], highlights[j], width);
-    if (!feelersTogether) continue;
-    const std::uint32_t wanted = feelersWanted(lamberts[j], hitCount);
-    if (wanted == 0) continue;
+    const std::uint32_t wanted =
+        lightCosines(position, points, unit, facing, hitCount, highlightsWanted, lamberts[j], highlights[j], width);
+    if (!feelersTogether || wanted == 0) continue;
     feelersTowards(position, points, pointErrors, geometricNormals, sharedOrigins, wanted, hitCount, feelerOrigins,
                    feelerDirections, width);
     lit[j] = reachingFeelers(intersector_, wanted, hitCount, feelerOrigins, feelerDirections);
@@ -384,7 +394,29 @@ void WhittedTracer<E>::radiancePacketOf(const LaneVectors& rayDirections, const 
   if constexpr (E.has(Effects::texture)) solidTexturesOfHits(hits, list, hitCount, solidTextures);
   // Every ray of the packet is a primary ray, counted once for all; a miss is the background
   // (or the backdrop's picture), as radiance(ray, nullptr) gives it.
-  threadCounters().rays[static_cast<int>(RayKind::primary)] += std::uint64_t(count);
+  ThreadCounters& counters = threadCounters();
+  counters.rays[static_cast<int>(RayKind::primary)] += std::uint64_t(count);
+  // Where a hit's colour is its local colour alone, every light's cosines are the packet's,
+  // every feeler's answer is known and every material can be (above), the hits' colours are
+  // added up in lanes, eight to a register (localColours), each as localColour adds it up.
+  if constexpr (localAlone) {
+    if (hitCount > 0 && materialsInLanes && localColoursInLanes() && scene_.lights.size() <= lightCapacity &&
+        (feelersTogether || !E.has(Effects::shadows))) {
+      LaneVectors local;
+      localColours(materials, hitCount, scene_.settings.globalAmbient, scene_.lights, &lamberts[0][0],
+                   &highlights[0][0], LaneVectors::capacity, feelersTogether ? lit : nullptr, highlightsWanted,
+                   local);
+      counters.maxLevel = std::max(counters.maxLevel, cameraPath().depth + 1);  // shade's level of a camera hit
+      for (int k = 0; k < hitCount; ++k) colours[std::size_t(list[k])] = local[k];
+      if (hitCount == count) return;
+      for (int i = 0; i < count; ++i) {
+        if (((found >> i) & 1u) != 0) continue;
+        colours[std::size_t(i)] =
+            backdrop_ == nullptr ? scene_.settings.background : traced(rays != nullptr ? rays[i] : Ray{eye, rayDirections[i]}, nullptr, cameraPath());
+      }
+      return;
+    }
+  }
   for (int i = 0, k = 0; i < count; ++i) {
     if (((found >> i) & 1u) == 0) {
       colours[std::size_t(i)] =

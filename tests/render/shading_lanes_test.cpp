@@ -103,11 +103,13 @@ TEST(ShadingLanesTest, LightCosinesAreGlmsBitForBit) {
       const std::uint32_t wanted = trial % 5 == 0 ? 0xffffu : lanes(random);
       alignas(32) double lambert[LaneVectors::capacity];
       alignas(32) double highlight[LaneVectors::capacity];
-      lightCosines(light, points, unit, facing, count, wanted, lambert, highlight, width);
+      const std::uint32_t inFront = lightCosines(light, points, unit, facing, count, wanted, lambert, highlight, width);
       for (int k = 0; k < count; ++k) {
         const Vec3 toLight = glm::normalize(light - points[k]);
         const Vec3 toViewer = -unit[k];
         ASSERT_TRUE(same(lambert[k], glm::dot(facing[k], toLight)))
+            << nameOf(width) << " trial " << trial << " lane " << k;
+        ASSERT_EQ(((inFront >> k) & 1u) != 0, lambert[k] >= minLightCosine)
             << nameOf(width) << " trial " << trial << " lane " << k;
         behind += !(lambert[k] >= 0.0);
         if (((wanted >> k) & 1u) == 0) continue;
@@ -115,6 +117,7 @@ TEST(ShadingLanesTest, LightCosinesAreGlmsBitForBit) {
             << nameOf(width) << " trial " << trial << " lane " << k;
         ++highlights;
       }
+      ASSERT_EQ(inFront >> count, 0u) << nameOf(width) << " trial " << trial;
     }
   }
   EXPECT_GT(behind, 10000);
@@ -197,6 +200,125 @@ TEST(ShadingLanesTest, FeelersAreSpawnRaysBitForBit) {
   // Both ways of the shared origins: taken, and made again for a light on the other side.
   EXPECT_GT(onFacingSide, 50000);
   EXPECT_GT(onOtherSide, 50000);
+}
+
+
+// localColours' contract (render/shading_lanes.hpp), written out hit by hit: the light loop of
+// WhittedTracer's localColour for an untextured material whose lights' cosines and feelers'
+// answers are known.
+Color localColourOf(const Material& m, int k, const Color& globalAmbient, const std::vector<PointLight>& lights,
+                    const double* lamberts, const double* highlights, std::size_t stride, const std::uint32_t* lit,
+                    std::uint32_t highlightsWanted) {
+  Color colour = m.emissive + m.ambient * globalAmbient;
+  for (std::size_t j = 0; j < lights.size(); ++j) {
+    const double lambert = lamberts[j * stride + std::size_t(k)];
+    if (!(lambert >= 1e-10)) continue;
+    const double shadow = lit == nullptr || ((lit[j] >> k) & 1u) != 0 ? 1.0 : 0.0;
+    if (shadow == 0.0) continue;
+    Color reflected = m.diffuse * lambert;
+    const double highlight = highlights[j * stride + std::size_t(k)];
+    if (((highlightsWanted >> k) & 1u) != 0 && highlight > 0.0)
+      reflected += m.specular * std::pow(highlight, m.specularExponent);
+    colour += shadow * lights[j].color * reflected;
+  }
+  return colour;
+}
+
+// A colour component: random, or now and then a zero of either sign, a negative, a tiny, huge
+// or infinite one.
+double anyComponent(std::mt19937_64& random) {
+  static const double specials[] = {0.0, -0.0, -0.25, std::numeric_limits<double>::denorm_min(),
+                                    -std::numeric_limits<double>::denorm_min(), 1e300,
+                                    std::numeric_limits<double>::infinity()};
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 30);
+  const int p = pick(random);
+  return p < int(std::size(specials)) ? specials[p] : unit(random);
+}
+
+// A cosine: random in [-1, 1], or one at an edge of the light loop's tests (minLightCosine and
+// its neighbours, zeros of either sign, a hair above 1, NaN).
+double anyCosine(std::mt19937_64& random) {
+  static const double specials[] = {1e-10,
+                                    std::nextafter(1e-10, 0.0),
+                                    std::nextafter(1e-10, 1.0),
+                                    0.0,
+                                    -0.0,
+                                    std::numeric_limits<double>::denorm_min(),
+                                    1.0,
+                                    1.0 + 0x1p-52,
+                                    std::numeric_limits<double>::quiet_NaN()};
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 24);
+  const int p = pick(random);
+  return p < int(std::size(specials)) ? specials[p] : unit(random);
+}
+
+TEST(ShadingLanesTest, LocalColoursAreTheLightLoopsBitForBit) {
+  // Packets of 1-16 hits over 1-16 materials (in runs, scattered, or one for all), 0-8 lights,
+  // the feelers' answers known or not asked (lit null), random highlights wanted; colours,
+  // exponents and cosines at the edges of the loop's tests (a light at minLightCosine exactly,
+  // a highlight of +-0, whose pow is 0 or infinity and whose zero product turns a -0 sum into
+  // +0). The lanes past the packet hold NaN, which must not reach its hits.
+  std::mt19937_64 random(78);
+  std::uniform_int_distribution<int> size(1, LaneVectors::capacity);
+  std::uniform_int_distribution<int> lightsOf(0, 8);
+  std::uniform_int_distribution<std::uint32_t> bits(0, 0xffffu);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double exponents[] = {0.0, 0.5, 1.0, 8.0, 40.0, 100.0, -2.0, 1e13, std::numeric_limits<double>::quiet_NaN()};
+  constexpr std::size_t stride = LaneVectors::capacity;
+  int lit = 0, highlighted = 0;
+  for (int packet = 0; packet < 20000; ++packet) {
+    const int count = size(random);
+    std::vector<Material> materials(std::size_t(1 + bits(random) % 16));
+    for (Material& m : materials) {
+      m.ambient = Color(anyComponent(random), anyComponent(random), anyComponent(random));
+      m.diffuse = Color(anyComponent(random), anyComponent(random), anyComponent(random));
+      m.specular = Color(anyComponent(random), anyComponent(random), anyComponent(random));
+      m.emissive = packet % 3 == 0 ? Color(anyComponent(random), anyComponent(random), anyComponent(random)) : Color(0.0);
+      m.specularExponent = exponents[bits(random) % std::size(exponents)];
+    }
+    const Material* of[LaneVectors::capacity];
+    const int layout = packet % 3;  // runs, scattered, one material
+    for (int k = 0; k < count; ++k) {
+      const std::size_t which = layout == 0 ? std::size_t(k * int(materials.size()) / count)
+                                : layout == 1 ? std::size_t(bits(random)) % materials.size()
+                                              : 0;
+      of[k] = &materials[which];
+    }
+    std::vector<PointLight> lights(std::size_t(lightsOf(random)));
+    for (PointLight& light : lights) light.color = Color(anyComponent(random), anyComponent(random), anyComponent(random));
+    const Color globalAmbient(unit(random), packet % 7 == 0 ? -0.0 : unit(random), unit(random));
+    alignas(64) double lamberts[8][stride];
+    alignas(64) double highlights[8][stride];
+    std::uint32_t litBits[8];
+    for (std::size_t j = 0; j < 8; ++j) {
+      for (int k = 0; k < int(stride); ++k) {
+        lamberts[j][k] = k < count ? anyCosine(random) : std::numeric_limits<double>::quiet_NaN();
+        highlights[j][k] = k < count ? anyCosine(random) : std::numeric_limits<double>::quiet_NaN();
+      }
+      litBits[j] = bits(random);
+    }
+    const std::uint32_t* litOrNull = packet % 4 == 0 ? nullptr : litBits;
+    const std::uint32_t wanted = bits(random);
+    LaneVectors colours;
+    localColours(of, count, globalAmbient, lights, &lamberts[0][0], &highlights[0][0], stride, litOrNull, wanted,
+                 colours);
+    for (int k = 0; k < count; ++k) {
+      const Color expected = localColourOf(*of[k], k, globalAmbient, lights, &lamberts[0][0], &highlights[0][0],
+                                           stride, litOrNull, wanted);
+      ASSERT_TRUE(same(colours[k], expected))
+          << "packet " << packet << " hit " << k << ": " << colours[k].x << " " << colours[k].y << " "
+          << colours[k].z << " against " << expected.x << " " << expected.y << " " << expected.z;
+      for (std::size_t j = 0; j < lights.size(); ++j) {
+        const bool on = lamberts[j][k] >= 1e-10 && (litOrNull == nullptr || ((litBits[j] >> k) & 1u) != 0);
+        lit += on;
+        highlighted += on && ((wanted >> k) & 1u) != 0 && highlights[j][k] > 0.0;
+      }
+    }
+  }
+  EXPECT_GT(lit, 100000);  // the test tests something: lights added, highlights among them
+  EXPECT_GT(highlighted, 30000);
 }
 
 }  // namespace

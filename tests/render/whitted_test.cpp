@@ -297,6 +297,59 @@ TEST(WhittedTest, PacketShadingIsEachRaysOwnForEveryEffectSetAndEdgeMaterial) {
   EXPECT_GT(threadCounters().shadowRaysBlocked, 1000u);
 }
 
+// A scene whose hits' colours are their local colours alone where the effects have no
+// secondary rays or textures, under seven lights (all of them a packet's: their cosines worked
+// out across the hits): radiancePacket then adds the hits' colours up in lanes
+// (localColours, render/shading_lanes.hpp). Thirteen materials, many to a packet; black
+// specular with a -0 diffuse red, whose zeros turn the red's -0 into +0 where the highlight is
+// positive (localColours leaves those hits to the light loop); black specular with an exponent
+// outside the range in which it is skipped (pow with a zero colour); negative and -0 colours,
+// lights among them; exponents 0.5 and -2.
+Scene localColourScene(std::mt19937_64& random) {
+  Scene scene = packetScene(random, false);
+  scene.lights.resize(7);
+  scene.lights[2].color = Color(-0.0, 0.5, 0.25);
+  scene.lights[3].color = Color(0.2, -0.1, 0.3);
+  for (std::size_t i = 1; i < scene.objects.size(); ++i) {
+    Material& m = scene.objects[i].material;
+    m.reflectivity = 0.0;
+    switch (i % 4) {
+      case 0:
+        m.specular = Color(0.0);
+        m.specularExponent = 8.0;
+        m.diffuse.r = -0.0;
+        m.ambient.r = -0.0;  // the red a -0 until a highlight's zeros add a +0
+        m.emissive = Color(-0.0, 0.1, 0.1);
+        break;
+      case 1:
+        m.specular = Color(0.0);
+        m.specularExponent = 1e13;
+        m.diffuse = Color(-0.0, 0.3, 0.2);
+        break;
+      case 2:
+        m.diffuse = Color(-0.3, 0.5, -DBL_TRUE_MIN);
+        m.specularExponent = 0.5;
+        break;
+      default:
+        m.emissive = Color(-0.0, 0.1, 0.0);
+        m.specularExponent = -2.0;
+        break;
+    }
+  }
+  return scene;
+}
+
+TEST(WhittedTest, PacketLocalColoursInLanesAreEachRaysOwnBitForBit) {
+  std::mt19937_64 random(90);
+  threadCounters() = ThreadCounters{};
+  const Scene scene = localColourScene(random);
+  expectPacketShadingAsRayByRay<Effects{Effects::shadows | Effects::specular}>(scene, random, 500);
+  expectPacketShadingAsRayByRay<Effects{Effects::specular}>(scene, random, 300);
+  expectPacketShadingAsRayByRay<Effects{Effects::shadows}>(scene, random, 300);
+  expectPacketShadingAsRayByRay<Effects{}>(scene, random, 200);
+  EXPECT_GT(threadCounters().shadowRaysBlocked, 1000u);
+}
+
 // Wood and marble on the floor and the objects (their parameters of every form, turbulence 0
 // and more than four numbers among them): radiancePacket values a packet's solid textures
 // together (solidTextureValues, the hits' noises a hit to a lane), radiance each hit alone;
