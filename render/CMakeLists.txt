@@ -78,6 +78,10 @@ set_source_files_properties(
   textures/noise_pattern_parameters.cpp textures/wood.cpp textures/marble.cpp
   textures/solid_texture.cpp textures/texture_points.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The shading's lanes keep the scalar code's bits (a product and a sum each
+# rounded): its AVX-512 functions are compiled for a target that has FMA, and GCC contracts
+# a * b + c there, ISO C++ mode or not, unless told not to.
+set_source_files_properties(shading_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 # Embree and TBB cost about 1 ms of CPU at every process's start-up, and only scenes with a
 # triangle mesh use them: hillray_render takes Embree's headers but does not link it.
