@@ -1,5 +1,6 @@
 #include "render/camera.hpp"
 
+#include "render/antialiasing/antialiaser.hpp"
 #include "render/cpu_features.hpp"
 #include "render/lane_vectors.hpp"
 
@@ -143,6 +144,47 @@ __attribute__((target("avx"))) void PerspectiveCamera::directionsFourAtATime(con
     _mm256_store_pd(directions.y + i, _mm256_mul_pd(vy, inverseLength));
     _mm256_store_pd(directions.z + i, _mm256_mul_pd(vz, inverseLength));
   }
+}
+
+// directionsFourAtATime from image positions: each lane's screen offsets as screenX and
+// screenY make them (x / width - 0.5, 0.5 - y / height), then the same operations.
+__attribute__((target("avx"))) void PerspectiveCamera::positionsFourAtATime(const SamplePosition* positions,
+                                                                          std::size_t n,
+                                                                          LaneVectors& directions) const {
+  const std::size_t lanes = std::size_t(filledLanes(int(n)));
+  const __m256d one = _mm256_set1_pd(1.0), half = _mm256_set1_pd(0.5);
+  const __m256d width = _mm256_set1_pd(width_), height = _mm256_set1_pd(height_);
+  for (std::size_t i = 0; i < lanes; i += 4) {
+    // Lanes i .. i + 3, those from n on given position 0.
+    const auto at = [&](std::size_t k) -> const SamplePosition& { return positions[i + k < n ? i + k : 0]; };
+    const __m256d x =
+        _mm256_sub_pd(_mm256_div_pd(_mm256_set_pd(at(3).x, at(2).x, at(1).x, at(0).x), width), half);
+    const __m256d y =
+        _mm256_sub_pd(half, _mm256_div_pd(_mm256_set_pd(at(3).y, at(2).y, at(1).y, at(0).y), height));
+    const __m256d vx = alongFour(x, y, direction_.x, right_.x, up_.x);
+    const __m256d vy = alongFour(x, y, direction_.y, right_.y, up_.y);
+    const __m256d vz = alongFour(x, y, direction_.z, right_.z, up_.z);
+    const __m256d lengthSquared =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)), _mm256_mul_pd(vz, vz));
+    const __m256d inverseLength = _mm256_div_pd(one, _mm256_sqrt_pd(lengthSquared));
+    _mm256_store_pd(directions.x + i, _mm256_mul_pd(vx, inverseLength));
+    _mm256_store_pd(directions.y + i, _mm256_mul_pd(vy, inverseLength));
+    _mm256_store_pd(directions.z + i, _mm256_mul_pd(vz, inverseLength));
+  }
+}
+
+void PerspectiveCamera::directionsThroughPositions(const SamplePosition* positions, std::size_t n,
+                                                   LaneVectors& directions, bool fourWide) const {
+  if (fourWide) {
+    positionsFourAtATime(positions, n, directions);
+    return;
+  }
+  double screenXs[LaneVectors::capacity], screenYs[LaneVectors::capacity];
+  for (std::size_t i = 0; i < n; ++i) {
+    screenXs[i] = screenX(positions[i].x);
+    screenYs[i] = screenY(positions[i].y);
+  }
+  directionsTwoAtATime(screenXs, screenYs, n, directions);
 }
 
 void PerspectiveCamera::directionsThrough(const double* screenXs, const double* screenYs, std::size_t n,

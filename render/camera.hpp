@@ -5,13 +5,15 @@
 // two tracers' primary rays agree to the last bits.
 
 #include "render/camera_spec.hpp"
+#include "render/cpu_features.hpp"
 #include "render/geometry.hpp"
 
 #include <cstddef>
 
 namespace hillray {
 
-struct LaneVectors;  // render/lane_vectors.hpp
+struct LaneVectors;     // render/lane_vectors.hpp
+struct SamplePosition;  // render/antialiasing/antialiaser.hpp
 
 class PerspectiveCamera {
  public:
@@ -47,6 +49,13 @@ class PerspectiveCamera {
   // as the packet's box test loads them), two to an SSE2 register otherwise.
   void directionsThrough(const double* screenXs, const double* screenYs, std::size_t n,
                          LaneVectors& directions) const;
+  // directionsThrough for n image positions at once (a packet's samples), lane i the
+  // direction generateRay(positions[i].x, positions[i].y) makes, the lanes laid out as
+  // directionsThrough lays them out: the screen offsets, screenX(x) and screenY(y), worked out
+  // in the same lanes, their divisions four at a time where `fourWide` (AVX: only where the
+  // processor has it), with no arrays of offsets in between; two at a time otherwise.
+  void directionsThroughPositions(const SamplePosition* positions, std::size_t n, LaneVectors& directions,
+                                  bool fourWide = processorHasAvx()) const;
   // directionsThrough as if the processor had no AVX: for tests.
   void directionsTwoAtATime(const double* screenXs, const double* screenYs, std::size_t n,
                             LaneVectors& directions) const;
@@ -83,6 +92,8 @@ class PerspectiveCamera {
   // directionsThrough where the processor has AVX.
   void directionsFourAtATime(const double* screenXs, const double* screenYs, std::size_t n,
                              LaneVectors& directions) const;
+  // directionsThroughPositions where the processor has AVX.
+  void positionsFourAtATime(const SamplePosition* positions, std::size_t n, LaneVectors& directions) const;
   // Writes lanes i and j (the directions through offsets i and j) by store(i, j, x, y, z), the
   // three coordinates' pairs, for i = 0, 2, 4, ... below `lanes` (j = i + 1, or i where that is
   // n; an index from n on reads offset 0).

@@ -16,7 +16,6 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
-#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -178,31 +177,12 @@ SampleBatchTracer makeSampleBatchTracer(const TraceContext& context) {
       for (int i = 0; i < LaneVectors::capacity; ++i) scratch.eye.set(i, camera.eye());
       scratch.eyeFor = number;
     }
-    // Samples of a row share their y, and a block's rows their xs: each screen offset is
-    // divided out once for them (generateRay's own arithmetic on the same value, so the same
-    // bits). A sample's x is looked for one row back: `rowLength` samples before it, the
-    // length of the packet's first row.
-    double rowY = std::numeric_limits<double>::quiet_NaN();
-    double screenY = 0.0;
-    double screenXs[capacity];
-    double screenYs[capacity];
+    // The packets' directions straight from the samples' positions, their screen offsets
+    // worked out in the camera's lanes (generateRay's own arithmetic, so the same bits).
     for (std::size_t first = 0; first < positions.size(); first += capacity) {
       const std::size_t n = std::min(capacity, positions.size() - first);
       const SamplePosition* packet = positions.data() + first;
-      std::size_t rowLength = 1;
-      while (rowLength < n && packet[rowLength].y == packet[0].y) ++rowLength;
-      for (std::size_t i = 0; i < n; ++i) {
-        const SamplePosition& position = packet[i];
-        if (!(position.y == rowY)) {
-          rowY = position.y;
-          screenY = camera.screenY(rowY);
-        }
-        screenXs[i] = i >= rowLength && packet[i - rowLength].x == position.x ? screenXs[i - rowLength]
-                                                                               : camera.screenX(position.x);
-        screenYs[i] = screenY;
-      }
-      // rayThrough's rays' directions, two at a time, each row's pair stored whole.
-      camera.directionsThrough(screenXs, screenYs, n, scratch.directions);
+      camera.directionsThroughPositions(packet, n, scratch.directions);
       const SceneIntersector::CameraCandidates* candidates =
           candidatesFor(cell, number, camera, intersector, packet, n);
       const std::uint32_t met = intersector.intersectCameraPacket(scratch.eye, scratch.directions, int(n),

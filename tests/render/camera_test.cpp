@@ -1,5 +1,7 @@
 // Camera rays through known pixels (povray-reference.md section 1.2).
 #include "render/camera.hpp"
+#include "render/antialiasing/antialiaser.hpp"
+#include "render/cpu_features.hpp"
 #include "render/lane_vectors.hpp"
 
 #include <gtest/gtest.h>
@@ -125,6 +127,55 @@ TEST(CameraTest, RaysThroughManyOffsetsAreRayThroughEachBitForBit) {
   EXPECT_GT(rays, 40000);
 }
 
+
+// A packet's directions from its samples' image positions (the batch tracer's entry): lane i
+// generateRay's direction bit for bit, with AVX (where the processor has it) and without; the
+// lanes from n up to a whole AVX register lane 0's, those past it as they were. Positions of
+// pixel centres in blocks (rows sharing their y, columns their x), scattered ones (as the
+// antialiasing methods' samples are), and some outside the image and at zero.
+TEST(CameraTest, DirectionsThroughPositionsAreGenerateRaysBitForBit) {
+  std::mt19937_64 random(12);
+  std::uniform_real_distribution<double> coordinate(-50.0, 50.0);
+  std::uniform_real_distribution<double> angle(1.0, 170.0);
+  std::uniform_int_distribution<int> size(1, 4000);
+  std::uniform_int_distribution<int> count(1, 16);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int checked = 0;
+  for (int c = 0; c < 300; ++c) {
+    CameraSpec spec;
+    spec.eye = Point3(coordinate(random), coordinate(random), coordinate(random));
+    spec.look = Point3(coordinate(random), coordinate(random), coordinate(random));
+    spec.up = Vec3(coordinate(random), coordinate(random), coordinate(random));
+    spec.viewAngleDegrees = angle(random);
+    const int width = size(random), height = size(random);
+    const PerspectiveCamera camera(spec, width, height);
+    for (int packet = 0; packet < 20; ++packet) {
+      const int n = count(random);
+      SamplePosition positions[16];
+      const double x0 = std::floor(unit(random) * width), y0 = std::floor(unit(random) * height);
+      for (int i = 0; i < n; ++i) {
+        if (packet % 3 == 0) positions[i] = {x0 + i % 4 + 0.5, y0 + i / 4 + 0.5};  // a block's centres
+        else if (packet % 3 == 1) positions[i] = {unit(random) * width, unit(random) * height};
+        else positions[i] = {(3.0 * unit(random) - 1.0) * width, (3.0 * unit(random) - 1.0) * height};
+      }
+      if (packet == 1) positions[0] = {0.0, -0.0};
+      for (const bool fourWide : {false, processorHasAvx()}) {
+        LaneVectors lanes;
+        const Vec3 untouched(1.5, -2.5, -0.0);
+        for (int i = 0; i < LaneVectors::capacity; ++i) lanes.set(i, untouched);
+        camera.directionsThroughPositions(positions, std::size_t(n), lanes, fourWide);
+        for (int i = 0; i < LaneVectors::capacity; ++i) {
+          const SamplePosition& p = positions[i < n ? i : 0];
+          const Vec3 expected = i < filledLanes(n) ? camera.generateRay(p.x, p.y).direction : untouched;
+          ASSERT_TRUE(sameBits(lanes[i], expected))
+              << "camera " << c << " lane " << i << " of " << n << (fourWide ? " AVX" : " SSE2");
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000);
+}
 
 // Every direction through a rectangle of screen offsets lies in the rectangle's direction
 // ranges (RayRegionBoxTest's premise): random cameras and rectangles, from a pixel's width to
