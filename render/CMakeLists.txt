@@ -31,6 +31,7 @@ add_library(hillray_render STATIC
   accel/embree_device.cpp
   accel/embree_bvh.cpp
   accel/embree_triangles.cpp
+  accel/triangle_run_list.cpp
   csg.cpp
   whitted.cpp
   shading_lanes.cpp

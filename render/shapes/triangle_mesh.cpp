@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <variant>
 
 // The watertightness of the edge test below rests on a*b - c*d being evaluated as two rounded
 // products and one rounded difference: then e(a, b) = -e(b, a) exactly, and the computed sign
@@ -132,7 +133,7 @@ struct TriangleMesh::RayPrecomputation {
   }
 };
 
-TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
+TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind, TriangleAcceleratorChoice accelerator)
     : Shape(kind), positions_(std::move(data.positions)), normals_(std::move(data.normals)) {
   if (!isTriangleMesh(kind)) {
     throw std::invalid_argument("a triangle mesh cannot be a " + std::string(shapeKindName(kind)));
@@ -223,13 +224,22 @@ TriangleMesh::TriangleMesh(MeshData data, ShapeKind kind)
     triangles_ = std::move(ordered);
   }
   triangles_.shrink_to_fit();
-  embree_ = EmbreeTriangles(arrays(), std::move(grouping.starts));
+  accelerator_ = makeTriangleAccelerator(arrays(), std::move(grouping.starts), accelerator);
+}
+
+std::size_t TriangleMesh::groupCount() const {
+  return std::visit([](const auto& a) { return a.groupCount(); }, accelerator_);
+}
+
+double TriangleMesh::margin() const {
+  return std::visit([](const auto& a) { return a.margin(); }, accelerator_);
 }
 
 std::size_t TriangleMesh::memoryBytes() const {
   return sizeof(*this) + positions_.capacity() * sizeof(glm::vec3) +
          normals_.capacity() * sizeof(glm::vec3) +
-         triangles_.capacity() * sizeof(MeshData::Triangle) + embree_.memoryBytes();
+         triangles_.capacity() * sizeof(MeshData::Triangle) +
+         std::visit([](const auto& a) { return a.memoryBytes(); }, accelerator_);
 }
 
 // Whether the edge functions are all within `bound` of one sign (closedEdges can only then
@@ -515,12 +525,13 @@ class TriangleMesh::PacketTest final : public ExactTrianglePacketTest {
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, MeshHit& hit) const {
   if (ray.direction == Vec3(0.0)) return false;
   const RayTest test(*this, ray);
-  const EmbreeTriangles::Nearest nearest = embree_.nearest(ray, tMin, tMax, test);
+  const EmbreeTriangles::Nearest nearest =
+      std::visit([&](const auto& a) { return a.nearest(ray, tMin, tMax, test); }, accelerator_);
   if (!nearest.found) return false;
   // The winner's barycentric coordinates, from the same test that chose it.
   const RayTest::Best& best = test.best();
   if (!best.found || best.triangle != nearest.triangle || best.t != nearest.t) {
-    throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
+    throw std::logic_error("TriangleMesh: the accelerator's nearest hit is not the exact test's");
   }
   fillHit(nearest.triangle, best.t, best.b, hit);
   return true;
@@ -542,13 +553,17 @@ std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tM
   }
   if (traced == 0) return 0;
   UnsetLanes<EmbreeTriangles::Nearest, 32> nearest;  // the lanes found only
-  const std::uint32_t found = embree_.nearestPacket(rays, tMin, tMax, traced, PacketTest(tests.lanes),
-                                                    std::span(nearest.lanes, rays.size()));
+  const PacketTest packet(tests.lanes);
+  const std::uint32_t found = std::visit(
+      [&](const auto& a) {
+        return a.nearestPacket(rays, tMin, tMax, traced, packet, std::span(nearest.lanes, rays.size()));
+      },
+      accelerator_);
   for (std::uint32_t left = found; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     const RayTest::Best& best = tests[std::size_t(i)].best();
     if (!best.found || best.triangle != nearest[i].triangle || best.t != nearest[i].t) {
-      throw std::logic_error("TriangleMesh: Embree's nearest hit is not the exact test's");
+      throw std::logic_error("TriangleMesh: the accelerator's nearest hit is not the exact test's");
     }
     // Straight into the caller's hit: a MeshHit filled and copied out was read back while its
     // stores were in flight (no store forwarding to the copy's wider loads).
@@ -560,7 +575,7 @@ std::uint32_t TriangleMesh::intersectPacket(std::span<const Ray> rays, double tM
 bool TriangleMesh::occludes(const Ray& ray, double tMin, double tMax) const {
   if (ray.direction == Vec3(0.0)) return false;
   const RayTest test(*this, ray);
-  return embree_.any(ray, tMin, tMax, test);
+  return std::visit([&](const auto& a) { return a.any(ray, tMin, tMax, test); }, accelerator_);
 }
 
 std::uint32_t TriangleMesh::occludesPacket(std::span<const Ray> rays, double tMin,
@@ -575,7 +590,8 @@ std::uint32_t TriangleMesh::occludesPacket(std::span<const Ray> rays, double tMi
     traced |= 1u << i;
   }
   if (traced == 0) return 0;
-  return embree_.anyPacket(rays, tMin, tMax, traced, PacketTest(tests.lanes));
+  const PacketTest packet(tests.lanes);
+  return std::visit([&](const auto& a) { return a.anyPacket(rays, tMin, tMax, traced, packet); }, accelerator_);
 }
 
 bool TriangleMesh::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {

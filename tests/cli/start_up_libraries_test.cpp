@@ -89,6 +89,20 @@ TEST_F(StartUp, ATriangleMeshLoadsEmbree) {
   EXPECT_TRUE(fs::exists(directory_ / "out.png"));
 }
 
+// A mesh of a few dozen runs is traced without Embree (render/accel/triangle_accelerator.hpp):
+// a scene whose only meshes are that small never opens it, nor TBB.
+TEST_F(StartUp, ASmallMeshLoadsNoEmbree) {
+  write("arch.pts", "14\n0.6 0  1.0 0\n0.6 0.4  1.0 0.6\n0.3 0.7  0.5 1.0\n0 0.75  0 1.1\n"
+                    "-0.2 0.95  -0.5 1.0\n-0.6 0.4  -1.0 0.6\n-0.8 0  -0.8 0\n");
+  write("scene.sdl", "camera { eye 0 2 6 look 0 0 0 }\nlight 4 5 6 1 1 1\nscale .5 .5 .5 extrude arch.pts\n");
+  const CommandResult render = traced("render scene.sdl -o out.png --width 8 --height 6");
+  ASSERT_EQ(render.status, 0) << render.err;
+  ASSERT_NE(render.err.find("libpng16"), std::string::npos) << "LD_DEBUG=files said nothing";
+  EXPECT_EQ(render.err.find("libembree3"), std::string::npos);
+  EXPECT_EQ(render.err.find("libtbb"), std::string::npos);
+  EXPECT_TRUE(fs::exists(directory_ / "out.png"));
+}
+
 // `view` into a pipe draws with symbols: it needs libchafa.
 TEST_F(StartUp, DrawingAPictureLoadsLibchafaAndAMissingModuleIsAClearError) {
   write("scene.sdl", tinyScene);

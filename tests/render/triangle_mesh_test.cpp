@@ -33,8 +33,21 @@ MeshData oneTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
 
 Ray ray(Point3 o, Vec3 d) { return Ray{o, d}; }
 
-TEST(TriangleMesh, SingleTriangleHitsAndMisses) {
-  const TriangleMesh mesh(oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}));
+// The tests every member of the accelerators' family faces (triangle_accelerator.hpp): Embree's
+// BVH and the small meshes' run list, each asked of every mesh whatever its size.
+class TriangleMeshBothAccelerators : public testing::TestWithParam<TriangleAcceleratorChoice> {
+ protected:
+  TriangleMesh build(MeshData data) const { return TriangleMesh(std::move(data), ShapeKind::mesh, GetParam()); }
+};
+
+INSTANTIATE_TEST_SUITE_P(EmbreeAndRunList, TriangleMeshBothAccelerators,
+                         testing::Values(TriangleAcceleratorChoice::embree, TriangleAcceleratorChoice::runList),
+                         [](const testing::TestParamInfo<TriangleAcceleratorChoice>& info) {
+                           return info.param == TriangleAcceleratorChoice::embree ? "Embree" : "RunList";
+                         });
+
+TEST_P(TriangleMeshBothAccelerators, SingleTriangleHitsAndMisses) {
+  const TriangleMesh mesh = build(oneTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}));
   ASSERT_EQ(mesh.triangleCount(), 1u);
   EXPECT_EQ(mesh.kind(), ShapeKind::mesh);
 
@@ -215,8 +228,8 @@ MeshData sphereMesh(int levels, Vec3 centre, double radius) {
   return m;
 }
 
-void expectNoLeaks(const MeshData& data, Vec3 centre, double radius) {
-  const TriangleMesh mesh(data);
+void expectNoLeaks(TriangleAcceleratorChoice accelerator, const MeshData& data, Vec3 centre, double radius) {
+  const TriangleMesh mesh(data, ShapeKind::mesh, accelerator);
   ASSERT_EQ(mesh.triangleCount(), data.triangles.size());
   std::mt19937_64 rng(42);
   std::normal_distribution<double> g;
@@ -298,14 +311,14 @@ void expectNoLeaks(const MeshData& data, Vec3 centre, double radius) {
   EXPECT_EQ(feelerLeaks, 0) << "of " << rays << " feelers in packets";
 }
 
-TEST(TriangleMesh, ClosedMeshLeaksNoRayAtEdgesAndVertices) {
-  expectNoLeaks(sphereMesh(4, Vec3(0.0), 1.0), Vec3(0.0), 1.0);
+TEST_P(TriangleMeshBothAccelerators, ClosedMeshLeaksNoRayAtEdgesAndVertices) {
+  expectNoLeaks(GetParam(), sphereMesh(4, Vec3(0.0), 1.0), Vec3(0.0), 1.0);
 }
 
-TEST(TriangleMesh, ClosedMeshFarFromTheOriginLeaksNoRay) {
+TEST_P(TriangleMeshBothAccelerators, ClosedMeshFarFromTheOriginLeaksNoRay) {
   const Vec3 centre(1234.5, -678.25, 0.125);
-  expectNoLeaks(sphereMesh(3, centre, 0.01), centre, 0.01);
-  expectNoLeaks(sphereMesh(3, Vec3(0.0), 3e4), Vec3(0.0), 3e4);
+  expectNoLeaks(GetParam(), sphereMesh(3, centre, 0.01), centre, 0.01);
+  expectNoLeaks(GetParam(), sphereMesh(3, Vec3(0.0), 3e4), Vec3(0.0), 3e4);
 }
 
 MeshData triangleSoup(std::mt19937_64& rng, std::uint32_t count) {
@@ -371,13 +384,13 @@ bool bruteForce(const TriangleMesh& mesh, const Ray& r, double tMin, MeshHit& be
   return found;
 }
 
-TEST(TriangleMesh, EmbreeWithExactReTestsAgreesWithBruteForce) {
+TEST_P(TriangleMeshBothAccelerators, AcceleratorWithExactReTestsAgreesWithBruteForce) {
   std::mt19937_64 rng(1);
   const Vec3 far(1234.5, -678.25, 0.125);
   const std::vector<MeshData> meshes = {triangleSoup(rng, 2000), sphereMesh(4, Vec3(0.5, -0.25, 2.0), 7.0),
                                         sphereMesh(3, far, 0.01), uvSphere(60, 30)};
   for (std::size_t m = 0; m < meshes.size(); ++m) {
-    const TriangleMesh mesh(meshes[m]);
+    const TriangleMesh mesh = build(meshes[m]);
     int hits = 0;
     for (const TestRay& test : testRays(mesh, rng, 2000)) {
       const Ray& r = test.ray;
@@ -401,9 +414,9 @@ TEST(TriangleMesh, EmbreeWithExactReTestsAgreesWithBruteForce) {
 // The float copy scales the direction by a power of two near its largest component's inverse
 // before normalising it (or by that inverse itself outside double's normal range at either
 // end): rays of any direction magnitude agree with testing every triangle.
-TEST(TriangleMesh, DirectionsOfAnyMagnitudeAgreeWithBruteForce) {
+TEST_P(TriangleMeshBothAccelerators, DirectionsOfAnyMagnitudeAgreeWithBruteForce) {
   std::mt19937_64 rng(5);
-  const TriangleMesh mesh(uvSphere(40, 20));
+  const TriangleMesh mesh = build(uvSphere(40, 20));
   // (At 2^-1021 t itself, some 2^1021 or more, overflows: there only agreement is asked.)
   for (const double scale : {1e-300, 0x1p-1021, 1e-20, 3.0, 1e20, 1e300, 0x1.8p1023}) {
     int hits = 0;
@@ -433,8 +446,8 @@ TEST(TriangleMesh, DirectionsOfAnyMagnitudeAgreeWithBruteForce) {
 // back, both exactly. So a direction 2^k times as long gives t exactly 2^-k times the unit
 // direction's, and any other length the same hit to within rounding. (Before, every hit of a
 // direction of length 1e-20 was rejected: a mesh scaled by 1e20 vanished.)
-TEST(TriangleMesh, DirectionLengthScalesTheHitExactly) {
-  const TriangleMesh mesh(oneTriangle({0.1f, -0.2f, 5.0f}, {2.3f, 0.1f, 5.5f}, {-0.4f, 1.9f, 4.7f}));
+TEST_P(TriangleMeshBothAccelerators, DirectionLengthScalesTheHitExactly) {
+  const TriangleMesh mesh = build(oneTriangle({0.1f, -0.2f, 5.0f}, {2.3f, 0.1f, 5.5f}, {-0.4f, 1.9f, 4.7f}));
   const Point3 origin(0.3, 0.4, -1.0);
   const Vec3 direction(0.1, 0.05, 1.0);
   MeshHit unit;
@@ -469,7 +482,7 @@ TEST(TriangleMesh, DirectionLengthScalesTheHitExactly) {
 // leaves out of its BVH a box that reaches past it: triangles past EmbreeBvh::embreeRange are
 // tested for every ray instead, with the answer testing every triangle gives (found by the
 // obj_mesh fuzzer: a vertex at 1e21).
-TEST(TriangleMesh, TrianglesPastEmbreesRangeAreTestedForEveryRay) {
+TEST_P(TriangleMeshBothAccelerators, TrianglesPastEmbreesRangeAreTestedForEveryRay) {
   std::mt19937_64 rng(5);
   MeshData mesh = triangleSoup(rng, 400);
   const auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
@@ -479,7 +492,7 @@ TEST(TriangleMesh, TrianglesPastEmbreesRangeAreTestedForEveryRay) {
   };
   add({-12, 0.5f, -3}, {12, 0.5f, -3}, {0, 0.5f, 1e21f});  // through the soup, out to 1e21
   add({1e25f, 0, 0}, {1e25f, 1e24f, 0}, {1e25f, 0, 1e24f});  // all of it far away
-  const TriangleMesh far(mesh);
+  const TriangleMesh far = build(mesh);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<TestRay> rays = testRays(far, rng, 1000);  // from as far as 1e25
   for (int i = 0; i < 3000; ++i)
@@ -513,21 +526,20 @@ TEST(TriangleMesh, TrianglesPastEmbreesRangeAreTestedForEveryRay) {
 // Groups follow the file's order when it is spatial and a Morton curve when it is not; either
 // way every group is a short run of neighbours. A ray from an eye too far away for a float
 // copy within the margin is answered by testing every triangle, with the same answer.
-TEST(TriangleMesh, GroupsAreShortRunsOfNeighbours) {
+TEST_P(TriangleMeshBothAccelerators, GroupsAreShortRunsOfNeighbours) {
   std::mt19937_64 rng(3);
   const MeshData sphere = sphereMesh(4, Vec3(0.0), 1.0);
   MeshData shuffled = sphere;
   std::shuffle(shuffled.triangles.begin(), shuffled.triangles.end(), rng);
   for (const MeshData* data : {&sphere, static_cast<const MeshData*>(&shuffled)}) {
-    const TriangleMesh mesh(*data);
-    const EmbreeTriangles& groups = mesh.accelerator();
-    ASSERT_GT(groups.groupCount(), 0u);
-    EXPECT_LE(groups.groupCount(), mesh.triangleCount() / 2);  // runs of 2 or more on average
-    EXPECT_GE(groups.groupCount(), mesh.triangleCount() / EmbreeTriangles::groupSize);
-    EXPECT_GT(groups.margin(), 0.0);
-    EXPECT_LT(groups.margin(), 1e-4);
+    const TriangleMesh mesh = build(*data);
+    ASSERT_GT(mesh.groupCount(), 0u);
+    EXPECT_LE(mesh.groupCount(), mesh.triangleCount() / 2);  // runs of 2 or more on average
+    EXPECT_GE(mesh.groupCount(), mesh.triangleCount() / EmbreeTriangles::groupSize);
+    EXPECT_GT(mesh.margin(), 0.0);
+    EXPECT_LT(mesh.margin(), 1e-4);
   }
-  const TriangleMesh mesh(sphere);
+  const TriangleMesh mesh = build(sphere);
   const Vec3 d = glm::normalize(Vec3(0.3, -0.2, -1.0));
   for (double distance : {10.0, 1e6, 1e13}) {
     const Ray r{Point3(0.01, 0.02, 0.0) - distance * d, d};
@@ -559,7 +571,7 @@ TEST(TriangleMesh, MillionTriangleGridStaysUnder100BytesPerTriangle) {
   const double perTriangle = double(mesh.memoryBytes()) / mesh.triangleCount();
   std::printf("[ memory   ] %zu bytes for %zu triangles: %.1f bytes per triangle (%.1f of them Embree's)\n",
               mesh.memoryBytes(), mesh.triangleCount(), perTriangle,
-              double(mesh.accelerator().memoryBytes()) / mesh.triangleCount());
+              double(std::get<EmbreeTriangles>(mesh.accelerator()).memoryBytes()) / mesh.triangleCount());
   EXPECT_LT(perTriangle, 100.0);
   MeshHit hit;
   ASSERT_TRUE(mesh.intersect(ray({5.0, 2.5, 1.0}, {0, 0, -1}), 0.0, infinity, hit));
@@ -653,20 +665,20 @@ void expectPacketsAsSingleRays(const TriangleMesh& mesh, std::mt19937_64& rng, i
   EXPECT_GT(feelersClear, packets / 4) << what;
 }
 
-TEST(TriangleMesh, PacketsGiveEachRayItsOwnHitBitForBit) {
+TEST_P(TriangleMeshBothAccelerators, PacketsGiveEachRayItsOwnHitBitForBit) {
   std::mt19937_64 rng(11);
-  expectPacketsAsSingleRays(TriangleMesh(triangleSoup(rng, 2000)), rng, 600, "soup");
-  expectPacketsAsSingleRays(TriangleMesh(sphereMesh(4, Vec3(0.5, -0.25, 2.0), 7.0)), rng, 600, "closed sphere");
-  expectPacketsAsSingleRays(TriangleMesh(sphereMesh(3, Vec3(1234.5, -678.25, 0.125), 0.01)), rng, 400,
+  expectPacketsAsSingleRays(build(triangleSoup(rng, 2000)), rng, 600, "soup");
+  expectPacketsAsSingleRays(build(sphereMesh(4, Vec3(0.5, -0.25, 2.0), 7.0)), rng, 600, "closed sphere");
+  expectPacketsAsSingleRays(build(sphereMesh(3, Vec3(1234.5, -678.25, 0.125), 0.01)), rng, 400,
                             "small far sphere");
-  expectPacketsAsSingleRays(TriangleMesh(uvSphere(60, 30)), rng, 600, "UV sphere");
+  expectPacketsAsSingleRays(build(uvSphere(60, 30)), rng, 600, "UV sphere");
   // Triangles past Embree's range, tested for every ray beside the packet's.
   MeshData far = triangleSoup(rng, 300);
   const auto first = static_cast<std::uint32_t>(far.positions.size());
   far.positions.insert(far.positions.end(), {{-12, 0.5f, -3}, {12, 0.5f, -3}, {0, 0.5f, 1e21f}});
   far.triangles.push_back({{first, first + 1, first + 2}, {-1, -1, -1}});
-  const TriangleMesh pastRange(far);
-  ASSERT_EQ(pastRange.accelerator().groupCount() > 0, true);
+  const TriangleMesh pastRange = build(far);
+  ASSERT_EQ(pastRange.groupCount() > 0, true);
   expectPacketsAsSingleRays(pastRange, rng, 300, "past Embree's range", 30.0);
 }
 
@@ -720,9 +732,9 @@ PacketJustOutsideTriangles packetJustOutsideTriangles(const TriangleMesh& mesh, 
 // set-ups share the origin's terms and the closing slack's far corner, triangle_mesh.cpp), aimed
 // just outside a soup triangle's edge or corner, within the bound: such a ray meets the triangle
 // only because the test closes it under that bound. Each lane's hit and answer as the ray's own.
-TEST(TriangleMesh, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
+TEST_P(TriangleMeshBothAccelerators, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
   std::mt19937_64 rng(23);
-  const TriangleMesh mesh(triangleSoup(rng, 500));
+  const TriangleMesh mesh = build(triangleSoup(rng, 500));
   const Bounds3 box = mesh.objectBounds();
   const double size = glm::length(box.upper - box.lower);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -736,16 +748,20 @@ TEST(TriangleMesh, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
     const auto [rays, viaPacket, found, blocked] = packetJustOutsideTriangles(mesh, rng, n, eye, error, size);
     for (int i = 0; i < n; ++i) {
       const Ray& ray = rays[std::size_t(i)];
-      ShapeHit alone;
+      MeshHit alone, brute;
       const bool single = mesh.intersect(ray, 0.0, infinity, alone);
       ASSERT_EQ(((found >> i) & 1u) != 0, single) << "packet " << p << " ray " << i;
       ASSERT_EQ(((blocked >> i) & 1u) != 0, mesh.occludes(ray, 0.0, infinity)) << "packet " << p << " ray " << i;
+      // And as testing every triangle: the closing under a bound inside the margin loses no hit.
+      ASSERT_EQ(single, bruteForce(mesh, ray, 0.0, brute)) << "packet " << p << " ray " << i;
       if (!single) {
         ++clear;
         continue;
       }
       ++hits;
-      ASSERT_TRUE(sameBits(viaPacket[std::size_t(i)], alone)) << "packet " << p << " ray " << i;
+      ASSERT_EQ(alone.triangle, brute.triangle) << "packet " << p << " ray " << i;
+      ASSERT_EQ(alone.hit.t, brute.hit.t) << "packet " << p << " ray " << i;
+      ASSERT_TRUE(sameBits(viaPacket[std::size_t(i)], alone.hit)) << "packet " << p << " ray " << i;
       ShapeHit withoutBound;
       closedOnly += !mesh.intersect(Ray{ray.origin, ray.direction}, 0.0, infinity, withoutBound);
     }
@@ -761,12 +777,12 @@ TEST(TriangleMesh, PacketsFromOneOriginWithErrorBoundsGiveEachRayItsOwnHit) {
 // test meets. Such rays are answered by testing every run (embree_bvh.hpp): the nearest hit
 // and the any-hit answer as testing every triangle gives, and each lane of a packet as its
 // lone ray.
-TEST(TriangleMesh, RaysWithErrorBoundsBeyondTheMarginLoseNoClosedHit) {
+TEST_P(TriangleMeshBothAccelerators, RaysWithErrorBoundsBeyondTheMarginLoseNoClosedHit) {
   std::mt19937_64 rng(29);
-  const TriangleMesh mesh(triangleSoup(rng, 500));
+  const TriangleMesh mesh = build(triangleSoup(rng, 500));
   const Bounds3 box = mesh.objectBounds();
   const double size = glm::length(box.upper - box.lower);
-  const double margin = mesh.accelerator().margin();
+  const double margin = mesh.margin();
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   long hits = 0, closedOnly = 0, clear = 0, beyondMargin = 0;
   for (int p = 0; p < 300; ++p) {

@@ -1,0 +1,44 @@
+#pragma once
+// What finds the runs of a mesh's triangles a ray can meet: a closed list of two members with
+// one interface (nearest, any, nearestPacket, anyPacket over the owner's exact tests, each
+// giving the answer testing every triangle gives; groupCount, margin, memoryBytes):
+// - TriangleRunList (triangle_run_list.hpp): every run's box tested in double, for meshes of
+//   at most smallMeshRuns runs; Embree is never opened for them;
+// - EmbreeTriangles (embree_triangles.hpp): Embree's BVH over the runs, for the rest.
+// The owner holds a TriangleAccelerator and asks it through std::visit, so a member added to
+// the variant without the interface is a build error.
+//
+// The line: a process pays about 8 ms of CPU and 300 fresh pages to open Embree (measured,
+// docs/tracing-speed-meshes.md, "Small meshes without Embree"), and a ray pays the run list's
+// box tests, four runs to an AVX register, where Embree's traversal costs the float copy and a
+// call into the library. Measured there: the list is the faster per ray up to the largest mask
+// (64 runs, about 250 triangles); a scene whose only meshes are that small never loads Embree.
+
+#include "render/accel/embree_triangles.hpp"
+#include "render/accel/triangle_run_list.hpp"
+
+#include <cstdint>
+#include <variant>
+#include <vector>
+
+namespace hillray {
+
+using TriangleAccelerator = std::variant<TriangleRunList, EmbreeTriangles>;
+
+// Which member a mesh takes: by its size (the line above), or one of them whatever the size
+// (tests ask both of every mesh, whatever its size).
+enum class TriangleAcceleratorChoice { bySize, runList, embree };
+
+// (One 64-bit mask of runs met a ray: triangle_run_list.hpp.)
+inline constexpr std::size_t smallMeshRuns = TriangleRunList::runsPerMask;
+
+inline TriangleAccelerator makeTriangleAccelerator(const TriangleArrays& triangles, std::vector<std::uint32_t> starts,
+                                                   TriangleAcceleratorChoice choice) {
+  const std::size_t runs = starts.size() < 2 ? 0 : starts.size() - 1;
+  const bool small = choice == TriangleAcceleratorChoice::runList ||
+                     (choice == TriangleAcceleratorChoice::bySize && runs <= smallMeshRuns);
+  if (small) return TriangleAccelerator(std::in_place_type<TriangleRunList>, triangles, std::move(starts));
+  return TriangleAccelerator(std::in_place_type<EmbreeTriangles>, triangles, std::move(starts));
+}
+
+}  // namespace hillray
