@@ -8,11 +8,13 @@
 // The owner holds a TriangleAccelerator and asks it through std::visit, so a member added to
 // the variant without the interface is a build error.
 //
-// The line: a process pays about 8 ms of CPU and 300 fresh pages to open Embree (measured,
-// docs/tracing-speed-meshes.md, "Small meshes without Embree"), and a ray pays the run list's
-// box tests, four runs to an AVX register, where Embree's traversal costs the float copy and a
-// call into the library. Measured there: the list is the faster per ray up to the largest mask
-// (64 runs, about 250 triangles); a scene whose only meshes are that small never loads Embree.
+// The line: a process pays about 8 ms of CPU and 300 fresh pages to open Embree, and a ray
+// pays the run list's box tests, four runs to an AVX register, where Embree's traversal costs
+// the float copy and a call into the library. Measured (docs/tracing-speed-meshes.md, "Small
+// meshes without Embree"): per ray the two are level within the noise up to 64 runs (about 250
+// triangles, one mask of runs), and the list falls behind past it (1.1-1.5 times Embree's time
+// at 110-256 runs), while Embree's fixed cost is what a render of a small mesh cannot earn
+// back. So up to 64 runs the list; a scene whose meshes are all that small never loads Embree.
 
 #include "render/accel/embree_triangles.hpp"
 #include "render/accel/triangle_run_list.hpp"
