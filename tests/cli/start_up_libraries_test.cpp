@@ -102,7 +102,7 @@ TEST_F(StartUp, ASmallMeshLoadsNoEmbree) {
   write("scene.sdl", "camera { eye 0 2 6 look 0 0 0 }\nlight 4 5 6 1 1 1\nscale .5 .5 .5 extrude arch.pts\n");
   const CommandResult render = traced("render scene.sdl -o out.png --width 8 --height 6");
   ASSERT_EQ(render.status, 0) << render.err;
-  ASSERT_NE(render.err.find("libpng16"), std::string::npos) << "LD_DEBUG=files said nothing";
+  ASSERT_NE(render.err.find("libm.so"), std::string::npos) << "LD_DEBUG=files said nothing";
   EXPECT_EQ(render.err.find("libembree3"), std::string::npos);
   EXPECT_EQ(render.err.find("libtbb"), std::string::npos);
   EXPECT_TRUE(fs::exists(directory_ / "out.png"));
