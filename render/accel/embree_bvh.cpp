@@ -82,7 +82,7 @@ PowerOfTwo powerOfTwoBelow(double x) {
 
 // What floatRay computes after the direction's scaling, from the start, the unit direction,
 // t0, the length, the far t, the start's rounding bound and whether the ray's own error fits
-// (ownErrorFits); inlined into the four-wide form too (compiled there as AVX). A ray whose start
+// (ownErrorFits); the four-wide form does the same four lanes at a time. A ray whose start
 // or own error does not fit within the margin is notRepresentable: answered by testing every
 // primitive.
 [[gnu::always_inline]] inline EmbreeBvh::Copy finishCopy(const double start[3], const double unit[3],
@@ -485,12 +485,24 @@ void EmbreeBvh::floatRays(std::span<const Ray> rays, double tMin, std::span<cons
 
 // floatRay's arithmetic for four rays to an AVX register, in its order (the target attribute
 // enables AVX for this function only, not FMA: nothing is contracted). Lanes it does not
-// cover go through floatRay after it returns; the tail of the copy (roundings to float and
-// checks) is floatRay's own code, inlined. _mm256_max_pd of the magnitudes is std::max's value for numbers (a NaN lane is not
-// covered); the powers of two are floatRay's, from the exponent bits.
-// (The loads below read a ray's origin and direction as six doubles in a row.)
+// cover go through floatRay after it returns. The tail of the copy (ownErrorFits and
+// finishCopy: the roundings to float, the far limit's step up, the checks) is four lanes at a
+// time too, the same operations on the same values; as scalar code per lane it was over 40 %
+// of this function's time. _mm256_max_pd of the magnitudes is std::max's value for numbers (a
+// NaN lane is not covered); the powers of two are floatRay's, from the exponent bits.
+// (The loads below read a ray's origin and direction, and its two error bounds, as six
+// doubles in a row; the stores write a copy's floats, and its two doubles, 16 bytes at a time.)
 static_assert(offsetof(Ray, origin) == 0 && offsetof(Ray, direction) == 3 * sizeof(double) &&
-              sizeof(Point3) == 3 * sizeof(double));
+              offsetof(Ray, originError) == 6 * sizeof(double) &&
+              offsetof(Ray, directionError) == 9 * sizeof(double) && sizeof(Point3) == 3 * sizeof(double));
+static_assert(offsetof(EmbreeBvh::FloatRay, origin) == 0 && offsetof(EmbreeBvh::FloatRay, direction) == 12 &&
+              offsetof(EmbreeBvh::FloatRay, sFar) == 24 && offsetof(EmbreeBvh::FloatRay, t0) == 32 &&
+              offsetof(EmbreeBvh::FloatRay, length) == 40);
+
+namespace {
+// std::max(a, b) lane by lane (the comment where it is used).
+__attribute__((target("avx"))) inline __m256d stdMax(__m256d a, __m256d b) { return _mm256_max_pd(b, a); }
+}  // namespace
 
 __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
     std::span<const Ray> rays, double tMin, std::span<const double> tMax, const unsigned* lanes,
@@ -507,6 +519,11 @@ __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
   const __m256d twoMargin = _mm256_set1_pd(2.0 * margin_);
   const __m256d one = _mm256_set1_pd(1.0);
   const __m256d gamma3 = _mm256_set1_pd(gamma(3));
+  const __m256d extent = _mm256_set1_pd(extent_);
+  const __m256d eighthMargin = _mm256_set1_pd(0.125 * margin_);
+  const __m128 signFloat = _mm_set1_ps(-0.0f);
+  const __m128 embreeLimit = _mm_set1_ps(float(8 * EmbreeBvh::embreeRange));
+  const __m128 infinityFloat = _mm_set1_ps(floatInfinity);
   for (unsigned first = 0; first < count; first += 4) {
     const unsigned n = std::min(count - first, 4u);
     // The four rays' origins and directions, two 4-double loads a ray transposed into one
@@ -556,29 +573,96 @@ __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
                                       _mm256_mul_pd(scaled[2], scaled[2]));
     const __m256d scaledLength = _mm256_sqrt_pd(dot);
     const __m256d inverseScaledLength = _mm256_div_pd(one, scaledLength);
-    alignas(32) double length[4], t0[4], startError[4], unit[3][4], start[3][4], originNorms[4], largests[4];
-    _mm256_store_pd(originNorms, originNorm);
-    _mm256_store_pd(largests, largest);
-    _mm256_store_pd(length, _mm256_mul_pd(scaledLength, value));
-    const __m256d t0s = _mm256_sub_pd(nearT, _mm256_mul_pd(twoMargin, _mm256_mul_pd(inverseScaledLength, inverse)));
-    _mm256_store_pd(t0, t0s);
+    const __m256d length = _mm256_mul_pd(scaledLength, value);
+    const __m256d t0 = _mm256_sub_pd(nearT, _mm256_mul_pd(twoMargin, _mm256_mul_pd(inverseScaledLength, inverse)));
+    __m128 originFloat[3], directionFloat[3];
     for (int a = 0; a < 3; ++a) {
-      _mm256_store_pd(unit[a], _mm256_mul_pd(scaled[a], inverseScaledLength));
-      _mm256_store_pd(start[a], _mm256_add_pd(origin[a], _mm256_mul_pd(t0s, direction[a])));
+      directionFloat[a] = _mm256_cvtpd_ps(_mm256_mul_pd(scaled[a], inverseScaledLength));
+      originFloat[a] = _mm256_cvtpd_ps(_mm256_add_pd(origin[a], _mm256_mul_pd(t0, direction[a])));
     }
-    _mm256_store_pd(startError, _mm256_mul_pd(gamma3, _mm256_add_pd(originNorm,
-                                                                  _mm256_mul_pd(_mm256_andnot_pd(sign, t0s), largest))));
+    const __m256d startError =
+        _mm256_mul_pd(gamma3, _mm256_add_pd(originNorm, _mm256_mul_pd(_mm256_andnot_pd(sign, t0), largest)));
+
+    // ownErrorFits, four at a time: the four rays' own error bounds transposed as their
+    // origins and directions are above (the same two loads a ray, 48 bytes further on).
+    // std::max(a, b) is a < b ? b : a, which is _mm256_max_pd(b, a) (b > a ? b : a), a NaN or
+    // an equal pair giving a, as std::max does.
+    __m256d errorFront[4], errorBack[4];  // ray k's (oex, oey, oez, dex) and (oez, dex, dey, dez)
+    for (unsigned k = 0; k < 4; ++k) {
+      const Ray& ray = rays[lanes[first + (k < n ? k : 0)]];
+      errorFront[k] = _mm256_loadu_pd(&ray.originError.x);
+      errorBack[k] = _mm256_loadu_pd(&ray.originError.z);
+    }
+    const __m256d e01l = _mm256_unpacklo_pd(errorFront[0], errorFront[1]);
+    const __m256d e01h = _mm256_unpackhi_pd(errorFront[0], errorFront[1]);
+    const __m256d e23l = _mm256_unpacklo_pd(errorFront[2], errorFront[3]);
+    const __m256d e23h = _mm256_unpackhi_pd(errorFront[2], errorFront[3]);
+    const __m256d g01l = _mm256_unpacklo_pd(errorBack[0], errorBack[1]);
+    const __m256d g01h = _mm256_unpackhi_pd(errorBack[0], errorBack[1]);
+    const __m256d g23l = _mm256_unpacklo_pd(errorBack[2], errorBack[3]);
+    const __m256d g23h = _mm256_unpackhi_pd(errorBack[2], errorBack[3]);
+    __m256d bound = stdMax(stdMax(_mm256_permute2f128_pd(e01l, e23l, 0x20), _mm256_permute2f128_pd(e01h, e23h, 0x20)),
+                           _mm256_permute2f128_pd(e01l, e23l, 0x31));
+    const __m256d directionErrorNorm =
+        stdMax(stdMax(_mm256_permute2f128_pd(e01h, e23h, 0x31), _mm256_permute2f128_pd(g01l, g23l, 0x31)),
+               _mm256_permute2f128_pd(g01h, g23h, 0x31));
+    // bound += (originNorm + extent) / largest * directionErrorNorm where that norm != 0 (a NaN
+    // included, as in ownErrorFits).
+    const __m256d reachT = _mm256_div_pd(_mm256_add_pd(originNorm, extent), largest);
+    bound = _mm256_blendv_pd(bound, _mm256_add_pd(bound, _mm256_mul_pd(reachT, directionErrorNorm)),
+                             _mm256_cmp_pd(directionErrorNorm, _mm256_setzero_pd(), _CMP_NEQ_UQ));
+    // finishCopy's checks: the start's rounding and the own error within margin / 8, ...
+    const int fitsLanes = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(startError, eighthMargin, _CMP_LE_OQ),
+                                                           _mm256_cmp_pd(bound, eighthMargin, _CMP_LE_OQ)));
+    // ... the float start inside Embree's range and the float direction finite, ...
+    __m128 finite = _mm_castsi128_ps(_mm_set1_epi32(-1));
+    for (int a = 0; a < 3; ++a) {
+      finite = _mm_and_ps(finite, _mm_cmp_ps(_mm_andnot_ps(signFloat, originFloat[a]), embreeLimit, _CMP_LE_OQ));
+      finite = _mm_and_ps(finite, _mm_cmp_ps(_mm_andnot_ps(signFloat, directionFloat[a]), infinityFloat, _CMP_LT_OQ));
+    }
+    // ... and the far limit: infinity for an infinite far t, else roundUp((farT - t0) length +
+    // 2 margin), stepUp's cases lane by lane (infinity stays, a zero becomes the least
+    // subnormal, any other value moves one step away from zero's side: bits + 1 above zero,
+    // bits - 1 otherwise, a NaN staying a NaN), and not a NaN.
+    const __m256d farT = _mm256_setr_pd(tMax[lanes[first]], tMax[lanes[first + (1 < n ? 1 : 0)]],
+                                        tMax[lanes[first + (2 < n ? 2 : 0)]], tMax[lanes[first + (3 < n ? 3 : 0)]]);
+    const __m128 rounded =
+        _mm256_cvtpd_ps(_mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(farT, t0), length), twoMargin));
+    const __m128i roundedBits = _mm_castps_si128(rounded);
+    const __m128i step = _mm_sub_epi32(_mm_and_si128(_mm_castps_si128(_mm_cmp_ps(rounded, _mm_setzero_ps(), _CMP_GT_OQ)),
+                                                     _mm_set1_epi32(2)),
+                                       _mm_set1_epi32(1));
+    __m128 far = _mm_castsi128_ps(_mm_add_epi32(roundedBits, step));
+    far = _mm_blendv_ps(far, _mm_castsi128_ps(_mm_set1_epi32(1)), _mm_cmp_ps(rounded, _mm_setzero_ps(), _CMP_EQ_OQ));
+    far = _mm_blendv_ps(far, rounded, _mm_cmp_ps(rounded, infinityFloat, _CMP_EQ_OQ));
+    const __m256d farInfinite = _mm256_cmp_pd(farT, _mm256_set1_pd(infinity), _CMP_EQ_OQ);
+    const __m128 farInfiniteFloat = _mm_shuffle_ps(_mm256_castps256_ps128(_mm256_castpd_ps(farInfinite)),
+                                                   _mm256_extractf128_ps(_mm256_castpd_ps(farInfinite), 1),
+                                                   _MM_SHUFFLE(2, 0, 2, 0));
+    far = _mm_blendv_ps(far, infinityFloat, farInfiniteFloat);
+    finite = _mm_and_ps(finite, _mm_cmp_ps(far, far, _CMP_ORD_Q));
+    const int madeLanes = fitsLanes & _mm_movemask_ps(finite) & coveredLanes;
+
+    // Each lane's copy written whole: its origin and direction[0] in one 16-byte store, then
+    // direction[1], direction[2], sFar (and the padding after it), then t0 and the length.
+    __m128 head[4] = {originFloat[0], originFloat[1], originFloat[2], directionFloat[0]};
+    __m128 tail[4] = {directionFloat[1], directionFloat[2], far, _mm_setzero_ps()};
+    _MM_TRANSPOSE4_PS(head[0], head[1], head[2], head[3]);
+    _MM_TRANSPOSE4_PS(tail[0], tail[1], tail[2], tail[3]);
+    const __m256d scaleLow = _mm256_unpacklo_pd(t0, length), scaleHigh = _mm256_unpackhi_pd(t0, length);
+    const __m128d scale[4] = {_mm256_castpd256_pd128(scaleLow), _mm256_castpd256_pd128(scaleHigh),
+                              _mm256_extractf128_pd(scaleLow, 1), _mm256_extractf128_pd(scaleHigh, 1)};
     for (unsigned k = 0; k < n; ++k) {
       const unsigned i = lanes[first + k];
       if ((coveredLanes >> k & 1) == 0) {
         left[leftCount++] = i;
         continue;
       }
-      const double s[3] = {start[0][k], start[1][k], start[2][k]};
-      const double u[3] = {unit[0][k], unit[1][k], unit[2][k]};
-      // (Scalar, VEX-encoded here: floatRay's operations on the same values.)
-      const bool errorFits = ownErrorFits(rays[i], originNorms[k], largests[k], extent_, margin_);
-      made[i] = finishCopy(s, u, t0[k], length[k], tMax[i], startError[k], errorFits, margin_, copies[i]);
+      FloatRay& copy = copies[i];
+      _mm_storeu_ps(copy.origin, head[k]);
+      _mm_storeu_ps(&copy.direction[1], tail[k]);
+      _mm_storeu_pd(&copy.t0, scale[k]);
+      made[i] = (madeLanes >> k & 1) != 0 ? Copy::made : Copy::notRepresentable;
     }
   }
   return leftCount;
