@@ -607,10 +607,14 @@ __attribute__((target("avx"))) unsigned EmbreeBvh::floatRaysFourAtATime(
         stdMax(stdMax(_mm256_permute2f128_pd(e01h, e23h, 0x31), _mm256_permute2f128_pd(g01l, g23l, 0x31)),
                _mm256_permute2f128_pd(g01h, g23h, 0x31));
     // bound += (originNorm + extent) / largest * directionErrorNorm where that norm != 0 (a NaN
-    // included, as in ownErrorFits).
-    const __m256d reachT = _mm256_div_pd(_mm256_add_pd(originNorm, extent), largest);
-    bound = _mm256_blendv_pd(bound, _mm256_add_pd(bound, _mm256_mul_pd(reachT, directionErrorNorm)),
-                             _mm256_cmp_pd(directionErrorNorm, _mm256_setzero_pd(), _CMP_NEQ_UQ));
+    // included, as in ownErrorFits); the division only where some lane needs it (a world ray
+    // has no direction error).
+    const __m256d withDirectionError = _mm256_cmp_pd(directionErrorNorm, _mm256_setzero_pd(), _CMP_NEQ_UQ);
+    if (_mm256_movemask_pd(withDirectionError) != 0) {
+      const __m256d reachT = _mm256_div_pd(_mm256_add_pd(originNorm, extent), largest);
+      bound = _mm256_blendv_pd(bound, _mm256_add_pd(bound, _mm256_mul_pd(reachT, directionErrorNorm)),
+                               withDirectionError);
+    }
     // finishCopy's checks: the start's rounding and the own error within margin / 8, ...
     const int fitsLanes = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(startError, eighthMargin, _CMP_LE_OQ),
                                                            _mm256_cmp_pd(bound, eighthMargin, _CMP_LE_OQ)));
