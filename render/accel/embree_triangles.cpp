@@ -5,6 +5,8 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -127,11 +129,22 @@ namespace {
 
 std::atomic<std::uint64_t> meshBuilds{0};
 
+// std::nextafter(x, +infinity), inline (the library call was a call per lane and callback):
+// +infinity and a NaN stay, a zero becomes the least subnormal, any other value moves one step
+// up (its bits one up above zero, one down below).
+inline double stepUp(double x) {
+  if (!(x < infinity)) return x;
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits += x > 0.0 ? 1u : ~std::uint64_t(0);
+  std::memcpy(&x, &bits, sizeof bits);
+  return x;
+}
+
 // The exact test's open limit for a query's limit: past it by an ulp where a hit at the
 // limit itself may still win (on its id), the limit otherwise.
-inline double exactLimit(double limit, bool included) {
-  return included ? std::nextafter(limit, infinity) : limit;
-}
+inline double exactLimit(double limit, bool included) { return included ? stepUp(limit) : limit; }
 
 // A group's triangles through the owner's exact test.
 class GroupTest final : public PrimitiveTest {
