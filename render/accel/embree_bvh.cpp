@@ -854,7 +854,12 @@ std::uint32_t EmbreeBvh::anyPacket(std::span<const Ray> rays, double tMin, std::
   }
   if (count == 0) return blocked;
   Context context;
-  rtcInitIntersectContext(&context);  // incoherent, as nearestPacket's
+  rtcInitIntersectContext(&context);
+  // Coherent, unlike nearestPacket's: an any-hit answer has no near-first order to lose, and
+  // the frustum traversal (the header comment) hands a callback more lanes at once; on the
+  // bench's sphere the render took about 1 % less time (mesh_render_bench, 24 pairs,
+  // docs/tracing-speed-meshes.md).
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   context.queries = queries.lanes;
   context.packet = &test;
   context.tMin = tMin;

@@ -53,6 +53,15 @@
 // saying so. A lane answered yes leaves the packet (its tfar set to -inf, Embree's
 // "occluded"); the other lanes go on. Lanes any() answers without Embree are answered by
 // the same code and never enter the packet.
+// The occlusion packets are traced with Embree's coherent hint, which takes its frustum
+// traversal: the packet's lanes are taken by the octant of their directions, each node is
+// first tested against the frustum round that octant's rays (from their smallest and largest
+// origins and reciprocal directions: it holds every one of them, so in exact arithmetic it
+// meets every box one of them meets, and its test rounds as a ray's slab test does, the same
+// few operations a plane, far inside the margin), then each child the frustum
+// meets against every lane's own ray as before; Embree's code hands a leaf to every lane
+// still open, met or not. So each lane is offered at least the primitives the argument above needs, and
+// an extra offer only asks its exact test once more: the answers are the same.
 //
 // A ray whose float copy cannot be made within the margin (an origin some 10^9 box sizes
 // away, whose start point's own rounding would exceed it; a non-finite one) is answered by
