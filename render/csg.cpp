@@ -4,7 +4,6 @@
 #include "render/float_error.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -111,26 +110,71 @@ constexpr std::size_t leafBatchSize = 8;
 // Per-thread buffers; one ray at a time per thread (the tracer never nests intersections).
 struct CsgTree::Scratch {
   std::vector<Span> spans;  // a stack of span lists: each evaluation leaves its list on top
-  std::vector<CsgHit> hits;
   std::vector<Crossing> crossings;
-  // A leaf's batch of hits. Only the first entry's contents reach what hitsInOrder writes
-  // (its hits are what intersect calls give on one ShapeHit that starts as hits[0]), so each
-  // leaf resets that one: a batch made afresh for each leaf was 832 bytes cleared, a library
-  // memset call per leaf. The shapes that override hitsInOrder (cube, tapered cylinder,
-  // tapered tube) write every field of each hit they report (storeShapeHit); an override
-  // that wrote part of a ShapeHit would leave another leaf's fields in the rest.
-  // (ShapeContractTest.HitsInOrderDoNotDependOnTheEntriesPastTheFirst holds them to it.)
-  std::array<ShapeHit, leafBatchSize> batch;
+  // The leaves' hits, written in place by Shape::hitsInOrder a batch at a time, and the leaf
+  // operand each kept one is of (the entries of hits and objects below hitCount are this
+  // ray's). A batch starts where the leaf before kept its last crossing: the span ends name
+  // their hits by index, so nothing is copied (each crossing was copied whole, 120 bytes,
+  // into a list of its own). The entries are never cleared: past hitCount they hold an
+  // earlier ray's hits, and only the first entry of a batch reaches what hitsInOrder writes
+  // (its hits are what intersect calls give on one ShapeHit that starts as the first entry),
+  // so each batch resets that one as a batch made afresh starts. The shapes that override
+  // hitsInOrder (cube, tapered cylinder, tapered tube) write every field of each hit they
+  // report (storeShapeHit); an override that wrote part of a ShapeHit would leave another
+  // ray's fields in the rest. (ShapeContractTest.HitsInOrderDoNotDependOnTheEntriesPastTheFirst
+  // holds them to it.)
+  std::vector<ShapeHit> hits;
+  std::vector<const SceneObject*> objects;
+  std::size_t hitCount = 0;
+
+  // Room for a batch at hitCount; the batch's first entry.
+  ShapeHit* batchAtEnd() {
+    if (hits.size() < hitCount + leafBatchSize) [[unlikely]] grow();
+    return hits.data() + hitCount;
+  }
+  [[gnu::noinline]] void grow() {
+    hits.resize(std::max(hitCount + leafBatchSize, 2 * hits.size()));
+    objects.resize(hits.size());
+  }
 };
 
 namespace {
 
-// Regularise the list spans[first, end): join spans with no gap, then drop spans of no length.
-// Joining first: two operands of a union that share a face, seen by a ray running along it,
-// each give a span with one end on the shared face whose t is ill-determined (the ray grazes
-// it, so its tolerance is long); each alone could be of no length, but they join into one
-// span that is not (docs/robustness.md, "Shared faces").
-std::size_t regularise(std::vector<Span>& spans, std::size_t first) {
+// A list of spans regularised as it is made (the spans arriving in order): spans with no gap
+// are joined, then spans of no length dropped. Joining first: two operands of a union that
+// share a face, seen by a ray running along it, each give a span with one end on the shared
+// face whose t is ill-determined (the ray grazes it, so its tolerance is long); each alone
+// could be of no length, but they join into one span that is not (docs/robustness.md,
+// "Shared faces"). A span joins the one made of those before it when its start is the same
+// spot as that one's end; so the joined span is whole when the next span does not join it,
+// and is kept then if it has a length: the two passes over a finished list (join all, then
+// drop) in one.
+class RegularisedList {
+ public:
+  explicit RegularisedList(std::vector<Span>& spans) : spans_(spans) {}
+  void add(const Span& span) {
+    if (open_ && sameSpot(joined_.out, span.in)) {
+      joined_.out = span.out;
+      return;
+    }
+    flush();
+    joined_ = span;
+    open_ = true;
+  }
+  // After the last span.
+  void finish() { flush(); }
+
+ private:
+  void flush() {
+    if (open_ && !sameSpot(joined_.in, joined_.out)) spans_.push_back(joined_);
+  }
+  std::vector<Span>& spans_;
+  Span joined_{startOfRay, endOfRay};
+  bool open_ = false;
+};
+
+// Regularise the list spans[first, end) in place, as RegularisedList makes one.
+void regularise(std::vector<Span>& spans, std::size_t first) {
   std::size_t kept = first;
   for (std::size_t i = first; i < spans.size(); ++i) {
     const Span span = spans[i];
@@ -146,27 +190,26 @@ std::size_t regularise(std::vector<Span>& spans, std::size_t first) {
     if (!sameSpot(spans[i].in, spans[i].out)) spans[kept++] = spans[i];
   }
   spans.resize(kept);
-  return kept;
 }
 
-bool combine(BooleanOperation operation, bool inA, bool inB) {
-  switch (operation) {
-    case BooleanOperation::unionOf: return inA || inB;
-    case BooleanOperation::intersectionOf: return inA && inB;
-    case BooleanOperation::differenceOf: return inA && !inB;
-  }
-  return false;
+template <BooleanOperation operation>
+bool combine(bool inA, bool inB) {
+  if constexpr (operation == BooleanOperation::unionOf) return inA || inB;
+  if constexpr (operation == BooleanOperation::intersectionOf) return inA && inB;
+  if constexpr (operation == BooleanOperation::differenceOf) return inA && !inB;
 }
 
 // The ends of a list in order: in0, out0, in1, out1, ...
-const End& endAt(const std::vector<Span>& spans, std::size_t first, std::size_t index) {
-  const Span& span = spans[first + index / 2];
+const End& endAt(const Span* list, std::size_t index) {
+  const Span& span = list[index / 2];
   return index % 2 == 0 ? span.in : span.out;
 }
 
-// Appends `operation` of the lists [aFirst, aEnd) and [bFirst, bEnd) to `spans`.
-void combineLists(BooleanOperation operation, std::vector<Span>& spans, std::size_t aFirst,
-                  std::size_t aEnd, std::size_t bFirst, std::size_t bEnd) {
+// `operation` of the lists [aFirst, aEnd) and [bFirst, bEnd) of `spans`, each span in order
+// given to output(span) (which may append to `spans`: the lists are read by index).
+template <BooleanOperation operation, class Output>
+void combineLists(const std::vector<Span>& spans, std::size_t aFirst, std::size_t aEnd, std::size_t bFirst,
+                  std::size_t bEnd, Output&& output) {
   const std::size_t aEnds = 2 * (aEnd - aFirst);
   const std::size_t bEnds = 2 * (bEnd - bFirst);
   // Ends at -infinity are passed before the sweep; ends at +infinity are never reached.
@@ -174,33 +217,36 @@ void combineLists(BooleanOperation operation, std::vector<Span>& spans, std::siz
   bool inA = false, inB = false;
   if (aEnds > 0 && spans[aFirst].in.t == -infinity) { inA = true; ia = 1; }
   if (bEnds > 0 && spans[bFirst].in.t == -infinity) { inB = true; ib = 1; }
-  bool inside = combine(operation, inA, inB);
+  bool inside = combine<operation>(inA, inB);
   End open = startOfRay;
-  const bool subtracting = operation == BooleanOperation::differenceOf;
+  constexpr bool subtracting = operation == BooleanOperation::differenceOf;
   for (;;) {
-    const double tA = ia < aEnds ? endAt(spans, aFirst, ia).t : infinity;
-    const double tB = ib < bEnds ? endAt(spans, bFirst, ib).t : infinity;
+    // Read afresh each time round: output may have moved the list.
+    const Span* a = spans.data() + aFirst;
+    const Span* b = spans.data() + bFirst;
+    const double tA = ia < aEnds ? endAt(a, ia).t : infinity;
+    const double tB = ib < bEnds ? endAt(b, ib).t : infinity;
     const double t = std::min(tA, tB);
     if (t == infinity) break;
     const bool stepA = tA == t;
     const bool stepB = tB == t;
     const bool nextA = stepA ? !inA : inA;
     const bool nextB = stepB ? !inB : inB;
-    const bool nextInside = combine(operation, nextA, nextB);
+    const bool nextInside = combine<operation>(nextA, nextB);
     if (nextInside != inside) {
       // Union and intersection rise with both operands, a difference with A and against B: an
       // operand that stepped the way the result did exists; its surface is the Boolean's.
       End end;
       if (stepA && nextA == nextInside) {
-        end = endAt(spans, aFirst, ia);
+        end = endAt(a, ia);
       } else {
-        end = endAt(spans, bFirst, ib);
+        end = endAt(b, ib);
         if (subtracting) end.flipped = !end.flipped;
       }
       if (nextInside) {
         open = end;
       } else {
-        spans.push_back(Span{open, end});
+        output(Span{open, end});
       }
     }
     inside = nextInside;
@@ -209,7 +255,33 @@ void combineLists(BooleanOperation operation, std::vector<Span>& spans, std::siz
     if (stepA) ++ia;
     if (stepB) ++ib;
   }
-  if (inside) spans.push_back(Span{open, endOfRay});
+  if (inside) output(Span{open, endOfRay});
+}
+
+// combineLists with the node's operation, the result appended to `spans`, regularised as it is
+// made (RegularisedList) where `regularised`.
+void appendCombined(BooleanOperation operation, bool regularised, std::vector<Span>& spans,
+                    std::size_t aFirst, std::size_t aEnd, std::size_t bFirst, std::size_t bEnd) {
+  const auto run = [&](auto&& output) {
+    switch (operation) {
+      case BooleanOperation::unionOf:
+        combineLists<BooleanOperation::unionOf>(spans, aFirst, aEnd, bFirst, bEnd, output);
+        break;
+      case BooleanOperation::intersectionOf:
+        combineLists<BooleanOperation::intersectionOf>(spans, aFirst, aEnd, bFirst, bEnd, output);
+        break;
+      case BooleanOperation::differenceOf:
+        combineLists<BooleanOperation::differenceOf>(spans, aFirst, aEnd, bFirst, bEnd, output);
+        break;
+    }
+  };
+  if (regularised) {
+    RegularisedList list(spans);
+    run([&](const Span& span) { list.add(span); });
+    list.finish();
+  } else {
+    run([&](const Span& span) { spans.push_back(span); });
+  }
 }
 
 }  // namespace
@@ -271,13 +343,17 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
   const Ray objectRay = object.worldFromObject.applyInverseToRay(ray);
   scratch.crossings.clear();
   // The shape's hits one after another, each strictly beyond the one before on the same ray
-  // (Shape::hitsInOrder: what asking intersect from each hit's t gives), a batch at a time.
+  // (Shape::hitsInOrder: what asking intersect from each hit's t gives), a batch at a time,
+  // in place in the scratch's hits (Scratch::hits).
   constexpr std::size_t batchSize = leafBatchSize;
-  std::array<ShapeHit, batchSize>& batch = scratch.batch;
+  ShapeHit* batch = scratch.batchAtEnd();
   batch[0] = ShapeHit{};  // as a batch made afresh starts
   double tMin = 0.0;
+  // The winding count's lowest point along the ray, counted as the crossings are kept.
+  int depth = 0, lowest = 0;
   for (;;) {
-    const std::size_t found = shape.hitsInOrder(objectRay, tMin, std::span<ShapeHit>(batch));
+    const std::size_t base = scratch.hitCount;
+    const std::size_t found = shape.hitsInOrder(objectRay, tMin, std::span<ShapeHit>(batch, batchSize));
     // As many intersection tests as intersect() calls would be: one per hit, and the one that
     // finds none after a batch that is not full.
     for (std::size_t i = 0; i < found; ++i) {
@@ -285,6 +361,7 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
       countIntersectionHit(node.statsKind);
     }
     if (found < batchSize) countIntersectionTest(node.statsKind);
+    std::size_t keptEnd = base;  // past the last hit kept as a crossing
     for (std::size_t i = 0; i < found; ++i) {
       const ShapeHit& hit = batch[i];
       const double facing = glm::dot(hit.geometricNormal, objectRay.direction);
@@ -299,25 +376,23 @@ void CsgTree::gatherLeaf(const Node& node, const Ray& ray, Scratch& scratch) con
         const Crossing& last = scratch.crossings.back();
         if (last.winding == winding && hit.t - last.t <= last.tolerance + tolerance) continue;
       }
-      scratch.crossings.push_back(
-          Crossing{hit.t, tolerance, std::int32_t(scratch.hits.size()), winding});
-      // Made in place from its parts: a CsgHit made whole on the stack and copied had its
-      // copy's 16-byte loads straddle the 8-byte and 1-byte stores just made (a failed
-      // store-to-load forward, a third of this function's time), and one made empty in place
-      // and then assigned was cleared (120 bytes) only to be overwritten.
-      scratch.hits.emplace_back(hit, &object, false);
+      scratch.crossings.push_back(Crossing{hit.t, tolerance, std::int32_t(base + i), winding});
+      scratch.objects[base + i] = &object;
+      keptEnd = base + i + 1;
+      depth += winding;
+      lowest = std::min(lowest, depth);
     }
+    // The next batch (or the next leaf's) starts past the hits kept: the others are not read.
+    scratch.hitCount = keptEnd;
     if (found < batchSize) break;
-    tMin = batch[batchSize - 1].t;  // strictly beyond the last one next time, on the same ray
-    batch[0] = batch[batchSize - 1];
+    // Strictly beyond the last one next time, on the same ray, from a batch that starts as it.
+    const ShapeHit last = batch[batchSize - 1];
+    tMin = last.t;
+    batch = scratch.batchAtEnd();
+    batch[0] = last;
   }
 
   // The winding count starts where it never goes negative along the ray.
-  int depth = 0, lowest = 0;
-  for (const Crossing& crossing : scratch.crossings) {
-    depth += crossing.winding;
-    lowest = std::min(lowest, depth);
-  }
   depth = -lowest;
   if (scratch.crossings.empty() && node.kind == NodeKind::halfSpace) {
     // No crossing ahead: the ray stays on one side, the origin's (or, starting exactly on the
@@ -356,6 +431,8 @@ void CsgTree::evaluate(std::uint32_t index, const Ray& ray, const RayBoxTest& bo
     gatherLeaf(node, ray, scratch);
     return;
   }
+  // The result is regularised; the last operand's combination regularises it as it is made.
+  bool regularised = false;
   for (std::uint32_t c = 0; c < node.childCount; ++c) {
     const std::uint32_t child = children_[node.firstChild + c];
     if (c == 0) {
@@ -370,14 +447,16 @@ void CsgTree::evaluate(std::uint32_t index, const Ray& ray, const RayBoxTest& bo
     if (operandEnd == accumulated && node.operation != BooleanOperation::intersectionOf) {
       continue;  // an empty operand leaves a union or a difference as it was
     }
-    combineLists(node.operation, scratch.spans, first, accumulated, accumulated, operandEnd);
+    const bool last = c + 1 == node.childCount;
+    appendCombined(node.operation, last, scratch.spans, first, accumulated, accumulated, operandEnd);
+    regularised = last;
     const std::size_t resultEnd = scratch.spans.size();
     std::copy(scratch.spans.begin() + std::ptrdiff_t(operandEnd),
               scratch.spans.begin() + std::ptrdiff_t(resultEnd),
               scratch.spans.begin() + std::ptrdiff_t(first));
     scratch.spans.resize(first + (resultEnd - operandEnd));
   }
-  regularise(scratch.spans, first);
+  if (!regularised) regularise(scratch.spans, first);
 }
 
 namespace {
@@ -387,7 +466,7 @@ CsgTree::Scratch& threadScratch();
 bool CsgTree::intersect(const Ray& worldRay, double tMax, CsgHit& hit) const {
   Scratch& scratch = threadScratch();
   scratch.spans.clear();
-  scratch.hits.clear();
+  scratch.hitCount = 0;
   // One reciprocal direction for every node's box: each node made its own before, the same
   // three divisions of the same ray.
   evaluate(0, worldRay, RayBoxTest(worldRay), scratch);
@@ -395,15 +474,14 @@ bool CsgTree::intersect(const Ray& worldRay, double tMax, CsgHit& hit) const {
   const Span& span = scratch.spans.front();
   const End& end = span.in.hit >= 0 ? span.in : span.out;
   if (end.hit < 0 || !(end.t < tMax)) return false;
-  hit = scratch.hits[std::size_t(end.hit)];
-  hit.flipped = end.flipped;
+  hit = CsgHit(scratch.hits[std::size_t(end.hit)], scratch.objects[std::size_t(end.hit)], end.flipped);
   return true;
 }
 
 std::vector<CsgSpanEnds> CsgTree::spans(const Ray& worldRay) const {
   Scratch& scratch = threadScratch();
   scratch.spans.clear();
-  scratch.hits.clear();
+  scratch.hitCount = 0;
   // One reciprocal direction for every node's box: each node made its own before, the same
   // three divisions of the same ray.
   evaluate(0, worldRay, RayBoxTest(worldRay), scratch);
@@ -412,8 +490,8 @@ std::vector<CsgSpanEnds> CsgTree::spans(const Ray& worldRay) const {
     CsgSpanEnds ends;
     ends.tIn = span.in.t;
     ends.tOut = span.out.t;
-    if (span.in.hit >= 0) ends.objectIn = scratch.hits[std::size_t(span.in.hit)].object;
-    if (span.out.hit >= 0) ends.objectOut = scratch.hits[std::size_t(span.out.hit)].object;
+    if (span.in.hit >= 0) ends.objectIn = scratch.objects[std::size_t(span.in.hit)];
+    if (span.out.hit >= 0) ends.objectOut = scratch.objects[std::size_t(span.out.hit)];
     result.push_back(ends);
   }
   return result;

@@ -79,7 +79,7 @@ Bounds3 conservativeWorldBounds(const Transform& worldFromObject, const Bounds3&
 // The boundary point of a Boolean a ray meets.
 struct CsgHit {
   CsgHit() = default;
-  // Spelled out for emplace_back (clang 14, the sanitizer build's compiler, has no
+  // Spelled out for making one from its parts (clang 14, the sanitizer build's compiler, has no
   // parenthesised initialisation of aggregates).
   CsgHit(const ShapeHit& hit_, const SceneObject* object_, bool flipped_)
       : hit(hit_), object(object_), flipped(flipped_) {}

@@ -322,6 +322,70 @@ TEST(CsgTest, MeshSolidThroughItsDiagonalEdges) {
   }
 }
 
+// Seven unit cubes in one mesh, centred at x = 0, 3, ..., 18: fourteen crossings along x,
+// more than a leaf's batch of hits (csg.cpp: eight at a time).
+std::shared_ptr<TriangleMesh> meshOfSevenCubes() {
+  MeshData data;
+  const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (std::uint32_t c = 0; c < 7; ++c) {
+    const float x = 3.f * float(c);
+    for (int i = 0; i < 8; ++i) data.positions.emplace_back(x + (i & 1 ? 1.f : -1.f), i & 2 ? 1.f : -1.f, i & 4 ? 1.f : -1.f);
+    for (const auto& q : quads) {
+      data.triangles.push_back({{8 * c + q[0], 8 * c + q[1], 8 * c + q[2]}, {-1, -1, -1}});
+      data.triangles.push_back({{8 * c + q[0], 8 * c + q[2], 8 * c + q[3]}, {-1, -1, -1}});
+    }
+  }
+  return std::make_shared<TriangleMesh>(std::move(data));
+}
+
+TEST(CsgTest, ALeafWithMoreHitsThanABatchKeepsEveryCrossing) {
+  // The leaves' hits stay where their shapes wrote them, a batch after the other: the mesh's
+  // second batch and the sphere's hits must not take the place of the mesh's first hits.
+  const auto mesh = meshOfSevenCubes();
+  for (const Op op : {Op::unionOf, Op::differenceOf}) {
+    const Scene scene = sceneOf({boolean(op, {placed(mesh), placed(sphere, at(24, 0, 0))})});
+    const SceneObject& meshObject = scene.objects[0].operands[0];
+    const SceneObject& sphereObject = scene.objects[0].operands[1];
+    const CsgTree tree(scene.objects[0]);
+    std::mt19937_64 random(op == Op::unionOf ? 5 : 6);
+    std::uniform_real_distribution<double> across(-0.8, 0.8), start(-9.0, 9.5);
+    for (int i = 0; i < 500; ++i) {
+      // Along +x, off the faces' diagonals, from before the first cube or from a gap or a cube.
+      const double y = across(random), z = across(random), x0 = start(random);
+      if (std::abs(std::abs(y) - std::abs(z)) < 1e-3) continue;
+      const Ray ray{Point3(x0, y, z), Vec3(1, 0, 0)};
+      std::vector<CsgSpanEnds> expected;
+      for (int c = 0; c < 7; ++c) {
+        const double in = 3.0 * c - 1.0 - x0, out = 3.0 * c + 1.0 - x0;
+        if (out > 0.0) expected.push_back({in > 0.0 ? in : -infinity, out, in > 0.0 ? &meshObject : nullptr, &meshObject});
+      }
+      const double sphereHalf = std::sqrt(1.0 - y * y - z * z);
+      if (op == Op::unionOf && y * y + z * z < 1.0) {
+        expected.push_back({24.0 - sphereHalf - x0, 24.0 + sphereHalf - x0, &sphereObject, &sphereObject});
+      }
+      const std::vector<CsgSpanEnds> spans = tree.spans(ray);
+      ASSERT_EQ(spans.size(), expected.size()) << "from x = " << x0;
+      for (std::size_t s = 0; s < spans.size(); ++s) {
+        if (expected[s].tIn == -infinity) {
+          EXPECT_EQ(spans[s].tIn, -infinity);
+        } else {
+          EXPECT_NEAR(spans[s].tIn, expected[s].tIn, 1e-6);
+        }
+        EXPECT_NEAR(spans[s].tOut, expected[s].tOut, 1e-6);
+        EXPECT_EQ(spans[s].objectIn, expected[s].objectIn);
+        EXPECT_EQ(spans[s].objectOut, expected[s].objectOut);
+      }
+      // The nearest hit is the first span's first end, with that end's own hit.
+      CsgHit hit;
+      ASSERT_TRUE(tree.intersect(ray, infinity, hit));
+      const double t = expected[0].tIn > 0.0 ? expected[0].tIn : expected[0].tOut;
+      EXPECT_EQ(hit.object, &meshObject);
+      EXPECT_NEAR(hit.hit.t, t, 1e-6);
+      expectNear(hit.hit.point, ray.origin + t * ray.direction, 1e-6);
+    }
+  }
+}
+
 TEST(CsgTest, TangentRayAndEdgeRayMeetNothingInside) {
   // A ray along a cube's edge, or tangent to a sphere, makes no span of the intersection.
   const Scene scene = sceneOf({boolean(Op::intersectionOf, {placed(cube), placed(sphere, at(0, 0, 0))})});
