@@ -8,6 +8,7 @@
 #include "render/shapes/tapered_tube_walls.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -28,16 +29,27 @@ Bounds3 TaperedTube::objectBounds() const {
   return Bounds3{Point3(-r, -r, 0.0), Point3(r, r, 1.0)};
 }
 
+// What findCandidates starts from, made apart so that a packet can solve two rays' walls first.
+TaperedTube::Start TaperedTube::startOf(const Ray& ray) const {
+  const double k = taper();
+  const Vec3& d = ray.direction;
+  Start start;
+  // Solved from an origin near the shape, as the tapered cylinder is (tapered_cylinder.hpp).
+  start.near = taperedShapeOrigin(ray, smallRadius_);
+  // A wall x^2 + y^2 = (r0 + k z)^2 along the ray: A t^2 + 2 B t + C = 0 (findCandidates).
+  start.a = d.x * d.x + d.y * d.y - k * k * d.z * d.z;
+  return start;
+}
+
 // Every crossing of the ray with the tube's surface with tMin < shift + t < tMax, in the order
 // the walls and annuli are solved; none of them depends on tMin or tMax, which only choose.
-int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax,
+int TaperedTube::findCandidates(const Ray& ray, const Start& start, double tMin, double tMax,
                                 Candidates& found, bool anyWillDo) const {
   const double k = taper();
   const double innerBase = innerBaseRadius();
   const Vec3& d = ray.direction;
 
-  // Solved from an origin near the shape, as the tapered cylinder is (tapered_cylinder.hpp).
-  const TaperedOrigin near = taperedShapeOrigin(ray, smallRadius_);
+  const TaperedOrigin& near = start.near;
   const Point3& o = near.origin;
   const double shift = near.shift;
   found.origin = o;
@@ -56,8 +68,8 @@ int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax,
 
   // A wall x^2 + y^2 = (r0 + k z)^2 along the ray: A t^2 + 2 B t + C = 0. Within the slab
   // 0 <= z <= 1 both walls' radii are positive, so every root there is on the wall itself
-  // (not on the mirror nappe of its cone beyond the apex).
-  const double a = d.x * d.x + d.y * d.y - k * k * d.z * d.z;
+  // (not on the mirror nappe of its cone beyond the apex). a is startOf's.
+  const double a = start.a;
   // A wall's roots (tapered_tube_walls.hpp), outer before inner, the second when it differs.
   const auto considerRoots = [&](const double* t, Part part) {
     if (inSlab(t[0])) consider(t[0], part);
@@ -85,8 +97,13 @@ int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax,
   } else if (processorHasAvx()) {
     // Both walls at once, with the roots of each alone (the inner wall's solved even where a
     // feeler's question is answered by the outer: in the same registers, it costs nothing).
-    double t[4];
-    const unsigned real = taperedWallRootsTogether(o, d, k, a, innerBase, t);
+    double own[4];
+    const double* t = start.wallRoots;
+    unsigned real = start.realWalls;
+    if (t == nullptr) {
+      real = taperedWallRootsTogether(o, d, k, a, innerBase, own);
+      t = own;
+    }
     if (real & 1u) considerRoots(t, Part::outerWall);
     if (anyWillDo && count > 0) return count;  // a shadow feeler's question
     if (real & 2u) considerRoots(t + 2, Part::innerWall);
@@ -174,6 +191,66 @@ bool TaperedTube::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& 
 bool TaperedTube::occludes(const Ray& ray, double tMin, double tMax) const {
   Candidates found;
   return findCandidates(ray, tMin, tMax, found, true) > 0;
+}
+
+template <class Each>
+void TaperedTube::lanesInPairs(std::span<const Ray> rays, std::uint32_t lanes, Each&& each) const {
+  for (std::uint32_t left = lanes; left != 0;) {
+    const int i = std::countr_zero(left);
+    left &= left - 1;
+    Start first = startOf(rays[std::size_t(i)]);
+    if (left == 0 || first.a == 0.0) {
+      each(i, first);  // alone: findCandidates solves its walls
+      continue;
+    }
+    const int j = std::countr_zero(left);
+    left &= left - 1;
+    Start second = startOf(rays[std::size_t(j)]);
+    double roots[8];
+    if (second.a != 0.0) {
+      const unsigned real = taperedWallRootsOfTwoRays(first.near.origin, rays[std::size_t(i)].direction, first.a,
+                                                      second.near.origin, rays[std::size_t(j)].direction, second.a,
+                                                      taper(), innerBaseRadius(), roots, roots + 4);
+      first.wallRoots = roots;
+      first.realWalls = real & 3u;
+      second.wallRoots = roots + 4;
+      second.realWalls = real >> 2;
+    }
+    each(i, first);
+    each(j, second);
+  }
+}
+
+std::uint32_t TaperedTube::intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                           std::uint32_t lanes, std::span<ShapeHit> hits) const {
+  if (!processorHasAvx()) return Shape::intersectPacket(rays, tMin, tMax, lanes, hits);
+  std::uint32_t found = 0;
+  lanesInPairs(rays, lanes, [&](int i, const Start& start) {
+    const Ray& ray = rays[std::size_t(i)];
+    Candidates candidates;
+    const int count = findCandidates(ray, start, tMin, tMax[std::size_t(i)], candidates, false);
+    if (count == 0) return;
+    const Candidate* nearest = &candidates.list[0];
+    for (int c = 1; c < count; ++c) {
+      if (candidates.list[c].t < nearest->t) nearest = &candidates.list[c];
+    }
+    makeHit(ray, candidates, nearest, hits[std::size_t(i)]);
+    found |= 1u << i;
+  });
+  return found;
+}
+
+std::uint32_t TaperedTube::occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                          std::uint32_t lanes) const {
+  if (!processorHasAvx()) return Shape::occludesPacket(rays, tMin, tMax, lanes);
+  std::uint32_t blocked = 0;
+  lanesInPairs(rays, lanes, [&](int i, const Start& start) {
+    Candidates candidates;
+    if (findCandidates(rays[std::size_t(i)], start, tMin, tMax[std::size_t(i)], candidates, true) > 0) {
+      blocked |= 1u << i;
+    }
+  });
+  return blocked;
 }
 
 // Every crossing from one solve, in order (render/shapes/hits_in_order.hpp).

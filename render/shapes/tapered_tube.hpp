@@ -13,6 +13,7 @@
 // every radius is positive, so neither wall reaches its apex.
 
 #include "render/shapes/shape.hpp"
+#include "render/shapes/tapered_cylinder.hpp"  // TaperedOrigin
 
 namespace hillray {
 
@@ -26,6 +27,13 @@ class TaperedTube final : public Shape {
   // Whether any crossing lies in (tMin, tMax): intersect()'s answer, without making the hit.
   bool occludes(const Ray& ray, double tMin, double tMax) const override;
   std::size_t hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const override;
+  // A packet's lanes two rays at a time where the processor has AVX (both rays' walls solved
+  // together, taperedWallRootsOfTwoRays): each lane's answer is intersect()'s or occludes()'s
+  // bit for bit.
+  std::uint32_t intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                std::uint32_t lanes, std::span<ShapeHit> hits) const override;
+  std::uint32_t occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                               std::uint32_t lanes) const override;
   Bounds3 objectBounds() const override;
 
   double smallRadius() const { return smallRadius_; }
@@ -49,9 +57,28 @@ class TaperedTube final : public Shape {
     Point3 origin;  // the shifted origin the ray was solved from
     double shift = 0.0;
   };
+  // What a solve starts from: the origin near the shape and the quadratics' a, and the walls'
+  // roots where they were solved beforehand (wallRoots, as taperedWallRootsTogether gives them,
+  // with its mask in realWalls; null: findCandidates solves them).
+  struct Start {
+    TaperedOrigin near;
+    double a = 0.0;
+    const double* wallRoots = nullptr;
+    unsigned realWalls = 0;
+  };
+  Start startOf(const Ray& ray) const;
   // With anyWillDo, it may stop at the first part that gives one (enough for occludes).
   int findCandidates(const Ray& ray, double tMin, double tMax, Candidates& found,
-                     bool anyWillDo) const;
+                     bool anyWillDo) const {
+    return findCandidates(ray, startOf(ray), tMin, tMax, found, anyWillDo);
+  }
+  int findCandidates(const Ray& ray, const Start& start, double tMin, double tMax,
+                     Candidates& found, bool anyWillDo) const;
+  // each(i, start) for every lane i of `lanes` in order, the lanes taken two at a time and
+  // their walls solved together where both have a != 0 (only called where the processor has
+  // AVX).
+  template <class Each>
+  void lanesInPairs(std::span<const Ray> rays, std::uint32_t lanes, Each&& each) const;
   void makeHit(const Ray& ray, const Candidates& found, const Candidate* nearest,
                ShapeHit& hit) const;
 

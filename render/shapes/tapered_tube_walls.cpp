@@ -26,6 +26,43 @@ bool taperedWallRoots(const Point3& o, const Vec3& d, double k, double a, double
   return true;
 }
 
+namespace {
+
+// One Newton step on each of four roots along o + t d, as the one-wall function takes it:
+// lanes 0 and 1 on the outer wall (r0 = 1), lanes 2 and 3 on the inner (r0 = innerBase).
+__attribute__((target("avx"), always_inline)) inline void polishFour(__m256d roots, const Point3& o,
+                                                                    const Vec3& d, double k,
+                                                                    double innerBase, double t[4]) {
+  const __m256d k4 = _mm256_set1_pd(k);
+  const __m256d dx = _mm256_set1_pd(d.x), dy = _mm256_set1_pd(d.y), dz = _mm256_set1_pd(d.z);
+  const __m256d px = _mm256_add_pd(_mm256_set1_pd(o.x), _mm256_mul_pd(roots, dx));
+  const __m256d py = _mm256_add_pd(_mm256_set1_pd(o.y), _mm256_mul_pd(roots, dy));
+  const __m256d pz = _mm256_add_pd(_mm256_set1_pd(o.z), _mm256_mul_pd(roots, dz));
+  const __m256d r4 = _mm256_set_m128d(_mm_set1_pd(innerBase), _mm_set1_pd(1.0));
+  const __m256d r = _mm256_add_pd(r4, _mm256_mul_pd(k4, pz));
+  const __m256d f = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(px, px), _mm256_mul_pd(py, py)),
+                                  _mm256_mul_pd(r, r));
+  const __m256d slope = _mm256_mul_pd(
+      _mm256_set1_pd(2.0),
+      _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(px, dx), _mm256_mul_pd(py, dy)),
+                    _mm256_mul_pd(_mm256_mul_pd(k4, r), dz)));
+  const __m256d stepped = _mm256_sub_pd(roots, _mm256_div_pd(f, slope));
+  // Where the slope is 0 (or NaN, which != 0 lets through as the scalar test does) the root
+  // as it was: only an exactly zero slope keeps it.
+  const __m256d flat = _mm256_cmp_pd(slope, _mm256_setzero_pd(), _CMP_EQ_OQ);
+  _mm256_storeu_pd(t, _mm256_blendv_pd(stepped, roots, flat));
+}
+
+// c/q and q/a (numerator over denominator in each lane), c/q being 0 where q = 0 (the lanes of
+// q/a compare a, which is not 0).
+__attribute__((target("avx"), always_inline)) inline __m256d rootsOverTheirDenominators(__m256d numerator,
+                                                                                       __m256d denominator) {
+  return _mm256_andnot_pd(_mm256_cmp_pd(denominator, _mm256_setzero_pd(), _CMP_EQ_OQ),
+                          _mm256_div_pd(numerator, denominator));
+}
+
+}  // namespace
+
 __attribute__((target("avx"))) unsigned taperedWallRootsTogether(const Point3& o, const Vec3& d,
                                                                    double k, double a,
                                                                    double innerBase,
@@ -57,25 +94,47 @@ __attribute__((target("avx"))) unsigned taperedWallRootsTogether(const Point3& o
   // c/q is 0 where q = 0 (the lanes of q/a compare a, which is not 0).
   roots = _mm256_andnot_pd(_mm256_cmp_pd(denominator, _mm256_setzero_pd(), _CMP_EQ_OQ), roots);
 
-  // One Newton step each, as the one-wall function takes it.
-  const __m256d k4 = _mm256_set1_pd(k);
-  const __m256d dx = _mm256_set1_pd(d.x), dy = _mm256_set1_pd(d.y), dz = _mm256_set1_pd(d.z);
-  const __m256d px = _mm256_add_pd(_mm256_set1_pd(o.x), _mm256_mul_pd(roots, dx));
-  const __m256d py = _mm256_add_pd(_mm256_set1_pd(o.y), _mm256_mul_pd(roots, dy));
-  const __m256d pz = _mm256_add_pd(_mm256_set1_pd(o.z), _mm256_mul_pd(roots, dz));
-  const __m256d r4 = _mm256_set_m128d(_mm_set1_pd(innerBase), _mm_set1_pd(1.0));
-  const __m256d r = _mm256_add_pd(r4, _mm256_mul_pd(k4, pz));
-  const __m256d f = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(px, px), _mm256_mul_pd(py, py)),
-                                  _mm256_mul_pd(r, r));
-  const __m256d slope = _mm256_mul_pd(
-      _mm256_set1_pd(2.0),
-      _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(px, dx), _mm256_mul_pd(py, dy)),
-                    _mm256_mul_pd(_mm256_mul_pd(k4, r), dz)));
-  const __m256d stepped = _mm256_sub_pd(roots, _mm256_div_pd(f, slope));
-  // Where the slope is 0 (or NaN, which != 0 lets through as the scalar test does) the root
-  // as it was: only an exactly zero slope keeps it.
-  const __m256d flat = _mm256_cmp_pd(slope, _mm256_setzero_pd(), _CMP_EQ_OQ);
-  _mm256_storeu_pd(t, _mm256_blendv_pd(stepped, roots, flat));
+  polishFour(roots, o, d, k, innerBase, t);
+  return real;
+}
+
+__attribute__((target("avx"))) unsigned taperedWallRootsOfTwoRays(const Point3& o0, const Vec3& d0, double a0,
+                                                                   const Point3& o1, const Vec3& d1, double a1,
+                                                                   double k, double innerBase, double t0[4],
+                                                                   double t1[4]) {
+  const __m256d signBit = _mm256_set1_pd(-0.0);
+  // The four quadratics: lanes 0 and 1 ray 0's outer and inner wall, lanes 2 and 3 ray 1's.
+  // Each ray's terms in x and y are made once, as the one-ray function makes them.
+  const __m256d kk = _mm256_set1_pd(k);
+  const __m256d r0 = _mm256_set_pd(innerBase, 1.0, innerBase, 1.0);
+  const __m256d oz = _mm256_set_pd(o1.z, o1.z, o0.z, o0.z);
+  const __m256d dz = _mm256_set_pd(d1.z, d1.z, d0.z, d0.z);
+  const double along0 = o0.x * d0.x + o0.y * d0.y, along1 = o1.x * d1.x + o1.y * d1.y;
+  const double square0 = o0.x * o0.x + o0.y * o0.y, square1 = o1.x * o1.x + o1.y * o1.y;
+  const __m256d rOrigin = _mm256_add_pd(r0, _mm256_mul_pd(kk, oz));
+  const __m256d b = _mm256_sub_pd(_mm256_set_pd(along1, along1, along0, along0),
+                                  _mm256_mul_pd(_mm256_mul_pd(kk, rOrigin), dz));
+  const __m256d c = _mm256_sub_pd(_mm256_set_pd(square1, square1, square0, square0),
+                                  _mm256_mul_pd(rOrigin, rOrigin));
+  const __m256d aa = _mm256_set_pd(a1, a1, a0, a0);
+  const __m256d discriminant = _mm256_sub_pd(_mm256_mul_pd(b, b), _mm256_mul_pd(aa, c));
+  // Not negative: !(discriminant < 0), so NaN counts as the scalar test lets it through.
+  const unsigned real = unsigned(
+      _mm256_movemask_pd(_mm256_cmp_pd(discriminant, _mm256_setzero_pd(), _CMP_NLT_UQ)));
+  const __m256d root = _mm256_sqrt_pd(discriminant);
+  const __m256d signed_ = _mm256_or_pd(_mm256_andnot_pd(signBit, root), _mm256_and_pd(signBit, b));
+  const __m256d q = _mm256_xor_pd(_mm256_add_pd(b, signed_), signBit);
+
+  // Each ray's four roots as the one-ray function lays them out: c/q and q/a of the outer
+  // wall, then of the inner.
+  const __m256d cqLow = _mm256_unpacklo_pd(c, q), cqHigh = _mm256_unpackhi_pd(c, q);
+  const __m256d qaLow = _mm256_unpacklo_pd(q, aa), qaHigh = _mm256_unpackhi_pd(q, aa);
+  const __m256d roots0 = rootsOverTheirDenominators(_mm256_permute2f128_pd(cqLow, cqHigh, 0x20),
+                                                     _mm256_permute2f128_pd(qaLow, qaHigh, 0x20));
+  const __m256d roots1 = rootsOverTheirDenominators(_mm256_permute2f128_pd(cqLow, cqHigh, 0x31),
+                                                     _mm256_permute2f128_pd(qaLow, qaHigh, 0x31));
+  polishFour(roots0, o0, d0, k, innerBase, t0);
+  polishFour(roots1, o1, d1, k, innerBase, t1);
   return real;
 }
 

@@ -28,4 +28,12 @@ bool taperedWallRoots(const Point3& o, const Vec3& d, double k, double a, double
 unsigned taperedWallRootsTogether(const Point3& o, const Vec3& d, double k, double a,
                                   double innerBase, double t[4]);
 
+// taperedWallRootsTogether for two rays at once (both a not 0), the four quadratics in the
+// four lanes of one AVX register: ray 0's roots into t0 and ray 1's into t1, each as
+// taperedWallRootsTogether lays them out and bit for bit its; bits 0 and 1 of the result are
+// ray 0's mask, bits 2 and 3 ray 1's. Only where the processor has AVX.
+unsigned taperedWallRootsOfTwoRays(const Point3& o0, const Vec3& d0, double a0, const Point3& o1,
+                                   const Vec3& d1, double a1, double k, double innerBase,
+                                   double t0[4], double t1[4]);
+
 }  // namespace hillray

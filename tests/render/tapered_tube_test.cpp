@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -271,6 +273,141 @@ TEST(TaperedTubeTest, BothWallsInLanesAreEachWallAloneBitForBit) {
   EXPECT_GT(compared, 99000);
   EXPECT_GT(oneWallOnly, 3000);
   EXPECT_GT(tangent, 1000);
+}
+
+// A tube's packets two rays at a time (TaperedTube::intersectPacket, occludesPacket: two rays'
+// walls in the four lanes of one AVX register) against intersect() and occludes() ray by ray,
+// bit for bit: packets of 1 to 16 rays with lanes masked off, mixing rays parallel to a
+// generator (a = 0, solved apart, which breaks the pairs) with rays from afar, from inside the
+// wall, with short directions, tangent to a wall and nearly along the axis, each lane's tMax
+// infinite, random, at its hit, and an ulp either side of it.
+TEST(TaperedTubeTest, PacketsTwoRaysAtATimeAreEachRaysOwnAnswersBitForBit) {
+  using testing_support::sameBits;
+  std::mt19937_64 random(29);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 7), size(1, 16);
+  std::uniform_int_distribution<std::uint32_t> mask(0, 0xffffu);
+  int lanesCompared = 0, hits = 0, paired = 0;
+  for (const auto& [s, w] : {std::pair{0.6, 0.15}, std::pair{1.0, 0.05}, std::pair{1.5, 0.3},
+                             std::pair{1.3, 0.12}, std::pair{2.0, 0.9}}) {
+    const TaperedTube tube(s, w);
+    const double k = s - 1.0;
+    const auto makeRay = [&](int i) {
+      const Vec3 towards(unit(random) * 1.2, unit(random) * 1.2, 0.5 + unit(random) * 0.7);
+      const Vec3 from = glm::normalize(Vec3(unit(random), unit(random), unit(random)));
+      switch (pick(random)) {
+        case 0: return Ray{towards + 1e3 * from, -from};
+        case 1: return Ray{towards, from};
+        case 2: {
+          const double angle = unit(random) * 3.2;  // along a generator: a = 0
+          return Ray{towards + 4.0 * from, Vec3(k * std::cos(angle), k * std::sin(angle), 1.0) * ((i % 2) ? 1.0 : -1.0)};
+        }
+        case 3: return Ray{towards + 3.0 * from, -from * 1e-3};
+        case 4: return Ray{Point3((i % 2) ? 1.0 : 1.0 - w, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)};  // tangent
+        case 5: return Ray{towards + 2.0 * from, Vec3(unit(random) * 1e-7, unit(random) * 1e-7, 1.0)};
+        case 6: return Ray{Point3(unit(random), unit(random), 3.0), Vec3(0, 0, -1)};
+        default: return Ray{towards + 2.0 * from, -from + Vec3(0, 0, unit(random) * 1e-9)};
+      }
+    };
+    for (int p = 0; p < 4000; ++p) {
+      const int count = size(random);
+      std::vector<Ray> rays;
+      std::vector<double> tMax;
+      for (int i = 0; i < count; ++i) {
+        rays.push_back(makeRay(i));
+        // tMax infinite, random, or at the lane's own nearest hit and an ulp either side.
+        ShapeHit first;
+        const bool meets = tube.intersect(rays.back(), 0.0, infinity, first);
+        switch (i % 5) {
+          case 0: tMax.push_back(infinity); break;
+          case 1: tMax.push_back(std::abs(unit(random)) * 8.0); break;
+          case 2: tMax.push_back(meets ? first.t : infinity); break;
+          case 3: tMax.push_back(meets ? std::nextafter(first.t, 0.0) : 1.0); break;
+          default: tMax.push_back(meets ? std::nextafter(first.t, infinity) : 2.0); break;
+        }
+      }
+      const std::uint32_t all = (count == 32) ? ~0u : (1u << count) - 1u;
+      const std::uint32_t lanes = (p % 3 == 0) ? all : (mask(random) & all);
+      if (lanes == 0) continue;
+      const double tMin = (p % 4 == 0) ? unit(random) : 0.0;
+      ShapeHit unset;
+      unset.t = -7.0;
+      std::vector<ShapeHit> packetHits(std::size_t(count), unset);
+      const std::uint32_t found = tube.intersectPacket(rays, tMin, tMax, lanes, packetHits);
+      const std::uint32_t blocked = tube.occludesPacket(rays, tMin, tMax, lanes);
+      ASSERT_EQ(found & ~lanes, 0u);
+      ASSERT_EQ(blocked & ~lanes, 0u);
+      int generator = 0;
+      for (int i = 0; i < count; ++i) {
+        if (!((lanes >> i) & 1u)) continue;
+        const Ray& ray = rays[std::size_t(i)];
+        const Vec3& d = ray.direction;
+        if (d.x * d.x + d.y * d.y - k * k * d.z * d.z == 0.0) ++generator;
+        ShapeHit alone;
+        const bool hit = tube.intersect(ray, tMin, tMax[std::size_t(i)], alone);
+        ASSERT_EQ(((found >> i) & 1u) != 0, hit) << "s " << s << " packet " << p << " lane " << i;
+        if (hit) {
+          ASSERT_TRUE(sameBits(packetHits[std::size_t(i)], alone)) << "s " << s << " packet " << p << " lane " << i;
+          ++hits;
+        }
+        ASSERT_EQ(((blocked >> i) & 1u) != 0, tube.occludes(ray, tMin, tMax[std::size_t(i)]))
+            << "s " << s << " packet " << p << " lane " << i;
+        ++lanesCompared;
+      }
+      if (std::popcount(lanes) - generator >= 2) ++paired;
+    }
+  }
+  EXPECT_GT(lanesCompared, 50000);
+  EXPECT_GT(hits, lanesCompared / 5);
+  EXPECT_GT(paired, 10000);
+}
+
+// Two rays' walls at once are each ray's taperedWallRootsTogether, bit for bit.
+TEST(TaperedTubeTest, TwoRaysWallsInLanesAreEachRaysAloneBitForBit) {
+  if (!processorHasAvx()) GTEST_SKIP() << "the two-ray form needs AVX";
+  using testing_support::sameBits;
+  std::mt19937_64 random(31);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int compared = 0, mixed = 0;
+  for (const auto& [s, w] : {std::pair{0.6, 0.15}, std::pair{1.0, 0.05}, std::pair{2.0, 0.9}}) {
+    const double k = s - 1.0, innerBase = 1.0 - w;
+    for (int i = 0; i < 30000; ++i) {
+      Point3 o[2];
+      Vec3 d[2];
+      double a[2];
+      for (int r = 0; r < 2; ++r) {
+        const Vec3 towards(unit(random) * 1.2, unit(random) * 1.2, 0.5 + unit(random) * 0.7);
+        const Vec3 from = glm::normalize(Vec3(unit(random), unit(random), unit(random)));
+        switch ((i + 3 * r) % 4) {
+          case 0: o[r] = towards + 30.0 * from; d[r] = -from; break;
+          case 1: o[r] = towards; d[r] = from; break;
+          case 2: o[r] = Point3((i % 2) ? 1.0 : innerBase, 0.0, 0.0); d[r] = Vec3(0.0, 1.0, 0.0); break;
+          default: o[r] = towards + 2.0 * from; d[r] = Vec3(unit(random) * 1e-7, unit(random) * 1e-7, 1); break;
+        }
+        a[r] = d[r].x * d[r].x + d[r].y * d[r].y - k * k * d[r].z * d[r].z;
+      }
+      if (a[0] == 0.0 || a[1] == 0.0) continue;
+      double both[8], alone[2][4];
+      const unsigned real = taperedWallRootsOfTwoRays(o[0], d[0], a[0], o[1], d[1], a[1], k, innerBase, both, both + 4);
+      const unsigned real0 = taperedWallRootsTogether(o[0], d[0], k, a[0], innerBase, alone[0]);
+      const unsigned real1 = taperedWallRootsTogether(o[1], d[1], k, a[1], innerBase, alone[1]);
+      ASSERT_EQ(real, real0 | (real1 << 2)) << i;
+      for (int r = 0; r < 2; ++r) {
+        const unsigned mine = r == 0 ? real0 : real1;
+        for (int wall = 0; wall < 2; ++wall) {
+          if (!((mine >> wall) & 1u)) continue;
+          for (int root = 0; root < 2; ++root) {
+            ASSERT_TRUE(sameBits(both[4 * r + 2 * wall + root], alone[r][2 * wall + root]))
+                << "ray " << r << " wall " << wall << " root " << root << " at " << i;
+          }
+        }
+      }
+      if (real0 != real1) ++mixed;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 80000);
+  EXPECT_GT(mixed, 1000);
 }
 
 }  // namespace hillray
