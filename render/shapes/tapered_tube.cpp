@@ -30,7 +30,7 @@ Bounds3 TaperedTube::objectBounds() const {
 }
 
 // What findCandidates starts from, made apart so that a packet can solve two rays' walls first.
-TaperedTube::Start TaperedTube::startOf(const Ray& ray) const {
+__attribute__((always_inline)) inline TaperedTube::Start TaperedTube::startOf(const Ray& ray) const {
   const double k = taper();
   const Vec3& d = ray.direction;
   Start start;
@@ -43,8 +43,9 @@ TaperedTube::Start TaperedTube::startOf(const Ray& ray) const {
 
 // Every crossing of the ray with the tube's surface with tMin < shift + t < tMax, in the order
 // the walls and annuli are solved; none of them depends on tMin or tMax, which only choose.
-int TaperedTube::findCandidates(const Ray& ray, const Start& start, double tMin, double tMax,
-                                Candidates& found, bool anyWillDo) const {
+__attribute__((always_inline)) inline int TaperedTube::candidatesFrom(const Ray& ray, const Start& start,
+                                                                     double tMin, double tMax,
+                                                                     Candidates& found, bool anyWillDo) const {
   const double k = taper();
   const double innerBase = innerBaseRadius();
   const Vec3& d = ray.direction;
@@ -132,6 +133,16 @@ int TaperedTube::findCandidates(const Ray& ray, const Start& start, double tMin,
   }
 
   return count;
+}
+
+int TaperedTube::findCandidates(const Ray& ray, double tMin, double tMax, Candidates& found,
+                                bool anyWillDo) const {
+  return candidatesFrom(ray, startOf(ray), tMin, tMax, found, anyWillDo);
+}
+
+int TaperedTube::findCandidates(const Ray& ray, const Start& start, double tMin, double tMax,
+                                Candidates& found, bool anyWillDo) const {
+  return candidatesFrom(ray, start, tMin, tMax, found, anyWillDo);
 }
 
 // The hit at one of the candidates (the same whichever others there are).

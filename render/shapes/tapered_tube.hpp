@@ -69,10 +69,13 @@ class TaperedTube final : public Shape {
   Start startOf(const Ray& ray) const;
   // With anyWillDo, it may stop at the first part that gives one (enough for occludes).
   int findCandidates(const Ray& ray, double tMin, double tMax, Candidates& found,
-                     bool anyWillDo) const {
-    return findCandidates(ray, startOf(ray), tMin, tMax, found, anyWillDo);
-  }
+                     bool anyWillDo) const;
+  // The same from a start made beforehand (a packet's).
   int findCandidates(const Ray& ray, const Start& start, double tMin, double tMax,
+                     Candidates& found, bool anyWillDo) const;
+  // Both forms' body, inlined into each (tapered_tube.cpp): the one-ray form keeps the
+  // origin and a in registers, as before there were two.
+  int candidatesFrom(const Ray& ray, const Start& start, double tMin, double tMax,
                      Candidates& found, bool anyWillDo) const;
   // each(i, start) for every lane i of `lanes` in order, the lanes taken two at a time and
   // their walls solved together where both have a != 0 (only called where the processor has
