@@ -180,6 +180,7 @@ __attribute__((target("avx"))) std::uint32_t RayPacketBoxTest::meetsFourAtATime(
   const WholePacketVerdict whole = wholePacketVerdict(box, tMax, active);
   const std::uint32_t ask = whole.undecided;
   if (ask == 0) return whole.met;
+  needReciprocals(ask);
   __m256d nearPlanes[3], farPlanes[3];
   for (int a = 0; a < 3; ++a) {
     nearPlanes[a] = _mm256_set1_pd(negative_[a] ? box.upper[a] : box.lower[a]);
@@ -238,14 +239,23 @@ RayPacketBoxTest::RayPacketBoxTest(const LaneVectors& origins, const LaneVectors
   agreeOnSigns(signs, rays);
 }
 
-// The lanes by axis, four to a register, in one pass: the origins copied, the reciprocals
-// divided, their signs, and the ranges of the origins and reciprocals of the lanes of `rays`
-// (the others' entries replaced by infinities of the side that leaves a range as it is). A
-// lane's reciprocal is the correctly rounded 1 / d, monotone in d on either side of 0, so the
-// reciprocals' range is that of the directions' ends, boundTheRays' (a reciprocal made NaN
-// for an overflow, or a NaN anywhere, leaves the packet unbounded, as a direction's end whose
-// reciprocal is infinite does there). The ranges are kept where the lanes of `rays` agree on
-// their signs.
+// The lanes by axis, four to a register, in one pass: the origins copied, the signs of the
+// directions, and the ranges of the origins and directions of the lanes of `rays` (the
+// others' entries replaced by infinities of the side that leaves a range as it is); then the
+// reciprocals of the directions' ends, keepRanges' as in boundTheRays.
+//
+// Where that bounds the packet (the lanes of `rays` share the directions' signs, nothing is
+// NaN, every origin finite and both ends' reciprocals finite and nonzero), every lane of
+// `rays` has a finite nonzero direction whose reciprocal is not made NaN, so the reciprocal's
+// sign is the direction's (sameSigns() and negative() as from the reciprocals), and each
+// lane's reciprocal, the correctly rounded 1 / d, lies between the ends' (monotone in d on
+// either side of 0), which are lanes' own reciprocals: the ranges are those of the lanes'
+// reciprocals. The lanes' reciprocals are then left to needReciprocals.
+//
+// Otherwise the packet is not bounded either way (a lane's reciprocal made NaN for an
+// overflow is an end's infinite reciprocal here; directions whose signs part have reciprocals
+// whose signs part, but where a reciprocal is made NaN, which leaves the packet unbounded
+// anyway): every reciprocal is divided now, and the signs are taken from them.
 __attribute__((target("avx"))) void RayPacketBoxTest::layLanesFourAtATime(const LaneVectors& origins,
                                                                           const LaneVectors& directions,
                                                                           std::uint32_t rays) {
@@ -254,35 +264,62 @@ __attribute__((target("avx"))) void RayPacketBoxTest::layLanesFourAtATime(const 
   const double* const along[3] = {directions.x, directions.y, directions.z};
   const __m256d inf = _mm256_set1_pd(infinity), minusInf = _mm256_set1_pd(-infinity);
   unsigned signs[3] = {};
-  __m256d oLow[3], oHigh[3], rLow[3], rHigh[3];
+  __m256d oLow[3], oHigh[3], dLow[3], dHigh[3];
   __m256d unordered = _mm256_setzero_pd();
   for (int axis = 0; axis < 3; ++axis) {
-    __m256d lowestO = inf, highestO = minusInf, lowestR = inf, highestR = minusInf;
+    __m256d lowestO = inf, highestO = minusInf, lowestD = inf, highestD = minusInf;
     for (int i = 0; i < filled; i += 4) {
       const __m256d o = _mm256_load_pd(from[axis] + i);
-      const __m256d r = reciprocalsFour(_mm256_load_pd(along[axis] + i));
+      const __m256d d = _mm256_load_pd(along[axis] + i);
       _mm256_store_pd(&origin_[axis][i], o);
-      _mm256_store_pd(&reciprocal_[axis][i], r);
-      signs[axis] |= unsigned(_mm256_movemask_pd(r)) << i;
+      signs[axis] |= unsigned(_mm256_movemask_pd(d)) << i;
       const __m256d in = _mm256_load_pd(reinterpret_cast<const double*>(laneMasks[(rays >> i) & 15u]));
       lowestO = _mm256_min_pd(lowestO, select(in, o, inf));
       highestO = _mm256_max_pd(highestO, select(in, o, minusInf));
-      lowestR = _mm256_min_pd(lowestR, select(in, r, inf));
-      highestR = _mm256_max_pd(highestR, select(in, r, minusInf));
-      unordered = _mm256_or_pd(unordered, _mm256_and_pd(in, _mm256_cmp_pd(o, r, _CMP_UNORD_Q)));
+      lowestD = _mm256_min_pd(lowestD, select(in, d, inf));
+      highestD = _mm256_max_pd(highestD, select(in, d, minusInf));
+      unordered = _mm256_or_pd(unordered, _mm256_and_pd(in, _mm256_cmp_pd(o, d, _CMP_UNORD_Q)));
     }
     // The axis's ends in every lane.
     oLow[axis] = lowestOfFour(lowestO);
     oHigh[axis] = highestOfFour(highestO);
-    rLow[axis] = lowestOfFour(lowestR);
-    rHigh[axis] = highestOfFour(highestR);
+    dLow[axis] = lowestOfFour(lowestD);
+    dHigh[axis] = highestOfFour(highestD);
   }
   agreeOnSigns(signs, rays);
-  if (!sameSigns_) return;
-  keepRanges(xyzz(oLow), xyzz(oHigh), xyzz(rLow), xyzz(rHigh), _mm256_movemask_pd(unordered) != 0,
-             {originLow_, originHigh_, reciprocalLow_, reciprocalHigh_}, bounded_);
-  for (int a = 0; a < 3; ++a) nearIsUpper_[a] = negative_[a] ? ~std::uint64_t(0) : 0;
-  nearIsUpper_[3] = nearIsUpper_[2];
+  if (sameSigns_) {
+    const __m256d one = _mm256_set1_pd(1.0);
+    keepRanges(xyzz(oLow), xyzz(oHigh), _mm256_div_pd(one, xyzz(dLow)), _mm256_div_pd(one, xyzz(dHigh)),
+               _mm256_movemask_pd(unordered) != 0, {originLow_, originHigh_, reciprocalLow_, reciprocalHigh_},
+               bounded_);
+  }
+  if (bounded_) {
+    for (int a = 0; a < 3; ++a) {
+      directionRows_[a] = along[a];
+      nearIsUpper_[a] = negative_[a] ? ~std::uint64_t(0) : 0;
+    }
+    nearIsUpper_[3] = nearIsUpper_[2];
+    reciprocalsMade_ = 0;
+    return;
+  }
+  unsigned reciprocalSigns[3] = {};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i < filled; i += 4) {
+      const __m256d r = reciprocalsFour(_mm256_load_pd(along[axis] + i));
+      _mm256_store_pd(&reciprocal_[axis][i], r);
+      reciprocalSigns[axis] |= unsigned(_mm256_movemask_pd(r)) << i;
+    }
+  }
+  agreeOnSigns(reciprocalSigns, rays);
+}
+
+__attribute__((target("avx"))) void RayPacketBoxTest::makeReciprocals(std::uint32_t groups) const {
+  for (int i = 0; i < filledLanes(count_); i += 4) {
+    if (((groups >> i) & 1u) == 0) continue;
+    for (int axis = 0; axis < 3; ++axis)
+      _mm256_store_pd(&reciprocal_[axis][i], reciprocalsFour(_mm256_load_pd(directionRows_[axis] + i)));
+  }
+  reciprocalsMade_ |= groups;
 }
 
 }  // namespace hillray

@@ -164,6 +164,13 @@ class RayPacketBoxTest {
   // about), and sameSigns(), negative() and the whole packet's ranges are those of the lanes
   // of `rays` (negative(): the lowest one's), as from an array of just those rays. Four
   // lanes to an AVX register where the processor has AVX, two otherwise (ray_box.cpp).
+  //
+  // With AVX, a packet the whole test can bound (below, meets) leaves its lanes' reciprocals
+  // to be divided where a lane's own test first needs them (a group of four lanes at a time,
+  // from `directions`, which must then outlive the packet): the whole test decides nearly
+  // every box of a packet of camera rays or of feelers towards one light, and needs only the
+  // reciprocals of the directions' two ends per axis, so most packets divide 2 registers
+  // instead of 12. The reciprocals made later are the ones made now would be, bit for bit.
   RayPacketBoxTest(const LaneVectors& origins, const LaneVectors& directions, int count, std::uint32_t rays);
 
   // From the rays' own tests (count in 1..capacity); lanes past count copy ray 0.
@@ -236,6 +243,7 @@ class RayPacketBoxTest {
   bool sameSigns() const { return sameSigns_; }
   // Ray i's own test, as RayBoxTest(ray i) makes it.
   RayBoxTest lane(int i) const {
+    needReciprocals(1u << i);
     return RayBoxTest(Point3(origin_[0][i], origin_[1][i], origin_[2][i]),
                       Vec3(reciprocal_[0][i], reciprocal_[1][i], reciprocal_[2][i]));
   }
@@ -256,6 +264,7 @@ class RayPacketBoxTest {
   static bool fourWide() { return processorHasAvx(); }
   // meets() as if fourWide() were false: for tests.
   std::uint32_t meetsTwoAtATime(const Bounds3& box, const double* tMax, std::uint32_t active) const {
+    needReciprocals(~0u);
     RayPacketBoxTest narrow = *this;
     narrow.fourWide_ = false;
     return narrow.meets(box, tMax, active);
@@ -271,6 +280,17 @@ class RayPacketBoxTest {
   // The lanes constructor's work where fourWide_: the reciprocals four to a division, the
   // signs, and (where the lanes of `rays` agree on them) the ranges of those lanes by axis.
   void layLanesFourAtATime(const LaneVectors& origins, const LaneVectors& directions, std::uint32_t rays);
+  // Makes the reciprocals of the groups of four lanes that hold a lane of `lanes`, where they
+  // are not made yet (the lanes constructor's bounded packets leave them, layLanesFourAtATime).
+  void needReciprocals(std::uint32_t lanes) const {
+    std::uint32_t groups = lanes | (lanes >> 1);
+    groups |= groups >> 2;
+    groups = (groups & 0x11111111u) * 15u;  // every lane of a group that holds one of `lanes`
+    if ((groups & ~reciprocalsMade_) != 0) makeReciprocals(groups & ~reciprocalsMade_);
+  }
+  // The reciprocals of the groups of four lanes of `groups` (whole groups, below
+  // filledLanes(count_)) from directionRows_, as layLanesFourAtATime would have made them.
+  void makeReciprocals(std::uint32_t groups) const;
   // Sets sameSigns_ and negative_ from the sign bits of the reciprocals (bit i of signs[axis]:
   // lane i's), as seen by the lanes of `rays`.
   void agreeOnSigns(const unsigned (&signs)[3], std::uint32_t rays);
@@ -287,7 +307,12 @@ class RayPacketBoxTest {
   alignas(32) double reciprocalLow_[4];
   alignas(32) double reciprocalHigh_[4];
   alignas(32) double origin_[3][capacity];
-  alignas(32) double reciprocal_[3][capacity];
+  // Set for the lanes of reciprocalsMade_ (a bit per lane, whole groups of four) alone.
+  alignas(32) mutable double reciprocal_[3][capacity];
+  mutable std::uint32_t reciprocalsMade_ = ~0u;
+  // Where a bounded packet from lanes reads its directions for the reciprocals it makes
+  // later (the caller's rows); null otherwise.
+  const double* directionRows_[3] = {};
   bool negative_[3];
 };
 

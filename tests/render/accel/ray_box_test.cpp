@@ -370,7 +370,10 @@ TEST(RayBoxTest, PacketsFromLanesAreThoseOfTheirAskedRays) {
   // subnormals whose reciprocal overflows, infinities, NaN of both signs), the sign check,
   // and, with AVX, the whole packet's verdict from its ranges and every box answer. The
   // lanes not asked about hold rays of other signs, huge or NaN components, which must change
-  // nothing.
+  // nothing. A packet the whole test bounds divides its lanes' reciprocals only where a lane's
+  // own test first needs them (a group of four at a time): a second packet of the same lanes,
+  // asked about the boxes before anything else, must give the same answers, and its lanes'
+  // reciprocals made late the same bits.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double special[] = {0.0, -0.0, 5e-324, -4e-320, 1e-300, -1e300, infinity, -infinity, nan, -nan};
   std::mt19937_64 random(19);
@@ -379,7 +382,7 @@ TEST(RayBoxTest, PacketsFromLanesAreThoseOfTheirAskedRays) {
   std::uniform_int_distribution<int> pick(0, 9);
   const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
   constexpr int capacity = RayPacketBoxTest::capacity;
-  int agreeing = 0, wholeVerdicts = 0, lanesMet = 0, lanesMissed = 0;
+  int agreeing = 0, wholeVerdicts = 0, lanesMet = 0, lanesMissed = 0, lateLaneTests = 0;
   for (int round = 0; round < 6000; ++round) {
     const int count = 1 + round % capacity;
     const Point3 light(4.0 * unit(random), 4.0 * unit(random), 4.0 + 4.0 * unit(random));
@@ -412,6 +415,7 @@ TEST(RayBoxTest, PacketsFromLanesAreThoseOfTheirAskedRays) {
       asked[askedCount++] = Ray{origins[i], directions[i]};
     }
     const RayPacketBoxTest fromLanes(origins, directions, count, rays);
+    const RayPacketBoxTest untouched(origins, directions, count, rays);  // asked about boxes first
     const RayPacketBoxTest fromRays(asked, askedCount);
     ASSERT_EQ(fromLanes.sameSigns(), fromRays.sameSigns()) << "round " << round;
     ASSERT_EQ(fromLanes.count(), count);
@@ -450,6 +454,7 @@ TEST(RayBoxTest, PacketsFromLanesAreThoseOfTheirAskedRays) {
       };
       const std::uint32_t answer = fromLanes.meets(box, laneLimits, active);
       ASSERT_EQ(answer, toLanes(fromRays.meets(box, rayLimits, activeRays))) << "round " << round << " box " << b;
+      ASSERT_EQ(untouched.meets(box, laneLimits, active), answer) << "round " << round << " box " << b;
       ASSERT_EQ(answer, fromLanes.meetsTwoAtATime(box, laneLimits, active)) << "round " << round << " box " << b;
       for (int f = 0; f < askedCount; ++f) {
         if (((active >> lane[f]) & 1u) == 0) continue;
@@ -464,6 +469,12 @@ TEST(RayBoxTest, PacketsFromLanesAreThoseOfTheirAskedRays) {
       ASSERT_EQ(mine.met, toLanes(theirs.met)) << "round " << round << " box " << b;
       ASSERT_EQ(mine.undecided, toLanes(theirs.undecided)) << "round " << round << " box " << b;
       if (theirs.undecided != activeRays) ++wholeVerdicts;
+      if (mine.undecided != 0 && mine.undecided != active) ++lateLaneTests;  // some lanes' own tests after all
+    }
+    for (int f = 0; f < askedCount; ++f) {
+      const RayBoxTest late = untouched.lane(lane[f]), theirs = fromRays.lane(f);
+      for (int a = 0; a < 3; ++a)
+        ASSERT_EQ(bits(late.reciprocal()[a]), bits(theirs.reciprocal()[a])) << "round " << round << " lane " << lane[f];
     }
   }
   EXPECT_GT(agreeing, 3000);  // the test tests something
@@ -471,6 +482,7 @@ TEST(RayBoxTest, PacketsFromLanesAreThoseOfTheirAskedRays) {
   EXPECT_GT(lanesMissed, 10000);
   if (RayPacketBoxTest::fourWide()) {
     EXPECT_GT(wholeVerdicts, 5000);
+    EXPECT_GT(lateLaneTests, 500);
   }
 }
 
