@@ -78,6 +78,9 @@ set_source_files_properties(
   textures/noise_pattern_parameters.cpp textures/wood.cpp textures/marble.cpp
   textures/solid_texture.cpp textures/texture_points.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The cube's AVX-512 packet entries (shapes/cube.cpp) do its scalar test's operations lane by
+# lane, bit for bit: AVX-512 has fused multiply-adds, which GCC would make of a product and a sum.
+set_source_files_properties(shapes/cube.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(hillray_render PUBLIC hillray_image glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 # Embree and TBB cost about 1 ms of CPU at every process's start-up, and only scenes with a
 # triangle mesh use them: hillray_render takes Embree's headers but does not link it.

@@ -225,34 +225,201 @@ HILLRAY_AVX_LANES void storeFaceHits(const avxLanes::RayLanes& ray, const avxLan
   avxLanes::storeHits(group, found, t, point, error, normal, normal, hits);
 }
 
-// The packet entry four rays at a time; a group of one goes through the scalar test.
+// One group of the packet entry four rays at a time: the lanes of the group with a hit, as
+// packet lanes; a group of one goes through the scalar test.
+HILLRAY_AVX_LANES std::uint32_t intersectFour(const Cube& cube, std::span<const Ray> rays, double tMin,
+                                              std::span<const double> tMax, const avxLanes::FourLanes& group,
+                                              std::span<ShapeHit> hits) {
+  if (group.count == 1) {
+    const std::size_t i = std::size_t(group.index[0]);
+    return cube.intersect(rays[i], tMin, tMax[i], hits[i]) ? 1u << i : 0u;
+  }
+  avxLanes::RayLanes ray;
+  avxLanes::gather(rays.data(), group, ray);
+  __m256d t, face;
+  const unsigned found =
+      avxLanes::maskBits(nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, face), group);
+  if (found == 0) return 0;
+  storeFaceHits(ray, group, found, t, face, hits.data());
+  return group.toPacket(found);
+}
+
+// The packet entry four rays at a time.
 __attribute__((target("avx"))) std::uint32_t intersectCubeFourAtATime(const Cube& cube, std::span<const Ray> rays,
                                                                  double tMin, std::span<const double> tMax,
                                                                  std::uint32_t tested, std::span<ShapeHit> hits) {
   std::uint32_t hit = 0;
   avxLanes::FourLaneGroups groups(tested);
-  for (avxLanes::FourLanes group; groups.next(group);) {
-    if (group.count == 1) {
-      const std::size_t i = std::size_t(group.index[0]);
-      if (cube.intersect(rays[i], tMin, tMax[i], hits[i])) hit |= 1u << i;
-      continue;
+  for (avxLanes::FourLanes group; groups.next(group);) hit |= intersectFour(cube, rays, tMin, tMax, group, hits);
+  return hit;
+}
+
+// Eight rays to an AVX-512 register: two groups of four lanes (ray_lanes.hpp) side by side,
+// register lanes 0-3 the first group's, 4-7 the second's. Its functions are compiled for
+// AVX-512 Foundation alone; this file is compiled with -ffp-contract=off (render/CMakeLists.txt),
+// as AVX-512 has fused multiply-adds that GCC would otherwise make of a product and a sum,
+// here and in the four-wide helpers inlined into them: no operation is fused, so each lane
+// does nearestCrossing's operations in its order.
+#define HILLRAY_AVX512_LANES __attribute__((target("avx512f"), always_inline)) inline
+
+// GCC 12's AVX-512 intrinsics pass an undefined register as the unused pass-through operand
+// of their masked built-ins and then warn that it may be used uninitialized, a false report:
+// silenced for the eight-wide code.
+#if defined(__GNUC__) && !defined(__clang__)  // a GCC warning; clang has no such group
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+struct EightRays {
+  __m512d origin[3];
+  __m512d direction[3];
+  __m512d originError[3];
+  __m512d directionError[3];
+};
+
+HILLRAY_AVX512_LANES __m512d joined(__m256d low, __m256d high) {
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(low), high, 1);
+}
+
+HILLRAY_AVX512_LANES EightRays joined(const avxLanes::RayLanes& low, const avxLanes::RayLanes& high) {
+  EightRays ray;
+  for (int a = 0; a < 3; ++a) {
+    ray.origin[a] = joined(low.origin[a], high.origin[a]);
+    ray.direction[a] = joined(low.direction[a], high.direction[a]);
+    ray.originError[a] = joined(low.originError[a], high.originError[a]);
+    ray.directionError[a] = joined(low.directionError[a], high.directionError[a]);
+  }
+  return ray;
+}
+
+// nearestCrossings eight lanes at a time: the same operations in the same order, each
+// ternary a blend under a comparison's mask (the same ordered predicates: _CMP_LT_OQ for `<`,
+// _CMP_NEQ_OQ for nearestCrossings's inequality); AVX-512's max and min return their second
+// operand when either is NaN, as AVX's do, so the clamp is the same.
+HILLRAY_AVX512_LANES __mmask8 nearestCrossingsEight(const EightRays& ray, double tMin, __m512d tMax, __m512d& tHit,
+                                                    __m512d& faceHit) {
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d one = _mm512_set1_pd(1.0);
+  __m512d tIn = _mm512_set1_pd(-infinity);
+  __m512d tOut = _mm512_set1_pd(infinity);
+  __m512d faceIn = zero, faceOut = zero;
+  unsigned out = 0;  // lanes nearestCrossing has returned false for
+  for (int face = 0; face < 6; ++face) {
+    const FacePlane& plane = facePlanes[face];
+    const int a = plane.axis;
+    const __m512d sign = _mm512_set1_pd(plane.sign);
+    const __m512d number = _mm512_set1_pd(plane.sign * (a + 1));
+    const __m512d numer =
+        _mm512_add_pd(_mm512_sub_pd(one, _mm512_mul_pd(sign, ray.origin[a])), ray.originError[a]);
+    const __m512d denom = _mm512_sub_pd(_mm512_mul_pd(sign, ray.direction[a]), ray.directionError[a]);
+    const unsigned parallel = _mm512_cmp_pd_mask(denom, zero, _CMP_EQ_OQ);
+    out |= parallel & _mm512_cmp_pd_mask(numer, zero, _CMP_LT_OQ);
+    const __m512d t = _mm512_div_pd(numer, denom);
+    const unsigned leaving = _mm512_cmp_pd_mask(denom, zero, _CMP_GT_OQ);
+    const unsigned furtherIn = ~(parallel | leaving) & _mm512_cmp_pd_mask(t, tIn, _CMP_GT_OQ);
+    const unsigned nearerOut = leaving & _mm512_cmp_pd_mask(t, tOut, _CMP_LT_OQ);
+    tOut = _mm512_mask_blend_pd(__mmask8(nearerOut), tOut, t);
+    faceOut = _mm512_mask_blend_pd(__mmask8(nearerOut), faceOut, number);
+    tIn = _mm512_mask_blend_pd(__mmask8(furtherIn), tIn, t);
+    faceIn = _mm512_mask_blend_pd(__mmask8(furtherIn), faceIn, number);
+    out |= _mm512_cmp_pd_mask(tOut, tIn, _CMP_LT_OQ);
+  }
+  const __m512d lowest = _mm512_set1_pd(tMin);
+  const unsigned takeIn =
+      _mm512_cmp_pd_mask(tIn, lowest, _CMP_GT_OQ) & _mm512_cmp_pd_mask(faceIn, zero, _CMP_NEQ_OQ);
+  const unsigned takeOut =
+      ~takeIn & _mm512_cmp_pd_mask(tOut, lowest, _CMP_GT_OQ) & _mm512_cmp_pd_mask(faceOut, zero, _CMP_NEQ_OQ);
+  unsigned found = ~out & (takeIn | takeOut);
+  const __m512d closed = _mm512_mask_blend_pd(__mmask8(takeIn), tOut, tIn);
+  const __m512d face = _mm512_mask_blend_pd(__mmask8(takeIn), faceOut, faceIn);
+  // plainCrossing, with the face's coordinates chosen lane by lane; its sign is +-1 exactly.
+  const __m512d axisPlusOne = _mm512_abs_pd(face);
+  const __m512i signBit = _mm512_set1_epi64(std::int64_t(0x8000000000000000ull));
+  const __m512d sign = _mm512_castsi512_pd(
+      _mm512_or_si512(_mm512_and_si512(_mm512_castpd_si512(face), signBit), _mm512_castpd_si512(one)));
+  const __mmask8 isX = _mm512_cmp_pd_mask(axisPlusOne, one, _CMP_EQ_OQ);
+  const __mmask8 isY = _mm512_cmp_pd_mask(axisPlusOne, _mm512_set1_pd(2.0), _CMP_EQ_OQ);
+  const __m512d origin =
+      _mm512_mask_blend_pd(isX, _mm512_mask_blend_pd(isY, ray.origin[2], ray.origin[1]), ray.origin[0]);
+  const __m512d direction =
+      _mm512_mask_blend_pd(isX, _mm512_mask_blend_pd(isY, ray.direction[2], ray.direction[1]), ray.direction[0]);
+  const __m512d plainDenom = _mm512_mul_pd(sign, direction);
+  const __m512d plain =
+      _mm512_min_pd(tOut, _mm512_max_pd(tIn, _mm512_div_pd(_mm512_sub_pd(one, _mm512_mul_pd(sign, origin)), plainDenom)));
+  const unsigned usePlain =
+      ~unsigned(_mm512_cmp_pd_mask(plainDenom, zero, _CMP_EQ_OQ)) & _mm512_cmp_pd_mask(plain, lowest, _CMP_GT_OQ);
+  const __m512d t = _mm512_mask_blend_pd(__mmask8(usePlain), closed, plain);
+  found &= _mm512_cmp_pd_mask(t, tMax, _CMP_LT_OQ);
+  tHit = t;
+  faceHit = face;
+  return __mmask8(found);
+}
+
+// Two groups of four lanes (the second may hold fewer) at once: their rays and limits side by
+// side, and the crossings as a register mask (bits 0-3 the first group's lanes, 4-7 the
+// second's; those past a group's count dropped).
+struct EightLanes {
+  avxLanes::RayLanes low, high;
+  unsigned foundLow, foundHigh;
+  __m512d t, face;
+};
+HILLRAY_AVX512_LANES void crossingsOfEight(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                           const avxLanes::FourLanes& low, const avxLanes::FourLanes& high,
+                                           EightLanes& lanes) {
+  avxLanes::gather(rays.data(), low, lanes.low);
+  avxLanes::gather(rays.data(), high, lanes.high);
+  const __m512d limits =
+      joined(avxLanes::gatherLimits(tMax.data(), low), avxLanes::gatherLimits(tMax.data(), high));
+  const unsigned found = nearestCrossingsEight(joined(lanes.low, lanes.high), tMin, limits, lanes.t, lanes.face);
+  lanes.foundLow = found & ((1u << low.count) - 1u);
+  lanes.foundHigh = (found >> 4) & ((1u << high.count) - 1u);
+}
+
+// The packet entry eight rays at a time (two groups of four lanes, a last group left alone
+// going four at a time): each lane's verdict and hit are the four-wide entry's.
+__attribute__((target("avx512f"))) std::uint32_t intersectCubeEightAtATime(const Cube& cube,
+                                                                          std::span<const Ray> rays, double tMin,
+                                                                          std::span<const double> tMax,
+                                                                          std::uint32_t tested,
+                                                                          std::span<ShapeHit> hits) {
+  std::uint32_t hit = 0;
+  avxLanes::FourLaneGroups groups(tested);
+  for (avxLanes::FourLanes low; groups.next(low);) {
+    avxLanes::FourLanes high;
+    if (!groups.next(high)) {
+      hit |= intersectFour(cube, rays, tMin, tMax, low, hits);
+      break;
     }
-    avxLanes::RayLanes ray;
-    avxLanes::gather(rays.data(), group, ray);
-    __m256d t, face;
-    const unsigned found = avxLanes::maskBits(
-        nearestCrossings(ray, tMin, avxLanes::gatherLimits(tMax.data(), group), t, face), group);
-    if (found == 0) continue;
-    storeFaceHits(ray, group, found, t, face, hits.data());
-    hit |= group.toPacket(found);
+    EightLanes lanes;
+    crossingsOfEight(rays, tMin, tMax, low, high, lanes);
+    if (lanes.foundLow != 0) {
+      storeFaceHits(lanes.low, low, lanes.foundLow, _mm512_castpd512_pd256(lanes.t),
+                    _mm512_castpd512_pd256(lanes.face), hits.data());
+      hit |= low.toPacket(lanes.foundLow);
+    }
+    if (lanes.foundHigh != 0) {
+      storeFaceHits(lanes.high, high, lanes.foundHigh, _mm512_extractf64x4_pd(lanes.t, 1),
+                    _mm512_extractf64x4_pd(lanes.face, 1), hits.data());
+      hit |= high.toPacket(lanes.foundHigh);
+    }
   }
   return hit;
 }
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 }  // namespace
 
 std::uint32_t Cube::intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                     std::uint32_t lanes, std::span<ShapeHit> hits) const {
+  if (processorHasAvx512()) return intersectCubeEightAtATime(*this, rays, tMin, tMax, lanes, hits);
+  return intersectPacketFourAtATime(rays, tMin, tMax, lanes, hits);
+}
+
+std::uint32_t Cube::intersectPacketFourAtATime(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                               std::uint32_t lanes, std::span<ShapeHit> hits) const {
   if (!avxLanes::fourWide()) return Shape::intersectPacket(rays, tMin, tMax, lanes, hits);
   return intersectCubeFourAtATime(*this, rays, tMin, tMax, lanes, hits);
 }
@@ -288,10 +455,39 @@ __attribute__((target("avx"))) std::uint32_t occludedByCubeFourAtATime(const Cub
   return blocked;
 }
 
+// Cube::occludes for the lanes asked, eight rays at a time (crossingsOfEight's verdicts), a
+// last group of four or fewer left alone through the four-wide entry.
+__attribute__((target("avx512f"))) std::uint32_t occludedByCubeEightAtATime(const Cube& cube,
+                                                                           std::span<const Ray> rays, double tMin,
+                                                                           std::span<const double> tMax,
+                                                                           std::uint32_t tested) {
+  std::uint32_t blocked = 0;
+  avxLanes::FourLaneGroups groups(tested);
+  for (avxLanes::FourLanes low; groups.next(low);) {
+    avxLanes::FourLanes high;
+    if (!groups.next(high)) {
+      std::uint32_t left = 0;
+      for (int k = 0; k < low.count; ++k) left |= 1u << low.index[k];
+      blocked |= occludedByCubeFourAtATime(cube, rays, tMin, tMax, left);
+      break;
+    }
+    EightLanes lanes;
+    crossingsOfEight(rays, tMin, tMax, low, high, lanes);
+    blocked |= low.toPacket(lanes.foundLow) | high.toPacket(lanes.foundHigh);
+  }
+  return blocked;
+}
+
 }  // namespace
 
 std::uint32_t Cube::occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                    std::uint32_t lanes) const {
+  if (processorHasAvx512()) return occludedByCubeEightAtATime(*this, rays, tMin, tMax, lanes);
+  return occludesPacketFourAtATime(rays, tMin, tMax, lanes);
+}
+
+std::uint32_t Cube::occludesPacketFourAtATime(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                              std::uint32_t lanes) const {
   if (!avxLanes::fourWide()) return Shape::occludesPacket(rays, tMin, tMax, lanes);
   return occludedByCubeFourAtATime(*this, rays, tMin, tMax, lanes);
 }

@@ -15,13 +15,20 @@ class Cube final : public Shape {
   bool occludes(const Ray& ray, double tMin, double tMax) const override;
   // The hits a Boolean gathers, from one chopping of the ray's line by the faces.
   std::size_t hitsInOrder(const Ray& ray, double tMin, std::span<ShapeHit> hits) const override;
-  // Four rays at a time where the processor has AVX (ray_lanes.hpp), each lane's answer and
-  // hit bit for bit intersect()'s; ray by ray elsewhere.
+  // Eight rays at a time where the processor has AVX-512, four where it has AVX
+  // (ray_lanes.hpp), each lane's answer and hit bit for bit intersect()'s; ray by ray
+  // elsewhere.
   std::uint32_t intersectPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                 std::uint32_t lanes, std::span<ShapeHit> hits) const override;
   // The same for shadow feelers: each lane's answer occludes()'s.
   std::uint32_t occludesPacket(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
                                std::uint32_t lanes) const override;
+  // The two entries as on a processor with AVX but not AVX-512 (ray by ray without AVX), for
+  // tests.
+  std::uint32_t intersectPacketFourAtATime(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                           std::uint32_t lanes, std::span<ShapeHit> hits) const;
+  std::uint32_t occludesPacketFourAtATime(std::span<const Ray> rays, double tMin, std::span<const double> tMax,
+                                          std::uint32_t lanes) const;
   Bounds3 objectBounds() const override { return Bounds3{Point3(-1.0), Point3(1.0)}; }
 };
 

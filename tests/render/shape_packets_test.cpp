@@ -1,5 +1,6 @@
-// The cube's packet entries and the sphere's feeler entry (four rays to an AVX register,
-// ray_lanes.hpp) against their scalar tests, lane by lane, bit for bit: packets of 1..16 rays
+// The cube's packet entries (eight rays to an AVX-512 register where the processor has it,
+// and four to an AVX register, both asked for) and the sphere's feeler entry (four rays to an
+// AVX register, ray_lanes.hpp) against their scalar tests, lane by lane, bit for bit: packets of 1..16 rays
 // with lanes masked off, random rays and edge ones (grazing faces, edges and corners, tangent
 // to the sphere, origins inside and on the surface, directions parallel to faces with +0 and
 // -0 components, tiny, huge and non-finite coordinates), error bounds as a transform leaves
@@ -38,13 +39,22 @@ struct Tally {
   int hits = 0;
 };
 
+// Which of a shape's packet entries a test asks: its own (the widest the processor runs), or
+// the cube's as without AVX-512.
+enum class Entry { own, cubeFourWide };
+
 // The packet entry of `shape` against intersect() lane by lane.
-::testing::AssertionResult packetIsScalar(const Shape& shape, const Packet& packet, Tally& tally) {
+::testing::AssertionResult packetIsScalar(const Shape& shape, const Packet& packet, Tally& tally,
+                                          Entry entry = Entry::own) {
   const std::size_t count = packet.rays.size();
   ShapeHit unset;
   unset.t = -7.0;
   std::vector<ShapeHit> hits(count, unset);
-  const std::uint32_t found = shape.intersectPacket(packet.rays, packet.tMin, packet.tMax, packet.lanes, hits);
+  const std::uint32_t found =
+      entry == Entry::own
+          ? shape.intersectPacket(packet.rays, packet.tMin, packet.tMax, packet.lanes, hits)
+          : dynamic_cast<const Cube&>(shape).intersectPacketFourAtATime(packet.rays, packet.tMin, packet.tMax,
+                                                                        packet.lanes, hits);
   if (count < 32 && (found >> count) != 0u)
     return ::testing::AssertionFailure() << "answers for lanes past the packet";
   for (std::size_t i = 0; i < count; ++i) {
@@ -74,9 +84,14 @@ struct Tally {
 
 // The feeler entry (occludesPacket) of `shape` against occludes() lane by lane, and occludes()
 // against intersect()'s verdict.
-::testing::AssertionResult occlusionIsScalar(const Shape& shape, const Packet& packet, Tally& tally) {
+::testing::AssertionResult occlusionIsScalar(const Shape& shape, const Packet& packet, Tally& tally,
+                                             Entry entry = Entry::own) {
   const std::size_t count = packet.rays.size();
-  const std::uint32_t blocked = shape.occludesPacket(packet.rays, packet.tMin, packet.tMax, packet.lanes);
+  const std::uint32_t blocked =
+      entry == Entry::own
+          ? shape.occludesPacket(packet.rays, packet.tMin, packet.tMax, packet.lanes)
+          : dynamic_cast<const Cube&>(shape).occludesPacketFourAtATime(packet.rays, packet.tMin, packet.tMax,
+                                                                       packet.lanes);
   if ((blocked & ~packet.lanes) != 0u) return ::testing::AssertionFailure() << "answers for lanes not asked";
   for (std::size_t i = 0; i < count; ++i) {
     if (((packet.lanes >> i) & 1u) == 0) continue;
@@ -236,37 +251,43 @@ class RayMaker {
 
 TEST(ShapePacketsTest, TheCubesPacketsAreEachRaysOwnAnswers) {
   const Cube shape;
-  RayMaker maker(0x5eed0001u);
-  Tally tally;
-  int failures = 0;
-  for (int p = 0; p < 40000 && failures < 5; ++p) {
-    const Packet packet = maker.packet(shape);
-    const ::testing::AssertionResult same = packetIsScalar(shape, packet, tally);
-    if (!same) {
-      ++failures;
-      ADD_FAILURE() << "packet " << p << " of " << packet.rays.size() << " rays: " << same.message();
+  for (const Entry entry : {Entry::own, Entry::cubeFourWide}) {
+    RayMaker maker(0x5eed0001u);
+    Tally tally;
+    int failures = 0;
+    for (int p = 0; p < 40000 && failures < 5; ++p) {
+      const Packet packet = maker.packet(shape);
+      const ::testing::AssertionResult same = packetIsScalar(shape, packet, tally, entry);
+      if (!same) {
+        ++failures;
+        ADD_FAILURE() << (entry == Entry::own ? "" : "four wide: ") << "packet " << p << " of "
+                      << packet.rays.size() << " rays: " << same.message();
+      }
     }
+    // Enough of both answers to mean something.
+    EXPECT_GT(tally.hits, tally.lanes / 5);
+    EXPECT_LT(tally.hits, tally.lanes * 4 / 5);
   }
-  // Enough of both answers to mean something.
-  EXPECT_GT(tally.hits, tally.lanes / 5);
-  EXPECT_LT(tally.hits, tally.lanes * 4 / 5);
 }
 
 TEST(ShapePacketsTest, FeelerPacketsAreEachRaysOwnAnswers) {
   const Cube cube;
   const Sphere sphere;
-  for (const bool isSphere : {false, true}) {
+  // The cube's own entry, the cube's four-wide one, the sphere's.
+  for (const int which : {0, 1, 2}) {
+    const bool isSphere = which == 2;
+    const Entry entry = which == 1 ? Entry::cubeFourWide : Entry::own;
     const Shape& shape = isSphere ? static_cast<const Shape&>(sphere) : cube;
     RayMaker maker(isSphere ? 0x5eed0003u : 0x5eed0002u, isSphere);
     Tally tally;
     int failures = 0;
     for (int p = 0; p < 40000 && failures < 5; ++p) {
       const Packet packet = maker.packet(shape);
-      const ::testing::AssertionResult same = occlusionIsScalar(shape, packet, tally);
+      const ::testing::AssertionResult same = occlusionIsScalar(shape, packet, tally, entry);
       if (!same) {
         ++failures;
-        ADD_FAILURE() << (isSphere ? "sphere" : "cube") << " packet " << p << " of " << packet.rays.size()
-                      << " rays: " << same.message();
+        ADD_FAILURE() << (isSphere ? "sphere" : which == 1 ? "cube four wide" : "cube") << " packet " << p
+                      << " of " << packet.rays.size() << " rays: " << same.message();
       }
     }
     EXPECT_GT(tally.hits, tally.lanes / 5) << (isSphere ? "sphere" : "cube");
@@ -315,7 +336,10 @@ TEST(ShapePacketsTest, EdgeRaysInPacketsOfEverySize) {
         for (double tMin : {0.0, -1.0, 1.0}) {
           packet.tMin = tMin;
           EXPECT_TRUE(packetIsScalar(cube, packet, tally)) << count << " rays from " << start;
+          EXPECT_TRUE(packetIsScalar(cube, packet, tally, Entry::cubeFourWide)) << count << " rays from " << start;
           EXPECT_TRUE(occlusionIsScalar(cube, packet, feelers)) << count << " rays from " << start;
+          EXPECT_TRUE(occlusionIsScalar(cube, packet, feelers, Entry::cubeFourWide))
+              << count << " rays from " << start;
           EXPECT_TRUE(occlusionIsScalar(sphere, packet, feelers)) << count << " rays from " << start;
         }
       }
