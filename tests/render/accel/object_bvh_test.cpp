@@ -44,8 +44,10 @@ SceneObject boolean(BooleanOperation operation, std::vector<SceneObject> operand
   return object;
 }
 
-Scene randomScene(std::mt19937_64& random, int count, bool withUnbounded) {
-  std::uniform_real_distribution<double> position(-20.0, 20.0);
+// `count` objects of every kind (Booleans among them) placed at random within +-20 * spread,
+// and two planes where withUnbounded.
+Scene randomScene(std::mt19937_64& random, int count, bool withUnbounded, double spread = 1.0) {
+  std::uniform_real_distribution<double> position(-20.0 * spread, 20.0 * spread);
   std::uniform_real_distribution<double> size(0.05, 2.0);
   std::uniform_real_distribution<double> angle(0.0, 360.0);
   std::uniform_int_distribution<int> kind(0, 6);
@@ -295,7 +297,9 @@ TEST(ObjectBvhTest, CameraCellCandidatesGiveEachRayItsOwnNearestHitBitForBit) {
 // fifth packet, whose feelers have a random length. The light and the point are drawn first.
 class FeelerDraws {
  public:
-  FeelerDraws(std::mt19937_64& random, int packet) : random_(random), packet_(packet) {}
+  // Points within +-30 * spread.
+  FeelerDraws(std::mt19937_64& random, int packet, double spread)
+      : random_(random), packet_(packet), position_(-30.0 * spread, 30.0 * spread) {}
   Point3 origin() {
     return packet_ % 2 == 0 ? point() : around_ + Vec3(near_(random_), near_(random_), near_(random_));
   }
@@ -307,7 +311,7 @@ class FeelerDraws {
 
   std::mt19937_64& random_;
   int packet_;
-  std::uniform_real_distribution<double> position_{-30.0, 30.0};
+  std::uniform_real_distribution<double> position_;
   std::uniform_real_distribution<double> near_{-0.5, 0.5};
   std::uniform_real_distribution<double> length_{0.0, 2.0};
   // Drawn in this order, once the distributions above are made.
@@ -319,12 +323,12 @@ class FeelerDraws {
 // with the same statistics: feelers from scattered points (or from near one point) to one
 // light, stopping at it (tMax 1), and now and then rays of random length; returns the
 // feelers blocked.
-int expectFeelerPacketsAsSingleFeelers(const Scene& scene, std::mt19937_64& random, int packets) {
+int expectFeelerPacketsAsSingleFeelers(const Scene& scene, std::mt19937_64& random, int packets, double spread) {
   const SceneIntersector intersector(scene);
   std::uniform_int_distribution<int> size(1, SceneIntersector::packetCapacity);
   int blocked = 0;
   for (int p = 0; p < packets; ++p) {
-    FeelerDraws draws(random, p);
+    FeelerDraws draws(random, p, spread);
     const int n = size(random);
     std::vector<Ray> rays;
     std::vector<double> tMax;
@@ -351,13 +355,13 @@ int expectFeelerPacketsAsSingleFeelers(const Scene& scene, std::mt19937_64& rand
 // a packet's shading makes them: not every lane wanted, the others holding rays of their own)
 // is answered, for the lanes wanted, as occluded() answers each alone, with the same
 // statistics, and says nothing of the others; returns the feelers blocked.
-int expectFeelerLanesAsSingleFeelers(const Scene& scene, std::mt19937_64& random, int packets) {
+int expectFeelerLanesAsSingleFeelers(const Scene& scene, std::mt19937_64& random, int packets, double spread) {
   const SceneIntersector intersector(scene);
   constexpr int capacity = SceneIntersector::packetCapacity;
   std::uniform_int_distribution<int> size(1, capacity);
   int blocked = 0;
   for (int p = 0; p < packets; ++p) {
-    FeelerDraws draws(random, p);
+    FeelerDraws draws(random, p, spread);
     const int count = size(random);
     const double tMax = draws.tMax();
     LaneVectors origins, directions;
@@ -391,22 +395,43 @@ int expectFeelerLanesAsSingleFeelers(const Scene& scene, std::mt19937_64& random
 // packets a scene) over random scenes of 0 to 2000 objects, with planes in those of 17 and
 // 300; in the scenes of 300 objects and more it must find more than `fewestBlocked` feelers
 // blocked (the test tests something).
-void expectOverRandomScenes(int (*test)(const Scene&, std::mt19937_64&, int), std::uint64_t seed,
+void expectOverRandomScenes(int (*test)(const Scene&, std::mt19937_64&, int, double), std::uint64_t seed,
                             int fewestBlocked) {
   std::mt19937_64 random(seed);
   for (int count : {0, 1, 2, 5, 17, 300, 2000}) {
     const Scene scene = randomScene(random, count, count == 17 || count == 300);
-    const int blocked = test(scene, random, 800);
-    if (count >= 300) EXPECT_GT(blocked, fewestBlocked) << count << " objects";
+    const int blocked = test(scene, random, 800, 1.0);
+    if (count >= 300) {
+      EXPECT_GT(blocked, fewestBlocked) << count << " objects";
+    }
   }
+}
+
+// The same over small scenes (at most ObjectBvh::flatListLimit objects in the tree, whose
+// feeler packets test the objects' boxes in the walk's order instead of walking it), the
+// objects, the feelers' origins and the lights crowded into a few units, so that many feelers
+// are blocked and the order of the objects tested decides the statistics; with planes in
+// every other scene. It must find more than `fewestBlocked` feelers blocked over all of them.
+void expectOverSmallCrowdedScenes(int (*test)(const Scene&, std::mt19937_64&, int, double), std::uint64_t seed,
+                                  int fewestBlocked) {
+  std::mt19937_64 random(seed);
+  int blocked = 0;
+  for (int round = 0; round < 24; ++round) {
+    const int count = 1 + round % ObjectBvh::flatListLimit;
+    const Scene scene = randomScene(random, count, round % 2 == 1, 0.1);
+    blocked += test(scene, random, 300, 0.1);
+  }
+  EXPECT_GT(blocked, fewestBlocked);
 }
 
 TEST(ObjectBvhTest, FeelerPacketsGiveEachFeelerItsOwnAnswer) {
   expectOverRandomScenes(expectFeelerPacketsAsSingleFeelers, 6, 500);
+  expectOverSmallCrowdedScenes(expectFeelerPacketsAsSingleFeelers, 16, 5000);
 }
 
 TEST(ObjectBvhTest, FeelerLanesGiveEachFeelerItsOwnAnswer) {
   expectOverRandomScenes(expectFeelerLanesAsSingleFeelers, 7, 300);
+  expectOverSmallCrowdedScenes(expectFeelerLanesAsSingleFeelers, 17, 5000);
 }
 
 TEST(ObjectBvhTest, TreeIsWellFormed) {
