@@ -277,11 +277,14 @@ class RayPacketBoxTest {
   // side of 0, so the reciprocals' range is that of the directions' ends). The rays agree on
   // their signs.
   void boundTheRays(const Ray* rays, int count);
-  // The lanes constructor's work where fourWide_: the reciprocals four to a division, the
-  // signs, and (where the lanes of `rays` agree on them) the ranges of those lanes by axis.
+  // The lanes constructor's work where fourWide_: the origins, the signs, the ranges of the
+  // lanes of `rays` by axis, and the reciprocals (left to needReciprocals where the ranges
+  // bound the packet; four to a division now otherwise).
   void layLanesFourAtATime(const LaneVectors& origins, const LaneVectors& directions, std::uint32_t rays);
   // Makes the reciprocals of the groups of four lanes that hold a lane of `lanes`, where they
   // are not made yet (the lanes constructor's bounded packets leave them, layLanesFourAtATime).
+  // A const packet changes here: one packet is one thread's (made on its stack by the walk
+  // that asks it), never shared.
   void needReciprocals(std::uint32_t lanes) const {
     std::uint32_t groups = lanes | (lanes >> 1);
     groups |= groups >> 2;
