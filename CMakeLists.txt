@@ -44,6 +44,13 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # Closed families (ShapeKind, the antialiasing methods, ...) are switched on without `default:`;
 # a member a switch forgets is then a build error, not a warning.
 add_compile_options(-Werror=switch)
+# No fused multiply-adds the source does not spell out. The plain x86-64 target has none, but
+# a function compiled for AVX-512 or FMA (the lanes of the cube, the shading and the noise,
+# chosen at run time: render/cpu_features.hpp) would otherwise have a * b + c contracted,
+# ISO C++ mode or not (GCC 12; clang contracts within an expression), and give other bits than
+# the scalar code it must equal: the noise reproduces POV-Ray's rounding, and every fast path
+# is tested bit for bit against its scalar form. An explicit std::fma or _mm*_fmadd_* stays.
+add_compile_options(-ffp-contract=off)
 # GCC 12 reports std::string appends inlined at -O2 as overlapping memcpy (a false positive,
 # GCC bug 105329); it says nothing about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -18,11 +18,9 @@
 // The watertightness of the edge test below rests on a*b - c*d being evaluated as two rounded
 // products and one rounded difference: then e(a, b) = -e(b, a) exactly, and the computed sign
 // is the exact sign of the (already rounded) sheared coordinates or zero. A fused multiply-add
-// breaks the antisymmetry. GCC does not contract in ISO C++ mode (-std=c++20 implies
-// -ffp-contract=off), which this project uses (CMAKE_CXX_EXTENSIONS OFF).
-#if defined(__FMA__) && !defined(__STRICT_ANSI__)
-#warning "triangle_mesh.cpp: FMA in GNU mode may fuse a*b - c*d; build with -ffp-contract=off"
-#endif
+// breaks the antisymmetry. GCC contracts a*b - c*d wherever the target has FMA, ISO C++
+// mode or not; the project is compiled with -ffp-contract=off (CMakeLists.txt), so nothing is
+// fused that the source does not spell out.
 
 namespace hillray {
 
