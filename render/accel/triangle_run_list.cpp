@@ -32,6 +32,21 @@ bool ownErrorFits(const Ray& ray, double largest, double extent, double margin) 
   return bound <= 0.125 * margin;
 }
 
+// The lanes of `lanes` with a range to search (tMin < tMax) whose ray `look(i)` says may meet
+// a run (it notes the ray's runs), each lane's limit set to its tMax: a packet's set-up, for
+// the nearest and the any-hit question alike.
+template <class Look>
+std::uint32_t lanesWithRuns(double tMin, std::span<const double> tMax, std::uint32_t lanes, double* limit, Look look) {
+  std::uint32_t asked = 0;
+  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
+    if (!(tMin < tMax[std::size_t(i)]) || !look(std::size_t(i))) continue;
+    limit[i] = tMax[std::size_t(i)];
+    asked |= 1u << i;
+  }
+  return asked;
+}
+
 // The runs of `blocks` blocks whose box the ray meets for some t >= 0, by RayBoxTest's rule
 // (ray_box.hpp) with tMin = 0 and tMax = infinity: bit 4b + j for run j of block b.
 std::uint64_t boxesMetOneByOne(const RayBoxTest& test, const double* boxes, std::size_t blocks) {
@@ -47,9 +62,10 @@ std::uint64_t boxesMetOneByOne(const RayBoxTest& test, const double* boxes, std:
 }
 
 // The same, four runs to an AVX register: RayBoxTest::clip's operations in its order on the
-// same doubles (no fused multiply-add: none is asked for and GCC contracts none in ISO mode),
-// AVX's max and min returning their second operand when either is NaN as the scalar's "a NaN
-// t keeps the bound" does, and its ordered <= what the scalar <= gives: the same bits.
+// same doubles (no fused multiply-add: none is asked for, and the project is compiled with
+// -ffp-contract=off), AVX's max and min returning their second operand when either is NaN as
+// the scalar's "a NaN t keeps the bound" does, and its ordered <= what the scalar <= gives:
+// the same bits.
 __attribute__((target("avx"))) std::uint64_t boxesMetFourAtATime(const RayBoxTest& test, const double* boxes,
                                                                   std::size_t blocks) {
   __m256d origin[3], reciprocal[3];
@@ -214,15 +230,11 @@ std::uint32_t TriangleRunList::nearestPacket(std::span<const Ray> rays, double t
                                              std::span<Nearest> out) const {
   UnsetLanes<RayRuns, 32> runs;  // the lanes asked only
   double limit[32];
-  std::uint32_t asked = 0;  // the lanes with something to meet
-  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
-    const int i = std::countr_zero(left);
-    if (!(tMin < tMax[std::size_t(i)])) continue;
-    runs[std::size_t(i)] = rayRuns(rays[std::size_t(i)]);
-    if (runs[std::size_t(i)].kind == RayRuns::Kind::none) continue;
-    limit[i] = tMax[std::size_t(i)];
-    asked |= 1u << i;
-  }
+  // the lanes with something to meet
+  std::uint32_t asked = lanesWithRuns(tMin, tMax, lanes, limit, [&](std::size_t i) {
+    runs[i] = rayRuns(rays[i]);
+    return runs[i].kind != RayRuns::Kind::none;
+  });
   std::uint32_t found = 0;
   for (std::size_t mask = 0; mask < maskCount() && asked != 0; ++mask) {
     std::uint64_t met[32];
@@ -258,15 +270,11 @@ std::uint32_t TriangleRunList::anyPacket(std::span<const Ray> rays, double tMin,
                                          std::uint32_t lanes, const ExactTrianglePacketTest& exact) const {
   UnsetLanes<RayRuns, 32> runs;  // the lanes asked only
   double limit[32];
-  std::uint32_t open = 0;  // the lanes with something to meet, not yet known to be blocked
-  for (std::uint32_t left = lanes; left != 0; left &= left - 1) {
-    const int i = std::countr_zero(left);
-    if (!(tMin < tMax[std::size_t(i)])) continue;
-    runs[std::size_t(i)] = rayRuns(rays[std::size_t(i)]);
-    if (runs[std::size_t(i)].kind == RayRuns::Kind::none) continue;
-    limit[i] = tMax[std::size_t(i)];
-    open |= 1u << i;
-  }
+  // the lanes with something to meet, not yet known to be blocked
+  std::uint32_t open = lanesWithRuns(tMin, tMax, lanes, limit, [&](std::size_t i) {
+    runs[i] = rayRuns(rays[i]);
+    return runs[i].kind != RayRuns::Kind::none;
+  });
   std::uint32_t blocked = 0;
   for (std::size_t mask = 0; mask < maskCount() && open != 0; ++mask) {
     std::uint64_t met[32];
