@@ -116,6 +116,24 @@ __attribute__((target("avx"), always_inline)) inline __m256d alongFour(__m256d x
                        _mm256_mul_pd(y, _mm256_set1_pd(u)));
 }
 
+// Lanes i .. i + 3 of `directions`: direction + x right + y up for the four offsets, each made
+// unit by glm's normalize's operations (the squared length's sum in its order, one over its
+// square root, then each coordinate times that).
+__attribute__((target("avx"), always_inline)) inline void storeUnitDirectionsFour(__m256d x, __m256d y, const Vec3& d,
+                                                                                 const Vec3& r, const Vec3& u,
+                                                                                 LaneVectors& directions,
+                                                                                 std::size_t i) {
+  const __m256d vx = alongFour(x, y, d.x, r.x, u.x);
+  const __m256d vy = alongFour(x, y, d.y, r.y, u.y);
+  const __m256d vz = alongFour(x, y, d.z, r.z, u.z);
+  const __m256d lengthSquared =
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)), _mm256_mul_pd(vz, vz));
+  const __m256d inverseLength = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(lengthSquared));
+  _mm256_store_pd(directions.x + i, _mm256_mul_pd(vx, inverseLength));
+  _mm256_store_pd(directions.y + i, _mm256_mul_pd(vy, inverseLength));
+  _mm256_store_pd(directions.z + i, _mm256_mul_pd(vz, inverseLength));
+}
+
 }  // namespace
 
 // directionsThrough four lanes to an AVX register: directionThrough's glm operations in glm's
@@ -128,21 +146,12 @@ __attribute__((target("avx"))) void PerspectiveCamera::directionsFourAtATime(con
                                                                            const double* screenYs, std::size_t n,
                                                                            LaneVectors& directions) const {
   const std::size_t lanes = std::size_t(filledLanes(int(n)));
-  const __m256d one = _mm256_set1_pd(1.0);
   for (std::size_t i = 0; i < lanes; i += 4) {
     // Lanes i .. i + 3, those from n on given offset 0.
     const auto at = [&](const double* offsets, std::size_t k) { return offsets[i + k < n ? i + k : 0]; };
     const __m256d x = _mm256_set_pd(at(screenXs, 3), at(screenXs, 2), at(screenXs, 1), at(screenXs, 0));
     const __m256d y = _mm256_set_pd(at(screenYs, 3), at(screenYs, 2), at(screenYs, 1), at(screenYs, 0));
-    const __m256d vx = alongFour(x, y, direction_.x, right_.x, up_.x);
-    const __m256d vy = alongFour(x, y, direction_.y, right_.y, up_.y);
-    const __m256d vz = alongFour(x, y, direction_.z, right_.z, up_.z);
-    const __m256d lengthSquared =
-        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)), _mm256_mul_pd(vz, vz));
-    const __m256d inverseLength = _mm256_div_pd(one, _mm256_sqrt_pd(lengthSquared));
-    _mm256_store_pd(directions.x + i, _mm256_mul_pd(vx, inverseLength));
-    _mm256_store_pd(directions.y + i, _mm256_mul_pd(vy, inverseLength));
-    _mm256_store_pd(directions.z + i, _mm256_mul_pd(vz, inverseLength));
+    storeUnitDirectionsFour(x, y, direction_, right_, up_, directions, i);
   }
 }
 
@@ -152,7 +161,7 @@ __attribute__((target("avx"))) void PerspectiveCamera::positionsFourAtATime(cons
                                                                           std::size_t n,
                                                                           LaneVectors& directions) const {
   const std::size_t lanes = std::size_t(filledLanes(int(n)));
-  const __m256d one = _mm256_set1_pd(1.0), half = _mm256_set1_pd(0.5);
+  const __m256d half = _mm256_set1_pd(0.5);
   const __m256d width = _mm256_set1_pd(width_), height = _mm256_set1_pd(height_);
   for (std::size_t i = 0; i < lanes; i += 4) {
     // Lanes i .. i + 3, those from n on given position 0.
@@ -161,15 +170,7 @@ __attribute__((target("avx"))) void PerspectiveCamera::positionsFourAtATime(cons
         _mm256_sub_pd(_mm256_div_pd(_mm256_set_pd(at(3).x, at(2).x, at(1).x, at(0).x), width), half);
     const __m256d y =
         _mm256_sub_pd(half, _mm256_div_pd(_mm256_set_pd(at(3).y, at(2).y, at(1).y, at(0).y), height));
-    const __m256d vx = alongFour(x, y, direction_.x, right_.x, up_.x);
-    const __m256d vy = alongFour(x, y, direction_.y, right_.y, up_.y);
-    const __m256d vz = alongFour(x, y, direction_.z, right_.z, up_.z);
-    const __m256d lengthSquared =
-        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)), _mm256_mul_pd(vz, vz));
-    const __m256d inverseLength = _mm256_div_pd(one, _mm256_sqrt_pd(lengthSquared));
-    _mm256_store_pd(directions.x + i, _mm256_mul_pd(vx, inverseLength));
-    _mm256_store_pd(directions.y + i, _mm256_mul_pd(vy, inverseLength));
-    _mm256_store_pd(directions.z + i, _mm256_mul_pd(vz, inverseLength));
+    storeUnitDirectionsFour(x, y, direction_, right_, up_, directions, i);
   }
 }
 
