@@ -292,6 +292,7 @@ TEST(TaperedTubeTest, PacketsTwoRaysAtATimeAreEachRaysOwnAnswersBitForBit) {
                              std::pair{1.3, 0.12}, std::pair{2.0, 0.9}}) {
     const TaperedTube tube(s, w);
     const double k = s - 1.0;
+    const double width = w;  // (clang 14 captures no structured binding in a lambda)
     const auto makeRay = [&](int i) {
       const Vec3 towards(unit(random) * 1.2, unit(random) * 1.2, 0.5 + unit(random) * 0.7);
       const Vec3 from = glm::normalize(Vec3(unit(random), unit(random), unit(random)));
@@ -303,7 +304,7 @@ TEST(TaperedTubeTest, PacketsTwoRaysAtATimeAreEachRaysOwnAnswersBitForBit) {
           return Ray{towards + 4.0 * from, Vec3(k * std::cos(angle), k * std::sin(angle), 1.0) * ((i % 2) ? 1.0 : -1.0)};
         }
         case 3: return Ray{towards + 3.0 * from, -from * 1e-3};
-        case 4: return Ray{Point3((i % 2) ? 1.0 : 1.0 - w, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)};  // tangent
+        case 4: return Ray{Point3((i % 2) ? 1.0 : 1.0 - width, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)};  // tangent
         case 5: return Ray{towards + 2.0 * from, Vec3(unit(random) * 1e-7, unit(random) * 1e-7, 1.0)};
         case 6: return Ray{Point3(unit(random), unit(random), 3.0), Vec3(0, 0, -1)};
         default: return Ray{towards + 2.0 * from, -from + Vec3(0, 0, unit(random) * 1e-9)};
