@@ -8,6 +8,7 @@
 #include "image/image_files_oiio_loader.hpp"
 #include "image/image_files_png.hpp"
 #include "platform/large_buffer.hpp"
+#include "tests/support/mapping_flags.hpp"
 #include "tests/support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -84,24 +85,7 @@ TEST(PngWriter, EveryChannelCountAndDepthReadsBackThroughLibpngAndOpenImageIo) {
   }
 }
 
-// The VmFlags line of the mapping of /proc/self/smaps that holds `address`, or "" if none does.
-std::string mappingFlags(const void* address) {
-  const auto at = reinterpret_cast<std::uintptr_t>(address);
-  std::ifstream smaps("/proc/self/smaps");
-  std::string line;
-  bool inside = false;
-  while (std::getline(smaps, line)) {
-    std::uintptr_t start = 0, end = 0;
-    char dash = 0;
-    std::istringstream range(line);
-    if (range >> std::hex >> start >> dash >> end && dash == '-') {
-      inside = start <= at && at < end;
-      continue;
-    }
-    if (inside && line.rfind("VmFlags:", 0) == 0) return line;
-  }
-  return "";
-}
+using testing_support::mappingFlags;
 
 // libdeflate's compressor (0.65 MiB at the writer's level, hash tables reached all over) from
 // malloc took a page fault for nearly every 4 KiB of it; the writer gives libdeflate memory in

@@ -6,6 +6,7 @@
 
 #include "image/image.hpp"
 #include "image/quantised_frame.hpp"
+#include "tests/support/mapping_flags.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,24 +20,7 @@
 namespace hillray::platform {
 namespace {
 
-// The VmFlags line of the mapping of /proc/self/smaps that holds `address`, or "" if none does.
-std::string mappingFlags(const void* address) {
-  const auto at = reinterpret_cast<std::uintptr_t>(address);
-  std::ifstream smaps("/proc/self/smaps");
-  std::string line;
-  bool inside = false;
-  while (std::getline(smaps, line)) {
-    std::uintptr_t start = 0, end = 0;
-    char dash = 0;
-    std::istringstream range(line);
-    if (range >> std::hex >> start >> dash >> end && dash == '-') {
-      inside = start <= at && at < end;
-      continue;
-    }
-    if (inside && line.rfind("VmFlags:", 0) == 0) return line;
-  }
-  return "";
-}
+using testing_support::mappingFlags;
 
 TEST(LargeBufferTest, LargeBuffersAreAlignedMappingsAdvisedForHugePages) {
   const std::size_t bytes = 7'372'800;  // a 640x480 frame of double colours
