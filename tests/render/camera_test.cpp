@@ -70,6 +70,19 @@ TEST(CameraTest, DegenerateSpecsAreRejected) {
                std::invalid_argument);
 }
 
+// A random camera: eye, look and up each coordinate in [-50, 50], a view angle of 1 to 170
+// degrees.
+CameraSpec randomCameraSpec(std::mt19937_64& random) {
+  std::uniform_real_distribution<double> coordinate(-50.0, 50.0);
+  std::uniform_real_distribution<double> angle(1.0, 170.0);
+  CameraSpec spec;
+  spec.eye = Point3(coordinate(random), coordinate(random), coordinate(random));
+  spec.look = Point3(coordinate(random), coordinate(random), coordinate(random));
+  spec.up = Vec3(coordinate(random), coordinate(random), coordinate(random));
+  spec.viewAngleDegrees = angle(random);
+  return spec;
+}
+
 bool sameBits(const Vec3& a, const Vec3& b) {
   return std::bit_cast<std::uint64_t>(a.x) == std::bit_cast<std::uint64_t>(b.x) &&
          std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y) &&
@@ -78,18 +91,12 @@ bool sameBits(const Vec3& a, const Vec3& b) {
 
 TEST(CameraTest, RaysThroughManyOffsetsAreRayThroughEachBitForBit) {
   std::mt19937_64 random(10);
-  std::uniform_real_distribution<double> coordinate(-50.0, 50.0);
-  std::uniform_real_distribution<double> angle(1.0, 170.0);
   std::uniform_real_distribution<double> offset(-0.7, 0.7);
   std::uniform_int_distribution<int> size(1, 4000);
   std::uniform_int_distribution<int> count(1, 16);
   int rays = 0;
   for (int c = 0; c < 300; ++c) {
-    CameraSpec spec;
-    spec.eye = Point3(coordinate(random), coordinate(random), coordinate(random));
-    spec.look = Point3(coordinate(random), coordinate(random), coordinate(random));
-    spec.up = Vec3(coordinate(random), coordinate(random), coordinate(random));
-    spec.viewAngleDegrees = angle(random);
+    const CameraSpec spec = randomCameraSpec(random);
     const PerspectiveCamera camera(spec, size(random), size(random));
     for (int packet = 0; packet < 20; ++packet) {
       const int n = count(random);
@@ -135,18 +142,12 @@ TEST(CameraTest, RaysThroughManyOffsetsAreRayThroughEachBitForBit) {
 // antialiasing methods' samples are), and some outside the image and at zero.
 TEST(CameraTest, DirectionsThroughPositionsAreGenerateRaysBitForBit) {
   std::mt19937_64 random(12);
-  std::uniform_real_distribution<double> coordinate(-50.0, 50.0);
-  std::uniform_real_distribution<double> angle(1.0, 170.0);
   std::uniform_int_distribution<int> size(1, 4000);
   std::uniform_int_distribution<int> count(1, 16);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int checked = 0;
   for (int c = 0; c < 300; ++c) {
-    CameraSpec spec;
-    spec.eye = Point3(coordinate(random), coordinate(random), coordinate(random));
-    spec.look = Point3(coordinate(random), coordinate(random), coordinate(random));
-    spec.up = Vec3(coordinate(random), coordinate(random), coordinate(random));
-    spec.viewAngleDegrees = angle(random);
+    const CameraSpec spec = randomCameraSpec(random);
     const int width = size(random), height = size(random);
     const PerspectiveCamera camera(spec, width, height);
     for (int packet = 0; packet < 20; ++packet) {
@@ -182,17 +183,11 @@ TEST(CameraTest, DirectionsThroughPositionsAreGenerateRaysBitForBit) {
 // the whole view, rays at the corners, on the edges and inside.
 TEST(CameraTest, DirectionRangesHoldEveryDirectionThroughTheRectangle) {
   std::mt19937_64 random(11);
-  std::uniform_real_distribution<double> coordinate(-50.0, 50.0);
-  std::uniform_real_distribution<double> angle(1.0, 170.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_int_distribution<int> size(1, 4000);
   int directions = 0, tight = 0;
   for (int c = 0; c < 400; ++c) {
-    CameraSpec spec;
-    spec.eye = Point3(coordinate(random), coordinate(random), coordinate(random));
-    spec.look = Point3(coordinate(random), coordinate(random), coordinate(random));
-    spec.up = Vec3(coordinate(random), coordinate(random), coordinate(random));
-    spec.viewAngleDegrees = angle(random);
+    const CameraSpec spec = randomCameraSpec(random);
     const int width = size(random), height = size(random);
     const PerspectiveCamera camera(spec, width, height);
     for (int r = 0; r < 10; ++r) {
